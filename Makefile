@@ -1,0 +1,49 @@
+# RATTLE workspace. `make demo` and `make test` are the only commands a new user needs: each installs
+# the Debian packages (scripts/setup.sh), builds the workspace in Release, then runs.
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := build
+
+WS := $(CURDIR)
+BUILD_TYPE ?= Release
+JOBS ?= 2
+SCENARIO ?= scenarios/iss_default.yaml
+DEMO_OUT ?= results/demo
+
+# Trap 1 (two Pythons): ROS lives in Debian's /usr/bin/python3, so /usr/bin goes first on PATH and
+# both CMake Python variables point at it.
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+export ROS_HOME := $(WS)/logs/ros
+export ROS_HOSTNAME := localhost
+export ROSCONSOLE_STDOUT_LINE_BUFFERED := 1
+export PYTHONDONTWRITEBYTECODE := 1
+CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+              -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
+ENV := source $(WS)/devel/setup.bash
+
+.PHONY: setup build test demo bench clean
+
+setup:
+	sh scripts/setup.sh
+
+build: setup
+	@# Trap 2: create the devel Python folder before the first configure, or catkin caches an
+	@# empty PYTHONPATH and rostests cannot import the workspace's messages.
+	mkdir -p devel/lib/python3/dist-packages logs/ros
+	catkin_make -j$(JOBS) $(CMAKE_ARGS)
+
+test: build
+	rm -rf build/test_results
+	catkin_make -j$(JOBS) $(CMAKE_ARGS) tests
+	@# Trap 3: run_tests exits 0 even when tests fail; catkin_test_results is the gate.
+	$(ENV) && catkin_make -j1 $(CMAKE_ARGS) run_tests
+	$(ENV) && catkin_test_results --verbose build/test_results
+
+demo: build
+	$(ENV) && ./rattle sim $(SCENARIO) --out $(DEMO_OUT)
+
+bench: build
+	$(ENV) && ./rattle bench --out results/bench
+
+clean:
+	rm -rf build devel install logs results
