@@ -1,7 +1,7 @@
 # RATTLE workspace. `make demo` and `make test` are the only commands a new user needs: each installs
 # the Debian packages (scripts/setup.sh), builds the workspace in Release, then runs.
 SHELL := /bin/bash
-.SHELLFLAGS := -eu -o pipefail -c
+.SHELLFLAGS := -e -o pipefail -c
 .DEFAULT_GOAL := build
 
 WS := $(CURDIR)

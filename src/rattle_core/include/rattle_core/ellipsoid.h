@@ -1,0 +1,30 @@
+#pragma once
+// Axis-aligned ellipsoids (paper section II-B: obstacles as {c_x, c_y, c_z, r_x, r_y, r_z}) and exact
+// Euclidean distances from points and spheres to them.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace rattle {
+
+struct Ellipsoid {
+  std::string name;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();      // world frame [m]
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();   // along world x, y, z [m], all > 0
+
+  // True when p is inside or on the surface.
+  bool Contains(const Eigen::Vector3d& p) const;
+
+  // Signed Euclidean distance from p to the surface: > 0 outside, < 0 inside [m]. When `closest`
+  // is given it receives the nearest surface point.
+  double SignedDistance(const Eigen::Vector3d& p, Eigen::Vector3d* closest = nullptr) const;
+
+  // Signed clearance between a sphere (centre p, radius r) and the ellipsoid; < 0 means overlap.
+  double SphereDistance(const Eigen::Vector3d& p, double radius) const;
+};
+
+// Smallest SphereDistance over a set (+infinity for an empty set).
+double MinSphereDistance(const std::vector<Ellipsoid>& obstacles, const Eigen::Vector3d& p, double radius);
+
+}  // namespace rattle

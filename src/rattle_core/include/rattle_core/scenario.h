@@ -1,0 +1,118 @@
+#pragma once
+// An ISS test scenario (design section 6): one YAML file; every field has a documented default
+// except `name`, `start` and `goal`. Units SI, frame = ISS world.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rattle_core/ellipsoid.h"
+#include "rattle_core/rigid_body_model.h"
+
+namespace rattle {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+// A malformed or infeasible scenario. `key()` is the offending key path, e.g. "robot.truth.mass".
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(const std::string& key, const std::string& what);
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Axis-aligned box on the robot's centre.
+struct Bounds {
+  Eigen::Vector3d min = Eigen::Vector3d(10.3, -9.8, 4.2);  // [m]
+  Eigen::Vector3d max = Eigen::Vector3d(11.2, -7.5, 5.3);  // [m]
+  bool Contains(const Eigen::Vector3d& p) const;
+};
+
+struct PoseSpec {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m], world
+  Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // quaternion x y z w (world <- body), unit norm
+};
+
+struct GoalSpec : PoseSpec {
+  double tolerance = 0.1;             // position tolerance [m]
+  double attitude_tolerance = 0.1745;  // attitude tolerance [rad]
+};
+
+struct RobotSpec {
+  double radius = 0.25;  // bounding sphere for collision checks and clearance [m]
+  InertialParams truth;  // true parameters the simulator integrates
+  Theta estimate = Theta(15.0, 0.1, 0.1, 0.1);          // prior theta_0 for the estimator
+  Theta sigma = Theta(3.87, 0.0707, 0.0707, 0.0707);    // prior standard deviations
+  Eigen::Vector3d force_limit = Eigen::Vector3d(0.849, 0.406, 0.486);     // FAM per-axis |F| limit [N]
+  Eigen::Vector3d torque_limit = Eigen::Vector3d(0.0849, 0.0406, 0.0486);  // FAM per-axis |tau| limit [N m]
+};
+
+struct NoiseSpec {
+  // Bounds of the uniform random disturbance wrench, body frame: [Fx Fy Fz (N), tx ty tz (N m)].
+  Vector6d process = (Vector6d() << 0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002).finished();
+  // Standard deviations of the gnc/ekf noise: [position (m), velocity (m/s), attitude (rad), rate (rad/s)].
+  Eigen::Vector4d measurement = Eigen::Vector4d(0.002, 0.0005, 0.002, 0.0005);
+  // Standard deviations of the hw/imu noise: [accel (m/s^2), gyro (rad/s)].
+  Eigen::Vector2d imu = Eigen::Vector2d(0.002, 0.0005);
+};
+
+struct SimSpec {
+  double rate = 250.0;             // internal RK4 rate [Hz], >= 250
+  double publish_rate = 62.5;      // gnc/ekf, hw/imu, truth rate [Hz]; rate must be a multiple of it
+  double drag_coefficient = 0.0;   // quadratic drag F = -k |v| v, world frame [N s^2/m^2]
+  double watchdog_timeout = 0.5;   // zero the wrench when commands stop for longer [s]
+};
+
+struct RattleSpec {
+  bool info_aware = true;                                  // information-aware local planning
+  Theta gamma0 = Theta(50, 20, 20, 20);                    // initial information weights
+  double alpha = 2.2;                                      // shut-off tolerance above the noise floor
+  double beta = 5.0;                                       // decay rate of the weights
+  Theta sigma_floor = Theta(0.03, 1e-4, 1e-4, 1e-4);      // noise floors sigma_n
+};
+
+struct ScenarioEvent {
+  enum class Type { kAddObstacle, kRemoveObstacle, kAttachPayload };
+  double t = 0.0;          // sim time [s]
+  Type type = Type::kAddObstacle;
+  Ellipsoid obstacle;      // kAddObstacle: the new obstacle
+  std::string name;        // kRemoveObstacle: obstacle to remove
+  double mass = 0.0;       // kAttachPayload: added mass [kg]
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // kAttachPayload: added principal inertia [kg m^2]
+  bool has_com_offset = false;                        // kAttachPayload: new CoM offset given
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  // kAttachPayload: CoM offset after the grasp [m]
+};
+
+struct Scenario {
+  std::string name;
+  std::int64_t seed = 1;
+  double duration_limit = 400.0;   // sim time before the run is declared failed [s]
+  double real_time_factor = 1.0;   // sim seconds per wall second
+  Bounds bounds;
+  PoseSpec start;
+  GoalSpec goal;
+  RobotSpec robot;
+  std::vector<Ellipsoid> obstacles;
+  std::vector<ScenarioEvent> events;  // sorted by time
+  NoiseSpec noise;
+  SimSpec sim;
+  RattleSpec rattle;
+};
+
+// Parses and validates YAML text. Throws ScenarioError.
+Scenario ParseScenario(const std::string& yaml_text);
+
+// Reads, parses and validates a scenario file. Throws ScenarioError.
+Scenario LoadScenarioFile(const std::string& path);
+
+// Semantic checks (ranges, bounds, collisions, event consistency). Throws ScenarioError.
+void ValidateScenario(const Scenario& scenario);
+
+// Physically realisable principal inertia: all positive and each at most the sum of the other two.
+bool InertiaFeasible(const Eigen::Vector3d& inertia);
+
+}  // namespace rattle

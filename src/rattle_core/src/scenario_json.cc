@@ -1,0 +1,89 @@
+#include "rattle_core/scenario_json.h"
+
+#include <iomanip>
+#include <sstream>
+
+namespace rattle {
+namespace {
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+template <typename Vec>
+std::string List(const Vec& v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << "[";
+  for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v(i);
+  os << "]";
+  return os.str();
+}
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+std::string EllipsoidJson(const Ellipsoid& e) {
+  return "{\"name\": " + Quote(e.name) + ", \"center\": " + List(e.center) + ", \"semi_axes\": " + List(e.semi_axes) + "}";
+}
+
+std::string EventJson(const ScenarioEvent& ev) {
+  std::string out = "{\"t\": " + Num(ev.t) + ", \"type\": ";
+  switch (ev.type) {
+    case ScenarioEvent::Type::kAddObstacle:
+      return out + "\"add_obstacle\", \"obstacle\": " + EllipsoidJson(ev.obstacle) + "}";
+    case ScenarioEvent::Type::kRemoveObstacle:
+      return out + "\"remove_obstacle\", \"name\": " + Quote(ev.name) + "}";
+    case ScenarioEvent::Type::kAttachPayload:
+      out += "\"attach_payload\", \"mass\": " + Num(ev.mass) + ", \"inertia\": " + List(ev.inertia);
+      if (ev.has_com_offset) out += ", \"com_offset\": " + List(ev.com_offset);
+      return out + "}";
+  }
+  return out + "null}";
+}
+
+}  // namespace
+
+std::string ScenarioToJson(const Scenario& s) {
+  std::ostringstream os;
+  os << "{\n";
+  os << "  \"name\": " << Quote(s.name) << ",\n";
+  os << "  \"seed\": " << s.seed << ",\n";
+  os << "  \"duration_limit\": " << Num(s.duration_limit) << ",\n";
+  os << "  \"real_time_factor\": " << Num(s.real_time_factor) << ",\n";
+  os << "  \"bounds\": {\"min\": " << List(s.bounds.min) << ", \"max\": " << List(s.bounds.max) << "},\n";
+  os << "  \"start\": {\"position\": " << List(s.start.position) << ", \"orientation\": " << List(s.start.orientation)
+     << "},\n";
+  os << "  \"goal\": {\"position\": " << List(s.goal.position) << ", \"orientation\": " << List(s.goal.orientation)
+     << ", \"tolerance\": " << Num(s.goal.tolerance) << ", \"attitude_tolerance\": " << Num(s.goal.attitude_tolerance)
+     << "},\n";
+  os << "  \"robot\": {\"radius\": " << Num(s.robot.radius) << ", \"truth\": {\"mass\": " << Num(s.robot.truth.mass)
+     << ", \"inertia\": " << List(s.robot.truth.inertia) << ", \"com_offset\": " << List(s.robot.truth.com_offset)
+     << "}, \"estimate\": {\"mass\": " << Num(s.robot.estimate(0)) << ", \"inertia\": " << List(s.robot.estimate.tail<3>())
+     << ", \"sigma\": " << List(s.robot.sigma) << "}, \"force_limit\": " << List(s.robot.force_limit)
+     << ", \"torque_limit\": " << List(s.robot.torque_limit) << "},\n";
+  os << "  \"obstacles\": [";
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) os << (i ? ", " : "") << EllipsoidJson(s.obstacles[i]);
+  os << "],\n  \"events\": [";
+  for (std::size_t i = 0; i < s.events.size(); ++i) os << (i ? ", " : "") << EventJson(s.events[i]);
+  os << "],\n";
+  os << "  \"noise\": {\"process\": " << List(s.noise.process) << ", \"measurement\": " << List(s.noise.measurement)
+     << ", \"imu\": " << List(s.noise.imu) << "},\n";
+  os << "  \"sim\": {\"rate\": " << Num(s.sim.rate) << ", \"publish_rate\": " << Num(s.sim.publish_rate)
+     << ", \"drag_coefficient\": " << Num(s.sim.drag_coefficient) << ", \"watchdog_timeout\": "
+     << Num(s.sim.watchdog_timeout) << "},\n";
+  os << "  \"rattle\": {\"info_aware\": " << (s.rattle.info_aware ? "true" : "false") << ", \"gamma0\": "
+     << List(s.rattle.gamma0) << ", \"alpha\": " << Num(s.rattle.alpha) << ", \"beta\": " << Num(s.rattle.beta)
+     << ", \"sigma_floor\": " << List(s.rattle.sigma_floor) << "}\n";
+  os << "}\n";
+  return os.str();
+}
+
+}  // namespace rattle

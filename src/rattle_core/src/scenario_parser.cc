@@ -1,0 +1,255 @@
+// YAML -> Scenario. Every key is checked against the schema; errors name the key path.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "rattle_core/scenario.h"
+
+namespace rattle {
+namespace {
+
+std::string Join(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string Index(const std::string& parent, std::size_t i) { return parent + "[" + std::to_string(i) + "]"; }
+
+[[noreturn]] void Fail(const std::string& key, const std::string& problem) { throw ScenarioError(key, problem); }
+
+void RequireMap(const YAML::Node& node, const std::string& path) {
+  if (!node.IsMap()) Fail(path.empty() ? "<root>" : path, "must be a mapping of keys to values");
+}
+
+// Rejects keys not in `allowed`.
+void CheckKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
+  RequireMap(map, path);
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) Fail(path.empty() ? "<root>" : path, "keys must be plain strings");
+    const std::string key = kv.first.Scalar();
+    if (allowed.count(key) == 0) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(Join(path, key), "unknown key (allowed here: " + list + ")");
+    }
+  }
+}
+
+double ReadDouble(const YAML::Node& node, const std::string& path) {
+  if (!node.IsScalar()) Fail(path, "must be a number");
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node, value) || node.Tag() == "!") Fail(path, "must be a number, got '" + node.Scalar() + "'");
+  if (!std::isfinite(value)) Fail(path, "must be finite, got '" + node.Scalar() + "'");
+  return value;
+}
+
+bool ReadBool(const YAML::Node& node, const std::string& path) {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) Fail(path, "must be true or false");
+  return value;
+}
+
+std::int64_t ReadInt(const YAML::Node& node, const std::string& path) {
+  long long value = 0;
+  if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value)) Fail(path, "must be an integer");
+  return value;
+}
+
+std::string ReadString(const YAML::Node& node, const std::string& path) {
+  if (!node.IsScalar() || node.Scalar().empty()) Fail(path, "must be a non-empty string");
+  return node.Scalar();
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& path) {
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
+    Fail(path, "must be a list of " + std::to_string(N) + " numbers");
+  }
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v(i) = ReadDouble(node[i], Index(path, i));
+  return v;
+}
+
+// Applies `read` to map[key] when present.
+template <typename Reader>
+void Optional(const YAML::Node& map, const std::string& path, const char* key, Reader read) {
+  const YAML::Node child = map[key];
+  if (child && !child.IsNull()) read(child, Join(path, key));
+}
+
+const YAML::Node Required(const YAML::Node& map, const std::string& path, const char* key) {
+  const YAML::Node child = map[key];
+  if (!child || child.IsNull()) Fail(Join(path, key), "is required");
+  return child;
+}
+
+Ellipsoid ReadEllipsoid(const YAML::Node& node, const std::string& path) {
+  CheckKeys(node, path, {"name", "center", "semi_axes"});
+  Ellipsoid e;
+  e.name = ReadString(Required(node, path, "name"), Join(path, "name"));
+  e.center = ReadVector<3>(Required(node, path, "center"), Join(path, "center"));
+  e.semi_axes = ReadVector<3>(Required(node, path, "semi_axes"), Join(path, "semi_axes"));
+  return e;
+}
+
+void ReadPose(const YAML::Node& node, const std::string& path, PoseSpec* pose) {
+  pose->position = ReadVector<3>(Required(node, path, "position"), Join(path, "position"));
+  Optional(node, path, "orientation", [pose](const YAML::Node& n, const std::string& p) { pose->orientation = ReadVector<4>(n, p); });
+}
+
+void ReadInertial(const YAML::Node& node, const std::string& path, InertialParams* params) {
+  CheckKeys(node, path, {"mass", "inertia", "com_offset"});
+  Optional(node, path, "mass", [params](const YAML::Node& n, const std::string& p) { params->mass = ReadDouble(n, p); });
+  Optional(node, path, "inertia", [params](const YAML::Node& n, const std::string& p) { params->inertia = ReadVector<3>(n, p); });
+  Optional(node, path, "com_offset",
+           [params](const YAML::Node& n, const std::string& p) { params->com_offset = ReadVector<3>(n, p); });
+}
+
+void ReadRobot(const YAML::Node& node, const std::string& path, RobotSpec* robot) {
+  CheckKeys(node, path, {"radius", "truth", "estimate", "force_limit", "torque_limit"});
+  Optional(node, path, "radius", [robot](const YAML::Node& n, const std::string& p) { robot->radius = ReadDouble(n, p); });
+  Optional(node, path, "truth", [robot](const YAML::Node& n, const std::string& p) { ReadInertial(n, p, &robot->truth); });
+  Optional(node, path, "estimate", [robot](const YAML::Node& n, const std::string& p) {
+    CheckKeys(n, p, {"mass", "inertia", "sigma"});
+    Optional(n, p, "mass", [robot](const YAML::Node& m, const std::string& q) { robot->estimate(0) = ReadDouble(m, q); });
+    Optional(n, p, "inertia",
+             [robot](const YAML::Node& m, const std::string& q) { robot->estimate.tail<3>() = ReadVector<3>(m, q); });
+    Optional(n, p, "sigma", [robot](const YAML::Node& m, const std::string& q) { robot->sigma = ReadVector<4>(m, q); });
+  });
+  Optional(node, path, "force_limit",
+           [robot](const YAML::Node& n, const std::string& p) { robot->force_limit = ReadVector<3>(n, p); });
+  Optional(node, path, "torque_limit",
+           [robot](const YAML::Node& n, const std::string& p) { robot->torque_limit = ReadVector<3>(n, p); });
+}
+
+ScenarioEvent ReadEvent(const YAML::Node& node, const std::string& path) {
+  RequireMap(node, path);
+  ScenarioEvent ev;
+  const std::string type = ReadString(Required(node, path, "type"), Join(path, "type"));
+  if (type == "add_obstacle") {
+    CheckKeys(node, path, {"t", "type", "obstacle"});
+    ev.type = ScenarioEvent::Type::kAddObstacle;
+    ev.obstacle = ReadEllipsoid(Required(node, path, "obstacle"), Join(path, "obstacle"));
+  } else if (type == "remove_obstacle") {
+    CheckKeys(node, path, {"t", "type", "name"});
+    ev.type = ScenarioEvent::Type::kRemoveObstacle;
+    ev.name = ReadString(Required(node, path, "name"), Join(path, "name"));
+  } else if (type == "attach_payload") {
+    CheckKeys(node, path, {"t", "type", "mass", "inertia", "com_offset"});
+    ev.type = ScenarioEvent::Type::kAttachPayload;
+    ev.mass = ReadDouble(Required(node, path, "mass"), Join(path, "mass"));
+    ev.inertia = ReadVector<3>(Required(node, path, "inertia"), Join(path, "inertia"));
+    Optional(node, path, "com_offset", [&ev](const YAML::Node& n, const std::string& p) {
+      ev.com_offset = ReadVector<3>(n, p);
+      ev.has_com_offset = true;
+    });
+  } else {
+    Fail(Join(path, "type"), "unknown event type '" + type + "' (add_obstacle, remove_obstacle, attach_payload)");
+  }
+  ev.t = ReadDouble(Required(node, path, "t"), Join(path, "t"));
+  return ev;
+}
+
+Scenario FromYaml(const YAML::Node& root) {
+  CheckKeys(root, "", {"name", "seed", "duration_limit", "real_time_factor", "bounds", "start", "goal", "robot",
+                       "obstacles", "events", "noise", "sim", "rattle"});
+  Scenario s;
+  s.name = ReadString(Required(root, "", "name"), "name");
+  Optional(root, "", "seed", [&s](const YAML::Node& n, const std::string& p) { s.seed = ReadInt(n, p); });
+  Optional(root, "", "duration_limit", [&s](const YAML::Node& n, const std::string& p) { s.duration_limit = ReadDouble(n, p); });
+  Optional(root, "", "real_time_factor",
+           [&s](const YAML::Node& n, const std::string& p) { s.real_time_factor = ReadDouble(n, p); });
+  Optional(root, "", "bounds", [&s](const YAML::Node& n, const std::string& p) {
+    CheckKeys(n, p, {"min", "max"});
+    s.bounds.min = ReadVector<3>(Required(n, p, "min"), Join(p, "min"));
+    s.bounds.max = ReadVector<3>(Required(n, p, "max"), Join(p, "max"));
+  });
+  {
+    const YAML::Node start = Required(root, "", "start");
+    CheckKeys(start, "start", {"position", "orientation"});
+    ReadPose(start, "start", &s.start);
+  }
+  {
+    const YAML::Node goal = Required(root, "", "goal");
+    CheckKeys(goal, "goal", {"position", "orientation", "tolerance", "attitude_tolerance"});
+    ReadPose(goal, "goal", &s.goal);
+    Optional(goal, "goal", "tolerance", [&s](const YAML::Node& n, const std::string& p) { s.goal.tolerance = ReadDouble(n, p); });
+    Optional(goal, "goal", "attitude_tolerance",
+             [&s](const YAML::Node& n, const std::string& p) { s.goal.attitude_tolerance = ReadDouble(n, p); });
+  }
+  Optional(root, "", "robot", [&s](const YAML::Node& n, const std::string& p) { ReadRobot(n, p, &s.robot); });
+  Optional(root, "", "obstacles", [&s](const YAML::Node& n, const std::string& p) {
+    if (!n.IsSequence()) Fail(p, "must be a list of obstacles");
+    for (std::size_t i = 0; i < n.size(); ++i) s.obstacles.push_back(ReadEllipsoid(n[i], Index(p, i)));
+  });
+  Optional(root, "", "events", [&s](const YAML::Node& n, const std::string& p) {
+    if (!n.IsSequence()) Fail(p, "must be a list of events");
+    for (std::size_t i = 0; i < n.size(); ++i) s.events.push_back(ReadEvent(n[i], Index(p, i)));
+  });
+  Optional(root, "", "noise", [&s](const YAML::Node& n, const std::string& p) {
+    CheckKeys(n, p, {"process", "measurement", "imu"});
+    Optional(n, p, "process", [&s](const YAML::Node& m, const std::string& q) { s.noise.process = ReadVector<6>(m, q); });
+    Optional(n, p, "measurement",
+             [&s](const YAML::Node& m, const std::string& q) { s.noise.measurement = ReadVector<4>(m, q); });
+    Optional(n, p, "imu", [&s](const YAML::Node& m, const std::string& q) { s.noise.imu = ReadVector<2>(m, q); });
+  });
+  Optional(root, "", "sim", [&s](const YAML::Node& n, const std::string& p) {
+    CheckKeys(n, p, {"rate", "publish_rate", "drag_coefficient", "watchdog_timeout"});
+    Optional(n, p, "rate", [&s](const YAML::Node& m, const std::string& q) { s.sim.rate = ReadDouble(m, q); });
+    Optional(n, p, "publish_rate", [&s](const YAML::Node& m, const std::string& q) { s.sim.publish_rate = ReadDouble(m, q); });
+    Optional(n, p, "drag_coefficient",
+             [&s](const YAML::Node& m, const std::string& q) { s.sim.drag_coefficient = ReadDouble(m, q); });
+    Optional(n, p, "watchdog_timeout",
+             [&s](const YAML::Node& m, const std::string& q) { s.sim.watchdog_timeout = ReadDouble(m, q); });
+  });
+  Optional(root, "", "rattle", [&s](const YAML::Node& n, const std::string& p) {
+    CheckKeys(n, p, {"info_aware", "gamma0", "alpha", "beta", "sigma_floor"});
+    Optional(n, p, "info_aware", [&s](const YAML::Node& m, const std::string& q) { s.rattle.info_aware = ReadBool(m, q); });
+    Optional(n, p, "gamma0", [&s](const YAML::Node& m, const std::string& q) { s.rattle.gamma0 = ReadVector<4>(m, q); });
+    Optional(n, p, "alpha", [&s](const YAML::Node& m, const std::string& q) { s.rattle.alpha = ReadDouble(m, q); });
+    Optional(n, p, "beta", [&s](const YAML::Node& m, const std::string& q) { s.rattle.beta = ReadDouble(m, q); });
+    Optional(n, p, "sigma_floor",
+             [&s](const YAML::Node& m, const std::string& q) { s.rattle.sigma_floor = ReadVector<4>(m, q); });
+  });
+  std::stable_sort(s.events.begin(), s.events.end(),
+                   [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
+  return s;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(const std::string& key, const std::string& what)
+    : std::runtime_error(key + ": " + what), key_(key) {}
+
+Scenario ParseScenario(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("<yaml>", std::string("not valid YAML: ") + e.what());
+  }
+  if (!root || root.IsNull()) throw ScenarioError("<root>", "the scenario is empty");
+  Scenario s;
+  try {
+    s = FromYaml(root);
+    ValidateScenario(s);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("<yaml>", e.what());
+  }
+  s.start.orientation.normalize();
+  s.goal.orientation.normalize();
+  return s;
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError("<file>", "cannot read scenario file '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseScenario(buffer.str());
+}
+
+}  // namespace rattle

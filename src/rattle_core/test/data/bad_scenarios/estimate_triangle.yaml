@@ -1,0 +1,5 @@
+# expect: robot.estimate.inertia
+name: t
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8]}
+robot: {estimate: {inertia: [0.01, 0.3, 0.05]}}

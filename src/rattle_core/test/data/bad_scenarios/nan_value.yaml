@@ -1,0 +1,4 @@
+# expect: goal.tolerance
+name: t
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8], tolerance: .nan}

@@ -1,0 +1,2 @@
+# expect: <root>
+- name: t

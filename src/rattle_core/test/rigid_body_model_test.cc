@@ -1,0 +1,157 @@
+// Model tests: conservation laws, F = m a, an independent Newton-Euler check of the CoM coupling,
+// and the analytic Jacobians against central finite differences.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "rattle_core/integrator.h"
+#include "rattle_core/quaternion.h"
+#include "rattle_core/rigid_body_model.h"
+#include "rattle_core/skew.h"
+
+namespace rattle {
+namespace {
+
+constexpr double kSimStep = 1.0 / 250.0;       // astrobee_sim_lite's internal step [s]
+constexpr double kConservationTol = 1e-6;      // relative, over 100 s
+constexpr double kJacobianTol = 1e-6;          // relative to the largest entry
+constexpr double kCouplingTol = 1e-12;
+
+InertialParams AstrobeeParams(const Eigen::Vector3d& com) {
+  InertialParams p;
+  p.com_offset = com;
+  return p;
+}
+
+State TumblingState() {
+  State x = State::Zero();
+  x.segment<3>(kPos) << 10.9, -9.6, 4.8;
+  x.segment<3>(kVel) << 0.01, -0.02, 0.005;
+  x.segment<4>(kQuat) = QuatFromAxisAngle(Eigen::Vector3d(1, 2, -1), 0.4);
+  x.segment<3>(kOmega) << 0.3, -0.5, 0.4;  // tumbling about an unstable-ish mixed axis
+  return x;
+}
+
+void ExpectConservedOver100s(const InertialParams& p) {
+  State x = TumblingState();
+  const Input zero = Input::Zero();
+  const double e0 = KineticEnergy(x, p);
+  const Eigen::Vector3d h0 = AngularMomentumWorld(x, p);
+  const Eigen::Vector3d l0 = LinearMomentumWorld(x, p);
+  const int steps = static_cast<int>(std::lround(100.0 / kSimStep));
+  double worst_e = 0.0, worst_h = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    x = Rk4Step(x, zero, p, kSimStep);
+    worst_e = std::max(worst_e, std::abs(KineticEnergy(x, p) - e0) / e0);
+    worst_h = std::max(worst_h, (AngularMomentumWorld(x, p) - h0).norm() / h0.norm());
+  }
+  EXPECT_LT(worst_e, kConservationTol);
+  EXPECT_LT(worst_h, kConservationTol);
+  EXPECT_LT((LinearMomentumWorld(x, p) - l0).norm() / l0.norm(), kConservationTol);
+}
+
+TEST(RigidBodyModel, TorqueFreeTumblingConservesEnergyAndMomentum) { ExpectConservedOver100s(AstrobeeParams({0, 0, 0})); }
+
+TEST(RigidBodyModel, TorqueFreeTumblingWithComOffsetConservesEnergyAndMomentum) {
+  ExpectConservedOver100s(AstrobeeParams({0.0037, -0.0003, -0.0025}));
+}
+
+TEST(RigidBodyModel, ForceThroughCentreOfMassGivesFOverM) {
+  const InertialParams p = AstrobeeParams({0, 0, 0});
+  State x = TumblingState();
+  x.segment<3>(kOmega).setZero();
+  Input u = Input::Zero();
+  u.head<3>() << 0.3, -0.1, 0.2;
+  const State xdot = StateDerivative(x, u, p);
+  const Eigen::Vector3d expected = QuatRotate(x.segment<4>(kQuat), u.head<3>()) / p.mass;
+  EXPECT_TRUE(xdot.segment<3>(kVel).isApprox(expected, 1e-14));
+  EXPECT_LT(xdot.segment<3>(kOmega).norm(), 1e-15);
+}
+
+// Independent derivation: solve eq. 4's 6x6 block system directly (spatial inertia about CM_0) and
+// compare with the model's closed-form elimination.
+TEST(RigidBodyModel, ComOffsetCouplingMatchesNewtonEulerBlockSystem) {
+  const Eigen::Vector3d c(0.03, -0.02, 0.05);
+  const InertialParams p = AstrobeeParams(c);
+  const Eigen::Vector3d w(0.2, -0.4, 0.3);
+  Input u;
+  u << 0.4, -0.2, 0.1, 0.01, 0.02, -0.015;
+  const double m = p.mass;
+  const Eigen::Matrix3d icm = p.inertia.asDiagonal();
+  const Eigen::Matrix3d cx = Skew(c), wx = Skew(w);
+  const Eigen::Matrix3d io = icm - m * cx * cx;
+  Eigen::Matrix<double, 6, 6> mass_matrix;
+  mass_matrix << m * Eigen::Matrix3d::Identity(), -m * cx, m * cx, io;
+  Eigen::Matrix<double, 6, 1> bias;
+  bias << m * wx * wx * c, wx * io * w;
+  const Eigen::Matrix<double, 6, 1> acc = mass_matrix.partialPivLu().solve(u - bias);
+  const BodyAcceleration model = ComputeBodyAcceleration(w, u, p);
+  EXPECT_LT((model.linear - acc.head<3>()).norm(), kCouplingTol);
+  EXPECT_LT((model.angular - acc.tail<3>()).norm(), kCouplingTol);
+  // The coupling is real: a pure force through CM_0 spins the body when c != 0.
+  Input f_only = Input::Zero();
+  f_only.head<3>() = u.head<3>();
+  EXPECT_GT(ComputeBodyAcceleration(Eigen::Vector3d::Zero(), f_only, p).angular.norm(), 1e-3);
+}
+
+template <typename Mat>
+double RelativeError(const Mat& analytic, const Mat& numeric) {
+  return (analytic - numeric).cwiseAbs().maxCoeff() / std::max(1e-12, numeric.cwiseAbs().maxCoeff());
+}
+
+TEST(RigidBodyModel, AnalyticJacobiansMatchCentralDifferences) {
+  const InertialParams p = AstrobeeParams({0.0037, -0.0003, -0.0025});
+  const State x = TumblingState();
+  Input u;
+  u << 0.12, -0.08, 0.05, 0.004, -0.006, 0.003;
+  ModelJacobians jac;
+  LinearizeDynamics(x, u, p, &jac);
+
+  constexpr double h = 1e-6;
+  Eigen::Matrix<double, kStateDim, kStateDim> a_fd;
+  for (int i = 0; i < kStateDim; ++i) {
+    State xp = x, xm = x;
+    xp(i) += h;
+    xm(i) -= h;
+    a_fd.col(i) = (StateDerivative(xp, u, p) - StateDerivative(xm, u, p)) / (2 * h);
+  }
+  Eigen::Matrix<double, kStateDim, kInputDim> b_fd;
+  for (int i = 0; i < kInputDim; ++i) {
+    Input up = u, um = u;
+    up(i) += h;
+    um(i) -= h;
+    b_fd.col(i) = (StateDerivative(x, up, p) - StateDerivative(x, um, p)) / (2 * h);
+  }
+  Eigen::Matrix<double, kStateDim, kParamDim> g_fd;
+  const Theta theta = p.ToTheta();
+  for (int i = 0; i < kParamDim; ++i) {
+    Theta tp = theta, tm = theta;
+    const double hi = h * std::abs(theta(i));
+    tp(i) += hi;
+    tm(i) -= hi;
+    g_fd.col(i) = (StateDerivative(x, u, p.WithTheta(tp)) - StateDerivative(x, u, p.WithTheta(tm))) / (2 * hi);
+  }
+  EXPECT_LT(RelativeError(jac.A, a_fd), kJacobianTol) << "A\n" << jac.A - a_fd;
+  EXPECT_LT(RelativeError(jac.B, b_fd), kJacobianTol) << "B\n" << jac.B - b_fd;
+  // Columns of G differ in scale by ~100 (mass vs inertia): compare each column relative to itself.
+  for (int i = 0; i < kParamDim; ++i) {
+    EXPECT_LT(RelativeError(Eigen::Matrix<double, kStateDim, 1>(jac.G.col(i)),
+                            Eigen::Matrix<double, kStateDim, 1>(g_fd.col(i))),
+              kJacobianTol)
+        << "G column " << i;
+  }
+  EXPECT_GT(jac.G.col(0).norm(), 0.0);
+}
+
+TEST(RigidBodyModel, Rk4KeepsQuaternionUnit) {
+  const InertialParams p = AstrobeeParams({0, 0, 0});
+  State x = TumblingState();
+  Input u;
+  u << 0.1, 0.1, -0.1, 0.01, -0.01, 0.005;
+  for (int k = 0; k < 1000; ++k) x = Rk4Step(x, u, p, kSimStep);
+  EXPECT_NEAR(x.segment<4>(kQuat).norm(), 1.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace rattle
