@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.10)
+project(astrobee_sim_lite)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib tf2_ros ff_msgs rattle_msgs rattle_core
+  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs)
+find_package(Eigen3 REQUIRED)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES astrobee_sim_lite_core astrobee_sim_lite_ros
+  CATKIN_DEPENDS roscpp nodelet ff_msgs rattle_msgs rattle_core geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# Core: no roscpp.
+add_library(astrobee_sim_lite_core src/simulator.cc src/wrench_profile.cc)
+target_include_directories(astrobee_sim_lite_core PUBLIC include ${rattle_core_INCLUDE_DIRS})
+target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES})
+
+# ROS layer and nodelets.
+add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc)
+target_link_libraries(astrobee_sim_lite_ros astrobee_sim_lite_core ${catkin_LIBRARIES})
+add_dependencies(astrobee_sim_lite_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc)
+target_link_libraries(astrobee_sim_lite_nodelets astrobee_sim_lite_ros ${catkin_LIBRARIES})
+
+install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(astrobee_sim_lite_core_test test/simulator_test.cc test/main.cc)
+  target_link_libraries(astrobee_sim_lite_core_test astrobee_sim_lite_core)
+
+  add_rostest_gtest(sim_rostest test/sim.test test/sim_rostest.cc)
+  target_link_libraries(sim_rostest ${catkin_LIBRARIES} astrobee_sim_lite_ros)
+  add_dependencies(sim_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/sim_rtf.test DEPENDENCIES sim_rostest)
+endif()

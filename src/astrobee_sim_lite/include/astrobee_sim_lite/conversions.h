@@ -1,0 +1,34 @@
+#pragma once
+// Message <-> Eigen conversions for astrobee_sim_lite, in one place.
+
+#include <ff_msgs/EkfState.h>
+#include <ff_msgs/FamCommand.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/EllipsoidArray.h>
+#include <sensor_msgs/Imu.h>
+
+#include <vector>
+
+#include "astrobee_sim_lite/simulator.h"
+
+namespace astrobee_sim_lite {
+
+// Body wrench [F; tau] of a FamCommand.
+rattle::Input WrenchFromMsg(const ff_msgs::FamCommand& msg);
+
+// Fills an EkfState (stamp and frames untouched) from a measurement and the noise sigmas.
+void NavToEkfMsg(const NavMeasurement& nav, const Eigen::Vector4d& sigma, ff_msgs::EkfState* msg);
+
+// Truth pose, twist (linear world, angular body) and the world -> body transform.
+void StateToPoseMsg(const rattle::State& x, geometry_msgs::Pose* msg);
+void StateToTwistMsg(const rattle::State& x, geometry_msgs::Twist* msg);
+void PoseToTransformMsg(const geometry_msgs::Pose& pose, geometry_msgs::Transform* msg);
+
+void WrenchToMsg(const rattle::Input& w, geometry_msgs::Wrench* msg);
+void ImuToMsg(const ImuSample& imu, const Eigen::Vector2d& sigma, sensor_msgs::Imu* msg);
+void EllipsoidsToMsg(const std::vector<rattle::Ellipsoid>& obstacles, rattle_msgs::EllipsoidArray* msg);
+
+}  // namespace astrobee_sim_lite

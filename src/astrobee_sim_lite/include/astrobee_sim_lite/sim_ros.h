@@ -1,0 +1,87 @@
+#pragma once
+// ROS layer of astrobee_sim_lite: owns the parameters, publishers and subscriber, and runs the
+// simulator on its own thread, paced to `real_time_factor` against the wall clock.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <ff_msgs/FamCommand.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Imu.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "astrobee_sim_lite/simulator.h"
+
+namespace astrobee_sim_lite {
+
+// Settings read from the private namespace; the scenario supplies everything else.
+struct SimRosSettings {
+  std::string scenario_path;         // ~scenario: scenario YAML file (required)
+  double real_time_factor = 0.0;     // ~real_time_factor: > 0 overrides the scenario's
+  int seed = -1;                     // ~seed: >= 0 overrides the scenario's
+  double stop_time = 0.0;            // ~stop_time: > 0 stops the sim (and, with shutdown_at_stop, ROS) then [s]
+  bool shutdown_at_stop = true;      // ~shutdown_at_stop
+  bool publish_tf = true;            // ~publish_tf: world -> body (truth) and world -> body_est
+  double diagnostics_period = 1.0;   // ~diagnostics_period: sim seconds between diagnostics
+};
+
+class SimRos {
+ public:
+  SimRos() = default;
+  ~SimRos();
+
+  // Loads the settings and the scenario and advertises everything. Returns false with a message
+  // naming the problem when the configuration is bad (also published on `diagnostics`).
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+  // Starts the simulation thread.
+  void Start();
+
+  // Stops and joins the simulation thread.
+  void Stop();
+
+ private:
+  void Loop();
+  void PublishTick();
+  void PublishObstacles();
+  void PublishDiagnostics(bool final_report);
+  void PublishConfigError(const std::string& error);
+  void CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg);
+
+  SimRosSettings settings_;
+  std::unique_ptr<Simulator> sim_;
+  std::mutex sim_mutex_;  // guards sim_ between the loop and the command callback
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+  int steps_per_publish_ = 4;
+  double real_time_factor_ = 1.0;
+  double achieved_rtf_ = 0.0;
+  std::uint64_t pacing_overruns_ = 0;
+  std::uint64_t nan_outputs_suppressed_ = 0;
+
+  ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
+  ros::Subscriber sub_command_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+
+  // Preallocated outgoing messages, reused every tick.
+  ff_msgs::EkfState ekf_msg_;
+  geometry_msgs::PoseStamped pose_msg_;
+  geometry_msgs::TwistStamped twist_msg_;
+  sensor_msgs::Imu imu_msg_;
+  geometry_msgs::WrenchStamped wrench_msg_;
+  rosgraph_msgs::Clock clock_msg_;
+  std::vector<geometry_msgs::TransformStamped> tf_msgs_;
+};
+
+}  // namespace astrobee_sim_lite

@@ -1,0 +1,108 @@
+#pragma once
+// ROS-free core of astrobee_sim_lite: integrates the true 6-DOF dynamics (paper eq. 4) with RK4,
+// saturates commands to the FAM limits, adds a bounded random disturbance and optional drag,
+// runs the scenario's events, and produces noisy navigation measurements.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "rattle_core/ellipsoid.h"
+#include "rattle_core/rigid_body_model.h"
+#include "rattle_core/scenario.h"
+
+namespace astrobee_sim_lite {
+
+using rattle::Input;
+using rattle::State;
+
+// What happened to a command handed to the simulator.
+enum class CommandResult {
+  kAccepted,    // applied as commanded
+  kSaturated,   // at least one axis clamped to the FAM limit
+  kNonFinite,   // NaN or Inf: ignored, the wrench is zeroed
+};
+
+// Counters reported on `diagnostics`.
+struct SimCounters {
+  std::uint64_t steps = 0;
+  std::uint64_t commands = 0;
+  std::uint64_t rejected_nonfinite = 0;
+  std::uint64_t saturated = 0;
+  std::uint64_t watchdog_trips = 0;
+  std::uint64_t events_applied = 0;
+  std::uint64_t state_faults = 0;  // non-finite state after a step (restored from the previous one)
+};
+
+// A navigation measurement in Astrobee's conventions (EkfState): world position and velocity,
+// world <- body attitude, body rates and body linear acceleration.
+struct NavMeasurement {
+  double t = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+};
+
+// An IMU sample: specific force (= inertial acceleration in free fall) and rate, body frame.
+struct ImuSample {
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+};
+
+class Simulator {
+ public:
+  // Starts at the scenario's start pose, at rest, at t = 0; events at t = 0 are applied at once.
+  explicit Simulator(const rattle::Scenario& scenario);
+
+  // Hands over a commanded body wrench [F; tau] received at the current sim time.
+  CommandResult SetCommand(const Input& wrench);
+
+  // Advances one internal step of 1 / sim.rate seconds. Returns true when the obstacle set changed.
+  bool Step();
+
+  // Noisy measurements of the current state (noise from the scenario).
+  NavMeasurement MeasureNav();
+  ImuSample MeasureImu();
+
+  double time() const { return t_; }
+  double dt() const { return dt_; }
+  const State& state() const { return x_; }
+  const rattle::InertialParams& params() const { return params_; }
+  const Input& applied_wrench() const { return applied_; }
+  const Input& disturbance() const { return disturbance_; }
+  const rattle::BodyAcceleration& body_acceleration() const { return accel_; }
+  const std::vector<rattle::Ellipsoid>& obstacles() const { return obstacles_; }
+  std::uint32_t obstacle_revision() const { return obstacle_revision_; }
+  const SimCounters& counters() const { return counters_; }
+  const rattle::Scenario& scenario() const { return scenario_; }
+
+ private:
+  // Applies every event due at the current time; returns true when the obstacle set changed.
+  bool ApplyDueEvents();
+  Input SampleDisturbance();
+
+  rattle::Scenario scenario_;
+  double dt_;
+  double t_ = 0.0;
+  std::uint64_t step_index_ = 0;
+  State x_;
+  rattle::InertialParams params_;
+  Input commanded_ = Input::Zero();
+  Input applied_ = Input::Zero();
+  Input disturbance_ = Input::Zero();
+  rattle::BodyAcceleration accel_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double last_command_time_ = -1.0;
+  bool watchdog_tripped_ = false;
+  std::vector<rattle::Ellipsoid> obstacles_;
+  std::uint32_t obstacle_revision_ = 0;
+  std::size_t next_event_ = 0;
+  SimCounters counters_;
+  std::mt19937_64 process_rng_;
+  std::mt19937_64 measurement_rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{-1.0, 1.0};
+};
+
+}  // namespace astrobee_sim_lite

@@ -1,0 +1,293 @@
+#include "astrobee_sim_lite/sim_ros.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "astrobee_sim_lite/conversions.h"
+#include "rattle_core/topics.h"
+
+namespace astrobee_sim_lite {
+
+namespace topics = rattle::topics;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr double kMaxPacingLag = 0.5;  // [s wall] behind schedule before the schedule is rebased
+
+diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9g", value);
+  kv.value = buf;
+  return kv;
+}
+
+bool AllFinite(const ff_msgs::EkfState& m) {
+  const double v[] = {m.pose.position.x, m.pose.position.y, m.pose.position.z, m.pose.orientation.x,
+                      m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w, m.velocity.x,
+                      m.velocity.y, m.velocity.z, m.omega.x, m.omega.y, m.omega.z, m.accel.x, m.accel.y, m.accel.z};
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SimRos::~SimRos() { Stop(); }
+
+bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  if (!pnh.getParam("scenario", settings_.scenario_path)) {
+    *error = "parameter ~scenario (path of the scenario YAML file) is not set";
+    PublishConfigError(*error);
+    return false;
+  }
+  pnh.param("real_time_factor", settings_.real_time_factor, settings_.real_time_factor);
+  pnh.param("seed", settings_.seed, settings_.seed);
+  pnh.param("stop_time", settings_.stop_time, settings_.stop_time);
+  pnh.param("shutdown_at_stop", settings_.shutdown_at_stop, settings_.shutdown_at_stop);
+  pnh.param("publish_tf", settings_.publish_tf, settings_.publish_tf);
+  pnh.param("diagnostics_period", settings_.diagnostics_period, settings_.diagnostics_period);
+  if (!std::isfinite(settings_.real_time_factor) || settings_.real_time_factor < 0.0) {
+    *error = "parameter ~real_time_factor must be >= 0 (0 = use the scenario's)";
+    PublishConfigError(*error);
+    return false;
+  }
+
+  rattle::Scenario scenario;
+  try {
+    scenario = rattle::LoadScenarioFile(settings_.scenario_path);
+  } catch (const rattle::ScenarioError& e) {
+    *error = settings_.scenario_path + ": " + e.what();
+    PublishConfigError(*error);
+    return false;
+  }
+  if (settings_.seed >= 0) scenario.seed = settings_.seed;
+  real_time_factor_ = settings_.real_time_factor > 0.0 ? settings_.real_time_factor : scenario.real_time_factor;
+  steps_per_publish_ = static_cast<int>(std::lround(scenario.sim.rate / scenario.sim.publish_rate));
+  sim_ = std::make_unique<Simulator>(scenario);
+
+  pub_ekf_ = nh.advertise<ff_msgs::EkfState>(topics::kGncEkf, 10);
+  pub_pose_ = nh.advertise<geometry_msgs::PoseStamped>(topics::kLocTruthPose, 10);
+  pub_twist_ = nh.advertise<geometry_msgs::TwistStamped>(topics::kLocTruthTwist, 10);
+  pub_imu_ = nh.advertise<sensor_msgs::Imu>(topics::kHwImu, 10);
+  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 20);
+  pub_obstacles_ = nh.advertise<rattle_msgs::EllipsoidArray>(topics::kObstacles, 1, true);
+  pub_clock_ = nh.advertise<rosgraph_msgs::Clock>(topics::kClock, 10);
+  sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
+                              ros::TransportHints().tcpNoDelay());
+  if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+
+  ekf_msg_.header.frame_id = topics::kFrameWorld;
+  ekf_msg_.child_frame_id = topics::kFrameBody;
+  pose_msg_.header.frame_id = topics::kFrameWorld;
+  twist_msg_.header.frame_id = topics::kFrameWorld;
+  imu_msg_.header.frame_id = topics::kFrameBody;
+  wrench_msg_.header.frame_id = topics::kFrameBody;
+  tf_msgs_.resize(2);
+  tf_msgs_[0].header.frame_id = topics::kFrameWorld;
+  tf_msgs_[0].child_frame_id = topics::kFrameBody;
+  tf_msgs_[1].header.frame_id = topics::kFrameWorld;
+  tf_msgs_[1].child_frame_id = topics::kFrameBodyEst;
+
+  ROS_INFO_STREAM("astrobee_sim_lite: scenario '" << scenario.name << "' from " << settings_.scenario_path
+                                                  << ", rate " << scenario.sim.rate << " Hz, publish "
+                                                  << scenario.sim.publish_rate << " Hz, real_time_factor "
+                                                  << real_time_factor_);
+  return true;
+}
+
+void SimRos::Start() {
+  if (!sim_ || running_.exchange(true)) return;
+  PublishObstacles();
+  thread_ = std::thread(&SimRos::Loop, this);
+}
+
+void SimRos::Stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimRos::CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  sim_->SetCommand(WrenchFromMsg(*msg));
+}
+
+void SimRos::Loop() {
+  const Clock::time_point wall_start = Clock::now();
+  Clock::time_point schedule_origin = wall_start;
+  double sim_origin = 0.0;
+  double next_diagnostics = settings_.diagnostics_period;
+  std::uint64_t step = 0;
+  while (running_ && ros::ok()) {
+    bool obstacles_changed = false;
+    Input applied_before, applied_after;
+    double t = 0.0;
+    {
+      std::lock_guard<std::mutex> lock(sim_mutex_);
+      applied_before = sim_->applied_wrench();
+      obstacles_changed = sim_->Step();
+      applied_after = sim_->applied_wrench();
+      t = sim_->time();
+    }
+    ++step;
+    clock_msg_.clock = ros::Time(t);
+    pub_clock_.publish(clock_msg_);
+    if (obstacles_changed) PublishObstacles();
+    if (step % steps_per_publish_ == 0) {
+      PublishTick();
+    } else if (applied_after != applied_before) {
+      // Zero-order hold: a new applied wrench is announced at the step where it takes effect.
+      wrench_msg_.header.stamp = ros::Time(t - sim_->dt());
+      WrenchToMsg(applied_after, &wrench_msg_.wrench);
+      pub_wrench_.publish(wrench_msg_);
+    }
+    if (t >= next_diagnostics) {
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      achieved_rtf_ = wall > 0.0 ? t / wall : 0.0;
+      PublishDiagnostics(false);
+      next_diagnostics += settings_.diagnostics_period;
+    }
+    if (settings_.stop_time > 0.0 && t >= settings_.stop_time) {
+      PublishDiagnostics(true);
+      ROS_INFO_STREAM("astrobee_sim_lite: stop_time " << settings_.stop_time << " s reached");
+      running_ = false;
+      if (settings_.shutdown_at_stop) ros::requestShutdown();
+      break;
+    }
+
+    // Pace against the wall clock: sim time t is due at origin + (t - sim_origin) / rtf.
+    const Clock::time_point due =
+        schedule_origin + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>((t - sim_origin) / real_time_factor_));
+    const Clock::time_point now = Clock::now();
+    if (due > now) {
+      std::this_thread::sleep_until(due);
+    } else if (std::chrono::duration<double>(now - due).count() > kMaxPacingLag) {
+      ++pacing_overruns_;
+      schedule_origin = now;
+      sim_origin = t;
+    }
+  }
+}
+
+void SimRos::PublishTick() {
+  NavMeasurement nav;
+  ImuSample imu;
+  State x;
+  Input applied;
+  double t;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    nav = sim_->MeasureNav();
+    imu = sim_->MeasureImu();
+    x = sim_->state();
+    applied = sim_->applied_wrench();
+    t = sim_->time();
+  }
+  const ros::Time stamp(t);
+  const rattle::Scenario& scenario = sim_->scenario();
+
+  NavToEkfMsg(nav, scenario.noise.measurement, &ekf_msg_);
+  ekf_msg_.header.stamp = stamp;
+  if (AllFinite(ekf_msg_)) {
+    pub_ekf_.publish(ekf_msg_);
+  } else {
+    ++nan_outputs_suppressed_;
+  }
+  StateToPoseMsg(x, &pose_msg_.pose);
+  pose_msg_.header.stamp = stamp;
+  pub_pose_.publish(pose_msg_);
+  StateToTwistMsg(x, &twist_msg_.twist);
+  twist_msg_.header.stamp = stamp;
+  pub_twist_.publish(twist_msg_);
+  ImuToMsg(imu, scenario.noise.imu, &imu_msg_);
+  imu_msg_.header.stamp = stamp;
+  pub_imu_.publish(imu_msg_);
+  // Heartbeat of the zero-order hold: the wrench applied over the step that ends now.
+  WrenchToMsg(applied, &wrench_msg_.wrench);
+  wrench_msg_.header.stamp = ros::Time(t - sim_->dt());
+  pub_wrench_.publish(wrench_msg_);
+
+  if (tf_) {
+    tf_msgs_[0].header.stamp = stamp;
+    PoseToTransformMsg(pose_msg_.pose, &tf_msgs_[0].transform);
+    tf_msgs_[1].header.stamp = stamp;
+    PoseToTransformMsg(ekf_msg_.pose, &tf_msgs_[1].transform);
+    tf_->sendTransform(tf_msgs_);
+  }
+}
+
+void SimRos::PublishObstacles() {
+  rattle_msgs::EllipsoidArray msg;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    EllipsoidsToMsg(sim_->obstacles(), &msg);
+    msg.revision = sim_->obstacle_revision();
+    msg.header.stamp = ros::Time(sim_->time());
+  }
+  msg.header.frame_id = topics::kFrameWorld;
+  pub_obstacles_.publish(msg);
+}
+
+void SimRos::PublishDiagnostics(bool final_report) {
+  diagnostic_msgs::DiagnosticArray array;
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "astrobee_sim_lite";
+  status.hardware_id = "sim";
+  SimCounters c;
+  rattle::InertialParams p;
+  double t;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    c = sim_->counters();
+    p = sim_->params();
+    t = sim_->time();
+  }
+  array.header.stamp = ros::Time(t);
+  if (c.state_faults > 0 || nan_outputs_suppressed_ > 0) {
+    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    status.message = "non-finite state encountered";
+  } else if (c.rejected_nonfinite > 0) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = "non-finite commands rejected";
+  } else {
+    status.level = diagnostic_msgs::DiagnosticStatus::OK;
+    status.message = final_report ? "finished" : "running";
+  }
+  status.values = {KeyValue("sim_time", t),
+                   KeyValue("steps", c.steps),
+                   KeyValue("commands", c.commands),
+                   KeyValue("rejected_nonfinite", c.rejected_nonfinite),
+                   KeyValue("saturated", c.saturated),
+                   KeyValue("watchdog_trips", c.watchdog_trips),
+                   KeyValue("events_applied", c.events_applied),
+                   KeyValue("state_faults", c.state_faults),
+                   KeyValue("nan_outputs_suppressed", nan_outputs_suppressed_),
+                   KeyValue("pacing_overruns", pacing_overruns_),
+                   KeyValue("real_time_factor_target", real_time_factor_),
+                   KeyValue("real_time_factor_achieved", achieved_rtf_),
+                   KeyValue("true_mass", p.mass),
+                   KeyValue("true_ixx", p.inertia.x()),
+                   KeyValue("true_iyy", p.inertia.y()),
+                   KeyValue("true_izz", p.inertia.z()),
+                   KeyValue("finished", final_report ? 1.0 : 0.0)};
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+void SimRos::PublishConfigError(const std::string& error) {
+  diagnostic_msgs::DiagnosticArray array;
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "astrobee_sim_lite";
+  status.hardware_id = "sim";
+  status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+  status.message = "configuration error: " + error;
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+}  // namespace astrobee_sim_lite

@@ -1,0 +1,30 @@
+#pragma once
+// Topic names, relative to the robot namespace. Astrobee's names (ff_names.h) wherever Astrobee has
+// the concept, so the nodelets drop into the flight software unchanged.
+
+namespace rattle {
+namespace topics {
+
+constexpr char kGncEkf[] = "gnc/ekf";                        // ff_msgs/EkfState
+constexpr char kGncCtlCommand[] = "gnc/ctl/command";         // ff_msgs/FamCommand
+constexpr char kLocTruthPose[] = "loc/truth/pose";           // geometry_msgs/PoseStamped
+constexpr char kLocTruthTwist[] = "loc/truth/twist";         // geometry_msgs/TwistStamped
+constexpr char kHwImu[] = "hw/imu";                          // sensor_msgs/Imu
+constexpr char kMobInertia[] = "mob/inertia";                // geometry_msgs/InertiaStamped
+constexpr char kAppliedWrench[] = "rattle/applied_wrench";   // geometry_msgs/WrenchStamped
+constexpr char kParamEst[] = "rattle/param_est";             // rattle_msgs/ParamEstimate
+constexpr char kObstacles[] = "rattle/obstacles";            // rattle_msgs/EllipsoidArray (latched)
+constexpr char kGlobalPlan[] = "rattle/global_plan";         // rattle_msgs/Plan
+constexpr char kLocalPlan[] = "rattle/local_plan";           // rattle_msgs/Plan
+constexpr char kInfoWeights[] = "rattle/info_weights";       // rattle_msgs/InfoWeights
+constexpr char kTube[] = "rattle/tube";                      // rattle_msgs/Tube
+constexpr char kStatus[] = "rattle/status";                  // rattle_msgs/Status
+constexpr char kDiagnostics[] = "diagnostics";               // diagnostic_msgs/DiagnosticArray
+constexpr char kClock[] = "/clock";                          // rosgraph_msgs/Clock (global)
+
+constexpr char kFrameWorld[] = "world";
+constexpr char kFrameBody[] = "body";
+constexpr char kFrameBodyEst[] = "body_est";
+
+}  // namespace topics
+}  // namespace rattle
