@@ -3,7 +3,7 @@ project(astrobee_sim_lite)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2_ros ff_msgs rattle_msgs rattle_core
-  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs)
+  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -17,6 +17,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES astrobee_sim_lite_core astrobee_sim_lite_ros
   CATKIN_DEPENDS roscpp nodelet ff_msgs rattle_msgs rattle_core geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
+    nav_msgs visualization_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -27,11 +28,11 @@ target_include_directories(astrobee_sim_lite_core PUBLIC include ${rattle_core_I
 target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES})
 
 # ROS layer and nodelets.
-add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc)
+add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc src/viz_ros.cc)
 target_link_libraries(astrobee_sim_lite_ros astrobee_sim_lite_core ${catkin_LIBRARIES})
 add_dependencies(astrobee_sim_lite_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc)
+add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc src/viz_nodelet.cc)
 target_link_libraries(astrobee_sim_lite_nodelets astrobee_sim_lite_ros ${catkin_LIBRARIES})
 
 install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_nodelets

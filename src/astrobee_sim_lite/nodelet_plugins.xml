@@ -6,4 +6,7 @@
          base_class_type="nodelet::Nodelet">
     <description>Publishes a scripted body-wrench profile on gnc/ctl/command.</description>
   </class>
+  <class name="astrobee_sim_lite/Viz" type="astrobee_sim_lite::VizNodelet" base_class_type="nodelet::Nodelet">
+    <description>rviz markers for obstacles and the robot, and the truth path.</description>
+  </class>
 </library>

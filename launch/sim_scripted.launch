@@ -1,0 +1,29 @@
+<launch>
+  <!-- The simulator on a scenario, driven by the scripted wrench profile (what `make demo` runs until
+       the planners exist). roslaunch launch/sim_scripted.launch [scenario:=...] [rviz:=true] [record:=true] -->
+  <arg name="scenario" default="$(dirname)/../scenarios/iss_default.yaml"/>
+  <arg name="ns" default=""/>
+  <arg name="real_time_factor" default="0"/>
+  <arg name="seed" default="-1"/>
+  <arg name="stop_time" default="75"/>
+  <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
+  <arg name="rviz" default="false"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(env PWD)/run.bag"/>
+
+  <include file="$(find astrobee_sim_lite)/launch/sim.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="stop_time" value="$(arg stop_time)"/>
+    <arg name="scripted" value="true"/>
+    <arg name="profile" value="$(arg profile)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
+        args="-O $(arg bag) /clock /tf /diagnostics
+              $(arg ns)/gnc/ekf $(arg ns)/gnc/ctl/command $(arg ns)/loc/truth/pose $(arg ns)/loc/truth/twist
+              $(arg ns)/hw/imu $(arg ns)/rattle/applied_wrench $(arg ns)/rattle/obstacles"/>
+</launch>

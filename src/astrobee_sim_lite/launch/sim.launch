@@ -1,0 +1,41 @@
+<launch>
+  <!-- astrobee_sim_lite from a scenario file, in a nodelet manager under the robot namespace.
+       roslaunch astrobee_sim_lite sim.launch scenario:=/abs/path/scenario.yaml [real_time_factor:=5] [rviz:=true] -->
+  <arg name="scenario"/>                            <!-- scenario YAML (required) -->
+  <arg name="ns" default=""/>                       <!-- robot namespace, e.g. queen -->
+  <arg name="manager" default="rattle_manager"/>    <!-- nodelet manager name -->
+  <arg name="start_manager" default="true"/>        <!-- false: load into an existing manager -->
+  <arg name="real_time_factor" default="0"/>        <!-- > 0 overrides the scenario's -->
+  <arg name="seed" default="-1"/>                   <!-- >= 0 overrides the scenario's -->
+  <arg name="stop_time" default="0"/>               <!-- > 0: stop (and shut down) at this sim time [s] -->
+  <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
+  <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
+  <arg name="viz" default="false"/>                 <!-- markers and truth path for rviz -->
+  <arg name="rviz" default="false"/>                <!-- start rviz (needs `make setup-gui`) -->
+
+  <param name="/use_sim_time" value="true"/>
+
+  <group ns="$(arg ns)">
+    <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+          output="screen" required="true"/>
+
+    <node pkg="nodelet" type="nodelet" name="sim" output="screen"
+          args="load astrobee_sim_lite/Sim $(arg manager) --no-bond">
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="real_time_factor" value="$(arg real_time_factor)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="stop_time" value="$(arg stop_time)"/>
+    </node>
+
+    <node if="$(arg scripted)" pkg="nodelet" type="nodelet" name="scripted_wrench" output="screen"
+          args="load astrobee_sim_lite/ScriptedWrench $(arg manager) --no-bond">
+      <rosparam command="load" file="$(arg profile)"/>
+    </node>
+
+    <node if="$(eval arg('viz') or arg('rviz'))" pkg="nodelet" type="nodelet" name="viz" output="screen"
+          args="load astrobee_sim_lite/Viz $(arg manager) --no-bond"/>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find astrobee_sim_lite)/rviz/sim.rviz"/>
+</launch>
