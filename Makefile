@@ -9,6 +9,7 @@ BUILD_TYPE ?= Release
 JOBS ?= 2
 SCENARIO ?= scenarios/iss_default.yaml
 DEMO_OUT ?= results/demo
+DEMO_RTF ?= 5
 
 # Trap 1 (two Pythons): ROS lives in Debian's /usr/bin/python3, so /usr/bin goes first on PATH and
 # both CMake Python variables point at it.
@@ -21,10 +22,13 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/pyth
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 ENV := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test demo bench clean
+.PHONY: setup setup-gui build test demo bench clean
 
 setup:
 	sh scripts/setup.sh
+
+setup-gui:
+	sh scripts/setup.sh --gui
 
 build: setup
 	@# Trap 2: create the devel Python folder before the first configure, or catkin caches an
@@ -40,7 +44,7 @@ test: build
 	$(ENV) && catkin_test_results --verbose build/test_results
 
 demo: build
-	$(ENV) && ./rattle sim $(SCENARIO) --out $(DEMO_OUT)
+	$(ENV) && ./rattle sim $(SCENARIO) --out $(DEMO_OUT) --rtf $(DEMO_RTF)
 
 bench: build
 	$(ENV) && ./rattle bench --out results/bench

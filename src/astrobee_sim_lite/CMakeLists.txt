@@ -51,3 +51,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(sim_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_rtf.test DEPENDENCIES sim_rostest)
 endif()
+
+add_executable(astrobee_sim_lite_bench bench/sim_bench.cc)
+target_link_libraries(astrobee_sim_lite_bench astrobee_sim_lite_core)

@@ -53,3 +53,6 @@ if(CATKIN_ENABLE_TESTING)
     RATTLE_VALIDATE_BIN="$<TARGET_FILE:rattle_validate_scenario>")
   add_dependencies(rattle_core_test rattle_validate_scenario)
 endif()
+
+add_executable(rattle_core_bench bench/core_bench.cc)
+target_link_libraries(rattle_core_bench rattle_core)

@@ -15,7 +15,7 @@
 
   <param name="/use_sim_time" value="true"/>
 
-  <group ns="$(arg ns)">
+  <group ns="/$(arg ns)">
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" required="true"/>
 

@@ -1,0 +1,1 @@
+"""Python side of the `rattle` command: running scenarios, summaries, figures and benchmarks."""

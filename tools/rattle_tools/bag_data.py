@@ -1,0 +1,100 @@
+"""Reads a recorded run into numpy arrays (topics matched by suffix, so any robot namespace works)."""
+import math
+
+import numpy as np
+import rosbag
+
+_TRUTH_POSE = "loc/truth/pose"
+_TRUTH_TWIST = "loc/truth/twist"
+_EKF = "gnc/ekf"
+_WRENCH = "rattle/applied_wrench"
+_COMMAND = "gnc/ctl/command"
+_OBSTACLES = "rattle/obstacles"
+_DIAGNOSTICS = "diagnostics"
+
+
+class RunData:
+    """Time series of one run."""
+
+    def __init__(self):
+        self.pose_t, self.position, self.orientation = [], [], []
+        self.twist_t, self.velocity, self.omega = [], [], []
+        self.ekf_t = []
+        self.wrench_t, self.wrench = [], []
+        self.command_t, self.command = [], []
+        self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
+        self.diagnostics = {}    # name -> {key: value} of the latest message
+        self.counts = {}
+        self.non_finite = 0
+
+    def finish(self):
+        for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
+                     "wrench", "command_t", "command"):
+            setattr(self, name, np.asarray(getattr(self, name), dtype=float))
+        return self
+
+    def obstacles_at(self, t):
+        """The obstacle set in force at time t."""
+        current = []
+        for stamp, obstacles in self.obstacle_sets:
+            if stamp <= t + 1e-9:
+                current = obstacles
+        return current
+
+
+def _finite(values):
+    return all(math.isfinite(v) for v in values)
+
+
+def read(path):
+    """RunData of the bag at `path`."""
+    data = RunData()
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages():
+            data.counts[topic] = data.counts.get(topic, 0) + 1
+            if topic.endswith(_TRUTH_POSE):
+                p, q = msg.pose.position, msg.pose.orientation
+                vals = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
+                data.non_finite += 0 if _finite(vals) else 1
+                data.pose_t.append(msg.header.stamp.to_sec())
+                data.position.append(vals[:3])
+                data.orientation.append(vals[3:])
+            elif topic.endswith(_TRUTH_TWIST):
+                lin, ang = msg.twist.linear, msg.twist.angular
+                vals = [lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]
+                data.non_finite += 0 if _finite(vals) else 1
+                data.twist_t.append(msg.header.stamp.to_sec())
+                data.velocity.append(vals[:3])
+                data.omega.append(vals[3:])
+            elif topic.endswith(_EKF):
+                vals = [msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, msg.velocity.x, msg.velocity.y,
+                        msg.velocity.z, msg.omega.x, msg.omega.y, msg.omega.z, msg.pose.orientation.w]
+                data.non_finite += 0 if _finite(vals) else 1
+                data.ekf_t.append(msg.header.stamp.to_sec())
+            elif topic.endswith(_WRENCH):
+                f, tq = msg.wrench.force, msg.wrench.torque
+                vals = [f.x, f.y, f.z, tq.x, tq.y, tq.z]
+                data.non_finite += 0 if _finite(vals) else 1
+                data.wrench_t.append(msg.header.stamp.to_sec())
+                data.wrench.append(vals)
+            elif topic.endswith(_COMMAND):
+                f, tq = msg.wrench.force, msg.wrench.torque
+                data.command_t.append(msg.header.stamp.to_sec())
+                data.command.append([f.x, f.y, f.z, tq.x, tq.y, tq.z])
+            elif topic.endswith(_OBSTACLES):
+                obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
+                              "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z]} for e in msg.ellipsoids]
+                data.obstacle_sets.append((msg.header.stamp.to_sec(), obstacles))
+            elif topic.endswith(_DIAGNOSTICS):
+                for status in msg.status:
+                    values = {}
+                    for kv in status.values:
+                        try:
+                            values[kv.key] = float(kv.value)
+                        except ValueError:
+                            values[kv.key] = kv.value
+                    values["_level"] = status.level
+                    values["_message"] = status.message
+                    data.diagnostics[status.name] = values
+    data.obstacle_sets.sort(key=lambda item: item[0])
+    return data.finish()

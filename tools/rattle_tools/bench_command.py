@@ -1,0 +1,31 @@
+"""`rattle bench`: runs every component benchmark and merges them into bench.json."""
+import json
+import os
+import subprocess
+import tempfile
+
+from rattle_tools import scenario as scenario_mod
+from rattle_tools.workspace import binary
+
+# (package, executable): each takes OUT.json and a scenario file.
+BENCHMARKS = [("rattle_core", "rattle_core_bench"), ("astrobee_sim_lite", "astrobee_sim_lite_bench")]
+
+
+def run(args):
+    scenario_path = scenario_mod.resolve(args.scenario)
+    scenario_mod.load(scenario_path)
+    os.makedirs(args.out, exist_ok=True)
+    merged = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for package, name in BENCHMARKS:
+            part = os.path.join(tmp, name + ".json")
+            # One core, as the design's figures are stated.
+            subprocess.run(["taskset", "-c", "0", binary(package, name), part, scenario_path], check=True)
+            with open(part) as f:
+                merged.update(json.load(f))
+    path = os.path.join(args.out, "bench.json")
+    with open(path + ".tmp", "w") as f:
+        json.dump(merged, f, indent=2, sort_keys=True)
+    os.replace(path + ".tmp", path)
+    print("rattle bench: wrote %s (%d components)" % (path, len(merged)))
+    return 0

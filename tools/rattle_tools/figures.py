@@ -1,0 +1,112 @@
+"""PNG figures of a run (matplotlib from Debian, headless Agg backend)."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
+import numpy as np  # noqa: E402
+
+_AXES = "xyz"
+
+
+def _plan_view(ax, data, scenario, i, j):
+    lo, hi = scenario["bounds"]["min"], scenario["bounds"]["max"]
+    ax.add_patch(Rectangle((lo[i], lo[j]), hi[i] - lo[i], hi[j] - lo[j], fill=False, ls="--", color="gray",
+                           label="bounds (robot centre)"))
+    seen = set()
+    for _, obstacles in data.obstacle_sets or [(0.0, scenario["obstacles"])]:
+        for o in obstacles:
+            if o["name"] in seen:
+                continue
+            seen.add(o["name"])
+            ax.add_patch(Ellipse((o["center"][i], o["center"][j]), 2 * o["semi_axes"][i], 2 * o["semi_axes"][j],
+                                 color="tab:red", alpha=0.35))
+            ax.annotate(o["name"], (o["center"][i], o["center"][j]), ha="center", fontsize=8)
+    if len(data.position):
+        ax.plot(data.position[:, i], data.position[:, j], color="tab:blue", lw=1.5, label="truth path")
+    s, g = scenario["start"]["position"], scenario["goal"]["position"]
+    ax.plot(s[i], s[j], "go", label="start")
+    ax.plot(g[i], g[j], "k*", ms=12, label="goal")
+    ax.add_patch(plt.Circle((g[i], g[j]), scenario["goal"]["tolerance"], fill=False, color="k"))
+    ax.set_xlabel(_AXES[i] + " [m]")
+    ax.set_ylabel(_AXES[j] + " [m]")
+    ax.set_aspect("equal")
+    ax.grid(alpha=0.3)
+
+
+def trajectory(data, scenario, path):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.5))
+    _plan_view(axes[0], data, scenario, 0, 1)
+    axes[0].set_title("top view (x-y)")
+    _plan_view(axes[1], data, scenario, 0, 2)
+    axes[1].set_title("side view (x-z)")
+    axes[0].legend(loc="lower left", fontsize=7)
+    fig.suptitle("%s: truth trajectory" % scenario["name"])
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def states(data, path):
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    for k in range(3):
+        if len(data.pose_t):
+            axes[0].plot(data.pose_t, data.position[:, k], label=_AXES[k])
+        if len(data.twist_t):
+            axes[1].plot(data.twist_t, data.velocity[:, k], label="v" + _AXES[k])
+            axes[2].plot(data.twist_t, data.omega[:, k], label="w" + _AXES[k])
+    axes[0].set_ylabel("position [m]")
+    axes[1].set_ylabel("velocity, world [m/s]")
+    axes[2].set_ylabel("rate, body [rad/s]")
+    axes[2].set_xlabel("sim time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def wrench(data, path):
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    for k in range(3):
+        if len(data.wrench_t):
+            axes[0].step(data.wrench_t, data.wrench[:, k], where="post", label="F" + _AXES[k] + " applied")
+            axes[1].step(data.wrench_t, data.wrench[:, 3 + k], where="post", label="tau" + _AXES[k] + " applied")
+        if len(data.command_t):
+            axes[0].plot(data.command_t, data.command[:, k], ls=":", color="gray")
+            axes[1].plot(data.command_t, data.command[:, 3 + k], ls=":", color="gray")
+    axes[0].set_ylabel("force, body [N]")
+    axes[1].set_ylabel("torque, body [N m]")
+    axes[1].set_xlabel("sim time [s]  (dotted: commanded)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def clearance(t, clear, path):
+    fig, ax = plt.subplots(figsize=(9, 3.5))
+    finite = np.isfinite(clear)
+    ax.plot(t[finite], clear[finite])
+    ax.axhline(0.0, color="tab:red", lw=1)
+    ax.set_xlabel("sim time [s]")
+    ax.set_ylabel("clearance [m]")
+    ax.set_title("robot sphere to nearest obstacle (< 0 = collision)")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_all(data, scenario, clear, out_dir):
+    """Writes every figure into out_dir and returns their file names."""
+    trajectory(data, scenario, os.path.join(out_dir, "trajectory.png"))
+    states(data, os.path.join(out_dir, "states.png"))
+    wrench(data, os.path.join(out_dir, "wrench.png"))
+    clearance(data.pose_t, clear, os.path.join(out_dir, "clearance.png"))
+    return ["trajectory.png", "states.png", "wrench.png", "clearance.png"]

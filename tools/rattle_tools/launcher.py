@@ -1,0 +1,45 @@
+"""Runs a launch file headless with its own ROS master, bounded in wall time."""
+import os
+import signal
+import subprocess
+import time
+
+from rattle_tools.workspace import free_port
+
+_SHUTDOWN_GRACE_S = 20.0
+
+
+class LaunchResult:
+    def __init__(self, returncode, wall_time_s, timed_out, log_path):
+        self.returncode = returncode
+        self.wall_time_s = wall_time_s
+        self.timed_out = timed_out
+        self.log_path = log_path
+
+
+def run(launch_file, args, timeout_s, log_dir):
+    """roslaunch `launch_file` with `args` (dict) on a private master; returns a LaunchResult."""
+    port = free_port()
+    env = dict(os.environ)
+    env["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    env["ROS_HOSTNAME"] = "localhost"
+    env["ROS_LOG_DIR"] = log_dir
+    env["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"
+    env.pop("ROS_IP", None)
+    cmd = ["roslaunch", "-p", str(port), "--disable-title", launch_file] + ["%s:=%s" % kv for kv in args.items()]
+    log_path = os.path.join(log_dir, "roslaunch.log")
+    start = time.monotonic()
+    timed_out = False
+    with open(log_path, "w") as log:
+        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            timed_out = True
+            os.killpg(proc.pid, signal.SIGINT)
+            try:
+                proc.wait(timeout=_SHUTDOWN_GRACE_S)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
+    return LaunchResult(proc.returncode, time.monotonic() - start, timed_out, log_path)

@@ -1,0 +1,67 @@
+"""`rattle sim`: the simulator on a scenario driven by a scripted wrench profile, recorded and summarised."""
+import json
+import os
+import shutil
+import sys
+
+from rattle_tools import bag_data, figures, launcher, scenario as scenario_mod, summary
+from rattle_tools.workspace import LAUNCH, InputError
+
+_STARTUP_ALLOWANCE_S = 60.0
+
+
+def _prepare_output(out):
+    """A fresh staging folder next to `out`; it replaces `out` only when the run completed."""
+    out = os.path.abspath(out)
+    parent = os.path.dirname(out)
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise InputError("--out %s exists and is not a folder" % out)
+    os.makedirs(parent, exist_ok=True)
+    staging = out + ".partial"
+    shutil.rmtree(staging, ignore_errors=True)
+    os.makedirs(os.path.join(staging, "logs"))
+    return out, staging
+
+
+def run(args):
+    scenario_path = scenario_mod.resolve(args.scenario)
+    scenario = scenario_mod.load(scenario_path)
+    if args.rtf is not None and not args.rtf > 0:
+        raise InputError("--rtf must be > 0")
+    if not args.duration > 0:
+        raise InputError("--duration must be > 0")
+    profile = os.path.abspath(args.profile) if args.profile else None
+    if profile and not os.path.isfile(profile):
+        raise InputError("profile %s not found" % profile)
+    rtf = args.rtf if args.rtf is not None else scenario["real_time_factor"]
+    seed = args.seed if args.seed is not None else scenario["seed"]
+    out, staging = _prepare_output(args.out)
+    try:
+        launch_args = {"scenario": scenario_path, "real_time_factor": rtf, "seed": seed,
+                       "stop_time": args.duration, "record": "true", "bag": os.path.join(staging, "run.bag")}
+        if profile:
+            launch_args["profile"] = profile
+        print("rattle sim: %s, %.0f s of sim time at real_time_factor %g" % (scenario["name"], args.duration, rtf))
+        result = launcher.run(os.path.join(LAUNCH, "sim_scripted.launch"), launch_args,
+                              args.duration / rtf + _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
+        bag = os.path.join(staging, "run.bag")
+        if result.timed_out or not os.path.isfile(bag):
+            print("rattle sim: the run did not complete (%s); see %s" %
+                  ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)
+            return 1
+        data = bag_data.read(bag)
+        report = summary.summarize(data, scenario, "scripted_wrench", result.wall_time_s, seed)
+        report["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), staging)
+        with open(os.path.join(staging, "summary.json"), "w") as f:
+            json.dump(report, f, indent=2)
+        shutil.rmtree(out, ignore_errors=True)
+        os.rename(staging, out)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    print("rattle sim: %.1f s simulated in %.1f s wall, %.2f m travelled, min clearance %.3f m, %d collisions" %
+          (report["sim_time_s"], report["wall_time_s"], report["distance_travelled_m"],
+           report["min_clearance_m"] if report["min_clearance_m"] is not None else float("inf"),
+           report["collisions"]))
+    print("rattle sim: wrote %s/summary.json, run.bag and %s" % (out, ", ".join(report["figures"])))
+    return 0

@@ -1,0 +1,97 @@
+"""summary.json of a run (design section 6 keys, plus what the run itself adds)."""
+import math
+
+import numpy as np
+
+from rattle_tools import geometry
+
+
+def clearances(data, scenario):
+    """Clearance of the robot sphere at every truth pose, against the obstacles in force then."""
+    radius = scenario["robot"]["radius"]
+    out = np.full(len(data.pose_t), np.inf)
+    if not data.obstacle_sets:
+        return out
+    stamps = [s for s, _ in data.obstacle_sets] + [np.inf]
+    for i, (start, obstacles) in enumerate(data.obstacle_sets):
+        mask = (data.pose_t >= start - 1e-9) & (data.pose_t < stamps[i + 1] - 1e-9)
+        if i == 0:
+            mask |= data.pose_t < start
+        if obstacles and mask.any():
+            out[mask] = geometry.sphere_clearance(data.position[mask], radius, obstacles)
+    return out
+
+
+def _angle_between(q1, q2):
+    d = min(1.0, abs(float(np.dot(q1, q2)) / (np.linalg.norm(q1) * np.linalg.norm(q2))))
+    return 2.0 * math.acos(d)
+
+
+def _finite_or_none(x):
+    return float(x) if x is not None and math.isfinite(x) else None
+
+
+def summarize(data, scenario, mode, wall_time_s, seed):
+    """Dict for summary.json. `data` is bag_data.RunData, `scenario` the validated scenario dict."""
+    goal = scenario["goal"]
+    clear = clearances(data, scenario)
+    in_collision = clear < 0.0
+    collisions = int(np.sum(in_collision[1:] & ~in_collision[:-1]) + (1 if len(clear) and in_collision[0] else 0))
+
+    time_to_goal = None
+    reached = False
+    if len(data.pose_t):
+        dist = np.linalg.norm(data.position - np.asarray(goal["position"]), axis=1)
+        speed = np.linalg.norm(data.velocity, axis=1) if len(data.velocity) == len(dist) else np.zeros(len(dist))
+        for k in np.nonzero(dist <= goal["tolerance"])[0]:
+            if _angle_between(data.orientation[k], goal["orientation"]) <= goal["attitude_tolerance"] and speed[k] < 0.01:
+                time_to_goal = float(data.pose_t[k])
+                break
+        reached = bool(dist[-1] <= goal["tolerance"] and
+                       _angle_between(data.orientation[-1], goal["orientation"]) <= goal["attitude_tolerance"])
+
+    sim_diag = data.diagnostics.get("astrobee_sim_lite", {})
+    truth = {"mass": sim_diag.get("true_mass", scenario["robot"]["truth"]["mass"]),
+             "ixx": sim_diag.get("true_ixx", scenario["robot"]["truth"]["inertia"][0]),
+             "iyy": sim_diag.get("true_iyy", scenario["robot"]["truth"]["inertia"][1]),
+             "izz": sim_diag.get("true_izz", scenario["robot"]["truth"]["inertia"][2])}
+    sim_time = float(data.pose_t[-1]) if len(data.pose_t) else 0.0
+    steps = np.linalg.norm(np.diff(data.position, axis=0), axis=1) if len(data.position) > 1 else np.zeros(0)
+    ekf_rate = (len(data.ekf_t) - 1) / (data.ekf_t[-1] - data.ekf_t[0]) if len(data.ekf_t) > 1 else 0.0
+    faults = []
+    if data.non_finite:
+        faults.append("%d non-finite messages recorded" % data.non_finite)
+    if sim_diag.get("state_faults", 0):
+        faults.append("simulator reported %d non-finite states" % sim_diag["state_faults"])
+    min_clear = float(np.min(clear)) if len(clear) else math.inf
+
+    return {
+        "scenario": scenario["name"],
+        "seed": seed,
+        "mode": mode,
+        "info_aware": None,
+        "reached_goal": reached,
+        "time_to_goal_s": time_to_goal,
+        "min_clearance_m": _finite_or_none(min_clear),
+        "collisions": collisions,
+        "truth": truth,
+        "estimate": None,
+        "sigma": None,
+        "global_replans": 0,
+        "timing_ms": {},
+        "faults": faults,
+        "sim_time_s": sim_time,
+        "wall_time_s": wall_time_s,
+        "real_time_factor": {"target": sim_diag.get("real_time_factor_target"),
+                             "achieved": sim_time / wall_time_s if wall_time_s > 0 else None},
+        "distance_travelled_m": float(np.sum(steps)),
+        "max_speed_mps": float(np.max(np.linalg.norm(data.velocity, axis=1))) if len(data.velocity) else 0.0,
+        "final": {"position": data.position[-1].tolist() if len(data.position) else None,
+                  "orientation": data.orientation[-1].tolist() if len(data.orientation) else None,
+                  "velocity": data.velocity[-1].tolist() if len(data.velocity) else None},
+        "sim": {k: sim_diag.get(k) for k in ("commands", "saturated", "rejected_nonfinite", "watchdog_trips",
+                                             "events_applied", "state_faults", "pacing_overruns")},
+        "rates_hz": {"gnc/ekf": ekf_rate},
+        "messages": data.counts,
+        "non_finite_messages": data.non_finite,
+    }
