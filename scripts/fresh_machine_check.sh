@@ -19,7 +19,7 @@ cleanup() {
   for ((i=${#mounts[@]}-1; i>=0; i--)); do umount -l "${mounts[$i]}" 2>/dev/null || true; done
 }
 trap cleanup EXIT
-bind() { mkdir -p "$2"; mount "$@" && mounts+=("${@: -1}"); }
+bind() { mkdir -p "${@: -1}"; mount "$@" && mounts+=("${@: -1}"); }
 bind -t proc proc "$ROOTFS/proc"
 bind -t sysfs sys "$ROOTFS/sys"
 bind --rbind /dev "$ROOTFS/dev"
