@@ -49,6 +49,16 @@ def trajectory(data, scenario, path):
     plt.close(fig)
 
 
+def _finish_stacked(fig, axes, path):
+    """Grid and legend on every axis, then save and close."""
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def states(data, path):
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for k in range(3):
@@ -61,12 +71,7 @@ def states(data, path):
     axes[1].set_ylabel("velocity, world [m/s]")
     axes[2].set_ylabel("rate, body [rad/s]")
     axes[2].set_xlabel("sim time [s]")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish_stacked(fig, axes, path)
 
 
 def wrench(data, path):
@@ -81,12 +86,7 @@ def wrench(data, path):
     axes[0].set_ylabel("force, body [N]")
     axes[1].set_ylabel("torque, body [N m]")
     axes[1].set_xlabel("sim time [s]  (dotted: commanded)")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish_stacked(fig, axes, path)
 
 
 def clearance(t, clear, path):

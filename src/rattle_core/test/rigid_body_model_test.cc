@@ -100,6 +100,21 @@ double RelativeError(const Mat& analytic, const Mat& numeric) {
   return (analytic - numeric).cwiseAbs().maxCoeff() / std::max(1e-12, numeric.cwiseAbs().maxCoeff());
 }
 
+// Central-difference Jacobian of f at x0 (step h, or h * |x0_i| when relative_step).
+template <typename Vec, typename Func>
+Eigen::Matrix<double, kStateDim, Vec::RowsAtCompileTime> CentralDifference(const Vec& x0, double h, const Func& f,
+                                                                            bool relative_step = false) {
+  Eigen::Matrix<double, kStateDim, Vec::RowsAtCompileTime> jac;
+  for (int i = 0; i < x0.size(); ++i) {
+    const double hi = relative_step ? h * std::abs(x0(i)) : h;
+    Vec xp = x0, xm = x0;
+    xp(i) += hi;
+    xm(i) -= hi;
+    jac.col(i) = (f(xp) - f(xm)) / (2 * hi);
+  }
+  return jac;
+}
+
 TEST(RigidBodyModel, AnalyticJacobiansMatchCentralDifferences) {
   const InertialParams p = AstrobeeParams({0.0037, -0.0003, -0.0025});
   const State x = TumblingState();
@@ -108,30 +123,10 @@ TEST(RigidBodyModel, AnalyticJacobiansMatchCentralDifferences) {
   ModelJacobians jac;
   LinearizeDynamics(x, u, p, &jac);
 
-  constexpr double h = 1e-6;
-  Eigen::Matrix<double, kStateDim, kStateDim> a_fd;
-  for (int i = 0; i < kStateDim; ++i) {
-    State xp = x, xm = x;
-    xp(i) += h;
-    xm(i) -= h;
-    a_fd.col(i) = (StateDerivative(xp, u, p) - StateDerivative(xm, u, p)) / (2 * h);
-  }
-  Eigen::Matrix<double, kStateDim, kInputDim> b_fd;
-  for (int i = 0; i < kInputDim; ++i) {
-    Input up = u, um = u;
-    up(i) += h;
-    um(i) -= h;
-    b_fd.col(i) = (StateDerivative(x, up, p) - StateDerivative(x, um, p)) / (2 * h);
-  }
-  Eigen::Matrix<double, kStateDim, kParamDim> g_fd;
-  const Theta theta = p.ToTheta();
-  for (int i = 0; i < kParamDim; ++i) {
-    Theta tp = theta, tm = theta;
-    const double hi = h * std::abs(theta(i));
-    tp(i) += hi;
-    tm(i) -= hi;
-    g_fd.col(i) = (StateDerivative(x, u, p.WithTheta(tp)) - StateDerivative(x, u, p.WithTheta(tm))) / (2 * hi);
-  }
+  const auto a_fd = CentralDifference(x, 1e-6, [&](const State& xs) { return StateDerivative(xs, u, p); });
+  const auto b_fd = CentralDifference(u, 1e-6, [&](const Input& us) { return StateDerivative(x, us, p); });
+  const auto g_fd = CentralDifference(p.ToTheta(), 1e-6, [&](const Theta& ts) { return StateDerivative(x, u, p.WithTheta(ts)); },
+                                      /*relative_step=*/true);
   EXPECT_LT(RelativeError(jac.A, a_fd), kJacobianTol) << "A\n" << jac.A - a_fd;
   EXPECT_LT(RelativeError(jac.B, b_fd), kJacobianTol) << "B\n" << jac.B - b_fd;
   // Columns of G differ in scale by ~100 (mass vs inertia): compare each column relative to itself.
