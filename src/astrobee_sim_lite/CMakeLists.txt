@@ -50,6 +50,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(sim_rostest ${catkin_LIBRARIES} astrobee_sim_lite_ros)
   add_dependencies(sim_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_rtf.test DEPENDENCIES sim_rostest)
+  add_rostest(test/sim_bad_scenario.test DEPENDENCIES sim_rostest)
 endif()
 
 add_executable(astrobee_sim_lite_bench bench/sim_bench.cc)

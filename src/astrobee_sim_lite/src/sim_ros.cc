@@ -280,6 +280,12 @@ void SimRos::PublishDiagnostics(bool final_report) {
 }
 
 void SimRos::PublishConfigError(const std::string& error) {
+  if (config_error_.empty()) {
+    // Keep reporting, so monitors that connect later still see why the simulator is not running.
+    config_error_ = error;
+    error_timer_ = ros::NodeHandle().createWallTimer(
+        ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishConfigError(config_error_); });
+  }
   diagnostic_msgs::DiagnosticArray array;
   diagnostic_msgs::DiagnosticStatus status;
   status.name = "astrobee_sim_lite";

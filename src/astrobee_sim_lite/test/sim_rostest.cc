@@ -307,6 +307,40 @@ TEST(SimRtf, SimTimeAdvancesAtTheRealTimeFactor) {
   EXPECT_NEAR(n / (sim1 - sim0), kEkfRate, kRateTol * kEkfRate);
 }
 
+TEST(SimBadScenario, RefusesToRunAndNamesTheKey) {
+  ros::NodeHandle nh, pnh("~");
+  std::string key;
+  ASSERT_TRUE(pnh.getParam("expected_key", key));
+  std::mutex mutex;
+  std::vector<diagnostic_msgs::DiagnosticStatus> errors;
+  int ekf = 0;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& s : m->status) {
+          if (s.level == diagnostic_msgs::DiagnosticStatus::ERROR) errors.push_back(s);
+        }
+      });
+  ros::Subscriber sub = nh.subscribe<ff_msgs::EkfState>("gnc/ekf", 10, [&](const ff_msgs::EkfState::ConstPtr&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++ekf;
+  });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(15.0);
+  while (ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!errors.empty()) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  ros::WallDuration(1.0).sleep();
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_FALSE(errors.empty()) << "no ERROR on diagnostics";
+  EXPECT_EQ(errors.front().name, "astrobee_sim_lite");
+  EXPECT_NE(errors.front().message.find(key), std::string::npos) << errors.front().message;
+  EXPECT_EQ(ekf, 0) << "the simulator ran on a malformed scenario";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -322,7 +356,7 @@ int main(int argc, char** argv) {
   std::string mode = "full";
   pnh.param("mode", mode, mode);
   pnh.param("truth_mass", truth_mass, 9.583788668);
-  testing::GTEST_FLAG(filter) = mode == "rtf" ? "SimRtf.*" : "SimFull.*";
+  testing::GTEST_FLAG(filter) = mode == "rtf" ? "SimRtf.*" : mode == "bad_scenario" ? "SimBadScenario.*" : "SimFull.*";
   const int result = RUN_ALL_TESTS();
   spinner.stop();
   return result;

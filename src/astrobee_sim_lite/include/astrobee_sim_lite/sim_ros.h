@@ -72,6 +72,8 @@ class SimRos {
 
   ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
   ros::Subscriber sub_command_;
+  ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics
+  std::string config_error_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 
   // Preallocated outgoing messages, reused every tick.
