@@ -15,7 +15,10 @@ DEMO_RTF ?= 5
 # both CMake Python variables point at it.
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 export ROS_HOME := $(WS)/logs/ros
-export ROS_HOSTNAME := localhost
+# Numeric loopback everywhere: no dependence on /etc/hosts resolving "localhost".
+export ROS_IP := 127.0.0.1
+export ROS_MASTER_URI := http://127.0.0.1:11311
+unexport ROS_HOSTNAME
 export ROSCONSOLE_STDOUT_LINE_BUFFERED := 1
 export PYTHONDONTWRITEBYTECODE := 1
 CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/python3 \

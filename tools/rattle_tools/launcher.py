@@ -21,11 +21,11 @@ def run(launch_file, args, timeout_s, log_dir):
     """roslaunch `launch_file` with `args` (dict) on a private master; returns a LaunchResult."""
     port = free_port()
     env = dict(os.environ)
-    env["ROS_MASTER_URI"] = "http://localhost:%d" % port
-    env["ROS_HOSTNAME"] = "localhost"
+    env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+    env["ROS_IP"] = "127.0.0.1"
     env["ROS_LOG_DIR"] = log_dir
     env["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"
-    env.pop("ROS_IP", None)
+    env.pop("ROS_HOSTNAME", None)
     cmd = ["roslaunch", "-p", str(port), "--disable-title", launch_file] + ["%s:=%s" % kv for kv in args.items()]
     log_path = os.path.join(log_dir, "roslaunch.log")
     start = time.monotonic()
