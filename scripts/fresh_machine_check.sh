@@ -25,6 +25,8 @@ bind -t sysfs sys "$ROOTFS/sys"
 bind --rbind /dev "$ROOTFS/dev"
 bind --bind -o ro "$REPO" "$ROOTFS/mnt/rattle-src"
 cp /etc/resolv.conf "$ROOTFS/etc/resolv.conf"
+# debootstrap leaves no /etc/hosts; every installed Debian system has one (roslaunch resolves "localhost").
+[ -f "$ROOTFS/etc/hosts" ] || printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' > "$ROOTFS/etc/hosts"
 
 chroot "$ROOTFS" /usr/bin/env -i HOME=/root TERM=dumb PATH=/usr/sbin:/usr/bin:/sbin:/bin /bin/bash -euo pipefail -c '
   export DEBIAN_FRONTEND=noninteractive
