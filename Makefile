@@ -44,7 +44,10 @@ test: build
 	catkin_make -j$(JOBS) $(CMAKE_ARGS) tests
 	@# Trap 3: run_tests exits 0 even when tests fail; catkin_test_results is the gate.
 	$(ENV) && catkin_make -j1 $(CMAKE_ARGS) run_tests
-	$(ENV) && catkin_test_results --verbose build/test_results
+	@$(ENV) && set +e && catkin_test_results --verbose build/test_results > build/test_summary.txt; rc=$$?; \
+	  cat build/test_summary.txt; \
+	  awk '/^Summary:/ {printf "%d passed, %d failed, %d skipped\n", $$2-$$4-$$6-$$8, $$4+$$6, $$8}' build/test_summary.txt; \
+	  exit $$rc
 
 demo: build
 	$(ENV) && ./rattle sim $(SCENARIO) --out $(DEMO_OUT) --rtf $(DEMO_RTF)

@@ -19,11 +19,8 @@ void VizRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pnh.param("robot_radius", robot_radius_, robot_radius_);
   pub_markers_ = nh.advertise<visualization_msgs::MarkerArray>("rattle/viz/markers", 1, true);
   pub_path_ = nh.advertise<nav_msgs::Path>("rattle/viz/truth_path", 1, true);
-  sub_obstacles_ = nh.subscribe(topics::kObstacles, 1, &VizRos::OnObstacles, this);
-  sub_pose_ = nh.subscribe(topics::kLocTruthPose, 10, &VizRos::OnPose, this);
   path_.header.frame_id = topics::kFrameWorld;
 
-  visualization_msgs::MarkerArray robot;
   visualization_msgs::Marker body;
   body.header.frame_id = topics::kFrameBody;
   body.ns = "robot";
@@ -35,18 +32,21 @@ void VizRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh) {
   body.color.g = 0.8f;
   body.color.b = 0.2f;
   body.color.a = 1.0f;
-  robot.markers.push_back(body);
+  robot_markers_.markers.push_back(body);
   visualization_msgs::Marker sphere = body;
   sphere.id = 1;
   sphere.type = visualization_msgs::Marker::SPHERE;
   sphere.scale.x = sphere.scale.y = sphere.scale.z = 2.0 * robot_radius_;
   sphere.color.a = 0.25f;
-  robot.markers.push_back(sphere);
-  pub_markers_.publish(robot);
+  robot_markers_.markers.push_back(sphere);
+  pub_markers_.publish(robot_markers_);
+  // Subscribe last: the latched obstacle set may arrive at once, on another thread.
+  sub_obstacles_ = nh.subscribe(topics::kObstacles, 1, &VizRos::OnObstacles, this);
+  sub_pose_ = nh.subscribe(topics::kLocTruthPose, 10, &VizRos::OnPose, this);
 }
 
 void VizRos::OnObstacles(const rattle_msgs::EllipsoidArray& msg) {
-  visualization_msgs::MarkerArray array;
+  visualization_msgs::MarkerArray array = robot_markers_;
   for (std::size_t i = 0; i < msg.ellipsoids.size(); ++i) {
     const auto& e = msg.ellipsoids[i];
     visualization_msgs::Marker m;

@@ -22,6 +22,7 @@ class VizRos {
   double path_spacing_ = 0.01;   // [m] minimum distance between path points
   std::size_t max_path_points_ = 20000;
   int previous_obstacles_ = 0;
+  visualization_msgs::MarkerArray robot_markers_;  // re-sent with every obstacle update (the topic is latched)
   nav_msgs::Path path_;
   ros::Time last_path_publish_;
   ros::Publisher pub_markers_, pub_path_;
