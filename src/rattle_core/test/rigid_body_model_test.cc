@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 
 #include "rattle_core/integrator.h"
 #include "rattle_core/quaternion.h"
@@ -46,6 +47,7 @@ void ExpectConservedOver100s(const InertialParams& p) {
     worst_e = std::max(worst_e, std::abs(KineticEnergy(x, p) - e0) / e0);
     worst_h = std::max(worst_h, (AngularMomentumWorld(x, p) - h0).norm() / h0.norm());
   }
+  std::printf("100 s torque-free: worst relative energy drift %.2e, angular momentum drift %.2e\n", worst_e, worst_h);
   EXPECT_LT(worst_e, kConservationTol);
   EXPECT_LT(worst_h, kConservationTol);
   EXPECT_LT((LinearMomentumWorld(x, p) - l0).norm() / l0.norm(), kConservationTol);
@@ -87,6 +89,8 @@ TEST(RigidBodyModel, ComOffsetCouplingMatchesNewtonEulerBlockSystem) {
   bias << m * wx * wx * c, wx * io * w;
   const Eigen::Matrix<double, 6, 1> acc = mass_matrix.partialPivLu().solve(u - bias);
   const BodyAcceleration model = ComputeBodyAcceleration(w, u, p);
+  std::printf("CoM coupling vs 6x6 block solve: linear %.2e, angular %.2e\n", (model.linear - acc.head<3>()).norm(),
+              (model.angular - acc.tail<3>()).norm());
   EXPECT_LT((model.linear - acc.head<3>()).norm(), kCouplingTol);
   EXPECT_LT((model.angular - acc.tail<3>()).norm(), kCouplingTol);
   // The coupling is real: a pure force through CM_0 spins the body when c != 0.
@@ -127,6 +131,7 @@ TEST(RigidBodyModel, AnalyticJacobiansMatchCentralDifferences) {
   const auto b_fd = CentralDifference(u, 1e-6, [&](const Input& us) { return StateDerivative(x, us, p); });
   const auto g_fd = CentralDifference(p.ToTheta(), 1e-6, [&](const Theta& ts) { return StateDerivative(x, u, p.WithTheta(ts)); },
                                       /*relative_step=*/true);
+  std::printf("Jacobian relative errors: A %.2e, B %.2e\n", RelativeError(jac.A, a_fd), RelativeError(jac.B, b_fd));
   EXPECT_LT(RelativeError(jac.A, a_fd), kJacobianTol) << "A\n" << jac.A - a_fd;
   EXPECT_LT(RelativeError(jac.B, b_fd), kJacobianTol) << "B\n" << jac.B - b_fd;
   // Columns of G differ in scale by ~100 (mass vs inertia): compare each column relative to itself.
