@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2_ros ff_msgs rattle_msgs rattle_core
   geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -25,7 +26,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # Core: no roscpp.
 add_library(astrobee_sim_lite_core src/simulator.cc src/wrench_profile.cc)
 target_include_directories(astrobee_sim_lite_core PUBLIC include ${rattle_core_INCLUDE_DIRS})
-target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES})
+target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES} yaml-cpp)
 
 # ROS layer and nodelets.
 add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc src/viz_ros.cc)

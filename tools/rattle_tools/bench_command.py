@@ -5,10 +5,13 @@ import subprocess
 import tempfile
 
 from rattle_tools import scenario as scenario_mod
-from rattle_tools.workspace import binary
+from rattle_tools.workspace import ROOT, binary
 
-# (package, executable): each takes OUT.json and a scenario file.
-BENCHMARKS = [("rattle_core", "rattle_core_bench"), ("astrobee_sim_lite", "astrobee_sim_lite_bench")]
+_EXCITATION = os.path.join(ROOT, "src", "astrobee_sim_lite", "config", "excitation_120s.yaml")
+
+# (package, executable, extra arguments): each takes OUT.json, a scenario file, then the extras.
+BENCHMARKS = [("rattle_core", "rattle_core_bench", []), ("astrobee_sim_lite", "astrobee_sim_lite_bench", []),
+              ("rattle_estimator", "rattle_estimator_bench", [_EXCITATION])]
 
 
 def run(args):
@@ -17,10 +20,10 @@ def run(args):
     os.makedirs(args.out, exist_ok=True)
     merged = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for package, name in BENCHMARKS:
+        for package, name, extra in BENCHMARKS:
             part = os.path.join(tmp, name + ".json")
             # One core, as the design's figures are stated.
-            subprocess.run(["taskset", "-c", "0", binary(package, name), part, scenario_path], check=True)
+            subprocess.run(["taskset", "-c", "0", binary(package, name), part, scenario_path] + extra, check=True)
             with open(part) as f:
                 merged.update(json.load(f))
     path = os.path.join(args.out, "bench.json")

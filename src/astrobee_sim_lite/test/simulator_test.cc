@@ -94,7 +94,9 @@ TEST(Simulator, EventsChangeObstaclesAndDynamicsOnTime) {
       EXPECT_NEAR(sim.time(), 3.0, sim.dt());
       EXPECT_TRUE(sim.obstacles().empty());
     }
-    if (sim.time() < 2.0 - 1e-9) EXPECT_DOUBLE_EQ(sim.params().mass, m0);
+    if (sim.time() < 2.0 - 1e-9) {
+      EXPECT_DOUBLE_EQ(sim.params().mass, m0);
+    }
   }
   EXPECT_TRUE(added && removed);
   EXPECT_DOUBLE_EQ(sim.params().mass, m0 + 4.0);

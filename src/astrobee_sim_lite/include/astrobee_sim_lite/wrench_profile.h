@@ -1,6 +1,8 @@
 #pragma once
 // A scripted body-wrench profile: a sum of constant-wrench segments [t_start, t_end).
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "rattle_core/rigid_body_model.h"
@@ -29,5 +31,9 @@ class WrenchProfile {
  private:
   std::vector<WrenchSegment> segments_;
 };
+
+// Reads `segments: [[t_start, t_end, Fx, Fy, Fz, tx, ty, tz], ...]` from a YAML file (the format the
+// ScriptedWrench nodelet takes as rosparam). Throws std::runtime_error naming the bad row.
+WrenchProfile LoadWrenchProfileFile(const std::string& path);
 
 }  // namespace astrobee_sim_lite

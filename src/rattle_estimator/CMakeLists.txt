@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.10)
+project(rattle_estimator)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib rosbag ff_msgs rattle_msgs rattle_core astrobee_sim_lite geometry_msgs diagnostic_msgs)
+find_package(Eigen3 REQUIRED)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rattle_estimator_core
+  CATKIN_DEPENDS roscpp nodelet ff_msgs rattle_msgs rattle_core geometry_msgs diagnostic_msgs
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# Core: no roscpp.
+add_library(rattle_estimator_core src/settings.cc src/param_ekf.cc src/param_estimator.cc)
+target_include_directories(rattle_estimator_core PUBLIC include ${rattle_core_INCLUDE_DIRS})
+target_link_libraries(rattle_estimator_core Eigen3::Eigen ${rattle_core_LIBRARIES})
+
+# Feeds the simulator core into the estimator core (tests, benchmark): no roscpp either.
+add_library(rattle_estimator_simfeed src/sim_feed.cc)
+target_include_directories(rattle_estimator_simfeed PUBLIC include ${astrobee_sim_lite_INCLUDE_DIRS})
+target_link_libraries(rattle_estimator_simfeed rattle_estimator_core astrobee_sim_lite_core)
+
+add_executable(rattle_estimator_bench bench/estimator_bench.cc)
+target_link_libraries(rattle_estimator_bench rattle_estimator_simfeed)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(rattle_estimator_core_test test/param_ekf_test.cc test/param_estimator_test.cc test/main.cc)
+  target_link_libraries(rattle_estimator_core_test rattle_estimator_simfeed)
+  target_compile_definitions(rattle_estimator_core_test PRIVATE
+    RATTLE_EXCITATION_PROFILE="${CMAKE_CURRENT_SOURCE_DIR}/../astrobee_sim_lite/config/excitation_120s.yaml"
+    RATTLE_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
+endif()

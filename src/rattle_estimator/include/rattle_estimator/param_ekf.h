@@ -1,0 +1,72 @@
+#pragma once
+// Augmented-state EKF for the inertial parameters (paper section III-D).
+//
+// State s = [v (3), omega (3), theta (4)]: world-frame velocity of the body origin, body rates and
+// theta = [m, Ixx, Iyy, Izz]. Propagated through the eq. 4 model (rattle_core) with the applied,
+// post-saturation body wrench held constant over each sub-step and the measured attitude; updated
+// with measurements of v and omega (Astrobee's gnc/ekf). Fixed-size Eigen throughout: no heap.
+
+#include <Eigen/Core>
+
+#include "rattle_core/rigid_body_model.h"
+
+namespace rattle_estimator {
+
+constexpr int kDim = 10;
+constexpr int kMeasDim = 6;
+using Vec10 = Eigen::Matrix<double, kDim, 1>;
+using Mat10 = Eigen::Matrix<double, kDim, kDim>;
+using Vec6 = Eigen::Matrix<double, kMeasDim, 1>;
+using Mat6 = Eigen::Matrix<double, kMeasDim, kMeasDim>;
+
+// Continuous process noise densities.
+struct ProcessNoise {
+  double accel_psd = 2e-10;       // v_dot [(m/s^2)^2 s]
+  double alpha_psd = 5e-9;        // omega_dot [(rad/s^2)^2 s]
+  double theta_random_walk = 1e-8;  // theta [units^2 / s]
+};
+
+// Result of one measurement update.
+struct UpdateResult {
+  Vec6 innovation = Vec6::Zero();     // z - H s
+  Vec6 innovation_sigma = Vec6::Ones();  // sqrt(diag S)
+  double nis = 0.0;                   // innovation' S^-1 innovation
+};
+
+class ParamEkf {
+ public:
+  // Known CoM offset (not estimated).
+  explicit ParamEkf(const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
+
+  // Starts from v, omega (measured, with their variances) and the prior on theta.
+  void Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
+                  const rattle::Theta& theta, const rattle::Theta& theta_variance);
+
+  // Propagates over dt with body wrench u and attitude q (world <- body, x y z w) held constant.
+  void Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise);
+
+  // Updates with z = [v (world), omega (body)] of variances `meas_variance`.
+  UpdateResult Update(const Vec6& z, const Vec6& meas_variance);
+
+  // Replaces theta and its covariance block (cross-covariances cleared), e.g. on reset.
+  void ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance);
+
+  // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
+  void InflateTheta(const rattle::Theta& theta_variance);
+
+  const Vec10& state() const { return s_; }
+  const Mat10& covariance() const { return p_; }
+  rattle::Theta theta() const { return s_.tail<4>(); }
+  Eigen::Matrix4d theta_covariance() const { return p_.bottomRightCorner<4, 4>(); }
+
+  // Continuous-time derivative of s and its Jacobian (exposed for tests).
+  Vec10 Derivative(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
+  Mat10 Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
+
+ private:
+  Eigen::Vector3d com_offset_;
+  Vec10 s_ = Vec10::Zero();
+  Mat10 p_ = Mat10::Identity();
+};
+
+}  // namespace rattle_estimator

@@ -1,0 +1,111 @@
+#pragma once
+// The online parameter estimator: puts asynchronous measurements and applied wrenches in time
+// order, processes each measurement with the wrench that acted over its interval, guards against
+// bad samples, resets on an infeasible estimate and re-inflates the covariance on a sudden model
+// change. Deterministic: the result depends only on the samples' stamps and values, not on their
+// arrival interleaving, so a live run and a bag replay agree.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "rattle_estimator/param_ekf.h"
+#include "rattle_estimator/settings.h"
+
+namespace rattle_estimator {
+
+// A navigation measurement (from ff_msgs/EkfState).
+struct Measurement {
+  double t = 0.0;                                          // stamp [s]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // world [m/s]
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();         // body [rad/s]
+  Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // world <- body, x y z w
+  Vec6 variance = Vec6::Zero();                            // of [v, omega]; entries <= 0 take the settings'
+};
+
+// An applied (post-saturation) body wrench, held from its stamp until the next one.
+struct WrenchSample {
+  double t = 0.0;
+  rattle::Input wrench = rattle::Input::Zero();
+};
+
+enum class SampleStatus { kAccepted, kNonFinite, kDuplicate, kOutOfOrder, kStale };
+
+struct EstimatorCounters {
+  std::uint32_t measurements_used = 0;
+  std::uint32_t wrenches_used = 0;
+  std::uint32_t rejected_nonfinite = 0;
+  std::uint32_t rejected_duplicate = 0;
+  std::uint32_t rejected_out_of_order = 0;
+  std::uint32_t rejected_stale = 0;
+  std::uint32_t resets = 0;
+  std::uint32_t model_changes = 0;
+  std::uint32_t forced = 0;  // measurements processed without a covering wrench (latency rule)
+  std::uint32_t rejected() const {
+    return rejected_nonfinite + rejected_duplicate + rejected_out_of_order + rejected_stale;
+  }
+};
+
+class ParamEstimator {
+ public:
+  // Throws SettingsError on invalid settings.
+  explicit ParamEstimator(const EstimatorSettings& settings);
+
+  SampleStatus AddMeasurement(const Measurement& m);
+  SampleStatus AddWrench(const WrenchSample& w);
+
+  // Processes every pending measurement whose interval is covered; returns how many. With
+  // `flush`, processes all pending measurements (end of a bag).
+  int Process(bool flush = false);
+
+  bool initialized() const { return initialized_; }
+  double time() const { return last_t_; }  // stamp of the last processed measurement
+  rattle::Theta theta() const { return ekf_.theta(); }
+  Eigen::Matrix4d theta_covariance() const { return ekf_.theta_covariance(); }
+  const ParamEkf& ekf() const { return ekf_; }
+  const EstimatorCounters& counters() const { return counters_; }
+  const UpdateResult& last_update() const { return last_update_; }
+  const EstimatorSettings& settings() const { return settings_; }
+  // Latest model-change test statistic (0 while the model is not yet learned).
+  double change_statistic() const { return change_statistic_; }
+
+  // True once after a reset / model change (cleared by the call).
+  bool TakeResetFlag();
+  bool TakeModelChangeFlag();
+
+ private:
+  void ProcessOne(const Measurement& m);
+  void Propagate(double t0, double t1, const Eigen::Vector4d& q0, const Eigen::Vector4d& q1);
+  void TestModelChange(const UpdateResult& r, double t);
+  void ClearChangeWindow();
+  rattle::Input WrenchAt(double t) const;
+  bool Feasible(const rattle::Theta& theta) const;
+  Vec6 VarianceOf(const Measurement& m) const;
+
+  EstimatorSettings settings_;
+  ProcessNoise noise_;
+  rattle::Theta prior_variance_;
+  ParamEkf ekf_;
+  bool initialized_ = false;
+  double last_t_ = -1e300;
+  Eigen::Vector4d last_q_ = Eigen::Vector4d(0, 0, 0, 1);
+  double newest_measurement_t_ = -1e300;
+  double newest_wrench_t_ = -1e300;
+  std::vector<Measurement> pending_;   // sorted by t
+  std::vector<WrenchSample> wrenches_;  // sorted by t; front is the one in force at last_t_
+  EstimatorCounters counters_;
+  UpdateResult last_update_;
+  bool reset_flag_ = false;
+  bool change_flag_ = false;
+
+  // Sliding window of whitened innovations for the model-change test.
+  std::vector<Vec6> window_;
+  Vec6 window_sum_ = Vec6::Zero();
+  int window_next_ = 0;
+  int window_count_ = 0;
+  double holdoff_until_ = -1e300;
+  double change_statistic_ = 0.0;
+  double learned_since_ = 1e300;  // time since which every parameter is learned
+};
+
+}  // namespace rattle_estimator

@@ -1,0 +1,113 @@
+#include "rattle_estimator/param_ekf.h"
+
+#include <Eigen/Cholesky>
+
+#include "rattle_core/integrator.h"
+
+namespace rattle_estimator {
+
+using rattle::kOmega;
+using rattle::kQuat;
+using rattle::kVel;
+
+namespace {
+
+rattle::State FullState(const Vec10& s, const Eigen::Vector4d& q) {
+  rattle::State x = rattle::State::Zero();
+  x.segment<3>(kVel) = s.head<3>();
+  x.segment<4>(kQuat) = q;
+  x.segment<3>(kOmega) = s.segment<3>(3);
+  return x;
+}
+
+}  // namespace
+
+ParamEkf::ParamEkf(const Eigen::Vector3d& com_offset) : com_offset_(com_offset) {}
+
+void ParamEkf::Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
+                          const rattle::Theta& theta, const rattle::Theta& theta_variance) {
+  s_ << v, omega, theta;
+  p_.setZero();
+  p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
+  p_.bottomRightCorner<4, 4>() = theta_variance.asDiagonal();
+}
+
+Vec10 ParamEkf::Derivative(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
+  rattle::InertialParams p;
+  p.com_offset = com_offset_;
+  p = p.WithTheta(s.tail<4>());
+  const rattle::State xdot = rattle::StateDerivative(FullState(s, q), u, p);
+  Vec10 d;
+  d << xdot.segment<3>(kVel), xdot.segment<3>(kOmega), Eigen::Vector4d::Zero();
+  return d;
+}
+
+Mat10 ParamEkf::Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
+  rattle::InertialParams p;
+  p.com_offset = com_offset_;
+  p = p.WithTheta(s.tail<4>());
+  rattle::ModelJacobians jac;
+  rattle::LinearizeDynamics(FullState(s, q), u, p, &jac);
+  Mat10 f = Mat10::Zero();
+  f.block<3, 3>(0, 0) = jac.A.block<3, 3>(kVel, kVel);
+  f.block<3, 3>(0, 3) = jac.A.block<3, 3>(kVel, kOmega);
+  f.block<3, 4>(0, 6) = jac.G.block<3, 4>(kVel, 0);
+  f.block<3, 3>(3, 0) = jac.A.block<3, 3>(kOmega, kVel);
+  f.block<3, 3>(3, 3) = jac.A.block<3, 3>(kOmega, kOmega);
+  f.block<3, 4>(3, 6) = jac.G.block<3, 4>(kOmega, 0);
+  return f;
+}
+
+void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise) {
+  if (!(dt > 0.0)) return;
+  const Mat10 f = Jacobian(s_, u, q);
+  s_ = rattle::Rk4(s_, dt, [this, &u, &q](const Vec10& s) { return Derivative(s, u, q); });
+  // Second-order transition and first-order discrete noise.
+  const Mat10 fdt = f * dt;
+  const Mat10 phi = Mat10::Identity() + fdt + 0.5 * fdt * fdt;
+  Vec10 qd;
+  qd << Eigen::Vector3d::Constant(noise.accel_psd * dt), Eigen::Vector3d::Constant(noise.alpha_psd * dt),
+      Eigen::Vector4d::Constant(noise.theta_random_walk * dt);
+  p_ = phi * p_ * phi.transpose();
+  p_.diagonal() += qd;
+  p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
+}
+
+UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance) {
+  UpdateResult r;
+  r.innovation = z - s_.head<6>();
+  Mat6 s_mat = p_.topLeftCorner<6, 6>();
+  s_mat.diagonal() += meas_variance;
+  const Eigen::LDLT<Mat6> ldlt(s_mat);
+  const Eigen::Matrix<double, kDim, kMeasDim> pht = p_.leftCols<6>();
+  const Eigen::Matrix<double, kDim, kMeasDim> gain = ldlt.solve(pht.transpose()).transpose();
+  s_ += gain * r.innovation;
+  // Joseph form with H = [I 0]: P = (I - K H) P (I - K H)' + K R K'.
+  Mat10 ikh = Mat10::Identity();
+  ikh.leftCols<6>() -= gain;
+  p_ = ikh * p_ * ikh.transpose() + gain * meas_variance.asDiagonal() * gain.transpose();
+  p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
+  r.nis = r.innovation.dot(ldlt.solve(r.innovation));
+  r.innovation_sigma = s_mat.diagonal().cwiseSqrt();
+  return r;
+}
+
+void ParamEkf::ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance) {
+  s_.tail<4>() = theta;
+  p_.topRightCorner<6, 4>().setZero();
+  p_.bottomLeftCorner<4, 6>().setZero();
+  p_.bottomRightCorner<4, 4>() = theta_variance.asDiagonal();
+}
+
+void ParamEkf::InflateTheta(const rattle::Theta& theta_variance) {
+  Eigen::Vector4d scale;
+  for (int i = 0; i < 4; ++i) {
+    const double current = p_(6 + i, 6 + i);
+    scale(i) = current < theta_variance(i) && current > 0.0 ? std::sqrt(theta_variance(i) / current) : 1.0;
+  }
+  Vec10 full = Vec10::Ones();
+  full.tail<4>() = scale;
+  p_ = full.asDiagonal() * p_ * full.asDiagonal();
+}
+
+}  // namespace rattle_estimator

@@ -1,0 +1,229 @@
+#include "rattle_estimator/param_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rattle_core/quaternion.h"
+#include "rattle_core/scenario.h"
+
+namespace rattle_estimator {
+namespace {
+
+constexpr double kSameStamp = 1e-9;  // [s]
+
+template <typename Sample>
+bool HasStamp(const std::vector<Sample>& v, double t) {
+  return std::any_of(v.begin(), v.end(), [t](const Sample& s) { return std::abs(s.t - t) < kSameStamp; });
+}
+
+template <typename Sample>
+void InsertSorted(std::vector<Sample>* v, const Sample& s) {
+  v->insert(std::upper_bound(v->begin(), v->end(), s, [](const Sample& a, const Sample& b) { return a.t < b.t; }), s);
+}
+
+}  // namespace
+
+ParamEstimator::ParamEstimator(const EstimatorSettings& settings)
+    : settings_(settings), ekf_(settings.com_offset), window_(settings.change_window, Vec6::Zero()) {
+  settings_.Validate();
+  noise_.accel_psd = settings.accel_noise_psd;
+  noise_.alpha_psd = settings.alpha_noise_psd;
+  noise_.theta_random_walk = settings.theta_random_walk;
+  prior_variance_ = settings.prior_sigma.cwiseProduct(settings.prior_sigma);
+  pending_.reserve(settings.buffer_size + 1);
+  wrenches_.reserve(settings.buffer_size + 1);
+}
+
+SampleStatus ParamEstimator::AddMeasurement(const Measurement& m) {
+  if (!std::isfinite(m.t) || !m.velocity.allFinite() || !m.omega.allFinite() || !m.orientation.allFinite() ||
+      !m.variance.allFinite() || !(m.orientation.norm() > 0.5)) {
+    ++counters_.rejected_nonfinite;
+    return SampleStatus::kNonFinite;
+  }
+  if (std::abs(m.t - last_t_) < kSameStamp || HasStamp(pending_, m.t)) {
+    ++counters_.rejected_duplicate;
+    return SampleStatus::kDuplicate;
+  }
+  if (m.t < newest_measurement_t_ - settings_.max_age) {
+    ++counters_.rejected_stale;
+    return SampleStatus::kStale;
+  }
+  if (m.t < last_t_) {
+    ++counters_.rejected_out_of_order;
+    return SampleStatus::kOutOfOrder;
+  }
+  InsertSorted(&pending_, m);
+  newest_measurement_t_ = std::max(newest_measurement_t_, m.t);
+  if (pending_.size() > settings_.buffer_size) Process(false);
+  return SampleStatus::kAccepted;
+}
+
+SampleStatus ParamEstimator::AddWrench(const WrenchSample& w) {
+  if (!std::isfinite(w.t) || !w.wrench.allFinite()) {
+    ++counters_.rejected_nonfinite;
+    return SampleStatus::kNonFinite;
+  }
+  if (HasStamp(wrenches_, w.t)) {
+    ++counters_.rejected_duplicate;
+    return SampleStatus::kDuplicate;
+  }
+  if (w.t < newest_wrench_t_ - settings_.max_age) {
+    ++counters_.rejected_stale;
+    return SampleStatus::kStale;
+  }
+  if (initialized_ && w.t < last_t_ - kSameStamp) {
+    ++counters_.rejected_out_of_order;
+    return SampleStatus::kOutOfOrder;
+  }
+  InsertSorted(&wrenches_, w);
+  newest_wrench_t_ = std::max(newest_wrench_t_, w.t);
+  ++counters_.wrenches_used;
+  if (wrenches_.size() > settings_.buffer_size) wrenches_.erase(wrenches_.begin());
+  return SampleStatus::kAccepted;
+}
+
+int ParamEstimator::Process(bool flush) {
+  int processed = 0;
+  while (!pending_.empty()) {
+    const Measurement& m = pending_.front();
+    const bool covered = newest_wrench_t_ >= m.t - settings_.wrench_wait;
+    const bool overdue = newest_measurement_t_ >= m.t + settings_.max_latency;
+    const bool overflow = pending_.size() > settings_.buffer_size;
+    if (!(covered || overdue || overflow || flush)) break;
+    if (!covered) ++counters_.forced;
+    const Measurement next = m;
+    pending_.erase(pending_.begin());
+    ProcessOne(next);
+    ++processed;
+  }
+  return processed;
+}
+
+rattle::Input ParamEstimator::WrenchAt(double t) const {
+  rattle::Input u = rattle::Input::Zero();
+  for (const WrenchSample& w : wrenches_) {
+    if (w.t <= t + kSameStamp) {
+      u = w.wrench;
+    } else {
+      break;
+    }
+  }
+  return u;
+}
+
+void ParamEstimator::Propagate(double t0, double t1, const Eigen::Vector4d& q0, const Eigen::Vector4d& q1) {
+  // Segment boundaries: the interval ends and every wrench change inside it.
+  double t = t0;
+  auto it = std::upper_bound(wrenches_.begin(), wrenches_.end(), t0 + kSameStamp,
+                             [](double v, const WrenchSample& w) { return v < w.t; });
+  while (t < t1 - kSameStamp) {
+    const double segment_end = (it != wrenches_.end() && it->t < t1) ? it->t : t1;
+    const rattle::Input u = WrenchAt(t);
+    const int steps = std::max(1, static_cast<int>(std::ceil((segment_end - t) / settings_.max_substep - 1e-9)));
+    const double h = (segment_end - t) / steps;
+    for (int k = 0; k < steps; ++k) {
+      const double mid = (t + (k + 0.5) * h - t0) / (t1 - t0);
+      const Eigen::Vector4d q = rattle::QuatNormalized((1.0 - mid) * q0 + mid * q1);
+      ekf_.Predict(u, q, h, noise_);
+    }
+    t = segment_end;
+    if (it != wrenches_.end() && it->t < t1) ++it;
+  }
+  // Keep only the wrench in force at t1 and the later ones.
+  auto in_force = std::upper_bound(wrenches_.begin(), wrenches_.end(), t1 + kSameStamp,
+                                   [](double v, const WrenchSample& w) { return v < w.t; });
+  if (in_force != wrenches_.begin()) wrenches_.erase(wrenches_.begin(), in_force - 1);
+}
+
+Vec6 ParamEstimator::VarianceOf(const Measurement& m) const {
+  Vec6 var;
+  var << Eigen::Vector3d::Constant(settings_.sigma_velocity * settings_.sigma_velocity),
+      Eigen::Vector3d::Constant(settings_.sigma_omega * settings_.sigma_omega);
+  for (int i = 0; i < 6; ++i) {
+    const bool configured = (i < 3 ? settings_.sigma_velocity : settings_.sigma_omega) > 0.0;
+    if (!configured && m.variance(i) > 0.0) var(i) = m.variance(i);
+    if (!(var(i) > 0.0)) var(i) = 1e-6;
+  }
+  return var;
+}
+
+bool ParamEstimator::Feasible(const rattle::Theta& theta) const {
+  return theta.allFinite() && theta(0) > settings_.min_mass && rattle::InertiaFeasible(theta.tail<3>());
+}
+
+void ParamEstimator::ProcessOne(const Measurement& m) {
+  const Vec6 variance = VarianceOf(m);
+  const Eigen::Vector4d q = rattle::QuatNormalized(m.orientation);
+  if (!initialized_) {
+    ekf_.Initialize(m.velocity, m.omega, variance, settings_.prior_theta, prior_variance_);
+    initialized_ = true;
+  } else {
+    Propagate(last_t_, m.t, last_q_, q.dot(last_q_) < 0.0 ? Eigen::Vector4d(-q) : q);
+    Vec6 z;
+    z << m.velocity, m.omega;
+    last_update_ = ekf_.Update(z, variance);
+    if (!Feasible(ekf_.theta()) || !ekf_.covariance().allFinite()) {
+      ekf_.ResetTheta(settings_.prior_theta, prior_variance_);
+      ++counters_.resets;
+      reset_flag_ = true;
+      ClearChangeWindow();
+    } else if (settings_.detect_model_change) {
+      TestModelChange(last_update_, m.t);
+    }
+  }
+  ++counters_.measurements_used;
+  last_t_ = m.t;
+  last_q_ = q;
+}
+
+void ParamEstimator::ClearChangeWindow() {
+  window_count_ = 0;
+  window_next_ = 0;
+  window_sum_.setZero();
+  std::fill(window_.begin(), window_.end(), Vec6::Zero());
+}
+
+void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
+  // Only a learned model can reveal a change: until every parameter is known to `change_converged`,
+  // the unlearned ones bias the innovations by themselves (also through the gyroscopic coupling),
+  // so the window only holds innovations gathered since the model was learned.
+  const rattle::Theta theta = ekf_.theta();
+  const Eigen::Vector4d sigma = ekf_.theta_covariance().diagonal().cwiseSqrt();
+  const bool learned = (sigma.cwiseQuotient(theta.cwiseAbs()).array() < settings_.change_converged).all();
+  if (!learned) learned_since_ = 1e300;
+  if (learned && learned_since_ > t) learned_since_ = t;
+  if (!learned || t < learned_since_ + settings_.change_settle || t < holdoff_until_) {
+    if (window_count_ > 0) ClearChangeWindow();
+    change_statistic_ = 0.0;
+    return;
+  }
+  const Vec6 w = r.innovation.cwiseQuotient(r.innovation_sigma);
+  window_sum_ += w - window_[window_next_];
+  window_[window_next_] = w;
+  window_next_ = (window_next_ + 1) % settings_.change_window;
+  window_count_ = std::min(window_count_ + 1, settings_.change_window);
+  if (window_count_ < settings_.change_window) return;
+  change_statistic_ = window_sum_.cwiseAbs2().maxCoeff() / settings_.change_window;
+  if (change_statistic_ > settings_.change_threshold) {
+    ekf_.InflateTheta(prior_variance_);
+    ++counters_.model_changes;
+    change_flag_ = true;
+    holdoff_until_ = t + settings_.change_holdoff;
+    learned_since_ = 1e300;
+    ClearChangeWindow();
+  }
+}
+
+bool ParamEstimator::TakeResetFlag() {
+  const bool f = reset_flag_;
+  reset_flag_ = false;
+  return f;
+}
+
+bool ParamEstimator::TakeModelChangeFlag() {
+  const bool f = change_flag_;
+  change_flag_ = false;
+  return f;
+}
+
+}  // namespace rattle_estimator

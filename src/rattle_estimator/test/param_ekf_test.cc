@@ -1,0 +1,69 @@
+// The EKF's model and Jacobian (against central differences) and basic filter behaviour.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rattle_core/quaternion.h"
+#include "rattle_estimator/param_ekf.h"
+
+namespace rattle_estimator {
+namespace {
+
+constexpr double kJacobianTol = 1e-6;
+
+TEST(ParamEkf, JacobianMatchesCentralDifferences) {
+  const ParamEkf ekf(Eigen::Vector3d(0.0037, -0.0003, -0.0025));
+  Vec10 s;
+  s << 0.01, -0.02, 0.005, 0.2, -0.1, 0.3, 9.6, 0.153, 0.143, 0.162;
+  rattle::Input u;
+  u << 0.1, -0.05, 0.02, 0.004, -0.006, 0.002;
+  const Eigen::Vector4d q = rattle::QuatFromAxisAngle(Eigen::Vector3d(1, -2, 0.5), 0.8);
+  const Mat10 analytic = ekf.Jacobian(s, u, q);
+  Mat10 numeric;
+  for (int i = 0; i < kDim; ++i) {
+    const double h = 1e-6 * std::max(1.0, std::abs(s(i)));
+    Vec10 sp = s, sm = s;
+    sp(i) += h;
+    sm(i) -= h;
+    numeric.col(i) = (ekf.Derivative(sp, u, q) - ekf.Derivative(sm, u, q)) / (2 * h);
+  }
+  for (int i = 0; i < kDim; ++i) {
+    const double scale = std::max(1e-12, numeric.col(i).cwiseAbs().maxCoeff());
+    EXPECT_LT((analytic.col(i) - numeric.col(i)).cwiseAbs().maxCoeff() / scale, kJacobianTol) << "column " << i;
+  }
+}
+
+TEST(ParamEkf, UpdateShrinksCovarianceAndKeepsItSymmetric) {
+  ParamEkf ekf;
+  Vec6 var = Vec6::Constant(1e-6);
+  ekf.Initialize(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), var, rattle::Theta(15, 0.1, 0.1, 0.1),
+                 rattle::Theta(15, 5e-3, 5e-3, 5e-3));
+  rattle::Input u;
+  u << 0.1, 0, 0, 0.01, 0, 0;
+  ProcessNoise noise;
+  ekf.Predict(u, Eigen::Vector4d(0, 0, 0, 1), 0.016, noise);
+  const double p_mass_before = ekf.covariance()(6, 6);
+  Vec6 z;
+  z << 0.1 / 9.6 * 0.016, 0, 0, 0.01 / 0.15 * 0.016, 0, 0;
+  const UpdateResult r = ekf.Update(z, var);
+  EXPECT_LT(ekf.covariance()(6, 6), p_mass_before);
+  EXPECT_TRUE((ekf.covariance().isApprox(ekf.covariance().transpose(), 1e-12)));
+  EXPECT_GT(r.nis, 0.0);
+  EXPECT_LT(ekf.theta()(0), 15.0);  // the faster-than-predicted velocity says lighter
+}
+
+TEST(ParamEkf, ResetAndInflateTheta) {
+  ParamEkf ekf;
+  ekf.Initialize(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Vec6::Constant(1e-6),
+                 rattle::Theta(9, 0.15, 0.15, 0.15), rattle::Theta(1e-4, 1e-8, 1e-8, 1e-8));
+  ekf.InflateTheta(rattle::Theta(15, 5e-3, 5e-3, 5e-3));
+  EXPECT_NEAR(ekf.theta_covariance()(0, 0), 15.0, 1e-9);
+  EXPECT_NEAR(ekf.theta_covariance()(3, 3), 5e-3, 1e-12);
+  ekf.ResetTheta(rattle::Theta(15, 0.1, 0.1, 0.1), rattle::Theta(1, 1, 1, 1));
+  EXPECT_EQ(ekf.theta(), rattle::Theta(15, 0.1, 0.1, 0.1));
+  const Mat10 p = ekf.covariance();
+  EXPECT_LT((p - p.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+}  // namespace
+}  // namespace rattle_estimator

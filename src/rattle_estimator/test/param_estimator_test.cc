@@ -1,0 +1,286 @@
+// The estimator on simulated runs (astrobee_sim_lite's core, no master): accuracy after the fixed
+// 120 s excitation, consistency over 20 seeds, re-convergence after a payload grasp, the sample
+// guards, the infeasibility reset, and independence from the arrival order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "rattle_estimator/sim_feed.h"
+
+namespace rattle_estimator {
+namespace {
+
+constexpr double kMassTol = 0.02;      // final relative error
+constexpr double kInertiaTol = 0.05;
+constexpr double kRunLength = 120.0;   // [s]
+constexpr int kSeeds = 20;
+
+rattle::Scenario DefaultScenario() {
+  return rattle::LoadScenarioFile(std::string(RATTLE_SCENARIO_DIR) + "/iss_default.yaml");
+}
+
+astrobee_sim_lite::WrenchProfile Excitation() {
+  return astrobee_sim_lite::LoadWrenchProfileFile(RATTLE_EXCITATION_PROFILE);
+}
+
+struct RunResult {
+  rattle::Theta truth;
+  rattle::Theta theta;
+  Eigen::Matrix4d cov;
+  EstimatorCounters counters;
+};
+
+// Simulates a run and feeds the estimator live (processing after every sample, as the nodelet does).
+RunResult Simulate(rattle::Scenario scenario, double t_end, const std::function<void(ParamEstimator*, double)>& hook = {}) {
+  astrobee_sim_lite::Simulator sim(scenario);
+  ParamEstimator est(SettingsFromScenario(scenario));
+  SimFeedSink sink;
+  sink.on_measurement = [&](const Measurement& m) {
+    est.AddMeasurement(m);
+    est.Process();
+    if (hook) hook(&est, m.t);
+  };
+  sink.on_wrench = [&](const WrenchSample& w) {
+    est.AddWrench(w);
+    est.Process();
+  };
+  RunSimFeed(&sim, Excitation(), t_end, sink);
+  est.Process(true);
+  return {sim.params().ToTheta(), est.theta(), est.theta_covariance(), est.counters()};
+}
+
+TEST(ParamEstimator, ConvergesOnTheExcitationProfile) {
+  const RunResult r = Simulate(DefaultScenario(), kRunLength);
+  const rattle::Theta rel = (r.theta - r.truth).cwiseQuotient(r.truth).cwiseAbs();
+  std::printf("final relative errors: m %.4f%%, Ixx %.4f%%, Iyy %.4f%%, Izz %.4f%%\n", 100 * rel(0), 100 * rel(1),
+              100 * rel(2), 100 * rel(3));
+  std::printf("final sigma: %.3e %.3e %.3e %.3e\n", std::sqrt(r.cov(0, 0)), std::sqrt(r.cov(1, 1)),
+              std::sqrt(r.cov(2, 2)), std::sqrt(r.cov(3, 3)));
+  EXPECT_LT(rel(0), kMassTol);
+  for (int i = 1; i < 4; ++i) EXPECT_LT(rel(i), kInertiaTol) << "inertia " << i;
+  EXPECT_EQ(r.counters.resets, 0u);
+  EXPECT_EQ(r.counters.rejected(), 0u) << "nonfinite " << r.counters.rejected_nonfinite << " duplicate "
+                                        << r.counters.rejected_duplicate << " out_of_order "
+                                        << r.counters.rejected_out_of_order << " stale " << r.counters.rejected_stale;
+}
+
+TEST(ParamEstimator, ConsistentOverTwentySeeds) {
+  int inside = 0;
+  double nees_sum = 0.0, max_statistic = 0.0;
+  unsigned false_changes = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    rattle::Scenario scenario = DefaultScenario();
+    scenario.seed = seed;
+    const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double) {
+      max_statistic = std::max(max_statistic, e->change_statistic());
+    });
+    false_changes += r.counters.model_changes;
+    const rattle::Theta err = r.theta - r.truth;
+    for (int i = 0; i < 4; ++i) inside += std::abs(err(i)) <= 3.0 * std::sqrt(r.cov(i, i)) ? 1 : 0;
+    nees_sum += err.dot(r.cov.ldlt().solve(err));
+  }
+  const double coverage = static_cast<double>(inside) / (4 * kSeeds);
+  const double nees = nees_sum / kSeeds;
+  // 95 % band of the average of 20 chi-square(4) variables: chi2(80) / 20 in [57.15, 106.63] / 20.
+  std::printf("3-sigma coverage %.1f%%, average NEES %.3f (band [2.858, 5.331]); model-change statistic max %.1f "
+              "without a change, %u false detections\n", 100 * coverage, nees, max_statistic, false_changes);
+  EXPECT_GE(coverage, 0.95);
+  EXPECT_GE(nees, 57.153 / kSeeds);
+  EXPECT_LE(nees, 106.629 / kSeeds);
+}
+
+TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
+  rattle::Scenario scenario = DefaultScenario();
+  rattle::ScenarioEvent grasp;
+  grasp.t = 50.0;
+  grasp.type = rattle::ScenarioEvent::Type::kAttachPayload;
+  grasp.mass = 4.0;
+  grasp.inertia << 0.05, 0.05, 0.05;
+  scenario.events.push_back(grasp);
+  const double new_mass = scenario.robot.truth.mass + 4.0;
+  double mass_at_check = 0.0, max_stat_before = 0.0, max_stat_after = 0.0;
+  int changes_before = 0, changes_after = 0;
+  const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
+    if (t < grasp.t) {
+      max_stat_before = std::max(max_stat_before, e->change_statistic());
+    } else {
+      max_stat_after = std::max(max_stat_after, e->change_statistic());
+    }
+    if (e->TakeModelChangeFlag()) (t < grasp.t ? changes_before : changes_after)++;
+    if (std::abs(t - (grasp.t + 30.0)) < 0.008) mass_at_check = e->theta()(0);
+  });
+  const double err = std::abs(mass_at_check - new_mass) / new_mass;
+  std::printf("payload: changes before %d after %d, max statistic before %.1f after %.1f, mass 30 s after %.3f "
+              "(truth %.3f, error %.2f%%)\n", changes_before, changes_after, max_stat_before, max_stat_after,
+              mass_at_check, new_mass, 100 * err);
+  EXPECT_GE(changes_after, 1);
+  EXPECT_LT(err, 0.03);
+}
+
+// Records a run's samples in publication order.
+struct Recording {
+  std::vector<Measurement> measurements;
+  std::vector<WrenchSample> wrenches;
+  std::vector<std::pair<bool, std::size_t>> order;  // (is_measurement, index)
+};
+
+Recording Record(const rattle::Scenario& scenario, double t_end) {
+  Recording rec;
+  astrobee_sim_lite::Simulator sim(scenario);
+  SimFeedSink sink;
+  sink.on_measurement = [&](const Measurement& m) {
+    rec.order.emplace_back(true, rec.measurements.size());
+    rec.measurements.push_back(m);
+  };
+  sink.on_wrench = [&](const WrenchSample& w) {
+    rec.order.emplace_back(false, rec.wrenches.size());
+    rec.wrenches.push_back(w);
+  };
+  RunSimFeed(&sim, Excitation(), t_end, sink);
+  return rec;
+}
+
+void Feed(ParamEstimator* est, const Recording& rec, const std::vector<std::pair<bool, std::size_t>>& order) {
+  for (const auto& o : order) {
+    if (o.first) {
+      est->AddMeasurement(rec.measurements[o.second]);
+    } else {
+      est->AddWrench(rec.wrenches[o.second]);
+    }
+    est->Process();
+  }
+  est->Process(true);
+}
+
+TEST(ParamEstimator, ResultDoesNotDependOnArrivalInterleaving) {
+  const rattle::Scenario scenario = DefaultScenario();
+  const Recording rec = Record(scenario, 30.0);
+  ParamEstimator in_order(SettingsFromScenario(scenario));
+  Feed(&in_order, rec, rec.order);
+  // Shuffle within blocks of 12 samples (~50 ms): topics arrive interleaved differently, each in order.
+  auto order = rec.order;
+  std::mt19937 rng(3);
+  for (std::size_t i = 0; i + 12 <= order.size(); i += 12) {
+    std::vector<std::pair<bool, std::size_t>> meas, wr;
+    for (std::size_t k = i; k < i + 12; ++k) (order[k].first ? meas : wr).push_back(order[k]);
+    std::vector<bool> slots(12, false);
+    for (std::size_t k = 0; k < meas.size(); ++k) slots[k] = true;
+    std::shuffle(slots.begin(), slots.end(), rng);
+    std::size_t mi = 0, wi = 0;
+    for (std::size_t k = 0; k < 12; ++k) order[i + k] = slots[k] ? meas[mi++] : wr[wi++];
+  }
+  ParamEstimator shuffled(SettingsFromScenario(scenario));
+  Feed(&shuffled, rec, order);
+  EXPECT_EQ(shuffled.counters().rejected(), 0u);
+  EXPECT_EQ(shuffled.counters().measurements_used, in_order.counters().measurements_used);
+  const rattle::Theta rel = (shuffled.theta() - in_order.theta()).cwiseQuotient(in_order.theta()).cwiseAbs();
+  EXPECT_LT(rel.maxCoeff(), 1e-12) << rel.transpose();
+}
+
+TEST(ParamEstimator, GuardsCountBadSamplesAndNeverGoNonFinite) {
+  const rattle::Scenario scenario = DefaultScenario();
+  const Recording rec = Record(scenario, 20.0);
+  ParamEstimator est(SettingsFromScenario(scenario));
+  std::size_t n = 0;
+  EstimatorCounters expected;
+  for (const auto& o : rec.order) {
+    if (!o.first) {
+      est.AddWrench(rec.wrenches[o.second]);
+      est.Process();
+      continue;
+    }
+    const Measurement& m = rec.measurements[o.second];
+    ++n;
+    if (n % 50 == 10) {  // NaN velocity
+      Measurement bad = m;
+      bad.velocity.x() = NAN;
+      EXPECT_EQ(est.AddMeasurement(bad), SampleStatus::kNonFinite);
+      ++expected.rejected_nonfinite;
+      WrenchSample w{m.t + 0.001, rattle::Input::Constant(INFINITY)};
+      EXPECT_EQ(est.AddWrench(w), SampleStatus::kNonFinite);
+      ++expected.rejected_nonfinite;
+    }
+    EXPECT_EQ(est.AddMeasurement(m), SampleStatus::kAccepted);
+    if (n % 50 == 20) {  // the same sample again
+      EXPECT_EQ(est.AddMeasurement(m), SampleStatus::kDuplicate);
+      ++expected.rejected_duplicate;
+    }
+    est.Process();
+    if (n % 50 == 30 && n > 100) {  // delayed: older than the last processed, within max_age
+      Measurement late = rec.measurements[o.second - 5];
+      late.t += 0.001;
+      EXPECT_EQ(est.AddMeasurement(late), SampleStatus::kOutOfOrder);
+      ++expected.rejected_out_of_order;
+    }
+    if (n % 50 == 40 && n > 100) {  // stale: older than newest - max_age
+      Measurement stale = rec.measurements[o.second - 60];
+      stale.t += 0.001;
+      EXPECT_EQ(est.AddMeasurement(stale), SampleStatus::kStale);
+      ++expected.rejected_stale;
+    }
+    EXPECT_TRUE(est.theta().allFinite());
+    EXPECT_TRUE(est.theta_covariance().allFinite());
+  }
+  EXPECT_EQ(est.counters().rejected_nonfinite, expected.rejected_nonfinite);
+  EXPECT_EQ(est.counters().rejected_duplicate, expected.rejected_duplicate);
+  EXPECT_EQ(est.counters().rejected_out_of_order, expected.rejected_out_of_order);
+  EXPECT_EQ(est.counters().rejected_stale, expected.rejected_stale);
+  EXPECT_GT(expected.rejected_stale, 0u);
+  // The good samples still produce a good estimate.
+  EXPECT_LT(std::abs(est.theta()(0) - scenario.robot.truth.mass) / scenario.robot.truth.mass, kMassTol);
+}
+
+TEST(ParamEstimator, ResetsToThePriorOnAnInfeasibleEstimateAndRecovers) {
+  const rattle::Scenario scenario = DefaultScenario();
+  const Recording rec = Record(scenario, 40.0);
+  ParamEstimator est(SettingsFromScenario(scenario));
+  bool injected = false, reset_seen = false;
+  for (const auto& o : rec.order) {
+    if (o.first) {
+      Measurement m = rec.measurements[o.second];
+      // One wildly wrong measurement while the mass is still uncertain drives m negative.
+      if (!injected && m.t > 2.3) {
+        m.velocity += Eigen::Vector3d(0.5, 0.0, 0.0);
+        injected = true;
+      }
+      est.AddMeasurement(m);
+    } else {
+      est.AddWrench(rec.wrenches[o.second]);
+    }
+    est.Process();
+    if (est.TakeResetFlag()) {
+      reset_seen = true;
+      EXPECT_EQ(est.theta(), scenario.robot.estimate);
+    }
+    EXPECT_TRUE(est.theta().allFinite());
+  }
+  EXPECT_TRUE(reset_seen);
+  EXPECT_GE(est.counters().resets, 1u);
+  EXPECT_LT(std::abs(est.theta()(0) - scenario.robot.truth.mass) / scenario.robot.truth.mass, kMassTol);
+}
+
+TEST(EstimatorSettings, RejectsBadValuesNamingThem) {
+  EstimatorSettings s;
+  s.prior_theta(0) = -1.0;
+  try {
+    ParamEstimator e(s);
+    FAIL() << "accepted a negative prior mass";
+  } catch (const SettingsError& err) {
+    EXPECT_NE(std::string(err.what()).find("prior_theta"), std::string::npos);
+  }
+  EstimatorSettings t;
+  t.max_age = 0.0;
+  EXPECT_THROW(t.Validate(), SettingsError);
+  EstimatorSettings u;
+  u.prior_theta << 10, 0.1, 0.1, 0.5;
+  EXPECT_THROW(u.Validate(), SettingsError);
+}
+
+}  // namespace
+}  // namespace rattle_estimator
