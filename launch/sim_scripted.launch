@@ -5,7 +5,8 @@
   <arg name="ns" default=""/>
   <arg name="real_time_factor" default="0"/>
   <arg name="seed" default="-1"/>
-  <arg name="stop_time" default="75"/>
+  <arg name="stop_time" default="80"/>
+  <arg name="start_delay" default="2"/>  <!-- wall seconds for the recorder to connect before stepping -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="rviz" default="false"/>
   <arg name="record" default="false"/>
@@ -17,6 +18,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="stop_time" value="$(arg stop_time)"/>
+    <arg name="start_delay" value="$(arg start_delay)"/>
     <arg name="scripted" value="true"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="rviz" value="$(arg rviz)"/>

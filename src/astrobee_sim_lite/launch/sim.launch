@@ -8,6 +8,7 @@
   <arg name="real_time_factor" default="0"/>        <!-- > 0 overrides the scenario's -->
   <arg name="seed" default="-1"/>                   <!-- >= 0 overrides the scenario's -->
   <arg name="stop_time" default="0"/>               <!-- > 0: stop (and shut down) at this sim time [s] -->
+  <arg name="start_delay" default="0"/>             <!-- wall seconds before stepping starts -->
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="viz" default="false"/>                 <!-- markers and truth path for rviz -->
@@ -25,6 +26,7 @@
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="stop_time" value="$(arg stop_time)"/>
+      <param name="start_delay" value="$(arg start_delay)"/>
     </node>
 
     <node if="$(arg scripted)" pkg="nodelet" type="nodelet" name="scripted_wrench" output="screen"

@@ -14,6 +14,9 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr double kMaxPacingLag = 0.5;  // [s wall] behind schedule before the schedule is rebased
+// Outgoing queue per subscriber link: at real_time_factor 10 a 62.5 Hz topic carries 625 msgs/s, and a
+// subscriber that stalls briefly (a recorder on a loaded machine) must not lose any.
+constexpr uint32_t kPublisherQueue = 2000;
 
 diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
   diagnostic_msgs::KeyValue kv;
@@ -51,6 +54,13 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   pnh.param("shutdown_at_stop", settings_.shutdown_at_stop, settings_.shutdown_at_stop);
   pnh.param("publish_tf", settings_.publish_tf, settings_.publish_tf);
   pnh.param("diagnostics_period", settings_.diagnostics_period, settings_.diagnostics_period);
+  pnh.param("start_delay", settings_.start_delay, settings_.start_delay);
+  pnh.param("wait_for_subscribers", settings_.wait_for_subscribers, settings_.wait_for_subscribers);
+  if (!std::isfinite(settings_.start_delay) || settings_.start_delay < 0.0) {
+    *error = "parameter ~start_delay must be >= 0";
+    PublishConfigError(*error);
+    return false;
+  }
   if (!std::isfinite(settings_.real_time_factor) || settings_.real_time_factor < 0.0) {
     *error = "parameter ~real_time_factor must be >= 0 (0 = use the scenario's)";
     PublishConfigError(*error);
@@ -70,13 +80,13 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   steps_per_publish_ = static_cast<int>(std::lround(scenario.sim.rate / scenario.sim.publish_rate));
   sim_ = std::make_unique<Simulator>(scenario);
 
-  pub_ekf_ = nh.advertise<ff_msgs::EkfState>(topics::kGncEkf, 10);
-  pub_pose_ = nh.advertise<geometry_msgs::PoseStamped>(topics::kLocTruthPose, 10);
-  pub_twist_ = nh.advertise<geometry_msgs::TwistStamped>(topics::kLocTruthTwist, 10);
-  pub_imu_ = nh.advertise<sensor_msgs::Imu>(topics::kHwImu, 10);
-  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 20);
+  pub_ekf_ = nh.advertise<ff_msgs::EkfState>(topics::kGncEkf, kPublisherQueue);
+  pub_pose_ = nh.advertise<geometry_msgs::PoseStamped>(topics::kLocTruthPose, kPublisherQueue);
+  pub_twist_ = nh.advertise<geometry_msgs::TwistStamped>(topics::kLocTruthTwist, kPublisherQueue);
+  pub_imu_ = nh.advertise<sensor_msgs::Imu>(topics::kHwImu, kPublisherQueue);
+  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, kPublisherQueue);
   pub_obstacles_ = nh.advertise<rattle_msgs::EllipsoidArray>(topics::kObstacles, 1, true);
-  pub_clock_ = nh.advertise<rosgraph_msgs::Clock>(topics::kClock, 10);
+  pub_clock_ = nh.advertise<rosgraph_msgs::Clock>(topics::kClock, kPublisherQueue);
   sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
                               ros::TransportHints().tcpNoDelay());
   if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
@@ -117,6 +127,22 @@ void SimRos::CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg) {
 }
 
 void SimRos::Loop() {
+  const Clock::time_point delay_end =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.start_delay));
+  const Clock::time_point subscriber_deadline = delay_end + std::chrono::seconds(60);
+  const auto waiting = [&] {
+    const Clock::time_point now = Clock::now();
+    if (now < delay_end) return true;
+    const int n = settings_.wait_for_subscribers;
+    const bool connected = static_cast<int>(pub_ekf_.getNumSubscribers()) >= n &&
+                           static_cast<int>(pub_wrench_.getNumSubscribers()) >= n;
+    if (!connected && now >= subscriber_deadline) {
+      ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and applied_wrench");
+      return false;
+    }
+    return !connected;
+  };
+  while (running_ && ros::ok() && waiting()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const Clock::time_point wall_start = Clock::now();
   Clock::time_point schedule_origin = wall_start;
   double sim_origin = 0.0;

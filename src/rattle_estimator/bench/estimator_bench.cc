@@ -1,6 +1,8 @@
 // estimator_update: processing one gnc/ekf measurement (propagation over its 16 ms interval with the
 // applied wrenches, update, guards, model-change test), on a recorded-in-memory 120 s excitation run.
+// replay_speedup: the same run written to a real bag, replayed offline: data span / wall time.
 // Usage: rattle_estimator_bench OUT.json SCENARIO.yaml PROFILE.yaml
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +10,13 @@
 #include <string>
 #include <vector>
 
+#include <ff_msgs/EkfState.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rosbag/bag.h>
+#include <unistd.h>
+
 #include "rattle_core/bench.h"
+#include "rattle_estimator/bag_replay.h"
 #include "rattle_estimator/sim_feed.h"
 
 int main(int argc, char** argv) {
@@ -56,5 +64,55 @@ int main(int argc, char** argv) {
     results["estimator_update"].extra[std::string("final_rel_error_") + kNames[i]] =
         std::abs(est.theta()(i) - truth(i)) / truth(i);
   }
+
+  // Write the run as a bag (the topics and types the sim publishes) and replay it offline.
+  const std::string bag_path = std::string(argv[1]) + ".replay-" + std::to_string(getpid()) + ".bag";
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    for (const Event& e : events) {
+      if (e.is_measurement) {
+        ff_msgs::EkfState msg;
+        msg.header.stamp = ros::Time(e.m.t);
+        msg.velocity.x = e.m.velocity.x();
+        msg.velocity.y = e.m.velocity.y();
+        msg.velocity.z = e.m.velocity.z();
+        msg.omega.x = e.m.omega.x();
+        msg.omega.y = e.m.omega.y();
+        msg.omega.z = e.m.omega.z();
+        msg.pose.orientation.x = e.m.orientation(0);
+        msg.pose.orientation.y = e.m.orientation(1);
+        msg.pose.orientation.z = e.m.orientation(2);
+        msg.pose.orientation.w = e.m.orientation(3);
+        for (int i = 0; i < 3; ++i) msg.cov_diag[6 + i] = static_cast<float>(e.m.variance(i));
+        bag.write("/gnc/ekf", msg.header.stamp, msg);
+      } else {
+        geometry_msgs::WrenchStamped msg;
+        msg.header.stamp = ros::Time(std::max(e.w.t, 1e-6));
+        msg.wrench.force.x = e.w.wrench(0);
+        msg.wrench.force.y = e.w.wrench(1);
+        msg.wrench.force.z = e.w.wrench(2);
+        msg.wrench.torque.x = e.w.wrench(3);
+        msg.wrench.torque.y = e.w.wrench(4);
+        msg.wrench.torque.z = e.w.wrench(5);
+        bag.write("/rattle/applied_wrench", msg.header.stamp, msg);
+      }
+    }
+  }
+  std::vector<double> speedups;
+  double replay_vs_live = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const ReplayResult r = ReplayBag(bag_path, SettingsFromScenario(scenario), ReplayOptions{});
+    speedups.push_back(r.span / r.wall_time);
+    replay_vs_live = ((r.theta - est.theta()).cwiseQuotient(est.theta())).cwiseAbs().maxCoeff();
+  }
+  std::remove(bag_path.c_str());
+  std::sort(speedups.begin(), speedups.end());
+  rattle::BenchStats speed;
+  speed.n = static_cast<int>(speedups.size());
+  speed.extra["value"] = speedups[speedups.size() / 2];
+  speed.extra["max_rel_diff_vs_in_memory"] = replay_vs_live;
+  results["replay_speedup"] = speed;
+  std::printf("replay_speedup: %.0fx real time (median of %d), max relative difference to the in-memory run %.2e\n",
+              speed.extra["value"], speed.n, replay_vs_live);
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 #include "rattle_estimator/settings.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rattle_core/scenario.h"
@@ -42,6 +43,23 @@ void EstimatorSettings::Validate() const {
   RequireNonNegative(change_holdoff, "change_holdoff");
   RequireNonNegative(change_settle, "change_settle");
   RequirePositive(min_mass, "min_mass");
+}
+
+EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
+  EstimatorSettings s;
+  s.prior_theta = scenario.robot.estimate;
+  s.prior_sigma = scenario.robot.sigma;
+  s.com_offset = scenario.robot.truth.com_offset;
+  s.sigma_velocity = std::max(scenario.noise.measurement(1), 1e-5);
+  s.sigma_omega = std::max(scenario.noise.measurement(3), 1e-5);
+  // Uniform disturbance of bound b resampled every sim step: white with density b^2 / 3 * dt,
+  // scaled by the prior's mass and smallest inertia (floored to stay positive).
+  const double dt = 1.0 / scenario.sim.rate;
+  const double f = scenario.noise.process.head<3>().maxCoeff();
+  const double tau = scenario.noise.process.tail<3>().maxCoeff();
+  s.accel_noise_psd = std::max(f * f / 3.0 * dt / std::pow(scenario.robot.estimate(0), 2), 1e-14);
+  s.alpha_noise_psd = std::max(tau * tau / 3.0 * dt / std::pow(scenario.robot.estimate.tail<3>().minCoeff(), 2), 1e-14);
+  return s;
 }
 
 }  // namespace rattle_estimator

@@ -106,7 +106,7 @@ TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
   const double new_mass = scenario.robot.truth.mass + 4.0;
   double mass_at_check = 0.0, max_stat_before = 0.0, max_stat_after = 0.0;
   int changes_before = 0, changes_after = 0;
-  const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
+  Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
     if (t < grasp.t) {
       max_stat_before = std::max(max_stat_before, e->change_statistic());
     } else {
@@ -218,8 +218,8 @@ TEST(ParamEstimator, GuardsCountBadSamplesAndNeverGoNonFinite) {
       EXPECT_EQ(est.AddMeasurement(late), SampleStatus::kOutOfOrder);
       ++expected.rejected_out_of_order;
     }
-    if (n % 50 == 40 && n > 100) {  // stale: older than newest - max_age
-      Measurement stale = rec.measurements[o.second - 60];
+    if (n % 50 == 40 && n > 300) {  // stale: older than newest - max_age (3 s)
+      Measurement stale = rec.measurements[o.second - 250];
       stale.t += 0.001;
       EXPECT_EQ(est.AddMeasurement(stale), SampleStatus::kStale);
       ++expected.rejected_stale;

@@ -34,6 +34,9 @@ struct SimRosSettings {
   bool shutdown_at_stop = true;      // ~shutdown_at_stop
   bool publish_tf = true;            // ~publish_tf: world -> body (truth) and world -> body_est
   double diagnostics_period = 1.0;   // ~diagnostics_period: sim seconds between diagnostics
+  double start_delay = 0.0;          // ~start_delay: wall seconds to wait before stepping (lets recorders connect)
+  int wait_for_subscribers = 0;      // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
+                                     //   gnc/ekf and rattle/applied_wrench each have this many subscribers
 };
 
 class SimRos {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rattle_core/rigid_body_model.h"
+#include "rattle_core/scenario.h"
 
 namespace rattle_estimator {
 
@@ -29,8 +30,8 @@ struct EstimatorSettings {
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
   double wrench_wait = 0.004;          // process a measurement once a wrench stamped >= t - this arrived [s]
-  double max_latency = 0.1;            // ... or once a measurement this much newer arrived [s]
-  double max_age = 0.5;                // samples older than newest - max_age are stale [s]
+  double max_latency = 2.0;            // ... or once a measurement this much newer arrived [s]
+  double max_age = 3.0;                // samples older than newest - max_age are stale [s]
   std::size_t buffer_size = 256;       // pending samples kept per stream
 
   bool detect_model_change = true;     // re-inflate the covariance on a sudden model change
@@ -44,5 +45,10 @@ struct EstimatorSettings {
   // Throws SettingsError naming the first bad field.
   void Validate() const;
 };
+
+// Settings matching a scenario: prior from robot.estimate, CoM offset from robot.truth, noise from
+// noise.* (uniform disturbance of bound b resampled every sim step -> white density b^2/3 * dt,
+// scaled by the prior mass and smallest prior inertia).
+EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario);
 
 }  // namespace rattle_estimator

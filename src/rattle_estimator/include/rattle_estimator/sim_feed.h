@@ -20,7 +20,4 @@ struct SimFeedSink {
 void RunSimFeed(astrobee_sim_lite::Simulator* sim, const astrobee_sim_lite::WrenchProfile& profile, double t_end,
                 const SimFeedSink& sink);
 
-// Estimator settings matching a scenario: prior from robot.estimate, noise from noise.*.
-EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario);
-
 }  // namespace rattle_estimator

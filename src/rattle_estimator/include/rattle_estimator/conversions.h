@@ -1,0 +1,26 @@
+#pragma once
+// Message <-> estimator conversions, in one place.
+
+#include <ff_msgs/EkfState.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/ParamEstimate.h>
+
+#include "rattle_estimator/param_estimator.h"
+
+namespace rattle_estimator {
+
+// gnc/ekf -> measurement (variances from cov_diag: velocity 6..8; omega has none in EkfState).
+Measurement MeasurementFromMsg(const ff_msgs::EkfState& msg);
+
+// rattle/applied_wrench -> wrench sample.
+WrenchSample WrenchFromMsg(const geometry_msgs::WrenchStamped& msg);
+
+// Current estimate -> rattle/param_est (stamp = last measurement used). `reset` / `model_change`
+// say whether one happened since the previous message.
+void EstimateToMsg(const ParamEstimator& est, bool reset, bool model_change, rattle_msgs::ParamEstimate* msg);
+
+// Current estimate -> mob/inertia (principal axes = body axes, CoM offset as configured).
+void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamped* msg);
+
+}  // namespace rattle_estimator

@@ -1,0 +1,57 @@
+#pragma once
+// ROS layer of the estimator: gnc/ekf and rattle/applied_wrench in; rattle/param_est, mob/inertia
+// (Astrobee's model topic) and diagnostics out. Publishing is decimated by message stamps, so the
+// output of a live run and of a bag played into this node are the same.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/ParamEstimate.h>
+#include <ros/ros.h>
+
+#include <array>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "rattle_estimator/param_estimator.h"
+
+namespace rattle_estimator {
+
+class EstimatorRos {
+ public:
+  // Loads the settings (~scenario, overrides), subscribes and advertises. False with a message
+  // naming the bad parameter on a configuration error (also published on diagnostics).
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
+  void OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
+  void ProcessAndPublish();
+  void PublishDiagnostics();
+
+  std::unique_ptr<ParamEstimator> est_;
+  std::mutex mutex_;
+  double publish_period_ = 0.05;  // [s of stamp time], ~publish_rate 20 Hz
+  double next_publish_ = -1e300;
+  bool reset_since_publish_ = false;
+  bool change_since_publish_ = false;
+  std::uint64_t published_ = 0;
+  std::uint64_t ekf_received_ = 0;
+  std::uint64_t wrench_received_ = 0;
+  std::uint64_t suppressed_nonfinite_ = 0;
+  std::string config_error_;
+
+  // Compute time of Process() calls that did work, in a fixed ring [ms].
+  std::array<double, 512> process_ms_{};
+  std::size_t process_count_ = 0;
+
+  ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_wrench_;
+  ros::WallTimer diag_timer_;
+  rattle_msgs::ParamEstimate estimate_msg_;
+  geometry_msgs::InertiaStamped inertia_msg_;
+};
+
+}  // namespace rattle_estimator

@@ -1,0 +1,138 @@
+#include "rattle_estimator/estimator_ros.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "rattle_core/topics.h"
+#include "rattle_estimator/conversions.h"
+#include "rattle_estimator/settings_loader.h"
+
+namespace rattle_estimator {
+
+namespace topics = rattle::topics;
+
+namespace {
+
+diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9g", value);
+  kv.value = buf;
+  return kv;
+}
+
+}  // namespace
+
+bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  try {
+    est_ = std::make_unique<ParamEstimator>(LoadSettings(pnh));
+  } catch (const std::exception& e) {
+    *error = e.what();
+    config_error_ = *error;
+    PublishDiagnostics();
+    return false;
+  }
+  double rate = 1.0 / publish_period_;
+  pnh.param("publish_rate", rate, rate);
+  if (!(rate > 0.0) || !std::isfinite(rate)) {
+    *error = "~publish_rate must be > 0";
+    config_error_ = *error;
+    est_.reset();
+    return false;
+  }
+  publish_period_ = 1.0 / rate;
+  pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
+  pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertia, 10, true);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+  sub_wrench_ =
+      nh.subscribe(topics::kAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
+  const auto& s = est_->settings();
+  ROS_INFO_STREAM("rattle_estimator: prior theta [" << s.prior_theta.transpose() << "], sigma ["
+                                                    << s.prior_sigma.transpose() << "], publishing at " << rate
+                                                    << " Hz");
+  return true;
+}
+
+void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (msg->status == ff_msgs::EkfState::STATUS_INVALID || msg->confidence == ff_msgs::EkfState::CONFIDENCE_LOST) return;
+  ++ekf_received_;
+  est_->AddMeasurement(MeasurementFromMsg(*msg));
+  ProcessAndPublish();
+}
+
+void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++wrench_received_;
+  est_->AddWrench(WrenchFromMsg(*msg));
+  ProcessAndPublish();
+}
+
+void EstimatorRos::ProcessAndPublish() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int processed = est_->Process();
+  if (processed == 0) return;
+  process_ms_[process_count_++ % process_ms_.size()] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / processed;
+  reset_since_publish_ |= est_->TakeResetFlag();
+  change_since_publish_ |= est_->TakeModelChangeFlag();
+  if (est_->time() < next_publish_) return;
+  if (!est_->theta().allFinite() || !est_->theta_covariance().allFinite()) {
+    ++suppressed_nonfinite_;
+    return;
+  }
+  EstimateToMsg(*est_, reset_since_publish_, change_since_publish_, &estimate_msg_);
+  EstimateToInertiaMsg(*est_, &inertia_msg_);
+  pub_estimate_.publish(estimate_msg_);
+  pub_inertia_.publish(inertia_msg_);
+  ++published_;
+  reset_since_publish_ = change_since_publish_ = false;
+  // On a fixed grid of stamps, so the average rate is publish_rate whatever the measurement rate.
+  next_publish_ = std::max(next_publish_ + publish_period_, est_->time() - publish_period_) - 1e-9;
+}
+
+void EstimatorRos::PublishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray array;
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "rattle_estimator";
+  status.hardware_id = "rattle";
+  if (!config_error_.empty()) {
+    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    status.message = "configuration error: " + config_error_;
+  } else {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const EstimatorCounters& c = est_->counters();
+    const std::size_t n = std::min(process_count_, process_ms_.size());
+    std::vector<double> times(process_ms_.begin(), process_ms_.begin() + n);
+    std::sort(times.begin(), times.end());
+    status.level = c.rejected() > 0 || c.resets > 0 ? diagnostic_msgs::DiagnosticStatus::WARN
+                                                     : diagnostic_msgs::DiagnosticStatus::OK;
+    status.message = est_->initialized() ? "estimating" : "waiting for gnc/ekf";
+    if (c.resets > 0) status.message += "; reset to the prior after an infeasible estimate";
+    status.values = {KeyValue("time", est_->time()),
+                     KeyValue("measurements_used", c.measurements_used),
+                     KeyValue("wrenches_used", c.wrenches_used),
+                     KeyValue("rejected_nonfinite", c.rejected_nonfinite),
+                     KeyValue("rejected_duplicate", c.rejected_duplicate),
+                     KeyValue("rejected_out_of_order", c.rejected_out_of_order),
+                     KeyValue("rejected_stale", c.rejected_stale),
+                     KeyValue("resets", c.resets),
+                     KeyValue("model_changes", c.model_changes),
+                     KeyValue("forced_without_wrench", c.forced),
+                     KeyValue("published", published_),
+                     KeyValue("ekf_received", ekf_received_),
+                     KeyValue("wrench_received", wrench_received_),
+                     KeyValue("suppressed_nonfinite", suppressed_nonfinite_),
+                     KeyValue("update_ms_p50", n ? times[n / 2] : 0.0),
+                     KeyValue("update_ms_max", n ? times.back() : 0.0)};
+  }
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+}  // namespace rattle_estimator

@@ -1,0 +1,85 @@
+// rattle_estimator_replay BAG [--scenario FILE] [--ns NS] [--until T] [--json OUT]
+// Runs the estimator over a recorded bag offline and prints (and optionally writes) the final
+// estimate. Exit 0 on success, 2 on bad input (message names the problem).
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <iostream>
+#include <string>
+
+#include "rattle_estimator/bag_replay.h"
+
+int main(int argc, char** argv) {
+  using namespace rattle_estimator;
+  std::string bag, scenario, json, ns;
+  double until = std::numeric_limits<double>::infinity();
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "error: " << name << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--scenario") {
+      scenario = value("--scenario");
+    } else if (a == "--json") {
+      json = value("--json");
+    } else if (a == "--ns") {
+      ns = value("--ns");
+    } else if (a == "--until") {
+      until = std::atof(value("--until").c_str());
+    } else if (bag.empty() && a.rfind("--", 0) != 0) {
+      bag = a;
+    } else {
+      std::cerr << "error: unexpected argument '" << a << "'\n";
+      return 2;
+    }
+  }
+  if (bag.empty()) {
+    std::cerr << "usage: rattle_estimator_replay BAG [--scenario FILE] [--ns NS] [--until T] [--json OUT]\n";
+    return 2;
+  }
+  try {
+    EstimatorSettings settings;
+    if (!scenario.empty()) settings = SettingsFromScenario(rattle::LoadScenarioFile(scenario));
+    const ReplayResult r = ReplayBag(bag, settings, ReplayOptions{ns, until});
+    const double speedup = r.wall_time > 0 ? r.span / r.wall_time : 0.0;
+    std::printf("replay: %zu messages, %.2f s of data in %.4f s wall (%.0fx real time)\n", r.messages, r.span,
+                r.wall_time, speedup);
+    std::printf("theta  = [%.9g, %.9g, %.9g, %.9g] at t = %.3f\n", r.theta(0), r.theta(1), r.theta(2), r.theta(3),
+                r.time);
+    std::printf("sigma  = [%.3g, %.3g, %.3g, %.3g]\n", std::sqrt(r.covariance(0, 0)), std::sqrt(r.covariance(1, 1)),
+                std::sqrt(r.covariance(2, 2)), std::sqrt(r.covariance(3, 3)));
+    std::printf("wrenches %u, forced without wrench %u, rejected %u, resets %u, model changes %u\n",
+                r.counters.wrenches_used, r.counters.forced, r.counters.rejected(), r.counters.resets,
+                r.counters.model_changes);
+    if (!json.empty()) {
+      std::ofstream out(json);
+      char buf[2048];
+      std::snprintf(buf, sizeof(buf),
+                    "{\"theta\": [%.17g, %.17g, %.17g, %.17g], \"sigma\": [%.17g, %.17g, %.17g, %.17g], "
+                    "\"time\": %.17g, \"span_s\": %.17g, \"wall_s\": %.17g, \"speedup\": %.17g, "
+                    "\"measurements_used\": %u, \"wrenches_used\": %u, \"forced\": %u, \"rejected\": %u, \"resets\": %u, "
+                    "\"model_changes\": %u}\n",
+                    r.theta(0), r.theta(1), r.theta(2), r.theta(3), std::sqrt(r.covariance(0, 0)),
+                    std::sqrt(r.covariance(1, 1)), std::sqrt(r.covariance(2, 2)), std::sqrt(r.covariance(3, 3)), r.time,
+                    r.span, r.wall_time, speedup, r.counters.measurements_used, r.counters.wrenches_used, r.counters.forced,
+                    r.counters.rejected(),
+                    r.counters.resets, r.counters.model_changes);
+      out << buf;
+      if (!out) {
+        std::cerr << "error: cannot write " << json << "\n";
+        return 2;
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
