@@ -7,6 +7,10 @@ find_package(Eigen3 REQUIRED)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
+
+  add_rostest_gtest(estimator_bad_input_rostest test/estimator_bad_input.test test/estimator_bad_input_rostest.cc)
+  target_link_libraries(estimator_bad_input_rostest rattle_estimator_simfeed ${catkin_LIBRARIES})
+  add_dependencies(estimator_bad_input_rostest rattle_estimator_nodelet ${catkin_EXPORTED_TARGETS})
 endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -64,4 +68,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(estimator_rostest PRIVATE RATTLE_REPLAY_BIN="$<TARGET_FILE:rattle_estimator_replay>")
   add_dependencies(estimator_rostest rattle_estimator_nodelet rattle_estimator_replay astrobee_sim_lite_nodelets
                    ${catkin_EXPORTED_TARGETS})
+
+  add_rostest_gtest(estimator_bad_input_rostest test/estimator_bad_input.test test/estimator_bad_input_rostest.cc)
+  target_link_libraries(estimator_bad_input_rostest rattle_estimator_simfeed ${catkin_LIBRARIES})
+  add_dependencies(estimator_bad_input_rostest rattle_estimator_nodelet ${catkin_EXPORTED_TARGETS})
 endif()
