@@ -9,6 +9,7 @@
   <arg name="start_delay" default="2"/>  <!-- wall seconds for the recorder to connect before stepping -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="rviz" default="false"/>
+  <arg name="estimator" default="true"/>   <!-- run the parameter estimator on the sim's outputs -->
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env PWD)/run.bag"/>
 
@@ -19,13 +20,20 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="stop_time" value="$(arg stop_time)"/>
     <arg name="start_delay" value="$(arg start_delay)"/>
+    <arg name="wait_for_subscribers" value="$(eval (1 if arg('record') else 0) + (1 if arg('estimator') else 0))"/>
     <arg name="scripted" value="true"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
+  <include if="$(arg estimator)" file="$(find rattle_estimator)/launch/estimator.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
+  </include>
+
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
         args="-O $(arg bag) /clock /tf /diagnostics
               $(arg ns)/gnc/ekf $(arg ns)/gnc/ctl/command $(arg ns)/loc/truth/pose $(arg ns)/loc/truth/twist
-              $(arg ns)/hw/imu $(arg ns)/rattle/applied_wrench $(arg ns)/rattle/obstacles"/>
+              $(arg ns)/hw/imu $(arg ns)/rattle/applied_wrench $(arg ns)/rattle/obstacles
+              $(arg ns)/rattle/param_est $(arg ns)/mob/inertia"/>
 </launch>

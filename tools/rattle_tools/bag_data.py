@@ -11,6 +11,7 @@ _WRENCH = "rattle/applied_wrench"
 _COMMAND = "gnc/ctl/command"
 _OBSTACLES = "rattle/obstacles"
 _DIAGNOSTICS = "diagnostics"
+_PARAM_EST = "rattle/param_est"
 
 
 class RunData:
@@ -23,13 +24,15 @@ class RunData:
         self.wrench_t, self.wrench = [], []
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
+        self.estimate_t, self.theta, self.sigma = [], [], []
+        self.estimate_resets = 0
         self.diagnostics = {}    # name -> {key: value} of the latest message
         self.counts = {}
         self.non_finite = 0
 
     def finish(self):
         for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
-                     "wrench", "command_t", "command"):
+                     "wrench", "command_t", "command", "estimate_t", "theta", "sigma"):
             setattr(self, name, np.asarray(getattr(self, name), dtype=float))
         return self
 
@@ -85,6 +88,13 @@ def read(path):
                 obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
                               "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z]} for e in msg.ellipsoids]
                 data.obstacle_sets.append((msg.header.stamp.to_sec(), obstacles))
+            elif topic.endswith(_PARAM_EST):
+                vals = list(msg.theta) + list(msg.sigma)
+                data.non_finite += 0 if _finite(vals) else 1
+                data.estimate_t.append(msg.header.stamp.to_sec())
+                data.theta.append(list(msg.theta))
+                data.sigma.append(list(msg.sigma))
+                data.estimate_resets = msg.reset_count
             elif topic.endswith(_DIAGNOSTICS):
                 for status in msg.status:
                     values = {}

@@ -103,10 +103,39 @@ def clearance(t, clear, path):
     plt.close(fig)
 
 
-def write_all(data, scenario, clear, out_dir):
+def estimates(data, truth, path):
+    """Parameter estimates with 3-sigma bounds against the truth (paper Fig. 6, top)."""
+    labels = [("mass", "m [kg]"), ("ixx", "Ixx [kg m^2]"), ("iyy", "Iyy [kg m^2]"), ("izz", "Izz [kg m^2]")]
+    fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    for i, (key, label) in enumerate(labels):
+        ax = axes[i]
+        if len(data.estimate_t):
+            est, sig = data.theta[:, i], data.sigma[:, i]
+            ax.plot(data.estimate_t, est, color="tab:blue", label="estimate")
+            ax.fill_between(data.estimate_t, est - 3 * sig, est + 3 * sig, color="tab:blue", alpha=0.2, label="3 sigma")
+        ax.axhline(truth[key], color="k", ls="--", label="truth")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        if len(data.estimate_t):
+            # Show the converged part: zoom to the truth +/- the larger of 20 % and the final 3 sigma.
+            span = max(0.2 * truth[key], 3 * float(data.sigma[-1, i]))
+            ax.set_ylim(truth[key] - 2 * span, truth[key] + 2 * span)
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("sim time [s]")
+    fig.suptitle("online parameter estimates (rattle/param_est)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_all(data, scenario, clear, out_dir, truth=None):
     """Writes every figure into out_dir and returns their file names."""
     trajectory(data, scenario, os.path.join(out_dir, "trajectory.png"))
     states(data, os.path.join(out_dir, "states.png"))
     wrench(data, os.path.join(out_dir, "wrench.png"))
     clearance(data.pose_t, clear, os.path.join(out_dir, "clearance.png"))
-    return ["trajectory.png", "states.png", "wrench.png", "clearance.png"]
+    names = ["trajectory.png", "states.png", "wrench.png", "clearance.png"]
+    if truth is not None and len(data.estimate_t):
+        estimates(data, truth, os.path.join(out_dir, "estimates.png"))
+        names.append("estimates.png")
+    return names

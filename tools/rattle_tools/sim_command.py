@@ -51,7 +51,8 @@ def run(args):
             return 1
         data = bag_data.read(bag)
         report = summary.summarize(data, scenario, "scripted_wrench", result.wall_time_s, seed)
-        report["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), staging)
+        report["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), staging,
+                                              report["truth"])
         with open(os.path.join(staging, "summary.json"), "w") as f:
             json.dump(report, f, indent=2)
         shutil.rmtree(out, ignore_errors=True)
@@ -63,5 +64,10 @@ def run(args):
           (report["sim_time_s"], report["wall_time_s"], report["distance_travelled_m"],
            report["min_clearance_m"] if report["min_clearance_m"] is not None else float("inf"),
            report["collisions"]))
+    if report["estimate"]:
+        err = report["estimator"]["final_relative_error"]
+        print("rattle sim: final estimate m %.3f kg, Ixx %.4f, Iyy %.4f, Izz %.4f (errors %.2f%%, %.2f%%, %.2f%%, %.2f%%)" %
+              (report["estimate"]["mass"], report["estimate"]["ixx"], report["estimate"]["iyy"],
+               report["estimate"]["izz"], 100 * err["mass"], 100 * err["ixx"], 100 * err["iyy"], 100 * err["izz"]))
     print("rattle sim: wrote %s/summary.json, run.bag and %s" % (out, ", ".join(report["figures"])))
     return 0

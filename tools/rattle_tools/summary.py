@@ -27,8 +27,23 @@ def _angle_between(q1, q2):
     return 2.0 * math.acos(d)
 
 
+def _named(values):
+    return {"mass": float(values[0]), "ixx": float(values[1]), "iyy": float(values[2]), "izz": float(values[3])}
+
+
 def _finite_or_none(x):
     return float(x) if x is not None and math.isfinite(x) else None
+
+
+def _estimator_report(data, truth):
+    """Final relative errors and whether the truth lies within 3 sigma, per parameter."""
+    if not len(data.theta):
+        return None
+    names = ("mass", "ixx", "iyy", "izz")
+    final, sigma = data.theta[-1], data.sigma[-1]
+    return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(names)},
+            "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(names)},
+            "resets": int(data.estimate_resets), "estimates": int(len(data.theta))}
 
 
 def summarize(data, scenario, mode, wall_time_s, seed):
@@ -75,8 +90,8 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "min_clearance_m": _finite_or_none(min_clear),
         "collisions": collisions,
         "truth": truth,
-        "estimate": None,
-        "sigma": None,
+        "estimate": _named(data.theta[-1]) if len(data.theta) else None,
+        "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
         "global_replans": 0,
         "timing_ms": {},
         "faults": faults,
@@ -94,4 +109,5 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "rates_hz": {"gnc/ekf": ekf_rate},
         "messages": data.counts,
         "non_finite_messages": data.non_finite,
+        "estimator": _estimator_report(data, truth),
     }

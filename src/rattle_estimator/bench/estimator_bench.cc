@@ -108,11 +108,10 @@ int main(int argc, char** argv) {
   std::remove(bag_path.c_str());
   std::sort(speedups.begin(), speedups.end());
   rattle::BenchStats speed;
-  speed.n = static_cast<int>(speedups.size());
+  speed.timing = false;
+  speed.extra["runs"] = static_cast<double>(speedups.size());
   speed.extra["value"] = speedups[speedups.size() / 2];
   speed.extra["max_rel_diff_vs_in_memory"] = replay_vs_live;
   results["replay_speedup"] = speed;
-  std::printf("replay_speedup: %.0fx real time (median of %d), max relative difference to the in-memory run %.2e\n",
-              speed.extra["value"], speed.n, replay_vs_live);
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

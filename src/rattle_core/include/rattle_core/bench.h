@@ -17,6 +17,7 @@ struct BenchStats {
   double p95_ms = 0.0;
   double max_ms = 0.0;
   std::map<std::string, double> extra;  // component-specific figures
+  bool timing = true;                   // false: a figure that is not a timing (only `extra` is written)
 };
 
 // Percentile summary of samples in milliseconds.
@@ -55,8 +56,11 @@ BenchStats TimeIt(int n, int inner, int warmup, Fn&& fn) {
 inline bool WriteBenchJson(const std::map<std::string, BenchStats>& results, const std::string& path) {
   std::printf("%-28s %8s %12s %12s %12s\n", "component", "n", "p50_ms", "p95_ms", "max_ms");
   for (const auto& kv : results) {
-    std::printf("%-28s %8d %12.6f %12.6f %12.6f\n", kv.first.c_str(), kv.second.n, kv.second.p50_ms, kv.second.p95_ms,
-                kv.second.max_ms);
+    if (kv.second.timing) {
+      std::printf("%-28s %8d %12.6f %12.6f %12.6f\n", kv.first.c_str(), kv.second.n, kv.second.p50_ms,
+                  kv.second.p95_ms, kv.second.max_ms);
+    }
+    for (const auto& e : kv.second.extra) std::printf("%-28s   %s = %.6g\n", kv.first.c_str(), e.first.c_str(), e.second);
   }
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
@@ -64,9 +68,17 @@ inline bool WriteBenchJson(const std::map<std::string, BenchStats>& results, con
   std::size_t i = 0;
   for (const auto& kv : results) {
     const BenchStats& s = kv.second;
-    std::fprintf(f, "  \"%s\": {\"n\": %d, \"p50_ms\": %.9g, \"p95_ms\": %.9g, \"max_ms\": %.9g", kv.first.c_str(), s.n,
-                 s.p50_ms, s.p95_ms, s.max_ms);
-    for (const auto& e : s.extra) std::fprintf(f, ", \"%s\": %.9g", e.first.c_str(), e.second);
+    std::fprintf(f, "  \"%s\": {", kv.first.c_str());
+    const char* sep = "";
+    if (s.timing) {
+      std::fprintf(f, "\"n\": %d, \"p50_ms\": %.9g, \"p95_ms\": %.9g, \"max_ms\": %.9g", s.n, s.p50_ms, s.p95_ms,
+                   s.max_ms);
+      sep = ", ";
+    }
+    for (const auto& e : s.extra) {
+      std::fprintf(f, "%s\"%s\": %.9g", sep, e.first.c_str(), e.second);
+      sep = ", ";
+    }
     std::fprintf(f, "}%s\n", ++i < results.size() ? "," : "");
   }
   std::fprintf(f, "}\n");
