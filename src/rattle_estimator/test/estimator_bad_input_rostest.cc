@@ -23,6 +23,7 @@ constexpr double kMassTol = 0.02;
 std::mutex mutex;
 std::vector<rattle_msgs::ParamEstimate> estimates;
 std::string misconfigured_error;
+ros::Subscriber estimate_sub;
 
 ff_msgs::EkfState ToMsg(const rattle_estimator::Measurement& m) {
   ff_msgs::EkfState msg;
@@ -62,10 +63,13 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
   ros::Publisher ekf = nh.advertise<ff_msgs::EkfState>("gnc/ekf", 5000);
   ros::Publisher wrench = nh.advertise<geometry_msgs::WrenchStamped>("rattle/applied_wrench", 5000);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
-  while ((ekf.getNumSubscribers() < 1 || wrench.getNumSubscribers() < 1) && ros::WallTime::now() < deadline) {
+  // Both directions connected before any data flows, or early estimates (the reset) could be missed.
+  while ((ekf.getNumSubscribers() < 1 || wrench.getNumSubscribers() < 1 || estimate_sub.getNumPublishers() < 1) &&
+         ros::WallTime::now() < deadline) {
     ros::WallDuration(0.05).sleep();
   }
   ASSERT_GE(ekf.getNumSubscribers(), 1u);
+  ASSERT_GE(estimate_sub.getNumPublishers(), 1u);
 
   astrobee_sim_lite::Simulator sim(scenario);
   std::vector<rattle_estimator::Measurement> sent;
@@ -180,7 +184,7 @@ int main(int argc, char** argv) {
         std::lock_guard<std::mutex> lock(mutex);
         estimates.push_back(*m);
       };
-  ros::Subscriber a = nh.subscribe<rattle_msgs::ParamEstimate>("rattle/param_est", 5000, on_estimate);
+  estimate_sub = nh.subscribe<rattle_msgs::ParamEstimate>("rattle/param_est", 5000, on_estimate);
   const boost::function<void(const diagnostic_msgs::DiagnosticArray::ConstPtr&)> on_diag =
       [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -192,6 +196,7 @@ int main(int argc, char** argv) {
       };
   ros::Subscriber b = nh.subscribe<diagnostic_msgs::DiagnosticArray>("misconfigured/diagnostics", 100, on_diag);
   const int result = RUN_ALL_TESTS();
+  estimate_sub.shutdown();
   spinner.stop();
   return result;
 }

@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.10)
+project(rattle_control)
+
+# Tube MPC core (work in progress): double integrator, LQR, disturbance bound, Rakovic mRPI.
+find_package(catkin REQUIRED COMPONENTS rattle_core)
+find_package(Eigen3 REQUIRED)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES rattle_control_core CATKIN_DEPENDS rattle_core)
+
+add_library(rattle_control_core src/tube_model.cc src/mrpi.cc src/tube.cc)
+target_include_directories(rattle_control_core PUBLIC include ${rattle_core_INCLUDE_DIRS})
+target_link_libraries(rattle_control_core Eigen3::Eigen ${rattle_core_LIBRARIES})
+
+add_executable(rattle_control_bench bench/control_bench.cc)
+target_link_libraries(rattle_control_bench rattle_control_core)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(rattle_control_core_test test/tube_test.cc test/main.cc)
+  target_link_libraries(rattle_control_core_test rattle_control_core)
+endif()
