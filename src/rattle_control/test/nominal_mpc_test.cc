@@ -1,0 +1,133 @@
+// The nominal MPC's ADMM solution against an independent exact solver (enumeration of active sets
+// with KKT checks), feasibility of the result, warm starts, and infeasibility detection.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "rattle_control/nominal_mpc.h"
+
+namespace rattle_control {
+namespace {
+
+constexpr double kMass = 9.583788668;
+
+// Exact minimiser of 0.5 x'Hx + f'x s.t. l <= Cx <= u by enumerating active sets (small N only).
+double ExactQp(const Eigen::MatrixXd& h, const Eigen::VectorXd& f, const Eigen::MatrixXd& c, const Eigen::VectorXd& l,
+               const Eigen::VectorXd& u, Eigen::VectorXd* best_x) {
+  const int m = static_cast<int>(c.rows()), n = static_cast<int>(h.rows());
+  double best = std::numeric_limits<double>::infinity();
+  // Each constraint: inactive (0), at lower (1), at upper (2). Rows of the same index cannot be both.
+  std::vector<int> state(m, 0);
+  const long total = static_cast<long>(std::pow(3, m));
+  for (long code = 0; code < total; ++code) {
+    long rest = code;
+    int active = 0;
+    for (int i = 0; i < m; ++i) {
+      state[i] = static_cast<int>(rest % 3);
+      rest /= 3;
+      active += state[i] ? 1 : 0;
+    }
+    if (active > n) continue;
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + active, n + active);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + active);
+    kkt.topLeftCorner(n, n) = h;
+    rhs.head(n) = -f;
+    int row = 0;
+    for (int i = 0; i < m; ++i) {
+      if (!state[i]) continue;
+      kkt.block(n + row, 0, 1, n) = c.row(i);
+      kkt.block(0, n + row, n, 1) = c.row(i).transpose();
+      rhs(n + row) = state[i] == 1 ? l(i) : u(i);
+      ++row;
+    }
+    const Eigen::VectorXd sol = kkt.fullPivLu().solve(rhs);
+    if (!((kkt * sol - rhs).norm() < 1e-9 * (1 + rhs.norm()))) continue;
+    const Eigen::VectorXd x = sol.head(n);
+    const Eigen::VectorXd cx = c * x;
+    if (((cx - l).array() < -1e-9).any() || ((cx - u).array() > 1e-9).any()) continue;
+    const double obj = 0.5 * x.dot(h * x) + f.dot(x);
+    if (obj < best) {
+      best = obj;
+      *best_x = x;
+    }
+  }
+  return best;
+}
+
+TEST(NominalMpc, MatchesAnExactSolverWithActiveConstraints) {
+  NominalMpcSettings settings;
+  settings.horizon = 3;  // 9 constraints: 3^9 active-set patterns for the exact solver
+  AxisBounds bounds;
+  bounds.force = 0.05;
+  bounds.p_min = 10.3;
+  bounds.p_max = 11.0;
+  bounds.speed = 0.04;
+  AxisMpc mpc;
+  mpc.Configure(kMass, bounds, settings);
+  const Eigen::Vector2d z0(10.5, 0.0);
+  Eigen::MatrixX2d ref(3, 2);
+  ref << 10.8, 0.05, 11.1, 0.05, 11.2, 0.0;  // beyond the position and speed bounds: constraints bind
+  Eigen::VectorXd forces;
+  ASSERT_EQ(mpc.Solve(z0, ref, &forces), MpcStatus::kSolved);
+  Eigen::VectorXd exact;
+  const double best = ExactQp(mpc.hessian(), mpc.linear(), mpc.constraints(), mpc.lower(), mpc.upper(), &exact);
+  std::printf("ADMM %d iterations, objective %.9f vs exact %.9f, max force difference %.2e N\n", mpc.iterations(),
+              mpc.objective(), best, (forces - exact).cwiseAbs().maxCoeff());
+  EXPECT_LT((forces - exact).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_NEAR(mpc.objective(), best, 1e-6 * (1 + std::abs(best)));
+  for (int k = 1; k <= 3; ++k) {
+    const Eigen::Vector2d z = mpc.Predicted(k);
+    EXPECT_LE(z(0), bounds.p_max + 1e-5);
+    EXPECT_LE(std::abs(z(1)), bounds.speed + 1e-5);
+  }
+}
+
+TEST(NominalMpc, UnconstrainedCaseIsTheLeastSquaresSolution) {
+  NominalMpcSettings settings;
+  AxisMpc mpc;
+  mpc.Configure(kMass, AxisBounds(), settings);  // effectively unbounded (force 0.15 N does not bind)
+  Eigen::MatrixX2d ref = Eigen::MatrixX2d::Zero(5, 2);
+  for (int k = 0; k < 5; ++k) ref(k, 0) = 10.9 + 0.002 * (k + 1);
+  Eigen::VectorXd forces;
+  ASSERT_EQ(mpc.Solve(Eigen::Vector2d(10.9, 0.0), ref, &forces), MpcStatus::kSolved);
+  const Eigen::VectorXd ls = -mpc.hessian().ldlt().solve(mpc.linear());
+  EXPECT_LT((forces - ls).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(NominalMpc, WarmStartNeedsFewerIterations) {
+  AxisBounds bounds;
+  bounds.force = 0.05;
+  AxisMpc mpc;
+  mpc.Configure(kMass, bounds, NominalMpcSettings());
+  Eigen::MatrixX2d ref = Eigen::MatrixX2d::Zero(5, 2);
+  for (int k = 0; k < 5; ++k) ref.row(k) << 11.0 + 0.01 * k, 0.01;
+  Eigen::VectorXd forces;
+  ASSERT_EQ(mpc.Solve(Eigen::Vector2d(10.9, 0.0), ref, &forces), MpcStatus::kSolved);
+  const int cold = mpc.iterations();
+  ASSERT_EQ(mpc.Solve(mpc.Predicted(1), ref, &forces), MpcStatus::kSolved);
+  std::printf("iterations: cold %d, warm %d\n", cold, mpc.iterations());
+  EXPECT_LE(mpc.iterations(), cold);
+}
+
+TEST(NominalMpc, ReportsInfeasibleAndReturnsBoundedForces) {
+  AxisBounds bounds;
+  bounds.force = 0.01;
+  bounds.p_min = 10.3;
+  bounds.p_max = 11.2;
+  bounds.speed = 0.05;
+  AxisMpc mpc;
+  mpc.Configure(kMass, bounds, NominalMpcSettings());
+  Eigen::MatrixX2d ref = Eigen::MatrixX2d::Zero(5, 2);
+  ref.col(0).setConstant(11.1);
+  Eigen::VectorXd forces;
+  // Moving at 0.2 m/s toward the wall 5 cm away with 0.01 N: the bounds cannot all hold.
+  EXPECT_EQ(mpc.Solve(Eigen::Vector2d(11.15, 0.2), ref, &forces), MpcStatus::kInfeasible);
+  EXPECT_TRUE(forces.allFinite());
+  EXPECT_LE(forces.cwiseAbs().maxCoeff(), bounds.force);
+}
+
+}  // namespace
+}  // namespace rattle_control
