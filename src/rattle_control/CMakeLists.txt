@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(rattle_control)
 
 # Tube MPC core (work in progress): double integrator, LQR, disturbance bound, Rakovic mRPI.
-find_package(catkin REQUIRED COMPONENTS rattle_core)
+find_package(catkin REQUIRED COMPONENTS rattle_core astrobee_sim_lite)
 find_package(Eigen3 REQUIRED)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -14,7 +14,7 @@ add_compile_options(-Wall -Wextra)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES rattle_control_core CATKIN_DEPENDS rattle_core)
 
-add_library(rattle_control_core src/tube_model.cc src/mrpi.cc src/tube.cc src/attitude_pd.cc src/nominal_mpc.cc)
+add_library(rattle_control_core src/tube_model.cc src/mrpi.cc src/tube.cc src/attitude_pd.cc src/nominal_mpc.cc src/controller.cc)
 target_include_directories(rattle_control_core PUBLIC include ${rattle_core_INCLUDE_DIRS})
 target_link_libraries(rattle_control_core Eigen3::Eigen ${rattle_core_LIBRARIES})
 
@@ -22,6 +22,8 @@ add_executable(rattle_control_bench bench/control_bench.cc)
 target_link_libraries(rattle_control_bench rattle_control_core)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(rattle_control_core_test test/tube_test.cc test/attitude_pd_test.cc test/nominal_mpc_test.cc test/main.cc)
-  target_link_libraries(rattle_control_core_test rattle_control_core)
+  catkin_add_gtest(rattle_control_core_test test/tube_test.cc test/attitude_pd_test.cc test/nominal_mpc_test.cc
+    test/closed_loop_test.cc test/main.cc)
+  target_include_directories(rattle_control_core_test PRIVATE ${astrobee_sim_lite_INCLUDE_DIRS})
+  target_link_libraries(rattle_control_core_test rattle_control_core astrobee_sim_lite_core)
 endif()

@@ -11,4 +11,5 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rattle_core</depend>
   <depend>eigen</depend>
+  <test_depend>astrobee_sim_lite</test_depend>
 </package>

@@ -1,0 +1,97 @@
+#pragma once
+// The translational tube MPC with the attitude PD, as one ROS-free controller stepped at the
+// ancillary rate: u = v + K (x - z_bar) per world axis (paper eqs. 6-7), the nominal v from the
+// nominal MPC every `mpc_period`, the nominal state z_bar propagated with the same discrete model,
+// the tube redesigned when the mass estimate or its sigma change. Fallbacks never produce NaN.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "rattle_control/attitude_pd.h"
+#include "rattle_control/nominal_mpc.h"
+#include "rattle_control/tube.h"
+#include "rattle_core/rigid_body_model.h"
+
+namespace rattle_control {
+
+struct ControllerSettings {
+  TubeSettings tube;                 // ancillary rate, LQR weights, noise, force limit
+  NominalMpcSettings mpc;            // nominal horizon and weights
+  AttitudePdSettings attitude;
+  double mpc_period = 0.2;           // [s] between nominal MPC solves
+  double plan_timeout = 1.0;         // [s] a plan that ends more than this ago is stale
+  double state_timeout = 0.2;        // [s] a state older than this is stale
+  Eigen::Vector3d bounds_min = Eigen::Vector3d(10.3, -9.8, 4.2);  // robot centre bounds [m]
+  Eigen::Vector3d bounds_max = Eigen::Vector3d(11.2, -7.5, 5.3);
+  double speed_limit = 0.05;         // [m/s] per axis
+  double redesign_mass_change = 0.01;   // relative change of m that triggers a tube redesign
+  double redesign_sigma_change = 0.1;   // relative change of sigma_m that triggers a redesign
+};
+
+// A reference trajectory: times (absolute [s]) with positions, velocities and attitudes.
+struct Reference {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> p, v;
+  std::vector<Eigen::Vector4d> q;  // world <- body
+  bool empty() const { return t.empty(); }
+  // Linear interpolation at time s, held at the ends.
+  void Sample(double s, Eigen::Vector3d* p_out, Eigen::Vector3d* v_out, Eigen::Vector4d* q_out) const;
+};
+
+enum class ControlMode { kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube };
+
+const char* ModeName(ControlMode mode);
+
+struct ControlOutput {
+  rattle::Input wrench = rattle::Input::Zero();  // body frame [F; tau], saturated
+  Eigen::Vector3d force_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // reference - estimate, world
+  Eigen::Vector3d attitude_error = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tube_error = Eigen::Vector3d::Zero();      // x - z_bar (position part), world
+  Eigen::Vector3d tube_error_velocity = Eigen::Vector3d::Zero();
+  bool inside_tube = true;
+  ControlMode mode = ControlMode::kNoTube;
+};
+
+class TubeController {
+ public:
+  explicit TubeController(const ControllerSettings& settings);
+
+  // New mass estimate; redesigns the tube (and the MPC) when it changed enough. Returns true if redesigned.
+  bool SetMass(double mass, double sigma);
+
+  // New reference (replaces the previous one).
+  void SetReference(const Reference& reference);
+
+  // One ancillary tick at time t with the estimated state. Never returns non-finite values.
+  ControlOutput Step(double t, double state_time, const rattle::State& x, const Eigen::Vector3d& inertia);
+
+  const Tube& tube() const { return tube_; }
+  int redesigns() const { return redesigns_; }
+  int mpc_failures() const { return mpc_failures_; }
+
+ private:
+  void Redesign();
+  void ResetNominal(const Eigen::Vector3d& p, const Eigen::Vector3d& v);
+
+  ControllerSettings settings_;
+  Tube tube_;
+  AxisModel step_model_;  // ancillary-rate model for the nominal propagation
+  AxisMpc mpc_[3];
+  double mass_ = 0.0, sigma_ = 0.0;
+  Reference reference_;
+  bool have_nominal_ = false;
+  Eigen::Vector2d z_bar_[3];
+  Eigen::Vector3d nominal_force_ = Eigen::Vector3d::Zero();
+  double next_mpc_ = -1e300;
+  Eigen::Vector3d hold_p_ = Eigen::Vector3d::Zero();
+  Eigen::Vector4d hold_q_ = Eigen::Vector4d(0, 0, 0, 1);
+  bool holding_ = false;
+  int redesigns_ = 0;
+  int mpc_failures_ = 0;
+  Eigen::MatrixX2d ref_buffer_;
+  Eigen::VectorXd force_buffer_;
+};
+
+}  // namespace rattle_control

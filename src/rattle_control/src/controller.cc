@@ -1,0 +1,203 @@
+#include "rattle_control/controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rattle_core/quaternion.h"
+
+namespace rattle_control {
+
+const char* ModeName(ControlMode mode) {
+  switch (mode) {
+    case ControlMode::kTracking:
+      return "tracking";
+    case ControlMode::kHoldNoPlan:
+      return "holding: no plan";
+    case ControlMode::kHoldStalePlan:
+      return "holding: stale plan";
+    case ControlMode::kHoldInfeasible:
+      return "holding: nominal MPC infeasible";
+    case ControlMode::kBadState:
+      return "zero wrench: missing, stale or non-finite state";
+    case ControlMode::kNoTube:
+      return "zero wrench: no mass estimate yet";
+  }
+  return "unknown";
+}
+
+void Reference::Sample(double s, Eigen::Vector3d* p_out, Eigen::Vector3d* v_out, Eigen::Vector4d* q_out) const {
+  if (s <= t.front() || t.size() == 1) {
+    *p_out = p.front();
+    *v_out = s <= t.front() ? v.front() : Eigen::Vector3d::Zero();
+    *q_out = q.front();
+    return;
+  }
+  if (s >= t.back()) {
+    *p_out = p.back();
+    *v_out = Eigen::Vector3d::Zero();
+    *q_out = q.back();
+    return;
+  }
+  const auto it = std::upper_bound(t.begin(), t.end(), s);
+  const std::size_t i = static_cast<std::size_t>(it - t.begin()) - 1;
+  const double a = (s - t[i]) / (t[i + 1] - t[i]);
+  *p_out = (1 - a) * p[i] + a * p[i + 1];
+  *v_out = (1 - a) * v[i] + a * v[i + 1];
+  const Eigen::Vector4d q1 = q[i + 1].dot(q[i]) < 0 ? Eigen::Vector4d(-q[i + 1]) : q[i + 1];
+  *q_out = rattle::QuatNormalized((1 - a) * q[i] + a * q1);
+}
+
+TubeController::TubeController(const ControllerSettings& settings) : settings_(settings) {
+  ref_buffer_.setZero(settings.mpc.horizon, 2);
+  force_buffer_.setZero(settings.mpc.horizon);
+}
+
+bool TubeController::SetMass(double mass, double sigma) {
+  if (!std::isfinite(mass) || !(mass > 0.0) || !std::isfinite(sigma) || sigma < 0.0) return false;
+  const bool first = mass_ <= 0.0;
+  const bool mass_moved = std::abs(mass - mass_) > settings_.redesign_mass_change * std::max(mass_, 1e-9);
+  const bool sigma_moved = std::abs(sigma - sigma_) > settings_.redesign_sigma_change * std::max(sigma_, 1e-9);
+  if (!first && !mass_moved && !sigma_moved) return false;
+  mass_ = mass;
+  sigma_ = sigma;
+  Redesign();
+  return true;
+}
+
+void TubeController::Redesign() {
+  tube_ = DesignTube(mass_, sigma_, settings_.tube);
+  step_model_ = DiscreteDoubleIntegrator(mass_, settings_.tube.sample_time);
+  ++redesigns_;
+  if (!tube_.ok || tube_.u_tightened <= 0.0) return;
+  for (int axis = 0; axis < 3; ++axis) {
+    AxisBounds b;
+    b.force = tube_.u_tightened;
+    b.p_min = settings_.bounds_min(axis) + tube_.z_max(0);
+    b.p_max = settings_.bounds_max(axis) - tube_.z_max(0);
+    b.speed = std::max(0.0, settings_.speed_limit - tube_.z_max(1));
+    mpc_[axis].Configure(mass_, b, settings_.mpc);
+  }
+  next_mpc_ = -1e300;  // re-solve at the next tick with the new model
+}
+
+void TubeController::SetReference(const Reference& reference) {
+  reference_ = reference;
+  holding_ = false;
+  next_mpc_ = -1e300;
+}
+
+void TubeController::ResetNominal(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  for (int axis = 0; axis < 3; ++axis) z_bar_[axis] << p(axis), v(axis);
+  nominal_force_.setZero();
+  have_nominal_ = true;
+  next_mpc_ = -1e300;
+}
+
+ControlOutput TubeController::Step(double t, double state_time, const rattle::State& x,
+                                   const Eigen::Vector3d& inertia) {
+  ControlOutput out;
+  const bool state_ok = x.allFinite() && std::isfinite(t) && std::isfinite(state_time) &&
+                        t - state_time <= settings_.state_timeout && inertia.allFinite() &&
+                        (inertia.array() > 0.0).all();
+  if (!state_ok) {
+    out.mode = ControlMode::kBadState;
+    have_nominal_ = false;
+    return out;
+  }
+  if (mass_ <= 0.0) {
+    out.mode = ControlMode::kNoTube;
+    return out;
+  }
+  const Eigen::Vector3d p = x.segment<3>(rattle::kPos), v = x.segment<3>(rattle::kVel);
+  const Eigen::Vector4d q = rattle::QuatNormalized(x.segment<4>(rattle::kQuat));
+  const Eigen::Vector3d w = x.segment<3>(rattle::kOmega);
+
+  // Reference, or a hold point when there is none or it is stale.
+  ControlMode mode = ControlMode::kTracking;
+  if (reference_.empty()) {
+    mode = ControlMode::kHoldNoPlan;
+  } else if (t > reference_.t.back() + settings_.plan_timeout) {
+    mode = ControlMode::kHoldStalePlan;
+  }
+  if (mode != ControlMode::kTracking && !holding_) {
+    holding_ = true;
+    hold_p_ = p;
+    hold_q_ = q;
+    next_mpc_ = -1e300;
+  }
+  const bool feasible_tube = tube_.ok && tube_.u_tightened > 0.0;
+  if (!feasible_tube) mode = ControlMode::kHoldInfeasible;
+
+  if (!have_nominal_) ResetNominal(p, v);
+  // A tube error far outside Z (a reset, a bump) restarts the nominal at the state.
+  for (int axis = 0; axis < 3 && feasible_tube; ++axis) {
+    const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
+    if (std::abs(e(0)) > 10.0 * tube_.z_max(0) + 0.05 || std::abs(e(1)) > 10.0 * tube_.z_max(1) + 0.05) {
+      ResetNominal(p, v);
+      break;
+    }
+  }
+
+  Eigen::Vector3d p_ref, v_ref;
+  Eigen::Vector4d q_ref;
+  if (holding_ || reference_.empty()) {
+    p_ref = hold_p_;
+    v_ref.setZero();
+    q_ref = hold_q_;
+  } else {
+    reference_.Sample(t, &p_ref, &v_ref, &q_ref);
+  }
+
+  // Nominal MPC every mpc_period.
+  if (t >= next_mpc_ && feasible_tube) {
+    next_mpc_ = t + settings_.mpc_period - 1e-9;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int k = 0; k < settings_.mpc.horizon; ++k) {
+        Eigen::Vector3d pk = hold_p_, vk = Eigen::Vector3d::Zero();
+        Eigen::Vector4d qk;
+        if (!holding_ && !reference_.empty()) reference_.Sample(t + (k + 1) * settings_.mpc.step, &pk, &vk, &qk);
+        ref_buffer_.row(k) << pk(axis), vk(axis);
+      }
+      const MpcStatus status = mpc_[axis].Solve(z_bar_[axis], ref_buffer_, &force_buffer_);
+      if (status == MpcStatus::kSolved) {
+        nominal_force_(axis) = force_buffer_(0);
+      } else {
+        nominal_force_(axis) = 0.0;
+        ++mpc_failures_;
+        if (mode == ControlMode::kTracking) mode = ControlMode::kHoldInfeasible;
+      }
+    }
+  }
+  if (!feasible_tube) {
+    // No usable tube: the ancillary law alone holds the current nominal point.
+    nominal_force_.setZero();
+  }
+
+  // Ancillary law per axis, saturated, then the nominal advances one tick.
+  const double limit = settings_.tube.force_max;
+  const Eigen::RowVector2d k = tube_.k;
+  bool inside = true;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
+    out.tube_error(axis) = e(0);
+    out.tube_error_velocity(axis) = e(1);
+    if (feasible_tube) inside &= tube_.mrpi.set.Contains(e, 1e-9);
+    const double u = nominal_force_(axis) + k.dot(e);
+    out.force_world(axis) = std::isfinite(u) ? std::min(limit, std::max(-limit, u)) : 0.0;
+    z_bar_[axis] = step_model_.A * z_bar_[axis] + step_model_.B * nominal_force_(axis);
+  }
+  out.inside_tube = inside;
+
+  out.wrench.head<3>() = rattle::QuatRotate(rattle::QuatConjugate(q), out.force_world);
+  out.wrench.tail<3>() = AttitudePdTorque(q, w, q_ref, Eigen::Vector3d::Zero(), inertia, settings_.attitude);
+  out.position_error = p_ref - p;
+  out.attitude_error = AttitudeError(q, q_ref);
+  out.mode = mode;
+  if (!out.wrench.allFinite()) {
+    out.wrench.setZero();
+    out.mode = ControlMode::kBadState;
+  }
+  return out;
+}
+
+}  // namespace rattle_control

@@ -1,0 +1,130 @@
+// Closed loop with astrobee_sim_lite's simulator core (no master): the tube controller tracks a
+// 5-minute reference with a random disturbance drawn inside W; the tracking error x - z_bar must stay
+// inside Z on >= 99.9 % of ticks. Also the fallbacks: no plan, stale plan, bad state, no tube.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "astrobee_sim_lite/simulator.h"
+#include "rattle_control/controller.h"
+#include "rattle_core/quaternion.h"
+
+namespace rattle_control {
+namespace {
+
+constexpr double kTick = 0.016;
+constexpr double kRunLength = 300.0;  // 5 minutes
+constexpr double kInsideFraction = 0.999;
+
+rattle::Scenario QuietScenario(double force_noise) {
+  rattle::Scenario s = rattle::ParseScenario(R"(
+name: tube_closed_loop
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8]}
+noise: {measurement: [0, 0, 0, 0], imu: [0, 0]}
+)");
+  s.noise.process << force_noise, force_noise, force_noise, 0, 0, 0;
+  return s;
+}
+
+// Smooth out-and-back along y (0.5 m in 100 s, hold, return), then x-z wiggle; speeds <= 0.05 m/s.
+Reference MakeReference(const Eigen::Vector3d& start) {
+  Reference r;
+  for (double t = 0.0; t <= kRunLength + 1e-9; t += 0.5) {
+    Eigen::Vector3d p = start, v = Eigen::Vector3d::Zero();
+    const double s = std::min(t, 100.0) / 100.0;
+    double dy = 0.25 * (1 - std::cos(M_PI * s));
+    double vy = t < 100.0 ? 0.25 * M_PI / 100.0 * std::sin(M_PI * s) : 0.0;
+    if (t > 150.0) {
+      const double u = std::min(t - 150.0, 100.0) / 100.0;
+      dy = 0.5 - 0.25 * (1 - std::cos(M_PI * u));
+      vy = t < 250.0 ? -0.25 * M_PI / 100.0 * std::sin(M_PI * u) : 0.0;
+    }
+    p.y() += dy;
+    v.y() = vy;
+    p.x() += 0.05 * std::sin(2 * M_PI * t / 60.0);
+    v.x() = 0.05 * 2 * M_PI / 60.0 * std::cos(2 * M_PI * t / 60.0);
+    r.t.push_back(t);
+    r.p.push_back(p);
+    r.v.push_back(v);
+    r.q.push_back(rattle::QuatIdentity());
+  }
+  return r;
+}
+
+TEST(ClosedLoop, TrackingErrorStaysInsideTheTubeForFiveMinutes) {
+  const double bound = 0.001;  // body-frame force disturbance bound per axis [N]
+  astrobee_sim_lite::Simulator sim(QuietScenario(bound));
+  ControllerSettings settings;
+  settings.tube.force_noise = std::sqrt(3.0) * bound;  // a body box rotated into world axes
+  TubeController ctl(settings);
+  const double m = sim.params().mass;
+  ctl.SetMass(m + 0.05, 0.05);
+  ctl.SetReference(MakeReference(sim.scenario().start.position));
+  int ticks = 0, inside = 0, tracking = 0;
+  double worst_ref_error = 0.0;
+  for (double t = 0.0; t < kRunLength; t += kTick) {
+    const ControlOutput out = ctl.Step(sim.time(), sim.time(), sim.state(), sim.params().inertia);
+    ++ticks;
+    inside += out.inside_tube ? 1 : 0;
+    tracking += out.mode == ControlMode::kTracking ? 1 : 0;
+    if (t > 20.0) worst_ref_error = std::max(worst_ref_error, out.position_error.norm());
+    sim.SetCommand(out.wrench);
+    for (int k = 0; k < 4; ++k) sim.Step();
+  }
+  const double fraction = static_cast<double>(inside) / ticks;
+  std::printf("tube: Z %.2e m / %.2e m/s, W %.2e / %.2e; inside Z on %.3f%% of %d ticks, tracking %d ticks, "
+              "worst reference error after 20 s %.3f m, MPC failures %d\n",
+              ctl.tube().z_max(0), ctl.tube().z_max(1), ctl.tube().w_max(0), ctl.tube().w_max(1), 100 * fraction,
+              ticks, tracking, worst_ref_error, ctl.mpc_failures());
+  EXPECT_GE(fraction, kInsideFraction);
+  EXPECT_EQ(tracking, ticks);
+  EXPECT_LT(worst_ref_error, 0.05);
+}
+
+TEST(ClosedLoop, FallbacksHoldOrZeroAndNeverNaN) {
+  astrobee_sim_lite::Simulator sim(QuietScenario(0.0));
+  TubeController ctl{ControllerSettings()};
+  const rattle::State x = sim.state();
+  const Eigen::Vector3d inertia = sim.params().inertia;
+  // No mass yet: zero wrench.
+  ControlOutput out = ctl.Step(0.0, 0.0, x, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kNoTube);
+  EXPECT_TRUE(out.wrench.isZero());
+  ctl.SetMass(9.6, 0.05);
+  // No plan: hold the current position.
+  out = ctl.Step(0.016, 0.016, x, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kHoldNoPlan);
+  EXPECT_LT(out.position_error.norm(), 1e-12);
+  // Stale plan: a plan that ended long ago also holds.
+  Reference old;
+  old.t = {0.0, 1.0};
+  old.p = {x.segment<3>(rattle::kPos), x.segment<3>(rattle::kPos)};
+  old.v = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  old.q = {rattle::QuatIdentity(), rattle::QuatIdentity()};
+  ctl.SetReference(old);
+  out = ctl.Step(10.0, 10.0, x, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kHoldStalePlan);
+  EXPECT_TRUE(out.wrench.allFinite());
+  // NaN state and stale state: zero wrench, flagged.
+  rattle::State bad = x;
+  bad(rattle::kVel) = NAN;
+  out = ctl.Step(10.016, 10.016, bad, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kBadState);
+  EXPECT_TRUE(out.wrench.isZero());
+  out = ctl.Step(11.0, 10.0, x, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kBadState);
+  // A mass so uncertain that the tightened force bound is negative: hold with the ancillary law.
+  ctl.SetMass(9.6, 3.87);
+  EXPECT_LE(ctl.tube().u_tightened, 0.0);
+  rattle::State pushed = x;
+  pushed(rattle::kVel) = 0.01;
+  out = ctl.Step(11.016, 11.016, pushed, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kHoldInfeasible);
+  EXPECT_TRUE(out.wrench.allFinite());
+  EXPECT_LE(out.force_world.cwiseAbs().maxCoeff(), ControllerSettings().tube.force_max + 1e-12);
+}
+
+}  // namespace
+}  // namespace rattle_control
