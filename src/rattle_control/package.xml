@@ -11,5 +11,16 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rattle_core</depend>
   <depend>eigen</depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>ff_msgs</depend>
+  <depend>rattle_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <test_depend>astrobee_sim_lite</test_depend>
+  <test_depend>rostest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

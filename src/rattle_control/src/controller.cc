@@ -88,6 +88,7 @@ void TubeController::SetReference(const Reference& reference) {
 
 void TubeController::ResetNominal(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
   for (int axis = 0; axis < 3; ++axis) z_bar_[axis] << p(axis), v(axis);
+  last_step_time_ = -1e300;
   nominal_force_.setZero();
   have_nominal_ = true;
   next_mpc_ = -1e300;
@@ -129,6 +130,17 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   if (!feasible_tube) mode = ControlMode::kHoldInfeasible;
 
   if (!have_nominal_) ResetNominal(p, v);
+  // A late call (a missed timer tick) first advances the nominal by the ticks it missed, so z_bar
+  // keeps to the clock.
+  if (last_step_time_ > -1e299) {
+    const double h = settings_.tube.sample_time;
+    const int missed = std::min(100, static_cast<int>(std::lround((t - last_step_time_) / h)) - 1);
+    for (int i = 0; i < missed; ++i) {
+      for (int axis = 0; axis < 3; ++axis) {
+        z_bar_[axis] = step_model_.A * z_bar_[axis] + step_model_.B * nominal_force_(axis);
+      }
+    }
+  }
   // A tube error far outside Z (a reset, a bump) restarts the nominal at the state.
   for (int axis = 0; axis < 3 && feasible_tube; ++axis) {
     const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
@@ -184,8 +196,10 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     if (feasible_tube) inside &= tube_.mrpi.set.Contains(e, 1e-9);
     const double u = nominal_force_(axis) + k.dot(e);
     out.force_world(axis) = std::isfinite(u) ? std::min(limit, std::max(-limit, u)) : 0.0;
-    z_bar_[axis] = step_model_.A * z_bar_[axis] + step_model_.B * nominal_force_(axis);
   }
+  // The nominal advances to the next tick.
+  last_step_time_ = t;
+  for (int axis = 0; axis < 3; ++axis) z_bar_[axis] = step_model_.A * z_bar_[axis] + step_model_.B * nominal_force_(axis);
   out.inside_tube = inside;
 
   out.wrench.head<3>() = rattle::QuatRotate(rattle::QuatConjugate(q), out.force_world);

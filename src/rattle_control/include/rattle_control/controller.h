@@ -85,6 +85,7 @@ class TubeController {
   Eigen::Vector2d z_bar_[3];
   Eigen::Vector3d nominal_force_ = Eigen::Vector3d::Zero();
   double next_mpc_ = -1e300;
+  double last_step_time_ = -1e300;
   Eigen::Vector3d hold_p_ = Eigen::Vector3d::Zero();
   Eigen::Vector4d hold_q_ = Eigen::Vector4d(0, 0, 0, 1);
   bool holding_ = false;

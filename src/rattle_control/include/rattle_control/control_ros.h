@@ -1,0 +1,65 @@
+#pragma once
+// ROS layer of the tube MPC: gnc/ekf, rattle/local_plan, mob/inertia and rattle/param_est in;
+// gnc/ctl/command (ff_msgs/FamCommand) out on every gnc/ekf update (62.5 Hz, as Astrobee's GNC runs),
+// with a timer as watchdog when updates stop; rattle/tube on every redesign, diagnostics and
+// rattle/status (on mode changes).
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <ff_msgs/FamCommand.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Status.h>
+#include <rattle_msgs/Tube.h>
+#include <ros/ros.h>
+
+#include <array>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "rattle_control/controller.h"
+
+namespace rattle_control {
+
+class ControlRos {
+ public:
+  // Reads ~scenario and overrides, subscribes, advertises, starts the control timer. False with a
+  // message naming the bad parameter on a configuration error (also on diagnostics).
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
+  void OnPlan(const rattle_msgs::Plan::ConstPtr& msg);
+  void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
+  void OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg);
+  void Tick(const ros::TimerEvent& event);
+  void Step(const ros::Time& stamp);
+  void PublishTube();
+  void PublishDiagnostics();
+
+  std::unique_ptr<TubeController> controller_;
+  std::mutex mutex_;
+  rattle::State state_ = rattle::State::Zero();
+  double state_time_ = -1e300;
+  Eigen::Vector3d inertia_ = Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759);
+  double mass_ = 0.0, mass_sigma_ = 0.0;
+  double rate_ = 62.5;
+  double last_step_ = -1e300;
+  ControlMode last_mode_ = ControlMode::kNoTube;
+  std::uint64_t ticks_ = 0, inside_ = 0, plans_ = 0, rejected_plans_ = 0;
+  std::array<double, 512> tick_ms_{};
+  std::string config_error_;
+
+  ros::Publisher pub_command_, pub_tube_, pub_status_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_;
+  ros::Timer timer_;
+  ros::WallTimer diag_timer_;
+  ff_msgs::FamCommand command_;
+};
+
+// Plan message -> reference (false with a reason when malformed or non-finite).
+bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* reason);
+
+}  // namespace rattle_control

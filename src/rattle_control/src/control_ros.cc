@@ -1,0 +1,292 @@
+#include "rattle_control/control_ros.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "rattle_core/quaternion.h"
+#include "rattle_core/scenario.h"
+#include "rattle_core/topics.h"
+
+namespace rattle_control {
+
+namespace topics = rattle::topics;
+
+namespace {
+
+diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9g", value);
+  kv.value = buf;
+  return kv;
+}
+
+void ToVector3(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
+  msg->x = v.x();
+  msg->y = v.y();
+  msg->z = v.z();
+}
+
+}  // namespace
+
+bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* reason) {
+  const std::size_t n = msg.times.size();
+  const std::size_t dim = msg.state_dim;
+  if (dim != 6 && dim != 13) {
+    *reason = "state_dim must be 6 or 13";
+    return false;
+  }
+  if (n == 0 || msg.states.size() != n * dim) {
+    *reason = "states must hold times.size() x state_dim values";
+    return false;
+  }
+  Reference r;
+  const double t0 = msg.header.stamp.toSec();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* s = &msg.states[i * dim];
+    const double t = t0 + msg.times[i];
+    if (!std::isfinite(t) || (i > 0 && !(t > r.t.back()))) {
+      *reason = "times must be finite and strictly increasing";
+      return false;
+    }
+    for (std::size_t j = 0; j < dim; ++j) {
+      if (!std::isfinite(s[j])) {
+        *reason = "non-finite state";
+        return false;
+      }
+    }
+    r.t.push_back(t);
+    r.p.emplace_back(s[0], s[1], s[2]);
+    r.v.emplace_back(s[3], s[4], s[5]);
+    r.q.push_back(dim == 13 ? rattle::QuatNormalized(Eigen::Vector4d(s[6], s[7], s[8], s[9])) : Eigen::Vector4d(0, 0, 0, 1));
+  }
+  *ref = r;
+  return true;
+}
+
+bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  ControllerSettings s;
+  std::string scenario_path;
+  try {
+    if (pnh.getParam("scenario", scenario_path) && !scenario_path.empty()) {
+      const rattle::Scenario sc = rattle::LoadScenarioFile(scenario_path);
+      s.bounds_min = sc.bounds.min;
+      s.bounds_max = sc.bounds.max;
+      // A body-frame disturbance box rotated into world axes.
+      s.tube.force_noise = std::sqrt(3.0) * sc.noise.process.head<3>().maxCoeff();
+      s.attitude.torque_limit = sc.robot.torque_limit;
+      mass_ = sc.robot.estimate(0);
+      mass_sigma_ = sc.robot.sigma(0);
+      inertia_ = sc.robot.estimate.tail<3>();
+    }
+  } catch (const rattle::ScenarioError& e) {
+    *error = scenario_path + ": " + e.what();
+    config_error_ = *error;
+    return false;
+  }
+  pnh.param("q_pos", s.tube.q_pos, s.tube.q_pos);
+  pnh.param("q_vel", s.tube.q_vel, s.tube.q_vel);
+  pnh.param("r", s.tube.r, s.tube.r);
+  pnh.param("force_max", s.tube.force_max, s.tube.force_max);
+  pnh.param("epsilon", s.tube.mrpi.epsilon, s.tube.mrpi.epsilon);
+  pnh.param("mpc_period", s.mpc_period, s.mpc_period);
+  pnh.param("plan_timeout", s.plan_timeout, s.plan_timeout);
+  pnh.param("speed_limit", s.speed_limit, s.speed_limit);
+  double rate = 1.0 / s.tube.sample_time;
+  pnh.param("rate", rate, rate);
+  const std::vector<std::pair<const char*, double>> positive = {
+      {"q_pos", s.tube.q_pos}, {"q_vel", s.tube.q_vel}, {"r", s.tube.r}, {"force_max", s.tube.force_max},
+      {"epsilon", s.tube.mrpi.epsilon}, {"mpc_period", s.mpc_period}, {"plan_timeout", s.plan_timeout},
+      {"speed_limit", s.speed_limit}, {"rate", rate}};
+  for (const auto& kv : positive) {
+    if (!(kv.second > 0.0) || !std::isfinite(kv.second)) {
+      *error = std::string("~") + kv.first + " must be a finite number > 0";
+      config_error_ = *error;
+      return false;
+    }
+  }
+  s.tube.sample_time = 1.0 / rate;
+  s.tube.mrpi.max_terms = 200000;
+  s.mpc.q_pos = s.tube.q_pos;
+  s.mpc.q_vel = s.tube.q_vel;
+  s.mpc.r = s.tube.r;
+  controller_ = std::make_unique<TubeController>(s);
+  if (mass_ > 0.0) controller_->SetMass(mass_, mass_sigma_);
+
+  pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
+  pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
+  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 10, &ControlRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+  sub_plan_ = nh.subscribe(topics::kLocalPlan, 2, &ControlRos::OnPlan, this);
+  sub_inertia_ = nh.subscribe(topics::kMobInertia, 2, &ControlRos::OnInertia, this);
+  sub_param_ = nh.subscribe(topics::kParamEst, 2, &ControlRos::OnParamEst, this);
+  command_.header.frame_id = topics::kFrameBody;
+  rate_ = rate;
+  timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
+  PublishTube();
+  return true;
+}
+
+void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (msg->status == ff_msgs::EkfState::STATUS_INVALID) return;
+  state_.segment<3>(rattle::kPos) << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
+  state_.segment<3>(rattle::kVel) << msg->velocity.x, msg->velocity.y, msg->velocity.z;
+  state_.segment<4>(rattle::kQuat) << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
+      msg->pose.orientation.w;
+  state_.segment<3>(rattle::kOmega) << msg->omega.x, msg->omega.y, msg->omega.z;
+  state_time_ = msg->header.stamp.toSec();
+  // As Astrobee's GNC: the control step runs on each navigation update, with that update's stamp.
+  lock.unlock();
+  Step(msg->header.stamp);
+}
+
+void ControlRos::OnPlan(const rattle_msgs::Plan::ConstPtr& msg) {
+  Reference ref;
+  std::string reason;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!PlanToReference(*msg, &ref, &reason)) {
+    ++rejected_plans_;
+    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_control: plan rejected: " << reason);
+    return;
+  }
+  ++plans_;
+  controller_->SetReference(ref);
+}
+
+void ControlRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Eigen::Vector3d inertia(msg->inertia.ixx, msg->inertia.iyy, msg->inertia.izz);
+  if (!std::isfinite(msg->inertia.m) || !(msg->inertia.m > 0.0) || !rattle::InertiaFeasible(inertia)) return;
+  mass_ = msg->inertia.m;
+  inertia_ = inertia;
+  if (controller_->SetMass(mass_, mass_sigma_)) PublishTube();
+}
+
+void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!std::isfinite(msg->sigma[0]) || msg->sigma[0] < 0.0 || !std::isfinite(msg->theta[0]) || !(msg->theta[0] > 0)) {
+    return;
+  }
+  mass_ = msg->theta[0];
+  mass_sigma_ = msg->sigma[0];
+  if (controller_->SetMass(mass_, mass_sigma_)) PublishTube();
+}
+
+void ControlRos::Tick(const ros::TimerEvent& event) {
+  // Watchdog: without navigation updates the controller still steps (and reports a stale state).
+  double last;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last = last_step_;
+  }
+  if (event.current_real.toSec() - last > 2.5 / rate_) Step(event.current_real);
+}
+
+void ControlRos::Step(const ros::Time& stamp) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double now = stamp.toSec();
+  last_step_ = now;
+  const ControlOutput out = controller_->Step(now, state_time_, state_, inertia_);
+  ++ticks_;
+  inside_ += out.inside_tube ? 1 : 0;
+  command_.header.stamp = stamp;
+  ToVector3(out.wrench.head<3>(), &command_.wrench.force);
+  ToVector3(out.wrench.tail<3>(), &command_.wrench.torque);
+  ToVector3(out.wrench.head<3>() / std::max(mass_, 1e-3), &command_.accel);
+  ToVector3(out.wrench.tail<3>().cwiseQuotient(inertia_), &command_.alpha);
+  ToVector3(out.position_error, &command_.position_error);
+  ToVector3(out.attitude_error, &command_.attitude_error);
+  command_.attitude_error_mag = static_cast<float>(out.attitude_error.norm());
+  command_.status = out.mode == ControlMode::kTracking ? 0 : 1;
+  command_.control_mode = out.mode == ControlMode::kBadState || out.mode == ControlMode::kNoTube ? 0 : 2;
+  pub_command_.publish(command_);
+  if (out.mode != last_mode_) {
+    rattle_msgs::Status st;
+    st.header.stamp = stamp;
+    st.node = "rattle_control";
+    st.phase = out.mode == ControlMode::kBadState ? rattle_msgs::Status::FAULT : rattle_msgs::Status::TRACKING;
+    st.reason = ModeName(out.mode);
+    pub_status_.publish(st);
+    last_mode_ = out.mode;
+  }
+  tick_ms_[ticks_ % tick_ms_.size()] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void ControlRos::PublishTube() {
+  const Tube& t = controller_->tube();
+  rattle_msgs::Tube msg;
+  msg.header.stamp = ros::Time::now();
+  msg.header.frame_id = topics::kFrameWorld;
+  msg.mass = t.mass;
+  msg.sigma_mass = t.mass_sigma;
+  for (int axis = 0; axis < 3; ++axis) {
+    msg.K[axis * 6 + axis] = t.k(0);
+    msg.K[axis * 6 + 3 + axis] = t.k(1);
+    msg.w_max[axis] = t.w_max(0);
+    msg.w_max[3 + axis] = t.w_max(1);
+    msg.z_max[axis] = t.z_max(0);
+    msg.z_max[3 + axis] = t.z_max(1);
+    msg.u_tightened[axis] = t.u_tightened;
+  }
+  if (t.mrpi.ok) {
+    Eigen::Matrix<double, Eigen::Dynamic, 2> h;
+    Eigen::VectorXd off;
+    t.mrpi.set.HalfSpaces(&h, &off);
+    // Per-axis 2-D half-spaces lifted into the 6-D error [p; v] (rows for x, then y, then z).
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int i = 0; i < h.rows(); ++i) {
+        double row[6] = {0, 0, 0, 0, 0, 0};
+        row[axis] = h(i, 0);
+        row[3 + axis] = h(i, 1);
+        msg.z_H.insert(msg.z_H.end(), row, row + 6);
+        msg.z_h.push_back(off(i));
+      }
+    }
+  }
+  msg.epsilon = 0.005;
+  msg.terms = static_cast<std::uint32_t>(t.mrpi.terms);
+  pub_tube_.publish(msg);
+}
+
+void ControlRos::PublishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray array;
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "rattle_control";
+  status.hardware_id = "rattle";
+  if (!config_error_.empty()) {
+    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    status.message = "configuration error: " + config_error_;
+  } else {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t n = std::min<std::size_t>(ticks_, tick_ms_.size());
+    std::vector<double> times(tick_ms_.begin(), tick_ms_.begin() + n);
+    std::sort(times.begin(), times.end());
+    status.level = last_mode_ == ControlMode::kTracking ? diagnostic_msgs::DiagnosticStatus::OK
+                                                        : diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = ModeName(last_mode_);
+    status.values = {KeyValue("ticks", ticks_),
+                     KeyValue("inside_tube_fraction", ticks_ ? static_cast<double>(inside_) / ticks_ : 1.0),
+                     KeyValue("plans", plans_),
+                     KeyValue("rejected_plans", rejected_plans_),
+                     KeyValue("mpc_failures", controller_->mpc_failures()),
+                     KeyValue("tube_redesigns", controller_->redesigns()),
+                     KeyValue("mass", mass_),
+                     KeyValue("mass_sigma", mass_sigma_),
+                     KeyValue("z_max_position", controller_->tube().z_max(0)),
+                     KeyValue("u_tightened", controller_->tube().u_tightened),
+                     KeyValue("tick_ms_p50", n ? times[n / 2] : 0.0),
+                     KeyValue("tick_ms_max", n ? times.back() : 0.0)};
+  }
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+}  // namespace rattle_control
