@@ -111,6 +111,11 @@ MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref,
         status = MpcStatus::kSolved;
         break;
       }
+      // A certified polish ends the iterations early.
+      if (iterations_ % 100 == 0 && Polish()) {
+        status = MpcStatus::kSolved;
+        break;
+      }
       // Adapt rho to balance the scaled residuals (as OSQP does); refactoring an N x N system is cheap.
       if (iterations_ % 50 == 0) {
         const double ratio = std::sqrt((prim / std::max(scale_p, 1e-12)) / std::max(dual / std::max(scale_d, 1e-12), 1e-30));
@@ -118,7 +123,11 @@ MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref,
       }
     }
   }
-  if (status == MpcStatus::kSolved) Polish();
+  if (status == MpcStatus::kSolved) {
+    Polish();
+  } else if (Polish()) {
+    status = MpcStatus::kSolved;  // the polished point carries a KKT certificate
+  }
   // A persistent primal residual means the tightened constraints cannot all hold from z0.
   if (status != MpcStatus::kSolved && prim > 1e3 * (settings_.eps_abs + settings_.eps_rel)) {
     status = MpcStatus::kInfeasible;
@@ -130,13 +139,14 @@ MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref,
   return status;
 }
 
-void AxisMpc::Polish() {
-  // Guess the active set from the multipliers and solve the equality-constrained KKT system exactly;
-  // keep the result only if it is feasible (OSQP's polishing step).
+bool AxisMpc::Polish() {
+  // Guess the active set from the multipliers and solve the equality-constrained KKT system exactly
+  // (OSQP's polishing). The result is accepted only with a KKT certificate: primal feasible and
+  // multipliers of the right sign, which makes it the exact optimum of the QP.
   const int m = 3 * n_;
   int active = 0;
   for (int i = 0; i < m; ++i) active += std::abs(y_(i)) > 1e-9 ? 1 : 0;
-  if (active > n_) return;
+  if (active > n_) return false;
   Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n_ + active, n_ + active);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_ + active);
   kkt.topLeftCorner(n_, n_) = h_;
@@ -150,12 +160,21 @@ void AxisMpc::Polish() {
     ++row;
   }
   const Eigen::VectorXd sol = kkt.partialPivLu().solve(rhs);
-  if (!sol.allFinite()) return;
+  if (!sol.allFinite() || (kkt * sol - rhs).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + rhs.cwiseAbs().maxCoeff())) {
+    return false;
+  }
   const Eigen::VectorXd x = sol.head(n_);
   const Eigen::VectorXd cx = c_ * x;
   const double tol = 1e-9;
-  if (((cx - l_).array() < -tol).any() || ((cx - u_).array() > tol).any()) return;
+  if (((cx - l_).array() < -tol).any() || ((cx - u_).array() > tol).any()) return false;
+  row = 0;
+  for (int i = 0; i < m; ++i) {
+    if (std::abs(y_(i)) <= 1e-9) continue;
+    const double lambda = sol(n_ + row++);  // H x + f + C_a' lambda = 0: lambda >= 0 at an upper bound
+    if ((y_(i) < 0.0 && lambda > 1e-9) || (y_(i) > 0.0 && lambda < -1e-9)) return false;
+  }
   x_ = x;
+  return true;
 }
 
 void AxisMpc::SetRho(double rho) {

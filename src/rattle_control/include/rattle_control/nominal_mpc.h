@@ -66,7 +66,7 @@ class AxisMpc {
   Eigen::MatrixXd c_;               // 3N x N constraint matrix
   Eigen::VectorXd l_, u_, f_;       // bounds (z0-dependent) and linear term
   void SetRho(double rho);
-  void Polish();
+  bool Polish();
 
   Eigen::MatrixXd ctc_;             // C'C
   Eigen::MatrixXd kkt_matrix_;      // H + sigma I + rho C'C
