@@ -5,10 +5,12 @@
 
 #include "astrobee_sim_lite/conversions.h"
 #include "rattle_core/topics.h"
+#include "rattle_msgs/diagnostics.h"
 
 namespace astrobee_sim_lite {
 
 namespace topics = rattle::topics;
+using rattle_msgs::KeyValue;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -17,15 +19,6 @@ constexpr double kMaxPacingLag = 0.5;  // [s wall] behind schedule before the sc
 // Outgoing queue per subscriber link: at real_time_factor 10 a 62.5 Hz topic carries 625 msgs/s, and a
 // subscriber that stalls briefly (a recorder on a loaded machine) must not lose any.
 constexpr uint32_t kPublisherQueue = 2000;
-
-diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
-  diagnostic_msgs::KeyValue kv;
-  kv.key = key;
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.9g", value);
-  kv.value = buf;
-  return kv;
-}
 
 bool AllFinite(const ff_msgs::EkfState& m) {
   const double v[] = {m.pose.position.x, m.pose.position.y, m.pose.position.z, m.pose.orientation.x,

@@ -8,21 +8,14 @@
 #include "rattle_core/quaternion.h"
 #include "rattle_core/scenario.h"
 #include "rattle_core/topics.h"
+#include "rattle_msgs/diagnostics.h"
 
 namespace rattle_control {
 
 namespace topics = rattle::topics;
+using rattle_msgs::KeyValue;
 
 namespace {
-
-diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
-  diagnostic_msgs::KeyValue kv;
-  kv.key = key;
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.9g", value);
-  kv.value = buf;
-  return kv;
-}
 
 void ToVector3(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
   msg->x = v.x();

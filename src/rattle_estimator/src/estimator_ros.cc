@@ -6,25 +6,14 @@
 #include <vector>
 
 #include "rattle_core/topics.h"
+#include "rattle_msgs/diagnostics.h"
 #include "rattle_estimator/conversions.h"
 #include "rattle_estimator/settings_loader.h"
 
 namespace rattle_estimator {
 
 namespace topics = rattle::topics;
-
-namespace {
-
-diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) {
-  diagnostic_msgs::KeyValue kv;
-  kv.key = key;
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.9g", value);
-  kv.value = buf;
-  return kv;
-}
-
-}  // namespace
+using rattle_msgs::KeyValue;
 
 bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
