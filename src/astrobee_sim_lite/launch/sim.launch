@@ -10,6 +10,7 @@
   <arg name="stop_time" default="0"/>               <!-- > 0: stop (and shut down) at this sim time [s] -->
   <arg name="start_delay" default="0"/>             <!-- wall seconds before stepping starts -->
   <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf + applied_wrench subscribers -->
+  <arg name="lockstep" default="false"/>            <!-- wait for the controller's answer to each gnc/ekf -->
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="viz" default="false"/>                 <!-- markers and truth path for rviz -->
@@ -29,6 +30,7 @@
       <param name="stop_time" value="$(arg stop_time)"/>
       <param name="start_delay" value="$(arg start_delay)"/>
       <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
     </node>
 
     <node if="$(arg scripted)" pkg="nodelet" type="nodelet" name="scripted_wrench" output="screen"

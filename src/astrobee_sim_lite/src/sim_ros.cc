@@ -49,6 +49,8 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   pnh.param("diagnostics_period", settings_.diagnostics_period, settings_.diagnostics_period);
   pnh.param("start_delay", settings_.start_delay, settings_.start_delay);
   pnh.param("wait_for_subscribers", settings_.wait_for_subscribers, settings_.wait_for_subscribers);
+  pnh.param("lockstep", settings_.lockstep, settings_.lockstep);
+  pnh.param("lockstep_timeout", settings_.lockstep_timeout, settings_.lockstep_timeout);
   if (!std::isfinite(settings_.start_delay) || settings_.start_delay < 0.0) {
     *error = "parameter ~start_delay must be >= 0";
     PublishConfigError(*error);
@@ -115,8 +117,12 @@ void SimRos::Stop() {
 }
 
 void SimRos::CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(sim_mutex_);
-  sim_->SetCommand(WrenchFromMsg(*msg));
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    sim_->SetCommand(WrenchFromMsg(*msg));
+    last_command_stamp_ = std::max(last_command_stamp_, msg->header.stamp.toSec());
+  }
+  command_arrived_.notify_all();
 }
 
 void SimRos::Loop() {
@@ -158,6 +164,15 @@ void SimRos::Loop() {
     if (obstacles_changed) PublishObstacles();
     if (step % steps_per_publish_ == 0) {
       PublishTick();
+      if (settings_.lockstep) {
+        // The controller answers each navigation update; stepping on without its answer would let
+        // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped >= t.
+        std::unique_lock<std::mutex> lock(sim_mutex_);
+        const bool answered = command_arrived_.wait_for(
+            lock, std::chrono::duration<double>(settings_.lockstep_timeout),
+            [this, t] { return last_command_stamp_ >= t - 1e-9 || !running_; });
+        if (!answered) ++lockstep_timeouts_;
+      }
     } else if (applied_after != applied_before) {
       // Zero-order hold: a new applied wrench is announced at the step where it takes effect.
       wrench_msg_.header.stamp = ros::Time(t - sim_->dt());
@@ -287,6 +302,7 @@ void SimRos::PublishDiagnostics(bool final_report) {
                    KeyValue("state_faults", c.state_faults),
                    KeyValue("nan_outputs_suppressed", nan_outputs_suppressed_),
                    KeyValue("pacing_overruns", pacing_overruns_),
+                   KeyValue("lockstep_timeouts", lockstep_timeouts_),
                    KeyValue("real_time_factor_target", real_time_factor_),
                    KeyValue("real_time_factor_achieved", achieved_rtf_),
                    KeyValue("true_mass", p.mass),

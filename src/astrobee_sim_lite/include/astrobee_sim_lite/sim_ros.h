@@ -15,6 +15,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -35,6 +36,8 @@ struct SimRosSettings {
   bool publish_tf = true;            // ~publish_tf: world -> body (truth) and world -> body_est
   double diagnostics_period = 1.0;   // ~diagnostics_period: sim seconds between diagnostics
   double start_delay = 0.0;          // ~start_delay: wall seconds to wait before stepping (lets recorders connect)
+  bool lockstep = false;             // ~lockstep: after each publish tick t, wait for a command stamped >= t
+  double lockstep_timeout = 0.1;     // ~lockstep_timeout: ... but at most this long [s wall]
   int wait_for_subscribers = 0;      // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
                                      //   gnc/ekf and rattle/applied_wrench each have this many subscribers
 };
@@ -65,6 +68,9 @@ class SimRos {
   SimRosSettings settings_;
   std::unique_ptr<Simulator> sim_;
   std::mutex sim_mutex_;  // guards sim_ between the loop and the command callback
+  std::condition_variable command_arrived_;
+  double last_command_stamp_ = -1e300;  // guarded by sim_mutex_
+  std::uint64_t lockstep_timeouts_ = 0;
   std::thread thread_;
   std::atomic<bool> running_{false};
   int steps_per_publish_ = 4;
