@@ -322,12 +322,7 @@ void SimRos::PublishConfigError(const std::string& error) {
         ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishConfigError(config_error_); });
   }
   diagnostic_msgs::DiagnosticArray array;
-  diagnostic_msgs::DiagnosticStatus status;
-  status.name = "astrobee_sim_lite";
-  status.hardware_id = "sim";
-  status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-  status.message = "configuration error: " + error;
-  array.status.push_back(status);
+  array.status.push_back(rattle_msgs::ConfigErrorStatus("astrobee_sim_lite", error));
   pub_diag_.publish(array);
 }
 

@@ -209,8 +209,7 @@ void ControlRos::Step(const ros::Time& stamp) {
     pub_status_.publish(st);
     last_mode_ = out.mode;
   }
-  tick_ms_[ticks_ % tick_ms_.size()] =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  tick_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
 
 void ControlRos::PublishTube() {
@@ -251,17 +250,9 @@ void ControlRos::PublishTube() {
 
 void ControlRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
-  diagnostic_msgs::DiagnosticStatus status;
-  status.name = "rattle_control";
-  status.hardware_id = "rattle";
-  if (!config_error_.empty()) {
-    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    status.message = "configuration error: " + config_error_;
-  } else {
+  diagnostic_msgs::DiagnosticStatus status = rattle_msgs::ConfigErrorStatus("rattle_control", config_error_);
+  if (config_error_.empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::size_t n = std::min<std::size_t>(ticks_, tick_ms_.size());
-    std::vector<double> times(tick_ms_.begin(), tick_ms_.begin() + n);
-    std::sort(times.begin(), times.end());
     status.level = last_mode_ == ControlMode::kTracking ? diagnostic_msgs::DiagnosticStatus::OK
                                                         : diagnostic_msgs::DiagnosticStatus::WARN;
     status.message = ModeName(last_mode_);
@@ -275,8 +266,8 @@ void ControlRos::PublishDiagnostics() {
                      KeyValue("mass_sigma", mass_sigma_),
                      KeyValue("z_max_position", controller_->tube().z_max(0)),
                      KeyValue("u_tightened", controller_->tube().u_tightened),
-                     KeyValue("tick_ms_p50", n ? times[n / 2] : 0.0),
-                     KeyValue("tick_ms_max", n ? times.back() : 0.0)};
+                     KeyValue("tick_ms_p50", tick_ms_.P50()),
+                     KeyValue("tick_ms_max", tick_ms_.Max())};
   }
   array.status.push_back(status);
   pub_diag_.publish(array);

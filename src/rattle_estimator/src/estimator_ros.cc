@@ -66,8 +66,7 @@ void EstimatorRos::ProcessAndPublish() {
   const auto t0 = std::chrono::steady_clock::now();
   const int processed = est_->Process();
   if (processed == 0) return;
-  process_ms_[process_count_++ % process_ms_.size()] =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / processed;
+  process_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / processed);
   reset_since_publish_ |= est_->TakeResetFlag();
   change_since_publish_ |= est_->TakeModelChangeFlag();
   if (est_->time() < next_publish_) return;
@@ -87,18 +86,10 @@ void EstimatorRos::ProcessAndPublish() {
 
 void EstimatorRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
-  diagnostic_msgs::DiagnosticStatus status;
-  status.name = "rattle_estimator";
-  status.hardware_id = "rattle";
-  if (!config_error_.empty()) {
-    status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    status.message = "configuration error: " + config_error_;
-  } else {
+  diagnostic_msgs::DiagnosticStatus status = rattle_msgs::ConfigErrorStatus("rattle_estimator", config_error_);
+  if (config_error_.empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
     const EstimatorCounters& c = est_->counters();
-    const std::size_t n = std::min(process_count_, process_ms_.size());
-    std::vector<double> times(process_ms_.begin(), process_ms_.begin() + n);
-    std::sort(times.begin(), times.end());
     status.level = c.rejected() > 0 || c.resets > 0 ? diagnostic_msgs::DiagnosticStatus::WARN
                                                      : diagnostic_msgs::DiagnosticStatus::OK;
     status.message = est_->initialized() ? "estimating" : "waiting for gnc/ekf";
@@ -117,8 +108,8 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("ekf_received", ekf_received_),
                      KeyValue("wrench_received", wrench_received_),
                      KeyValue("suppressed_nonfinite", suppressed_nonfinite_),
-                     KeyValue("update_ms_p50", n ? times[n / 2] : 0.0),
-                     KeyValue("update_ms_max", n ? times.back() : 0.0)};
+                     KeyValue("update_ms_p50", process_ms_.P50()),
+                     KeyValue("update_ms_max", process_ms_.Max())};
   }
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -12,6 +12,7 @@
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
+#include <rattle_msgs/diagnostics.h>
 #include <ros/ros.h>
 
 #include <array>
@@ -49,7 +50,7 @@ class ControlRos {
   double last_step_ = -1e300;
   ControlMode last_mode_ = ControlMode::kNoTube;
   std::uint64_t ticks_ = 0, inside_ = 0, plans_ = 0, rejected_plans_ = 0;
-  std::array<double, 512> tick_ms_{};
+  rattle_msgs::TimingRing<512> tick_ms_;
   std::string config_error_;
 
   ros::Publisher pub_command_, pub_tube_, pub_status_, pub_diag_;

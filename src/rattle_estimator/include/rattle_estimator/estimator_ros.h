@@ -8,6 +8,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/diagnostics.h>
 #include <ros/ros.h>
 
 #include <array>
@@ -43,9 +44,7 @@ class EstimatorRos {
   std::uint64_t suppressed_nonfinite_ = 0;
   std::string config_error_;
 
-  // Compute time of Process() calls that did work, in a fixed ring [ms].
-  std::array<double, 512> process_ms_{};
-  std::size_t process_count_ = 0;
+  rattle_msgs::TimingRing<512> process_ms_;  // compute time of Process() calls that did work
 
   ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_;
