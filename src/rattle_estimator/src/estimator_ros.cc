@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <vector>
 
 #include "rattle_core/topics.h"
 #include "rattle_msgs/diagnostics.h"

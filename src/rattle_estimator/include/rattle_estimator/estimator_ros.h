@@ -11,7 +11,6 @@
 #include <rattle_msgs/diagnostics.h>
 #include <ros/ros.h>
 
-#include <array>
 #include <memory>
 #include <mutex>
 #include <string>
