@@ -12,7 +12,8 @@ _EXCITATION = os.path.join(ROOT, "src", "astrobee_sim_lite", "config", "excitati
 # (package, executable, extra arguments): each takes OUT.json, a scenario file, then the extras.
 BENCHMARKS = [("rattle_core", "rattle_core_bench", []), ("astrobee_sim_lite", "astrobee_sim_lite_bench", []),
               ("rattle_estimator", "rattle_estimator_bench", [_EXCITATION]),
-              ("rattle_control", "rattle_control_bench", [])]
+              ("rattle_control", "rattle_control_bench", []),
+              ("rattle_planner", "rattle_planner_bench", ["100"])]
 
 
 def run(args):

@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.10)
+project(rattle_planner)
+
+# RATTLE's planners: the kinodynamic global planner (OMPL + Bullet) and, later, the local planner
+# and the coordinator. Core libraries are ROS-free; the ROS layers and nodelets sit on top.
+find_package(catkin REQUIRED COMPONENTS
+  rattle_core roscpp nodelet pluginlib ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
+  visualization_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(ompl REQUIRED)
+# Debian ships Bullet in single and double precision; the double-precision libraries are used.
+find_path(BULLET_DOUBLE_INCLUDE_DIR btBulletCollisionCommon.h PATH_SUFFIXES bullet REQUIRED)
+find_library(BULLET_COLLISION_DOUBLE BulletCollision-float64 REQUIRED)
+find_library(BULLET_LINEARMATH_DOUBLE LinearMath-float64 REQUIRED)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global
+  CATKIN_DEPENDS rattle_core roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
+  visualization_msgs)
+
+add_library(rattle_planner_global src/translational_model.cc src/ellipsoid_shape.cc src/collision_checker.cc
+  src/global_planner_settings.cc src/global_plan.cc src/ompl_adapters.cc src/global_planner.cc
+  src/plan_verification.cc)
+target_include_directories(rattle_planner_global PUBLIC include ${rattle_core_INCLUDE_DIRS})
+target_include_directories(rattle_planner_global SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${BULLET_DOUBLE_INCLUDE_DIR})
+target_compile_definitions(rattle_planner_global PUBLIC BT_USE_DOUBLE_PRECISION)
+target_link_libraries(rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES} ${OMPL_LIBRARIES}
+  ${BULLET_COLLISION_DOUBLE} ${BULLET_LINEARMATH_DOUBLE})
+
+install(TARGETS rattle_planner_global
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+add_executable(rattle_planner_bench bench/planner_bench.cc)
+target_link_libraries(rattle_planner_bench rattle_planner_global)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc test/main.cc)
+  target_link_libraries(rattle_planner_core_test rattle_planner_global)
+  target_compile_definitions(rattle_planner_core_test PRIVATE
+    RATTLE_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
+endif()

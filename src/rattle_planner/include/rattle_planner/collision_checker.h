@@ -1,0 +1,67 @@
+#pragma once
+// Robot-ellipsoid vs obstacle-ellipsoid collision checking with Bullet's GJK/EPA (paper section
+// III-A: "ellipsoidal-on-ellipsoidal representation"), for points and for whole constant-force
+// segments.
+//
+// Segments are checked by conservative advancement: at time t the GJK clearance c (a certified lower
+// bound) means the robot, moving at most v_max along the segment, cannot touch any obstacle before
+// t + c / v_max, so the next check is placed there. No obstacle can be skipped, however thin, and
+// checks are sparse far from obstacles and dense only where the robot passes close.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rattle_core/ellipsoid.h"
+#include "rattle_planner/translational_model.h"
+
+class btSphereShape;
+
+namespace rattle_planner {
+
+class EllipsoidShape;
+
+class CollisionChecker {
+ public:
+  // `robot_semi_axes`: the robot's bounding ellipsoid (world-aligned; a sphere when the attitude is
+  // not planned). `margin`: extra clearance every check demands [m].
+  CollisionChecker(const Eigen::Vector3d& robot_semi_axes, double margin);
+  ~CollisionChecker();
+  CollisionChecker(const CollisionChecker&) = delete;
+  CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+  // Replaces the obstacle set.
+  void SetObstacles(const std::vector<rattle::Ellipsoid>& obstacles);
+  const std::vector<rattle::Ellipsoid>& obstacles() const { return obstacles_; }
+  double margin() const { return margin_; }
+
+  // Certified lower bound on the distance between the robot at `p` and the nearest obstacle (< 0:
+  // overlap; for a spherical robot the exact signed value while its centre is outside). Obstacles whose bounding sphere is farther than `cutoff`
+  // are not evaluated exactly, so the result is exact only up to `cutoff`. +inf with no obstacles.
+  // `nearest` receives the index of the obstacle giving the result (-1 when none is closer than cutoff).
+  double Clearance(const Eigen::Vector3d& p, double cutoff = 1e300, int* nearest = nullptr) const;
+
+  // True when the robot keeps at least `margin` clearance at every instant of the segment that holds
+  // `accel` for `duration` from x0. `checks` (optional) counts the clearance evaluations; `hit`
+  // receives the offending obstacle index (-1 when free).
+  bool SegmentFree(const Vector6d& x0, const Eigen::Vector3d& accel, double duration, int* checks = nullptr,
+                   int* hit = nullptr) const;
+
+  // True when the robot at p keeps `margin` + `extra` clearance.
+  bool PointFree(const Eigen::Vector3d& p, double extra = 0.0) const;
+
+ private:
+  double ExactDistance(std::size_t i, const Eigen::Vector3d& p) const;
+
+  Eigen::Vector3d robot_semi_axes_;
+  double robot_radius_bound_;  // largest robot semi-axis
+  double margin_;
+  std::unique_ptr<EllipsoidShape> robot_shape_;
+  std::unique_ptr<btSphereShape> robot_point_;  // set for a spherical robot: its centre for GJK
+  std::vector<rattle::Ellipsoid> obstacles_;
+  std::vector<std::unique_ptr<EllipsoidShape>> shapes_;
+  std::vector<double> obstacle_radius_bound_;  // largest semi-axis of each obstacle
+};
+
+}  // namespace rattle_planner

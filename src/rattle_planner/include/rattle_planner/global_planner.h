@@ -1,0 +1,70 @@
+#pragma once
+// Kinodynamic global planner (paper section III-A) on OMPL's control layer: 6-D state [r, v] in the
+// scenario bounds and speed limit, translational dynamics with the current mass estimate, motion
+// primitives as the control set, goal region = position tolerance. The paper's RRT with a
+// best-primitive steer, or OMPL's SST on the same setup for comparison. ROS-free.
+
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rattle_core/ellipsoid.h"
+#include "rattle_core/scenario.h"
+#include "rattle_planner/global_plan.h"
+#include "rattle_planner/global_planner_settings.h"
+
+namespace rattle_planner {
+
+struct GlobalProblem {
+  Vector6d start = Vector6d::Zero();                // current [r, v], world frame
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();   // goal position [m]
+  rattle::Bounds bounds;                            // limits on the robot's centre
+  std::vector<rattle::Ellipsoid> obstacles;
+  double mass = 0.0;                                // current mass estimate [kg]
+  unsigned int seed = 1;                            // seeds every random choice of this plan
+};
+
+enum class GlobalPlanStatus {
+  kSuccess,
+  kInvalidInput,       // non-finite numbers, non-positive mass, start faster than the limit
+  kStartOutOfBounds,
+  kStartInCollision,
+  kGoalOutOfBounds,
+  kGoalInCollision,
+  kTimeout,            // no plan within the time or iteration limit
+};
+
+const char* GlobalPlanStatusName(GlobalPlanStatus status);
+
+struct GlobalPlanResult {
+  GlobalPlanStatus status = GlobalPlanStatus::kInvalidInput;
+  std::string reason;   // human-readable; empty on success
+  GlobalPlan plan;      // empty unless kSuccess
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> tree_edges;  // positions, when requested
+  int iterations = 0;
+  int tree_size = 0;
+  double solve_time_s = 0.0;  // wall clock, including set-up
+  bool ok() const { return status == GlobalPlanStatus::kSuccess; }
+};
+
+class GlobalPlanner {
+ public:
+  // Throws SettingsError for invalid settings.
+  explicit GlobalPlanner(const GlobalPlannerSettings& settings);
+
+  // Plans from problem.start to the goal region. Never throws for bad problems: they come back as a
+  // status with a reason. `tree_edges` is filled when `keep_tree` (for visualisation).
+  GlobalPlanResult Plan(const GlobalProblem& problem, bool keep_tree = false) const;
+
+  // Checks start and goal (bounds, speed, collision); kSuccess when plannable.
+  GlobalPlanStatus CheckProblem(const GlobalProblem& problem, const CollisionChecker& checker,
+                                std::string* reason) const;
+
+  const GlobalPlannerSettings& settings() const { return settings_; }
+
+ private:
+  GlobalPlannerSettings settings_;
+};
+
+}  // namespace rattle_planner

@@ -1,0 +1,57 @@
+#pragma once
+// Settings of the global planner (design section 4, "global RRT"), with the reference
+// implementation's values as defaults. Validate() throws SettingsError naming the bad field.
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rattle_core/scenario.h"
+
+namespace rattle_planner {
+
+// A bad setting; what() names the field.
+class SettingsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class GlobalAlgorithm { kRrt, kSst };
+
+struct GlobalPlannerSettings {
+  GlobalAlgorithm algorithm = GlobalAlgorithm::kRrt;  // kinodynamic RRT (paper) or OMPL's SST
+  double primitive_force = 0.1;    // magnitude of the default primitives: +-F on each world axis, and zero [N]
+  std::vector<Eigen::Vector3d> primitives;  // world-frame forces [N]; empty = the 7 default primitives
+  double hold_time = 2.0;          // every primitive is held this long; also the waypoint spacing [s]
+  double integration_step = 0.05;  // propagation step (states OMPL sees inside a primitive) [s]
+  int max_iterations = 10000;      // planner iterations before giving up
+  double time_limit = 1.0;         // wall-clock limit per plan [s]
+  double goal_bias = 0.05;         // probability of steering toward the goal region
+  double goal_tolerance = 0.2;     // goal region: position within this distance of the goal [m]
+  double velocity_weight = 0.01;   // tree distance |dp| + w |dv|
+  double max_speed = 0.05;         // |v| limit [m/s]
+  Eigen::Vector3d robot_semi_axes = Eigen::Vector3d::Constant(0.25);  // robot bounding ellipsoid [m]
+  double collision_margin = 0.02;  // clearance demanded beyond contact, for tracking error [m]
+  bool steer_best_primitive = true;  // RRT steer: try every primitive and keep the one ending nearest
+                                     //   the sample (false: one random primitive, OMPL's default)
+  // SST's radii must be well below a primitive's length, which from rest is only
+  // F t^2 / 2m = 1.3 cm: with larger ones SST prunes almost every new node.
+  double sst_selection_radius = 0.02;  // SST only: selection radius (tree distance units)
+  double sst_pruning_radius = 0.005;   // SST only: pruning radius (tree distance units)
+
+  // The primitive set in use (the explicit list, or the 7 default primitives).
+  std::vector<Eigen::Vector3d> PrimitiveForces() const;
+  // Steps per primitive: hold_time / integration_step, rounded.
+  unsigned int StepsPerPrimitive() const;
+  void Validate() const;
+};
+
+// Defaults with the robot's bounding sphere taken from the scenario (`robot.radius`).
+GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenario);
+
+// "rrt" or "sst"; throws SettingsError for anything else.
+GlobalAlgorithm ParseGlobalAlgorithm(const std::string& name);
+const char* GlobalAlgorithmName(GlobalAlgorithm algorithm);
+
+}  // namespace rattle_planner

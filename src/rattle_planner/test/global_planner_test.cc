@@ -1,0 +1,195 @@
+// The global planner on the default ISS scenario (50 seeds, independent dense verification), its
+// failure reasons, and a narrow passage an end-point-only check would cut through.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "rattle_core/scenario.h"
+#include "rattle_planner/global_planner.h"
+#include "rattle_planner/plan_verification.h"
+
+namespace rattle_planner {
+namespace {
+
+constexpr int kSeeds = 50;
+
+rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_SCENARIO_DIR "/iss_default.yaml"); }
+
+GlobalProblem ProblemFrom(const rattle::Scenario& s) {
+  GlobalProblem p;
+  p.start.head<3>() = s.start.position;
+  p.goal = s.goal.position;
+  p.bounds = s.bounds;
+  p.obstacles = s.obstacles;
+  p.mass = s.robot.estimate(0);
+  return p;
+}
+
+void ExpectVerified(const GlobalPlanResult& r, const GlobalProblem& p, const rattle::Scenario& s,
+                    const GlobalPlannerSettings& settings, const std::string& label) {
+  ASSERT_TRUE(r.ok()) << label << ": " << r.reason;
+  const PlanVerification v = VerifyGlobalPlan(r.plan, p.obstacles, s.robot.radius, p.bounds, settings.max_speed);
+  EXPECT_TRUE(v.ok) << label << ": " << v.reason;
+  EXPECT_GT(v.min_clearance, 0.0) << label;
+  EXPECT_LE((r.plan.waypoints.back().x.head<3>() - p.goal).norm(), settings.goal_tolerance) << label;
+  EXPECT_EQ((r.plan.waypoints.front().x - p.start).norm(), 0.0) << label;
+  for (std::size_t k = 1; k < r.plan.waypoints.size(); ++k) {
+    EXPECT_NEAR(r.plan.waypoints[k].t - r.plan.waypoints[k - 1].t, settings.hold_time, 1e-9) << label;
+  }
+}
+
+TEST(GlobalPlanner, DefaultScenarioFiftySeedsWithinOneSecond) {
+  const rattle::Scenario s = DefaultScenario();
+  const GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  ASSERT_DOUBLE_EQ(settings.time_limit, 1.0);
+  const GlobalPlanner planner(settings);
+  GlobalProblem p = ProblemFrom(s);
+  int successes = 0;
+  double worst_time = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    p.seed = seed;
+    const GlobalPlanResult r = planner.Plan(p);
+    successes += r.ok();
+    worst_time = std::max(worst_time, r.solve_time_s);
+    ExpectVerified(r, p, s, settings, "seed " + std::to_string(seed));
+  }
+  EXPECT_EQ(successes, kSeeds);
+  RecordProperty("worst_solve_time_s", std::to_string(worst_time));
+}
+
+GlobalPlanResult PlanDefault(const std::function<void(GlobalProblem*)>& edit) {
+  const rattle::Scenario s = DefaultScenario();
+  GlobalProblem p = ProblemFrom(s);
+  edit(&p);
+  return GlobalPlanner(GlobalSettingsFromScenario(s)).Plan(p);
+}
+
+TEST(GlobalPlanner, FailureReasons) {
+  GlobalPlanResult r = PlanDefault([](GlobalProblem* p) { p->start.head<3>() = Eigen::Vector3d(10.55, -8.9, 4.75); });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kStartInCollision);
+  EXPECT_NE(r.reason.find("wall_a"), std::string::npos) << r.reason;
+
+  r = PlanDefault([](GlobalProblem* p) { p->goal = Eigen::Vector3d(10.6, -8.95, 4.7); });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kGoalInCollision);
+  EXPECT_NE(r.reason.find("wall_a"), std::string::npos) << r.reason;
+
+  r = PlanDefault([](GlobalProblem* p) { p->start(2) = 6.0; });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kStartOutOfBounds);
+  EXPECT_NE(r.reason.find("outside the bounds"), std::string::npos) << r.reason;
+
+  r = PlanDefault([](GlobalProblem* p) { p->goal(0) = 9.0; });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kGoalOutOfBounds);
+
+  r = PlanDefault([](GlobalProblem* p) { p->start(3) = 0.2; });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kInvalidInput);
+  EXPECT_NE(r.reason.find("speed"), std::string::npos) << r.reason;
+
+  r = PlanDefault([](GlobalProblem* p) { p->start(1) = std::nan(""); });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kInvalidInput);
+
+  r = PlanDefault([](GlobalProblem* p) { p->mass = -1.0; });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kInvalidInput);
+  EXPECT_NE(r.reason.find("mass"), std::string::npos) << r.reason;
+
+  // Unreachable goal: a closed shell of obstacles around it. No plan within the limit, never a
+  // colliding one, and the call returns (with the time limit honoured).
+  r = PlanDefault([](GlobalProblem* p) {
+    const Eigen::Vector3d g = p->goal;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double sign : {-1.0, 1.0}) {
+        rattle::Ellipsoid e;
+        e.name = "cage";
+        e.center = g;
+        e.center(axis) += sign * 0.3;
+        e.semi_axes = Eigen::Vector3d::Constant(0.6);
+        e.semi_axes(axis) = 0.02;
+        p->obstacles.push_back(e);
+      }
+    }
+  });
+  EXPECT_EQ(r.status, GlobalPlanStatus::kTimeout);
+  EXPECT_TRUE(r.plan.waypoints.empty());
+  EXPECT_LT(r.solve_time_s, 1.5);
+  EXPECT_NE(r.reason.find("no plan within"), std::string::npos) << r.reason;
+}
+
+TEST(GlobalPlanner, InvalidSettingsAreRefusedNamingTheField) {
+  GlobalPlannerSettings s;
+  s.hold_time = 2.02;  // not a multiple of the 0.05 s step
+  try {
+    GlobalPlanner planner(s);
+    FAIL() << "accepted";
+  } catch (const SettingsError& e) {
+    EXPECT_NE(std::string(e.what()).find("hold_time"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseGlobalAlgorithm("prm"), SettingsError);
+}
+
+// Two 4 mm plates across the box leave a 12 cm slot; start and goal are on either side of the
+// plate. One primitive moves the robot up to 10 cm, more than plate + robot (4.4 cm), so a planner
+// that checked only segment end points could hop straight through the plate.
+struct SlotWorld {
+  rattle::Scenario scenario;
+  GlobalProblem problem;
+  GlobalPlannerSettings settings;
+};
+
+SlotWorld MakeSlotWorld() {
+  SlotWorld w;
+  w.problem.bounds.min = Eigen::Vector3d(0.0, 0.0, 0.3);
+  w.problem.bounds.max = Eigen::Vector3d(2.0, 1.5, 0.7);
+  rattle::Ellipsoid a, b;
+  a.name = "plate_a";
+  a.center = Eigen::Vector3d(1.0, 0.0, 0.5);
+  a.semi_axes = Eigen::Vector3d(0.002, 0.7, 3.0);
+  b.name = "plate_b";
+  b.center = Eigen::Vector3d(1.0, 1.52, 0.5);
+  b.semi_axes = Eigen::Vector3d(0.002, 0.7, 3.0);
+  w.problem.obstacles = {a, b};
+  w.problem.start.head<3>() = Eigen::Vector3d(0.7, 0.3, 0.5);
+  w.problem.goal = Eigen::Vector3d(1.3, 0.3, 0.5);
+  w.problem.mass = 9.58;
+  w.scenario.robot.radius = 0.02;
+  w.settings.robot_semi_axes = Eigen::Vector3d::Constant(0.02);
+  w.settings.collision_margin = 0.01;
+  w.settings.time_limit = 5.0;
+  w.settings.max_iterations = 100000;
+  return w;
+}
+
+TEST(GlobalPlanner, SegmentHoppingThePlateIsRejectedThoughBothEndsAreFree) {
+  const SlotWorld w = MakeSlotWorld();
+  CollisionChecker checker(w.settings.robot_semi_axes, w.settings.collision_margin);
+  checker.SetObstacles(w.problem.obstacles);
+  Vector6d x0 = Vector6d::Zero();
+  x0.head<3>() = Eigen::Vector3d(0.955, 0.3, 0.5);
+  x0(3) = 0.045;  // 2 s later at x = 1.045, on the far side of the plate
+  const Vector6d x1 = PropagateConstantAccel(x0, Eigen::Vector3d::Zero(), 2.0);
+  EXPECT_TRUE(checker.PointFree(x0.head<3>()));
+  EXPECT_TRUE(checker.PointFree(x1.head<3>()));
+  EXPECT_FALSE(checker.SegmentFree(x0, Eigen::Vector3d::Zero(), 2.0));
+}
+
+TEST(GlobalPlanner, NarrowSlotIsThreadedNotCutThrough) {
+  SlotWorld w = MakeSlotWorld();
+  const GlobalPlanner planner(w.settings);
+  for (unsigned int seed = 1; seed <= 5; ++seed) {
+    w.problem.seed = seed;
+    const GlobalPlanResult r = planner.Plan(w.problem);
+    ExpectVerified(r, w.problem, w.scenario, w.settings, "slot seed " + std::to_string(seed));
+    if (!r.ok()) continue;
+    // Where the path crosses the plate plane it is inside the slot.
+    for (double t = 0.0; t < r.plan.Duration(); t += 0.01) {
+      const Vector6d a = r.plan.StateAt(t), b = r.plan.StateAt(t + 0.01);
+      if ((a(0) - 1.0) * (b(0) - 1.0) <= 0.0) {
+        EXPECT_GT(a(1), 0.7) << "crossed the plate at y = " << a(1);
+        EXPECT_LT(a(1), 0.82) << "crossed the plate at y = " << a(1);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rattle_planner
