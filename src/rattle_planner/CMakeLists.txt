@@ -20,29 +20,45 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global
+catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global rattle_planner_ros
   CATKIN_DEPENDS rattle_core roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
   visualization_msgs)
 
 add_library(rattle_planner_global src/translational_model.cc src/ellipsoid_shape.cc src/collision_checker.cc
   src/global_planner_settings.cc src/global_plan.cc src/ompl_adapters.cc src/global_planner.cc
-  src/plan_verification.cc)
+  src/plan_verification.cc src/replan_policy.cc)
 target_include_directories(rattle_planner_global PUBLIC include ${rattle_core_INCLUDE_DIRS})
 target_include_directories(rattle_planner_global SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${BULLET_DOUBLE_INCLUDE_DIR})
 target_compile_definitions(rattle_planner_global PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES} ${OMPL_LIBRARIES}
   ${BULLET_COLLISION_DOUBLE} ${BULLET_LINEARMATH_DOUBLE})
 
-install(TARGETS rattle_planner_global
+# ROS layer and nodelet.
+add_library(rattle_planner_ros src/planner_conversions.cc src/global_planner_settings_loader.cc src/global_planner_ros.cc)
+target_include_directories(rattle_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(rattle_planner_ros rattle_planner_global ${catkin_LIBRARIES})
+add_dependencies(rattle_planner_ros ${catkin_EXPORTED_TARGETS})
+add_library(rattle_planner_nodelet src/global_planner_nodelet.cc)
+target_link_libraries(rattle_planner_nodelet rattle_planner_ros ${catkin_LIBRARIES})
+
+install(TARGETS rattle_planner_global rattle_planner_ros rattle_planner_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 add_executable(rattle_planner_bench bench/planner_bench.cc)
 target_link_libraries(rattle_planner_bench rattle_planner_global)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc test/main.cc)
+  catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc
+    test/replan_policy_test.cc test/main.cc)
   target_link_libraries(rattle_planner_core_test rattle_planner_global)
   target_compile_definitions(rattle_planner_core_test PRIVATE
     RATTLE_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(global_replan_rostest test/global_replan.test test/global_replan_rostest.cc)
+  target_link_libraries(global_replan_rostest rattle_planner_ros ${catkin_LIBRARIES})
+  add_dependencies(global_replan_rostest rattle_planner_nodelet ${catkin_EXPORTED_TARGETS})
 endif()

@@ -23,6 +23,8 @@
   <depend>std_srvs</depend>
   <depend>visualization_msgs</depend>
   <test_depend>astrobee_sim_lite</test_depend>
+  <test_depend>rattle_estimator</test_depend>
+  <test_depend>rattle_control</test_depend>
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

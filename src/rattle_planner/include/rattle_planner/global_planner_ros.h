@@ -1,0 +1,89 @@
+#pragma once
+// ROS layer of the global planner: keeps the latest state (gnc/ekf), mass estimate (mob/inertia)
+// and obstacle set (rattle/obstacles), and plans on a worker thread so no callback ever blocks:
+// the first plan once a state arrives, then replans from the current state when an obstacle change
+// blocks the rest of the plan, when the mass estimate moves past the threshold, or on the
+// rattle/replan service. Publishes rattle/global_plan (latched), markers, rattle/status, diagnostics.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <rattle_msgs/EllipsoidArray.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rattle_msgs/diagnostics.h"
+#include "rattle_planner/global_planner.h"
+#include "rattle_planner/global_planner_settings_loader.h"
+#include "rattle_planner/replan_policy.h"
+
+namespace rattle_planner {
+
+class GlobalPlannerRos {
+ public:
+  GlobalPlannerRos() = default;
+  ~GlobalPlannerRos();
+
+  // Loads the settings and advertises everything; false with the problem named (also repeated on
+  // `diagnostics`) when the configuration is bad.
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
+  void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
+  void OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg);
+  bool OnReplan(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void Request(ReplanTrigger trigger, const std::string& detail);  // caller holds mutex_
+  void Worker();
+  void PublishStatus(std::uint8_t phase, const std::string& reason);
+  void PublishDiagnostics();
+
+  GlobalPlannerNodeSettings settings_;
+  std::unique_ptr<GlobalPlanner> planner_;
+  std::unique_ptr<CollisionChecker> checker_;  // the current obstacle set, for checking the plan's remainder
+
+  std::mutex mutex_;  // guards everything below, between callbacks and the worker
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  bool stop_ = false;
+  bool have_state_ = false;
+  Vector6d state_ = Vector6d::Zero();
+  ros::Time state_stamp_;
+  double mass_ = 0.0;
+  std::vector<rattle::Ellipsoid> obstacles_;
+  std::uint32_t obstacles_revision_ = 0;
+  bool have_obstacles_msg_ = false;
+  ReplanPolicy policy_;
+  ReplanTrigger pending_ = ReplanTrigger::kNone;
+  std::string pending_detail_;
+  GlobalPlan plan_;
+  ros::Time plan_stamp_;
+  std::uint32_t plan_id_ = 0;
+  std::uint64_t attempts_ = 0;
+  std::atomic<std::uint64_t> failures_{0}, replans_{0};  // also read by PublishStatus without the lock
+  std::uint64_t request_seq_ = 0;    // requests made
+  std::uint64_t completed_seq_ = 0;  // requests answered by a finished attempt
+  std::uint64_t rejected_states_ = 0, rejected_masses_ = 0, rejected_obstacles_ = 0;
+  std::uint64_t triggers_obstacles_ = 0, triggers_mass_ = 0, triggers_request_ = 0;
+  std::string last_result_;
+  bool last_ok_ = false;
+  unsigned int next_seed_ = 1;
+  rattle_msgs::TimingRing<256> solve_ms_;
+  std::string config_error_;
+
+  std::thread worker_;
+  ros::Publisher pub_plan_, pub_markers_, pub_status_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_;
+  ros::ServiceServer srv_replan_;
+  ros::WallTimer diag_timer_;
+};
+
+}  // namespace rattle_planner

@@ -1,0 +1,35 @@
+#pragma once
+// Message <-> core conversions of the planner package, as free functions (one place per package).
+
+#include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Plan.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rattle_core/ellipsoid.h"
+#include "rattle_planner/global_plan.h"
+
+namespace rattle_planner {
+
+// Obstacles from `rattle/obstacles`; false with a reason for non-finite or non-positive values.
+bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out,
+                       std::string* reason);
+
+// A global plan as a 6-D rattle_msgs/Plan (world-frame forces, zero torques); `stamp` is t_0.
+void GlobalPlanToMsg(const GlobalPlan& plan, const ros::Time& stamp, std::uint32_t plan_id, double solve_time,
+                     rattle_msgs::Plan* msg);
+
+// A 6-D plan message back as a GlobalPlan; the mass is not carried by the message, so the result
+// holds unit mass with each force set to the velocity change over its segment (exact for the
+// constant-force segments of a global plan). False with a reason when malformed.
+bool GlobalPlanFromMsg(const rattle_msgs::Plan& msg, GlobalPlan* plan, std::string* reason);
+
+// rviz markers: the RRT tree (line list, at most `max_edges`), the path (line strip, sampled every
+// 0.5 s) and the waypoints (sphere list). Replaces the previous set.
+void GlobalPlanMarkers(const GlobalPlan& plan, const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& tree,
+                       std::size_t max_edges, const ros::Time& stamp, visualization_msgs::MarkerArray* out);
+
+}  // namespace rattle_planner

@@ -1,0 +1,281 @@
+#include "rattle_planner/global_planner_ros.h"
+
+#include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Status.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rattle_core/topics.h"
+#include "rattle_planner/planner_conversions.h"
+
+namespace rattle_planner {
+
+namespace topics = rattle::topics;
+
+namespace {
+
+constexpr char kNodeName[] = "global_planner";
+
+std::string Describe(const GlobalPlanResult& r, std::uint32_t id, ReplanTrigger trigger, const std::string& detail) {
+  char buf[256];
+  if (r.ok()) {
+    std::snprintf(buf, sizeof(buf), "plan %u (%s%s%s): %zu waypoints, %.0f s, %.2f m, %d iterations, %.1f ms", id,
+                  ReplanTriggerName(trigger), detail.empty() ? "" : ": ", detail.c_str(), r.plan.waypoints.size(),
+                  r.plan.Duration(), r.plan.PathLength(), r.iterations, 1e3 * r.solve_time_s);
+  } else {
+    std::snprintf(buf, sizeof(buf), "planning failed (%s%s%s): %s: %s", ReplanTriggerName(trigger),
+                  detail.empty() ? "" : ": ", detail.c_str(), GlobalPlanStatusName(r.status), r.reason.c_str());
+  }
+  return buf;
+}
+
+}  // namespace
+
+GlobalPlannerRos::~GlobalPlannerRos() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  done_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  try {
+    settings_ = LoadGlobalPlannerNodeSettings(pnh);
+    planner_ = std::make_unique<GlobalPlanner>(settings_.planner);
+  } catch (const std::exception& e) {
+    config_error_ = e.what();
+    *error = config_error_;
+    return false;
+  }
+  checker_ = std::make_unique<CollisionChecker>(settings_.planner.robot_semi_axes, settings_.planner.collision_margin);
+  obstacles_ = settings_.scenario.obstacles;  // until rattle/obstacles says otherwise
+  checker_->SetObstacles(obstacles_);
+  mass_ = settings_.scenario.robot.estimate(0);
+  policy_ = ReplanPolicy(settings_.replan);
+  next_seed_ = static_cast<unsigned int>(settings_.seed);
+
+  pub_plan_ = nh.advertise<rattle_msgs::Plan>(topics::kGlobalPlan, 2, true);
+  pub_markers_ = nh.advertise<visualization_msgs::MarkerArray>(topics::kGlobalPlanMarkers, 2, true);
+  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &GlobalPlannerRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+  sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &GlobalPlannerRos::OnInertia, this);
+  sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &GlobalPlannerRos::OnObstacles, this);
+  srv_replan_ = nh.advertiseService(topics::kReplanService, &GlobalPlannerRos::OnReplan, this);
+  worker_ = std::thread(&GlobalPlannerRos::Worker, this);
+  PublishStatus(rattle_msgs::Status::IDLE, "waiting for gnc/ekf");
+  return true;
+}
+
+void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
+  Vector6d x;
+  x << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z, msg->velocity.x, msg->velocity.y,
+      msg->velocity.z;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!x.allFinite() || (have_state_ && msg->header.stamp < state_stamp_)) {
+    ++rejected_states_;
+    return;
+  }
+  const bool first = !have_state_;
+  state_ = x;
+  state_stamp_ = msg->header.stamp;
+  have_state_ = true;
+  if (first && settings_.plan_on_start && plan_id_ == 0) Request(ReplanTrigger::kInitial, "");
+  if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
+}
+
+void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
+  const double m = msg->inertia.m;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!std::isfinite(m) || m <= 0.0) {
+    ++rejected_masses_;
+    return;
+  }
+  mass_ = m;
+  if (policy_.OnMass(m, state_stamp_.toSec()) == ReplanTrigger::kMass) {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "%.3f kg -> %.3f kg", policy_.plan_mass(), m);
+    Request(ReplanTrigger::kMass, buf);
+  }
+}
+
+void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
+  std::vector<rattle::Ellipsoid> obstacles;
+  std::string reason;
+  if (!EllipsoidsFromMsg(*msg, &obstacles, &reason)) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++rejected_obstacles_;
+    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: obstacle set rejected: " << reason);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (have_obstacles_msg_ && msg->revision == obstacles_revision_) return;
+  have_obstacles_msg_ = true;
+  obstacles_revision_ = msg->revision;
+  obstacles_ = std::move(obstacles);
+  checker_->SetObstacles(obstacles_);
+  if (!policy_.has_plan()) return;
+  std::string hit;
+  const bool free = PlanFree(plan_, (state_stamp_ - plan_stamp_).toSec(), *checker_, &hit);
+  if (policy_.OnObstacles(true, free) == ReplanTrigger::kObstacles) Request(ReplanTrigger::kObstacles, hit);
+}
+
+bool GlobalPlannerRos::OnReplan(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!have_state_) {
+    res.success = false;
+    res.message = "no state yet (waiting for gnc/ekf)";
+    return true;
+  }
+  Request(ReplanTrigger::kRequest, "service");
+  const std::uint64_t mine = request_seq_;
+  const bool finished = done_.wait_for(lock, std::chrono::duration<double>(settings_.planner.time_limit + 2.0),
+                                       [&] { return stop_ || completed_seq_ >= mine; });
+  res.success = finished && last_ok_;
+  res.message = finished ? last_result_ : "planner did not answer in time";
+  return true;
+}
+
+void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail) {
+  switch (trigger) {
+    case ReplanTrigger::kObstacles: ++triggers_obstacles_; break;
+    case ReplanTrigger::kMass: ++triggers_mass_; break;
+    case ReplanTrigger::kRequest: ++triggers_request_; break;
+    default: break;
+  }
+  // Requests arriving while one is pending are served together, from the latest state.
+  if (pending_ == ReplanTrigger::kNone || trigger == ReplanTrigger::kObstacles) {
+    pending_ = trigger;
+    pending_detail_ = detail;
+  }
+  ++request_seq_;
+  wake_.notify_one();
+}
+
+void GlobalPlannerRos::Worker() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [&] { return stop_ || (pending_ != ReplanTrigger::kNone && have_state_); });
+    if (stop_) return;
+    const ReplanTrigger trigger = pending_;
+    const std::string detail = pending_detail_;
+    pending_ = ReplanTrigger::kNone;
+    const std::uint64_t serving = request_seq_;
+    GlobalProblem problem;
+    problem.start = state_;
+    // The speed limit binds the plan, not the estimate: noise can put a state a hair above it.
+    const double speed = problem.start.tail<3>().norm();
+    if (speed > settings_.planner.max_speed) problem.start.tail<3>() *= settings_.planner.max_speed / speed;
+    problem.goal = settings_.scenario.goal.position;
+    problem.bounds = settings_.scenario.bounds;
+    problem.obstacles = obstacles_;
+    problem.mass = mass_;
+    problem.seed = next_seed_++;
+    const ros::Time stamp = state_stamp_;
+    const std::uint32_t revision = obstacles_revision_;
+    const bool initial = plan_id_ == 0;
+    lock.unlock();
+
+    PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING,
+                  std::string(ReplanTriggerName(trigger)) + (detail.empty() ? "" : ": " + detail));
+    const GlobalPlanResult result = planner_->Plan(problem, settings_.publish_tree);
+
+    lock.lock();
+    ++attempts_;
+    solve_ms_.Add(1e3 * result.solve_time_s);
+    bool publish = false;
+    if (result.ok()) {
+      std::string hit;
+      if (obstacles_revision_ != revision && !PlanFree(result.plan, 0.0, *checker_, &hit)) {
+        // The obstacles changed while planning and the new plan is already blocked: plan again.
+        Request(ReplanTrigger::kObstacles, hit);
+        continue;
+      }
+      plan_ = result.plan;
+      plan_stamp_ = stamp;
+      ++plan_id_;
+      if (!initial) ++replans_;
+      policy_.OnPlanned(problem.mass, stamp.toSec());
+      publish = true;
+    } else {
+      ++failures_;
+      policy_.OnFailed(stamp.toSec());
+    }
+    last_ok_ = result.ok();
+    last_result_ = Describe(result, plan_id_, trigger, detail);
+    const std::uint32_t id = plan_id_;
+    lock.unlock();
+
+    if (publish) {
+      rattle_msgs::Plan msg;
+      GlobalPlanToMsg(result.plan, stamp, id, result.solve_time_s, &msg);
+      pub_plan_.publish(msg);
+      visualization_msgs::MarkerArray markers;
+      GlobalPlanMarkers(result.plan, result.tree_edges, static_cast<std::size_t>(settings_.max_tree_markers), stamp,
+                        &markers);
+      pub_markers_.publish(markers);
+      PublishStatus(rattle_msgs::Status::IDLE, last_result_);
+      ROS_INFO_STREAM("rattle_planner: " << last_result_);
+    } else {
+      PublishStatus(rattle_msgs::Status::FAULT, last_result_);
+      ROS_ERROR_STREAM("rattle_planner: " << last_result_);
+    }
+
+    lock.lock();
+    completed_seq_ = serving;
+    done_.notify_all();
+  }
+}
+
+void GlobalPlannerRos::PublishStatus(std::uint8_t phase, const std::string& reason) {
+  rattle_msgs::Status st;
+  st.header.stamp = ros::Time::now();
+  st.phase = phase;
+  st.node = kNodeName;
+  st.reason = reason;
+  st.global_replans = static_cast<std::uint32_t>(replans_.load());
+  st.faults = static_cast<std::uint32_t>(failures_.load());
+  pub_status_.publish(st);
+}
+
+void GlobalPlannerRos::PublishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  if (!config_error_.empty()) {
+    array.status.push_back(rattle_msgs::ConfigErrorStatus("rattle_planner/global", config_error_));
+    pub_diag_.publish(array);
+    return;
+  }
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "rattle_planner/global";
+  status.hardware_id = "rattle";
+  std::lock_guard<std::mutex> lock(mutex_);
+  status.level = attempts_ == 0 || last_ok_ ? diagnostic_msgs::DiagnosticStatus::OK
+                                            : diagnostic_msgs::DiagnosticStatus::ERROR;
+  status.message = attempts_ == 0 ? (have_state_ ? "planning" : "waiting for gnc/ekf") : last_result_;
+  using rattle_msgs::KeyValue;
+  status.values = {KeyValue("plans", plan_id_),
+                   KeyValue("attempts", static_cast<double>(attempts_)),
+                   KeyValue("failures", static_cast<double>(failures_.load())),
+                   KeyValue("replans", static_cast<double>(replans_.load())),
+                   KeyValue("triggers_obstacles", static_cast<double>(triggers_obstacles_)),
+                   KeyValue("triggers_mass", static_cast<double>(triggers_mass_)),
+                   KeyValue("triggers_request", static_cast<double>(triggers_request_)),
+                   KeyValue("solve_ms_p50", solve_ms_.P50()),
+                   KeyValue("solve_ms_max", solve_ms_.Max()),
+                   KeyValue("mass_used_kg", policy_.plan_mass()),
+                   KeyValue("obstacles", static_cast<double>(obstacles_.size())),
+                   KeyValue("rejected_states", static_cast<double>(rejected_states_)),
+                   KeyValue("rejected_masses", static_cast<double>(rejected_masses_)),
+                   KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+}  // namespace rattle_planner
