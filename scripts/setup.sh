@@ -17,6 +17,7 @@ PACKAGES="
   ros-message-generation ros-message-runtime
   libgtest-dev googletest
   libeigen3-dev libompl-dev libbullet-dev coinor-libipopt-dev liblapack-dev libblas-dev libyaml-cpp-dev
+  libopenblas0-serial
   python3-yaml python3-numpy python3-matplotlib
 "
 if [ "${1:-}" = "--gui" ]; then

@@ -12,6 +12,8 @@ find_package(ompl REQUIRED)
 find_path(BULLET_DOUBLE_INCLUDE_DIR btBulletCollisionCommon.h PATH_SUFFIXES bullet REQUIRED)
 find_library(BULLET_COLLISION_DOUBLE BulletCollision-float64 REQUIRED)
 find_library(BULLET_LINEARMATH_DOUBLE LinearMath-float64 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED ipopt)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -20,7 +22,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global rattle_planner_ros
+catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global rattle_planner_local rattle_planner_ros
   CATKIN_DEPENDS rattle_core roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
   visualization_msgs)
 
@@ -41,19 +43,28 @@ add_dependencies(rattle_planner_ros ${catkin_EXPORTED_TARGETS})
 add_library(rattle_planner_nodelet src/global_planner_nodelet.cc)
 target_link_libraries(rattle_planner_nodelet rattle_planner_ros ${catkin_LIBRARIES})
 
-install(TARGETS rattle_planner_global rattle_planner_ros rattle_planner_nodelet
+# Local planner core: Ipopt NLP (eq. 5) with the Fisher information of theta, COVARWEIGHT.
+add_library(rattle_planner_local src/covar_weight.cc src/local_model.cc src/local_nlp.cc src/ipopt_adapter.cc
+  src/local_planner.cc src/local_reference.cc)
+target_include_directories(rattle_planner_local PUBLIC include ${rattle_core_INCLUDE_DIRS})
+target_include_directories(rattle_planner_local SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
+target_compile_options(rattle_planner_local PRIVATE ${IPOPT_CFLAGS_OTHER})
+target_link_libraries(rattle_planner_local rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES}
+  ${IPOPT_LDFLAGS})
+
+install(TARGETS rattle_planner_global rattle_planner_local rattle_planner_ros rattle_planner_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 add_executable(rattle_planner_bench bench/planner_bench.cc)
-target_link_libraries(rattle_planner_bench rattle_planner_global)
+target_link_libraries(rattle_planner_bench rattle_planner_global rattle_planner_local)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc
-    test/replan_policy_test.cc test/main.cc)
-  target_link_libraries(rattle_planner_core_test rattle_planner_global)
+    test/replan_policy_test.cc test/covar_weight_test.cc test/local_model_test.cc test/local_planner_test.cc test/main.cc)
+  target_link_libraries(rattle_planner_core_test rattle_planner_global rattle_planner_local)
   target_compile_definitions(rattle_planner_core_test PRIVATE
     RATTLE_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
 

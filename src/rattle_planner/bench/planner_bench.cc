@@ -1,6 +1,6 @@
 // global_planner / global_planner_ompl_sst: the default scenario's start-to-goal problem with the
 // prior mass estimate, solved for many seeds with the 1 s limit. A plan counts as a success only
-// when it also passes the independent dense verification.
+// when it also passes the independent dense verification. local_planner: see RunLocal.
 // Usage: rattle_planner_bench OUT.json SCENARIO.yaml [PLANS]
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +11,8 @@
 #include "rattle_core/bench.h"
 #include "rattle_core/scenario.h"
 #include "rattle_planner/global_planner.h"
+#include "rattle_planner/local_planner.h"
+#include "rattle_planner/local_reference.h"
 #include "rattle_planner/plan_verification.h"
 
 namespace {
@@ -54,6 +56,87 @@ rattle::BenchStats RunGlobal(const rattle::Scenario& scenario, rattle_planner::G
   return stats;
 }
 
+// local_planner: receding-horizon replans every T_l = 12 s along the default scenario's global plan
+// (start at rest, prior estimate, Gamma = Gamma_0), each from the previous plan's end state and
+// warm-started from the previous plan's inputs, for several global plans.
+rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
+  const rattle_planner::LocalPlannerSettings settings = rattle_planner::LocalSettingsFromScenario(scenario);
+  const rattle_planner::LocalPlanner planner(settings);
+  rattle_planner::GlobalPlannerSettings global_settings = rattle_planner::GlobalSettingsFromScenario(scenario);
+  const rattle_planner::GlobalPlanner global(global_settings);
+  rattle_planner::GlobalProblem g;
+  g.start.head<3>() = scenario.start.position;
+  g.goal = scenario.goal.position;
+  g.bounds = scenario.bounds;
+  g.obstacles = scenario.obstacles;
+  g.mass = scenario.robot.estimate(0);
+  std::vector<double> times_ms;
+  int solved = 0, total = 0;
+  double iterations = 0.0;
+  const double horizon = settings.horizon_nodes * settings.dt;
+  for (unsigned int seed = 1; seed <= 4; ++seed) {
+    g.seed = seed;
+    const auto plan = global.Plan(g);
+    if (!plan.ok()) continue;
+    rattle::State x0 = rattle::State::Zero();
+    x0.segment<3>(rattle::kPos) = scenario.start.position;
+    x0.segment<4>(rattle::kQuat) = scenario.start.orientation;
+    std::vector<rattle::Input> previous;
+    for (double t = 0.0; t < plan.plan.Duration() + horizon; t += horizon) {
+      auto problem = rattle_planner::MakeLocalProblem(settings, scenario, plan.plan, t, x0, scenario.robot.estimate,
+                                                      scenario.robot.sigma, scenario.rattle.gamma0, scenario.obstacles);
+      problem.initial_inputs = previous;
+      const auto r = planner.Plan(problem);
+      times_ms.push_back(1e3 * r.solve_time_s);
+      ++total;
+      solved += r.status == rattle_planner::LocalPlanStatus::kSolved;
+      iterations += r.iterations;
+      if (!r.ok()) break;
+      previous = r.inputs;
+      x0 = r.states.back();
+    }
+  }
+  rattle::BenchStats stats = rattle::Summarize(times_ms);
+  stats.extra["solved_rate"] = total ? static_cast<double>(solved) / total : 0.0;
+  stats.extra["iterations"] = total ? iterations / total : 0.0;
+
+  // Information gain, informative (Gamma_0) over non-informative (Gamma = 0), on two fixed problems:
+  // the first horizon (cruise attitude held: the plain plan gathers no inertia information at all)
+  // and the final horizon (both plans turn 90 degrees to the goal attitude).
+  rattle_planner::LocalProblem start;
+  rattle_planner::GlobalPlan plan;
+  if (rattle_planner::MakeStartProblem(scenario, settings, scenario.rattle.gamma0, &start, &plan)) {
+    const char* names[4] = {"m", "ixx", "iyy", "izz"};
+    rattle_planner::LocalProblem plain = start;
+    plain.gamma.setZero();
+    const auto a = planner.Plan(start), b = planner.Plan(plain);
+    const double t_final = std::max(0.0, plan.Duration() - horizon + 2.0);
+    const rattle::Theta theta = scenario.robot.estimate;
+    rattle::State x0 = rattle::State::Zero();
+    x0.head<6>() = plan.StateAt(t_final);
+    x0.segment<4>(rattle::kQuat) = scenario.start.orientation;
+    auto last = rattle_planner::MakeLocalProblem(settings, scenario, plan, t_final, x0, theta, scenario.robot.sigma,
+                                                 scenario.rattle.gamma0, scenario.obstacles);
+    auto last_plain = last;
+    last_plain.gamma.setZero();
+    const auto c = planner.Plan(last), d = planner.Plan(last_plain);
+    for (int i = 0; i < 4; ++i) {
+      stats.extra[std::string("fim_start_informative_") + names[i]] = a.fim_diag(i);
+      stats.extra[std::string("fim_start_plain_") + names[i]] = b.fim_diag(i);
+      stats.extra[std::string("fim_final_informative_") + names[i]] = c.fim_diag(i);
+      stats.extra[std::string("fim_final_plain_") + names[i]] = d.fim_diag(i);
+      // A ratio only where the plain plan has information to compare with (numerically zero:
+      // below a millionth of the prior's; JSON has no infinity either).
+      const double negligible = 1e-6 / (scenario.robot.sigma(i) * scenario.robot.sigma(i));
+      if (d.fim_diag(i) > negligible) stats.extra[std::string("info_gain_ratio_final_") + names[i]] = c.fim_diag(i) / d.fim_diag(i);
+    }
+    stats.extra["info_gain_ratio_start_m"] = a.fim_diag(0) / b.fim_diag(0);
+    stats.extra["start_end_error_informative_m"] = a.end_error;
+    stats.extra["start_end_error_plain_m"] = b.end_error;
+  }
+  return stats;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,5 +149,6 @@ int main(int argc, char** argv) {
   std::map<std::string, rattle::BenchStats> results;
   results["global_planner"] = RunGlobal(scenario, rattle_planner::GlobalAlgorithm::kRrt, plans);
   results["global_planner_ompl_sst"] = RunGlobal(scenario, rattle_planner::GlobalAlgorithm::kSst, plans);
+  results["local_planner"] = RunLocal(scenario);
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

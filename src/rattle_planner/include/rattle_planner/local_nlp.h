@@ -1,0 +1,82 @@
+#pragma once
+// The local planner's NLP (see local_planner.h) as plain functions of the scaled decision vector
+// x = u / u_max in [-1, 1]^(6N): objective with its exact gradient (adjoint pass over
+// automatically differentiated steps), constraints and their exact sparse Jacobian. Solver-free, so
+// the derivatives can be tested against finite differences on their own.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "rattle_planner/local_model.h"
+#include "rattle_planner/local_planner.h"
+
+namespace rattle_planner {
+
+class LocalNlp {
+ public:
+  LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& problem);
+
+  int num_variables() const { return kU * n_; }
+  int num_constraints() const { return n_ * per_node_; }
+  int num_jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
+
+  void VariableBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const;
+  void ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const;
+  const std::vector<int>& jacobian_rows() const { return jac_rows_; }
+  const std::vector<int>& jacobian_cols() const { return jac_cols_; }
+
+  double Objective(const Eigen::VectorXd& x);
+  double ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd* gradient);
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g);
+  void JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values);
+
+  // Hessian of the Lagrangian obj_factor f + lambda^T g as a dense lower triangle (row >= col,
+  // row-major): the Gauss-Newton matrix of the tracking and input terms (every state term is a
+  // squared residual, the attitude one 2 vec(q_ref^* q)), the exact curvature of the obstacle and
+  // speed constraints (quadratic in the positions and velocities, which are linear in the forces),
+  // Gauss-Newton for the rate constraint, and for the information term its convex part
+  // J''(F)[dF, dF] (J is convex in F; the curvature of F in psi is left out, as Gauss-Newton does).
+  int num_hessian_nonzeros() const { return num_variables() * (num_variables() + 1) / 2; }
+  void HessianValues(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
+                     Eigen::VectorXd* values);
+
+  // Conversions between physical inputs [F world, tau body] and x.
+  Eigen::VectorXd Scale(const std::vector<rattle::Input>& inputs) const;
+  std::vector<rattle::Input> Unscale(const Eigen::VectorXd& x) const;
+
+  // After any evaluation at x: the augmented states z_0 .. z_N, the horizon's Fisher information
+  // diagonal and the information term.
+  const std::vector<ZVec<double>>& states() const { return z_; }
+  rattle::Theta fim_diag() const;
+  double info_cost() const { return info_cost_; }
+
+ private:
+  void Forward(const Eigen::VectorXd& x, bool jacobians);
+  double StageCost(int k, const ZVec<double>& z, ZVec<double>* grad) const;
+  double InfoCost(Eigen::Matrix4d* d_info_d_fim) const;
+  Eigen::Matrix<double, kU, 1> InputScale() const;
+
+  LocalPlannerSettings s_;
+  LocalProblem p_;
+  int n_;
+  int per_node_;  // constraints per node: obstacles, speed, rate, 3 bounds
+  double mass_;
+  Eigen::Vector3d inertia_;
+  double samples_;  // measurements per node
+  std::vector<int> jac_rows_, jac_cols_;
+  std::vector<ZVec<double>> z_;
+  std::vector<Eigen::Matrix<double, kZ, kZ>> a_;
+  std::vector<Eigen::Matrix<double, kZ, kU>> b_;
+  std::vector<Eigen::Matrix3d> rate_sens_;  // scratch for the rate constraint's chain
+  std::vector<Eigen::Matrix<double, kZrot, 3>> rot_sens_;  // scratch: d[q; omega; psi_w]_k / d tau_j
+  std::vector<Eigen::Matrix3d> d_fim_i_;                  // scratch: dF_II / d tau (per torque variable)
+  Eigen::VectorXd d_fim_m_;                               // scratch: dF_mm / dF (per force variable)
+  Eigen::MatrixXd hessian_;                             // scratch: dense Hessian
+  double f_mm_ = 0.0;                        // Fisher information of the mass
+  Eigen::Matrix3d f_ii_ = Eigen::Matrix3d::Zero();  // ... and of the inertias
+  double info_cost_ = 0.0;
+  Eigen::VectorXd last_x_;  // point of the cached rollout
+  bool have_rollout_ = false, have_jacobians_ = false;
+};
+
+}  // namespace rattle_planner

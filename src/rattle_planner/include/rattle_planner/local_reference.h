@@ -1,0 +1,33 @@
+#pragma once
+// Building a local planning problem: the global plan sampled at the local planner's nodes from the
+// current time (paper: "local planning between global plan waypoints"), then the goal at rest once
+// the global plan has ended.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "rattle_core/scenario.h"
+#include "rattle_planner/global_plan.h"
+#include "rattle_planner/local_planner.h"
+
+namespace rattle_planner {
+
+// Fills problem->ref_position / ref_velocity for nodes k = 0 .. N at t_from + k dt (plan time).
+void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3d& goal,
+                     const LocalPlannerSettings& settings, LocalProblem* problem);
+
+// The whole problem from a scenario's geometry, a global plan and the current state and estimate;
+// gamma as given. The attitude target is the start attitude while cruising and the goal attitude
+// on the final horizon (the one reaching the end of the global plan).
+LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle::Scenario& scenario,
+                              const GlobalPlan& plan, double t_from, const rattle::State& x0,
+                              const rattle::Theta& theta, const rattle::Theta& sigma, const rattle::Theta& gamma,
+                              const std::vector<rattle::Ellipsoid>& obstacles);
+
+// The fixed problem the tests and the benchmark use: the scenario's start at rest, the global plan
+// for its prior mass (seed 1), the prior estimate and sigma, and the given weights. False when the
+// global planner fails.
+bool MakeStartProblem(const rattle::Scenario& scenario, const LocalPlannerSettings& settings,
+                      const rattle::Theta& gamma, LocalProblem* problem, GlobalPlan* plan);
+
+}  // namespace rattle_planner

@@ -1,0 +1,386 @@
+#include "rattle_planner/local_nlp.h"
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <limits>
+
+namespace rattle_planner {
+namespace {
+
+constexpr double kInf = 1e20;  // Ipopt's infinity
+
+}  // namespace
+
+LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& problem)
+    : s_(settings),
+      p_(problem),
+      n_(settings.horizon_nodes),
+      per_node_(static_cast<int>(problem.obstacles.size()) + 5),
+      mass_(problem.theta(0)),
+      inertia_(problem.theta.tail<3>()),
+      samples_(settings.dt * settings.measurement_rate) {
+  z_.resize(n_ + 1);
+  a_.resize(n_);
+  b_.resize(n_);
+  rate_sens_.resize(n_);
+  // Sparsity: a constraint at node k depends on the inputs of nodes 0 .. k-1 only; translational
+  // constraints on their forces, the rate constraint on their torques.
+  const int n_obs = static_cast<int>(p_.obstacles.size());
+  for (int k = 1; k <= n_; ++k) {
+    const int row0 = (k - 1) * per_node_;
+    for (int c = 0; c < n_obs + 1; ++c) {  // obstacles, speed
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < 3; ++i) {
+          jac_rows_.push_back(row0 + c);
+          jac_cols_.push_back(kU * j + i);
+        }
+      }
+    }
+    for (int j = 0; j < k; ++j) {  // rate
+      for (int i = 0; i < 3; ++i) {
+        jac_rows_.push_back(row0 + n_obs + 1);
+        jac_cols_.push_back(kU * j + 3 + i);
+      }
+    }
+    for (int axis = 0; axis < 3; ++axis) {  // position bounds
+      for (int j = 0; j < k; ++j) {
+        jac_rows_.push_back(row0 + n_obs + 2 + axis);
+        jac_cols_.push_back(kU * j + axis);
+      }
+    }
+  }
+}
+
+Eigen::Matrix<double, kU, 1> LocalNlp::InputScale() const {
+  Eigen::Matrix<double, kU, 1> scale;
+  scale << s_.force_max, s_.force_max, s_.force_max, s_.torque_max, s_.torque_max, s_.torque_max;
+  return scale;
+}
+
+Eigen::VectorXd LocalNlp::Scale(const std::vector<rattle::Input>& inputs) const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(num_variables());
+  const auto scale = InputScale();
+  for (int k = 0; k < n_ && k < static_cast<int>(inputs.size()); ++k) {
+    x.segment<kU>(kU * k) = inputs[k].cwiseQuotient(scale).cwiseMax(-1.0).cwiseMin(1.0);
+  }
+  return x;
+}
+
+std::vector<rattle::Input> LocalNlp::Unscale(const Eigen::VectorXd& x) const {
+  std::vector<rattle::Input> out(n_);
+  const auto scale = InputScale();
+  for (int k = 0; k < n_; ++k) out[k] = x.segment<kU>(kU * k).cwiseProduct(scale);
+  return out;
+}
+
+void LocalNlp::VariableBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
+  *lo = Eigen::VectorXd::Constant(num_variables(), -1.0);
+  *hi = Eigen::VectorXd::Constant(num_variables(), 1.0);
+}
+
+void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
+  lo->resize(num_constraints());
+  hi->resize(num_constraints());
+  const int n_obs = static_cast<int>(p_.obstacles.size());
+  for (int k = 1; k <= n_; ++k) {
+    const int row0 = (k - 1) * per_node_;
+    for (int c = 0; c < n_obs; ++c) {
+      (*lo)(row0 + c) = 0.0;
+      (*hi)(row0 + c) = kInf;
+    }
+    (*lo)(row0 + n_obs) = -kInf;
+    (*hi)(row0 + n_obs) = 0.0;
+    (*lo)(row0 + n_obs + 1) = -kInf;
+    (*hi)(row0 + n_obs + 1) = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      (*lo)(row0 + n_obs + 2 + axis) = p_.bounds.min(axis);
+      (*hi)(row0 + n_obs + 2 + axis) = p_.bounds.max(axis);
+    }
+  }
+}
+
+void LocalNlp::Forward(const Eigen::VectorXd& x, bool jacobians) {
+  // Ipopt asks for the objective, its gradient, the constraints and their Jacobian at the same
+  // point in turn: the rollout is computed once per point.
+  if (have_rollout_ && (have_jacobians_ || !jacobians) && x.size() == last_x_.size() && x == last_x_) return;
+  last_x_ = x;
+  have_rollout_ = true;
+  have_jacobians_ = jacobians;
+  const auto scale = InputScale();
+  ZVec<double>& z0 = z_[0];
+  z0.setZero();
+  z0.segment<3>(kZr) = p_.x0.segment<3>(rattle::kPos);
+  z0.segment<3>(kZv) = p_.x0.segment<3>(rattle::kVel);
+  z0.segment<4>(kZq) = p_.x0.segment<4>(rattle::kQuat).normalized();
+  z0.segment<3>(kZw) = p_.x0.segment<3>(rattle::kOmega);
+  for (int k = 0; k < n_; ++k) {
+    const UVec<double> u = x.segment<kU>(kU * k).cwiseProduct(scale);
+    if (jacobians) {
+      AugmentedStepJacobians(z_[k], u, mass_, inertia_, s_.dt, &z_[k + 1], &a_[k], &b_[k]);
+    } else {
+      z_[k + 1] = AugmentedStep<double>(z_[k], u, mass_, inertia_, s_.dt);
+    }
+  }
+  f_mm_ = 0.0;
+  f_ii_.setZero();
+  for (int k = 1; k <= n_; ++k) {
+    f_mm_ += z_[k].segment<3>(kZpv).squaredNorm();
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> psi(z_[k].data() + kZpw);
+    f_ii_ += psi.transpose() * psi;
+  }
+  f_mm_ *= samples_ / (s_.sigma_velocity * s_.sigma_velocity);
+  f_ii_ *= samples_ / (s_.sigma_rate * s_.sigma_rate);
+}
+
+rattle::Theta LocalNlp::fim_diag() const { return rattle::Theta(f_mm_, f_ii_(0, 0), f_ii_(1, 1), f_ii_(2, 2)); }
+
+double LocalNlp::InfoCost(Eigen::Matrix4d* d_info_d_fim) const {
+  const rattle::Theta w = p_.gamma.cwiseProduct(s_.info_normalization);
+  const rattle::Theta prior = p_.sigma.cwiseProduct(p_.sigma).cwiseInverse();
+  const double reg_m = f_mm_ + prior(0);
+  Eigen::Matrix3d reg_i = f_ii_;
+  reg_i.diagonal() += prior.tail<3>();
+  const Eigen::Matrix3d inv_i = reg_i.inverse();
+  double cost = w(0) / reg_m;
+  for (int i = 0; i < 3; ++i) cost += w(1 + i) * inv_i(i, i);
+  if (d_info_d_fim) {
+    // d [M^-1]_ii / dM = -M^-1 e_i e_i^T M^-1, so dJ/dM = -M^-1 W M^-1.
+    d_info_d_fim->setZero();
+    (*d_info_d_fim)(0, 0) = -w(0) / (reg_m * reg_m);
+    d_info_d_fim->bottomRightCorner<3, 3>() = -inv_i * w.tail<3>().asDiagonal() * inv_i;
+  }
+  return cost;
+}
+
+double LocalNlp::StageCost(int k, const ZVec<double>& z, ZVec<double>* grad) const {
+  const double weight = k == n_ ? s_.terminal_weight : 1.0;
+  const Eigen::Vector3d dr = z.segment<3>(kZr) - p_.ref_position[k];
+  const Eigen::Vector3d dv = z.segment<3>(kZv) - p_.ref_velocity[k];
+  const Eigen::Vector4d q = z.segment<4>(kZq);
+  const double dot = q.dot(p_.ref_attitude);
+  const Eigen::Vector3d w = z.segment<3>(kZw);
+  const double cost =
+      weight * (s_.q_pos * dr.squaredNorm() + s_.q_vel * dv.squaredNorm() + s_.q_att * 4.0 * (1.0 - dot * dot) +
+                s_.q_rate * w.squaredNorm());
+  if (grad) {
+    grad->setZero();
+    grad->segment<3>(kZr) = weight * 2.0 * s_.q_pos * dr;
+    grad->segment<3>(kZv) = weight * 2.0 * s_.q_vel * dv;
+    grad->segment<4>(kZq) = weight * s_.q_att * (-8.0 * dot) * p_.ref_attitude;
+    grad->segment<3>(kZw) = weight * 2.0 * s_.q_rate * w;
+  }
+  return cost;
+}
+
+double LocalNlp::Objective(const Eigen::VectorXd& x) {
+  Forward(x, false);
+  const auto scale = InputScale();
+  double cost = 0.0;
+  for (int k = 1; k <= n_; ++k) cost += StageCost(k, z_[k], nullptr);
+  for (int k = 0; k < n_; ++k) {
+    const UVec<double> u = x.segment<kU>(kU * k).cwiseProduct(scale);
+    cost += s_.r_force * u.head<3>().squaredNorm() + s_.r_torque * u.tail<3>().squaredNorm();
+  }
+  info_cost_ = InfoCost(nullptr);
+  return cost + info_cost_;
+}
+
+double LocalNlp::ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) {
+  Forward(x, true);
+  const auto scale = InputScale();
+  Eigen::Matrix4d d_info;
+  info_cost_ = InfoCost(&d_info);
+  const double gm = 2.0 * samples_ / (s_.sigma_velocity * s_.sigma_velocity) * d_info(0, 0);
+  const Eigen::Matrix3d gi = 2.0 * samples_ / (s_.sigma_rate * s_.sigma_rate) * d_info.bottomRightCorner<3, 3>();
+  double cost = info_cost_;
+  gradient->resize(num_variables());
+  ZVec<double> lambda = ZVec<double>::Zero();  // adjoint of z_{k+1}
+  ZVec<double> stage;
+  for (int k = n_; k >= 1; --k) {
+    cost += StageCost(k, z_[k], &stage);
+    // The information term depends on z_k through psi_v and psi_w.
+    stage.segment<3>(kZpv) += gm * z_[k].segment<3>(kZpv);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> psi(z_[k].data() + kZpw);
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> d_psi = psi * gi;
+    for (int i = 0; i < 9; ++i) stage(kZpw + i) += d_psi.data()[i];
+    lambda = stage + (k < n_ ? ZVec<double>(a_[k].transpose() * lambda) : ZVec<double>::Zero());
+    // Gradient for u_{k-1}: its input cost plus B^T lambda_k.
+    const UVec<double> u = x.segment<kU>(kU * (k - 1)).cwiseProduct(scale);
+    cost += s_.r_force * u.head<3>().squaredNorm() + s_.r_torque * u.tail<3>().squaredNorm();
+    UVec<double> g = b_[k - 1].transpose() * lambda;
+    g.head<3>() += 2.0 * s_.r_force * u.head<3>();
+    g.tail<3>() += 2.0 * s_.r_torque * u.tail<3>();
+    gradient->segment<kU>(kU * (k - 1)) = g.cwiseProduct(scale);
+  }
+  return cost;
+}
+
+void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+  Forward(x, false);
+  g->resize(num_constraints());
+  const double rho = s_.robot_radius + s_.obstacle_margin;
+  const int n_obs = static_cast<int>(p_.obstacles.size());
+  for (int k = 1; k <= n_; ++k) {
+    const int row0 = (k - 1) * per_node_;
+    const Eigen::Vector3d r = z_[k].segment<3>(kZr);
+    for (int j = 0; j < n_obs; ++j) {
+      const auto& o = p_.obstacles[j];
+      const Eigen::Vector3d e = (r - o.center).cwiseQuotient(o.semi_axes + Eigen::Vector3d::Constant(rho));
+      (*g)(row0 + j) = e.squaredNorm() - 1.0;
+    }
+    (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
+    (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;
+    for (int axis = 0; axis < 3; ++axis) (*g)(row0 + n_obs + 2 + axis) = r(axis);
+  }
+}
+
+void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values) {
+  Forward(x, true);
+  values->resize(num_jacobian_nonzeros());
+  const double rho = s_.robot_radius + s_.obstacle_margin;
+  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
+  int idx = 0;
+  for (int k = 1; k <= n_; ++k) {
+    const Eigen::Vector3d r = z_[k].segment<3>(kZr);
+    // Exact for the constant-force step: dr_k/dF_j = (k - j - 1/2) dt^2 / m, dv_k/dF_j = dt / m.
+    for (int j = 0; j < n_obs; ++j) {
+      const auto& o = p_.obstacles[j];
+      const Eigen::Vector3d s = o.semi_axes + Eigen::Vector3d::Constant(rho);
+      const Eigen::Vector3d dg_dr = 2.0 * (r - o.center).cwiseQuotient(s.cwiseProduct(s));
+      for (int jj = 0; jj < k; ++jj) {
+        const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
+        for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * c;
+      }
+    }
+    const Eigen::Vector3d v = z_[k].segment<3>(kZv);
+    for (int jj = 0; jj < k; ++jj) {
+      for (int i = 0; i < 3; ++i) (*values)(idx++) = 2.0 * v(i) * dt / mass_ * fs;
+    }
+    // Rate: omega_k depends on the torques only, through the rate block of the step Jacobians.
+    // rate_sens_[j] holds d omega_k / d tau_j, advanced one node per k.
+    rate_sens_[k - 1] = b_[k - 1].block<3, 3>(kZw, 3);
+    for (int jj = 0; jj < k - 1; ++jj) rate_sens_[jj] = a_[k - 1].block<3, 3>(kZw, kZw) * rate_sens_[jj];
+    const Eigen::Vector3d w = z_[k].segment<3>(kZw);
+    for (int jj = 0; jj < k; ++jj) {
+      const Eigen::RowVector3d d = 2.0 * w.transpose() * rate_sens_[jj] * ts;
+      for (int i = 0; i < 3; ++i) (*values)(idx++) = d(i);
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int jj = 0; jj < k; ++jj) (*values)(idx++) = (k - jj - 0.5) * dt * dt / mass_ * fs;
+    }
+  }
+}
+
+void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
+                             Eigen::VectorXd* values) {
+  Forward(x, true);
+  const int nv = num_variables();
+  hessian_.setZero(nv, nv);
+  rot_sens_.resize(n_);
+  d_fim_i_.assign(3 * n_, Eigen::Matrix3d::Zero());
+  d_fim_m_.setZero(3 * n_);
+  const double cm = samples_ / (s_.sigma_velocity * s_.sigma_velocity);
+  const double ci = samples_ / (s_.sigma_rate * s_.sigma_rate);
+  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
+  const double rho = s_.robot_radius + s_.obstacle_margin;
+  const double dv = dt / mass_;
+  // q -> 2 vec(q_ref^* (x) q), linear in q (x y z w); its squared norm is 4 (1 - (q . q_ref)^2).
+  const Eigen::Vector4d r = p_.ref_attitude;
+  Eigen::Matrix<double, 3, 4> att;
+  att << r(3), r(2), -r(1), -r(0),  //
+      -r(2), r(3), r(0), -r(1),     //
+      r(1), -r(0), r(3), -r(2);
+  att *= 2.0;
+  for (int k = 1; k <= n_; ++k) {
+    const int row0 = (k - 1) * per_node_;
+    const double w = k == n_ ? s_.terminal_weight : 1.0;
+    // Translational, per axis: position and velocity weights, constraint curvature.
+    double diag_coeff = 0.0;  // multiplies c_kj c_kj' (positions)
+    Eigen::Vector3d axis_coeff = Eigen::Vector3d::Constant(obj_factor * 2.0 * w * s_.q_pos);
+    for (int j = 0; j < n_obs; ++j) {
+      const Eigen::Vector3d sa = p_.obstacles[j].semi_axes + Eigen::Vector3d::Constant(rho);
+      axis_coeff += lambda(row0 + j) * 2.0 * sa.cwiseProduct(sa).cwiseInverse();
+    }
+    diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
+    for (int j = 0; j < k; ++j) {
+      const double cj = (k - j - 0.5) * dt * dt / mass_;
+      for (int jj = 0; jj <= j; ++jj) {
+        const double cjj = (k - jj - 0.5) * dt * dt / mass_;
+        for (int i = 0; i < 3; ++i) {
+          hessian_(kU * j + i, kU * jj + i) += (axis_coeff(i) * cj * cjj + diag_coeff * dv * dv) * fs * fs;
+        }
+      }
+    }
+    // Rotational: d[q; omega; psi_w]_k / d tau_j by the chain of the step Jacobians' rotational blocks.
+    rot_sens_[k - 1] = b_[k - 1].block<kZrot, 3>(kZq, 3);
+    for (int j = 0; j < k - 1; ++j) rot_sens_[j] = a_[k - 1].block<kZrot, kZrot>(kZq, kZq) * rot_sens_[j];
+    // Derivatives of the Fisher information: F_mm = c_m sum |psi_v|^2 with d psi_v,k / dF_j = -dt/m^2
+    // (j < k); F_II = c_I sum Psi^T Psi with dPsi_k / d tau_j from the chain above.
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> psi(z_[k].data() + kZpw);
+    for (int j = 0; j < k; ++j) {
+      for (int i = 0; i < 3; ++i) d_fim_m_(3 * j + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs;
+      for (int l = 0; l < 3; ++l) {
+        Eigen::Matrix<double, 3, 3, Eigen::RowMajor> d_psi;
+        for (int e = 0; e < 9; ++e) d_psi.data()[e] = rot_sens_[j](7 + e, l);
+        d_fim_i_[3 * j + l] += ci * (psi.transpose() * d_psi + d_psi.transpose() * psi) * ts;
+      }
+    }
+    const double wa = obj_factor * 2.0 * w * s_.q_att;
+    const double ww = obj_factor * 2.0 * w * s_.q_rate + lambda(row0 + n_obs + 1) * 2.0;
+    for (int j = 0; j < k; ++j) {
+      const Eigen::Matrix3d ra = att * rot_sens_[j].topRows<4>();
+      const Eigen::Matrix3d rw = rot_sens_[j].middleRows<3>(4);
+      for (int jj = 0; jj <= j; ++jj) {
+        const Eigen::Matrix3d block =
+            (wa * ra.transpose() * (att * rot_sens_[jj].topRows<4>()) + ww * rw.transpose() * rot_sens_[jj].middleRows<3>(4)) *
+            ts * ts;
+        hessian_.block<3, 3>(kU * j + 3, kU * jj + 3) += block;
+      }
+    }
+  }
+  // Information term: J = w_m / M_m + tr(W M_I^-1), convex in M = F + P. Mass: J'' = 2 w_m / M_m^3;
+  // inertias: J''[X, Y] = <A X B + B X A, Y> with A = M^-1, B = A W A.
+  {
+    const rattle::Theta w = p_.gamma.cwiseProduct(s_.info_normalization);
+    const rattle::Theta prior = p_.sigma.cwiseProduct(p_.sigma).cwiseInverse();
+    const double mm = f_mm_ + prior(0);
+    const double curv_m = obj_factor * 2.0 * w(0) / (mm * mm * mm);
+    for (int a = 0; a < 3 * n_; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        if (a % 3 != b % 3 && (d_fim_m_(a) == 0.0 || d_fim_m_(b) == 0.0)) continue;
+        hessian_(kU * (a / 3) + a % 3, kU * (b / 3) + b % 3) += curv_m * d_fim_m_(a) * d_fim_m_(b);
+      }
+    }
+    Eigen::Matrix3d mi = f_ii_;
+    mi.diagonal() += prior.tail<3>();
+    const Eigen::Matrix3d inv = mi.inverse();
+    const Eigen::Matrix3d bw = inv * w.tail<3>().asDiagonal() * inv;
+    std::vector<Eigen::Matrix3d> u(3 * n_);
+    for (int a = 0; a < 3 * n_; ++a) u[a] = obj_factor * (inv * d_fim_i_[a] * bw + bw * d_fim_i_[a] * inv);
+    for (int a = 0; a < 3 * n_; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        hessian_(kU * (a / 3) + 3 + a % 3, kU * (b / 3) + 3 + b % 3) += u[a].cwiseProduct(d_fim_i_[b]).sum();
+      }
+    }
+  }
+  for (int k = 0; k < n_; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      hessian_(kU * k + i, kU * k + i) += obj_factor * 2.0 * s_.r_force * fs * fs;
+      hessian_(kU * k + 3 + i, kU * k + 3 + i) += obj_factor * 2.0 * s_.r_torque * ts * ts;
+    }
+  }
+  values->resize(num_hessian_nonzeros());
+  int idx = 0;
+  for (int row = 0; row < nv; ++row) {
+    for (int col = 0; col <= row; ++col) {
+      // Accumulated in the lower triangle (later node >= earlier node); diagonal 3 x 3 torque
+      // blocks are symmetric and stored whole.
+      (*values)(idx++) = hessian_(row, col);
+    }
+  }
+}
+
+}  // namespace rattle_planner

@@ -1,0 +1,298 @@
+#include "rattle_planner/local_planner.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "ipopt_adapter.h"
+#include "rattle_core/quaternion.h"
+#include "rattle_planner/global_planner_settings.h"
+#include "rattle_planner/local_nlp.h"
+
+namespace rattle_planner {
+namespace {
+
+constexpr double kFeasibilityTolerance = 1e-6;
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw SettingsError(what);
+}
+
+bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "Ipopt_Error";
+  }
+}
+
+std::string CheckProblem(const LocalProblem& p, int n) {
+  if (!p.x0.allFinite()) return "state is not finite";
+  if (std::abs(p.x0.segment<4>(rattle::kQuat).norm() - 1.0) > 0.1) return "state quaternion is not unit norm";
+  if (!p.theta.allFinite() || (p.theta.array() <= 0.0).any()) return "parameter estimate is not positive";
+  if (!p.sigma.allFinite() || (p.sigma.array() <= 0.0).any()) return "parameter sigma is not positive";
+  if (!p.gamma.allFinite() || (p.gamma.array() < 0.0).any()) return "information weights are negative or not finite";
+  if (static_cast<int>(p.ref_position.size()) != n + 1 || static_cast<int>(p.ref_velocity.size()) != n + 1) {
+    return "reference must have N + 1 positions and velocities";
+  }
+  for (int k = 0; k <= n; ++k) {
+    if (!p.ref_position[k].allFinite() || !p.ref_velocity[k].allFinite()) return "reference is not finite";
+  }
+  if (!p.ref_attitude.allFinite() || p.ref_attitude.norm() < 0.5) return "reference attitude is not a quaternion";
+  for (const auto& o : p.obstacles) {
+    if (!o.center.allFinite() || !o.semi_axes.allFinite() || (o.semi_axes.array() <= 0.0).any()) {
+      return "obstacle " + o.name + " is malformed";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+const char* LocalPlanStatusName(LocalPlanStatus status) {
+  switch (status) {
+    case LocalPlanStatus::kSolved: return "solved";
+    case LocalPlanStatus::kFallbackNonInformative: return "fallback: non-informative plan";
+    case LocalPlanStatus::kFallbackPrevious: return "fallback: previous plan";
+    case LocalPlanStatus::kFallbackBrake: return "fallback: brake";
+    case LocalPlanStatus::kInvalidInput: return "invalid input";
+  }
+  return "unknown";
+}
+
+void LocalPlannerSettings::Validate() const {
+  Require(horizon_nodes >= 2, "horizon_nodes must be >= 2");
+  Require(Positive(dt), "dt must be > 0");
+  Require(Positive(force_max), "force_max must be > 0");
+  Require(Positive(torque_max), "torque_max must be > 0");
+  Require(Positive(max_speed), "max_speed must be > 0");
+  Require(Positive(max_rate), "max_rate must be > 0");
+  for (double w : {q_pos, q_vel, q_att, q_rate, terminal_weight, r_force, r_torque}) {
+    Require(std::isfinite(w) && w >= 0.0, "state and input weights must be >= 0");
+  }
+  Require(Positive(robot_radius), "robot_radius must be > 0");
+  Require(std::isfinite(obstacle_margin) && obstacle_margin >= 0.0, "obstacle_margin must be >= 0");
+  Require(Positive(sigma_velocity), "sigma_velocity must be > 0");
+  Require(Positive(sigma_rate), "sigma_rate must be > 0");
+  Require(Positive(measurement_rate), "measurement_rate must be > 0");
+  Require(info_normalization.allFinite() && (info_normalization.array() > 0.0).all(),
+          "info_normalization must be > 0");
+  Require(max_iterations >= 1, "max_iterations must be >= 1");
+  Require(Positive(time_limit), "time_limit must be > 0");
+  Require(Positive(tolerance), "tolerance must be > 0");
+  Require(Positive(waypoint_tolerance), "waypoint_tolerance must be > 0");
+}
+
+LocalPlannerSettings LocalSettingsFromScenario(const rattle::Scenario& scenario) {
+  LocalPlannerSettings s;
+  s.robot_radius = scenario.robot.radius;
+  s.sigma_velocity = std::max(scenario.noise.measurement(1), 1e-5);
+  s.sigma_rate = std::max(scenario.noise.measurement(3), 1e-5);
+  s.measurement_rate = scenario.sim.publish_rate;
+  s.info_normalization = scenario.rattle.sigma_floor.cwiseProduct(scenario.rattle.sigma_floor).cwiseInverse();
+  s.torque_max = std::min(s.torque_max, scenario.robot.torque_limit.minCoeff());
+  s.force_max = std::min(s.force_max, scenario.robot.force_limit.minCoeff());
+  return s;
+}
+
+LocalPlanner::LocalPlanner(const LocalPlannerSettings& settings) : settings_(settings) { settings_.Validate(); }
+
+LocalPlanResult LocalPlanner::Rollout(const LocalProblem& problem, const std::vector<rattle::Input>& inputs) const {
+  LocalNlp nlp(settings_, problem);
+  const Eigen::VectorXd x = nlp.Scale(inputs);
+  LocalPlanResult r;
+  r.cost = nlp.Objective(x);
+  r.info_cost = nlp.info_cost();
+  r.fim_diag = nlp.fim_diag();
+  r.gamma = problem.gamma;
+  r.inputs = nlp.Unscale(x);
+  const int n = settings_.horizon_nodes;
+  r.states.resize(n + 1);
+  r.wrenches.resize(n);
+  for (int k = 0; k <= n; ++k) {
+    const ZVec<double>& z = nlp.states()[k];
+    rattle::State& s = r.states[k];
+    s.segment<3>(rattle::kPos) = z.segment<3>(kZr);
+    s.segment<3>(rattle::kVel) = z.segment<3>(kZv);
+    s.segment<4>(rattle::kQuat) = z.segment<4>(kZq);
+    s.segment<3>(rattle::kOmega) = z.segment<3>(kZw);
+    r.min_clearance = std::min(r.min_clearance, rattle::MinSphereDistance(problem.obstacles, z.segment<3>(kZr),
+                                                                          settings_.robot_radius));
+  }
+  for (int k = 0; k < n; ++k) {
+    r.wrenches[k].head<3>() = rattle::QuatToRotation(r.states[k].segment<4>(rattle::kQuat)).transpose() *
+                              r.inputs[k].head<3>();
+    r.wrenches[k].tail<3>() = r.inputs[k].tail<3>();
+  }
+  r.end_error = (r.states[n].segment<3>(rattle::kPos) - problem.ref_position[n]).norm();
+  return r;
+}
+
+bool LocalPlanner::RolloutSafe(const LocalProblem& problem, const LocalPlanResult& r) const {
+  for (const auto& s : r.states) {
+    if (!s.allFinite()) return false;
+    if (!problem.bounds.Contains(s.segment<3>(rattle::kPos))) return false;
+    if (s.segment<3>(rattle::kVel).norm() > settings_.max_speed * (1.0 + 1e-6)) return false;
+  }
+  return r.min_clearance > 0.0;
+}
+
+std::vector<rattle::Input> LocalPlanner::BrakeInputs(const LocalProblem& problem) const {
+  const int n = settings_.horizon_nodes;
+  const double m = problem.theta(0);
+  const Eigen::Vector3d inertia = problem.theta.tail<3>();
+  std::vector<rattle::Input> inputs(n);
+  ZVec<double> z = ZVec<double>::Zero();
+  z.segment<3>(kZr) = problem.x0.segment<3>(rattle::kPos);
+  z.segment<3>(kZv) = problem.x0.segment<3>(rattle::kVel);
+  z.segment<4>(kZq) = problem.x0.segment<4>(rattle::kQuat).normalized();
+  z.segment<3>(kZw) = problem.x0.segment<3>(rattle::kOmega);
+  for (int k = 0; k < n; ++k) {
+    // Cancel the velocity and the rate as fast as the limits allow, then hold.
+    const Eigen::Vector3d f = (-m * z.segment<3>(kZv) / settings_.dt).cwiseMax(-settings_.force_max).cwiseMin(settings_.force_max);
+    const Eigen::Vector3d t = (-inertia.cwiseProduct(z.segment<3>(kZw)) / settings_.dt)
+                                  .cwiseMax(-settings_.torque_max)
+                                  .cwiseMin(settings_.torque_max);
+    inputs[k] << f, t;
+    z = AugmentedStep<double>(z, inputs[k], m, inertia, settings_.dt);
+  }
+  return inputs;
+}
+
+bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure) const {
+  LocalNlp nlp(settings_, problem);
+  std::vector<rattle::Input> guess = problem.initial_inputs;
+  const int n = settings_.horizon_nodes;
+  if (static_cast<int>(guess.size()) != n) {
+    // Feed-forward along the reference: the force that changes its velocity node to node.
+    guess.assign(n, rattle::Input::Zero());
+    for (int k = 0; k < n; ++k) {
+      guess[k].head<3>() = problem.theta(0) * (problem.ref_velocity[k + 1] - problem.ref_velocity[k]) / settings_.dt;
+    }
+    // Without rotation the inertias' information has a zero gradient (it is quadratic in the
+    // torque), so an informative solve starts from a small excitation on every weighted axis.
+    constexpr double kPeriods[3] = {12.0, 8.0, 6.0};  // [s], distinct per axis
+    for (int i = 0; i < 3; ++i) {
+      if (!(problem.gamma(1 + i) > 0.0)) continue;
+      for (int k = 0; k < n; ++k) {
+        guess[k](3 + i) = 0.5 * settings_.torque_max * std::sin(2.0 * M_PI * k * settings_.dt / kPeriods[i]);
+      }
+    }
+  }
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&nlp, nlp.Scale(guess));
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetNumericValue("tol", settings_.tolerance);
+  app->Options()->SetIntegerValue("max_iter", settings_.max_iterations);
+  app->Options()->SetNumericValue("max_cpu_time", settings_.time_limit);
+  app->Options()->SetStringValue("warm_start_init_point", "yes");
+  app->Options()->SetNumericValue("warm_start_bound_push", 1e-6);
+  app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    *failure = "Ipopt could not be initialised";
+    return false;
+  }
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  int iterations = 0;
+  if (Ipopt::IsValid(app->Statistics())) iterations = app->Statistics()->IterationCount();
+  const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  if (!converged || adapter->solution().size() != nlp.num_variables() || !adapter->solution().allFinite()) {
+    *failure = std::string("Ipopt: ") + IpoptStatusName(status);
+    return false;
+  }
+  // Accept only a solution that meets every constraint.
+  Eigen::VectorXd g, lo, hi;
+  nlp.Constraints(adapter->solution(), &g);
+  nlp.ConstraintBounds(&lo, &hi);
+  const double violation = std::max((lo - g).maxCoeff(), (g - hi).maxCoeff());
+  if (!(violation <= kFeasibilityTolerance)) {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "Ipopt: %s but constraints violated by %.2g", IpoptStatusName(status), violation);
+    *failure = buf;
+    return false;
+  }
+  *result = Rollout(problem, nlp.Unscale(adapter->solution()));
+  result->iterations = iterations;
+  result->solver_status = IpoptStatusName(status);
+  return true;
+}
+
+LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
+  const auto t_begin = std::chrono::steady_clock::now();
+  auto finish = [&](LocalPlanResult r) {
+    r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+    return r;
+  };
+  LocalPlanResult result;
+  const std::string invalid = CheckProblem(problem, settings_.horizon_nodes);
+  if (!invalid.empty()) {
+    result.status = LocalPlanStatus::kInvalidInput;
+    result.reason = invalid;
+    return finish(result);
+  }
+  const Eigen::Vector3d r0 = problem.x0.segment<3>(rattle::kPos);
+  std::string failure;
+  for (const auto& o : problem.obstacles) {
+    const double c = o.SphereDistance(r0, settings_.robot_radius);
+    if (c < 0.0) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "infeasible start: inside obstacle %s (clearance %.3f m)", o.name.c_str(), c);
+      failure = buf;
+    }
+  }
+  if (failure.empty()) {
+    if (SolveNlp(problem, &result, &failure)) {
+      result.status = LocalPlanStatus::kSolved;
+      result.fallback = false;
+      return finish(result);
+    }
+    if ((problem.gamma.array() > 0.0).any()) {
+      LocalProblem plain = problem;
+      plain.gamma.setZero();
+      std::string second;
+      if (SolveNlp(plain, &result, &second)) {
+        result.status = LocalPlanStatus::kFallbackNonInformative;
+        result.reason = "informative solve failed (" + failure + "); non-informative plan";
+        return finish(result);
+      }
+      failure += "; non-informative: " + second;
+    }
+    if (!problem.previous_inputs.empty()) {
+      std::vector<rattle::Input> previous = problem.previous_inputs;
+      previous.resize(settings_.horizon_nodes, rattle::Input::Zero());
+      result = Rollout(problem, previous);
+      if (RolloutSafe(problem, result)) {
+        result.status = LocalPlanStatus::kFallbackPrevious;
+        result.reason = "solver failed (" + failure + "); previous plan's remainder";
+        return finish(result);
+      }
+    }
+  }
+  result = Rollout(problem, BrakeInputs(problem));
+  result.status = LocalPlanStatus::kFallbackBrake;
+  result.reason = failure + "; braking to rest";
+  return finish(result);
+}
+
+}  // namespace rattle_planner

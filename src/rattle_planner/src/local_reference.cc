@@ -1,0 +1,64 @@
+#include "rattle_planner/local_reference.h"
+
+#include "rattle_planner/global_planner.h"
+
+namespace rattle_planner {
+
+void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3d& goal,
+                     const LocalPlannerSettings& settings, LocalProblem* problem) {
+  const int n = settings.horizon_nodes;
+  problem->ref_position.resize(n + 1);
+  problem->ref_velocity.resize(n + 1);
+  for (int k = 0; k <= n; ++k) {
+    const double t = t_from + k * settings.dt;
+    if (!plan.waypoints.empty() && t <= plan.Duration()) {
+      const Vector6d x = plan.StateAt(t);
+      problem->ref_position[k] = x.head<3>();
+      problem->ref_velocity[k] = x.tail<3>();
+    } else {
+      problem->ref_position[k] = goal;
+      problem->ref_velocity[k].setZero();
+    }
+  }
+}
+
+LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle::Scenario& scenario,
+                              const GlobalPlan& plan, double t_from, const rattle::State& x0,
+                              const rattle::Theta& theta, const rattle::Theta& sigma, const rattle::Theta& gamma,
+                              const std::vector<rattle::Ellipsoid>& obstacles) {
+  LocalProblem p;
+  p.x0 = x0;
+  SampleReference(plan, t_from, scenario.goal.position, settings, &p);
+  // The global plan is translational: the robot cruises in the start attitude and turns to the goal
+  // attitude on the last horizon, the one that reaches the end of the global plan.
+  const bool final_horizon = t_from + settings.horizon_nodes * settings.dt >= plan.Duration();
+  p.ref_attitude = final_horizon ? scenario.goal.orientation : scenario.start.orientation;
+  p.theta = theta;
+  p.sigma = sigma;
+  p.gamma = gamma;
+  p.obstacles = obstacles;
+  p.bounds = scenario.bounds;
+  return p;
+}
+
+bool MakeStartProblem(const rattle::Scenario& scenario, const LocalPlannerSettings& settings,
+                      const rattle::Theta& gamma, LocalProblem* problem, GlobalPlan* plan) {
+  GlobalProblem g;
+  g.start.head<3>() = scenario.start.position;
+  g.goal = scenario.goal.position;
+  g.bounds = scenario.bounds;
+  g.obstacles = scenario.obstacles;
+  g.mass = scenario.robot.estimate(0);
+  g.seed = 1;
+  const GlobalPlanResult r = GlobalPlanner(GlobalSettingsFromScenario(scenario)).Plan(g);
+  if (!r.ok()) return false;
+  *plan = r.plan;
+  rattle::State x0 = rattle::State::Zero();
+  x0.segment<3>(rattle::kPos) = scenario.start.position;
+  x0.segment<4>(rattle::kQuat) = scenario.start.orientation;
+  *problem = MakeLocalProblem(settings, scenario, r.plan, 0.0, x0, scenario.robot.estimate, scenario.robot.sigma, gamma,
+                              scenario.obstacles);
+  return true;
+}
+
+}  // namespace rattle_planner

@@ -1,0 +1,206 @@
+// The information-aware local planner: exact derivatives against finite differences, the
+// information gain of the informative plan over the plain one, and every fallback.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rattle_core/quaternion.h"
+#include "rattle_core/scenario.h"
+#include "rattle_planner/local_nlp.h"
+#include "rattle_planner/local_planner.h"
+#include "rattle_planner/local_reference.h"
+#include "rattle_planner/translational_model.h"
+
+namespace rattle_planner {
+namespace {
+
+constexpr double kDerivativeTolerance = 1e-5;  // relative, issue acceptance
+constexpr double kInfoGainRequired = 3.0;       // issue acceptance, Ixx Iyy Izz
+
+rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_SCENARIO_DIR "/iss_default.yaml"); }
+
+struct Fixture {
+  rattle::Scenario scenario = DefaultScenario();
+  LocalPlannerSettings settings = LocalSettingsFromScenario(scenario);
+  LocalProblem problem;
+  GlobalPlan plan;
+  Fixture() { EXPECT_TRUE(MakeStartProblem(scenario, settings, scenario.rattle.gamma0, &problem, &plan)); }
+};
+
+void ExpectFinite(const LocalPlanResult& r) {
+  ASSERT_EQ(static_cast<int>(r.states.size()), 41);
+  ASSERT_EQ(static_cast<int>(r.inputs.size()), 40);
+  for (const auto& s : r.states) EXPECT_TRUE(s.allFinite());
+  for (const auto& u : r.inputs) EXPECT_TRUE(u.allFinite());
+  for (const auto& u : r.wrenches) EXPECT_TRUE(u.allFinite());
+  EXPECT_TRUE(r.fim_diag.allFinite());
+  EXPECT_TRUE(std::isfinite(r.cost));
+}
+
+TEST(LocalNlp, ObjectiveAndConstraintDerivativesMatchFiniteDifferences) {
+  Fixture f;
+  // An obstacle near the path so its constraints have non-trivial gradients, and rotating so the
+  // attitude, rate and information terms all matter.
+  rattle::Ellipsoid o;
+  o.name = "near";
+  o.center = f.scenario.start.position + Eigen::Vector3d(0.1, 0.5, 0.0);
+  o.semi_axes = Eigen::Vector3d(0.1, 0.1, 0.2);
+  f.problem.obstacles.push_back(o);
+  f.problem.x0.segment<3>(rattle::kOmega) << 0.02, -0.03, 0.05;
+  LocalNlp nlp(f.settings, f.problem);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uni(-0.8, 0.8);
+  Eigen::VectorXd x(nlp.num_variables());
+  for (int i = 0; i < x.size(); ++i) x(i) = uni(rng);
+  Eigen::VectorXd grad;
+  const double f0 = nlp.ObjectiveAndGradient(x, &grad);
+  EXPECT_NEAR(f0, nlp.Objective(x), 1e-9 * std::abs(f0));
+  EXPECT_GT(nlp.info_cost(), 0.0);
+  double worst = 0.0;
+  for (int i = 0; i < x.size(); ++i) {
+    const double h = 1e-6;
+    Eigen::VectorXd xp = x, xm = x;
+    xp(i) += h;
+    xm(i) -= h;
+    const double fd = (nlp.Objective(xp) - nlp.Objective(xm)) / (2 * h);
+    const double err = std::abs(grad(i) - fd) / std::max(std::abs(fd), 1e-3 * grad.cwiseAbs().maxCoeff());
+    worst = std::max(worst, err);
+  }
+  EXPECT_LT(worst, kDerivativeTolerance) << "objective gradient";
+  RecordProperty("objective_gradient_worst_rel", std::to_string(worst));
+
+  // Constraint Jacobian: the sparse values against a dense finite-difference Jacobian.
+  Eigen::VectorXd g0, values;
+  nlp.Constraints(x, &g0);
+  nlp.JacobianValues(x, &values);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(nlp.num_constraints(), nlp.num_variables());
+  for (int e = 0; e < nlp.num_jacobian_nonzeros(); ++e) dense(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) = values(e);
+  Eigen::MatrixXd fd(nlp.num_constraints(), nlp.num_variables());
+  for (int i = 0; i < x.size(); ++i) {
+    const double h = 1e-6;
+    Eigen::VectorXd xp = x, xm = x, gp, gm;
+    xp(i) += h;
+    xm(i) -= h;
+    nlp.Constraints(xp, &gp);
+    nlp.Constraints(xm, &gm);
+    fd.col(i) = (gp - gm) / (2 * h);
+  }
+  worst = 0.0;
+  for (int r = 0; r < fd.rows(); ++r) {
+    const double scale = std::max(fd.row(r).cwiseAbs().maxCoeff(), 1e-12);
+    worst = std::max(worst, (dense.row(r) - fd.row(r)).cwiseAbs().maxCoeff() / scale);
+  }
+  EXPECT_LT(worst, kDerivativeTolerance) << "constraint Jacobian (including its sparsity pattern)";
+  RecordProperty("constraint_jacobian_worst_rel", std::to_string(worst));
+}
+
+TEST(LocalPlanner, InformativePlanGathersAtLeastThreeTimesTheInertiaInformation) {
+  Fixture f;
+  const LocalPlanner planner(f.settings);
+  const LocalPlanResult informative = planner.Plan(f.problem);
+  LocalProblem plain_problem = f.problem;
+  plain_problem.gamma.setZero();
+  const LocalPlanResult plain = planner.Plan(plain_problem);
+  ASSERT_EQ(informative.status, LocalPlanStatus::kSolved) << informative.reason;
+  ASSERT_EQ(plain.status, LocalPlanStatus::kSolved) << plain.reason;
+  ExpectFinite(informative);
+  ExpectFinite(plain);
+  EXPECT_FALSE(informative.fallback);
+  const rattle::Theta ratio = informative.fim_diag.cwiseQuotient(plain.fim_diag);
+  auto row = [](const rattle::Theta& v) {
+    char buf[128];
+    std::snprintf(buf, sizeof(buf), "%.4g %.4g %.4g %.4g", v(0), v(1), v(2), v(3));
+    return std::string(buf);
+  };
+  std::printf("FIM informative %s\nFIM plain       %s\nratio           %s\n", row(informative.fim_diag).c_str(),
+              row(plain.fim_diag).c_str(), row(ratio).c_str());
+  std::printf("end error: informative %.4f m, plain %.4f m; iterations %d / %d; %.1f / %.1f ms\n",
+              informative.end_error, plain.end_error, informative.iterations, plain.iterations,
+              1e3 * informative.solve_time_s, 1e3 * plain.solve_time_s);
+  for (int i = 1; i < 4; ++i) EXPECT_GE(ratio(i), kInfoGainRequired) << "parameter " << i;
+  EXPECT_LE(informative.end_error, f.settings.waypoint_tolerance);
+  EXPECT_LE(plain.end_error, f.settings.waypoint_tolerance);
+  EXPECT_EQ(plain.info_cost, 0.0);
+  for (const auto& s : informative.states) {
+    EXPECT_NEAR(s.segment<4>(rattle::kQuat).norm(), 1.0, 1e-12);
+    EXPECT_LE(s.segment<3>(rattle::kVel).norm(), f.settings.max_speed + 1e-6);
+    EXPECT_LE(s.segment<3>(rattle::kOmega).norm(), f.settings.max_rate + 1e-6);
+  }
+  for (const auto& u : informative.inputs) {
+    EXPECT_LE(u.head<3>().cwiseAbs().maxCoeff(), f.settings.force_max + 1e-9);
+    EXPECT_LE(u.tail<3>().cwiseAbs().maxCoeff(), f.settings.torque_max + 1e-9);
+  }
+  EXPECT_GT(informative.min_clearance, 0.0);
+}
+
+TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
+  Fixture f;
+  f.problem.x0.segment<3>(rattle::kPos) = f.scenario.obstacles[0].center;
+  f.problem.x0.segment<3>(rattle::kVel) << 0.03, 0.0, 0.0;
+  const LocalPlanResult r = LocalPlanner(f.settings).Plan(f.problem);
+  EXPECT_EQ(r.status, LocalPlanStatus::kFallbackBrake);
+  EXPECT_TRUE(r.fallback);
+  EXPECT_NE(r.reason.find("infeasible start"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("wall_a"), std::string::npos) << r.reason;
+  ExpectFinite(r);
+  EXPECT_LT(r.states.back().segment<3>(rattle::kVel).norm(), 1e-9);  // braked to rest
+}
+
+TEST(LocalPlanner, HorizonThroughAnObstacleIsRoutedAroundOrFlagged) {
+  Fixture f;
+  // Mid-plan, moving: an obstacle dropped on the reference 9 s ahead.
+  rattle::State x0 = rattle::State::Zero();
+  const Vector6d x = f.plan.StateAt(20.0);
+  x0 << x, f.scenario.start.orientation, Eigen::Vector3d::Zero();
+  LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 20.0, x0, f.scenario.robot.estimate,
+                                    f.scenario.robot.sigma, f.scenario.rattle.gamma0, f.scenario.obstacles);
+  rattle::Ellipsoid o;
+  o.name = "astronaut";
+  o.center = p.ref_position[30];
+  o.semi_axes = Eigen::Vector3d::Constant(0.05);
+  ASSERT_GT(o.SphereDistance(x0.head<3>(), f.settings.robot_radius), 0.0) << "test premise: start clear";
+  p.obstacles.push_back(o);
+  const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
+  ExpectFinite(r);
+  std::printf("through an obstacle: %s (%s), min clearance %.3f m\n", LocalPlanStatusName(r.status), r.reason.c_str(),
+              r.min_clearance);
+  EXPECT_GT(r.min_clearance, 0.0) << "plan passes through the obstacle";
+  if (r.status != LocalPlanStatus::kSolved) {
+    EXPECT_TRUE(r.fallback);
+  }
+}
+
+TEST(LocalPlanner, ForcedSolverFailureGivesAFlaggedFiniteFallback) {
+  Fixture f;
+  f.settings.max_iterations = 1;  // Ipopt cannot converge in one iteration
+  const LocalPlanner planner(f.settings);
+  LocalPlanResult r = planner.Plan(f.problem);
+  EXPECT_EQ(r.status, LocalPlanStatus::kFallbackBrake) << r.reason;
+  EXPECT_TRUE(r.fallback);
+  EXPECT_NE(r.reason.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.reason;
+  ExpectFinite(r);
+  // With a previous plan available (and still collision-free), its remainder is used instead.
+  f.problem.previous_inputs.assign(40, rattle::Input::Zero());
+  r = planner.Plan(f.problem);
+  EXPECT_EQ(r.status, LocalPlanStatus::kFallbackPrevious) << r.reason;
+  EXPECT_TRUE(r.fallback);
+  ExpectFinite(r);
+}
+
+TEST(LocalPlanner, InvalidInputGivesNoPlan) {
+  Fixture f;
+  f.problem.x0(0) = std::nan("");
+  LocalPlanResult r = LocalPlanner(f.settings).Plan(f.problem);
+  EXPECT_EQ(r.status, LocalPlanStatus::kInvalidInput);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.states.empty());
+  f = Fixture();
+  f.problem.theta(0) = -1.0;
+  r = LocalPlanner(f.settings).Plan(f.problem);
+  EXPECT_EQ(r.status, LocalPlanStatus::kInvalidInput);
+  EXPECT_NE(r.reason.find("estimate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rattle_planner
