@@ -16,7 +16,7 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
     : s_(settings),
       p_(problem),
       n_(settings.horizon_nodes),
-      per_node_(static_cast<int>(problem.obstacles.size()) + 5),
+      n_obs_(static_cast<int>(problem.obstacles.size())),
       mass_(problem.theta(0)),
       inertia_(problem.theta.tail<3>()),
       samples_(settings.dt * settings.measurement_rate) {
@@ -24,11 +24,17 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
   a_.resize(n_);
   b_.resize(n_);
   rate_sens_.resize(n_);
+  // Rows per node: obstacles, speed, rate, and the three position bounds on every
+  // `bounds_stride`-th node and the last (tightened by the distance the robot can cover to the
+  // nearest checked node, so the unchecked nodes stay inside too).
+  node_row_.assign(n_ + 2, 0);
+  for (int k = 1; k <= n_; ++k) node_row_[k + 1] = node_row_[k] + n_obs_ + 2 + (HasBounds(k) ? 3 : 0);
+  bound_margin_ = s_.max_speed * s_.dt * (s_.bounds_stride / 2);
   // Sparsity: a constraint at node k depends on the inputs of nodes 0 .. k-1 only; translational
   // constraints on their forces, the rate constraint on their torques.
-  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const int n_obs = n_obs_;
   for (int k = 1; k <= n_; ++k) {
-    const int row0 = (k - 1) * per_node_;
+    const int row0 = node_row_[k];
     for (int c = 0; c < n_obs + 1; ++c) {  // obstacles, speed
       for (int j = 0; j < k; ++j) {
         for (int i = 0; i < 3; ++i) {
@@ -43,7 +49,7 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
         jac_cols_.push_back(kU * j + 3 + i);
       }
     }
-    for (int axis = 0; axis < 3; ++axis) {  // position bounds
+    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {  // position bounds
       for (int j = 0; j < k; ++j) {
         jac_rows_.push_back(row0 + n_obs + 2 + axis);
         jac_cols_.push_back(kU * j + axis);
@@ -82,9 +88,9 @@ void LocalNlp::VariableBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
 void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
   lo->resize(num_constraints());
   hi->resize(num_constraints());
-  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const int n_obs = n_obs_;
   for (int k = 1; k <= n_; ++k) {
-    const int row0 = (k - 1) * per_node_;
+    const int row0 = node_row_[k];
     for (int c = 0; c < n_obs; ++c) {
       (*lo)(row0 + c) = 0.0;
       (*hi)(row0 + c) = kInf;
@@ -93,9 +99,9 @@ void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const 
     (*hi)(row0 + n_obs) = 0.0;
     (*lo)(row0 + n_obs + 1) = -kInf;
     (*hi)(row0 + n_obs + 1) = 0.0;
-    for (int axis = 0; axis < 3; ++axis) {
-      (*lo)(row0 + n_obs + 2 + axis) = p_.bounds.min(axis);
-      (*hi)(row0 + n_obs + 2 + axis) = p_.bounds.max(axis);
+    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
+      (*lo)(row0 + n_obs + 2 + axis) = p_.bounds.min(axis) + bound_margin_;
+      (*hi)(row0 + n_obs + 2 + axis) = p_.bounds.max(axis) - bound_margin_;
     }
   }
 }
@@ -220,9 +226,9 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
   Forward(x, false);
   g->resize(num_constraints());
   const double rho = s_.robot_radius + s_.obstacle_margin;
-  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const int n_obs = n_obs_;
   for (int k = 1; k <= n_; ++k) {
-    const int row0 = (k - 1) * per_node_;
+    const int row0 = node_row_[k];
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
     for (int j = 0; j < n_obs; ++j) {
       const auto& o = p_.obstacles[j];
@@ -231,7 +237,7 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     }
     (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
     (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;
-    for (int axis = 0; axis < 3; ++axis) (*g)(row0 + n_obs + 2 + axis) = r(axis);
+    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) (*g)(row0 + n_obs + 2 + axis) = r(axis);
   }
 }
 
@@ -239,7 +245,7 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
   Forward(x, true);
   values->resize(num_jacobian_nonzeros());
   const double rho = s_.robot_radius + s_.obstacle_margin;
-  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const int n_obs = n_obs_;
   const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
   int idx = 0;
   for (int k = 1; k <= n_; ++k) {
@@ -267,7 +273,7 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
       const Eigen::RowVector3d d = 2.0 * w.transpose() * rate_sens_[jj] * ts;
       for (int i = 0; i < 3; ++i) (*values)(idx++) = d(i);
     }
-    for (int axis = 0; axis < 3; ++axis) {
+    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
       for (int jj = 0; jj < k; ++jj) (*values)(idx++) = (k - jj - 0.5) * dt * dt / mass_ * fs;
     }
   }
@@ -283,7 +289,7 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
   d_fim_m_.setZero(3 * n_);
   const double cm = samples_ / (s_.sigma_velocity * s_.sigma_velocity);
   const double ci = samples_ / (s_.sigma_rate * s_.sigma_rate);
-  const int n_obs = static_cast<int>(p_.obstacles.size());
+  const int n_obs = n_obs_;
   const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
   const double rho = s_.robot_radius + s_.obstacle_margin;
   const double dv = dt / mass_;
@@ -295,7 +301,7 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
       r(1), -r(0), r(3), -r(2);
   att *= 2.0;
   for (int k = 1; k <= n_; ++k) {
-    const int row0 = (k - 1) * per_node_;
+    const int row0 = node_row_[k];
     const double w = k == n_ ? s_.terminal_weight : 1.0;
     // Translational, per axis: position and velocity weights, constraint curvature.
     double diag_coeff = 0.0;  // multiplies c_kj c_kj' (positions)

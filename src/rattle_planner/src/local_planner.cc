@@ -100,6 +100,7 @@ void LocalPlannerSettings::Validate() const {
   Require(Positive(time_limit), "time_limit must be > 0");
   Require(Positive(tolerance), "tolerance must be > 0");
   Require(Positive(waypoint_tolerance), "waypoint_tolerance must be > 0");
+  Require(bounds_stride >= 1, "bounds_stride must be >= 1");
 }
 
 LocalPlannerSettings LocalSettingsFromScenario(const rattle::Scenario& scenario) {

@@ -17,7 +17,7 @@ class LocalNlp {
   LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& problem);
 
   int num_variables() const { return kU * n_; }
-  int num_constraints() const { return n_ * per_node_; }
+  int num_constraints() const { return node_row_[n_ + 1]; }
   int num_jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
 
   void VariableBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const;
@@ -59,7 +59,10 @@ class LocalNlp {
   LocalPlannerSettings s_;
   LocalProblem p_;
   int n_;
-  int per_node_;  // constraints per node: obstacles, speed, rate, 3 bounds
+  bool HasBounds(int k) const { return k % s_.bounds_stride == 0 || k == n_; }
+  int n_obs_;
+  std::vector<int> node_row_;  // first constraint row of node k (k = 1 .. N; [N + 1] = total)
+  double bound_margin_ = 0.0;  // tightening of the position bounds [m]
   double mass_;
   Eigen::Vector3d inertia_;
   double samples_;  // measurements per node

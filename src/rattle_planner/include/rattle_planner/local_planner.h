@@ -4,7 +4,8 @@
 //   min  sum_k  |r_k - r_ref,k|^2_Qp + |v_k - v_ref,k|^2_Qv + Qa e_att(q_k) + |omega_k|^2_Qw   (x w_T at k = N)
 //        + sum_k |F_k|^2_RF + |tau_k|^2_Rt + sum_i Gamma_i kappa_i [F_reg^-1]_ii
 //   s.t. the discrete dynamics (single shooting), |F_i| <= F_max, |tau_i| <= tau_max,
-//        |v_k| <= v_max, |omega_k| <= omega_max, r_k in the bounds, r_k outside every obstacle
+//        |v_k| <= v_max, |omega_k| <= omega_max, r_k in the (tightened) bounds on every
+//        bounds_stride-th node, r_k outside every obstacle
 //        ellipsoid inflated by the robot radius and a margin,
 // where F is the Fisher information of theta accumulated over the horizon from the forward
 // sensitivities psi = dx/dtheta of the measured velocity and rate with the estimator's measurement
@@ -48,6 +49,8 @@ struct LocalPlannerSettings {
   double time_limit = 1.0;      // Ipopt max_cpu_time [s]
   double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
   int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout)
+  int bounds_stride = 2;        // position bounds on every this-many-th node (and the last), tightened
+                                //   by max_speed * dt * floor(stride / 2) so the nodes between stay inside
   double waypoint_tolerance = 0.1;  // reported: does the plan end within this of its reference [m]
 
   void Validate() const;  // throws SettingsError naming the field
