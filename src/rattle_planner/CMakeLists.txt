@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(rattle_planner)
 
-# RATTLE's planners: the kinodynamic global planner (OMPL + Bullet) and, later, the local planner
-# and the coordinator. Core libraries are ROS-free; the ROS layers and nodelets sit on top.
+# RATTLE's planners: the kinodynamic global planner (OMPL + Bullet, with its nodelet) and the
+# information-aware local planner core (Ipopt). Core libraries are ROS-free; the ROS layer and
+# nodelet sit on top.
 find_package(catkin REQUIRED COMPONENTS
   rattle_core roscpp nodelet pluginlib ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
   visualization_msgs)

@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     RATTLE's planners: the kinodynamic global planner (OMPL control-layer RRT with motion primitives,
-    or SST; Bullet ellipsoid collision checks along whole segments; online replanning).
+    or SST; Bullet ellipsoid collision checks along whole segments; online replanning) and the core of
+    the information-aware local planner (Ipopt NLP with the Fisher information of the parameters).
   </description>
   <maintainer email="rattle@example.org">RATTLE developers</maintainer>
   <license>Apache-2.0</license>
@@ -13,6 +14,7 @@
   <depend>eigen</depend>
   <depend>ompl</depend>
   <depend>bullet</depend>
+  <depend>coinor-libipopt-dev</depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
