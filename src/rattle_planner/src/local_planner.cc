@@ -101,6 +101,9 @@ void LocalPlannerSettings::Validate() const {
   Require(Positive(tolerance), "tolerance must be > 0");
   Require(Positive(waypoint_tolerance), "waypoint_tolerance must be > 0");
   Require(bounds_stride >= 1, "bounds_stride must be >= 1");
+  Require(acceptable_objective_change > 0.0, "acceptable_objective_change must be > 0");
+  Require(acceptable_iterations >= 1, "acceptable_iterations must be >= 1");
+  Require(mu_strategy == "adaptive" || mu_strategy == "monotone", "mu_strategy must be adaptive or monotone");
 }
 
 LocalPlannerSettings LocalSettingsFromScenario(const rattle::Scenario& scenario) {
@@ -203,10 +206,14 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
   app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetStringValue("mu_strategy", settings_.mu_strategy);
   app->Options()->SetNumericValue("tol", settings_.tolerance);
   app->Options()->SetIntegerValue("max_iter", settings_.max_iterations);
   app->Options()->SetNumericValue("max_cpu_time", settings_.time_limit);
+  app->Options()->SetNumericValue("acceptable_tol", 1e6);  // decided by the objective change and feasibility
+  app->Options()->SetIntegerValue("acceptable_iter", settings_.acceptable_iterations);
+  app->Options()->SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", kFeasibilityTolerance);
   app->Options()->SetStringValue("warm_start_init_point", "yes");
   app->Options()->SetNumericValue("warm_start_bound_push", 1e-6);
   app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-6);

@@ -48,6 +48,13 @@ struct LocalPlannerSettings {
   int max_iterations = 200;     // Ipopt
   double time_limit = 1.0;      // Ipopt max_cpu_time [s]
   double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
+  std::string mu_strategy = "adaptive";  // Ipopt barrier update: "adaptive" or "monotone"
+  // Early stop: a feasible point whose objective changed by less than this (relative) over
+  // `acceptable_iterations` iterations is accepted. The informative objective is flat near its
+  // optimum (the excitation pattern keeps improving by fractions of a percent for tens of
+  // iterations), so this is where the time goes.
+  double acceptable_objective_change = 1e-3;
+  int acceptable_iterations = 3;
   int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout)
   int bounds_stride = 2;        // position bounds on every this-many-th node (and the last), tightened
                                 //   by max_speed * dt * floor(stride / 2) so the nodes between stay inside
