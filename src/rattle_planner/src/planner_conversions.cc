@@ -106,6 +106,46 @@ bool GlobalPlanFromMsg(const rattle_msgs::Plan& msg, GlobalPlan* plan, std::stri
   return true;
 }
 
+void LocalPlanToMsg(const LocalPlanResult& plan, double dt, const ros::Time& stamp, std::uint32_t plan_id,
+                    rattle_msgs::Plan* msg) {
+  msg->header.stamp = stamp;
+  msg->header.frame_id = rattle::topics::kFrameWorld;
+  msg->kind = rattle_msgs::Plan::LOCAL;
+  msg->plan_id = plan_id;
+  msg->state_dim = 13;
+  const std::size_t n = plan.states.size();
+  msg->times.resize(n);
+  msg->states.resize(13 * n);
+  msg->wrenches.assign(6 * n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    msg->times[k] = k * dt;
+    for (int i = 0; i < 13; ++i) msg->states[13 * k + i] = plan.states[k](i);
+    if (k < plan.wrenches.size()) {
+      for (int i = 0; i < 6; ++i) msg->wrenches[6 * k + i] = plan.wrenches[k](i);
+    }
+  }
+  msg->fim_diag.assign(plan.fim_diag.data(), plan.fim_diag.data() + 4);
+  msg->gamma.assign(plan.gamma.data(), plan.gamma.data() + 4);
+  msg->cost = plan.cost;
+  msg->solve_time = plan.solve_time_s;
+  msg->fallback = plan.fallback;
+  msg->reason = plan.reason;
+}
+
+void InfoWeightsToMsg(const InfoWeights& weights, const CovarWeightSettings& settings, const rattle::Theta& sigma,
+                      const ros::Time& stamp, rattle_msgs::InfoWeights* msg) {
+  msg->header.stamp = stamp;
+  for (int i = 0; i < 4; ++i) {
+    msg->gamma[i] = weights.gamma(i);
+    msg->gamma0[i] = settings.gamma0(i);
+    msg->sigma[i] = sigma(i);
+    msg->sigma_floor[i] = settings.sigma_floor(i);
+    msg->active[i] = weights.active(i);
+  }
+  msg->alpha = settings.alpha;
+  msg->beta = settings.beta;
+}
+
 void GlobalPlanMarkers(const GlobalPlan& plan, const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& tree,
                        std::size_t max_edges, const ros::Time& stamp, visualization_msgs::MarkerArray* out) {
   out->markers.clear();

@@ -2,6 +2,7 @@
 // Message <-> core conversions of the planner package, as free functions (one place per package).
 
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/Plan.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -10,7 +11,9 @@
 #include <vector>
 
 #include "rattle_core/ellipsoid.h"
+#include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
+#include "rattle_planner/local_planner.h"
 
 namespace rattle_planner {
 
@@ -26,6 +29,15 @@ void GlobalPlanToMsg(const GlobalPlan& plan, const ros::Time& stamp, std::uint32
 // holds unit mass with each force set to the velocity change over its segment (exact for the
 // constant-force segments of a global plan). False with a reason when malformed.
 bool GlobalPlanFromMsg(const rattle_msgs::Plan& msg, GlobalPlan* plan, std::string* reason);
+
+// A local plan as a 13-D rattle_msgs/Plan: node k at k dt, body-frame wrenches (the last node repeats
+// zero), the horizon's FIM diagonal and the Gamma used, fallback flag and reason.
+void LocalPlanToMsg(const LocalPlanResult& plan, double dt, const ros::Time& stamp, std::uint32_t plan_id,
+                    rattle_msgs::Plan* msg);
+
+// COVARWEIGHT's inputs and outputs as rattle_msgs/InfoWeights.
+void InfoWeightsToMsg(const InfoWeights& weights, const CovarWeightSettings& settings, const rattle::Theta& sigma,
+                      const ros::Time& stamp, rattle_msgs::InfoWeights* msg);
 
 // rviz markers: the RRT tree (line list, at most `max_edges`), the path (line strip, sampled every
 // 0.5 s) and the waypoints (sphere list). Replaces the previous set.

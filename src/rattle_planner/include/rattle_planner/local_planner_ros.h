@@ -1,0 +1,86 @@
+#pragma once
+// ROS layer of the information-aware local planner: keeps the latest state (gnc/ekf), parameter
+// estimate (rattle/param_est), global plan (rattle/global_plan) and obstacle set (rattle/obstacles);
+// every replan period T_l (sim time), and at once when a new global plan arrives, it sets Gamma by
+// COVARWEIGHT from the current sigma (zero when not information-aware), solves on a worker thread
+// from the latest state, warm-started from the previous plan, and publishes rattle/local_plan,
+// rattle/info_weights, rattle/status (node local_planner) and diagnostics.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/Plan.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rattle_msgs/diagnostics.h"
+#include "rattle_planner/covar_weight.h"
+#include "rattle_planner/global_plan.h"
+#include "rattle_planner/local_planner.h"
+#include "rattle_planner/local_planner_settings_loader.h"
+
+namespace rattle_planner {
+
+class LocalPlannerRos {
+ public:
+  LocalPlannerRos() = default;
+  ~LocalPlannerRos();
+
+  // False with the problem named (also repeated on `diagnostics`) when the configuration is bad.
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
+  void OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg);
+  void OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg);
+  void OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg);
+  void OnTimer(const ros::TimerEvent&);
+  void Worker();
+  void PublishStatus(std::uint8_t phase, const std::string& reason);
+  void PublishDiagnostics();
+
+  LocalPlannerNodeSettings settings_;
+  std::unique_ptr<LocalPlanner> planner_;
+
+  std::mutex mutex_;  // guards everything below between callbacks and the worker
+  std::condition_variable wake_;
+  bool stop_ = false;
+  bool requested_ = false;
+  std::string request_reason_;
+  bool have_state_ = false;
+  rattle::State state_ = rattle::State::Zero();
+  ros::Time state_stamp_;
+  rattle::Theta theta_ = rattle::Theta::Zero();
+  rattle::Theta sigma_ = rattle::Theta::Zero();
+  bool have_global_ = false;
+  GlobalPlan global_;
+  ros::Time global_stamp_;
+  std::uint32_t global_id_ = 0;
+  std::vector<rattle::Ellipsoid> obstacles_;
+  std::uint32_t obstacles_revision_ = 0;
+  bool have_obstacles_msg_ = false;
+  std::vector<rattle::Input> previous_inputs_;  // last published plan's inputs, for warm start / fallback
+  ros::Time previous_stamp_;
+  std::uint32_t plan_id_ = 0;
+  std::uint64_t solved_ = 0, fallbacks_ = 0, invalid_ = 0;
+  std::uint64_t rejected_states_ = 0, rejected_estimates_ = 0, rejected_plans_ = 0, rejected_obstacles_ = 0;
+  std::string last_result_;
+  rattle_msgs::TimingRing<256> solve_ms_;
+  std::string config_error_;
+
+  std::thread worker_;
+  ros::Publisher pub_plan_, pub_weights_, pub_status_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_;
+  ros::Timer timer_;
+  ros::WallTimer diag_timer_;
+};
+
+}  // namespace rattle_planner

@@ -1,0 +1,236 @@
+#include "rattle_planner/local_planner_ros.h"
+
+#include <rattle_msgs/InfoWeights.h>
+#include <rattle_msgs/Status.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rattle_core/topics.h"
+#include "rattle_planner/local_reference.h"
+#include "rattle_planner/planner_conversions.h"
+
+namespace rattle_planner {
+
+namespace topics = rattle::topics;
+
+namespace {
+
+constexpr char kNodeName[] = "local_planner";
+
+}  // namespace
+
+LocalPlannerRos::~LocalPlannerRos() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  try {
+    settings_ = LoadLocalPlannerNodeSettings(pnh);
+    planner_ = std::make_unique<LocalPlanner>(settings_.planner);
+  } catch (const std::exception& e) {
+    config_error_ = e.what();
+    *error = config_error_;
+    return false;
+  }
+  obstacles_ = settings_.scenario.obstacles;
+  theta_ = settings_.scenario.robot.estimate;
+  sigma_ = settings_.scenario.robot.sigma;
+  pub_plan_ = nh.advertise<rattle_msgs::Plan>(topics::kLocalPlan, 2, true);
+  pub_weights_ = nh.advertise<rattle_msgs::InfoWeights>(topics::kInfoWeights, 2, true);
+  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &LocalPlannerRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+  sub_param_ = nh.subscribe(topics::kParamEst, 5, &LocalPlannerRos::OnParamEst, this);
+  sub_global_ = nh.subscribe(topics::kGlobalPlan, 2, &LocalPlannerRos::OnGlobalPlan, this);
+  sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &LocalPlannerRos::OnObstacles, this);
+  timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
+  worker_ = std::thread(&LocalPlannerRos::Worker, this);
+  PublishStatus(rattle_msgs::Status::IDLE, "waiting for a global plan");
+  return true;
+}
+
+void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
+  rattle::State x;
+  x << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z, msg->velocity.x, msg->velocity.y,
+      msg->velocity.z, msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
+      msg->pose.orientation.w, msg->omega.x, msg->omega.y, msg->omega.z;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!x.allFinite() || std::abs(x.segment<4>(rattle::kQuat).norm() - 1.0) > 0.1 ||
+      (have_state_ && msg->header.stamp < state_stamp_)) {
+    ++rejected_states_;
+    return;
+  }
+  x.segment<4>(rattle::kQuat).normalize();
+  state_ = x;
+  state_stamp_ = msg->header.stamp;
+  have_state_ = true;
+}
+
+void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
+  rattle::Theta theta, sigma;
+  for (int i = 0; i < 4; ++i) {
+    theta(i) = msg->theta[i];
+    sigma(i) = msg->sigma[i];
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!theta.allFinite() || !sigma.allFinite() || (theta.array() <= 0.0).any() || (sigma.array() <= 0.0).any()) {
+    ++rejected_estimates_;
+    return;
+  }
+  theta_ = theta;
+  sigma_ = sigma;
+}
+
+void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
+  GlobalPlan plan;
+  std::string reason;
+  const bool ok = GlobalPlanFromMsg(*msg, &plan, &reason);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!ok) {
+    ++rejected_plans_;
+    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner/local: global plan rejected: " << reason);
+    return;
+  }
+  global_ = std::move(plan);
+  global_stamp_ = msg->header.stamp;
+  global_id_ = msg->plan_id;
+  have_global_ = true;
+  // A new global plan replaces the guidance at once (e.g. a replan around a new obstacle).
+  requested_ = true;
+  request_reason_ = "global plan " + std::to_string(msg->plan_id);
+  wake_.notify_one();
+}
+
+void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
+  std::vector<rattle::Ellipsoid> obstacles;
+  std::string reason;
+  const bool ok = EllipsoidsFromMsg(*msg, &obstacles, &reason);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!ok) {
+    ++rejected_obstacles_;
+    return;
+  }
+  if (have_obstacles_msg_ && msg->revision == obstacles_revision_) return;
+  have_obstacles_msg_ = true;
+  obstacles_revision_ = msg->revision;
+  obstacles_ = std::move(obstacles);
+}
+
+void LocalPlannerRos::OnTimer(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  requested_ = true;
+  request_reason_ = "replan period";
+  wake_.notify_one();
+}
+
+void LocalPlannerRos::Worker() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [&] { return stop_ || (requested_ && have_state_ && have_global_); });
+    if (stop_) return;
+    requested_ = false;
+    const std::string why = request_reason_;
+    const ros::Time stamp = state_stamp_;
+    const double t_from = (stamp - global_stamp_).toSec();
+    const InfoWeights weights = settings_.info_aware ? CovarWeight(sigma_, settings_.weights) : InfoWeights();
+    LocalProblem problem = MakeLocalProblem(settings_.planner, settings_.scenario, global_, t_from, state_, theta_,
+                                            sigma_, weights.gamma, obstacles_);
+    // Warm start from the previous plan; its remainder (from the node now reached) is the fallback.
+    const int n = settings_.planner.horizon_nodes;
+    if (static_cast<int>(previous_inputs_.size()) == n) {
+      problem.initial_inputs = previous_inputs_;
+      const int elapsed = static_cast<int>(std::floor((stamp - previous_stamp_).toSec() / settings_.planner.dt));
+      for (int k = std::max(elapsed, 0); k < n; ++k) problem.previous_inputs.push_back(previous_inputs_[k]);
+    }
+    const rattle::Theta sigma = sigma_;
+    lock.unlock();
+
+    const LocalPlanResult result = planner_->Plan(problem);
+    rattle_msgs::InfoWeights weights_msg;
+    InfoWeightsToMsg(weights, settings_.weights, sigma, stamp, &weights_msg);
+    pub_weights_.publish(weights_msg);
+
+    lock.lock();
+    solve_ms_.Add(1e3 * result.solve_time_s);
+    char buf[320];
+    if (!result.ok()) {
+      ++invalid_;
+      std::snprintf(buf, sizeof(buf), "no local plan (%s): %s", why.c_str(), result.reason.c_str());
+      last_result_ = buf;
+      lock.unlock();
+      PublishStatus(rattle_msgs::Status::FAULT, last_result_);
+      lock.lock();
+      continue;
+    }
+    if (result.fallback) {
+      ++fallbacks_;
+    } else {
+      ++solved_;
+    }
+    previous_inputs_ = result.inputs;
+    previous_stamp_ = stamp;
+    const std::uint32_t id = ++plan_id_;
+    std::snprintf(buf, sizeof(buf), "local plan %u (%s): %s, %d iterations, %.0f ms, end %.3f m off%s%s", id,
+                  why.c_str(), LocalPlanStatusName(result.status), result.iterations, 1e3 * result.solve_time_s,
+                  result.end_error, result.fallback ? ": " : "", result.fallback ? result.reason.c_str() : "");
+    last_result_ = buf;
+    lock.unlock();
+
+    rattle_msgs::Plan msg;
+    LocalPlanToMsg(result, settings_.planner.dt, stamp, id, &msg);
+    pub_plan_.publish(msg);
+    PublishStatus(result.fallback ? rattle_msgs::Status::REPLANNING : rattle_msgs::Status::TRACKING, last_result_);
+    lock.lock();
+  }
+}
+
+void LocalPlannerRos::PublishStatus(std::uint8_t phase, const std::string& reason) {
+  rattle_msgs::Status st;
+  st.header.stamp = ros::Time::now();
+  st.phase = phase;
+  st.node = kNodeName;
+  st.reason = reason;
+  pub_status_.publish(st);
+}
+
+void LocalPlannerRos::PublishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  if (!config_error_.empty()) {
+    array.status.push_back(rattle_msgs::ConfigErrorStatus("rattle_planner/local", config_error_));
+    pub_diag_.publish(array);
+    return;
+  }
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "rattle_planner/local";
+  status.hardware_id = "rattle";
+  std::lock_guard<std::mutex> lock(mutex_);
+  status.level = invalid_ > 0 && solved_ == 0 ? diagnostic_msgs::DiagnosticStatus::ERROR
+                 : fallbacks_ > 0             ? diagnostic_msgs::DiagnosticStatus::WARN
+                                              : diagnostic_msgs::DiagnosticStatus::OK;
+  status.message = last_result_.empty() ? (have_global_ ? "planning" : "waiting for a global plan") : last_result_;
+  using rattle_msgs::KeyValue;
+  status.values = {KeyValue("plans", plan_id_),
+                   KeyValue("solved", static_cast<double>(solved_)),
+                   KeyValue("fallbacks", static_cast<double>(fallbacks_)),
+                   KeyValue("no_plan", static_cast<double>(invalid_)),
+                   KeyValue("solve_ms_p50", solve_ms_.P50()),
+                   KeyValue("solve_ms_max", solve_ms_.Max()),
+                   KeyValue("replan_period_s", settings_.replan_period),
+                   KeyValue("info_aware", settings_.info_aware ? 1.0 : 0.0),
+                   KeyValue("rejected_states", static_cast<double>(rejected_states_)),
+                   KeyValue("rejected_estimates", static_cast<double>(rejected_estimates_)),
+                   KeyValue("rejected_global_plans", static_cast<double>(rejected_plans_)),
+                   KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+}  // namespace rattle_planner
