@@ -74,7 +74,7 @@ rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
   int solved = 0, total = 0;
   double iterations = 0.0;
   const double horizon = settings.horizon_nodes * settings.dt;
-  for (unsigned int seed = 1; seed <= 4; ++seed) {
+  for (unsigned int seed = 1; seed <= 8; ++seed) {
     g.seed = seed;
     const auto plan = global.Plan(g);
     if (!plan.ok()) continue;

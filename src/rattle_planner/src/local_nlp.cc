@@ -10,6 +10,16 @@ namespace {
 
 constexpr double kInf = 1e20;  // Ipopt's infinity
 
+// Gradient of the signed distance from r to the ellipsoid: the unit vector from the nearest surface
+// point (outward also inside); on the surface itself, the surface normal.
+Eigen::Vector3d DistanceGradient(const rattle::Ellipsoid& o, const Eigen::Vector3d& r) {
+  Eigen::Vector3d closest;
+  const double d = o.SignedDistance(r, &closest);
+  const Eigen::Vector3d delta = r - closest;
+  if (delta.norm() > 1e-12) return (d >= 0.0 ? 1.0 : -1.0) * delta.normalized();
+  return (r - o.center).cwiseQuotient(o.semi_axes.cwiseProduct(o.semi_axes)).normalized();
+}
+
 }  // namespace
 
 LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& problem)
@@ -24,17 +34,38 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
   a_.resize(n_);
   b_.resize(n_);
   rate_sens_.resize(n_);
-  // Rows per node: obstacles, speed, rate, and the three position bounds on every
+  // Rows per node: the obstacles, speed, rate, and the position bounds on every
   // `bounds_stride`-th node and the last (tightened by the distance the robot can cover to the
-  // nearest checked node, so the unchecked nodes stay inside too).
-  node_row_.assign(n_ + 2, 0);
-  for (int k = 1; k <= n_; ++k) node_row_[k + 1] = node_row_[k] + n_obs_ + 2 + (HasBounds(k) ? 3 : 0);
+  // nearest checked node, so the unchecked nodes stay inside too). An obstacle or a bound that the
+  // robot cannot reach by node k — farther from x0 than max(|v0|, v_max) t_k, |v| being at most
+  // that between nodes as it is linear there — cannot be violated and gets no row: a smaller KKT.
   bound_margin_ = s_.max_speed * s_.dt * (s_.bounds_stride / 2);
+  node_row_.assign(n_ + 2, 0);
+  node_obstacles_.assign(n_ + 1, {});
+  node_axes_.assign(n_ + 1, {});
+  const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
+  const double speed = std::max(p_.x0.segment<3>(rattle::kVel).norm(), s_.max_speed);
+  const double rho0 = s_.robot_radius + s_.obstacle_margin;
+  for (int k = 1; k <= n_; ++k) {
+    const double reach = speed * k * s_.dt + 1e-9;
+    for (int j = 0; j < n_obs_; ++j) {
+      const auto& o = p_.obstacles[j];
+      const Eigen::Vector3d half = o.semi_axes + Eigen::Vector3d::Constant(rho0);
+      if (((p0 - o.center).cwiseAbs() - half).cwiseMax(0.0).norm() <= reach) node_obstacles_[k].push_back(j);
+    }
+    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
+      if (p0(axis) - (p_.bounds.min(axis) + bound_margin_) <= reach ||
+          (p_.bounds.max(axis) - bound_margin_) - p0(axis) <= reach) {
+        node_axes_[k].push_back(axis);
+      }
+    }
+    node_row_[k + 1] = node_row_[k] + static_cast<int>(node_obstacles_[k].size() + 2 + node_axes_[k].size());
+  }
   // Sparsity: a constraint at node k depends on the inputs of nodes 0 .. k-1 only; translational
   // constraints on their forces, the rate constraint on their torques.
-  const int n_obs = n_obs_;
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
+    const int n_obs = static_cast<int>(node_obstacles_[k].size());
     for (int c = 0; c < n_obs + 1; ++c) {  // obstacles, speed
       for (int j = 0; j < k; ++j) {
         for (int i = 0; i < 3; ++i) {
@@ -49,10 +80,10 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
         jac_cols_.push_back(kU * j + 3 + i);
       }
     }
-    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {  // position bounds
+    for (std::size_t a = 0; a < node_axes_[k].size(); ++a) {  // position bounds
       for (int j = 0; j < k; ++j) {
-        jac_rows_.push_back(row0 + n_obs + 2 + axis);
-        jac_cols_.push_back(kU * j + axis);
+        jac_rows_.push_back(row0 + n_obs + 2 + static_cast<int>(a));
+        jac_cols_.push_back(kU * j + node_axes_[k][a]);
       }
     }
   }
@@ -88,20 +119,22 @@ void LocalNlp::VariableBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
 void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
   lo->resize(num_constraints());
   hi->resize(num_constraints());
-  const int n_obs = n_obs_;
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
+    const int n_obs = static_cast<int>(node_obstacles_[k].size());
     for (int c = 0; c < n_obs; ++c) {
       (*lo)(row0 + c) = 0.0;
       (*hi)(row0 + c) = kInf;
     }
     (*lo)(row0 + n_obs) = -kInf;
-    (*hi)(row0 + n_obs) = 0.0;
+    // The last node ends nearly at rest (recursive feasibility: the next plan can always stop).
+    (*hi)(row0 + n_obs) = k == n_ ? s_.terminal_speed * s_.terminal_speed - s_.max_speed * s_.max_speed : 0.0;
     (*lo)(row0 + n_obs + 1) = -kInf;
     (*hi)(row0 + n_obs + 1) = 0.0;
-    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
-      (*lo)(row0 + n_obs + 2 + axis) = p_.bounds.min(axis) + bound_margin_;
-      (*hi)(row0 + n_obs + 2 + axis) = p_.bounds.max(axis) - bound_margin_;
+    for (std::size_t a = 0; a < node_axes_[k].size(); ++a) {
+      const int axis = node_axes_[k][a];
+      (*lo)(row0 + n_obs + 2 + static_cast<int>(a)) = p_.bounds.min(axis) + bound_margin_;
+      (*hi)(row0 + n_obs + 2 + static_cast<int>(a)) = p_.bounds.max(axis) - bound_margin_;
     }
   }
 }
@@ -226,35 +259,29 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
   Forward(x, false);
   g->resize(num_constraints());
   const double rho = s_.robot_radius + s_.obstacle_margin;
-  const int n_obs = n_obs_;
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
+    const int n_obs = static_cast<int>(node_obstacles_[k].size());
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
-    for (int j = 0; j < n_obs; ++j) {
-      const auto& o = p_.obstacles[j];
-      const Eigen::Vector3d e = (r - o.center).cwiseQuotient(o.semi_axes + Eigen::Vector3d::Constant(rho));
-      (*g)(row0 + j) = e.squaredNorm() - 1.0;
+    for (int c = 0; c < n_obs; ++c) {
+      (*g)(row0 + c) = p_.obstacles[node_obstacles_[k][c]].SignedDistance(r) - rho;
     }
     (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
     (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;
-    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) (*g)(row0 + n_obs + 2 + axis) = r(axis);
+    for (std::size_t a = 0; a < node_axes_[k].size(); ++a) (*g)(row0 + n_obs + 2 + static_cast<int>(a)) = r(node_axes_[k][a]);
   }
 }
 
 void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values) {
   Forward(x, true);
   values->resize(num_jacobian_nonzeros());
-  const double rho = s_.robot_radius + s_.obstacle_margin;
-  const int n_obs = n_obs_;
   const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
   int idx = 0;
   for (int k = 1; k <= n_; ++k) {
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
     // Exact for the constant-force step: dr_k/dF_j = (k - j - 1/2) dt^2 / m, dv_k/dF_j = dt / m.
-    for (int j = 0; j < n_obs; ++j) {
-      const auto& o = p_.obstacles[j];
-      const Eigen::Vector3d s = o.semi_axes + Eigen::Vector3d::Constant(rho);
-      const Eigen::Vector3d dg_dr = 2.0 * (r - o.center).cwiseQuotient(s.cwiseProduct(s));
+    for (int j : node_obstacles_[k]) {
+      const Eigen::Vector3d dg_dr = DistanceGradient(p_.obstacles[j], r);
       for (int jj = 0; jj < k; ++jj) {
         const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
         for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * c;
@@ -273,7 +300,7 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
       const Eigen::RowVector3d d = 2.0 * w.transpose() * rate_sens_[jj] * ts;
       for (int i = 0; i < 3; ++i) (*values)(idx++) = d(i);
     }
-    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
+    for (std::size_t a = 0; a < node_axes_[k].size(); ++a) {
       for (int jj = 0; jj < k; ++jj) (*values)(idx++) = (k - jj - 0.5) * dt * dt / mass_ * fs;
     }
   }
@@ -284,14 +311,17 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
   Forward(x, true);
   const int nv = num_variables();
   hessian_.setZero(nv, nv);
+  h_trans_.setZero(n_, n_);
+  h_rot_.setZero(3 * n_, 3 * n_);
+  jac_rot_.setZero(3 * n_, 6);
+  coeff_.setZero(n_);
+  ones_.setOnes(n_);
   rot_sens_.resize(n_);
   d_fim_i_.assign(3 * n_, Eigen::Matrix3d::Zero());
   d_fim_m_.setZero(3 * n_);
   const double cm = samples_ / (s_.sigma_velocity * s_.sigma_velocity);
   const double ci = samples_ / (s_.sigma_rate * s_.sigma_rate);
-  const int n_obs = n_obs_;
   const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
-  const double rho = s_.robot_radius + s_.obstacle_margin;
   const double dv = dt / mass_;
   // q -> 2 vec(q_ref^* (x) q), linear in q (x y z w); its squared norm is 4 (1 - (q . q_ref)^2).
   const Eigen::Vector4d r = p_.ref_attitude;
@@ -303,23 +333,16 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
     const double w = k == n_ ? s_.terminal_weight : 1.0;
-    // Translational, per axis: position and velocity weights, constraint curvature.
-    double diag_coeff = 0.0;  // multiplies c_kj c_kj' (positions)
-    Eigen::Vector3d axis_coeff = Eigen::Vector3d::Constant(obj_factor * 2.0 * w * s_.q_pos);
-    for (int j = 0; j < n_obs; ++j) {
-      const Eigen::Vector3d sa = p_.obstacles[j].semi_axes + Eigen::Vector3d::Constant(rho);
-      axis_coeff += lambda(row0 + j) * 2.0 * sa.cwiseProduct(sa).cwiseInverse();
-    }
-    diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
-    for (int j = 0; j < k; ++j) {
-      const double cj = (k - j - 0.5) * dt * dt / mass_;
-      for (int jj = 0; jj <= j; ++jj) {
-        const double cjj = (k - jj - 0.5) * dt * dt / mass_;
-        for (int i = 0; i < 3; ++i) {
-          hessian_(kU * j + i, kU * jj + i) += (axis_coeff(i) * cj * cjj + diag_coeff * dv * dv) * fs * fs;
-        }
-      }
-    }
+    // Translational: the same N x N block for each axis, sum of rank-one terms over the nodes:
+    // position weight through dr_k/dF_j = c_kj, velocity weight and the speed constraint's exact
+    // curvature through dv_k/dF_j = dt/m. (The obstacle distance's own curvature is left out: with
+    // its non-positive multiplier it could only make the matrix less positive.)
+    const int n_obs = static_cast<int>(node_obstacles_[k].size());
+    for (int j = 0; j < k; ++j) coeff_(j) = (k - j - 0.5) * dt * dt / mass_;
+    h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(coeff_.head(k),
+                                                                            obj_factor * 2.0 * w * s_.q_pos);
+    const double diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
+    h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(k), diag_coeff * dv * dv);
     // Rotational: d[q; omega; psi_w]_k / d tau_j by the chain of the step Jacobians' rotational blocks.
     rot_sens_[k - 1] = b_[k - 1].block<kZrot, 3>(kZq, 3);
     for (int j = 0; j < k - 1; ++j) rot_sens_[j] = a_[k - 1].block<kZrot, kZrot>(kZq, kZq) * rot_sens_[j];
@@ -334,16 +357,22 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
         d_fim_i_[3 * j + l] += ci * (psi.transpose() * d_psi + d_psi.transpose() * psi) * ts;
       }
     }
+    // Rotational Gauss-Newton: J_k = [sqrt(wa) att dq_k/dtau; sqrt(ww) domega_k/dtau], H += J_k^T J_k.
     const double wa = obj_factor * 2.0 * w * s_.q_att;
-    const double ww = obj_factor * 2.0 * w * s_.q_rate + lambda(row0 + n_obs + 1) * 2.0;
+    const double ww = std::max(obj_factor * 2.0 * w * s_.q_rate + lambda(row0 + n_obs + 1) * 2.0, 0.0);
     for (int j = 0; j < k; ++j) {
-      const Eigen::Matrix3d ra = att * rot_sens_[j].topRows<4>();
-      const Eigen::Matrix3d rw = rot_sens_[j].middleRows<3>(4);
-      for (int jj = 0; jj <= j; ++jj) {
-        const Eigen::Matrix3d block =
-            (wa * ra.transpose() * (att * rot_sens_[jj].topRows<4>()) + ww * rw.transpose() * rot_sens_[jj].middleRows<3>(4)) *
-            ts * ts;
-        hessian_.block<3, 3>(kU * j + 3, kU * jj + 3) += block;
+      jac_rot_.block<3, 3>(3 * j, 0) = (std::sqrt(wa) * ts) * (att * rot_sens_[j].topRows<4>()).transpose();
+      jac_rot_.block<3, 3>(3 * j, 3) = (std::sqrt(ww) * ts) * rot_sens_[j].middleRows<3>(4).transpose();
+    }
+    h_rot_.topLeftCorner(3 * k, 3 * k).selfadjointView<Eigen::Lower>().rankUpdate(jac_rot_.topRows(3 * k), 1.0);
+  }
+  for (int j = 0; j < n_; ++j) {
+    for (int jj = 0; jj <= j; ++jj) {
+      for (int i = 0; i < 3; ++i) hessian_(kU * j + i, kU * jj + i) += h_trans_(j, jj) * fs * fs;
+      for (int l = 0; l < 3; ++l) {
+        for (int ll = 0; ll < 3; ++ll) {
+          if (3 * j + l >= 3 * jj + ll) hessian_(kU * j + 3 + l, kU * jj + 3 + ll) += h_rot_(3 * j + l, 3 * jj + ll);
+        }
       }
     }
   }

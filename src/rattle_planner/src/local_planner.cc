@@ -16,7 +16,8 @@
 namespace rattle_planner {
 namespace {
 
-constexpr double kFeasibilityTolerance = 1e-6;
+constexpr double kFeasibilityTolerance = 1e-6;  // asked of Ipopt
+constexpr double kAcceptViolation = 1e-5;       // accepted from it (rounding at the tolerance)
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw SettingsError(what);
@@ -86,6 +87,7 @@ void LocalPlannerSettings::Validate() const {
   Require(Positive(torque_max), "torque_max must be > 0");
   Require(Positive(max_speed), "max_speed must be > 0");
   Require(Positive(max_rate), "max_rate must be > 0");
+  Require(Positive(terminal_speed) && terminal_speed <= max_speed, "terminal_speed must be in (0, max_speed]");
   for (double w : {q_pos, q_vel, q_att, q_rate, terminal_weight, r_force, r_torque}) {
     Require(std::isfinite(w) && w >= 0.0, "state and input weights must be >= 0");
   }
@@ -234,7 +236,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   nlp.Constraints(adapter->solution(), &g);
   nlp.ConstraintBounds(&lo, &hi);
   const double violation = std::max((lo - g).maxCoeff(), (g - hi).maxCoeff());
-  if (!(violation <= kFeasibilityTolerance)) {
+  if (!(violation <= kAcceptViolation)) {
     char buf[96];
     std::snprintf(buf, sizeof(buf), "Ipopt: %s but constraints violated by %.2g", IpoptStatusName(status), violation);
     *failure = buf;
@@ -299,7 +301,9 @@ LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
   }
   result = Rollout(problem, BrakeInputs(problem));
   result.status = LocalPlanStatus::kFallbackBrake;
-  result.reason = failure + "; braking to rest";
+  result.reason = failure + (RolloutSafe(problem, result) ? "; braking to rest"
+                                                           : "; braking to rest (NOT clear: leaves the bounds or "
+                                                             "touches an obstacle)");
   return finish(result);
 }
 

@@ -62,6 +62,8 @@ class LocalNlp {
   bool HasBounds(int k) const { return k % s_.bounds_stride == 0 || k == n_; }
   int n_obs_;
   std::vector<int> node_row_;  // first constraint row of node k (k = 1 .. N; [N + 1] = total)
+  std::vector<std::vector<int>> node_obstacles_;  // obstacles with a row at node k (reachable by then)
+  std::vector<std::vector<int>> node_axes_;       // bound axes with a row at node k
   double bound_margin_ = 0.0;  // tightening of the position bounds [m]
   double mass_;
   Eigen::Vector3d inertia_;
@@ -75,6 +77,8 @@ class LocalNlp {
   std::vector<Eigen::Matrix3d> d_fim_i_;                  // scratch: dF_II / d tau (per torque variable)
   Eigen::VectorXd d_fim_m_;                               // scratch: dF_mm / dF (per force variable)
   Eigen::MatrixXd hessian_;                             // scratch: dense Hessian
+  Eigen::MatrixXd h_trans_, h_rot_, jac_rot_;           // scratch: per-axis force block, torque block, J_k^T
+  Eigen::VectorXd coeff_, ones_;                        // scratch
   double f_mm_ = 0.0;                        // Fisher information of the mass
   Eigen::Matrix3d f_ii_ = Eigen::Matrix3d::Zero();  // ... and of the inertias
   double info_cost_ = 0.0;

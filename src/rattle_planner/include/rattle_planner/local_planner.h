@@ -4,9 +4,9 @@
 //   min  sum_k  |r_k - r_ref,k|^2_Qp + |v_k - v_ref,k|^2_Qv + Qa e_att(q_k) + |omega_k|^2_Qw   (x w_T at k = N)
 //        + sum_k |F_k|^2_RF + |tau_k|^2_Rt + sum_i Gamma_i kappa_i [F_reg^-1]_ii
 //   s.t. the discrete dynamics (single shooting), |F_i| <= F_max, |tau_i| <= tau_max,
-//        |v_k| <= v_max, |omega_k| <= omega_max, r_k in the (tightened) bounds on every
-//        bounds_stride-th node, r_k outside every obstacle
-//        ellipsoid inflated by the robot radius and a margin,
+//        |v_k| <= v_max (|v_N| <= v_terminal), |omega_k| <= omega_max, r_k in the (tightened) bounds on every
+//        bounds_stride-th node, the exact distance from r_k to every obstacle ellipsoid at least
+//        the robot radius plus a margin,
 // where F is the Fisher information of theta accumulated over the horizon from the forward
 // sensitivities psi = dx/dtheta of the measured velocity and rate with the estimator's measurement
 // noise, F_reg = F + diag(sigma^-2) (the current estimate's information, which keeps F_reg
@@ -31,6 +31,8 @@ struct LocalPlannerSettings {
   double force_max = 0.15;      // per world axis [N]
   double torque_max = 0.015;    // per body axis [N m]
   double max_speed = 0.05;      // [m/s]
+  double terminal_speed = 0.01;  // |v_N| limit [m/s]: a plan ends nearly at rest, so the robot can always
+                                 //   stop safely once it has flown it (0.005 m at 0.15 N on 15 kg)
   double max_rate = 0.1745;     // |omega| limit (Astrobee nominal) [rad/s]
   double q_pos = 10.0;          // state weights
   double q_vel = 5.0;
@@ -40,7 +42,9 @@ struct LocalPlannerSettings {
   double r_force = 1.0;         // input weights
   double r_torque = 1.0;
   double robot_radius = 0.25;   // [m]
-  double obstacle_margin = 0.02;  // beyond the robot radius; also covers motion between nodes [m]
+  double obstacle_margin = 0.015;  // beyond the robot radius at every node [m]; below the global
+                                   //   planner's 0.02 so its plans are feasible here, and more than
+                                   //   the 7.5 mm the robot can cut a corner between nodes
   double sigma_velocity = 0.0005;  // measurement noise of the velocity the estimator uses [m/s]
   double sigma_rate = 0.0005;      // ... and of the rate [rad/s]
   double measurement_rate = 62.5;  // measurements per second (each node stands for dt x this many)
@@ -48,7 +52,7 @@ struct LocalPlannerSettings {
   int max_iterations = 200;     // Ipopt
   double time_limit = 1.0;      // Ipopt max_cpu_time [s]
   double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
-  std::string mu_strategy = "adaptive";  // Ipopt barrier update: "adaptive" or "monotone"
+  std::string mu_strategy = "monotone";  // Ipopt barrier update: "monotone" (measured faster here) or "adaptive"
   // Early stop: a feasible point whose objective changed by less than this (relative) over
   // `acceptable_iterations` iterations is accepted. The informative objective is flat near its
   // optimum (the excitation pattern keeps improving by fractions of a percent for tens of
