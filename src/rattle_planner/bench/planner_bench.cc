@@ -131,6 +131,13 @@ rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
       if (d.fim_diag(i) > negligible) stats.extra[std::string("info_gain_ratio_final_") + names[i]] = c.fim_diag(i) / d.fim_diag(i);
     }
     stats.extra["info_gain_ratio_start_m"] = a.fim_diag(0) / b.fim_diag(0);
+    // For rotation about z alone d omega_z / d Izz = -omega_z / Izz, so F_zz ~ sum omega_z^2: no plan
+    // under |omega| <= max_rate can beat the plain final-horizon plan by more than this factor.
+    double plain_wz2 = 0.0;
+    for (std::size_t k = 1; k < d.states.size(); ++k) plain_wz2 += d.states[k](rattle::kOmega + 2) * d.states[k](rattle::kOmega + 2);
+    if (plain_wz2 > 0.0) {
+      stats.extra["info_gain_bound_final_izz"] = settings.horizon_nodes * settings.max_rate * settings.max_rate / plain_wz2;
+    }
     stats.extra["start_end_error_informative_m"] = a.end_error;
     stats.extra["start_end_error_plain_m"] = b.end_error;
   }

@@ -31,6 +31,7 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const ros::NodeHandle& pnh
   pnh.getParam("force_max", p.force_max);
   pnh.getParam("torque_max", p.torque_max);
   pnh.getParam("max_speed", p.max_speed);
+  pnh.getParam("terminal_speed", p.terminal_speed);
   pnh.getParam("max_rate", p.max_rate);
   pnh.getParam("q_pos", p.q_pos);
   pnh.getParam("q_vel", p.q_vel);
@@ -49,6 +50,9 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const ros::NodeHandle& pnh
   pnh.getParam("tolerance", p.tolerance);
   pnh.getParam("bounds_stride", p.bounds_stride);
   pnh.getParam("mu_strategy", p.mu_strategy);
+  pnh.getParam("acceptable_objective_change", p.acceptable_objective_change);
+  pnh.getParam("acceptable_iterations", p.acceptable_iterations);
+  pnh.getParam("measurement_rate", p.measurement_rate);
   p.Validate();
   CovarWeightSettings& w = s.weights;
   w.gamma0 = s.scenario.rattle.gamma0;

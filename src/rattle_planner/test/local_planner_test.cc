@@ -169,6 +169,29 @@ TEST(LocalPlanner, HorizonThroughAnObstacleIsRoutedAroundOrFlagged) {
   if (r.status != LocalPlanStatus::kSolved) {
     EXPECT_TRUE(r.fallback);
   }
+
+  // The same horizon when the solver fails: the previous plan's remainder would fly into the
+  // obstacle, so it is not used; the flagged fallback brakes clear of it.
+  LocalPlannerSettings failing = f.settings;
+  failing.max_iterations = 1;
+  LocalProblem q = p;
+  const Eigen::Vector3d towards = (o.center - x0.head<3>()).normalized();
+  rattle::Input push = rattle::Input::Zero();
+  push.head<3>() = 0.1 * towards;
+  q.previous_inputs.assign(40, push);
+  {
+    LocalNlp premise(failing, q);
+    premise.Objective(premise.Scale(q.previous_inputs));
+    double closest = 1e300;
+    for (const auto& z : premise.states()) closest = std::min(closest, o.SphereDistance(z.segment<3>(kZr), failing.robot_radius));
+    ASSERT_LT(closest, 0.0) << "test premise: the previous plan must hit the obstacle";
+  }
+  const LocalPlanResult b = LocalPlanner(failing).Plan(q);
+  ExpectFinite(b);
+  EXPECT_EQ(b.status, LocalPlanStatus::kFallbackBrake) << b.reason;
+  EXPECT_TRUE(b.fallback);
+  EXPECT_GT(b.min_clearance, 0.0);
+  std::printf("through an obstacle, solver failing: %s (%s)\n", LocalPlanStatusName(b.status), b.reason.c_str());
 }
 
 TEST(LocalPlanner, ForcedSolverFailureGivesAFlaggedFiniteFallback) {

@@ -57,7 +57,7 @@ struct LocalPlannerSettings {
   // `acceptable_iterations` iterations is accepted. The informative objective is flat near its
   // optimum (the excitation pattern keeps improving by fractions of a percent for tens of
   // iterations), so this is where the time goes.
-  double acceptable_objective_change = 1e-3;
+  double acceptable_objective_change = 3e-3;
   int acceptable_iterations = 3;
   int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout)
   int bounds_stride = 2;        // position bounds on every this-many-th node (and the last), tightened
