@@ -23,7 +23,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global rattle_planner_local rattle_planner_ros
+catkin_package(INCLUDE_DIRS include LIBRARIES rattle_planner_global rattle_planner_local rattle_planner_coordinator rattle_planner_ros
   CATKIN_DEPENDS rattle_core roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
   visualization_msgs)
 
@@ -45,6 +45,11 @@ add_dependencies(rattle_planner_ros ${catkin_EXPORTED_TARGETS})
 add_library(rattle_planner_nodelet src/global_planner_nodelet.cc src/local_planner_nodelet.cc)
 target_link_libraries(rattle_planner_nodelet rattle_planner_ros ${catkin_LIBRARIES})
 
+# Coordinator: the scenario state machine (ROS-free).
+add_library(rattle_planner_coordinator src/coordinator.cc)
+target_include_directories(rattle_planner_coordinator PUBLIC include ${rattle_core_INCLUDE_DIRS})
+target_link_libraries(rattle_planner_coordinator rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES})
+
 # Local planner core: Ipopt NLP (eq. 5) with the Fisher information of theta, COVARWEIGHT.
 add_library(rattle_planner_local src/covar_weight.cc src/local_model.cc src/local_nlp.cc src/ipopt_adapter.cc
   src/local_planner.cc src/local_reference.cc)
@@ -54,7 +59,7 @@ target_compile_options(rattle_planner_local PRIVATE ${IPOPT_CFLAGS_OTHER})
 target_link_libraries(rattle_planner_local rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES}
   ${IPOPT_LDFLAGS})
 
-install(TARGETS rattle_planner_global rattle_planner_local rattle_planner_ros rattle_planner_nodelet
+install(TARGETS rattle_planner_global rattle_planner_local rattle_planner_coordinator rattle_planner_ros rattle_planner_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -65,8 +70,8 @@ target_link_libraries(rattle_planner_bench rattle_planner_global rattle_planner_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc
-    test/replan_policy_test.cc test/covar_weight_test.cc test/local_model_test.cc test/local_planner_test.cc test/main.cc)
-  target_link_libraries(rattle_planner_core_test rattle_planner_global rattle_planner_local)
+    test/replan_policy_test.cc test/covar_weight_test.cc test/local_model_test.cc test/local_planner_test.cc test/coordinator_test.cc test/main.cc)
+  target_link_libraries(rattle_planner_core_test rattle_planner_global rattle_planner_local rattle_planner_coordinator)
   target_compile_definitions(rattle_planner_core_test PRIVATE
     RATTLE_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios")
 

@@ -1,0 +1,82 @@
+#pragma once
+// The RATTLE coordinator's state machine (design section 5): global plan -> successive local plans
+// tracked by the controller -> goal within tolerance at low speed -> DONE; a global replan (an
+// obstacle on the plan, the mass estimate, a request) passes through REPLANNING; anything
+// unrecoverable is FAULT with its reason. ROS-free: the ROS layer feeds it events and publishes
+// its phase.
+//
+//   IDLE --Start--> GLOBAL_PLANNING --global plan--> TRACKING --goal reached--> DONE
+//                        |                             |  ^
+//                        | planning failed             |  | global plan
+//                        v                             v  |
+//                      FAULT <--planning failed-- REPLANNING <--replan started-- TRACKING
+//   any active phase --time limit / no state / no local plan for too long--> FAULT
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "rattle_core/rigid_body_model.h"
+#include "rattle_core/scenario.h"
+
+namespace rattle_planner {
+
+enum class Phase : std::uint8_t { kIdle = 0, kGlobalPlanning = 1, kTracking = 2, kReplanning = 3, kDone = 4, kFault = 5 };
+
+const char* PhaseName(Phase phase);
+
+struct CoordinatorSettings {
+  Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
+  Eigen::Vector4d goal_attitude = Eigen::Vector4d(0, 0, 0, 1);  // x y z w
+  double position_tolerance = 0.1;   // [m]
+  double attitude_tolerance = 0.1745;  // [rad]
+  double speed_tolerance = 0.01;     // "low speed" at the goal [m/s]
+  double rate_tolerance = 0.02;      // ... and low rate [rad/s]
+  double duration_limit = 400.0;     // sim time before the run is declared failed [s]
+  double state_timeout = 2.0;        // no state for longer while active -> FAULT [s]
+  double local_plan_timeout = 30.0;  // no local plan for longer while tracking -> FAULT [s]
+  void Validate() const;             // throws SettingsError
+};
+
+// Goal and time limit from the scenario.
+CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scenario);
+
+class Coordinator {
+ public:
+  explicit Coordinator(const CoordinatorSettings& settings);  // throws SettingsError
+
+  // Events. Each returns true when the phase changed (the ROS layer then publishes it).
+  bool Start(double t);
+  bool OnGlobalPlan(double t);
+  bool OnGlobalPlanningStarted(double t, const std::string& why);  // a replan began (obstacle, mass, request)
+  bool OnGlobalPlanningFailed(double t, const std::string& reason);
+  bool OnLocalPlan(double t, bool fallback, const std::string& reason);
+  bool OnState(double t, const rattle::State& x);
+  bool OnTick(double t);  // time limits and timeouts
+
+  Phase phase() const { return phase_; }
+  const std::string& reason() const { return reason_; }
+  std::uint32_t global_replans() const { return global_replans_; }
+  std::uint32_t faults() const { return faults_; }
+  std::uint32_t local_fallbacks() const { return local_fallbacks_; }
+  double time_to_goal() const { return time_to_goal_; }  // sim time from Start to DONE (< 0 until then)
+  bool active() const;
+
+ private:
+  bool Enter(Phase phase, const std::string& reason);
+  bool Fault(const std::string& reason);
+
+  CoordinatorSettings settings_;
+  Phase phase_ = Phase::kIdle;
+  std::string reason_ = "waiting to start";
+  double t_start_ = 0.0;
+  double last_state_t_ = -1.0;
+  double last_local_t_ = -1.0;
+  bool have_global_plan_ = false;
+  std::uint32_t global_replans_ = 0;
+  std::uint32_t faults_ = 0;
+  std::uint32_t local_fallbacks_ = 0;
+  double time_to_goal_ = -1.0;
+};
+
+}  // namespace rattle_planner

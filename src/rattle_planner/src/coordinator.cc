@@ -1,0 +1,139 @@
+#include "rattle_planner/coordinator.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "rattle_core/quaternion.h"
+#include "rattle_planner/global_planner_settings.h"
+
+namespace rattle_planner {
+
+const char* PhaseName(Phase phase) {
+  switch (phase) {
+    case Phase::kIdle: return "IDLE";
+    case Phase::kGlobalPlanning: return "GLOBAL_PLANNING";
+    case Phase::kTracking: return "TRACKING";
+    case Phase::kReplanning: return "REPLANNING";
+    case Phase::kDone: return "DONE";
+    case Phase::kFault: return "FAULT";
+  }
+  return "UNKNOWN";
+}
+
+void CoordinatorSettings::Validate() const {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!goal_position.allFinite()) throw SettingsError("goal_position must be finite");
+  if (!goal_attitude.allFinite() || std::abs(goal_attitude.norm() - 1.0) > 1e-3) {
+    throw SettingsError("goal_attitude must be a unit quaternion");
+  }
+  if (!positive(position_tolerance)) throw SettingsError("position_tolerance must be > 0");
+  if (!positive(attitude_tolerance)) throw SettingsError("attitude_tolerance must be > 0");
+  if (!positive(speed_tolerance)) throw SettingsError("speed_tolerance must be > 0");
+  if (!positive(rate_tolerance)) throw SettingsError("rate_tolerance must be > 0");
+  if (!positive(duration_limit)) throw SettingsError("duration_limit must be > 0");
+  if (!positive(state_timeout)) throw SettingsError("state_timeout must be > 0");
+  if (!positive(local_plan_timeout)) throw SettingsError("local_plan_timeout must be > 0");
+}
+
+CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scenario) {
+  CoordinatorSettings s;
+  s.goal_position = scenario.goal.position;
+  s.goal_attitude = scenario.goal.orientation;
+  s.position_tolerance = scenario.goal.tolerance;
+  s.attitude_tolerance = scenario.goal.attitude_tolerance;
+  s.duration_limit = scenario.duration_limit;
+  return s;
+}
+
+Coordinator::Coordinator(const CoordinatorSettings& settings) : settings_(settings) { settings_.Validate(); }
+
+bool Coordinator::active() const {
+  return phase_ == Phase::kGlobalPlanning || phase_ == Phase::kTracking || phase_ == Phase::kReplanning;
+}
+
+bool Coordinator::Enter(Phase phase, const std::string& reason) {
+  const bool changed = phase != phase_ || reason != reason_;
+  phase_ = phase;
+  reason_ = reason;
+  return changed;
+}
+
+bool Coordinator::Fault(const std::string& reason) {
+  ++faults_;
+  return Enter(Phase::kFault, reason);
+}
+
+bool Coordinator::Start(double t) {
+  if (phase_ != Phase::kIdle) return false;
+  t_start_ = t;
+  last_state_t_ = t;
+  return Enter(Phase::kGlobalPlanning, "planning the global path");
+}
+
+bool Coordinator::OnGlobalPlan(double t) {
+  if (!active()) return false;
+  if (have_global_plan_ && phase_ == Phase::kReplanning) ++global_replans_;
+  have_global_plan_ = true;
+  last_local_t_ = t;  // the local planner answers a new global plan at once; the timeout starts now
+  return Enter(Phase::kTracking, "tracking the global plan");
+}
+
+bool Coordinator::OnGlobalPlanningStarted(double, const std::string& why) {
+  if (phase_ != Phase::kTracking) return false;
+  return Enter(Phase::kReplanning, "global replan: " + why);
+}
+
+bool Coordinator::OnGlobalPlanningFailed(double, const std::string& reason) {
+  if (!active()) return false;
+  return Fault("global planning failed: " + reason);
+}
+
+bool Coordinator::OnLocalPlan(double t, bool fallback, const std::string& reason) {
+  if (!active()) return false;
+  last_local_t_ = t;
+  if (fallback) {
+    ++local_fallbacks_;
+    if (phase_ == Phase::kTracking) return Enter(Phase::kTracking, "tracking a fallback local plan: " + reason);
+    return false;
+  }
+  if (phase_ == Phase::kTracking) return Enter(Phase::kTracking, "tracking the global plan");
+  return false;
+}
+
+bool Coordinator::OnState(double t, const rattle::State& x) {
+  if (!x.allFinite()) return false;
+  last_state_t_ = t;
+  if (phase_ != Phase::kTracking) return false;
+  const double position_error = (x.segment<3>(rattle::kPos) - settings_.goal_position).norm();
+  const double attitude_error = rattle::QuatAngleBetween(x.segment<4>(rattle::kQuat), settings_.goal_attitude);
+  if (position_error <= settings_.position_tolerance && attitude_error <= settings_.attitude_tolerance &&
+      x.segment<3>(rattle::kVel).norm() <= settings_.speed_tolerance &&
+      x.segment<3>(rattle::kOmega).norm() <= settings_.rate_tolerance) {
+    time_to_goal_ = t - t_start_;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "goal reached after %.1f s (%.3f m, %.3f rad)", time_to_goal_, position_error,
+                  attitude_error);
+    return Enter(Phase::kDone, buf);
+  }
+  return false;
+}
+
+bool Coordinator::OnTick(double t) {
+  if (!active()) return false;
+  char buf[160];
+  if (t - t_start_ > settings_.duration_limit) {
+    std::snprintf(buf, sizeof(buf), "duration limit %.0f s reached before the goal", settings_.duration_limit);
+    return Fault(buf);
+  }
+  if (t - last_state_t_ > settings_.state_timeout) {
+    std::snprintf(buf, sizeof(buf), "no state (gnc/ekf) for %.1f s", t - last_state_t_);
+    return Fault(buf);
+  }
+  if (phase_ == Phase::kTracking && t - last_local_t_ > settings_.local_plan_timeout) {
+    std::snprintf(buf, sizeof(buf), "no local plan for %.1f s", t - last_local_t_);
+    return Fault(buf);
+  }
+  return false;
+}
+
+}  // namespace rattle_planner

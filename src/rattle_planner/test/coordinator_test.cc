@@ -1,0 +1,120 @@
+// The coordinator's state machine: the nominal run, a replan, every fault, and the goal test.
+#include <gtest/gtest.h>
+
+#include "rattle_core/quaternion.h"
+#include "rattle_planner/coordinator.h"
+#include "rattle_planner/global_planner_settings.h"
+
+namespace rattle_planner {
+namespace {
+
+CoordinatorSettings Settings() {
+  CoordinatorSettings s;
+  s.goal_position = Eigen::Vector3d(10.5, -7.8, 4.8);
+  s.goal_attitude = rattle::QuatFromAxisAngle(Eigen::Vector3d::UnitZ(), M_PI / 2);
+  s.duration_limit = 400.0;
+  return s;
+}
+
+rattle::State At(const Eigen::Vector3d& p, const Eigen::Vector4d& q, double speed = 0.0) {
+  rattle::State x = rattle::State::Zero();
+  x.segment<3>(rattle::kPos) = p;
+  x(rattle::kVel) = speed;
+  x.segment<4>(rattle::kQuat) = q;
+  return x;
+}
+
+TEST(Coordinator, NominalRunWithOneReplan) {
+  const CoordinatorSettings s = Settings();
+  Coordinator c(s);
+  EXPECT_EQ(c.phase(), Phase::kIdle);
+  EXPECT_TRUE(c.Start(1.0));
+  EXPECT_EQ(c.phase(), Phase::kGlobalPlanning);
+  EXPECT_FALSE(c.Start(2.0));  // once
+  EXPECT_TRUE(c.OnGlobalPlan(1.1));
+  EXPECT_EQ(c.phase(), Phase::kTracking);
+  EXPECT_EQ(c.global_replans(), 0u);
+  c.OnLocalPlan(1.2, false, "");
+  EXPECT_TRUE(c.OnGlobalPlanningStarted(60.0, "obstacle astronaut on the plan"));
+  EXPECT_EQ(c.phase(), Phase::kReplanning);
+  EXPECT_NE(c.reason().find("astronaut"), std::string::npos);
+  EXPECT_TRUE(c.OnGlobalPlan(60.1));
+  EXPECT_EQ(c.phase(), Phase::kTracking);
+  EXPECT_EQ(c.global_replans(), 1u);
+  EXPECT_TRUE(c.OnLocalPlan(60.2, true, "non-informative plan"));
+  EXPECT_EQ(c.local_fallbacks(), 1u);
+  EXPECT_EQ(c.phase(), Phase::kTracking);
+  // Near the goal but still moving, or not yet turned: not done.
+  EXPECT_FALSE(c.OnState(100.0, At(s.goal_position, s.goal_attitude, 0.03)));
+  EXPECT_FALSE(c.OnState(100.0, At(s.goal_position, rattle::QuatIdentity())));
+  EXPECT_FALSE(c.OnState(100.0, At(s.goal_position + Eigen::Vector3d(0.2, 0, 0), s.goal_attitude)));
+  EXPECT_TRUE(c.OnState(101.0, At(s.goal_position + Eigen::Vector3d(0.05, 0, 0), s.goal_attitude)));
+  EXPECT_EQ(c.phase(), Phase::kDone);
+  EXPECT_NEAR(c.time_to_goal(), 100.0, 1e-12);
+  EXPECT_FALSE(c.OnTick(1000.0));  // DONE is final
+  EXPECT_EQ(c.faults(), 0u);
+}
+
+TEST(Coordinator, FaultsCarryTheirReason) {
+  {
+    Coordinator c(Settings());
+    c.Start(0.0);
+    EXPECT_TRUE(c.OnGlobalPlanningFailed(0.5, "start in collision: obstacle wall_a"));
+    EXPECT_EQ(c.phase(), Phase::kFault);
+    EXPECT_NE(c.reason().find("wall_a"), std::string::npos);
+    EXPECT_EQ(c.faults(), 1u);
+    EXPECT_FALSE(c.OnGlobalPlan(1.0));  // FAULT is final
+  }
+  {
+    Coordinator c(Settings());
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    for (double t = 0.0; t <= 396.0; t += 12.0) c.OnLocalPlan(t, false, "");
+    c.OnState(399.0, At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity()));
+    EXPECT_FALSE(c.OnTick(399.0));
+    c.OnState(401.0, At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity()));
+    EXPECT_TRUE(c.OnTick(401.0));
+    EXPECT_NE(c.reason().find("duration limit"), std::string::npos);
+  }
+  {
+    Coordinator c(Settings());
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    EXPECT_TRUE(c.OnTick(2.5));
+    EXPECT_NE(c.reason().find("no state"), std::string::npos);
+  }
+  {
+    Coordinator c(Settings());
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    for (double t = 0.0; t < 31.0; t += 0.5) c.OnState(t, At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity()));
+    EXPECT_TRUE(c.OnTick(31.0));
+    EXPECT_NE(c.reason().find("no local plan"), std::string::npos);
+  }
+  {
+    Coordinator c(Settings());
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    c.OnGlobalPlanningStarted(10.0, "mass estimate changed");
+    EXPECT_TRUE(c.OnGlobalPlanningFailed(10.5, "no plan within 1.00 s"));
+    EXPECT_EQ(c.phase(), Phase::kFault);
+  }
+}
+
+TEST(Coordinator, NonFiniteStatesAreIgnoredAndBadSettingsRefused) {
+  Coordinator c(Settings());
+  c.Start(0.0);
+  c.OnGlobalPlan(0.1);
+  rattle::State bad = rattle::State::Constant(std::nan(""));
+  EXPECT_FALSE(c.OnState(1.0, bad));
+  EXPECT_TRUE(c.OnTick(2.5));  // a NaN state does not count as a state
+  CoordinatorSettings s = Settings();
+  s.position_tolerance = 0.0;
+  EXPECT_THROW(Coordinator{s}, SettingsError);
+  s = Settings();
+  s.goal_attitude = Eigen::Vector4d(0, 0, 0, 2);
+  EXPECT_THROW(Coordinator{s}, SettingsError);
+}
+
+}  // namespace
+}  // namespace rattle_planner
