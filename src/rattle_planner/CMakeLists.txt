@@ -38,11 +38,13 @@ target_link_libraries(rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIE
 
 # ROS layer and nodelet.
 add_library(rattle_planner_ros src/planner_conversions.cc src/global_planner_settings_loader.cc src/global_planner_ros.cc
-  src/local_planner_settings_loader.cc src/local_planner_ros.cc)
+  src/local_planner_settings_loader.cc src/local_planner_ros.cc src/coordinator_ros.cc)
 target_include_directories(rattle_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(rattle_planner_ros rattle_planner_global rattle_planner_local ${catkin_LIBRARIES})
+target_link_libraries(rattle_planner_ros rattle_planner_global rattle_planner_local rattle_planner_coordinator
+  ${catkin_LIBRARIES})
 add_dependencies(rattle_planner_ros ${catkin_EXPORTED_TARGETS})
-add_library(rattle_planner_nodelet src/global_planner_nodelet.cc src/local_planner_nodelet.cc)
+add_library(rattle_planner_nodelet src/global_planner_nodelet.cc src/local_planner_nodelet.cc
+  src/coordinator_nodelet.cc)
 target_link_libraries(rattle_planner_nodelet rattle_planner_ros ${catkin_LIBRARIES})
 
 # Coordinator: the scenario state machine (ROS-free).
@@ -82,4 +84,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(local_planner_rostest test/local_planner.test test/local_planner_rostest.cc)
   target_link_libraries(local_planner_rostest rattle_planner_ros ${catkin_LIBRARIES})
   add_dependencies(local_planner_rostest rattle_planner_nodelet ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(coordinator_rostest test/coordinator.test test/coordinator_rostest.cc)
+  target_link_libraries(coordinator_rostest rattle_planner_ros ${catkin_LIBRARIES})
+  add_dependencies(coordinator_rostest rattle_planner_nodelet ${catkin_EXPORTED_TARGETS})
 endif()

@@ -1,0 +1,47 @@
+#pragma once
+// ROS layer of the coordinator: feeds the state machine from gnc/ekf, rattle/global_plan,
+// rattle/local_plan and the global planner's rattle/status, checks time limits on a 1 Hz sim-time
+// timer, and publishes its phase on rattle/status (node "coordinator", latched, on every change)
+// and diagnostics.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Status.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "rattle_planner/coordinator.h"
+
+namespace rattle_planner {
+
+class CoordinatorRos {
+ public:
+  // ~scenario (required) gives the goal and the duration limit; ~position_tolerance,
+  // ~attitude_tolerance, ~speed_tolerance, ~rate_tolerance, ~duration_limit, ~state_timeout,
+  // ~local_plan_timeout override. False with the problem named (also on diagnostics) when bad.
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
+  void OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg);
+  void OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg);
+  void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
+  void OnTimer(const ros::TimerEvent&);
+  void Publish(bool changed);  // caller holds mutex_
+  void PublishDiagnostics();
+
+  std::unique_ptr<Coordinator> coordinator_;
+  std::mutex mutex_;
+  std::string config_error_;
+  std::uint32_t last_global_id_ = 0;
+  ros::Publisher pub_status_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_;
+  ros::Timer timer_;
+  ros::WallTimer diag_timer_;
+};
+
+}  // namespace rattle_planner

@@ -1,0 +1,134 @@
+#include "rattle_planner/coordinator_ros.h"
+
+#include <cmath>
+
+#include "rattle_core/topics.h"
+#include "rattle_msgs/diagnostics.h"
+#include "rattle_planner/global_planner_settings.h"
+
+namespace rattle_planner {
+
+namespace topics = rattle::topics;
+
+namespace {
+
+constexpr char kNodeName[] = "coordinator";
+
+}  // namespace
+
+bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  try {
+    std::string scenario_path;
+    if (!pnh.getParam("scenario", scenario_path) || scenario_path.empty()) {
+      throw SettingsError("~scenario (the scenario YAML file) is required");
+    }
+    CoordinatorSettings s = CoordinatorSettingsFromScenario(rattle::LoadScenarioFile(scenario_path));
+    pnh.getParam("position_tolerance", s.position_tolerance);
+    pnh.getParam("attitude_tolerance", s.attitude_tolerance);
+    pnh.getParam("speed_tolerance", s.speed_tolerance);
+    pnh.getParam("rate_tolerance", s.rate_tolerance);
+    pnh.getParam("duration_limit", s.duration_limit);
+    pnh.getParam("state_timeout", s.state_timeout);
+    pnh.getParam("local_plan_timeout", s.local_plan_timeout);
+    coordinator_ = std::make_unique<Coordinator>(s);
+  } catch (const std::exception& e) {
+    config_error_ = e.what();
+    *error = config_error_;
+    return false;
+  }
+  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 20, true);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &CoordinatorRos::OnEkf, this);
+  sub_global_ = nh.subscribe(topics::kGlobalPlan, 5, &CoordinatorRos::OnGlobalPlan, this);
+  sub_local_ = nh.subscribe(topics::kLocalPlan, 5, &CoordinatorRos::OnLocalPlan, this);
+  sub_status_ = nh.subscribe(topics::kStatus, 50, &CoordinatorRos::OnStatus, this);
+  timer_ = nh.createTimer(ros::Duration(1.0), &CoordinatorRos::OnTimer, this);
+  std::lock_guard<std::mutex> lock(mutex_);
+  Publish(true);
+  return true;
+}
+
+void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
+  rattle::State x;
+  x << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z, msg->velocity.x, msg->velocity.y,
+      msg->velocity.z, msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
+      msg->pose.orientation.w, msg->omega.x, msg->omega.y, msg->omega.z;
+  const double t = msg->header.stamp.toSec();
+  std::lock_guard<std::mutex> lock(mutex_);
+  bool changed = coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);
+  changed = coordinator_->OnState(t, x) || changed;
+  Publish(changed);
+}
+
+void CoordinatorRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (msg->plan_id == last_global_id_) return;
+  last_global_id_ = msg->plan_id;
+  Publish(coordinator_->OnGlobalPlan(ros::Time::now().toSec()));
+}
+
+void CoordinatorRos::OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Publish(coordinator_->OnLocalPlan(ros::Time::now().toSec(), msg->fallback, msg->reason));
+}
+
+void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
+  if (msg->node != "global_planner") return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double t = ros::Time::now().toSec();
+  if (msg->phase == rattle_msgs::Status::REPLANNING) {
+    Publish(coordinator_->OnGlobalPlanningStarted(t, msg->reason));
+  } else if (msg->phase == rattle_msgs::Status::FAULT) {
+    Publish(coordinator_->OnGlobalPlanningFailed(t, msg->reason));
+  }
+}
+
+void CoordinatorRos::OnTimer(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Publish(coordinator_->OnTick(ros::Time::now().toSec()));
+}
+
+void CoordinatorRos::Publish(bool changed) {
+  if (!changed) return;
+  rattle_msgs::Status st;
+  st.header.stamp = ros::Time::now();
+  st.phase = static_cast<std::uint8_t>(coordinator_->phase());
+  st.node = kNodeName;
+  st.reason = coordinator_->reason();
+  st.global_replans = coordinator_->global_replans();
+  st.faults = coordinator_->faults();
+  pub_status_.publish(st);
+  if (coordinator_->phase() == Phase::kFault) {
+    ROS_ERROR_STREAM("rattle coordinator: FAULT: " << st.reason);
+  } else {
+    ROS_INFO_STREAM("rattle coordinator: " << PhaseName(coordinator_->phase()) << ": " << st.reason);
+  }
+}
+
+void CoordinatorRos::PublishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  if (!config_error_.empty()) {
+    array.status.push_back(rattle_msgs::ConfigErrorStatus("rattle_planner/coordinator", config_error_));
+    pub_diag_.publish(array);
+    return;
+  }
+  diagnostic_msgs::DiagnosticStatus status;
+  status.name = "rattle_planner/coordinator";
+  status.hardware_id = "rattle";
+  std::lock_guard<std::mutex> lock(mutex_);
+  status.level = coordinator_->phase() == Phase::kFault ? diagnostic_msgs::DiagnosticStatus::ERROR
+                                                        : diagnostic_msgs::DiagnosticStatus::OK;
+  status.message = std::string(PhaseName(coordinator_->phase())) + ": " + coordinator_->reason();
+  using rattle_msgs::KeyValue;
+  status.values = {KeyValue("phase", static_cast<double>(coordinator_->phase())),
+                   KeyValue("global_replans", coordinator_->global_replans()),
+                   KeyValue("faults", coordinator_->faults()),
+                   KeyValue("local_fallbacks", coordinator_->local_fallbacks()),
+                   KeyValue("time_to_goal_s", coordinator_->time_to_goal())};
+  array.status.push_back(status);
+  pub_diag_.publish(array);
+}
+
+}  // namespace rattle_planner
