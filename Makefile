@@ -50,7 +50,7 @@ test: build
 	  exit $$rc
 
 demo: build
-	$(ENV) && ./rattle sim $(SCENARIO) --out $(DEMO_OUT) --rtf $(DEMO_RTF)
+	$(ENV) && ./rattle run $(SCENARIO) --out $(DEMO_OUT) --rtf $(DEMO_RTF)
 
 bench: build
 	$(ENV) && ./rattle bench --out results/bench

@@ -13,6 +13,7 @@
   <arg name="real_time_factor" default="0"/>   <!-- > 0 overrides the scenario's -->
   <arg name="seed" default="-1"/>              <!-- >= 0 overrides the scenario's -->
   <arg name="stop_time" default="0"/>          <!-- > 0: stop the sim (and ROS) at this sim time [s] -->
+  <arg name="shutdown_when_finished" default="false"/>  <!-- stop everything 3 s after DONE or FAULT -->
   <arg name="start_delay" default="2"/>        <!-- wall seconds for recorders to connect -->
   <arg name="lockstep" default="$(eval float(arg('real_time_factor')) > 1.0)"/>  <!-- faster than real time: wait for the controller -->
   <arg name="rviz" default="false"/>
@@ -67,6 +68,7 @@
     <node machine="mlp" pkg="nodelet" type="nodelet" name="coordinator" output="screen"
           args="load rattle_planner/Coordinator $(arg mlp_manager) --no-bond">
       <param name="scenario" value="$(arg scenario)"/>
+      <param name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
     </node>
   </group>
 

@@ -12,6 +12,9 @@ _COMMAND = "gnc/ctl/command"
 _OBSTACLES = "rattle/obstacles"
 _DIAGNOSTICS = "diagnostics"
 _PARAM_EST = "rattle/param_est"
+_STATUS = "rattle/status"
+_GLOBAL_PLAN = "rattle/global_plan"
+_LOCAL_PLAN = "rattle/local_plan"
 
 
 class RunData:
@@ -29,6 +32,9 @@ class RunData:
         self.diagnostics = {}    # name -> {key: value} of the latest message
         self.counts = {}
         self.non_finite = 0
+        self.statuses = []       # (t, node, phase, reason, global_replans, faults)
+        self.global_plans = []   # (t, plan_id, solve_time_s)
+        self.local_plans = []    # (t, plan_id, solve_time_s, fallback, reason, fim_diag, gamma)
 
     def finish(self):
         for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
@@ -95,6 +101,16 @@ def read(path):
                 data.theta.append(list(msg.theta))
                 data.sigma.append(list(msg.sigma))
                 data.estimate_resets = msg.reset_count
+            elif topic.endswith(_STATUS):
+                data.statuses.append((msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans,
+                                      msg.faults))
+            elif topic.endswith(_GLOBAL_PLAN) and not topic.endswith("markers"):
+                data.non_finite += 0 if _finite(msg.states) else 1
+                data.global_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time))
+            elif topic.endswith(_LOCAL_PLAN):
+                data.non_finite += 0 if _finite(list(msg.states) + list(msg.wrenches)) else 1
+                data.local_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time, msg.fallback, msg.reason,
+                                         list(msg.fim_diag), list(msg.gamma)))
             elif topic.endswith(_DIAGNOSTICS):
                 for status in msg.status:
                     values = {}

@@ -4,23 +4,10 @@ import os
 import shutil
 import sys
 
-from rattle_tools import bag_data, figures, launcher, scenario as scenario_mod, summary
+from rattle_tools import bag_data, figures, launcher, output, scenario as scenario_mod, summary
 from rattle_tools.workspace import LAUNCH, InputError
 
 _STARTUP_ALLOWANCE_S = 60.0
-
-
-def _prepare_output(out):
-    """A fresh staging folder next to `out`; it replaces `out` only when the run completed."""
-    out = os.path.abspath(out)
-    parent = os.path.dirname(out)
-    if os.path.exists(out) and not os.path.isdir(out):
-        raise InputError("--out %s exists and is not a folder" % out)
-    os.makedirs(parent, exist_ok=True)
-    staging = out + ".partial"
-    shutil.rmtree(staging, ignore_errors=True)
-    os.makedirs(os.path.join(staging, "logs"))
-    return out, staging
 
 
 def run(args):
@@ -35,7 +22,7 @@ def run(args):
         raise InputError("profile %s not found" % profile)
     rtf = args.rtf if args.rtf is not None else scenario["real_time_factor"]
     seed = args.seed if args.seed is not None else scenario["seed"]
-    out, staging = _prepare_output(args.out)
+    out, staging = output.prepare(args.out)
     try:
         launch_args = {"scenario": scenario_path, "real_time_factor": rtf, "seed": seed,
                        "stop_time": args.duration, "record": "true", "bag": os.path.join(staging, "run.bag")}
@@ -55,8 +42,7 @@ def run(args):
                                               report["truth"])
         with open(os.path.join(staging, "summary.json"), "w") as f:
             json.dump(report, f, indent=2)
-        shutil.rmtree(out, ignore_errors=True)
-        os.rename(staging, out)
+        output.commit(staging, out)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise

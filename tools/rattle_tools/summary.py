@@ -46,6 +46,31 @@ def _estimator_report(data, truth):
             "resets": int(data.estimate_resets), "estimates": int(len(data.theta))}
 
 
+def _timing(samples_ms):
+    if not samples_ms:
+        return None
+    v = np.sort(np.asarray(samples_ms, dtype=float))
+    return {"n": int(len(v)), "p50": float(v[len(v) // 2]), "p95": float(v[min(len(v) - 1, int(0.95 * len(v)))]),
+            "max": float(v[-1])}
+
+
+def _coordinator_report(data):
+    """Outcome of a RATTLE run from the coordinator's and the planners' messages."""
+    coordinator = [s for s in data.statuses if s[1] == "coordinator"]
+    final = coordinator[-1] if coordinator else None
+    start = next((s[0] for s in coordinator if s[2] == 1), None)  # GLOBAL_PLANNING
+    done = next((s[0] for s in coordinator if s[2] == 4), None)   # DONE
+    faults = [s[3] for s in coordinator if s[2] == 5]
+    timing = {"global_planner": _timing([1e3 * p[2] for p in data.global_plans]),
+              "local_planner": _timing([1e3 * p[2] for p in data.local_plans])}
+    return {"phase": final[2] if final else None, "reason": final[3] if final else None,
+            "done": bool(final and final[2] == 4),
+            "time_to_goal_s": (done - start) if done is not None and start is not None else None,
+            "global_replans": int(final[4]) if final else 0, "faults": faults,
+            "timing_ms": {k: v for k, v in timing.items() if v is not None},
+            "local_plans": len(data.local_plans), "local_fallbacks": sum(1 for p in data.local_plans if p[3])}
+
+
 def summarize(data, scenario, mode, wall_time_s, seed):
     """Dict for summary.json. `data` is bag_data.RunData, `scenario` the validated scenario dict."""
     goal = scenario["goal"]
@@ -80,11 +105,17 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         faults.append("simulator reported %d non-finite states" % sim_diag["state_faults"])
     min_clear = float(np.min(clear)) if len(clear) else math.inf
 
+    rattle = _coordinator_report(data) if mode in ("informative", "non-informative") else None
+    if rattle:
+        reached = reached and rattle["done"]
+        time_to_goal = rattle["time_to_goal_s"]
+        faults += rattle["faults"]
+
     return {
         "scenario": scenario["name"],
         "seed": seed,
         "mode": mode,
-        "info_aware": None,
+        "info_aware": (mode == "informative") if rattle else None,
         "reached_goal": reached,
         "time_to_goal_s": time_to_goal,
         "min_clearance_m": _finite_or_none(min_clear),
@@ -92,8 +123,8 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "truth": truth,
         "estimate": _named(data.theta[-1]) if len(data.theta) else None,
         "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
-        "global_replans": 0,
-        "timing_ms": {},
+        "global_replans": rattle["global_replans"] if rattle else 0,
+        "timing_ms": rattle["timing_ms"] if rattle else {},
         "faults": faults,
         "sim_time_s": sim_time,
         "wall_time_s": wall_time_s,
@@ -110,4 +141,5 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "messages": data.counts,
         "non_finite_messages": data.non_finite,
         "estimator": _estimator_report(data, truth),
+        "coordinator": rattle,
     }

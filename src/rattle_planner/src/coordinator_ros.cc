@@ -33,6 +33,9 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
     pnh.getParam("state_timeout", s.state_timeout);
     pnh.getParam("local_plan_timeout", s.local_plan_timeout);
     coordinator_ = std::make_unique<Coordinator>(s);
+    pnh.getParam("shutdown_when_finished", shutdown_when_finished_);
+    pnh.getParam("shutdown_delay", shutdown_delay_);
+    if (!(shutdown_delay_ >= 0.0)) throw SettingsError("~shutdown_delay must be >= 0");
   } catch (const std::exception& e) {
     config_error_ = e.what();
     *error = config_error_;
@@ -86,7 +89,14 @@ void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
 
 void CoordinatorRos::OnTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Publish(coordinator_->OnTick(ros::Time::now().toSec()));
+  const double t = ros::Time::now().toSec();
+  Publish(coordinator_->OnTick(t));
+  const bool finished = coordinator_->phase() == Phase::kDone || coordinator_->phase() == Phase::kFault;
+  if (finished && finished_t_ < 0.0) finished_t_ = t;
+  if (finished && shutdown_when_finished_ && t - finished_t_ >= shutdown_delay_) {
+    ROS_INFO_STREAM("rattle coordinator: " << PhaseName(coordinator_->phase()) << ", shutting down");
+    ros::requestShutdown();
+  }
 }
 
 void CoordinatorRos::Publish(bool changed) {

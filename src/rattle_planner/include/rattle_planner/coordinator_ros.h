@@ -22,7 +22,9 @@ class CoordinatorRos {
  public:
   // ~scenario (required) gives the goal and the duration limit; ~position_tolerance,
   // ~attitude_tolerance, ~speed_tolerance, ~rate_tolerance, ~duration_limit, ~state_timeout,
-  // ~local_plan_timeout override. False with the problem named (also on diagnostics) when bad.
+  // ~local_plan_timeout override; ~shutdown_when_finished (default false) shuts ROS down
+  // ~shutdown_delay sim seconds after DONE or FAULT (headless runs: `rattle run`). False with the
+  // problem named (also on diagnostics) when bad.
   bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
 
  private:
@@ -38,6 +40,9 @@ class CoordinatorRos {
   std::mutex mutex_;
   std::string config_error_;
   std::uint32_t last_global_id_ = 0;
+  bool shutdown_when_finished_ = false;
+  double shutdown_delay_ = 3.0;
+  double finished_t_ = -1.0;  // sim time of DONE / FAULT
   ros::Publisher pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_;
   ros::Timer timer_;

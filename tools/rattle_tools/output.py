@@ -1,0 +1,24 @@
+"""Output folders of the commands: written in a staging folder that replaces the target only when the
+run completed, so a failed or interrupted run never leaves half-written results."""
+import os
+import shutil
+
+from rattle_tools.workspace import InputError
+
+
+def prepare(out):
+    """(absolute out, fresh staging folder next to it with a logs/ subfolder)."""
+    out = os.path.abspath(out)
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise InputError("--out %s exists and is not a folder" % out)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    staging = out + ".partial"
+    shutil.rmtree(staging, ignore_errors=True)
+    os.makedirs(os.path.join(staging, "logs"))
+    return out, staging
+
+
+def commit(staging, out):
+    """Replaces `out` by the completed staging folder."""
+    shutil.rmtree(out, ignore_errors=True)
+    os.rename(staging, out)
