@@ -1,10 +1,9 @@
 """`rattle run`: the whole RATTLE stack on a scenario (launch/iss_rattle.launch), recorded and summarised."""
-import json
 import os
 import shutil
 import sys
 
-from rattle_tools import bag_data, figures, launcher, output, scenario as scenario_mod, summary
+from rattle_tools import launcher, output, report as report_mod, scenario as scenario_mod
 from rattle_tools.workspace import LAUNCH, InputError
 
 _STARTUP_ALLOWANCE_S = 60.0
@@ -34,12 +33,7 @@ def run(args):
             print("rattle run: the run did not complete (%s); see %s" %
                   ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)
             return 1
-        data = bag_data.read(bag)
-        report = summary.summarize(data, scenario, mode, result.wall_time_s, seed)
-        report["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), staging,
-                                              report["truth"])
-        with open(os.path.join(staging, "summary.json"), "w") as f:
-            json.dump(report, f, indent=2)
+        report = report_mod.write(bag, scenario, mode, result.wall_time_s, seed, staging)
         output.commit(staging, out)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)

@@ -5,6 +5,7 @@
 #include "rattle_core/topics.h"
 #include "rattle_msgs/diagnostics.h"
 #include "rattle_planner/global_planner_settings.h"
+#include "rattle_planner/planner_conversions.h"
 
 namespace rattle_planner {
 
@@ -53,10 +54,7 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
 }
 
 void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
-  rattle::State x;
-  x << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z, msg->velocity.x, msg->velocity.y,
-      msg->velocity.z, msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
-      msg->pose.orientation.w, msg->omega.x, msg->omega.y, msg->omega.z;
+  const rattle::State x = StateFromEkf(*msg);
   const double t = msg->header.stamp.toSec();
   std::lock_guard<std::mutex> lock(mutex_);
   bool changed = coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);

@@ -74,9 +74,7 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
 }
 
 void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
-  Vector6d x;
-  x << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z, msg->velocity.x, msg->velocity.y,
-      msg->velocity.z;
+  const Vector6d x = StateFromEkf(*msg).head<6>();
   std::lock_guard<std::mutex> lock(mutex_);
   if (!x.allFinite() || (have_state_ && msg->header.stamp < state_stamp_)) {
     ++rejected_states_;

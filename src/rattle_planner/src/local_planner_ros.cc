@@ -57,10 +57,7 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
 }
 
 void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
-  rattle::State x;
-  x << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z, msg->velocity.x, msg->velocity.y,
-      msg->velocity.z, msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
-      msg->pose.orientation.w, msg->omega.x, msg->omega.y, msg->omega.z;
+  rattle::State x = StateFromEkf(*msg);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!x.allFinite() || std::abs(x.segment<4>(rattle::kQuat).norm() - 1.0) > 0.1 ||
       (have_state_ && msg->header.stamp < state_stamp_)) {

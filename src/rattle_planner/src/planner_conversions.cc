@@ -37,6 +37,14 @@ visualization_msgs::Marker MakeMarker(const std::string& ns, int type, const ros
 
 }  // namespace
 
+rattle::State StateFromEkf(const ff_msgs::EkfState& msg) {
+  rattle::State x;
+  x << msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, msg.velocity.x, msg.velocity.y, msg.velocity.z,
+      msg.pose.orientation.x, msg.pose.orientation.y, msg.pose.orientation.z, msg.pose.orientation.w, msg.omega.x,
+      msg.omega.y, msg.omega.z;
+  return x;
+}
+
 bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out,
                        std::string* reason) {
   std::vector<rattle::Ellipsoid> result;

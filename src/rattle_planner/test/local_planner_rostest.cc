@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "rattle_core/scenario.h"
+#include "rostest_helpers.h"
 #include "rattle_planner/covar_weight.h"
 
 namespace rattle_planner {
@@ -49,30 +50,12 @@ void OnTruth(const geometry_msgs::PoseStamped::ConstPtr& m) {
 }
 
 bool WaitFor(const std::function<bool()>& done, double wall_seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_seconds);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (done()) return true;
-    }
-    ros::WallDuration(0.002).sleep();
-  }
-  std::lock_guard<std::mutex> lock(mutex);
-  return done();
+  return test::WaitFor(mutex, done, wall_seconds);
 }
 
 Eigen::Vector3d TruthAt(const ros::Time& stamp) {
   std::lock_guard<std::mutex> lock(mutex);
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d p = Eigen::Vector3d::Constant(std::nan(""));
-  for (const auto& m : truth) {
-    const double d = std::abs((m.header.stamp - stamp).toSec());
-    if (d < best) {
-      best = d;
-      p = Eigen::Vector3d(m.pose.position.x, m.pose.position.y, m.pose.position.z);
-    }
-  }
-  return p;
+  return test::NearestPosition(truth, stamp);
 }
 
 TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown) {

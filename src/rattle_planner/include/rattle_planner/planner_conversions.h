@@ -1,6 +1,7 @@
 #pragma once
 // Message <-> core conversions of the planner package, as free functions (one place per package).
 
+#include <ff_msgs/EkfState.h>
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/Plan.h>
@@ -11,11 +12,15 @@
 #include <vector>
 
 #include "rattle_core/ellipsoid.h"
+#include "rattle_core/rigid_body_model.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
 
 namespace rattle_planner {
+
+// gnc/ekf as the 13-D state [r, v (world), q (x y z w), omega (body)], unchecked.
+rattle::State StateFromEkf(const ff_msgs::EkfState& msg);
 
 // Obstacles from `rattle/obstacles`; false with a reason for non-finite or non-positive values.
 bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out,

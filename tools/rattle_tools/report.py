@@ -1,0 +1,15 @@
+"""The results of a recorded run: summary.json and the figures, written next to its bag."""
+import json
+import os
+
+from rattle_tools import bag_data, figures, summary
+
+
+def write(bag, scenario, mode, wall_time_s, seed, folder):
+    """Reads `bag`, writes `folder`/summary.json and the figures, returns the summary dict."""
+    data = bag_data.read(bag)
+    result = summary.summarize(data, scenario, mode, wall_time_s, seed)
+    result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"])
+    with open(os.path.join(folder, "summary.json"), "w") as f:
+        json.dump(result, f, indent=2)
+    return result
