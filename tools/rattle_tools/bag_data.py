@@ -15,6 +15,8 @@ _PARAM_EST = "rattle/param_est"
 _STATUS = "rattle/status"
 _GLOBAL_PLAN = "rattle/global_plan"
 _LOCAL_PLAN = "rattle/local_plan"
+_INFO_WEIGHTS = "rattle/info_weights"
+_TUBE = "rattle/tube"
 
 
 class RunData:
@@ -35,10 +37,16 @@ class RunData:
         self.statuses = []       # (t, node, phase, reason, global_replans, faults)
         self.global_plans = []   # (t, plan_id, solve_time_s)
         self.local_plans = []    # (t, plan_id, solve_time_s, fallback, reason, fim_diag, gamma)
+        self.global_paths = []   # (t, plan_id, n x 3 positions)
+        self.local_paths = []    # (t, plan_id, n x 3 positions)
+        self.weights_t, self.gamma, self.weights_sigma, self.weights_active = [], [], [], []
+        self.sigma_floor, self.alpha = None, None
+        self.tube_t, self.tube_sigma_mass, self.tube_mass, self.tube_z_max = [], [], [], []
 
     def finish(self):
         for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
-                     "wrench", "command_t", "command", "estimate_t", "theta", "sigma"):
+                     "wrench", "command_t", "command", "estimate_t", "theta", "sigma", "weights_t", "gamma",
+                     "weights_sigma", "weights_active", "tube_t", "tube_sigma_mass", "tube_mass", "tube_z_max"):
             setattr(self, name, np.asarray(getattr(self, name), dtype=float))
         return self
 
@@ -53,6 +61,25 @@ class RunData:
 
 def _finite(values):
     return all(math.isfinite(v) for v in values)
+
+
+def _positions(plan):
+    """The plan's positions as an n x 3 array (the first three of each state)."""
+    n = len(plan.times)
+    if n == 0 or plan.state_dim < 3 or len(plan.states) != n * plan.state_dim:
+        return np.zeros((0, 3))
+    return np.asarray(plan.states, dtype=float).reshape(n, plan.state_dim)[:, :3]
+
+
+def shutoff_times(data):
+    """Per parameter, the first time COVARWEIGHT switched an active weight off (None if never)."""
+    out, was_active = [None] * 4, [False] * 4
+    for t, active in zip(data.weights_t, data.weights_active):
+        for i in range(4):
+            if out[i] is None and was_active[i] and not active[i]:
+                out[i] = float(t)
+            was_active[i] |= bool(active[i])
+    return out
 
 
 def read(path):
@@ -107,10 +134,23 @@ def read(path):
             elif topic.endswith(_GLOBAL_PLAN) and not topic.endswith("markers"):
                 data.non_finite += 0 if _finite(msg.states) else 1
                 data.global_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time))
+                data.global_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
             elif topic.endswith(_LOCAL_PLAN):
                 data.non_finite += 0 if _finite(list(msg.states) + list(msg.wrenches)) else 1
                 data.local_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time, msg.fallback, msg.reason,
                                          list(msg.fim_diag), list(msg.gamma)))
+                data.local_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
+            elif topic.endswith(_INFO_WEIGHTS):
+                data.weights_t.append(msg.header.stamp.to_sec())
+                data.gamma.append(list(msg.gamma))
+                data.weights_sigma.append(list(msg.sigma))
+                data.weights_active.append([bool(a) for a in msg.active])
+                data.sigma_floor, data.alpha = list(msg.sigma_floor), msg.alpha
+            elif topic.endswith(_TUBE):
+                data.tube_t.append(msg.header.stamp.to_sec())
+                data.tube_mass.append(msg.mass)
+                data.tube_sigma_mass.append(msg.sigma_mass)
+                data.tube_z_max.append([msg.z_max[0], msg.z_max[3]])
             elif topic.endswith(_DIAGNOSTICS):
                 for status in msg.status:
                     values = {}

@@ -8,6 +8,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
 import numpy as np  # noqa: E402
 
+from rattle_tools import bag_data, paper_figures  # noqa: E402
+
 _AXES = "xyz"
 
 
@@ -104,8 +106,10 @@ def clearance(t, clear, path):
 
 
 def estimates(data, truth, path):
-    """Parameter estimates with 3-sigma bounds against the truth (paper Fig. 6, top)."""
+    """Parameter estimates with 3-sigma bounds against the truth, and the times COVARWEIGHT switched each
+    weight off (paper Fig. 6, top). `truth` is the final truth; a payload event changes it mid-run."""
     labels = [("mass", "m [kg]"), ("ixx", "Ixx [kg m^2]"), ("iyy", "Iyy [kg m^2]"), ("izz", "Izz [kg m^2]")]
+    shutoff = bag_data.shutoff_times(data)
     fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
     for i, (key, label) in enumerate(labels):
         ax = axes[i]
@@ -113,14 +117,17 @@ def estimates(data, truth, path):
             est, sig = data.theta[:, i], data.sigma[:, i]
             ax.plot(data.estimate_t, est, color="tab:blue", label="estimate")
             ax.fill_between(data.estimate_t, est - 3 * sig, est + 3 * sig, color="tab:blue", alpha=0.2, label="3 sigma")
-        ax.axhline(truth[key], color="k", ls="--", label="truth")
+        ax.axhline(truth[key], color="k", ls="--", label="truth (final)")
+        if shutoff[i] is not None:
+            ax.axvline(shutoff[i], color="tab:green", ls=":", label="weight off at %.1f s" % shutoff[i])
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         if len(data.estimate_t):
             # Show the converged part: zoom to the truth +/- the larger of 20 % and the final 3 sigma.
             span = max(0.2 * truth[key], 3 * float(data.sigma[-1, i]))
             ax.set_ylim(truth[key] - 2 * span, truth[key] + 2 * span)
-    axes[0].legend(loc="upper right", fontsize=8)
+    for ax in axes:
+        ax.legend(loc="upper right", fontsize=7)
     axes[-1].set_xlabel("sim time [s]")
     fig.suptitle("online parameter estimates (rattle/param_est)")
     fig.tight_layout()
@@ -128,8 +135,9 @@ def estimates(data, truth, path):
     plt.close(fig)
 
 
-def write_all(data, scenario, clear, out_dir, truth=None):
-    """Writes every figure into out_dir and returns their file names."""
+def write_all(data, scenario, clear, out_dir, truth=None, timing_ms=None):
+    """Writes every figure into out_dir and returns their file names (the paper's figures when the run
+    has the planners' and the tube's messages)."""
     trajectory(data, scenario, os.path.join(out_dir, "trajectory.png"))
     states(data, os.path.join(out_dir, "states.png"))
     wrench(data, os.path.join(out_dir, "wrench.png"))
@@ -138,4 +146,16 @@ def write_all(data, scenario, clear, out_dir, truth=None):
     if truth is not None and len(data.estimate_t):
         estimates(data, truth, os.path.join(out_dir, "estimates.png"))
         names.append("estimates.png")
+    if data.local_plans:
+        paper_figures.information(data, os.path.join(out_dir, "information.png"))
+        names.append("information.png")
+    if len(data.tube_t):
+        paper_figures.tube(data, os.path.join(out_dir, "tube.png"))
+        names.append("tube.png")
+    if data.global_paths:
+        paper_figures.plans(data, scenario, os.path.join(out_dir, "plans.png"))
+        names.append("plans.png")
+    if timing_ms:
+        paper_figures.timing(timing_ms, os.path.join(out_dir, "timing.png"))
+        names.append("timing.png")
     return names

@@ -9,7 +9,8 @@ def write(bag, scenario, mode, wall_time_s, seed, folder):
     """Reads `bag`, writes `folder`/summary.json and the figures, returns the summary dict."""
     data = bag_data.read(bag)
     result = summary.summarize(data, scenario, mode, wall_time_s, seed)
-    result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"])
+    result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"],
+                                          result["timing_ms"])
     with open(os.path.join(folder, "summary.json"), "w") as f:
         json.dump(result, f, indent=2)
     return result

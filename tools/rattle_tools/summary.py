@@ -46,12 +46,27 @@ def _estimator_report(data, truth):
             "resets": int(data.estimate_resets), "estimates": int(len(data.theta))}
 
 
-def _timing(samples_ms):
-    if not samples_ms:
-        return None
-    v = np.sort(np.asarray(samples_ms, dtype=float))
-    return {"n": int(len(v)), "p50": float(v[len(v) // 2]), "p95": float(v[min(len(v) - 1, int(0.95 * len(v)))]),
-            "max": float(v[-1])}
+# timing_ms component -> (diagnostics status name, key prefix); each node counts its own compute times
+# and the ones longer than its period (design section 6).
+TIMED_COMPONENTS = {"global_planner": ("rattle_planner/global", "solve_ms"),
+                    "local_planner": ("rattle_planner/local", "solve_ms"),
+                    "controller": ("rattle_control", "tick_ms"),
+                    "mrpi": ("rattle_control", "mrpi_ms"),
+                    "estimator": ("rattle_estimator", "update_ms")}
+
+
+def component_timing(data):
+    """{component: {n, p50, p95, max, period, missed}} [ms] from each node's last diagnostics."""
+    out = {}
+    for component, (status, prefix) in TIMED_COMPONENTS.items():
+        values = data.diagnostics.get(status, {})
+        if prefix + "_n" not in values:
+            out[component] = None
+            continue
+        out[component] = {"n": int(values[prefix + "_n"]), "p50": values[prefix + "_p50"],
+                          "p95": values[prefix + "_p95"], "max": values[prefix + "_max"],
+                          "period": values[prefix + "_period"], "missed": int(values[prefix + "_missed"])}
+    return out
 
 
 def _coordinator_report(data):
@@ -61,13 +76,13 @@ def _coordinator_report(data):
     start = next((s[0] for s in coordinator if s[2] == 1), None)  # GLOBAL_PLANNING
     done = next((s[0] for s in coordinator if s[2] == 4), None)   # DONE
     faults = [s[3] for s in coordinator if s[2] == 5]
-    timing = {"global_planner": _timing([1e3 * p[2] for p in data.global_plans]),
-              "local_planner": _timing([1e3 * p[2] for p in data.local_plans])}
+    timing = component_timing(data)
     return {"phase": final[2] if final else None, "reason": final[3] if final else None,
             "done": bool(final and final[2] == 4),
             "time_to_goal_s": (done - start) if done is not None and start is not None else None,
             "global_replans": int(final[4]) if final else 0, "faults": faults,
             "timing_ms": {k: v for k, v in timing.items() if v is not None},
+            "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
             "local_plans": len(data.local_plans), "local_fallbacks": sum(1 for p in data.local_plans if p[3])}
 
 
@@ -125,6 +140,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
         "global_replans": rattle["global_replans"] if rattle else 0,
         "timing_ms": rattle["timing_ms"] if rattle else {},
+        "missed_periods": rattle["missed_periods"] if rattle else {},
         "faults": faults,
         "sim_time_s": sim_time,
         "wall_time_s": wall_time_s,

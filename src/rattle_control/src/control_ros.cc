@@ -92,10 +92,12 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   pnh.param("speed_limit", s.speed_limit, s.speed_limit);
   double rate = 1.0 / s.tube.sample_time;
   pnh.param("rate", rate, rate);
+  double mrpi_period = 0.05;  // a redesign must finish before the next estimate (20 Hz)
+  pnh.param("mrpi_period", mrpi_period, mrpi_period);
   const std::vector<std::pair<const char*, double>> positive = {
       {"q_pos", s.tube.q_pos}, {"q_vel", s.tube.q_vel}, {"r", s.tube.r}, {"force_max", s.tube.force_max},
       {"epsilon", s.tube.mrpi.epsilon}, {"mpc_period", s.mpc_period}, {"plan_timeout", s.plan_timeout},
-      {"speed_limit", s.speed_limit}, {"rate", rate}};
+      {"speed_limit", s.speed_limit}, {"rate", rate}, {"mrpi_period", mrpi_period}};
   for (const auto& kv : positive) {
     if (!(kv.second > 0.0) || !std::isfinite(kv.second)) {
       *error = std::string("~") + kv.first + " must be a finite number > 0";
@@ -109,7 +111,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   s.mpc.q_vel = s.tube.q_vel;
   s.mpc.r = s.tube.r;
   controller_ = std::make_unique<TubeController>(s);
-  if (mass_ > 0.0) controller_->SetMass(mass_, mass_sigma_);
+  if (mass_ > 0.0) Redesign();
 
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
@@ -120,6 +122,8 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   sub_param_ = nh.subscribe(topics::kParamEst, 2, &ControlRos::OnParamEst, this);
   command_.header.frame_id = topics::kFrameBody;
   rate_ = rate;
+  tick_ms_.set_period_ms(1e3 / rate);
+  mrpi_ms_.set_period_ms(1e3 * mrpi_period);
   timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
   PublishTube();
   return true;
@@ -158,7 +162,7 @@ void ControlRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
   if (!std::isfinite(msg->inertia.m) || !(msg->inertia.m > 0.0) || !rattle::InertiaFeasible(inertia)) return;
   mass_ = msg->inertia.m;
   inertia_ = inertia;
-  if (controller_->SetMass(mass_, mass_sigma_)) PublishTube();
+  Redesign();
 }
 
 void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
@@ -168,7 +172,15 @@ void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
   }
   mass_ = msg->theta[0];
   mass_sigma_ = msg->sigma[0];
-  if (controller_->SetMass(mass_, mass_sigma_)) PublishTube();
+  Redesign();
+}
+
+void ControlRos::Redesign() {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!controller_->SetMass(mass_, mass_sigma_)) return;
+  last_mrpi_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  mrpi_ms_.Add(last_mrpi_ms_);
+  PublishTube();
 }
 
 void ControlRos::Tick(const ros::TimerEvent& event) {
@@ -245,6 +257,7 @@ void ControlRos::PublishTube() {
   }
   msg.epsilon = 0.005;
   msg.terms = static_cast<std::uint32_t>(t.mrpi.terms);
+  msg.compute_time = 1e-3 * last_mrpi_ms_;
   pub_tube_.publish(msg);
 }
 
@@ -266,8 +279,9 @@ void ControlRos::PublishDiagnostics() {
                      KeyValue("mass_sigma", mass_sigma_),
                      KeyValue("z_max_position", controller_->tube().z_max(0)),
                      KeyValue("u_tightened", controller_->tube().u_tightened),
-                     KeyValue("tick_ms_p50", tick_ms_.P50()),
-                     KeyValue("tick_ms_max", tick_ms_.Max())};
+                     KeyValue("mrpi_last_ms", last_mrpi_ms_)};
+    tick_ms_.AppendTo("tick_ms", &status.values);
+    mrpi_ms_.AppendTo("mrpi_ms", &status.values);
   }
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -34,6 +34,15 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
     return false;
   }
   publish_period_ = 1.0 / rate;
+  double period = 0.016;  // a navigation update (62.5 Hz) must be processed before the next one
+  pnh.param("period", period, period);
+  if (!(period > 0.0) || !std::isfinite(period)) {
+    *error = "~period must be > 0";
+    config_error_ = *error;
+    est_.reset();
+    return false;
+  }
+  process_ms_.set_period_ms(1e3 * period);
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertia, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
@@ -65,7 +74,7 @@ void EstimatorRos::ProcessAndPublish() {
   const auto t0 = std::chrono::steady_clock::now();
   const int processed = est_->Process();
   if (processed == 0) return;
-  process_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / processed);
+  process_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   reset_since_publish_ |= est_->TakeResetFlag();
   change_since_publish_ |= est_->TakeModelChangeFlag();
   if (est_->time() < next_publish_) return;
@@ -107,8 +116,8 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("ekf_received", ekf_received_),
                      KeyValue("wrench_received", wrench_received_),
                      KeyValue("suppressed_nonfinite", suppressed_nonfinite_),
-                     KeyValue("update_ms_p50", process_ms_.P50()),
-                     KeyValue("update_ms_max", process_ms_.Max())};
+                     KeyValue("processed_per_update", process_ms_.count() ? static_cast<double>(c.measurements_used + c.wrenches_used) / process_ms_.count() : 0.0)};
+    process_ms_.AppendTo("update_ms", &status.values);
   }
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -54,6 +54,7 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
     *error = config_error_;
     return false;
   }
+  solve_ms_.set_period_ms(1e3 * settings_.planner.time_limit);  // the planner's own deadline
   checker_ = std::make_unique<CollisionChecker>(settings_.planner.robot_semi_axes, settings_.planner.collision_margin);
   obstacles_ = settings_.scenario.obstacles;  // until rattle/obstacles says otherwise
   checker_->SetObstacles(obstacles_);
@@ -265,13 +266,12 @@ void GlobalPlannerRos::PublishDiagnostics() {
                    KeyValue("triggers_obstacles", static_cast<double>(triggers_obstacles_)),
                    KeyValue("triggers_mass", static_cast<double>(triggers_mass_)),
                    KeyValue("triggers_request", static_cast<double>(triggers_request_)),
-                   KeyValue("solve_ms_p50", solve_ms_.P50()),
-                   KeyValue("solve_ms_max", solve_ms_.Max()),
                    KeyValue("mass_used_kg", policy_.plan_mass()),
                    KeyValue("obstacles", static_cast<double>(obstacles_.size())),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),
                    KeyValue("rejected_masses", static_cast<double>(rejected_masses_)),
                    KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
+  solve_ms_.AppendTo("solve_ms", &status.values);
   array.status.push_back(status);
   pub_diag_.publish(array);
 }

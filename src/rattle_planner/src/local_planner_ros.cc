@@ -50,6 +50,7 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   sub_param_ = nh.subscribe(topics::kParamEst, 5, &LocalPlannerRos::OnParamEst, this);
   sub_global_ = nh.subscribe(topics::kGlobalPlan, 2, &LocalPlannerRos::OnGlobalPlan, this);
   sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &LocalPlannerRos::OnObstacles, this);
+  solve_ms_.set_period_ms(1e3 * settings_.replan_period);  // a plan must be ready before the next is due
   timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
   worker_ = std::thread(&LocalPlannerRos::Worker, this);
   PublishStatus(rattle_msgs::Status::IDLE, "waiting for a global plan");
@@ -218,14 +219,13 @@ void LocalPlannerRos::PublishDiagnostics() {
                    KeyValue("solved", static_cast<double>(solved_)),
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
                    KeyValue("no_plan", static_cast<double>(invalid_)),
-                   KeyValue("solve_ms_p50", solve_ms_.P50()),
-                   KeyValue("solve_ms_max", solve_ms_.Max()),
                    KeyValue("replan_period_s", settings_.replan_period),
                    KeyValue("info_aware", settings_.info_aware ? 1.0 : 0.0),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),
                    KeyValue("rejected_estimates", static_cast<double>(rejected_estimates_)),
                    KeyValue("rejected_global_plans", static_cast<double>(rejected_plans_)),
                    KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
+  solve_ms_.AppendTo("solve_ms", &status.values);
   array.status.push_back(status);
   pub_diag_.publish(array);
 }

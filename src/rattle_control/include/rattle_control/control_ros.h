@@ -38,6 +38,7 @@ class ControlRos {
   void Step(const ros::Time& stamp);
   void PublishTube();
   void PublishDiagnostics();
+  void Redesign();  // tube for mass_, mass_sigma_ if they moved enough; times it and publishes the tube; under mutex_
 
   std::unique_ptr<TubeController> controller_;
   std::mutex mutex_;
@@ -49,7 +50,9 @@ class ControlRos {
   double last_step_ = -1e300;
   ControlMode last_mode_ = ControlMode::kNoTube;
   std::uint64_t ticks_ = 0, inside_ = 0, plans_ = 0, rejected_plans_ = 0;
-  rattle_msgs::TimingRing<512> tick_ms_;
+  rattle_msgs::TimingRing<4096> tick_ms_;  // control step; period 1 / ~rate
+  rattle_msgs::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
+  double last_mrpi_ms_ = 0.0;
   std::string config_error_;
 
   ros::Publisher pub_command_, pub_tube_, pub_status_, pub_diag_;

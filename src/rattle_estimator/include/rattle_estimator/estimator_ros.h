@@ -43,7 +43,7 @@ class EstimatorRos {
   std::uint64_t suppressed_nonfinite_ = 0;
   std::string config_error_;
 
-  rattle_msgs::TimingRing<512> process_ms_;  // compute time of Process() calls that did work
+  rattle_msgs::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
 
   ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_;

@@ -1,0 +1,122 @@
+"""The comparison of a campaign's two modes: per-mode statistics over the seeds, the informative over
+non-informative ratios, and the table printed and written as comparison.md."""
+import math
+
+import numpy as np
+
+PARAMS = ("mass", "ixx", "iyy", "izz")
+INERTIAS = ("ixx", "iyy", "izz")
+SIGMA_RATIO_TARGET = 0.6  # informative mean final sigma <= 0.6 x non-informative, per inertia
+
+
+def one_line(summary, exit_code):
+    """A run in one line, for the progress output."""
+    if summary is None:
+        return "did not complete (exit %d)" % exit_code
+    sig = summary.get("sigma") or {}
+    return "%s, %s s, clearance %s m, %d collisions, sigma I [%s]" % (
+        "goal" if summary["reached_goal"] else "NO GOAL",
+        "%.1f" % summary["time_to_goal_s"] if summary.get("time_to_goal_s") is not None else "-",
+        "%.3f" % summary["min_clearance_m"] if summary.get("min_clearance_m") is not None else "inf",
+        summary["collisions"], ", ".join("%.2g" % sig.get(p, math.nan) for p in INERTIAS))
+
+
+def _mean(values):
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.mean(values)) if values else None
+
+
+def _relative_error(summary, name):
+    est, truth = summary.get("estimate"), summary.get("truth")
+    if not est or not truth:
+        return None
+    return abs(est[name] - truth[name]) / truth[name]
+
+
+def _mode_stats(runs):
+    done = [r["summary"] for r in runs if r["summary"] is not None]
+    reached = [s for s in done if s["reached_goal"] and s["collisions"] == 0]
+    missed = {}
+    for s in done:
+        for component, count in (s.get("missed_periods") or {}).items():
+            missed[component] = missed.get(component, 0) + count
+    return {
+        "runs": len(runs),
+        "completed": len(done),
+        "reached_goal": sum(1 for s in done if s["reached_goal"]),
+        "reached_without_collision": len(reached),
+        "collisions": int(sum(s["collisions"] for s in done)),
+        "min_clearance_m": min((s["min_clearance_m"] for s in done if s.get("min_clearance_m") is not None),
+                               default=None),
+        "time_to_goal_s": _mean([s.get("time_to_goal_s") for s in done]),
+        "global_replans": _mean([s.get("global_replans") for s in done]),
+        "final_sigma": {p: _mean([(s.get("sigma") or {}).get(p) for s in done]) for p in PARAMS},
+        "final_relative_error": {p: _mean([_relative_error(s, p) for s in done]) for p in PARAMS},
+        "mean_inertia_relative_error": _mean([_mean([_relative_error(s, p) for p in INERTIAS]) for s in done]),
+        "local_planner_p50_ms": _mean([((s.get("timing_ms") or {}).get("local_planner") or {}).get("p50")
+                                       for s in done]),
+        "missed_periods": missed,
+    }
+
+
+def compare(name, seeds, runs):
+    """campaign.json content (without the run list)."""
+    by_mode = {mode: _mode_stats([r for r in runs if r["mode"] == mode]) for mode in ("informative", "non-informative")}
+    info, plain = by_mode["informative"], by_mode["non-informative"]
+    ratio = {}
+    for p in PARAMS:
+        a, b = info["final_sigma"][p], plain["final_sigma"][p]
+        ratio[p] = a / b if a is not None and b else None
+    inertia_ratio_ok = all(ratio[p] is not None and ratio[p] <= SIGMA_RATIO_TARGET for p in INERTIAS)
+    ei, ep = info["mean_inertia_relative_error"], plain["mean_inertia_relative_error"]
+    return {
+        "scenario": name,
+        "seeds": seeds,
+        "modes": by_mode,
+        "sigma_ratio_informative_over_non_informative": ratio,
+        "sigma_ratio_target": SIGMA_RATIO_TARGET,
+        "inertia_sigma_ratio_within_target": inertia_ratio_ok,
+        "inertia_error_lower_when_informative": bool(ei is not None and ep is not None and ei < ep),
+        "all_reached_without_collision": all(by_mode[m]["reached_without_collision"] == len(seeds) for m in by_mode),
+    }
+
+
+def _fmt(x, spec="%.3g"):
+    return "-" if x is None else spec % x
+
+
+def markdown(result):
+    """The comparison table (GitHub markdown)."""
+    info, plain = result["modes"]["informative"], result["modes"]["non-informative"]
+    n = len(result["seeds"])
+    rows = [("reached goal, no collision", "%d/%d" % (info["reached_without_collision"], n),
+             "%d/%d" % (plain["reached_without_collision"], n), ""),
+            ("collisions (total)", str(info["collisions"]), str(plain["collisions"]), ""),
+            ("min clearance [m]", _fmt(info["min_clearance_m"], "%.3f"), _fmt(plain["min_clearance_m"], "%.3f"), ""),
+            ("mean time to goal [s]", _fmt(info["time_to_goal_s"], "%.1f"), _fmt(plain["time_to_goal_s"], "%.1f"), ""),
+            ("mean global replans", _fmt(info["global_replans"], "%.1f"), _fmt(plain["global_replans"], "%.1f"), "")]
+    ratio = result["sigma_ratio_informative_over_non_informative"]
+    for p in PARAMS:
+        rows.append(("mean final sigma %s" % p, _fmt(info["final_sigma"][p]), _fmt(plain["final_sigma"][p]),
+                     _fmt(ratio[p], "%.2f")))
+    for p in PARAMS:
+        rows.append(("mean final error %s [%%]" % p, _fmt(_pct(info["final_relative_error"][p]), "%.3f"),
+                     _fmt(_pct(plain["final_relative_error"][p]), "%.3f"), ""))
+    rows.append(("mean inertia error [%]", _fmt(_pct(info["mean_inertia_relative_error"]), "%.3f"),
+                 _fmt(_pct(plain["mean_inertia_relative_error"]), "%.3f"), ""))
+    rows.append(("local planner p50 [ms]", _fmt(info["local_planner_p50_ms"], "%.0f"),
+                 _fmt(plain["local_planner_p50_ms"], "%.0f"), ""))
+    rows.append(("missed periods (all components)", str(sum(info["missed_periods"].values())),
+                 str(sum(plain["missed_periods"].values())), ""))
+    lines = ["# Campaign: %s, seeds %d..%d" % (result["scenario"], result["seeds"][0], result["seeds"][-1]), "",
+             "| | informative | non-informative | ratio |", "|---|---|---|---|"]
+    lines += ["| %s | %s | %s | %s |" % row for row in rows]
+    lines += ["",
+              "Inertia sigma ratio <= %.1f for Ixx, Iyy, Izz: %s. Mean inertia error lower when informative: %s." %
+              (result["sigma_ratio_target"], "yes" if result["inertia_sigma_ratio_within_target"] else "NO",
+               "yes" if result["inertia_error_lower_when_informative"] else "NO"), ""]
+    return "\n".join(lines)
+
+
+def _pct(x):
+    return None if x is None else 100.0 * x
