@@ -19,4 +19,4 @@ events:
 noise:
   process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
   measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
-rattle: {info_aware: true, gamma0: [50, 20, 20, 20], alpha: 2.2, beta: 5, sigma_floor: [0.03, 1e-4, 1e-4, 1e-4]}
+rattle: {info_aware: true, gamma0: [50, 20, 20, 40], alpha: 2.2, beta: 2, sigma_floor: [0.03, 3e-5, 3e-5, 3e-5]}

@@ -1,12 +1,15 @@
 """The results of a recorded run: summary.json and the figures, written next to its bag."""
 import json
 import os
+import shutil
 
 from rattle_tools import bag_data, figures, summary
 
 
 def write(bag, scenario, mode, wall_time_s, seed, folder):
-    """Reads `bag`, writes `folder`/summary.json and the figures, returns the summary dict."""
+    """Reads `bag`, writes `folder`/summary.json, a copy of the scenario file (scenario.yaml, so that
+    `rattle plot` and a rerun need nothing else) and the figures; returns the summary dict."""
+    shutil.copyfile(scenario["_file"], os.path.join(folder, "scenario.yaml"))
     data = bag_data.read(bag)
     result = summary.summarize(data, scenario, mode, wall_time_s, seed)
     result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"],

@@ -22,4 +22,6 @@ def load(path):
     if out.returncode != 0:
         message = out.stderr.strip() or "invalid scenario %s" % path
         raise InputError(message[len("error: "):] if message.startswith("error: ") else message)
-    return json.loads(out.stdout)
+    scenario = json.loads(out.stdout)
+    scenario["_file"] = os.path.abspath(path)  # where it came from (copied next to a run's results)
+    return scenario

@@ -81,7 +81,20 @@ void TubeController::Redesign() {
 }
 
 void TubeController::SetReference(const Reference& reference) {
-  reference_ = reference;
+  if (!reference.empty() && reference.t.front() > last_t_) {
+    pending_ = reference;
+    return;
+  }
+  pending_ = Reference();
+  Activate(reference);
+}
+
+void TubeController::Activate(Reference reference) {
+  const double late = last_t_ - (reference.empty() ? last_t_ : reference.t.front());
+  if (late > 0.0 && !reference_.empty() && reference_.t.back() <= reference.t.front() + 1e-6) {
+    for (double& s : reference.t) s += late;
+  }
+  reference_ = std::move(reference);
   holding_ = false;
   next_mpc_ = -1e300;
 }
@@ -97,6 +110,13 @@ void TubeController::ResetNominal(const Eigen::Vector3d& p, const Eigen::Vector3
 ControlOutput TubeController::Step(double t, double state_time, const rattle::State& x,
                                    const Eigen::Vector3d& inertia) {
   ControlOutput out;
+  if (std::isfinite(t)) last_t_ = std::max(last_t_, t);
+  if (!pending_.empty() && last_t_ >= pending_.t.front()) {
+    reference_ = std::move(pending_);  // starts now, on time: no shift
+    pending_ = Reference();
+    holding_ = false;
+    next_mpc_ = -1e300;
+  }
   const bool state_ok = x.allFinite() && std::isfinite(t) && std::isfinite(state_time) &&
                         t - state_time <= settings_.state_timeout && inertia.allFinite() &&
                         (inertia.array() > 0.0).all();

@@ -126,5 +126,54 @@ TEST(ClosedLoop, FallbacksHoldOrZeroAndNeverNaN) {
   EXPECT_LE(out.force_world.cwiseAbs().maxCoeff(), ControllerSettings().tube.force_max + 1e-12);
 }
 
+// A straight reference from `from`, moving along x at `speed` from t0 for `duration`, then at rest.
+Reference Line(const Eigen::Vector3d& from, double t0, double duration, double speed) {
+  Reference r;
+  for (int k = 0; k <= 10; ++k) {
+    const double s = duration * k / 10.0;
+    r.t.push_back(t0 + s);
+    r.p.push_back(from + Eigen::Vector3d(speed * s, 0, 0));
+    r.v.push_back(Eigen::Vector3d(k < 10 ? speed : 0.0, 0, 0));
+    r.q.push_back(rattle::QuatIdentity());
+  }
+  return r;
+}
+
+// Local plans start ahead of time (the planner's lead): a plan stamped in the future waits for its
+// start; one arriving late after the flown plan ended (the robot held its end, where the new plan
+// starts) is flown from its beginning, shifted to now.
+TEST(ClosedLoop, FuturePlansWaitAndLatePlansAreShifted) {
+  astrobee_sim_lite::Simulator sim(QuietScenario(0.0));
+  TubeController ctl{ControllerSettings()};
+  const rattle::State x = sim.state();
+  const Eigen::Vector3d p0 = x.segment<3>(rattle::kPos);
+  const Eigen::Vector3d inertia = sim.params().inertia;
+  ctl.SetMass(9.6, 0.01);
+  ctl.SetReference(Line(p0, 0.0, 10.0, 0.0));  // hold p0 until t = 10
+  ControlOutput out = ctl.Step(0.0, 0.0, x, inertia);
+  ASSERT_EQ(out.mode, ControlMode::kTracking);
+  // A plan from t = 12 that starts 0.1 m away: not flown before 12.
+  ctl.SetReference(Line(p0 + Eigen::Vector3d(0.1, 0, 0), 12.0, 10.0, 0.0));
+  out = ctl.Step(10.5, 10.5, x, inertia);
+  EXPECT_EQ(out.mode, ControlMode::kTracking);
+  EXPECT_LT(out.position_error.norm(), 1e-9);
+  out = ctl.Step(12.016, 12.016, x, inertia);
+  EXPECT_NEAR(out.position_error.x(), 0.1, 1e-9);
+  // That plan ends at 22; at 25 a plan stamped 20 arrives (5 s late) starting where the robot holds.
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0.1, 0, 0);
+  rattle::State x1 = x;
+  x1.segment<3>(rattle::kPos) = p1;
+  out = ctl.Step(22.5, 22.5, x1, inertia);
+  ctl.SetReference(Line(p1, 22.0, 10.0, 0.03));
+  out = ctl.Step(22.516, 22.516, x1, inertia);  // 0.5 s late: flown from its start
+  EXPECT_EQ(out.mode, ControlMode::kTracking);
+  EXPECT_NEAR(out.position_error.x(), 0.03 * 0.016, 1e-6);
+  // A late plan that does not continue an ended one (it starts before the flown plan ends) is not
+  // shifted: its time is the world's.
+  ctl.SetReference(Line(p1, 23.0, 10.0, 0.03));
+  out = ctl.Step(24.0, 24.0, x1, inertia);
+  EXPECT_NEAR(out.position_error.x(), 0.03 * 1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace rattle_control

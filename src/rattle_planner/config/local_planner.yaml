@@ -19,3 +19,15 @@ obstacle_margin: 0.015   # beyond the robot radius [m]
 max_iterations: 200      # Ipopt
 time_limit: 1.0          # Ipopt CPU time per solve [s]
 tolerance: 1.0e-4
+# Independent measurements per second behind the plan's Fisher information. The sensitivity FIM
+# counts every 62.5 Hz sample as independent and ignores the process disturbance the estimator
+# must average out; on iss_default the estimator realised ~1 % of the information planned that
+# way, so plans barely excited the inertias. At 1 Hz planned and realised information agree
+# within a few times (measured: ~8e7 planned per 12 s plan, ~1e8 realised over a run).
+measurement_rate: 1.0
+# Periodic plans start plan_lead ahead on the plan being flown (a node: a multiple of dt), so the
+# solve runs while the robot flies on and the controller switches at t0 without a jump; a new
+# global plan is planned from the current state at once.
+plan_lead: 2.1           # [s, sim time]
+max_deviation: 0.05      # farther than this from the plan being flown: plan from the current state [m]
+info_on_final_horizon: false  # Gamma = 0 on the horizon that ends at the goal (it settles there)

@@ -168,9 +168,11 @@ void GlobalPlannerRos::Worker() {
     const std::uint64_t serving = request_seq_;
     GlobalProblem problem;
     problem.start = state_;
-    // The speed limit binds the plan, not the estimate: noise can put a state a hair above it.
+    // The speed limit binds the plan, not the estimate (noise or an excitation manoeuvre can put the
+    // state at or above it); the local planner starts from the true state anyway.
     const double speed = problem.start.tail<3>().norm();
-    if (speed > settings_.planner.max_speed) problem.start.tail<3>() *= settings_.planner.max_speed / speed;
+    const double cap = kStartSpeedFraction * settings_.planner.max_speed;
+    if (speed > cap) problem.start.tail<3>() *= cap / speed;
     problem.goal = settings_.scenario.goal.position;
     problem.bounds = settings_.scenario.bounds;
     problem.obstacles = obstacles_;

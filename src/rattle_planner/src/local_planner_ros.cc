@@ -135,17 +135,27 @@ void LocalPlannerRos::Worker() {
     if (stop_) return;
     requested_ = false;
     const std::string why = request_reason_;
-    const ros::Time stamp = state_stamp_;
+    // A new global plan (a replan around an obstacle) starts from the current state, now; a periodic
+    // replan starts plan_lead ahead on the plan being flown.
+    const bool periodic = why == "replan period";
+    const PlanStart start = ChoosePlanStart(previous_states_, previous_stamp_.toSec(), settings_.planner.dt,
+                                            state_stamp_.toSec(), state_, periodic ? settings_.plan_lead : 0.0,
+                                            settings_.max_deviation);
+    const ros::Time stamp(start.t0);
     const double t_from = (stamp - global_stamp_).toSec();
     const InfoWeights weights = settings_.info_aware ? CovarWeight(sigma_, settings_.weights) : InfoWeights();
-    LocalProblem problem = MakeLocalProblem(settings_.planner, settings_.scenario, global_, t_from, state_, theta_,
+    LocalProblem problem = MakeLocalProblem(settings_.planner, settings_.scenario, global_, t_from, start.x0, theta_,
                                             sigma_, weights.gamma, obstacles_);
-    // Warm start from the previous plan; its remainder (from the node now reached) is the fallback.
+    if (problem.final_horizon && !settings_.info_on_final_horizon) {
+      // The approach to the goal settles at the goal attitude; excitation there would fight it. (The
+      // weights topic still carries COVARWEIGHT's; the plan's gamma field what was used.)
+      problem.gamma.setZero();
+    }
+    // Warm start from the previous plan; its remainder (from the node reached at t0) is the fallback.
     const int n = settings_.planner.horizon_nodes;
     if (static_cast<int>(previous_inputs_.size()) == n) {
       problem.initial_inputs = previous_inputs_;
-      const int elapsed = static_cast<int>(std::floor((stamp - previous_stamp_).toSec() / settings_.planner.dt));
-      for (int k = std::max(elapsed, 0); k < n; ++k) problem.previous_inputs.push_back(previous_inputs_[k]);
+      for (int k = start.elapsed_nodes; k < n; ++k) problem.previous_inputs.push_back(previous_inputs_[k]);
     }
     const rattle::Theta sigma = sigma_;
     lock.unlock();
@@ -173,6 +183,7 @@ void LocalPlannerRos::Worker() {
       ++solved_;
     }
     previous_inputs_ = result.inputs;
+    previous_states_ = result.states;
     previous_stamp_ = stamp;
     const std::uint32_t id = ++plan_id_;
     std::snprintf(buf, sizeof(buf), "local plan %u (%s): %s, %d iterations, %.0f ms, end %.3f m off%s%s", id,

@@ -69,6 +69,13 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const ros::NodeHandle& pnh
   s.replan_period = p.horizon_nodes * p.dt;
   pnh.getParam("replan_period", s.replan_period);
   if (!(s.replan_period > 0.0)) throw SettingsError("~replan_period must be > 0");
+  pnh.getParam("plan_lead", s.plan_lead);
+  if (!(s.plan_lead >= 0.0) || !(s.plan_lead < s.replan_period)) {
+    throw SettingsError("~plan_lead must be >= 0 and below ~replan_period");
+  }
+  pnh.getParam("max_deviation", s.max_deviation);
+  if (!(s.max_deviation > 0.0)) throw SettingsError("~max_deviation must be > 0");
+  pnh.getParam("info_on_final_horizon", s.info_on_final_horizon);
   return s;
 }
 

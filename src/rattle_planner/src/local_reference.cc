@@ -1,5 +1,8 @@
 #include "rattle_planner/local_reference.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "rattle_planner/global_planner.h"
 
 namespace rattle_planner {
@@ -33,12 +36,46 @@ LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle
   // attitude on the last horizon, the one that reaches the end of the global plan.
   const bool final_horizon = t_from + settings.horizon_nodes * settings.dt >= plan.Duration();
   p.ref_attitude = final_horizon ? scenario.goal.orientation : scenario.start.orientation;
+  p.final_horizon = final_horizon;
   p.theta = theta;
   p.sigma = sigma;
   p.gamma = gamma;
   p.obstacles = obstacles;
   p.bounds = scenario.bounds;
   return p;
+}
+
+PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt,
+                          double now, const rattle::State& current, double lead, double max_deviation) {
+  PlanStart out;
+  out.t0 = now;
+  out.x0 = current;
+  out.elapsed_nodes = std::max(0, static_cast<int>(std::floor((now - previous_t0) / dt)));
+  const int n = static_cast<int>(previous_states.size()) - 1;
+  if (n < 1 || !(lead > 0.0) || !(dt > 0.0) || !std::isfinite(previous_t0)) return out;
+  // Where the previous plan has the robot now (positions linear between nodes, held at the end).
+  const double s = std::min(std::max((now - previous_t0) / dt, 0.0), static_cast<double>(n));
+  const int k = std::min(static_cast<int>(std::floor(s)), n - 1);
+  const Eigen::Vector3d p_now = previous_states[k].segment<3>(rattle::kPos) +
+                                (s - k) * (previous_states[k + 1].segment<3>(rattle::kPos) -
+                                           previous_states[k].segment<3>(rattle::kPos));
+  if ((current.segment<3>(rattle::kPos) - p_now).norm() > max_deviation) return out;
+  const int j = static_cast<int>(std::ceil((now + lead - previous_t0) / dt - 1e-9));
+  if (j <= s) return out;
+  out.predicted = true;
+  if (j <= n) {
+    out.t0 = previous_t0 + j * dt;
+    out.x0 = previous_states[j];
+    out.elapsed_nodes = j;
+  } else {
+    // The previous plan ends before the lead: the controller holds its last point, at rest.
+    out.t0 = now + lead;
+    out.x0 = previous_states[n];
+    out.x0.segment<3>(rattle::kVel).setZero();
+    out.x0.segment<3>(rattle::kOmega).setZero();
+    out.elapsed_nodes = n;
+  }
+  return out;
 }
 
 bool MakeStartProblem(const rattle::Scenario& scenario, const LocalPlannerSettings& settings,

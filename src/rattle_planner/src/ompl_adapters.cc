@@ -100,7 +100,7 @@ bool StepValidityChecker::isValid(const ob::State* state) const {
   if ((p.array() < bounds_.min.array() + kBoxShrink).any() || (p.array() > bounds_.max.array() - kBoxShrink).any()) {
     return false;
   }
-  if (x.tail<3>().norm() > max_speed_) return false;
+  if (x.tail<3>().norm() > max_speed_ * (1.0 + 1e-9)) return false;  // the tolerance of the start check
   return checker_->PointFree(p, half_step_);
 }
 

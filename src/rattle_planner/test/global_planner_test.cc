@@ -66,6 +66,24 @@ GlobalPlanResult PlanDefault(const std::function<void(GlobalProblem*)>& edit) {
   return GlobalPlanner(GlobalSettingsFromScenario(s)).Plan(p);
 }
 
+// Found in an ISS run: a mass replan from a state moving at 0.0529 m/s, scaled by the node onto the
+// 0.05 m/s limit, failed ("tree of 1 states"): from full speed almost no primitive stays under the
+// limit. The node now plans from at most kStartSpeedFraction of the limit (the local planner starts
+// from the true state anyway); from there, plans are found in every direction around the failing one.
+TEST(GlobalPlanner, StartNearTheSpeedLimitPlans) {
+  const rattle::Scenario s = DefaultScenario();
+  const GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  for (int k = 0; k < 20; ++k) {
+    GlobalProblem p = ProblemFrom(s);
+    p.start.head<3>() = Eigen::Vector3d(11.0014507, -9.28124641, 4.94914148);
+    p.start.tail<3>() = Eigen::Vector3d(0.01789157 + 2e-3 * (k - 10), 0.04458638, 0.02222733 - 1e-3 * k);
+    p.start.tail<3>() *= kStartSpeedFraction * settings.max_speed / p.start.tail<3>().norm();
+    p.seed = k + 1;
+    const GlobalPlanResult r = GlobalPlanner(settings).Plan(p);
+    ExpectVerified(r, p, s, settings, "k " + std::to_string(k));
+  }
+}
+
 TEST(GlobalPlanner, FailureReasons) {
   GlobalPlanResult r = PlanDefault([](GlobalProblem* p) { p->start.head<3>() = Eigen::Vector3d(10.55, -8.9, 4.75); });
   EXPECT_EQ(r.status, GlobalPlanStatus::kStartInCollision);

@@ -211,6 +211,41 @@ TEST(LocalPlanner, ForcedSolverFailureGivesAFlaggedFiniteFallback) {
   ExpectFinite(r);
 }
 
+// Plans start ahead on the plan being flown (at a node), from the current state when the robot is off
+// it or there is none, and from the rested end point when the flown plan ends before the lead.
+TEST(LocalReference, PlanStartAheadOnThePlanBeingFlown) {
+  std::vector<rattle::State> plan(41, rattle::State::Zero());
+  for (int k = 0; k <= 40; ++k) {
+    plan[k](rattle::kPos) = 0.01 * k;
+    plan[k](rattle::kVel) = 0.01 / 0.3;
+    plan[k](rattle::kQuat + 3) = 1.0;
+  }
+  rattle::State now = plan[33];
+  now(rattle::kPos) += 0.01;  // 1 cm off the plan
+  PlanStart s = ChoosePlanStart(plan, 100.0, 0.3, 100.0 + 9.9, now, 2.1, 0.05);
+  EXPECT_TRUE(s.predicted);
+  EXPECT_NEAR(s.t0, 112.0, 1e-9);  // node 40 = the plan's end
+  EXPECT_EQ(s.elapsed_nodes, 40);
+  EXPECT_NEAR(s.x0(rattle::kPos), 0.40, 1e-12);
+  s = ChoosePlanStart(plan, 100.0, 0.3, 100.0 + 3.0, plan[10], 2.1, 0.05);  // mid-plan: t0 on node 17
+  EXPECT_NEAR(s.t0, 100.0 + 17 * 0.3, 1e-9);
+  EXPECT_EQ(s.elapsed_nodes, 17);
+  now(rattle::kPos) += 0.2;  // 21 cm off: plan from the current state, now
+  s = ChoosePlanStart(plan, 100.0, 0.3, 109.9, now, 2.1, 0.05);
+  EXPECT_FALSE(s.predicted);
+  EXPECT_DOUBLE_EQ(s.t0, 109.9);
+  EXPECT_EQ(s.x0, now);
+  s = ChoosePlanStart({}, 0.0, 0.3, 5.0, now, 2.1, 0.05);  // no plan yet
+  EXPECT_FALSE(s.predicted);
+  EXPECT_DOUBLE_EQ(s.t0, 5.0);
+  rattle::State rest = plan[40];
+  s = ChoosePlanStart(plan, 100.0, 0.3, 113.0, rest, 2.1, 0.05);  // the flown plan ended at 112
+  EXPECT_TRUE(s.predicted);
+  EXPECT_NEAR(s.t0, 115.1, 1e-9);
+  EXPECT_DOUBLE_EQ(s.x0(rattle::kVel), 0.0);
+  EXPECT_NEAR(s.x0(rattle::kPos), 0.40, 1e-12);
+}
+
 TEST(LocalPlanner, InvalidInputGivesNoPlan) {
   Fixture f;
   f.problem.x0(0) = std::nan("");

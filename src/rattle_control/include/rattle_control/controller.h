@@ -61,7 +61,9 @@ class TubeController {
   // New mass estimate; redesigns the tube (and the MPC) when it changed enough. Returns true if redesigned.
   bool SetMass(double mass, double sigma);
 
-  // New reference (replaces the previous one).
+  // New reference. A reference starting after the last step waits until its start; one arriving after its start
+  // that continues an ended reference (the robot held that end, where this one starts) is shifted
+  // to start now.
   void SetReference(const Reference& reference);
 
   // One ancillary tick at time t with the estimated state. Never returns non-finite values.
@@ -80,7 +82,10 @@ class TubeController {
   AxisModel step_model_;  // ancillary-rate model for the nominal propagation
   AxisMpc mpc_[3];
   double mass_ = 0.0, sigma_ = 0.0;
+  void Activate(Reference reference);
   Reference reference_;
+  Reference pending_;        // a plan that starts later than the last step: flown from its start
+  double last_t_ = -1e300;   // time of the last Step
   bool have_nominal_ = false;
   Eigen::Vector2d z_bar_[3];
   Eigen::Vector3d nominal_force_ = Eigen::Vector3d::Zero();

@@ -16,6 +16,10 @@
 
 namespace rattle_planner {
 
+// A start moving at (nearly) the speed limit leaves the tree almost no primitive that stays under it;
+// callers planning from a measured state scale its velocity to at most this fraction of the limit.
+constexpr double kStartSpeedFraction = 0.8;
+
 struct GlobalProblem {
   Vector6d start = Vector6d::Zero();                // current [r, v], world frame
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();   // goal position [m]

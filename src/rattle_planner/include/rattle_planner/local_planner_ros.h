@@ -68,7 +68,8 @@ class LocalPlannerRos {
   std::uint32_t obstacles_revision_ = 0;
   bool have_obstacles_msg_ = false;
   std::vector<rattle::Input> previous_inputs_;  // last published plan's inputs, for warm start / fallback
-  ros::Time previous_stamp_;
+  std::vector<rattle::State> previous_states_;  // ... and its states (where the next plan starts)
+  ros::Time previous_stamp_;                    // its start time t0
   std::uint32_t plan_id_ = 0;
   std::uint64_t solved_ = 0, fallbacks_ = 0, invalid_ = 0;
   std::uint64_t rejected_states_ = 0, rejected_estimates_ = 0, rejected_plans_ = 0, rejected_obstacles_ = 0;

@@ -24,6 +24,19 @@ LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle
                               const rattle::Theta& theta, const rattle::Theta& sigma, const rattle::Theta& gamma,
                               const std::vector<rattle::Ellipsoid>& obstacles);
 
+// Where the next local plan starts. While the robot follows the previous plan (within
+// `max_deviation` of where it should be now), `lead` seconds ahead on it, at a node: the solve then
+// runs while the robot flies the rest of the previous plan and the controller switches at t0 without
+// a jump. Otherwise (no previous plan, off it, no lead) the current state, now.
+struct PlanStart {
+  double t0 = 0.0;           // plan start time [s], the same clock as `now`
+  rattle::State x0 = rattle::State::Zero();
+  int elapsed_nodes = 0;     // nodes of the previous plan before t0 (to shift its inputs for a warm start)
+  bool predicted = false;    // x0 comes from the previous plan
+};
+PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt,
+                          double now, const rattle::State& current, double lead, double max_deviation);
+
 // The fixed problem the tests and the benchmark use: the scenario's start at rest, the global plan
 // for its prior mass (seed 1), the prior estimate and sigma, and the given weights. False when the
 // global planner fails.

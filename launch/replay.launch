@@ -1,0 +1,32 @@
+<launch>
+  <!-- A recorded run through the parameter estimator again, with plots (design section 6):
+       roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
+       rosbag plays only the estimator's inputs (gnc/ekf, rattle/applied_wrench) with the bag's clock;
+       a fresh estimator nodelet estimates theta again, and when the bag ends replay_plotter writes
+       replay_estimate.json (final estimate, and its difference to the one recorded in the bag) and
+       replay_estimates.png into `out`. The estimator uses message stamps only, so the replay
+       reproduces the recorded estimate whatever the play rate. (`rattle replay BAG` does the same
+       offline, without a master.) -->
+  <arg name="bag"/>
+  <arg name="scenario" default=""/>           <!-- prior and noise of the run (rattle run copies it next to the bag) -->
+  <arg name="ns" default=""/>
+  <arg name="out" default="$(env PWD)/replay"/>
+  <arg name="rate" default="10"/>             <!-- rosbag play rate -->
+  <arg name="delay" default="3"/>             <!-- wall seconds before playing, for the subscribers to connect -->
+  <param name="/use_sim_time" value="true"/>
+
+  <group ns="/$(arg ns)">
+    <node pkg="nodelet" type="nodelet" name="replay_manager" args="manager" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="estimator" output="screen"
+          args="load rattle_estimator/Estimator replay_manager --no-bond">
+      <param name="scenario" value="$(arg scenario)"/>
+      <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
+    </node>
+    <node pkg="rattle_estimator" type="replay_plotter.py" name="replay_plotter" output="screen">
+      <param name="bag" value="$(arg bag)"/>
+      <param name="out" value="$(arg out)"/>
+    </node>
+  </group>
+  <node pkg="rosbag" type="play" name="play" required="true" output="screen"
+        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/rattle/applied_wrench"/>
+</launch>

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Collects rattle/param_est while a recorded bag replays through the estimator (launch/replay.launch)
+and, when the replay ends, writes into ~out: replay_estimate.json (the final estimate, and the replayed
+estimate at the stamp of the last one recorded in the bag, with their largest relative difference) and
+replay_estimates.png (replayed estimates with 3-sigma bounds over the recorded ones)."""
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import rosbag  # noqa: E402
+import rospy  # noqa: E402
+from rattle_msgs.msg import ParamEstimate  # noqa: E402
+
+NAMES = ("mass", "ixx", "iyy", "izz")
+LABELS = ("m [kg]", "Ixx [kg m^2]", "Iyy [kg m^2]", "Izz [kg m^2]")
+
+
+def recorded_estimates(bag_path):
+    """[(stamp, theta, sigma)] of rattle/param_est recorded in the bag (any namespace)."""
+    out = []
+    with rosbag.Bag(bag_path) as bag:
+        topics = [t for t in bag.get_type_and_topic_info().topics if t.endswith("rattle/param_est")]
+        for _, msg, _ in bag.read_messages(topics=topics):
+            out.append((msg.header.stamp.to_sec(), list(msg.theta), list(msg.sigma)))
+    return out
+
+
+class ReplayPlotter:
+    def __init__(self):
+        self.out = rospy.get_param("~out")
+        self.bag = rospy.get_param("~bag")
+        self.series = []
+        self.sub = rospy.Subscriber("rattle/param_est", ParamEstimate, self.on_estimate, queue_size=5000)
+
+    def on_estimate(self, msg):
+        self.series.append((msg.header.stamp.to_sec(), list(msg.theta), list(msg.sigma)))
+
+    def write(self):
+        os.makedirs(self.out, exist_ok=True)
+        recorded = recorded_estimates(self.bag)
+        result = {"bag": self.bag, "estimates": len(self.series), "recorded_estimates": len(recorded)}
+        if self.series:
+            result["final"] = {"stamp": self.series[-1][0], "theta": dict(zip(NAMES, self.series[-1][1])),
+                               "sigma": dict(zip(NAMES, self.series[-1][2]))}
+        if recorded and self.series:
+            stamp, theta, _ = recorded[-1]
+            same = [s for s in self.series if abs(s[0] - stamp) < 1e-6]
+            result["recorded_final"] = {"stamp": stamp, "theta": dict(zip(NAMES, theta))}
+            if same:
+                replayed = same[-1][1]
+                result["replayed_at_recorded_final"] = dict(zip(NAMES, replayed))
+                result["max_relative_difference"] = max(abs(a - b) / abs(b) for a, b in zip(replayed, theta))
+        with open(os.path.join(self.out, "replay_estimate.json"), "w") as f:
+            json.dump(result, f, indent=2)
+        self.plot(recorded)
+        rospy.loginfo("replay_plotter: %d estimates; wrote %s/replay_estimate.json and replay_estimates.png%s",
+                      len(self.series), self.out,
+                      " (max relative difference to the recorded estimate %.2e)" % result["max_relative_difference"]
+                      if "max_relative_difference" in result else "")
+
+    def plot(self, recorded):
+        fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+        for i, ax in enumerate(axes):
+            if self.series:
+                t = [s[0] for s in self.series]
+                est = [s[1][i] for s in self.series]
+                sig = [s[2][i] for s in self.series]
+                ax.plot(t, est, color="tab:blue", label="replayed")
+                ax.fill_between(t, [e - 3 * s for e, s in zip(est, sig)], [e + 3 * s for e, s in zip(est, sig)],
+                                color="tab:blue", alpha=0.2, label="3 sigma")
+            if recorded:
+                ax.plot([r[0] for r in recorded], [r[1][i] for r in recorded], "k--", lw=0.8, label="recorded")
+                final = recorded[-1][1][i]
+                ax.set_ylim(final * 0.6, final * 1.4)
+            ax.set_ylabel(LABELS[i])
+            ax.grid(alpha=0.3)
+            ax.legend(loc="upper right", fontsize=7)
+        axes[-1].set_xlabel("time [s]")
+        fig.suptitle("estimator replayed over %s" % os.path.basename(self.bag))
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.out, "replay_estimates.png"), dpi=110)
+        plt.close(fig)
+
+
+def main():
+    rospy.init_node("replay_plotter")
+    plotter = ReplayPlotter()
+    rospy.on_shutdown(plotter.write)
+    rospy.spin()
+
+
+if __name__ == "__main__":
+    main()
