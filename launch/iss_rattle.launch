@@ -72,11 +72,18 @@
     </node>
   </group>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-        args="-O $(arg bag) /clock /tf /diagnostics
-              $(arg ns)/gnc/ekf $(arg ns)/gnc/ctl/command $(arg ns)/loc/truth/pose $(arg ns)/loc/truth/twist
-              $(arg ns)/hw/imu $(arg ns)/rattle/applied_wrench $(arg ns)/rattle/obstacles
-              $(arg ns)/rattle/param_est $(arg ns)/mob/inertia $(arg ns)/rattle/global_plan
-              $(arg ns)/rattle/local_plan $(arg ns)/rattle/info_weights $(arg ns)/rattle/tube
-              $(arg ns)/rattle/status $(arg ns)/rattle/global_plan/markers"/>
+  <!-- rattle_record, not rosbag record: rosbag's 100-message subscriber queues drop messages when
+       the machine is loaded at real_time_factor > 1, and a lossy bag does not replay to the same
+       estimate. Writes bag.active, renamed to bag when it closes. -->
+  <node if="$(arg record)" pkg="astrobee_sim_lite" type="rattle_record" name="record" output="log">
+    <param name="bag" value="$(arg bag)"/>
+    <rosparam param="topics" subst_value="true">
+      [/clock, /tf, /diagnostics,
+       $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
+       $(arg ns)/hw/imu, $(arg ns)/rattle/applied_wrench, $(arg ns)/rattle/obstacles,
+       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/rattle/global_plan,
+       $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube,
+       $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers]
+    </rosparam>
+  </node>
 </launch>

@@ -3,7 +3,7 @@ project(astrobee_sim_lite)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2_ros ff_msgs rattle_msgs rattle_core
-  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
+  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs rosbag topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -36,9 +36,14 @@ add_dependencies(astrobee_sim_lite_ros ${catkin_EXPORTED_TARGETS})
 add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc src/viz_nodelet.cc)
 target_link_libraries(astrobee_sim_lite_nodelets astrobee_sim_lite_ros ${catkin_LIBRARIES})
 
-install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_nodelets
+# A recorder that does not drop messages under load (see src/record_main.cc).
+add_executable(rattle_record src/record_main.cc)
+target_link_libraries(rattle_record ${catkin_LIBRARIES})
+
+install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_nodelets rattle_record
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
