@@ -31,6 +31,7 @@ class RunData:
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
         self.estimate_t, self.theta, self.sigma = [], [], []
         self.estimate_resets = 0
+        self.model_changes = 0   # model changes the estimator detected (covariance re-inflated)
         self.diagnostics = {}    # name -> {key: value} of the latest message
         self.counts = {}
         self.non_finite = 0
@@ -128,6 +129,7 @@ def read(path):
                 data.theta.append(list(msg.theta))
                 data.sigma.append(list(msg.sigma))
                 data.estimate_resets = msg.reset_count
+                data.model_changes = msg.model_change_count
             elif topic.endswith(_STATUS):
                 data.statuses.append((msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans,
                                       msg.faults))

@@ -43,7 +43,8 @@ def _estimator_report(data, truth):
     final, sigma = data.theta[-1], data.sigma[-1]
     return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(names)},
             "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(names)},
-            "resets": int(data.estimate_resets), "estimates": int(len(data.theta))}
+            "resets": int(data.estimate_resets), "model_changes": int(data.model_changes),
+            "estimates": int(len(data.theta))}
 
 
 # timing_ms component -> (diagnostics status name, key prefix); each node counts its own compute times

@@ -177,39 +177,63 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
 }
 
 void ParamEstimator::ClearChangeWindow() {
-  window_count_ = 0;
+  window_count_[0] = window_count_[1] = 0;
   window_next_ = 0;
   window_sum_.setZero();
   std::fill(window_.begin(), window_.end(), Vec6::Zero());
 }
 
+void ParamEstimator::ClearChangeBlock(int block) {
+  window_count_[block] = 0;
+  window_sum_.segment<3>(3 * block).setZero();
+  for (Vec6& w : window_) w.segment<3>(3 * block).setZero();
+}
+
 void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
-  // Only a learned model can reveal a change: until every parameter is known to `change_converged`,
-  // the unlearned ones bias the innovations by themselves (also through the gyroscopic coupling),
-  // so the window only holds innovations gathered since the model was learned.
+  // Only a learned model can reveal a change: unlearned parameters bias the innovations by
+  // themselves. The velocity innovations depend on the mass alone (with no CoM offset), the rate
+  // innovations on the inertias (also through the gyroscopic coupling), so each block is tested once
+  // its own parameters are learned to `change_converged` and have settled: a payload grasped while
+  // the inertias are still unknown (a non-informative run) is still detected through the mass.
   const rattle::Theta theta = ekf_.theta();
-  const Eigen::Vector4d sigma = ekf_.theta_covariance().diagonal().cwiseSqrt();
-  const bool learned = (sigma.cwiseQuotient(theta.cwiseAbs()).array() < settings_.change_converged).all();
-  if (!learned) learned_since_ = 1e300;
-  if (learned && learned_since_ > t) learned_since_ = t;
-  if (!learned || t < learned_since_ + settings_.change_settle || t < holdoff_until_) {
-    if (window_count_ > 0) ClearChangeWindow();
+  const Eigen::Vector4d relative = ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(theta.cwiseAbs());
+  const bool inertia_learned = (relative.tail<3>().array() < settings_.change_converged).all();
+  const bool coupled = !settings_.com_offset.isZero();  // an offset couples the blocks
+  const bool learned[2] = {relative(0) < settings_.change_converged && (!coupled || inertia_learned),
+                           inertia_learned && (!coupled || relative(0) < settings_.change_converged)};
+  Vec6 w = r.innovation.cwiseQuotient(r.innovation_sigma);
+  bool tested[2];
+  for (int b = 0; b < 2; ++b) {
+    if (!learned[b]) learned_since_[b] = 1e300;
+    if (learned[b] && learned_since_[b] > t) learned_since_[b] = t;
+    tested[b] = learned[b] && t >= learned_since_[b] + settings_.change_settle && t >= holdoff_until_;
+    if (!tested[b]) {
+      if (window_count_[b] > 0) ClearChangeBlock(b);
+      w.segment<3>(3 * b).setZero();
+    }
+  }
+  if (!tested[0] && !tested[1]) {
     change_statistic_ = 0.0;
     return;
   }
-  const Vec6 w = r.innovation.cwiseQuotient(r.innovation_sigma);
   window_sum_ += w - window_[window_next_];
   window_[window_next_] = w;
   window_next_ = (window_next_ + 1) % settings_.change_window;
-  window_count_ = std::min(window_count_ + 1, settings_.change_window);
-  if (window_count_ < settings_.change_window) return;
-  change_statistic_ = window_sum_.cwiseAbs2().maxCoeff() / settings_.change_window;
+  change_statistic_ = 0.0;
+  for (int b = 0; b < 2; ++b) {
+    if (!tested[b]) continue;
+    window_count_[b] = std::min(window_count_[b] + 1, settings_.change_window);
+    if (window_count_[b] == settings_.change_window) {
+      change_statistic_ =
+          std::max(change_statistic_, window_sum_.segment<3>(3 * b).cwiseAbs2().maxCoeff() / settings_.change_window);
+    }
+  }
   if (change_statistic_ > settings_.change_threshold) {
     ekf_.InflateTheta(prior_variance_);
     ++counters_.model_changes;
     change_flag_ = true;
     holdoff_until_ = t + settings_.change_holdoff;
-    learned_since_ = 1e300;
+    learned_since_[0] = learned_since_[1] = 1e300;
     ClearChangeWindow();
   }
 }

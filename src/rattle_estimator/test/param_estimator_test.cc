@@ -37,7 +37,8 @@ struct RunResult {
 };
 
 // Simulates a run and feeds the estimator live (processing after every sample, as the nodelet does).
-RunResult Simulate(rattle::Scenario scenario, double t_end, const std::function<void(ParamEstimator*, double)>& hook = {}) {
+RunResult Simulate(rattle::Scenario scenario, double t_end, const std::function<void(ParamEstimator*, double)>& hook = {},
+                   const astrobee_sim_lite::WrenchProfile& profile = Excitation()) {
   astrobee_sim_lite::Simulator sim(scenario);
   ParamEstimator est(SettingsFromScenario(scenario));
   SimFeedSink sink;
@@ -50,7 +51,7 @@ RunResult Simulate(rattle::Scenario scenario, double t_end, const std::function<
     est.AddWrench(w);
     est.Process();
   };
-  RunSimFeed(&sim, Excitation(), t_end, sink);
+  RunSimFeed(&sim, profile, t_end, sink);
   est.Process(true);
   return {sim.params().ToTheta(), est.theta(), est.theta_covariance(), est.counters()};
 }
@@ -121,6 +122,41 @@ TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
               mass_at_check, new_mass, 100 * err);
   EXPECT_GE(changes_after, 1);
   EXPECT_LT(err, 0.03);
+}
+
+// A non-informative flight excites the mass but hardly the inertias: a grasp must still be detected
+// (through the velocity innovations alone) and the mass re-learned. Pushes only, no torques.
+TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
+  rattle::Scenario scenario = DefaultScenario();
+  rattle::ScenarioEvent grasp;
+  grasp.t = 40.0;
+  grasp.type = rattle::ScenarioEvent::Type::kAttachPayload;
+  grasp.mass = 4.0;
+  grasp.inertia << 0.05, 0.05, 0.05;
+  scenario.events.push_back(grasp);
+  std::vector<astrobee_sim_lite::WrenchSegment> pushes;
+  for (int k = 0; k < 16; ++k) {
+    astrobee_sim_lite::WrenchSegment s;
+    s.t_start = 2.0 + 5.0 * k;
+    s.t_end = s.t_start + 5.0;
+    s.wrench(k % 3) = (k / 3) % 2 == 0 ? 0.1 : -0.1;
+    if (k % 2 == 1) s.wrench = -pushes.back().wrench;
+    pushes.push_back(s);
+  }
+  int changes_after = 0;
+  double inertia_relative_sigma = 0.0;
+  const RunResult r = Simulate(scenario, 90.0, [&](ParamEstimator* e, double t) {
+    if (e->TakeModelChangeFlag() && t >= grasp.t) ++changes_after;
+    if (std::abs(t - grasp.t) < 0.008) {
+      inertia_relative_sigma = std::sqrt(e->theta_covariance()(1, 1)) / e->theta()(1);
+    }
+  }, astrobee_sim_lite::WrenchProfile(pushes));
+  const double new_mass = scenario.robot.truth.mass + 4.0;
+  std::printf("pushes only: Ixx sigma/Ixx at the grasp %.3f, changes after %d, final mass %.3f (truth %.3f)\n",
+              inertia_relative_sigma, changes_after, r.theta(0), new_mass);
+  EXPECT_GT(inertia_relative_sigma, 0.01);  // the inertias were not learned: the old test never ran
+  EXPECT_GE(changes_after, 1);
+  EXPECT_LT(std::abs(r.theta(0) - new_mass), 3.0 * std::sqrt(r.cov(0, 0)) + 0.01 * new_mass);
 }
 
 // Records a run's samples in publication order.

@@ -98,14 +98,17 @@ class ParamEstimator {
   bool reset_flag_ = false;
   bool change_flag_ = false;
 
-  // Sliding window of whitened innovations for the model-change test.
+  // Sliding window of whitened innovations [v; omega] for the model-change test, in two blocks:
+  // velocity (tested once the mass is learned) and rate (once the inertias are). A block's entries are
+  // zero while it is not tested; count_ says how many of the newest entries are tested values.
+  void ClearChangeBlock(int block);
   std::vector<Vec6> window_;
   Vec6 window_sum_ = Vec6::Zero();
   int window_next_ = 0;
-  int window_count_ = 0;
+  int window_count_[2] = {0, 0};
   double holdoff_until_ = -1e300;
   double change_statistic_ = 0.0;
-  double learned_since_ = 1e300;  // time since which every parameter is learned
+  double learned_since_[2] = {1e300, 1e300};  // per block: time since which its parameters are learned
 };
 
 }  // namespace rattle_estimator
