@@ -25,9 +25,9 @@ tolerance: 1.0e-4
 # way, so plans barely excited the inertias. At 1 Hz planned and realised information agree
 # within a few times (measured: ~8e7 planned per 12 s plan, ~1e8 realised over a run).
 measurement_rate: 1.0
-# Periodic plans start plan_lead ahead on the plan being flown (a node: a multiple of dt), so the
-# solve runs while the robot flies on and the controller switches at t0 without a jump; a new
-# global plan is planned from the current state at once.
-plan_lead: 2.1           # [s, sim time]
+# Plans start plan_lead ahead on the plan being flown (a node: a multiple of dt), so the solve runs
+# while the robot flies on and the controller switches at t0 without a jump. It must cover the
+# solve time in sim time: informative p95 ~0.6 s wall = 3 s of sim time at real_time_factor 5.
+plan_lead: 3.0           # [s, sim time]
 max_deviation: 0.05      # farther than this from the plan being flown: plan from the current state [m]
 info_on_final_horizon: false  # Gamma = 0 on the horizon that ends at the goal (it settles there)

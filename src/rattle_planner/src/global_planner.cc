@@ -127,7 +127,18 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   const auto t_begin = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count(); };
   GlobalPlanResult result;
-  CollisionChecker checker(settings_.robot_semi_axes, settings_.collision_margin);
+  // A start inside the margin but clear (the robot tracked its plan a little close) is planned from
+  // with the margin shrunk to half its clearance, rather than refused: the robot is there already,
+  // and the plan still keeps it clear. Only a start in contact is in collision.
+  double margin = settings_.collision_margin;
+  if (problem.start.allFinite() && !problem.obstacles.empty()) {
+    CollisionChecker probe(settings_.robot_semi_axes, 0.0);
+    probe.SetObstacles(problem.obstacles);
+    const double c = probe.Clearance(problem.start.head<3>(), 1e300, nullptr);
+    if (c > 0.0 && c < margin) margin = 0.5 * c;
+  }
+  result.collision_margin = margin;
+  CollisionChecker checker(settings_.robot_semi_axes, margin);
   checker.SetObstacles(problem.obstacles);
   result.status = CheckProblem(problem, checker, &result.reason);
   if (!result.ok()) {

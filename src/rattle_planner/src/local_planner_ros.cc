@@ -135,11 +135,11 @@ void LocalPlannerRos::Worker() {
     if (stop_) return;
     requested_ = false;
     const std::string why = request_reason_;
-    // A new global plan (a replan around an obstacle) starts from the current state, now; a periodic
-    // replan starts plan_lead ahead on the plan being flown.
-    const bool periodic = why == "replan period";
+    // Every plan (periodic, or for a new global plan) starts plan_lead ahead on the plan being flown:
+    // one started "now" arrives a solve time late, and at real_time_factor 5 that is seconds of
+    // flight the controller would have to make up at once.
     const PlanStart start = ChoosePlanStart(previous_states_, previous_stamp_.toSec(), settings_.planner.dt,
-                                            state_stamp_.toSec(), state_, periodic ? settings_.plan_lead : 0.0,
+                                            state_stamp_.toSec(), state_, settings_.plan_lead,
                                             settings_.max_deviation);
     const ros::Time stamp(start.t0);
     const double t_from = (stamp - global_stamp_).toSec();

@@ -84,6 +84,21 @@ TEST(GlobalPlanner, StartNearTheSpeedLimitPlans) {
   }
 }
 
+// Found in an ISS run: a mass replan from 1.6 cm beside the wall (inside the 2 cm margin, clear of
+// it) was refused as "start in collision" and the run faulted. It is planned with half the start's
+// clearance as the margin; a start in contact is still refused.
+TEST(GlobalPlanner, StartInsideTheMarginButClearPlans) {
+  const rattle::Scenario s = DefaultScenario();
+  const GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  GlobalProblem p = ProblemFrom(s);
+  p.start.head<3>() = Eigen::Vector3d(11.06, -8.9, 4.75);  // wall_a's +x face is at 10.80; radius 0.25
+  const GlobalPlanResult r = GlobalPlanner(settings).Plan(p);
+  ExpectVerified(r, p, s, settings, "1 cm from wall_a");
+  EXPECT_NEAR(r.collision_margin, 0.005, 1e-3);
+  p.start(0) = 11.04;  // 1 cm into the wall
+  EXPECT_EQ(GlobalPlanner(settings).Plan(p).status, GlobalPlanStatus::kStartInCollision);
+}
+
 TEST(GlobalPlanner, FailureReasons) {
   GlobalPlanResult r = PlanDefault([](GlobalProblem* p) { p->start.head<3>() = Eigen::Vector3d(10.55, -8.9, 4.75); });
   EXPECT_EQ(r.status, GlobalPlanStatus::kStartInCollision);

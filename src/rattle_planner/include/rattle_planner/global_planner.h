@@ -49,6 +49,7 @@ struct GlobalPlanResult {
   int iterations = 0;
   int tree_size = 0;
   double solve_time_s = 0.0;  // wall clock, including set-up
+  double collision_margin = 0.0;  // margin used: the setting, or half the start's clearance if less
   bool ok() const { return status == GlobalPlanStatus::kSuccess; }
 };
 

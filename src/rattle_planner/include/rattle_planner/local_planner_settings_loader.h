@@ -15,7 +15,7 @@ struct LocalPlannerNodeSettings {
   CovarWeightSettings weights;
   bool info_aware = true;      // ~info_aware: default the scenario's rattle.info_aware
   double replan_period = 12.0;  // ~replan_period: T_l [s sim time]; default N dt
-  double plan_lead = 2.1;       // ~plan_lead: plans start this far ahead on the previous plan [s sim time]
+  double plan_lead = 3.0;       // ~plan_lead: plans start this far ahead on the previous plan [s sim time]
   double max_deviation = 0.05;  // ~max_deviation: farther than this from the previous plan, plan from now [m]
   bool info_on_final_horizon = false;  // ~info_on_final_horizon: keep Gamma on the horizon that ends at the goal
 };
