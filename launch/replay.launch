@@ -2,7 +2,8 @@
   <!-- A recorded run through the parameter estimator again, with plots (design section 6):
        roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
        rosbag plays only the estimator's inputs (gnc/ekf, rattle/applied_wrench) with the bag's clock;
-       a fresh estimator nodelet estimates theta again, and when the bag ends replay_plotter writes
+       a fresh estimator nodelet estimates theta again, and once the estimate stamped like the last
+       recorded one has come (or none for 10 s) replay_plotter writes
        replay_estimate.json (final estimate, and its difference to the one recorded in the bag) and
        replay_estimates.png into `out`. The estimator uses message stamps only, so the replay
        reproduces the recorded estimate whatever the play rate. (`rattle replay BAG` does the same
@@ -22,11 +23,11 @@
       <param name="scenario" value="$(arg scenario)"/>
       <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
     </node>
-    <node pkg="rattle_estimator" type="replay_plotter.py" name="replay_plotter" output="screen">
+    <node pkg="rattle_estimator" type="replay_plotter.py" name="replay_plotter" output="screen" required="true">
       <param name="bag" value="$(arg bag)"/>
       <param name="out" value="$(arg out)"/>
     </node>
   </group>
-  <node pkg="rosbag" type="play" name="play" required="true" output="screen"
+  <node pkg="rosbag" type="play" name="play" output="screen"
         args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/rattle/applied_wrench"/>
 </launch>

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Collects rattle/param_est while a recorded bag replays through the estimator (launch/replay.launch)
-and, when the replay ends, writes into ~out: replay_estimate.json (the final estimate, and the replayed
+and, once the estimate with the stamp of the last one recorded in the bag has come (or nothing has
+come for ~idle_timeout wall seconds), writes into ~out and shuts the launch down: replay_estimate.json (the final estimate, and the replayed
 estimate at the stamp of the last one recorded in the bag, with their largest relative difference) and
 replay_estimates.png (replayed estimates with 3-sigma bounds over the recorded ones)."""
 import json
 import os
+import time
 
 import matplotlib
 
@@ -32,15 +34,29 @@ class ReplayPlotter:
     def __init__(self):
         self.out = rospy.get_param("~out")
         self.bag = rospy.get_param("~bag")
+        self.idle_timeout = rospy.get_param("~idle_timeout", 10.0)
+        self.recorded = recorded_estimates(self.bag)
+        self.final_stamp = self.recorded[-1][0] if self.recorded else None
         self.series = []
+        self.last_arrival = None
+        self.written = False
         self.sub = rospy.Subscriber("rattle/param_est", ParamEstimate, self.on_estimate, queue_size=5000)
 
     def on_estimate(self, msg):
         self.series.append((msg.header.stamp.to_sec(), list(msg.theta), list(msg.sigma)))
+        self.last_arrival = time.monotonic()
+
+    def finished(self):
+        if self.series and self.final_stamp is not None and self.series[-1][0] >= self.final_stamp - 1e-6:
+            return True
+        return self.last_arrival is not None and time.monotonic() - self.last_arrival > self.idle_timeout
 
     def write(self):
+        if self.written:
+            return
+        self.written = True
         os.makedirs(self.out, exist_ok=True)
-        recorded = recorded_estimates(self.bag)
+        recorded = self.recorded
         result = {"bag": self.bag, "estimates": len(self.series), "recorded_estimates": len(recorded)}
         if self.series:
             result["final"] = {"stamp": self.series[-1][0], "theta": dict(zip(NAMES, self.series[-1][1])),
@@ -89,7 +105,10 @@ def main():
     rospy.init_node("replay_plotter")
     plotter = ReplayPlotter()
     rospy.on_shutdown(plotter.write)
-    rospy.spin()
+    while not rospy.is_shutdown() and not plotter.finished():
+        time.sleep(0.1)  # wall time: the bag's clock stops with the bag
+    plotter.write()
+    rospy.signal_shutdown("replay finished")
 
 
 if __name__ == "__main__":

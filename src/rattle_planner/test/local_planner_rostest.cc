@@ -92,8 +92,15 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
                 p.fim_diag[1], p.fim_diag[2], p.fim_diag[3], p.gamma[0], p.gamma[1], p.gamma[2], p.gamma[3],
                 p.fallback ? ": " : "", p.reason.c_str());
     if (i + 1 < local_plans.size()) {
+      // Plans are stamped with their start, plan_lead (3 s) ahead on the plan being flown, at one of
+      // its nodes; the first (from the state, now) has ended by then, so the second starts 3 s after
+      // the timer, and from there each starts at the end node of the one before: 12 s.
       const double gap = (local_plans[i + 1].header.stamp - p.header.stamp).toSec();
-      EXPECT_LE(gap, 12.0 + 0.5) << "replan period";
+      if (i == 0) {
+        EXPECT_LE(gap, 12.0 + 3.0 + 0.5) << "replan period";
+      } else {
+        EXPECT_NEAR(gap, 12.0, 1e-6) << "the next plan starts at the end node of this one";
+      }
     }
   }
   // Gamma is COVARWEIGHT of the sigma published with it.
