@@ -78,6 +78,11 @@ bool Coordinator::OnGlobalPlan(double t) {
   return Enter(Phase::kTracking, "tracking the global plan");
 }
 
+bool Coordinator::OnGlobalPlanningDone(double t) {
+  if (phase_ != Phase::kReplanning || !have_global_plan_) return false;
+  return OnGlobalPlan(t);
+}
+
 bool Coordinator::OnGlobalPlanningStarted(double, const std::string& why) {
   if (phase_ != Phase::kTracking) return false;
   return Enter(Phase::kReplanning, "global replan: " + why);

@@ -55,6 +55,25 @@ TEST(Coordinator, NominalRunWithOneReplan) {
   EXPECT_EQ(c.faults(), 0u);
 }
 
+// Found in an ISS run: the replan's plan message arrived before its "replan started" status (two
+// topics), the coordinator then waited in REPLANNING for a plan that had come, and timed out at the
+// goal. The planner's "plan finished" status (same topic as the start, so after it) ends REPLANNING.
+TEST(Coordinator, PlanArrivingBeforeItsStartIsNotWaitedFor) {
+  Coordinator c(Settings());
+  c.Start(0.0);
+  c.OnGlobalPlan(0.2);
+  EXPECT_FALSE(c.OnGlobalPlanningDone(5.0));  // not replanning: nothing to end
+  c.OnGlobalPlanningStarted(10.0, "mass estimate changed");
+  c.OnGlobalPlan(10.2);  // plan 2
+  EXPECT_EQ(c.phase(), Phase::kTracking);
+  c.OnGlobalPlan(10.21);  // plan 3, before its start status
+  c.OnGlobalPlanningStarted(10.22, "mass estimate changed");
+  EXPECT_EQ(c.phase(), Phase::kReplanning);
+  EXPECT_TRUE(c.OnGlobalPlanningDone(10.23));
+  EXPECT_EQ(c.phase(), Phase::kTracking);
+  EXPECT_EQ(c.global_replans(), 2u);
+}
+
 TEST(Coordinator, FaultsCarryTheirReason) {
   {
     Coordinator c(Settings());

@@ -36,7 +36,7 @@ struct EstimatorSettings {
 
   bool detect_model_change = true;     // re-inflate the covariance on a sudden model change
   int change_window = 125;              // innovations in the sliding test window (~1 s)
-  double change_threshold = 60.0;      // chi-square(1) threshold on any tested component of the window sum
+  double change_threshold = 200.0;     // chi-square(1) threshold on any tested component of the window sum
   double change_converged = 0.01;      // testing starts once every sigma_i / theta_i is below this ...
   double change_settle = 5.0;          // ... continuously for this long [s] (EKF transients decay first)
   double change_holdoff = 5.0;         // [s] after a detection before the next test

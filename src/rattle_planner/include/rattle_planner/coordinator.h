@@ -49,6 +49,10 @@ class Coordinator {
   bool Start(double t);
   bool OnGlobalPlan(double t);
   bool OnGlobalPlanningStarted(double t, const std::string& why);  // a replan began (obstacle, mass, request)
+  // The global planner reported a plan finished (on its status topic, so always after the start:
+  // the plan message itself, on another topic, can arrive before the start was seen). Leaves
+  // REPLANNING like OnGlobalPlan once a plan exists.
+  bool OnGlobalPlanningDone(double t);
   bool OnGlobalPlanningFailed(double t, const std::string& reason);
   bool OnLocalPlan(double t, bool fallback, const std::string& reason);
   bool OnState(double t, const rattle::State& x);
