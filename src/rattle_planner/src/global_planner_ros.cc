@@ -97,7 +97,9 @@ void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& 
     return;
   }
   mass_ = m;
-  if (policy_.OnMass(m, state_stamp_.toSec()) == ReplanTrigger::kMass) {
+  // While a plan is being computed the policy still compares with the previous plan's mass: wait.
+  if (!planning_ && pending_ == ReplanTrigger::kNone &&
+      policy_.OnMass(m, state_stamp_.toSec()) == ReplanTrigger::kMass) {
     char buf[96];
     std::snprintf(buf, sizeof(buf), "%.3f kg -> %.3f kg", policy_.plan_mass(), m);
     Request(ReplanTrigger::kMass, buf);
@@ -181,6 +183,7 @@ void GlobalPlannerRos::Worker() {
     const ros::Time stamp = state_stamp_;
     const std::uint32_t revision = obstacles_revision_;
     const bool initial = plan_id_ == 0;
+    planning_ = true;
     lock.unlock();
 
     PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING,
@@ -188,6 +191,7 @@ void GlobalPlannerRos::Worker() {
     const GlobalPlanResult result = planner_->Plan(problem, settings_.publish_tree);
 
     lock.lock();
+    planning_ = false;
     ++attempts_;
     solve_ms_.Add(1e3 * result.solve_time_s);
     bool publish = false;

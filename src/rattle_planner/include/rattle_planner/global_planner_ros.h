@@ -63,6 +63,7 @@ class GlobalPlannerRos {
   bool have_obstacles_msg_ = false;
   ReplanPolicy policy_;
   ReplanTrigger pending_ = ReplanTrigger::kNone;
+  bool planning_ = false;  // a plan is being computed (a mass change then waits for its result)
   std::string pending_detail_;
   GlobalPlan plan_;
   ros::Time plan_stamp_;
