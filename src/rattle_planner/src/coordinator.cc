@@ -83,6 +83,11 @@ bool Coordinator::OnGlobalPlanningDone(double t) {
   return OnGlobalPlan(t);
 }
 
+bool Coordinator::OnGlobalPlanKept(double, const std::string& reason) {
+  if (phase_ != Phase::kReplanning || !have_global_plan_) return false;
+  return Enter(Phase::kTracking, "global replan failed, tracking the current plan: " + reason);
+}
+
 bool Coordinator::OnGlobalPlanningStarted(double, const std::string& why) {
   if (phase_ != Phase::kTracking) return false;
   return Enter(Phase::kReplanning, "global replan: " + why);

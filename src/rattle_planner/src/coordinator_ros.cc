@@ -82,6 +82,8 @@ void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
     Publish(coordinator_->OnGlobalPlanningStarted(t, msg->reason));
   } else if (msg->phase == rattle_msgs::Status::FAULT) {
     Publish(coordinator_->OnGlobalPlanningFailed(t, msg->reason));
+  } else if (msg->phase == rattle_msgs::Status::TRACKING) {
+    Publish(coordinator_->OnGlobalPlanKept(t, msg->reason));  // replan failed, current plan kept
   } else if (msg->phase == rattle_msgs::Status::IDLE) {
     Publish(coordinator_->OnGlobalPlanningDone(t));  // "plan N (...)": finished
   }

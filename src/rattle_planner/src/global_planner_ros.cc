@@ -215,6 +215,12 @@ void GlobalPlannerRos::Worker() {
     last_ok_ = result.ok();
     last_result_ = Describe(result, plan_id_, trigger, detail);
     const std::uint32_t id = plan_id_;
+    // A failed replan for a new mass or on request leaves the current plan valid when it is still
+    // clear of every obstacle: keep it (the policy retries after its interval) rather than fault.
+    // (On a loaded machine the 1 s wall-clock limit is sometimes not enough.)
+    std::string blocked;
+    const bool keep = !publish && !initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty() &&
+                      PlanFree(plan_, 0.0, *checker_, &blocked);
     lock.unlock();
 
     if (publish) {
@@ -227,6 +233,9 @@ void GlobalPlannerRos::Worker() {
       pub_markers_.publish(markers);
       PublishStatus(rattle_msgs::Status::IDLE, last_result_);
       ROS_INFO_STREAM("rattle_planner: " << last_result_);
+    } else if (keep) {
+      PublishStatus(rattle_msgs::Status::TRACKING, "keeping plan " + std::to_string(id) + ": " + last_result_);
+      ROS_WARN_STREAM("rattle_planner: keeping plan " << id << ": " << last_result_);
     } else {
       PublishStatus(rattle_msgs::Status::FAULT, last_result_);
       ROS_ERROR_STREAM("rattle_planner: " << last_result_);

@@ -72,6 +72,12 @@ TEST(Coordinator, PlanArrivingBeforeItsStartIsNotWaitedFor) {
   EXPECT_TRUE(c.OnGlobalPlanningDone(10.23));
   EXPECT_EQ(c.phase(), Phase::kTracking);
   EXPECT_EQ(c.global_replans(), 2u);
+  // A mass replan that found no plan in time, with the current plan kept: tracking, no fault.
+  c.OnGlobalPlanningStarted(20.0, "mass estimate changed");
+  EXPECT_TRUE(c.OnGlobalPlanKept(21.0, "keeping plan 3: no plan within 1.00 s"));
+  EXPECT_EQ(c.phase(), Phase::kTracking);
+  EXPECT_EQ(c.faults(), 0u);
+  EXPECT_EQ(c.global_replans(), 2u);
 }
 
 TEST(Coordinator, FaultsCarryTheirReason) {

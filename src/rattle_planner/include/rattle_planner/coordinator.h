@@ -53,6 +53,8 @@ class Coordinator {
   // the plan message itself, on another topic, can arrive before the start was seen). Leaves
   // REPLANNING like OnGlobalPlan once a plan exists.
   bool OnGlobalPlanningDone(double t);
+  // A replan failed but the global planner keeps the current plan (still clear): back to TRACKING.
+  bool OnGlobalPlanKept(double t, const std::string& reason);
   bool OnGlobalPlanningFailed(double t, const std::string& reason);
   bool OnLocalPlan(double t, bool fallback, const std::string& reason);
   bool OnState(double t, const rattle::State& x);
