@@ -37,49 +37,43 @@ def _series(runs):
     return out
 
 
-def _information(series, path):
+def _every_run(series, path, value, ylabel, legend_loc, title):
+    """Per parameter, value(run, t, theta, sigma, i) of every run on a log scale, coloured by mode."""
     fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
     for i, (_, label) in enumerate(_PARAMS):
         ax = axes[i]
         for mode, color in _COLORS.items():
             first = True
-            for r, t, _, sigma in series:
+            for r, t, theta, sigma in series:
                 if r["mode"] != mode:
                     continue
-                ax.semilogy(t, 1.0 / np.maximum(sigma[:, i], 1e-300) ** 2, color=color, lw=0.8, alpha=0.6,
+                ax.semilogy(t, value(r, theta, sigma, i), color=color, lw=0.8, alpha=0.6,
                             label=mode if first else None)
                 first = False
-        ax.set_ylabel("1/sigma_%s^2" % label)
+        ax.set_ylabel(ylabel % label)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(loc="lower right", fontsize=8)
+        ax.legend(loc=legend_loc, fontsize=8)
     axes[-1].set_xlabel("sim time [s]")
-    fig.suptitle("information on each parameter, informative vs non-informative, every seed (paper Fig. 8)")
+    fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def _information(series, path):
+    _every_run(series, path, lambda r, theta, sigma, i: 1.0 / np.maximum(sigma[:, i], 1e-300) ** 2,
+               "1/sigma_%s^2", "lower right",
+               "information on each parameter, informative vs non-informative, every seed (paper Fig. 8)")
+
+
+def _relative_error_pct(r, theta, sigma, i):
+    truth = r["summary"]["truth"][_PARAMS[i][0]]
+    return np.maximum(np.abs(theta[:, i] - truth) / truth, 1e-7) * 100.0
 
 
 def _estimates(series, path):
-    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
-    for i, (key, label) in enumerate(_PARAMS):
-        ax = axes[i]
-        for mode, color in _COLORS.items():
-            first = True
-            for r, t, theta, _ in series:
-                if r["mode"] != mode:
-                    continue
-                truth = r["summary"]["truth"][key]
-                ax.semilogy(t, np.maximum(np.abs(theta[:, i] - truth) / truth, 1e-7) * 100.0, color=color, lw=0.8,
-                            alpha=0.6, label=mode if first else None)
-                first = False
-        ax.set_ylabel("|%s error| [%%]" % label)
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(loc="upper right", fontsize=8)
-    axes[-1].set_xlabel("sim time [s]")
-    fig.suptitle("estimate error against the truth, informative vs non-informative, every seed (paper Fig. 9)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _every_run(series, path, _relative_error_pct, "|%s error| [%%]", "upper right",
+               "estimate error against the truth, informative vs non-informative, every seed (paper Fig. 9)")
 
 
 def _final_sigma(result, path):

@@ -5,27 +5,15 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
 import numpy as np  # noqa: E402
 
-from rattle_tools import bag_data, paper_figures  # noqa: E402
+from rattle_tools import bag_data, paper_figures, scene  # noqa: E402
 
 _AXES = "xyz"
 
 
 def _plan_view(ax, data, scenario, i, j):
-    lo, hi = scenario["bounds"]["min"], scenario["bounds"]["max"]
-    ax.add_patch(Rectangle((lo[i], lo[j]), hi[i] - lo[i], hi[j] - lo[j], fill=False, ls="--", color="gray",
-                           label="bounds (robot centre)"))
-    seen = set()
-    for _, obstacles in data.obstacle_sets or [(0.0, scenario["obstacles"])]:
-        for o in obstacles:
-            if o["name"] in seen:
-                continue
-            seen.add(o["name"])
-            ax.add_patch(Ellipse((o["center"][i], o["center"][j]), 2 * o["semi_axes"][i], 2 * o["semi_axes"][j],
-                                 color="tab:red", alpha=0.35))
-            ax.annotate(o["name"], (o["center"][i], o["center"][j]), ha="center", fontsize=8)
+    scene.draw_bounds_and_obstacles(ax, data, scenario, i, j, bounds_label="bounds (robot centre)")
     if len(data.position):
         ax.plot(data.position[:, i], data.position[:, j], color="tab:blue", lw=1.5, label="truth path")
     s, g = scenario["start"]["position"], scenario["goal"]["position"]

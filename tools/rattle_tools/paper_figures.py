@@ -5,10 +5,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Ellipse  # noqa: E402
 import numpy as np  # noqa: E402
 
-from rattle_tools import bag_data  # noqa: E402
+from rattle_tools import bag_data, scene  # noqa: E402
 
 PARAM_LABELS = ("m", "Ixx", "Iyy", "Izz")
 
@@ -73,17 +72,7 @@ def tube(data, path):
 def plans(data, scenario, path):
     """Top view: every global plan (the replans), the local plans and the flown path."""
     fig, ax = plt.subplots(figsize=(7, 8))
-    lo, hi = scenario["bounds"]["min"], scenario["bounds"]["max"]
-    ax.add_patch(plt.Rectangle((lo[0], lo[1]), hi[0] - lo[0], hi[1] - lo[1], fill=False, ls="--", color="gray"))
-    seen = set()
-    for t, obstacles in data.obstacle_sets or [(0.0, scenario["obstacles"])]:
-        for o in obstacles:
-            if o["name"] in seen:
-                continue
-            seen.add(o["name"])
-            ax.add_patch(Ellipse((o["center"][0], o["center"][1]), 2 * o["semi_axes"][0], 2 * o["semi_axes"][1],
-                                 color="tab:red", alpha=0.35))
-            ax.annotate("%s (t = %.0f s)" % (o["name"], t), (o["center"][0], o["center"][1]), ha="center", fontsize=8)
+    scene.draw_bounds_and_obstacles(ax, data, scenario, 0, 1, show_times=True)
     colors = plt.cm.plasma(np.linspace(0.0, 0.8, max(1, len(data.global_paths))))
     for k, (t, plan_id, xyz) in enumerate(data.global_paths):
         if len(xyz):

@@ -94,6 +94,10 @@ void TubeController::Activate(Reference reference) {
   if (late > 0.0 && !reference_.empty() && reference_.t.back() <= reference.t.front() + 1e-6) {
     for (double& s : reference.t) s += late;
   }
+  Install(std::move(reference));
+}
+
+void TubeController::Install(Reference reference) {
   reference_ = std::move(reference);
   holding_ = false;
   next_mpc_ = -1e300;
@@ -112,10 +116,8 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   ControlOutput out;
   if (std::isfinite(t)) last_t_ = std::max(last_t_, t);
   if (!pending_.empty() && last_t_ >= pending_.t.front()) {
-    reference_ = std::move(pending_);  // starts now, on time: no shift
+    Install(std::move(pending_));  // starts now, on time: no shift
     pending_ = Reference();
-    holding_ = false;
-    next_mpc_ = -1e300;
   }
   const bool state_ok = x.allFinite() && std::isfinite(t) && std::isfinite(state_time) &&
                         t - state_time <= settings_.state_timeout && inertia.allFinite() &&

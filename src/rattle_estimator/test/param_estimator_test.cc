@@ -96,14 +96,21 @@ TEST(ParamEstimator, ConsistentOverTwentySeeds) {
   EXPECT_LE(nees, 106.629 / kSeeds);
 }
 
-TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
+// The default scenario with a 4 kg payload (+0.05 kg m^2 per axis) grasped at t.
+rattle::Scenario WithGrasp(double t) {
   rattle::Scenario scenario = DefaultScenario();
   rattle::ScenarioEvent grasp;
-  grasp.t = 50.0;
+  grasp.t = t;
   grasp.type = rattle::ScenarioEvent::Type::kAttachPayload;
   grasp.mass = 4.0;
   grasp.inertia << 0.05, 0.05, 0.05;
   scenario.events.push_back(grasp);
+  return scenario;
+}
+
+TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
+  const rattle::Scenario scenario = WithGrasp(50.0);
+  const rattle::ScenarioEvent& grasp = scenario.events.back();
   const double new_mass = scenario.robot.truth.mass + 4.0;
   double mass_at_check = 0.0, max_stat_before = 0.0, max_stat_after = 0.0;
   int changes_before = 0, changes_after = 0;
@@ -127,13 +134,8 @@ TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
 // A non-informative flight excites the mass but hardly the inertias: a grasp must still be detected
 // (through the velocity innovations alone) and the mass re-learned. Pushes only, no torques.
 TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
-  rattle::Scenario scenario = DefaultScenario();
-  rattle::ScenarioEvent grasp;
-  grasp.t = 40.0;
-  grasp.type = rattle::ScenarioEvent::Type::kAttachPayload;
-  grasp.mass = 4.0;
-  grasp.inertia << 0.05, 0.05, 0.05;
-  scenario.events.push_back(grasp);
+  const rattle::Scenario scenario = WithGrasp(40.0);
+  const rattle::ScenarioEvent& grasp = scenario.events.back();
   std::vector<astrobee_sim_lite::WrenchSegment> pushes;
   for (int k = 0; k < 16; ++k) {
     astrobee_sim_lite::WrenchSegment s;

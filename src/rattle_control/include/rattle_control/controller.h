@@ -82,7 +82,8 @@ class TubeController {
   AxisModel step_model_;  // ancillary-rate model for the nominal propagation
   AxisMpc mpc_[3];
   double mass_ = 0.0, sigma_ = 0.0;
-  void Activate(Reference reference);
+  void Activate(Reference reference);  // shifts a late plan that continues an ended one, then Install
+  void Install(Reference reference);   // the reference in force from now; re-solves the nominal MPC
   Reference reference_;
   Reference pending_;        // a plan that starts later than the last step: flown from its start
   double last_t_ = -1e300;   // time of the last Step
