@@ -31,9 +31,14 @@
     <arg name="scenario" value="$(arg scenario)"/>
   </include>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-        args="-O $(arg bag) /clock /tf /diagnostics
-              $(arg ns)/gnc/ekf $(arg ns)/gnc/ctl/command $(arg ns)/loc/truth/pose $(arg ns)/loc/truth/twist
-              $(arg ns)/hw/imu $(arg ns)/rattle/applied_wrench $(arg ns)/rattle/obstacles
-              $(arg ns)/rattle/param_est $(arg ns)/mob/inertia"/>
+  <!-- rattle_record, as iss_rattle.launch: rosbag record's 100-message queues drop messages under load. -->
+  <node if="$(arg record)" pkg="astrobee_sim_lite" type="rattle_record" name="record" output="log">
+    <param name="bag" value="$(arg bag)"/>
+    <rosparam param="topics" subst_value="true">
+      [/clock, /tf, /diagnostics,
+       $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
+       $(arg ns)/hw/imu, $(arg ns)/rattle/applied_wrench, $(arg ns)/rattle/obstacles,
+       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia]
+    </rosparam>
+  </node>
 </launch>
