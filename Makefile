@@ -25,7 +25,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/pyth
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 ENV := source $(WS)/devel/setup.bash
 
-.PHONY: setup setup-gui build test demo bench clean
+.PHONY: setup setup-gui build lint test test-fast demo bench install clean
 
 setup:
 	sh scripts/setup.sh
@@ -39,9 +39,17 @@ build: setup
 	mkdir -p devel/lib/python3/dist-packages logs/ros
 	catkin_make -j$(JOBS) $(CMAKE_ARGS)
 
-test: build
+# catkin_lint over every package at -W2: any error or warning fails (notices are printed as advice).
+lint: build
+	@catkin_lint -W2 src 2>&1 | grep -v rosdep | tee build/catkin_lint.txt
+	@! grep -qE ': (error|warning):' build/catkin_lint.txt
+
+# Every test; `make test-fast` leaves out the slow rostests (whole stack, long closed loops).
+test: SLOW_TESTS = ON
+test-fast: SLOW_TESTS = OFF
+test test-fast: lint
 	rm -rf build/test_results
-	catkin_make -j$(JOBS) $(CMAKE_ARGS) tests
+	catkin_make -j$(JOBS) $(CMAKE_ARGS) -DRATTLE_SLOW_TESTS=$(SLOW_TESTS) tests
 	@# Trap 3: run_tests exits 0 even when tests fail; catkin_test_results is the gate.
 	$(ENV) && catkin_make -j1 $(CMAKE_ARGS) run_tests
 	@$(ENV) && set +e && catkin_test_results --verbose build/test_results > build/test_summary.txt; rc=$$?; \
@@ -51,6 +59,10 @@ test: build
 
 demo: build
 	$(ENV) && ./rattle run $(SCENARIO) --out $(DEMO_OUT) --rtf $(DEMO_RTF)
+
+# An install space (what Astrobee deploys to the robot) in install/.
+install: build
+	catkin_make -j$(JOBS) $(CMAKE_ARGS) install
 
 bench: build
 	$(ENV) && ./rattle bench --out results/bench

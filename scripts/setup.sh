@@ -18,7 +18,8 @@ PACKAGES="
   libgtest-dev googletest
   libeigen3-dev libompl-dev libbullet-dev coinor-libipopt-dev liblapack-dev libblas-dev libyaml-cpp-dev
   libopenblas0-serial
-  python3-yaml python3-numpy python3-matplotlib
+  python3-yaml python3-numpy python3-matplotlib python3-nose
+  catkin-tools catkin-lint
 "
 if [ "${1:-}" = "--gui" ]; then
   PACKAGES="$PACKAGES rviz"

@@ -1,31 +1,25 @@
 cmake_minimum_required(VERSION 3.10)
 project(astrobee_sim_lite)
 
+# rattle_core's CFG_EXTRAS set the build type, C++17 and warnings.
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2_ros ff_msgs rattle_msgs rattle_core
-  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs rosbag topic_tools)
+  geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
-
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-add_compile_options(-Wall -Wextra)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES astrobee_sim_lite_core astrobee_sim_lite_ros
-  CATKIN_DEPENDS roscpp nodelet ff_msgs rattle_msgs rattle_core geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-    nav_msgs visualization_msgs
+  CATKIN_DEPENDS roscpp nodelet tf2_ros ff_msgs rattle_msgs rattle_core geometry_msgs sensor_msgs rosgraph_msgs
+    diagnostic_msgs nav_msgs visualization_msgs
+  DEPENDS EIGEN3 YAML_CPP
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Core: no roscpp.
 add_library(astrobee_sim_lite_core src/simulator.cc src/wrench_profile.cc)
-target_include_directories(astrobee_sim_lite_core PUBLIC include ${rattle_core_INCLUDE_DIRS})
 target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES} yaml-cpp)
 
 # ROS layer and nodelets.
@@ -36,14 +30,15 @@ add_dependencies(astrobee_sim_lite_ros ${catkin_EXPORTED_TARGETS})
 add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc src/viz_nodelet.cc)
 target_link_libraries(astrobee_sim_lite_nodelets astrobee_sim_lite_ros ${catkin_LIBRARIES})
 
-# A recorder that does not drop messages under load (see src/record_main.cc).
-add_executable(rattle_record src/record_main.cc)
-target_link_libraries(rattle_record ${catkin_LIBRARIES})
+add_executable(astrobee_sim_lite_bench bench/sim_bench.cc)
+target_link_libraries(astrobee_sim_lite_bench astrobee_sim_lite_core)
 
-install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_nodelets rattle_record
+install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS astrobee_sim_lite_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -58,6 +53,3 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_rtf.test DEPENDENCIES sim_rostest)
   add_rostest(test/sim_bad_scenario.test DEPENDENCIES sim_rostest)
 endif()
-
-add_executable(astrobee_sim_lite_bench bench/sim_bench.cc)
-target_link_libraries(astrobee_sim_lite_bench astrobee_sim_lite_core)

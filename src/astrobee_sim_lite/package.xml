@@ -23,8 +23,6 @@
   <depend>diagnostic_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
-  <depend>rosbag</depend>
-  <depend>topic_tools</depend>
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

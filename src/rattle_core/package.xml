@@ -3,13 +3,18 @@
   <name>rattle_core</name>
   <version>0.1.0</version>
   <description>
-    ROS-free C++ core of RATTLE: 6-DOF rigid-body model with CoM offset (paper eq. 4) and its analytic
-    Jacobians, RK4, quaternion utilities, ellipsoid distances, and the scenario loader/validator.
+    C++ core of RATTLE: 6-DOF rigid-body model with CoM offset (paper eq. 4) and its analytic
+    Jacobians, RK4, quaternion utilities, ellipsoid distances, the scenario loader/validator, the
+    settings tables every component loads through, and timing statistics (library rattle_core, no
+    roscpp); the ROS parameter tree and diagnostics helpers (library rattle_core_ros).
   </description>
   <maintainer email="rattle@example.org">RATTLE developers</maintainer>
   <license>Apache-2.0</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>roscpp</depend>
+  <depend>xmlrpcpp</depend>
+  <depend>diagnostic_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

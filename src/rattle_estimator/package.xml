@@ -17,7 +17,7 @@
   <depend>ff_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
-  <depend>astrobee_sim_lite</depend>
+  <test_depend>astrobee_sim_lite</test_depend>
   <depend>geometry_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <test_depend>rostest</test_depend>

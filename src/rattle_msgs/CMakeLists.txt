@@ -1,12 +1,10 @@
 cmake_minimum_required(VERSION 3.10)
 project(rattle_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs diagnostic_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 
 add_message_files(FILES
   ParamEstimate.msg Ellipsoid.msg EllipsoidArray.msg Plan.msg InfoWeights.msg Tube.msg Status.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS message_runtime std_msgs geometry_msgs diagnostic_msgs)
-
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

@@ -9,6 +9,5 @@
   <build_depend>message_generation</build_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
-  <depend>diagnostic_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
 </package>

@@ -4,13 +4,15 @@
 #include <cmath>
 
 #include "astrobee_sim_lite/conversions.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
-#include "rattle_msgs/diagnostics.h"
+#include "rattle_core/ros_diagnostics.h"
 
 namespace astrobee_sim_lite {
 
 namespace topics = rattle::topics;
-using rattle_msgs::KeyValue;
+using rattle::KeyValue;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -36,28 +38,26 @@ SimRos::~SimRos() { Stop(); }
 
 bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
-  if (!pnh.getParam("scenario", settings_.scenario_path)) {
-    *error = "parameter ~scenario (path of the scenario YAML file) is not set";
-    PublishConfigError(*error);
-    return false;
-  }
-  pnh.param("real_time_factor", settings_.real_time_factor, settings_.real_time_factor);
-  pnh.param("seed", settings_.seed, settings_.seed);
-  pnh.param("stop_time", settings_.stop_time, settings_.stop_time);
-  pnh.param("shutdown_at_stop", settings_.shutdown_at_stop, settings_.shutdown_at_stop);
-  pnh.param("publish_tf", settings_.publish_tf, settings_.publish_tf);
-  pnh.param("diagnostics_period", settings_.diagnostics_period, settings_.diagnostics_period);
-  pnh.param("start_delay", settings_.start_delay, settings_.start_delay);
-  pnh.param("wait_for_subscribers", settings_.wait_for_subscribers, settings_.wait_for_subscribers);
-  pnh.param("lockstep", settings_.lockstep, settings_.lockstep);
-  pnh.param("lockstep_timeout", settings_.lockstep_timeout, settings_.lockstep_timeout);
-  if (!std::isfinite(settings_.start_delay) || settings_.start_delay < 0.0) {
-    *error = "parameter ~start_delay must be >= 0";
-    PublishConfigError(*error);
-    return false;
-  }
-  if (!std::isfinite(settings_.real_time_factor) || settings_.real_time_factor < 0.0) {
-    *error = "parameter ~real_time_factor must be >= 0 (0 = use the scenario's)";
+  try {
+    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
+    table.Add("scenario", &settings_.scenario_path);
+    table.Add("real_time_factor", &settings_.real_time_factor, rattle::Range::NonNegative());
+    table.Add("seed", &settings_.seed);
+    table.Add("stop_time", &settings_.stop_time, rattle::Range::NonNegative());
+    table.Add("shutdown_at_stop", &settings_.shutdown_at_stop);
+    table.Add("shutdown_on_error", &settings_.shutdown_on_error);
+    table.Add("publish_tf", &settings_.publish_tf);
+    table.Add("diagnostics_period", &settings_.diagnostics_period, rattle::Range::Positive());
+    table.Add("start_delay", &settings_.start_delay, rattle::Range::NonNegative());
+    table.Add("wait_for_subscribers", &settings_.wait_for_subscribers, rattle::Range::NonNegative());
+    table.Add("lockstep", &settings_.lockstep);
+    table.Add("lockstep_timeout", &settings_.lockstep_timeout, rattle::Range::Positive());
+    table.Load(rattle::PrivateParams(pnh));
+    if (settings_.scenario_path.empty()) {
+      throw rattle::SettingsError(table.Path("scenario"), "is required (path of the scenario YAML file)");
+    }
+  } catch (const rattle::SettingsError& e) {
+    *error = e.what();
     PublishConfigError(*error);
     return false;
   }
@@ -322,7 +322,7 @@ void SimRos::PublishConfigError(const std::string& error) {
         ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishConfigError(config_error_); });
   }
   diagnostic_msgs::DiagnosticArray array;
-  array.status.push_back(rattle_msgs::ConfigErrorStatus("astrobee_sim_lite", error));
+  array.status.push_back(rattle::ConfigErrorStatus("astrobee_sim_lite", error));
   pub_diag_.publish(array);
 }
 

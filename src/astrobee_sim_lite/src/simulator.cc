@@ -92,26 +92,25 @@ bool Simulator::ApplyDueEvents() {
   while (next_event_ < events.size() && events[next_event_].t <= t_ + kEventTimeSlack) {
     const ScenarioEvent& ev = events[next_event_++];
     ++counters_.events_applied;
-    switch (ev.type) {
-      case ScenarioEvent::Type::kAddObstacle:
-        obstacles_.push_back(ev.obstacle);
-        obstacles_changed = true;
-        break;
-      case ScenarioEvent::Type::kRemoveObstacle:
-        for (auto it = obstacles_.begin(); it != obstacles_.end(); ++it) {
-          if (it->name == ev.name) {
-            obstacles_.erase(it);
-            obstacles_changed = true;
-            break;
-          }
-        }
-        break;
-      case ScenarioEvent::Type::kAttachPayload:
-        params_.mass += ev.mass;
-        params_.inertia += ev.inertia;
-        if (ev.has_com_offset) params_.com_offset = ev.com_offset;
-        break;
-    }
+    std::visit(rattle::Overloaded{[&](const rattle::AddObstacleEvent& e) {
+                                    obstacles_.push_back(e.obstacle);
+                                    obstacles_changed = true;
+                                  },
+                                  [&](const rattle::RemoveObstacleEvent& e) {
+                                    for (auto it = obstacles_.begin(); it != obstacles_.end(); ++it) {
+                                      if (it->name == e.name) {
+                                        obstacles_.erase(it);
+                                        obstacles_changed = true;
+                                        break;
+                                      }
+                                    }
+                                  },
+                                  [&](const rattle::AttachPayloadEvent& e) {
+                                    params_.mass += e.mass;
+                                    params_.inertia += e.inertia;
+                                    if (e.com_offset) params_.com_offset = *e.com_offset;
+                                  }},
+               ev.action);
   }
   if (obstacles_changed) ++obstacle_revision_;
   return obstacles_changed;

@@ -8,7 +8,10 @@ namespace astrobee_sim_lite {
 
 class VizNodelet final : public nodelet::Nodelet {
  private:
-  void onInit() override { viz_.Initialize(getNodeHandle(), getPrivateNodeHandle()); }
+  void onInit() override {
+    std::string error;
+    if (!viz_.Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) NODELET_FATAL_STREAM("viz: " << error);
+  }
   VizRos viz_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rattle_core/ros_params.h"
+#include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
 
 namespace astrobee_sim_lite {
@@ -15,8 +17,15 @@ constexpr double kPathPublishPeriod = 0.5;  // [s] sim time
 
 }  // namespace
 
-void VizRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh) {
-  pnh.param("robot_radius", robot_radius_, robot_radius_);
+bool VizRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  try {
+    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
+    table.Add("robot_radius", &robot_radius_, rattle::Range::Positive());
+    table.Load(rattle::PrivateParams(pnh));
+  } catch (const rattle::SettingsError& e) {
+    *error = e.what();
+    return false;
+  }
   pub_markers_ = nh.advertise<visualization_msgs::MarkerArray>("rattle/viz/markers", 1, true);
   pub_path_ = nh.advertise<nav_msgs::Path>("rattle/viz/truth_path", 1, true);
   path_.header.frame_id = topics::kFrameWorld;
@@ -43,6 +52,7 @@ void VizRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // Subscribe last: the latched obstacle set may arrive at once, on another thread.
   sub_obstacles_ = nh.subscribe(topics::kObstacles, 1, &VizRos::OnObstacles, this);
   sub_pose_ = nh.subscribe(topics::kLocTruthPose, 10, &VizRos::OnPose, this);
+  return true;
 }
 
 void VizRos::OnObstacles(const rattle_msgs::EllipsoidArray& msg) {

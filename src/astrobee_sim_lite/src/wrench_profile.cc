@@ -1,5 +1,7 @@
 #include "astrobee_sim_lite/wrench_profile.h"
 
+#include "rattle_core/yaml_read.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -28,36 +30,32 @@ double WrenchProfile::EndTime() const {
 
 namespace astrobee_sim_lite {
 
+std::vector<WrenchSegment> ReadWrenchSegments(const YAML::Node& rows, const std::string& path) {
+  if (!rows || !rows.IsSequence()) {
+    throw rattle::SettingsError(path, "must be a list of [t_start, t_end, Fx, Fy, Fz, tx, ty, tz]");
+  }
+  std::vector<WrenchSegment> segments;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string key = rattle::yaml::Index(path, i);
+    const Eigen::Matrix<double, 8, 1> v = rattle::yaml::ReadFixed<8>(rows[i], key);
+    if (!(v(1) > v(0))) throw rattle::SettingsError(key, "t_end must be greater than t_start");
+    WrenchSegment s;
+    s.t_start = v(0);
+    s.t_end = v(1);
+    s.wrench = v.tail<6>();
+    segments.push_back(s);
+  }
+  return segments;
+}
+
 WrenchProfile LoadWrenchProfileFile(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw rattle::SettingsError(path, e.what());
   }
-  const YAML::Node rows = root["segments"];
-  if (!rows || !rows.IsSequence()) throw std::runtime_error(path + ": segments must be a list");
-  std::vector<WrenchSegment> segments;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string key = path + ": segments[" + std::to_string(i) + "]";
-    if (!rows[i].IsSequence() || rows[i].size() != 8) throw std::runtime_error(key + " must have 8 numbers");
-    double v[8];
-    for (int j = 0; j < 8; ++j) {
-      try {
-        v[j] = rows[i][j].as<double>();
-      } catch (const YAML::Exception&) {
-        throw std::runtime_error(key + "[" + std::to_string(j) + "] must be a number");
-      }
-      if (!std::isfinite(v[j])) throw std::runtime_error(key + "[" + std::to_string(j) + "] must be finite");
-    }
-    if (!(v[1] > v[0])) throw std::runtime_error(key + ": t_end must be greater than t_start");
-    WrenchSegment s;
-    s.t_start = v[0];
-    s.t_end = v[1];
-    for (int j = 0; j < 6; ++j) s.wrench(j) = v[2 + j];
-    segments.push_back(s);
-  }
-  return WrenchProfile(segments);
+  return WrenchProfile(ReadWrenchSegments(root["segments"], path + ": segments"));
 }
 
 }  // namespace astrobee_sim_lite

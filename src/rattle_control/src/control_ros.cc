@@ -6,14 +6,15 @@
 #include <vector>
 
 #include "rattle_core/quaternion.h"
-#include "rattle_core/scenario.h"
+#include "rattle_control/control_settings.h"
+#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
-#include "rattle_msgs/diagnostics.h"
+#include "rattle_core/ros_diagnostics.h"
 
 namespace rattle_control {
 
 namespace topics = rattle::topics;
-using rattle_msgs::KeyValue;
+using rattle::KeyValue;
 
 namespace {
 
@@ -63,53 +64,20 @@ bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* 
 bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
-  ControllerSettings s;
-  std::string scenario_path;
+  ControlNodeSettings settings;
   try {
-    if (pnh.getParam("scenario", scenario_path) && !scenario_path.empty()) {
-      const rattle::Scenario sc = rattle::LoadScenarioFile(scenario_path);
-      s.bounds_min = sc.bounds.min;
-      s.bounds_max = sc.bounds.max;
-      // A body-frame disturbance box rotated into world axes.
-      s.tube.force_noise = std::sqrt(3.0) * sc.noise.process.head<3>().maxCoeff();
-      s.attitude.torque_limit = sc.robot.torque_limit;
-      mass_ = sc.robot.estimate(0);
-      mass_sigma_ = sc.robot.sigma(0);
-      inertia_ = sc.robot.estimate.tail<3>();
-    }
-  } catch (const rattle::ScenarioError& e) {
-    *error = scenario_path + ": " + e.what();
+    settings = LoadControlNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
+  } catch (const rattle::SettingsError& e) {
+    *error = e.what();
     config_error_ = *error;
     return false;
   }
-  pnh.param("q_pos", s.tube.q_pos, s.tube.q_pos);
-  pnh.param("q_vel", s.tube.q_vel, s.tube.q_vel);
-  pnh.param("r", s.tube.r, s.tube.r);
-  pnh.param("force_max", s.tube.force_max, s.tube.force_max);
-  pnh.param("epsilon", s.tube.mrpi.epsilon, s.tube.mrpi.epsilon);
-  pnh.param("mpc_period", s.mpc_period, s.mpc_period);
-  pnh.param("plan_timeout", s.plan_timeout, s.plan_timeout);
-  pnh.param("speed_limit", s.speed_limit, s.speed_limit);
-  double rate = 1.0 / s.tube.sample_time;
-  pnh.param("rate", rate, rate);
-  double mrpi_period = 0.05;  // a redesign must finish before the next estimate (20 Hz)
-  pnh.param("mrpi_period", mrpi_period, mrpi_period);
-  const std::vector<std::pair<const char*, double>> positive = {
-      {"q_pos", s.tube.q_pos}, {"q_vel", s.tube.q_vel}, {"r", s.tube.r}, {"force_max", s.tube.force_max},
-      {"epsilon", s.tube.mrpi.epsilon}, {"mpc_period", s.mpc_period}, {"plan_timeout", s.plan_timeout},
-      {"speed_limit", s.speed_limit}, {"rate", rate}, {"mrpi_period", mrpi_period}};
-  for (const auto& kv : positive) {
-    if (!(kv.second > 0.0) || !std::isfinite(kv.second)) {
-      *error = std::string("~") + kv.first + " must be a finite number > 0";
-      config_error_ = *error;
-      return false;
-    }
-  }
-  s.tube.sample_time = 1.0 / rate;
-  s.tube.mrpi.max_terms = 200000;
-  s.mpc.q_pos = s.tube.q_pos;
-  s.mpc.q_vel = s.tube.q_vel;
-  s.mpc.r = s.tube.r;
+  const ControllerSettings& s = settings.controller;
+  mass_ = settings.prior_mass;
+  mass_sigma_ = settings.prior_mass_sigma;
+  inertia_ = settings.prior_inertia;
+  const double rate = settings.rate;
+  const double mrpi_period = settings.mrpi_period;
   controller_ = std::make_unique<TubeController>(s);
   if (mass_ > 0.0) Redesign();
 
@@ -263,7 +231,7 @@ void ControlRos::PublishTube() {
 
 void ControlRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
-  diagnostic_msgs::DiagnosticStatus status = rattle_msgs::ConfigErrorStatus("rattle_control", config_error_);
+  diagnostic_msgs::DiagnosticStatus status = rattle::ConfigErrorStatus("rattle_control", config_error_);
   if (config_error_.empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.level = last_mode_ == ControlMode::kTracking ? diagnostic_msgs::DiagnosticStatus::OK
@@ -280,8 +248,8 @@ void ControlRos::PublishDiagnostics() {
                      KeyValue("z_max_position", controller_->tube().z_max(0)),
                      KeyValue("u_tightened", controller_->tube().u_tightened),
                      KeyValue("mrpi_last_ms", last_mrpi_ms_)};
-    tick_ms_.AppendTo("tick_ms", &status.values);
-    mrpi_ms_.AppendTo("mrpi_ms", &status.values);
+    rattle::AppendTiming("tick_ms", tick_ms_, &status.values);
+    rattle::AppendTiming("mrpi_ms", mrpi_ms_, &status.values);
   }
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -72,8 +72,8 @@ void TubeController::Redesign() {
   for (int axis = 0; axis < 3; ++axis) {
     AxisBounds b;
     b.force = tube_.u_tightened;
-    b.p_min = settings_.bounds_min(axis) + tube_.z_max(0);
-    b.p_max = settings_.bounds_max(axis) - tube_.z_max(0);
+    b.p_min = settings_.bounds.min(axis) + tube_.z_max(0);
+    b.p_max = settings_.bounds.max(axis) - tube_.z_max(0);
     b.speed = std::max(0.0, settings_.speed_limit - tube_.z_max(1));
     mpc_[axis].Configure(mass_, b, settings_.mpc);
   }

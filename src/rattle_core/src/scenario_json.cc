@@ -35,18 +35,16 @@ std::string EllipsoidJson(const Ellipsoid& e) {
 }
 
 std::string EventJson(const ScenarioEvent& ev) {
-  std::string out = "{\"t\": " + Num(ev.t) + ", \"type\": ";
-  switch (ev.type) {
-    case ScenarioEvent::Type::kAddObstacle:
-      return out + "\"add_obstacle\", \"obstacle\": " + EllipsoidJson(ev.obstacle) + "}";
-    case ScenarioEvent::Type::kRemoveObstacle:
-      return out + "\"remove_obstacle\", \"name\": " + Quote(ev.name) + "}";
-    case ScenarioEvent::Type::kAttachPayload:
-      out += "\"attach_payload\", \"mass\": " + Num(ev.mass) + ", \"inertia\": " + List(ev.inertia);
-      if (ev.has_com_offset) out += ", \"com_offset\": " + List(ev.com_offset);
-      return out + "}";
-  }
-  return out + "null}";
+  const std::string head = "{\"t\": " + Num(ev.t) + ", \"type\": \"" + ev.TypeName() + "\", ";
+  return head + std::visit(Overloaded{[](const AddObstacleEvent& e) { return "\"obstacle\": " + EllipsoidJson(e.obstacle); },
+                                      [](const RemoveObstacleEvent& e) { return "\"name\": " + Quote(e.name); },
+                                      [](const AttachPayloadEvent& e) {
+                                        std::string out = "\"mass\": " + Num(e.mass) + ", \"inertia\": " + List(e.inertia);
+                                        if (e.com_offset) out += ", \"com_offset\": " + List(*e.com_offset);
+                                        return out;
+                                      }},
+                           ev.action) +
+         "}";
 }
 
 }  // namespace

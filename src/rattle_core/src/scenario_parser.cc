@@ -8,82 +8,27 @@
 #include <sstream>
 
 #include "rattle_core/scenario.h"
+#include "rattle_core/settings_table.h"
+#include "rattle_core/yaml_read.h"
 
 namespace rattle {
 namespace {
 
-std::string Join(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-std::string Index(const std::string& parent, std::size_t i) { return parent + "[" + std::to_string(i) + "]"; }
-
-[[noreturn]] void Fail(const std::string& key, const std::string& problem) { throw ScenarioError(key, problem); }
-
-void RequireMap(const YAML::Node& node, const std::string& path) {
-  if (!node.IsMap()) Fail(path.empty() ? "<root>" : path, "must be a mapping of keys to values");
-}
-
-// Rejects keys not in `allowed`.
-void CheckKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
-  RequireMap(map, path);
-  for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) Fail(path.empty() ? "<root>" : path, "keys must be plain strings");
-    const std::string key = kv.first.Scalar();
-    if (allowed.count(key) == 0) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      Fail(Join(path, key), "unknown key (allowed here: " + list + ")");
-    }
-  }
-}
-
-double ReadDouble(const YAML::Node& node, const std::string& path) {
-  if (!node.IsScalar()) Fail(path, "must be a number");
-  double value = 0.0;
-  if (!YAML::convert<double>::decode(node, value) || node.Tag() == "!") Fail(path, "must be a number, got '" + node.Scalar() + "'");
-  if (!std::isfinite(value)) Fail(path, "must be finite, got '" + node.Scalar() + "'");
-  return value;
-}
-
-bool ReadBool(const YAML::Node& node, const std::string& path) {
-  bool value = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) Fail(path, "must be true or false");
-  return value;
-}
-
-std::int64_t ReadInt(const YAML::Node& node, const std::string& path) {
-  long long value = 0;
-  if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value)) Fail(path, "must be an integer");
-  return value;
-}
-
-std::string ReadString(const YAML::Node& node, const std::string& path) {
-  if (!node.IsScalar() || node.Scalar().empty()) Fail(path, "must be a non-empty string");
-  return node.Scalar();
-}
+using yaml::CheckKeys;
+using yaml::Fail;
+using yaml::Index;
+using yaml::Join;
+using yaml::Optional;
+using yaml::ReadBool;
+using yaml::ReadDouble;
+using yaml::ReadInt;
+using yaml::ReadString;
+using yaml::RequireMap;
+using yaml::Required;
 
 template <int N>
 Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& path) {
-  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
-    Fail(path, "must be a list of " + std::to_string(N) + " numbers");
-  }
-  Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v(i) = ReadDouble(node[i], Index(path, i));
-  return v;
-}
-
-// Applies `read` to map[key] when present.
-template <typename Reader>
-void Optional(const YAML::Node& map, const std::string& path, const char* key, Reader read) {
-  const YAML::Node child = map[key];
-  if (child && !child.IsNull()) read(child, Join(path, key));
-}
-
-const YAML::Node Required(const YAML::Node& map, const std::string& path, const char* key) {
-  const YAML::Node child = map[key];
-  if (!child || child.IsNull()) Fail(Join(path, key), "is required");
-  return child;
+  return yaml::ReadFixed<N>(node, path);
 }
 
 Ellipsoid ReadEllipsoid(const YAML::Node& node, const std::string& path) {
@@ -131,21 +76,18 @@ ScenarioEvent ReadEvent(const YAML::Node& node, const std::string& path) {
   const std::string type = ReadString(Required(node, path, "type"), Join(path, "type"));
   if (type == "add_obstacle") {
     CheckKeys(node, path, {"t", "type", "obstacle"});
-    ev.type = ScenarioEvent::Type::kAddObstacle;
-    ev.obstacle = ReadEllipsoid(Required(node, path, "obstacle"), Join(path, "obstacle"));
+    ev.action = AddObstacleEvent{ReadEllipsoid(Required(node, path, "obstacle"), Join(path, "obstacle"))};
   } else if (type == "remove_obstacle") {
     CheckKeys(node, path, {"t", "type", "name"});
-    ev.type = ScenarioEvent::Type::kRemoveObstacle;
-    ev.name = ReadString(Required(node, path, "name"), Join(path, "name"));
+    ev.action = RemoveObstacleEvent{ReadString(Required(node, path, "name"), Join(path, "name"))};
   } else if (type == "attach_payload") {
     CheckKeys(node, path, {"t", "type", "mass", "inertia", "com_offset"});
-    ev.type = ScenarioEvent::Type::kAttachPayload;
-    ev.mass = ReadDouble(Required(node, path, "mass"), Join(path, "mass"));
-    ev.inertia = ReadVector<3>(Required(node, path, "inertia"), Join(path, "inertia"));
-    Optional(node, path, "com_offset", [&ev](const YAML::Node& n, const std::string& p) {
-      ev.com_offset = ReadVector<3>(n, p);
-      ev.has_com_offset = true;
-    });
+    AttachPayloadEvent payload;
+    payload.mass = ReadDouble(Required(node, path, "mass"), Join(path, "mass"));
+    payload.inertia = ReadVector<3>(Required(node, path, "inertia"), Join(path, "inertia"));
+    Optional(node, path, "com_offset",
+             [&payload](const YAML::Node& n, const std::string& p) { payload.com_offset = ReadVector<3>(n, p); });
+    ev.action = payload;
   } else {
     Fail(Join(path, "type"), "unknown event type '" + type + "' (add_obstacle, remove_obstacle, attach_payload)");
   }
@@ -206,13 +148,10 @@ Scenario FromYaml(const YAML::Node& root) {
              [&s](const YAML::Node& m, const std::string& q) { s.sim.watchdog_timeout = ReadDouble(m, q); });
   });
   Optional(root, "", "rattle", [&s](const YAML::Node& n, const std::string& p) {
-    CheckKeys(n, p, {"info_aware", "gamma0", "alpha", "beta", "sigma_floor"});
-    Optional(n, p, "info_aware", [&s](const YAML::Node& m, const std::string& q) { s.rattle.info_aware = ReadBool(m, q); });
-    Optional(n, p, "gamma0", [&s](const YAML::Node& m, const std::string& q) { s.rattle.gamma0 = ReadVector<4>(m, q); });
-    Optional(n, p, "alpha", [&s](const YAML::Node& m, const std::string& q) { s.rattle.alpha = ReadDouble(m, q); });
-    Optional(n, p, "beta", [&s](const YAML::Node& m, const std::string& q) { s.rattle.beta = ReadDouble(m, q); });
-    Optional(n, p, "sigma_floor",
-             [&s](const YAML::Node& m, const std::string& q) { s.rattle.sigma_floor = ReadVector<4>(m, q); });
+    SettingsTable table(p);
+    table.Add("info_aware", &s.rattle.info_aware);
+    DescribeInfoWeights(&s.rattle, &table);
+    table.Load(n);
   });
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
@@ -221,8 +160,12 @@ Scenario FromYaml(const YAML::Node& root) {
 
 }  // namespace
 
-ScenarioError::ScenarioError(const std::string& key, const std::string& what)
-    : std::runtime_error(key + ": " + what), key_(key) {}
+const char* ScenarioEvent::TypeName() const {
+  return std::visit(Overloaded{[](const AddObstacleEvent&) { return "add_obstacle"; },
+                               [](const RemoveObstacleEvent&) { return "remove_obstacle"; },
+                               [](const AttachPayloadEvent&) { return "attach_payload"; }},
+                    action);
+}
 
 Scenario ParseScenario(const std::string& yaml_text) {
   YAML::Node root;
@@ -236,6 +179,10 @@ Scenario ParseScenario(const std::string& yaml_text) {
   try {
     s = FromYaml(root);
     ValidateScenario(s);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const SettingsError& e) {
+    throw ScenarioError(e.key(), e.problem());
   } catch (const YAML::Exception& e) {
     throw ScenarioError("<yaml>", e.what());
   }

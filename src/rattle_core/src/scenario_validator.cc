@@ -3,13 +3,14 @@
 #include <set>
 
 #include "rattle_core/scenario.h"
+#include "rattle_core/yaml_read.h"
 
 namespace rattle {
 namespace {
 
 [[noreturn]] void Fail(const std::string& key, const std::string& problem) { throw ScenarioError(key, problem); }
 
-std::string Index(const std::string& parent, std::size_t i) { return parent + "[" + std::to_string(i) + "]"; }
+using yaml::Index;
 
 std::string Fmt(double v) {
   char buf[32];
@@ -105,26 +106,31 @@ void ValidateScenario(const Scenario& s) {
     const std::string key = Index("events", i);
     if (!(ev.t >= 0.0)) Fail(key + ".t", "must be >= 0, got " + Fmt(ev.t));
     if (!(ev.t < s.duration_limit)) Fail(key + ".t", "must be before duration_limit (" + Fmt(s.duration_limit) + " s)");
-    switch (ev.type) {
-      case ScenarioEvent::Type::kAddObstacle:
-        RequirePositive(ev.obstacle.semi_axes, key + ".obstacle.semi_axes");
-        if (!names.insert(ev.obstacle.name).second) {
-          Fail(key + ".obstacle.name", "an obstacle named '" + ev.obstacle.name + "' already exists at that time");
-        }
-        break;
-      case ScenarioEvent::Type::kRemoveObstacle:
-        if (names.erase(ev.name) == 0) Fail(key + ".name", "no obstacle named '" + ev.name + "' exists at that time");
-        break;
-      case ScenarioEvent::Type::kAttachPayload:
-        RequirePositive(ev.mass, key + ".mass");
-        RequireNonNegative(ev.inertia, key + ".inertia");
-        body.mass += ev.mass;
-        body.inertia += ev.inertia;
-        if (ev.has_com_offset) body.com_offset = ev.com_offset;
-        if (!InertiaFeasible(body.inertia)) Fail(key + ".inertia", "the inertia after the grasp violates the triangle inequality");
-        if (!(body.com_offset.norm() < s.robot.radius)) Fail(key + ".com_offset", "must lie inside robot.radius");
-        break;
-    }
+    std::visit(Overloaded{
+                   [&](const AddObstacleEvent& e) {
+                     RequirePositive(e.obstacle.semi_axes, key + ".obstacle.semi_axes");
+                     if (!names.insert(e.obstacle.name).second) {
+                       Fail(key + ".obstacle.name",
+                            "an obstacle named '" + e.obstacle.name + "' already exists at that time");
+                     }
+                   },
+                   [&](const RemoveObstacleEvent& e) {
+                     if (names.erase(e.name) == 0) {
+                       Fail(key + ".name", "no obstacle named '" + e.name + "' exists at that time");
+                     }
+                   },
+                   [&](const AttachPayloadEvent& e) {
+                     RequirePositive(e.mass, key + ".mass");
+                     RequireNonNegative(e.inertia, key + ".inertia");
+                     body.mass += e.mass;
+                     body.inertia += e.inertia;
+                     if (e.com_offset) body.com_offset = *e.com_offset;
+                     if (!InertiaFeasible(body.inertia)) {
+                       Fail(key + ".inertia", "the inertia after the grasp violates the triangle inequality");
+                     }
+                     if (!(body.com_offset.norm() < s.robot.radius)) Fail(key + ".com_offset", "must lie inside robot.radius");
+                   }},
+               ev.action);
   }
 
   RequireNonNegative(s.noise.process, "noise.process");
@@ -140,10 +146,6 @@ void ValidateScenario(const Scenario& s) {
   if (!(s.sim.drag_coefficient >= 0.0)) Fail("sim.drag_coefficient", "must be >= 0");
   RequirePositive(s.sim.watchdog_timeout, "sim.watchdog_timeout");
 
-  RequireNonNegative(s.rattle.gamma0, "rattle.gamma0");
-  RequirePositive(s.rattle.alpha, "rattle.alpha");
-  if (!(s.rattle.beta >= 0.0)) Fail("rattle.beta", "must be >= 0");
-  RequirePositive(s.rattle.sigma_floor, "rattle.sigma_floor");
 }
 
 }  // namespace rattle

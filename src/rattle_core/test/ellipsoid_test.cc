@@ -5,6 +5,7 @@
 #include <random>
 
 #include "rattle_core/ellipsoid.h"
+#include "rattle_core/yaml_read.h"
 
 namespace rattle {
 namespace {
@@ -88,3 +89,16 @@ TEST(Ellipsoid, MinSphereDistanceOverSet) {
 
 }  // namespace
 }  // namespace rattle
+
+// The cases shared with the Python implementation (rattle_tools.geometry, tested in rattle_bringup).
+TEST(Ellipsoid, MatchesTheSharedCases) {
+  const YAML::Node cases = YAML::LoadFile(std::string(RATTLE_CORE_TEST_DATA) + "/ellipsoid_distance_cases.yaml")["cases"];
+  ASSERT_GE(cases.size(), 10u);
+  for (const auto& c : cases) {
+    rattle::Ellipsoid e;
+    e.center = rattle::yaml::ReadFixed<3>(c["center"], "center");
+    e.semi_axes = rattle::yaml::ReadFixed<3>(c["semi_axes"], "semi_axes");
+    const Eigen::Vector3d p = rattle::yaml::ReadFixed<3>(c["point"], "point");
+    EXPECT_NEAR(e.SignedDistance(p), c["distance"].as<double>(), 1e-6) << p.transpose();
+  }
+}

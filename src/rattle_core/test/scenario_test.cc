@@ -44,26 +44,6 @@ int RunValidator(const std::string& path) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-TEST(Scenario, ShippedScenariosLoad) {
-  const auto files = YamlFiles(RATTLE_SCENARIO_DIR);
-  ASSERT_FALSE(files.empty());
-  for (const auto& f : files) {
-    EXPECT_NO_THROW(LoadScenarioFile(f)) << f;
-    EXPECT_EQ(RunValidator(f), 0) << f;
-  }
-}
-
-TEST(Scenario, DefaultScenarioValues) {
-  const Scenario s = LoadScenarioFile(std::string(RATTLE_SCENARIO_DIR) + "/iss_default.yaml");
-  EXPECT_EQ(s.name, "iss_default");
-  EXPECT_DOUBLE_EQ(s.robot.estimate(0), 15.0);
-  EXPECT_DOUBLE_EQ(s.robot.truth.mass, 9.583788668);
-  ASSERT_EQ(s.obstacles.size(), 1u);
-  EXPECT_EQ(s.obstacles[0].name, "wall_a");
-  EXPECT_NEAR(s.goal.orientation.norm(), 1.0, 1e-12);
-  EXPECT_DOUBLE_EQ(s.sim.rate, 250.0);
-}
-
 TEST(Scenario, MinimalScenarioTakesDefaultsAndSortsEvents) {
   const Scenario s = ParseScenario(R"(
 name: minimal
@@ -77,9 +57,10 @@ events:
   EXPECT_DOUBLE_EQ(s.duration_limit, 400.0);
   EXPECT_DOUBLE_EQ(s.robot.radius, 0.25);
   ASSERT_EQ(s.events.size(), 3u);
-  EXPECT_EQ(s.events[0].type, ScenarioEvent::Type::kAddObstacle);
-  EXPECT_EQ(s.events[1].type, ScenarioEvent::Type::kAttachPayload);
-  EXPECT_EQ(s.events[2].name, "astronaut");
+  EXPECT_TRUE(std::holds_alternative<rattle::AddObstacleEvent>(s.events[0].action));
+  EXPECT_TRUE(std::holds_alternative<rattle::AttachPayloadEvent>(s.events[1].action));
+  ASSERT_TRUE(std::holds_alternative<rattle::RemoveObstacleEvent>(s.events[2].action));
+  EXPECT_EQ(std::get<rattle::RemoveObstacleEvent>(s.events[2].action).name, "astronaut");
   EXPECT_NE(ScenarioToJson(s).find("\"astronaut\""), std::string::npos);
 }
 

@@ -17,7 +17,7 @@
 
 #include "rattle_core/bench.h"
 #include "rattle_estimator/bag_replay.h"
-#include "rattle_estimator/sim_feed.h"
+#include "rattle_estimator_fixtures/sim_feed.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) {

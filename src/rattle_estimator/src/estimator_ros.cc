@@ -5,43 +5,32 @@
 #include <cmath>
 
 #include "rattle_core/topics.h"
-#include "rattle_msgs/diagnostics.h"
+#include "rattle_core/ros_diagnostics.h"
 #include "rattle_estimator/conversions.h"
-#include "rattle_estimator/settings_loader.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_estimator/settings.h"
 
 namespace rattle_estimator {
 
 namespace topics = rattle::topics;
-using rattle_msgs::KeyValue;
+using rattle::KeyValue;
 
 bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  EstimatorNodeSettings settings;
   try {
-    est_ = std::make_unique<ParamEstimator>(LoadSettings(pnh));
+    settings = LoadEstimatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
+    est_ = std::make_unique<ParamEstimator>(settings.estimator);
   } catch (const std::exception& e) {
     *error = e.what();
     config_error_ = *error;
     PublishDiagnostics();
     return false;
   }
-  double rate = 1.0 / publish_period_;
-  pnh.param("publish_rate", rate, rate);
-  if (!(rate > 0.0) || !std::isfinite(rate)) {
-    *error = "~publish_rate must be > 0";
-    config_error_ = *error;
-    est_.reset();
-    return false;
-  }
+  const double rate = settings.publish_rate;
   publish_period_ = 1.0 / rate;
-  double period = 0.016;  // a navigation update (62.5 Hz) must be processed before the next one
-  pnh.param("period", period, period);
-  if (!(period > 0.0) || !std::isfinite(period)) {
-    *error = "~period must be > 0";
-    config_error_ = *error;
-    est_.reset();
-    return false;
-  }
+  const double period = settings.period;
   process_ms_.set_period_ms(1e3 * period);
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertia, 10, true);
@@ -94,7 +83,7 @@ void EstimatorRos::ProcessAndPublish() {
 
 void EstimatorRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
-  diagnostic_msgs::DiagnosticStatus status = rattle_msgs::ConfigErrorStatus("rattle_estimator", config_error_);
+  diagnostic_msgs::DiagnosticStatus status = rattle::ConfigErrorStatus("rattle_estimator", config_error_);
   if (config_error_.empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
     const EstimatorCounters& c = est_->counters();
@@ -117,7 +106,7 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("wrench_received", wrench_received_),
                      KeyValue("suppressed_nonfinite", suppressed_nonfinite_),
                      KeyValue("processed_per_update", process_ms_.count() ? static_cast<double>(c.measurements_used + c.wrenches_used) / process_ms_.count() : 0.0)};
-    process_ms_.AppendTo("update_ms", &status.values);
+    rattle::AppendTiming("update_ms", process_ms_, &status.values);
   }
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -3,46 +3,41 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rattle_core/scenario.h"
-
 namespace rattle_estimator {
-namespace {
 
-void RequirePositive(double v, const char* name) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw SettingsError(std::string(name) + " must be a finite number > 0");
+using rattle::Range;
+
+void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
+  t->Add("prior_theta", &s->prior_theta, Range::Positive());
+  t->Add("prior_sigma", &s->prior_sigma, Range::Positive());
+  t->Add("com_offset", &s->com_offset);
+  t->Add("sigma_velocity", &s->sigma_velocity);
+  t->Add("sigma_omega", &s->sigma_omega);
+  t->Add("accel_noise_psd", &s->accel_noise_psd, Range::Positive());
+  t->Add("alpha_noise_psd", &s->alpha_noise_psd, Range::Positive());
+  t->Add("theta_random_walk", &s->theta_random_walk, Range::NonNegative());
+  t->Add("max_substep", &s->max_substep, Range::Positive());
+  t->Add("wrench_wait", &s->wrench_wait, Range::NonNegative());
+  t->Add("max_latency", &s->max_latency, Range::Positive());
+  t->Add("max_age", &s->max_age, Range::Positive());
+  t->Add("buffer_size", &s->buffer_size, Range::AtLeast(8));
+  t->Add("detect_model_change", &s->detect_model_change);
+  t->Add("change_window", &s->change_window, Range::AtLeast(4));
+  t->Add("change_threshold", &s->change_threshold, Range::Positive());
+  t->Add("change_converged", &s->change_converged, Range::Positive());
+  t->Add("change_settle", &s->change_settle, Range::NonNegative());
+  t->Add("change_holdoff", &s->change_holdoff, Range::NonNegative());
+  t->Add("min_mass", &s->min_mass, Range::Positive());
 }
-
-void RequireNonNegative(double v, const char* name) {
-  if (!(v >= 0.0) || !std::isfinite(v)) throw SettingsError(std::string(name) + " must be a finite number >= 0");
-}
-
-}  // namespace
 
 void EstimatorSettings::Validate() const {
-  for (int i = 0; i < 4; ++i) {
-    RequirePositive(prior_theta(i), "prior_theta");
-    RequirePositive(prior_sigma(i), "prior_sigma");
-  }
+  EstimatorSettings copy = *this;
+  rattle::SettingsTable table;
+  DescribeEstimatorSettings(&copy, &table);
+  table.Validate();
   if (!rattle::InertiaFeasible(prior_theta.tail<3>())) {
-    throw SettingsError("prior_theta inertias violate the triangle inequality (the prior is the reset target)");
+    throw SettingsError("prior_theta", "the inertias violate the triangle inequality (the prior is the reset target)");
   }
-  if (!com_offset.allFinite()) throw SettingsError("com_offset must be finite");
-  if (!std::isfinite(sigma_velocity)) throw SettingsError("sigma_velocity must be finite");
-  if (!std::isfinite(sigma_omega)) throw SettingsError("sigma_omega must be finite");
-  RequirePositive(accel_noise_psd, "accel_noise_psd");
-  RequirePositive(alpha_noise_psd, "alpha_noise_psd");
-  RequireNonNegative(theta_random_walk, "theta_random_walk");
-  RequirePositive(max_substep, "max_substep");
-  RequireNonNegative(wrench_wait, "wrench_wait");
-  RequirePositive(max_latency, "max_latency");
-  RequirePositive(max_age, "max_age");
-  if (buffer_size < 8) throw SettingsError("buffer_size must be >= 8");
-  if (change_window < 4) throw SettingsError("change_window must be >= 4");
-  RequirePositive(change_threshold, "change_threshold");
-  RequirePositive(change_converged, "change_converged");
-  RequireNonNegative(change_holdoff, "change_holdoff");
-  RequireNonNegative(change_settle, "change_settle");
-  RequirePositive(min_mass, "min_mass");
 }
 
 EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
@@ -59,6 +54,20 @@ EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
   const double tau = scenario.noise.process.tail<3>().maxCoeff();
   s.accel_noise_psd = std::max(f * f / 3.0 * dt / std::pow(scenario.robot.estimate(0), 2), 1e-14);
   s.alpha_noise_psd = std::max(tau * tau / 3.0 * dt / std::pow(scenario.robot.estimate.tail<3>().minCoeff(), 2), 1e-14);
+  return s;
+}
+
+EstimatorNodeSettings LoadEstimatorNodeSettings(const YAML::Node& params, const std::string& prefix) {
+  EstimatorNodeSettings s;
+  rattle::SettingsTable table(prefix);
+  table.Add("scenario", &s.scenario);
+  table.Add("publish_rate", &s.publish_rate, Range::Positive());
+  table.Add("period", &s.period, Range::Positive());
+  DescribeEstimatorSettings(&s.estimator, &table);
+  // The scenario first (it sets the baseline), then every key over it.
+  if (table.ApplyKey(params, "scenario")) s.estimator = SettingsFromScenario(rattle::LoadScenarioFile(s.scenario));
+  table.Load(params);
+  s.estimator.Validate();
   return s;
 }
 

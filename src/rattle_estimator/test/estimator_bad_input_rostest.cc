@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "rattle_estimator/sim_feed.h"
+#include "rattle_estimator_fixtures/sim_feed.h"
 
 namespace {
 

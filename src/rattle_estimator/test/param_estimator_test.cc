@@ -11,7 +11,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "rattle_estimator/sim_feed.h"
+#include "rattle_estimator_fixtures/sim_feed.h"
 
 namespace rattle_estimator {
 namespace {
@@ -22,7 +22,7 @@ constexpr double kRunLength = 120.0;   // [s]
 constexpr int kSeeds = 20;
 
 rattle::Scenario DefaultScenario() {
-  return rattle::LoadScenarioFile(std::string(RATTLE_SCENARIO_DIR) + "/iss_default.yaml");
+  return rattle::LoadScenarioFile(RATTLE_ESTIMATOR_DIR "/test/data/estimator_test.yaml");
 }
 
 astrobee_sim_lite::WrenchProfile Excitation() {
@@ -101,9 +101,10 @@ rattle::Scenario WithGrasp(double t) {
   rattle::Scenario scenario = DefaultScenario();
   rattle::ScenarioEvent grasp;
   grasp.t = t;
-  grasp.type = rattle::ScenarioEvent::Type::kAttachPayload;
-  grasp.mass = 4.0;
-  grasp.inertia << 0.05, 0.05, 0.05;
+  rattle::AttachPayloadEvent payload;
+  payload.mass = 4.0;
+  payload.inertia << 0.05, 0.05, 0.05;
+  grasp.action = payload;
   scenario.events.push_back(grasp);
   return scenario;
 }

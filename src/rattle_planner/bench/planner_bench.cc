@@ -13,12 +13,24 @@
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/local_reference.h"
+#include "rattle_planner/node_settings.h"
+#include "rattle_planner_fixtures/start_problem.h"
 #include "rattle_planner/plan_verification.h"
 
 namespace {
 
-rattle::BenchStats RunGlobal(const rattle::Scenario& scenario, rattle_planner::GlobalAlgorithm algorithm, int plans) {
-  rattle_planner::GlobalPlannerSettings settings = rattle_planner::GlobalSettingsFromScenario(scenario);
+// The nodes' settings: a shipped config file through the node's loader, with the scenario.
+YAML::Node ConfigParams(const std::string& config, const std::string& scenario) {
+  YAML::Node params = YAML::LoadFile(config);
+  if (params.IsNull()) params = YAML::Node(YAML::NodeType::Map);
+  params["scenario"] = scenario;
+  return params;
+}
+
+rattle::BenchStats RunGlobal(const rattle_planner::GlobalPlannerNodeSettings& deployed,
+                             rattle_planner::GlobalAlgorithm algorithm, int plans) {
+  const rattle::Scenario& scenario = deployed.scenario;
+  rattle_planner::GlobalPlannerSettings settings = deployed.planner;
   settings.algorithm = algorithm;
   const rattle_planner::GlobalPlanner planner(settings);
   rattle_planner::GlobalProblem problem;
@@ -59,11 +71,13 @@ rattle::BenchStats RunGlobal(const rattle::Scenario& scenario, rattle_planner::G
 // local_planner: receding-horizon replans every T_l = 12 s along the default scenario's global plan
 // (start at rest, prior estimate, Gamma = Gamma_0), each from the previous plan's end state and
 // warm-started from the previous plan's inputs, for several global plans.
-rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
-  const rattle_planner::LocalPlannerSettings settings = rattle_planner::LocalSettingsFromScenario(scenario);
+rattle::BenchStats RunLocal(const rattle_planner::LocalPlannerNodeSettings& deployed,
+                            const rattle_planner::GlobalPlannerNodeSettings& deployed_global) {
+  const rattle::Scenario& scenario = deployed.scenario;
+  const rattle_planner::LocalPlannerSettings& settings = deployed.planner;
+  const rattle::Theta gamma0 = deployed.weights.gamma0;
   const rattle_planner::LocalPlanner planner(settings);
-  rattle_planner::GlobalPlannerSettings global_settings = rattle_planner::GlobalSettingsFromScenario(scenario);
-  const rattle_planner::GlobalPlanner global(global_settings);
+  const rattle_planner::GlobalPlanner global(deployed_global.planner);
   rattle_planner::GlobalProblem g;
   g.start.head<3>() = scenario.start.position;
   g.goal = scenario.goal.position;
@@ -84,7 +98,7 @@ rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
     std::vector<rattle::Input> previous;
     for (double t = 0.0; t < plan.plan.Duration() + horizon; t += horizon) {
       auto problem = rattle_planner::MakeLocalProblem(settings, scenario, plan.plan, t, x0, scenario.robot.estimate,
-                                                      scenario.robot.sigma, scenario.rattle.gamma0, scenario.obstacles);
+                                                      scenario.robot.sigma, gamma0, scenario.obstacles);
       problem.initial_inputs = previous;
       const auto r = planner.Plan(problem);
       times_ms.push_back(1e3 * r.solve_time_s);
@@ -105,7 +119,7 @@ rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
   // and the final horizon (both plans turn 90 degrees to the goal attitude).
   rattle_planner::LocalProblem start;
   rattle_planner::GlobalPlan plan;
-  if (rattle_planner::MakeStartProblem(scenario, settings, scenario.rattle.gamma0, &start, &plan)) {
+  if (rattle_planner::MakeStartProblem(scenario, settings, gamma0, &start, &plan)) {
     const char* names[4] = {"m", "ixx", "iyy", "izz"};
     rattle_planner::LocalProblem plain = start;
     plain.gamma.setZero();
@@ -116,7 +130,7 @@ rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
     x0.head<6>() = plan.StateAt(t_final);
     x0.segment<4>(rattle::kQuat) = scenario.start.orientation;
     auto last = rattle_planner::MakeLocalProblem(settings, scenario, plan, t_final, x0, theta, scenario.robot.sigma,
-                                                 scenario.rattle.gamma0, scenario.obstacles);
+                                                 gamma0, scenario.obstacles);
     auto last_plain = last;
     last_plain.gamma.setZero();
     const auto c = planner.Plan(last), d = planner.Plan(last_plain);
@@ -147,15 +161,17 @@ rattle::BenchStats RunLocal(const rattle::Scenario& scenario) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3 || argc > 4) {
-    std::fprintf(stderr, "usage: rattle_planner_bench OUT.json SCENARIO.yaml [PLANS]\n");
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: rattle_planner_bench OUT.json SCENARIO.yaml PLANS GLOBAL_CONFIG.yaml LOCAL_CONFIG.yaml\n"
+                         "  (the configs are rattle_planner's shipped config/global_planner.yaml, local_planner.yaml)\n");
     return 2;
   }
-  const rattle::Scenario scenario = rattle::LoadScenarioFile(argv[2]);
-  const int plans = argc == 4 ? std::atoi(argv[3]) : 100;
+  const int plans = std::atoi(argv[3]);
+  const auto global = rattle_planner::LoadGlobalPlannerNodeSettings(ConfigParams(argv[4], argv[2]), std::string(argv[4]) + ": ");
+  const auto local = rattle_planner::LoadLocalPlannerNodeSettings(ConfigParams(argv[5], argv[2]), std::string(argv[5]) + ": ");
   std::map<std::string, rattle::BenchStats> results;
-  results["global_planner"] = RunGlobal(scenario, rattle_planner::GlobalAlgorithm::kRrt, plans);
-  results["global_planner_ompl_sst"] = RunGlobal(scenario, rattle_planner::GlobalAlgorithm::kSst, plans);
-  results["local_planner"] = RunLocal(scenario);
+  results["global_planner"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kRrt, plans);
+  results["global_planner_ompl_sst"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kSst, plans);
+  results["local_planner"] = RunLocal(local, global);
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

@@ -20,19 +20,26 @@ const char* PhaseName(Phase phase) {
   return "UNKNOWN";
 }
 
+void DescribeCoordinatorSettings(CoordinatorSettings* s, rattle::SettingsTable* t) {
+  using rattle::Range;
+  t->Add("position_tolerance", &s->position_tolerance, Range::Positive());
+  t->Add("attitude_tolerance", &s->attitude_tolerance, Range::Positive());
+  t->Add("speed_tolerance", &s->speed_tolerance, Range::Positive());
+  t->Add("rate_tolerance", &s->rate_tolerance, Range::Positive());
+  t->Add("duration_limit", &s->duration_limit, Range::Positive());
+  t->Add("state_timeout", &s->state_timeout, Range::Positive());
+  t->Add("local_plan_timeout", &s->local_plan_timeout, Range::Positive());
+}
+
 void CoordinatorSettings::Validate() const {
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!goal_position.allFinite()) throw SettingsError("goal_position must be finite");
+  CoordinatorSettings copy = *this;
+  rattle::SettingsTable table;
+  DescribeCoordinatorSettings(&copy, &table);
+  table.Validate();
+  if (!goal_position.allFinite()) throw SettingsError("goal_position", "must be finite");
   if (!goal_attitude.allFinite() || std::abs(goal_attitude.norm() - 1.0) > 1e-3) {
-    throw SettingsError("goal_attitude must be a unit quaternion");
+    throw SettingsError("goal_attitude", "must be a unit quaternion");
   }
-  if (!positive(position_tolerance)) throw SettingsError("position_tolerance must be > 0");
-  if (!positive(attitude_tolerance)) throw SettingsError("attitude_tolerance must be > 0");
-  if (!positive(speed_tolerance)) throw SettingsError("speed_tolerance must be > 0");
-  if (!positive(rate_tolerance)) throw SettingsError("rate_tolerance must be > 0");
-  if (!positive(duration_limit)) throw SettingsError("duration_limit must be > 0");
-  if (!positive(state_timeout)) throw SettingsError("state_timeout must be > 0");
-  if (!positive(local_plan_timeout)) throw SettingsError("local_plan_timeout must be > 0");
 }
 
 CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scenario) {

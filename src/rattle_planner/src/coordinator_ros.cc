@@ -3,8 +3,9 @@
 #include <cmath>
 
 #include "rattle_core/topics.h"
-#include "rattle_msgs/diagnostics.h"
-#include "rattle_planner/global_planner_settings.h"
+#include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_planner/node_settings.h"
 #include "rattle_planner/planner_conversions.h"
 
 namespace rattle_planner {
@@ -21,22 +22,10 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   try {
-    std::string scenario_path;
-    if (!pnh.getParam("scenario", scenario_path) || scenario_path.empty()) {
-      throw SettingsError("~scenario (the scenario YAML file) is required");
-    }
-    CoordinatorSettings s = CoordinatorSettingsFromScenario(rattle::LoadScenarioFile(scenario_path));
-    pnh.getParam("position_tolerance", s.position_tolerance);
-    pnh.getParam("attitude_tolerance", s.attitude_tolerance);
-    pnh.getParam("speed_tolerance", s.speed_tolerance);
-    pnh.getParam("rate_tolerance", s.rate_tolerance);
-    pnh.getParam("duration_limit", s.duration_limit);
-    pnh.getParam("state_timeout", s.state_timeout);
-    pnh.getParam("local_plan_timeout", s.local_plan_timeout);
-    coordinator_ = std::make_unique<Coordinator>(s);
-    pnh.getParam("shutdown_when_finished", shutdown_when_finished_);
-    pnh.getParam("shutdown_delay", shutdown_delay_);
-    if (!(shutdown_delay_ >= 0.0)) throw SettingsError("~shutdown_delay must be >= 0");
+    const CoordinatorNodeSettings s = LoadCoordinatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
+    coordinator_ = std::make_unique<Coordinator>(s.coordinator);
+    shutdown_when_finished_ = s.shutdown_when_finished;
+    shutdown_delay_ = s.shutdown_delay;
   } catch (const std::exception& e) {
     config_error_ = e.what();
     *error = config_error_;
@@ -122,7 +111,7 @@ void CoordinatorRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   if (!config_error_.empty()) {
-    array.status.push_back(rattle_msgs::ConfigErrorStatus("rattle_planner/coordinator", config_error_));
+    array.status.push_back(rattle::ConfigErrorStatus("rattle_planner/coordinator", config_error_));
     pub_diag_.publish(array);
     return;
   }
@@ -133,7 +122,7 @@ void CoordinatorRos::PublishDiagnostics() {
   status.level = coordinator_->phase() == Phase::kFault ? diagnostic_msgs::DiagnosticStatus::ERROR
                                                         : diagnostic_msgs::DiagnosticStatus::OK;
   status.message = std::string(PhaseName(coordinator_->phase())) + ": " + coordinator_->reason();
-  using rattle_msgs::KeyValue;
+  using rattle::KeyValue;
   status.values = {KeyValue("phase", static_cast<double>(coordinator_->phase())),
                    KeyValue("global_replans", coordinator_->global_replans()),
                    KeyValue("faults", coordinator_->faults()),

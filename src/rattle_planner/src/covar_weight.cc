@@ -6,13 +6,6 @@
 
 namespace rattle_planner {
 
-void CovarWeightSettings::Validate() const {
-  if (!gamma0.allFinite() || (gamma0.array() < 0.0).any()) throw SettingsError("gamma0 must be >= 0");
-  if (!std::isfinite(alpha) || alpha <= 0.0) throw SettingsError("alpha must be > 0");
-  if (!std::isfinite(beta) || beta < 0.0) throw SettingsError("beta must be >= 0");
-  if (!sigma_floor.allFinite() || (sigma_floor.array() <= 0.0).any()) throw SettingsError("sigma_floor must be > 0");
-}
-
 InfoWeights CovarWeight(const rattle::Theta& sigma, const CovarWeightSettings& s) {
   InfoWeights w;
   for (int i = 0; i < 4; ++i) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/planner_conversions.h"
 
@@ -47,7 +48,7 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   try {
-    settings_ = LoadGlobalPlannerNodeSettings(pnh);
+    settings_ = LoadGlobalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     planner_ = std::make_unique<GlobalPlanner>(settings_.planner);
   } catch (const std::exception& e) {
     config_error_ = e.what();
@@ -262,7 +263,7 @@ void GlobalPlannerRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   if (!config_error_.empty()) {
-    array.status.push_back(rattle_msgs::ConfigErrorStatus("rattle_planner/global", config_error_));
+    array.status.push_back(rattle::ConfigErrorStatus("rattle_planner/global", config_error_));
     pub_diag_.publish(array);
     return;
   }
@@ -273,7 +274,7 @@ void GlobalPlannerRos::PublishDiagnostics() {
   status.level = attempts_ == 0 || last_ok_ ? diagnostic_msgs::DiagnosticStatus::OK
                                             : diagnostic_msgs::DiagnosticStatus::ERROR;
   status.message = attempts_ == 0 ? (have_state_ ? "planning" : "waiting for gnc/ekf") : last_result_;
-  using rattle_msgs::KeyValue;
+  using rattle::KeyValue;
   status.values = {KeyValue("plans", plan_id_),
                    KeyValue("attempts", static_cast<double>(attempts_)),
                    KeyValue("failures", static_cast<double>(failures_.load())),
@@ -286,7 +287,7 @@ void GlobalPlannerRos::PublishDiagnostics() {
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),
                    KeyValue("rejected_masses", static_cast<double>(rejected_masses_)),
                    KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
-  solve_ms_.AppendTo("solve_ms", &status.values);
+  rattle::AppendTiming("solve_ms", solve_ms_, &status.values);
   array.status.push_back(status);
   pub_diag_.publish(array);
 }

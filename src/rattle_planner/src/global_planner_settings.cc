@@ -2,14 +2,14 @@
 
 #include <cmath>
 
+#include "rattle_core/yaml_read.h"
+
 namespace rattle_planner {
 namespace {
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw SettingsError(what);
+void Require(bool ok, const std::string& key, const std::string& problem) {
+  if (!ok) throw SettingsError(key, problem);
 }
-
-bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
 
@@ -30,24 +30,48 @@ unsigned int GlobalPlannerSettings::StepsPerPrimitive() const {
   return static_cast<unsigned int>(std::lround(hold_time / integration_step));
 }
 
+void DescribeGlobalPlannerSettings(GlobalPlannerSettings* s, rattle::SettingsTable* t) {
+  using rattle::Range;
+  t->AddCustom("algorithm", [s](const YAML::Node& n, const std::string& p) {
+    try {
+      s->algorithm = ParseGlobalAlgorithm(rattle::yaml::ReadString(n, p));
+    } catch (const SettingsError& e) {
+      throw SettingsError(p, e.problem());
+    }
+  });
+  t->Add("primitive_force", &s->primitive_force, Range::Positive());
+  t->Add("primitives", &s->primitives);
+  t->Add("hold_time", &s->hold_time, Range::Positive());
+  t->Add("integration_step", &s->integration_step, Range::Positive());
+  t->Add("max_iterations", &s->max_iterations, Range::AtLeast(1));
+  t->Add("time_limit", &s->time_limit, Range::Positive());
+  t->Add("goal_bias", &s->goal_bias, Range::Between(0.0, 1.0));
+  t->Add("goal_tolerance", &s->goal_tolerance, Range::Positive());
+  t->Add("velocity_weight", &s->velocity_weight, Range::NonNegative());
+  t->Add("max_speed", &s->max_speed, Range::Positive());
+  t->AddCustom("robot_radius", [s](const YAML::Node& n, const std::string& p) {
+    const double r = rattle::yaml::ReadDouble(n, p);
+    if (!(r > 0.0)) throw SettingsError(p, "must be > 0");
+    s->robot_semi_axes = Eigen::Vector3d::Constant(r);
+  });
+  t->Add("robot_semi_axes", &s->robot_semi_axes, Range::Positive());
+  t->Add("collision_margin", &s->collision_margin, Range::NonNegative());
+  t->Add("steer_best_primitive", &s->steer_best_primitive);
+  t->Add("sst_selection_radius", &s->sst_selection_radius, Range::Positive());
+  t->Add("sst_pruning_radius", &s->sst_pruning_radius, Range::Positive());
+}
+
 void GlobalPlannerSettings::Validate() const {
-  Require(Positive(primitive_force), "primitive_force must be > 0");
-  for (const auto& f : primitives) Require(f.allFinite(), "primitives must be finite");
-  Require(Positive(hold_time), "hold_time must be > 0");
-  Require(Positive(integration_step) && integration_step <= hold_time,
-          "integration_step must be > 0 and <= hold_time");
-  Require(std::abs(StepsPerPrimitive() * integration_step - hold_time) < 1e-9 * hold_time,
-          "hold_time must be a whole multiple of integration_step");
-  Require(max_iterations > 0, "max_iterations must be > 0");
-  Require(Positive(time_limit), "time_limit must be > 0");
-  Require(goal_bias >= 0.0 && goal_bias <= 1.0, "goal_bias must be in [0, 1]");
-  Require(Positive(goal_tolerance), "goal_tolerance must be > 0");
-  Require(std::isfinite(velocity_weight) && velocity_weight >= 0.0, "velocity_weight must be >= 0");
-  Require(Positive(max_speed), "max_speed must be > 0");
-  Require(robot_semi_axes.allFinite() && (robot_semi_axes.array() > 0.0).all(), "robot_semi_axes must be > 0");
-  Require(std::isfinite(collision_margin) && collision_margin >= 0.0, "collision_margin must be >= 0");
-  Require(Positive(sst_selection_radius), "sst_selection_radius must be > 0");
-  Require(Positive(sst_pruning_radius), "sst_pruning_radius must be > 0");
+  GlobalPlannerSettings copy = *this;
+  rattle::SettingsTable table;
+  DescribeGlobalPlannerSettings(&copy, &table);
+  table.Validate();
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    Require(primitives[i].allFinite(), "primitives[" + std::to_string(i) + "]", "must be finite");
+  }
+  Require(integration_step <= hold_time, "integration_step", "must be <= hold_time");
+  Require(std::abs(StepsPerPrimitive() * integration_step - hold_time) < 1e-9 * hold_time, "hold_time",
+          "must be a whole multiple of integration_step");
 }
 
 GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenario) {
@@ -59,7 +83,7 @@ GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenari
 GlobalAlgorithm ParseGlobalAlgorithm(const std::string& name) {
   if (name == "rrt") return GlobalAlgorithm::kRrt;
   if (name == "sst") return GlobalAlgorithm::kSst;
-  throw SettingsError("algorithm must be \"rrt\" or \"sst\", not \"" + name + "\"");
+  throw SettingsError("algorithm", "must be \"rrt\" or \"sst\", not \"" + name + "\"");
 }
 
 const char* GlobalAlgorithmName(GlobalAlgorithm algorithm) {

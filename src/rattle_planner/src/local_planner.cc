@@ -19,12 +19,6 @@ namespace {
 constexpr double kFeasibilityTolerance = 1e-6;  // asked of Ipopt
 constexpr double kAcceptViolation = 1e-5;       // accepted from it (rounding at the tolerance)
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw SettingsError(what);
-}
-
-bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
-
 const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
@@ -78,46 +72,6 @@ const char* LocalPlanStatusName(LocalPlanStatus status) {
     case LocalPlanStatus::kInvalidInput: return "invalid input";
   }
   return "unknown";
-}
-
-void LocalPlannerSettings::Validate() const {
-  Require(horizon_nodes >= 2, "horizon_nodes must be >= 2");
-  Require(Positive(dt), "dt must be > 0");
-  Require(Positive(force_max), "force_max must be > 0");
-  Require(Positive(torque_max), "torque_max must be > 0");
-  Require(Positive(max_speed), "max_speed must be > 0");
-  Require(Positive(max_rate), "max_rate must be > 0");
-  Require(Positive(terminal_speed) && terminal_speed <= max_speed, "terminal_speed must be in (0, max_speed]");
-  for (double w : {q_pos, q_vel, q_att, q_rate, terminal_weight, r_force, r_torque}) {
-    Require(std::isfinite(w) && w >= 0.0, "state and input weights must be >= 0");
-  }
-  Require(Positive(robot_radius), "robot_radius must be > 0");
-  Require(std::isfinite(obstacle_margin) && obstacle_margin >= 0.0, "obstacle_margin must be >= 0");
-  Require(Positive(sigma_velocity), "sigma_velocity must be > 0");
-  Require(Positive(sigma_rate), "sigma_rate must be > 0");
-  Require(Positive(measurement_rate), "measurement_rate must be > 0");
-  Require(info_normalization.allFinite() && (info_normalization.array() > 0.0).all(),
-          "info_normalization must be > 0");
-  Require(max_iterations >= 1, "max_iterations must be >= 1");
-  Require(Positive(time_limit), "time_limit must be > 0");
-  Require(Positive(tolerance), "tolerance must be > 0");
-  Require(Positive(waypoint_tolerance), "waypoint_tolerance must be > 0");
-  Require(bounds_stride >= 1, "bounds_stride must be >= 1");
-  Require(acceptable_objective_change > 0.0, "acceptable_objective_change must be > 0");
-  Require(acceptable_iterations >= 1, "acceptable_iterations must be >= 1");
-  Require(mu_strategy == "adaptive" || mu_strategy == "monotone", "mu_strategy must be adaptive or monotone");
-}
-
-LocalPlannerSettings LocalSettingsFromScenario(const rattle::Scenario& scenario) {
-  LocalPlannerSettings s;
-  s.robot_radius = scenario.robot.radius;
-  s.sigma_velocity = std::max(scenario.noise.measurement(1), 1e-5);
-  s.sigma_rate = std::max(scenario.noise.measurement(3), 1e-5);
-  s.measurement_rate = scenario.sim.publish_rate;
-  s.info_normalization = scenario.rattle.sigma_floor.cwiseProduct(scenario.rattle.sigma_floor).cwiseInverse();
-  s.torque_max = std::min(s.torque_max, scenario.robot.torque_limit.minCoeff());
-  s.force_max = std::min(s.force_max, scenario.robot.force_limit.minCoeff());
-  return s;
 }
 
 LocalPlanner::LocalPlanner(const LocalPlannerSettings& settings) : settings_(settings) { settings_.Validate(); }

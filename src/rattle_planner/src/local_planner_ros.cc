@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/planner_conversions.h"
@@ -33,7 +34,7 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   try {
-    settings_ = LoadLocalPlannerNodeSettings(pnh);
+    settings_ = LoadLocalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     planner_ = std::make_unique<LocalPlanner>(settings_.planner);
   } catch (const std::exception& e) {
     config_error_ = e.what();
@@ -213,7 +214,7 @@ void LocalPlannerRos::PublishDiagnostics() {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   if (!config_error_.empty()) {
-    array.status.push_back(rattle_msgs::ConfigErrorStatus("rattle_planner/local", config_error_));
+    array.status.push_back(rattle::ConfigErrorStatus("rattle_planner/local", config_error_));
     pub_diag_.publish(array);
     return;
   }
@@ -225,7 +226,7 @@ void LocalPlannerRos::PublishDiagnostics() {
                  : fallbacks_ > 0             ? diagnostic_msgs::DiagnosticStatus::WARN
                                               : diagnostic_msgs::DiagnosticStatus::OK;
   status.message = last_result_.empty() ? (have_global_ ? "planning" : "waiting for a global plan") : last_result_;
-  using rattle_msgs::KeyValue;
+  using rattle::KeyValue;
   status.values = {KeyValue("plans", plan_id_),
                    KeyValue("solved", static_cast<double>(solved_)),
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
@@ -236,7 +237,7 @@ void LocalPlannerRos::PublishDiagnostics() {
                    KeyValue("rejected_estimates", static_cast<double>(rejected_estimates_)),
                    KeyValue("rejected_global_plans", static_cast<double>(rejected_plans_)),
                    KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
-  solve_ms_.AppendTo("solve_ms", &status.values);
+  rattle::AppendTiming("solve_ms", solve_ms_, &status.values);
   array.status.push_back(status);
   pub_diag_.publish(array);
 }

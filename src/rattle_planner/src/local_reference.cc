@@ -78,24 +78,4 @@ PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, dou
   return out;
 }
 
-bool MakeStartProblem(const rattle::Scenario& scenario, const LocalPlannerSettings& settings,
-                      const rattle::Theta& gamma, LocalProblem* problem, GlobalPlan* plan) {
-  GlobalProblem g;
-  g.start.head<3>() = scenario.start.position;
-  g.goal = scenario.goal.position;
-  g.bounds = scenario.bounds;
-  g.obstacles = scenario.obstacles;
-  g.mass = scenario.robot.estimate(0);
-  g.seed = 1;
-  const GlobalPlanResult r = GlobalPlanner(GlobalSettingsFromScenario(scenario)).Plan(g);
-  if (!r.ok()) return false;
-  *plan = r.plan;
-  rattle::State x0 = rattle::State::Zero();
-  x0.segment<3>(rattle::kPos) = scenario.start.position;
-  x0.segment<4>(rattle::kQuat) = scenario.start.orientation;
-  *problem = MakeLocalProblem(settings, scenario, r.plan, 0.0, x0, scenario.robot.estimate, scenario.robot.sigma, gamma,
-                              scenario.obstacles);
-  return true;
-}
-
 }  // namespace rattle_planner

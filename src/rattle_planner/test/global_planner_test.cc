@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kSeeds = 50;
 
-rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_SCENARIO_DIR "/iss_default.yaml"); }
+rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml"); }
 
 GlobalProblem ProblemFrom(const rattle::Scenario& s) {
   GlobalProblem p;

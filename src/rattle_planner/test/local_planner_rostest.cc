@@ -105,11 +105,7 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
   }
   // Gamma is COVARWEIGHT of the sigma published with it.
   ASSERT_FALSE(weights.empty());
-  CovarWeightSettings cw;
-  cw.gamma0 = s.rattle.gamma0;
-  cw.alpha = s.rattle.alpha;
-  cw.beta = s.rattle.beta;
-  cw.sigma_floor = s.rattle.sigma_floor;
+  const CovarWeightSettings cw = s.rattle;  // the node loads the scenario's weights (no override in the test)
   for (const auto& w : weights) {
     rattle::Theta sigma(w.sigma[0], w.sigma[1], w.sigma[2], w.sigma[3]);
     const InfoWeights expected = CovarWeight(sigma, cw);

@@ -10,6 +10,8 @@
 #include "rattle_planner/local_nlp.h"
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/local_reference.h"
+#include "rattle_planner/node_settings.h"
+#include "rattle_planner_fixtures/start_problem.h"
 #include "rattle_planner/translational_model.h"
 
 namespace rattle_planner {
@@ -18,14 +20,25 @@ namespace {
 constexpr double kDerivativeTolerance = 1e-5;  // relative, issue acceptance
 constexpr double kInfoGainRequired = 3.0;       // issue acceptance, Ixx Iyy Izz
 
-rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_SCENARIO_DIR "/iss_default.yaml"); }
+const char kScenarioFile[] = RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml";
+
+rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(kScenarioFile); }
+
+// The deployed local planner: the shipped config/local_planner.yaml through the node's loader.
+LocalPlannerNodeSettings DeployedSettings() {
+  YAML::Node params = YAML::LoadFile(RATTLE_PLANNER_DIR "/config/local_planner.yaml");
+  if (params.IsNull()) params = YAML::Node(YAML::NodeType::Map);
+  params["scenario"] = kScenarioFile;
+  return LoadLocalPlannerNodeSettings(params);
+}
 
 struct Fixture {
-  rattle::Scenario scenario = DefaultScenario();
-  LocalPlannerSettings settings = LocalSettingsFromScenario(scenario);
+  LocalPlannerNodeSettings deployed = DeployedSettings();
+  rattle::Scenario scenario = deployed.scenario;
+  LocalPlannerSettings settings = deployed.planner;
   LocalProblem problem;
   GlobalPlan plan;
-  Fixture() { EXPECT_TRUE(MakeStartProblem(scenario, settings, scenario.rattle.gamma0, &problem, &plan)); }
+  Fixture() { EXPECT_TRUE(MakeStartProblem(scenario, settings, deployed.weights.gamma0, &problem, &plan)); }
 };
 
 void ExpectFinite(const LocalPlanResult& r) {
@@ -154,7 +167,7 @@ TEST(LocalPlanner, HorizonThroughAnObstacleIsRoutedAroundOrFlagged) {
   const Vector6d x = f.plan.StateAt(20.0);
   x0 << x, f.scenario.start.orientation, Eigen::Vector3d::Zero();
   LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 20.0, x0, f.scenario.robot.estimate,
-                                    f.scenario.robot.sigma, f.scenario.rattle.gamma0, f.scenario.obstacles);
+                                    f.scenario.robot.sigma, f.deployed.weights.gamma0, f.scenario.obstacles);
   rattle::Ellipsoid o;
   o.name = "astronaut";
   o.center = p.ref_position[30];

@@ -26,7 +26,4 @@ class ScriptedWrenchRos {
   ff_msgs::FamCommand msg_;
 };
 
-// Parses an XmlRpc list of [t_start, t_end, Fx, Fy, Fz, tx, ty, tz]; false with `error` when malformed.
-bool ParseSegments(XmlRpc::XmlRpcValue& value, std::vector<WrenchSegment>* segments, std::string* error);
-
 }  // namespace astrobee_sim_lite

@@ -33,6 +33,7 @@ struct SimRosSettings {
   int seed = -1;                     // ~seed: >= 0 overrides the scenario's
   double stop_time = 0.0;            // ~stop_time: > 0 stops the sim (and, with shutdown_at_stop, ROS) then [s]
   bool shutdown_at_stop = true;      // ~shutdown_at_stop
+  bool shutdown_on_error = true;     // ~shutdown_on_error: a bad configuration shuts the manager down (read by the nodelet)
   bool publish_tf = true;            // ~publish_tf: world -> body (truth) and world -> body_est
   double diagnostics_period = 1.0;   // ~diagnostics_period: sim seconds between diagnostics
   double start_delay = 0.0;          // ~start_delay: wall seconds to wait before stepping (lets recorders connect)

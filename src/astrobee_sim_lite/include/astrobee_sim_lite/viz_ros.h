@@ -7,18 +7,23 @@
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <string>
+
+#include "rattle_core/scenario.h"
+
 namespace astrobee_sim_lite {
 
 class VizRos {
  public:
   // Subscribes to rattle/obstacles and loc/truth/pose; publishes rattle/viz/markers and rattle/viz/truth_path.
-  void Initialize(ros::NodeHandle nh, ros::NodeHandle pnh);
+  // Reads ~robot_radius; false with a message naming a bad parameter.
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
 
  private:
   void OnObstacles(const rattle_msgs::EllipsoidArray& msg);
   void OnPose(const geometry_msgs::PoseStamped& msg);
 
-  double robot_radius_ = 0.25;
+  double robot_radius_ = rattle::RobotSpec().radius;  // [m]
   double path_spacing_ = 0.01;   // [m] minimum distance between path points
   std::size_t max_path_points_ = 20000;
   int previous_obstacles_ = 0;

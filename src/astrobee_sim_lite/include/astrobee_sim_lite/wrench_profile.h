@@ -1,6 +1,8 @@
 #pragma once
 // A scripted body-wrench profile: a sum of constant-wrench segments [t_start, t_end).
 
+#include <yaml-cpp/yaml.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,8 +34,12 @@ class WrenchProfile {
   std::vector<WrenchSegment> segments_;
 };
 
+// A YAML list of [t_start, t_end, Fx, Fy, Fz, tx, ty, tz] rows; throws rattle::SettingsError naming
+// the bad row under `path`.
+std::vector<WrenchSegment> ReadWrenchSegments(const YAML::Node& rows, const std::string& path);
+
 // Reads `segments: [[t_start, t_end, Fx, Fy, Fz, tx, ty, tz], ...]` from a YAML file (the format the
-// ScriptedWrench nodelet takes as rosparam). Throws std::runtime_error naming the bad row.
+// ScriptedWrench nodelet takes as rosparam). Throws rattle::SettingsError naming the bad row.
 WrenchProfile LoadWrenchProfileFile(const std::string& path);
 
 }  // namespace astrobee_sim_lite

@@ -5,12 +5,14 @@
 
 #include <Eigen/Core>
 
+#include "rattle_core/scenario.h"
+
 namespace rattle_control {
 
 struct AttitudePdSettings {
   double natural_frequency = 0.4;   // [rad/s]
   double damping = 0.9;             // damping ratio (0.9: < 1 % overshoot on a linearised axis)
-  Eigen::Vector3d torque_limit = Eigen::Vector3d(0.0849, 0.0406, 0.0486);  // [N m]
+  Eigen::Vector3d torque_limit = rattle::RobotSpec().torque_limit;  // [N m] (the scenario's robot.torque_limit)
 };
 
 // Attitude error vector 2 * vec(q_ref^-1 q), sign chosen for the shorter rotation [rad, small angle].

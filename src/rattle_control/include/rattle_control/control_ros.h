@@ -12,7 +12,7 @@
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
-#include <rattle_msgs/diagnostics.h>
+#include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -44,14 +44,14 @@ class ControlRos {
   std::mutex mutex_;
   rattle::State state_ = rattle::State::Zero();
   double state_time_ = -1e300;
-  Eigen::Vector3d inertia_ = Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759);
+  Eigen::Vector3d inertia_ = Eigen::Vector3d::Zero();  // set from the settings at start-up
   double mass_ = 0.0, mass_sigma_ = 0.0;
   double rate_ = 62.5;
   double last_step_ = -1e300;
   ControlMode last_mode_ = ControlMode::kNoTube;
   std::uint64_t ticks_ = 0, inside_ = 0, plans_ = 0, rejected_plans_ = 0;
-  rattle_msgs::TimingRing<4096> tick_ms_;  // control step; period 1 / ~rate
-  rattle_msgs::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
+  rattle::TimingRing<4096> tick_ms_;  // control step; period 1 / ~rate
+  rattle::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
   double last_mrpi_ms_ = 0.0;
   std::string config_error_;
 

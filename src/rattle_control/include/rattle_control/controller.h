@@ -12,6 +12,7 @@
 #include "rattle_control/nominal_mpc.h"
 #include "rattle_control/tube.h"
 #include "rattle_core/rigid_body_model.h"
+#include "rattle_core/scenario.h"
 
 namespace rattle_control {
 
@@ -22,8 +23,7 @@ struct ControllerSettings {
   double mpc_period = 0.2;           // [s] between nominal MPC solves
   double plan_timeout = 1.0;         // [s] a plan that ends more than this ago is stale
   double state_timeout = 0.2;        // [s] a state older than this is stale
-  Eigen::Vector3d bounds_min = Eigen::Vector3d(10.3, -9.8, 4.2);  // robot centre bounds [m]
-  Eigen::Vector3d bounds_max = Eigen::Vector3d(11.2, -7.5, 5.3);
+  rattle::Bounds bounds;              // robot centre bounds [m] (the scenario's)
   double speed_limit = 0.05;         // [m/s] per axis
   double redesign_mass_change = 0.01;   // relative change of m that triggers a tube redesign
   double redesign_sigma_change = 0.1;   // relative change of sigma_m that triggers a redesign

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "rattle_core/timing.h"
+
 namespace rattle {
 
 struct BenchStats {
@@ -25,13 +27,9 @@ inline BenchStats Summarize(std::vector<double> samples_ms) {
   BenchStats s;
   if (samples_ms.empty()) return s;
   std::sort(samples_ms.begin(), samples_ms.end());
-  auto pct = [&samples_ms](double p) {
-    const std::size_t i = static_cast<std::size_t>(p * (samples_ms.size() - 1) + 0.5);
-    return samples_ms[std::min(i, samples_ms.size() - 1)];
-  };
   s.n = static_cast<int>(samples_ms.size());
-  s.p50_ms = pct(0.50);
-  s.p95_ms = pct(0.95);
+  s.p50_ms = Quantile(samples_ms, 0.50);
+  s.p95_ms = Quantile(samples_ms, 0.95);
   s.max_ms = samples_ms.back();
   return s;
 }

@@ -5,24 +5,24 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <stdexcept>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "rattle_core/ellipsoid.h"
+#include "rattle_core/info_weight_settings.h"
 #include "rattle_core/rigid_body_model.h"
+#include "rattle_core/settings_error.h"
 
 namespace rattle {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 // A malformed or infeasible scenario. `key()` is the offending key path, e.g. "robot.truth.mass".
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public SettingsError {
  public:
-  ScenarioError(const std::string& key, const std::string& what);
-  const std::string& key() const { return key_; }
-
- private:
-  std::string key_;
+  using SettingsError::SettingsError;
 };
 
 // Axis-aligned box on the robot's centre.
@@ -67,25 +67,40 @@ struct SimSpec {
   double watchdog_timeout = 0.5;   // zero the wrench when commands stop for longer [s]
 };
 
-struct RattleSpec {
-  bool info_aware = true;                                  // information-aware local planning
-  Theta gamma0 = Theta(50, 20, 20, 20);                    // initial information weights
-  double alpha = 2.2;                                      // shut-off tolerance above the noise floor
-  double beta = 5.0;                                       // decay rate of the weights
-  Theta sigma_floor = Theta(0.03, 1e-4, 1e-4, 1e-4);      // noise floors sigma_n
+// The `rattle:` block: COVARWEIGHT's settings (defaults in InfoWeightSettings) and the mode.
+struct RattleSpec : InfoWeightSettings {
+  bool info_aware = true;  // information-aware local planning
 };
 
-struct ScenarioEvent {
-  enum class Type { kAddObstacle, kRemoveObstacle, kAttachPayload };
-  double t = 0.0;          // sim time [s]
-  Type type = Type::kAddObstacle;
-  Ellipsoid obstacle;      // kAddObstacle: the new obstacle
-  std::string name;        // kRemoveObstacle: obstacle to remove
-  double mass = 0.0;       // kAttachPayload: added mass [kg]
-  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // kAttachPayload: added principal inertia [kg m^2]
-  bool has_com_offset = false;                        // kAttachPayload: new CoM offset given
-  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  // kAttachPayload: CoM offset after the grasp [m]
+// Scenario events. Each is handled with std::visit, so a new event type is a compile error
+// everywhere it must be handled (parser, validator, JSON, simulator).
+struct AddObstacleEvent {
+  Ellipsoid obstacle;  // the new obstacle
 };
+struct RemoveObstacleEvent {
+  std::string name;  // obstacle to remove
+};
+struct AttachPayloadEvent {
+  double mass = 0.0;                                  // added mass [kg]
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // added principal inertia [kg m^2]
+  std::optional<Eigen::Vector3d> com_offset;          // CoM offset after the grasp, when given [m]
+};
+using EventAction = std::variant<AddObstacleEvent, RemoveObstacleEvent, AttachPayloadEvent>;
+
+struct ScenarioEvent {
+  double t = 0.0;  // sim time [s]
+  EventAction action;
+  // The YAML `type` of the action ("add_obstacle", ...).
+  const char* TypeName() const;
+};
+
+// Overload set for std::visit over an EventAction.
+template <class... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;
 
 struct Scenario {
   std::string name;

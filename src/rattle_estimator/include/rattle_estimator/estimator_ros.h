@@ -8,7 +8,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <rattle_msgs/ParamEstimate.h>
-#include <rattle_msgs/diagnostics.h>
+#include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -43,7 +43,7 @@ class EstimatorRos {
   std::uint64_t suppressed_nonfinite_ = 0;
   std::string config_error_;
 
-  rattle_msgs::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
+  rattle::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
 
   ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_;

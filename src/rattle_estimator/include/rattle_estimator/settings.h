@@ -1,21 +1,20 @@
 #pragma once
-// Settings of the online parameter estimator, with documented defaults. Filled from the scenario
-// (prior) and rosparam (noise, guards) by one validating loader; invalid values throw at start-up.
+// Settings of the online parameter estimator, with the shipped, tuned values as defaults. The
+// scenario gives the prior and the noise (SettingsFromScenario); every field is a key of the table
+// that LoadEstimatorNodeSettings reads from a YAML file or the node's ROS parameters.
+
+#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
 
 #include "rattle_core/rigid_body_model.h"
 #include "rattle_core/scenario.h"
+#include "rattle_core/settings_table.h"
 
 namespace rattle_estimator {
 
-// A bad estimator setting; the message names the parameter.
-class SettingsError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using rattle::SettingsError;
 
 struct EstimatorSettings {
   rattle::Theta prior_theta = rattle::Theta(15.0, 0.1, 0.1, 0.1);              // theta_0 [kg, kg m^2]
@@ -26,7 +25,7 @@ struct EstimatorSettings {
   double sigma_omega = 0.0005;         // gnc/ekf rate noise [rad/s] (<= 0: use 1e-3)
   double accel_noise_psd = 2e-10;      // process noise on v_dot [(m/s^2)^2 s]
   double alpha_noise_psd = 5e-9;       // process noise on omega_dot [(rad/s^2)^2 s]
-  double theta_random_walk = 1e-10;     // random walk of theta [units^2 / s]
+  double theta_random_walk = 1e-10;    // random walk of theta [units^2 / s]
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
   double wrench_wait = 0.004;          // process a measurement once a wrench stamped >= t - this arrived [s]
@@ -35,8 +34,10 @@ struct EstimatorSettings {
   std::size_t buffer_size = 256;       // pending samples kept per stream
 
   bool detect_model_change = true;     // re-inflate the covariance on a sudden model change
-  int change_window = 125;              // innovations in the sliding test window (~1 s)
-  double change_threshold = 200.0;     // chi-square(1) threshold on any tested component of the window sum
+  int change_window = 125;             // innovations in the sliding test window (2 s at 62.5 Hz)
+  // chi-square(1) threshold on a window mean of any tested component: 60 fired without a change in 1
+  // of 20 ISS runs (200 did not); a 4 kg grasp gives ~1e4.
+  double change_threshold = 200.0;
   double change_converged = 0.01;      // testing starts once every sigma_i / theta_i is below this ...
   double change_settle = 5.0;          // ... continuously for this long [s] (EKF transients decay first)
   double change_holdoff = 5.0;         // [s] after a detection before the next test
@@ -45,6 +46,21 @@ struct EstimatorSettings {
   // Throws SettingsError naming the first bad field.
   void Validate() const;
 };
+
+// The keys of EstimatorSettings (its field names) bound to `s`, with their ranges.
+void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* table);
+
+// The estimator nodelet's settings: the estimator's, plus the node's own.
+struct EstimatorNodeSettings {
+  std::string scenario;       // scenario file: prior and noise (empty: EstimatorSettings' defaults)
+  double publish_rate = 20.0;  // rattle/param_est and mob/inertia [Hz of stamp time]
+  double period = 0.016;       // a navigation update (62.5 Hz) must be processed within this [s]
+  EstimatorSettings estimator;
+};
+
+// `params` (a mapping: a config file or the node's private ROS parameters) over the scenario's
+// settings over the defaults. `prefix` is put before keys in errors. Throws SettingsError.
+EstimatorNodeSettings LoadEstimatorNodeSettings(const YAML::Node& params, const std::string& prefix = "");
 
 // Settings matching a scenario: prior from robot.estimate, CoM offset from robot.truth, noise from
 // noise.* (uniform disturbance of bound b resampled every sim step -> white density b^2/3 * dt,

@@ -18,8 +18,11 @@
 
 #include "rattle_core/rigid_body_model.h"
 #include "rattle_core/scenario.h"
+#include "rattle_core/settings_table.h"
 
 namespace rattle_planner {
+
+using rattle::SettingsError;
 
 enum class Phase : std::uint8_t { kIdle = 0, kGlobalPlanning = 1, kTracking = 2, kReplanning = 3, kDone = 4, kFault = 5 };
 
@@ -37,6 +40,9 @@ struct CoordinatorSettings {
   double local_plan_timeout = 30.0;  // no local plan for longer while tracking -> FAULT [s]
   void Validate() const;             // throws SettingsError
 };
+
+// The keys of CoordinatorSettings (tolerances and time limits; the goal comes from the scenario).
+void DescribeCoordinatorSettings(CoordinatorSettings* s, rattle::SettingsTable* table);
 
 // Goal and time limit from the scenario.
 CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scenario);

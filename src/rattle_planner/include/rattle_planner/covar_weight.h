@@ -7,18 +7,14 @@
 
 #include <Eigen/Core>
 
+#include "rattle_core/info_weight_settings.h"
 #include "rattle_core/rigid_body_model.h"
 
 namespace rattle_planner {
 
-struct CovarWeightSettings {
-  rattle::Theta gamma0 = rattle::Theta(50, 20, 20, 20);            // Gamma_0 for (m, Ixx, Iyy, Izz)
-  double alpha = 2.2;                                              // shut-off tolerance above the floor
-  double beta = 5.0;                                               // decay rate
-  rattle::Theta sigma_floor = rattle::Theta(0.03, 1e-4, 1e-4, 1e-4);  // noise floors sigma_n
-
-  void Validate() const;  // throws SettingsError
-};
+// Gamma_0, alpha, beta, sigma_floor: defined (with the tuned defaults) in rattle_core, because the
+// scenario's `rattle:` block sets them too.
+using CovarWeightSettings = rattle::InfoWeightSettings;
 
 struct InfoWeights {
   rattle::Theta gamma = rattle::Theta::Zero();

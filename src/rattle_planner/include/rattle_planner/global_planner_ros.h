@@ -20,9 +20,9 @@
 #include <thread>
 #include <vector>
 
-#include "rattle_msgs/diagnostics.h"
+#include "rattle_core/ros_diagnostics.h"
 #include "rattle_planner/global_planner.h"
-#include "rattle_planner/global_planner_settings_loader.h"
+#include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
 
 namespace rattle_planner {
@@ -77,7 +77,7 @@ class GlobalPlannerRos {
   std::string last_result_;
   bool last_ok_ = false;
   unsigned int next_seed_ = 1;
-  rattle_msgs::TimingRing<256> solve_ms_;
+  rattle::TimingRing<256> solve_ms_;
   std::string config_error_;
 
   std::thread worker_;

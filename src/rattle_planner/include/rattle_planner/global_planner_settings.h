@@ -3,19 +3,15 @@
 // implementation's values as defaults. Validate() throws SettingsError naming the bad field.
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rattle_core/scenario.h"
+#include "rattle_core/settings_table.h"
 
 namespace rattle_planner {
 
-// A bad setting; what() names the field.
-class SettingsError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using rattle::SettingsError;
 
 enum class GlobalAlgorithm { kRrt, kSst };
 
@@ -46,6 +42,9 @@ struct GlobalPlannerSettings {
   unsigned int StepsPerPrimitive() const;
   void Validate() const;
 };
+
+// The keys of GlobalPlannerSettings (field names; `robot_radius` sets robot_semi_axes to a sphere).
+void DescribeGlobalPlannerSettings(GlobalPlannerSettings* s, rattle::SettingsTable* table);
 
 // Defaults with the robot's bounding sphere taken from the scenario (`robot.radius`).
 GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenario);

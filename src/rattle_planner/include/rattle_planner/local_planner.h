@@ -22,53 +22,9 @@
 #include "rattle_core/ellipsoid.h"
 #include "rattle_core/rigid_body_model.h"
 #include "rattle_core/scenario.h"
+#include "rattle_planner/local_planner_settings.h"
 
 namespace rattle_planner {
-
-struct LocalPlannerSettings {
-  int horizon_nodes = 40;       // N
-  double dt = 0.3;              // node spacing [s]; N dt = 12 s = the replan period T_l
-  double force_max = 0.15;      // per world axis [N]
-  double torque_max = 0.015;    // per body axis [N m]
-  double max_speed = 0.05;      // [m/s]
-  double terminal_speed = 0.01;  // |v_N| limit [m/s]: a plan ends nearly at rest, so the robot can always
-                                 //   stop safely once it has flown it (0.005 m at 0.15 N on 15 kg)
-  double max_rate = 0.1745;     // |omega| limit (Astrobee nominal) [rad/s]
-  double q_pos = 10.0;          // state weights
-  double q_vel = 5.0;
-  double q_att = 1.0;           // on 4 (1 - (q . q_ref)^2) ~ angle^2
-  double q_rate = 1.0;
-  double terminal_weight = 10.0;  // multiplies the state weights at node N (terminal position weight 100)
-  double r_force = 1.0;         // input weights
-  double r_torque = 1.0;
-  double robot_radius = 0.25;   // [m]
-  double obstacle_margin = 0.015;  // beyond the robot radius at every node [m]; below the global
-                                   //   planner's 0.02 so its plans are feasible here, and more than
-                                   //   the 7.5 mm the robot can cut a corner between nodes
-  double sigma_velocity = 0.0005;  // measurement noise of the velocity the estimator uses [m/s]
-  double sigma_rate = 0.0005;      // ... and of the rate [rad/s]
-  double measurement_rate = 62.5;  // measurements per second (each node stands for dt x this many)
-  rattle::Theta info_normalization = rattle::Theta(1.0 / (0.03 * 0.03), 1e8, 1e8, 1e8);  // kappa_i = 1/sigma_floor_i^2
-  int max_iterations = 200;     // Ipopt
-  double time_limit = 1.0;      // Ipopt max_cpu_time [s]
-  double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
-  std::string mu_strategy = "monotone";  // Ipopt barrier update: "monotone" (measured faster here) or "adaptive"
-  // Early stop: a feasible point whose objective changed by less than this (relative) over
-  // `acceptable_iterations` iterations is accepted. The informative objective is flat near its
-  // optimum (the excitation pattern keeps improving by fractions of a percent for tens of
-  // iterations), so this is where the time goes.
-  double acceptable_objective_change = 3e-3;
-  int acceptable_iterations = 3;
-  int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout)
-  int bounds_stride = 2;        // position bounds on every this-many-th node (and the last), tightened
-                                //   by max_speed * dt * floor(stride / 2) so the nodes between stay inside
-  double waypoint_tolerance = 0.1;  // reported: does the plan end within this of its reference [m]
-
-  void Validate() const;  // throws SettingsError naming the field
-};
-
-// Settings from the scenario: robot radius, measurement noise, noise floors, torque limits.
-LocalPlannerSettings LocalSettingsFromScenario(const rattle::Scenario& scenario);
 
 struct LocalProblem {
   rattle::State x0 = rattle::State::Zero();  // current [r, v, q, omega]

@@ -21,11 +21,11 @@
 #include <thread>
 #include <vector>
 
-#include "rattle_msgs/diagnostics.h"
+#include "rattle_core/ros_diagnostics.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
-#include "rattle_planner/local_planner_settings_loader.h"
+#include "rattle_planner/node_settings.h"
 
 namespace rattle_planner {
 
@@ -74,7 +74,7 @@ class LocalPlannerRos {
   std::uint64_t solved_ = 0, fallbacks_ = 0, invalid_ = 0;
   std::uint64_t rejected_states_ = 0, rejected_estimates_ = 0, rejected_plans_ = 0, rejected_obstacles_ = 0;
   std::string last_result_;
-  rattle_msgs::TimingRing<256> solve_ms_;
+  rattle::TimingRing<256> solve_ms_;
   std::string config_error_;
 
   std::thread worker_;

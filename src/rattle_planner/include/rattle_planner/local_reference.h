@@ -37,10 +37,4 @@ struct PlanStart {
 PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt,
                           double now, const rattle::State& current, double lead, double max_deviation);
 
-// The fixed problem the tests and the benchmark use: the scenario's start at rest, the global plan
-// for its prior mass (seed 1), the prior estimate and sigma, and the given weights. False when the
-// global planner fails.
-bool MakeStartProblem(const rattle::Scenario& scenario, const LocalPlannerSettings& settings,
-                      const rattle::Theta& gamma, LocalProblem* problem, GlobalPlan* plan);
-
 }  // namespace rattle_planner

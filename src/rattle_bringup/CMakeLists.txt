@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.10)
+project(rattle_bringup)
+
+# The whole stack: launch files, scenarios, rviz view, the recorder, the `rattle` command and its
+# Python package, and the whole-stack tests. rattle_core's CFG_EXTRAS set the build type and flags.
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools rattle_core rattle_estimator rattle_control
+  rattle_planner)
+
+catkin_python_setup()
+catkin_package(CATKIN_DEPENDS roscpp)
+
+# A recorder that does not drop messages under load (see src/record_main.cc).
+add_executable(rattle_record src/record_main.cc)
+target_include_directories(rattle_record PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(rattle_record ${catkin_LIBRARIES})
+
+install(TARGETS rattle_record RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/rattle DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/rattle DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch scenarios rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Every shipped config and scenario through the nodes' own loaders.
+  catkin_add_gtest(rattle_bringup_settings_test test/settings_test.cc)
+  target_include_directories(rattle_bringup_settings_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(rattle_bringup_settings_test ${catkin_LIBRARIES})
+  target_compile_definitions(rattle_bringup_settings_test PRIVATE
+    RATTLE_BRINGUP_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    RATTLE_PLANNER_CONFIG="${rattle_planner_SOURCE_PREFIX}/config"
+    RATTLE_ESTIMATOR_CONFIG="${rattle_estimator_SOURCE_PREFIX}/config")
+
+  catkin_add_nosetests(test/tools_test.py)
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/rattle_command.test)
+  if(RATTLE_SLOW_TESTS)
+    add_rostest(test/replay_launch.test)
+    add_rostest(test/rattle_campaign.test)
+  endif()
+endif()

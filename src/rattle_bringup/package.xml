@@ -1,0 +1,38 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>rattle_bringup</name>
+  <version>0.1.0</version>
+  <description>
+    Runs the whole RATTLE stack: launch files (ISS scenarios, replay), the ISS scenarios, the rviz
+    view, the rattle_record recorder, the `rattle` command and its Python package rattle_tools (run,
+    campaign, plot, replay, sim, bench), and the whole-stack and command tests.
+  </description>
+  <maintainer email="rattle@example.org">RATTLE developers</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <build_depend>rosbag</build_depend>
+  <build_depend>topic_tools</build_depend>
+  <build_depend>rattle_core</build_depend>
+  <build_depend>rattle_estimator</build_depend>
+  <build_depend>rattle_control</build_depend>
+  <build_depend>rattle_planner</build_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>topic_tools</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rospkg</exec_depend>
+  <exec_depend>nodelet</exec_depend>
+  <exec_depend>ff_msgs</exec_depend>
+  <exec_depend>rattle_msgs</exec_depend>
+  <exec_depend>rattle_core</exec_depend>
+  <exec_depend>astrobee_sim_lite</exec_depend>
+  <exec_depend>rattle_estimator</exec_depend>
+  <exec_depend>rattle_control</exec_depend>
+  <exec_depend>rattle_planner</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+</package>

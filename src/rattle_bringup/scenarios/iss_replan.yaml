@@ -1,0 +1,22 @@
+# iss_default, and 20 s into the flight an astronaut floats onto the path ahead of the robot (between
+# the end of wall_a and the goal): the global planner replans around it from the current state and the
+# local planner keeps clear of it (paper section IV, replanning). Schema: design section 6 / README.
+name: iss_replan
+seed: 1
+duration_limit: 400          # s of sim time before the run is declared failed
+real_time_factor: 1.0
+bounds: {min: [10.3, -9.8, 4.2], max: [11.2, -7.5, 5.3]}   # limits on the robot's centre
+start: {position: [10.9, -9.6, 4.8], orientation: [0, 0, 0, 1]}      # quaternion x y z w
+goal:  {position: [10.5, -7.8, 4.8], orientation: [0, 0, 0.7071068, 0.7071068], tolerance: 0.1}
+robot:
+  radius: 0.25               # bounding sphere used for collision checks and clearance
+  truth: {mass: 9.583788668, inertia: [0.153427995, 0.14271405, 0.162302759], com_offset: [0, 0, 0]}
+  estimate: {mass: 15.0, inertia: [0.1, 0.1, 0.1], sigma: [3.87, 0.0707, 0.0707, 0.0707]}
+obstacles:
+  - {name: wall_a, center: [10.55, -8.9, 4.75], semi_axes: [0.25, 0.1, 0.55]}
+events:
+  - {t: 20, type: add_obstacle, obstacle: {name: astronaut, center: [10.75, -8.3, 4.8], semi_axes: [0.12, 0.12, 0.4]}}
+noise:
+  process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
+  measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
+rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")

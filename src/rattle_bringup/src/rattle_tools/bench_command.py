@@ -1,0 +1,40 @@
+"""`rattle bench`: runs every component benchmark and merges them into bench.json."""
+import json
+import os
+import subprocess
+import tempfile
+
+from rattle_tools import scenario as scenario_mod
+from rattle_tools.workspace import binary, package_dir
+
+# (package, executable, extra arguments): each takes OUT.json, a scenario file, then the extras.
+# The planner benchmark loads the planners' shipped configs, as the nodes do.
+def _benchmarks():
+    planner_config = os.path.join(package_dir("rattle_planner"), "config")
+    return [("rattle_core", "rattle_core_bench", []), ("astrobee_sim_lite", "astrobee_sim_lite_bench", []),
+            ("rattle_estimator", "rattle_estimator_bench",
+             [os.path.join(package_dir("astrobee_sim_lite"), "config", "excitation_120s.yaml")]),
+            ("rattle_control", "rattle_control_bench", []),
+            ("rattle_planner", "rattle_planner_bench",
+             ["100", os.path.join(planner_config, "global_planner.yaml"),
+              os.path.join(planner_config, "local_planner.yaml")])]
+
+
+def run(args):
+    scenario_path = scenario_mod.resolve(args.scenario)
+    scenario_mod.load(scenario_path)
+    os.makedirs(args.out, exist_ok=True)
+    merged = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for package, name, extra in _benchmarks():
+            part = os.path.join(tmp, name + ".json")
+            # One core, as the design's figures are stated.
+            subprocess.run(["taskset", "-c", "0", binary(package, name), part, scenario_path] + extra, check=True)
+            with open(part) as f:
+                merged.update(json.load(f))
+    path = os.path.join(args.out, "bench.json")
+    with open(path + ".tmp", "w") as f:
+        json.dump(merged, f, indent=2, sort_keys=True)
+    os.replace(path + ".tmp", path)
+    print("rattle bench: wrote %s (%d components)" % (path, len(merged)))
+    return 0

@@ -1,0 +1,98 @@
+"""rattle: run RATTLE ISS scenarios headless, and benchmark the components.
+
+The command line of the workspace: the installed `rattle` script, the top-level ./rattle and
+`python3 -m rattle_tools.cli` all run main().
+
+  rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X]
+  rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S]
+  rattle plot DIR [--scenario SCENARIO]
+  rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
+  rattle replay BAG [--scenario SCENARIO] [--ns NS] [--json FILE]
+  rattle validate SCENARIO
+  rattle bench [--out DIR] [--scenario SCENARIO]
+
+SCENARIO is a path or the name of a file in scenarios/. Exit codes: 0 success, 1 the run failed,
+2 bad input (the message names the problem).
+"""
+import argparse
+import os
+import sys
+
+from rattle_tools import (bench_command, campaign_command, plot_command, replay_command, run_command,
+                          scenario as scenario_mod, sim_command)
+from rattle_tools.workspace import InputError
+
+
+def main(argv=None):
+    """Runs the command in `argv` (default: sys.argv); returns the exit code."""
+    parser = argparse.ArgumentParser(prog="rattle", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("run", help="run the whole RATTLE stack on a scenario, headless, to the goal or a fault")
+    p.add_argument("scenario")
+    p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
+    p.add_argument("--no-info", action="store_true", help="non-informative planning (Gamma = 0)")
+    p.add_argument("--seed", type=int, default=None, help="random seed (default: the scenario's)")
+    p.add_argument("--rtf", type=float, default=None, help="real-time factor (default: the scenario's)")
+
+    p = sub.add_parser("campaign", help="run a scenario over many seeds in both modes and compare them")
+    p.add_argument("scenario")
+    p.add_argument("--seeds", type=int, required=True, help="number of seeds per mode")
+    p.add_argument("--out", required=True, help="output folder (replaced only when the campaign completes)")
+    p.add_argument("--first-seed", type=int, default=1, help="first seed (default 1)")
+    p.add_argument("--jobs", type=int, default=2, help="runs at a time, each with its own master (default 2)")
+    p.add_argument("--rtf", type=float, default=5.0, help="real-time factor of every run (default 5)")
+
+    p = sub.add_parser("plot", help="write the figures of a recorded run folder again from its run.bag")
+    p.add_argument("dir")
+    p.add_argument("--scenario", default=None, help="scenario of the run (default: DIR/scenario.yaml)")
+
+    p = sub.add_parser("sim", help="run the simulator on a scenario with a scripted wrench profile")
+    p.add_argument("scenario")
+    p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
+    p.add_argument("--rtf", type=float, default=None, help="real-time factor (default: the scenario's)")
+    p.add_argument("--seed", type=int, default=None, help="random seed (default: the scenario's)")
+    p.add_argument("--duration", type=float, default=80.0, help="sim seconds to run (default 80)")
+    p.add_argument("--profile", default=None, help="wrench profile YAML (default: astrobee_sim_lite demo profile)")
+
+    p = sub.add_parser("replay", help="run the parameter estimator offline over a recorded bag")
+    p.add_argument("bag")
+    p.add_argument("--scenario", default=None, help="prior and noise (default: the estimator's built-in defaults)")
+    p.add_argument("--ns", default="", help="robot namespace the bag was recorded under, e.g. /queen")
+    p.add_argument("--json", default=None, help="also write the final estimate as JSON")
+
+    p = sub.add_parser("validate", help="check a scenario file")
+    p.add_argument("scenario")
+
+    p = sub.add_parser("bench", help="run the component benchmarks")
+    p.add_argument("--out", default=os.path.join("results", "bench"))
+    p.add_argument("--scenario", default="iss_default")
+
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "run":
+            return run_command.run(args)
+        if args.command == "campaign":
+            return campaign_command.run(args)
+        if args.command == "plot":
+            return plot_command.run(args)
+        if args.command == "sim":
+            return sim_command.run(args)
+        if args.command == "replay":
+            return replay_command.run(args)
+        if args.command == "validate":
+            s = scenario_mod.load(scenario_mod.resolve(args.scenario))
+            print("%s: ok (%d obstacles, %d events)" % (s["name"], len(s["obstacles"]), len(s["events"])))
+            return 0
+        if args.command == "bench":
+            return bench_command.run(args)
+    except InputError as e:
+        print("rattle: error: %s" % e, file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,52 @@
+"""`rattle run`: the whole RATTLE stack on a scenario (launch/iss_rattle.launch), recorded and summarised."""
+import os
+import shutil
+import sys
+
+from rattle_tools import launcher, output, report as report_mod, scenario as scenario_mod
+from rattle_tools.workspace import InputError, bringup_path
+
+_STARTUP_ALLOWANCE_S = 60.0
+_AFTER_LIMIT_S = 5.0  # sim seconds the sim keeps running past the duration limit (the coordinator faults first)
+
+
+def run(args):
+    scenario_path = scenario_mod.resolve(args.scenario)
+    scenario = scenario_mod.load(scenario_path)
+    if args.rtf is not None and not args.rtf > 0:
+        raise InputError("--rtf must be > 0")
+    rtf = args.rtf if args.rtf is not None else scenario["real_time_factor"]
+    seed = args.seed if args.seed is not None else scenario["seed"]
+    mode = "non-informative" if args.no_info else "informative"
+    limit = scenario["duration_limit"]
+    out, staging = output.prepare(args.out)
+    try:
+        bag = os.path.join(staging, "run.bag")
+        launch_args = {"scenario": scenario_path, "real_time_factor": rtf, "seed": seed,
+                       "info_aware": "false" if args.no_info else "true", "stop_time": limit + _AFTER_LIMIT_S,
+                       "shutdown_when_finished": "true", "record": "true", "bag": bag}
+        print("rattle run: %s (%s), seed %d, real_time_factor %g, at most %.0f s of sim time" %
+              (scenario["name"], mode, seed, rtf, limit))
+        result = launcher.run(bringup_path("launch", "iss_rattle.launch"), launch_args,
+                              (limit + _AFTER_LIMIT_S) / rtf + _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
+        if result.timed_out or not os.path.isfile(bag):
+            print("rattle run: the run did not complete (%s); see %s" %
+                  ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)
+            return 1
+        report = report_mod.write(bag, scenario, mode, result.wall_time_s, seed, staging)
+        output.commit(staging, out)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    print("rattle run: %s after %.1f s of sim time (%.1f s wall): %s" %
+          ("goal reached" if report["reached_goal"] else "goal NOT reached", report["sim_time_s"],
+           report["wall_time_s"], (report["coordinator"] or {}).get("reason")))
+    print("rattle run: min clearance %s m, %d collisions, %d global replans" %
+          ("%.3f" % report["min_clearance_m"] if report["min_clearance_m"] is not None else "inf",
+           report["collisions"], report["global_replans"]))
+    if report["estimate"]:
+        e, s = report["estimate"], report["sigma"]
+        print("rattle run: estimate m %.3f (sigma %.3g) kg, Ixx %.4f (%.2g), Iyy %.4f (%.2g), Izz %.4f (%.2g)" %
+              (e["mass"], s["mass"], e["ixx"], s["ixx"], e["iyy"], s["iyy"], e["izz"], s["izz"]))
+    print("rattle run: wrote %s/summary.json, run.bag and %s" % (out, ", ".join(report["figures"])))
+    return 0 if report["reached_goal"] and report["collisions"] == 0 else 1

@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""A recorded `rattle run` bag replays through launch/replay.launch to the same final estimate: the
+whole stack on iss_default (its own master, real_time_factor 5), then replay.launch (another master)
+with the estimator's inputs from the bag; replay_plotter's estimate at the stamp of the last recorded
+one must equal it (relative 1e-6), with as many estimates as were recorded."""
+import json
+import os
+import shutil
+import socket
+import subprocess
+import tempfile
+import unittest
+
+import rospkg
+import rostest
+
+from rattle_tools import workspace
+
+RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class ReplayLaunchTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_recorded_run_replays_to_the_same_estimate(self):
+        run = os.path.join(self.tmp, "run")
+        result = subprocess.run([RATTLE, "run", "iss_default", "--out", run, "--rtf", "5"],
+                                capture_output=True, text=True, timeout=240)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        with open(os.path.join(run, "summary.json")) as f:
+            summary = json.load(f)
+        port = free_port()
+        env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1",
+                   ROS_LOG_DIR=os.path.join(self.tmp, "logs"))
+        env.pop("ROS_HOSTNAME", None)
+        out = os.path.join(run, "replay")
+        replay = subprocess.run(["roslaunch", "-p", str(port), workspace.bringup_path("launch", "replay.launch"),
+                                 "bag:=" + os.path.join(run, "run.bag"),
+                                 "scenario:=" + os.path.join(run, "scenario.yaml"), "out:=" + out, "rate:=20"],
+                                capture_output=True, text=True, timeout=240, env=env)
+        self.assertEqual(replay.returncode, 0, replay.stdout[-3000:] + replay.stderr[-3000:])
+        with open(os.path.join(out, "replay_estimate.json")) as f:
+            replayed = json.load(f)
+        print("replayed %d estimates (recorded %d), max relative difference %.3g" %
+              (replayed["estimates"], replayed["recorded_estimates"], replayed["max_relative_difference"]))
+        self.assertEqual(replayed["estimates"], replayed["recorded_estimates"])
+        self.assertLess(replayed["max_relative_difference"], 1e-6)
+        for name, value in summary["estimate"].items():  # the summary's estimate is the last recorded one
+            self.assertAlmostEqual(replayed["replayed_at_recorded_final"][name] / value, 1.0, delta=1e-6)
+        self.assertTrue(os.path.isfile(os.path.join(out, "replay_estimates.png")))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("rattle_bringup", "replay_launch", ReplayLaunchTest)

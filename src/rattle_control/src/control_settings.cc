@@ -1,0 +1,45 @@
+#include "rattle_control/control_settings.h"
+
+#include <cmath>
+
+#include "rattle_core/scenario.h"
+
+namespace rattle_control {
+
+ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std::string& prefix) {
+  using rattle::Range;
+  ControlNodeSettings s;
+  ControllerSettings& c = s.controller;
+  rattle::SettingsTable table(prefix);
+  table.Add("scenario", &s.scenario);
+  if (table.ApplyKey(params, "scenario") && !s.scenario.empty()) {
+    const rattle::Scenario sc = rattle::LoadScenarioFile(s.scenario);
+    c.bounds = sc.bounds;
+    // A body-frame disturbance box rotated into world axes.
+    c.tube.force_noise = std::sqrt(3.0) * sc.noise.process.head<3>().maxCoeff();
+    c.attitude.torque_limit = sc.robot.torque_limit;
+    s.prior_mass = sc.robot.estimate(0);
+    s.prior_mass_sigma = sc.robot.sigma(0);
+    s.prior_inertia = sc.robot.estimate.tail<3>();
+  }
+  table.Add("q_pos", &c.tube.q_pos, Range::Positive());
+  table.Add("q_vel", &c.tube.q_vel, Range::Positive());
+  table.Add("r", &c.tube.r, Range::Positive());
+  table.Add("force_max", &c.tube.force_max, Range::Positive());
+  table.Add("epsilon", &c.tube.mrpi.epsilon, Range::Positive());
+  table.Add("mpc_period", &c.mpc_period, Range::Positive());
+  table.Add("plan_timeout", &c.plan_timeout, Range::Positive());
+  table.Add("state_timeout", &c.state_timeout, Range::Positive());
+  table.Add("speed_limit", &c.speed_limit, Range::Positive());
+  table.Add("rate", &s.rate, Range::Positive());
+  table.Add("mrpi_period", &s.mrpi_period, Range::Positive());
+  table.Load(params);
+  c.tube.sample_time = 1.0 / s.rate;
+  // The nominal MPC weighs the errors as the ancillary LQR does.
+  c.mpc.q_pos = c.tube.q_pos;
+  c.mpc.q_vel = c.tube.q_vel;
+  c.mpc.r = c.tube.r;
+  return s;
+}
+
+}  // namespace rattle_control

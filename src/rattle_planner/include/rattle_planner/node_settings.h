@@ -1,0 +1,60 @@
+#pragma once
+// The planner nodelets' settings (global planner, local planner, coordinator): the component
+// settings plus each node's own, loaded from one mapping — a config file or the node's private ROS
+// parameters — over the scenario's values over the defaults. ROS-free, so the tests and benchmarks
+// load the shipped config files through exactly what the nodes run. Each loader throws
+// SettingsError naming the key (with `prefix`, e.g. "/local_planner/", before it).
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "rattle_core/scenario.h"
+#include "rattle_planner/coordinator.h"
+#include "rattle_planner/covar_weight.h"
+#include "rattle_planner/global_planner_settings.h"
+#include "rattle_planner/local_planner_settings.h"
+#include "rattle_planner/replan_policy.h"
+
+namespace rattle_planner {
+
+struct GlobalPlannerNodeSettings {
+  std::string scenario_path;      // scenario: the scenario file (required)
+  rattle::Scenario scenario;
+  GlobalPlannerSettings planner;
+  ReplanPolicySettings replan;    // mass_replan_threshold, mass_replan_min_interval
+  bool plan_on_start = true;      // plan as soon as a state arrives
+  bool publish_tree = true;       // RRT tree markers
+  int max_tree_markers = 20000;   // tree edges drawn at most
+  int seed = -1;                  // first plan's seed (then +1 per plan); < 0: the scenario's
+};
+
+struct LocalPlannerNodeSettings {
+  std::string scenario_path;     // scenario: the scenario file (required)
+  rattle::Scenario scenario;
+  LocalPlannerSettings planner;
+  CovarWeightSettings weights;   // gamma0, alpha, beta, sigma_floor: the scenario's unless set here
+  bool info_aware = true;        // default: the scenario's rattle.info_aware
+  double replan_period = 12.0;   // T_l [s sim time] (= N dt)
+  // Plans start this far ahead on the plan being flown (a node: a multiple of dt), so the solve runs
+  // while the robot flies on and the controller switches at t0 without a jump. It must cover the
+  // solve time in sim time: informative p95 ~0.6 s wall = 3 s of sim time at real_time_factor 5.
+  double plan_lead = 3.0;        // [s sim time]
+  double max_deviation = 0.05;   // farther than this from the plan being flown: plan from the current state [m]
+  // Gamma = 0 on the horizon that ends at the goal, so the robot settles at the goal attitude (with
+  // it on, 5 of 10 informative runs ended outside the attitude tolerance).
+  bool info_on_final_horizon = false;
+};
+
+struct CoordinatorNodeSettings {
+  std::string scenario_path;            // scenario: the scenario file (required)
+  CoordinatorSettings coordinator;      // goal from the scenario; tolerances and limits
+  bool shutdown_when_finished = false;  // request a ROS shutdown after DONE or FAULT
+  double shutdown_delay = 3.0;          // ... this long after [s wall]
+};
+
+GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix = "");
+LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix = "");
+CoordinatorNodeSettings LoadCoordinatorNodeSettings(const YAML::Node& params, const std::string& prefix = "");
+
+}  // namespace rattle_planner

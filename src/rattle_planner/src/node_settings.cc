@@ -1,0 +1,71 @@
+#include "rattle_planner/node_settings.h"
+
+namespace rattle_planner {
+namespace {
+
+using rattle::Range;
+
+// Reads the required `scenario` key first: the scenario sets the baseline every other key overrides.
+rattle::Scenario RequiredScenario(const YAML::Node& params, const rattle::SettingsTable& table, const std::string& path) {
+  if (!table.ApplyKey(params, "scenario") || path.empty()) {
+    throw SettingsError(table.Path("scenario"), "is required (the scenario YAML file)");
+  }
+  return rattle::LoadScenarioFile(path);
+}
+
+}  // namespace
+
+GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix) {
+  GlobalPlannerNodeSettings s;
+  rattle::SettingsTable table(prefix);
+  table.Add("scenario", &s.scenario_path);
+  s.scenario = RequiredScenario(params, table, s.scenario_path);
+  s.planner = GlobalSettingsFromScenario(s.scenario);
+  DescribeGlobalPlannerSettings(&s.planner, &table);
+  table.Add("mass_replan_threshold", &s.replan.mass_threshold, Range::Positive());
+  table.Add("mass_replan_min_interval", &s.replan.mass_min_interval, Range::NonNegative());
+  table.Add("plan_on_start", &s.plan_on_start);
+  table.Add("publish_tree", &s.publish_tree);
+  table.Add("max_tree_markers", &s.max_tree_markers, Range::NonNegative());
+  table.Add("seed", &s.seed);
+  table.Load(params);
+  s.planner.Validate();
+  if (s.seed < 0) s.seed = static_cast<int>(s.scenario.seed);
+  return s;
+}
+
+LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix) {
+  LocalPlannerNodeSettings s;
+  rattle::SettingsTable table(prefix);
+  table.Add("scenario", &s.scenario_path);
+  s.scenario = RequiredScenario(params, table, s.scenario_path);
+  s.planner = LocalSettingsFromScenario(s.scenario);
+  s.weights = s.scenario.rattle;
+  s.info_aware = s.scenario.rattle.info_aware;
+  DescribeLocalPlannerSettings(&s.planner, &table);
+  rattle::DescribeInfoWeights(&s.weights, &table);
+  table.Add("info_aware", &s.info_aware);
+  table.Add("replan_period", &s.replan_period, Range::Positive());
+  table.Add("plan_lead", &s.plan_lead, Range::NonNegative());
+  table.Add("max_deviation", &s.max_deviation, Range::Positive());
+  table.Add("info_on_final_horizon", &s.info_on_final_horizon);
+  table.Load(params);
+  s.planner.Validate();
+  if (!(s.plan_lead < s.replan_period)) throw SettingsError(table.Path("plan_lead"), "must be below replan_period");
+  return s;
+}
+
+CoordinatorNodeSettings LoadCoordinatorNodeSettings(const YAML::Node& params, const std::string& prefix) {
+  CoordinatorNodeSettings s;
+  rattle::SettingsTable table(prefix);
+  table.Add("scenario", &s.scenario_path);
+  s.coordinator = CoordinatorSettingsFromScenario(RequiredScenario(params, table, s.scenario_path));
+  DescribeCoordinatorSettings(&s.coordinator, &table);
+  table.Add("shutdown_when_finished", &s.shutdown_when_finished);
+  table.Add("shutdown_delay", &s.shutdown_delay, Range::NonNegative());
+  table.Load(params);
+  s.coordinator.Validate();
+  return s;
+}
+
+}  // namespace rattle_planner
