@@ -53,6 +53,7 @@ if(CATKIN_ENABLE_TESTING)
   # The benchmark needs the simulator too: built with the tests (make bench configures them).
   add_executable(rattle_estimator_bench bench/estimator_bench.cc)
   target_link_libraries(rattle_estimator_bench rattle_estimator_fixtures rattle_estimator_ros)
+  install(TARGETS rattle_estimator_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
   if(astrobee_sim_lite_SOURCE_PREFIX)
     set(sim_lite_share ${astrobee_sim_lite_SOURCE_PREFIX})

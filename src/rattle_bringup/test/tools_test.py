@@ -25,8 +25,9 @@ class Geometry(unittest.TestCase):
 
     def test_sphere_clearance_takes_the_nearest_obstacle(self):
         obstacles = [{"center": [0, 0, 0], "semi_axes": [1, 1, 1]}, {"center": [5, 0, 0], "semi_axes": [1, 2, 3]}]
-        got = geometry.sphere_clearance([[2.5, 0, 0], [0, 0, 0]], 0.25, obstacles)
-        np.testing.assert_allclose(got, [1.25, -1.25], atol=1e-9)
+        inside = np.array([0.3, 0.2, 0.1])
+        got = geometry.sphere_clearance([[2.5, 0, 0], inside], 0.25, obstacles)
+        np.testing.assert_allclose(got, [1.25, np.linalg.norm(inside) - 1.0 - 0.25], atol=1e-9)
 
 
 def _data(times, positions, obstacle_sets, diagnostics=None):

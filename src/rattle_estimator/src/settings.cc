@@ -31,10 +31,7 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
 }
 
 void EstimatorSettings::Validate() const {
-  EstimatorSettings copy = *this;
-  rattle::SettingsTable table;
-  DescribeEstimatorSettings(&copy, &table);
-  table.Validate();
+  rattle::ValidateRanges(*this, &DescribeEstimatorSettings);
   if (!rattle::InertiaFeasible(prior_theta.tail<3>())) {
     throw SettingsError("prior_theta", "the inertias violate the triangle inequality (the prior is the reset target)");
   }

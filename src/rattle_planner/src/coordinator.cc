@@ -32,10 +32,7 @@ void DescribeCoordinatorSettings(CoordinatorSettings* s, rattle::SettingsTable* 
 }
 
 void CoordinatorSettings::Validate() const {
-  CoordinatorSettings copy = *this;
-  rattle::SettingsTable table;
-  DescribeCoordinatorSettings(&copy, &table);
-  table.Validate();
+  rattle::ValidateRanges(*this, &DescribeCoordinatorSettings);
   if (!goal_position.allFinite()) throw SettingsError("goal_position", "must be finite");
   if (!goal_attitude.allFinite() || std::abs(goal_attitude.norm() - 1.0) > 1e-3) {
     throw SettingsError("goal_attitude", "must be a unit quaternion");

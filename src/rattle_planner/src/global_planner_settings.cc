@@ -62,10 +62,7 @@ void DescribeGlobalPlannerSettings(GlobalPlannerSettings* s, rattle::SettingsTab
 }
 
 void GlobalPlannerSettings::Validate() const {
-  GlobalPlannerSettings copy = *this;
-  rattle::SettingsTable table;
-  DescribeGlobalPlannerSettings(&copy, &table);
-  table.Validate();
+  rattle::ValidateRanges(*this, &DescribeGlobalPlannerSettings);
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     Require(primitives[i].allFinite(), "primitives[" + std::to_string(i) + "]", "must be finite");
   }

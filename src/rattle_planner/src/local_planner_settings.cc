@@ -38,10 +38,7 @@ void DescribeLocalPlannerSettings(LocalPlannerSettings* s, rattle::SettingsTable
 }
 
 void LocalPlannerSettings::Validate() const {
-  LocalPlannerSettings copy = *this;
-  rattle::SettingsTable table;
-  DescribeLocalPlannerSettings(&copy, &table);
-  table.Validate();
+  rattle::ValidateRanges(*this, &DescribeLocalPlannerSettings);
   if (!(terminal_speed <= max_speed)) throw SettingsError("terminal_speed", "must be <= max_speed");
 }
 

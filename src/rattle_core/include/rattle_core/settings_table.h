@@ -82,6 +82,16 @@ class SettingsTable {
   std::vector<Entry> entries_;
 };
 
+// Checks every range that `describe` declares for `settings` (on a copy: the table binds pointers).
+// Throws SettingsError naming the first bad field.
+template <typename Settings>
+void ValidateRanges(const Settings& settings, void (*describe)(Settings*, SettingsTable*)) {
+  Settings copy = settings;
+  SettingsTable table;
+  describe(&copy, &table);
+  table.Validate();
+}
+
 template <int N>
 void SettingsTable::Add(const std::string& key, Eigen::Matrix<double, N, 1>* field, Range range) {
   AddVector(
