@@ -23,6 +23,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <exec_depend>rviz</exec_depend>  <!-- only with rviz:=true (make setup-gui installs it) -->
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -33,6 +33,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>rviz</exec_depend>  <!-- only with rviz:=true (make setup-gui installs it) -->
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -4,7 +4,7 @@ project(rattle_core)
 # Core (library rattle_core): dynamics (paper eq. 4), quaternions, ellipsoids, scenarios, the
 # settings tables, timing statistics. No roscpp. The ROS side of the settings pipeline and of
 # diagnostics is the separate library rattle_core_ros.
-find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp diagnostic_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp nodelet diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 include(cmake/rattle_core-extras.cmake)
@@ -12,7 +12,7 @@ include(cmake/rattle_core-extras.cmake)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rattle_core rattle_core_ros
-  CATKIN_DEPENDS roscpp xmlrpcpp diagnostic_msgs
+  CATKIN_DEPENDS roscpp xmlrpcpp nodelet diagnostic_msgs
   DEPENDS EIGEN3 YAML_CPP
   CFG_EXTRAS rattle_core-extras.cmake
 )

@@ -15,6 +15,7 @@
   <depend>yaml-cpp</depend>
   <depend>roscpp</depend>
   <depend>xmlrpcpp</depend>
+  <depend>nodelet</depend>
   <depend>diagnostic_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

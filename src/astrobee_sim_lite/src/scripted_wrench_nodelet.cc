@@ -1,21 +1,14 @@
-// Scripted wrench commands on gnc/ctl/command (stands in for the controller).
-#include <nodelet/nodelet.h>
+// Scripted wrench commands on gnc/ctl/command (stands in for the controller); a bad ~segments shuts the manager down unless ~shutdown_on_error is false.
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/scripted_wrench_ros.h"
+#include "rattle_core/nodelet_host.h"
 
 namespace astrobee_sim_lite {
 
-class ScriptedWrenchNodelet final : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    std::string error;
-    if (!node_.Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) {
-      NODELET_FATAL_STREAM("scripted_wrench: " << error);
-      if (getPrivateNodeHandle().param("shutdown_on_error", true)) ros::requestShutdown();
-    }
-  }
-  ScriptedWrenchRos node_;
+class ScriptedWrenchNodelet final : public rattle::NodeletHost<ScriptedWrenchRos> {
+ public:
+  ScriptedWrenchNodelet() : NodeletHost("scripted_wrench", true) {}
 };
 
 }  // namespace astrobee_sim_lite

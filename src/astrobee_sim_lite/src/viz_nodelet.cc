@@ -1,18 +1,14 @@
 // rviz markers and truth path for the simulator.
-#include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/viz_ros.h"
+#include "rattle_core/nodelet_host.h"
 
 namespace astrobee_sim_lite {
 
-class VizNodelet final : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    std::string error;
-    if (!viz_.Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) NODELET_FATAL_STREAM("viz: " << error);
-  }
-  VizRos viz_;
+class VizNodelet final : public rattle::NodeletHost<VizRos> {
+ public:
+  VizNodelet() : NodeletHost("viz") {}
 };
 
 }  // namespace astrobee_sim_lite

@@ -38,7 +38,8 @@
     <arg name="start_delay" value="$(arg start_delay)"/>
     <arg name="wait_for_subscribers" value="$(eval 1 + (1 if arg('record') else 0))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="viz" value="$(arg rviz)"/>
+    <arg name="rviz" value="false"/>
   </include>
 
   <group ns="/$(arg ns)">
@@ -71,6 +72,15 @@
       <param name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
     </node>
   </group>
+
+  <!-- The operator's view: obstacles, robot, truth path (sim Viz), RRT tree and path (global planner),
+       every global plan, the local plan, the tube and the goal (rattle_viz). -->
+  <group if="$(arg rviz)" ns="/$(arg ns)">
+    <node pkg="rattle_bringup" type="rattle_viz" name="rattle_viz" output="screen">
+      <param name="scenario" value="$(arg scenario)"/>
+    </node>
+  </group>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find rattle_bringup)/rviz/rattle.rviz"/>
 
   <!-- rattle_record, not rosbag record: rosbag's 100-message subscriber queues drop messages when
        the machine is loaded at real_time_factor > 1, and a lossy bag does not replay to the same

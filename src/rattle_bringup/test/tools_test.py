@@ -9,7 +9,9 @@ import numpy as np
 import rospkg
 import yaml
 
-from rattle_tools import campaign_table, geometry, summary
+from rattle_msgs.msg import Plan, Tube
+
+from rattle_tools import campaign_table, geometry, plan_markers, summary
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -82,6 +84,42 @@ class CampaignTable(unittest.TestCase):
         result = campaign_table.compare("iss_default", [1], runs)
         self.assertFalse(result["all_reached_without_collision"])
         self.assertIn("0/1", campaign_table.markdown(result))
+
+
+def _plan(positions, dim=13):
+    p = Plan()
+    p.state_dim = dim
+    p.times = [0.3 * i for i in range(len(positions))]
+    for x in positions:
+        p.states += list(x) + [0.0] * (dim - 3)
+    return p
+
+
+class PlanMarkers(unittest.TestCase):
+    def test_every_global_plan_newest_opaque(self):
+        plans = [_plan([[0, 0, 0], [1, 0, 0]], 6), _plan([[0, 0, 0], [0, 1, 0]], 6)]
+        markers = plan_markers.global_plan_markers(plans, None)
+        self.assertEqual(len(markers), 2)
+        self.assertEqual({m.id for m in markers}, {0, 1})
+        newest = [m for m in markers if m.id == 1][0]
+        self.assertEqual(newest.color.a, 1.0)
+        self.assertEqual((newest.points[1].x, newest.points[1].y), (0.0, 1.0))
+        self.assertLess([m for m in markers if m.id == 0][0].color.a, 1.0)
+
+    def test_local_plan_and_tube_around_it(self):
+        tube = Tube()
+        tube.z_max = [0.01, 0.02, 0.0001, 0, 0, 0]
+        markers = plan_markers.local_plan_markers(_plan([[1, 2, 3], [1.1, 2, 3], [1.2, 2, 3]]), tube, None)
+        box = [m for m in markers if m.ns == "tube"][0]
+        self.assertEqual(len(box.points), 3)
+        self.assertAlmostEqual(box.points[2].x, 1.2)
+        self.assertEqual((box.scale.x, box.scale.y, box.scale.z), (0.02, 0.04, 0.002))
+
+    def test_goal_tolerance_sphere(self):
+        goal = {"position": [10.5, -7.8, 4.8], "orientation": [0, 0, 0.7071068, 0.7071068], "tolerance": 0.1}
+        sphere, arrow = plan_markers.goal_markers(goal, None)
+        self.assertAlmostEqual(sphere.scale.x, 0.2)
+        self.assertAlmostEqual(arrow.pose.orientation.z, 0.7071068)
 
 
 if __name__ == "__main__":

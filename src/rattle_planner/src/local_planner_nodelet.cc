@@ -1,24 +1,14 @@
-// Nodelet wrapper of the information-aware local planner: rattle_planner/LocalPlanner.
-#include <nodelet/nodelet.h>
+// Nodelet of the information-aware local planner: rattle_planner/LocalPlanner.
 #include <pluginlib/class_list_macros.hpp>
 
-#include <memory>
-#include <string>
-
 #include "rattle_planner/local_planner_ros.h"
+#include "rattle_core/nodelet_host.h"
 
 namespace rattle_planner {
 
-class LocalPlannerNodelet final : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    ros_ = std::make_unique<LocalPlannerRos>();
-    std::string error;
-    if (!ros_->Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) {
-      NODELET_ERROR_STREAM("rattle_planner/LocalPlanner: configuration error: " << error);
-    }
-  }
-  std::unique_ptr<LocalPlannerRos> ros_;
+class LocalPlannerNodelet final : public rattle::NodeletHost<LocalPlannerRos> {
+ public:
+  LocalPlannerNodelet() : NodeletHost("rattle_planner/LocalPlanner") {}
 };
 
 }  // namespace rattle_planner

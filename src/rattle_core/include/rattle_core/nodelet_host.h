@@ -1,0 +1,51 @@
+#pragma once
+// The nodelet of every RATTLE node (library rattle_core_ros, header-only): it builds the node's ROS
+// class, calls Initialize(nh, pnh, &error) at load and Start() when the class has one. A
+// configuration error is logged as FATAL naming the problem (the node itself keeps reporting it on
+// diagnostics); when the node's ~shutdown_on_error is true the manager shuts down, so a launch
+// fails visibly. Each package's nodelet file is then a few lines: a subclass and
+// PLUGINLIB_EXPORT_CLASS.
+
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace rattle {
+
+template <class Node>
+class NodeletHost : public nodelet::Nodelet {
+ public:
+  // `name` prefixes log lines; `shutdown_on_error` is the default of ~shutdown_on_error.
+  explicit NodeletHost(std::string name, bool shutdown_on_error = false)
+      : name_(std::move(name)), shutdown_on_error_(shutdown_on_error) {}
+
+ protected:
+  Node& node() { return *node_; }
+
+ private:
+  template <class T, class = void>
+  struct HasStart : std::false_type {};
+  template <class T>
+  struct HasStart<T, std::void_t<decltype(std::declval<T&>().Start())>> : std::true_type {};
+
+  void onInit() override {
+    node_ = std::make_unique<Node>();
+    std::string error;
+    if (!node_->Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) {
+      NODELET_FATAL_STREAM(name_ << ": configuration error: " << error);
+      if (getPrivateNodeHandle().param("shutdown_on_error", shutdown_on_error_)) ros::requestShutdown();
+      return;
+    }
+    if constexpr (HasStart<Node>::value) node_->Start();
+  }
+
+  std::string name_;
+  bool shutdown_on_error_;
+  std::unique_ptr<Node> node_;
+};
+
+}  // namespace rattle
