@@ -25,7 +25,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/pyth
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 ENV := source $(WS)/devel/setup.bash
 
-.PHONY: setup setup-gui build lint test test-fast demo bench install clean
+.PHONY: setup setup-gui build lint test test-fast demo bench install check-catkin-build check-install clean
 
 setup:
 	sh scripts/setup.sh
@@ -63,6 +63,15 @@ demo: build
 # An install space (what Astrobee deploys to the robot) in install/.
 install: build
 	catkin_make -j$(JOBS) $(CMAKE_ARGS) install
+
+# catkin-tools builds the workspace too (no build type, isolated packages), and estimator and
+# control configure without astrobee_sim_lite when tests are off (scripts/catkin_build_check.sh).
+check-catkin-build: setup
+	bash scripts/catkin_build_check.sh
+
+# `rattle run iss_default` from the install space alone (scripts/install_space_check.sh).
+check-install: build
+	bash scripts/install_space_check.sh
 
 bench: build
 	$(ENV) && ./rattle bench --out results/bench

@@ -21,11 +21,11 @@ copy_packages() {  # DEST PKG...
 echo "catkin build check: whole workspace in $ROOT/full"
 copy_packages "$ROOT/full" ff_msgs rattle_msgs rattle_core astrobee_sim_lite rattle_estimator rattle_control \
   rattle_planner rattle_bringup
-( cd "$ROOT/full" && mkdir -p devel/lib/python3/dist-packages && catkin init -q \
-  && catkin config -q --cmake-args $PY -DCATKIN_ENABLE_TESTING=ON -DRATTLE_SLOW_TESTS=OFF \
+( cd "$ROOT/full" && mkdir -p devel/lib/python3/dist-packages && catkin init > /dev/null \
+  && catkin config > /dev/null --cmake-args $PY -DCATKIN_ENABLE_TESTING=ON -DRATTLE_SLOW_TESTS=OFF \
   && catkin build --no-status --summarize -j2 \
   && catkin build --no-status -j2 --make-args tests -- rattle_core rattle_estimator rattle_control rattle_planner \
-  && source devel/setup.bash \
+  && set +u && source devel/setup.bash && set -u \
   && for t in rattle_core_test rattle_estimator_core_test rattle_control_core_test rattle_planner_core_test; do
        f=$(find devel build -name "$t" -type f -perm -u+x | head -1)
        [ -n "$f" ] || { echo "missing $t"; exit 1; }
@@ -35,7 +35,7 @@ copy_packages "$ROOT/full" ff_msgs rattle_msgs rattle_core astrobee_sim_lite rat
 
 echo "catkin build check: rattle_estimator and rattle_control without astrobee_sim_lite, tests off"
 copy_packages "$ROOT/fsw" ff_msgs rattle_msgs rattle_core rattle_estimator rattle_control
-( cd "$ROOT/fsw" && mkdir -p devel/lib/python3/dist-packages && catkin init -q \
-  && catkin config -q --cmake-args $PY -DCATKIN_ENABLE_TESTING=OFF \
+( cd "$ROOT/fsw" && mkdir -p devel/lib/python3/dist-packages && catkin init > /dev/null \
+  && catkin config > /dev/null --cmake-args $PY -DCATKIN_ENABLE_TESTING=OFF \
   && catkin build --no-status --summarize -j2 )
 echo "catkin build check: passed"

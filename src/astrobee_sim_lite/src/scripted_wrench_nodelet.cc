@@ -4,13 +4,4 @@
 #include "astrobee_sim_lite/scripted_wrench_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-namespace astrobee_sim_lite {
-
-class ScriptedWrenchNodelet final : public rattle::NodeletHost<ScriptedWrenchRos> {
- public:
-  ScriptedWrenchNodelet() : NodeletHost("scripted_wrench", true) {}
-};
-
-}  // namespace astrobee_sim_lite
-
-PLUGINLIB_EXPORT_CLASS(astrobee_sim_lite::ScriptedWrenchNodelet, nodelet::Nodelet)
+RATTLE_NODELET(astrobee_sim_lite, ScriptedWrenchNodelet, ScriptedWrenchRos, "scripted_wrench", true)

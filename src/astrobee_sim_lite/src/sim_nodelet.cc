@@ -4,13 +4,4 @@
 #include "astrobee_sim_lite/sim_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-namespace astrobee_sim_lite {
-
-class SimNodelet final : public rattle::NodeletHost<SimRos> {
- public:
-  SimNodelet() : NodeletHost("astrobee_sim_lite", true) {}
-};
-
-}  // namespace astrobee_sim_lite
-
-PLUGINLIB_EXPORT_CLASS(astrobee_sim_lite::SimNodelet, nodelet::Nodelet)
+RATTLE_NODELET(astrobee_sim_lite, SimNodelet, SimRos, "astrobee_sim_lite", true)

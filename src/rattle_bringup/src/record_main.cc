@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "rattle_core/ros_params.h"
+#include "rattle_core/settings_table.h"
+
 namespace {
 
 class Recorder {
@@ -73,11 +76,18 @@ int main(int argc, char** argv) {
   std::string path;
   std::vector<std::string> topics;
   int queue = 50000;
-  pnh.getParam("bag", path);
-  pnh.getParam("topics", topics);
-  pnh.getParam("queue", queue);
-  if (path.empty() || topics.empty() || queue < 1) {
-    ROS_FATAL("rattle_record: ~bag (a file path), ~topics (a non-empty list) and ~queue (>= 1) are required");
+  try {
+    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
+    table.Add("bag", &path);
+    table.Add("topics", &topics);
+    table.Add("queue", &queue, rattle::Range::AtLeast(1));
+    table.Load(rattle::PrivateParams(pnh));
+  } catch (const rattle::SettingsError& e) {
+    ROS_FATAL("rattle_record: configuration error: %s", e.what());
+    return 2;
+  }
+  if (path.empty() || topics.empty()) {
+    ROS_FATAL("rattle_record: ~bag (a file path) and ~topics (a non-empty list) are required");
     return 2;
   }
   try {

@@ -156,6 +156,14 @@ bool SettingsTable::ApplyKey(const YAML::Node& map, const std::string& key) cons
   throw SettingsError(Path(key), "is not a key of this table");
 }
 
+void SettingsTable::ValidateWith(const std::function<void()>& validate) const {
+  try {
+    validate();
+  } catch (const SettingsError& e) {
+    throw SettingsError(Path(e.key()), e.problem());
+  }
+}
+
 std::vector<std::string> SettingsTable::Keys() const {
   std::vector<std::string> keys;
   for (const Entry& e : entries_) keys.push_back(e.key);

@@ -4,13 +4,4 @@
 #include "rattle_estimator/estimator_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-namespace rattle_estimator {
-
-class EstimatorNodelet final : public rattle::NodeletHost<EstimatorRos> {
- public:
-  EstimatorNodelet() : NodeletHost("rattle_estimator") {}
-};
-
-}  // namespace rattle_estimator
-
-PLUGINLIB_EXPORT_CLASS(rattle_estimator::EstimatorNodelet, nodelet::Nodelet)
+RATTLE_NODELET(rattle_estimator, EstimatorNodelet, EstimatorRos, "rattle_estimator", false)

@@ -64,7 +64,7 @@ EstimatorNodeSettings LoadEstimatorNodeSettings(const YAML::Node& params, const 
   // The scenario first (it sets the baseline), then every key over it.
   if (table.ApplyKey(params, "scenario")) s.estimator = SettingsFromScenario(rattle::LoadScenarioFile(s.scenario));
   table.Load(params);
-  s.estimator.Validate();
+  table.ValidateWith([&s] { s.estimator.Validate(); });
   return s;
 }
 

@@ -46,7 +46,7 @@ TEST(EstimatorNodeSettings, BadParametersAreNamed) {
   EXPECT_EQ(ErrorKey("{publish_rate: 0}"), "/estimator/publish_rate");
   EXPECT_EQ(ErrorKey("{prior_sigma: [1, 2, 3]}"), "/estimator/prior_sigma");
   EXPECT_EQ(ErrorKey("{buffer_size: 2}"), "/estimator/buffer_size");
-  EXPECT_EQ(ErrorKey("{prior_theta: [10, 0.1, 0.1, 0.5]}"), "prior_theta");  // triangle inequality
+  EXPECT_EQ(ErrorKey("{prior_theta: [10, 0.1, 0.1, 0.5]}"), "/estimator/prior_theta");  // triangle inequality
   EXPECT_EQ(ErrorKey("{scenario: /nonexistent.yaml}"), "<file>");
 }
 

@@ -29,7 +29,7 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   table.Add("max_tree_markers", &s.max_tree_markers, Range::NonNegative());
   table.Add("seed", &s.seed);
   table.Load(params);
-  s.planner.Validate();
+  table.ValidateWith([&s] { s.planner.Validate(); });
   if (s.seed < 0) s.seed = static_cast<int>(s.scenario.seed);
   return s;
 }
@@ -50,7 +50,7 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("max_deviation", &s.max_deviation, Range::Positive());
   table.Add("info_on_final_horizon", &s.info_on_final_horizon);
   table.Load(params);
-  s.planner.Validate();
+  table.ValidateWith([&s] { s.planner.Validate(); });
   if (!(s.plan_lead < s.replan_period)) throw SettingsError(table.Path("plan_lead"), "must be below replan_period");
   return s;
 }
@@ -64,7 +64,7 @@ CoordinatorNodeSettings LoadCoordinatorNodeSettings(const YAML::Node& params, co
   table.Add("shutdown_when_finished", &s.shutdown_when_finished);
   table.Add("shutdown_delay", &s.shutdown_delay, Range::NonNegative());
   table.Load(params);
-  s.coordinator.Validate();
+  table.ValidateWith([&s] { s.coordinator.Validate(); });
   return s;
 }
 

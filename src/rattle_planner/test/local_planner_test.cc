@@ -27,8 +27,6 @@ constexpr double kInformativeEndErrorMax = 0.2;  // [m]
 
 const char kScenarioFile[] = RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml";
 
-rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(kScenarioFile); }
-
 // The deployed local planner: the shipped config/local_planner.yaml through the node's loader.
 LocalPlannerNodeSettings DeployedSettings() {
   YAML::Node params = YAML::LoadFile(RATTLE_PLANNER_DIR "/config/local_planner.yaml");

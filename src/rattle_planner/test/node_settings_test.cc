@@ -2,6 +2,8 @@
 // misspelt or mistyped key is an error naming it.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "rattle_planner/node_settings.h"
 
 namespace rattle_planner {
@@ -57,22 +59,33 @@ TEST(NodeSettings, ParametersOverrideTheScenario) {
 }
 
 TEST(NodeSettings, BadKeysAreNamed) {
-  const auto local = LoadLocalPlannerNodeSettings;
-  const auto global = LoadGlobalPlannerNodeSettings;
-  const auto coordinator = LoadCoordinatorNodeSettings;
-  EXPECT_EQ(ErrorKey(local, Params("{measurment_rate: 1.0}")), "/ns/node/measurment_rate");
-  EXPECT_EQ(ErrorKey(local, Params("{horizon_nodes: 40.5}")), "/ns/node/horizon_nodes");
-  EXPECT_EQ(ErrorKey(local, Params("{mu_strategy: fastest}")), "/ns/node/mu_strategy");
-  EXPECT_EQ(ErrorKey(local, Params("{gamma0: [1, 2, 3]}")), "/ns/node/gamma0");
-  EXPECT_EQ(ErrorKey(local, Params("{plan_lead: 20}")), "/ns/node/plan_lead");
-  EXPECT_EQ(ErrorKey(local, Params("{terminal_speed: 1.0}")), "terminal_speed");
-  EXPECT_EQ(ErrorKey(local, YAML::Load("{dt: 0.3}")), "/ns/node/scenario");
-  EXPECT_EQ(ErrorKey(global, Params("{algorithm: prm}")), "/ns/node/algorithm");
-  EXPECT_EQ(ErrorKey(global, Params("{goal_bias: 1.5}")), "/ns/node/goal_bias");
-  EXPECT_EQ(ErrorKey(global, Params("{time_limit: '1.0'}")), "/ns/node/time_limit");
-  EXPECT_EQ(ErrorKey(global, Params("{hold_time: 2.01}")), "hold_time");
-  EXPECT_EQ(ErrorKey(coordinator, Params("{shutdown_delay: -1}")), "/ns/node/shutdown_delay");
-  EXPECT_EQ(ErrorKey(coordinator, Params("{position_tolerence: 0.1}")), "/ns/node/position_tolerence");
+  using Loader = std::function<void(const YAML::Node&, const std::string&)>;
+  const Loader local = [](const YAML::Node& p, const std::string& x) { LoadLocalPlannerNodeSettings(p, x); };
+  const Loader global = [](const YAML::Node& p, const std::string& x) { LoadGlobalPlannerNodeSettings(p, x); };
+  const Loader coordinator = [](const YAML::Node& p, const std::string& x) { LoadCoordinatorNodeSettings(p, x); };
+  struct Case {
+    const Loader* load;
+    const char* params;  // with the scenario added, unless "no scenario"
+    const char* key;     // the key path the error must name
+  };
+  const Case cases[] = {
+      {&local, "{measurment_rate: 1.0}", "/ns/node/measurment_rate"},  // misspelt
+      {&local, "{horizon_nodes: 40.5}", "/ns/node/horizon_nodes"},     // not an integer
+      {&local, "{mu_strategy: fastest}", "/ns/node/mu_strategy"},      // not a choice
+      {&local, "{gamma0: [1, 2, 3]}", "/ns/node/gamma0"},              // wrong length
+      {&local, "{plan_lead: 20}", "/ns/node/plan_lead"},               // beyond replan_period
+      {&local, "{terminal_speed: 1.0}", "/ns/node/terminal_speed"},             // above max_speed
+      {&global, "{algorithm: prm}", "/ns/node/algorithm"},
+      {&global, "{goal_bias: 1.5}", "/ns/node/goal_bias"},
+      {&global, "{time_limit: '1.0'}", "/ns/node/time_limit"},         // a quoted number is a string
+      {&global, "{hold_time: 2.01}", "/ns/node/hold_time"},                     // not a multiple of the step
+      {&coordinator, "{shutdown_delay: -1}", "/ns/node/shutdown_delay"},
+      {&coordinator, "{position_tolerence: 0.1}", "/ns/node/position_tolerence"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(ErrorKey(*c.load, Params(c.params)), c.key) << c.params;
+  }
+  EXPECT_EQ(ErrorKey(local, YAML::Load("{dt: 0.3}")), "/ns/node/scenario") << "the scenario is required";
 }
 
 }  // namespace

@@ -3,8 +3,7 @@
 // class, calls Initialize(nh, pnh, &error) at load and Start() when the class has one. A
 // configuration error is logged as FATAL naming the problem (the node itself keeps reporting it on
 // diagnostics); when the node's ~shutdown_on_error is true the manager shuts down, so a launch
-// fails visibly. Each package's nodelet file is then a few lines: a subclass and
-// PLUGINLIB_EXPORT_CLASS.
+// fails visibly. Each package's nodelet file is then one RATTLE_NODELET line.
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -49,3 +48,14 @@ class NodeletHost : public nodelet::Nodelet {
 };
 
 }  // namespace rattle
+
+// Defines the nodelet class NS::NAME hosting ROS_CLASS (log name LOG_NAME, default of
+// ~shutdown_on_error SHUTDOWN) and exports it to pluginlib (include pluginlib/class_list_macros.hpp).
+#define RATTLE_NODELET(NS, NAME, ROS_CLASS, LOG_NAME, SHUTDOWN)                   \
+  namespace NS {                                                                    \
+  class NAME final : public rattle::NodeletHost<ROS_CLASS> {                        \
+   public:                                                                          \
+    NAME() : NodeletHost(LOG_NAME, SHUTDOWN) {}                                     \
+  };                                                                                \
+  }                                                                                 \
+  PLUGINLIB_EXPORT_CLASS(NS::NAME, nodelet::Nodelet)

@@ -63,6 +63,10 @@ class SettingsTable {
   // scenario file, read before the rest). Returns whether it was there.
   bool ApplyKey(const YAML::Node& map, const std::string& key) const;
 
+  // Runs a struct's cross-field check (`validate` throws SettingsError with a bare field name) and
+  // puts this table's prefix before the key of its error.
+  void ValidateWith(const std::function<void()>& validate) const;
+
   std::vector<std::string> Keys() const;
   bool Has(const std::string& key) const;
   // prefix + key, as errors print it.
