@@ -13,15 +13,23 @@ rattle::Scenario RequiredScenario(const YAML::Node& params, const rattle::Settin
   return rattle::LoadScenarioFile(path);
 }
 
+// Starts a planner node's table: the `scenario` key read first, the planner's settings from the
+// scenario, then the planner's own keys over them.
+template <typename NodeSettings, typename Planner>
+void BeginPlannerTable(const YAML::Node& params, Planner (*from_scenario)(const rattle::Scenario&),
+                       void (*describe)(Planner*, rattle::SettingsTable*), NodeSettings* s, rattle::SettingsTable* table) {
+  table->Add("scenario", &s->scenario_path);
+  s->scenario = RequiredScenario(params, *table, s->scenario_path);
+  s->planner = from_scenario(s->scenario);
+  describe(&s->planner, table);
+}
+
 }  // namespace
 
 GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix) {
   GlobalPlannerNodeSettings s;
   rattle::SettingsTable table(prefix);
-  table.Add("scenario", &s.scenario_path);
-  s.scenario = RequiredScenario(params, table, s.scenario_path);
-  s.planner = GlobalSettingsFromScenario(s.scenario);
-  DescribeGlobalPlannerSettings(&s.planner, &table);
+  BeginPlannerTable(params, &GlobalSettingsFromScenario, &DescribeGlobalPlannerSettings, &s, &table);
   table.Add("mass_replan_threshold", &s.replan.mass_threshold, Range::Positive());
   table.Add("mass_replan_min_interval", &s.replan.mass_min_interval, Range::NonNegative());
   table.Add("plan_on_start", &s.plan_on_start);
@@ -37,12 +45,9 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
 LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix) {
   LocalPlannerNodeSettings s;
   rattle::SettingsTable table(prefix);
-  table.Add("scenario", &s.scenario_path);
-  s.scenario = RequiredScenario(params, table, s.scenario_path);
-  s.planner = LocalSettingsFromScenario(s.scenario);
+  BeginPlannerTable(params, &LocalSettingsFromScenario, &DescribeLocalPlannerSettings, &s, &table);
   s.weights = s.scenario.rattle;
   s.info_aware = s.scenario.rattle.info_aware;
-  DescribeLocalPlannerSettings(&s.planner, &table);
   rattle::DescribeInfoWeights(&s.weights, &table);
   table.Add("info_aware", &s.info_aware);
   table.Add("replan_period", &s.replan_period, Range::Positive());
