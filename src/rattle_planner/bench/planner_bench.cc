@@ -33,12 +33,7 @@ rattle::BenchStats RunGlobal(const rattle_planner::GlobalPlannerNodeSettings& de
   rattle_planner::GlobalPlannerSettings settings = deployed.planner;
   settings.algorithm = algorithm;
   const rattle_planner::GlobalPlanner planner(settings);
-  rattle_planner::GlobalProblem problem;
-  problem.start.head<3>() = scenario.start.position;
-  problem.goal = scenario.goal.position;
-  problem.bounds = scenario.bounds;
-  problem.obstacles = scenario.obstacles;
-  problem.mass = scenario.robot.estimate(0);
+  rattle_planner::GlobalProblem problem = rattle_planner::StartGlobalProblem(scenario);
   std::vector<double> times_ms;
   int successes = 0;
   double cost = 0.0, duration = 0.0, iterations = 0.0, min_clearance = 1e300;
@@ -78,12 +73,7 @@ rattle::BenchStats RunLocal(const rattle_planner::LocalPlannerNodeSettings& depl
   const rattle::Theta gamma0 = deployed.weights.gamma0;
   const rattle_planner::LocalPlanner planner(settings);
   const rattle_planner::GlobalPlanner global(deployed_global.planner);
-  rattle_planner::GlobalProblem g;
-  g.start.head<3>() = scenario.start.position;
-  g.goal = scenario.goal.position;
-  g.bounds = scenario.bounds;
-  g.obstacles = scenario.obstacles;
-  g.mass = scenario.robot.estimate(0);
+  rattle_planner::GlobalProblem g = rattle_planner::StartGlobalProblem(scenario);
   std::vector<double> times_ms;
   int solved = 0, total = 0;
   double iterations = 0.0;

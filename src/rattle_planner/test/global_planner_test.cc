@@ -9,6 +9,7 @@
 #include "rattle_core/scenario.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/plan_verification.h"
+#include "rattle_planner_fixtures/start_problem.h"
 
 namespace rattle_planner {
 namespace {
@@ -17,15 +18,7 @@ constexpr int kSeeds = 50;
 
 rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml"); }
 
-GlobalProblem ProblemFrom(const rattle::Scenario& s) {
-  GlobalProblem p;
-  p.start.head<3>() = s.start.position;
-  p.goal = s.goal.position;
-  p.bounds = s.bounds;
-  p.obstacles = s.obstacles;
-  p.mass = s.robot.estimate(0);
-  return p;
-}
+GlobalProblem ProblemFrom(const rattle::Scenario& s) { return StartGlobalProblem(s); }
 
 void ExpectVerified(const GlobalPlanResult& r, const GlobalProblem& p, const rattle::Scenario& s,
                     const GlobalPlannerSettings& settings, const std::string& label) {
