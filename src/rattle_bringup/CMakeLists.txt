@@ -3,11 +3,11 @@ project(rattle_bringup)
 
 # The whole stack: launch files, scenarios, rviz view, the recorder, the `rattle` command and its
 # Python package, and the whole-stack tests. rattle_core's CFG_EXTRAS set the build type and flags.
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools rattle_core rattle_estimator rattle_control
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msgs rattle_core rattle_estimator rattle_control
   rattle_planner)
 
 catkin_python_setup()
-catkin_package(CATKIN_DEPENDS roscpp)
+catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs)
 
 # A recorder that does not drop messages under load (see src/record_main.cc).
 add_executable(rattle_record src/record_main.cc)

@@ -13,6 +13,7 @@
   <depend>roscpp</depend>
   <build_depend>rosbag</build_depend>
   <build_depend>topic_tools</build_depend>
+  <depend>diagnostic_msgs</depend>
   <build_depend>rattle_core</build_depend>
   <build_depend>rattle_estimator</build_depend>
   <build_depend>rattle_control</build_depend>

@@ -6,6 +6,7 @@
 // live estimate. This recorder subscribes with a deep queue (~queue, default 50000 per topic) and
 // its own threads, writes PATH.active and renames it to PATH when it closes (like rosbag record).
 //   rosrun rattle_bringup rattle_record _bag:=/abs/run.bag _topics:="[/clock, gnc/ekf, ...]"
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <topic_tools/shape_shifter.h>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 
@@ -83,7 +85,17 @@ int main(int argc, char** argv) {
     table.Add("queue", &queue, rattle::Range::AtLeast(1));
     table.Load(rattle::PrivateParams(pnh));
   } catch (const rattle::SettingsError& e) {
+    // Like every RATTLE node: the error on diagnostics, once a second, until shut down.
     ROS_FATAL("rattle_record: configuration error: %s", e.what());
+    ros::NodeHandle nh;
+    ros::Publisher pub = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1);
+    diagnostic_msgs::DiagnosticArray array;
+    array.status.push_back(rattle::ConfigErrorStatus("rattle_bringup/record", e.what()));
+    const ros::WallTimer timer = nh.createWallTimer(ros::WallDuration(1.0), [&](const ros::WallTimerEvent&) {
+      array.header.stamp = ros::Time::now();
+      pub.publish(array);
+    });
+    ros::spin();
     return 2;
   }
   if (path.empty() || topics.empty()) {

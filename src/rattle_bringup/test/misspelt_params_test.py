@@ -15,6 +15,8 @@ EXPECTED = {  # status name -> the bad key the message must name
     "rattle_control": "/control/qpos",
     "rattle_planner/local": "/local_planner/measurment_rate",
     "rattle_planner/global": "/global_planner/time_limit",
+    "rattle_bringup/viz": "/rattle_viz/scenarios",
+    "rattle_bringup/record": "/record/topcs",
 }
 
 
