@@ -25,6 +25,8 @@ add_library(rattle_core
   src/yaml_read.cc
   src/settings_table.cc
   src/info_weight_settings.cc
+  src/fam_model.cc
+  src/flight_modes.cc
   src/scenario_parser.cc
   src/scenario_validator.cc
   src/scenario_json.cc
@@ -59,6 +61,7 @@ if(CATKIN_ENABLE_TESTING)
     test/scenario_test.cc
     test/settings_table_test.cc
     test/timing_test.cc
+    test/fam_model_test.cc
     test/main.cc)
   target_link_libraries(rattle_core_test rattle_core)
   target_compile_definitions(rattle_core_test PRIVATE

@@ -5,6 +5,11 @@
 #include <ff_msgs/ControlState.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
+#include <ff_msgs/Fault.h>
+#include <ff_msgs/FaultData.h>
+#include <ff_msgs/FlightMode.h>
+#include <ff_msgs/Heartbeat.h>
+#include <ff_msgs/SetInertia.h>
 
 #include <string>
 
@@ -23,6 +28,25 @@ TEST(FfMsgsMd5, EkfStateMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::EkfState>(), "
 
 TEST(FfMsgsMd5, ControlStateMatchesAstrobee) {
   EXPECT_EQ(Md5<ff_msgs::ControlState>(), "dd5e748762051ecb9ebb52fd483eda70");
+}
+
+// MD5 sums of FSW's definitions (nasa/astrobee communications/ff_msgs), computed by genmsg from FSW's
+// text; FlightMode's and Fault's also appear in FSW's generated code.
+TEST(FfMsgsMd5, FlightModeMatchesAstrobee) {
+  EXPECT_EQ(Md5<ff_msgs::FlightMode>(), "0bb389101a5f30087bd644e6596d8e8e");
+}
+TEST(FfMsgsMd5, FaultMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::Fault>(), "67f951d3568a6651a818ff487dcc2650"); }
+TEST(FfMsgsMd5, FaultDataMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::FaultData>(), "632c6de83aa53364cbd36514ffa5c853"); }
+TEST(FfMsgsMd5, HeartbeatMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::Heartbeat>(), "00da4d5a529de9d778f78787c87e306c"); }
+TEST(FfMsgsMd5, SetInertiaMatchesAstrobee) {
+  EXPECT_EQ(ros::service_traits::MD5Sum<ff_msgs::SetInertia>::value(), "bed413bb59ac0b22ecff0ffcb6e7dcc2");
+}
+
+TEST(FfMsgsConstants, FlightModeSpeeds) {
+  EXPECT_EQ(ff_msgs::FlightMode::SPEED_OFF, 0);
+  EXPECT_EQ(ff_msgs::FlightMode::SPEED_QUIET, 1);
+  EXPECT_EQ(ff_msgs::FlightMode::SPEED_NOMINAL, 2);
+  EXPECT_EQ(ff_msgs::FlightMode::SPEED_AGGRESSIVE, 3);
 }
 
 TEST(FfMsgsConstants, EkfStateConstants) {

@@ -79,7 +79,17 @@ std::string ScenarioToJson(const Scenario& s) {
      << Num(s.sim.watchdog_timeout) << "},\n";
   os << "  \"rattle\": {\"info_aware\": " << (s.rattle.info_aware ? "true" : "false") << ", \"gamma0\": "
      << List(s.rattle.gamma0) << ", \"alpha\": " << Num(s.rattle.alpha) << ", \"beta\": " << Num(s.rattle.beta)
-     << ", \"sigma_floor\": " << List(s.rattle.sigma_floor) << "}\n";
+     << ", \"sigma_floor\": " << List(s.rattle.sigma_floor) << "},\n";
+  os << "  \"actuator\": " << Quote(ActuatorName(s.actuator)) << ",\n";
+  os << "  \"fsw\": {\"initial_flight_mode\": " << Quote(s.fsw.initial_flight_mode) << ", \"default_flight_mode\": "
+     << Quote(s.fsw.default_flight_mode) << ", \"pmc_timeout\": " << Num(s.fsw.pmc_timeout) << ", \"impeller_spinup\": "
+     << Num(s.fsw.impeller_spinup) << ", \"servo_rate\": " << Num(s.fsw.servo_rate) << ", \"pmc_arrive_tolerance\": "
+     << Num(s.fsw.pmc_arrive_tolerance) << ", \"torque_share\": " << Num(s.fsw.torque_share) << ", \"inertia\": {\"mass\": "
+     << Num(s.fsw.inertia.mass) << ", \"inertia\": " << List(s.fsw.inertia.inertia) << ", \"com_offset\": "
+     << List(s.fsw.inertia.com_offset) << "}},\n";
+  os << "  \"nav\": {\"position_bias\": " << Num(s.nav.position_bias) << ", \"attitude_bias\": " << Num(s.nav.attitude_bias)
+     << ", \"bias_time_constant\": " << Num(s.nav.bias_time_constant) << ", \"latency\": " << Num(s.nav.latency)
+     << ", \"drop_rate\": " << Num(s.nav.drop_rate) << "}\n";
   os << "}\n";
   return os.str();
 }

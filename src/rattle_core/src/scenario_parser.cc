@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "rattle_core/fam_model.h"
+#include "rattle_core/flight_modes.h"
 #include "rattle_core/scenario.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/yaml_read.h"
@@ -95,9 +97,37 @@ ScenarioEvent ReadEvent(const YAML::Node& node, const std::string& path) {
   return ev;
 }
 
+// With the FAM as actuator, RATTLE's force and torque box is what the nozzles can produce at the flight
+// mode RATTLE flies in, about the centre of mass the FAM is told. Limits a scenario gives must fit inside.
+void DeriveFamLimits(const YAML::Node& root, Scenario* s) {
+  const FlightModeSpec* mode = FindFlightMode(s->fsw.default_flight_mode);
+  if (mode->speed == 0) {
+    Fail("fsw.default_flight_mode", "'" + mode->name + "' has the impellers off: RATTLE cannot fly in it");
+  }
+  const fam::FamAllocator allocator(s->fsw.inertia.com_offset);
+  const fam::WrenchBox box = fam::AchievableBox(allocator, fam::ImpellerSpeed(mode->speed), s->fsw.torque_share);
+  const YAML::Node robot = root["robot"];
+  const auto derive = [&](const char* key, const Eigen::Vector3d& achievable, Eigen::Vector3d* limit) {
+    if (!robot || !robot[key]) {
+      *limit = achievable;
+      return;
+    }
+    for (int i = 0; i < 3; ++i) {
+      if ((*limit)(i) > achievable(i) * (1.0 + 1e-9)) {
+        std::ostringstream msg;
+        msg << "exceeds what the FAM can produce at flight mode '" << mode->name << "' (" << achievable.transpose()
+            << "); lower it, or leave it out to use the FAM's box";
+        Fail(Index(std::string("robot.") + key, i), msg.str());
+      }
+    }
+  };
+  derive("force_limit", box.force, &s->robot.force_limit);
+  derive("torque_limit", box.torque, &s->robot.torque_limit);
+}
+
 Scenario FromYaml(const YAML::Node& root) {
   CheckKeys(root, "", {"name", "seed", "duration_limit", "real_time_factor", "bounds", "start", "goal", "robot",
-                       "obstacles", "events", "noise", "sim", "rattle"});
+                       "obstacles", "events", "noise", "sim", "rattle", "actuator", "fsw", "nav"});
   Scenario s;
   s.name = ReadString(Required(root, "", "name"), "name");
   Optional(root, "", "seed", [&s](const YAML::Node& n, const std::string& p) { s.seed = ReadInt(n, p); });
@@ -153,12 +183,43 @@ Scenario FromYaml(const YAML::Node& root) {
     DescribeInfoWeights(&s.rattle, &table);
     table.Load(n);
   });
+  Optional(root, "", "actuator", [&s](const YAML::Node& n, const std::string& p) {
+    const std::string name = ReadString(n, p);
+    if (name != "fam" && name != "ideal") Fail(p, "must be one of fam, ideal, got '" + name + "'");
+    s.actuator = name == "ideal" ? Actuator::kIdeal : Actuator::kFam;
+  });
+  Optional(root, "", "fsw", [&s](const YAML::Node& n, const std::string& p) {
+    SettingsTable table(p);
+    std::vector<std::string> modes;
+    for (const FlightModeSpec& m : IssFlightModes()) modes.push_back(m.name);
+    table.Add("initial_flight_mode", &s.fsw.initial_flight_mode, modes);
+    table.Add("default_flight_mode", &s.fsw.default_flight_mode, modes);
+    table.Add("pmc_timeout", &s.fsw.pmc_timeout, Range::Positive());
+    table.Add("impeller_spinup", &s.fsw.impeller_spinup, Range::Positive());
+    table.Add("servo_rate", &s.fsw.servo_rate, Range::Positive());
+    table.Add("pmc_arrive_tolerance", &s.fsw.pmc_arrive_tolerance, Range::Positive());
+    table.Add("torque_share", &s.fsw.torque_share, Range::Between(0.01, 0.99));
+    table.AddCustom("inertia", [&s](const YAML::Node& m, const std::string& q) { ReadInertial(m, q, &s.fsw.inertia); });
+    table.Load(n);
+  });
+  Optional(root, "", "nav", [&s](const YAML::Node& n, const std::string& p) {
+    SettingsTable table(p);
+    table.Add("position_bias", &s.nav.position_bias, Range::NonNegative());
+    table.Add("attitude_bias", &s.nav.attitude_bias, Range::NonNegative());
+    table.Add("bias_time_constant", &s.nav.bias_time_constant, Range::Positive());
+    table.Add("latency", &s.nav.latency, Range::Between(0.0, 1.0));
+    table.Add("drop_rate", &s.nav.drop_rate, Range::Between(0.0, 0.5));
+    table.Load(n);
+  });
+  if (s.actuator == Actuator::kFam) DeriveFamLimits(root, &s);
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
   return s;
 }
 
 }  // namespace
+
+const char* ActuatorName(Actuator actuator) { return actuator == Actuator::kIdeal ? "ideal" : "fam"; }
 
 const char* ScenarioEvent::TypeName() const {
   return std::visit(Overloaded{[](const AddObstacleEvent&) { return "add_obstacle"; },

@@ -146,6 +146,10 @@ void ValidateScenario(const Scenario& s) {
   if (!(s.sim.drag_coefficient >= 0.0)) Fail("sim.drag_coefficient", "must be >= 0");
   RequirePositive(s.sim.watchdog_timeout, "sim.watchdog_timeout");
 
+  RequirePositive(s.fsw.inertia.mass, "fsw.inertia.mass");
+  RequireInertia(s.fsw.inertia.inertia, "fsw.inertia.inertia");
+  if (!(s.fsw.inertia.com_offset.norm() < s.robot.radius)) Fail("fsw.inertia.com_offset", "must lie inside robot.radius");
+
 }
 
 }  // namespace rattle

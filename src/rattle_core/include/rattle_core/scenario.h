@@ -63,8 +63,44 @@ struct NoiseSpec {
 struct SimSpec {
   double rate = 250.0;             // internal RK4 rate [Hz], >= 250
   double publish_rate = 62.5;      // gnc/ekf, hw/imu, truth rate [Hz]; rate must be a multiple of it
-  double drag_coefficient = 0.0;   // quadratic drag F = -k |v| v, world frame [N s^2/m^2]
+  // Quadratic air drag F = -k |v| v, world frame [N s^2/m^2]: k = rho Cd A / 2 with ISS air rho = 1.2 kg/m^3
+  // (pmc/shared.h), Cd = 1.05 (a cube face-on) and A = 0.32 x 0.32 m^2 (Astrobee's 32 cm cube).
+  double drag_coefficient = 0.0645;
   double watchdog_timeout = 0.5;   // zero the wrench when commands stop for longer [s]
+};
+
+// What turns a commanded wrench into force on the body.
+enum class Actuator {
+  kFam,    // Astrobee's: gnc/ctl/command -> FAM -> hw/pmc/command -> PMC nozzles (the default)
+  kIdeal,  // gnc/ctl/command applied directly, clamped per axis to robot.force_limit / torque_limit
+};
+
+// The `fsw:` block: Astrobee FSW below RATTLE, as the simulator's stand-ins play it.
+struct FswSpec {
+  std::string initial_flight_mode = "off";      // at start (iss.config world_initial_flight_mode)
+  std::string default_flight_mode = "nominal";  // RATTLE flies in it (iss.config world_default_flight_mode)
+  double pmc_timeout = 2.0;            // PMC falls back to impellers off without commands [s] (pmc_actuator.config max_timeout)
+  double impeller_spinup = 12.5;       // rest -> nominal impeller speed [s] (pmc_sim.cc ramps 200 rpm/s to 2500 rpm)
+  double servo_rate = 62.0;            // nozzle flap slew limit [rad/s] (servo no-load speed, 6 V / k, 1:100 and 2:1 gears, pmc/shared.h)
+  double pmc_arrive_tolerance = 10.0;  // PMC READY within this of the commanded speed [rad/s] (pmc_actuator.config)
+  double torque_share = 0.25;          // share of the FAM's corner budget RATTLE's box gives torque (fam::AchievableBox)
+  // What the choreographer publishes on mob/inertia (iss.config world_inertia_*; 4 batteries, measured 2019).
+  InertialParams inertia{9.583788668, Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759),
+                         Eigen::Vector3d(0.003713818, -0.000326347, -0.002532192)};
+};
+
+// The `nav:` block: gnc/ekf errors beyond the white noise of noise.measurement.
+struct NavSpec {
+  // Slowly varying bias (first-order Gauss-Markov), stationary standard deviations: position [m] and
+  // attitude [rad]. Sparse-map localization is good to "several centimeters" (Astrobee FSW docs,
+  // localization_manager); 2 cm and 0.5 deg are taken here.
+  double position_bias = 0.02;
+  double attitude_bias = 0.0087;
+  double bias_time_constant = 30.0;  // [s]
+  // gnc/ekf published at t describes (and is stamped with) the state of t - latency [s]: one 62.5 Hz IMU
+  // propagation step (the EKF corrects camera delays internally, FSW docs, localization_manager).
+  double latency = 0.016;
+  double drop_rate = 0.01;  // fraction of gnc/ekf messages lost (a stress value, not a measured one)
 };
 
 // The `rattle:` block: COVARWEIGHT's settings (defaults in InfoWeightSettings) and the mode.
@@ -116,7 +152,13 @@ struct Scenario {
   NoiseSpec noise;
   SimSpec sim;
   RattleSpec rattle;
+  Actuator actuator = Actuator::kFam;
+  FswSpec fsw;
+  NavSpec nav;
 };
+
+// "fam" / "ideal".
+const char* ActuatorName(Actuator actuator);
 
 // Parses and validates YAML text. Throws ScenarioError.
 Scenario ParseScenario(const std::string& yaml_text);
