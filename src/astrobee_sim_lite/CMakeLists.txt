@@ -3,7 +3,7 @@ project(astrobee_sim_lite)
 
 # rattle_core's CFG_EXTRAS set the build type, C++17 and warnings.
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib tf2_ros ff_msgs rattle_msgs rattle_core
+  roscpp nodelet pluginlib tf2_ros ff_msgs ff_hw_msgs rattle_msgs rattle_core std_srvs
   geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -11,7 +11,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES astrobee_sim_lite_core astrobee_sim_lite_ros
-  CATKIN_DEPENDS roscpp nodelet tf2_ros ff_msgs rattle_msgs rattle_core geometry_msgs sensor_msgs rosgraph_msgs
+  CATKIN_DEPENDS roscpp nodelet tf2_ros ff_msgs ff_hw_msgs rattle_msgs rattle_core std_srvs geometry_msgs sensor_msgs rosgraph_msgs
     diagnostic_msgs nav_msgs visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
@@ -19,15 +19,17 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Core: no roscpp.
-add_library(astrobee_sim_lite_core src/simulator.cc src/wrench_profile.cc)
+add_library(astrobee_sim_lite_core src/simulator.cc src/pmc_model.cc src/hold_controller.cc src/wrench_profile.cc)
 target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES} yaml-cpp)
 
 # ROS layer and nodelets.
-add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc src/viz_ros.cc)
+add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc src/viz_ros.cc
+  src/fam_ros.cc src/ctl_ros.cc src/choreographer_ros.cc)
 target_link_libraries(astrobee_sim_lite_ros astrobee_sim_lite_core ${catkin_LIBRARIES})
 add_dependencies(astrobee_sim_lite_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc src/viz_nodelet.cc)
+add_library(astrobee_sim_lite_nodelets src/sim_nodelet.cc src/scripted_wrench_nodelet.cc src/viz_nodelet.cc
+  src/fsw_nodelets.cc)
 target_link_libraries(astrobee_sim_lite_nodelets astrobee_sim_lite_ros ${catkin_LIBRARIES})
 
 add_executable(astrobee_sim_lite_bench bench/sim_bench.cc)
@@ -44,7 +46,7 @@ install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(astrobee_sim_lite_core_test test/simulator_test.cc test/main.cc)
+  catkin_add_gtest(astrobee_sim_lite_core_test test/simulator_test.cc test/fam_actuator_test.cc test/main.cc)
   target_link_libraries(astrobee_sim_lite_core_test astrobee_sim_lite_core)
 
   add_rostest_gtest(sim_rostest test/sim.test test/sim_rostest.cc)

@@ -15,6 +15,8 @@
   <depend>pluginlib</depend>
   <depend>tf2_ros</depend>
   <depend>ff_msgs</depend>
+  <depend>ff_hw_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
   <depend>geometry_msgs</depend>

@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 
 add_message_files(FILES
   ParamEstimate.msg Ellipsoid.msg EllipsoidArray.msg Plan.msg InfoWeights.msg Tube.msg Status.msg)
+add_service_files(FILES SetFlightMode.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

@@ -9,11 +9,17 @@
   <arg name="seed" default="-1"/>                   <!-- >= 0 overrides the scenario's -->
   <arg name="stop_time" default="0"/>               <!-- > 0: stop (and shut down) at this sim time [s] -->
   <arg name="start_delay" default="0"/>             <!-- wall seconds before stepping starts -->
-  <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf + applied_wrench subscribers -->
+  <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf + sim/applied_wrench subscribers -->
   <arg name="lockstep" default="false"/>            <!-- wait for the controller's answer to each gnc/ekf -->
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="viz" default="false"/>                 <!-- markers and truth path for rviz -->
+  <!-- FSW below RATTLE (each optional): the FAM (gnc/ctl/command -> hw/pmc/command), FSW's own controller
+       (holds the pose while enabled; gnc/ctl/enable), the choreographer (mob/flight_mode, mob/inertia). -->
+  <arg name="fsw" default="true"/>
+  <arg name="fam" default="$(arg fsw)"/>
+  <arg name="ctl" default="$(arg fsw)"/>
+  <arg name="choreographer" default="$(arg fsw)"/>
   <arg name="rviz" default="false"/>                <!-- start rviz (needs `make setup-gui`) -->
 
   <param name="/use_sim_time" value="true"/>
@@ -32,6 +38,15 @@
       <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
     </node>
+
+    <node if="$(arg choreographer)" pkg="nodelet" type="nodelet" name="choreographer" output="screen"
+          args="load astrobee_sim_lite/Choreographer $(arg manager) --no-bond">
+      <param name="scenario" value="$(arg scenario)"/>
+    </node>
+    <node if="$(arg fam)" pkg="nodelet" type="nodelet" name="fam" output="screen"
+          args="load astrobee_sim_lite/Fam $(arg manager) --no-bond"/>
+    <node if="$(arg ctl)" pkg="nodelet" type="nodelet" name="ctl" output="screen"
+          args="load astrobee_sim_lite/Ctl $(arg manager) --no-bond"/>
 
     <node if="$(arg scripted)" pkg="nodelet" type="nodelet" name="scripted_wrench" output="screen"
           args="load astrobee_sim_lite/ScriptedWrench $(arg manager) --no-bond">

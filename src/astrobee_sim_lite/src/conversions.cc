@@ -1,5 +1,8 @@
 #include "astrobee_sim_lite/conversions.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace astrobee_sim_lite {
 namespace {
 
@@ -78,6 +81,39 @@ void ImuToMsg(const ImuSample& imu, const Eigen::Vector2d& sigma, sensor_msgs::I
   for (int i = 0; i < 3; ++i) {
     msg->linear_acceleration_covariance[4 * i] = sigma(0) * sigma(0);
     msg->angular_velocity_covariance[4 * i] = sigma(1) * sigma(1);
+  }
+}
+
+bool PmcCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, PmcCommand* command) {
+  if (msg.goals.size() != static_cast<std::size_t>(rattle::fam::kModules)) return false;
+  for (int m = 0; m < rattle::fam::kModules; ++m) {
+    command->motor_speed[m] = msg.goals[m].motor_speed;
+    for (int i = 0; i < rattle::fam::kNozzlesPerModule; ++i) {
+      command->nozzle_positions(m * rattle::fam::kNozzlesPerModule + i) = msg.goals[m].nozzle_positions[i];
+    }
+  }
+  return true;
+}
+
+void PmcCommandToMsg(const PmcCommand& command, ff_hw_msgs::PmcCommand* msg) {
+  msg->goals.resize(rattle::fam::kModules);
+  for (int m = 0; m < rattle::fam::kModules; ++m) {
+    msg->goals[m].motor_speed = command.motor_speed[m];
+    for (int i = 0; i < rattle::fam::kNozzlesPerModule; ++i) {
+      const double p = command.nozzle_positions(m * rattle::fam::kNozzlesPerModule + i);
+      msg->goals[m].nozzle_positions[i] = static_cast<std::uint8_t>(std::clamp(std::lround(p), 0L, 255L));
+    }
+  }
+}
+
+void PmcToTelemetryMsg(const PmcActuator& pmc, ff_hw_msgs::PmcTelemetry* msg) {
+  msg->statuses.resize(rattle::fam::kModules);
+  for (int m = 0; m < rattle::fam::kModules; ++m) {
+    ff_hw_msgs::PmcStatus& st = msg->statuses[m];
+    st.motor_speed = rattle::fam::ImpellerSpeedToTelemetry(pmc.impeller_speed()(m));
+    // Plenum pressure in Pa, clamped to the field (the ICD's counts are not public).
+    st.pressure = static_cast<std::uint16_t>(std::clamp(pmc.output().delta_pressure(m), 0.0, 65535.0));
+    st.command_id = 0;
   }
 }
 

@@ -79,11 +79,22 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   pub_pose_ = nh.advertise<geometry_msgs::PoseStamped>(topics::kLocTruthPose, kPublisherQueue);
   pub_twist_ = nh.advertise<geometry_msgs::TwistStamped>(topics::kLocTruthTwist, kPublisherQueue);
   pub_imu_ = nh.advertise<sensor_msgs::Imu>(topics::kHwImu, kPublisherQueue);
-  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, kPublisherQueue);
+  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kSimAppliedWrench, kPublisherQueue);
   pub_obstacles_ = nh.advertise<rattle_msgs::EllipsoidArray>(topics::kObstacles, 1, true);
   pub_clock_ = nh.advertise<rosgraph_msgs::Clock>(topics::kClock, kPublisherQueue);
-  sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
-                              ros::TransportHints().tcpNoDelay());
+  if (sim_->fam_actuator()) {
+    // Astrobee's path: FSW's FAM (or the Fam stand-in) turns gnc/ctl/command into nozzle commands.
+    sub_command_ = nh.subscribe(topics::kHwPmcCommand, 10, &SimRos::PmcCommandCallback, this,
+                                ros::TransportHints().tcpNoDelay());
+    pub_pmc_state_ = nh.advertise<ff_hw_msgs::PmcState>(topics::kHwPmcState, 5, true);
+    pub_pmc_telemetry_ = nh.advertise<ff_hw_msgs::PmcTelemetry>(topics::kHwPmcTelemetry, kPublisherQueue);
+    pmc_state_msg_.header.frame_id = topics::kFrameBody;
+    pmc_state_msg_.states.resize(2);
+    pmc_telemetry_msg_.header.frame_id = topics::kFrameBody;
+  } else {
+    sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
+                                ros::TransportHints().tcpNoDelay());
+  }
   if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 
   ekf_msg_.header.frame_id = topics::kFrameWorld;
@@ -99,6 +110,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   tf_msgs_[1].child_frame_id = topics::kFrameBodyEst;
 
   ROS_INFO_STREAM("astrobee_sim_lite: scenario '" << scenario.name << "' from " << settings_.scenario_path
+                                                  << ", actuator " << rattle::ActuatorName(scenario.actuator)
                                                   << ", rate " << scenario.sim.rate << " Hz, publish "
                                                   << scenario.sim.publish_rate << " Hz, real_time_factor "
                                                   << real_time_factor_);
@@ -120,7 +132,27 @@ void SimRos::CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg) {
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
     sim_->SetCommand(WrenchFromMsg(*msg));
-    last_command_stamp_ = std::max(last_command_stamp_, msg->header.stamp.toSec());
+  }
+  CommandReceived(msg->header.stamp.toSec());
+}
+
+void SimRos::PmcCommandCallback(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
+  PmcCommand command;
+  if (!PmcCommandFromMsg(*msg, &command)) {
+    ++malformed_pmc_commands_;  // reported on diagnostics; the PMCs keep the last good command
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    sim_->SetPmcCommand(command);
+  }
+  CommandReceived(msg->header.stamp.toSec());
+}
+
+void SimRos::CommandReceived(double stamp) {
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    last_command_stamp_ = std::max(last_command_stamp_, stamp);
   }
   command_arrived_.notify_all();
 }
@@ -136,7 +168,7 @@ void SimRos::Loop() {
     const bool connected = static_cast<int>(pub_ekf_.getNumSubscribers()) >= n &&
                            static_cast<int>(pub_wrench_.getNumSubscribers()) >= n;
     if (!connected && now >= subscriber_deadline) {
-      ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and applied_wrench");
+      ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and sim/applied_wrench");
       return false;
     }
     return !connected;
@@ -163,14 +195,15 @@ void SimRos::Loop() {
     pub_clock_.publish(clock_msg_);
     if (obstacles_changed) PublishObstacles();
     if (step % steps_per_publish_ == 0) {
-      PublishTick();
-      if (settings_.lockstep) {
+      const double nav_stamp = PublishTick();
+      if (settings_.lockstep && nav_stamp >= 0.0) {
         // The controller answers each navigation update; stepping on without its answer would let
-        // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped >= t.
+        // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped >= the
+        // gnc/ekf stamp (a dropped gnc/ekf has no answer to wait for).
         std::unique_lock<std::mutex> lock(sim_mutex_);
         const bool answered = command_arrived_.wait_for(
             lock, std::chrono::duration<double>(settings_.lockstep_timeout),
-            [this, t] { return last_command_stamp_ >= t - 1e-9 || !running_; });
+            [this, nav_stamp] { return last_command_stamp_ >= nav_stamp - 1e-9 || !running_; });
         if (!answered) ++lockstep_timeouts_;
       }
     } else if (applied_after != applied_before) {
@@ -208,15 +241,18 @@ void SimRos::Loop() {
   }
 }
 
-void SimRos::PublishTick() {
+double SimRos::PublishTick() {
   NavMeasurement nav;
   ImuSample imu;
   State x;
   Input applied;
   double t;
+  bool nav_due;
+  Eigen::Vector4d nav_sigma;
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
-    nav = sim_->MeasureNav();
+    nav_due = sim_->MeasureNav(&nav);
+    nav_sigma = sim_->NavSigma();
     imu = sim_->MeasureImu();
     x = sim_->state();
     applied = sim_->applied_wrench();
@@ -225,12 +261,16 @@ void SimRos::PublishTick() {
   const ros::Time stamp(t);
   const rattle::Scenario& scenario = sim_->scenario();
 
-  NavToEkfMsg(nav, scenario.noise.measurement, &ekf_msg_);
-  ekf_msg_.header.stamp = stamp;
-  if (AllFinite(ekf_msg_)) {
-    pub_ekf_.publish(ekf_msg_);
-  } else {
-    ++nan_outputs_suppressed_;
+  double nav_stamp = -1.0;
+  if (nav_due) {
+    NavToEkfMsg(nav, nav_sigma, &ekf_msg_);
+    ekf_msg_.header.stamp = ros::Time(nav.t);
+    if (AllFinite(ekf_msg_)) {
+      pub_ekf_.publish(ekf_msg_);
+      nav_stamp = nav.t;
+    } else {
+      ++nan_outputs_suppressed_;
+    }
   }
   StateToPoseMsg(x, &pose_msg_.pose);
   pose_msg_.header.stamp = stamp;
@@ -252,6 +292,29 @@ void SimRos::PublishTick() {
     tf_msgs_[1].header.stamp = stamp;
     PoseToTransformMsg(ekf_msg_.pose, &tf_msgs_[1].transform);
     tf_->sendTransform(tf_msgs_);
+  }
+  if (sim_->fam_actuator()) PublishPmc(t);
+  return nav_stamp;
+}
+
+void SimRos::PublishPmc(double t) {
+  bool state_changed = false;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    const PmcActuator& pmc = sim_->pmc();
+    for (int m = 0; m < 2; ++m) {
+      const std::int32_t st = static_cast<std::int32_t>(pmc.state(m));
+      state_changed = state_changed || st != pmc_states_[m];
+      pmc_states_[m] = st;
+      pmc_state_msg_.states[m] = st;
+    }
+    PmcToTelemetryMsg(pmc, &pmc_telemetry_msg_);
+  }
+  pmc_telemetry_msg_.header.stamp = ros::Time(t);
+  pub_pmc_telemetry_.publish(pmc_telemetry_msg_);
+  if (state_changed) {
+    pmc_state_msg_.header.stamp = ros::Time(t);
+    pub_pmc_state_.publish(pmc_state_msg_);
   }
 }
 
@@ -288,6 +351,9 @@ void SimRos::PublishDiagnostics(bool final_report) {
   } else if (c.rejected_nonfinite > 0) {
     status.level = diagnostic_msgs::DiagnosticStatus::WARN;
     status.message = "non-finite commands rejected";
+  } else if (c.wrong_actuator > 0 || malformed_pmc_commands_ > 0) {
+    status.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    status.message = c.wrong_actuator > 0 ? "commands for the other actuator ignored" : "malformed hw/pmc/command ignored";
   } else {
     status.level = diagnostic_msgs::DiagnosticStatus::OK;
     status.message = final_report ? "finished" : "running";
@@ -300,6 +366,9 @@ void SimRos::PublishDiagnostics(bool final_report) {
                    KeyValue("watchdog_trips", c.watchdog_trips),
                    KeyValue("events_applied", c.events_applied),
                    KeyValue("state_faults", c.state_faults),
+                   KeyValue("wrong_actuator_commands", c.wrong_actuator),
+                   KeyValue("malformed_pmc_commands", malformed_pmc_commands_),
+                   KeyValue("nav_dropped", c.nav_dropped),
                    KeyValue("nan_outputs_suppressed", nan_outputs_suppressed_),
                    KeyValue("pacing_overruns", pacing_overruns_),
                    KeyValue("lockstep_timeouts", lockstep_timeouts_),

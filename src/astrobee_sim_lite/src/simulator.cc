@@ -23,17 +23,52 @@ Simulator::Simulator(const rattle::Scenario& scenario)
     : scenario_(scenario),
       dt_(1.0 / scenario.sim.rate),
       params_(scenario.robot.truth),
+      pmc_(scenario.fsw),
       obstacles_(scenario.obstacles),
       process_rng_(static_cast<std::uint64_t>(scenario.seed)),
-      measurement_rng_(static_cast<std::uint64_t>(scenario.seed) ^ 0x9e3779b97f4a7c15ULL) {
+      measurement_rng_(static_cast<std::uint64_t>(scenario.seed) ^ 0x9e3779b97f4a7c15ULL),
+      nav_rng_(static_cast<std::uint64_t>(scenario.seed) ^ 0x5851f42d4c957f2dULL) {
   x_.setZero();
   x_.segment<3>(kPos) = scenario.start.position;
   x_.segment<4>(kQuat) = rattle::QuatNormalized(scenario.start.orientation);
+  // The bias starts from its stationary distribution.
+  for (int i = 0; i < 3; ++i) {
+    position_bias_(i) = scenario.nav.position_bias * normal_(nav_rng_);
+    attitude_bias_(i) = scenario.nav.attitude_bias * normal_(nav_rng_);
+  }
+  history_.resize(static_cast<std::size_t>(std::ceil(scenario.nav.latency * scenario.sim.rate)) + 2);
+  RecordHistory();
   ApplyDueEvents();
+}
+
+void Simulator::RecordHistory() {
+  Snapshot& slot = history_[step_index_ % history_.size()];
+  slot.t = t_;
+  slot.x = x_;
+  slot.accel = accel_.linear;
+}
+
+CommandResult Simulator::SetPmcCommand(const PmcCommand& command) {
+  ++counters_.commands;
+  if (!fam_actuator()) {
+    ++counters_.wrong_actuator;
+    return CommandResult::kWrongActuator;
+  }
+  if (!command.nozzle_positions.allFinite()) {
+    ++counters_.rejected_nonfinite;
+    return CommandResult::kNonFinite;
+  }
+  last_command_time_ = t_;
+  pmc_.Command(command, t_);
+  return CommandResult::kAccepted;
 }
 
 CommandResult Simulator::SetCommand(const Input& wrench) {
   ++counters_.commands;
+  if (fam_actuator()) {
+    ++counters_.wrong_actuator;
+    return CommandResult::kWrongActuator;
+  }
   last_command_time_ = t_;
   watchdog_tripped_ = false;
   if (!wrench.allFinite()) {
@@ -63,13 +98,20 @@ Input Simulator::SampleDisturbance() {
 }
 
 bool Simulator::Step() {
-  const bool commands_stale =
-      last_command_time_ < 0.0 || t_ - last_command_time_ > scenario_.sim.watchdog_timeout + kEventTimeSlack;
-  if (commands_stale && last_command_time_ >= 0.0 && !watchdog_tripped_) {
-    watchdog_tripped_ = true;
-    ++counters_.watchdog_trips;
+  if (fam_actuator()) {
+    // The PMC's own timeout (fsw.pmc_timeout) stops the impellers; the nozzles blow what they reach.
+    pmc_.Step(dt_, t_ + dt_);
+    counters_.watchdog_trips = pmc_.timeouts();
+    applied_ = pmc_.output().wrench;
+  } else {
+    const bool commands_stale =
+        last_command_time_ < 0.0 || t_ - last_command_time_ > scenario_.sim.watchdog_timeout + kEventTimeSlack;
+    if (commands_stale && last_command_time_ >= 0.0 && !watchdog_tripped_) {
+      watchdog_tripped_ = true;
+      ++counters_.watchdog_trips;
+    }
+    applied_ = commands_stale ? Input::Zero() : commanded_;
   }
-  applied_ = commands_stale ? Input::Zero() : commanded_;
   disturbance_ = SampleDisturbance();
   const Input total = applied_ + disturbance_;
 
@@ -83,6 +125,7 @@ bool Simulator::Step() {
   ++step_index_;
   ++counters_.steps;
   t_ = static_cast<double>(step_index_) * dt_;
+  RecordHistory();
   return ApplyDueEvents();
 }
 
@@ -116,21 +159,47 @@ bool Simulator::ApplyDueEvents() {
   return obstacles_changed;
 }
 
-NavMeasurement Simulator::MeasureNav() {
+bool Simulator::MeasureNav(NavMeasurement* m) {
+  const rattle::NavSpec& nav = scenario_.nav;
+  // Bias: first-order Gauss-Markov, advanced over the time since the last measurement.
+  const double elapsed = t_ - bias_time_;
+  bias_time_ = t_;
+  if (elapsed > 0.0) {
+    const double decay = std::exp(-elapsed / nav.bias_time_constant);
+    const double drive = std::sqrt(std::max(0.0, 1.0 - decay * decay));
+    for (int i = 0; i < 3; ++i) {
+      position_bias_(i) = decay * position_bias_(i) + nav.position_bias * drive * normal_(nav_rng_);
+      attitude_bias_(i) = decay * attitude_bias_(i) + nav.attitude_bias * drive * normal_(nav_rng_);
+    }
+  }
+  if (nav.drop_rate > 0.0 && 0.5 * (uniform_(nav_rng_) + 1.0) < nav.drop_rate) {
+    ++counters_.nav_dropped;
+    return false;
+  }
+  // The state nav.latency ago (whole steps; the ring holds enough of them).
+  const std::uint64_t lag = std::min<std::uint64_t>(static_cast<std::uint64_t>(std::lround(nav.latency / dt_)),
+                                                    std::min<std::uint64_t>(step_index_, history_.size() - 1));
+  const Snapshot& then = history_[(step_index_ - lag) % history_.size()];
   const Eigen::Vector4d& sigma = scenario_.noise.measurement;
   auto noise3 = [this](double s) {
     return Eigen::Vector3d(s * normal_(measurement_rng_), s * normal_(measurement_rng_), s * normal_(measurement_rng_));
   };
-  NavMeasurement m;
-  m.t = t_;
-  m.position = x_.segment<3>(kPos) + noise3(sigma(0));
-  m.velocity = x_.segment<3>(kVel) + noise3(sigma(1));
-  const Eigen::Vector3d dtheta = noise3(sigma(2));
-  m.orientation = rattle::QuatNormalized(
-      rattle::QuatMultiply(x_.segment<4>(kQuat), rattle::QuatFromAxisAngle(dtheta, dtheta.norm())));
-  m.omega = x_.segment<3>(kOmega) + noise3(sigma(3));
-  m.accel = accel_.linear + noise3(scenario_.noise.imu(0));
-  return m;
+  m->t = then.t;
+  m->position = then.x.segment<3>(kPos) + position_bias_ + noise3(sigma(0));
+  m->velocity = then.x.segment<3>(kVel) + noise3(sigma(1));
+  const Eigen::Vector3d dtheta = attitude_bias_ + noise3(sigma(2));
+  m->orientation = rattle::QuatNormalized(
+      rattle::QuatMultiply(then.x.segment<4>(kQuat), rattle::QuatFromAxisAngle(dtheta, dtheta.norm())));
+  m->omega = then.x.segment<3>(kOmega) + noise3(sigma(3));
+  m->accel = then.accel + noise3(scenario_.noise.imu(0));
+  return true;
+}
+
+Eigen::Vector4d Simulator::NavSigma() const {
+  const Eigen::Vector4d& white = scenario_.noise.measurement;
+  const rattle::NavSpec& nav = scenario_.nav;
+  return Eigen::Vector4d(std::hypot(white(0), nav.position_bias), white(1), std::hypot(white(2), nav.attitude_bias),
+                         white(3));
 }
 
 ImuSample Simulator::MeasureImu() {

@@ -46,7 +46,7 @@ class Recorder {
     subs_.push_back(nh.subscribe("loc/truth/twist", 100, &Recorder::OnTwist, this));
     subs_.push_back(nh.subscribe("loc/truth/pose", 100, &Recorder::OnPose, this));
     subs_.push_back(nh.subscribe("hw/imu", 100, &Recorder::OnImu, this));
-    subs_.push_back(nh.subscribe("rattle/applied_wrench", 200, &Recorder::OnWrench, this));
+    subs_.push_back(nh.subscribe("sim/applied_wrench", 200, &Recorder::OnWrench, this));
     subs_.push_back(nh.subscribe("rattle/obstacles", 10, &Recorder::OnObstacles, this));
     subs_.push_back(nh.subscribe("diagnostics", 10, &Recorder::OnDiagnostics, this));
   }

@@ -18,6 +18,9 @@ name: sim_core_test
 start: {position: [10.9, -9.6, 4.8]}
 goal: {position: [10.5, -7.8, 4.8]}
 noise: {process: [0, 0, 0, 0, 0, 0], measurement: [0, 0, 0, 0], imu: [0, 0]}
+actuator: ideal
+sim: {drag_coefficient: 0}
+nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}
 events:
   - {t: 1.0, type: add_obstacle, obstacle: {name: astronaut, center: [10.6, -8.3, 4.8], semi_axes: [0.2, 0.2, 0.4]}}
   - {t: 2.0, type: attach_payload, mass: 4.0, inertia: [0.05, 0.05, 0.05]}
@@ -128,8 +131,10 @@ TEST(Simulator, DeterministicForASeedAndNoisy) {
   }
   EXPECT_EQ(a.state(), b.state());
   EXPECT_FALSE(a.state().segment<3>(rattle::kVel).isZero());
-  const NavMeasurement na = a.MeasureNav();
-  EXPECT_EQ(na.position, b.MeasureNav().position);
+  NavMeasurement na, nb;
+  ASSERT_TRUE(a.MeasureNav(&na));
+  ASSERT_TRUE(b.MeasureNav(&nb));
+  EXPECT_EQ(na.position, nb.position);
   EXPECT_GT((na.position - a.state().segment<3>(rattle::kPos)).norm(), 0.0);
   EXPECT_NEAR(na.orientation.norm(), 1.0, 1e-12);
   for (int i = 0; i < 6; ++i) EXPECT_LE(std::abs(a.disturbance()(i)), scenario.noise.process(i));

@@ -1,7 +1,7 @@
 <launch>
   <!-- A recorded run through the parameter estimator again, with plots (design section 6):
        roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
-       rosbag plays only the estimator's inputs (gnc/ekf, rattle/applied_wrench) with the bag's clock;
+       rosbag plays only the estimator's inputs (gnc/ekf, sim/applied_wrench) with the bag's clock;
        a fresh estimator nodelet estimates theta again, and once the estimate stamped like the last
        recorded one has come (or none for 10 s) replay_plotter writes
        replay_estimate.json (final estimate, and its difference to the one recorded in the bag) and
@@ -29,5 +29,5 @@
     </node>
   </group>
   <node pkg="rosbag" type="play" name="play" output="screen"
-        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/rattle/applied_wrench"/>
+        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/sim/applied_wrench"/>
 </launch>

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
         msg.wrench.torque.x = e.w.wrench(3);
         msg.wrench.torque.y = e.w.wrench(4);
         msg.wrench.torque.z = e.w.wrench(5);
-        bag.write("/rattle/applied_wrench", msg.header.stamp, msg);
+        bag.write("/sim/applied_wrench", msg.header.stamp, msg);
       }
     }
   }

@@ -18,7 +18,7 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   const auto start = std::chrono::steady_clock::now();
   const std::string prefix = options.ns.empty() || options.ns == "/" ? "/" : options.ns + "/";
   const std::string ekf_topic = prefix + rattle::topics::kGncEkf;
-  const std::string wrench_topic = prefix + rattle::topics::kAppliedWrench;
+  const std::string wrench_topic = prefix + rattle::topics::kSimAppliedWrench;
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);

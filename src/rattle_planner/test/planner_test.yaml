@@ -11,3 +11,7 @@ robot:
 obstacles:
   - {name: wall_a, center: [10.55, -8.9, 4.75], semi_axes: [0.25, 0.1, 0.55]}
 noise: {process: [0.0005, 0.0005, 0.0005, 0.00005, 0.00005, 0.00005], measurement: [0.0005, 0.0001, 0.0005, 0.0001], imu: [0, 0]}
+# Algorithm test: the ideal actuator (per-axis clamp), no nav bias/latency/drops, no drag.
+actuator: ideal
+nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}
+sim: {drag_coefficient: 0}

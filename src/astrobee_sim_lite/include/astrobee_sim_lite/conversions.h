@@ -1,6 +1,8 @@
 #pragma once
 // Message <-> Eigen conversions for astrobee_sim_lite, in one place.
 
+#include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -29,6 +31,12 @@ void PoseToTransformMsg(const geometry_msgs::Pose& pose, geometry_msgs::Transfor
 
 void WrenchToMsg(const rattle::Input& w, geometry_msgs::Wrench* msg);
 void ImuToMsg(const ImuSample& imu, const Eigen::Vector2d& sigma, sensor_msgs::Imu* msg);
+// hw/pmc/command <-> PmcCommand. False (command untouched) when the message does not hold two PMCs.
+bool PmcCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, PmcCommand* command);
+void PmcCommandToMsg(const PmcCommand& command, ff_hw_msgs::PmcCommand* msg);
+// hw/pmc/telemetry of the actuator (stamp untouched; msg->statuses preallocated or resized once).
+void PmcToTelemetryMsg(const PmcActuator& pmc, ff_hw_msgs::PmcTelemetry* msg);
+
 void EllipsoidsToMsg(const std::vector<rattle::Ellipsoid>& obstacles, rattle_msgs::EllipsoidArray* msg);
 
 }  // namespace astrobee_sim_lite

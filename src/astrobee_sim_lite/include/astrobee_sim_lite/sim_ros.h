@@ -3,6 +3,9 @@
 // simulator on its own thread, paced to `real_time_factor` against the wall clock.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcState.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -37,10 +40,10 @@ struct SimRosSettings {
   bool publish_tf = true;            // ~publish_tf: world -> body (truth) and world -> body_est
   double diagnostics_period = 1.0;   // ~diagnostics_period: sim seconds between diagnostics
   double start_delay = 0.0;          // ~start_delay: wall seconds to wait before stepping (lets recorders connect)
-  bool lockstep = false;             // ~lockstep: after each publish tick t, wait for a command stamped >= t
+  bool lockstep = false;             // ~lockstep: after each gnc/ekf stamped t, wait for a command stamped >= t
   double lockstep_timeout = 0.1;     // ~lockstep_timeout: ... but at most this long [s wall]
   int wait_for_subscribers = 0;      // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
-                                     //   gnc/ekf and rattle/applied_wrench each have this many subscribers
+                                     //   gnc/ekf and sim/applied_wrench each have this many subscribers
 };
 
 class SimRos {
@@ -60,11 +63,15 @@ class SimRos {
 
  private:
   void Loop();
-  void PublishTick();
+  // Publishes the tick's outputs; returns the gnc/ekf stamp, or -1 when none was published.
+  double PublishTick();
   void PublishObstacles();
   void PublishDiagnostics(bool final_report);
   void PublishConfigError(const std::string& error);
   void CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg);
+  void PmcCommandCallback(const ff_hw_msgs::PmcCommand::ConstPtr& msg);
+  void CommandReceived(double stamp);
+  void PublishPmc(double t);
 
   SimRosSettings settings_;
   std::unique_ptr<Simulator> sim_;
@@ -79,8 +86,11 @@ class SimRos {
   double achieved_rtf_ = 0.0;
   std::uint64_t pacing_overruns_ = 0;
   std::uint64_t nan_outputs_suppressed_ = 0;
+  std::uint64_t malformed_pmc_commands_ = 0;
+  std::int32_t pmc_states_[2] = {-1, -1};  // last published hw/pmc/state
 
   ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
+  ros::Publisher pub_pmc_state_, pub_pmc_telemetry_;  // actuator: fam
   ros::Subscriber sub_command_;
   ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics
   std::string config_error_;
@@ -93,6 +103,8 @@ class SimRos {
   sensor_msgs::Imu imu_msg_;
   geometry_msgs::WrenchStamped wrench_msg_;
   rosgraph_msgs::Clock clock_msg_;
+  ff_hw_msgs::PmcState pmc_state_msg_;
+  ff_hw_msgs::PmcTelemetry pmc_telemetry_msg_;
   std::vector<geometry_msgs::TransformStamped> tf_msgs_;
 };
 

@@ -7,7 +7,7 @@ import rosbag
 _TRUTH_POSE = "loc/truth/pose"
 _TRUTH_TWIST = "loc/truth/twist"
 _EKF = "gnc/ekf"
-_WRENCH = "rattle/applied_wrench"
+_WRENCH = "sim/applied_wrench"
 _COMMAND = "gnc/ctl/command"
 _OBSTACLES = "rattle/obstacles"
 _DIAGNOSTICS = "diagnostics"

@@ -11,7 +11,16 @@ constexpr char kLocTruthPose[] = "loc/truth/pose";           // geometry_msgs/Po
 constexpr char kLocTruthTwist[] = "loc/truth/twist";         // geometry_msgs/TwistStamped
 constexpr char kHwImu[] = "hw/imu";                          // sensor_msgs/Imu
 constexpr char kMobInertia[] = "mob/inertia";                // geometry_msgs/InertiaStamped
-constexpr char kAppliedWrench[] = "rattle/applied_wrench";   // geometry_msgs/WrenchStamped
+// The simulator's ground truth of the wrench the actuator applied, for checking only (no robot has it).
+constexpr char kSimAppliedWrench[] = "sim/applied_wrench";   // geometry_msgs/WrenchStamped
+constexpr char kHwPmcCommand[] = "hw/pmc/command";           // ff_hw_msgs/PmcCommand (FAM -> PMCs)
+constexpr char kHwPmcState[] = "hw/pmc/state";               // ff_hw_msgs/PmcState (latched)
+constexpr char kHwPmcTelemetry[] = "hw/pmc/telemetry";       // ff_hw_msgs/PmcTelemetry
+constexpr char kMobFlightMode[] = "mob/flight_mode";         // ff_msgs/FlightMode (latched, choreographer)
+constexpr char kMobSetInertia[] = "mob/set_inertia";         // ff_msgs/SetInertia service (choreographer)
+constexpr char kMobSetFlightMode[] = "mob/set_flight_mode";  // rattle_msgs/SetFlightMode service (choreographer stand-in)
+constexpr char kGncCtlEnable[] = "gnc/ctl/enable";           // std_srvs/SetBool service (FSW's controller)
+constexpr char kHeartbeat[] = "heartbeat";                   // ff_msgs/Heartbeat
 constexpr char kParamEst[] = "rattle/param_est";             // rattle_msgs/ParamEstimate
 constexpr char kObstacles[] = "rattle/obstacles";            // rattle_msgs/EllipsoidArray (latched)
 constexpr char kGlobalPlan[] = "rattle/global_plan";         // rattle_msgs/Plan (latched)

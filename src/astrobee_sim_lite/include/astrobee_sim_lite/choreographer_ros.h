@@ -1,0 +1,42 @@
+#pragma once
+// Stand-in for the parts of FSW's choreographer below RATTLE: the latched flight mode on
+// mob/flight_mode (initially the scenario's fsw.initial_flight_mode, "off" as on the ISS) and the latched
+// inertia on mob/inertia (the scenario's fsw.inertia: Astrobee's configured mass, inertia and non-zero
+// centre of mass, not the truth). mob/set_inertia (ff_msgs/SetInertia) replaces the inertia;
+// mob/set_flight_mode (rattle_msgs/SetFlightMode) switches mode, standing in for the executive's
+// setOperatingLimits.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/FlightMode.h>
+#include <ff_msgs/SetInertia.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <rattle_msgs/SetFlightMode.h>
+#include <ros/ros.h>
+
+#include <string>
+
+#include "rattle_core/flight_modes.h"
+#include "rattle_core/rigid_body_model.h"
+
+namespace astrobee_sim_lite {
+
+// FlightMode message for a mode of the table (stamp untouched).
+void FlightModeToMsg(const rattle::FlightModeSpec& mode, ff_msgs::FlightMode* msg);
+// InertiaStamped for inertial parameters (principal axes; stamp untouched).
+void InertiaToMsg(const rattle::InertialParams& p, geometry_msgs::InertiaStamped* msg);
+
+class ChoreographerRos {
+ public:
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  bool SetFlightMode(rattle_msgs::SetFlightMode::Request& req, rattle_msgs::SetFlightMode::Response& res);
+  bool SetInertia(ff_msgs::SetInertia::Request& req, ff_msgs::SetInertia::Response& res);
+  void PublishMode(const rattle::FlightModeSpec& mode);
+
+  ros::Publisher pub_mode_, pub_inertia_, pub_diag_;
+  ros::ServiceServer srv_mode_, srv_inertia_;
+  geometry_msgs::InertiaStamped inertia_msg_;
+};
+
+}  // namespace astrobee_sim_lite

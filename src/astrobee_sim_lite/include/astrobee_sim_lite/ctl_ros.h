@@ -1,0 +1,50 @@
+#pragma once
+// Stand-in for FSW's own controller (gnc/ctl): ON by default as on the robot; while enabled and the
+// flight mode has the impellers on and control enabled, it holds the pose it had when it became active
+// and commands gnc/ctl/command on every gnc/ekf. gnc/ctl/enable (std_srvs/SetBool) switches it; every
+// new mob/flight_mode re-enables it, as FSW's does.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_msgs/EkfState.h>
+#include <ff_msgs/FamCommand.h>
+#include <ff_msgs/FlightMode.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <ros/ros.h>
+#include <std_srvs/SetBool.h>
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+#include "astrobee_sim_lite/hold_controller.h"
+
+namespace astrobee_sim_lite {
+
+class CtlRos {
+ public:
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void EkfCallback(const ff_msgs::EkfState::ConstPtr& msg);
+  void FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg);
+  void InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg);
+  bool Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  void PublishDiagnostics(const ros::TimerEvent&);
+  bool Active() const { return enabled_ && flight_enabled_; }
+
+  std::mutex mutex_;
+  HoldController hold_;
+  rattle::FlightModeSpec gains_;        // from mob/flight_mode
+  rattle::InertialParams inertia_;      // from mob/inertia (ISS defaults until heard)
+  bool enabled_ = true;                 // gnc/ctl/enable
+  bool flight_enabled_ = false;         // flight mode: speed > 0 and control_enabled
+  std::string mode_name_ = "none";
+  std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0;
+  ros::Publisher pub_command_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_mode_, sub_inertia_;
+  ros::ServiceServer srv_enable_;
+  ros::Timer diag_timer_;
+  ff_msgs::FamCommand command_msg_;
+};
+
+}  // namespace astrobee_sim_lite

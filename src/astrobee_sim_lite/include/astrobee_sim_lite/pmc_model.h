@@ -1,0 +1,53 @@
+#pragma once
+// The propulsion hardware below FSW's FAM: two PMCs, each an impeller that ramps towards its commanded
+// speed and six nozzle servos that slew towards their commanded positions at a bounded rate. When commands
+// stop for longer than the PMC timeout, the PMCs fall back to the null command (impellers off, nozzles
+// half open), as FSW's pmc_actuator does. What the body feels is rattle::fam::BlowerWrench of the
+// positions and speeds actually reached. ROS-free.
+
+#include <array>
+#include <cstdint>
+
+#include "rattle_core/fam_model.h"
+#include "rattle_core/scenario.h"
+
+namespace astrobee_sim_lite {
+
+// One hw/pmc/command: per PMC an impeller speed command (counts) and six servo positions (0..255).
+struct PmcCommand {
+  std::array<std::uint8_t, rattle::fam::kModules> motor_speed{{0, 0}};
+  rattle::fam::NozzleVector nozzle_positions = rattle::fam::NozzleVector::Constant(128.0);
+};
+
+// ff_hw_msgs/PmcState values.
+enum class PmcState : std::int32_t { kUnknown = 0, kRampingUp = 1, kRampingDown = 2, kReady = 3 };
+
+class PmcActuator {
+ public:
+  explicit PmcActuator(const rattle::FswSpec& spec);
+
+  // A command received at sim time t (non-finite positions are rejected by the caller).
+  void Command(const PmcCommand& command, double t);
+  // Advances the impellers and servos by dt, ending at sim time t.
+  void Step(double dt, double t);
+
+  const rattle::fam::BlowerOutput& output() const { return output_; }
+  const Eigen::Vector2d& impeller_speed() const { return speed_; }   // [rad/s]
+  Eigen::Vector2d target_speed() const;                               // [rad/s]
+  const rattle::fam::NozzleVector& nozzle_positions() const { return positions_; }
+  PmcState state(int module) const;
+  bool timed_out() const { return timed_out_; }
+  std::uint64_t timeouts() const { return timeouts_; }
+
+ private:
+  rattle::FswSpec spec_;
+  PmcCommand command_;
+  double last_command_time_ = -1.0;
+  bool timed_out_ = true;  // no command yet: null command
+  std::uint64_t timeouts_ = 0;
+  Eigen::Vector2d speed_ = Eigen::Vector2d::Zero();
+  rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Constant(128.0);
+  rattle::fam::BlowerOutput output_;
+};
+
+}  // namespace astrobee_sim_lite

@@ -1,0 +1,148 @@
+#include "astrobee_sim_lite/ctl_ros.h"
+
+#include <cmath>
+
+#include "astrobee_sim_lite/conversions.h"
+#include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_core/settings_table.h"
+#include "rattle_core/topics.h"
+
+namespace astrobee_sim_lite {
+
+namespace topics = rattle::topics;
+using rattle::KeyValue;
+
+namespace {
+
+constexpr std::uint8_t kControlModeStopping = 1;  // ff_msgs/FamCommand control_mode: holding position
+
+Eigen::Vector3d FromMsg(const geometry_msgs::Vector3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
+void ToMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* m) {
+  m->x = v.x();
+  m->y = v.y();
+  m->z = v.z();
+}
+
+}  // namespace
+
+bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  double diagnostics_period = 1.0;
+  bool shutdown_on_error = true;  // read by the nodelet
+  try {
+    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
+    table.Add("enabled", &enabled_);
+    table.Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
+    table.Add("shutdown_on_error", &shutdown_on_error);
+    table.Load(rattle::PrivateParams(pnh));
+  } catch (const rattle::SettingsError& e) {
+    *error = e.what();
+    diagnostic_msgs::DiagnosticArray array;
+    array.status.push_back(rattle::ConfigErrorStatus("ctl", *error));
+    pub_diag_.publish(array);
+    return false;
+  }
+  gains_ = *rattle::FindFlightMode("off");
+  command_msg_.header.frame_id = topics::kFrameBody;
+  command_msg_.control_mode = kControlModeStopping;
+  pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 5);
+  sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &CtlRos::FlightModeCallback, this);
+  sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &CtlRos::InertiaCallback, this);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 1, &CtlRos::EkfCallback, this, ros::TransportHints().tcpNoDelay());
+  srv_enable_ = nh.advertiseService(topics::kGncCtlEnable, &CtlRos::Enable, this);
+  diag_timer_ = nh.createTimer(ros::Duration(diagnostics_period), &CtlRos::PublishDiagnostics, this);
+  return true;
+}
+
+bool CtlRos::Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (req.data == enabled_) {  // as FSW: asking for the current state is not a success
+    res.success = false;
+    res.message = "Requested current state.";
+    return true;
+  }
+  enabled_ = req.data;
+  ++(enabled_ ? enables_ : disables_);
+  if (!enabled_) hold_.Release();
+  res.success = true;
+  res.message = enabled_ ? "Onboard controller enabled." : "Onboard controller disabled.";
+  return true;
+}
+
+void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  gains_.att_kp = FromMsg(msg->att_kp);
+  gains_.omega_kd = FromMsg(msg->omega_kd);
+  gains_.pos_kp = FromMsg(msg->pos_kp);
+  gains_.vel_kd = FromMsg(msg->vel_kd);
+  if (!gains_.att_kp.allFinite() || !gains_.omega_kd.allFinite() || !gains_.pos_kp.allFinite() ||
+      !gains_.vel_kd.allFinite()) {
+    gains_ = *rattle::FindFlightMode("off");
+    ++rejected_nonfinite_;
+  }
+  mode_name_ = msg->name;
+  flight_enabled_ = msg->speed > 0 && msg->control_enabled;
+  if (!enabled_) ++enables_;
+  enabled_ = true;  // each new flight mode re-enables FSW's controller
+  if (!Active()) hold_.Release();
+}
+
+void CtlRos::InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
+  const auto& i = msg->inertia;
+  const Eigen::Vector3d diag(i.ixx, i.iyy, i.izz);
+  if (!(i.m > 0.0) || !(diag.array() > 0.0).all() || !diag.allFinite()) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++rejected_nonfinite_;
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  inertia_.mass = i.m;
+  inertia_.inertia = diag;
+}
+
+void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
+  NavState now;
+  now.position << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
+  now.velocity = FromMsg(msg->velocity);
+  now.orientation << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
+      msg->pose.orientation.w;
+  now.omega = FromMsg(msg->omega);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!now.position.allFinite() || !now.velocity.allFinite() || !now.orientation.allFinite() ||
+      !now.omega.allFinite() || now.orientation.norm() < 0.5) {
+    ++rejected_nonfinite_;
+    return;
+  }
+  if (!Active()) return;
+  if (!hold_.holding()) hold_.Hold(now);  // holds the pose it had when it became active
+  Eigen::Vector3d position_error, attitude_error;
+  const rattle::Input w = hold_.Wrench(now, inertia_, gains_, &position_error, &attitude_error);
+  WrenchToMsg(w, &command_msg_.wrench);
+  ToMsg(w.head<3>() / inertia_.mass, &command_msg_.accel);
+  ToMsg(w.tail<3>().cwiseQuotient(inertia_.inertia), &command_msg_.alpha);
+  ToMsg(position_error, &command_msg_.position_error);
+  ToMsg(attitude_error, &command_msg_.attitude_error);
+  command_msg_.attitude_error_mag = static_cast<float>(attitude_error.norm());
+  command_msg_.header.stamp = msg->header.stamp;
+  ++commands_;
+  pub_command_.publish(command_msg_);
+}
+
+void CtlRos::PublishDiagnostics(const ros::TimerEvent&) {
+  diagnostic_msgs::DiagnosticArray array;
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = "ctl";
+  st.hardware_id = "sim";
+  std::lock_guard<std::mutex> lock(mutex_);
+  st.level = rejected_nonfinite_ > 0 ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = Active() ? "holding" : (enabled_ ? "enabled, flight mode '" + mode_name_ + "' does not fly" : "disabled");
+  st.values = {KeyValue("enabled", enabled_ ? 1.0 : 0.0), KeyValue("active", Active() ? 1.0 : 0.0),
+               KeyValue("commands", commands_), KeyValue("enables", enables_), KeyValue("disables", disables_),
+               KeyValue("rejected_inputs", rejected_nonfinite_)};
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(st);
+  pub_diag_.publish(array);
+}
+
+}  // namespace astrobee_sim_lite

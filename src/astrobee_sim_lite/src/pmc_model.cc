@@ -1,0 +1,53 @@
+#include "astrobee_sim_lite/pmc_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace astrobee_sim_lite {
+
+namespace fam = rattle::fam;
+
+namespace {
+constexpr double kTimeSlack = 1e-9;  // [s]
+// Servo positions per radian of nozzle flap: 255 counts span 79.91 - 15.68 deg (pmc/shared.h).
+const double kCountsPerRad = fam::kServoMax / (fam::NozzleAngle(fam::kServoMax) - fam::NozzleAngle(0.0));
+}  // namespace
+
+PmcActuator::PmcActuator(const rattle::FswSpec& spec) : spec_(spec) {
+  output_ = fam::BlowerWrench(positions_, speed_);
+}
+
+void PmcActuator::Command(const PmcCommand& command, double t) {
+  command_ = command;
+  last_command_time_ = t;
+  timed_out_ = false;
+}
+
+Eigen::Vector2d PmcActuator::target_speed() const {
+  if (timed_out_) return Eigen::Vector2d::Zero();
+  return Eigen::Vector2d(fam::ImpellerCommandToSpeed(command_.motor_speed[0]),
+                         fam::ImpellerCommandToSpeed(command_.motor_speed[1]));
+}
+
+void PmcActuator::Step(double dt, double t) {
+  if (!timed_out_ && t - last_command_time_ > spec_.pmc_timeout + kTimeSlack) {
+    timed_out_ = true;  // FSW pmc_actuator: null speed and null nozzle positions after max_timeout
+    ++timeouts_;
+  }
+  const Eigen::Vector2d target = target_speed();
+  const fam::NozzleVector goal = timed_out_ ? fam::NozzleVector::Constant(128.0) : command_.nozzle_positions;
+  // Impeller ramp: rest -> nominal speed in impeller_spinup seconds (pmc_sim.cc: 200 rpm/s).
+  const double ramp = fam::ImpellerSpeed(fam::kSpeedNominal) / spec_.impeller_spinup * dt;
+  for (int m = 0; m < fam::kModules; ++m) speed_(m) += std::clamp(target(m) - speed_(m), -ramp, ramp);
+  const double slew = spec_.servo_rate * kCountsPerRad * dt;
+  for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(goal(n) - positions_(n), -slew, slew);
+  output_ = fam::BlowerWrench(positions_, speed_);
+}
+
+PmcState PmcActuator::state(int module) const {
+  const double error = speed_(module) - target_speed()(module);
+  if (std::abs(error) <= spec_.pmc_arrive_tolerance) return PmcState::kReady;
+  return error < 0.0 ? PmcState::kRampingUp : PmcState::kRampingDown;
+}
+
+}  // namespace astrobee_sim_lite
