@@ -54,4 +54,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(sim_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_rtf.test DEPENDENCIES sim_rostest)
   add_rostest(test/sim_bad_scenario.test DEPENDENCIES sim_rostest)
+
+  add_rostest_gtest(fsw_rostest test/fsw.test test/fsw_rostest.cc)
+  target_link_libraries(fsw_rostest ${catkin_LIBRARIES})
+  add_dependencies(fsw_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})
 endif()
