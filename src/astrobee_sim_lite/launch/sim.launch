@@ -18,7 +18,7 @@
        (holds the pose while enabled; gnc/ctl/enable), the choreographer (mob/flight_mode, mob/inertia). -->
   <arg name="fsw" default="true"/>
   <arg name="fam" default="$(arg fsw)"/>
-  <arg name="ctl" default="$(arg fsw)"/>
+  <arg name="ctl" default="$(eval arg('fsw') and not arg('scripted'))"/>  <!-- the scripted wrench is the controller -->
   <arg name="choreographer" default="$(arg fsw)"/>
   <arg name="rviz" default="false"/>                <!-- start rviz (needs `make setup-gui`) -->
 

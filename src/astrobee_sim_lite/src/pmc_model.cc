@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rattle_core/flight_modes.h"
+
 namespace astrobee_sim_lite {
 
 namespace fam = rattle::fam;
@@ -14,6 +16,16 @@ const double kCountsPerRad = fam::kServoMax / (fam::NozzleAngle(fam::kServoMax) 
 }  // namespace
 
 PmcActuator::PmcActuator(const rattle::FswSpec& spec) : spec_(spec) {
+  // A run that starts in a flying mode starts as a robot already flying in it: impellers at that speed,
+  // nozzles at the null position, as if the FAM had just commanded it (the PMC timeout runs from t = 0).
+  const rattle::FlightModeSpec* mode = rattle::FindFlightMode(spec.initial_flight_mode);
+  if (mode != nullptr && mode->speed > 0) {
+    const std::uint8_t counts = fam::ImpellerSpeedToCommand(fam::ImpellerSpeed(mode->speed));
+    command_.motor_speed = {counts, counts};
+    speed_.setConstant(fam::ImpellerCommandToSpeed(counts));
+    last_command_time_ = 0.0;
+    timed_out_ = false;
+  }
   output_ = fam::BlowerWrench(positions_, speed_);
 }
 

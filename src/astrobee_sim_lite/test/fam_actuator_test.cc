@@ -87,6 +87,14 @@ TEST(FamActuator, ImpellersSpinUpInTheConfiguredTime) {
   EXPECT_LT(sim.applied_wrench().tail<3>().norm(), 5e-4);
 }
 
+TEST(FamActuator, StartingInAFlyingModeStartsWithTheImpellersAtSpeed) {
+  Simulator sim(FamScenario("fsw: {initial_flight_mode: nominal}\n"));
+  EXPECT_NEAR(sim.pmc().impeller_speed()(0), fam::ImpellerSpeed(fam::kSpeedNominal), 1.0 / 0.792095);
+  EXPECT_EQ(sim.pmc().state(0), PmcState::kReady);
+  Simulator off(FamScenario());
+  EXPECT_EQ(off.pmc().impeller_speed().norm(), 0.0);
+}
+
 TEST(FamActuator, ImpellersOffMeansNoForce) {
   Simulator sim(FamScenario());
   PmcCommand c = Command(ForceX(0.2), fam::kSpeedNominal);

@@ -90,7 +90,8 @@
     <rosparam param="topics" subst_value="true">
       [/clock, /tf, /diagnostics,
        $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
-       $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/rattle/obstacles,
+       $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
+       $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
        $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/rattle/global_plan,
        $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube,
        $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers]

@@ -24,6 +24,7 @@ enum class PmcState : std::int32_t { kUnknown = 0, kRampingUp = 1, kRampingDown 
 
 class PmcActuator {
  public:
+  // Starts at rest, or -- when fsw.initial_flight_mode flies -- with the impellers already at its speed.
   explicit PmcActuator(const rattle::FswSpec& spec);
 
   // A command received at sim time t (non-finite positions are rejected by the caller).

@@ -13,6 +13,7 @@ _AFTER_LIMIT_S = 5.0  # sim seconds the sim keeps running past the duration limi
 def run(args):
     scenario_path = scenario_mod.resolve(args.scenario)
     scenario = scenario_mod.load(scenario_path)
+    scenario_mod.require_rattle_flyable(scenario)
     if args.rtf is not None and not args.rtf > 0:
         raise InputError("--rtf must be > 0")
     rtf = args.rtf if args.rtf is not None else scenario["real_time_factor"]

@@ -26,3 +26,12 @@ def load(path):
     scenario = json.loads(out.stdout)
     scenario["_file"] = os.path.abspath(path)  # where it came from (copied next to a run's results)
     return scenario
+
+
+def require_rattle_flyable(scenario):
+    """RATTLE commands a body wrench on gnc/ctl/command; through the FAM actuator that needs the FSW port
+    kit (flight mode, FSW's controller handed over). Until it lands, RATTLE flies `actuator: ideal`."""
+    if scenario.get("actuator") == "fam":
+        raise InputError("%s: actuator: fam -- RATTLE does not fly through FSW's FAM yet (FSW's own controller would "
+                         "hold the robot and the flight mode starts 'off'); use `actuator: ideal` for RATTLE runs, "
+                         "or `rattle sim` for the FAM path" % scenario.get("_file", scenario.get("name")))
