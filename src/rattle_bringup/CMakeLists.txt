@@ -33,6 +33,7 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   add_rostest(test/rattle_command.test)
+  add_rostest(test/rattle_sim.test)
   add_rostest(test/misspelt_params.test)
   if(RATTLE_SLOW_TESTS)
     add_rostest(test/replay_launch.test)

@@ -23,6 +23,9 @@ name: tube_closed_loop
 start: {position: [10.9, -9.6, 4.8]}
 goal: {position: [10.5, -7.8, 4.8]}
 noise: {measurement: [0, 0, 0, 0], imu: [0, 0]}
+actuator: ideal
+nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}
+sim: {drag_coefficient: 0}
 )");
   s.noise.process << force_noise, force_noise, force_noise, 0, 0, 0;
   return s;
