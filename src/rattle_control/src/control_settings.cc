@@ -1,5 +1,6 @@
 #include "rattle_control/control_settings.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rattle_core/scenario.h"
@@ -10,6 +11,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   using rattle::Range;
   ControlNodeSettings s;
   ControllerSettings& c = s.controller;
+  double actuator_force_limit = INFINITY;  // the scenario's per-axis force box (the FAM's achievable one)
   rattle::SettingsTable table(prefix);
   table.Add("scenario", &s.scenario);
   if (table.ApplyKey(params, "scenario") && !s.scenario.empty()) {
@@ -18,6 +20,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
     // A body-frame disturbance box rotated into world axes.
     c.tube.force_noise = std::sqrt(3.0) * sc.noise.process.head<3>().maxCoeff();
     c.attitude.torque_limit = sc.robot.torque_limit;
+    actuator_force_limit = sc.robot.force_limit.minCoeff();
     s.prior_mass = sc.robot.estimate(0);
     s.prior_mass_sigma = sc.robot.sigma(0);
     s.prior_inertia = sc.robot.estimate.tail<3>();
@@ -34,6 +37,8 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("rate", &s.rate, Range::Positive());
   table.Add("mrpi_period", &s.mrpi_period, Range::Positive());
   table.Load(params);
+  // The tube never plans on more force than the actuator can deliver on every axis.
+  c.tube.force_max = std::min(c.tube.force_max, actuator_force_limit);
   c.tube.sample_time = 1.0 / s.rate;
   // The nominal MPC weighs the errors as the ancillary LQR does.
   c.mpc.q_pos = c.tube.q_pos;

@@ -20,6 +20,19 @@ TEST(ControlNodeSettings, ScenarioAndParameters) {
   EXPECT_DOUBLE_EQ(s.controller.mpc.q_pos, s.controller.tube.q_pos);
 }
 
+TEST(ControlNodeSettings, TheTubeNeverPlansOnMoreForceThanTheFamDelivers) {
+  // On the FAM actuator the scenario's force box is the FAM's achievable one (0.066 N along y at nominal).
+  const std::string fam = RATTLE_CONTROL_DIR "/test/control_fam_test.yaml";
+  const rattle::Scenario sc = rattle::LoadScenarioFile(fam);
+  const ControlNodeSettings s = LoadControlNodeSettings(YAML::Load("{scenario: " + fam + "}"));
+  EXPECT_LE(s.controller.tube.force_max, sc.robot.force_limit.minCoeff());
+  EXPECT_LT(s.controller.tube.force_max, 0.1);
+  EXPECT_EQ(s.controller.attitude.torque_limit, sc.robot.torque_limit);
+  // With the ideal actuator's larger box the configured force_max stands.
+  EXPECT_DOUBLE_EQ(LoadControlNodeSettings(YAML::Load("{scenario: " + kScenario + ", force_max: 0.2}")).controller.tube.force_max,
+                   0.2);
+}
+
 TEST(ControlNodeSettings, BadParametersAreNamed) {
   auto key = [](const std::string& yaml) -> std::string {
     try {

@@ -1,5 +1,8 @@
 #include "rattle_planner/node_settings.h"
 
+#include <algorithm>
+#include <string>
+
 namespace rattle_planner {
 namespace {
 
@@ -38,6 +41,18 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   table.Add("seed", &s.seed);
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
+  // Primitives are world-frame forces: one of norm f fits the body-frame box in any attitude when f is at
+  // most the box's smallest side (the FAM's achievable box on the FAM actuator).
+  const double cap = s.scenario.robot.force_limit.minCoeff();
+  s.planner.primitive_force = std::min(s.planner.primitive_force, cap);
+  for (std::size_t i = 0; i < s.planner.primitives.size(); ++i) {
+    if (s.planner.primitives[i].norm() > cap * (1.0 + 1e-9)) {
+      throw SettingsError(table.Path("primitives") + "[" + std::to_string(i) + "]",
+                          "|F| = " + std::to_string(s.planner.primitives[i].norm()) +
+                              " N is beyond what the actuator delivers in every attitude (" + std::to_string(cap) +
+                              " N, the smallest side of robot.force_limit)");
+    }
+  }
   if (s.seed < 0) s.seed = static_cast<int>(s.scenario.seed);
   return s;
 }

@@ -58,6 +58,20 @@ TEST(NodeSettings, ParametersOverrideTheScenario) {
   EXPECT_EQ(g.seed, 7);
 }
 
+TEST(NodeSettings, PlannersStayInsideTheFamsAchievableBox) {
+  // On the FAM actuator the scenario's force/torque box is the FAM's (0.066 N along y at nominal).
+  YAML::Node p = YAML::Node(YAML::NodeType::Map);
+  p["scenario"] = RATTLE_PLANNER_DIR "/test/data/planner_fam_test.yaml";
+  const rattle::Scenario sc = rattle::LoadScenarioFile(p["scenario"].as<std::string>());
+  const GlobalPlannerNodeSettings g = LoadGlobalPlannerNodeSettings(p);
+  EXPECT_LE(g.planner.primitive_force, sc.robot.force_limit.minCoeff());
+  const LocalPlannerNodeSettings l = LoadLocalPlannerNodeSettings(p);
+  EXPECT_LE(l.planner.force_max, sc.robot.force_limit.minCoeff());
+  EXPECT_LE(l.planner.torque_max, sc.robot.torque_limit.minCoeff());
+  p["primitives"] = YAML::Load("[[0.1, 0, 0]]");
+  EXPECT_EQ(ErrorKey(&LoadGlobalPlannerNodeSettings, p), "/ns/node/primitives[0]");
+}
+
 TEST(NodeSettings, BadKeysAreNamed) {
   using Loader = std::function<void(const YAML::Node&, const std::string&)>;
   const Loader local = [](const YAML::Node& p, const std::string& x) { LoadLocalPlannerNodeSettings(p, x); };
