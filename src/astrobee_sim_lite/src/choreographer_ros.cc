@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "astrobee_sim_lite/conversions.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/scenario.h"
@@ -12,14 +13,6 @@ namespace astrobee_sim_lite {
 
 namespace topics = rattle::topics;
 
-namespace {
-void ToMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* m) {
-  m->x = v.x();
-  m->y = v.y();
-  m->z = v.z();
-}
-}  // namespace
-
 void FlightModeToMsg(const rattle::FlightModeSpec& mode, ff_msgs::FlightMode* msg) {
   msg->name = mode.name;
   msg->control_enabled = mode.control_enabled;
@@ -29,12 +22,12 @@ void FlightModeToMsg(const rattle::FlightModeSpec& mode, ff_msgs::FlightMode* ms
   msg->tolerance_att = static_cast<float>(mode.tolerance_att);
   msg->tolerance_omega = static_cast<float>(mode.tolerance_omega);
   msg->tolerance_time = static_cast<float>(mode.tolerance_time);
-  ToMsg(mode.att_kp, &msg->att_kp);
-  ToMsg(mode.att_ki, &msg->att_ki);
-  ToMsg(mode.omega_kd, &msg->omega_kd);
-  ToMsg(mode.pos_kp, &msg->pos_kp);
-  ToMsg(mode.pos_ki, &msg->pos_ki);
-  ToMsg(mode.vel_kd, &msg->vel_kd);
+  Vector3ToMsg(mode.att_kp, &msg->att_kp);
+  Vector3ToMsg(mode.att_ki, &msg->att_ki);
+  Vector3ToMsg(mode.omega_kd, &msg->omega_kd);
+  Vector3ToMsg(mode.pos_kp, &msg->pos_kp);
+  Vector3ToMsg(mode.pos_ki, &msg->pos_ki);
+  Vector3ToMsg(mode.vel_kd, &msg->vel_kd);
   msg->hard_limit_vel = static_cast<float>(mode.hard_limit_vel);
   msg->hard_limit_accel = static_cast<float>(mode.hard_limit_accel);
   msg->hard_limit_omega = static_cast<float>(mode.hard_limit_omega);
@@ -45,7 +38,7 @@ void FlightModeToMsg(const rattle::FlightModeSpec& mode, ff_msgs::FlightMode* ms
 void InertiaToMsg(const rattle::InertialParams& p, geometry_msgs::InertiaStamped* msg) {
   msg->header.frame_id = topics::kFrameBody;
   msg->inertia.m = p.mass;
-  ToMsg(p.com_offset, &msg->inertia.com);
+  Vector3ToMsg(p.com_offset, &msg->inertia.com);
   msg->inertia.ixx = p.inertia.x();
   msg->inertia.iyy = p.inertia.y();
   msg->inertia.izz = p.inertia.z();

@@ -4,13 +4,16 @@
 #include <cmath>
 
 namespace astrobee_sim_lite {
-namespace {
 
-void ToVector3(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
+void Vector3ToMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
   msg->x = v.x();
   msg->y = v.y();
   msg->z = v.z();
 }
+
+Eigen::Vector3d Vector3FromMsg(const geometry_msgs::Vector3& msg) { return Eigen::Vector3d(msg.x, msg.y, msg.z); }
+
+namespace {
 
 void ToQuaternion(const Eigen::Vector4d& q, geometry_msgs::Quaternion* msg) {
   msg->x = q(0);
@@ -33,9 +36,9 @@ void NavToEkfMsg(const NavMeasurement& nav, const Eigen::Vector4d& sigma, ff_msg
   msg->pose.position.y = nav.position.y();
   msg->pose.position.z = nav.position.z();
   ToQuaternion(nav.orientation, &msg->pose.orientation);
-  ToVector3(nav.velocity, &msg->velocity);
-  ToVector3(nav.omega, &msg->omega);
-  ToVector3(nav.accel, &msg->accel);
+  Vector3ToMsg(nav.velocity, &msg->velocity);
+  Vector3ToMsg(nav.omega, &msg->omega);
+  Vector3ToMsg(nav.accel, &msg->accel);
   // cov_diag order: orientation, gyro bias, velocity, accel bias, position.
   for (int i = 0; i < 3; ++i) {
     msg->cov_diag[i] = static_cast<float>(sigma(2) * sigma(2));
@@ -57,8 +60,8 @@ void StateToPoseMsg(const rattle::State& x, geometry_msgs::Pose* msg) {
 }
 
 void StateToTwistMsg(const rattle::State& x, geometry_msgs::Twist* msg) {
-  ToVector3(x.segment<3>(rattle::kVel), &msg->linear);
-  ToVector3(x.segment<3>(rattle::kOmega), &msg->angular);
+  Vector3ToMsg(x.segment<3>(rattle::kVel), &msg->linear);
+  Vector3ToMsg(x.segment<3>(rattle::kOmega), &msg->angular);
 }
 
 void PoseToTransformMsg(const geometry_msgs::Pose& pose, geometry_msgs::Transform* msg) {
@@ -69,15 +72,15 @@ void PoseToTransformMsg(const geometry_msgs::Pose& pose, geometry_msgs::Transfor
 }
 
 void WrenchToMsg(const rattle::Input& w, geometry_msgs::Wrench* msg) {
-  ToVector3(w.head<3>(), &msg->force);
-  ToVector3(w.tail<3>(), &msg->torque);
+  Vector3ToMsg(w.head<3>(), &msg->force);
+  Vector3ToMsg(w.tail<3>(), &msg->torque);
 }
 
 void ImuToMsg(const ImuSample& imu, const Eigen::Vector2d& sigma, sensor_msgs::Imu* msg) {
   msg->orientation.w = 1.0;
   msg->orientation_covariance[0] = -1.0;  // no orientation from this IMU
-  ToVector3(imu.gyro, &msg->angular_velocity);
-  ToVector3(imu.accel, &msg->linear_acceleration);
+  Vector3ToMsg(imu.gyro, &msg->angular_velocity);
+  Vector3ToMsg(imu.accel, &msg->linear_acceleration);
   for (int i = 0; i < 3; ++i) {
     msg->linear_acceleration_covariance[4 * i] = sigma(0) * sigma(0);
     msg->angular_velocity_covariance[4 * i] = sigma(1) * sigma(1);
@@ -126,7 +129,7 @@ void EllipsoidsToMsg(const std::vector<rattle::Ellipsoid>& obstacles, rattle_msg
     out.center.x = e.center.x();
     out.center.y = e.center.y();
     out.center.z = e.center.z();
-    ToVector3(e.semi_axes, &out.semi_axes);
+    Vector3ToMsg(e.semi_axes, &out.semi_axes);
   }
 }
 

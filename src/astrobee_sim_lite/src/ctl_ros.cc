@@ -17,13 +17,6 @@ namespace {
 
 constexpr std::uint8_t kControlModeStopping = 1;  // ff_msgs/FamCommand control_mode: holding position
 
-Eigen::Vector3d FromMsg(const geometry_msgs::Vector3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
-void ToMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* m) {
-  m->x = v.x();
-  m->y = v.y();
-  m->z = v.z();
-}
-
 }  // namespace
 
 bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
@@ -72,10 +65,10 @@ bool CtlRos::Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response
 
 void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  gains_.att_kp = FromMsg(msg->att_kp);
-  gains_.omega_kd = FromMsg(msg->omega_kd);
-  gains_.pos_kp = FromMsg(msg->pos_kp);
-  gains_.vel_kd = FromMsg(msg->vel_kd);
+  gains_.att_kp = Vector3FromMsg(msg->att_kp);
+  gains_.omega_kd = Vector3FromMsg(msg->omega_kd);
+  gains_.pos_kp = Vector3FromMsg(msg->pos_kp);
+  gains_.vel_kd = Vector3FromMsg(msg->vel_kd);
   if (!gains_.att_kp.allFinite() || !gains_.omega_kd.allFinite() || !gains_.pos_kp.allFinite() ||
       !gains_.vel_kd.allFinite()) {
     gains_ = *rattle::FindFlightMode("off");
@@ -104,10 +97,10 @@ void CtlRos::InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg)
 void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   NavState now;
   now.position << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
-  now.velocity = FromMsg(msg->velocity);
+  now.velocity = Vector3FromMsg(msg->velocity);
   now.orientation << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
       msg->pose.orientation.w;
-  now.omega = FromMsg(msg->omega);
+  now.omega = Vector3FromMsg(msg->omega);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!now.position.allFinite() || !now.velocity.allFinite() || !now.orientation.allFinite() ||
       !now.omega.allFinite() || now.orientation.norm() < 0.5) {
@@ -119,10 +112,10 @@ void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   Eigen::Vector3d position_error, attitude_error;
   const rattle::Input w = hold_.Wrench(now, inertia_, gains_, &position_error, &attitude_error);
   WrenchToMsg(w, &command_msg_.wrench);
-  ToMsg(w.head<3>() / inertia_.mass, &command_msg_.accel);
-  ToMsg(w.tail<3>().cwiseQuotient(inertia_.inertia), &command_msg_.alpha);
-  ToMsg(position_error, &command_msg_.position_error);
-  ToMsg(attitude_error, &command_msg_.attitude_error);
+  Vector3ToMsg(w.head<3>() / inertia_.mass, &command_msg_.accel);
+  Vector3ToMsg(w.tail<3>().cwiseQuotient(inertia_.inertia), &command_msg_.alpha);
+  Vector3ToMsg(position_error, &command_msg_.position_error);
+  Vector3ToMsg(attitude_error, &command_msg_.attitude_error);
   command_msg_.attitude_error_mag = static_cast<float>(attitude_error.norm());
   command_msg_.header.stamp = msg->header.stamp;
   ++commands_;

@@ -18,6 +18,9 @@
 
 namespace astrobee_sim_lite {
 
+void Vector3ToMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg);
+Eigen::Vector3d Vector3FromMsg(const geometry_msgs::Vector3& msg);
+
 // Body wrench [F; tau] of a FamCommand.
 rattle::Input WrenchFromMsg(const ff_msgs::FamCommand& msg);
 
