@@ -21,3 +21,6 @@ rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defa
 # The ideal actuator (commanded wrench applied, clamped per axis) until RATTLE flies through FSW's FAM
 # (the port kit); `actuator: fam` routes gnc/ctl/command through the FAM and PMC nozzles.
 actuator: ideal
+# gnc/ekf latency and drops off for RATTLE runs for now: the estimator's live and replayed estimates then
+# differ (its batching depends on arrival order), which issues 15/18 address; the bias stays on.
+nav: {latency: 0, drop_rate: 0}

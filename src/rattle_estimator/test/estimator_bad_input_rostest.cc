@@ -105,7 +105,7 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
       ++stale;
     }
     sent.push_back(m);
-    if (n % 20 == 0) ros::WallDuration(0.002).sleep();  // let the subscriber keep up
+    if (n % 5 == 0) ros::WallDuration(0.002).sleep();  // let the subscriber keep up (its queue holds 1000)
   };
   sink.on_wrench = [&](const rattle_estimator::WrenchSample& w) {
     wrench.publish(ToMsg(w));
