@@ -115,8 +115,9 @@ void DeriveFamLimits(const YAML::Node& root, Scenario* s) {
     for (int i = 0; i < 3; ++i) {
       if ((*limit)(i) > achievable(i) * (1.0 + 1e-9)) {
         std::ostringstream msg;
-        msg << "exceeds what the FAM can produce at flight mode '" << mode->name << "' (" << achievable.transpose()
-            << "); lower it, or leave it out to use the FAM's box";
+        msg.precision(3);
+        msg << "exceeds what the FAM can produce at flight mode '" << mode->name << "' ([" << achievable(0) << ", "
+            << achievable(1) << ", " << achievable(2) << "]); lower it, or leave it out to use the FAM's box";
         Fail(Index(std::string("robot.") + key, i), msg.str());
       }
     }

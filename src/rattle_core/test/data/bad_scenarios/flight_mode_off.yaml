@@ -1,0 +1,5 @@
+# expect: fsw.default_flight_mode
+name: t
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8]}
+fsw: {default_flight_mode: "off"}

@@ -1,0 +1,5 @@
+# expect: actuator
+name: t
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8]}
+actuator: thrusters
