@@ -21,6 +21,8 @@ rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defa
 # The ideal actuator (commanded wrench applied, clamped per axis) until RATTLE flies through FSW's FAM
 # (the port kit); `actuator: fam` routes gnc/ctl/command through the FAM and PMC nozzles.
 actuator: ideal
-# gnc/ekf latency and drops off for RATTLE runs for now: the estimator's live and replayed estimates then
-# differ (its batching depends on arrival order), which issues 15/18 address; the bias stays on.
-nav: {latency: 0, drop_rate: 0}
+# gnc/ekf errors beyond white noise off for RATTLE runs for now (the `nav:` defaults are Astrobee-like):
+# with the 2 cm bias the informative run touched the wall (clearance -0.011 m; the planners' 15 mm margin
+# and the tube ignore navigation error), and with latency/drops the estimator's replay is no longer exact
+# (its batching depends on arrival order). Issues 15 and 18 take these on.
+nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}
