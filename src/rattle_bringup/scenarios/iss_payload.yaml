@@ -25,7 +25,8 @@ rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defa
 # (the port kit); `actuator: fam` routes gnc/ctl/command through the FAM and PMC nozzles.
 actuator: ideal
 # gnc/ekf errors beyond white noise off for RATTLE runs for now (the `nav:` defaults are Astrobee-like):
-# with the 2 cm bias the informative run touched the wall (clearance -0.011 m; the planners' 15 mm margin
-# and the tube ignore navigation error), and with latency/drops the estimator's replay is no longer exact
-# (its batching depends on arrival order). Issues 15 and 18 take these on.
+# the planners' 15 mm obstacle margin and the tube ignore navigation error, so a 2 cm bias is not covered
+# (with it on, the CI campaign's informative run touched the wall, clearance -0.011 m), and with latency
+# and drops the estimator's replay is no longer exact (its batching depends on arrival order).
+# Issues 15 and 18 take these on.
 nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}
