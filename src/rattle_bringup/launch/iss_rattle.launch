@@ -48,6 +48,8 @@
 
     <node machine="llp" pkg="nodelet" type="nodelet" name="estimator" output="screen"
           args="load rattle_estimator/Estimator $(arg manager) --no-bond">
+      <!-- rattle/applied_wrench comes from the FSW bridge's inverse FAM; until it exists, the sim's truth. -->
+      <remap from="rattle/applied_wrench" to="sim/applied_wrench"/>
       <param name="scenario" value="$(arg scenario)"/>
       <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
     </node>

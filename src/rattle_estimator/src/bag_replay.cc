@@ -18,12 +18,17 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   const auto start = std::chrono::steady_clock::now();
   const std::string prefix = options.ns.empty() || options.ns == "/" ? "/" : options.ns + "/";
   const std::string ekf_topic = prefix + rattle::topics::kGncEkf;
-  const std::string wrench_topic = prefix + rattle::topics::kSimAppliedWrench;
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error("cannot read bag " + path + ": " + e.what());
+  }
+  // The applied wrench: the FSW bridge's rattle/applied_wrench when the bag has it, else the simulator's
+  // ground truth (bags of simulated runs).
+  std::string wrench_topic = prefix + rattle::topics::kAppliedWrench;
+  if (rosbag::View(bag, rosbag::TopicQuery(wrench_topic)).size() == 0) {
+    wrench_topic = prefix + rattle::topics::kSimAppliedWrench;
   }
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{ekf_topic, wrench_topic}));
   ParamEstimator est(settings);

@@ -36,7 +36,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertia, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
-      nh.subscribe(topics::kSimAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
+      nh.subscribe(topics::kAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
   const auto& s = est_->settings();
   ROS_INFO_STREAM("rattle_estimator: prior theta [" << s.prior_theta.transpose() << "], sigma ["
                                                     << s.prior_sigma.transpose() << "], publishing at " << rate

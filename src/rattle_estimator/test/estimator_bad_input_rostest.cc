@@ -1,5 +1,5 @@
 // Bad input over real topics: a simulated run (astrobee_sim_lite's core, in this process) is
-// published on gnc/ekf and sim/applied_wrench with NaN, duplicated, reordered, delayed and stale
+// published on gnc/ekf and rattle/applied_wrench with NaN, duplicated, reordered, delayed and stale
 // samples and one infeasibility-causing spike mixed in. The estimator must never publish NaN, must
 // count each kind, flag the reset, and still converge; a misconfigured instance must say why.
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -61,7 +61,7 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
   ASSERT_TRUE(pnh.getParam("profile", profile_path));
   const rattle::Scenario scenario = rattle::LoadScenarioFile(scenario_path);
   ros::Publisher ekf = nh.advertise<ff_msgs::EkfState>("gnc/ekf", 5000);
-  ros::Publisher wrench = nh.advertise<geometry_msgs::WrenchStamped>("sim/applied_wrench", 5000);
+  ros::Publisher wrench = nh.advertise<geometry_msgs::WrenchStamped>("rattle/applied_wrench", 5000);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
   // Both directions connected before any data flows, or early estimates (the reset) could be missed.
   while ((ekf.getNumSubscribers() < 1 || wrench.getNumSubscribers() < 1 || estimate_sub.getNumPublishers() < 1) &&

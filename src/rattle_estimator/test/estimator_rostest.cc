@@ -141,7 +141,7 @@ TEST(EstimatorLive, BagPlayedIntoTheNodeletReproducesTheLiveEstimate) {
   ASSERT_TRUE(pnh.getParam("bag", bag));
   ASSERT_EQ(Shell("rosbag play -q -d 2 -r 20 " + bag +
                 " --topics /gnc/ekf /sim/applied_wrench /gnc/ekf:=/replay/gnc/ekf"
-                " /sim/applied_wrench:=/replay/sim/applied_wrench"),
+                " /sim/applied_wrench:=/replay/sim/applied_wrench"),  // the /replay estimator remaps it as well
             0);
   const double t = final_live.header.stamp.toSec();
   ASSERT_TRUE(WaitFor([&] { return replayed.At(t).header.stamp.toSec() > 0.0; }, 20.0))

@@ -11,6 +11,9 @@ constexpr char kLocTruthPose[] = "loc/truth/pose";           // geometry_msgs/Po
 constexpr char kLocTruthTwist[] = "loc/truth/twist";         // geometry_msgs/TwistStamped
 constexpr char kHwImu[] = "hw/imu";                          // sensor_msgs/Imu
 constexpr char kMobInertia[] = "mob/inertia";                // geometry_msgs/InertiaStamped
+// The wrench the nozzles applied (post-saturation, body frame), from the FSW bridge's inverse FAM: the
+// estimator's input. Until the bridge exists, launch files remap it to the simulator's ground truth.
+constexpr char kAppliedWrench[] = "rattle/applied_wrench";   // geometry_msgs/WrenchStamped
 // The simulator's ground truth of the wrench the actuator applied, for checking only (no robot has it).
 constexpr char kSimAppliedWrench[] = "sim/applied_wrench";   // geometry_msgs/WrenchStamped
 constexpr char kHwPmcCommand[] = "hw/pmc/command";           // ff_hw_msgs/PmcCommand (FAM -> PMCs)

@@ -1,5 +1,5 @@
 #pragma once
-// Offline replay: reads gnc/ekf and sim/applied_wrench straight from a bag into the estimator
+// Offline replay: reads gnc/ekf and rattle/applied_wrench (else the simulator's sim/applied_wrench) straight from a bag into the estimator
 // core, as fast as the disk allows. Same core, same ordering rules, so the same estimate as live.
 
 #include <limits>

@@ -13,7 +13,7 @@ namespace rattle_estimator {
 // gnc/ekf -> measurement (variances from cov_diag: velocity 6..8; omega has none in EkfState).
 Measurement MeasurementFromMsg(const ff_msgs::EkfState& msg);
 
-// sim/applied_wrench -> wrench sample.
+// rattle/applied_wrench (or the simulator's sim/applied_wrench) -> wrench sample.
 WrenchSample WrenchFromMsg(const geometry_msgs::WrenchStamped& msg);
 
 // Current estimate -> rattle/param_est (stamp = last measurement used). `reset` / `model_change`

@@ -1,5 +1,5 @@
 #pragma once
-// ROS layer of the estimator: gnc/ekf and sim/applied_wrench in; rattle/param_est, mob/inertia
+// ROS layer of the estimator: gnc/ekf and rattle/applied_wrench in; rattle/param_est, mob/inertia
 // (Astrobee's model topic) and diagnostics out. Publishing is decimated by message stamps, so the
 // output of a live run and of a bag played into this node are the same.
 
