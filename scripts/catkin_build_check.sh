@@ -19,8 +19,7 @@ copy_packages() {  # DEST PKG...
 }
 
 echo "catkin build check: whole workspace in $ROOT/full"
-copy_packages "$ROOT/full" ff_msgs rattle_msgs rattle_core astrobee_sim_lite rattle_estimator rattle_control \
-  rattle_planner rattle_bringup
+copy_packages "$ROOT/full" $(for d in src/*/package.xml; do basename "$(dirname "$d")"; done)
 ( cd "$ROOT/full" && mkdir -p devel/lib/python3/dist-packages && catkin init > /dev/null \
   && catkin config > /dev/null --cmake-args $PY -DCATKIN_ENABLE_TESTING=ON -DRATTLE_SLOW_TESTS=OFF \
   && catkin build --no-status --summarize -j2 \
