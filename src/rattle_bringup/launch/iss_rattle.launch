@@ -40,6 +40,9 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="viz" value="$(arg rviz)"/>
     <arg name="rviz" value="false"/>
+    <!-- FSW's own controller would command gnc/ctl/command alongside RATTLE's in any flying mode; it stays
+         out until the port kit hands control over through gnc/ctl/enable. -->
+    <arg name="ctl" value="false"/>
   </include>
 
   <group ns="/$(arg ns)">
