@@ -24,7 +24,7 @@ target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARI
 
 # ROS layer and nodelets.
 add_library(astrobee_sim_lite_ros src/conversions.cc src/sim_ros.cc src/scripted_wrench_ros.cc src/viz_ros.cc
-  src/fam_ros.cc src/ctl_ros.cc src/choreographer_ros.cc)
+  src/fam_ros.cc src/ctl_ros.cc src/choreographer_ros.cc src/standin_settings.cc)
 target_link_libraries(astrobee_sim_lite_ros astrobee_sim_lite_core ${catkin_LIBRARIES})
 add_dependencies(astrobee_sim_lite_ros ${catkin_EXPORTED_TARGETS})
 

@@ -3,10 +3,8 @@
 #include <cmath>
 
 #include "astrobee_sim_lite/conversions.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
+#include "astrobee_sim_lite/standin_settings.h"
 #include "rattle_core/scenario.h"
-#include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
 
 namespace astrobee_sim_lite {
@@ -48,28 +46,19 @@ void InertiaToMsg(const rattle::InertialParams& p, geometry_msgs::InertiaStamped
 bool ChoreographerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);
   std::string scenario_path;
-  bool shutdown_on_error = true;  // read by the nodelet
   rattle::Scenario scenario;
-  try {
-    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
-    table.Add("scenario", &scenario_path);
-    table.Add("shutdown_on_error", &shutdown_on_error);
-    table.Load(rattle::PrivateParams(pnh));
+  const auto describe = [&](rattle::SettingsTable* t) { t->Add("scenario", &scenario_path); };
+  const auto load_scenario = [&](const rattle::SettingsTable& t) {
     if (scenario_path.empty()) {
-      throw rattle::SettingsError(table.Path("scenario"), "is required (path of the scenario YAML file)");
+      throw rattle::SettingsError(t.Path("scenario"), "is required (path of the scenario YAML file)");
     }
     try {
       scenario = rattle::LoadScenarioFile(scenario_path);
     } catch (const rattle::ScenarioError& e) {
       throw rattle::SettingsError(scenario_path, e.what());
     }
-  } catch (const rattle::SettingsError& e) {
-    *error = e.what();
-    diagnostic_msgs::DiagnosticArray array;
-    array.status.push_back(rattle::ConfigErrorStatus("choreographer", *error));
-    pub_diag_.publish(array);
-    return false;
-  }
+  };
+  if (!LoadStandInSettings(pnh, "choreographer", pub_diag_, describe, error, load_scenario)) return false;
   pub_mode_ = nh.advertise<ff_msgs::FlightMode>(topics::kMobFlightMode, 1, true);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertia, 1, true);
   InertiaToMsg(scenario.fsw.inertia, &inertia_msg_);

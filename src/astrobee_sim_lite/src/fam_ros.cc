@@ -1,9 +1,8 @@
 #include "astrobee_sim_lite/fam_ros.h"
 
 #include "astrobee_sim_lite/conversions.h"
+#include "astrobee_sim_lite/standin_settings.h"
 #include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
-#include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
 
 namespace astrobee_sim_lite {
@@ -13,21 +12,12 @@ namespace topics = rattle::topics;
 using rattle::KeyValue;
 
 bool FamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
-  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);  // latched: a configuration error reaches late monitors
   double diagnostics_period = 1.0;
-  bool shutdown_on_error = true;  // read by the nodelet
-  try {
-    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
-    table.Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
-    table.Add("shutdown_on_error", &shutdown_on_error);
-    table.Load(rattle::PrivateParams(pnh));
-  } catch (const rattle::SettingsError& e) {
-    *error = e.what();
-    diagnostic_msgs::DiagnosticArray array;
-    array.status.push_back(rattle::ConfigErrorStatus("fam", *error));
-    pub_diag_.publish(array);
-    return false;
-  }
+  const auto describe = [&](rattle::SettingsTable* t) {
+    t->Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
+  };
+  if (!LoadStandInSettings(pnh, "fam", pub_diag_, describe, error)) return false;
   pmc_msg_.header.frame_id = topics::kFrameBody;
   pmc_msg_.goals.resize(fam::kModules);
   pub_pmc_ = nh.advertise<ff_hw_msgs::PmcCommand>(topics::kHwPmcCommand, 5);

@@ -89,7 +89,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     pub_pmc_state_ = nh.advertise<ff_hw_msgs::PmcState>(topics::kHwPmcState, 5, true);
     pub_pmc_telemetry_ = nh.advertise<ff_hw_msgs::PmcTelemetry>(topics::kHwPmcTelemetry, kPublisherQueue);
     pmc_state_msg_.header.frame_id = topics::kFrameBody;
-    pmc_state_msg_.states.resize(2);
+    pmc_state_msg_.states.assign(2, -1);  // none published yet: the first tick publishes
     pmc_telemetry_msg_.header.frame_id = topics::kFrameBody;
   } else {
     sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
@@ -304,8 +304,7 @@ void SimRos::PublishPmc(double t) {
     const PmcActuator& pmc = sim_->pmc();
     for (int m = 0; m < 2; ++m) {
       const std::int32_t st = static_cast<std::int32_t>(pmc.state(m));
-      state_changed = state_changed || st != pmc_states_[m];
-      pmc_states_[m] = st;
+      state_changed = state_changed || st != pmc_state_msg_.states[m];
       pmc_state_msg_.states[m] = st;
     }
     PmcToTelemetryMsg(pmc, &pmc_telemetry_msg_);
@@ -367,7 +366,7 @@ void SimRos::PublishDiagnostics(bool final_report) {
                    KeyValue("events_applied", c.events_applied),
                    KeyValue("state_faults", c.state_faults),
                    KeyValue("wrong_actuator_commands", c.wrong_actuator),
-                   KeyValue("malformed_pmc_commands", malformed_pmc_commands_),
+                   KeyValue("malformed_pmc_commands", malformed_pmc_commands_.load()),
                    KeyValue("nav_dropped", c.nav_dropped),
                    KeyValue("nan_outputs_suppressed", nan_outputs_suppressed_),
                    KeyValue("pacing_overruns", pacing_overruns_),

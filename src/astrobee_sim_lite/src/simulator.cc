@@ -58,7 +58,6 @@ CommandResult Simulator::SetPmcCommand(const PmcCommand& command) {
     ++counters_.rejected_nonfinite;
     return CommandResult::kNonFinite;
   }
-  last_command_time_ = t_;
   pmc_.Command(command, t_);
   return CommandResult::kAccepted;
 }

@@ -17,6 +17,9 @@ EXPECTED = {  # status name -> the bad key the message must name
     "rattle_planner/global": "/global_planner/time_limit",
     "rattle_bringup/viz": "/rattle_viz/scenarios",
     "rattle_bringup/record": "/record/topcs",
+    "fam": "/fam/diagnostics_perod",
+    "ctl": "/ctl/enabled",
+    "choreographer": "/choreographer/initial_flight_mode",
 }
 
 

@@ -238,7 +238,8 @@ BlowerOutput BlowerWrench(const NozzleVector& positions, const Eigen::Vector2d& 
       out.thrust(n) = 2.0 * area(n) * kDischarge[n] * kDischarge[n] * dp;
     }
   }
-  out.wrench = ThrustToWrench(Eigen::Vector3d::Zero()) * out.thrust;
+  static const Eigen::Matrix<double, 6, kNozzles> about_origin = ThrustToWrench(Eigen::Vector3d::Zero());
+  out.wrench = about_origin * out.thrust;
   return out;
 }
 

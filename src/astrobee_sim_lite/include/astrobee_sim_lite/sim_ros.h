@@ -86,8 +86,7 @@ class SimRos {
   double achieved_rtf_ = 0.0;
   std::uint64_t pacing_overruns_ = 0;
   std::uint64_t nan_outputs_suppressed_ = 0;
-  std::uint64_t malformed_pmc_commands_ = 0;
-  std::int32_t pmc_states_[2] = {-1, -1};  // last published hw/pmc/state
+  std::atomic<std::uint64_t> malformed_pmc_commands_{0};  // counted by the subscriber, read by the loop
 
   ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
   ros::Publisher pub_pmc_state_, pub_pmc_telemetry_;  // actuator: fam
