@@ -6,7 +6,7 @@
     C++ core of RATTLE: 6-DOF rigid-body model with CoM offset (paper eq. 4) and its analytic
     Jacobians, RK4, quaternion utilities, ellipsoid distances, the scenario loader/validator, the
     settings tables every component loads through, and timing statistics (library rattle_core, no
-    roscpp); the ROS parameter tree and diagnostics helpers (library rattle_core_ros).
+    roscpp); the ROS parameter tree, diagnostics and FSW heartbeat helpers (library rattle_core_ros).
   </description>
   <maintainer email="rattle@example.org">RATTLE developers</maintainer>
   <license>Apache-2.0</license>
@@ -17,5 +17,6 @@
   <depend>xmlrpcpp</depend>
   <depend>nodelet</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>ff_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

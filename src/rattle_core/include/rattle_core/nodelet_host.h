@@ -1,9 +1,11 @@
 #pragma once
-// The nodelet of every RATTLE node (library rattle_core_ros, header-only): it builds the node's ROS
-// class, calls Initialize(nh, pnh, &error) at load and Start() when the class has one. A
-// configuration error is logged as FATAL naming the problem (the node itself keeps reporting it on
-// diagnostics); when the node's ~shutdown_on_error is true the manager shuts down, so a launch
-// fails visibly. Each package's nodelet file is then one RATTLE_NODELET line.
+// The nodelet of every RATTLE node (library rattle_core_ros, header-only): it starts the node's FSW
+// heartbeat (rattle_core/heartbeat.h, named after the nodelet), builds the node's ROS class, hands it
+// the heartbeat when the class has AttachHeartbeat(Heartbeat*), calls Initialize(nh, pnh, &error) at
+// load and Start() when the class has one. A configuration error is logged as FATAL naming the
+// problem and raised as INITIALIZATION_FAILED in the heartbeat (the node itself keeps reporting it on
+// diagnostics); when the node's ~shutdown_on_error is true the manager shuts down, so a launch fails
+// visibly. Each package's nodelet file is then one RATTLE_NODELET line.
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -12,6 +14,9 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+
+#include "rattle_core/fault_table.h"
+#include "rattle_core/heartbeat.h"
 
 namespace rattle {
 
@@ -30,12 +35,22 @@ class NodeletHost : public nodelet::Nodelet {
   struct HasStart : std::false_type {};
   template <class T>
   struct HasStart<T, std::void_t<decltype(std::declval<T&>().Start())>> : std::true_type {};
+  template <class T, class = void>
+  struct HasHeartbeat : std::false_type {};
+  template <class T>
+  struct HasHeartbeat<T, std::void_t<decltype(std::declval<T&>().AttachHeartbeat(std::declval<Heartbeat*>()))>>
+      : std::true_type {};
 
   void onInit() override {
+    // FSW names a node's heartbeat after the nodelet, without the robot namespace.
+    const std::string& full = getName();
+    heartbeat_.Start(getNodeHandle(), full.substr(full.find_last_of('/') + 1));
     node_ = std::make_unique<Node>();
+    if constexpr (HasHeartbeat<Node>::value) node_->AttachHeartbeat(&heartbeat_);
     std::string error;
     if (!node_->Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) {
       NODELET_FATAL_STREAM(name_ << ": configuration error: " << error);
+      heartbeat_.Raise(faults::kInitializationFailed, "configuration error: " + error);
       if (getPrivateNodeHandle().param("shutdown_on_error", shutdown_on_error_)) ros::requestShutdown();
       return;
     }
@@ -44,6 +59,7 @@ class NodeletHost : public nodelet::Nodelet {
 
   std::string name_;
   bool shutdown_on_error_;
+  Heartbeat heartbeat_;  // outlives node_ (declared first), which may hold a pointer to it
   std::unique_ptr<Node> node_;
 };
 

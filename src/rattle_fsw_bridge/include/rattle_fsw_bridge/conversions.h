@@ -1,0 +1,28 @@
+#pragma once
+// Message <-> core conversions of the bridge, as free functions (one place).
+
+#include <ff_hw_msgs/PmcCommand.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <geometry_msgs/Wrench.h>
+
+#include <Eigen/Core>
+#include <string>
+
+#include "rattle_core/rigid_body_model.h"
+#include "rattle_fsw_bridge/inverse_fam.h"
+
+namespace rattle_fsw_bridge {
+
+// hw/pmc/command -> NozzleCommand; false with a reason unless it has exactly two goals.
+bool NozzleCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, NozzleCommand* command, std::string* reason);
+// [F; tau] -> geometry_msgs/Wrench.
+void WrenchToMsg(const rattle::Input& wrench, geometry_msgs::Wrench* msg);
+// mob/inertia's centre of mass.
+Eigen::Vector3d CenterOfMassFromMsg(const geometry_msgs::InertiaStamped& msg);
+// The inertia FSW is asked to fly with (mob/set_inertia): mass and principal inertia from RATTLE's
+// estimate, the centre of mass (and frame) from the choreographer's current mob/inertia. False with a
+// reason when the estimate is not finite or not physical.
+bool MergeInertia(const geometry_msgs::InertiaStamped& estimate, const geometry_msgs::InertiaStamped& fsw,
+                  geometry_msgs::InertiaStamped* merged, std::string* reason);
+
+}  // namespace rattle_fsw_bridge

@@ -1,0 +1,103 @@
+#pragma once
+// Who commands Astrobee's FAM: FSW's own controller (gnc/ctl) or RATTLE's. The sequence, driven by
+// events from the ROS layer and by time (ROS time: sim time in the simulator, wall time on the robot):
+//
+//   WAITING_FOR_FSW --flight mode, inertia, PMC state heard--> (impellers off?) SETTING_FLIGHT_MODE
+//     --flight mode with speed > 0--> SPINNING_UP --every PMC READY--> WAITING_FOR_RATTLE
+//     --heartbeat of RATTLE's controller--> DISABLING_FSW_CTL --gnc/ctl/enable false done-->
+//   RATTLE_IN_CONTROL --finished | fault | stale commands | impellers off | shutdown--> FSW_IN_CONTROL
+//
+// While RATTLE is in control every new flight mode re-disables FSW's controller (FSW re-enables it on
+// each flight-mode change). FSW_IN_CONTROL is final: FSW's controller, enabled again, holds the robot
+// where it is. Service calls are retried every retry_period until they succeed. ROS-free.
+
+#include <cstdint>
+#include <string>
+
+#include "rattle_core/settings_table.h"
+
+namespace rattle_fsw_bridge {
+
+enum class HandoverPhase : std::uint8_t {
+  kWaitingForFsw = 0,
+  kSettingFlightMode = 1,
+  kSpinningUp = 2,
+  kWaitingForRattle = 3,
+  kDisablingFswCtl = 4,
+  kRattleInControl = 5,
+  kFswInControl = 6,
+};
+const char* HandoverPhaseName(HandoverPhase phase);
+
+struct HandoverSettings {
+  std::string flight_mode = "nominal";  // asked for when the flight mode has the impellers off
+  bool set_flight_mode = true;          // false: wait for the operator to set one (as on the robot)
+  double command_timeout = 0.5;         // RATTLE's gnc/ctl/command older than this while in control -> hand back [s]
+  double first_command_timeout = 2.0;   // ... and for the first command after the grant [s]
+  double retry_period = 1.0;            // a failed service call is retried this often [s]
+  std::string rattle_controller = "control";  // heartbeat node name of RATTLE's controller
+  void Validate() const;                // throws rattle::SettingsError naming the field
+};
+
+// The keys of HandoverSettings (the names of its fields).
+void DescribeHandoverSettings(HandoverSettings* s, rattle::SettingsTable* table);
+
+// What the ROS layer must do now.
+enum class HandoverAction { kNone, kSetFlightMode, kDisableFswCtl, kEnableFswCtl };
+
+class Handover {
+ public:
+  explicit Handover(const HandoverSettings& settings);  // throws rattle::SettingsError
+
+  // Events. `t` is the current ROS time [s].
+  void OnFlightMode(double t, int speed_gain, const std::string& name);
+  void OnInertia(double t);
+  void OnPmcStates(double t, bool all_ready);
+  void OnControllerHeartbeat(double t, bool has_faults, const std::string& fault_message);
+  void OnRattleCommand(double t);
+  void OnRattleFinished(double t, bool fault, const std::string& reason);  // coordinator DONE / FAULT
+  void OnShutdown(double t);
+  // Outcome of the service call the last action asked for.
+  void OnFlightModeRequest(double t, bool ok, const std::string& message);
+  void OnFswCtlRequest(double t, bool enable, bool ok, const std::string& message);
+
+  // Time limits; returns the action due now (service calls are repeated every retry_period until
+  // their result is reported).
+  HandoverAction Update(double t);
+
+  HandoverPhase phase() const { return phase_; }
+  bool rattle_in_control() const { return phase_ == HandoverPhase::kRattleInControl; }
+  const std::string& reason() const { return reason_; }
+  // True once after every phase or reason change (the ROS layer then publishes).
+  bool TakeChanged();
+  std::uint32_t handbacks() const { return handbacks_; }
+  // Handed back for anything but RATTLE finishing normally (a fault, stale commands, impellers off, shutdown).
+  bool handed_back_on_fault() const { return handbacks_ > 0 && handback_fault_; }
+  std::uint32_t redisables() const { return redisables_; }
+  // Sim/ROS time of the last hand-back (< 0 before any) and of the last RATTLE command before it.
+  double handback_time() const { return handback_t_; }
+  double last_command_time() const { return last_command_t_; }
+
+ private:
+  void Enter(HandoverPhase phase, const std::string& reason);
+  void HandBack(double t, const std::string& reason, bool fault = true);
+  bool Due(double t) const { return last_request_t_ < 0.0 || t - last_request_t_ >= settings_.retry_period; }
+
+  HandoverSettings settings_;
+  HandoverPhase phase_ = HandoverPhase::kWaitingForFsw;
+  std::string reason_ = "waiting for mob/flight_mode, mob/inertia and hw/pmc/state";
+  bool changed_ = true;
+  bool heard_mode_ = false, heard_inertia_ = false, heard_pmc_ = false;
+  int speed_gain_ = 0;
+  bool pmc_ready_ = false;
+  bool controller_alive_ = false;
+  bool pending_disable_ = false;    // FSW's controller to be disabled again (flight-mode change)
+  bool enable_confirmed_ = false;   // after a hand-back: FSW's controller confirmed enabled
+  double last_request_t_ = -1.0;    // last service call asked for
+  double granted_t_ = -1.0, last_command_t_ = -1.0, handback_t_ = -1.0;
+  bool commanded_since_grant_ = false;
+  bool handback_fault_ = false;
+  std::uint32_t handbacks_ = 0, redisables_ = 0;
+};
+
+}  // namespace rattle_fsw_bridge

@@ -1,0 +1,62 @@
+#pragma once
+// ROS layer of the hand-over (rattle_fsw_bridge/handover.h): mob/flight_mode, mob/inertia, hw/pmc/state,
+// heartbeat (RATTLE's controller's), gnc/ctl/command and the coordinator's rattle/status in; service
+// calls to mob/set_flight_mode (rattle_msgs/SetFlightMode: the simulator's choreographer stand-in; on the
+// robot set ~set_flight_mode false and the operator sets it) and gnc/ctl/enable (std_srvs/SetBool,
+// FSW's controller); rattle/fsw/handover (latched, on every change) and diagnostics out. The state
+// machine steps on a 20 Hz ROS-time timer, so the command watchdog runs in the bridge, not in the
+// nodes that might die. On unload it hands back to FSW's controller.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_hw_msgs/PmcState.h>
+#include <ff_msgs/FamCommand.h>
+#include <ff_msgs/FlightMode.h>
+#include <ff_msgs/Heartbeat.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <rattle_msgs/Handover.h>
+#include <rattle_msgs/Status.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "rattle_core/heartbeat.h"
+#include "rattle_fsw_bridge/handover.h"
+
+namespace rattle_fsw_bridge {
+
+class HandoverRos {
+ public:
+  ~HandoverRos();
+  void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
+  // Reads the HandoverSettings keys (and ~coordinator, the node name whose rattle/status ends a run).
+  bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
+
+ private:
+  void OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg);
+  void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
+  void OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg);
+  void OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg);
+  void OnCommand(const ff_msgs::FamCommand::ConstPtr& msg);
+  void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
+  void OnTimer(const ros::TimerEvent&);
+  void Perform(HandoverAction action, double t);  // the service call; reports its outcome to the core
+  void PublishIfChanged();                        // under mutex_
+  void PublishDiagnostics(const ros::WallTimerEvent&);
+
+  std::mutex mutex_;
+  std::unique_ptr<Handover> handover_;
+  HandoverSettings settings_;
+  std::string coordinator_ = "coordinator";
+  rattle::Heartbeat* heartbeat_ = nullptr;
+  std::string config_error_;
+  ros::NodeHandle nh_;
+  ros::Publisher pub_handover_, pub_diag_;
+  ros::Subscriber sub_mode_, sub_inertia_, sub_pmc_, sub_heartbeat_, sub_command_, sub_status_;
+  ros::ServiceClient set_mode_client_, ctl_enable_client_;
+  ros::Timer timer_;
+  ros::WallTimer diag_timer_;
+};
+
+}  // namespace rattle_fsw_bridge

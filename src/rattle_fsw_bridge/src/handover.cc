@@ -1,0 +1,202 @@
+#include "rattle_fsw_bridge/handover.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "rattle_core/settings_error.h"
+
+namespace rattle_fsw_bridge {
+
+const char* HandoverPhaseName(HandoverPhase phase) {
+  switch (phase) {
+    case HandoverPhase::kWaitingForFsw: return "WAITING_FOR_FSW";
+    case HandoverPhase::kSettingFlightMode: return "SETTING_FLIGHT_MODE";
+    case HandoverPhase::kSpinningUp: return "SPINNING_UP";
+    case HandoverPhase::kWaitingForRattle: return "WAITING_FOR_RATTLE";
+    case HandoverPhase::kDisablingFswCtl: return "DISABLING_FSW_CTL";
+    case HandoverPhase::kRattleInControl: return "RATTLE_IN_CONTROL";
+    case HandoverPhase::kFswInControl: return "FSW_IN_CONTROL";
+  }
+  return "UNKNOWN";
+}
+
+void HandoverSettings::Validate() const {
+  const auto positive = [](const char* key, double v) {
+    if (!(std::isfinite(v) && v > 0.0)) throw rattle::SettingsError(key, "must be > 0, got " + std::to_string(v));
+  };
+  positive("command_timeout", command_timeout);
+  positive("first_command_timeout", first_command_timeout);
+  positive("retry_period", retry_period);
+  if (flight_mode.empty()) throw rattle::SettingsError("flight_mode", "must name a flight mode");
+  if (rattle_controller.empty()) throw rattle::SettingsError("rattle_controller", "must name RATTLE's controller node");
+}
+
+void DescribeHandoverSettings(HandoverSettings* s, rattle::SettingsTable* table) {
+  using rattle::Range;
+  table->Add("flight_mode", &s->flight_mode);
+  table->Add("set_flight_mode", &s->set_flight_mode);
+  table->Add("command_timeout", &s->command_timeout, Range::Positive());
+  table->Add("first_command_timeout", &s->first_command_timeout, Range::Positive());
+  table->Add("retry_period", &s->retry_period, Range::Positive());
+  table->Add("rattle_controller", &s->rattle_controller);
+}
+
+Handover::Handover(const HandoverSettings& settings) : settings_(settings) { settings_.Validate(); }
+
+void Handover::Enter(HandoverPhase phase, const std::string& reason) {
+  if (phase != phase_ || reason != reason_) changed_ = true;
+  if (phase != phase_) last_request_t_ = -1.0;  // a new phase's service call is due at once
+  phase_ = phase;
+  reason_ = reason;
+}
+
+bool Handover::TakeChanged() {
+  const bool c = changed_;
+  changed_ = false;
+  return c;
+}
+
+void Handover::HandBack(double t, const std::string& reason, bool fault) {
+  if (phase_ == HandoverPhase::kFswInControl) return;
+  ++handbacks_;
+  handback_fault_ = fault;
+  handback_t_ = t;
+  enable_confirmed_ = false;
+  Enter(HandoverPhase::kFswInControl, reason);
+}
+
+void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
+  heard_mode_ = true;
+  speed_gain_ = speed_gain;
+  if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
+    if (speed_gain <= 0) {
+      HandBack(t, "flight mode '" + name + "' has the impellers off");
+      return;
+    }
+    // FSW's controller re-enables itself on every flight mode: disable it again.
+    pending_disable_ = true;
+    last_request_t_ = -1.0;
+  }
+  if (phase_ == HandoverPhase::kSpinningUp && speed_gain <= 0) {
+    Enter(HandoverPhase::kWaitingForFsw, "flight mode '" + name + "' has the impellers off");
+  }
+}
+
+void Handover::OnInertia(double) { heard_inertia_ = true; }
+
+void Handover::OnPmcStates(double, bool all_ready) {
+  heard_pmc_ = true;
+  pmc_ready_ = all_ready;
+}
+
+void Handover::OnControllerHeartbeat(double t, bool has_faults, const std::string& fault_message) {
+  controller_alive_ = !has_faults;
+  if (has_faults && (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl)) {
+    HandBack(t, "RATTLE's controller faulted: " + fault_message);
+  }
+}
+
+void Handover::OnRattleCommand(double t) {
+  if (phase_ != HandoverPhase::kRattleInControl) return;
+  last_command_t_ = t;
+  commanded_since_grant_ = true;
+}
+
+void Handover::OnRattleFinished(double t, bool fault, const std::string& reason) {
+  const std::string why = fault ? "RATTLE faulted: " + reason : "RATTLE finished: " + reason;
+  if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
+    HandBack(t, why, fault);
+  } else if (phase_ != HandoverPhase::kFswInControl) {
+    // Never handed over: FSW's controller still has the robot, and keeps it.
+    Enter(HandoverPhase::kFswInControl, why + " (before the hand-over)");
+    enable_confirmed_ = true;
+  }
+}
+
+void Handover::OnShutdown(double t) { HandBack(t, "the bridge is shutting down"); }
+
+void Handover::OnFlightModeRequest(double, bool ok, const std::string& message) {
+  if (!ok && phase_ == HandoverPhase::kSettingFlightMode) {
+    Enter(phase_, "setting flight mode '" + settings_.flight_mode + "' failed: " + message + " (retrying)");
+  }
+}
+
+void Handover::OnFswCtlRequest(double t, bool enable, bool ok, const std::string& message) {
+  // FSW answers a request for the state it is already in with success false, "Requested current state.":
+  // the controller is then as asked.
+  const bool as_asked = ok || message == "Requested current state.";
+  if (enable) {
+    if (as_asked && phase_ == HandoverPhase::kFswInControl) enable_confirmed_ = true;
+    return;
+  }
+  if (!as_asked) {
+    if (phase_ == HandoverPhase::kDisablingFswCtl) Enter(phase_, "gnc/ctl/enable false failed: " + message + " (retrying)");
+    return;
+  }
+  if (phase_ == HandoverPhase::kDisablingFswCtl) {
+    granted_t_ = t;
+    commanded_since_grant_ = false;
+    Enter(HandoverPhase::kRattleInControl, "FSW's controller disabled; RATTLE commands the FAM");
+  } else if (phase_ == HandoverPhase::kRattleInControl && pending_disable_) {
+    pending_disable_ = false;
+    ++redisables_;
+  }
+}
+
+HandoverAction Handover::Update(double t) {
+  switch (phase_) {
+    case HandoverPhase::kWaitingForFsw:
+      if (!(heard_mode_ && heard_inertia_ && heard_pmc_)) return HandoverAction::kNone;
+      if (speed_gain_ > 0) {
+        Enter(HandoverPhase::kSpinningUp, "waiting for every PMC to report READY");
+      } else if (settings_.set_flight_mode) {
+        Enter(HandoverPhase::kSettingFlightMode, "impellers off: asking for flight mode '" + settings_.flight_mode + "'");
+      } else {
+        Enter(HandoverPhase::kWaitingForFsw, "impellers off: waiting for a flight mode with speed > 0");
+        return HandoverAction::kNone;
+      }
+      return Update(t);
+    case HandoverPhase::kSettingFlightMode:
+      if (speed_gain_ > 0) {
+        Enter(HandoverPhase::kSpinningUp, "waiting for every PMC to report READY");
+        return Update(t);
+      }
+      if (!Due(t)) return HandoverAction::kNone;
+      last_request_t_ = t;
+      return HandoverAction::kSetFlightMode;
+    case HandoverPhase::kSpinningUp:
+      if (!pmc_ready_) return HandoverAction::kNone;
+      Enter(HandoverPhase::kWaitingForRattle, "PMCs ready; waiting for the heartbeat of '" + settings_.rattle_controller + "'");
+      return Update(t);
+    case HandoverPhase::kWaitingForRattle:
+      if (!controller_alive_) return HandoverAction::kNone;
+      Enter(HandoverPhase::kDisablingFswCtl, "disabling FSW's controller (gnc/ctl/enable false)");
+      return Update(t);
+    case HandoverPhase::kDisablingFswCtl:
+      if (!Due(t)) return HandoverAction::kNone;
+      last_request_t_ = t;
+      return HandoverAction::kDisableFswCtl;
+    case HandoverPhase::kRattleInControl: {
+      const double since = commanded_since_grant_ ? t - last_command_t_ : t - granted_t_;
+      const double limit = commanded_since_grant_ ? settings_.command_timeout : settings_.first_command_timeout;
+      if (since > limit) {
+        char buf[160];
+        std::snprintf(buf, sizeof(buf), "RATTLE's gnc/ctl/command stale (%s %.2f s ago)",
+                      commanded_since_grant_ ? "last" : "none since the grant", since);
+        HandBack(t, buf);
+        return Update(t);
+      }
+      if (!pending_disable_ || !Due(t)) return HandoverAction::kNone;
+      last_request_t_ = t;
+      return HandoverAction::kDisableFswCtl;
+    }
+    case HandoverPhase::kFswInControl:
+      if (enable_confirmed_ || !Due(t)) return HandoverAction::kNone;
+      last_request_t_ = t;
+      return HandoverAction::kEnableFswCtl;
+  }
+  return HandoverAction::kNone;
+}
+
+}  // namespace rattle_fsw_bridge

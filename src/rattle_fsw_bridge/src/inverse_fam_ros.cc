@@ -1,0 +1,101 @@
+#include "rattle_fsw_bridge/inverse_fam_ros.h"
+
+#include "rattle_core/fault_table.h"
+#include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_core/settings_table.h"
+#include "rattle_core/topics.h"
+#include "rattle_fsw_bridge/conversions.h"
+
+namespace rattle_fsw_bridge {
+
+namespace topics = rattle::topics;
+using rattle::KeyValue;
+
+bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);
+  double diagnostics_period = 1.0;
+  bool shutdown_on_error = false;
+  try {
+    rattle::SettingsTable table(rattle::ParamPrefix(pnh));
+    table.Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
+    table.Add("shutdown_on_error", &shutdown_on_error);
+    table.Load(rattle::PrivateParams(pnh));
+  } catch (const rattle::SettingsError& e) {
+    *error = config_error_ = e.what();
+    PublishDiagnostics(ros::WallTimerEvent());
+    return false;
+  }
+  wrench_msg_.header.frame_id = topics::kFrameBody;
+  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 100);
+  sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &InverseFamRos::OnFlightMode, this);
+  sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &InverseFamRos::OnInertia, this);
+  sub_pmc_ = nh.subscribe(topics::kHwPmcCommand, 100, &InverseFamRos::OnPmcCommand, this,
+                          ros::TransportHints().tcpNoDelay());
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(diagnostics_period), &InverseFamRos::PublishDiagnostics, this);
+  return true;
+}
+
+void InverseFamRos::OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fam_.SetSpeedGain(msg->speed)) ++bad_flight_modes_;
+}
+
+void InverseFamRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fam_.SetCenterOfMass(CenterOfMassFromMsg(*msg))) {
+    ++bad_inertia_;
+    return;
+  }
+  if (heartbeat_) heartbeat_->Clear(rattle::faults::kInverseFamStarved);
+}
+
+void InverseFamRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++commands_;
+  NozzleCommand command;
+  std::string reason;
+  if (!NozzleCommandFromMsg(*msg, &command, &reason)) {
+    ++malformed_;
+    last_malformed_ = reason;
+    return;
+  }
+  const InverseFamOutput out = fam_.Apply(command);
+  if (out.status == InverseFamStatus::kNoInertia) {
+    if (++without_inertia_ == 1 && heartbeat_) {
+      heartbeat_->Raise(rattle::faults::kInverseFamStarved, "hw/pmc/command without mob/inertia: no applied wrench");
+    }
+    return;
+  }
+  if (out.status == InverseFamStatus::kSpeedMismatch) ++speed_mismatch_;
+  wrench_msg_.header.stamp = msg->header.stamp;
+  WrenchToMsg(out.wrench, &wrench_msg_.wrench);
+  pub_wrench_.publish(wrench_msg_);
+  ++published_;
+}
+
+void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
+  diagnostic_msgs::DiagnosticArray array;
+  diagnostic_msgs::DiagnosticStatus st = rattle::ConfigErrorStatus("rattle_inverse_fam", config_error_);
+  if (config_error_.empty()) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    st.level = diagnostic_msgs::DiagnosticStatus::OK;
+    st.message = "running";
+    if (!fam_.has_inertia()) {
+      st.level = diagnostic_msgs::DiagnosticStatus::WARN;
+      st.message = "waiting for mob/inertia (centre of mass): no applied wrench";
+    } else if (malformed_ > 0) {
+      st.level = diagnostic_msgs::DiagnosticStatus::WARN;
+      st.message = "malformed hw/pmc/command ignored: " + last_malformed_;
+    }
+    st.values = {KeyValue("pmc_commands", commands_),          KeyValue("published", published_),
+                 KeyValue("without_inertia", without_inertia_), KeyValue("malformed", malformed_),
+                 KeyValue("speed_mismatch", speed_mismatch_),   KeyValue("bad_flight_modes", bad_flight_modes_),
+                 KeyValue("bad_inertia", bad_inertia_)};
+  }
+  array.header.stamp = ros::Time::now();
+  array.status.push_back(st);
+  pub_diag_.publish(array);
+}
+
+}  // namespace rattle_fsw_bridge

@@ -1,0 +1,182 @@
+// The hand-over state machine, event by event (ROS-free).
+#include <gtest/gtest.h>
+
+#include "rattle_core/settings_error.h"
+#include "rattle_fsw_bridge/handover.h"
+
+namespace rattle_fsw_bridge {
+namespace {
+
+// Drives FSW to "impellers on, PMCs ready, RATTLE's controller alive" and RATTLE into control.
+HandoverPhase GrantControl(Handover* h, double* t) {
+  h->OnFlightMode(*t, 0, "off");
+  h->OnInertia(*t);
+  h->OnPmcStates(*t, false);
+  EXPECT_EQ(h->Update(*t), HandoverAction::kSetFlightMode);
+  EXPECT_EQ(h->phase(), HandoverPhase::kSettingFlightMode);
+  h->OnFlightModeRequest(*t, true, "");
+  EXPECT_EQ(h->Update(*t += 0.05), HandoverAction::kNone);  // retried only after retry_period
+  h->OnFlightMode(*t += 0.1, 2, "nominal");
+  EXPECT_EQ(h->Update(*t), HandoverAction::kNone);
+  EXPECT_EQ(h->phase(), HandoverPhase::kSpinningUp);
+  h->OnPmcStates(*t += 12.5, true);
+  EXPECT_EQ(h->Update(*t), HandoverAction::kNone);
+  EXPECT_EQ(h->phase(), HandoverPhase::kWaitingForRattle);
+  h->OnControllerHeartbeat(*t, false, "");
+  EXPECT_EQ(h->Update(*t), HandoverAction::kDisableFswCtl);
+  EXPECT_FALSE(h->rattle_in_control());
+  h->OnFswCtlRequest(*t, false, true, "Onboard controller disabled.");
+  return h->phase();
+}
+
+TEST(Handover, SpinsUpThenHandsOver) {
+  Handover h{HandoverSettings()};
+  double t = 1.0;
+  EXPECT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  EXPECT_TRUE(h.rattle_in_control());
+  EXPECT_TRUE(h.TakeChanged());
+  EXPECT_FALSE(h.TakeChanged());
+}
+
+TEST(Handover, WaitsForTheOperatorWhenNotAllowedToSetTheFlightMode) {
+  HandoverSettings s;
+  s.set_flight_mode = false;
+  Handover h(s);
+  h.OnFlightMode(0.0, 0, "off");
+  h.OnInertia(0.0);
+  h.OnPmcStates(0.0, false);
+  for (double t = 0.0; t < 10.0; t += 0.5) EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  EXPECT_EQ(h.phase(), HandoverPhase::kWaitingForFsw);
+  h.OnFlightMode(10.0, 2, "nominal");
+  h.Update(10.0);
+  EXPECT_EQ(h.phase(), HandoverPhase::kSpinningUp);
+}
+
+TEST(Handover, StaleCommandsHandBackWithinTheTimeout) {
+  HandoverSettings s;
+  Handover h(s);
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  for (int i = 0; i < 100; ++i) {
+    h.OnRattleCommand(t += 0.016);
+    EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  }
+  const double last = t;
+  while (h.rattle_in_control()) {
+    t += 0.05;
+    h.Update(t);
+    ASSERT_LT(t - last, s.command_timeout + 0.06);
+  }
+  EXPECT_EQ(h.phase(), HandoverPhase::kFswInControl);
+  EXPECT_TRUE(h.handed_back_on_fault());
+  EXPECT_NE(h.reason().find("stale"), std::string::npos) << h.reason();
+  // FSW's controller is enabled, retried until confirmed, then nothing more.
+  EXPECT_EQ(h.Update(t), HandoverAction::kNone);  // asked at the hand-back's own Update
+  EXPECT_EQ(h.Update(t += s.retry_period), HandoverAction::kEnableFswCtl);
+  h.OnFswCtlRequest(t, true, true, "Onboard controller enabled.");
+  EXPECT_EQ(h.Update(t += s.retry_period), HandoverAction::kNone);
+  // Commands from anyone after the hand-back do not bring RATTLE back.
+  h.OnRattleCommand(t);
+  EXPECT_FALSE(h.rattle_in_control());
+}
+
+TEST(Handover, NoFirstCommandHandsBack) {
+  HandoverSettings s;
+  Handover h(s);
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.Update(t + 0.5 * s.first_command_timeout);
+  EXPECT_TRUE(h.rattle_in_control());
+  h.Update(t + 1.01 * s.first_command_timeout);
+  EXPECT_FALSE(h.rattle_in_control());
+}
+
+TEST(Handover, FlightModeChangeRedisablesFswController) {
+  Handover h{HandoverSettings()};
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.OnRattleCommand(t);
+  h.OnFlightMode(t, 1, "quiet");
+  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+  h.OnFswCtlRequest(t, false, true, "Onboard controller disabled.");
+  EXPECT_EQ(h.redisables(), 1u);
+  EXPECT_TRUE(h.rattle_in_control());
+  h.OnRattleCommand(t += 0.016);
+  EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  // The impellers switched off: nothing can fly, FSW takes it back.
+  h.OnFlightMode(t, 0, "off");
+  EXPECT_FALSE(h.rattle_in_control());
+  EXPECT_TRUE(h.handed_back_on_fault());
+}
+
+TEST(Handover, AlreadyDisabledCountsAsDisabled) {
+  Handover h{HandoverSettings()};
+  double t = 0.0;
+  h.OnFlightMode(t, 2, "nominal");
+  h.OnInertia(t);
+  h.OnPmcStates(t, true);
+  h.OnControllerHeartbeat(t, false, "");
+  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+  h.OnFswCtlRequest(t, false, false, "Requested current state.");
+  EXPECT_TRUE(h.rattle_in_control());
+}
+
+TEST(Handover, FailedDisableIsRetried) {
+  HandoverSettings s;
+  Handover h(s);
+  double t = 0.0;
+  h.OnFlightMode(t, 2, "nominal");
+  h.OnInertia(t);
+  h.OnPmcStates(t, true);
+  h.OnControllerHeartbeat(t, false, "");
+  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+  h.OnFswCtlRequest(t, false, false, "gnc/ctl/enable not available");
+  EXPECT_FALSE(h.rattle_in_control());
+  EXPECT_EQ(h.Update(t + 0.5 * s.retry_period), HandoverAction::kNone);
+  EXPECT_EQ(h.Update(t + s.retry_period), HandoverAction::kDisableFswCtl);
+}
+
+TEST(Handover, NormalFinishHandsBackWithoutFault) {
+  Handover h{HandoverSettings()};
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.OnRattleCommand(t);
+  h.OnRattleFinished(t, false, "goal reached");
+  EXPECT_EQ(h.phase(), HandoverPhase::kFswInControl);
+  EXPECT_EQ(h.handbacks(), 1u);
+  EXPECT_FALSE(h.handed_back_on_fault());
+  EXPECT_EQ(h.Update(t), HandoverAction::kEnableFswCtl);
+}
+
+TEST(Handover, ControllerFaultHandsBack) {
+  Handover h{HandoverSettings()};
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.OnControllerHeartbeat(t, true, "gnc/ekf stale");
+  EXPECT_FALSE(h.rattle_in_control());
+  EXPECT_NE(h.reason().find("gnc/ekf stale"), std::string::npos);
+}
+
+TEST(Handover, FinishedBeforeHandoverLeavesFswInControl) {
+  Handover h{HandoverSettings()};
+  h.OnRattleFinished(1.0, true, "global planning failed");
+  EXPECT_EQ(h.phase(), HandoverPhase::kFswInControl);
+  EXPECT_EQ(h.handbacks(), 0u);
+  EXPECT_EQ(h.Update(2.0), HandoverAction::kNone);  // FSW's controller was never disabled
+  h.OnControllerHeartbeat(3.0, false, "");
+  EXPECT_EQ(h.Update(3.0), HandoverAction::kNone);
+}
+
+TEST(Handover, BadSettingsNameTheKey) {
+  HandoverSettings s;
+  s.command_timeout = 0.0;
+  try {
+    Handover h(s);
+    FAIL() << "accepted command_timeout 0";
+  } catch (const rattle::SettingsError& e) {
+    EXPECT_EQ(e.key(), "command_timeout");
+  }
+}
+
+}  // namespace
+}  // namespace rattle_fsw_bridge

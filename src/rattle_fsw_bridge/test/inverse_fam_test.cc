@@ -1,0 +1,97 @@
+// The inverse FAM against the FAM: a wrench the FAM allocates (inside the achievable set), rounded to the
+// PMC command's servo counts, comes back within the rounding's effect; saturated commands come back as
+// what the nozzles can blow, not as what was asked.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "rattle_fsw_bridge/inverse_fam.h"
+
+namespace rattle_fsw_bridge {
+namespace {
+
+namespace fam = rattle::fam;
+const Eigen::Vector3d kIssCom(0.003713818, -0.000326347, -0.002532192);  // iss.config
+constexpr double kRoundingForce = 2e-3;    // [N]: servo counts are integers
+constexpr double kRoundingTorque = 2e-4;   // [N m]
+
+NozzleCommand CommandFor(const rattle::Input& wrench, const Eigen::Vector3d& com, int gain) {
+  const fam::FamAllocator allocator(com);
+  const double speed = fam::ImpellerSpeed(gain);
+  const fam::Allocation a = allocator.Allocate(wrench, speed);
+  NozzleCommand c;
+  c.motor_speed = {fam::ImpellerSpeedToCommand(speed), fam::ImpellerSpeedToCommand(speed)};
+  for (int i = 0; i < fam::kNozzles; ++i) c.nozzle_positions(i) = std::round(a.positions(i));
+  return c;
+}
+
+TEST(InverseFam, NoWrenchWithoutCentreOfMass) {
+  InverseFam inv;
+  const InverseFamOutput out = inv.Apply(CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal));
+  EXPECT_EQ(out.status, InverseFamStatus::kNoInertia);
+  EXPECT_TRUE(out.wrench.isZero());
+}
+
+TEST(InverseFam, RecoversAchievableWrenches) {
+  InverseFam inv;
+  ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
+  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));
+  const fam::WrenchBox box = fam::AchievableBox(fam::FamAllocator(kIssCom), fam::ImpellerSpeed(fam::kSpeedNominal), 0.25);
+  const rattle::Input wrenches[] = {
+      (rattle::Input() << 0.5 * box.force, 0.5 * box.torque).finished(),
+      (rattle::Input() << -0.8 * box.force.x(), 0.3 * box.force.y(), 0.0, 0.0, -0.6 * box.torque.y(), 0.2 * box.torque.z())
+          .finished(),
+      rattle::Input::Zero()};
+  for (const rattle::Input& w : wrenches) {
+    const InverseFamOutput out = inv.Apply(CommandFor(w, kIssCom, fam::kSpeedNominal));
+    EXPECT_EQ(out.status, InverseFamStatus::kOk);
+    EXPECT_LT((out.wrench.head<3>() - w.head<3>()).cwiseAbs().maxCoeff(), kRoundingForce) << out.wrench.transpose();
+    EXPECT_LT((out.wrench.tail<3>() - w.tail<3>()).cwiseAbs().maxCoeff(), kRoundingTorque) << out.wrench.transpose();
+  }
+}
+
+TEST(InverseFam, SaturatedCommandGivesWhatTheNozzlesBlow) {
+  InverseFam inv;
+  ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
+  rattle::Input asked = rattle::Input::Zero();
+  asked(0) = 2.0;  // far beyond the nozzles (about 0.11 N along x at nominal speed)
+  const NozzleCommand c = CommandFor(asked, kIssCom, fam::kSpeedNominal);
+  const InverseFamOutput out = inv.Apply(c);
+  const fam::BlowerOutput blown =
+      fam::BlowerWrench(c.nozzle_positions, Eigen::Vector2d::Constant(fam::ImpellerCommandToSpeed(c.motor_speed[0])));
+  const rattle::Input expected = fam::ShiftWrench(blown.wrench, Eigen::Vector3d::Zero(), kIssCom);
+  EXPECT_LT((out.wrench - expected).norm(), 1e-12);
+  EXPECT_LT(out.wrench(0), 0.5);
+  EXPECT_GT(out.wrench(0), 0.05);
+}
+
+TEST(InverseFam, ImpellersOffBlowNothing) {
+  InverseFam inv;
+  ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
+  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedOff));
+  NozzleCommand c;
+  c.nozzle_positions.setConstant(255.0);
+  EXPECT_LT(inv.Apply(c).wrench.norm(), 1e-12);
+}
+
+TEST(InverseFam, SpeedMismatchReported) {
+  InverseFam inv;
+  ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
+  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedQuiet));
+  EXPECT_EQ(inv.Apply(CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal)).status,
+            InverseFamStatus::kSpeedMismatch);
+  EXPECT_FALSE(inv.SetSpeedGain(7));
+  EXPECT_FALSE(inv.SetCenterOfMass(Eigen::Vector3d(NAN, 0, 0)));
+}
+
+TEST(InverseFam, WrenchAboutOriginUndoesTheShift) {
+  const rattle::Input about_com = (rattle::Input() << 0.1, -0.05, 0.02, 0.001, 0.002, -0.003).finished();
+  const rattle::Input about_origin = WrenchAboutOrigin(about_com, kIssCom);
+  EXPECT_LT((about_origin.head<3>() - about_com.head<3>()).norm(), 1e-15);
+  // tau_origin = tau_com + c x F
+  EXPECT_LT((about_origin.tail<3>() - (about_com.tail<3>() + kIssCom.cross(about_com.head<3>()))).norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace rattle_fsw_bridge
