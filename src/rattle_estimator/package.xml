@@ -5,7 +5,8 @@
   <description>
     Online parameter estimator of RATTLE: an augmented-state EKF for theta = [m, Ixx, Iyy, Izz] on the
     applied wrench and gnc/ekf, with time ordering, sample guards, infeasibility reset and model-change
-    detection; a nodelet publishing rattle/param_est and mob/inertia; and an offline bag replay.
+    detection; a nodelet publishing rattle/param_est and mob/inertia_est; and an offline bag replay (robot bags through the
+    FSW bridge's inverse FAM).
   </description>
   <maintainer email="rattle@example.org">RATTLE developers</maintainer>
   <license>Apache-2.0</license>
@@ -17,6 +18,8 @@
   <depend>ff_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
+  <depend>rattle_fsw_bridge</depend>
+  <depend>ff_hw_msgs</depend>
   <test_depend>astrobee_sim_lite</test_depend>
   <depend>geometry_msgs</depend>
   <depend>diagnostic_msgs</depend>

@@ -9,7 +9,8 @@
   <arg name="seed" default="-1"/>                   <!-- >= 0 overrides the scenario's -->
   <arg name="stop_time" default="0"/>               <!-- > 0: stop (and shut down) at this sim time [s] -->
   <arg name="start_delay" default="0"/>             <!-- wall seconds before stepping starts -->
-  <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf + sim/applied_wrench subscribers -->
+  <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf subscribers -->
+  <arg name="wait_for_truth_subscribers" default="0"/>  <!-- ... and this many sim/applied_wrench subscribers -->
   <arg name="lockstep" default="false"/>            <!-- wait for the controller's answer to each gnc/ekf -->
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
@@ -36,6 +37,7 @@
       <param name="stop_time" value="$(arg stop_time)"/>
       <param name="start_delay" value="$(arg start_delay)"/>
       <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+      <param name="wait_for_truth_subscribers" value="$(arg wait_for_truth_subscribers)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
     </node>
 

@@ -50,8 +50,10 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     table.Add("diagnostics_period", &settings_.diagnostics_period, rattle::Range::Positive());
     table.Add("start_delay", &settings_.start_delay, rattle::Range::NonNegative());
     table.Add("wait_for_subscribers", &settings_.wait_for_subscribers, rattle::Range::NonNegative());
+    table.Add("wait_for_truth_subscribers", &settings_.wait_for_truth_subscribers, rattle::Range::NonNegative());
     table.Add("lockstep", &settings_.lockstep);
     table.Add("lockstep_timeout", &settings_.lockstep_timeout, rattle::Range::Positive());
+    table.Add("lockstep_window", &settings_.lockstep_window, rattle::Range::Positive());
     table.Load(rattle::PrivateParams(pnh));
     if (settings_.scenario_path.empty()) {
       throw rattle::SettingsError(table.Path("scenario"), "is required (path of the scenario YAML file)");
@@ -164,11 +166,12 @@ void SimRos::Loop() {
   const auto waiting = [&] {
     const Clock::time_point now = Clock::now();
     if (now < delay_end) return true;
-    const int n = settings_.wait_for_subscribers;
+    const int n = settings_.wait_for_subscribers, m = settings_.wait_for_truth_subscribers;
     const bool connected = static_cast<int>(pub_ekf_.getNumSubscribers()) >= n &&
-                           static_cast<int>(pub_wrench_.getNumSubscribers()) >= n;
+                           static_cast<int>(pub_wrench_.getNumSubscribers()) >= m;
     if (!connected && now >= subscriber_deadline) {
-      ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and sim/applied_wrench");
+      ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and " << m
+                                                             << " on sim/applied_wrench");
       return false;
     }
     return !connected;
@@ -201,7 +204,8 @@ void SimRos::Loop() {
         // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped >= the
         // gnc/ekf stamp (a dropped gnc/ekf has no answer to wait for).
         std::unique_lock<std::mutex> lock(sim_mutex_);
-        const bool answered = command_arrived_.wait_for(
+        const bool commanding = last_command_stamp_ >= nav_stamp - settings_.lockstep_window;
+        const bool answered = !commanding || command_arrived_.wait_for(
             lock, std::chrono::duration<double>(settings_.lockstep_timeout),
             [this, nav_stamp] { return last_command_stamp_ >= nav_stamp - 1e-9 || !running_; });
         if (!answered) ++lockstep_timeouts_;

@@ -1,12 +1,11 @@
 <launch>
-  <!-- The whole RATTLE stack on an ISS scenario, in one nodelet manager by default (Astrobee style):
-       sim, parameter estimator, tube MPC, global planner, information-aware local planner,
-       coordinator.
+  <!-- The whole RATTLE stack on an ISS scenario, flying through FSW's interfaces: the simulator with FSW's
+       FAM, PMCs, controller and choreographer; the FSW bridge (inverse FAM, hand-over, inertia relay);
+       RATTLE's estimator and tube MPC (LLP-like manager) and planners and coordinator (MLP-like manager).
        roslaunch launch/iss_rattle.launch [scenario:=...] [info_aware:=false] [real_time_factor:=5]
                  [rviz:=true] [record:=true bag:=/abs/run.bag] [ns:=queen]
-       Machines: the low-level parts (sim, estimator, controller) run on `llp`, the planners and the
-       coordinator on `mlp`, as on Astrobee's processors. Both default to this host; to split them,
-       set llp_address / mlp_address and separate_managers:=true (each host then has a manager). -->
+       Machines: RATTLE's LLP-like manager runs on llp_address, the MLP-like one on mlp_address (both this
+       host by default); llp_env / mlp_env name env-loader scripts for the remote side. -->
   <arg name="scenario" default="$(dirname)/../scenarios/iss_default.yaml"/>
   <arg name="ns" default=""/>
   <arg name="info_aware" default="true"/>
@@ -19,64 +18,56 @@
   <arg name="rviz" default="false"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env PWD)/run.bag"/>
-  <arg name="manager" default="rattle_manager"/>
+  <!-- fsw:=false only for algorithm tests on the ideal actuator: no FAM, FSW controller, choreographer or
+       bridge; RATTLE commands the body wrench directly and reads the simulator's ground-truth wrench. -->
+  <arg name="fsw" default="true"/>
+  <arg name="sim_manager" default="sim_manager"/>  <!-- the simulator and FSW's stand-ins (FAM, controller, choreographer) -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
-  <arg name="separate_managers" default="false"/>
-  <arg name="mlp_manager" value="$(eval arg('manager') + '_mlp' if arg('separate_managers') else arg('manager'))"/>
+  <arg name="llp_env" default=""/>
+  <arg name="mlp_env" default=""/>
 
-  <machine name="llp" address="$(arg llp_address)"/>
-  <machine name="mlp" address="$(arg mlp_address)"/>
-
+  <!-- The ISS and the FSW below RATTLE: the simulator with FSW's FAM, PMCs, controller (holding the robot
+       until the hand-over) and choreographer (flight mode "off" at first, as on the ISS). -->
   <include file="$(find astrobee_sim_lite)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="ns" value="$(arg ns)"/>
-    <arg name="manager" value="$(arg manager)"/>
+    <arg name="manager" value="$(arg sim_manager)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="stop_time" value="$(arg stop_time)"/>
     <arg name="start_delay" value="$(arg start_delay)"/>
-    <arg name="wait_for_subscribers" value="$(eval 1 + (1 if arg('record') else 0))"/>
+    <!-- gnc/ekf: FSW's controller (in the sim's manager), RATTLE's two managers, the recorder; each process once -->
+    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') else 0) + 2 + (1 if arg('record') else 0))"/>
+    <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') else 0) + (0 if arg('fsw') else 1))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="viz" value="$(arg rviz)"/>
     <arg name="rviz" value="false"/>
-    <!-- FSW's own controller would command gnc/ctl/command alongside RATTLE's in any flying mode; it stays
-         out until the port kit hands control over through gnc/ctl/enable. -->
-    <arg name="ctl" value="false"/>
+    <arg name="fsw" value="$(arg fsw)"/>
   </include>
 
-  <group ns="/$(arg ns)">
-    <node if="$(arg separate_managers)" machine="mlp" pkg="nodelet" type="nodelet" name="$(arg mlp_manager)"
-          args="manager" output="screen" required="true"/>
-
-    <node machine="llp" pkg="nodelet" type="nodelet" name="estimator" output="screen"
-          args="load rattle_estimator/Estimator $(arg manager) --no-bond">
-      <!-- rattle/applied_wrench comes from the FSW bridge's inverse FAM; until it exists, the sim's truth. -->
-      <remap from="rattle/applied_wrench" to="sim/applied_wrench"/>
-      <param name="scenario" value="$(arg scenario)"/>
-      <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
-    </node>
-    <node machine="llp" pkg="nodelet" type="nodelet" name="control" output="screen"
-          args="load rattle_control/Control $(arg manager) --no-bond">
-      <param name="scenario" value="$(arg scenario)"/>
-    </node>
-    <node machine="mlp" pkg="nodelet" type="nodelet" name="global_planner" output="screen"
-          args="load rattle_planner/GlobalPlanner $(arg mlp_manager) --no-bond">
-      <param name="scenario" value="$(arg scenario)"/>
-      <rosparam command="load" file="$(find rattle_planner)/config/global_planner.yaml"/>
-    </node>
-    <node machine="mlp" pkg="nodelet" type="nodelet" name="local_planner" output="screen"
-          args="load rattle_planner/LocalPlanner $(arg mlp_manager) --no-bond">
-      <param name="scenario" value="$(arg scenario)"/>
-      <param name="info_aware" value="$(arg info_aware)"/>
-      <rosparam command="load" file="$(find rattle_planner)/config/local_planner.yaml"/>
-    </node>
-    <node machine="mlp" pkg="nodelet" type="nodelet" name="coordinator" output="screen"
-          args="load rattle_planner/Coordinator $(arg mlp_manager) --no-bond">
-      <param name="scenario" value="$(arg scenario)"/>
-      <param name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
-    </node>
-  </group>
+  <!-- The FSW bridge in the simulator's (FSW's) manager, so its watchdog outlives RATTLE's managers; then
+       RATTLE itself exactly as on the robot (rattle_fsw.launch), its LLP- and MLP-like managers apart. In
+       the simulator the bridge asks the choreographer stand-in for the flight mode. -->
+  <include if="$(arg fsw)" file="$(find rattle_fsw_bridge)/launch/bridge.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="manager" value="$(arg sim_manager)"/>
+    <arg name="set_flight_mode" value="true"/>
+  </include>
+  <include file="$(dirname)/rattle_fsw.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="info_aware" value="$(arg info_aware)"/>
+    <arg name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
+    <arg name="bridge" value="false"/>
+    <arg name="wait_for_handover" value="$(arg fsw)"/>
+    <arg name="applied_wrench" value="$(eval 'rattle/applied_wrench' if arg('fsw') else 'sim/applied_wrench')"/>
+    <arg name="mlp_required" value="$(arg shutdown_when_finished)"/>  <!-- the coordinator's shutdown ends the run -->
+    <arg name="llp_address" value="$(arg llp_address)"/>
+    <arg name="mlp_address" value="$(arg mlp_address)"/>
+    <arg name="llp_env" value="$(arg llp_env)"/>
+    <arg name="mlp_env" value="$(arg mlp_env)"/>
+  </include>
 
   <!-- The operator's view: obstacles, robot, truth path (sim Viz), RRT tree and path (global planner),
        every global plan, the local plan, the tube and the goal (rattle_viz). -->
@@ -97,9 +88,10 @@
        $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
        $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
        $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
-       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/rattle/global_plan,
+       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est, $(arg ns)/rattle/global_plan,
        $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube,
-       $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers]
+       $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers, $(arg ns)/rattle/applied_wrench,
+       $(arg ns)/rattle/fsw/handover, $(arg ns)/gnc/ctl/traj, $(arg ns)/heartbeat]
     </rosparam>
   </node>
 </launch>

@@ -21,6 +21,7 @@
     <node pkg="nodelet" type="nodelet" name="estimator" output="screen"
           args="load rattle_estimator/Estimator replay_manager --no-bond">
       <remap from="rattle/applied_wrench" to="sim/applied_wrench"/>  <!-- what the bag holds (sim runs) -->
+      <param name="wrench_reference" value="origin"/>  <!-- the sim's truth is about the body origin -->
       <param name="scenario" value="$(arg scenario)"/>
       <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
     </node>

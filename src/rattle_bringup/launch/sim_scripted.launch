@@ -10,6 +10,9 @@
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="rviz" default="false"/>
   <arg name="estimator" default="true"/>   <!-- run the parameter estimator on the sim's outputs -->
+  <!-- The estimator's wrench: the FSW bridge's inverse FAM of hw/pmc/command (actuator: fam), or the sim's
+       truth for the ideal actuator (sim/applied_wrench). -->
+  <arg name="applied_wrench" default="rattle/applied_wrench"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env PWD)/run.bag"/>
 
@@ -21,14 +24,23 @@
     <arg name="stop_time" value="$(arg stop_time)"/>
     <arg name="start_delay" value="$(arg start_delay)"/>
     <arg name="wait_for_subscribers" value="$(eval (1 if arg('record') else 0) + (1 if arg('estimator') else 0))"/>
+    <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') else 0) + (1 if arg('estimator') and arg('applied_wrench') == 'sim/applied_wrench' else 0))"/>
     <arg name="scripted" value="true"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
+  <include if="$(eval arg('estimator') and arg('applied_wrench') != 'sim/applied_wrench')"
+           file="$(find rattle_fsw_bridge)/launch/bridge.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="manager" value="rattle_manager"/>
+    <arg name="handover" value="false"/>   <!-- the scripted wrench flies; nothing to hand over -->
+    <arg name="inertia_relay" value="false"/>
+  </include>
   <include if="$(arg estimator)" file="$(find rattle_estimator)/launch/estimator.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="applied_wrench" value="$(arg applied_wrench)"/>
   </include>
 
   <!-- rattle_record, as iss_rattle.launch: rosbag record's 100-message queues drop messages under load. -->
@@ -39,7 +51,7 @@
        $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
        $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
        $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
-       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia]
+       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est, $(arg ns)/rattle/applied_wrench]
     </rosparam>
   </node>
 </launch>

@@ -20,9 +20,8 @@ noise:
   process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
   measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
 rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")
-# The ideal actuator (commanded wrench applied, clamped per axis) until RATTLE flies through FSW's FAM
-# (the port kit); `actuator: fam` routes gnc/ctl/command through the FAM and PMC nozzles.
-actuator: ideal
+# Flown through FSW's interfaces (the default `actuator: fam`): the FAM's nozzles and PMCs, the flight mode
+# ("off" at first, as on the ISS), FSW's controller holding the robot until the bridge hands over.
 # gnc/ekf errors beyond white noise off for RATTLE runs for now (the `nav:` defaults are Astrobee-like):
 # the planners' 15 mm obstacle margin and the tube ignore navigation error, so a 2 cm bias is not covered
 # (with it on, the CI campaign's informative run touched the wall, clearance -0.011 m), and with latency

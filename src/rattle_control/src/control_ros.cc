@@ -8,6 +8,7 @@
 #include "rattle_core/quaternion.h"
 #include "rattle_control/control_settings.h"
 #include "rattle_core/ros_params.h"
+#include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
 
@@ -25,6 +26,27 @@ void ToVector3(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
 }
 
 }  // namespace
+
+void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode) {
+  // gnc/ctl's constants (ctl_idle_mode 0, ctl_stopping_mode 1, ctl_nominal_mode 2, ctl_stopped_mode 3).
+  switch (mode) {
+    case ControlMode::kTracking:
+      *status = 2;
+      *control_mode = 2;
+      return;
+    case ControlMode::kHoldNoPlan:
+    case ControlMode::kHoldStalePlan:
+    case ControlMode::kHoldInfeasible:
+      *status = 1;  // holding a point: FSW's "stop" mode
+      *control_mode = 1;
+      return;
+    case ControlMode::kBadState:
+    case ControlMode::kNoTube:
+      *status = 0;
+      *control_mode = 0;
+      return;
+  }
+}
 
 bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* reason) {
   const std::size_t n = msg.times.size();
@@ -79,15 +101,18 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   const double rate = settings.rate;
   const double mrpi_period = settings.mrpi_period;
   controller_ = std::make_unique<TubeController>(s);
+  in_control_ = !settings.wait_for_handover;
   if (mass_ > 0.0) Redesign();
 
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
+  pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
   pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 10, &ControlRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_plan_ = nh.subscribe(topics::kLocalPlan, 2, &ControlRos::OnPlan, this);
-  sub_inertia_ = nh.subscribe(topics::kMobInertia, 2, &ControlRos::OnInertia, this);
+  sub_inertia_ = nh.subscribe(topics::kMobInertiaEst, 2, &ControlRos::OnInertia, this);
   sub_param_ = nh.subscribe(topics::kParamEst, 2, &ControlRos::OnParamEst, this);
+  if (settings.wait_for_handover) sub_handover_ = nh.subscribe(topics::kFswHandover, 2, &ControlRos::OnHandover, this);
   command_.header.frame_id = topics::kFrameBody;
   rate_ = rate;
   tick_ms_.set_period_ms(1e3 / rate);
@@ -143,6 +168,13 @@ void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
   Redesign();
 }
 
+void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (msg->rattle_in_control && !in_control_) ROS_INFO_STREAM("rattle_control: in control of the FAM (" << msg->reason << ")");
+  if (!msg->rattle_in_control && in_control_) ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << msg->reason);
+  in_control_ = msg->rattle_in_control;
+}
+
 void ControlRos::Redesign() {
   const auto t0 = std::chrono::steady_clock::now();
   if (!controller_->SetMass(mass_, mass_sigma_)) return;
@@ -166,6 +198,8 @@ void ControlRos::Step(const ros::Time& stamp) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double now = stamp.toSec();
   last_step_ = now;
+  // FSW's controller has the FAM: RATTLE's neither commands nor advances its nominal state.
+  if (!in_control_) return;
   const ControlOutput out = controller_->Step(now, state_time_, state_, inertia_);
   ++ticks_;
   inside_ += out.inside_tube ? 1 : 0;
@@ -177,9 +211,20 @@ void ControlRos::Step(const ros::Time& stamp) {
   ToVector3(out.position_error, &command_.position_error);
   ToVector3(out.attitude_error, &command_.attitude_error);
   command_.attitude_error_mag = static_cast<float>(out.attitude_error.norm());
-  command_.status = out.mode == ControlMode::kTracking ? 0 : 1;
-  command_.control_mode = out.mode == ControlMode::kBadState || out.mode == ControlMode::kNoTube ? 0 : 2;
+  IcdCodes(out.mode, &command_.status, &command_.control_mode);
   pub_command_.publish(command_);
+  traj_.when = stamp;
+  traj_.pose.position.x = out.reference_position.x();
+  traj_.pose.position.y = out.reference_position.y();
+  traj_.pose.position.z = out.reference_position.z();
+  traj_.pose.orientation.x = out.reference_attitude(0);
+  traj_.pose.orientation.y = out.reference_attitude(1);
+  traj_.pose.orientation.z = out.reference_attitude(2);
+  traj_.pose.orientation.w = out.reference_attitude(3);
+  ToVector3(out.reference_velocity, &traj_.twist.linear);
+  ToVector3(out.nominal_accel, &traj_.accel.linear);
+  pub_traj_.publish(traj_);
+  if (out.mode == ControlMode::kBadState) ++stale_ticks_;
   if (out.mode != last_mode_) {
     rattle_msgs::Status st;
     st.header.stamp = stamp;
@@ -230,6 +275,16 @@ void ControlRos::PublishTube() {
 }
 
 void ControlRos::PublishDiagnostics() {
+  if (heartbeat_ && config_error_.empty()) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const bool starved = in_control_ && last_mode_ == ControlMode::kBadState;
+    lock.unlock();
+    if (starved) {
+      heartbeat_->Raise(rattle::faults::kControlStarved, "gnc/ekf stale or invalid while commanding: zero wrench");
+    } else {
+      heartbeat_->Clear(rattle::faults::kControlStarved);
+    }
+  }
   diagnostic_msgs::DiagnosticArray array;
   diagnostic_msgs::DiagnosticStatus status = rattle::ConfigErrorStatus("rattle_control", config_error_);
   if (config_error_.empty()) {
@@ -237,9 +292,15 @@ void ControlRos::PublishDiagnostics() {
     status.level = last_mode_ == ControlMode::kTracking ? diagnostic_msgs::DiagnosticStatus::OK
                                                         : diagnostic_msgs::DiagnosticStatus::WARN;
     status.message = ModeName(last_mode_);
+    if (!in_control_) {
+      status.level = diagnostic_msgs::DiagnosticStatus::OK;
+      status.message = "FSW's controller has the FAM (rattle/fsw/handover)";
+    }
     status.values = {KeyValue("ticks", ticks_),
                      KeyValue("inside_tube_fraction", ticks_ ? static_cast<double>(inside_) / ticks_ : 1.0),
                      KeyValue("plans", plans_),
+                     KeyValue("in_control", in_control_ ? 1.0 : 0.0),
+                     KeyValue("bad_state_ticks", stale_ticks_),
                      KeyValue("rejected_plans", rejected_plans_),
                      KeyValue("mpc_failures", controller_->mpc_failures()),
                      KeyValue("tube_redesigns", controller_->redesigns()),

@@ -36,6 +36,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("speed_limit", &c.speed_limit, Range::Positive());
   table.Add("rate", &s.rate, Range::Positive());
   table.Add("mrpi_period", &s.mrpi_period, Range::Positive());
+  table.Add("wait_for_handover", &s.wait_for_handover);
   table.Load(params);
   // The tube never plans on more force than the actuator can deliver on every axis.
   c.tube.force_max = std::min(c.tube.force_max, actuator_force_limit);

@@ -228,6 +228,10 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   out.wrench.tail<3>() = AttitudePdTorque(q, w, q_ref, Eigen::Vector3d::Zero(), inertia, settings_.attitude);
   out.position_error = p_ref - p;
   out.attitude_error = AttitudeError(q, q_ref);
+  out.reference_position = p_ref;
+  out.reference_velocity = v_ref;
+  out.reference_attitude = q_ref;
+  out.nominal_accel = mass_ > 0.0 ? Eigen::Vector3d(nominal_force_ / mass_) : Eigen::Vector3d::Zero();
   out.mode = mode;
   if (!out.wrench.allFinite()) {
     out.wrench.setZero();

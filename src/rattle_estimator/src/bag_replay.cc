@@ -1,6 +1,9 @@
 #include "rattle_estimator/bag_replay.h"
 
+#include <ff_hw_msgs/PmcCommand.h>
 #include <ff_msgs/EkfState.h>
+#include <ff_msgs/FlightMode.h>
+#include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -11,8 +14,18 @@
 
 #include "rattle_core/topics.h"
 #include "rattle_estimator/conversions.h"
+#include "rattle_fsw_bridge/conversions.h"
+#include "rattle_fsw_bridge/inverse_fam.h"
 
 namespace rattle_estimator {
+
+namespace {
+
+std::size_t Count(const rosbag::Bag& bag, const std::string& topic) {
+  return rosbag::View(bag, rosbag::TopicQuery(topic)).size();
+}
+
+}  // namespace
 
 ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& settings, const ReplayOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -24,19 +37,42 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error("cannot read bag " + path + ": " + e.what());
   }
-  // The applied wrench: the FSW bridge's rattle/applied_wrench when the bag has it, else the simulator's
-  // ground truth (bags of simulated runs).
-  std::string wrench_topic = prefix + rattle::topics::kAppliedWrench;
-  if (rosbag::View(bag, rosbag::TopicQuery(wrench_topic)).size() == 0) {
-    wrench_topic = prefix + rattle::topics::kSimAppliedWrench;
-  }
-  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{ekf_topic, wrench_topic}));
-  ParamEstimator est(settings);
+  // Where the applied wrench comes from, in order: the FSW bridge's rattle/applied_wrench (what the live
+  // estimator read); the PMC commands through the inverse FAM (a bag holding only the robot's own topics);
+  // the simulator's ground truth (bags of older simulated runs). None of them: refused, naming what is missing.
+  const std::string bridge_topic = prefix + rattle::topics::kAppliedWrench;
+  const std::string pmc_topic = prefix + rattle::topics::kHwPmcCommand;
+  const std::string mode_topic = prefix + rattle::topics::kMobFlightMode;
+  const std::string inertia_topic = prefix + rattle::topics::kMobInertia;
+  const std::string sim_topic = prefix + rattle::topics::kSimAppliedWrench;
   ReplayResult r;
+  std::vector<std::string> topics{ekf_topic};
+  if (Count(bag, ekf_topic) == 0) throw std::runtime_error("bag " + path + " holds no " + ekf_topic);
+  if (Count(bag, bridge_topic) > 0) {
+    r.wrench_source = WrenchSource::kBridge;
+    topics.push_back(bridge_topic);
+  } else if (Count(bag, pmc_topic) > 0) {
+    if (Count(bag, inertia_topic) == 0) {
+      throw std::runtime_error("bag " + path + " has " + pmc_topic + " but no " + inertia_topic +
+                               " (the centre of mass the FAM was told): cannot compute the applied wrench");
+    }
+    r.wrench_source = WrenchSource::kInverseFam;
+    topics.insert(topics.end(), {pmc_topic, mode_topic, inertia_topic});
+  } else if (Count(bag, sim_topic) > 0) {
+    r.wrench_source = WrenchSource::kSimulatorTruth;
+    topics.push_back(sim_topic);
+  } else {
+    throw std::runtime_error("bag " + path + " holds no applied wrench: it needs " + pmc_topic + " with " +
+                             inertia_topic + " (and " + mode_topic + "), or " + bridge_topic + ", or " + sim_topic);
+  }
+  rosbag::View view(bag, rosbag::TopicQuery(topics));
+  ParamEstimator est(settings);
+  rattle_fsw_bridge::InverseFam inverse_fam;
   double first = std::numeric_limits<double>::infinity();
   for (const rosbag::MessageInstance& m : view) {
     ++r.messages;
-    if (m.getTopic() == ekf_topic) {
+    const std::string& topic = m.getTopic();
+    if (topic == ekf_topic) {
       const ff_msgs::EkfState::ConstPtr msg = m.instantiate<ff_msgs::EkfState>();
       if (!msg || msg->header.stamp.toSec() > options.until) continue;
       if (msg->status == ff_msgs::EkfState::STATUS_INVALID || msg->confidence == ff_msgs::EkfState::CONFIDENCE_LOST) {
@@ -44,10 +80,34 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       }
       first = std::min(first, msg->header.stamp.toSec());
       est.AddMeasurement(MeasurementFromMsg(*msg));
+    } else if (topic == mode_topic) {
+      const ff_msgs::FlightMode::ConstPtr msg = m.instantiate<ff_msgs::FlightMode>();
+      if (msg) inverse_fam.SetSpeedGain(msg->speed);
+      continue;
+    } else if (topic == inertia_topic) {
+      const geometry_msgs::InertiaStamped::ConstPtr msg = m.instantiate<geometry_msgs::InertiaStamped>();
+      if (msg) inverse_fam.SetCenterOfMass(Eigen::Vector3d(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z));
+      continue;
+    } else if (topic == pmc_topic) {
+      const ff_hw_msgs::PmcCommand::ConstPtr msg = m.instantiate<ff_hw_msgs::PmcCommand>();
+      rattle_fsw_bridge::NozzleCommand command;
+      std::string reason;
+      if (!msg || !rattle_fsw_bridge::NozzleCommandFromMsg(*msg, &command, &reason)) continue;
+      const rattle_fsw_bridge::InverseFamOutput out = inverse_fam.Apply(command, msg->header.stamp.toSec());
+      if (out.status == rattle_fsw_bridge::InverseFamStatus::kNoInertia) {
+        ++r.wrenches_without_inertia;
+        continue;
+      }
+      WrenchSample w;
+      w.t = msg->header.stamp.toSec();
+      w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(out.wrench, settings.com_offset);
+      est.AddWrench(w);
     } else {
       const geometry_msgs::WrenchStamped::ConstPtr msg = m.instantiate<geometry_msgs::WrenchStamped>();
       if (!msg) continue;
-      est.AddWrench(WrenchFromMsg(*msg));
+      WrenchSample w = WrenchFromMsg(*msg);
+      if (r.wrench_source == WrenchSource::kBridge) w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, settings.com_offset);
+      est.AddWrench(w);
     }
     est.Process();
   }
@@ -61,6 +121,15 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   r.counters = est.counters();
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+const char* WrenchSourceName(WrenchSource source) {
+  switch (source) {
+    case WrenchSource::kBridge: return "rattle/applied_wrench";
+    case WrenchSource::kInverseFam: return "hw/pmc/command (inverse FAM)";
+    case WrenchSource::kSimulatorTruth: return "sim/applied_wrench";
+  }
+  return "unknown";
 }
 
 }  // namespace rattle_estimator

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "rattle_core/fam_model.h"
+#include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_estimator/conversions.h"
@@ -28,12 +30,14 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
     PublishDiagnostics();
     return false;
   }
+  wrench_about_com_ = settings.wrench_reference == "com";
+  starve_timeout_ = settings.starve_timeout;
   const double rate = settings.publish_rate;
   publish_period_ = 1.0 / rate;
   const double period = settings.period;
   process_ms_.set_period_ms(1e3 * period);
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
-  pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertia, 10, true);
+  pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertiaEst, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
       nh.subscribe(topics::kAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
@@ -48,6 +52,7 @@ void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (msg->status == ff_msgs::EkfState::STATUS_INVALID || msg->confidence == ff_msgs::EkfState::CONFIDENCE_LOST) return;
   ++ekf_received_;
+  last_ekf_t_ = ros::Time::now().toSec();
   est_->AddMeasurement(MeasurementFromMsg(*msg));
   ProcessAndPublish();
 }
@@ -55,7 +60,10 @@ void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
 void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++wrench_received_;
-  est_->AddWrench(WrenchFromMsg(*msg));
+  last_wrench_t_ = ros::Time::now().toSec();
+  WrenchSample w = WrenchFromMsg(*msg);
+  if (wrench_about_com_) w.wrench = rattle::fam::ShiftWrench(w.wrench, est_->settings().com_offset, Eigen::Vector3d::Zero());
+  est_->AddWrench(w);
   ProcessAndPublish();
 }
 
@@ -81,7 +89,27 @@ void EstimatorRos::ProcessAndPublish() {
   next_publish_ = std::max(next_publish_ + publish_period_, est_->time() - publish_period_) - 1e-9;
 }
 
+void EstimatorRos::CheckStarved() {
+  if (!heartbeat_ || !est_) return;
+  const double now = ros::Time::now().toSec();
+  std::string why;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (last_ekf_t_ >= 0.0 && now - last_ekf_t_ > starve_timeout_) {
+      why = "no gnc/ekf for " + std::to_string(now - last_ekf_t_) + " s";
+    } else if (last_wrench_t_ >= 0.0 && now - last_wrench_t_ > starve_timeout_) {
+      why = "no rattle/applied_wrench for " + std::to_string(now - last_wrench_t_) + " s";
+    }
+  }
+  if (why.empty()) {
+    heartbeat_->Clear(rattle::faults::kEstimatorStarved);
+  } else {
+    heartbeat_->Raise(rattle::faults::kEstimatorStarved, why);
+  }
+}
+
 void EstimatorRos::PublishDiagnostics() {
+  CheckStarved();
   diagnostic_msgs::DiagnosticArray array;
   diagnostic_msgs::DiagnosticStatus status = rattle::ConfigErrorStatus("rattle_estimator", config_error_);
   if (config_error_.empty()) {

@@ -60,6 +60,8 @@ EstimatorNodeSettings LoadEstimatorNodeSettings(const YAML::Node& params, const 
   table.Add("scenario", &s.scenario);
   table.Add("publish_rate", &s.publish_rate, Range::Positive());
   table.Add("period", &s.period, Range::Positive());
+  table.Add("wrench_reference", &s.wrench_reference, {"com", "origin"});
+  table.Add("starve_timeout", &s.starve_timeout, Range::Positive());
   DescribeEstimatorSettings(&s.estimator, &table);
   // The scenario first (it sets the baseline), then every key over it.
   if (table.ApplyKey(params, "scenario")) s.estimator = SettingsFromScenario(rattle::LoadScenarioFile(s.scenario));

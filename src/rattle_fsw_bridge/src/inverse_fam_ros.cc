@@ -16,9 +16,11 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);
   double diagnostics_period = 1.0;
   bool shutdown_on_error = false;
+  double ramp_rate = InverseFam::kFswImpellerRampRate;
   try {
     rattle::SettingsTable table(rattle::ParamPrefix(pnh));
     table.Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
+    table.Add("impeller_ramp_rate", &ramp_rate, rattle::Range::Positive());
     table.Add("shutdown_on_error", &shutdown_on_error);
     table.Load(rattle::PrivateParams(pnh));
   } catch (const rattle::SettingsError& e) {
@@ -26,6 +28,7 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
     PublishDiagnostics(ros::WallTimerEvent());
     return false;
   }
+  fam_ = InverseFam(ramp_rate);
   wrench_msg_.header.frame_id = topics::kFrameBody;
   pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 100);
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &InverseFamRos::OnFlightMode, this);
@@ -60,7 +63,7 @@ void InverseFamRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
     last_malformed_ = reason;
     return;
   }
-  const InverseFamOutput out = fam_.Apply(command);
+  const InverseFamOutput out = fam_.Apply(command, msg->header.stamp.toSec());
   if (out.status == InverseFamStatus::kNoInertia) {
     if (++without_inertia_ == 1 && heartbeat_) {
       heartbeat_->Raise(rattle::faults::kInverseFamStarved, "hw/pmc/command without mob/inertia: no applied wrench");
@@ -68,6 +71,7 @@ void InverseFamRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
     return;
   }
   if (out.status == InverseFamStatus::kSpeedMismatch) ++speed_mismatch_;
+  if (out.status == InverseFamStatus::kRamping) ++ramping_;
   wrench_msg_.header.stamp = msg->header.stamp;
   WrenchToMsg(out.wrench, &wrench_msg_.wrench);
   pub_wrench_.publish(wrench_msg_);
@@ -90,7 +94,7 @@ void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
     }
     st.values = {KeyValue("pmc_commands", commands_),          KeyValue("published", published_),
                  KeyValue("without_inertia", without_inertia_), KeyValue("malformed", malformed_),
-                 KeyValue("speed_mismatch", speed_mismatch_),   KeyValue("bad_flight_modes", bad_flight_modes_),
+                 KeyValue("speed_mismatch", speed_mismatch_), KeyValue("ramping", ramping_),   KeyValue("bad_flight_modes", bad_flight_modes_),
                  KeyValue("bad_inertia", bad_inertia_)};
   }
   array.header.stamp = ros::Time::now();

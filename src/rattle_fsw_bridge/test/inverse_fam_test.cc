@@ -28,7 +28,7 @@ NozzleCommand CommandFor(const rattle::Input& wrench, const Eigen::Vector3d& com
 
 TEST(InverseFam, NoWrenchWithoutCentreOfMass) {
   InverseFam inv;
-  const InverseFamOutput out = inv.Apply(CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal));
+  const InverseFamOutput out = inv.Apply(CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal), 0.0);
   EXPECT_EQ(out.status, InverseFamStatus::kNoInertia);
   EXPECT_TRUE(out.wrench.isZero());
 }
@@ -44,7 +44,7 @@ TEST(InverseFam, RecoversAchievableWrenches) {
           .finished(),
       rattle::Input::Zero()};
   for (const rattle::Input& w : wrenches) {
-    const InverseFamOutput out = inv.Apply(CommandFor(w, kIssCom, fam::kSpeedNominal));
+    const InverseFamOutput out = inv.Apply(CommandFor(w, kIssCom, fam::kSpeedNominal), 0.0);
     EXPECT_EQ(out.status, InverseFamStatus::kOk);
     EXPECT_LT((out.wrench.head<3>() - w.head<3>()).cwiseAbs().maxCoeff(), kRoundingForce) << out.wrench.transpose();
     EXPECT_LT((out.wrench.tail<3>() - w.tail<3>()).cwiseAbs().maxCoeff(), kRoundingTorque) << out.wrench.transpose();
@@ -57,7 +57,7 @@ TEST(InverseFam, SaturatedCommandGivesWhatTheNozzlesBlow) {
   rattle::Input asked = rattle::Input::Zero();
   asked(0) = 2.0;  // far beyond the nozzles (about 0.11 N along x at nominal speed)
   const NozzleCommand c = CommandFor(asked, kIssCom, fam::kSpeedNominal);
-  const InverseFamOutput out = inv.Apply(c);
+  const InverseFamOutput out = inv.Apply(c, 0.0);
   const fam::BlowerOutput blown =
       fam::BlowerWrench(c.nozzle_positions, Eigen::Vector2d::Constant(fam::ImpellerCommandToSpeed(c.motor_speed[0])));
   const rattle::Input expected = fam::ShiftWrench(blown.wrench, Eigen::Vector3d::Zero(), kIssCom);
@@ -72,17 +72,51 @@ TEST(InverseFam, ImpellersOffBlowNothing) {
   ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedOff));
   NozzleCommand c;
   c.nozzle_positions.setConstant(255.0);
-  EXPECT_LT(inv.Apply(c).wrench.norm(), 1e-12);
+  EXPECT_LT(inv.Apply(c, 0.0).wrench.norm(), 1e-12);
 }
 
 TEST(InverseFam, SpeedMismatchReported) {
   InverseFam inv;
   ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
   ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedQuiet));
-  EXPECT_EQ(inv.Apply(CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal)).status,
+  EXPECT_EQ(inv.Apply(CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal), 0.0).status,
             InverseFamStatus::kSpeedMismatch);
   EXPECT_FALSE(inv.SetSpeedGain(7));
+  EXPECT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));  // 7 was ignored
   EXPECT_FALSE(inv.SetCenterOfMass(Eigen::Vector3d(NAN, 0, 0)));
+}
+
+TEST(InverseFam, ImpellerRampsFromRestAfterFlightModeOff) {
+  InverseFam inv;
+  ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
+  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedOff));   // the ISS starts with the impellers off
+  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));
+  rattle::Input push = rattle::Input::Zero();
+  push(0) = 0.05;
+  const NozzleCommand c = CommandFor(push, kIssCom, fam::kSpeedNominal);
+  const double nominal = fam::ImpellerSpeed(fam::kSpeedNominal);
+  const double spinup = nominal / InverseFam::kFswImpellerRampRate;  // 12.5 s for 2500 rpm
+  EXPECT_NEAR(spinup, 12.5, 1e-9);
+  InverseFamOutput out = inv.Apply(c, 10.0);
+  EXPECT_EQ(out.status, InverseFamStatus::kRamping);
+  EXPECT_LT(out.wrench.norm(), 1e-12);  // at rest: nothing blows yet
+  out = inv.Apply(c, 10.0 + 0.5 * spinup);
+  EXPECT_EQ(out.status, InverseFamStatus::kRamping);
+  EXPECT_NEAR(inv.impeller_speeds()(0), 0.5 * nominal, 1e-9);
+  EXPECT_GT(out.wrench(0), 0.0);
+  EXPECT_LT(out.wrench(0), 0.05);
+  out = inv.Apply(c, 10.0 + spinup + 0.1);
+  EXPECT_EQ(out.status, InverseFamStatus::kOk);
+  EXPECT_NEAR(out.wrench(0), 0.05, kRoundingForce);
+}
+
+TEST(InverseFam, BridgeStartedOnAFlyingRobotAssumesSteadySpeed) {
+  InverseFam inv;
+  ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
+  const NozzleCommand c = CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal);
+  EXPECT_EQ(inv.Apply(c, 5.0).status, InverseFamStatus::kOk);
+  // The command carries the speed in counts of 1.26 rad/s (pmc_actuator.config).
+  EXPECT_NEAR(inv.impeller_speeds()(1), fam::ImpellerSpeed(fam::kSpeedNominal), 1.27);
 }
 
 TEST(InverseFam, WrenchAboutOriginUndoesTheShift) {

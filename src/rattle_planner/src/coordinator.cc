@@ -67,6 +67,11 @@ bool Coordinator::Fault(const std::string& reason) {
   return Enter(Phase::kFault, reason);
 }
 
+bool Coordinator::OnHandedBack(double, const std::string& reason) {
+  if (!active()) return false;
+  return Fault("control handed back to FSW's controller: " + reason);
+}
+
 bool Coordinator::Start(double t) {
   if (phase_ != Phase::kIdle) return false;
   t_start_ = t;

@@ -26,6 +26,8 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
     coordinator_ = std::make_unique<Coordinator>(s.coordinator);
     shutdown_when_finished_ = s.shutdown_when_finished;
     shutdown_delay_ = s.shutdown_delay;
+    in_control_ = !s.wait_for_handover;
+    if (s.wait_for_handover) sub_handover_ = nh.subscribe(topics::kFswHandover, 5, &CoordinatorRos::OnHandover, this);
   } catch (const std::exception& e) {
     config_error_ = e.what();
     *error = config_error_;
@@ -46,9 +48,16 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   const rattle::State x = StateFromEkf(*msg);
   const double t = msg->header.stamp.toSec();
   std::lock_guard<std::mutex> lock(mutex_);
-  bool changed = coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);
+  bool changed = in_control_ && coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);
   changed = coordinator_->OnState(t, x) || changed;
   Publish(changed);
+}
+
+void CoordinatorRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool was = in_control_;
+  in_control_ = msg->rattle_in_control;
+  if (was && !in_control_) Publish(coordinator_->OnHandedBack(ros::Time::now().toSec(), msg->reason));
 }
 
 void CoordinatorRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {

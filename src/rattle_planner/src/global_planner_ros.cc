@@ -67,7 +67,11 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   pub_markers_ = nh.advertise<visualization_msgs::MarkerArray>(topics::kGlobalPlanMarkers, 2, true);
   pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &GlobalPlannerRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
-  sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &GlobalPlannerRos::OnInertia, this);
+  sub_inertia_ = nh.subscribe(topics::kMobInertiaEst, 5, &GlobalPlannerRos::OnInertia, this);
+  in_control_ = !settings_.wait_for_handover;
+  if (settings_.wait_for_handover) {
+    sub_handover_ = nh.subscribe(topics::kFswHandover, 5, &GlobalPlannerRos::OnHandover, this);
+  }
   sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &GlobalPlannerRos::OnObstacles, this);
   srv_replan_ = nh.advertiseService(topics::kReplanService, &GlobalPlannerRos::OnReplan, this);
   worker_ = std::thread(&GlobalPlannerRos::Worker, this);
@@ -82,11 +86,23 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     ++rejected_states_;
     return;
   }
-  const bool first = !have_state_;
   state_ = x;
   state_stamp_ = msg->header.stamp;
   have_state_ = true;
-  if (first && settings_.plan_on_start && plan_id_ == 0) Request(ReplanTrigger::kInitial, "");
+  MaybeRequestInitial();
+  if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
+}
+
+void GlobalPlannerRos::MaybeRequestInitial() {
+  if (initial_requested_ || !have_state_ || !in_control_ || !settings_.plan_on_start || plan_id_ != 0) return;
+  initial_requested_ = true;
+  Request(ReplanTrigger::kInitial, "");
+}
+
+void GlobalPlannerRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  in_control_ = msg->rattle_in_control;
+  MaybeRequestInitial();
   if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
 }
 

@@ -36,6 +36,7 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   table.Add("mass_replan_threshold", &s.replan.mass_threshold, Range::Positive());
   table.Add("mass_replan_min_interval", &s.replan.mass_min_interval, Range::NonNegative());
   table.Add("plan_on_start", &s.plan_on_start);
+  table.Add("wait_for_handover", &s.wait_for_handover);
   table.Add("publish_tree", &s.publish_tree);
   table.Add("max_tree_markers", &s.max_tree_markers, Range::NonNegative());
   table.Add("seed", &s.seed);
@@ -83,6 +84,7 @@ CoordinatorNodeSettings LoadCoordinatorNodeSettings(const YAML::Node& params, co
   DescribeCoordinatorSettings(&s.coordinator, &table);
   table.Add("shutdown_when_finished", &s.shutdown_when_finished);
   table.Add("shutdown_delay", &s.shutdown_delay, Range::NonNegative());
+  table.Add("wait_for_handover", &s.wait_for_handover);
   table.Load(params);
   table.ValidateWith([&s] { s.coordinator.Validate(); });
   return s;

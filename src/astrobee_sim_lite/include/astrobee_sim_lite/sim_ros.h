@@ -42,8 +42,13 @@ struct SimRosSettings {
   double start_delay = 0.0;          // ~start_delay: wall seconds to wait before stepping (lets recorders connect)
   bool lockstep = false;             // ~lockstep: after each gnc/ekf stamped t, wait for a command stamped >= t
   double lockstep_timeout = 0.1;     // ~lockstep_timeout: ... but at most this long [s wall]
+  // ~lockstep_window: ... and only while someone commands: a command answered a navigation update in
+  // the last this many seconds of sim time (nobody commands while the impellers are off, or while the
+  // FSW bridge hands control from one controller to the other) [s]
+  double lockstep_window = 0.25;
   int wait_for_subscribers = 0;      // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
-                                     //   gnc/ekf and sim/applied_wrench each have this many subscribers
+                                     //   gnc/ekf has this many subscribers (a process's nodelets count once)
+  int wait_for_truth_subscribers = 0;  // ~wait_for_truth_subscribers: ... and sim/applied_wrench this many
 };
 
 class SimRos {

@@ -29,7 +29,6 @@ def _run_one(scenario_path, mode, seed, rtf, folder, log_path):
 def run(args):
     scenario_path = scenario_mod.resolve(args.scenario)
     scenario = scenario_mod.load(scenario_path)
-    scenario_mod.require_rattle_flyable(scenario)
     if args.seeds < 1:
         raise InputError("--seeds must be >= 1")
     if args.jobs < 1:

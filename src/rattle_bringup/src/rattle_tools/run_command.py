@@ -8,12 +8,15 @@ from rattle_tools.workspace import InputError, bringup_path
 
 _STARTUP_ALLOWANCE_S = 60.0
 _AFTER_LIMIT_S = 5.0  # sim seconds the sim keeps running past the duration limit (the coordinator faults first)
+# The duration limit counts from the hand-over; before it FSW sets the flight mode and the impellers spin
+# up (fsw.impeller_spinup, 12.5 s by default) while FSW's controller holds the robot.
+_HANDOVER_ALLOWANCE_S = 40.0
 
 
 def run(args):
     scenario_path = scenario_mod.resolve(args.scenario)
     scenario = scenario_mod.load(scenario_path)
-    scenario_mod.require_rattle_flyable(scenario)
+    fsw = scenario_mod.flies_through_fsw(scenario)
     if args.rtf is not None and not args.rtf > 0:
         raise InputError("--rtf must be > 0")
     rtf = args.rtf if args.rtf is not None else scenario["real_time_factor"]
@@ -24,12 +27,14 @@ def run(args):
     try:
         bag = os.path.join(staging, "run.bag")
         launch_args = {"scenario": scenario_path, "real_time_factor": rtf, "seed": seed,
-                       "info_aware": "false" if args.no_info else "true", "stop_time": limit + _AFTER_LIMIT_S,
-                       "shutdown_when_finished": "true", "record": "true", "bag": bag}
-        print("rattle run: %s (%s), seed %d, real_time_factor %g, at most %.0f s of sim time" %
-              (scenario["name"], mode, seed, rtf, limit))
+                       "info_aware": "false" if args.no_info else "true", "stop_time": limit + _AFTER_LIMIT_S + (_HANDOVER_ALLOWANCE_S if fsw else 0.0),
+                       "shutdown_when_finished": "true", "record": "true", "bag": bag,
+                       "fsw": "true" if fsw else "false"}
+        print("rattle run: %s (%s), seed %d, real_time_factor %g, at most %.0f s of sim time%s" %
+              (scenario["name"], mode, seed, rtf, limit,
+               " after FSW hands over" if fsw else " (ideal actuator: no FSW below RATTLE)"))
         result = launcher.run(bringup_path("launch", "iss_rattle.launch"), launch_args,
-                              (limit + _AFTER_LIMIT_S) / rtf + _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
+                              (limit + _AFTER_LIMIT_S + _HANDOVER_ALLOWANCE_S) / rtf + _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
         if result.timed_out or not os.path.isfile(bag):
             print("rattle run: the run did not complete (%s); see %s" %
                   ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)

@@ -28,10 +28,8 @@ def load(path):
     return scenario
 
 
-def require_rattle_flyable(scenario):
-    """RATTLE commands a body wrench on gnc/ctl/command; through the FAM actuator that needs the FSW port
-    kit (flight mode, FSW's controller handed over). Until it lands, RATTLE flies `actuator: ideal`."""
-    if scenario.get("actuator") == "fam":
-        raise InputError("%s: actuator: fam -- RATTLE does not fly through FSW's FAM yet (FSW's own controller would "
-                         "hold the robot and the flight mode starts 'off'); use `actuator: ideal` for RATTLE runs, "
-                         "or `rattle sim` for the FAM path" % scenario.get("_file", scenario.get("name")))
+def flies_through_fsw(scenario):
+    """Whether RATTLE flies this scenario through FSW's interfaces (FAM, PMC, flight mode, FSW's controller,
+    the bridge): every `actuator: fam` scenario. `actuator: ideal` is for algorithm tests only: RATTLE then
+    commands the body wrench directly and its estimator reads the simulator's ground truth."""
+    return scenario.get("actuator") == "fam"

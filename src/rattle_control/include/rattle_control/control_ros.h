@@ -1,13 +1,17 @@
 #pragma once
-// ROS layer of the tube MPC: gnc/ekf, rattle/local_plan, mob/inertia and rattle/param_est in;
-// gnc/ctl/command (ff_msgs/FamCommand) out on every gnc/ekf update (62.5 Hz, as Astrobee's GNC runs),
-// with a timer as watchdog when updates stop; rattle/tube on every redesign, diagnostics and
-// rattle/status (on mode changes).
+// ROS layer of the tube MPC: gnc/ekf, rattle/local_plan, mob/inertia_est, rattle/param_est and the FSW
+// bridge's rattle/fsw/handover in; while RATTLE is in control, gnc/ctl/command (ff_msgs/FamCommand,
+// fields as FSW's GNC ICD) and gnc/ctl/traj (ff_msgs/ControlState, the reference tracked, as FSW's
+// controller publishes it) on every gnc/ekf update (62.5 Hz, as Astrobee's GNC runs), with a timer as
+// watchdog when updates stop; rattle/tube on every redesign, diagnostics and rattle/status (on mode
+// changes). A stale state while commanding is raised as CONTROL_STARVED in the heartbeat.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
+#include <ff_msgs/ControlState.h>
 #include <ff_msgs/FamCommand.h>
 #include <geometry_msgs/InertiaStamped.h>
+#include <rattle_msgs/Handover.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
@@ -20,11 +24,13 @@
 #include <string>
 
 #include "rattle_control/controller.h"
+#include "rattle_core/heartbeat.h"
 
 namespace rattle_control {
 
 class ControlRos {
  public:
+  void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
   // Reads ~scenario and overrides, subscribes, advertises, starts the control timer. False with a
   // message naming the bad parameter on a configuration error (also on diagnostics).
   bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
@@ -34,6 +40,7 @@ class ControlRos {
   void OnPlan(const rattle_msgs::Plan::ConstPtr& msg);
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg);
+  void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
   void Tick(const ros::TimerEvent& event);
   void Step(const ros::Time& stamp);
   void PublishTube();
@@ -54,13 +61,21 @@ class ControlRos {
   rattle::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
   double last_mrpi_ms_ = 0.0;
   std::string config_error_;
+  rattle::Heartbeat* heartbeat_ = nullptr;
+  bool in_control_ = false;           // rattle/fsw/handover (always true without ~wait_for_handover)
+  std::uint64_t stale_ticks_ = 0;     // ticks commanded on a stale state (CONTROL_STARVED)
 
-  ros::Publisher pub_command_, pub_tube_, pub_status_, pub_diag_;
-  ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_;
+  ros::Publisher pub_command_, pub_traj_, pub_tube_, pub_status_, pub_diag_;
+  ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
   ff_msgs::FamCommand command_;
+  ff_msgs::ControlState traj_;
 };
+
+// FSW's GNC ICD codes for a control mode: ctl_status (FamCommand.status: 0 idle, 1 stopping, 2 nominal,
+// 3 stopped) and the commanded mode (FamCommand.control_mode, ff_msgs/ControlCommand MODE_*).
+void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode);
 
 // Plan message -> reference (false with a reason when malformed or non-finite).
 bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* reason);

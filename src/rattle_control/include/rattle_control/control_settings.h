@@ -20,6 +20,10 @@ struct ControlNodeSettings {
   ControllerSettings controller;
   double rate = 62.5;          // ancillary control rate [Hz] (= 1 / tube.sample_time)
   double mrpi_period = 0.05;   // a tube redesign must finish before the next estimate (20 Hz) [s]
+  // Command gnc/ctl/command only while the FSW bridge's rattle/fsw/handover says RATTLE is in control
+  // (on the robot FSW's own controller commands the FAM otherwise). false: command from the start
+  // (tests of the controller alone, with no FSW below it).
+  bool wait_for_handover = true;
   // The scenario's prior, used until the estimator speaks (mass 0: none).
   double prior_mass = 0.0;     // [kg]
   double prior_mass_sigma = 0.0;
@@ -27,7 +31,8 @@ struct ControlNodeSettings {
 };
 
 // Keys: scenario, q_pos, q_vel, r (LQR and nominal MPC weights alike), force_max, epsilon (mRPI),
-// mpc_period, plan_timeout, state_timeout, speed_limit, rate, mrpi_period. Throws SettingsError.
+// mpc_period, plan_timeout, state_timeout, speed_limit, rate, mrpi_period, wait_for_handover. Throws
+// SettingsError.
 ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std::string& prefix = "");
 
 }  // namespace rattle_control

@@ -50,6 +50,12 @@ struct ControlOutput {
   Eigen::Vector3d attitude_error = Eigen::Vector3d::Zero();
   Eigen::Vector3d tube_error = Eigen::Vector3d::Zero();      // x - z_bar (position part), world
   Eigen::Vector3d tube_error_velocity = Eigen::Vector3d::Zero();
+  // The reference tracked at this tick (FSW's gnc/ctl/traj): position and velocity (world), attitude
+  // (x y z w, world <- body), and the nominal acceleration (world) the tube MPC plans.
+  Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d reference_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector4d reference_attitude = Eigen::Vector4d(0, 0, 0, 1);
+  Eigen::Vector3d nominal_accel = Eigen::Vector3d::Zero();
   bool inside_tube = true;
   ControlMode mode = ControlMode::kNoTube;
 };

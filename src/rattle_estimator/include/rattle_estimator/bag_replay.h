@@ -1,6 +1,9 @@
 #pragma once
-// Offline replay: reads gnc/ekf and rattle/applied_wrench (else the simulator's sim/applied_wrench) straight from a bag into the estimator
-// core, as fast as the disk allows. Same core, same ordering rules, so the same estimate as live.
+// Offline replay: reads gnc/ekf and the applied wrench straight from a bag into the estimator core, as fast
+// as the disk allows. Same core, same ordering rules, so the same estimate as live. The wrench is the FSW
+// bridge's rattle/applied_wrench when the bag has it, else computed from the robot's own hw/pmc/command,
+// mob/flight_mode and mob/inertia through the bridge's inverse FAM (a bag from the robot), else the
+// simulator's sim/applied_wrench.
 
 #include <limits>
 #include <string>
@@ -14,7 +17,12 @@ struct ReplayOptions {
   double until = std::numeric_limits<double>::infinity();  // use measurements stamped <= until only
 };
 
+enum class WrenchSource { kBridge, kInverseFam, kSimulatorTruth };
+const char* WrenchSourceName(WrenchSource source);
+
 struct ReplayResult {
+  WrenchSource wrench_source = WrenchSource::kBridge;
+  std::size_t wrenches_without_inertia = 0;  // PMC commands before the bag's first mob/inertia (no wrench)
   rattle::Theta theta = rattle::Theta::Zero();
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
   double time = 0.0;          // stamp of the last measurement used
@@ -24,7 +32,8 @@ struct ReplayResult {
   EstimatorCounters counters;
 };
 
-// Throws std::runtime_error when the bag cannot be read or holds no gnc/ekf.
+// Throws std::runtime_error when the bag cannot be read, holds no gnc/ekf, or no source of the applied
+// wrench (the message names the missing topics).
 ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& settings, const ReplayOptions& options);
 
 }  // namespace rattle_estimator

@@ -1,7 +1,9 @@
 #pragma once
-// ROS layer of the estimator: gnc/ekf and rattle/applied_wrench in; rattle/param_est, mob/inertia
-// (Astrobee's model topic) and diagnostics out. Publishing is decimated by message stamps, so the
-// output of a live run and of a bag played into this node are the same.
+// ROS layer of the estimator: gnc/ekf and rattle/applied_wrench (the FSW bridge's inverse FAM: torque
+// about the centre of mass, moved here to the body origin of the model) in; rattle/param_est,
+// mob/inertia_est (RATTLE's estimate; mob/inertia is FSW's, the choreographer's) and diagnostics out.
+// Publishing is decimated by message stamps, so the output of a live run and of a bag played into this
+// node are the same. Inputs that stop are raised as ESTIMATOR_STARVED in the node's heartbeat.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
@@ -15,12 +17,14 @@
 #include <mutex>
 #include <string>
 
+#include "rattle_core/heartbeat.h"
 #include "rattle_estimator/param_estimator.h"
 
 namespace rattle_estimator {
 
 class EstimatorRos {
  public:
+  void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
   // Loads the settings (~scenario, overrides), subscribes and advertises. False with a message
   // naming the bad parameter on a configuration error (also published on diagnostics).
   bool Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error);
@@ -30,6 +34,7 @@ class EstimatorRos {
   void OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void ProcessAndPublish();
   void PublishDiagnostics();
+  void CheckStarved();  // raises / clears ESTIMATOR_STARVED (1 Hz, with diagnostics)
 
   std::unique_ptr<ParamEstimator> est_;
   std::mutex mutex_;
@@ -42,6 +47,10 @@ class EstimatorRos {
   std::uint64_t wrench_received_ = 0;
   std::uint64_t suppressed_nonfinite_ = 0;
   std::string config_error_;
+  rattle::Heartbeat* heartbeat_ = nullptr;
+  bool wrench_about_com_ = true;   // ~wrench_reference
+  double starve_timeout_ = 2.0;    // [s ROS time]
+  double last_ekf_t_ = -1.0, last_wrench_t_ = -1.0;  // ROS time of arrival (< 0: never)
 
   rattle::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
 

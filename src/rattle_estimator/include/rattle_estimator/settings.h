@@ -53,8 +53,12 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* tabl
 // The estimator nodelet's settings: the estimator's, plus the node's own.
 struct EstimatorNodeSettings {
   std::string scenario;       // scenario file: prior and noise (empty: EstimatorSettings' defaults)
-  double publish_rate = 20.0;  // rattle/param_est and mob/inertia [Hz of stamp time]
+  double publish_rate = 20.0;  // rattle/param_est and mob/inertia_est [Hz of stamp time]
   double period = 0.016;       // a navigation update (62.5 Hz) must be processed within this [s]
+  // What rattle/applied_wrench's torque is about: "com" (the FSW bridge's inverse FAM, about the centre
+  // of mass) or "origin" (the body origin, as the simulator's ground truth sim/applied_wrench).
+  std::string wrench_reference = "com";
+  double starve_timeout = 2.0;  // an input silent this long after its first message is a fault [s]
   EstimatorSettings estimator;
 };
 

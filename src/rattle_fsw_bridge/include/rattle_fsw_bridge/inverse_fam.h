@@ -2,7 +2,11 @@
 // The wrench Astrobee's nozzles applied, from what the robot records: the PMC command (servo positions
 // and impeller speed, after the FAM's saturation), the flight mode (impeller speed it implies) and the
 // centre of mass the FAM was told (mob/inertia). The blower model is rattle_core/fam_model.h, the one the
-// simulator blows with. ROS-free; the live nodelet and the offline bag replay both use it.
+// simulator blows with. An impeller does not reach a new commanded speed at once: the speed blowing is
+// modelled from the command history with FSW's PMC ramp (200 rpm/s, simulation pmc_sim.cc), from rest
+// when the flight mode heard before the first command had the impellers off, else from the first
+// command's speed (a bridge started on a flying robot). ROS-free; the live nodelet and the offline bag
+// replay both use it, on the commands' stamps, so both compute the same wrenches.
 
 #include <Eigen/Core>
 
@@ -26,6 +30,7 @@ enum class InverseFamStatus {
   kOk,
   kNoInertia,        // mob/inertia not heard: the torque's reference point is unknown
   kSpeedMismatch,    // the PMC command's impeller speed is not the flight mode's (the command's is used)
+  kRamping,          // an impeller is still ramping towards its command (the wrench uses the modelled speed)
 };
 
 struct InverseFamOutput {
@@ -35,6 +40,12 @@ struct InverseFamOutput {
 
 class InverseFam {
  public:
+  // `impeller_ramp_rate`: how fast an impeller changes speed [rad/s^2].
+  explicit InverseFam(double impeller_ramp_rate = kFswImpellerRampRate);
+
+  // FSW's PMC model: 200 rpm/s.
+  static constexpr double kFswImpellerRampRate = 200.0 * 2.0 * 3.14159265358979323846 / 60.0;
+
   // From mob/flight_mode: false (and ignored) for a speed gain outside 0..3.
   bool SetSpeedGain(int speed_gain);
   // From mob/inertia: false (and ignored) when not finite.
@@ -44,11 +55,20 @@ class InverseFam {
   bool has_flight_mode() const { return speed_gain_ >= 0; }
   const Eigen::Vector3d& center_of_mass() const { return com_; }
 
-  // The wrench the nozzles blow for `command`. The impeller speed is the command's (what the PMCs were
-  // told); a flight mode heard that implies another speed is reported as kSpeedMismatch.
-  InverseFamOutput Apply(const NozzleCommand& command) const;
+  // The wrench the nozzles blow for `command`, stamped `t` [s] (commands in time order; an older stamp
+  // is taken as simultaneous). A flight mode heard that implies another speed than the command's is
+  // reported as kSpeedMismatch.
+  InverseFamOutput Apply(const NozzleCommand& command, double t);
+  // The modelled impeller speeds [rad/s].
+  const Eigen::Vector2d& impeller_speeds() const { return speeds_; }
 
  private:
+  double ramp_rate_;
+  bool started_ = false;
+  bool impellers_off_heard_ = false;  // a flight mode with speed 0 was heard before the first command
+  double last_t_ = 0.0;
+  Eigen::Vector2d speeds_ = Eigen::Vector2d::Zero();    // modelled
+  Eigen::Vector2d targets_ = Eigen::Vector2d::Zero();   // the last command's
   int speed_gain_ = -1;
   bool has_com_ = false;
   Eigen::Vector3d com_ = Eigen::Vector3d::Zero();

@@ -33,10 +33,10 @@ class InverseFamRos {
   void PublishDiagnostics(const ros::WallTimerEvent&);
 
   std::mutex mutex_;
-  InverseFam fam_;
+  InverseFam fam_;  // FSW's impeller ramp unless ~impeller_ramp_rate
   rattle::Heartbeat* heartbeat_ = nullptr;
   std::string config_error_;
-  std::uint64_t commands_ = 0, published_ = 0, without_inertia_ = 0, malformed_ = 0, speed_mismatch_ = 0,
+  std::uint64_t commands_ = 0, published_ = 0, without_inertia_ = 0, malformed_ = 0, speed_mismatch_ = 0, ramping_ = 0,
                 bad_flight_modes_ = 0, bad_inertia_ = 0;
   std::string last_malformed_;
   ros::Publisher pub_wrench_, pub_diag_;

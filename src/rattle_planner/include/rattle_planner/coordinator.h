@@ -65,6 +65,9 @@ class Coordinator {
   bool OnLocalPlan(double t, bool fallback, const std::string& reason);
   bool OnState(double t, const rattle::State& x);
   bool OnTick(double t);  // time limits and timeouts
+  // The FSW bridge took control back (RATTLE's commands went stale, the impellers went off ...): FAULT
+  // while active.
+  bool OnHandedBack(double t, const std::string& reason);
 
   Phase phase() const { return phase_; }
   const std::string& reason() const { return reason_; }

@@ -6,6 +6,7 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
+#include <rattle_msgs/Handover.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <ros/ros.h>
@@ -32,6 +33,7 @@ class CoordinatorRos {
   void OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg);
   void OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg);
   void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
+  void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
   void Publish(bool changed);  // caller holds mutex_
   void PublishDiagnostics();
@@ -43,8 +45,9 @@ class CoordinatorRos {
   bool shutdown_when_finished_ = false;
   double shutdown_delay_ = 3.0;
   double finished_t_ = -1.0;  // sim time of DONE / FAULT
+  bool in_control_ = false;   // rattle/fsw/handover (true without ~wait_for_handover)
   ros::Publisher pub_status_, pub_diag_;
-  ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_;
+  ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
 };

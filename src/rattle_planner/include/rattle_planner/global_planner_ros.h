@@ -9,6 +9,7 @@
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Handover.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 
@@ -40,6 +41,8 @@ class GlobalPlannerRos {
   void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg);
+  void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
+  void MaybeRequestInitial();  // under mutex_: the first plan once there is a state and RATTLE is in control
   bool OnReplan(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void Request(ReplanTrigger trigger, const std::string& detail);  // caller holds mutex_
   void Worker();
@@ -55,6 +58,8 @@ class GlobalPlannerRos {
   std::condition_variable done_;
   bool stop_ = false;
   bool have_state_ = false;
+  bool in_control_ = false;         // rattle/fsw/handover (true without ~wait_for_handover)
+  bool initial_requested_ = false;
   Vector6d state_ = Vector6d::Zero();
   ros::Time state_stamp_;
   double mass_ = 0.0;
@@ -82,7 +87,7 @@ class GlobalPlannerRos {
 
   std::thread worker_;
   ros::Publisher pub_plan_, pub_markers_, pub_status_, pub_diag_;
-  ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_;
+  ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_;
   ros::ServiceServer srv_replan_;
   ros::WallTimer diag_timer_;
 };

@@ -23,7 +23,8 @@ struct GlobalPlannerNodeSettings {
   rattle::Scenario scenario;
   GlobalPlannerSettings planner;
   ReplanPolicySettings replan;    // mass_replan_threshold, mass_replan_min_interval
-  bool plan_on_start = true;      // plan as soon as a state arrives
+  bool plan_on_start = true;      // plan as soon as a state arrives (and RATTLE is in control)
+  bool wait_for_handover = true;  // the first plan waits for rattle/fsw/handover's rattle_in_control
   bool publish_tree = true;       // RRT tree markers
   int max_tree_markers = 20000;   // tree edges drawn at most
   int seed = -1;                  // first plan's seed (then +1 per plan); < 0: the scenario's
@@ -51,6 +52,7 @@ struct CoordinatorNodeSettings {
   CoordinatorSettings coordinator;      // goal from the scenario; tolerances and limits
   bool shutdown_when_finished = false;  // request a ROS shutdown after DONE or FAULT
   double shutdown_delay = 3.0;          // ... this long after [s wall]
+  bool wait_for_handover = true;        // start when rattle/fsw/handover gives RATTLE control; FAULT when it is taken back
 };
 
 GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix = "");

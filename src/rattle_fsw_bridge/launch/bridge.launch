@@ -1,0 +1,32 @@
+<launch>
+  <!-- The FSW bridge: InverseFam (hw/pmc/command -> rattle/applied_wrench), Handover (FSW's controller <->
+       RATTLE's, with the command watchdog) and InertiaRelay (rattle/fsw/forward_inertia). Load it into a
+       manager that outlives RATTLE's (the simulator's / FSW's): the watchdog must survive the nodes it watches.
+       roslaunch rattle_fsw_bridge bridge.launch [manager:=...] [start_manager:=true] [set_flight_mode:=false] -->
+  <arg name="ns" default=""/>
+  <arg name="manager" default="fsw_bridge"/>
+  <arg name="start_manager" default="false"/>     <!-- true: start `manager` here (a bridge of its own) -->
+  <arg name="machine" default=""/>                <!-- a <machine> name declared by the including file, or none -->
+  <arg name="inverse_fam" default="true"/>
+  <arg name="handover" default="true"/>
+  <arg name="inertia_relay" default="true"/>
+  <arg name="set_flight_mode" default="true"/>    <!-- false on the robot: the operator sets the flight mode -->
+  <arg name="flight_mode" default="nominal"/>
+  <arg name="command_timeout" default="0.5"/>     <!-- RATTLE's gnc/ctl/command stale this long -> hand back [s] -->
+  <arg name="rattle_controller" default="control"/>  <!-- heartbeat node name of RATTLE's controller -->
+  <group ns="/$(arg ns)">
+    <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+          output="screen" machine="$(arg machine)"/>
+    <node if="$(arg inverse_fam)" pkg="nodelet" type="nodelet" name="inverse_fam" output="screen"
+          machine="$(arg machine)" args="load rattle_fsw_bridge/InverseFam $(arg manager) --no-bond"/>
+    <node if="$(arg handover)" pkg="nodelet" type="nodelet" name="handover" output="screen"
+          machine="$(arg machine)" args="load rattle_fsw_bridge/Handover $(arg manager) --no-bond">
+      <param name="set_flight_mode" value="$(arg set_flight_mode)"/>
+      <param name="flight_mode" value="$(arg flight_mode)"/>
+      <param name="command_timeout" value="$(arg command_timeout)"/>
+      <param name="rattle_controller" value="$(arg rattle_controller)"/>
+    </node>
+    <node if="$(arg inertia_relay)" pkg="nodelet" type="nodelet" name="inertia_relay" output="screen"
+          machine="$(arg machine)" args="load rattle_fsw_bridge/InertiaRelay $(arg manager) --no-bond"/>
+  </group>
+</launch>
