@@ -1,8 +1,9 @@
 <launch>
   <!-- A recorded run through the parameter estimator again, with plots (design section 6):
        roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
-       rosbag plays only the estimator's inputs (gnc/ekf, sim/applied_wrench) with the bag's clock;
-       a fresh estimator nodelet estimates theta again, and once the estimate stamped like the last
+       rosbag plays only what the robot records (gnc/ekf, hw/pmc/command, mob/flight_mode, mob/inertia)
+       with the bag's clock; the FSW bridge's inverse FAM turns the PMC commands into the applied wrench, as
+       in the live run, and a fresh estimator nodelet estimates theta again, and once the estimate stamped like the last
        recorded one has come (or none for 10 s) replay_plotter writes
        replay_estimate.json (final estimate, and its difference to the one recorded in the bag) and
        replay_estimates.png into `out`. The estimator uses message stamps only, so the replay
@@ -18,10 +19,10 @@
 
   <group ns="/$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="replay_manager" args="manager" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="inverse_fam" output="screen"
+          args="load rattle_fsw_bridge/InverseFam replay_manager --no-bond"/>
     <node pkg="nodelet" type="nodelet" name="estimator" output="screen"
           args="load rattle_estimator/Estimator replay_manager --no-bond">
-      <remap from="rattle/applied_wrench" to="sim/applied_wrench"/>  <!-- what the bag holds (sim runs) -->
-      <param name="wrench_reference" value="origin"/>  <!-- the sim's truth is about the body origin -->
       <param name="scenario" value="$(arg scenario)"/>
       <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
     </node>
@@ -31,5 +32,5 @@
     </node>
   </group>
   <node pkg="rosbag" type="play" name="play" output="screen"
-        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/sim/applied_wrench"/>
+        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/hw/pmc/command $(arg ns)/mob/flight_mode $(arg ns)/mob/inertia"/>
 </launch>

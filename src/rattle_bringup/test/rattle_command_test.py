@@ -1,7 +1,6 @@
 #!/usr/bin/python3
-"""`rattle run` on bad input: a missing file, a malformed scenario, a start in collision and a scenario on
-the FAM actuator (before the port kit) each exit 2 with a message naming the problem and leave no
-(half-written) output folder."""
+"""`rattle run` on bad input: a missing file, a malformed scenario and a start in collision each exit 2
+with a message naming the problem and leave no (half-written) output folder."""
 import os
 import shutil
 import subprocess
@@ -42,10 +41,6 @@ class RattleRunBadInputTest(unittest.TestCase):
 
     def test_malformed_scenario(self):
         self._expect_refused(os.path.join(BAD, "unknown_key.yaml"), ["rattle: error:", "unknown"])
-
-    def test_fam_actuator_scenario_until_the_port_kit(self):
-        # RATTLE cannot fly through FSW's FAM yet: refused up front, naming the key and the way out.
-        self._expect_refused("iss_fsw", ["actuator: fam", "actuator: ideal"])
 
     def test_start_in_collision(self):
         self._expect_refused(os.path.join(BAD, "start_in_obstacle.yaml"), ["start.position", "collision"])

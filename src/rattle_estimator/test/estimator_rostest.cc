@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
         std::lock_guard<std::mutex> lock(inertia_mutex);
         last_inertia = *m;
       };
-  ros::Subscriber c = nh.subscribe<geometry_msgs::InertiaStamped>("/mob/inertia", 10, on_inertia);
+  ros::Subscriber c = nh.subscribe<geometry_msgs::InertiaStamped>("/mob/inertia_est", 10, on_inertia);
   const boost::function<void(const diagnostic_msgs::DiagnosticArray::ConstPtr&)> on_diag =
       [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(inertia_mutex);

@@ -67,6 +67,9 @@ void Handover::HandBack(double t, const std::string& reason, bool fault) {
 }
 
 void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
+  // A new impeller speed: the PMCs' READY of the old one no longer counts (hw/pmc/state is published on
+  // change, so the READY for the new speed comes after the ramp).
+  if (!heard_mode_ || speed_gain != speed_gain_) pmc_ready_ = false;
   heard_mode_ = true;
   speed_gain_ = speed_gain;
   if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
@@ -87,7 +90,7 @@ void Handover::OnInertia(double) { heard_inertia_ = true; }
 
 void Handover::OnPmcStates(double, bool all_ready) {
   heard_pmc_ = true;
-  pmc_ready_ = all_ready;
+  pmc_ready_ = all_ready && heard_mode_;
 }
 
 void Handover::OnControllerHeartbeat(double t, bool has_faults, const std::string& fault_message) {

@@ -38,6 +38,25 @@ TEST(Handover, SpinsUpThenHandsOver) {
   EXPECT_FALSE(h.TakeChanged());
 }
 
+TEST(Handover, ReadyAtTheOldSpeedDoesNotCount) {
+  // hw/pmc/state says READY (at rest, impellers off) and only changes after the new flight mode's ramp
+  // has started: that READY must not hand over a robot whose impellers are still spinning up.
+  Handover h{HandoverSettings()};
+  h.OnFlightMode(0.0, 0, "off");
+  h.OnInertia(0.0);
+  h.OnPmcStates(0.02, true);
+  h.OnControllerHeartbeat(0.03, false, "");
+  EXPECT_EQ(h.Update(0.05), HandoverAction::kSetFlightMode);
+  h.OnFlightMode(0.08, 2, "nominal");
+  EXPECT_EQ(h.Update(0.1), HandoverAction::kNone);
+  EXPECT_EQ(h.phase(), HandoverPhase::kSpinningUp);
+  h.OnPmcStates(0.11, false);  // RAMPING_UP
+  EXPECT_EQ(h.Update(5.0), HandoverAction::kNone);
+  EXPECT_EQ(h.phase(), HandoverPhase::kSpinningUp);
+  h.OnPmcStates(12.1, true);
+  EXPECT_EQ(h.Update(12.1), HandoverAction::kDisableFswCtl);
+}
+
 TEST(Handover, WaitsForTheOperatorWhenNotAllowedToSetTheFlightMode) {
   HandoverSettings s;
   s.set_flight_mode = false;

@@ -8,6 +8,9 @@ _TRUTH_POSE = "loc/truth/pose"
 _TRUTH_TWIST = "loc/truth/twist"
 _EKF = "gnc/ekf"
 _WRENCH = "sim/applied_wrench"
+_BRIDGE_WRENCH = "rattle/applied_wrench"   # the FSW bridge's inverse FAM (torque about the told CoM)
+_HANDOVER = "rattle/fsw/handover"
+_FSW_INERTIA = "mob/inertia"
 _COMMAND = "gnc/ctl/command"
 _OBSTACLES = "rattle/obstacles"
 _DIAGNOSTICS = "diagnostics"
@@ -27,6 +30,9 @@ class RunData:
         self.twist_t, self.velocity, self.omega = [], [], []
         self.ekf_t = []
         self.wrench_t, self.wrench = [], []
+        self.bridge_wrench_t, self.bridge_wrench = [], []
+        self.handovers = []      # (t, phase, rattle_in_control, reason)
+        self.fsw_com = None      # the centre of mass FSW was told (last mob/inertia)
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
         self.estimate_t, self.theta, self.sigma = [], [], []
@@ -46,7 +52,7 @@ class RunData:
 
     def finish(self):
         for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
-                     "wrench", "command_t", "command", "estimate_t", "theta", "sigma", "weights_t", "gamma",
+                     "wrench", "bridge_wrench_t", "bridge_wrench", "command_t", "command", "estimate_t", "theta", "sigma", "weights_t", "gamma",
                      "weights_sigma", "weights_active", "tube_t", "tube_sigma_mass", "tube_mass", "tube_z_max"):
             setattr(self, name, np.asarray(getattr(self, name), dtype=float))
         return self
@@ -114,6 +120,16 @@ def read(path):
                 data.non_finite += 0 if _finite(vals) else 1
                 data.wrench_t.append(msg.header.stamp.to_sec())
                 data.wrench.append(vals)
+            elif topic.endswith(_BRIDGE_WRENCH):
+                f, tq = msg.wrench.force, msg.wrench.torque
+                vals = [f.x, f.y, f.z, tq.x, tq.y, tq.z]
+                data.non_finite += 0 if _finite(vals) else 1
+                data.bridge_wrench_t.append(msg.header.stamp.to_sec())
+                data.bridge_wrench.append(vals)
+            elif topic.endswith(_HANDOVER):
+                data.handovers.append((msg.header.stamp.to_sec(), msg.phase, msg.rattle_in_control, msg.reason))
+            elif topic.endswith(_FSW_INERTIA) and not topic.endswith("inertia_est"):
+                data.fsw_com = [msg.inertia.com.x, msg.inertia.com.y, msg.inertia.com.z]
             elif topic.endswith(_COMMAND):
                 f, tq = msg.wrench.force, msg.wrench.torque
                 data.command_t.append(msg.header.stamp.to_sec())

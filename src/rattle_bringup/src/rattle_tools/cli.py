@@ -7,7 +7,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
   rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
-  rattle replay BAG [--scenario SCENARIO] [--ns NS] [--json FILE]
+  rattle replay BAG [--scenario SCENARIO | --robot FILE] [--ns NS] [--json FILE]
   rattle validate SCENARIO
   rattle bench [--out DIR] [--scenario SCENARIO]
 
@@ -58,6 +58,9 @@ def main(argv=None):
     p = sub.add_parser("replay", help="run the parameter estimator offline over a recorded bag")
     p.add_argument("bag")
     p.add_argument("--scenario", default=None, help="prior and noise (default: the estimator's built-in defaults)")
+    p.add_argument("--robot", default=None,
+                   help="prior and noise for a bag from the robot: the estimator's settings keys (prior_theta, "
+                        "prior_sigma, com_offset, sigma_velocity ...), e.g. rattle_estimator/config/astrobee_robot.yaml")
     p.add_argument("--ns", default="", help="robot namespace the bag was recorded under, e.g. /queen")
     p.add_argument("--json", default=None, help="also write the final estimate as JSON")
 

@@ -14,6 +14,10 @@ def run(args):
         path = scenario_mod.resolve(args.scenario)
         scenario_mod.load(path)
         cmd += ["--scenario", path]
+    if args.robot:
+        if not os.path.isfile(args.robot):
+            raise InputError("robot file %s not found" % args.robot)
+        cmd += ["--robot", os.path.abspath(args.robot)]
     if args.ns:
         cmd += ["--ns", args.ns]
     if args.json:

@@ -87,6 +87,37 @@ def _coordinator_report(data):
             "local_plans": len(data.local_plans), "local_fallbacks": sum(1 for p in data.local_plans if p[3])}
 
 
+def bridge_wrench_error(data):
+    """How far the FSW bridge's wrench (what RATTLE's estimator was given) is from the simulator's ground
+    truth: at each truth sample, the bridge wrench in force then (zero-order hold), the truth's torque moved
+    to the centre of mass the FAM was told. None without both topics."""
+    if not len(data.bridge_wrench_t) or not len(data.wrench_t) or data.fsw_com is None:
+        return None
+    com = np.asarray(data.fsw_com)
+    truth = np.asarray(data.wrench)
+    # tau_com = tau_origin + (origin - com) x F
+    truth_torque = truth[:, 3:] + np.cross(-com, truth[:, :3])
+    idx = np.searchsorted(data.bridge_wrench_t, data.wrench_t, side="right") - 1
+    ok = idx >= 0
+    if not np.any(ok):
+        return None
+    bridge = data.bridge_wrench[idx[ok]]
+    df = np.linalg.norm(bridge[:, :3] - truth[ok, :3], axis=1)
+    dt = np.linalg.norm(bridge[:, 3:] - truth_torque[ok], axis=1)
+    return {"samples": int(np.sum(ok)), "force_mean_n": float(np.mean(df)), "force_max_n": float(np.max(df)),
+            "torque_mean_nm": float(np.mean(dt)), "torque_max_nm": float(np.max(dt))}
+
+
+def handover_report(data):
+    """When the FSW bridge gave RATTLE control and took it back, and why (None without the bridge)."""
+    if not data.handovers:
+        return None
+    granted = next((t for t, _, in_control, _ in data.handovers if in_control), None)
+    back = next(((t, reason) for t, phase, in_control, reason in data.handovers if phase == 6), None)
+    return {"rattle_in_control_at_s": granted, "handed_back_at_s": back[0] if back else None,
+            "handed_back_reason": back[1] if back else None, "final_phase": int(data.handovers[-1][1])}
+
+
 def summarize(data, scenario, mode, wall_time_s, seed):
     """Dict for summary.json. `data` is bag_data.RunData, `scenario` the validated scenario dict."""
     goal = scenario["goal"]
@@ -148,6 +179,8 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "real_time_factor": {"target": sim_diag.get("real_time_factor_target"),
                              "achieved": sim_time / wall_time_s if wall_time_s > 0 else None},
         "distance_travelled_m": float(np.sum(steps)),
+        "bridge_wrench_error": bridge_wrench_error(data),
+        "handover": handover_report(data),
         "max_speed_mps": float(np.max(np.linalg.norm(data.velocity, axis=1))) if len(data.velocity) else 0.0,
         "final": {"position": data.position[-1].tolist() if len(data.position) else None,
                   "orientation": data.orientation[-1].tolist() if len(data.orientation) else None,
