@@ -29,6 +29,7 @@
   <exec_depend>rattle_core</exec_depend>
   <exec_depend>astrobee_sim_lite</exec_depend>
   <exec_depend>rattle_estimator</exec_depend>
+  <exec_depend>rattle_fsw_bridge</exec_depend>
   <exec_depend>rattle_control</exec_depend>
   <exec_depend>rattle_planner</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
@@ -36,5 +37,6 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rviz</exec_depend>  <!-- only with rviz:=true (make setup-gui installs it) -->
   <test_depend>rostest</test_depend>
+  <test_depend>std_srvs</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

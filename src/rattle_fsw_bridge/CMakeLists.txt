@@ -15,13 +15,12 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
+include_directories(include ${catkin_INCLUDE_DIRS})
+
 add_library(rattle_fsw_bridge_core src/inverse_fam.cc src/handover.cc)
-target_include_directories(rattle_fsw_bridge_core PUBLIC include)
-target_include_directories(rattle_fsw_bridge_core SYSTEM PUBLIC ${rattle_core_INCLUDE_DIRS})
 target_link_libraries(rattle_fsw_bridge_core Eigen3::Eigen ${rattle_core_LIBRARIES})
 
-add_library(rattle_fsw_bridge_ros src/conversions.cc src/inverse_fam_ros.cc src/handover_ros.cc src/inertia_relay_ros.cc)
-target_include_directories(rattle_fsw_bridge_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+add_library(rattle_fsw_bridge_ros src/conversions.cc src/inverse_fam_ros.cc src/handover_ros.cc src/service_caller.cc src/inertia_relay_ros.cc)
 target_link_libraries(rattle_fsw_bridge_ros rattle_fsw_bridge_core ${catkin_LIBRARIES})
 add_dependencies(rattle_fsw_bridge_ros ${catkin_EXPORTED_TARGETS})
 

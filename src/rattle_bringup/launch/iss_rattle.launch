@@ -22,6 +22,7 @@
        bridge; RATTLE commands the body wrench directly and reads the simulator's ground-truth wrench. -->
   <arg name="fsw" default="true"/>
   <arg name="sim_manager" default="sim_manager"/>  <!-- the simulator and FSW's stand-ins (FAM, controller, choreographer) -->
+  <arg name="mlp" default="true"/>               <!-- false: RATTLE's MLP-like half runs elsewhere (another host) -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
   <arg name="llp_env" default=""/>
@@ -60,6 +61,7 @@
     <arg name="info_aware" value="$(arg info_aware)"/>
     <arg name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
     <arg name="bridge" value="false"/>
+    <arg name="mlp" value="$(arg mlp)"/>
     <arg name="wait_for_handover" value="$(arg fsw)"/>
     <arg name="applied_wrench" value="$(eval 'rattle/applied_wrench' if arg('fsw') else 'sim/applied_wrench')"/>
     <arg name="mlp_required" value="$(arg shutdown_when_finished)"/>  <!-- the coordinator's shutdown ends the run -->

@@ -15,7 +15,10 @@
   <arg name="mlp_manager" default="rattle_mlp"/>
   <arg name="start_llp_manager" default="true"/>           <!-- false: load into an existing manager -->
   <arg name="start_mlp_manager" default="true"/>
-  <arg name="mlp_required" default="false"/>              <!-- true: the MLP-like manager's exit ends the launch -->
+  <arg name="mlp_required" default="false"/>
+  <!-- Which halves to start here (two hosts: start each half on its own host against one master). -->
+  <arg name="llp" default="true"/>
+  <arg name="mlp" default="true"/>              <!-- true: the MLP-like manager's exit ends the launch -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
   <arg name="llp_env" default=""/>                         <!-- machine env-loader (a script setting ROS_IP ...), or none -->
@@ -35,7 +38,7 @@
   <machine if="$(eval arg('mlp_env') == '')" name="rattle_mlp" address="$(arg mlp_address)"/>
   <machine unless="$(eval arg('mlp_env') == '')" name="rattle_mlp" address="$(arg mlp_address)" env-loader="$(arg mlp_env)"/>
 
-  <include if="$(arg bridge)" file="$(find rattle_fsw_bridge)/launch/bridge.launch">
+  <include if="$(eval arg('bridge') and arg('llp'))" file="$(find rattle_fsw_bridge)/launch/bridge.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="manager" value="$(arg bridge_manager)"/>
     <arg name="start_manager" value="$(arg start_bridge_manager)"/>
@@ -43,11 +46,9 @@
     <arg name="set_flight_mode" value="$(arg set_flight_mode)"/>
   </include>
 
-  <group ns="/$(arg ns)">
+  <group if="$(arg llp)" ns="/$(arg ns)">
     <node if="$(arg start_llp_manager)" machine="rattle_llp" pkg="nodelet" type="nodelet" name="$(arg llp_manager)"
           args="manager" output="screen"/>
-    <node if="$(arg start_mlp_manager)" machine="rattle_mlp" pkg="nodelet" type="nodelet" name="$(arg mlp_manager)"
-          args="manager" output="screen" required="$(arg mlp_required)"/>
 
     <node machine="rattle_llp" pkg="nodelet" type="nodelet" name="estimator" output="screen"
           args="load rattle_estimator/Estimator $(arg llp_manager) --no-bond">
@@ -61,6 +62,10 @@
       <param name="scenario" value="$(arg scenario)"/>
       <param name="wait_for_handover" value="$(arg wait_for_handover)"/>
     </node>
+  </group>
+  <group if="$(arg mlp)" ns="/$(arg ns)">
+    <node if="$(arg start_mlp_manager)" machine="rattle_mlp" pkg="nodelet" type="nodelet" name="$(arg mlp_manager)"
+          args="manager" output="screen" required="$(arg mlp_required)"/>
     <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="global_planner" output="screen"
           args="load rattle_planner/GlobalPlanner $(arg mlp_manager) --no-bond">
       <param name="scenario" value="$(arg scenario)"/>

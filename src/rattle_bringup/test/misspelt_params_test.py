@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """A misspelt or mistyped parameter on a node of each package is a configuration error on
-diagnostics naming the key (misspelt_params.test starts the nodes)."""
+diagnostics naming the key (misspelt_params.test starts the nodes), and, for the nodelets, a fault
+(INITIALIZATION_FAILED, id 200) in the node's FSW heartbeat naming it too."""
 import threading
 import time
 import unittest
@@ -8,6 +9,7 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from ff_msgs.msg import Heartbeat
 
 EXPECTED = {  # status name -> the bad key the message must name
     "astrobee_sim_lite": "/sim/real_time_factr",
@@ -20,7 +22,16 @@ EXPECTED = {  # status name -> the bad key the message must name
     "fam": "/fam/diagnostics_perod",
     "ctl": "/ctl/enabled",
     "choreographer": "/choreographer/initial_flight_mode",
+    "rattle_inverse_fam": "/inverse_fam/impeller_ramp_rat",
+    "rattle_handover": "/handover/command_timout",
 }
+HEARTBEAT_FAULTS = {  # heartbeat node -> the bad key its INITIALIZATION_FAILED fault must name
+    "sim": "/sim/real_time_factr", "estimator": "/estimator/theta_randomwalk", "control": "/control/qpos",
+    "local_planner": "/local_planner/measurment_rate", "global_planner": "/global_planner/time_limit",
+    "fam": "/fam/diagnostics_perod", "ctl": "/ctl/enabled", "choreographer": "/choreographer/initial_flight_mode",
+    "inverse_fam": "/inverse_fam/impeller_ramp_rat", "handover": "/handover/command_timout",
+}
+INITIALIZATION_FAILED = 200  # rattle_core/fault_table.h
 
 
 class MisspeltParamsTest(unittest.TestCase):
@@ -34,14 +45,27 @@ class MisspeltParamsTest(unittest.TestCase):
                     if s.level == DiagnosticStatus.ERROR and s.message.startswith("configuration error"):
                         errors[s.name] = s.message
 
+        faults = {}
+
+        def on_heartbeat(msg):
+            with lock:
+                for f in msg.faults:
+                    if f.id == INITIALIZATION_FAILED:
+                        faults[msg.node] = f.msg
+
         sub = rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag)
+        sub_hb = rospy.Subscriber("/heartbeat", Heartbeat, on_heartbeat)
         deadline = time.time() + 30.0
         while time.time() < deadline:
             with lock:
-                if all(name in errors for name in EXPECTED):
+                if all(name in errors for name in EXPECTED) and all(n in faults for n in HEARTBEAT_FAULTS):
                     break
             time.sleep(0.2)
         sub.unregister()
+        sub_hb.unregister()
+        for node, key in HEARTBEAT_FAULTS.items():
+            self.assertIn(node, faults, "no INITIALIZATION_FAILED in %s's heartbeat (got %s)" % (node, sorted(faults)))
+            self.assertIn(key, faults[node], faults[node])
         for name, key in EXPECTED.items():
             self.assertIn(name, errors, "no configuration error from %s (got %s)" % (name, sorted(errors)))
             self.assertIn(key, errors[name], errors[name])

@@ -1,8 +1,5 @@
 #include "rattle_fsw_bridge/handover_ros.h"
 
-#include <rattle_msgs/SetFlightMode.h>
-#include <std_srvs/SetBool.h>
-
 #include <algorithm>
 
 #include "rattle_core/fault_table.h"
@@ -35,8 +32,8 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
     return false;
   }
   pub_handover_ = nh.advertise<rattle_msgs::Handover>(topics::kFswHandover, 1, true);
-  set_mode_client_ = nh.serviceClient<rattle_msgs::SetFlightMode>(topics::kMobSetFlightMode);
-  ctl_enable_client_ = nh.serviceClient<std_srvs::SetBool>(topics::kGncCtlEnable);
+  caller_ = std::make_unique<ServiceCaller>(nh, settings_.flight_mode,
+                                            [this](const ServiceCaller::Result& r) { OnCallResult(r); });
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 5, &HandoverRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &HandoverRos::OnInertia, this);
   sub_pmc_ = nh.subscribe(topics::kHwPmcState, 5, &HandoverRos::OnPmcState, this);
@@ -51,18 +48,16 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
 }
 
 HandoverRos::~HandoverRos() {
-  if (!handover_) return;
-  bool hand_back = false;
+  if (!handover_ || !caller_) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    hand_back = handover_->rattle_in_control();
-    if (hand_back) {
-      handover_->OnShutdown(ros::Time::now().toSec());
-      PublishIfChanged();
-    }
+    if (!handover_->rattle_in_control()) return;
+    handover_->OnShutdown(ros::Time::now().toSec());
+    PublishIfChanged();
   }
-  // Best effort: once ROS itself is shutting down the call may no longer reach FSW's controller.
-  if (hand_back && ros::ok()) Perform(HandoverAction::kEnableFswCtl, ros::Time::now().toSec());
+  // Best effort (the caller waits up to a second): once ROS itself is shutting down the call may no
+  // longer reach FSW's controller.
+  caller_->RequestAlways(ServiceCaller::Call::kEnableFswCtl, ros::Time::now().toSec());
 }
 
 void HandoverRos::OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg) {
@@ -107,48 +102,30 @@ void HandoverRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
 
 void HandoverRos::OnTimer(const ros::TimerEvent&) {
   const double t = ros::Time::now().toSec();
-  HandoverAction action;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    action = handover_->Update(t);
-    PublishIfChanged();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const HandoverAction action = handover_->Update(t);
+  PublishIfChanged();
+  switch (action) {
+    case HandoverAction::kNone: return;
+    case HandoverAction::kSetFlightMode: caller_->Request(ServiceCaller::Call::kSetFlightMode, t); return;
+    case HandoverAction::kDisableFswCtl: caller_->Request(ServiceCaller::Call::kDisableFswCtl, t); return;
+    case HandoverAction::kEnableFswCtl: caller_->Request(ServiceCaller::Call::kEnableFswCtl, t); return;
   }
-  if (action != HandoverAction::kNone) Perform(action, t);
 }
 
-void HandoverRos::Perform(HandoverAction action, double t) {
-  // Service calls outside mutex_: a slow FSW must not stall the watchdog's bookkeeping.
-  bool ok = false;
-  std::string message;
-  if (action == HandoverAction::kSetFlightMode) {
-    rattle_msgs::SetFlightMode srv;
-    srv.request.name = settings_.flight_mode;
-    if (set_mode_client_.call(srv)) {
-      ok = srv.response.success;
-      message = srv.response.message;
-    } else {
-      message = std::string(topics::kMobSetFlightMode) + " not available";
-    }
-    std::lock_guard<std::mutex> lock(mutex_);
-    handover_->OnFlightModeRequest(t, ok, message);
-    PublishIfChanged();
-    return;
-  }
-  const bool enable = action == HandoverAction::kEnableFswCtl;
-  std_srvs::SetBool srv;
-  srv.request.data = enable;
-  if (ctl_enable_client_.call(srv)) {
-    ok = srv.response.success;
-    message = srv.response.message;
-  } else {
-    message = std::string(topics::kGncCtlEnable) + " not available";
-  }
-  if (!ok && message != "Requested current state.") {
-    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_fsw_bridge: gnc/ctl/enable " << (enable ? "true" : "false")
-                                                                      << " failed: " << message);
+void HandoverRos::OnCallResult(const ServiceCaller::Result& r) {
+  const bool fsw_ctl = r.call != ServiceCaller::Call::kSetFlightMode;
+  if (fsw_ctl && !r.ok && r.message != "Requested current state.") {
+    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_fsw_bridge: gnc/ctl/enable "
+                                      << (r.call == ServiceCaller::Call::kEnableFswCtl ? "true" : "false")
+                                      << " failed: " << r.message);
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnFswCtlRequest(t, enable, ok, message);
+  if (fsw_ctl) {
+    handover_->OnFswCtlRequest(r.t, r.call == ServiceCaller::Call::kEnableFswCtl, r.ok, r.message);
+  } else {
+    handover_->OnFlightModeRequest(r.t, r.ok, r.message);
+  }
   PublishIfChanged();
 }
 

@@ -26,8 +26,17 @@ bool InertiaRelayRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   sub_estimate_ = nh.subscribe(topics::kMobInertiaEst, 1, &InertiaRelayRos::OnEstimate, this);
   sub_fsw_ = nh.subscribe(topics::kMobInertia, 1, &InertiaRelayRos::OnFswInertia, this);
   set_inertia_client_ = nh.serviceClient<ff_msgs::SetInertia>(topics::kMobSetInertia);
-  srv_forward_ = nh.advertiseService(topics::kForwardInertia, &InertiaRelayRos::Forward, this);
+  ros::NodeHandle service_nh(nh);
+  service_nh.setCallbackQueue(&service_queue_);
+  srv_forward_ = service_nh.advertiseService(topics::kForwardInertia, &InertiaRelayRos::Forward, this);
+  spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
+  spinner_->start();
   return true;
+}
+
+InertiaRelayRos::~InertiaRelayRos() {
+  srv_forward_.shutdown();
+  if (spinner_) spinner_->stop();
 }
 
 void InertiaRelayRos::OnEstimate(const geometry_msgs::InertiaStamped::ConstPtr& msg) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
@@ -111,6 +112,7 @@ void CoordinatorRos::Publish(bool changed) {
   pub_status_.publish(st);
   if (coordinator_->phase() == Phase::kFault) {
     ROS_ERROR_STREAM("rattle coordinator: FAULT: " << st.reason);
+    if (heartbeat_) heartbeat_->Raise(rattle::faults::kCoordinatorFault, st.reason);
   } else {
     ROS_INFO_STREAM("rattle coordinator: " << PhaseName(coordinator_->phase()) << ": " << st.reason);
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "rattle_core/ros_params.h"
+#include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/planner_conversions.h"
 
@@ -250,12 +251,14 @@ void GlobalPlannerRos::Worker() {
       pub_markers_.publish(markers);
       PublishStatus(rattle_msgs::Status::IDLE, last_result_);
       ROS_INFO_STREAM("rattle_planner: " << last_result_);
+      if (heartbeat_) heartbeat_->Clear(rattle::faults::kGlobalPlannerFailed);
     } else if (keep) {
       PublishStatus(rattle_msgs::Status::TRACKING, "keeping plan " + std::to_string(id) + ": " + last_result_);
       ROS_WARN_STREAM("rattle_planner: keeping plan " << id << ": " << last_result_);
     } else {
       PublishStatus(rattle_msgs::Status::FAULT, last_result_);
       ROS_ERROR_STREAM("rattle_planner: " << last_result_);
+      if (heartbeat_) heartbeat_->Raise(rattle::faults::kGlobalPlannerFailed, last_result_);
     }
 
     lock.lock();

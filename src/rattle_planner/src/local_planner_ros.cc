@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "rattle_core/ros_params.h"
+#include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/planner_conversions.h"
@@ -180,8 +181,15 @@ void LocalPlannerRos::Worker() {
     }
     if (result.fallback) {
       ++fallbacks_;
+      // A solver that keeps failing is FSW's business too: raised after kFailingStreak fallbacks in a row.
+      if (++fallback_streak_ >= kFailingStreak && heartbeat_) {
+        heartbeat_->Raise(rattle::faults::kLocalPlannerFailing,
+                          std::to_string(fallback_streak_) + " fallback plans in a row: " + result.reason);
+      }
     } else {
       ++solved_;
+      fallback_streak_ = 0;
+      if (heartbeat_) heartbeat_->Clear(rattle::faults::kLocalPlannerFailing);
     }
     previous_inputs_ = result.inputs;
     previous_states_ = result.states;

@@ -23,6 +23,7 @@
 
 #include "rattle_core/heartbeat.h"
 #include "rattle_fsw_bridge/handover.h"
+#include "rattle_fsw_bridge/service_caller.h"
 
 namespace rattle_fsw_bridge {
 
@@ -41,7 +42,7 @@ class HandoverRos {
   void OnCommand(const ff_msgs::FamCommand::ConstPtr& msg);
   void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
-  void Perform(HandoverAction action, double t);  // the service call; reports its outcome to the core
+  void OnCallResult(const ServiceCaller::Result& r);  // on the caller's thread
   void PublishIfChanged();                        // under mutex_
   void PublishDiagnostics(const ros::WallTimerEvent&);
 
@@ -54,9 +55,9 @@ class HandoverRos {
   ros::NodeHandle nh_;
   ros::Publisher pub_handover_, pub_diag_;
   ros::Subscriber sub_mode_, sub_inertia_, sub_pmc_, sub_heartbeat_, sub_command_, sub_status_;
-  ros::ServiceClient set_mode_client_, ctl_enable_client_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
+  std::unique_ptr<ServiceCaller> caller_;  // last: destroyed first (its results use the members above)
 };
 
 }  // namespace rattle_fsw_bridge

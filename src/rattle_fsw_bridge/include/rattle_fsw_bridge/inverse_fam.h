@@ -3,7 +3,7 @@
 // and impeller speed, after the FAM's saturation), the flight mode (impeller speed it implies) and the
 // centre of mass the FAM was told (mob/inertia). The blower model is rattle_core/fam_model.h, the one the
 // simulator blows with. An impeller does not reach a new commanded speed at once: the speed blowing is
-// modelled from the command history with FSW's PMC ramp (200 rpm/s, simulation pmc_sim.cc), from rest
+// modelled from the command history with FSW's PMC ramp (200 rpm/s, nasa/astrobee gnc/pmc/src/pmc_sim.cc), from rest
 // when the flight mode heard before the first command had the impellers off, else from the first
 // command's speed (a bridge started on a flying robot). ROS-free; the live nodelet and the offline bag
 // replay both use it, on the commands' stamps, so both compute the same wrenches.

@@ -10,6 +10,7 @@
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <ros/ros.h>
+#include "rattle_core/heartbeat.h"
 
 #include <memory>
 #include <mutex>
@@ -21,6 +22,7 @@ namespace rattle_planner {
 
 class CoordinatorRos {
  public:
+  void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
   // ~scenario (required) gives the goal and the duration limit; ~position_tolerance,
   // ~attitude_tolerance, ~speed_tolerance, ~rate_tolerance, ~duration_limit, ~state_timeout,
   // ~local_plan_timeout override; ~shutdown_when_finished (default false) shuts ROS down
@@ -46,6 +48,7 @@ class CoordinatorRos {
   double shutdown_delay_ = 3.0;
   double finished_t_ = -1.0;  // sim time of DONE / FAULT
   bool in_control_ = false;   // rattle/fsw/handover (true without ~wait_for_handover)
+  rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   ros::Publisher pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_, sub_handover_;
   ros::Timer timer_;

@@ -11,6 +11,7 @@
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/Handover.h>
 #include <ros/ros.h>
+#include "rattle_core/heartbeat.h"
 #include <std_srvs/Trigger.h>
 
 #include <atomic>
@@ -30,6 +31,7 @@ namespace rattle_planner {
 
 class GlobalPlannerRos {
  public:
+  void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
   GlobalPlannerRos() = default;
   ~GlobalPlannerRos();
 
@@ -86,6 +88,7 @@ class GlobalPlannerRos {
   std::string config_error_;
 
   std::thread worker_;
+  rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   ros::Publisher pub_plan_, pub_markers_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_;
   ros::ServiceServer srv_replan_;

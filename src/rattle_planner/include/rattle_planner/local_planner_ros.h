@@ -12,6 +12,7 @@
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <ros/ros.h>
+#include "rattle_core/heartbeat.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -31,6 +32,7 @@ namespace rattle_planner {
 
 class LocalPlannerRos {
  public:
+  void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
   LocalPlannerRos() = default;
   ~LocalPlannerRos();
 
@@ -78,6 +80,9 @@ class LocalPlannerRos {
   std::string config_error_;
 
   std::thread worker_;
+  rattle::Heartbeat* heartbeat_ = nullptr;
+  static constexpr int kFailingStreak = 3;  // consecutive fallback plans that raise LOCAL_PLANNER_FAILING
+  int fallback_streak_ = 0;  // the nodelet host's (FSW fault reporting)
   ros::Publisher pub_plan_, pub_weights_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_;
   ros::Timer timer_;

@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""The port kit's hand-over on iss_default through FSW's interfaces (handover.test starts iss_rattle.launch):
+before RATTLE starts, FSW's controller holds the robot; while RATTLE flies, FSW's controller stays disabled
+across a flight-mode change; a normal finish hands back to FSW's controller. On the way: mob/inertia is
+published by the choreographer stand-in only, and the inertia relay forwards RATTLE's estimate to it on
+request with FSW's centre of mass; every RATTLE nodelet's heartbeat arrives at 1 Hz without faults."""
+import time
+import unittest
+
+import rosgraph
+import rospy
+import rostest
+from rattle_msgs.srv import SetFlightMode
+from std_srvs.srv import Trigger
+
+from fsw_watch import FSW_IN_CONTROL, FSW_MANAGER, RATTLE_IN_CONTROL, RATTLE_LLP, Watch
+from rattle_tools import scenario as scenario_mod
+
+RATTLE_NODES = ["estimator", "control", "global_planner", "local_planner", "coordinator",
+                "inverse_fam", "handover", "inertia_relay"]
+
+
+class HandoverTest(unittest.TestCase):
+    def test_hold_handover_mode_change_finish(self):
+        scenario = scenario_mod.load(rospy.get_param("~scenario"))
+        w = Watch(scenario)
+        w.wait(lambda: w.phase_time(RATTLE_IN_CONTROL) is not None, 90, "RATTLE in control")
+        granted = w.phase_time(RATTLE_IN_CONTROL)
+        with w.lock:
+            before = w.publishers_between(0.0, granted)
+            held = [s for t, s in w.speed if t < granted]
+        # Before the hand-over only FSW's controller commanded the FAM, and the robot stayed put.
+        self.assertEqual(before, {FSW_MANAGER}, "commands before the hand-over came from %s" % before)
+        self.assertTrue(held and max(held) < 0.005, "robot moved before the hand-over: %.4f m/s" % max(held or [0]))
+        self.assertGreater(granted, 10.0, "handed over before the impellers could spin up (t = %.2f s)" % granted)
+
+        # RATTLE flies: a flight-mode change re-enables FSW's controller, which the bridge disables again.
+        w.wait(lambda: w.sim_time() > granted + 20.0, 60, "20 s of RATTLE flight")
+        with w.lock:
+            self.assertEqual(w.publishers_between(granted + 0.5, granted + 20.0), {RATTLE_LLP})
+        rospy.wait_for_service("/mob/set_flight_mode", 10)
+        t_change = w.sim_time()
+        reply = rospy.ServiceProxy("/mob/set_flight_mode", SetFlightMode)("difficult")
+        self.assertTrue(reply.success, reply.message)
+        w.wait(lambda: w.sim_time() > t_change + 5.0, 30, "5 s after the flight-mode change")
+        with w.lock:
+            after = w.publishers_between(t_change + 1.0, t_change + 5.0)
+            self.assertEqual(after, {RATTLE_LLP}, "FSW's controller commanded after the flight-mode change")
+            self.assertTrue(w.handovers[-1].rattle_in_control, w.handovers[-1].reason)
+            disables = float(w.ctl_diag.get("disables", 0))
+        self.assertGreaterEqual(disables, 2, "FSW's controller was not disabled again (disables %g)" % disables)
+
+        # A normal finish hands back to FSW's controller, which holds the robot.
+        w.wait(lambda: any(s.phase == 4 for s in w.coordinator), 200, "the coordinator's DONE")
+        w.wait(lambda: w.phase_time(FSW_IN_CONTROL) is not None, 10, "the hand-back")
+        back = w.phase_time(FSW_IN_CONTROL)
+        with w.lock:
+            reason = [m.reason for m in w.handovers if m.phase == FSW_IN_CONTROL][0]
+        self.assertIn("RATTLE finished", reason)
+        w.wait(lambda: w.sim_time() > back + 3.0, 30, "3 s after the hand-back")
+        with w.lock:
+            self.assertEqual(w.publishers_between(back + 1.0, back + 3.0), {FSW_MANAGER})
+        self.assertGreater(w.min_clearance(), 0.0)
+
+        # Inertia ownership: only the choreographer publishes mob/inertia; forwarding is on request only.
+        master = rosgraph.Master("/handover_test")
+        publishers = [nodes for topic, nodes in master.getSystemState()[0] if topic == "/mob/inertia"]
+        self.assertEqual(publishers, [[FSW_MANAGER]])
+        with w.lock:
+            callers = {p for p, _ in w.inertia}
+            com = w.inertia[-1][1].inertia.com
+            n_before = len(w.inertia)
+        self.assertEqual(callers, {FSW_MANAGER})
+        self.assertEqual(n_before, 1, "mob/inertia changed without a request")
+        rospy.wait_for_service("/rattle/fsw/forward_inertia", 10)
+        reply = rospy.ServiceProxy("/rattle/fsw/forward_inertia", Trigger)()
+        self.assertTrue(reply.success, reply.message)
+        w.wait(lambda: len(w.inertia) > n_before, 10, "mob/inertia after forwarding")
+        with w.lock:
+            forwarded = w.inertia[-1][1].inertia
+        truth = scenario["robot"]["truth"]
+        self.assertAlmostEqual(forwarded.m / truth["mass"], 1.0, delta=0.02)
+        self.assertEqual((forwarded.com.x, forwarded.com.y, forwarded.com.z), (com.x, com.y, com.z))
+
+        # Heartbeats: every RATTLE nodelet at 1 Hz (wall), none with a fault after a clean run.
+        with w.lock:
+            beats = {n: list(v) for n, v in w.heartbeats.items()}
+        for node in RATTLE_NODES:
+            self.assertIn(node, beats, "no heartbeat from %s (got %s)" % (node, sorted(beats)))
+            stamps = [t for t, _ in beats[node]]
+            rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
+            self.assertGreater(len(stamps), 10, node)
+            self.assertTrue(0.8 < rate < 1.3, "%s heartbeat at %.2f Hz" % (node, rate))
+            faults = [f.msg for _, m in beats[node] for f in m.faults]
+            self.assertEqual(faults, [], "%s raised %s" % (node, faults))
+            self.assertTrue(beats[node][-1][1].nodelet_manager, node)
+
+
+if __name__ == "__main__":
+    rospy.init_node("handover_test")
+    rostest.rosrun("rattle_bringup", "handover", HandoverTest)

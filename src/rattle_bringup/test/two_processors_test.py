@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Two processors, as on the robot: RATTLE's LLP-like half (with the simulator, FSW's stand-ins and the
+bridge) in one network namespace, its MLP-like half (planners, coordinator) in another, joined by a veth
+pair, each side with its own ROS_IP and one ROS master on the LLP side. iss_default must reach the goal
+across them without collision, with the coordinator's and planners' messages coming from the other host.
+Needs root (ip netns); the namespaces are made for the test and removed after it."""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rosbag
+
+from rattle_tools import bag_data, summary, workspace
+from rattle_tools import scenario as scenario_mod
+
+LLP_IP, MLP_IP, PORT = "10.231.7.1", "10.231.7.2", 11507
+
+
+def sh(*args):
+    subprocess.run(list(args), check=True, capture_output=True, text=True)
+
+
+class TwoProcessorsTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        tag = str(os.getpid() % 100000)
+        self.llp, self.mlp = "rattle_llp" + tag, "rattle_mlp" + tag
+        veth_a, veth_b = "rl" + tag, "rm" + tag
+        sh("ip", "netns", "add", self.llp)
+        sh("ip", "netns", "add", self.mlp)
+        sh("ip", "link", "add", veth_a, "type", "veth", "peer", "name", veth_b)
+        sh("ip", "link", "set", veth_a, "netns", self.llp)
+        sh("ip", "link", "set", veth_b, "netns", self.mlp)
+        for ns, dev, ip in ((self.llp, veth_a, LLP_IP), (self.mlp, veth_b, MLP_IP)):
+            sh("ip", "netns", "exec", ns, "ip", "addr", "add", ip + "/24", "dev", dev)
+            sh("ip", "netns", "exec", ns, "ip", "link", "set", dev, "up")
+            sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up")
+        self.procs = []
+
+    def tearDown(self):
+        for p in self.procs:
+            if p.poll() is None:
+                p.send_signal(signal.SIGINT)
+                try:
+                    p.wait(30)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+        for ns in (self.llp, self.mlp):
+            subprocess.run(["ip", "netns", "pids", ns], capture_output=True)
+            subprocess.run(["ip", "netns", "del", ns], capture_output=True)
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def _launch(self, ns, ip, log, *args):
+        env = dict(os.environ, ROS_MASTER_URI="http://%s:%d" % (LLP_IP, PORT), ROS_IP=ip,
+                   ROS_LOG_DIR=os.path.join(self.tmp, "logs_" + ns), ROS_HOME=os.path.join(self.tmp, "home_" + ns))
+        env.pop("ROS_HOSTNAME", None)
+        out = open(os.path.join(self.tmp, log), "w")
+        p = subprocess.Popen(["ip", "netns", "exec", ns, "roslaunch", "--screen"] + list(args),
+                             stdout=out, stderr=subprocess.STDOUT, env=env)
+        self.procs.append(p)
+        return p
+
+    def test_iss_default_across_two_hosts(self):
+        scenario_path = scenario_mod.resolve("iss_default")
+        scenario = scenario_mod.load(scenario_path)
+        bag = os.path.join(self.tmp, "run.bag")
+        llp = self._launch(self.llp, LLP_IP, "llp.log", "-p", str(PORT), workspace.bringup_path("launch", "iss_rattle.launch"),
+                           "scenario:=" + scenario_path, "real_time_factor:=5", "mlp:=false", "record:=true",
+                           "bag:=" + bag, "stop_time:=%g" % (scenario["duration_limit"] + 45))
+        time.sleep(5.0)  # the master comes up with the LLP side
+        mlp = self._launch(self.mlp, MLP_IP, "mlp.log", workspace.bringup_path("launch", "rattle_fsw.launch"),
+                           "scenario:=" + scenario_path, "llp:=false", "bridge:=false", "shutdown_when_finished:=true",
+                           "mlp_required:=true")
+        # The coordinator shuts its (required) manager down 3 s after DONE or FAULT: the MLP side exits.
+        mlp.wait(timeout=(scenario["duration_limit"] + 45) / 5.0 + 120)
+        llp.send_signal(signal.SIGINT)
+        llp.wait(timeout=60)
+        with open(os.path.join(self.tmp, "mlp.log")) as f:
+            mlp_log = f.read()
+        self.assertTrue(os.path.isfile(bag), "no bag; MLP side said:\n" + mlp_log[-3000:])
+        data = bag_data.read(bag).finish()
+        s = summary.summarize(data, scenario, "informative", 1.0, scenario["seed"])
+        print(json.dumps({k: s[k] for k in ("reached_goal", "time_to_goal_s", "min_clearance_m", "collisions")}))
+        self.assertTrue(s["reached_goal"], mlp_log[-3000:])
+        self.assertEqual(s["collisions"], 0)
+        # The plans and the coordinator's phases crossed from the other host.
+        with rosbag.Bag(bag) as b:
+            callers = {m[3]["callerid"] for m in b.read_messages(topics=["/rattle/global_plan", "/rattle/local_plan"],
+                                                                 return_connection_header=True)}
+            estimates = {m[3]["callerid"] for m in b.read_messages(topics=["/rattle/param_est"],
+                                                                   return_connection_header=True)}
+        self.assertEqual(callers, {"/rattle_mlp"})
+        self.assertEqual(estimates, {"/rattle_llp"})
+
+
+if __name__ == "__main__":
+    unittest.main()
