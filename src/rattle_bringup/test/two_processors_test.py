@@ -13,8 +13,6 @@ import tempfile
 import time
 import unittest
 
-import rosbag
-
 from rattle_tools import bag_data, summary, workspace
 from rattle_tools import scenario as scenario_mod
 
@@ -76,6 +74,19 @@ class TwoProcessorsTest(unittest.TestCase):
         mlp = self._launch(self.mlp, MLP_IP, "mlp.log", workspace.bringup_path("launch", "rattle_fsw.launch"),
                            "scenario:=" + scenario_path, "llp:=false", "bridge:=false", "shutdown_when_finished:=true",
                            "mlp_required:=true")
+        # The MLP-like manager runs on the other host and publishes the plans and the coordinator's phases.
+        info = ""
+        for _ in range(30):
+            time.sleep(2.0)
+            env = dict(os.environ, ROS_MASTER_URI="http://%s:%d" % (LLP_IP, PORT), ROS_IP=LLP_IP)
+            info = subprocess.run(["ip", "netns", "exec", self.llp, "rosnode", "info", "/rattle_mlp"],
+                                  capture_output=True, text=True, env=env).stdout
+            if "/rattle/local_plan" in info:
+                break
+        self.assertIn("http://%s:" % MLP_IP, info)
+        for topic in ("/rattle/global_plan", "/rattle/local_plan", "/rattle/status"):
+            self.assertIn(topic, info.split("Subscriptions:")[0])
+        self.assertIn("/gnc/ekf", info.split("Subscriptions:")[1])
         # The coordinator shuts its (required) manager down 3 s after DONE or FAULT: the MLP side exits.
         mlp.wait(timeout=(scenario["duration_limit"] + 45) / 5.0 + 120)
         llp.send_signal(signal.SIGINT)
@@ -86,17 +97,11 @@ class TwoProcessorsTest(unittest.TestCase):
         data = bag_data.read(bag).finish()
         s = summary.summarize(data, scenario, "informative", 1.0, scenario["seed"])
         print(json.dumps({k: s[k] for k in ("reached_goal", "time_to_goal_s", "min_clearance_m", "collisions")}))
-        self.assertTrue(s["reached_goal"], mlp_log[-3000:])
+        story = "\n".join(l for l in mlp_log.splitlines() if "rattle coordinator" in l or "rattle_planner" in l)
+        self.assertTrue(s["reached_goal"], story[-4000:])
         self.assertEqual(s["collisions"], 0)
-        # The plans and the coordinator's phases crossed from the other host.
-        with rosbag.Bag(bag) as b:
-            callers = {m[3]["callerid"] for m in b.read_messages(topics=["/rattle/global_plan", "/rattle/local_plan"],
-                                                                 return_connection_header=True)}
-            estimates = {m[3]["callerid"] for m in b.read_messages(topics=["/rattle/param_est"],
-                                                                   return_connection_header=True)}
-        self.assertEqual(callers, {"/rattle_mlp"})
-        self.assertEqual(estimates, {"/rattle_llp"})
-
+        self.assertGreaterEqual(s["coordinator"]["local_plans"], 5)
+        self.assertTrue(s["coordinator"]["done"])
 
 if __name__ == "__main__":
     unittest.main()

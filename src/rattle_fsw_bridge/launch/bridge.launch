@@ -11,9 +11,10 @@
   <arg name="handover" default="true"/>
   <arg name="inertia_relay" default="true"/>
   <arg name="set_flight_mode" default="true"/>    <!-- false on the robot: the operator sets the flight mode -->
-  <arg name="flight_mode" default="nominal"/>
-  <arg name="command_timeout" default="0.5"/>     <!-- RATTLE's gnc/ctl/command stale this long -> hand back [s] -->
-  <arg name="rattle_controller" default="control"/>  <!-- heartbeat node name of RATTLE's controller -->
+  <!-- Empty: the Handover's own defaults (rattle_fsw_bridge/handover.h). -->
+  <arg name="flight_mode" default=""/>            <!-- asked for when the impellers are off (nominal) -->
+  <arg name="command_timeout" default=""/>        <!-- RATTLE's gnc/ctl/command stale this long -> hand back [s] (0.3) -->
+  <arg name="rattle_controller" default=""/>      <!-- heartbeat node name of RATTLE's controller (control) -->
   <group ns="/$(arg ns)">
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" machine="$(arg machine)"/>
@@ -22,9 +23,9 @@
     <node if="$(arg handover)" pkg="nodelet" type="nodelet" name="handover" output="screen"
           machine="$(arg machine)" args="load rattle_fsw_bridge/Handover $(arg manager) --no-bond">
       <param name="set_flight_mode" value="$(arg set_flight_mode)"/>
-      <param name="flight_mode" value="$(arg flight_mode)"/>
-      <param name="command_timeout" value="$(arg command_timeout)"/>
-      <param name="rattle_controller" value="$(arg rattle_controller)"/>
+      <param if="$(eval arg('flight_mode') != '')" name="flight_mode" value="$(arg flight_mode)"/>
+      <param if="$(eval arg('command_timeout') != '')" name="command_timeout" value="$(arg command_timeout)"/>
+      <param if="$(eval arg('rattle_controller') != '')" name="rattle_controller" value="$(arg rattle_controller)"/>
     </node>
     <node if="$(arg inertia_relay)" pkg="nodelet" type="nodelet" name="inertia_relay" output="screen"
           machine="$(arg machine)" args="load rattle_fsw_bridge/InertiaRelay $(arg manager) --no-bond"/>

@@ -15,7 +15,7 @@ using rattle::KeyValue;
 bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   nh_ = nh;
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);
-  double rate = 20.0;
+  double rate = 50.0;
   bool shutdown_on_error = false;
   try {
     rattle::SettingsTable table(rattle::ParamPrefix(pnh));

@@ -128,7 +128,7 @@ TEST(GlobalPlanner, FailureReasons) {
         rattle::Ellipsoid e;
         e.name = "cage";
         e.center = g;
-        e.center(axis) += sign * 0.3;
+        e.center(axis) += sign * 0.4;  // the goal itself stays clear (robot + collision_margin < 0.38 m)
         e.semi_axes = Eigen::Vector3d::Constant(0.6);
         e.semi_axes(axis) = 0.02;
         p->obstacles.push_back(e);

@@ -32,7 +32,7 @@ const char* HandoverPhaseName(HandoverPhase phase);
 struct HandoverSettings {
   std::string flight_mode = "nominal";  // asked for when the flight mode has the impellers off
   bool set_flight_mode = true;          // false: wait for the operator to set one (as on the robot)
-  double command_timeout = 0.5;         // RATTLE's gnc/ctl/command older than this while in control -> hand back [s]
+  double command_timeout = 0.3;         // RATTLE's gnc/ctl/command older than this while in control -> hand back [s]
   double first_command_timeout = 2.0;   // ... and for the first command after the grant [s]
   double retry_period = 1.0;            // a failed service call is retried this often [s]
   std::string rattle_controller = "control";  // heartbeat node name of RATTLE's controller

@@ -4,7 +4,7 @@
 // calls to mob/set_flight_mode (rattle_msgs/SetFlightMode: the simulator's choreographer stand-in; on the
 // robot set ~set_flight_mode false and the operator sets it) and gnc/ctl/enable (std_srvs/SetBool,
 // FSW's controller); rattle/fsw/handover (latched, on every change) and diagnostics out. The state
-// machine steps on a 20 Hz ROS-time timer, so the command watchdog runs in the bridge, not in the
+// machine steps on a 50 Hz ROS-time timer, so the command watchdog runs in the bridge, not in the
 // nodes that might die. On unload it hands back to FSW's controller.
 
 #include <diagnostic_msgs/DiagnosticArray.h>

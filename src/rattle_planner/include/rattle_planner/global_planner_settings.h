@@ -28,7 +28,8 @@ struct GlobalPlannerSettings {
   double velocity_weight = 0.01;   // tree distance |dp| + w |dv|
   double max_speed = 0.05;         // |v| limit [m/s]
   Eigen::Vector3d robot_semi_axes = Eigen::Vector3d::Constant(0.25);  // robot bounding ellipsoid [m]
-  double collision_margin = 0.02;  // clearance demanded beyond contact, for tracking error [m]
+  double collision_margin = 0.06;  // clearance demanded beyond contact, for tracking error [m] (above the
+                                   //   local planner's obstacle_margin, so its plans are feasible there)
   bool steer_best_primitive = true;  // RRT steer: try every primitive and keep the one ending nearest
                                      //   the sample (false: one random primitive, OMPL's default)
   // SST's radii must be well below a primitive's length, which from rest is only

@@ -32,9 +32,11 @@ struct LocalPlannerSettings {
   double r_force = 1.0;         // input weights
   double r_torque = 1.0;
   double robot_radius = 0.25;   // [m]
-  double obstacle_margin = 0.015;  // beyond the robot radius at every node [m]; below the global
-                                   //   planner's 0.02 so its plans are feasible here, and more than
-                                   //   the 7.5 mm the robot can cut a corner between nodes
+  double obstacle_margin = 0.05;   // beyond the robot radius at every node [m]; below the global
+                                   //   planner's 0.06 so its plans are feasible here, more than the
+                                   //   7.5 mm the robot can cut a corner between nodes, and covering
+                                   //   the tracking error flying through the FAM (p95 5-7 cm from the
+                                   //   reference on the shipped scenarios; issue 15 ties it to the tube)
   double sigma_velocity = 0.0005;  // measurement noise of the velocity the estimator uses [m/s]
   double sigma_rate = 0.0005;      // ... and of the rate [rad/s]
   // Independent measurements per second behind the plan's Fisher information (each node stands for
