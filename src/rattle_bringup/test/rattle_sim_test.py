@@ -36,7 +36,10 @@ class RattleSimFswTest(unittest.TestCase):
                                     ("/sim/applied_wrench", "geometry_msgs/WrenchStamped")]:
                 self.assertIn(topic, topics)
                 self.assertEqual(topics[topic].msg_type, msg_type)
-            self.assertNotIn("/rattle/applied_wrench", topics)
+            # The estimator's wrench is the FSW bridge's inverse FAM of the PMC commands, one per command.
+            self.assertIn("/rattle/applied_wrench", topics)
+            self.assertGreater(topics["/rattle/applied_wrench"].message_count,
+                               0.9 * topics["/hw/pmc/command"].message_count)
             self.assertGreater(topics["/hw/pmc/command"].message_count, 25 * 62.5 * 0.9)
             modes = [m.name for _, m, _ in bag.read_messages(topics=["/mob/flight_mode"])]
             self.assertEqual(modes, ["nominal"])

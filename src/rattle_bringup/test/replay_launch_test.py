@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """A recorded `rattle run` bag replays through launch/replay.launch to the same final estimate: the
 whole stack on iss_default (its own master, real_time_factor 5), then replay.launch (another master)
-with the estimator's inputs from the bag; replay_plotter's estimate at the stamp of the last recorded
-one must equal it (relative 1e-6), with as many estimates as were recorded."""
+with the robot's own topics from the bag through the bridge's inverse FAM; replay_plotter's estimate at
+the stamp of the last recorded one must equal it (relative 1e-6), with as many estimates as were
+recorded. The same bag filtered to the robot's topics (`rosbag filter`) replays offline (`rattle replay`)
+to the live final estimate within 1e-3 relative; filtered to gnc/ekf alone it is refused with exit 2
+naming the missing topics."""
 import json
 import os
 import shutil
@@ -58,6 +61,28 @@ class ReplayLaunchTest(unittest.TestCase):
         for name, value in summary["estimate"].items():  # the summary's estimate is the last recorded one
             self.assertAlmostEqual(replayed["replayed_at_recorded_final"][name] / value, 1.0, delta=1e-6)
         self.assertTrue(os.path.isfile(os.path.join(out, "replay_estimates.png")))
+
+        robot_topics = ["/gnc/ekf", "/hw/pmc/command", "/mob/flight_mode", "/mob/inertia", "/gnc/ctl/command"]
+        robot_bag, ekf_bag = os.path.join(self.tmp, "robot.bag"), os.path.join(self.tmp, "ekf.bag")
+        for path, expr in ((robot_bag, "topic in %r" % (robot_topics,)), (ekf_bag, "topic == '/gnc/ekf'")):
+            f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), path, expr],
+                               capture_output=True, text=True, timeout=240)
+            self.assertEqual(f.returncode, 0, f.stderr[-2000:])
+        estimate = os.path.join(self.tmp, "robot_replay.json")
+        offline = subprocess.run([RATTLE, "replay", robot_bag, "--scenario", os.path.join(run, "scenario.yaml"),
+                                  "--json", estimate], capture_output=True, text=True, timeout=120)
+        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
+        self.assertIn("inverse FAM", offline.stdout)
+        with open(estimate) as f:
+            theta = json.load(f)["theta"]
+        for value, name in zip(theta, ("mass", "ixx", "iyy", "izz")):
+            print("robot-topic replay %s: %.9g (live %.9g)" % (name, value, summary["estimate"][name]))
+            self.assertAlmostEqual(value / summary["estimate"][name], 1.0, delta=1e-3)
+        refused = subprocess.run([RATTLE, "replay", ekf_bag, "--scenario", os.path.join(run, "scenario.yaml")],
+                                 capture_output=True, text=True, timeout=120)
+        self.assertEqual(refused.returncode, 2, refused.stdout + refused.stderr)
+        for topic in ("hw/pmc/command", "mob/inertia"):
+            self.assertIn(topic, refused.stderr)
 
 
 if __name__ == "__main__":

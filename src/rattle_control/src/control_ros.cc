@@ -27,27 +27,6 @@ void ToVector3(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
 
 }  // namespace
 
-void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode) {
-  // gnc/ctl's constants (ctl_idle_mode 0, ctl_stopping_mode 1, ctl_nominal_mode 2, ctl_stopped_mode 3).
-  switch (mode) {
-    case ControlMode::kTracking:
-      *status = 2;
-      *control_mode = 2;
-      return;
-    case ControlMode::kHoldNoPlan:
-    case ControlMode::kHoldStalePlan:
-    case ControlMode::kHoldInfeasible:
-      *status = 1;  // holding a point: FSW's "stop" mode
-      *control_mode = 1;
-      return;
-    case ControlMode::kBadState:
-    case ControlMode::kNoTube:
-      *status = 0;
-      *control_mode = 0;
-      return;
-  }
-}
-
 bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* reason) {
   const std::size_t n = msg.times.size();
   const std::size_t dim = msg.state_dim;

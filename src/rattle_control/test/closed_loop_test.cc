@@ -180,3 +180,26 @@ TEST(ClosedLoop, FuturePlansWaitAndLatePlansAreShifted) {
 
 }  // namespace
 }  // namespace rattle_control
+
+namespace rattle_control {
+namespace {
+
+TEST(IcdCodes, AsFswsController) {
+  std::uint8_t status = 99, mode = 99;
+  IcdCodes(ControlMode::kTracking, &status, &mode);
+  EXPECT_EQ(status, 2);  // ctl_nominal_mode
+  EXPECT_EQ(mode, 2);    // ff_msgs/ControlCommand MODE_NOMINAL
+  for (ControlMode hold : {ControlMode::kHoldNoPlan, ControlMode::kHoldStalePlan, ControlMode::kHoldInfeasible}) {
+    IcdCodes(hold, &status, &mode);
+    EXPECT_EQ(status, 1);  // stopping
+    EXPECT_EQ(mode, 1);    // MODE_STOP
+  }
+  for (ControlMode idle : {ControlMode::kBadState, ControlMode::kNoTube}) {
+    IcdCodes(idle, &status, &mode);
+    EXPECT_EQ(status, 0);
+    EXPECT_EQ(mode, 0);
+  }
+}
+
+}  // namespace
+}  // namespace rattle_control

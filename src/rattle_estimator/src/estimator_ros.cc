@@ -129,6 +129,7 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("resets", c.resets),
                      KeyValue("model_changes", c.model_changes),
                      KeyValue("forced_without_wrench", c.forced),
+                     KeyValue("superseded_wrenches", c.superseded),
                      KeyValue("published", published_),
                      KeyValue("ekf_received", ekf_received_),
                      KeyValue("wrench_received", wrench_received_),

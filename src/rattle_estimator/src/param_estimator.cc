@@ -63,7 +63,17 @@ SampleStatus ParamEstimator::AddWrench(const WrenchSample& w) {
     ++counters_.rejected_nonfinite;
     return SampleStatus::kNonFinite;
   }
-  if (HasStamp(wrenches_, w.t)) {
+  const auto same = std::find_if(wrenches_.begin(), wrenches_.end(),
+                                 [&w](const WrenchSample& s) { return std::abs(s.t - w.t) < kSameStamp; });
+  if (same != wrenches_.end()) {
+    // A later command at the same instant supersedes the earlier one (it is what the PMCs blow: two
+    // controllers commanding in one tick, as FSW's does for a moment after each flight-mode change),
+    // unless the interval it starts has already been integrated.
+    if (!initialized_ || w.t > last_t_ + kSameStamp) {
+      same->wrench = w.wrench;
+      ++counters_.superseded;
+      return SampleStatus::kAccepted;
+    }
     ++counters_.rejected_duplicate;
     return SampleStatus::kDuplicate;
   }

@@ -6,7 +6,9 @@ namespace rattle_fsw_bridge {
 
 namespace fam = rattle::fam;
 
-InverseFam::InverseFam(double impeller_ramp_rate) : ramp_rate_(impeller_ramp_rate) {}
+InverseFam::InverseFam(double impeller_ramp_rate, double servo_rate)
+    : ramp_rate_(impeller_ramp_rate),
+      slew_counts_per_s_(servo_rate * fam::kServoMax / (fam::NozzleAngle(fam::kServoMax) - fam::NozzleAngle(0.0))) {}
 
 bool InverseFam::SetSpeedGain(int speed_gain) {
   if (fam::ImpellerSpeed(speed_gain) < 0.0) return false;
@@ -29,18 +31,28 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
   // The impellers ramp whether or not a wrench can be computed: advance the model first.
   if (!started_) {
     speeds_ = impellers_off_heard_ ? Eigen::Vector2d::Zero() : target;
+    positions_ = command.nozzle_positions;
     started_ = true;
   } else {
-    const double step = ramp_rate_ * std::max(0.0, t - last_t_);
+    const double dt = std::max(0.0, t - last_t_);
+    if (dt > 0.0) period_ = std::min(dt, kMaxPeriod);
+    const double step = ramp_rate_ * dt;
     for (int m = 0; m < fam::kModules; ++m) speeds_(m) += std::clamp(targets_(m) - speeds_(m), -step, step);
+    const double slew = slew_counts_per_s_ * dt;
+    for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(goals_(n) - positions_(n), -slew, slew);
   }
   last_t_ = std::max(last_t_, t);
   targets_ = target;
+  goals_ = command.nozzle_positions;
   if (!has_com_) {
     out.status = InverseFamStatus::kNoInertia;
     return out;
   }
-  const fam::BlowerOutput blown = fam::BlowerWrench(command.nozzle_positions, speeds_);
+  // The flaps move towards the new command until the next one: the wrench held over that interval is
+  // taken at their modelled positions half a command period on.
+  const double half = 0.5 * slew_counts_per_s_ * period_;
+  const fam::NozzleVector mid = positions_ + (goals_ - positions_).cwiseMax(-half).cwiseMin(half);
+  const fam::BlowerOutput blown = fam::BlowerWrench(mid, speeds_);
   out.wrench = fam::ShiftWrench(blown.wrench, Eigen::Vector3d::Zero(), com_);
   if ((speeds_ - target).cwiseAbs().maxCoeff() > 1e-6) out.status = InverseFamStatus::kRamping;
   if (speed_gain_ >= 0) {

@@ -128,14 +128,19 @@ TEST(Handover, FlightModeChangeRedisablesFswController) {
   EXPECT_TRUE(h.handed_back_on_fault());
 }
 
+// FSW already flying (nominal, PMCs ready), RATTLE's controller alive: the bridge asks to disable FSW's.
+void ReadyToDisable(Handover* h, double t) {
+  h->OnFlightMode(t, 2, "nominal");
+  h->OnInertia(t);
+  h->OnPmcStates(t, true);
+  h->OnControllerHeartbeat(t, false, "");
+  EXPECT_EQ(h->Update(t), HandoverAction::kDisableFswCtl);
+}
+
 TEST(Handover, AlreadyDisabledCountsAsDisabled) {
   Handover h{HandoverSettings()};
   double t = 0.0;
-  h.OnFlightMode(t, 2, "nominal");
-  h.OnInertia(t);
-  h.OnPmcStates(t, true);
-  h.OnControllerHeartbeat(t, false, "");
-  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+  ReadyToDisable(&h, t);
   h.OnFswCtlRequest(t, false, false, "Requested current state.");
   EXPECT_TRUE(h.rattle_in_control());
 }
@@ -144,11 +149,7 @@ TEST(Handover, FailedDisableIsRetried) {
   HandoverSettings s;
   Handover h(s);
   double t = 0.0;
-  h.OnFlightMode(t, 2, "nominal");
-  h.OnInertia(t);
-  h.OnPmcStates(t, true);
-  h.OnControllerHeartbeat(t, false, "");
-  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+  ReadyToDisable(&h, t);
   h.OnFswCtlRequest(t, false, false, "gnc/ctl/enable not available");
   EXPECT_FALSE(h.rattle_in_control());
   EXPECT_EQ(h.Update(t + 0.5 * s.retry_period), HandoverAction::kNone);

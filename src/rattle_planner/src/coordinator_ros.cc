@@ -50,6 +50,8 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
   std::lock_guard<std::mutex> lock(mutex_);
   bool changed = in_control_ && coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);
+  // The global planner starts on the same hand-over and may have published its plan before this start.
+  if (changed && plan_before_start_) changed = coordinator_->OnGlobalPlan(ros::Time::now().toSec()) || changed;
   changed = coordinator_->OnState(t, x) || changed;
   Publish(changed);
 }
@@ -65,6 +67,7 @@ void CoordinatorRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (msg->plan_id == last_global_id_) return;
   last_global_id_ = msg->plan_id;
+  if (coordinator_->phase() == Phase::kIdle) plan_before_start_ = true;
   Publish(coordinator_->OnGlobalPlan(ros::Time::now().toSec()));
 }
 

@@ -114,18 +114,13 @@ def read(path):
                         msg.velocity.z, msg.omega.x, msg.omega.y, msg.omega.z, msg.pose.orientation.w]
                 data.non_finite += 0 if _finite(vals) else 1
                 data.ekf_t.append(msg.header.stamp.to_sec())
-            elif topic.endswith(_WRENCH):
+            elif topic.endswith(_WRENCH) or topic.endswith(_BRIDGE_WRENCH):
                 f, tq = msg.wrench.force, msg.wrench.torque
                 vals = [f.x, f.y, f.z, tq.x, tq.y, tq.z]
                 data.non_finite += 0 if _finite(vals) else 1
-                data.wrench_t.append(msg.header.stamp.to_sec())
-                data.wrench.append(vals)
-            elif topic.endswith(_BRIDGE_WRENCH):
-                f, tq = msg.wrench.force, msg.wrench.torque
-                vals = [f.x, f.y, f.z, tq.x, tq.y, tq.z]
-                data.non_finite += 0 if _finite(vals) else 1
-                data.bridge_wrench_t.append(msg.header.stamp.to_sec())
-                data.bridge_wrench.append(vals)
+                bridge = topic.endswith(_BRIDGE_WRENCH)
+                (data.bridge_wrench_t if bridge else data.wrench_t).append(msg.header.stamp.to_sec())
+                (data.bridge_wrench if bridge else data.wrench).append(vals)
             elif topic.endswith(_HANDOVER):
                 data.handovers.append((msg.header.stamp.to_sec(), msg.phase, msg.rattle_in_control, msg.reason))
             elif topic.endswith(_FSW_INERTIA) and not topic.endswith("inertia_est"):

@@ -50,6 +50,11 @@ def run(args):
     print("rattle run: min clearance %s m, %d collisions, %d global replans" %
           ("%.3f" % report["min_clearance_m"] if report["min_clearance_m"] is not None else "inf",
            report["collisions"], report["global_replans"]))
+    bridge = report.get("bridge_wrench_error")
+    if bridge:
+        print("rattle run: the estimator's wrench (FSW bridge, inverse FAM) vs the simulator's truth: force mean "
+              "%.4f N, max %.4f N; torque mean %.2e N m, max %.2e N m" %
+              (bridge["force_mean_n"], bridge["force_max_n"], bridge["torque_mean_nm"], bridge["torque_max_nm"]))
     if report["estimate"]:
         e, s = report["estimate"], report["sigma"]
         print("rattle run: estimate m %.3f (sigma %.3g) kg, Ixx %.4f (%.2g), Iyy %.4f (%.2g), Izz %.4f (%.2g)" %

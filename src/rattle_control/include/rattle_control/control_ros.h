@@ -73,10 +73,6 @@ class ControlRos {
   ff_msgs::ControlState traj_;
 };
 
-// FSW's GNC ICD codes for a control mode: ctl_status (FamCommand.status: 0 idle, 1 stopping, 2 nominal,
-// 3 stopped) and the commanded mode (FamCommand.control_mode, ff_msgs/ControlCommand MODE_*).
-void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode);
-
 // Plan message -> reference (false with a reason when malformed or non-finite).
 bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* reason);
 

@@ -5,6 +5,8 @@
 // the tube redesigned when the mass estimate or its sigma change. Fallbacks never produce NaN.
 
 #include <Eigen/Core>
+
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,12 @@ struct Reference {
 enum class ControlMode { kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube };
 
 const char* ModeName(ControlMode mode);
+
+// FSW's GNC ICD codes for a control mode (nasa/astrobee gnc/ctl: ctl_status from UpdateCtlStatus, the
+// commanded mode ff_msgs/ControlCommand MODE_*): FamCommand.status (0 idle, 1 stopping, 2 nominal,
+// 3 stopped) and FamCommand.control_mode. Tracking is nominal; holding a point is FSW's stop mode; no
+// usable state or tube is idle (zero wrench).
+void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode);
 
 struct ControlOutput {
   rattle::Input wrench = rattle::Input::Zero();  // body frame [F; tau], saturated

@@ -41,6 +41,7 @@ struct EstimatorCounters {
   std::uint32_t resets = 0;
   std::uint32_t model_changes = 0;
   std::uint32_t forced = 0;  // measurements processed without a covering wrench (latency rule)
+  std::uint32_t superseded = 0;  // wrenches replaced by a later one with the same stamp (not rejected)
   std::uint32_t rejected() const {
     return rejected_nonfinite + rejected_duplicate + rejected_out_of_order + rejected_stale;
   }

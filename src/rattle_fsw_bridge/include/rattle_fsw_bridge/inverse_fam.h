@@ -5,7 +5,9 @@
 // simulator blows with. An impeller does not reach a new commanded speed at once: the speed blowing is
 // modelled from the command history with FSW's PMC ramp (200 rpm/s, nasa/astrobee gnc/pmc/src/pmc_sim.cc), from rest
 // when the flight mode heard before the first command had the impellers off, else from the first
-// command's speed (a bridge started on a flying robot). ROS-free; the live nodelet and the offline bag
+// command's speed (a bridge started on a flying robot). Likewise each nozzle flap slews towards its
+// commanded position at most at the servo's rate (62 rad/s: the servo motor's no-load speed through its
+// gears, nasa/astrobee gnc/pmc/src/shared.h; as the simulator's PMC). ROS-free; the live nodelet and the offline bag
 // replay both use it, on the commands' stamps, so both compute the same wrenches.
 
 #include <Eigen/Core>
@@ -41,10 +43,12 @@ struct InverseFamOutput {
 class InverseFam {
  public:
   // `impeller_ramp_rate`: how fast an impeller changes speed [rad/s^2].
-  explicit InverseFam(double impeller_ramp_rate = kFswImpellerRampRate);
+  explicit InverseFam(double impeller_ramp_rate = kFswImpellerRampRate, double servo_rate = kServoRate);
 
   // FSW's PMC model: 200 rpm/s.
   static constexpr double kFswImpellerRampRate = 200.0 * 2.0 * 3.14159265358979323846 / 60.0;
+  // The nozzle servo's slew limit [rad/s of flap angle].
+  static constexpr double kServoRate = 62.0;
 
   // From mob/flight_mode: false (and ignored) for a speed gain outside 0..3.
   bool SetSpeedGain(int speed_gain);
@@ -64,11 +68,16 @@ class InverseFam {
 
  private:
   double ramp_rate_;
+  double slew_counts_per_s_;  // servo_rate in servo counts per second
+  static constexpr double kMaxPeriod = 0.1;  // [s] longest command period assumed for the flaps' travel
+  double period_ = 0.016;     // the last command period [s] (FSW's 62.5 Hz until measured)
   bool started_ = false;
   bool impellers_off_heard_ = false;  // a flight mode with speed 0 was heard before the first command
   double last_t_ = 0.0;
   Eigen::Vector2d speeds_ = Eigen::Vector2d::Zero();    // modelled
   Eigen::Vector2d targets_ = Eigen::Vector2d::Zero();   // the last command's
+  rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Zero();  // modelled flap positions [counts]
+  rattle::fam::NozzleVector goals_ = rattle::fam::NozzleVector::Zero();      // the last command's
   int speed_gain_ = -1;
   bool has_com_ = false;
   Eigen::Vector3d com_ = Eigen::Vector3d::Zero();

@@ -48,6 +48,7 @@ class CoordinatorRos {
   double shutdown_delay_ = 3.0;
   double finished_t_ = -1.0;  // sim time of DONE / FAULT
   bool in_control_ = false;   // rattle/fsw/handover (true without ~wait_for_handover)
+  bool plan_before_start_ = false;  // a global plan arrived while IDLE (it counts once started)
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   ros::Publisher pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_, sub_handover_;
