@@ -24,10 +24,9 @@ class HandoverKillTest(unittest.TestCase):
         w = Watch(scenario)
         w.wait(lambda: w.phase_time(RATTLE_IN_CONTROL) is not None, 90, "RATTLE in control")
         granted = w.phase_time(RATTLE_IN_CONTROL)
-        w.wait(lambda: w.sim_time() > granted + 25.0, 60, "25 s of RATTLE flight")
-        with w.lock:
-            moving = max(s for t, s in w.speed if t > granted + 20.0)
-        self.assertGreater(moving, 0.01, "the robot is not moving: nothing to stop")
+        # Kill it once RATTLE has the robot moving (there is then something to stop).
+        w.wait(lambda: w.speed and w.speed[-1][0] > granted + 10.0 and w.speed[-1][1] > 0.02, 120,
+               "the robot moving at > 0.02 m/s under RATTLE")
 
         uri = rosgraph.Master("/handover_kill_test").lookupNode(RATTLE_LLP)
         pid = xmlrpc.client.ServerProxy(uri).getPid("/handover_kill_test")[2]
@@ -41,9 +40,13 @@ class HandoverKillTest(unittest.TestCase):
         print("last RATTLE command at %.3f s, handed back at %.3f s: %s" % (last_rattle, back, reason))
         self.assertIn("stale", reason)
         self.assertLess(back - last_rattle, 1.0)
-        w.wait(lambda: w.sim_time() > back + 2.0, 30, "2 s after the hand-back")
+        # FSW's controller, enabled again (the call retried each second until confirmed), commands alone.
+        w.wait(lambda: FSW_MANAGER in w.publishers_between(back, back + 10.0), 60, "FSW's controller commanding")
         with w.lock:
-            self.assertEqual(w.publishers_between(back + 0.5, back + 2.0), {FSW_MANAGER})
+            resumed = min(t for t, p in w.commands if p == FSW_MANAGER and t >= back)
+            print("FSW's controller commanding again %.3f s after the hand-back" % (resumed - back))
+            self.assertLess(resumed - back, 2.0)
+            self.assertEqual(w.publishers_between(resumed, resumed + 2.0), {FSW_MANAGER})
         # FSW's controller brings the robot to rest where it was handed the robot.
         w.wait(lambda: w.speed and w.speed[-1][0] > back + 5.0 and w.speed[-1][1] <= 0.01, 120,
                "the robot at rest (|v| <= 0.01 m/s)")

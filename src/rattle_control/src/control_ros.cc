@@ -149,8 +149,12 @@ void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
 
 void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (msg->rattle_in_control && !in_control_) ROS_INFO_STREAM("rattle_control: in control of the FAM (" << msg->reason << ")");
-  if (!msg->rattle_in_control && in_control_) ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << msg->reason);
+  if (msg->rattle_in_control && !in_control_) {
+    ROS_INFO_STREAM("rattle_control: in control of the FAM (" << msg->reason << ")");
+  }
+  if (!msg->rattle_in_control && in_control_) {
+    ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << msg->reason);
+  }
   in_control_ = msg->rattle_in_control;
 }
 

@@ -42,7 +42,8 @@ void Heartbeat::Raise(std::uint32_t id, const std::string& message) {
 
 void Heartbeat::Clear(std::uint32_t id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto it = std::find_if(msg_.faults.begin(), msg_.faults.end(), [id](const ff_msgs::Fault& f) { return f.id == id; });
+  const auto it =
+      std::find_if(msg_.faults.begin(), msg_.faults.end(), [id](const ff_msgs::Fault& f) { return f.id == id; });
   if (it == msg_.faults.end()) return;
   msg_.faults.erase(it);
   Publish();

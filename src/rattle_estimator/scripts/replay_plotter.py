@@ -57,7 +57,13 @@ class ReplayPlotter:
         self.written = True
         os.makedirs(self.out, exist_ok=True)
         recorded = self.recorded
-        result = {"bag": self.bag, "estimates": len(self.series), "recorded_estimates": len(recorded)}
+        # The recorder may join the estimator's topic a moment after the run began (another process): count
+        # the replayed estimates over the recorded span, and those before it apart.
+        first = recorded[0][0] - 1e-6 if recorded else float("-inf")
+        last = self.final_stamp + 1e-6 if recorded else float("inf")
+        in_span = [s for s in self.series if first <= s[0] <= last]
+        result = {"bag": self.bag, "estimates": len(in_span), "recorded_estimates": len(recorded),
+                  "estimates_before_recording": sum(1 for s in self.series if s[0] < first)}
         if self.series:
             result["final"] = {"stamp": self.series[-1][0], "theta": dict(zip(NAMES, self.series[-1][1])),
                                "sigma": dict(zip(NAMES, self.series[-1][2]))}

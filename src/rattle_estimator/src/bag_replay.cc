@@ -106,7 +106,9 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       const geometry_msgs::WrenchStamped::ConstPtr msg = m.instantiate<geometry_msgs::WrenchStamped>();
       if (!msg) continue;
       WrenchSample w = WrenchFromMsg(*msg);
-      if (r.wrench_source == WrenchSource::kBridge) w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, settings.com_offset);
+      if (r.wrench_source == WrenchSource::kBridge) {
+        w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, settings.com_offset);
+      }
       est.AddWrench(w);
     }
     est.Process();

@@ -62,7 +62,9 @@ void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   ++wrench_received_;
   last_wrench_t_ = ros::Time::now().toSec();
   WrenchSample w = WrenchFromMsg(*msg);
-  if (wrench_about_com_) w.wrench = rattle::fam::ShiftWrench(w.wrench, est_->settings().com_offset, Eigen::Vector3d::Zero());
+  if (wrench_about_com_) {
+    w.wrench = rattle::fam::ShiftWrench(w.wrench, est_->settings().com_offset, Eigen::Vector3d::Zero());
+  }
   est_->AddWrench(w);
   ProcessAndPublish();
 }

@@ -134,7 +134,9 @@ void Handover::OnFswCtlRequest(double t, bool enable, bool ok, const std::string
     return;
   }
   if (!as_asked) {
-    if (phase_ == HandoverPhase::kDisablingFswCtl) Enter(phase_, "gnc/ctl/enable false failed: " + message + " (retrying)");
+    if (phase_ == HandoverPhase::kDisablingFswCtl) {
+      Enter(phase_, "gnc/ctl/enable false failed: " + message + " (retrying)");
+    }
     return;
   }
   if (phase_ == HandoverPhase::kDisablingFswCtl) {
@@ -154,7 +156,8 @@ HandoverAction Handover::Update(double t) {
       if (speed_gain_ > 0) {
         Enter(HandoverPhase::kSpinningUp, "waiting for every PMC to report READY");
       } else if (settings_.set_flight_mode) {
-        Enter(HandoverPhase::kSettingFlightMode, "impellers off: asking for flight mode '" + settings_.flight_mode + "'");
+        Enter(HandoverPhase::kSettingFlightMode,
+              "impellers off: asking for flight mode '" + settings_.flight_mode + "'");
       } else {
         Enter(HandoverPhase::kWaitingForFsw, "impellers off: waiting for a flight mode with speed > 0");
         return HandoverAction::kNone;
@@ -170,7 +173,8 @@ HandoverAction Handover::Update(double t) {
       return HandoverAction::kSetFlightMode;
     case HandoverPhase::kSpinningUp:
       if (!pmc_ready_) return HandoverAction::kNone;
-      Enter(HandoverPhase::kWaitingForRattle, "PMCs ready; waiting for the heartbeat of '" + settings_.rattle_controller + "'");
+      Enter(HandoverPhase::kWaitingForRattle,
+            "PMCs ready; waiting for the heartbeat of '" + settings_.rattle_controller + "'");
       return Update(t);
     case HandoverPhase::kWaitingForRattle:
       if (!controller_alive_) return HandoverAction::kNone;

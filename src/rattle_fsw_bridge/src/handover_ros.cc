@@ -38,7 +38,8 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &HandoverRos::OnInertia, this);
   sub_pmc_ = nh.subscribe(topics::kHwPmcState, 5, &HandoverRos::OnPmcState, this);
   sub_heartbeat_ = nh.subscribe(topics::kHeartbeat, 50, &HandoverRos::OnHeartbeat, this);
-  sub_command_ = nh.subscribe(topics::kGncCtlCommand, 20, &HandoverRos::OnCommand, this, ros::TransportHints().tcpNoDelay());
+  sub_command_ =
+      nh.subscribe(topics::kGncCtlCommand, 20, &HandoverRos::OnCommand, this, ros::TransportHints().tcpNoDelay());
   sub_status_ = nh.subscribe(topics::kStatus, 20, &HandoverRos::OnStatus, this);
   timer_ = nh.createTimer(ros::Duration(1.0 / rate), &HandoverRos::OnTimer, this);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &HandoverRos::PublishDiagnostics, this);
@@ -119,6 +120,9 @@ void HandoverRos::OnCallResult(const ServiceCaller::Result& r) {
     ROS_WARN_STREAM_THROTTLE(5.0, "rattle_fsw_bridge: gnc/ctl/enable "
                                       << (r.call == ServiceCaller::Call::kEnableFswCtl ? "true" : "false")
                                       << " failed: " << r.message);
+  }
+  if (r.call == ServiceCaller::Call::kEnableFswCtl) {
+    ROS_INFO_STREAM("rattle_fsw_bridge: gnc/ctl/enable true (asked at " << r.t << " s): " << r.message);
   }
   std::lock_guard<std::mutex> lock(mutex_);
   if (fsw_ctl) {

@@ -57,7 +57,8 @@ bool InertiaRelayRos::Forward(std_srvs::Trigger::Request&, std_srvs::Trigger::Re
     std::lock_guard<std::mutex> lock(mutex_);
     if (!have_estimate_ || !have_fsw_) {
       res.success = false;
-      res.message = !have_estimate_ ? "no estimate on mob/inertia_est yet" : "no mob/inertia from the choreographer yet";
+      res.message =
+          !have_estimate_ ? "no estimate on mob/inertia_est yet" : "no mob/inertia from the choreographer yet";
       return true;
     }
     std::string reason;

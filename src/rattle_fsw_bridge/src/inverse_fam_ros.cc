@@ -94,8 +94,8 @@ void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
     }
     st.values = {KeyValue("pmc_commands", commands_),          KeyValue("published", published_),
                  KeyValue("without_inertia", without_inertia_), KeyValue("malformed", malformed_),
-                 KeyValue("speed_mismatch", speed_mismatch_), KeyValue("ramping", ramping_),   KeyValue("bad_flight_modes", bad_flight_modes_),
-                 KeyValue("bad_inertia", bad_inertia_)};
+                 KeyValue("speed_mismatch", speed_mismatch_),   KeyValue("ramping", ramping_),
+                 KeyValue("bad_flight_modes", bad_flight_modes_), KeyValue("bad_inertia", bad_inertia_)};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

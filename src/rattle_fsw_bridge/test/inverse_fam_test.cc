@@ -37,10 +37,12 @@ TEST(InverseFam, RecoversAchievableWrenches) {
   InverseFam inv;
   ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
   ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));
-  const fam::WrenchBox box = fam::AchievableBox(fam::FamAllocator(kIssCom), fam::ImpellerSpeed(fam::kSpeedNominal), 0.25);
+  const fam::WrenchBox box =
+      fam::AchievableBox(fam::FamAllocator(kIssCom), fam::ImpellerSpeed(fam::kSpeedNominal), 0.25);
   const rattle::Input wrenches[] = {
       (rattle::Input() << 0.5 * box.force, 0.5 * box.torque).finished(),
-      (rattle::Input() << -0.8 * box.force.x(), 0.3 * box.force.y(), 0.0, 0.0, -0.6 * box.torque.y(), 0.2 * box.torque.z())
+      (rattle::Input() << -0.8 * box.force.x(), 0.3 * box.force.y(), 0.0, 0.0, -0.6 * box.torque.y(),
+       0.2 * box.torque.z())
           .finished(),
       rattle::Input::Zero()};
   for (const rattle::Input& w : wrenches) {

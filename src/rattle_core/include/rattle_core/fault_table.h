@@ -9,12 +9,13 @@ namespace rattle {
 namespace faults {
 
 // Raised by every RATTLE nodelet (rattle_core/nodelet_host.h) when it cannot start.
-constexpr std::uint32_t kInitializationFailed = 200;  // key INITIALIZATION_FAILED: a configuration error (message names it)
+// key INITIALIZATION_FAILED: a configuration error (the message names it).
+constexpr std::uint32_t kInitializationFailed = 200;
 // Inputs that stopped arriving while the node needs them.
 constexpr std::uint32_t kEstimatorStarved = 201;      // rattle_estimator: no gnc/ekf or no applied wrench for too long
 constexpr std::uint32_t kControlStarved = 202;        // rattle_control: gnc/ekf stale while commanding
 // Solvers that keep failing.
-constexpr std::uint32_t kLocalPlannerFailing = 203;   // rattle_local_planner: consecutive solver failures (fallback plans)
+constexpr std::uint32_t kLocalPlannerFailing = 203;   // local planner: consecutive solver failures (fallbacks)
 constexpr std::uint32_t kGlobalPlannerFailed = 204;   // rattle_global_planner: no plan within the limit
 constexpr std::uint32_t kCoordinatorFault = 205;      // rattle_coordinator: the mission ended in FAULT
 constexpr std::uint32_t kEstimateReset = 206;         // rattle_estimator: estimate infeasible, filter reset (warning)

@@ -10,14 +10,15 @@ constexpr char kGncCtlCommand[] = "gnc/ctl/command";         // ff_msgs/FamComma
 constexpr char kLocTruthPose[] = "loc/truth/pose";           // geometry_msgs/PoseStamped
 constexpr char kLocTruthTwist[] = "loc/truth/twist";         // geometry_msgs/TwistStamped
 constexpr char kHwImu[] = "hw/imu";                          // sensor_msgs/Imu
-constexpr char kMobInertia[] = "mob/inertia";                // geometry_msgs/InertiaStamped (latched, choreographer: FSW's model)
-constexpr char kMobInertiaEst[] = "mob/inertia_est";         // geometry_msgs/InertiaStamped (RATTLE's estimate, as the reference)
-constexpr char kGncCtlTraj[] = "gnc/ctl/traj";               // ff_msgs/ControlState (the reference tracked, as FSW's controller)
+// geometry_msgs/InertiaStamped (latched): FSW's model, the choreographer's; RATTLE's estimate on _est.
+constexpr char kMobInertia[] = "mob/inertia";
+constexpr char kMobInertiaEst[] = "mob/inertia_est";
+constexpr char kGncCtlTraj[] = "gnc/ctl/traj";               // ff_msgs/ControlState: the reference tracked
 // The wrench the nozzles applied (post-saturation, body frame, torque about the centre of mass told in
 // mob/inertia), from the FSW bridge's inverse FAM: the estimator's input.
 constexpr char kAppliedWrench[] = "rattle/applied_wrench";   // geometry_msgs/WrenchStamped
-constexpr char kFswHandover[] = "rattle/fsw/handover";       // rattle_msgs/Handover (latched, bridge): who commands the FAM
-constexpr char kForwardInertia[] = "rattle/fsw/forward_inertia";  // std_srvs/Trigger (bridge): estimate -> mob/set_inertia
+constexpr char kFswHandover[] = "rattle/fsw/handover";       // rattle_msgs/Handover (latched): who flies
+constexpr char kForwardInertia[] = "rattle/fsw/forward_inertia";  // std_srvs/Trigger: estimate -> mob/set_inertia
 // The simulator's ground truth of the wrench the actuator applied, for checking only (no robot has it).
 constexpr char kSimAppliedWrench[] = "sim/applied_wrench";   // geometry_msgs/WrenchStamped
 constexpr char kHwPmcCommand[] = "hw/pmc/command";           // ff_hw_msgs/PmcCommand (FAM -> PMCs)
