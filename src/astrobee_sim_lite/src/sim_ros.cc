@@ -205,10 +205,15 @@ void SimRos::Loop() {
         // gnc/ekf stamp (a dropped gnc/ekf has no answer to wait for).
         std::unique_lock<std::mutex> lock(sim_mutex_);
         const bool commanding = last_command_stamp_ >= nav_stamp - settings_.lockstep_window;
+        const Clock::time_point wait_start = Clock::now();
         const bool answered = !commanding || command_arrived_.wait_for(
             lock, std::chrono::duration<double>(settings_.lockstep_timeout),
             [this, nav_stamp] { return last_command_stamp_ >= nav_stamp - 1e-9 || !running_; });
         if (!answered) ++lockstep_timeouts_;
+        // Waiting pauses the schedule: the sim must not catch the wait up later in a burst faster than
+        // real_time_factor (after a stalled controller that burst ran sim time 12x faster than the wall,
+        // so the bridge's service calls took seconds of sim time).
+        schedule_origin += Clock::now() - wait_start;
       }
     } else if (applied_after != applied_before) {
       // Zero-order hold: a new applied wrench is announced at the step where it takes effect.

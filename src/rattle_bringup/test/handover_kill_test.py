@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The bridge's watchdog (handover_kill.test starts iss_rattle.launch): RATTLE's controller manager (the
-LLP-like one) is killed with SIGKILL mid-run; the bridge hands back to FSW's controller within 1 s of
-RATTLE's last command, FSW's controller commands again, and the robot comes to rest without collision.
+LLP-like one) is killed with SIGKILL mid-run; the bridge hands back and FSW's controller commands again
+within 1 s (sim time) of RATTLE's last command, alone, and the robot comes to rest without collision.
 The coordinator reports the hand-back as its FAULT, in its heartbeat too."""
 import os
 import signal
@@ -44,8 +44,9 @@ class HandoverKillTest(unittest.TestCase):
         w.wait(lambda: FSW_MANAGER in w.publishers_between(back, back + 10.0), 60, "FSW's controller commanding")
         with w.lock:
             resumed = min(t for t, p in w.commands if p == FSW_MANAGER and t >= back)
-            print("FSW's controller commanding again %.3f s after the hand-back" % (resumed - back))
-            self.assertLess(resumed - back, 2.0)
+            print("FSW's controller commanding again %.3f s after the hand-back, %.3f s after RATTLE's last command"
+                  % (resumed - back, resumed - last_rattle))
+            self.assertLess(resumed - last_rattle, 1.0)
             self.assertEqual(w.publishers_between(resumed, resumed + 2.0), {FSW_MANAGER})
         # FSW's controller brings the robot to rest where it was handed the robot.
         w.wait(lambda: w.speed and w.speed[-1][0] > back + 5.0 and w.speed[-1][1] <= 0.01, 120,
