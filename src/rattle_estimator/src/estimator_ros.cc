@@ -4,13 +4,13 @@
 #include <chrono>
 #include <cmath>
 
-#include "rattle_core/fam_model.h"
 #include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_estimator/conversions.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_estimator/settings.h"
+#include "rattle_fsw_bridge/inverse_fam.h"
 
 namespace rattle_estimator {
 
@@ -63,7 +63,7 @@ void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   last_wrench_t_ = ros::Time::now().toSec();
   WrenchSample w = WrenchFromMsg(*msg);
   if (wrench_about_com_) {
-    w.wrench = rattle::fam::ShiftWrench(w.wrench, est_->settings().com_offset, Eigen::Vector3d::Zero());
+    w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, est_->settings().com_offset);
   }
   est_->AddWrench(w);
   ProcessAndPublish();
