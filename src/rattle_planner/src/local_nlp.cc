@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,6 +62,7 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
     }
     node_row_[k + 1] = node_row_[k] + static_cast<int>(node_obstacles_[k].size() + 2 + node_axes_[k].size());
   }
+  RelaxForStart();
   // Sparsity: a constraint at node k depends on the inputs of nodes 0 .. k-1 only; translational
   // constraints on their forces, the rate constraint on their torques.
   for (int k = 1; k <= n_; ++k) {
@@ -85,6 +87,39 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
         jac_rows_.push_back(row0 + n_obs + 2 + static_cast<int>(a));
         jac_cols_.push_back(kU * j + node_axes_[k][a]);
       }
+    }
+  }
+}
+
+void LocalNlp::RelaxForStart() {
+  // Braking at the smallest acceleration the force box guarantees in any direction.
+  const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
+  const Eigen::Vector3d v0 = p_.x0.segment<3>(rattle::kVel);
+  const double accel = s_.force_max / mass_;
+  const auto brake = [accel](double closing) { return closing > 0.0 ? closing * closing / (2.0 * accel) : 0.0; };
+  constexpr double kSlack = 2e-3;  // [m]
+  const double rho = s_.robot_radius + s_.obstacle_margin;
+  obstacle_floor_.assign(n_obs_, 0.0);
+  for (int j = 0; j < n_obs_; ++j) {
+    const auto& o = p_.obstacles[j];
+    const double held = o.SignedDistance(p0) - rho - brake(-DistanceGradient(o, p0).dot(v0));
+    if (held < 0.0) {
+      obstacle_floor_[j] = held - kSlack;
+      start_violation_ = std::max(start_violation_, -held);
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    bound_lo_(axis) = p_.bounds.min(axis) + bound_margin_;
+    bound_hi_(axis) = p_.bounds.max(axis) - bound_margin_;
+    const double low = p0(axis) - brake(-v0(axis));
+    const double high = p0(axis) + brake(v0(axis));
+    if (low < bound_lo_(axis)) {
+      start_violation_ = std::max(start_violation_, bound_lo_(axis) - low);
+      bound_lo_(axis) = low - kSlack;
+    }
+    if (high > bound_hi_(axis)) {
+      start_violation_ = std::max(start_violation_, high - bound_hi_(axis));
+      bound_hi_(axis) = high + kSlack;
     }
   }
 }
@@ -123,18 +158,23 @@ void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const 
     const int row0 = node_row_[k];
     const int n_obs = static_cast<int>(node_obstacles_[k].size());
     for (int c = 0; c < n_obs; ++c) {
-      (*lo)(row0 + c) = 0.0;
+      (*lo)(row0 + c) = obstacle_floor_[node_obstacles_[k][c]];
       (*hi)(row0 + c) = kInf;
     }
+    // A start faster than the limits may slow down at full input first (the rows are g = |v|^2 - limit^2).
+    const double t = k * s_.dt;
+    const double v_left = p_.x0.segment<3>(rattle::kVel).norm() - s_.force_max / mass_ * t;
+    const double w_left = p_.x0.segment<3>(rattle::kOmega).norm() - s_.torque_max / inertia_.maxCoeff() * t;
+    const double v_cap = std::max(k == n_ ? s_.terminal_speed : s_.max_speed, v_left);
     (*lo)(row0 + n_obs) = -kInf;
     // The last node ends nearly at rest (recursive feasibility: the next plan can always stop).
-    (*hi)(row0 + n_obs) = k == n_ ? s_.terminal_speed * s_.terminal_speed - s_.max_speed * s_.max_speed : 0.0;
+    (*hi)(row0 + n_obs) = v_cap * v_cap - s_.max_speed * s_.max_speed;
     (*lo)(row0 + n_obs + 1) = -kInf;
-    (*hi)(row0 + n_obs + 1) = 0.0;
+    (*hi)(row0 + n_obs + 1) = w_left > s_.max_rate ? w_left * w_left - s_.max_rate * s_.max_rate : 0.0;
     for (std::size_t a = 0; a < node_axes_[k].size(); ++a) {
       const int axis = node_axes_[k][a];
-      (*lo)(row0 + n_obs + 2 + static_cast<int>(a)) = p_.bounds.min(axis) + bound_margin_;
-      (*hi)(row0 + n_obs + 2 + static_cast<int>(a)) = p_.bounds.max(axis) - bound_margin_;
+      (*lo)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_lo_(axis);
+      (*hi)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_hi_(axis);
     }
   }
 }

@@ -197,6 +197,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
     return false;
   }
   *result = Rollout(problem, nlp.Unscale(adapter->solution()));
+  result->start_violation = nlp.start_violation();
   result->iterations = iterations;
   result->solver_status = IpoptStatusName(status);
   return true;

@@ -195,9 +195,15 @@ void LocalPlannerRos::Worker() {
     previous_states_ = result.states;
     previous_stamp_ = stamp;
     const std::uint32_t id = ++plan_id_;
-    std::snprintf(buf, sizeof(buf), "local plan %u (%s): %s, %d iterations, %.0f ms, end %.3f m off%s%s", id,
+    if (result.start_violation > 0.0) ++starts_inside_margin_;
+    char inside[96] = "";
+    if (result.start_violation > 0.0) {
+      std::snprintf(inside, sizeof(inside), "; start %.1f mm inside the obstacle margin or bounds (recovering)",
+                    1e3 * result.start_violation);
+    }
+    std::snprintf(buf, sizeof(buf), "local plan %u (%s): %s, %d iterations, %.0f ms, end %.3f m off%s%s%s", id,
                   why.c_str(), LocalPlanStatusName(result.status), result.iterations, 1e3 * result.solve_time_s,
-                  result.end_error, result.fallback ? ": " : "", result.fallback ? result.reason.c_str() : "");
+                  result.end_error, inside, result.fallback ? ": " : "", result.fallback ? result.reason.c_str() : "");
     last_result_ = buf;
     lock.unlock();
 
@@ -239,6 +245,7 @@ void LocalPlannerRos::PublishDiagnostics() {
                    KeyValue("solved", static_cast<double>(solved_)),
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
                    KeyValue("no_plan", static_cast<double>(invalid_)),
+                   KeyValue("starts_inside_margin", static_cast<double>(starts_inside_margin_)),
                    KeyValue("replan_period_s", settings_.replan_period),
                    KeyValue("info_aware", settings_.info_aware ? 1.0 : 0.0),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),

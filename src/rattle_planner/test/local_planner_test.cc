@@ -163,6 +163,44 @@ TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
   EXPECT_LT(r.states.back().segment<3>(rattle::kVel).norm(), 1e-9);  // braked to rest
 }
 
+// A start inside the obstacle margin but clear of the obstacle (tracking error; a plan braked to rest
+// there) — seen in a hand-over run: at rest 1.6 mm inside wall_a's margin, every replan was
+// Infeasible_Problem_Detected and the robot braked in place for 350 s. The rows start from where the
+// robot can be held, the solve succeeds, says so, and the plan does not close in on the wall.
+TEST(LocalPlanner, StartInsideTheMarginIsSolvedAndReported) {
+  Fixture f;
+  const rattle::Ellipsoid& wall = f.scenario.obstacles[0];
+  const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
+  for (const double approach : {0.0, 0.02}) {  // at rest; closing in on the wall at 2 cm/s
+    rattle::State x0 = rattle::State::Zero();
+    x0.segment<3>(rattle::kPos) = wall.center + Eigen::Vector3d(wall.semi_axes.x() + rho - 0.0016, 0.0, 0.0);
+    x0.segment<3>(rattle::kVel) << -approach, 0.0, 0.0;
+    x0.segment<4>(rattle::kQuat) = f.scenario.start.orientation;
+    const double start_clearance = wall.SphereDistance(x0.head<3>(), f.settings.robot_radius);
+    ASSERT_GT(start_clearance, 0.0) << "test premise: clear of the wall";
+    ASSERT_LT(start_clearance, f.settings.obstacle_margin) << "test premise: inside the margin";
+    LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 30.0, x0, f.scenario.robot.estimate,
+                                      f.scenario.robot.sigma, f.deployed.weights.gamma0, f.scenario.obstacles);
+    {
+      LocalNlp nlp(f.settings, p);
+      EXPECT_GT(nlp.start_violation(), 0.0015);
+    }
+    const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
+    ExpectFinite(r);
+    EXPECT_FALSE(r.fallback) << r.reason;
+    EXPECT_GT(r.start_violation, 0.0015);
+    // Braking from 2 cm/s at 0.15 N on 15 kg takes 2 cm: the plan may close in by no more than that.
+    const double braking = approach * approach / (2.0 * f.settings.force_max / p.theta(0));
+    EXPECT_GT(r.min_clearance, start_clearance - braking - 0.0021) << "approach " << approach;
+    if (approach == 0.0) EXPECT_GE(r.min_clearance, start_clearance - 0.0021);
+    std::printf("start %.4f m from the wall (approach %.2f m/s): %s, min clearance %.4f m, violation %.4f m\n",
+                start_clearance, approach, LocalPlanStatusName(r.status), r.min_clearance, r.start_violation);
+  }
+  // A start clear of the margin is not relaxed.
+  LocalNlp clear(f.settings, f.problem);
+  EXPECT_EQ(clear.start_violation(), 0.0);
+}
+
 TEST(LocalPlanner, HorizonThroughAnObstacleIsRoutedAroundOrFlagged) {
   Fixture f;
   // Mid-plan, moving: an obstacle dropped on the reference 9 s ahead.

@@ -50,7 +50,16 @@ class LocalNlp {
   rattle::Theta fim_diag() const;
   double info_cost() const { return info_cost_; }
 
+  // How far the start lies inside the obstacle margin or the tightened position bounds, counting the
+  // braking distance of its approach [m]; 0 normally. A start there (tracking error, a plan that
+  // braked to rest at the margin) cannot satisfy the constraints at the first nodes, so those rows
+  // start from where the robot can be held instead: an obstacle row's lower bound becomes the
+  // clearance after braking (less 2 mm), a bound row likewise, and the speed and rate rows allow what
+  // braking at full input leaves at node k. The cost then pulls the robot back out.
+  double start_violation() const { return start_violation_; }
+
  private:
+  void RelaxForStart();  // obstacle_floor_, bound_lo_/hi_, start_violation_
   void Forward(const Eigen::VectorXd& x, bool jacobians);
   double StageCost(int k, const ZVec<double>& z, ZVec<double>* grad) const;
   double InfoCost(Eigen::Matrix4d* d_info_d_fim) const;
@@ -65,6 +74,9 @@ class LocalNlp {
   std::vector<std::vector<int>> node_obstacles_;  // obstacles with a row at node k (reachable by then)
   std::vector<std::vector<int>> node_axes_;       // bound axes with a row at node k
   double bound_margin_ = 0.0;  // tightening of the position bounds [m]
+  std::vector<double> obstacle_floor_;  // lower bound of each obstacle's row (0, or < 0 from a start inside)
+  Eigen::Vector3d bound_lo_, bound_hi_;  // position bounds of the rows (tightened; widened to a start outside)
+  double start_violation_ = 0.0;
   double mass_;
   Eigen::Vector3d inertia_;
   double samples_;  // measurements per node

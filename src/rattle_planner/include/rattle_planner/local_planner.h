@@ -66,6 +66,7 @@ struct LocalPlanResult {
   double info_cost = 0.0;                 // its information term
   double end_error = 0.0;                 // |r_N - r_ref,N| [m]
   double min_clearance = 1e300;           // smallest node clearance (robot sphere vs obstacles) [m]
+  double start_violation = 0.0;           // how far the start lay inside the margin / bounds (LocalNlp) [m]
   int iterations = 0;
   std::string solver_status;              // Ipopt's return status of the accepted solve
   double solve_time_s = 0.0;
