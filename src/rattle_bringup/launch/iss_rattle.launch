@@ -91,7 +91,7 @@
        $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
        $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
        $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est, $(arg ns)/rattle/global_plan,
-       $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube,
+       $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube, $(arg ns)/rattle/tube_state,
        $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers, $(arg ns)/rattle/applied_wrench,
        $(arg ns)/rattle/fsw/handover, $(arg ns)/gnc/ctl/traj, $(arg ns)/heartbeat]
     </rosparam>

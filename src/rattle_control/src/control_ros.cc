@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "rattle_core/quaternion.h"
@@ -86,6 +87,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
   pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
+  pub_tube_state_ = nh.advertise<rattle_msgs::TubeState>(topics::kTubeState, 20);
   pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 10, &ControlRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_plan_ = nh.subscribe(topics::kLocalPlan, 2, &ControlRos::OnPlan, this);
@@ -207,6 +209,38 @@ void ControlRos::Step(const ros::Time& stamp) {
   ToVector3(out.reference_velocity, &traj_.twist.linear);
   ToVector3(out.nominal_accel, &traj_.accel.linear);
   pub_traj_.publish(traj_);
+  tube_state_.header.stamp = stamp;
+  for (int axis = 0; axis < 3; ++axis) {
+    // The nominal this tick used: the state it was given minus the error it computed.
+    tube_state_.nominal_position[axis] = state_(axis) - out.tube_error(axis);
+    tube_state_.nominal_velocity[axis] = state_(rattle::kVel + axis) - out.tube_error_velocity(axis);
+    tube_state_.error_position[axis] = out.tube_error(axis);
+    tube_state_.error_velocity[axis] = out.tube_error_velocity(axis);
+  }
+  tube_state_.inside = out.inside_tube;
+  tube_state_.reinitialised = out.reinitialised;
+  tube_state_.excursions = controller_->excursions();
+  tube_state_.excursion_ticks = controller_->excursion_ticks();
+  pub_tube_state_.publish(tube_state_);
+  if (out.reinitialised) {
+    // Not silent: each re-initialisation is reported (rate-limited on the status topic), and counted.
+    if (stamp.toSec() >= next_excursion_report_) {
+      next_excursion_report_ = stamp.toSec() + 1.0;
+      rattle_msgs::Status st;
+      st.header.stamp = stamp;
+      st.node = "rattle_control";
+      st.phase = rattle_msgs::Status::TRACKING;
+      char buf[200];
+      std::snprintf(buf, sizeof(buf),
+                    "tube excursion: measured error left Z_meas (%llu exits, %llu ticks outside); nominal "
+                    "re-initialised at the state (%llu times)",
+                    static_cast<unsigned long long>(controller_->excursions()),
+                    static_cast<unsigned long long>(controller_->excursion_ticks()),
+                    static_cast<unsigned long long>(controller_->reinitialisations()));
+      st.reason = buf;
+      pub_status_.publish(st);
+    }
+  }
   if (out.mode == ControlMode::kBadState) ++stale_ticks_;
   if (out.mode != last_mode_) {
     rattle_msgs::Status st;
@@ -219,6 +253,10 @@ void ControlRos::Step(const ros::Time& stamp) {
   }
   tick_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
+
+// Z on rattle/tube: facet pairs at this many evenly spaced directions per axis (an outer approximation
+// at Z's support functions; the exact zonotope has a facet pair per generator, thousands).
+constexpr int kTubeDirections = 32;
 
 void ControlRos::PublishTube() {
   const Tube& t = controller_->tube();
@@ -235,11 +273,19 @@ void ControlRos::PublishTube() {
     msg.z_max[axis] = t.z_max(0);
     msg.z_max[3 + axis] = t.z_max(1);
     msg.u_tightened[axis] = t.u_tightened;
+    msg.u_nominal[axis] = t.u_nominal;
+    msg.z_measured_max[axis] = t.z_measured_max(0);
+    msg.z_measured_max[3 + axis] = t.z_measured_max(1);
   }
-  if (t.mrpi.ok) {
+  msg.z_box_position = t.z_box_position;
+  msg.z_round_position = t.z_round_position;
+  msg.control_sigma = t.control_sigma;
+  msg.feasible = t.ok;
+  msg.robustly_stable = t.robustly_stable;
+  if (t.ok) {
     Eigen::Matrix<double, Eigen::Dynamic, 2> h;
     Eigen::VectorXd off;
-    t.mrpi.set.HalfSpaces(&h, &off);
+    t.z.OuterHalfSpaces(kTubeDirections, &h, &off);
     // Per-axis 2-D half-spaces lifted into the 6-D error [p; v] (rows for x, then y, then z).
     for (int axis = 0; axis < 3; ++axis) {
       for (int i = 0; i < h.rows(); ++i) {
@@ -290,7 +336,13 @@ void ControlRos::PublishDiagnostics() {
                      KeyValue("mass", mass_),
                      KeyValue("mass_sigma", mass_sigma_),
                      KeyValue("z_max_position", controller_->tube().z_max(0)),
+                     KeyValue("z_measured_max_position", controller_->tube().z_measured_max(0)),
                      KeyValue("u_tightened", controller_->tube().u_tightened),
+                     KeyValue("u_nominal", controller_->tube().u_nominal),
+                     KeyValue("tube_feasible", controller_->tube().ok ? 1.0 : 0.0),
+                     KeyValue("excursions", static_cast<double>(controller_->excursions())),
+                     KeyValue("excursion_ticks", static_cast<double>(controller_->excursion_ticks())),
+                     KeyValue("reinitialisations", static_cast<double>(controller_->reinitialisations())),
                      KeyValue("mrpi_last_ms", last_mrpi_ms_)};
     rattle::AppendTiming("tick_ms", tick_ms_, &status.values);
     rattle::AppendTiming("mrpi_ms", mrpi_ms_, &status.values);

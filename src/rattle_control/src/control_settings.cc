@@ -19,6 +19,14 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
     c.bounds = sc.bounds;
     // A body-frame disturbance box rotated into world axes.
     c.tube.force_noise = std::sqrt(3.0) * sc.noise.process.head<3>().maxCoeff();
+    // gnc/ekf's error: white noise (noise.measurement), the slow bias and the latency (nav:).
+    c.tube.nav.sigma_position = sc.noise.measurement(0);
+    c.tube.nav.sigma_velocity = sc.noise.measurement(1);
+    c.tube.nav.position_bias = sc.nav.position_bias;
+    c.tube.nav.bias_time_constant = sc.nav.bias_time_constant;
+    c.tube.nav.latency = sc.nav.latency;
+    // Drag at the speed limit (the controller does not model it), per axis.
+    c.tube.force_error = sc.sim.drag_coefficient * c.speed_limit * c.speed_limit;
     c.attitude.torque_limit = sc.robot.torque_limit;
     actuator_force_limit = sc.robot.force_limit.minCoeff();
     s.prior_mass = sc.robot.estimate(0);
@@ -30,6 +38,11 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("r", &c.tube.r, Range::Positive());
   table.Add("force_max", &c.tube.force_max, Range::Positive());
   table.Add("epsilon", &c.tube.mrpi.epsilon, Range::Positive());
+  table.Add("force_error", &c.tube.force_error, Range::NonNegative());
+  table.Add("confidence", &c.tube.confidence, Range::Positive());
+  table.Add("nominal_margin", &c.tube.nominal_margin, Range::Between(0.0, 0.9));
+  table.Add("reinit_factor", &c.reinit_factor, Range::AtLeast(1.0));
+  table.Add("reinit_ticks", &c.reinit_ticks, Range::AtLeast(1));
   table.Add("mpc_period", &c.mpc_period, Range::Positive());
   table.Add("plan_timeout", &c.plan_timeout, Range::Positive());
   table.Add("state_timeout", &c.state_timeout, Range::Positive());
@@ -41,6 +54,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   // The tube never plans on more force than the actuator can deliver on every axis.
   c.tube.force_max = std::min(c.tube.force_max, actuator_force_limit);
   c.tube.sample_time = 1.0 / s.rate;
+  c.tube.speed_limit = c.speed_limit;
   // The nominal MPC weighs the errors as the ancillary LQR does.
   c.mpc.q_pos = c.tube.q_pos;
   c.mpc.q_vel = c.tube.q_vel;

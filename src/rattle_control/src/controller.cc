@@ -68,10 +68,10 @@ void TubeController::Redesign() {
   tube_ = DesignTube(mass_, sigma_, settings_.tube);
   step_model_ = DiscreteDoubleIntegrator(mass_, settings_.tube.sample_time);
   ++redesigns_;
-  if (!tube_.ok || tube_.u_tightened <= 0.0) return;
+  if (!tube_.ok) return;
   for (int axis = 0; axis < 3; ++axis) {
     AxisBounds b;
-    b.force = tube_.u_tightened;
+    b.force = tube_.u_nominal;  // the bound the tube's mass term assumed
     b.p_min = settings_.bounds.min(axis) + tube_.z_max(0);
     b.p_max = settings_.bounds.max(axis) - tube_.z_max(0);
     b.speed = std::max(0.0, settings_.speed_limit - tube_.z_max(1));
@@ -148,7 +148,7 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     hold_q_ = q;
     next_mpc_ = -1e300;
   }
-  const bool feasible_tube = tube_.ok && tube_.u_tightened > 0.0;
+  const bool feasible_tube = tube_.ok;
   if (!feasible_tube) mode = ControlMode::kHoldInfeasible;
 
   if (!have_nominal_) ResetNominal(p, v);
@@ -163,12 +163,28 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
       }
     }
   }
-  // A tube error far outside Z (a reset, a bump) restarts the nominal at the state.
-  for (int axis = 0; axis < 3 && feasible_tube; ++axis) {
-    const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
-    if (std::abs(e(0)) > 10.0 * tube_.z_max(0) + 0.05 || std::abs(e(1)) > 10.0 * tube_.z_max(1) + 0.05) {
+  // The measured error outside Z_meas is an excursion: counted (every tick, and each exit), and when it
+  // is far (reinit_factor x Z_meas) or lasts (reinit_ticks), the nominal is re-initialised at the state,
+  // deliberately and reported: from then on the tube's guarantee starts again.
+  if (feasible_tube) {
+    bool outside = false, far = false;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
+      if (!tube_.z_measured.Contains(e, 1e-9)) outside = true;
+      if (!tube_.z_measured.Contains(e / settings_.reinit_factor, 1e-9)) far = true;
+    }
+    if (outside) {
+      ++excursion_ticks_;
+      if (outside_run_ == 0) ++excursions_;
+      ++outside_run_;
+    } else {
+      outside_run_ = 0;
+    }
+    if (far || outside_run_ >= settings_.reinit_ticks) {
       ResetNominal(p, v);
-      break;
+      ++reinitialisations_;
+      out.reinitialised = true;
+      outside_run_ = 0;
     }
   }
 
@@ -215,7 +231,7 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
     out.tube_error(axis) = e(0);
     out.tube_error_velocity(axis) = e(1);
-    if (feasible_tube) inside &= tube_.mrpi.set.Contains(e, 1e-9);
+    if (feasible_tube) inside &= tube_.z_measured.Contains(e, 1e-9);
     const double u = nominal_force_(axis) + k.dot(e);
     out.force_world(axis) = std::isfinite(u) ? std::min(limit, std::max(-limit, u)) : 0.0;
   }

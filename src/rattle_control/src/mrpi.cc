@@ -1,6 +1,8 @@
 #include "rattle_control/mrpi.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rattle_control {
 
@@ -11,16 +13,24 @@ double Zonotope2::Support(const Vec2& a) const {
 }
 
 void Zonotope2::HalfSpaces(Eigen::Matrix<double, Eigen::Dynamic, 2>* h_mat, Eigen::VectorXd* h_vec) const {
-  // Facet normals are perpendicular to the generators; merge (anti-)parallel generators.
-  std::vector<Vec2> normals;
+  // Facet normals are perpendicular to the generators; (anti-)parallel generators share one. Sorted by
+  // angle in [0, pi) so that duplicates are neighbours: O(n log n).
+  std::vector<std::pair<double, Vec2>> by_angle;
+  by_angle.reserve(generators_.size());
   for (const Vec2& g : generators_) {
     const double n = g.norm();
     if (n <= 0.0) continue;
-    const Vec2 normal(-g.y() / n, g.x() / n);
-    bool seen = false;
-    for (const Vec2& other : normals) seen |= std::abs(std::abs(other.dot(normal)) - 1.0) < 1e-12;
-    if (!seen) normals.push_back(normal);
+    Vec2 normal(-g.y() / n, g.x() / n);
+    if (normal.y() < 0.0 || (normal.y() == 0.0 && normal.x() < 0.0)) normal = -normal;
+    by_angle.emplace_back(std::atan2(normal.y(), normal.x()), normal);
   }
+  std::sort(by_angle.begin(), by_angle.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vec2> normals;
+  for (const auto& entry : by_angle) {
+    if (!normals.empty() && std::abs(std::abs(normals.back().dot(entry.second)) - 1.0) < 1e-12) continue;
+    normals.push_back(entry.second);
+  }
+  if (normals.size() > 1 && std::abs(std::abs(normals.front().dot(normals.back())) - 1.0) < 1e-12) normals.pop_back();
   h_mat->resize(2 * normals.size(), 2);
   h_vec->resize(2 * normals.size());
   for (std::size_t i = 0; i < normals.size(); ++i) {
@@ -32,9 +42,40 @@ void Zonotope2::HalfSpaces(Eigen::Matrix<double, Eigen::Dynamic, 2>* h_mat, Eige
   }
 }
 
+void Zonotope2::OuterHalfSpaces(int directions, Eigen::Matrix<double, Eigen::Dynamic, 2>* h_mat,
+                                Eigen::VectorXd* h_vec) const {
+  h_mat->resize(2 * directions, 2);
+  h_vec->resize(2 * directions);
+  for (int i = 0; i < directions; ++i) {
+    const Vec2 a(std::cos(M_PI * i / directions), std::sin(M_PI * i / directions));
+    h_mat->row(2 * i) = a.transpose();
+    h_mat->row(2 * i + 1) = -a.transpose();
+    (*h_vec)(2 * i) = (*h_vec)(2 * i + 1) = Support(a);
+  }
+}
+
 bool Zonotope2::Contains(const Vec2& z, double tol) const {
   if (h_vec_.size() == 0) HalfSpaces(&h_mat_, &h_vec_);
   return ((h_mat_ * z - h_vec_).array() <= tol * (1.0 + h_vec_.array().abs())).all();
+}
+
+Zonotope2 Zonotope2::Plus(const Zonotope2& other) const {
+  std::vector<Vec2> g = generators_;
+  g.insert(g.end(), other.generators_.begin(), other.generators_.end());
+  return Zonotope2(std::move(g));
+}
+
+Zonotope2 Zonotope2::Scaled(double factor) const {
+  std::vector<Vec2> g = generators_;
+  for (Vec2& v : g) v *= factor;
+  return Zonotope2(std::move(g));
+}
+
+Zonotope2 Zonotope2::Box(const Vec2& half_widths) {
+  std::vector<Vec2> g;
+  if (half_widths(0) > 0.0) g.push_back(Vec2(half_widths(0), 0.0));
+  if (half_widths(1) > 0.0) g.push_back(Vec2(0.0, half_widths(1)));
+  return Zonotope2(std::move(g));
 }
 
 MrpiResult ComputeMrpi(const Mat2& a_k, const Vec2& w, const MrpiSettings& settings) {

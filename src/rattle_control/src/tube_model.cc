@@ -32,17 +32,47 @@ bool DiscreteLqr(const AxisModel& model, const Mat2& q, double r, Eigen::RowVect
   return false;
 }
 
+void MassInterval(double mass, double sigma, double percentile_z, double* lo, double* hi) {
+  *lo = std::max(0.05 * mass, mass - percentile_z * sigma);
+  *hi = mass + percentile_z * sigma;
+}
+
 Vec2 DisturbanceBound(const DisturbanceSpec& spec) {
   const double h = spec.sample_time;
   const double m = spec.mass_estimate;
   const Vec2 b_unit(0.5 * h * h, h);  // B * mass
-  Vec2 w = b_unit * (spec.force_noise / m);
-  // Mass somewhere in the 95 % interval (floored to stay physical): B(m) u differs from B(m_hat) u.
-  const double lo = std::max(0.05 * m, m - spec.percentile_z * spec.mass_sigma);
-  const double hi = m + spec.percentile_z * spec.mass_sigma;
+  double lo, hi;
+  MassInterval(m, spec.mass_sigma, spec.percentile_z, &lo, &hi);
+  // Mass somewhere in the interval: B(m) v differs from B(m_hat) v.
   const double inv_change = std::max(std::abs(1.0 / lo - 1.0 / m), std::abs(1.0 / hi - 1.0 / m));
-  w += b_unit * (inv_change * spec.force_max);
-  return w;
+  return b_unit * (spec.force_error / lo + inv_change * spec.nominal_force);
+}
+
+Mat2 StationaryCovariance(const Mat2& a, const Mat2& q) {
+  Mat2 s = q, power = a;
+  for (int i = 0; i < 60; ++i) {
+    const Mat2 next = s + power * s * power.transpose();
+    power = power * power;
+    const double change = (next - s).cwiseAbs().maxCoeff();
+    s = 0.5 * (next + next.transpose());
+    if (change <= 1e-15 * std::max(1e-300, s.cwiseAbs().maxCoeff())) break;
+  }
+  return s;
+}
+
+std::vector<Vec2> EllipseGenerators(const Mat2& cov, double c, int n) {
+  std::vector<Vec2> out;
+  if (!(cov.trace() > 0.0) || !(c > 0.0) || n < 2) return out;
+  const Eigen::LLT<Mat2> llt(cov + Mat2::Identity() * 1e-30);
+  const Mat2 l = llt.matrixL();
+  // Unit segments at angles k pi / n sum to a regular 2n-gon of edge 2, whose inradius (its smallest
+  // support over directions) is cot(pi / 2n); scaled so that it reaches c.
+  const double inradius = 1.0 / std::tan(M_PI / (2.0 * n));
+  const double length = c / inradius * (1.0 + 1e-9);
+  for (int k = 0; k < n; ++k) {
+    out.push_back(l * Vec2(std::cos(k * M_PI / n), std::sin(k * M_PI / n)) * length);
+  }
+  return out;
 }
 
 }  // namespace rattle_control

@@ -86,6 +86,61 @@ TEST(ClosedLoop, TrackingErrorStaysInsideTheTubeForFiveMinutes) {
   EXPECT_LT(worst_ref_error, 0.05);
 }
 
+// The same five minutes through the navigation the robot has: the controller sees gnc/ekf (white
+// noise 2 mm / 0.5 mm/s, a 5 mm slow bias, 16 ms latency, attitude noise and bias), the plant has
+// drag. The true error x - z_bar must stay inside Z (with the navigation terms) on >= 99.9 % of
+// ticks, and every excursion of the measured error is counted.
+TEST(ClosedLoop, TrueErrorStaysInsideTheTubeThroughNavigation) {
+  rattle::Scenario scenario = rattle::ParseScenario(R"(
+name: tube_closed_loop_nav
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8]}
+actuator: ideal
+nav: {position_bias: 0.005, drop_rate: 0}
+)");
+  astrobee_sim_lite::Simulator sim(scenario);
+  ControllerSettings settings;
+  settings.tube.force_noise = std::sqrt(3.0) * scenario.noise.process.head<3>().maxCoeff();
+  settings.tube.force_error = scenario.sim.drag_coefficient * settings.speed_limit * settings.speed_limit;
+  settings.tube.nav.sigma_position = scenario.noise.measurement(0);
+  settings.tube.nav.sigma_velocity = scenario.noise.measurement(1);
+  settings.tube.nav.position_bias = scenario.nav.position_bias;
+  settings.tube.nav.latency = scenario.nav.latency;
+  TubeController ctl(settings);
+  const double m = sim.params().mass;
+  ctl.SetMass(m + 0.05, 0.05);
+  ASSERT_TRUE(ctl.tube().ok);
+  ctl.SetReference(MakeReference(sim.scenario().start.position));
+  int ticks = 0, inside = 0;
+  for (double t = 0.0; t < kRunLength; t += kTick) {
+    astrobee_sim_lite::NavMeasurement nav;
+    ASSERT_TRUE(sim.MeasureNav(&nav));
+    rattle::State x_hat = rattle::State::Zero();
+    x_hat << nav.position, nav.velocity, nav.orientation, nav.omega;
+    const ControlOutput out = ctl.Step(sim.time(), nav.t, x_hat, sim.params().inertia);
+    const rattle::State& x = sim.state();
+    bool in = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Vec2 e(out.tube_error(axis) + x(rattle::kPos + axis) - x_hat(rattle::kPos + axis),
+                   out.tube_error_velocity(axis) + x(rattle::kVel + axis) - x_hat(rattle::kVel + axis));
+      in &= ctl.tube().z.Contains(e, 1e-9);
+    }
+    ++ticks;
+    inside += in ? 1 : 0;
+    sim.SetCommand(out.wrench);
+    for (int k = 0; k < 4; ++k) sim.Step();
+  }
+  const double fraction = static_cast<double>(inside) / ticks;
+  std::printf("tube through navigation: Z %.4f m / %.5f m/s, Z_meas %.4f m; true error inside Z on %.3f%% of %d "
+              "ticks; measured excursions %llu (%llu ticks), re-initialisations %llu\n",
+              ctl.tube().z_max(0), ctl.tube().z_max(1), ctl.tube().z_measured_max(0), 100 * fraction, ticks,
+              static_cast<unsigned long long>(ctl.excursions()),
+              static_cast<unsigned long long>(ctl.excursion_ticks()),
+              static_cast<unsigned long long>(ctl.reinitialisations()));
+  EXPECT_GE(fraction, kInsideFraction);
+  EXPECT_LE(ctl.excursion_ticks(), static_cast<std::uint64_t>(ticks / 1000));
+}
+
 TEST(ClosedLoop, FallbacksHoldOrZeroAndNeverNaN) {
   astrobee_sim_lite::Simulator sim(QuietScenario(0.0));
   TubeController ctl{ControllerSettings()};
@@ -118,12 +173,18 @@ TEST(ClosedLoop, FallbacksHoldOrZeroAndNeverNaN) {
   EXPECT_TRUE(out.wrench.isZero());
   out = ctl.Step(11.0, 10.0, x, inertia);
   EXPECT_EQ(out.mode, ControlMode::kBadState);
-  // A mass so uncertain that the tightened force bound is negative: hold with the ancillary law.
-  ctl.SetMass(9.6, 3.87);
-  EXPECT_LE(ctl.tube().u_tightened, 0.0);
+  // Navigation noise so large that the feedback alone needs more than the force budget: no tube (no
+  // nominal force is left), hold with the ancillary law.
+  ControllerSettings noisy;
+  noisy.tube.nav.sigma_position = 0.05;
+  TubeController infeasible(noisy);
+  infeasible.SetMass(9.6, 0.05);
+  EXPECT_FALSE(infeasible.tube().ok);
+  EXPECT_LE(infeasible.tube().u_nominal, 0.0);
   rattle::State pushed = x;
   pushed(rattle::kVel) = 0.01;
-  out = ctl.Step(11.016, 11.016, pushed, inertia);
+  infeasible.Step(11.0, 11.0, x, inertia);
+  out = infeasible.Step(11.016, 11.016, pushed, inertia);
   EXPECT_EQ(out.mode, ControlMode::kHoldInfeasible);
   EXPECT_TRUE(out.wrench.allFinite());
   EXPECT_LE(out.force_world.cwiseAbs().maxCoeff(), ControllerSettings().tube.force_max + 1e-12);

@@ -2,6 +2,7 @@
 // sum computed independently) and the paper's Fig. 7 behaviour (Z shrinks as sigma_m falls).
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
@@ -31,16 +32,46 @@ TEST(Lqr, StabilisesAndSolvesTheRiccatiEquation) {
   EXPECT_LT(k(1), 0.0);
 }
 
-TEST(DisturbanceBound, GrowsWithMassUncertainty) {
+TEST(DisturbanceBound, GrowsWithMassUncertaintyAndTheNominalForce) {
   DisturbanceSpec spec;
   spec.mass_estimate = kMass;
   spec.mass_sigma = 0.0;
+  spec.force_error = 0.001;
+  spec.nominal_force = 0.05;
   const Vec2 w0 = DisturbanceBound(spec);
-  EXPECT_NEAR(w0(1), spec.force_noise / kMass * spec.sample_time, 1e-15);
+  EXPECT_NEAR(w0(1), spec.force_error / kMass * spec.sample_time, 1e-15);
   spec.mass_sigma = 1.0;
   const Vec2 w1 = DisturbanceBound(spec);
   EXPECT_GT(w1(0), w0(0));
   EXPECT_GT(w1(1), w0(1));
+  spec.nominal_force = 0.1;
+  const Vec2 w2 = DisturbanceBound(spec);
+  EXPECT_GT(w2(1), w1(1));
+}
+
+TEST(StationaryCovariance, SolvesTheLyapunovEquation) {
+  const AxisModel m = DiscreteDoubleIntegrator(kMass, 0.016);
+  const Tube t = DesignTube(kMass, 0.1, TubeSettings());
+  const Mat2 a_k = m.A + m.B * t.k;
+  Mat2 q;
+  q << 2e-9, 1e-10, 1e-10, 3e-8;
+  const Mat2 s = StationaryCovariance(a_k, q);
+  EXPECT_LT((a_k * s * a_k.transpose() + q - s).cwiseAbs().maxCoeff(), 1e-9 * s.cwiseAbs().maxCoeff());
+}
+
+TEST(EllipseGenerators, ContainTheEllipseTightly) {
+  Mat2 cov;
+  cov << 4e-6, 1e-7, 1e-7, 1e-8;
+  const double c = 3.9;
+  const Zonotope2 z(EllipseGenerators(cov, c));
+  const Eigen::LLT<Mat2> llt(cov);
+  for (int i = 0; i < 360; ++i) {
+    const Vec2 a(std::cos(i * M_PI / 180.0), std::sin(i * M_PI / 180.0));
+    const double ellipse = c * std::sqrt(a.dot(cov * a));  // the ellipse's support
+    EXPECT_GE(z.Support(a), ellipse * (1.0 - 1e-9)) << i;
+    EXPECT_LE(z.Support(a), ellipse * 1.0 / std::cos(M_PI / 16.0) * (1.0 + 1e-9)) << i;  // 16-gon over circle
+  }
+  EXPECT_TRUE(EllipseGenerators(Mat2::Zero(), c).empty());
 }
 
 Tube DefaultTube(double sigma) { return DesignTube(kMass, sigma, TubeSettings()); }
@@ -87,20 +118,82 @@ TEST(Mrpi, SupportWithinOnePlusEpsilonOfTheExactSet) {
   }
 }
 
-TEST(Tube, ShrinksMonotonicallyAsMassSigmaFalls) {
-  double prev_p = INFINITY, prev_v = INFINITY, prev_u = -INFINITY;
+// As sigma_m falls the tube allows more nominal force and Z ends smaller than at the prior.
+TEST(Tube, NominalForceGrowsAsMassSigmaFalls) {
+  double prev_u = -INFINITY, first_z = 0.0, last_z = 0.0;
   for (double sigma : {3.87, 2.0, 1.0, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.0}) {
     const Tube t = DefaultTube(sigma);
     ASSERT_TRUE(t.ok) << sigma;
-    std::printf("sigma_m %.2f kg: Z %.3e m, %.3e m/s, nominal force bound %.4f N\n", sigma, t.z_max(0), t.z_max(1),
-                t.u_tightened);
-    EXPECT_LT(t.z_max(0), prev_p);
-    EXPECT_LT(t.z_max(1), prev_v);
-    EXPECT_GT(t.u_tightened, prev_u);
-    prev_p = t.z_max(0);
-    prev_v = t.z_max(1);
-    prev_u = t.u_tightened;
+    std::printf("sigma_m %.2f kg: Z %.3e m, %.3e m/s, nominal force bound %.4f N, tightened %.4f N\n", sigma,
+                t.z_max(0), t.z_max(1), t.u_nominal, t.u_tightened);
+    EXPECT_GT(t.u_nominal, prev_u);
+    EXPECT_GE(t.u_tightened, t.u_nominal);
+    prev_u = t.u_nominal;
+    (sigma == 3.87 ? first_z : last_z) = t.z_max(0);
   }
+  EXPECT_LT(last_z, first_z);
+}
+
+// The settings a scenario gives (FAM box 0.066 N, gnc/ekf's 2 mm / 0.5 mm/s noise, a 5 mm bias, 16 ms
+// latency): the tube exists at the paper's prior (m_hat 15 kg, sigma 3.87 kg) and allows more once
+// the mass is learned; the feedback on the measured error stays within the force budget.
+TubeSettings ScenarioLikeSettings() {
+  TubeSettings s;
+  s.force_max = 0.066;
+  s.force_noise = std::sqrt(3.0) * 0.002;
+  s.nav.sigma_position = 0.002;
+  s.nav.sigma_velocity = 0.0005;
+  s.nav.position_bias = 0.005;
+  s.nav.latency = 0.016;
+  return s;
+}
+
+TEST(Tube, FeasibleFromThePapersPriorWithNavigationError) {
+  const Tube prior = DesignTube(15.0, 3.87, ScenarioLikeSettings());
+  const Tube learned = DesignTube(kMass, 0.01, ScenarioLikeSettings());
+  for (const Tube* t : {&prior, &learned}) {
+    std::printf("m %.2f sigma %.2f: feasible %d, u_nominal %.4f N, u_tightened %.4f N, feedback sigma %.4f N, Z %.4f m "
+                "%.5f m/s (box %.4f, round %.4f), Z_meas %.4f m, robustly stable %d\n",
+                t->mass, t->mass_sigma, t->ok, t->u_nominal, t->u_tightened, t->control_sigma, t->z_max(0), t->z_max(1),
+                t->z_box_position, t->z_round_position, t->z_measured_max(0), t->robustly_stable);
+    EXPECT_TRUE(t->ok);
+    EXPECT_GT(t->u_nominal, 0.0);
+    EXPECT_GE(t->u_tightened, t->u_nominal);
+    EXPECT_TRUE(t->robustly_stable);
+    EXPECT_GE(t->z_max(0), 3.9 * 0.005);  // the bias alone
+  }
+  EXPECT_GT(learned.u_nominal, prior.u_nominal);
+  EXPECT_LT(learned.z_max(0), prior.z_max(0));
+}
+
+// The stochastic part: the error system driven by the noise the tube assumes (Gaussian navigation
+// noise, uniform force disturbance, bias increments) and the bounded part at its bounds stays inside
+// Z_f on >= 99.9 % of steps.
+TEST(Tube, ErrorDrivenByTheAssumedNoiseStaysInside) {
+  const TubeSettings s = ScenarioLikeSettings();
+  const Tube t = DesignTube(kMass, 0.2, s);
+  ASSERT_TRUE(t.ok);
+  const AxisModel m = DiscreteDoubleIntegrator(kMass, s.sample_time);
+  const Mat2 a_k = m.A + m.B * t.k;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const double bias_step = s.nav.position_bias * std::sqrt(1.0 - std::exp(-2.0 * s.sample_time / s.nav.bias_time_constant));
+  Vec2 e = Vec2::Zero();
+  int outside = 0;
+  const Zonotope2& z_f = t.z_f;
+  for (int k = 0; k < kInvarianceSteps; ++k) {
+    const Vec2 eta(s.nav.sigma_position * normal(rng), s.nav.sigma_velocity * normal(rng));
+    const double d = s.force_noise * uniform(rng);
+    Vec2 w = m.B * (t.k.dot(eta) + d);
+    w(0) += bias_step * normal(rng);
+    w += t.w_max.cwiseProduct(Vec2(uniform(rng) < 0 ? -1.0 : 1.0, uniform(rng) < 0 ? -1.0 : 1.0));
+    e = a_k * e + w;
+    outside += z_f.Contains(e, 1e-12) ? 0 : 1;
+  }
+  std::printf("stochastic: %d of %d steps outside Z_f (%.4f%%)\n", outside, kInvarianceSteps,
+              100.0 * outside / kInvarianceSteps);
+  EXPECT_LE(outside, kInvarianceSteps / 1000);
 }
 
 }  // namespace

@@ -65,6 +65,8 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
     throw std::runtime_error("bag " + path + " holds no applied wrench: it needs " + pmc_topic + " with " +
                              inertia_topic + " (and " + mode_topic + "), or " + bridge_topic + ", or " + sim_topic);
   }
+  // FSW's centre of mass, as the live estimator re-reads it from mob/inertia.
+  if (r.wrench_source != WrenchSource::kInverseFam && Count(bag, inertia_topic) > 0) topics.push_back(inertia_topic);
   rosbag::View view(bag, rosbag::TopicQuery(topics));
   ParamEstimator est(settings);
   rattle_fsw_bridge::InverseFam inverse_fam;
@@ -86,7 +88,11 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       continue;
     } else if (topic == inertia_topic) {
       const geometry_msgs::InertiaStamped::ConstPtr msg = m.instantiate<geometry_msgs::InertiaStamped>();
-      if (msg) inverse_fam.SetCenterOfMass(Eigen::Vector3d(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z));
+      if (msg) {
+        const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
+        inverse_fam.SetCenterOfMass(com);
+        est.SetComOffset(com);
+      }
       continue;
     } else if (topic == pmc_topic) {
       const ff_hw_msgs::PmcCommand::ConstPtr msg = m.instantiate<ff_hw_msgs::PmcCommand>();
@@ -100,14 +106,14 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       }
       WrenchSample w;
       w.t = msg->header.stamp.toSec();
-      w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(out.wrench, settings.com_offset);
+      w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(out.wrench, est.com_offset());
       est.AddWrench(w);
     } else {
       const geometry_msgs::WrenchStamped::ConstPtr msg = m.instantiate<geometry_msgs::WrenchStamped>();
       if (!msg) continue;
       WrenchSample w = WrenchFromMsg(*msg);
       if (r.wrench_source == WrenchSource::kBridge) {
-        w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, settings.com_offset);
+        w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, est.com_offset());
       }
       est.AddWrench(w);
     }

@@ -51,9 +51,9 @@ void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamp
   msg->header.frame_id = "body";
   const rattle::Theta theta = est.theta();
   msg->inertia.m = theta(0);
-  msg->inertia.com.x = est.settings().com_offset.x();
-  msg->inertia.com.y = est.settings().com_offset.y();
-  msg->inertia.com.z = est.settings().com_offset.z();
+  msg->inertia.com.x = est.com_offset().x();
+  msg->inertia.com.y = est.com_offset().y();
+  msg->inertia.com.z = est.com_offset().z();
   msg->inertia.ixx = theta(1);
   msg->inertia.iyy = theta(2);
   msg->inertia.izz = theta(3);

@@ -41,6 +41,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
       nh.subscribe(topics::kAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
+  sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &EstimatorRos::OnInertia, this);
   const auto& s = est_->settings();
   ROS_INFO_STREAM("rattle_estimator: prior theta [" << s.prior_theta.transpose() << "], sigma ["
                                                     << s.prior_sigma.transpose() << "], publishing at " << rate
@@ -57,13 +58,31 @@ void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   ProcessAndPublish();
 }
 
+void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
+  // FSW's centre of mass (the choreographer's mob/inertia: the robot's configuration, or what the
+  // operator set after a grasp). Only the centre of mass is taken: mass and inertia are what RATTLE learns.
+  const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Eigen::Vector3d before = est_->com_offset();
+  if (!est_->SetComOffset(com)) {
+    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_estimator: mob/inertia centre of mass rejected (non-finite or farther than "
+                                      << ParamEstimator::kMaxComOffset << " m): " << com.transpose());
+    return;
+  }
+  com_source_ = "mob/inertia";
+  if (com != before) {
+    ROS_INFO_STREAM("rattle_estimator: centre of mass from mob/inertia: [" << com.transpose() << "] m (was ["
+                                                                           << before.transpose() << "])");
+  }
+}
+
 void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++wrench_received_;
   last_wrench_t_ = ros::Time::now().toSec();
   WrenchSample w = WrenchFromMsg(*msg);
   if (wrench_about_com_) {
-    w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, est_->settings().com_offset);
+    w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, est_->com_offset());
   }
   est_->AddWrench(w);
   ProcessAndPublish();
@@ -132,6 +151,11 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("model_changes", c.model_changes),
                      KeyValue("forced_without_wrench", c.forced),
                      KeyValue("superseded_wrenches", c.superseded),
+                     KeyValue("com_updates", c.com_updates),
+                     KeyValue("com_source", com_source_),
+                     KeyValue("com_x", est_->com_offset().x()),
+                     KeyValue("com_y", est_->com_offset().y()),
+                     KeyValue("com_z", est_->com_offset().z()),
                      KeyValue("published", published_),
                      KeyValue("ekf_received", ekf_received_),
                      KeyValue("wrench_received", wrench_received_),

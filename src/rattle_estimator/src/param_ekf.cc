@@ -2,7 +2,10 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
+
 #include "rattle_core/integrator.h"
+#include "rattle_core/quaternion.h"
 
 namespace rattle_estimator {
 
@@ -65,11 +68,18 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   // Second-order transition and first-order discrete noise.
   const Mat10 fdt = f * dt;
   const Mat10 phi = Mat10::Identity() + fdt + 0.5 * fdt * fdt;
-  Vec10 qd;
-  qd << Eigen::Vector3d::Constant(noise.accel_psd * dt), Eigen::Vector3d::Constant(noise.alpha_psd * dt),
-      Eigen::Vector4d::Constant(noise.theta_random_walk * dt);
   p_ = phi * p_ * phi.transpose();
-  p_.diagonal() += qd;
+  // The noise at the estimate the step started from (floored so an estimate heading for a reset
+  // cannot blow it up).
+  const double m = std::max(s_(6), 1e-3);
+  const Eigen::Vector3d inertia = s_.segment<3>(7).cwiseMax(1e-5);
+  const Eigen::Vector3d force_world = rattle::QuatRotate(q, u.head<3>());
+  p_.block<3, 3>(0, 0) += dt * ((noise.accel_psd + noise.force_psd / (m * m)) * Eigen::Matrix3d::Identity() +
+                                noise.attitude_psd / (m * m) *
+                                    (force_world.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                     force_world * force_world.transpose()));
+  for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * (noise.alpha_psd + noise.torque_psd / (inertia(i) * inertia(i)));
+  p_.diagonal().tail<4>().array() += noise.theta_random_walk * dt;
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
 }
 

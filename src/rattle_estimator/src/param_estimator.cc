@@ -26,6 +26,9 @@ void InsertSorted(std::vector<Sample>* v, const Sample& s) {
 ParamEstimator::ParamEstimator(const EstimatorSettings& settings)
     : settings_(settings), ekf_(settings.com_offset), window_(settings.change_window, Vec6::Zero()) {
   settings_.Validate();
+  noise_.force_psd = settings.force_noise_psd;
+  noise_.torque_psd = settings.torque_noise_psd;
+  noise_.attitude_psd = settings.attitude_error_psd;
   noise_.accel_psd = settings.accel_noise_psd;
   noise_.alpha_psd = settings.alpha_noise_psd;
   noise_.theta_random_walk = settings.theta_random_walk;
@@ -208,7 +211,7 @@ void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   const rattle::Theta theta = ekf_.theta();
   const Eigen::Vector4d relative = ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(theta.cwiseAbs());
   const bool inertia_learned = (relative.tail<3>().array() < settings_.change_converged).all();
-  const bool coupled = !settings_.com_offset.isZero();  // an offset couples the blocks
+  const bool coupled = !ekf_.com_offset().isZero();  // an offset couples the blocks
   const bool learned[2] = {relative(0) < settings_.change_converged && (!coupled || inertia_learned),
                            inertia_learned && (!coupled || relative(0) < settings_.change_converged)};
   Vec6 w = r.innovation.cwiseQuotient(r.innovation_sigma);
@@ -246,6 +249,18 @@ void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
     learned_since_[0] = learned_since_[1] = 1e300;
     ClearChangeWindow();
   }
+}
+
+bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {
+  if (!com_offset.allFinite() || com_offset.norm() > kMaxComOffset) {
+    ++counters_.rejected_nonfinite;
+    return false;
+  }
+  if (com_offset != ekf_.com_offset()) {
+    ekf_.SetComOffset(com_offset);
+    ++counters_.com_updates;
+  }
+  return true;
 }
 
 bool ParamEstimator::TakeResetFlag() {

@@ -13,8 +13,11 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("com_offset", &s->com_offset);
   t->Add("sigma_velocity", &s->sigma_velocity);
   t->Add("sigma_omega", &s->sigma_omega);
-  t->Add("accel_noise_psd", &s->accel_noise_psd, Range::Positive());
-  t->Add("alpha_noise_psd", &s->alpha_noise_psd, Range::Positive());
+  t->Add("force_noise_psd", &s->force_noise_psd, Range::NonNegative());
+  t->Add("torque_noise_psd", &s->torque_noise_psd, Range::NonNegative());
+  t->Add("accel_noise_psd", &s->accel_noise_psd, Range::NonNegative());
+  t->Add("alpha_noise_psd", &s->alpha_noise_psd, Range::NonNegative());
+  t->Add("attitude_error_psd", &s->attitude_error_psd, Range::NonNegative());
   t->Add("theta_random_walk", &s->theta_random_walk, Range::NonNegative());
   t->Add("max_substep", &s->max_substep, Range::Positive());
   t->Add("wrench_wait", &s->wrench_wait, Range::NonNegative());
@@ -41,16 +44,22 @@ EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
   EstimatorSettings s;
   s.prior_theta = scenario.robot.estimate;
   s.prior_sigma = scenario.robot.sigma;
-  s.com_offset = scenario.robot.truth.com_offset;
+  s.com_offset = scenario.fsw.inertia.com_offset;
   s.sigma_velocity = std::max(scenario.noise.measurement(1), 1e-5);
   s.sigma_omega = std::max(scenario.noise.measurement(3), 1e-5);
-  // Uniform disturbance of bound b resampled every sim step: white with density b^2 / 3 * dt,
-  // scaled by the prior's mass and smallest inertia (floored to stay positive).
+  // Uniform disturbance of bound b resampled every sim step: white with density b^2 / 3 * dt (a force
+  // and a torque; the estimator divides by its current estimate). The floors stay tiny.
   const double dt = 1.0 / scenario.sim.rate;
   const double f = scenario.noise.process.head<3>().maxCoeff();
   const double tau = scenario.noise.process.tail<3>().maxCoeff();
-  s.accel_noise_psd = std::max(f * f / 3.0 * dt / std::pow(scenario.robot.estimate(0), 2), 1e-14);
-  s.alpha_noise_psd = std::max(tau * tau / 3.0 * dt / std::pow(scenario.robot.estimate.tail<3>().minCoeff(), 2), 1e-14);
+  s.force_noise_psd = f * f / 3.0 * dt;
+  s.torque_noise_psd = tau * tau / 3.0 * dt;
+  s.accel_noise_psd = 1e-14;
+  s.alpha_noise_psd = 1e-14;
+  // gnc/ekf's attitude: white noise at the publish rate, plus the slow bias.
+  const double sigma_att = scenario.noise.measurement(2);
+  s.attitude_error_psd = sigma_att * sigma_att / scenario.sim.publish_rate +
+                         2.0 * scenario.nav.attitude_bias * scenario.nav.attitude_bias * scenario.nav.bias_time_constant;
   return s;
 }
 

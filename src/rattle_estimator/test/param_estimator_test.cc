@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -71,29 +72,63 @@ TEST(ParamEstimator, ConvergesOnTheExcitationProfile) {
                                         << r.counters.rejected_out_of_order << " stale " << r.counters.rejected_stale;
 }
 
-TEST(ParamEstimator, ConsistentOverTwentySeeds) {
-  int inside = 0;
+// Consistency measured honestly: 20 seeds disjoint from the ones the process noise was tuned on
+// (1-20), each with its prior mean drawn from P_0 around the truth (redrawn until feasible), the
+// simulator's mismatch on (nav bias and latency, drag, a centre of mass the estimator is told by FSW's
+// configuration), the NEES averaged over the whole run at 1 Hz, and no model change detected.
+TEST(ParamEstimator, ConsistentOverTwentyHeldOutSeeds) {
+  constexpr unsigned kFirstSeed = 1001;
   double nees_sum = 0.0, max_statistic = 0.0;
+  int inside = 0, samples = 0;
   unsigned false_changes = 0;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
-    rattle::Scenario scenario = DefaultScenario();
+  for (unsigned seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
+    rattle::Scenario scenario =
+        rattle::LoadScenarioFile(RATTLE_ESTIMATOR_DIR "/test/data/estimator_mismatch_test.yaml");
     scenario.seed = seed;
-    const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double) {
+    const rattle::Theta truth = scenario.robot.truth.ToTheta();
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> normal;
+    rattle::Theta prior;
+    do {
+      for (int i = 0; i < 4; ++i) prior(i) = truth(i) + scenario.robot.sigma(i) * normal(rng);
+    } while (!(prior(0) > 1.0) || !rattle::InertiaFeasible(prior.tail<3>()));
+    scenario.robot.estimate = prior;
+    double seed_nees = 0.0, next_sample = 0.0;
+    int seed_samples = 0;
+    const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
       max_statistic = std::max(max_statistic, e->change_statistic());
+      if (t + 1e-9 < next_sample) return;
+      next_sample = t + 1.0;
+      const rattle::Theta err = e->theta() - truth;
+      const double nees_now = err.dot(e->theta_covariance().ldlt().solve(err));
+      seed_nees += nees_now;
+      ++seed_samples;
+      if (std::getenv("RATTLE_NEES_TRACE") && (seed_samples % 10 == 1)) {
+        std::printf("  seed %u t %5.1f nees %9.2f  err [%.3g %.3g %.3g %.3g] sigma [%.3g %.3g %.3g %.3g]\n", seed, t, nees_now,
+                    err(0), err(1), err(2), err(3), std::sqrt(e->theta_covariance()(0, 0)),
+                    std::sqrt(e->theta_covariance()(1, 1)), std::sqrt(e->theta_covariance()(2, 2)),
+                    std::sqrt(e->theta_covariance()(3, 3)));
+      }
     });
     false_changes += r.counters.model_changes;
+    EXPECT_EQ(r.counters.resets, 0u) << "seed " << seed;
     const rattle::Theta err = r.theta - r.truth;
     for (int i = 0; i < 4; ++i) inside += std::abs(err(i)) <= 3.0 * std::sqrt(r.cov(i, i)) ? 1 : 0;
-    nees_sum += err.dot(r.cov.ldlt().solve(err));
+    nees_sum += seed_nees / seed_samples;
+    samples += seed_samples;
   }
   const double coverage = static_cast<double>(inside) / (4 * kSeeds);
   const double nees = nees_sum / kSeeds;
-  // 95 % band of the average of 20 chi-square(4) variables: chi2(80) / 20 in [57.15, 106.63] / 20.
-  std::printf("3-sigma coverage %.1f%%, average NEES %.3f (band [2.858, 5.331]); model-change statistic max %.1f "
-              "without a change, %u false detections\n", 100 * coverage, nees, max_statistic, false_changes);
-  EXPECT_GE(coverage, 0.95);
+  // The per-seed time average of a consistent filter has mean 4 and a variance below chi-square(4)'s
+  // (its samples are correlated in time, not independent), so the 95 % band of the average of 20
+  // chi-square(4) variables, chi2(80) / 20 in [57.15, 106.63] / 20, is a conservative band for it.
+  std::printf("held-out seeds %u-%u: time-averaged NEES %.3f (band [2.858, 5.331], %d samples), final 3-sigma "
+              "coverage %.1f%%, model-change statistic max %.1f, %u false detections\n", kFirstSeed,
+              kFirstSeed + kSeeds - 1, nees, samples, 100 * coverage, max_statistic, false_changes);
   EXPECT_GE(nees, 57.153 / kSeeds);
   EXPECT_LE(nees, 106.629 / kSeeds);
+  EXPECT_GE(coverage, 0.95);
+  EXPECT_EQ(false_changes, 0u);
 }
 
 // The default scenario with a 4 kg payload (+0.05 kg m^2 per axis) grasped at t.

@@ -10,6 +10,7 @@ namespace rattle_planner {
 namespace {
 
 constexpr double kInf = 1e20;  // Ipopt's infinity
+constexpr double kPaperRegularisation = 1e-6;  // info_form "paper": share of the estimate's information kept
 
 // Gradient of the signed distance from r to the ellipsoid: the unit vector from the nearest surface
 // point (outward also inside); on the surface itself, the surface normal.
@@ -216,7 +217,8 @@ rattle::Theta LocalNlp::fim_diag() const { return rattle::Theta(f_mm_, f_ii_(0, 
 
 double LocalNlp::InfoCost(Eigen::Matrix4d* d_info_d_fim) const {
   const rattle::Theta w = p_.gamma.cwiseProduct(s_.info_normalization);
-  const rattle::Theta prior = p_.sigma.cwiseProduct(p_.sigma).cwiseInverse();
+  const double prior_share = s_.info_form == "paper" ? kPaperRegularisation : 1.0;
+  const rattle::Theta prior = prior_share * p_.sigma.cwiseProduct(p_.sigma).cwiseInverse();
   const double reg_m = f_mm_ + prior(0);
   Eigen::Matrix3d reg_i = f_ii_;
   reg_i.diagonal() += prior.tail<3>();

@@ -170,9 +170,10 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   app->Options()->SetIntegerValue("acceptable_iter", settings_.acceptable_iterations);
   app->Options()->SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
   app->Options()->SetNumericValue("acceptable_constr_viol_tol", kFeasibilityTolerance);
-  app->Options()->SetStringValue("warm_start_init_point", "yes");
-  app->Options()->SetNumericValue("warm_start_bound_push", 1e-6);
-  app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  // The warm start is primal only (the previous plan's inputs, shifted by the nodes flown): the
+  // constraint rows change from plan to plan with the obstacles and bounds in reach, so there are no
+  // previous multipliers to hand over, and Ipopt initialises them itself (warm_start_init_point "no").
+  app->Options()->SetStringValue("warm_start_init_point", "no");
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     *failure = "Ipopt could not be initialised";
     return false;

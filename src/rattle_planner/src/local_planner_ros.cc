@@ -52,6 +52,7 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   sub_param_ = nh.subscribe(topics::kParamEst, 5, &LocalPlannerRos::OnParamEst, this);
   sub_global_ = nh.subscribe(topics::kGlobalPlan, 2, &LocalPlannerRos::OnGlobalPlan, this);
   sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &LocalPlannerRos::OnObstacles, this);
+  if (settings_.follow_tube) sub_tube_ = nh.subscribe(topics::kTube, 2, &LocalPlannerRos::OnTube, this);
   solve_ms_.set_period_ms(1e3 * settings_.replan_period);  // a plan must be ready before the next is due
   timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
   worker_ = std::thread(&LocalPlannerRos::Worker, this);
@@ -123,6 +124,23 @@ void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& m
   obstacles_ = std::move(obstacles);
 }
 
+void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
+  TubeTightening t;
+  t.margin = std::sqrt(3.0) * msg->z_box_position + msg->z_round_position;
+  t.force = msg->u_nominal[0];
+  t.speed = std::sqrt(3.0) * msg->z_max[3];
+  t.position = msg->z_max[0];
+  std::lock_guard<std::mutex> lock(mutex_);
+  // An infeasible tube (the controller holds) or a malformed one leaves the last tightening in force.
+  if (!msg->feasible || !std::isfinite(t.margin) || !std::isfinite(t.force) || !std::isfinite(t.speed) ||
+      !std::isfinite(t.position) || t.margin < 0.0 || !(t.force > 0.0) || t.speed < 0.0 || t.position < 0.0) {
+    ++rejected_tubes_;
+    return;
+  }
+  tube_ = t;
+  ++tube_updates_;
+}
+
 void LocalPlannerRos::OnTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
   requested_ = true;
@@ -140,24 +158,44 @@ void LocalPlannerRos::Worker() {
     // Every plan (periodic, or for a new global plan) starts plan_lead ahead on the plan being flown:
     // one started "now" arrives a solve time late, and at real_time_factor 5 that is seconds of
     // flight the controller would have to make up at once.
+    if (!(tube_ == applied_tube_)) {
+      // The planner as configured, tightened by the controller's current tube.
+      LocalPlannerSettings s = settings_.planner;
+      s.obstacle_margin += tube_.margin;
+      if (tube_.force > 0.0) s.force_max = std::min(s.force_max, tube_.force);
+      s.max_speed = std::max(0.2 * settings_.planner.max_speed, s.max_speed - tube_.speed);
+      s.terminal_speed = std::min(s.terminal_speed, s.max_speed);
+      try {
+        planner_ = std::make_unique<LocalPlanner>(s);
+        applied_tube_ = tube_;
+      } catch (const std::exception& e) {
+        ++rejected_tubes_;
+        ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner/local: tube tightening rejected: " << e.what());
+        tube_ = applied_tube_;
+      }
+    }
     const PlanStart start = ChoosePlanStart(previous_states_, previous_stamp_.toSec(), settings_.planner.dt,
                                             state_stamp_.toSec(), state_, settings_.plan_lead,
                                             settings_.max_deviation);
     const ros::Time stamp(start.t0);
     const double t_from = (stamp - global_stamp_).toSec();
     const InfoWeights weights = settings_.info_aware ? CovarWeight(sigma_, settings_.weights) : InfoWeights();
-    LocalProblem problem = MakeLocalProblem(settings_.planner, settings_.scenario, global_, t_from, start.x0, theta_,
+    LocalProblem problem = MakeLocalProblem(planner_->settings(), settings_.scenario, global_, t_from, start.x0, theta_,
                                             sigma_, weights.gamma, obstacles_);
+    problem.bounds.min.array() += applied_tube_.position;
+    problem.bounds.max.array() -= applied_tube_.position;
     if (problem.final_horizon && !settings_.info_on_final_horizon) {
       // The approach to the goal settles at the goal attitude; excitation there would fight it. (The
       // weights topic still carries COVARWEIGHT's; the plan's gamma field what was used.)
       problem.gamma.setZero();
     }
-    // Warm start from the previous plan; its remainder (from the node reached at t0) is the fallback.
+    // The previous plan's remainder (from the node reached at t0) is the fallback and, padded with
+    // zero inputs, the warm start.
     const int n = settings_.planner.horizon_nodes;
     if (static_cast<int>(previous_inputs_.size()) == n) {
-      problem.initial_inputs = previous_inputs_;
-      for (int k = start.elapsed_nodes; k < n; ++k) problem.previous_inputs.push_back(previous_inputs_[k]);
+      problem.previous_inputs = ShiftedInputs(previous_inputs_, start.elapsed_nodes);
+      problem.initial_inputs = problem.previous_inputs;
+      problem.initial_inputs.resize(n, rattle::Input::Zero());
     }
     const rattle::Theta sigma = sigma_;
     lock.unlock();
@@ -246,6 +284,11 @@ void LocalPlannerRos::PublishDiagnostics() {
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
                    KeyValue("no_plan", static_cast<double>(invalid_)),
                    KeyValue("starts_inside_margin", static_cast<double>(starts_inside_margin_)),
+                   KeyValue("tube_updates", static_cast<double>(tube_updates_)),
+                   KeyValue("rejected_tubes", static_cast<double>(rejected_tubes_)),
+                   KeyValue("obstacle_margin", planner_ ? planner_->settings().obstacle_margin : 0.0),
+                   KeyValue("force_limit", planner_ ? planner_->settings().force_max : 0.0),
+                   KeyValue("speed_limit", planner_ ? planner_->settings().max_speed : 0.0),
                    KeyValue("replan_period_s", settings_.replan_period),
                    KeyValue("info_aware", settings_.info_aware ? 1.0 : 0.0),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),

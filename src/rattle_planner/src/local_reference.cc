@@ -78,4 +78,10 @@ PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, dou
   return out;
 }
 
+std::vector<rattle::Input> ShiftedInputs(const std::vector<rattle::Input>& inputs, int elapsed) {
+  if (elapsed < 0) elapsed = 0;
+  if (elapsed >= static_cast<int>(inputs.size())) return {};
+  return std::vector<rattle::Input>(inputs.begin() + elapsed, inputs.end());
+}
+
 }  // namespace rattle_planner

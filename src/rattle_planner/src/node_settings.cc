@@ -69,6 +69,7 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("replan_period", &s.replan_period, Range::Positive());
   table.Add("plan_lead", &s.plan_lead, Range::NonNegative());
   table.Add("max_deviation", &s.max_deviation, Range::Positive());
+  table.Add("follow_tube", &s.follow_tube);
   table.Add("info_on_final_horizon", &s.info_on_final_horizon);
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "rattle_core/quaternion.h"
@@ -111,9 +112,16 @@ TEST(LocalNlp, ObjectiveAndConstraintDerivativesMatchFiniteDifferences) {
   RecordProperty("constraint_jacobian_worst_rel", std::to_string(worst));
 }
 
+// From a start where the plain plan gathers inertia information too (the robot already turning,
+// and yawed off the cruise attitude, which the plain plan must turn back to), so the ratio is finite
+// and the test fails if the information term stops exciting the inertias. (From the cruise start
+// itself the plain plan has tau = omega = 0, exactly zero inertia information, and any ratio passes.)
 TEST(LocalPlanner, InformativePlanGathersAtLeastThreeTimesTheInertiaInformation) {
   Fixture f;
   const LocalPlanner planner(f.settings);
+  f.problem.x0.segment<4>(rattle::kQuat) = rattle::QuatMultiply(
+      f.scenario.start.orientation, Eigen::Vector4d(0.0, 0.0, std::sin(0.15), std::cos(0.15)));  // 17 deg yaw
+  f.problem.x0.segment<3>(rattle::kOmega) << 0.02, -0.015, 0.01;
   const LocalPlanResult informative = planner.Plan(f.problem);
   LocalProblem plain_problem = f.problem;
   plain_problem.gamma.setZero();
@@ -134,7 +142,10 @@ TEST(LocalPlanner, InformativePlanGathersAtLeastThreeTimesTheInertiaInformation)
   std::printf("end error: informative %.4f m, plain %.4f m; iterations %d / %d; %.1f / %.1f ms\n",
               informative.end_error, plain.end_error, informative.iterations, plain.iterations,
               1e3 * informative.solve_time_s, 1e3 * plain.solve_time_s);
-  for (int i = 1; i < 4; ++i) EXPECT_GE(ratio(i), kInfoGainRequired) << "parameter " << i;
+  for (int i = 1; i < 4; ++i) {
+    ASSERT_GT(plain.fim_diag(i), 1e-3 * informative.fim_diag(i)) << "test premise: the plain plan excites " << i;
+    EXPECT_GE(ratio(i), kInfoGainRequired) << "parameter " << i;
+  }
   EXPECT_LE(informative.end_error, kInformativeEndErrorMax);
   EXPECT_LE(plain.end_error, f.settings.waypoint_tolerance);
   EXPECT_EQ(plain.info_cost, 0.0);
@@ -148,6 +159,64 @@ TEST(LocalPlanner, InformativePlanGathersAtLeastThreeTimesTheInertiaInformation)
     EXPECT_LE(u.tail<3>().cwiseAbs().maxCoeff(), f.settings.torque_max + 1e-9);
   }
   EXPECT_GT(informative.min_clearance, 0.0);
+}
+
+// Both forms of the information term (info_form) solve, and each gathers more inertia information
+// than the plain plan on the cruise start.
+TEST(LocalPlanner, BothInformationFormsRun) {
+  for (const char* form : {"regularised", "paper"}) {
+    Fixture f;
+    f.settings.info_form = form;
+    const LocalPlanner planner(f.settings);
+    const LocalPlanResult r = planner.Plan(f.problem);
+    LocalProblem plain = f.problem;
+    plain.gamma.setZero();
+    const LocalPlanResult p = planner.Plan(plain);
+    ExpectFinite(r);
+    EXPECT_EQ(r.status, LocalPlanStatus::kSolved) << form << ": " << r.reason;
+    EXPECT_GT(r.info_cost, 0.0) << form;
+    for (int i = 1; i < 4; ++i) EXPECT_GT(r.fim_diag(i), p.fim_diag(i) + 1.0) << form << " parameter " << i;
+    std::printf("info_form %s: %s, %d iterations, FIM %.3g %.3g %.3g %.3g\n", form, LocalPlanStatusName(r.status),
+                r.iterations, r.fim_diag(0), r.fim_diag(1), r.fim_diag(2), r.fim_diag(3));
+  }
+  Fixture f;
+  f.settings.info_form = "fisher";
+  EXPECT_THROW(LocalPlanner planner(f.settings), rattle::SettingsError);
+}
+
+// The same problem from the same warm start solves to the same bits (no uninitialised multipliers,
+// no state carried between solves), with and without a warm start.
+TEST(LocalPlanner, SameProblemSameWarmStartSameBits) {
+  Fixture f;
+  f.settings.time_limit = 60.0;  // the CPU-time limit is the only nondeterministic stop
+  const LocalPlanner planner(f.settings);
+  const LocalPlanResult cold = planner.Plan(f.problem);
+  ASSERT_EQ(cold.status, LocalPlanStatus::kSolved) << cold.reason;
+  LocalProblem warm = f.problem;
+  warm.initial_inputs = ShiftedInputs(cold.inputs, 3);
+  warm.initial_inputs.resize(f.settings.horizon_nodes, rattle::Input::Zero());
+  for (const LocalProblem* p : {&f.problem, &warm}) {
+    const LocalPlanResult a = planner.Plan(*p), b = planner.Plan(*p);
+    ASSERT_EQ(a.inputs.size(), b.inputs.size());
+    for (std::size_t k = 0; k < a.inputs.size(); ++k) {
+      ASSERT_EQ(0, std::memcmp(a.inputs[k].data(), b.inputs[k].data(), sizeof(double) * 6)) << "node " << k;
+    }
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(0, std::memcmp(&a.cost, &b.cost, sizeof(double)));
+  }
+}
+
+TEST(LocalReference, ShiftedInputsDropTheNodesFlown) {
+  std::vector<rattle::Input> u(5);
+  for (int k = 0; k < 5; ++k) u[k] = rattle::Input::Constant(k);
+  const auto s = ShiftedInputs(u, 2);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0](0), 2.0);
+  EXPECT_EQ(s[2](5), 4.0);
+  EXPECT_EQ(ShiftedInputs(u, 0).size(), 5u);
+  EXPECT_TRUE(ShiftedInputs(u, 5).empty());
+  EXPECT_TRUE(ShiftedInputs(u, 9).empty());
+  EXPECT_EQ(ShiftedInputs(u, -1).size(), 5u);
 }
 
 TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
@@ -169,6 +238,7 @@ TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
 // robot can be held, the solve succeeds, says so, and the plan does not close in on the wall.
 TEST(LocalPlanner, StartInsideTheMarginIsSolvedAndReported) {
   Fixture f;
+  f.settings.obstacle_margin = 0.05;  // the base margin plus a tube's, as the node flies it
   const rattle::Ellipsoid& wall = f.scenario.obstacles[0];
   const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
   for (const double approach : {0.0, 0.02}) {  // at rest; closing in on the wall at 2 cm/s

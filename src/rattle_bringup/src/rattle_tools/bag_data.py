@@ -20,6 +20,7 @@ _GLOBAL_PLAN = "rattle/global_plan"
 _LOCAL_PLAN = "rattle/local_plan"
 _INFO_WEIGHTS = "rattle/info_weights"
 _TUBE = "rattle/tube"
+_TUBE_STATE = "rattle/tube_state"
 
 
 class RunData:
@@ -35,7 +36,7 @@ class RunData:
         self.fsw_com = None      # the centre of mass FSW was told (last mob/inertia)
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
-        self.estimate_t, self.theta, self.sigma = [], [], []
+        self.estimate_t, self.theta, self.sigma, self.covariance = [], [], [], []
         self.estimate_resets = 0
         self.model_changes = 0   # model changes the estimator detected (covariance re-inflated)
         self.diagnostics = {}    # name -> {key: value} of the latest message
@@ -49,11 +50,15 @@ class RunData:
         self.weights_t, self.gamma, self.weights_sigma, self.weights_active = [], [], [], []
         self.sigma_floor, self.alpha = None, None
         self.tube_t, self.tube_sigma_mass, self.tube_mass, self.tube_z_max = [], [], [], []
+        self.tube_sets = []      # (t, H (m x 6), h (m), feasible) of every rattle/tube
+        self.tube_state_t, self.tube_nominal, self.tube_inside = [], [], []  # rattle/tube_state per tick
+        self.tube_excursions, self.tube_reinitialisations = 0, 0
 
     def finish(self):
         for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
-                     "wrench", "bridge_wrench_t", "bridge_wrench", "command_t", "command", "estimate_t", "theta", "sigma", "weights_t", "gamma",
-                     "weights_sigma", "weights_active", "tube_t", "tube_sigma_mass", "tube_mass", "tube_z_max"):
+                     "wrench", "bridge_wrench_t", "bridge_wrench", "command_t", "command", "estimate_t", "theta", "sigma", "covariance", "weights_t", "gamma",
+                     "weights_sigma", "weights_active", "tube_t", "tube_sigma_mass", "tube_mass", "tube_z_max",
+                     "tube_state_t", "tube_nominal", "tube_inside"):
             setattr(self, name, np.asarray(getattr(self, name), dtype=float))
         return self
 
@@ -139,6 +144,7 @@ def read(path):
                 data.estimate_t.append(msg.header.stamp.to_sec())
                 data.theta.append(list(msg.theta))
                 data.sigma.append(list(msg.sigma))
+                data.covariance.append(list(msg.covariance))
                 data.estimate_resets = msg.reset_count
                 data.model_changes = msg.model_change_count
             elif topic.endswith(_STATUS):
@@ -164,6 +170,15 @@ def read(path):
                 data.tube_mass.append(msg.mass)
                 data.tube_sigma_mass.append(msg.sigma_mass)
                 data.tube_z_max.append([msg.z_max[0], msg.z_max[3]])
+                rows = len(msg.z_h)
+                data.tube_sets.append((msg.header.stamp.to_sec(), np.asarray(msg.z_H, dtype=float).reshape(rows, 6),
+                                       np.asarray(msg.z_h, dtype=float), bool(getattr(msg, "feasible", True))))
+            elif topic.endswith(_TUBE_STATE):
+                data.tube_state_t.append(msg.header.stamp.to_sec())
+                data.tube_nominal.append(list(msg.nominal_position) + list(msg.nominal_velocity))
+                data.tube_inside.append(1.0 if msg.inside else 0.0)
+                data.tube_excursions = msg.excursions
+                data.tube_reinitialisations += 1 if msg.reinitialised else 0
             elif topic.endswith(_DIAGNOSTICS):
                 for status in msg.status:
                     values = {}

@@ -14,9 +14,10 @@ from rattle_tools.workspace import InputError
 MODES = ("informative", "non-informative")
 
 
-def _run_one(scenario_path, mode, seed, rtf, folder, log_path):
+def _run_one(scenario_path, mode, seed, rtf, folder, log_path, draw_prior=False):
     cmd = [sys.executable, "-m", "rattle_tools.cli", "run", scenario_path, "--out", folder, "--seed", str(seed),
-           "--rtf", repr(rtf)] + (["--no-info"] if mode == "non-informative" else [])
+           "--rtf", repr(rtf)] + (["--no-info"] if mode == "non-informative" else []) + \
+          (["--draw-prior"] if draw_prior else [])
     with open(log_path, "w") as log:
         code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
     summary_path = os.path.join(folder, "summary.json")
@@ -45,7 +46,8 @@ def run(args):
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             futures = [pool.submit(_run_one, scenario_path, mode, seed, args.rtf,
                                    os.path.join(staging, mode, "seed_%d" % seed),
-                                   os.path.join(staging, "logs", "%s_seed_%d.log" % (mode, seed)))
+                                   os.path.join(staging, "logs", "%s_seed_%d.log" % (mode, seed)),
+                                   getattr(args, "draw_prior", False))
                        for mode, seed in jobs]
             for future in concurrent.futures.as_completed(futures):
                 r = future.result()

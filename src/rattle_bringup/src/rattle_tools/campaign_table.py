@@ -33,6 +33,50 @@ def _relative_error(summary, name):
     return abs(est[name] - truth[name]) / truth[name]
 
 
+def chi2_quantile(p, k):
+    """Quantile p of chi-square(k) (Wilson-Hilferty; within 0.1 % for k >= 40)."""
+    z = math.sqrt(2.0) * _erfinv(2.0 * p - 1.0)
+    return k * (1.0 - 2.0 / (9.0 * k) + z * math.sqrt(2.0 / (9.0 * k))) ** 3
+
+
+def _erfinv(y):
+    # Newton on erf from Winitzki's start (|error| < 1e-12 after three steps).
+    a = 0.147
+    ln = math.log(1.0 - y * y)
+    x = math.copysign(math.sqrt(math.sqrt((2.0 / (math.pi * a) + ln / 2.0) ** 2 - ln / a) - (2.0 / (math.pi * a) + ln / 2.0)), y)
+    for _ in range(3):
+        x -= (math.erf(x) - y) / (2.0 / math.sqrt(math.pi) * math.exp(-x * x))
+    return x
+
+
+def nees_stats(summaries):
+    """Mean over runs of the time-averaged NEES (4 dof), and the 95 % band of the mean of that many
+    chi-square(4) variables (chi2(4N) / N): conservative for time averages, whose variance is smaller."""
+    values = [((s.get("estimator") or {}).get("nees_time_averaged")) for s in summaries]
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    if not values:
+        return None
+    n = len(values)
+    band = [chi2_quantile(0.025, 4 * n) / n, chi2_quantile(0.975, 4 * n) / n]
+    mean = float(np.mean(values))
+    return {"runs": n, "mean": mean, "band_95": band, "inside_band": bool(band[0] <= mean <= band[1]),
+            "max_run": float(np.max(values))}
+
+
+def _tube_stats(summaries):
+    tubes = [s.get("tube") for s in summaries if s.get("tube")]
+    if not tubes:
+        return None
+    ticks = sum(t["ticks"] for t in tubes)
+    return {"runs": len(tubes), "ticks": ticks,
+            "true_error_inside_fraction": sum(t["true_error_inside_fraction"] * t["ticks"] for t in tubes) / ticks,
+            "worst_run_inside_fraction": min(t["true_error_inside_fraction"] for t in tubes),
+            "excursions": sum(t["excursions"] for t in tubes),
+            "reinitialisations": sum(t["reinitialisations"] for t in tubes),
+            "min_clearance_minus_z_m": min((t["min_clearance_minus_z_m"] for t in tubes
+                                            if t.get("min_clearance_minus_z_m") is not None), default=None)}
+
+
 def _mode_stats(runs):
     done = [r["summary"] for r in runs if r["summary"] is not None]
     reached = [s for s in done if s["reached_goal"] and s["collisions"] == 0]
@@ -56,6 +100,11 @@ def _mode_stats(runs):
         "local_planner_p50_ms": _mean([((s.get("timing_ms") or {}).get("local_planner") or {}).get("p50")
                                        for s in done]),
         "missed_periods": missed,
+        "nees": nees_stats(done),
+        "model_changes": int(sum(((s.get("estimator") or {}).get("model_changes") or 0) for s in done)),
+        "within_3_sigma_fraction": _mean([float(np.mean(list(((s.get("estimator") or {}).get("within_3_sigma") or {}).values())))
+                                          for s in done if (s.get("estimator") or {}).get("within_3_sigma")]),
+        "tube": _tube_stats(done),
     }
 
 
@@ -104,6 +153,18 @@ def markdown(result):
                      _fmt(_pct(plain["final_relative_error"][p]), "%.3f"), ""))
     rows.append(("mean inertia error [%]", _fmt(_pct(info["mean_inertia_relative_error"]), "%.3f"),
                  _fmt(_pct(plain["mean_inertia_relative_error"]), "%.3f"), ""))
+    for key, label in (("mean", "time-averaged NEES (mean over runs)"),):
+        a, b = info.get("nees"), plain.get("nees")
+        rows.append((label, _fmt(a and a[key], "%.2f"), _fmt(b and b[key], "%.2f"),
+                     "95 %% band [%.2f, %.2f]" % tuple((a or b)["band_95"]) if (a or b) else ""))
+    rows.append(("model changes detected (total)", str(info.get("model_changes", 0)), str(plain.get("model_changes", 0)), ""))
+    rows.append(("parameters inside 3 sigma at the end", _fmt(_pct(info.get("within_3_sigma_fraction")), "%.0f%%"),
+                 _fmt(_pct(plain.get("within_3_sigma_fraction")), "%.0f%%"), ""))
+    ti, tp = info.get("tube"), plain.get("tube")
+    rows.append(("true error inside Z (ticks)", _fmt(_pct(ti and ti["true_error_inside_fraction"]), "%.2f%%"),
+                 _fmt(_pct(tp and tp["true_error_inside_fraction"]), "%.2f%%"), ""))
+    rows.append(("min clearance - Z position bound [m]", _fmt(ti and ti["min_clearance_minus_z_m"], "%.3f"),
+                 _fmt(tp and tp["min_clearance_minus_z_m"], "%.3f"), ""))
     rows.append(("local planner p50 [ms]", _fmt(info["local_planner_p50_ms"], "%.0f"),
                  _fmt(plain["local_planner_p50_ms"], "%.0f"), ""))
     rows.append(("missed periods (all components)", str(sum(info["missed_periods"].values())),

@@ -3,8 +3,8 @@
 The command line of the workspace: the installed `rattle` script, the top-level ./rattle and
 `python3 -m rattle_tools.cli` all run main().
 
-  rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X]
-  rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S]
+  rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
+  rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S] [--draw-prior]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
   rattle replay BAG [--scenario SCENARIO | --robot FILE] [--ns NS] [--json FILE]
@@ -34,6 +34,8 @@ def main(argv=None):
     p.add_argument("--no-info", action="store_true", help="non-informative planning (Gamma = 0)")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the scenario's)")
     p.add_argument("--rtf", type=float, default=None, help="real-time factor (default: the scenario's)")
+    p.add_argument("--draw-prior", action="store_true",
+                   help="draw the estimator's prior mean from N(truth, sigma^2) with the seed (consistency runs)")
 
     p = sub.add_parser("campaign", help="run a scenario over many seeds in both modes and compare them")
     p.add_argument("scenario")
@@ -42,6 +44,7 @@ def main(argv=None):
     p.add_argument("--first-seed", type=int, default=1, help="first seed (default 1)")
     p.add_argument("--jobs", type=int, default=2, help="runs at a time, each with its own master (default 2)")
     p.add_argument("--rtf", type=float, default=5.0, help="real-time factor of every run (default 5)")
+    p.add_argument("--draw-prior", action="store_true", help="every run draws its prior mean (see rattle run)")
 
     p = sub.add_parser("plot", help="write the figures of a recorded run folder again from its run.bag")
     p.add_argument("dir")

@@ -25,6 +25,12 @@ def run(args):
     limit = scenario["duration_limit"]
     out, staging = output.prepare(args.out)
     try:
+        if getattr(args, "draw_prior", False):
+            drawn = os.path.join(staging, "scenario_drawn_prior.yaml")
+            prior = scenario_mod.draw_prior(scenario_path, seed, drawn)
+            scenario_path, scenario = drawn, scenario_mod.load(drawn)
+            print("rattle run: prior mean drawn from N(truth, sigma^2): m %.3f kg, I [%.4f %.4f %.4f] kg m^2" %
+                  tuple(prior))
         bag = os.path.join(staging, "run.bag")
         launch_args = {"scenario": scenario_path, "real_time_factor": rtf, "seed": seed,
                        "info_aware": "false" if args.no_info else "true", "stop_time": limit + _AFTER_LIMIT_S + (_HANDOVER_ALLOWANCE_S if fsw else 0.0),

@@ -33,3 +33,34 @@ def flies_through_fsw(scenario):
     the bridge): every `actuator: fam` scenario. `actuator: ideal` is for algorithm tests only: RATTLE then
     commands the body wrench directly and its estimator reads the simulator's ground truth."""
     return scenario.get("actuator") == "fam"
+
+
+def draw_prior(path, seed, out_path):
+    """A copy of the scenario file at `path` with robot.estimate drawn from N(truth, sigma^2) (each parameter
+    independently, with the scenario's prior sigma; redrawn until the mass exceeds 1 kg and the inertias are
+    positive and satisfy the triangle inequality), written to `out_path`; returns the drawn estimate. The
+    random stream is the seed's own (numpy's PCG64 seeded with [seed, 0x5e1f]), so a seed gives the same prior on
+    any machine."""
+    import numpy as np
+    import yaml
+    scenario = load(path)
+    with open(path) as f:
+        text = yaml.safe_load(f)
+    truth = scenario["robot"]["truth"]
+    mean = np.array([truth["mass"]] + list(truth["inertia"]), dtype=float)
+    sigma = np.array(scenario["robot"]["estimate"]["sigma"], dtype=float)
+    rng = np.random.Generator(np.random.PCG64([seed, 0x5E1F]))
+    while True:
+        draw = mean + sigma * rng.standard_normal(4)
+        i = draw[1:]
+        if draw[0] > 1.0 and np.all(i > 0) and all(i[k] <= i[(k + 1) % 3] + i[(k + 2) % 3] for k in range(3)):
+            break
+    robot = text.setdefault("robot", {})
+    estimate = dict(robot.get("estimate") or {})
+    estimate.update({"mass": float(draw[0]), "inertia": [float(v) for v in draw[1:]], "sigma": [float(v) for v in sigma]})
+    robot["estimate"] = estimate
+    with open(out_path, "w") as f:
+        f.write("# %s with the prior mean drawn from N(truth, sigma^2), seed %d (rattle run --draw-prior)\n" %
+                (os.path.basename(path), seed))
+        yaml.safe_dump(text, f, sort_keys=False)
+    return draw.tolist()

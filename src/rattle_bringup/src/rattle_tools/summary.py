@@ -35,14 +35,52 @@ def _finite_or_none(x):
     return float(x) if x is not None and math.isfinite(x) else None
 
 
-def _estimator_report(data, truth):
-    """Final relative errors and whether the truth lies within 3 sigma, per parameter."""
+def truth_theta_at(scenario, t):
+    """The simulator's theta = [m, Ixx, Iyy, Izz] at sim time t: robot.truth plus every payload attached by
+    then (the simulator adds mass and inertia, astrobee_sim_lite/simulator.cc)."""
+    truth = scenario["robot"]["truth"]
+    theta = np.array([truth["mass"]] + list(truth["inertia"]), dtype=float)
+    for e in scenario.get("events") or []:
+        if e.get("type") == "attach_payload" and e["t"] <= t:
+            theta += np.array([e["mass"]] + list(e["inertia"]), dtype=float)
+    return theta
+
+
+# Time-averaged NEES: one sample per this much stamp time, and none this close after a payload event
+# (the estimator cannot know of a grasp before it has seen its effect).
+NEES_PERIOD_S = 1.0
+NEES_EVENT_SKIP_S = 10.0
+
+
+def time_averaged_nees(data, scenario):
+    """Mean over the run of (theta - truth)' P^-1 (theta - truth) at 1 Hz of the estimate's stamps (4 dof:
+    chi-square(4) for a consistent filter, mean 4), with the number of samples."""
+    if not len(data.covariance):
+        return None, 0
+    events = [e["t"] for e in scenario.get("events") or [] if e.get("type") == "attach_payload"]
+    values, next_t = [], -math.inf
+    for t, theta, cov in zip(data.estimate_t, data.theta, data.covariance):
+        if t < next_t or any(0.0 <= t - te < NEES_EVENT_SKIP_S for te in events):
+            continue
+        next_t = t + NEES_PERIOD_S
+        err = np.asarray(theta) - truth_theta_at(scenario, t)
+        try:
+            values.append(float(err @ np.linalg.solve(np.asarray(cov).reshape(4, 4), err)))
+        except np.linalg.LinAlgError:
+            continue
+    return (float(np.mean(values)) if values else None), len(values)
+
+
+def _estimator_report(data, truth, scenario):
+    """Final relative errors, whether the truth lies within 3 sigma per parameter, and the time-averaged NEES."""
     if not len(data.theta):
         return None
     names = ("mass", "ixx", "iyy", "izz")
     final, sigma = data.theta[-1], data.sigma[-1]
+    nees, samples = time_averaged_nees(data, scenario)
     return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(names)},
             "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(names)},
+            "nees_time_averaged": nees, "nees_samples": samples,
             "resets": int(data.estimate_resets), "model_changes": int(data.model_changes),
             "estimates": int(len(data.theta))}
 
@@ -118,6 +156,34 @@ def handover_report(data):
             "handed_back_reason": back[1] if back else None, "final_phase": int(data.handovers[-1][1])}
 
 
+def tube_report(data, clear):
+    """The tube against the truth: at every control tick (rattle/tube_state) the true error x - z_bar (truth
+    interpolated to the tick's stamp) against the Z in force then (rattle/tube's half-spaces), the measured
+    error's excursions the controller counted, and the clearance less Z's position bound at each truth pose."""
+    if not len(data.tube_state_t) or not data.tube_sets or len(data.pose_t) < 2 or len(data.twist_t) < 2:
+        return None
+    t = data.tube_state_t
+    truth = np.column_stack([np.interp(t, data.pose_t, data.position[:, i]) for i in range(3)] +
+                            [np.interp(t, data.twist_t, data.velocity[:, i]) for i in range(3)])
+    error = truth - data.tube_nominal
+    set_t = np.array([s[0] for s in data.tube_sets])
+    which = np.clip(np.searchsorted(set_t, t, side="right") - 1, 0, len(set_t) - 1)
+    inside = np.zeros(len(t), dtype=bool)
+    for k in np.unique(which):
+        _, h_mat, h_vec, _ = data.tube_sets[k]
+        mask = which == k
+        if len(h_vec):
+            inside[mask] = np.all(error[mask] @ h_mat.T <= h_vec + 1e-12, axis=1)
+    z_p = np.interp(data.pose_t, data.tube_t, data.tube_z_max[:, 0]) if len(data.tube_t) else np.zeros(len(clear))
+    margin = clear - z_p
+    return {"ticks": int(len(t)), "true_error_inside_fraction": float(np.mean(inside)),
+            "measured_error_inside_fraction": float(np.mean(data.tube_inside)),
+            "excursions": int(data.tube_excursions), "reinitialisations": int(data.tube_reinitialisations),
+            "z_position_max_m": float(np.max(data.tube_z_max[:, 0])) if len(data.tube_z_max) else None,
+            "z_position_final_m": float(data.tube_z_max[-1, 0]) if len(data.tube_z_max) else None,
+            "min_clearance_minus_z_m": float(np.min(margin)) if len(margin) else None}
+
+
 def summarize(data, scenario, mode, wall_time_s, seed):
     """Dict for summary.json. `data` is bag_data.RunData, `scenario` the validated scenario dict."""
     goal = scenario["goal"]
@@ -168,6 +234,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "min_clearance_m": _finite_or_none(min_clear),
         "collisions": collisions,
         "truth": truth,
+        "prior": _named([scenario["robot"]["estimate"]["mass"]] + list(scenario["robot"]["estimate"]["inertia"])),
         "estimate": _named(data.theta[-1]) if len(data.theta) else None,
         "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
         "global_replans": rattle["global_replans"] if rattle else 0,
@@ -190,6 +257,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "rates_hz": {"gnc/ekf": ekf_rate},
         "messages": data.counts,
         "non_finite_messages": data.non_finite,
-        "estimator": _estimator_report(data, truth),
+        "estimator": _estimator_report(data, truth, scenario),
+        "tube": tube_report(data, clear),
         "coordinator": rattle,
     }

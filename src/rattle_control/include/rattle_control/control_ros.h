@@ -16,6 +16,7 @@
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
+#include <rattle_msgs/TubeState.h>
 #include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
 
@@ -60,12 +61,14 @@ class ControlRos {
   rattle::TimingRing<4096> tick_ms_;  // control step; period 1 / ~rate
   rattle::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
   double last_mrpi_ms_ = 0.0;
+  double next_excursion_report_ = -1e300;  // [s ROS time]
+  rattle_msgs::TubeState tube_state_;
   std::string config_error_;
   rattle::Heartbeat* heartbeat_ = nullptr;
   bool in_control_ = false;           // rattle/fsw/handover (always true without ~wait_for_handover)
   std::uint64_t stale_ticks_ = 0;     // ticks commanded on a stale state (CONTROL_STARVED)
 
-  ros::Publisher pub_command_, pub_traj_, pub_tube_, pub_status_, pub_diag_;
+  ros::Publisher pub_command_, pub_traj_, pub_tube_, pub_tube_state_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;

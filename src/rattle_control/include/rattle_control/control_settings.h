@@ -31,8 +31,10 @@ struct ControlNodeSettings {
 };
 
 // Keys: scenario, q_pos, q_vel, r (LQR and nominal MPC weights alike), force_max, epsilon (mRPI),
-// mpc_period, plan_timeout, state_timeout, speed_limit, rate, mrpi_period, wait_for_handover. Throws
-// SettingsError.
+// force_error, confidence, nominal_margin (the tube), reinit_factor, reinit_ticks (excursions),
+// mpc_period, plan_timeout, state_timeout, speed_limit, rate, mrpi_period, wait_for_handover. The
+// scenario gives the bounds, the disturbance, gnc/ekf's error (noise.measurement, nav:) and drag.
+// Throws SettingsError.
 ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std::string& prefix = "");
 
 }  // namespace rattle_control

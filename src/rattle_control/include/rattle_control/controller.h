@@ -29,6 +29,10 @@ struct ControllerSettings {
   double speed_limit = 0.05;         // [m/s] per axis
   double redesign_mass_change = 0.01;   // relative change of m that triggers a tube redesign
   double redesign_sigma_change = 0.1;   // relative change of sigma_m that triggers a redesign
+  // A measured tube error outside Z_meas is an excursion (counted); the nominal is re-initialised at the
+  // state when the error is outside reinit_factor x Z_meas, or outside Z_meas this many ticks in a row.
+  double reinit_factor = 2.0;
+  int reinit_ticks = 10;
 };
 
 // A reference trajectory: times (absolute [s]) with positions, velocities and attitudes.
@@ -64,7 +68,8 @@ struct ControlOutput {
   Eigen::Vector3d reference_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector4d reference_attitude = Eigen::Vector4d(0, 0, 0, 1);
   Eigen::Vector3d nominal_accel = Eigen::Vector3d::Zero();
-  bool inside_tube = true;
+  bool inside_tube = true;        // the measured error x_hat - z_bar inside Z_meas (after this tick's check)
+  bool reinitialised = false;     // the nominal was re-initialised at the state this tick (an excursion)
   ControlMode mode = ControlMode::kNoTube;
 };
 
@@ -86,6 +91,11 @@ class TubeController {
   const Tube& tube() const { return tube_; }
   int redesigns() const { return redesigns_; }
   int mpc_failures() const { return mpc_failures_; }
+  std::uint64_t excursion_ticks() const { return excursion_ticks_; }    // ticks with the error outside Z_meas
+  std::uint64_t excursions() const { return excursions_; }              // exits from Z_meas
+  std::uint64_t reinitialisations() const { return reinitialisations_; }  // nominal re-initialised at the state
+  // The nominal state of an axis (position, velocity), as it stands for the next tick.
+  const Eigen::Vector2d& nominal(int axis) const { return z_bar_[axis]; }
 
  private:
   void Redesign();
@@ -111,6 +121,8 @@ class TubeController {
   bool holding_ = false;
   int redesigns_ = 0;
   int mpc_failures_ = 0;
+  std::uint64_t excursion_ticks_ = 0, excursions_ = 0, reinitialisations_ = 0;
+  int outside_run_ = 0;
   Eigen::MatrixX2d ref_buffer_;
   Eigen::VectorXd force_buffer_;
 };

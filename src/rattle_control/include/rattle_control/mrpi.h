@@ -31,10 +31,20 @@ class Zonotope2 {
   Vec2 BoxBounds() const { return Vec2(Support(Vec2::UnitX()), Support(Vec2::UnitY())); }
   // H-representation {z : H z <= h}: two rows per distinct generator direction.
   void HalfSpaces(Eigen::Matrix<double, Eigen::Dynamic, 2>* h_mat, Eigen::VectorXd* h_vec) const;
+  // An outer approximation with `directions` facet pairs at evenly spaced angles (each at Z's support):
+  // contains Z, for transport (rattle/tube) when the exact one has too many facets.
+  void OuterHalfSpaces(int directions, Eigen::Matrix<double, Eigen::Dynamic, 2>* h_mat, Eigen::VectorXd* h_vec) const;
   // True when z satisfies every half-space with slack `tol`.
   bool Contains(const Vec2& z, double tol = 1e-12) const;
 
   const std::vector<Vec2>& generators() const { return generators_; }
+  bool empty() const { return generators_.empty(); }
+
+  // Minkowski sum (generators joined) and scaling.
+  Zonotope2 Plus(const Zonotope2& other) const;
+  Zonotope2 Scaled(double factor) const;
+  // The axis-aligned box with these half-widths (zero ones left out).
+  static Zonotope2 Box(const Vec2& half_widths);
 
  private:
   std::vector<Vec2> generators_;

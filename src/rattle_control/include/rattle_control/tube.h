@@ -1,6 +1,29 @@
 #pragma once
-// The robust tube for the current mass estimate (paper eqs. 6-8): ancillary LQR gain K per axis,
-// disturbance box W (eq. 8), invariant set Z (Rakovic), and the constraints tightened by Z.
+// The robust tube for the current mass estimate (paper eqs. 6-8), with the navigation error in it.
+// Per world axis, with the controller's state the navigation estimate x_hat = x + b + eta (b a slow
+// bias, eta white noise) and u = v + K (x_hat - z_bar):
+//
+//   e_f = x + b - z_bar   (the error the controller regulates, in the navigation frame)
+//   e_f+ = A_K e_f + B K eta + B d + (B(m) - B(m_hat)) v + [db, 0],    A_K = A + B(m_hat) K
+//
+// d the unmodelled force (the uniform disturbance, stochastic, and a bounded part: drag, actuator
+// error), v the nominal force, db the bias's increment. Two parts:
+//   * deterministic, bounded (Rakovic mRPI of a box W): the bounded force error, and the mass term
+//     (B(m) - B(m_hat)) v over the 95 % interval of m for |v| <= v_max, v_max being the nominal force
+//     bound this tube allows (below). As in the paper, the mass mismatch of the feedback part K e is
+//     left out (A + B(m) K is checked stable at both ends of the interval);
+//   * stochastic (white): d, eta and db through the loop, with its stationary covariance S; bounded
+//     by the ellipse e' S^-1 e <= c^2 (c = `confidence` standard deviations per dimension), carried as
+//     a zonotope that contains it.
+// Z_f = Z_det (+) E(S, c). The true error e = x - z_bar = e_f - b lies in Z = Z_f (+) B_nav, where
+// B_nav is the box of the bias (c sigma_b) and the latency (v_max L on position, a_max L on velocity);
+// the measured one e_hat = x_hat - z_bar = e_f + eta in Z_meas = Z_f (+) c [sigma_p, sigma_v].
+// The applied force v + K e_hat stays within force_max when
+//   |v| <= v_max = (force_max - h_Zdet0(K) - c sigma_Ke) / (1 + h_Z1(K))
+// (Z_det = Z_0 (+) v_max Z_1 is linear in v_max; sigma_Ke the standard deviation of K e_hat), which
+// fixes v_max; the nominal MPC and the local planner plan within it, the tube is feasible when it is
+// positive. Z's support functions tighten the position bounds, the speed limit and (in the local
+// planner) the obstacle margin. Details: README, "The tube".
 
 #include <array>
 
@@ -9,25 +32,52 @@
 
 namespace rattle_control {
 
+// gnc/ekf's error beyond the controller's model (the scenario's noise.measurement and nav: blocks).
+struct NavErrorSpec {
+  double sigma_position = 0.0;      // white position noise [m]
+  double sigma_velocity = 0.0;      // white velocity noise [m/s]
+  double position_bias = 0.0;       // stationary sigma of the slow position bias [m]
+  double bias_time_constant = 30.0;  // its correlation time [s]
+  double latency = 0.0;             // state age [s]
+};
+
 struct TubeSettings {
-  double q_pos = 50.0;          // LQR state weight on position error
-  double q_vel = 5.0;           // LQR state weight on velocity error
+  double q_pos = 1.0;           // LQR state weight on position error
+  double q_vel = 1.0;           // LQR state weight on velocity error
   double r = 0.1;               // LQR input weight
   double sample_time = 0.016;   // ancillary control period [s] (62.5 Hz)
-  double force_noise = 0.002;   // unmodelled force disturbance bound per axis [N]
+  double force_noise = 0.002;   // uniform force disturbance bound per world axis [N] (stochastic part)
+  double force_error = 2e-4;    // bounded force error per axis (drag at 0.05 m/s, actuator) [N]
   double force_max = 0.15;      // force the controller may apply per axis [N]
+  double speed_limit = 0.05;    // [m/s], for the latency term
+  double confidence = 3.9;      // c: standard deviations per dimension of the stochastic part
+  double nominal_margin = 0.05;  // v_max is this fraction below the feasibility limit
+  NavErrorSpec nav;
   MrpiSettings mrpi;
 };
 
 struct Tube {
-  bool ok = false;
+  bool ok = false;           // designed and feasible (u_nominal > 0)
   double mass = 0.0;
   double mass_sigma = 0.0;
-  Eigen::RowVector2d k = Eigen::RowVector2d::Zero();  // same gain on every axis: u = k [p_err, v_err]
-  Vec2 w_max = Vec2::Zero();                           // W half-widths per axis
-  MrpiResult mrpi;                                     // Z per axis (identical axes)
-  Vec2 z_max = Vec2::Zero();                           // Z half-widths: position, velocity
-  double u_tightened = 0.0;                            // nominal force bound per axis: force_max - max |K z|
+  Eigen::RowVector2d k = Eigen::RowVector2d::Zero();  // same gain on every axis: u = v + k [p_err, v_err]
+  Vec2 w_max = Vec2::Zero();      // deterministic W half-widths per axis at v_max (paper eq. 8)
+  MrpiResult mrpi;                // Z_det's approximation (terms, alpha of the mass part; its set = Z_det)
+  Mat2 covariance = Mat2::Zero();  // S: stationary covariance of the stochastic part of e_f
+  double control_sigma = 0.0;     // standard deviation of K e_hat [N]
+  Zonotope2 z_f;                  // Z_f: the error in the navigation frame, x + b - z_bar
+  Zonotope2 z;                    // Z: the true error x - z_bar
+  Zonotope2 z_measured;           // Z_meas: the measured error x_hat - z_bar (what the controller checks)
+  Vec2 z_max = Vec2::Zero();      // Z half-widths: position, velocity
+  Vec2 z_measured_max = Vec2::Zero();
+  // Position half-width of Z's per-axis (box-like) deterministic part, and of its isotropic part (the
+  // Gaussian terms and the bias box, the same on every axis): an obstacle margin along a unit normal n
+  // needs |n|_1 z_box + z_round <= sqrt(3) z_box + z_round.
+  double z_box_position = 0.0;
+  double z_round_position = 0.0;
+  double u_nominal = 0.0;         // v_max: nominal force bound per axis [N]
+  double u_tightened = 0.0;       // force_max - max |K e_hat| (>= u_nominal when ok)
+  bool robustly_stable = false;   // A + B(m) K stable at both ends of the mass interval
 };
 
 // Designs the tube for mass estimate `mass` with standard deviation `sigma`.

@@ -5,6 +5,7 @@
 // are computed per axis in 2-D and combined as products.
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace rattle_control {
 
@@ -23,18 +24,28 @@ AxisModel DiscreteDoubleIntegrator(double mass, double h);
 // Returns false if it did not converge in `max_iterations`.
 bool DiscreteLqr(const AxisModel& model, const Mat2& q, double r, Eigen::RowVector2d* k, int max_iterations = 100000);
 
-// Inputs of the disturbance bound (paper eq. 8).
+// Inputs of the deterministic disturbance bound (paper eq. 8).
 struct DisturbanceSpec {
   double mass_estimate = 9.58;    // [kg]
   double mass_sigma = 0.0;        // [kg]
-  double force_noise = 0.002;     // bound of the unmodelled force disturbance per axis [N]
-  double force_max = 0.15;        // largest force the controller applies per axis [N]
+  double force_error = 0.0;       // bound of the bounded force error per axis [N]
+  double nominal_force = 0.15;    // bound of the nominal force |v| per axis [N]
   double sample_time = 0.016;     // [s]
   double percentile_z = 1.959964; // 95th percentile of the two-sided normal
 };
 
-// Box half-widths w_max = [w_p, w_v] of W per axis: the process noise through B(m_hat), plus the
-// largest change of B u over the 95 % interval of the mass for |u| <= force_max.
+// The 95 % interval of the mass (floored at 5 % of the estimate to stay physical).
+void MassInterval(double mass, double sigma, double percentile_z, double* lo, double* hi);
+
+// Box half-widths w_max = [w_p, w_v] of W per axis: the bounded force error through B at the lowest
+// mass of the interval, plus the largest change of B v over the interval for |v| <= nominal_force.
 Vec2 DisturbanceBound(const DisturbanceSpec& spec);
+
+// Stationary covariance S = a S a' + q of a stable a (doubling: exact to rounding in ~40 squarings).
+Mat2 StationaryCovariance(const Mat2& a, const Mat2& q);
+
+// Generators of a zonotope (a regular 2n-gon mapped by chol(cov)) that contains the ellipse
+// {e : e' cov^-1 e <= c^2}; empty for a zero covariance.
+std::vector<Vec2> EllipseGenerators(const Mat2& cov, double c, int n = 8);
 
 }  // namespace rattle_control

@@ -22,6 +22,14 @@ inline diagnostic_msgs::KeyValue KeyValue(const std::string& key, double value) 
   return kv;
 }
 
+// A diagnostics key/value with a text value.
+inline diagnostic_msgs::KeyValue KeyValue(const std::string& key, const std::string& value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  kv.value = value;
+  return kv;
+}
+
 // The status of a node that could not start, naming the problem.
 inline diagnostic_msgs::DiagnosticStatus ConfigErrorStatus(const std::string& name, const std::string& error) {
   diagnostic_msgs::DiagnosticStatus status;

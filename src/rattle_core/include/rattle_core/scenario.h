@@ -44,7 +44,10 @@ struct GoalSpec : PoseSpec {
 
 struct RobotSpec {
   double radius = 0.25;  // bounding sphere for collision checks and clearance [m]
-  InertialParams truth;  // true parameters the simulator integrates
+  // True parameters the simulator integrates. By default the robot FSW is configured with (iss.config,
+  // the same as fsw.inertia): a scenario's truth differs from FSW's belief only where it says so.
+  InertialParams truth{9.583788668, Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759),
+                       Eigen::Vector3d(0.003713818, -0.000326347, -0.002532192)};
   Theta estimate = Theta(15.0, 0.1, 0.1, 0.1);          // prior theta_0 for the estimator
   Theta sigma = Theta(3.87, 0.0707, 0.0707, 0.0707);    // prior standard deviations
   Eigen::Vector3d force_limit = Eigen::Vector3d(0.849, 0.406, 0.486);     // FAM per-axis |F| limit [N]

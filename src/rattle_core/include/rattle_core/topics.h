@@ -37,6 +37,7 @@ constexpr char kReplanService[] = "rattle/replan";           // std_srvs/Trigger
 constexpr char kLocalPlan[] = "rattle/local_plan";           // rattle_msgs/Plan
 constexpr char kInfoWeights[] = "rattle/info_weights";       // rattle_msgs/InfoWeights
 constexpr char kTube[] = "rattle/tube";                      // rattle_msgs/Tube
+constexpr char kTubeState[] = "rattle/tube_state";          // rattle_msgs/TubeState (every control tick)
 constexpr char kStatus[] = "rattle/status";                  // rattle_msgs/Status
 constexpr char kDiagnostics[] = "diagnostics";               // diagnostic_msgs/DiagnosticArray
 constexpr char kClock[] = "/clock";                          // rosgraph_msgs/Clock (global)

@@ -32,6 +32,7 @@ class EstimatorRos {
  private:
   void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
   void OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
+  void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void ProcessAndPublish();
   void PublishDiagnostics();
   void CheckStarved();  // raises / clears ESTIMATOR_STARVED (1 Hz, with diagnostics)
@@ -55,7 +56,8 @@ class EstimatorRos {
   rattle::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
 
   ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
-  ros::Subscriber sub_ekf_, sub_wrench_;
+  ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
+  std::string com_source_ = "configuration";  // where the centre of mass in use came from
   ros::WallTimer diag_timer_;
   rattle_msgs::ParamEstimate estimate_msg_;
   geometry_msgs::InertiaStamped inertia_msg_;

@@ -19,10 +19,15 @@ using Mat10 = Eigen::Matrix<double, kDim, kDim>;
 using Vec6 = Eigen::Matrix<double, kMeasDim, 1>;
 using Mat6 = Eigen::Matrix<double, kMeasDim, kMeasDim>;
 
-// Continuous process noise densities.
+// Continuous process noise densities. The force and torque terms are divided by the current estimate
+// (m_hat^2, I_hat_i^2) at every step; the attitude term is the world force error F x delta of an
+// isotropic attitude error delta: (attitude_psd / m_hat^2) (|F|^2 I - F F^T), across the force only.
 struct ProcessNoise {
-  double accel_psd = 2e-10;       // v_dot [(m/s^2)^2 s]
-  double alpha_psd = 5e-9;        // omega_dot [(rad/s^2)^2 s]
+  double force_psd = 0.0;         // disturbance force [N^2 s]
+  double torque_psd = 0.0;        // disturbance torque [(N m)^2 s]
+  double attitude_psd = 0.0;      // measured attitude error [rad^2 s]
+  double accel_psd = 2e-10;       // floor on v_dot [(m/s^2)^2 s]
+  double alpha_psd = 5e-9;        // floor on omega_dot [(rad/s^2)^2 s]
   double theta_random_walk = 1e-8;  // theta [units^2 / s]
 };
 
@@ -37,6 +42,8 @@ class ParamEkf {
  public:
   // Known CoM offset (not estimated).
   explicit ParamEkf(const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
+  void SetComOffset(const Eigen::Vector3d& com_offset) { com_offset_ = com_offset; }
+  const Eigen::Vector3d& com_offset() const { return com_offset_; }
 
   // Starts from v, omega (measured, with their variances) and the prior on theta.
   void Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,

@@ -42,6 +42,7 @@ struct EstimatorCounters {
   std::uint32_t model_changes = 0;
   std::uint32_t forced = 0;  // measurements processed without a covering wrench (latency rule)
   std::uint32_t superseded = 0;  // wrenches replaced by a later one with the same stamp (not rejected)
+  std::uint32_t com_updates = 0;  // centre-of-mass changes taken (mob/inertia re-read)
   std::uint32_t rejected() const {
     return rejected_nonfinite + rejected_duplicate + rejected_out_of_order + rejected_stale;
   }
@@ -58,6 +59,13 @@ class ParamEstimator {
   // Processes every pending measurement whose interval is covered; returns how many. With
   // `flush`, processes all pending measurements (end of a bag).
   int Process(bool flush = false);
+
+  // A new centre of mass (body frame [m], from mob/inertia: FSW's configured one, e.g. after a grasp
+  // the operator re-set). Used from the next propagation on; false (and counted as rejected) for a
+  // non-finite one or one farther than kMaxComOffset from the body origin.
+  static constexpr double kMaxComOffset = 0.5;  // [m]
+  bool SetComOffset(const Eigen::Vector3d& com_offset);
+  const Eigen::Vector3d& com_offset() const { return ekf_.com_offset(); }
 
   bool initialized() const { return initialized_; }
   double time() const { return last_t_; }  // stamp of the last processed measurement

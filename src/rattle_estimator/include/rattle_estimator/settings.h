@@ -19,12 +19,23 @@ using rattle::SettingsError;
 struct EstimatorSettings {
   rattle::Theta prior_theta = rattle::Theta(15.0, 0.1, 0.1, 0.1);              // theta_0 [kg, kg m^2]
   rattle::Theta prior_sigma = rattle::Theta(3.87, 0.0707, 0.0707, 0.0707);     // sqrt(diag P_0)
-  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();                         // known CoM offset [m]
+  // Centre of mass in the body frame [m]: FSW's configured one (the scenario's fsw.inertia, i.e. what the
+  // choreographer publishes on mob/inertia), replaced by every mob/inertia the node receives. Never the truth.
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
 
   double sigma_velocity = 0.0005;      // gnc/ekf velocity noise [m/s] (<= 0: use the message's cov_diag)
   double sigma_omega = 0.0005;         // gnc/ekf rate noise [rad/s] (<= 0: use 1e-3)
-  double accel_noise_psd = 2e-10;      // process noise on v_dot [(m/s^2)^2 s]
-  double alpha_noise_psd = 5e-9;       // process noise on omega_dot [(rad/s^2)^2 s]
+  // Process noise. The disturbance is a force and a torque, so its effect on v_dot and omega_dot is
+  // scaled by the current estimate (m_hat, the smallest I_hat) at every propagation step; the
+  // accel/alpha densities are a floor on top (model error not scaled by theta).
+  double force_noise_psd = 0.0;        // disturbance force [N^2 s]
+  double torque_noise_psd = 0.0;       // disturbance torque [(N m)^2 s]
+  double accel_noise_psd = 2e-10;      // floor on v_dot [(m/s^2)^2 s]
+  double alpha_noise_psd = 5e-9;       // floor on omega_dot [(rad/s^2)^2 s]
+  // The measured attitude rotates the body force into the world frame: an attitude error delta
+  // gives a world force error |F| delta. Its density [rad^2 s] (white noise sigma^2 / rate, plus a bias
+  // of sigma_b and correlation time T as 2 sigma_b^2 T) scales (|F| / m_hat)^2 into v_dot noise.
+  double attitude_error_psd = 0.0;
   double theta_random_walk = 1e-10;    // random walk of theta [units^2 / s]
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
@@ -66,9 +77,10 @@ struct EstimatorNodeSettings {
 // settings over the defaults. `prefix` is put before keys in errors. Throws SettingsError.
 EstimatorNodeSettings LoadEstimatorNodeSettings(const YAML::Node& params, const std::string& prefix = "");
 
-// Settings matching a scenario: prior from robot.estimate, CoM offset from robot.truth, noise from
-// noise.* (uniform disturbance of bound b resampled every sim step -> white density b^2/3 * dt,
-// scaled by the prior mass and smallest prior inertia).
+// Settings matching a scenario: prior from robot.estimate, the centre of mass FSW is configured with
+// (fsw.inertia, as mob/inertia carries it; not robot.truth), noise from noise.* (uniform disturbance of
+// bound b resampled every sim step -> white force/torque density b^2/3 * dt) and the navigation
+// attitude error from noise.measurement and nav.attitude_bias.
 EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario);
 
 }  // namespace rattle_estimator

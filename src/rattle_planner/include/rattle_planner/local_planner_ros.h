@@ -11,6 +11,7 @@
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 #include "rattle_core/heartbeat.h"
 
@@ -44,6 +45,7 @@ class LocalPlannerRos {
   void OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg);
   void OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg);
   void OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg);
+  void OnTube(const rattle_msgs::Tube::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
   void Worker();
   void PublishStatus(std::uint8_t phase, const std::string& reason);
@@ -69,6 +71,18 @@ class LocalPlannerRos {
   std::vector<rattle::Ellipsoid> obstacles_;
   std::uint32_t obstacles_revision_ = 0;
   bool have_obstacles_msg_ = false;
+  // The controller's tube (rattle/tube) and what it tightens; the planner is rebuilt when it changes.
+  struct TubeTightening {
+    double margin = 0.0;       // added to the obstacle margin [m]
+    double force = 0.0;        // per-axis force bound (0: none) [N]
+    double speed = 0.0;        // subtracted from the speed limit [m/s]
+    double position = 0.0;     // per-axis bound tightening [m]
+    bool operator==(const TubeTightening& o) const {
+      return margin == o.margin && force == o.force && speed == o.speed && position == o.position;
+    }
+  };
+  TubeTightening tube_, applied_tube_;
+  std::uint64_t tube_updates_ = 0, rejected_tubes_ = 0;
   std::vector<rattle::Input> previous_inputs_;  // last published plan's inputs, for warm start / fallback
   std::vector<rattle::State> previous_states_;  // ... and its states (where the next plan starts)
   ros::Time previous_stamp_;                    // its start time t0
@@ -84,7 +98,7 @@ class LocalPlannerRos {
   static constexpr int kFailingStreak = 3;  // consecutive fallback plans that raise LOCAL_PLANNER_FAILING
   int fallback_streak_ = 0;  // the nodelet host's (FSW fault reporting)
   ros::Publisher pub_plan_, pub_weights_, pub_status_, pub_diag_;
-  ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_;
+  ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_, sub_tube_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
 };

@@ -32,11 +32,10 @@ struct LocalPlannerSettings {
   double r_force = 1.0;         // input weights
   double r_torque = 1.0;
   double robot_radius = 0.25;   // [m]
-  double obstacle_margin = 0.05;   // beyond the robot radius at every node [m]; below the global
-                                   //   planner's 0.06 so its plans are feasible here, more than the
-                                   //   7.5 mm the robot can cut a corner between nodes, and covering
-                                   //   the tracking error flying through the FAM (p95 5-7 cm from the
-                                   //   reference on the shipped scenarios; issue 15 ties it to the tube)
+  double obstacle_margin = 0.01;   // beyond the robot radius at every node [m]: the 7.5 mm the robot can cut
+                                   //   a corner between nodes, and 2.5 mm. The local planner node adds the
+                                   //   controller's tube (sqrt(3) z_box + z_round, rattle/tube) to it; the
+                                   //   sum stays below the global planner's 0.06 so its plans are feasible here
   double sigma_velocity = 0.0005;  // measurement noise of the velocity the estimator uses [m/s]
   double sigma_rate = 0.0005;      // ... and of the rate [rad/s]
   // Independent measurements per second behind the plan's Fisher information (each node stands for
@@ -45,6 +44,12 @@ struct LocalPlannerSettings {
   // estimator then realised on iss_default, so plans barely excited the inertias. At 1 Hz planned
   // and realised information agree within a few times (~8e7 planned per 12 s plan, ~1e8 realised).
   double measurement_rate = 1.0;
+  // The information term. "regularised" (default): sum_i Gamma_i kappa_i [(F + diag(sigma^-2))^-1]_ii,
+  // the horizon's information added to the current estimate's, so it is finite before anything is
+  // excited and says how much the plan would shrink the remaining variance. "paper": eq. 5's
+  // Gamma^T diag(F^-1) kappa on the horizon's information alone (F + 1e-6 diag(sigma^-2), only so
+  // that an unexcited axis gives a large finite cost rather than a singular matrix).
+  std::string info_form = "regularised";
   // kappa_i = 1 / sigma_floor_i^2 (the scenario's floors replace these, see LocalSettingsFromScenario).
   rattle::Theta info_normalization = rattle::InfoWeightSettings().sigma_floor.cwiseAbs2().cwiseInverse();
   int max_iterations = 200;     // Ipopt

@@ -37,4 +37,7 @@ struct PlanStart {
 PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt,
                           double now, const rattle::State& current, double lead, double max_deviation);
 
+// The inputs of a plan from node `elapsed` on (empty when the plan is that short).
+std::vector<rattle::Input> ShiftedInputs(const std::vector<rattle::Input>& inputs, int elapsed);
+
 }  // namespace rattle_planner

@@ -45,6 +45,10 @@ struct LocalPlannerNodeSettings {
   // Gamma = 0 on the horizon that ends at the goal, so the robot settles at the goal attitude (with
   // it on, 5 of 10 informative runs ended outside the attitude tolerance).
   bool info_on_final_horizon = false;
+  // Tighten by the controller's tube (rattle/tube): obstacle margin + sqrt(3) z_box + z_round, force
+  // limit to the tube's nominal bound, speed limit by sqrt(3) z_v, position bounds by z_p. The tube's
+  // guarantee then carries to the obstacle clearance (false: the settings' limits alone).
+  bool follow_tube = true;
 };
 
 struct CoordinatorNodeSettings {
