@@ -152,6 +152,8 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("forced_without_wrench", c.forced),
                      KeyValue("superseded_wrenches", c.superseded),
                      KeyValue("com_updates", c.com_updates),
+                     KeyValue("triangle_violations", c.triangle_violations),
+                     KeyValue("projections", c.projections),
                      KeyValue("com_source", com_source_),
                      KeyValue("com_x", est_->com_offset().x()),
                      KeyValue("com_y", est_->com_offset().y()),

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
+#include <cmath>
 
 #include "rattle_core/integrator.h"
 #include "rattle_core/quaternion.h"
@@ -23,63 +24,91 @@ rattle::State FullState(const Vec10& s, const Eigen::Vector4d& q) {
   return x;
 }
 
+// theta from phi, with a non-positive phi mapped to a huge theta (the estimator resets such a state).
+rattle::Theta ThetaOf(const Vec10& s) {
+  rattle::Theta theta;
+  for (int i = 0; i < 4; ++i) theta(i) = s(6 + i) > 1e-12 ? 1.0 / s(6 + i) : 1e12;
+  return theta;
+}
+
 }  // namespace
 
 ParamEkf::ParamEkf(const Eigen::Vector3d& com_offset) : com_offset_(com_offset) {}
 
 void ParamEkf::Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                           const rattle::Theta& theta, const rattle::Theta& theta_variance) {
-  s_ << v, omega, theta;
+  s_ << v, omega, theta.cwiseInverse();
   p_.setZero();
   p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
-  p_.bottomRightCorner<4, 4>() = theta_variance.asDiagonal();
+  p_.bottomRightCorner<4, 4>() = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
+}
+
+Eigen::Matrix4d ParamEkf::theta_covariance() const {
+  const rattle::Theta d = -ThetaOf(s_).cwiseAbs2();  // d theta / d phi
+  return d.asDiagonal() * p_.bottomRightCorner<4, 4>() * d.asDiagonal();
 }
 
 Vec10 ParamEkf::Derivative(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
   rattle::InertialParams p;
   p.com_offset = com_offset_;
-  p = p.WithTheta(s.tail<4>());
+  p = p.WithTheta(ThetaOf(s));
   const rattle::State xdot = rattle::StateDerivative(FullState(s, q), u, p);
   Vec10 d;
   d << xdot.segment<3>(kVel), xdot.segment<3>(kOmega), Eigen::Vector4d::Zero();
+  // Air drag on the body's velocity (world frame), through 1/m.
+  const Eigen::Vector3d v = s.head<3>();
+  d.head<3>() -= drag_ * v.norm() * v * s(6);
   return d;
 }
 
 Mat10 ParamEkf::Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
   rattle::InertialParams p;
   p.com_offset = com_offset_;
-  p = p.WithTheta(s.tail<4>());
+  const rattle::Theta theta = ThetaOf(s);
+  p = p.WithTheta(theta);
   rattle::ModelJacobians jac;
   rattle::LinearizeDynamics(FullState(s, q), u, p, &jac);
+  // Chain rule to phi: d f / d phi_i = d f / d theta_i * (-theta_i^2).
+  const Eigen::Matrix4d d_theta = (-theta.cwiseAbs2()).asDiagonal();
   Mat10 f = Mat10::Zero();
   f.block<3, 3>(0, 0) = jac.A.block<3, 3>(kVel, kVel);
   f.block<3, 3>(0, 3) = jac.A.block<3, 3>(kVel, kOmega);
-  f.block<3, 4>(0, 6) = jac.G.block<3, 4>(kVel, 0);
+  f.block<3, 4>(0, 6) = jac.G.block<3, 4>(kVel, 0) * d_theta;
   f.block<3, 3>(3, 0) = jac.A.block<3, 3>(kOmega, kVel);
   f.block<3, 3>(3, 3) = jac.A.block<3, 3>(kOmega, kOmega);
-  f.block<3, 4>(3, 6) = jac.G.block<3, 4>(kOmega, 0);
+  f.block<3, 4>(3, 6) = jac.G.block<3, 4>(kOmega, 0) * d_theta;
+  const Eigen::Vector3d v = s.head<3>();
+  const double speed = v.norm();
+  if (drag_ > 0.0 && speed > 0.0) {
+    f.block<3, 3>(0, 0) -= drag_ * s(6) * (speed * Eigen::Matrix3d::Identity() + v * v.transpose() / speed);
+    f.block<3, 1>(0, 6) -= drag_ * speed * v;
+  }
   return f;
 }
 
 void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise) {
   if (!(dt > 0.0)) return;
   const Mat10 f = Jacobian(s_, u, q);
+  const Vec10 s0 = s_;
   s_ = rattle::Rk4(s_, dt, [this, &u, &q](const Vec10& s) { return Derivative(s, u, q); });
   // Second-order transition and first-order discrete noise.
   const Mat10 fdt = f * dt;
   const Mat10 phi = Mat10::Identity() + fdt + 0.5 * fdt * fdt;
   p_ = phi * p_ * phi.transpose();
   // The noise at the estimate the step started from (floored so an estimate heading for a reset
-  // cannot blow it up).
-  const double m = std::max(s_(6), 1e-3);
-  const Eigen::Vector3d inertia = s_.segment<3>(7).cwiseMax(1e-5);
+  // cannot blow it up). The random walk is given in theta's units: in phi, var * phi^4.
+  const rattle::Theta theta = ThetaOf(s0).cwiseMin(1e6);
+  const double m = std::max(theta(0), 1e-3);
+  const Eigen::Vector3d inertia = theta.tail<3>().cwiseMax(1e-5);
   const Eigen::Vector3d force_world = rattle::QuatRotate(q, u.head<3>());
-  p_.block<3, 3>(0, 0) += dt * ((noise.accel_psd + noise.force_psd / (m * m)) * Eigen::Matrix3d::Identity() +
+  const double drag_error = noise.drag_uncertainty * drag_ * s0.head<3>().squaredNorm();  // [N]
+  const double drag_psd = drag_error * drag_error * noise.drag_correlation;
+  p_.block<3, 3>(0, 0) += dt * ((noise.accel_psd + (noise.force_psd + drag_psd) / (m * m)) * Eigen::Matrix3d::Identity() +
                                 noise.attitude_psd / (m * m) *
                                     (force_world.squaredNorm() * Eigen::Matrix3d::Identity() -
                                      force_world * force_world.transpose()));
   for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * (noise.alpha_psd + noise.torque_psd / (inertia(i) * inertia(i)));
-  p_.diagonal().tail<4>().array() += noise.theta_random_walk * dt;
+  for (int i = 0; i < 4; ++i) p_(6 + i, 6 + i) += noise.theta_random_walk * dt / std::pow(theta(i), 4);
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
 }
 
@@ -103,17 +132,32 @@ UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance) {
 }
 
 void ParamEkf::ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance) {
-  s_.tail<4>() = theta;
+  s_.tail<4>() = theta.cwiseInverse();
   p_.topRightCorner<6, 4>().setZero();
   p_.bottomLeftCorner<4, 6>().setZero();
-  p_.bottomRightCorner<4, 4>() = theta_variance.asDiagonal();
+  p_.bottomRightCorner<4, 4>() = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
+}
+
+bool ParamEkf::ProjectTheta(const rattle::Theta& theta_max) {
+  bool moved = false;
+  for (int i = 0; i < 4; ++i) {
+    const double floor = 1.0 / theta_max(i);
+    if (s_(6 + i) < floor) {
+      s_(6 + i) = floor;
+      moved = true;
+    }
+  }
+  return moved;
 }
 
 void ParamEkf::InflateTheta(const rattle::Theta& theta_variance) {
+  // In phi at the current estimate: var_phi >= var_theta / theta^4.
+  const rattle::Theta theta = ThetaOf(s_);
   Eigen::Vector4d scale;
   for (int i = 0; i < 4; ++i) {
     const double current = p_(6 + i, 6 + i);
-    scale(i) = current < theta_variance(i) && current > 0.0 ? std::sqrt(theta_variance(i) / current) : 1.0;
+    const double target = theta_variance(i) / std::pow(theta(i), 4);
+    scale(i) = current < target && current > 0.0 ? std::sqrt(target / current) : 1.0;
   }
   Vec10 full = Vec10::Ones();
   full.tail<4>() = scale;

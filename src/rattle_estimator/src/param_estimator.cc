@@ -32,6 +32,8 @@ ParamEstimator::ParamEstimator(const EstimatorSettings& settings)
   noise_.accel_psd = settings.accel_noise_psd;
   noise_.alpha_psd = settings.alpha_noise_psd;
   noise_.theta_random_walk = settings.theta_random_walk;
+  noise_.drag_uncertainty = settings.drag_uncertainty;
+  ekf_.SetDrag(settings.drag_coefficient);
   prior_variance_ = settings.prior_sigma.cwiseProduct(settings.prior_sigma);
   pending_.reserve(settings.buffer_size + 1);
   wrenches_.reserve(settings.buffer_size + 1);
@@ -161,7 +163,10 @@ Vec6 ParamEstimator::VarianceOf(const Measurement& m) const {
 }
 
 bool ParamEstimator::Feasible(const rattle::Theta& theta) const {
-  return theta.allFinite() && theta(0) > settings_.min_mass && rattle::InertiaFeasible(theta.tail<3>());
+  // Non-physical values reset. The triangle inequality is not a reset: while one axis has been excited
+  // and the others not, an honest estimate can break it for a moment (Izz learned up to 0.24 with Ixx
+  // and Iyy still at the prior's 0.1), and resetting threw away what had been learned; it is counted.
+  return theta.allFinite() && theta(0) > settings_.min_mass && (theta.tail<3>().array() > 0.0).all();
 }
 
 void ParamEstimator::ProcessOne(const Measurement& m) {
@@ -175,13 +180,15 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     Vec6 z;
     z << m.velocity, m.omega;
     last_update_ = ekf_.Update(z, variance);
+    if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
     if (!Feasible(ekf_.theta()) || !ekf_.covariance().allFinite()) {
       ekf_.ResetTheta(settings_.prior_theta, prior_variance_);
       ++counters_.resets;
       reset_flag_ = true;
       ClearChangeWindow();
-    } else if (settings_.detect_model_change) {
-      TestModelChange(last_update_, m.t);
+    } else {
+      if (!rattle::InertiaFeasible(ekf_.theta().tail<3>())) ++counters_.triangle_violations;
+      if (settings_.detect_model_change) TestModelChange(last_update_, m.t);
     }
   }
   ++counters_.measurements_used;
@@ -211,7 +218,9 @@ void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   const rattle::Theta theta = ekf_.theta();
   const Eigen::Vector4d relative = ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(theta.cwiseAbs());
   const bool inertia_learned = (relative.tail<3>().array() < settings_.change_converged).all();
-  const bool coupled = !ekf_.com_offset().isZero();  // an offset couples the blocks
+  // A large centre-of-mass offset couples the blocks (the origin's acceleration carries omega_dot x c); the
+  // ISS robot's 4.6 mm does not (omega_dot x c ~ 1e-5 m/s^2 against F / m ~ 1e-2).
+  const bool coupled = ekf_.com_offset().norm() > settings_.change_coupling_offset;
   const bool learned[2] = {relative(0) < settings_.change_converged && (!coupled || inertia_learned),
                            inertia_learned && (!coupled || relative(0) < settings_.change_converged)};
   Vec6 w = r.innovation.cwiseQuotient(r.innovation_sigma);

@@ -18,6 +18,8 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("accel_noise_psd", &s->accel_noise_psd, Range::NonNegative());
   t->Add("alpha_noise_psd", &s->alpha_noise_psd, Range::NonNegative());
   t->Add("attitude_error_psd", &s->attitude_error_psd, Range::NonNegative());
+  t->Add("drag_coefficient", &s->drag_coefficient, Range::NonNegative());
+  t->Add("drag_uncertainty", &s->drag_uncertainty, Range::NonNegative());
   t->Add("theta_random_walk", &s->theta_random_walk, Range::NonNegative());
   t->Add("max_substep", &s->max_substep, Range::Positive());
   t->Add("wrench_wait", &s->wrench_wait, Range::NonNegative());
@@ -30,6 +32,7 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("change_converged", &s->change_converged, Range::Positive());
   t->Add("change_settle", &s->change_settle, Range::NonNegative());
   t->Add("change_holdoff", &s->change_holdoff, Range::NonNegative());
+  t->Add("change_coupling_offset", &s->change_coupling_offset, Range::NonNegative());
   t->Add("min_mass", &s->min_mass, Range::Positive());
 }
 

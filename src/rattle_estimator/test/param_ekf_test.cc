@@ -14,7 +14,7 @@ constexpr double kJacobianTol = 1e-6;
 TEST(ParamEkf, JacobianMatchesCentralDifferences) {
   const ParamEkf ekf(Eigen::Vector3d(0.0037, -0.0003, -0.0025));
   Vec10 s;
-  s << 0.01, -0.02, 0.005, 0.2, -0.1, 0.3, 9.6, 0.153, 0.143, 0.162;
+  s << 0.01, -0.02, 0.005, 0.2, -0.1, 0.3, 1 / 9.6, 1 / 0.153, 1 / 0.143, 1 / 0.162;  // phi = 1 / theta
   rattle::Input u;
   u << 0.1, -0.05, 0.02, 0.004, -0.006, 0.002;
   const Eigen::Vector4d q = rattle::QuatFromAxisAngle(Eigen::Vector3d(1, -2, 0.5), 0.8);
@@ -60,7 +60,8 @@ TEST(ParamEkf, ResetAndInflateTheta) {
   EXPECT_NEAR(ekf.theta_covariance()(0, 0), 15.0, 1e-9);
   EXPECT_NEAR(ekf.theta_covariance()(3, 3), 5e-3, 1e-12);
   ekf.ResetTheta(rattle::Theta(15, 0.1, 0.1, 0.1), rattle::Theta(1, 1, 1, 1));
-  EXPECT_EQ(ekf.theta(), rattle::Theta(15, 0.1, 0.1, 0.1));
+  EXPECT_TRUE(ekf.theta().isApprox(rattle::Theta(15, 0.1, 0.1, 0.1), 1e-14));
+  EXPECT_TRUE(ekf.theta_covariance().diagonal().isApprox(Eigen::Vector4d(1, 1, 1, 1), 1e-12));
   const Mat10 p = ekf.covariance();
   EXPECT_LT((p - p.transpose()).cwiseAbs().maxCoeff(), 1e-15);
 }

@@ -97,7 +97,7 @@ TEST(ParamEstimator, ConsistentOverTwentyHeldOutSeeds) {
     int seed_samples = 0;
     const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
       max_statistic = std::max(max_statistic, e->change_statistic());
-      if (t + 1e-9 < next_sample) return;
+      if (!e->initialized() || t + 1e-9 < next_sample) return;
       next_sample = t + 1.0;
       const rattle::Theta err = e->theta() - truth;
       const double nees_now = err.dot(e->theta_covariance().ldlt().solve(err));
@@ -185,6 +185,13 @@ TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
   double inertia_relative_sigma = 0.0;
   const RunResult r = Simulate(scenario, 90.0, [&](ParamEstimator* e, double t) {
     if (e->TakeModelChangeFlag() && t >= grasp.t) ++changes_after;
+    if (std::getenv("RATTLE_NEES_TRACE") && std::fmod(t + 1e-6, 2.5) < 0.016) {
+      std::printf("  t %5.1f theta %.3f %.4f %.4f %.4f sigma %.3g %.3g %.3g %.3g proj %u tri %u changes %u\n", t,
+                  e->theta()(0), e->theta()(1), e->theta()(2), e->theta()(3), std::sqrt(e->theta_covariance()(0, 0)),
+                  std::sqrt(e->theta_covariance()(1, 1)), std::sqrt(e->theta_covariance()(2, 2)),
+                  std::sqrt(e->theta_covariance()(3, 3)), e->counters().projections, e->counters().triangle_violations,
+                  e->counters().model_changes);
+    }
     if (std::abs(t - grasp.t) < 0.008) {
       inertia_relative_sigma = std::sqrt(e->theta_covariance()(1, 1)) / e->theta()(1);
     }
@@ -310,7 +317,7 @@ TEST(ParamEstimator, GuardsCountBadSamplesAndNeverGoNonFinite) {
   EXPECT_LT(std::abs(est.theta()(0) - scenario.robot.truth.mass) / scenario.robot.truth.mass, kMassTol);
 }
 
-TEST(ParamEstimator, ResetsToThePriorOnAnInfeasibleEstimateAndRecovers) {
+TEST(ParamEstimator, AnInfeasibleEstimateIsResetOrProjectedAndRecovers) {
   const rattle::Scenario scenario = DefaultScenario();
   const Recording rec = Record(scenario, 40.0);
   ParamEstimator est(SettingsFromScenario(scenario));
@@ -330,12 +337,14 @@ TEST(ParamEstimator, ResetsToThePriorOnAnInfeasibleEstimateAndRecovers) {
     est.Process();
     if (est.TakeResetFlag()) {
       reset_seen = true;
-      EXPECT_EQ(est.theta(), scenario.robot.estimate);
+      EXPECT_TRUE(est.theta().isApprox(scenario.robot.estimate, 1e-14));
     }
     EXPECT_TRUE(est.theta().allFinite());
   }
-  EXPECT_TRUE(reset_seen);
-  EXPECT_GE(est.counters().resets, 1u);
+  // The wild sample drives the estimate out of the physical range: reset to the prior (below min_mass) or
+  // projected back (beyond 20 x the prior), and either way recovered.
+  EXPECT_TRUE(reset_seen || est.counters().projections > 0);
+  EXPECT_GE(est.counters().resets + est.counters().projections, 1u);
   EXPECT_LT(std::abs(est.theta()(0) - scenario.robot.truth.mass) / scenario.robot.truth.mass, kMassTol);
 }
 

@@ -1,10 +1,17 @@
 #pragma once
 // Augmented-state EKF for the inertial parameters (paper section III-D).
 //
-// State s = [v (3), omega (3), theta (4)]: world-frame velocity of the body origin, body rates and
-// theta = [m, Ixx, Iyy, Izz]. Propagated through the eq. 4 model (rattle_core) with the applied,
-// post-saturation body wrench held constant over each sub-step and the measured attitude; updated
-// with measurements of v and omega (Astrobee's gnc/ekf). Fixed-size Eigen throughout: no heap.
+// State s = [v (3), omega (3), phi (4)]: world-frame velocity of the body origin, body rates and the
+// inverse parameters phi = [1/m, 1/Ixx, 1/Iyy, 1/Izz]. Propagated through the eq. 4 model (rattle_core)
+// with the applied, post-saturation body wrench held constant over each sub-step and the measured
+// attitude; updated with measurements of v and omega (Astrobee's gnc/ekf). Fixed-size Eigen: no heap.
+//
+// Why the inverse: v_dot = F / m and omega_dot = I^-1 (tau - ...) are linear in 1/m and 1/I, so the
+// sensitivity of the measurements to phi does not depend on phi. In theta it does (d v_dot / d m =
+// -F / m^2): linearised at a wrong prior (15 kg for 9.6) the filter credits each measurement with
+// (15 / 9.6)^4 = 6 times the information it holds about m, and its covariance collapses faster than
+// its error (time-averaged NEES ~100 over 20 held-out seeds, where 4 is consistent). The interface
+// stays in theta: theta = 1/phi, its covariance D P_phi D with D = diag(-theta^2) (first order).
 
 #include <Eigen/Core>
 
@@ -29,6 +36,10 @@ struct ProcessNoise {
   double accel_psd = 2e-10;       // floor on v_dot [(m/s^2)^2 s]
   double alpha_psd = 5e-9;        // floor on omega_dot [(rad/s^2)^2 s]
   double theta_random_walk = 1e-8;  // theta [units^2 / s]
+  // The drag model's error: a force of drag_uncertainty x the modelled drag, correlated over
+  // drag_correlation (so white with density (drag_uncertainty k |v|^2)^2 drag_correlation).
+  double drag_uncertainty = 0.3;
+  double drag_correlation = 1.0;  // [s]
 };
 
 // Result of one measurement update.
@@ -43,9 +54,12 @@ class ParamEkf {
   // Known CoM offset (not estimated).
   explicit ParamEkf(const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
   void SetComOffset(const Eigen::Vector3d& com_offset) { com_offset_ = com_offset; }
+  // Air drag F = -k |v| v on the body (world frame) [N s^2 / m^2]; 0: none.
+  void SetDrag(double k) { drag_ = k; }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
 
-  // Starts from v, omega (measured, with their variances) and the prior on theta.
+  // Starts from v, omega (measured, with their variances) and the prior on theta (converted to phi to
+  // first order: var_phi = var_theta / theta^4).
   void Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                   const rattle::Theta& theta, const rattle::Theta& theta_variance);
 
@@ -58,20 +72,30 @@ class ParamEkf {
   // Replaces theta and its covariance block (cross-covariances cleared), e.g. on reset.
   void ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance);
 
+  // Projects phi onto [1 / theta_max, inf) component-wise (a constrained-EKF estimate projection, the
+  // covariance kept); true if it moved. With the prior as wide as the paper's (inertia 0.1 +- 0.07, i.e.
+  // phi 10 +- 7) one update can carry phi through zero: that means "much larger than thought", not
+  // "non-physical".
+  bool ProjectTheta(const rattle::Theta& theta_max);
+
   // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
   void InflateTheta(const rattle::Theta& theta_variance);
 
-  const Vec10& state() const { return s_; }
-  const Mat10& covariance() const { return p_; }
-  rattle::Theta theta() const { return s_.tail<4>(); }
-  Eigen::Matrix4d theta_covariance() const { return p_.bottomRightCorner<4, 4>(); }
+  const Vec10& state() const { return s_; }       // [v, omega, phi]
+  const Mat10& covariance() const { return p_; }  // of [v, omega, phi]
+  // 1 / phi; a component with phi <= 0 comes out as -1 (infeasible: the estimator resets).
+  rattle::Theta theta() const {
+    return (s_.tail<4>().array() > 0.0).select(s_.tail<4>().cwiseInverse(), -1.0);
+  }
+  Eigen::Matrix4d theta_covariance() const;
 
-  // Continuous-time derivative of s and its Jacobian (exposed for tests).
+  // Continuous-time derivative of s = [v, omega, phi] and its Jacobian (exposed for tests).
   Vec10 Derivative(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
   Mat10 Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
 
  private:
   Eigen::Vector3d com_offset_;
+  double drag_ = 0.0;
   Vec10 s_ = Vec10::Zero();
   Mat10 p_ = Mat10::Identity();
 };

@@ -43,6 +43,8 @@ struct EstimatorCounters {
   std::uint32_t forced = 0;  // measurements processed without a covering wrench (latency rule)
   std::uint32_t superseded = 0;  // wrenches replaced by a later one with the same stamp (not rejected)
   std::uint32_t com_updates = 0;  // centre-of-mass changes taken (mob/inertia re-read)
+  std::uint32_t triangle_violations = 0;  // updates after which the inertias broke the triangle inequality
+  std::uint32_t projections = 0;  // updates whose estimate was projected back to theta <= 20 x the prior
   std::uint32_t rejected() const {
     return rejected_nonfinite + rejected_duplicate + rejected_out_of_order + rejected_stale;
   }
@@ -64,13 +66,16 @@ class ParamEstimator {
   // the operator re-set). Used from the next propagation on; false (and counted as rejected) for a
   // non-finite one or one farther than kMaxComOffset from the body origin.
   static constexpr double kMaxComOffset = 0.5;  // [m]
+  static constexpr double kThetaMaxOverPrior = 20.0;  // estimates are kept below this multiple of the prior
   bool SetComOffset(const Eigen::Vector3d& com_offset);
   const Eigen::Vector3d& com_offset() const { return ekf_.com_offset(); }
 
   bool initialized() const { return initialized_; }
   double time() const { return last_t_; }  // stamp of the last processed measurement
-  rattle::Theta theta() const { return ekf_.theta(); }
-  Eigen::Matrix4d theta_covariance() const { return ekf_.theta_covariance(); }
+  rattle::Theta theta() const { return initialized_ ? ekf_.theta() : settings_.prior_theta; }
+  Eigen::Matrix4d theta_covariance() const {
+    return initialized_ ? ekf_.theta_covariance() : Eigen::Matrix4d(prior_variance_.asDiagonal());
+  }
   const ParamEkf& ekf() const { return ekf_; }
   const EstimatorCounters& counters() const { return counters_; }
   const UpdateResult& last_update() const { return last_update_; }

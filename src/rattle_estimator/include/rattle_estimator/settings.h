@@ -36,6 +36,11 @@ struct EstimatorSettings {
   // gives a world force error |F| delta. Its density [rad^2 s] (white noise sigma^2 / rate, plus a bias
   // of sigma_b and correlation time T as 2 sigma_b^2 T) scales (|F| / m_hat)^2 into v_dot noise.
   double attitude_error_psd = 0.0;
+  // Air drag the model includes, F = -k |v| v (world frame) [N s^2/m^2]: Astrobee's nominal rho Cd A / 2
+  // (ISS air 1.2 kg/m^3, Cd 1.05, 0.32 m face), a property of the robot, not the scenario's truth; the
+  // relative error drag_uncertainty enters as process noise (ProcessNoise).
+  double drag_coefficient = 0.0645;
+  double drag_uncertainty = 0.3;
   double theta_random_walk = 1e-10;    // random walk of theta [units^2 / s]
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
@@ -52,6 +57,7 @@ struct EstimatorSettings {
   double change_converged = 0.01;      // testing starts once every sigma_i / theta_i is below this ...
   double change_settle = 5.0;          // ... continuously for this long [s] (EKF transients decay first)
   double change_holdoff = 5.0;         // [s] after a detection before the next test
+  double change_coupling_offset = 0.02;  // a CoM offset above this [m] tests the mass only with the inertias learned
   double min_mass = 0.1;               // feasibility floor [kg]
 
   // Throws SettingsError naming the first bad field.
