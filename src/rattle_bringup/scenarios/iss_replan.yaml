@@ -22,9 +22,9 @@ noise:
 rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")
 # Flown through FSW's interfaces (the default `actuator: fam`): the FAM's nozzles and PMCs, the flight mode
 # ("off" at first, as on the ISS), FSW's controller holding the robot until the bridge hands over.
-# gnc/ekf errors beyond white noise off for RATTLE runs for now (the `nav:` defaults are Astrobee-like):
-# the planners' 15 mm obstacle margin and the tube ignore navigation error, so a 2 cm bias is not covered
-# (with it on, the CI campaign's informative run touched the wall, clearance -0.011 m), and with latency
-# and drops the estimator's replay is no longer exact (its batching depends on arrival order).
-# Issues 15 and 18 take these on.
-nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}
+# gnc/ekf's errors beyond white noise are on: a slow 5 mm position bias, the 0.5 deg attitude bias, 16 ms
+# latency and 1 % drops (the `nav:` defaults but the bias). The controller's tube bounds them (README, "The
+# tube") and the local planner's obstacle margin grows by the tube, so the clearance the tube guarantees
+# holds under them. The default 2 cm bias ("several centimetres", FSW docs) gives a tube of ~8 cm: the
+# passage past wall_a (0.15 m of play) could not be flown with that guarantee.
+nav: {position_bias: 0.005}
