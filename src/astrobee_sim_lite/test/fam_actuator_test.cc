@@ -142,7 +142,8 @@ TEST(FamActuator, TheOtherActuatorsCommandsAreIgnoredAndCounted) {
 }
 
 TEST(NavModel, LatencyDelaysTheStateAndTheStamp) {
-  Simulator sim(FamScenario("actuator: ideal\nnav: {position_bias: 0, attitude_bias: 0, latency: 0.1, drop_rate: 0}\n"));
+  Simulator sim(FamScenario("actuator: ideal\nnav: {position_bias: 0, attitude_bias: 0, latency: 0.1, drop_rate: 0}\n"
+                            "robot: {truth: {com_offset: [0, 0, 0]}}\n"));
   for (int k = 0; k < 500; ++k) {
     sim.SetCommand(ForceX(0.2));
     sim.Step();

@@ -1,6 +1,7 @@
 # Noise-free scenario for the simulator rostests; events at known times.
 name: sim_rostest
 start: {position: [10.9, -9.6, 4.8], orientation: [0, 0, 0, 1]}
+robot: {truth: {com_offset: [0, 0, 0]}}   # a force through the origin is a force through the centre of mass
 goal: {position: [10.5, -7.8, 4.8]}
 noise: {process: [0, 0, 0, 0, 0, 0], measurement: [0, 0, 0, 0], imu: [0, 0]}
 events:

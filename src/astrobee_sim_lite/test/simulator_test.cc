@@ -16,6 +16,7 @@ rattle::Scenario QuietScenario() {
   rattle::Scenario s = rattle::ParseScenario(R"(
 name: sim_core_test
 start: {position: [10.9, -9.6, 4.8]}
+robot: {truth: {com_offset: [0, 0, 0]}}   # a force through the origin is a force through the centre of mass
 goal: {position: [10.5, -7.8, 4.8]}
 noise: {process: [0, 0, 0, 0, 0, 0], measurement: [0, 0, 0, 0], imu: [0, 0]}
 actuator: ideal

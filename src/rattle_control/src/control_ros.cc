@@ -82,6 +82,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   const double mrpi_period = settings.mrpi_period;
   controller_ = std::make_unique<TubeController>(s);
   in_control_ = !settings.wait_for_handover;
+  state_latency_ = settings.state_latency;
   if (mass_ > 0.0) Redesign();
 
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
@@ -112,9 +113,15 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
       msg->pose.orientation.w;
   state_.segment<3>(rattle::kOmega) << msg->omega.x, msg->omega.y, msg->omega.z;
   state_time_ = msg->header.stamp.toSec();
-  // As Astrobee's GNC: the control step runs on each navigation update, with that update's stamp.
+  // As Astrobee's GNC: the control step runs on each navigation update. gnc/ekf's stamp is when its
+  // state was valid, `state_latency` before it was published; the command acts from then on, so it is
+  // stamped stamp + state_latency (or now, when this runs later than that). Stamped with the state's
+  // time, the wrench the bridge reconstructs started 16 ms early for the estimator (a false model
+  // change, 7 % inertia error); stamped with ros::Time::now() alone, the node's clock (updated every
+  // 4 ms sim step, with lag) gave 20 % of the commands the same stamp as the one before.
+  const ros::Time acts = std::max(ros::Time::now(), msg->header.stamp + ros::Duration(state_latency_));
   lock.unlock();
-  Step(msg->header.stamp);
+  Step(acts);
 }
 
 void ControlRos::OnPlan(const rattle_msgs::Plan::ConstPtr& msg) {

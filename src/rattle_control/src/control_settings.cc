@@ -25,6 +25,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
     c.tube.nav.position_bias = sc.nav.position_bias;
     c.tube.nav.bias_time_constant = sc.nav.bias_time_constant;
     c.tube.nav.latency = sc.nav.latency;
+    s.state_latency = sc.nav.latency;
     // Drag at the speed limit (the controller does not model it), per axis.
     c.tube.force_error = sc.sim.drag_coefficient * c.speed_limit * c.speed_limit;
     c.attitude.torque_limit = sc.robot.torque_limit;
@@ -50,6 +51,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("rate", &s.rate, Range::Positive());
   table.Add("mrpi_period", &s.mrpi_period, Range::Positive());
   table.Add("wait_for_handover", &s.wait_for_handover);
+  table.Add("state_latency", &s.state_latency, Range::Between(0.0, 1.0));
   table.Load(params);
   // The tube never plans on more force than the actuator can deliver on every axis.
   c.tube.force_max = std::min(c.tube.force_max, actuator_force_limit);

@@ -74,6 +74,9 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   const Vec2 nav_box(c * nav.position_bias + settings.speed_limit * nav.latency, a_max * nav.latency);
   t.z = z_f.Plus(Zonotope2::Box(nav_box));
   t.z_measured = z_f.Plus(Zonotope2::Box(c * noise_var.cwiseSqrt()));
+  // Build Z_meas's half-spaces here (the controller checks it every tick; built lazily, the first check
+  // after a redesign took up to 18 ms on the control thread).
+  t.z_measured.Contains(Vec2::Zero());
   t.z_max = t.z.BoxBounds();
   t.z_measured_max = t.z_measured.BoxBounds();
   t.z_box_position = z_det.Support(Vec2::UnitX());

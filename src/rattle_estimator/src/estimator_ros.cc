@@ -24,6 +24,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   try {
     settings = LoadEstimatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     est_ = std::make_unique<ParamEstimator>(settings.estimator);
+    est_->SetOnProcessed([this] { PublishIfDue(); });
   } catch (const std::exception& e) {
     *error = e.what();
     config_error_ = *error;
@@ -90,9 +91,15 @@ void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
 
 void EstimatorRos::ProcessAndPublish() {
   const auto t0 = std::chrono::steady_clock::now();
+  // Published from inside Process, after each measurement that reaches the next grid stamp: which
+  // estimates come out depends on the measurements' stamps only, not on how many one call processes
+  // (that depends on arrival order: with gnc/ekf's latency and drops a replay batches differently).
   const int processed = est_->Process();
   if (processed == 0) return;
   process_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+}
+
+void EstimatorRos::PublishIfDue() {
   reset_since_publish_ |= est_->TakeResetFlag();
   change_since_publish_ |= est_->TakeModelChangeFlag();
   if (est_->time() < next_publish_) return;

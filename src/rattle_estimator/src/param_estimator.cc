@@ -74,7 +74,7 @@ SampleStatus ParamEstimator::AddWrench(const WrenchSample& w) {
     // A later command at the same instant supersedes the earlier one (it is what the PMCs blow: two
     // controllers commanding in one tick, as FSW's does for a moment after each flight-mode change),
     // unless the interval it starts has already been integrated.
-    if (!initialized_ || w.t > last_t_ + kSameStamp) {
+    if (!initialized_ || w.t > last_t_ - kSameStamp) {  // the interval it starts is not integrated yet
       same->wrench = w.wrench;
       ++counters_.superseded;
       return SampleStatus::kAccepted;
@@ -101,7 +101,10 @@ int ParamEstimator::Process(bool flush) {
   int processed = 0;
   while (!pending_.empty()) {
     const Measurement& m = pending_.front();
-    const bool covered = newest_wrench_t_ >= m.t - settings_.wrench_wait;
+    // Covered once a wrench stamped after t has arrived: the wrench stream is in stamp order, so then
+    // every wrench that acts up to t (and every same-stamp repeat of one) is known, and the result does
+    // not depend on how the two streams interleave.
+    const bool covered = newest_wrench_t_ > m.t - settings_.wrench_wait + kSameStamp;
     const bool overdue = newest_measurement_t_ >= m.t + settings_.max_latency;
     const bool overflow = pending_.size() > settings_.buffer_size;
     if (!(covered || overdue || overflow || flush)) break;
@@ -110,6 +113,7 @@ int ParamEstimator::Process(bool flush) {
     pending_.erase(pending_.begin());
     ProcessOne(next);
     ++processed;
+    if (on_processed_) on_processed_();
   }
   return processed;
 }

@@ -9,6 +9,7 @@
 #include <rattle_msgs/ParamEstimate.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -24,6 +25,7 @@ std::mutex mutex;
 std::vector<rattle_msgs::ParamEstimate> estimates;
 std::string misconfigured_error;
 ros::Subscriber estimate_sub;
+double projections = 0.0;  // the estimator's diagnostics: estimates projected back into range
 
 ff_msgs::EkfState ToMsg(const rattle_estimator::Measurement& m) {
   ff_msgs::EkfState msg;
@@ -62,6 +64,19 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
   const rattle::Scenario scenario = rattle::LoadScenarioFile(scenario_path);
   ros::Publisher ekf = nh.advertise<ff_msgs::EkfState>("gnc/ekf", 5000);
   ros::Publisher wrench = nh.advertise<geometry_msgs::WrenchStamped>("rattle/applied_wrench", 5000);
+  const boost::function<void(const diagnostic_msgs::DiagnosticArray::ConstPtr&)> on_diag =
+      [](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+        for (const auto& s : msg->status) {
+          if (s.name != "rattle_estimator") continue;
+          for (const auto& kv : s.values) {
+            if (kv.key == "projections") {
+              std::lock_guard<std::mutex> lock(mutex);
+              projections = std::stod(kv.value);
+            }
+          }
+        }
+      };
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>("diagnostics", 20, on_diag);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
   // Both directions connected before any data flows, or early estimates (the reset) could be missed.
   while ((ekf.getNumSubscribers() < 1 || wrench.getNumSubscribers() < 1 || estimate_sub.getNumPublishers() < 1) &&
@@ -79,7 +94,7 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
   sink.on_measurement = [&](const rattle_estimator::Measurement& m) {
     ++n;
     rattle_estimator::Measurement good = m;
-    if (!spiked && m.t > 2.3) {  // drives the mass estimate infeasible: reset expected
+    if (!spiked && m.t > 2.3) {  // drives the estimate out of range: a reset or a projection expected
       good.velocity.x() += 0.5;
       spiked = true;
     }
@@ -132,6 +147,16 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
     return false;
   }()) << "the estimator did not reach the end of the data";
 
+  // The diagnostics come at 1 Hz wall: wait for one that has seen the spike (or give up after 3 s).
+  for (const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(3.0); ros::WallTime::now() < until;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (projections > 0.0 || std::any_of(estimates.begin(), estimates.end(), [](const auto& e) { return e.reset; })) {
+        break;
+      }
+    }
+    ros::WallDuration(0.1).sleep();
+  }
   std::lock_guard<std::mutex> lock(mutex);
   int non_finite = 0;
   bool reset_flagged = false;
@@ -153,8 +178,10 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
   EXPECT_GT(final_est.rejected_out_of_order, 0u);
   EXPECT_EQ(final_est.rejected_stale, static_cast<unsigned>(stale));
   EXPECT_GT(stale, 0);
-  EXPECT_TRUE(reset_flagged);
-  EXPECT_GE(final_est.reset_count, 1u);
+  // Lighter than min_mass resets to the prior; through phi = 0 (heavier than 20 x the prior) projects back.
+  EXPECT_TRUE(reset_flagged || projections > 0.0) << "resets " << final_est.reset_count << ", projections "
+                                                  << projections;
+  EXPECT_EQ(reset_flagged, final_est.reset_count >= 1u);
   EXPECT_LT(std::abs(final_est.theta[0] - scenario.robot.truth.mass) / scenario.robot.truth.mass, kMassTol);
 }
 

@@ -262,7 +262,9 @@ TEST(LocalPlanner, StartInsideTheMarginIsSolvedAndReported) {
     // Braking from 2 cm/s at 0.15 N on 15 kg takes 2 cm: the plan may close in by no more than that.
     const double braking = approach * approach / (2.0 * f.settings.force_max / p.theta(0));
     EXPECT_GT(r.min_clearance, start_clearance - braking - 0.0021) << "approach " << approach;
-    if (approach == 0.0) EXPECT_GE(r.min_clearance, start_clearance - 0.0021);
+    if (approach == 0.0) {
+      EXPECT_GE(r.min_clearance, start_clearance - 0.0021);
+    }
     std::printf("start %.4f m from the wall (approach %.2f m/s): %s, min clearance %.4f m, violation %.4f m\n",
                 start_clearance, approach, LocalPlanStatusName(r.status), r.min_clearance, r.start_violation);
   }

@@ -62,6 +62,7 @@ class ControlRos {
   rattle::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
   double last_mrpi_ms_ = 0.0;
   double next_excursion_report_ = -1e300;  // [s ROS time]
+  double state_latency_ = 0.0;  // gnc/ekf's age when published [s] (ControlNodeSettings::state_latency)
   rattle_msgs::TubeState tube_state_;
   std::string config_error_;
   rattle::Heartbeat* heartbeat_ = nullptr;

@@ -24,6 +24,9 @@ struct ControlNodeSettings {
   // (on the robot FSW's own controller commands the FAM otherwise). false: command from the start
   // (tests of the controller alone, with no FSW below it).
   bool wait_for_handover = true;
+  // gnc/ekf's age when it is published [s]: a command computed from it acts from stamp + this (the
+  // scenario's nav.latency; on the robot one IMU step).
+  double state_latency = 0.0;
   // The scenario's prior, used until the estimator speaks (mass 0: none).
   double prior_mass = 0.0;     // [kg]
   double prior_mass_sigma = 0.0;

@@ -34,6 +34,7 @@ class EstimatorRos {
   void OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void ProcessAndPublish();
+  void PublishIfDue();  // after each processed measurement: publishes when its stamp reached the grid
   void PublishDiagnostics();
   void CheckStarved();  // raises / clears ESTIMATOR_STARVED (1 Hz, with diagnostics)
 

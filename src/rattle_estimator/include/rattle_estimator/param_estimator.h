@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "rattle_estimator/param_ekf.h"
@@ -62,6 +63,10 @@ class ParamEstimator {
   // `flush`, processes all pending measurements (end of a bag).
   int Process(bool flush = false);
 
+  // Called after each processed measurement (whatever call processed it): a node publishes from here,
+  // so what it publishes depends on the measurements' stamps, not on how they were batched.
+  void SetOnProcessed(std::function<void()> on_processed) { on_processed_ = std::move(on_processed); }
+
   // A new centre of mass (body frame [m], from mob/inertia: FSW's configured one, e.g. after a grasp
   // the operator re-set). Used from the next propagation on; false (and counted as rejected) for a
   // non-finite one or one farther than kMaxComOffset from the body origin.
@@ -109,6 +114,7 @@ class ParamEstimator {
   std::vector<WrenchSample> wrenches_;  // sorted by t; front is the one in force at last_t_
   EstimatorCounters counters_;
   UpdateResult last_update_;
+  std::function<void()> on_processed_;
   bool reset_flag_ = false;
   bool change_flag_ = false;
 

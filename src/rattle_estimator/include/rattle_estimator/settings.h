@@ -44,7 +44,10 @@ struct EstimatorSettings {
   double theta_random_walk = 1e-10;    // random walk of theta [units^2 / s]
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
-  double wrench_wait = 0.004;          // process a measurement once a wrench stamped >= t - this arrived [s]
+  // Process a measurement at t once a wrench stamped after t - wrench_wait arrived [s]. 0: after t, which
+  // makes the result independent of arrival order (with 4 ms, a replay of a run with gnc/ekf's latency
+  // on differed from the live estimate by 6e-4: same-stamp wrenches were taken or refused by arrival).
+  double wrench_wait = 0.0;
   double max_latency = 2.0;            // ... or once a measurement this much newer arrived [s]
   double max_age = 3.0;                // samples older than newest - max_age are stale [s]
   std::size_t buffer_size = 256;       // pending samples kept per stream
