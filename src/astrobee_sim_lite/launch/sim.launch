@@ -48,7 +48,9 @@
     <node if="$(arg fam)" pkg="nodelet" type="nodelet" name="fam" output="screen"
           args="load astrobee_sim_lite/Fam $(arg manager) --no-bond"/>
     <node if="$(arg ctl)" pkg="nodelet" type="nodelet" name="ctl" output="screen"
-          args="load astrobee_sim_lite/Ctl $(arg manager) --no-bond"/>
+          args="load astrobee_sim_lite/Ctl $(arg manager) --no-bond">
+      <param name="scenario" value="$(arg scenario)"/>
+    </node>
 
     <node if="$(arg scripted)" pkg="nodelet" type="nodelet" name="scripted_wrench" output="screen"
           args="load astrobee_sim_lite/ScriptedWrench $(arg manager) --no-bond">

@@ -5,6 +5,7 @@
 #include "astrobee_sim_lite/conversions.h"
 #include "astrobee_sim_lite/standin_settings.h"
 #include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/scenario.h"
 #include "rattle_core/topics.h"
 
 namespace astrobee_sim_lite {
@@ -21,11 +22,21 @@ constexpr std::uint8_t kControlModeStopping = 1;  // ff_msgs/FamCommand control_
 bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);  // latched: a configuration error reaches late monitors
   double diagnostics_period = 1.0;
+  std::string scenario_path;
   const auto describe = [&](rattle::SettingsTable* t) {
     t->Add("enabled", &enabled_);
     t->Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
+    t->Add("scenario", &scenario_path);  // optional: gnc/ekf's latency (nav.latency) for the command stamps
   };
-  if (!LoadStandInSettings(pnh, "ctl", pub_diag_, describe, error)) return false;
+  const auto load_scenario = [&](const rattle::SettingsTable&) {
+    if (scenario_path.empty()) return;
+    try {
+      state_latency_ = rattle::LoadScenarioFile(scenario_path).nav.latency;
+    } catch (const rattle::ScenarioError& e) {
+      throw rattle::SettingsError(scenario_path, e.what());
+    }
+  };
+  if (!LoadStandInSettings(pnh, "ctl", pub_diag_, describe, error, load_scenario)) return false;
   gains_ = *rattle::FindFlightMode("off");
   command_msg_.header.frame_id = topics::kFrameBody;
   command_msg_.control_mode = kControlModeStopping;
@@ -107,7 +118,8 @@ void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   Vector3ToMsg(position_error, &command_msg_.position_error);
   Vector3ToMsg(attitude_error, &command_msg_.attitude_error);
   command_msg_.attitude_error_mag = static_cast<float>(attitude_error.norm());
-  command_msg_.header.stamp = msg->header.stamp;
+  // Stamped when it acts: gnc/ekf's stamp is when its state was valid, nav.latency before publication.
+  command_msg_.header.stamp = msg->header.stamp + ros::Duration(state_latency_);
   ++commands_;
   pub_command_.publish(command_msg_);
 }

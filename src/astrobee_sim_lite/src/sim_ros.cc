@@ -201,14 +201,17 @@ void SimRos::Loop() {
       const double nav_stamp = PublishTick();
       if (settings_.lockstep && nav_stamp >= 0.0) {
         // The controller answers each navigation update; stepping on without its answer would let
-        // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped >= the
-        // gnc/ekf stamp (a dropped gnc/ekf has no answer to wait for).
+        // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped when it acts,
+        // >= the gnc/ekf stamp + nav.latency = now (the answer to the previous update is stamped
+        // exactly the next update's stamp: waiting for >= the stamp alone never waited with latency on,
+        // and RATTLE's commands went stale under load). A dropped gnc/ekf has no answer to wait for.
         std::unique_lock<std::mutex> lock(sim_mutex_);
         const bool commanding = last_command_stamp_ >= nav_stamp - settings_.lockstep_window;
+        const double answer = nav_stamp + sim_->scenario().nav.latency;
         const Clock::time_point wait_start = Clock::now();
         const bool answered = !commanding || command_arrived_.wait_for(
             lock, std::chrono::duration<double>(settings_.lockstep_timeout),
-            [this, nav_stamp] { return last_command_stamp_ >= nav_stamp - 1e-9 || !running_; });
+            [this, answer] { return last_command_stamp_ >= answer - 1e-9 || !running_; });
         if (!answered) ++lockstep_timeouts_;
         // Waiting pauses the schedule: the sim must not catch the wait up later in a burst faster than
         // real_time_factor (after a stalled controller that burst ran sim time 12x faster than the wall,

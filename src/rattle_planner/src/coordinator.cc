@@ -1,5 +1,6 @@
 #include "rattle_planner/coordinator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +24,7 @@ const char* PhaseName(Phase phase) {
 void DescribeCoordinatorSettings(CoordinatorSettings* s, rattle::SettingsTable* t) {
   using rattle::Range;
   t->Add("position_tolerance", &s->position_tolerance, Range::Positive());
+  t->Add("navigation_margin", &s->navigation_margin, Range::NonNegative());
   t->Add("attitude_tolerance", &s->attitude_tolerance, Range::Positive());
   t->Add("speed_tolerance", &s->speed_tolerance, Range::Positive());
   t->Add("rate_tolerance", &s->rate_tolerance, Range::Positive());
@@ -44,6 +46,9 @@ CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scen
   s.goal_position = scenario.goal.position;
   s.goal_attitude = scenario.goal.orientation;
   s.position_tolerance = scenario.goal.tolerance;
+  // gnc/ekf's position error at 3.9 sigma (white noise and the slow bias): the goal is reached when the
+  // estimate is this much inside the tolerance, so the true robot is inside it too.
+  s.navigation_margin = 3.9 * std::hypot(scenario.noise.measurement(0), scenario.nav.position_bias);
   s.attitude_tolerance = scenario.goal.attitude_tolerance;
   s.duration_limit = scenario.duration_limit;
   return s;
@@ -125,7 +130,9 @@ bool Coordinator::OnState(double t, const rattle::State& x) {
   if (phase_ != Phase::kTracking) return false;
   const double position_error = (x.segment<3>(rattle::kPos) - settings_.goal_position).norm();
   const double attitude_error = rattle::QuatAngleBetween(x.segment<4>(rattle::kQuat), settings_.goal_attitude);
-  if (position_error <= settings_.position_tolerance && attitude_error <= settings_.attitude_tolerance &&
+  const double inside = std::max(0.2 * settings_.position_tolerance,
+                                 settings_.position_tolerance - settings_.navigation_margin);
+  if (position_error <= inside && attitude_error <= settings_.attitude_tolerance &&
       x.segment<3>(rattle::kVel).norm() <= settings_.speed_tolerance &&
       x.segment<3>(rattle::kOmega).norm() <= settings_.rate_tolerance) {
     time_to_goal_ = t - t_start_;

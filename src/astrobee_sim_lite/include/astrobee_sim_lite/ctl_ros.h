@@ -37,6 +37,7 @@ class CtlRos {
   rattle::FlightModeSpec gains_;        // from mob/flight_mode
   rattle::InertialParams inertia_;      // from mob/inertia (ISS defaults until heard)
   bool enabled_ = true;                 // gnc/ctl/enable
+  double state_latency_ = 0.0;          // gnc/ekf's age when published [s] (the scenario's nav.latency)
   bool flight_enabled_ = false;         // flight mode: speed > 0 and control_enabled
   std::string mode_name_ = "none";
   std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0;

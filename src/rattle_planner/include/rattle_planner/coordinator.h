@@ -32,6 +32,8 @@ struct CoordinatorSettings {
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
   Eigen::Vector4d goal_attitude = Eigen::Vector4d(0, 0, 0, 1);  // x y z w
   double position_tolerance = 0.1;   // [m]
+  // The estimate must be this much inside position_tolerance (gnc/ekf's error; at most 80 % of it) [m].
+  double navigation_margin = 0.0;
   double attitude_tolerance = 0.1745;  // [rad]
   double speed_tolerance = 0.01;     // "low speed" at the goal [m/s]
   double rate_tolerance = 0.02;      // ... and low rate [rad/s]
