@@ -69,11 +69,14 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
   ros::Subscriber d = nh.subscribe("loc/truth/pose", 500, OnTruth);
   ASSERT_TRUE(WaitFor([] { return !global_plans.empty(); }, 60.0)) << "no global plan";
   ASSERT_TRUE(WaitFor([] { return !local_plans.empty(); }, 30.0)) << "no local plan after the global plan";
-  // Two replan periods later there are more plans.
+  // Two replan periods later there are more plans (the third is due at t_first + 27 s, published up to
+  // plan_lead before that; waited for rather than expected at a fixed time, the gaps below check the period).
   const double t_first = local_plans.front().header.stamp.toSec();
-  ASSERT_TRUE(WaitFor([&] { return ros::Time::now().toSec() > t_first + 26.0; }, 90.0));
+  const bool three = WaitFor([&] { return local_plans.size() >= 3 && ros::Time::now().toSec() > t_first + 26.0; },
+                             90.0);
   std::lock_guard<std::mutex> lock(mutex);
-  ASSERT_GE(local_plans.size(), 3u) << "not replanned every period";
+  ASSERT_TRUE(three) << "not replanned every period: " << local_plans.size() << " plans by t = "
+                     << ros::Time::now().toSec() << " (first at " << t_first << ")";
   for (std::size_t i = 0; i < local_plans.size(); ++i) {
     const auto& p = local_plans[i];
     EXPECT_EQ(p.kind, rattle_msgs::Plan::LOCAL);
