@@ -166,11 +166,15 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   // The measured error outside Z_meas is an excursion: counted (every tick, and each exit), and when it
   // is far (reinit_factor x Z_meas) or lasts (reinit_ticks), the nominal is re-initialised at the state,
   // deliberately and reported: from then on the tube's guarantee starts again.
+  // Checked once per tick (Z_meas has thousands of facets): the error below is the same one, unless the
+  // nominal was re-initialised, which puts it at zero, inside.
+  bool outside = false;
   if (feasible_tube) {
-    bool outside = false, far = false;
+    bool far = false;
     for (int axis = 0; axis < 3; ++axis) {
       const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
-      if (!tube_.z_measured.Contains(e, 1e-9)) outside = true;
+      if (tube_.z_measured.Contains(e, 1e-9)) continue;
+      outside = true;
       if (!tube_.z_measured.Contains(e / settings_.reinit_factor, 1e-9)) far = true;
     }
     if (outside) {
@@ -226,12 +230,11 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   // Ancillary law per axis, saturated, then the nominal advances one tick.
   const double limit = settings_.tube.force_max;
   const Eigen::RowVector2d k = tube_.k;
-  bool inside = true;
+  const bool inside = !outside || out.reinitialised;
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector2d e(p(axis) - z_bar_[axis](0), v(axis) - z_bar_[axis](1));
     out.tube_error(axis) = e(0);
     out.tube_error_velocity(axis) = e(1);
-    if (feasible_tube) inside &= tube_.z_measured.Contains(e, 1e-9);
     const double u = nominal_force_(axis) + k.dot(e);
     out.force_world(axis) = std::isfinite(u) ? std::min(limit, std::max(-limit, u)) : 0.0;
   }
