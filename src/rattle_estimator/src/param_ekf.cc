@@ -138,6 +138,13 @@ void ParamEkf::ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta
   p_.bottomRightCorner<4, 4>() = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
 }
 
+void ParamEkf::RestartKinematics(const Vec6& z, const Vec6& meas_variance) {
+  s_.head<6>() = z;
+  p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
+  p_.topRightCorner<6, 4>().setZero();
+  p_.bottomLeftCorner<4, 6>().setZero();
+}
+
 bool ParamEkf::ProjectTheta(const rattle::Theta& theta_max) {
   bool moved = false;
   for (int i = 0; i < 4; ++i) {

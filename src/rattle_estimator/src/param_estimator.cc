@@ -192,7 +192,14 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
       ClearChangeWindow();
     } else {
       if (!rattle::InertiaFeasible(ekf_.theta().tail<3>())) ++counters_.triangle_violations;
-      if (settings_.detect_model_change) TestModelChange(last_update_, m.t);
+      if (settings_.detect_model_change && TestModelChange(last_update_, m.t)) {
+        // The parameters are re-learned from the prior's spread, and the kinematic states start again from
+        // this measurement: between the change and its detection the velocity estimate lagged the truth by
+        // far more than its covariance said (a learned model trusts its prediction), and left as it was, that
+        // lag was read as information on the new mass (a pushes-only grasp ended 6 sigma off).
+        ekf_.InflateTheta(prior_variance_);
+        ekf_.RestartKinematics(z, variance);
+      }
     }
   }
   ++counters_.measurements_used;
@@ -213,7 +220,7 @@ void ParamEstimator::ClearChangeBlock(int block) {
   for (Vec6& w : window_) w.segment<3>(3 * block).setZero();
 }
 
-void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
+bool ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   // Only a learned model can reveal a change: unlearned parameters bias the innovations by
   // themselves. The velocity innovations depend on the mass alone (with no CoM offset), the rate
   // innovations on the inertias (also through the gyroscopic coupling), so each block is tested once
@@ -240,7 +247,7 @@ void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   }
   if (!tested[0] && !tested[1]) {
     change_statistic_ = 0.0;
-    return;
+    return false;
   }
   window_sum_ += w - window_[window_next_];
   window_[window_next_] = w;
@@ -254,14 +261,13 @@ void ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
           std::max(change_statistic_, window_sum_.segment<3>(3 * b).cwiseAbs2().maxCoeff() / settings_.change_window);
     }
   }
-  if (change_statistic_ > settings_.change_threshold) {
-    ekf_.InflateTheta(prior_variance_);
-    ++counters_.model_changes;
-    change_flag_ = true;
-    holdoff_until_ = t + settings_.change_holdoff;
-    learned_since_[0] = learned_since_[1] = 1e300;
-    ClearChangeWindow();
-  }
+  if (!(change_statistic_ > settings_.change_threshold)) return false;
+  ++counters_.model_changes;
+  change_flag_ = true;
+  holdoff_until_ = t + settings_.change_holdoff;
+  learned_since_[0] = learned_since_[1] = 1e300;
+  ClearChangeWindow();
+  return true;
 }
 
 bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {

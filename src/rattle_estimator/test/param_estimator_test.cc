@@ -197,11 +197,61 @@ TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
     }
   }, astrobee_sim_lite::WrenchProfile(pushes));
   const double new_mass = scenario.robot.truth.mass + 4.0;
-  std::printf("pushes only: Ixx sigma/Ixx at the grasp %.3f, changes after %d, final mass %.3f (truth %.3f)\n",
-              inertia_relative_sigma, changes_after, r.theta(0), new_mass);
+  std::printf("pushes only: Ixx sigma/Ixx at the grasp %.3f, changes after %d, final mass %.4f (truth %.4f, sigma %.4f)\n",
+              inertia_relative_sigma, changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)));
   EXPECT_GT(inertia_relative_sigma, 0.01);  // the inertias were not learned: the old test never ran
   EXPECT_GE(changes_after, 1);
-  EXPECT_LT(std::abs(r.theta(0) - new_mass), 3.0 * std::sqrt(r.cov(0, 0)) + 0.01 * new_mass);
+  EXPECT_LT(std::abs(r.theta(0) - new_mass), 3.0 * std::sqrt(r.cov(0, 0)));  // was 6 sigma off before the restart
+}
+
+// After a grasp the mass is re-learned consistently: 20 held-out seeds (2001-2020) of the mismatch
+// scenario, each with its prior mean drawn from P_0, a 4 kg payload grasped 40 s into the excitation
+// profile; at the end of the run the mass is within 3 sigma of the new truth in >= 90 % of the seeds.
+TEST(ParamEstimator, MassWithinThreeSigmaAfterAGraspOverTwentyHeldOutSeeds) {
+  constexpr unsigned kFirstSeed = 2001;
+  constexpr double kGraspTime = 40.0;
+  int inside = 0, detected = 0;
+  double worst = 0.0;
+  for (unsigned seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
+    rattle::Scenario scenario =
+        rattle::LoadScenarioFile(RATTLE_ESTIMATOR_DIR "/test/data/estimator_mismatch_test.yaml");
+    scenario.seed = seed;
+    const rattle::Theta truth = scenario.robot.truth.ToTheta();
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> normal;
+    rattle::Theta prior;
+    do {
+      for (int i = 0; i < 4; ++i) prior(i) = truth(i) + scenario.robot.sigma(i) * normal(rng);
+    } while (!(prior(0) > 1.0) || !rattle::InertiaFeasible(prior.tail<3>()));
+    scenario.robot.estimate = prior;
+    rattle::ScenarioEvent grasp;
+    grasp.t = kGraspTime;
+    rattle::AttachPayloadEvent payload;
+    payload.mass = 4.0;
+    payload.inertia << 0.05, 0.05, 0.05;
+    grasp.action = payload;
+    scenario.events.push_back(grasp);
+    int changes_after = 0;
+    const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
+      if (e->TakeModelChangeFlag() && t >= kGraspTime) ++changes_after;
+      if (std::getenv("RATTLE_NEES_TRACE") && std::fmod(t + 1e-6, 2.5) < 0.016 && t > kGraspTime - 3.0 &&
+          t < kGraspTime + 30.0) {
+        std::printf("  seed %u t %5.1f m %.4f sigma %.4f  I %.4f %.4f %.4f\n", seed, t, e->theta()(0),
+                    std::sqrt(e->theta_covariance()(0, 0)), e->theta()(1), e->theta()(2), e->theta()(3));
+      }
+    });
+    const double new_mass = truth(0) + payload.mass;
+    const double z = std::abs(r.theta(0) - new_mass) / std::sqrt(r.cov(0, 0));
+    std::printf("  seed %u: changes after the grasp %d, mass %.4f (truth %.4f), sigma %.4f, %.2f sigma\n", seed,
+                changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)), z);
+    inside += z <= 3.0 ? 1 : 0;
+    detected += changes_after >= 1 ? 1 : 0;
+    worst = std::max(worst, z);
+  }
+  std::printf("grasp, held-out seeds %u-%u: mass within 3 sigma in %d of %d, detected in %d, worst %.2f sigma\n",
+              kFirstSeed, kFirstSeed + kSeeds - 1, inside, kSeeds, detected, worst);
+  EXPECT_EQ(detected, kSeeds);
+  EXPECT_GE(inside, (9 * kSeeds + 9) / 10);
 }
 
 // Records a run's samples in publication order.

@@ -78,6 +78,10 @@ class ParamEkf {
   // "non-physical".
   bool ProjectTheta(const rattle::Theta& theta_max);
 
+  // Restarts v and omega from a measurement z = [v, omega] of variances `meas_variance`: the state is set
+  // to it, its covariance to the measurement's, its cross-covariance with phi cleared (phi kept).
+  void RestartKinematics(const Vec6& z, const Vec6& meas_variance);
+
   // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
   void InflateTheta(const rattle::Theta& theta_variance);
 

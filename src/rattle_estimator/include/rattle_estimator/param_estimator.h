@@ -95,7 +95,8 @@ class ParamEstimator {
  private:
   void ProcessOne(const Measurement& m);
   void Propagate(double t0, double t1, const Eigen::Vector4d& q0, const Eigen::Vector4d& q1);
-  void TestModelChange(const UpdateResult& r, double t);
+  // True when a model change is detected at t (counted, flagged; the caller re-inflates).
+  bool TestModelChange(const UpdateResult& r, double t);
   void ClearChangeWindow();
   rattle::Input WrenchAt(double t) const;
   bool Feasible(const rattle::Theta& theta) const;
