@@ -28,6 +28,9 @@ void HandoverSettings::Validate() const {
   positive("command_timeout", command_timeout);
   positive("first_command_timeout", first_command_timeout);
   positive("retry_period", retry_period);
+  if (!(std::isfinite(stale_confirm_wall) && stale_confirm_wall >= 0.0)) {
+    throw rattle::SettingsError("stale_confirm_wall", "must be >= 0, got " + std::to_string(stale_confirm_wall));
+  }
   if (flight_mode.empty()) throw rattle::SettingsError("flight_mode", "must name a flight mode");
   if (rattle_controller.empty()) throw rattle::SettingsError("rattle_controller", "must name RATTLE's controller node");
 }
@@ -39,6 +42,7 @@ void DescribeHandoverSettings(HandoverSettings* s, rattle::SettingsTable* table)
   table->Add("command_timeout", &s->command_timeout, Range::Positive());
   table->Add("first_command_timeout", &s->first_command_timeout, Range::Positive());
   table->Add("retry_period", &s->retry_period, Range::Positive());
+  table->Add("stale_confirm_wall", &s->stale_confirm_wall, Range::NonNegative());
   table->Add("rattle_controller", &s->rattle_controller);
 }
 
@@ -104,6 +108,7 @@ void Handover::OnRattleCommand(double t) {
   if (phase_ != HandoverPhase::kRattleInControl) return;
   last_command_t_ = t;
   commanded_since_grant_ = true;
+  stale_seen_ = false;
 }
 
 void Handover::OnRattleFinished(double t, bool fault, const std::string& reason) {
@@ -149,7 +154,7 @@ void Handover::OnFswCtlRequest(double t, bool enable, bool ok, const std::string
   }
 }
 
-HandoverAction Handover::Update(double t) {
+HandoverAction Handover::Update(double t, double wall) {
   switch (phase_) {
     case HandoverPhase::kWaitingForFsw:
       if (!(heard_mode_ && heard_inertia_ && heard_pmc_)) return HandoverAction::kNone;
@@ -162,11 +167,11 @@ HandoverAction Handover::Update(double t) {
         Enter(HandoverPhase::kWaitingForFsw, "impellers off: waiting for a flight mode with speed > 0");
         return HandoverAction::kNone;
       }
-      return Update(t);
+      return Update(t, wall);
     case HandoverPhase::kSettingFlightMode:
       if (speed_gain_ > 0) {
         Enter(HandoverPhase::kSpinningUp, "waiting for every PMC to report READY");
-        return Update(t);
+        return Update(t, wall);
       }
       if (!Due(t)) return HandoverAction::kNone;
       last_request_t_ = t;
@@ -175,11 +180,11 @@ HandoverAction Handover::Update(double t) {
       if (!pmc_ready_) return HandoverAction::kNone;
       Enter(HandoverPhase::kWaitingForRattle,
             "PMCs ready; waiting for the heartbeat of '" + settings_.rattle_controller + "'");
-      return Update(t);
+      return Update(t, wall);
     case HandoverPhase::kWaitingForRattle:
       if (!controller_alive_) return HandoverAction::kNone;
       Enter(HandoverPhase::kDisablingFswCtl, "disabling FSW's controller (gnc/ctl/enable false)");
-      return Update(t);
+      return Update(t, wall);
     case HandoverPhase::kDisablingFswCtl:
       if (!Due(t)) return HandoverAction::kNone;
       last_request_t_ = t;
@@ -187,12 +192,19 @@ HandoverAction Handover::Update(double t) {
     case HandoverPhase::kRattleInControl: {
       const double since = commanded_since_grant_ ? t - last_command_t_ : t - granted_t_;
       const double limit = commanded_since_grant_ ? settings_.command_timeout : settings_.first_command_timeout;
+      if (since > limit && std::isfinite(wall) && settings_.stale_confirm_wall > 0.0) {
+        if (!stale_seen_) {
+          stale_seen_ = true;
+          stale_wall_ = wall;
+        }
+        if (wall - stale_wall_ < settings_.stale_confirm_wall) return HandoverAction::kNone;
+      }
       if (since > limit) {
         char buf[160];
         std::snprintf(buf, sizeof(buf), "RATTLE's gnc/ctl/command stale (%s %.2f s ago)",
                       commanded_since_grant_ ? "last" : "none since the grant", since);
         HandBack(t, buf);
-        return Update(t);
+        return Update(t, wall);
       }
       if (!pending_disable_ || !Due(t)) return HandoverAction::kNone;
       last_request_t_ = t;

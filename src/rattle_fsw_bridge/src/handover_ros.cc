@@ -1,6 +1,7 @@
 #include "rattle_fsw_bridge/handover_ros.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "rattle_core/fault_table.h"
 #include "rattle_core/ros_diagnostics.h"
@@ -104,7 +105,8 @@ void HandoverRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
 void HandoverRos::OnTimer(const ros::TimerEvent&) {
   const double t = ros::Time::now().toSec();
   std::lock_guard<std::mutex> lock(mutex_);
-  const HandoverAction action = handover_->Update(t);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const HandoverAction action = handover_->Update(t, wall);
   PublishIfChanged();
   switch (action) {
     case HandoverAction::kNone: return;

@@ -71,6 +71,37 @@ TEST(Handover, WaitsForTheOperatorWhenNotAllowedToSetTheFlightMode) {
   EXPECT_EQ(h.phase(), HandoverPhase::kSpinningUp);
 }
 
+// A process woken after the machine descheduled it runs its watchdog before the commands waiting in its
+// socket: stale by sim time on that check, fresh again a moment later. Only a stream stale on every
+// check over stale_confirm_wall of wall time hands back.
+TEST(Handover, StaleOnlyWhenStaleOverTheWallConfirmation) {
+  HandoverSettings s;
+  Handover h(s);
+  double t = 0.0, wall = 100.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.OnRattleCommand(t += 0.016);
+  EXPECT_EQ(h.Update(t, wall), HandoverAction::kNone);
+  // The stall: 0.32 s of sim time in 64 ms of wall; the first check after it finds no command ...
+  t += 0.32;
+  wall += 0.064;
+  h.Update(t, wall);
+  EXPECT_TRUE(h.rattle_in_control());
+  // ... and the commands queued meanwhile arrive 1 ms of wall later.
+  h.OnRattleCommand(t);
+  h.Update(t + 0.02, wall + 0.001);
+  EXPECT_TRUE(h.rattle_in_control());
+  // A controller that stopped: stale on every check for stale_confirm_wall, then handed back.
+  const double last_wall = wall;
+  while (h.rattle_in_control()) {
+    t += 0.02;
+    wall += 0.004;  // real_time_factor 5
+    h.Update(t, wall);
+    ASSERT_LT(wall - last_wall, s.command_timeout / 5.0 + s.stale_confirm_wall + 0.01);
+  }
+  EXPECT_NE(h.reason().find("stale"), std::string::npos) << h.reason();
+  EXPECT_GE(wall - last_wall, s.stale_confirm_wall);
+}
+
 TEST(Handover, StaleCommandsHandBackWithinTheTimeout) {
   HandoverSettings s;
   Handover h(s);

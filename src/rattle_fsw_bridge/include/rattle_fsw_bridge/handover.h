@@ -12,6 +12,7 @@
 // where it is. Service calls are retried every retry_period until they succeed. ROS-free.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "rattle_core/settings_table.h"
@@ -34,6 +35,11 @@ struct HandoverSettings {
   bool set_flight_mode = true;          // false: wait for the operator to set one (as on the robot)
   double command_timeout = 0.3;         // RATTLE's gnc/ctl/command older than this while in control -> hand back [s]
   double first_command_timeout = 2.0;   // ... and for the first command after the grant [s]
+  // ... and stale on every check over at least this much wall time [s wall]: a process the machine
+  // descheduled wakes with its timer's callback ahead of the commands waiting in its socket, and at
+  // real_time_factor 5 a 64 ms stall looked like 0.32 s without commands (a campaign run handed back
+  // to FSW). A controller that stopped stays stale; 0 judges on sim time alone.
+  double stale_confirm_wall = 0.05;
   double retry_period = 1.0;            // a failed service call is retried this often [s]
   std::string rattle_controller = "control";  // heartbeat node name of RATTLE's controller
   void Validate() const;                // throws rattle::SettingsError naming the field
@@ -62,8 +68,9 @@ class Handover {
   void OnFswCtlRequest(double t, bool enable, bool ok, const std::string& message);
 
   // Time limits; returns the action due now (service calls are repeated every retry_period until
-  // their result is reported).
-  HandoverAction Update(double t);
+  // their result is reported). `wall` is a monotonic wall clock [s] for stale_confirm_wall (NaN: sim
+  // time alone).
+  HandoverAction Update(double t, double wall = std::numeric_limits<double>::quiet_NaN());
 
   HandoverPhase phase() const { return phase_; }
   bool rattle_in_control() const { return phase_ == HandoverPhase::kRattleInControl; }
@@ -96,6 +103,8 @@ class Handover {
   double last_request_t_ = -1.0;    // last service call asked for
   double granted_t_ = -1.0, last_command_t_ = -1.0, handback_t_ = -1.0;
   bool commanded_since_grant_ = false;
+  bool stale_seen_ = false;    // the command stream was found stale by a check ...
+  double stale_wall_ = 0.0;    // ... first at this wall time, and no command since
   bool handback_fault_ = false;
   std::uint32_t handbacks_ = 0, redisables_ = 0;
 };
