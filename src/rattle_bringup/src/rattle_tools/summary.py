@@ -112,13 +112,17 @@ def _coordinator_report(data):
     """Outcome of a RATTLE run from the coordinator's and the planners' messages."""
     coordinator = [s for s in data.statuses if s[1] == "coordinator"]
     final = coordinator[-1] if coordinator else None
-    start = next((s[0] for s in coordinator if s[2] == 1), None)  # GLOBAL_PLANNING
+    # The coordinator's own time to the goal (from its start to DONE); its status stream alone may not show
+    # the start: rattle/status is sampled, and a fast first global plan leaves GLOBAL_PLANNING unpublished.
+    start = next((s[0] for s in coordinator if s[2] in (1, 2, 3)), None)  # planning / tracking
     done = next((s[0] for s in coordinator if s[2] == 4), None)   # DONE
+    own_time = data.diagnostics.get("rattle_planner/coordinator", {}).get("time_to_goal_s")
     faults = [s[3] for s in coordinator if s[2] == 5]
     timing = component_timing(data)
     return {"phase": final[2] if final else None, "reason": final[3] if final else None,
             "done": bool(final and final[2] == 4),
-            "time_to_goal_s": (done - start) if done is not None and start is not None else None,
+            "time_to_goal_s": (None if done is None else own_time if own_time is not None and own_time > 0.0
+                               else (done - start) if start is not None else None),
             "global_replans": int(final[4]) if final else 0, "faults": faults,
             "timing_ms": {k: v for k, v in timing.items() if v is not None},
             "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
