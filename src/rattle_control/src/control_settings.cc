@@ -45,6 +45,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("reinit_factor", &c.reinit_factor, Range::AtLeast(1.0));
   table.Add("reinit_ticks", &c.reinit_ticks, Range::AtLeast(1));
   table.Add("mpc_period", &c.mpc_period, Range::Positive());
+  table.Add("force_reference", &c.force_reference);
   table.Add("plan_timeout", &c.plan_timeout, Range::Positive());
   table.Add("state_timeout", &c.state_timeout, Range::Positive());
   table.Add("speed_limit", &c.speed_limit, Range::Positive());

@@ -50,6 +50,7 @@ void Reference::Sample(double s, Eigen::Vector3d* p_out, Eigen::Vector3d* v_out,
 TubeController::TubeController(const ControllerSettings& settings) : settings_(settings) {
   ref_buffer_.setZero(settings.mpc.horizon, 2);
   force_buffer_.setZero(settings.mpc.horizon);
+  force_ref_buffer_.setZero(settings.mpc.horizon);
 }
 
 bool TubeController::SetMass(double mass, double sigma) {
@@ -205,14 +206,19 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   // Nominal MPC every mpc_period.
   if (t >= next_mpc_ && feasible_tube) {
     next_mpc_ = t + settings_.mpc_period - 1e-9;
+    const bool tracking = !holding_ && !reference_.empty();
     for (int axis = 0; axis < 3; ++axis) {
+      double v_prev = tracking ? v_ref(axis) : 0.0;
       for (int k = 0; k < settings_.mpc.horizon; ++k) {
         Eigen::Vector3d pk = hold_p_, vk = Eigen::Vector3d::Zero();
         Eigen::Vector4d qk;
-        if (!holding_ && !reference_.empty()) reference_.Sample(t + (k + 1) * settings_.mpc.step, &pk, &vk, &qk);
+        if (tracking) reference_.Sample(t + (k + 1) * settings_.mpc.step, &pk, &vk, &qk);
         ref_buffer_.row(k) << pk(axis), vk(axis);
+        force_ref_buffer_(k) = mass_ * (vk(axis) - v_prev) / settings_.mpc.step;
+        v_prev = vk(axis);
       }
-      const MpcStatus status = mpc_[axis].Solve(z_bar_[axis], ref_buffer_, &force_buffer_);
+      const MpcStatus status = mpc_[axis].Solve(z_bar_[axis], ref_buffer_, &force_buffer_,
+                                                settings_.force_reference ? &force_ref_buffer_ : nullptr);
       if (status == MpcStatus::kSolved) {
         nominal_force_(axis) = force_buffer_(0);
       } else {

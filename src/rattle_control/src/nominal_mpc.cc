@@ -59,11 +59,13 @@ void AxisMpc::Configure(double mass, const AxisBounds& bounds, const NominalMpcS
   warm_ = false;
 }
 
-MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref, Eigen::VectorXd* forces) {
+MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref, Eigen::VectorXd* forces,
+                         const Eigen::VectorXd* force_ref) {
   z0_ = z0;
-  // Linear term f = Gamma' Q (Phi z0 - r) and bounds shifted by the free response Phi z0.
+  // Linear term f = Gamma' Q (Phi z0 - r) - R u_ref and bounds shifted by the free response Phi z0.
   for (int k = 0; k < n_; ++k) err_.segment<2>(2 * k) = phi_.block<2, 2>(2 * k, 0) * z0 - ref.row(k).transpose();
   f_.noalias() = gamma_.transpose() * (q_bar_ * err_);
+  if (force_ref != nullptr && force_ref->size() == n_) f_.noalias() -= settings_.r * *force_ref;
   for (int k = 0; k < n_; ++k) {
     const Eigen::Vector2d free = phi_.block<2, 2>(2 * k, 0) * z0;
     l_(k) = -bounds_.force;

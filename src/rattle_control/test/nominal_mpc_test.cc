@@ -97,6 +97,44 @@ TEST(NominalMpc, UnconstrainedCaseIsTheLeastSquaresSolution) {
   EXPECT_LT((forces - ls).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+// A nominal on a reference flown with forces the bounds allow stays on it when the MPC weighs its force
+// against the reference's; weighed against zero (the tube's weights: r 0.1, q 1) it saves force and lags.
+TEST(NominalMpc, ANominalOnTheReferenceStaysOnItWithTheReferenceForces) {
+  NominalMpcSettings settings;
+  settings.q_pos = 1.0;
+  settings.q_vel = 1.0;
+  settings.r = 0.1;
+  AxisBounds bounds;
+  bounds.force = 0.032;
+  AxisMpc mpc;
+  mpc.Configure(kMass, bounds, settings);
+  // The reference: from rest, +0.03 N for 2 s, then -0.02 N for 3 s (double integrator, 1 s steps).
+  const double force[5] = {0.03, 0.03, -0.02, -0.02, -0.02};
+  Eigen::MatrixX2d ref(5, 2);
+  Eigen::VectorXd force_ref(5);
+  Eigen::Vector2d z(10.9, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    const double a = force[k] / kMass;
+    z = Eigen::Vector2d(z(0) + z(1) + 0.5 * a, z(1) + a);
+    ref.row(k) = z.transpose();
+    force_ref(k) = force[k];
+  }
+  Eigen::VectorXd with, without;
+  ASSERT_EQ(mpc.Solve(Eigen::Vector2d(10.9, 0.0), ref, &with, &force_ref), MpcStatus::kSolved);
+  double deviation = 0.0;
+  for (int k = 1; k <= 5; ++k) deviation = std::max(deviation, std::abs(mpc.Predicted(k)(0) - ref(k - 1, 0)));
+  AxisMpc plain;
+  plain.Configure(kMass, bounds, settings);
+  ASSERT_EQ(plain.Solve(Eigen::Vector2d(10.9, 0.0), ref, &without), MpcStatus::kSolved);
+  double lag = 0.0;
+  for (int k = 1; k <= 5; ++k) lag = std::max(lag, std::abs(plain.Predicted(k)(0) - ref(k - 1, 0)));
+  std::printf("nominal off the reference: %.2e m with the reference forces, %.2e m weighed against zero\n", deviation,
+              lag);
+  EXPECT_LT((with - force_ref).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_LT(deviation, 1e-5);
+  EXPECT_GT(lag, 1e-3);  // the lag the reference forces remove is real at these weights
+}
+
 TEST(NominalMpc, WarmStartNeedsFewerIterations) {
   AxisBounds bounds;
   bounds.force = 0.05;

@@ -101,9 +101,20 @@ void LocalNlp::RelaxForStart() {
   constexpr double kSlack = 2e-3;  // [m]
   const double rho = s_.robot_radius + s_.obstacle_margin;
   obstacle_floor_.assign(n_obs_, 0.0);
+  // An obstacle: the clearance left along the straight stopping line p0 + s v0/|v0|, s in [0, |v0|^2 / 2a]
+  // (a force box of half-width force_max holds every direction's force_max). Not the closing speed's own
+  // braking distance: a robot following a convex wall closes on its nearest point while its straight
+  // stopping line leaves the wall, and that test relaxed the margin (by 3-7 mm) at most starts beside one.
+  constexpr int kStopSamples = 16;
+  const double speed = v0.norm();
+  const double stop = speed > 0.0 ? speed * speed / (2.0 * accel) : 0.0;
+  const Eigen::Vector3d heading = speed > 0.0 ? Eigen::Vector3d(v0 / speed) : Eigen::Vector3d::Zero();
   for (int j = 0; j < n_obs_; ++j) {
     const auto& o = p_.obstacles[j];
-    const double held = o.SignedDistance(p0) - rho - brake(-DistanceGradient(o, p0).dot(v0));
+    double held = o.SignedDistance(p0) - rho;
+    for (int i = 1; i <= kStopSamples && stop > 0.0; ++i) {
+      held = std::min(held, o.SignedDistance(p0 + heading * (stop * i / kStopSamples)) - rho);
+    }
     if (held < 0.0) {
       obstacle_floor_[j] = held - kSlack;
       start_violation_ = std::max(start_violation_, -held);
@@ -158,8 +169,14 @@ void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const 
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
     const int n_obs = static_cast<int>(node_obstacles_[k].size());
+    // The last node keeps, beyond the margin, the distance the robot needs to stop from the terminal speed
+    // at force_max (the distance function is 1-Lipschitz, so every stopping line from there clears the
+    // margin): the next plan starts there, and a plan that ended on the margin still closing on the
+    // obstacle left its successor starting "inside" it (6-7 mm at the tube's 0.03 N).
+    const double stop = k == n_ ? s_.terminal_speed * s_.terminal_speed / (2.0 * s_.force_max / mass_) : 0.0;
     for (int c = 0; c < n_obs; ++c) {
-      (*lo)(row0 + c) = obstacle_floor_[node_obstacles_[k][c]];
+      const double floor = obstacle_floor_[node_obstacles_[k][c]];
+      (*lo)(row0 + c) = floor < 0.0 ? floor : floor + stop;
       (*hi)(row0 + c) = kInf;
     }
     // A start faster than the limits may slow down at full input first (the rows are g = |v|^2 - limit^2).
@@ -174,8 +191,11 @@ void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const 
     (*hi)(row0 + n_obs + 1) = w_left > s_.max_rate ? w_left * w_left - s_.max_rate * s_.max_rate : 0.0;
     for (std::size_t a = 0; a < node_axes_[k].size(); ++a) {
       const int axis = node_axes_[k][a];
-      (*lo)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_lo_(axis);
-      (*hi)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_hi_(axis);
+      const bool relaxed = bound_lo_(axis) < p_.bounds.min(axis) + bound_margin_ ||
+                           bound_hi_(axis) > p_.bounds.max(axis) - bound_margin_;
+      const double bound_stop = relaxed ? 0.0 : std::min(stop, 0.25 * (bound_hi_(axis) - bound_lo_(axis)));
+      (*lo)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_lo_(axis) + bound_stop;
+      (*hi)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_hi_(axis) - bound_stop;
     }
   }
 }

@@ -23,6 +23,11 @@ struct ControllerSettings {
   NominalMpcSettings mpc;            // nominal horizon and weights
   AttitudePdSettings attitude;
   double mpc_period = 0.2;           // [s] between nominal MPC solves
+  // The nominal MPC weighs its force against the plan's (m_hat times the reference's mean acceleration
+  // over each MPC step) rather than against zero: with the tube's weights (r 0.1 against q_pos 1) a
+  // nominal weighed against zero lagged the plan by 7 mm beside an obstacle, and the planner's margin,
+  // which covers x - z_bar only, did not cover that.
+  bool force_reference = true;
   double plan_timeout = 1.0;         // [s] a plan that ends more than this ago is stale
   double state_timeout = 0.2;        // [s] a state older than this is stale
   rattle::Bounds bounds;              // robot centre bounds [m] (the scenario's)
@@ -125,6 +130,7 @@ class TubeController {
   int outside_run_ = 0;
   Eigen::MatrixX2d ref_buffer_;
   Eigen::VectorXd force_buffer_;
+  Eigen::VectorXd force_ref_buffer_;
 };
 
 }  // namespace rattle_control

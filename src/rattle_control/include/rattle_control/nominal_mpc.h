@@ -1,7 +1,7 @@
 #pragma once
 // Nominal MPC of the tube (paper eqs. 6-7) for one world axis: the double integrator with the current
 // mass at the MPC step (default 1 s, N = 5: a 5 s horizon), tracking a reference [p, v] per node,
-// subject to the tightened force, position and speed bounds. Condensed to a small dense QP over the
+// and its forces, subject to the tightened force, position and speed bounds. Condensed to a small dense QP over the
 // nominal forces and solved by ADMM (operator splitting, as OSQP does) with a warm start from the
 // previous solution. Buffers are sized once in Configure(); Solve() does not allocate.
 
@@ -39,8 +39,11 @@ class AxisMpc {
   // Builds the condensed QP for `mass` and `bounds`; call again whenever either changes.
   void Configure(double mass, const AxisBounds& bounds, const NominalMpcSettings& settings);
 
-  // Nominal forces from z0 = [p, v] tracking ref (horizon x 2, rows = nodes 1..N). Warm-started.
-  MpcStatus Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref, Eigen::VectorXd* forces);
+  // Nominal forces from z0 = [p, v] tracking ref (horizon x 2, rows = nodes 1..N) and, when given, the
+  // reference's own forces (N, one per step: the force is weighed as r (v_k - force_ref_k)^2, so a
+  // nominal on the reference stays on it; without, as r v_k^2). Warm-started.
+  MpcStatus Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref, Eigen::VectorXd* forces,
+                  const Eigen::VectorXd* force_ref = nullptr);
 
   // Nominal state at node k (1..N) for the last solution.
   Eigen::Vector2d Predicted(int k) const;
