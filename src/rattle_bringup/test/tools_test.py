@@ -2,6 +2,8 @@
 """Unit tests of rattle_tools (no master): geometry against the C++ distance's shared cases, the
 summary's clearance and timing, and the campaign comparison table."""
 import os
+import subprocess
+import time
 import types
 import unittest
 
@@ -11,7 +13,7 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import campaign_table, geometry, plan_markers, summary
+from rattle_tools import campaign_table, geometry, launcher, plan_markers, summary
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -93,6 +95,18 @@ def _plan(positions, dim=13):
     for x in positions:
         p.states += list(x) + [0.0] * (dim - 3)
     return p
+
+
+class Launcher(unittest.TestCase):
+    def test_what_outlives_the_launch_is_ended(self):
+        # A "roslaunch" that exits and leaves two children behind in its process group.
+        proc = subprocess.Popen(["sh", "-c", "sleep 300 & sleep 300 & exit 0"], start_new_session=True)
+        proc.wait()
+        self.assertTrue(launcher._group_alive(proc.pid))
+        start = time.monotonic()
+        launcher._reap_group(proc.pid)
+        self.assertFalse(launcher._group_alive(proc.pid))
+        self.assertLess(time.monotonic() - start, 10.0)
 
 
 class PlanMarkers(unittest.TestCase):

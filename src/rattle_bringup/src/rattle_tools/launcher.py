@@ -42,4 +42,29 @@ def run(launch_file, args, timeout_s, log_dir):
             except subprocess.TimeoutExpired:
                 os.killpg(proc.pid, signal.SIGKILL)
                 proc.wait()
+        _reap_group(proc.pid)
     return LaunchResult(proc.returncode, time.monotonic() - start, timed_out, log_path)
+
+
+def _group_alive(pgid):
+    try:
+        os.killpg(pgid, 0)
+        return True
+    except (ProcessLookupError, PermissionError):
+        return False
+
+
+def _reap_group(pgid):
+    """Ends whatever of the launch's process group outlived roslaunch: a roslaunch that died or gave up
+    left its master and nodelets running (a campaign's failed runs kept ~40 processes busy for 15 minutes,
+    slowing every later run)."""
+    for sig, grace in ((signal.SIGTERM, _SHUTDOWN_GRACE_S), (signal.SIGKILL, 1.0)):
+        if not _group_alive(pgid):
+            return
+        try:
+            os.killpg(pgid, sig)
+        except ProcessLookupError:
+            return
+        deadline = time.monotonic() + grace
+        while time.monotonic() < deadline and _group_alive(pgid):
+            time.sleep(0.1)
