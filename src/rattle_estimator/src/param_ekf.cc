@@ -16,7 +16,7 @@ using rattle::kVel;
 
 namespace {
 
-rattle::State FullState(const Vec10& s, const Eigen::Vector4d& q) {
+rattle::State FullState(const VecS& s, const Eigen::Vector4d& q) {
   rattle::State x = rattle::State::Zero();
   x.segment<3>(kVel) = s.head<3>();
   x.segment<4>(kQuat) = q;
@@ -25,7 +25,7 @@ rattle::State FullState(const Vec10& s, const Eigen::Vector4d& q) {
 }
 
 // theta from phi, with a non-positive phi mapped to a huge theta (the estimator resets such a state).
-rattle::Theta ThetaOf(const Vec10& s) {
+rattle::Theta ThetaOf(const VecS& s) {
   rattle::Theta theta;
   for (int i = 0; i < 4; ++i) theta(i) = s(6 + i) > 1e-12 ? 1.0 / s(6 + i) : 1e12;
   return theta;
@@ -33,50 +33,69 @@ rattle::Theta ThetaOf(const Vec10& s) {
 
 }  // namespace
 
+rattle::Input ParamEkf::CorrectedInput(const VecS& s, const rattle::Input& u) {
+  // The measured attitude is q exp(delta): the body force in the measured body frame is F + F x delta.
+  rattle::Input corrected = u;
+  corrected.head<3>() += u.head<3>().cross(s.segment<3>(kDelta));
+  return corrected;
+}
+
 ParamEkf::ParamEkf(const Eigen::Vector3d& com_offset) : com_offset_(com_offset) {}
 
 void ParamEkf::Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                           const rattle::Theta& theta, const rattle::Theta& theta_variance) {
-  s_ << v, omega, theta.cwiseInverse();
+  s_ << v, omega, theta.cwiseInverse(), Eigen::Vector3d::Zero();
   p_.setZero();
   p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
-  p_.bottomRightCorner<4, 4>() = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
+  p_.block<4, 4>(kPhi, kPhi) = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
+  p_.block<3, 3>(kDelta, kDelta).diagonal().setConstant(attitude_bias_sigma_ * attitude_bias_sigma_);
 }
 
 Eigen::Matrix4d ParamEkf::theta_covariance() const {
   const rattle::Theta d = -ThetaOf(s_).cwiseAbs2();  // d theta / d phi
-  return d.asDiagonal() * p_.bottomRightCorner<4, 4>() * d.asDiagonal();
+  return d.asDiagonal() * p_.block<4, 4>(kPhi, kPhi) * d.asDiagonal();
 }
 
-Vec10 ParamEkf::Derivative(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
+VecS ParamEkf::Derivative(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
   rattle::InertialParams p;
   p.com_offset = com_offset_;
   p = p.WithTheta(ThetaOf(s));
-  const rattle::State xdot = rattle::StateDerivative(FullState(s, q), u, p);
-  Vec10 d;
-  d << xdot.segment<3>(kVel), xdot.segment<3>(kOmega), Eigen::Vector4d::Zero();
+  // The world force through the corrected attitude; the body rates see the body force as it is.
+  const rattle::State x = FullState(s, q);
+  const rattle::State xdot_corrected = rattle::StateDerivative(x, CorrectedInput(s, u), p);
+  const rattle::State xdot = rattle::StateDerivative(x, u, p);
+  VecS d;
+  d << xdot_corrected.segment<3>(kVel), xdot.segment<3>(kOmega), Eigen::Vector4d::Zero(),
+      -s.segment<3>(kDelta) / attitude_bias_time_;
   // Air drag on the body's velocity (world frame), through 1/m.
   const Eigen::Vector3d v = s.head<3>();
   d.head<3>() -= drag_ * v.norm() * v * s(6);
   return d;
 }
 
-Mat10 ParamEkf::Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
+MatS ParamEkf::Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
   rattle::InertialParams p;
   p.com_offset = com_offset_;
   const rattle::Theta theta = ThetaOf(s);
   p = p.WithTheta(theta);
-  rattle::ModelJacobians jac;
+  rattle::ModelJacobians jac, jac_v;  // jac_v: the velocity rows, at the corrected force
   rattle::LinearizeDynamics(FullState(s, q), u, p, &jac);
+  rattle::LinearizeDynamics(FullState(s, q), CorrectedInput(s, u), p, &jac_v);
   // Chain rule to phi: d f / d phi_i = d f / d theta_i * (-theta_i^2).
   const Eigen::Matrix4d d_theta = (-theta.cwiseAbs2()).asDiagonal();
-  Mat10 f = Mat10::Zero();
-  f.block<3, 3>(0, 0) = jac.A.block<3, 3>(kVel, kVel);
-  f.block<3, 3>(0, 3) = jac.A.block<3, 3>(kVel, kOmega);
-  f.block<3, 4>(0, 6) = jac.G.block<3, 4>(kVel, 0) * d_theta;
+  MatS f = MatS::Zero();
+  f.block<3, 3>(0, 0) = jac_v.A.block<3, 3>(kVel, kVel);
+  f.block<3, 3>(0, 3) = jac_v.A.block<3, 3>(kVel, kOmega);
+  f.block<3, 4>(0, 6) = jac_v.G.block<3, 4>(kVel, 0) * d_theta;
   f.block<3, 3>(3, 0) = jac.A.block<3, 3>(kOmega, kVel);
   f.block<3, 3>(3, 3) = jac.A.block<3, 3>(kOmega, kOmega);
   f.block<3, 4>(3, 6) = jac.G.block<3, 4>(kOmega, 0) * d_theta;
+  // delta: the corrected body force F + F x delta = F + [F]x delta reaches v through df/du.
+  const Eigen::Vector3d force = u.head<3>();
+  Eigen::Matrix3d force_cross;
+  force_cross << 0, -force(2), force(1), force(2), 0, -force(0), -force(1), force(0), 0;
+  f.block<3, 3>(0, kDelta) = jac_v.B.block<3, 3>(kVel, 0) * force_cross;
+  f.block<3, 3>(kDelta, kDelta) = -Eigen::Matrix3d::Identity() / attitude_bias_time_;
   const Eigen::Vector3d v = s.head<3>();
   const double speed = v.norm();
   if (drag_ > 0.0 && speed > 0.0) {
@@ -88,12 +107,12 @@ Mat10 ParamEkf::Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Ve
 
 void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise) {
   if (!(dt > 0.0)) return;
-  const Mat10 f = Jacobian(s_, u, q);
-  const Vec10 s0 = s_;
-  s_ = rattle::Rk4(s_, dt, [this, &u, &q](const Vec10& s) { return Derivative(s, u, q); });
+  const MatS f = Jacobian(s_, u, q);
+  const VecS s0 = s_;
+  s_ = rattle::Rk4(s_, dt, [this, &u, &q](const VecS& s) { return Derivative(s, u, q); });
   // Second-order transition and first-order discrete noise.
-  const Mat10 fdt = f * dt;
-  const Mat10 phi = Mat10::Identity() + fdt + 0.5 * fdt * fdt;
+  const MatS fdt = f * dt;
+  const MatS phi = MatS::Identity() + fdt + 0.5 * fdt * fdt;
   p_ = phi * p_ * phi.transpose();
   // The noise at the estimate the step started from (floored so an estimate heading for a reset
   // cannot blow it up). The random walk is given in theta's units: in phi, var * phi^4.
@@ -109,6 +128,9 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
                                      force_world * force_world.transpose()));
   for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * (noise.alpha_psd + noise.torque_psd / (inertia(i) * inertia(i)));
   for (int i = 0; i < 4; ++i) p_(6 + i, 6 + i) += noise.theta_random_walk * dt / std::pow(theta(i), 4);
+  // delta's Gauss-Markov drive, keeping its stationary spread.
+  const double delta_psd = 2.0 * attitude_bias_sigma_ * attitude_bias_sigma_ / attitude_bias_time_;
+  for (int i = 0; i < 3; ++i) p_(kDelta + i, kDelta + i) += delta_psd * dt;
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
 }
 
@@ -122,7 +144,7 @@ UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance) {
   const Eigen::Matrix<double, kDim, kMeasDim> gain = ldlt.solve(pht.transpose()).transpose();
   s_ += gain * r.innovation;
   // Joseph form with H = [I 0]: P = (I - K H) P (I - K H)' + K R K'.
-  Mat10 ikh = Mat10::Identity();
+  MatS ikh = MatS::Identity();
   ikh.leftCols<6>() -= gain;
   p_ = ikh * p_ * ikh.transpose() + gain * meas_variance.asDiagonal() * gain.transpose();
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
@@ -132,17 +154,17 @@ UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance) {
 }
 
 void ParamEkf::ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance) {
-  s_.tail<4>() = theta.cwiseInverse();
-  p_.topRightCorner<6, 4>().setZero();
-  p_.bottomLeftCorner<4, 6>().setZero();
-  p_.bottomRightCorner<4, 4>() = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
+  s_.segment<4>(kPhi) = theta.cwiseInverse();
+  p_.middleRows<4>(kPhi).setZero();
+  p_.middleCols<4>(kPhi).setZero();
+  p_.block<4, 4>(kPhi, kPhi) = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
 }
 
 void ParamEkf::RestartKinematics(const Vec6& z, const Vec6& meas_variance) {
   s_.head<6>() = z;
+  p_.topRows<6>().setZero();
+  p_.leftCols<6>().setZero();
   p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
-  p_.topRightCorner<6, 4>().setZero();
-  p_.bottomLeftCorner<4, 6>().setZero();
 }
 
 bool ParamEkf::ProjectTheta(const rattle::Theta& theta_max) {
@@ -166,8 +188,8 @@ void ParamEkf::InflateTheta(const rattle::Theta& theta_variance) {
     const double target = theta_variance(i) / std::pow(theta(i), 4);
     scale(i) = current < target && current > 0.0 ? std::sqrt(target / current) : 1.0;
   }
-  Vec10 full = Vec10::Ones();
-  full.tail<4>() = scale;
+  VecS full = VecS::Ones();
+  full.segment<4>(kPhi) = scale;
   p_ = full.asDiagonal() * p_ * full.asDiagonal();
 }
 

@@ -34,6 +34,7 @@ ParamEstimator::ParamEstimator(const EstimatorSettings& settings)
   noise_.theta_random_walk = settings.theta_random_walk;
   noise_.drag_uncertainty = settings.drag_uncertainty;
   ekf_.SetDrag(settings.drag_coefficient);
+  ekf_.SetAttitudeBias(settings.attitude_bias_sigma, settings.attitude_bias_time);
   prior_variance_ = settings.prior_sigma.cwiseProduct(settings.prior_sigma);
   pending_.reserve(settings.buffer_size + 1);
   wrenches_.reserve(settings.buffer_size + 1);

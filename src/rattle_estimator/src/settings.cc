@@ -18,6 +18,8 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("accel_noise_psd", &s->accel_noise_psd, Range::NonNegative());
   t->Add("alpha_noise_psd", &s->alpha_noise_psd, Range::NonNegative());
   t->Add("attitude_error_psd", &s->attitude_error_psd, Range::NonNegative());
+  t->Add("attitude_bias_sigma", &s->attitude_bias_sigma, Range::NonNegative());
+  t->Add("attitude_bias_time", &s->attitude_bias_time, Range::Positive());
   t->Add("drag_coefficient", &s->drag_coefficient, Range::NonNegative());
   t->Add("drag_uncertainty", &s->drag_uncertainty, Range::NonNegative());
   t->Add("theta_random_walk", &s->theta_random_walk, Range::NonNegative());
@@ -59,10 +61,12 @@ EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
   s.torque_noise_psd = tau * tau / 3.0 * dt;
   s.accel_noise_psd = 1e-14;
   s.alpha_noise_psd = 1e-14;
-  // gnc/ekf's attitude: white noise at the publish rate, plus the slow bias.
+  // gnc/ekf's attitude: white noise at the publish rate as process noise; the slow bias as a state (as
+  // white noise of its low-frequency density it biased every closed-loop mass estimate: param_ekf.h).
   const double sigma_att = scenario.noise.measurement(2);
-  s.attitude_error_psd = sigma_att * sigma_att / scenario.sim.publish_rate +
-                         2.0 * scenario.nav.attitude_bias * scenario.nav.attitude_bias * scenario.nav.bias_time_constant;
+  s.attitude_error_psd = sigma_att * sigma_att / scenario.sim.publish_rate;
+  s.attitude_bias_sigma = scenario.nav.attitude_bias;
+  s.attitude_bias_time = scenario.nav.bias_time_constant;
   return s;
 }
 

@@ -12,17 +12,20 @@ namespace {
 constexpr double kJacobianTol = 1e-6;
 
 TEST(ParamEkf, JacobianMatchesCentralDifferences) {
-  const ParamEkf ekf(Eigen::Vector3d(0.0037, -0.0003, -0.0025));
-  Vec10 s;
-  s << 0.01, -0.02, 0.005, 0.2, -0.1, 0.3, 1 / 9.6, 1 / 0.153, 1 / 0.143, 1 / 0.162;  // phi = 1 / theta
+  ParamEkf ekf(Eigen::Vector3d(0.0037, -0.0003, -0.0025));
+  ekf.SetDrag(0.0645);
+  ekf.SetAttitudeBias(0.0087, 30.0);
+  VecS s;
+  s << 0.01, -0.02, 0.005, 0.2, -0.1, 0.3, 1 / 9.6, 1 / 0.153, 1 / 0.143, 1 / 0.162,  // phi = 1 / theta
+      0.004, -0.007, 0.002;                                                       // delta [rad]
   rattle::Input u;
   u << 0.1, -0.05, 0.02, 0.004, -0.006, 0.002;
   const Eigen::Vector4d q = rattle::QuatFromAxisAngle(Eigen::Vector3d(1, -2, 0.5), 0.8);
-  const Mat10 analytic = ekf.Jacobian(s, u, q);
-  Mat10 numeric;
+  const MatS analytic = ekf.Jacobian(s, u, q);
+  MatS numeric;
   for (int i = 0; i < kDim; ++i) {
     const double h = 1e-6 * std::max(1.0, std::abs(s(i)));
-    Vec10 sp = s, sm = s;
+    VecS sp = s, sm = s;
     sp(i) += h;
     sm(i) -= h;
     numeric.col(i) = (ekf.Derivative(sp, u, q) - ekf.Derivative(sm, u, q)) / (2 * h);
@@ -62,7 +65,7 @@ TEST(ParamEkf, ResetAndInflateTheta) {
   ekf.ResetTheta(rattle::Theta(15, 0.1, 0.1, 0.1), rattle::Theta(1, 1, 1, 1));
   EXPECT_TRUE(ekf.theta().isApprox(rattle::Theta(15, 0.1, 0.1, 0.1), 1e-14));
   EXPECT_TRUE(ekf.theta_covariance().diagonal().isApprox(Eigen::Vector4d(1, 1, 1, 1), 1e-12));
-  const Mat10 p = ekf.covariance();
+  const MatS p = ekf.covariance();
   EXPECT_LT((p - p.transpose()).cwiseAbs().maxCoeff(), 1e-15);
 }
 

@@ -1,10 +1,18 @@
 #pragma once
 // Augmented-state EKF for the inertial parameters (paper section III-D).
 //
-// State s = [v (3), omega (3), phi (4)]: world-frame velocity of the body origin, body rates and the
-// inverse parameters phi = [1/m, 1/Ixx, 1/Iyy, 1/Izz]. Propagated through the eq. 4 model (rattle_core)
-// with the applied, post-saturation body wrench held constant over each sub-step and the measured
-// attitude; updated with measurements of v and omega (Astrobee's gnc/ekf). Fixed-size Eigen: no heap.
+// State s = [v (3), omega (3), phi (4), delta (3)]: world-frame velocity of the body origin, body rates,
+// the inverse parameters phi = [1/m, 1/Ixx, 1/Iyy, 1/Izz] and the measured attitude's slow error delta
+// (body frame: q_measured = q exp(delta), first-order Gauss-Markov). Propagated through the eq. 4 model
+// (rattle_core) with the applied, post-saturation body wrench held constant over each sub-step and the
+// measured attitude corrected by delta; updated with measurements of v and omega (Astrobee's gnc/ekf).
+// Fixed-size Eigen: no heap.
+//
+// Why delta is a state: gnc/ekf's attitude error is mostly a bias (0.5 deg, correlated over ~30 s), and it
+// turns the body force into a world force error F x delta. As white process noise of the same low-frequency
+// density (2 sigma_b^2 T) it made the velocity's process noise 200x the disturbance's, the velocity
+// estimate followed each noisy measurement, and with the controller's feedback on that same noise the
+// force correlated with the velocity error: every closed-loop run's mass ended 2 sigma low (-0.37 %).
 //
 // Why the inverse: v_dot = F / m and omega_dot = I^-1 (tau - ...) are linear in 1/m and 1/I, so the
 // sensitivity of the measurements to phi does not depend on phi. In theta it does (d v_dot / d m =
@@ -19,10 +27,12 @@
 
 namespace rattle_estimator {
 
-constexpr int kDim = 10;
+constexpr int kDim = 13;
+constexpr int kPhi = 6;    // phi's first index in s
+constexpr int kDelta = 10;  // delta's first index in s
 constexpr int kMeasDim = 6;
-using Vec10 = Eigen::Matrix<double, kDim, 1>;
-using Mat10 = Eigen::Matrix<double, kDim, kDim>;
+using VecS = Eigen::Matrix<double, kDim, 1>;  // the state s
+using MatS = Eigen::Matrix<double, kDim, kDim>;
 using Vec6 = Eigen::Matrix<double, kMeasDim, 1>;
 using Mat6 = Eigen::Matrix<double, kMeasDim, kMeasDim>;
 
@@ -58,8 +68,15 @@ class ParamEkf {
   void SetDrag(double k) { drag_ = k; }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
 
-  // Starts from v, omega (measured, with their variances) and the prior on theta (converted to phi to
-  // first order: var_phi = var_theta / theta^4).
+  // The measured attitude's slow error delta: stationary sigma per axis [rad] and correlation time [s]
+  // (its dynamics and initial spread; sigma 0: no such error, delta stays 0). Call before Initialize.
+  void SetAttitudeBias(double sigma, double time_constant) {
+    attitude_bias_sigma_ = sigma;
+    attitude_bias_time_ = time_constant;
+  }
+
+  // Starts from v, omega (measured, with their variances), delta = 0 with its stationary spread, and the
+  // prior on theta (converted to phi to first order: var_phi = var_theta / theta^4).
   void Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                   const rattle::Theta& theta, const rattle::Theta& theta_variance);
 
@@ -79,29 +96,34 @@ class ParamEkf {
   bool ProjectTheta(const rattle::Theta& theta_max);
 
   // Restarts v and omega from a measurement z = [v, omega] of variances `meas_variance`: the state is set
-  // to it, its covariance to the measurement's, its cross-covariance with phi cleared (phi kept).
+  // to it, its covariance to the measurement's, its cross-covariances cleared (phi and delta kept).
   void RestartKinematics(const Vec6& z, const Vec6& meas_variance);
 
   // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
   void InflateTheta(const rattle::Theta& theta_variance);
 
-  const Vec10& state() const { return s_; }       // [v, omega, phi]
-  const Mat10& covariance() const { return p_; }  // of [v, omega, phi]
+  const VecS& state() const { return s_; }       // [v, omega, phi, delta]
+  const MatS& covariance() const { return p_; }  // of [v, omega, phi, delta]
+  Eigen::Vector3d attitude_error() const { return s_.segment<3>(kDelta); }
   // 1 / phi; a component with phi <= 0 comes out as -1 (infeasible: the estimator resets).
   rattle::Theta theta() const {
-    return (s_.tail<4>().array() > 0.0).select(s_.tail<4>().cwiseInverse(), -1.0);
+    return (s_.segment<4>(kPhi).array() > 0.0).select(s_.segment<4>(kPhi).cwiseInverse(), -1.0);
   }
   Eigen::Matrix4d theta_covariance() const;
 
-  // Continuous-time derivative of s = [v, omega, phi] and its Jacobian (exposed for tests).
-  Vec10 Derivative(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
-  Mat10 Jacobian(const Vec10& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
+  // Continuous-time derivative of s = [v, omega, phi, delta] and its Jacobian (exposed for tests).
+  VecS Derivative(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
+  MatS Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
+  // The body wrench as the measured attitude's frame sees it (force rotated by delta, first order).
+  static rattle::Input CorrectedInput(const VecS& s, const rattle::Input& u);
 
  private:
   Eigen::Vector3d com_offset_;
   double drag_ = 0.0;
-  Vec10 s_ = Vec10::Zero();
-  Mat10 p_ = Mat10::Identity();
+  double attitude_bias_sigma_ = 0.0;
+  double attitude_bias_time_ = 30.0;
+  VecS s_ = VecS::Zero();
+  MatS p_ = MatS::Identity();
 };
 
 }  // namespace rattle_estimator

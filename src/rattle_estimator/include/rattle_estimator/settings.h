@@ -36,6 +36,11 @@ struct EstimatorSettings {
   // gives a world force error |F| delta. Its density [rad^2 s] (white noise sigma^2 / rate, plus a bias
   // of sigma_b and correlation time T as 2 sigma_b^2 T) scales (|F| / m_hat)^2 into v_dot noise.
   double attitude_error_psd = 0.0;
+  // ... and its slow part, estimated as a state (ParamEkf's delta): gnc/ekf's attitude bias, stationary
+  // sigma per axis [rad] and correlation time [s] (the simulator's nav.attitude_bias and
+  // nav.bias_time_constant; 0.5 deg and 30 s, as the `nav:` defaults). 0: no bias state.
+  double attitude_bias_sigma = 0.0087;
+  double attitude_bias_time = 30.0;
   // Air drag the model includes, F = -k |v| v (world frame) [N s^2/m^2]: Astrobee's nominal rho Cd A / 2
   // (ISS air 1.2 kg/m^3, Cd 1.05, 0.32 m face), a property of the robot, not the scenario's truth; the
   // relative error drag_uncertainty enters as process noise (ProcessNoise).
