@@ -25,7 +25,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/pyth
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 ENV := source $(WS)/devel/setup.bash
 
-.PHONY: setup setup-gui build lint test test-fast demo bench install check-catkin-build check-install clean
+.PHONY: setup setup-gui build lint test test-fast demo bench memcheck install check-catkin-build check-install clean
 
 setup:
 	sh scripts/setup.sh
@@ -72,6 +72,19 @@ check-catkin-build: setup
 # `rattle run iss_default` from the install space alone (scripts/install_space_check.sh).
 check-install: build
 	bash scripts/install_space_check.sh
+
+# The local planner's unit tests under valgrind's memcheck (uninitialised reads, invalid accesses,
+# definite leaks and any failing test fail it; the solver's CPU limit scaled by RATTLE_TEST_TIME_SCALE so
+# solves take their full-speed paths): Ipopt's warm start once read multipliers nobody set. Not in
+# `make test` (about 4 minutes here); MEMCHECK_FILTER='*' runs every planner test (far longer).
+MEMCHECK_FILTER ?= Local*
+memcheck: build
+	catkin_make -j$(JOBS) $(CMAKE_ARGS) rattle_planner_core_test
+	$(ENV) && RATTLE_TEST_TIME_SCALE=100 valgrind --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite \
+	  --track-origins=yes --suppressions=scripts/memcheck.supp --gen-suppressions=all \
+	  devel/lib/rattle_planner/rattle_planner_core_test --gtest_filter='$(MEMCHECK_FILTER)' \
+	  2>&1 | tee build/memcheck.txt
+	@grep -q "ERROR SUMMARY: 0 errors" build/memcheck.txt
 
 bench: build
 	$(ENV) && ./rattle bench --out results/bench

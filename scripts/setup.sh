@@ -20,7 +20,7 @@ PACKAGES="
   libopenblas0-serial
   python3-yaml python3-numpy python3-matplotlib python3-nose
   catkin-tools catkin-lint
-  iproute2
+  iproute2 valgrind
 "
 if [ "${1:-}" = "--gui" ]; then
   PACKAGES="$PACKAGES rviz"

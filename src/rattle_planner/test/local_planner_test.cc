@@ -2,9 +2,12 @@
 // information gain of the informative plan over the plain one, and every fallback.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 
 #include "rattle_core/quaternion.h"
 #include "rattle_core/scenario.h"
@@ -33,7 +36,11 @@ LocalPlannerNodeSettings DeployedSettings() {
   YAML::Node params = YAML::LoadFile(RATTLE_PLANNER_DIR "/config/local_planner.yaml");
   if (params.IsNull()) params = YAML::Node(YAML::NodeType::Map);
   params["scenario"] = kScenarioFile;
-  return LoadLocalPlannerNodeSettings(params);
+  LocalPlannerNodeSettings s = LoadLocalPlannerNodeSettings(params);
+  // Under valgrind (`make memcheck`) everything runs ~50x slower: the solver's CPU limit is scaled so the
+  // solves take the paths they take at full speed.
+  if (const char* scale = std::getenv("RATTLE_TEST_TIME_SCALE")) s.planner.time_limit *= std::max(1.0, std::atof(scale));
+  return s;
 }
 
 struct Fixture {
@@ -42,7 +49,12 @@ struct Fixture {
   LocalPlannerSettings settings = deployed.planner;
   LocalProblem problem;
   GlobalPlan plan;
-  Fixture() { EXPECT_TRUE(MakeStartProblem(scenario, settings, deployed.weights.gamma0, &problem, &plan)); }
+  // A fixture without its problem ends the test (an exception fails it) instead of running on empty data.
+  Fixture() {
+    if (!MakeStartProblem(scenario, settings, deployed.weights.gamma0, &problem, &plan)) {
+      throw std::runtime_error("no global plan for the local planner's start problem");
+    }
+  }
 };
 
 void ExpectFinite(const LocalPlanResult& r) {
