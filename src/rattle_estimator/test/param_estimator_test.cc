@@ -72,6 +72,22 @@ TEST(ParamEstimator, ConvergesOnTheExcitationProfile) {
                                         << r.counters.rejected_out_of_order << " stale " << r.counters.rejected_stale;
 }
 
+// The mismatch scenario with `seed` and its prior mean drawn from P_0 around the truth (redrawn until
+// feasible).
+rattle::Scenario HeldOutScenario(unsigned seed) {
+  rattle::Scenario scenario = rattle::LoadScenarioFile(RATTLE_ESTIMATOR_DIR "/test/data/estimator_mismatch_test.yaml");
+  scenario.seed = seed;
+  const rattle::Theta truth = scenario.robot.truth.ToTheta();
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  rattle::Theta prior;
+  do {
+    for (int i = 0; i < 4; ++i) prior(i) = truth(i) + scenario.robot.sigma(i) * normal(rng);
+  } while (!(prior(0) > 1.0) || !rattle::InertiaFeasible(prior.tail<3>()));
+  scenario.robot.estimate = prior;
+  return scenario;
+}
+
 // Consistency measured honestly: 20 seeds disjoint from the ones the process noise was tuned on
 // (1-20), each with its prior mean drawn from P_0 around the truth (redrawn until feasible), the
 // simulator's mismatch on (nav bias and latency, drag, a centre of mass the estimator is told by FSW's
@@ -82,17 +98,8 @@ TEST(ParamEstimator, ConsistentOverTwentyHeldOutSeeds) {
   int inside = 0, samples = 0;
   unsigned false_changes = 0;
   for (unsigned seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
-    rattle::Scenario scenario =
-        rattle::LoadScenarioFile(RATTLE_ESTIMATOR_DIR "/test/data/estimator_mismatch_test.yaml");
-    scenario.seed = seed;
+    rattle::Scenario scenario = HeldOutScenario(seed);
     const rattle::Theta truth = scenario.robot.truth.ToTheta();
-    std::mt19937 rng(seed);
-    std::normal_distribution<double> normal;
-    rattle::Theta prior;
-    do {
-      for (int i = 0; i < 4; ++i) prior(i) = truth(i) + scenario.robot.sigma(i) * normal(rng);
-    } while (!(prior(0) > 1.0) || !rattle::InertiaFeasible(prior.tail<3>()));
-    scenario.robot.estimate = prior;
     double seed_nees = 0.0, next_sample = 0.0;
     int seed_samples = 0;
     const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
@@ -213,17 +220,8 @@ TEST(ParamEstimator, MassWithinThreeSigmaAfterAGraspOverTwentyHeldOutSeeds) {
   int inside = 0, detected = 0;
   double worst = 0.0;
   for (unsigned seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
-    rattle::Scenario scenario =
-        rattle::LoadScenarioFile(RATTLE_ESTIMATOR_DIR "/test/data/estimator_mismatch_test.yaml");
-    scenario.seed = seed;
+    rattle::Scenario scenario = HeldOutScenario(seed);
     const rattle::Theta truth = scenario.robot.truth.ToTheta();
-    std::mt19937 rng(seed);
-    std::normal_distribution<double> normal;
-    rattle::Theta prior;
-    do {
-      for (int i = 0; i < 4; ++i) prior(i) = truth(i) + scenario.robot.sigma(i) * normal(rng);
-    } while (!(prior(0) > 1.0) || !rattle::InertiaFeasible(prior.tail<3>()));
-    scenario.robot.estimate = prior;
     rattle::ScenarioEvent grasp;
     grasp.t = kGraspTime;
     rattle::AttachPayloadEvent payload;
