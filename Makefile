@@ -76,7 +76,7 @@ check-install: build
 # The local planner's unit tests under valgrind's memcheck (uninitialised reads, invalid accesses,
 # definite leaks and any failing test fail it; the solver's CPU limit scaled by RATTLE_TEST_TIME_SCALE so
 # solves take their full-speed paths): Ipopt's warm start once read multipliers nobody set. Not in
-# `make test` (about 4 minutes here); MEMCHECK_FILTER='*' runs every planner test (far longer).
+# `make test` (about 6 minutes here); MEMCHECK_FILTER='*' runs every planner test (far longer).
 MEMCHECK_FILTER ?= Local*
 memcheck: build
 	catkin_make -j$(JOBS) $(CMAKE_ARGS) rattle_planner_core_test
