@@ -138,13 +138,14 @@ TEST(ParamEstimator, ConsistentOverTwentyHeldOutSeeds) {
   EXPECT_EQ(false_changes, 0u);
 }
 
-// The default scenario with a 4 kg payload (+0.05 kg m^2 per axis) grasped at t.
-rattle::Scenario WithGrasp(double t) {
-  rattle::Scenario scenario = DefaultScenario();
+constexpr double kPayloadMass = 4.0;  // [kg]
+
+// `scenario` with a 4 kg payload (+0.05 kg m^2 per axis) grasped at t.
+rattle::Scenario WithGrasp(rattle::Scenario scenario, double t) {
   rattle::ScenarioEvent grasp;
   grasp.t = t;
   rattle::AttachPayloadEvent payload;
-  payload.mass = 4.0;
+  payload.mass = kPayloadMass;
   payload.inertia << 0.05, 0.05, 0.05;
   grasp.action = payload;
   scenario.events.push_back(grasp);
@@ -152,9 +153,9 @@ rattle::Scenario WithGrasp(double t) {
 }
 
 TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
-  const rattle::Scenario scenario = WithGrasp(50.0);
+  const rattle::Scenario scenario = WithGrasp(DefaultScenario(), 50.0);
   const rattle::ScenarioEvent& grasp = scenario.events.back();
-  const double new_mass = scenario.robot.truth.mass + 4.0;
+  const double new_mass = scenario.robot.truth.mass + kPayloadMass;
   double mass_at_check = 0.0, max_stat_before = 0.0, max_stat_after = 0.0;
   int changes_before = 0, changes_after = 0;
   Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
@@ -177,7 +178,7 @@ TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
 // A non-informative flight excites the mass but hardly the inertias: a grasp must still be detected
 // (through the velocity innovations alone) and the mass re-learned. Pushes only, no torques.
 TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
-  const rattle::Scenario scenario = WithGrasp(40.0);
+  const rattle::Scenario scenario = WithGrasp(DefaultScenario(), 40.0);
   const rattle::ScenarioEvent& grasp = scenario.events.back();
   std::vector<astrobee_sim_lite::WrenchSegment> pushes;
   for (int k = 0; k < 16; ++k) {
@@ -203,7 +204,7 @@ TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
       inertia_relative_sigma = std::sqrt(e->theta_covariance()(1, 1)) / e->theta()(1);
     }
   }, astrobee_sim_lite::WrenchProfile(pushes));
-  const double new_mass = scenario.robot.truth.mass + 4.0;
+  const double new_mass = scenario.robot.truth.mass + kPayloadMass;
   std::printf("pushes only: Ixx sigma/Ixx at the grasp %.3f, changes after %d, final mass %.4f (truth %.4f, sigma %.4f)\n",
               inertia_relative_sigma, changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)));
   EXPECT_GT(inertia_relative_sigma, 0.01);  // the inertias were not learned: the old test never ran
@@ -220,15 +221,8 @@ TEST(ParamEstimator, MassWithinThreeSigmaAfterAGraspOverTwentyHeldOutSeeds) {
   int inside = 0, detected = 0;
   double worst = 0.0;
   for (unsigned seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
-    rattle::Scenario scenario = HeldOutScenario(seed);
+    const rattle::Scenario scenario = WithGrasp(HeldOutScenario(seed), kGraspTime);
     const rattle::Theta truth = scenario.robot.truth.ToTheta();
-    rattle::ScenarioEvent grasp;
-    grasp.t = kGraspTime;
-    rattle::AttachPayloadEvent payload;
-    payload.mass = 4.0;
-    payload.inertia << 0.05, 0.05, 0.05;
-    grasp.action = payload;
-    scenario.events.push_back(grasp);
     int changes_after = 0;
     const RunResult r = Simulate(scenario, kRunLength, [&](ParamEstimator* e, double t) {
       if (e->TakeModelChangeFlag() && t >= kGraspTime) ++changes_after;
@@ -238,7 +232,7 @@ TEST(ParamEstimator, MassWithinThreeSigmaAfterAGraspOverTwentyHeldOutSeeds) {
                     std::sqrt(e->theta_covariance()(0, 0)), e->theta()(1), e->theta()(2), e->theta()(3));
       }
     });
-    const double new_mass = truth(0) + payload.mass;
+    const double new_mass = truth(0) + kPayloadMass;
     const double z = std::abs(r.theta(0) - new_mass) / std::sqrt(r.cov(0, 0));
     std::printf("  seed %u: changes after the grasp %d, mass %.4f (truth %.4f), sigma %.4f, %.2f sigma\n", seed,
                 changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)), z);
