@@ -7,6 +7,7 @@
 
 #include "rattle_core/integrator.h"
 #include "rattle_core/quaternion.h"
+#include "rattle_core/skew.h"
 
 namespace rattle_estimator {
 
@@ -91,10 +92,7 @@ MatS ParamEkf::Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vect
   f.block<3, 3>(3, 3) = jac.A.block<3, 3>(kOmega, kOmega);
   f.block<3, 4>(3, 6) = jac.G.block<3, 4>(kOmega, 0) * d_theta;
   // delta: the corrected body force F + F x delta = F + [F]x delta reaches v through df/du.
-  const Eigen::Vector3d force = u.head<3>();
-  Eigen::Matrix3d force_cross;
-  force_cross << 0, -force(2), force(1), force(2), 0, -force(0), -force(1), force(0), 0;
-  f.block<3, 3>(0, kDelta) = jac_v.B.block<3, 3>(kVel, 0) * force_cross;
+  f.block<3, 3>(0, kDelta) = jac_v.B.block<3, 3>(kVel, 0) * rattle::Skew(u.head<3>());
   f.block<3, 3>(kDelta, kDelta) = -Eigen::Matrix3d::Identity() / attitude_bias_time_;
   const Eigen::Vector3d v = s.head<3>();
   const double speed = v.norm();
