@@ -121,6 +121,10 @@ std::uint8_t ImpellerSpeedToTelemetry(double speed) {
   return static_cast<std::uint8_t>(std::clamp(speed / kTelemetryScale + 0.5, 0.0, 255.0));
 }
 
+double ImpellerTelemetryToSpeed(std::uint8_t counts) { return counts * kTelemetryScale; }
+
+double ImpellerTelemetryResolution() { return 0.5 * kTelemetryScale; }
+
 const Eigen::Matrix<double, kNozzles, 3>& NozzlePositions() {
   static const Eigen::Matrix<double, kNozzles, 3> p = [] {
     Eigen::Matrix<double, kNozzles, 3> m;

@@ -1,6 +1,7 @@
 #include "rattle_estimator/bag_replay.h"
 
 #include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FlightMode.h>
 #include <geometry_msgs/InertiaStamped.h>
@@ -8,6 +9,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <vector>
@@ -42,6 +44,7 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   // the simulator's ground truth (bags of older simulated runs). None of them: refused, naming what is missing.
   const std::string bridge_topic = prefix + rattle::topics::kAppliedWrench;
   const std::string pmc_topic = prefix + rattle::topics::kHwPmcCommand;
+  const std::string telemetry_topic = prefix + rattle::topics::kHwPmcTelemetry;
   const std::string mode_topic = prefix + rattle::topics::kMobFlightMode;
   const std::string inertia_topic = prefix + rattle::topics::kMobInertia;
   const std::string sim_topic = prefix + rattle::topics::kSimAppliedWrench;
@@ -57,7 +60,7 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
                                " (the centre of mass the FAM was told): cannot compute the applied wrench");
     }
     r.wrench_source = WrenchSource::kInverseFam;
-    topics.insert(topics.end(), {pmc_topic, mode_topic, inertia_topic});
+    topics.insert(topics.end(), {pmc_topic, mode_topic, inertia_topic, telemetry_topic});
   } else if (Count(bag, sim_topic) > 0) {
     r.wrench_source = WrenchSource::kSimulatorTruth;
     topics.push_back(sim_topic);
@@ -92,6 +95,14 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
         const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
         inverse_fam.SetCenterOfMass(com);
         est.SetComOffset(com);
+      }
+      continue;
+    } else if (topic == telemetry_topic) {
+      const ff_hw_msgs::PmcTelemetry::ConstPtr msg = m.instantiate<ff_hw_msgs::PmcTelemetry>();
+      std::array<std::uint8_t, rattle::fam::kModules> counts;
+      std::string reason;
+      if (msg && rattle_fsw_bridge::ImpellerCountsFromMsg(*msg, &counts, &reason)) {
+        inverse_fam.ObserveSpeeds(counts, msg->header.stamp.toSec());
       }
       continue;
     } else if (topic == pmc_topic) {

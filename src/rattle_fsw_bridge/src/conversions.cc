@@ -22,6 +22,16 @@ bool NozzleCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, NozzleCommand* comm
   return true;
 }
 
+bool ImpellerCountsFromMsg(const ff_hw_msgs::PmcTelemetry& msg, std::array<std::uint8_t, fam::kModules>* counts,
+                           std::string* reason) {
+  if (msg.statuses.size() != static_cast<std::size_t>(fam::kModules)) {
+    *reason = "hw/pmc/telemetry must have 2 statuses (one per PMC), got " + std::to_string(msg.statuses.size());
+    return false;
+  }
+  for (int m = 0; m < fam::kModules; ++m) (*counts)[m] = msg.statuses[m].motor_speed;
+  return true;
+}
+
 void WrenchToMsg(const rattle::Input& wrench, geometry_msgs::Wrench* msg) {
   msg->force.x = wrench(0);
   msg->force.y = wrench(1);

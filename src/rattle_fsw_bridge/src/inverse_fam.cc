@@ -30,7 +30,7 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
                                fam::ImpellerCommandToSpeed(command.motor_speed[1]));
   // The impellers ramp whether or not a wrench can be computed: advance the model first.
   if (!started_) {
-    speeds_ = impellers_off_heard_ ? Eigen::Vector2d::Zero() : target;
+    if (!speeds_observed_) speeds_ = impellers_off_heard_ ? Eigen::Vector2d::Zero() : target;
     positions_ = command.nozzle_positions;
     started_ = true;
   } else {
@@ -62,6 +62,32 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
     }
   }
   return out;
+}
+
+double InverseFam::ObserveSpeeds(const std::array<std::uint8_t, fam::kModules>& counts, double t) {
+  const double resolution = fam::ImpellerTelemetryResolution();
+  if (!started_) {
+    // No command yet: the telemetry is the speed the first command's ramp starts from.
+    for (int m = 0; m < fam::kModules; ++m) speeds_(m) = fam::ImpellerTelemetryToSpeed(counts[m]);
+    speeds_observed_ = true;
+    return 0.0;
+  }
+  const double dt = t - last_t_;
+  double largest = 0.0;
+  for (int m = 0; m < fam::kModules; ++m) {
+    double predicted = speeds_(m);
+    double slack = resolution;
+    if (dt >= 0.0) {
+      predicted += std::clamp(targets_(m) - speeds_(m), -ramp_rate_ * dt, ramp_rate_ * dt);
+    } else {
+      slack += ramp_rate_ * -dt;  // a sample from before the last command: the speed then, within the ramp
+    }
+    const double measured = fam::ImpellerTelemetryToSpeed(counts[m]);
+    const double correction = std::clamp(predicted, measured - slack, measured + slack) - predicted;
+    speeds_(m) = std::max(0.0, speeds_(m) + correction);
+    largest = std::max(largest, std::abs(correction));
+  }
+  return largest;
 }
 
 rattle::Input WrenchAboutOrigin(const rattle::Input& about_com, const Eigen::Vector3d& com) {

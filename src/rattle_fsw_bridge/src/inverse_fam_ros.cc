@@ -35,6 +35,8 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &InverseFamRos::OnInertia, this);
   sub_pmc_ = nh.subscribe(topics::kHwPmcCommand, 100, &InverseFamRos::OnPmcCommand, this,
                           ros::TransportHints().tcpNoDelay());
+  sub_telemetry_ = nh.subscribe(topics::kHwPmcTelemetry, 100, &InverseFamRos::OnPmcTelemetry, this,
+                                ros::TransportHints().tcpNoDelay());
   diag_timer_ = nh.createWallTimer(ros::WallDuration(diagnostics_period), &InverseFamRos::PublishDiagnostics, this);
   return true;
 }
@@ -78,6 +80,21 @@ void InverseFamRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
   ++published_;
 }
 
+void InverseFamRos::OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::array<std::uint8_t, rattle::fam::kModules> counts;
+  std::string reason;
+  if (!ImpellerCountsFromMsg(*msg, &counts, &reason)) {
+    ++malformed_;
+    last_malformed_ = reason;
+    return;
+  }
+  ++telemetry_;
+  const double correction = fam_.ObserveSpeeds(counts, msg->header.stamp.toSec());
+  if (correction > 0.0) ++speed_corrections_;
+  max_speed_correction_ = std::max(max_speed_correction_, correction);
+}
+
 void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
   diagnostic_msgs::DiagnosticArray array;
   diagnostic_msgs::DiagnosticStatus st = rattle::ConfigErrorStatus("rattle_inverse_fam", config_error_);
@@ -90,12 +107,14 @@ void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
       st.message = "waiting for mob/inertia (centre of mass): no applied wrench";
     } else if (malformed_ > 0) {
       st.level = diagnostic_msgs::DiagnosticStatus::WARN;
-      st.message = "malformed hw/pmc/command ignored: " + last_malformed_;
+      st.message = "malformed PMC message ignored: " + last_malformed_;
     }
     st.values = {KeyValue("pmc_commands", commands_),          KeyValue("published", published_),
                  KeyValue("without_inertia", without_inertia_), KeyValue("malformed", malformed_),
                  KeyValue("speed_mismatch", speed_mismatch_),   KeyValue("ramping", ramping_),
-                 KeyValue("bad_flight_modes", bad_flight_modes_), KeyValue("bad_inertia", bad_inertia_)};
+                 KeyValue("bad_flight_modes", bad_flight_modes_), KeyValue("bad_inertia", bad_inertia_),
+                 KeyValue("telemetry", telemetry_),            KeyValue("speed_corrections", speed_corrections_),
+                 KeyValue("max_speed_correction_rad_s", max_speed_correction_)};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "rattle_fsw_bridge/inverse_fam.h"
 
@@ -110,6 +112,43 @@ TEST(InverseFam, ImpellerRampsFromRestAfterFlightModeOff) {
   out = inv.Apply(c, 10.0 + spinup + 0.1);
   EXPECT_EQ(out.status, InverseFamStatus::kOk);
   EXPECT_NEAR(out.wrench(0), 0.05, kRoundingForce);
+}
+
+// The PMC begins to act on the first command 0.12 s after its stamp (as in a simulated run): the model,
+// ramping from the stamp, runs ahead of the impeller by the ramp over that delay; the PMCs' telemetry (the
+// measured speed, rounded to counts) pulls it back to within a count's half width plus one step's ramp.
+double WorstSpeedErrorDuringSpinup(bool with_telemetry) {
+  InverseFam inv;
+  EXPECT_TRUE(inv.SetCenterOfMass(kIssCom));
+  EXPECT_TRUE(inv.SetSpeedGain(fam::kSpeedOff));
+  EXPECT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));
+  const NozzleCommand c = CommandFor(rattle::Input::Zero(), kIssCom, fam::kSpeedNominal);
+  const double target = fam::ImpellerCommandToSpeed(c.motor_speed[0]);
+  const double delay = 0.12, dt = 0.016;
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = k * dt;
+    const double truth = std::clamp((t - delay) * InverseFam::kFswImpellerRampRate, 0.0, target);
+    if (with_telemetry && k > 0) {
+      inv.ObserveSpeeds({fam::ImpellerSpeedToTelemetry(truth), fam::ImpellerSpeedToTelemetry(truth)}, t);
+    }
+    inv.Apply(c, t);
+    if (t > 1.0) worst = std::max(worst, std::abs(inv.impeller_speeds()(0) - truth));
+  }
+  return worst;
+}
+
+TEST(InverseFam, TelemetryKeepsTheModelledSpeedOnTheImpeller) {
+  const double without = WorstSpeedErrorDuringSpinup(false);
+  const double with = WorstSpeedErrorDuringSpinup(true);
+  std::printf("worst modelled speed error during the spin-up: %.3f rad/s without telemetry, %.3f with\n", without,
+              with);
+  EXPECT_NEAR(without, 0.12 * InverseFam::kFswImpellerRampRate, 0.05);
+  EXPECT_LE(with, fam::ImpellerTelemetryResolution() + 0.016 * InverseFam::kFswImpellerRampRate + 1e-9);
+  // A malformed stream's samples still cannot make a speed negative.
+  InverseFam inv;
+  EXPECT_EQ(inv.ObserveSpeeds({0, 0}, 0.0), 0.0);  // before any command: starts the model
+  EXPECT_EQ(inv.impeller_speeds()(0), 0.0);
 }
 
 TEST(InverseFam, BridgeStartedOnAFlyingRobotAssumesSteadySpeed) {

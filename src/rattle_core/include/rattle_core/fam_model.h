@@ -37,6 +37,10 @@ std::uint8_t ImpellerSpeedToCommand(double speed);
 double ImpellerCommandToSpeed(std::uint8_t command);
 // PmcStatus::motor_speed counts (telemetry scale) for a measured impeller speed.
 std::uint8_t ImpellerSpeedToTelemetry(double speed);
+// The speed [rad/s] a telemetry count stands for (the middle of its rounding interval), and the
+// interval's half width [rad/s]: a count c means a speed in [c - 1/2, c + 1/2] x the telemetry scale.
+double ImpellerTelemetryToSpeed(std::uint8_t counts);
+double ImpellerTelemetryResolution();
 
 // Nozzle geometry in the body frame, about the body origin [m], and the blowing directions.
 const Eigen::Matrix<double, kNozzles, 3>& NozzlePositions();

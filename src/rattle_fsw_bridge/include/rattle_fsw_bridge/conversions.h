@@ -2,10 +2,13 @@
 // Message <-> core conversions of the bridge, as free functions (one place).
 
 #include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/Wrench.h>
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <string>
 
 #include "rattle_core/rigid_body_model.h"
@@ -15,6 +18,9 @@ namespace rattle_fsw_bridge {
 
 // hw/pmc/command -> NozzleCommand; false with a reason unless it has exactly two goals.
 bool NozzleCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, NozzleCommand* command, std::string* reason);
+// hw/pmc/telemetry -> the measured impeller speeds (counts); false with a reason unless two statuses.
+bool ImpellerCountsFromMsg(const ff_hw_msgs::PmcTelemetry& msg, std::array<std::uint8_t, rattle::fam::kModules>* counts,
+                           std::string* reason);
 // [F; tau] -> geometry_msgs/Wrench.
 void WrenchToMsg(const rattle::Input& wrench, geometry_msgs::Wrench* msg);
 // mob/inertia's centre of mass.

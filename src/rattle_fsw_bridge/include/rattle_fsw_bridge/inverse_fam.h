@@ -5,7 +5,12 @@
 // simulator blows with. An impeller does not reach a new commanded speed at once: the speed blowing is
 // modelled from the command history with FSW's PMC ramp (200 rpm/s, nasa/astrobee gnc/pmc/src/pmc_sim.cc), from rest
 // when the flight mode heard before the first command had the impellers off, else from the first
-// command's speed (a bridge started on a flying robot). Likewise each nozzle flap slews towards its
+// command's speed (a bridge started on a flying robot). The PMCs' telemetry (hw/pmc/telemetry, the
+// measured impeller speed in counts of 1.35 rad/s) keeps that model honest: a command is stamped when the
+// FAM sent it, not when the PMC began to act on it (in a simulated run the first command reached the PMC
+// 0.12 s after its stamp, and the model, ramping from the stamp, blew 2.6 rad/s, 3-6 % of the force, too
+// fast through the whole spin-up), so every telemetry sample moves the modelled speed into the interval
+// its count stands for. Likewise each nozzle flap slews towards its
 // commanded position at most at the servo's rate (62 rad/s: the servo motor's no-load speed through its
 // gears, nasa/astrobee gnc/pmc/src/shared.h; as the simulator's PMC). ROS-free; the live nodelet and the offline bag
 // replay both use it, on the commands' stamps, so both compute the same wrenches.
@@ -63,6 +68,12 @@ class InverseFam {
   // is taken as simultaneous). A flight mode heard that implies another speed than the command's is
   // reported as kSpeedMismatch.
   InverseFamOutput Apply(const NozzleCommand& command, double t);
+  // From hw/pmc/telemetry: the measured impeller speeds in telemetry counts, stamped `t` [s]. The
+  // modelled speed at `t` (ramped on from the last command) is moved into the count's rounding interval,
+  // widened by the ramp over the time between `t` and the last command when the sample is older. Returns
+  // the largest correction [rad/s] (0 when the model agreed; before the first command the sample starts
+  // the model).
+  double ObserveSpeeds(const std::array<std::uint8_t, rattle::fam::kModules>& counts, double t);
   // The modelled impeller speeds [rad/s].
   const Eigen::Vector2d& impeller_speeds() const { return speeds_; }
 
@@ -73,6 +84,7 @@ class InverseFam {
   double period_ = 0.016;     // the last command period [s] (FSW's 62.5 Hz until measured)
   bool started_ = false;
   bool impellers_off_heard_ = false;  // a flight mode with speed 0 was heard before the first command
+  bool speeds_observed_ = false;      // telemetry was heard before the first command
   double last_t_ = 0.0;
   Eigen::Vector2d speeds_ = Eigen::Vector2d::Zero();    // modelled
   Eigen::Vector2d targets_ = Eigen::Vector2d::Zero();   // the last command's

@@ -1,11 +1,13 @@
 #pragma once
 // ROS layer of the inverse FAM: hw/pmc/command, mob/flight_mode and mob/inertia in; the wrench the
 // nozzles applied (about the told centre of mass, body frame, stamped with the PMC command) out on
-// rattle/applied_wrench for RATTLE's estimator. Commands heard before mob/inertia give no wrench: they
+// rattle/applied_wrench for RATTLE's estimator; hw/pmc/telemetry (the measured impeller speeds) keeps
+// the modelled impeller speed honest (inverse_fam.h). Commands heard before mob/inertia give no wrench: they
 // are counted and raised as INVERSE_FAM_STARVED in the heartbeat.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
 #include <ff_msgs/FlightMode.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
@@ -28,6 +30,7 @@ class InverseFamRos {
 
  private:
   void OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg);
+  void OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg);
   void OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg);
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void PublishDiagnostics(const ros::WallTimerEvent&);
@@ -37,10 +40,11 @@ class InverseFamRos {
   rattle::Heartbeat* heartbeat_ = nullptr;
   std::string config_error_;
   std::uint64_t commands_ = 0, published_ = 0, without_inertia_ = 0, malformed_ = 0, speed_mismatch_ = 0, ramping_ = 0,
-                bad_flight_modes_ = 0, bad_inertia_ = 0;
+                bad_flight_modes_ = 0, bad_inertia_ = 0, telemetry_ = 0, speed_corrections_ = 0;
+  double max_speed_correction_ = 0.0;  // [rad/s]
   std::string last_malformed_;
   ros::Publisher pub_wrench_, pub_diag_;
-  ros::Subscriber sub_pmc_, sub_mode_, sub_inertia_;
+  ros::Subscriber sub_pmc_, sub_telemetry_, sub_mode_, sub_inertia_;
   ros::WallTimer diag_timer_;
   geometry_msgs::WrenchStamped wrench_msg_;
 };
