@@ -6,7 +6,7 @@ namespace rattle_planner {
 
 void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double m, const Eigen::Vector3d& inertia,
                             double dt, ZVec<double>* next, Eigen::Matrix<double, kZ, kZ>* a,
-                            Eigen::Matrix<double, kZ, kU>* b) {
+                            Eigen::Matrix<double, kZ, kU>* b, double forget) {
   a->setZero();
   b->setZero();
   for (int i = 0; i < 3; ++i) {
@@ -32,6 +32,13 @@ void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double
     (*next)(kZq + i) = out(i).value();
     a->block<1, kZrot>(kZq + i, kZq) = out(i).derivatives().head<kZrot>().transpose();
     b->block<1, 3>(kZq + i, 3) = out(i).derivatives().tail<3>().transpose();
+  }
+  if (forget != 1.0) {
+    for (int j = 0; j < 9; ++j) {
+      (*next)(kZpw + j) *= forget;
+      a->row(kZpw + j) *= forget;
+      b->row(kZpw + j) *= forget;
+    }
   }
 }
 

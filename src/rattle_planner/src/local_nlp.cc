@@ -31,7 +31,8 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
       n_obs_(static_cast<int>(problem.obstacles.size())),
       mass_(problem.theta(0)),
       inertia_(problem.theta.tail<3>()),
-      samples_(settings.dt * settings.measurement_rate) {
+      samples_(settings.dt * settings.measurement_rate),
+      forget_(settings.sensitivity_memory > 0.0 ? std::exp(-settings.dt / settings.sensitivity_memory) : 1.0) {
   z_.resize(n_ + 1);
   a_.resize(n_);
   b_.resize(n_);
@@ -217,9 +218,9 @@ void LocalNlp::Forward(const Eigen::VectorXd& x, bool jacobians) {
   for (int k = 0; k < n_; ++k) {
     const UVec<double> u = x.segment<kU>(kU * k).cwiseProduct(scale);
     if (jacobians) {
-      AugmentedStepJacobians(z_[k], u, mass_, inertia_, s_.dt, &z_[k + 1], &a_[k], &b_[k]);
+      AugmentedStepJacobians(z_[k], u, mass_, inertia_, s_.dt, &z_[k + 1], &a_[k], &b_[k], forget_);
     } else {
-      z_[k + 1] = AugmentedStep<double>(z_[k], u, mass_, inertia_, s_.dt);
+      z_[k + 1] = AugmentedStep<double>(z_[k], u, mass_, inertia_, s_.dt, forget_);
     }
   }
   f_mm_ = 0.0;

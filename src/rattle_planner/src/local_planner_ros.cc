@@ -162,7 +162,7 @@ void LocalPlannerRos::Worker() {
       // The planner as configured, tightened by the controller's current tube.
       LocalPlannerSettings s = settings_.planner;
       s.obstacle_margin += tube_.margin;
-      if (tube_.force > 0.0) s.force_max = std::min(s.force_max, tube_.force);
+      if (tube_.force > 0.0) s.force_max = std::min(s.force_max, settings_.tube_force_share * tube_.force);
       s.max_speed = std::max(0.2 * settings_.planner.max_speed, s.max_speed - tube_.speed);
       s.terminal_speed = std::min(s.terminal_speed, s.max_speed);
       try {

@@ -25,6 +25,7 @@ void DescribeLocalPlannerSettings(LocalPlannerSettings* s, rattle::SettingsTable
   t->Add("sigma_velocity", &s->sigma_velocity, Range::Positive());
   t->Add("sigma_rate", &s->sigma_rate, Range::Positive());
   t->Add("measurement_rate", &s->measurement_rate, Range::Positive());
+  t->Add("sensitivity_memory", &s->sensitivity_memory, Range::NonNegative());
   t->Add("info_form", &s->info_form, {"regularised", "paper"});
   t->Add("info_normalization", &s->info_normalization, Range::Positive());
   t->Add("max_iterations", &s->max_iterations, Range::AtLeast(1));

@@ -25,6 +25,15 @@ void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3
   }
 }
 
+double HorizonReach(const LocalPlannerSettings& settings, double mass) {
+  const double horizon = settings.horizon_nodes * settings.dt;
+  const double accel = settings.force_max / std::max(mass, 1e-6);
+  const double v = settings.max_speed;
+  // Rest to rest: accelerate, cruise at max_speed if it is reached, brake.
+  if (accel * horizon / 2.0 <= v) return accel * horizon * horizon / 4.0;
+  return v * (horizon - v / accel);
+}
+
 LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle::Scenario& scenario,
                               const GlobalPlan& plan, double t_from, const rattle::State& x0,
                               const rattle::Theta& theta, const rattle::Theta& sigma, const rattle::Theta& gamma,
@@ -33,10 +42,15 @@ LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle
   p.x0 = x0;
   SampleReference(plan, t_from, scenario.goal.position, settings, &p);
   // The global plan is translational: the robot cruises in the start attitude and turns to the goal
-  // attitude on the last horizon, the one that reaches the end of the global plan.
-  const bool final_horizon = t_from + settings.horizon_nodes * settings.dt >= plan.Duration();
-  p.ref_attitude = final_horizon ? scenario.goal.orientation : scenario.start.orientation;
-  p.final_horizon = final_horizon;
+  // attitude on the horizons that reach the end of the global plan. The final horizon (no excitation,
+  // settle) is the one of those with the goal within the horizon's reach: each local plan ends near
+  // rest, so the robot flies slower than the global plan's clock, and by the clock alone an iss_default
+  // run was "final" for its last 40 s, 1.2 m from the goal, and learnt nothing there. (Turning only on
+  // that horizon instead left the 90 deg yaw to the end: 30 s longer runs.)
+  const bool reaches_plan_end = t_from + settings.horizon_nodes * settings.dt >= plan.Duration();
+  p.ref_attitude = reaches_plan_end ? scenario.goal.orientation : scenario.start.orientation;
+  p.final_horizon = reaches_plan_end && (x0.segment<3>(rattle::kPos) - scenario.goal.position).norm() <=
+                                            HorizonReach(settings, theta(0));
   p.theta = theta;
   p.sigma = sigma;
   p.gamma = gamma;

@@ -70,6 +70,7 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("plan_lead", &s.plan_lead, Range::NonNegative());
   table.Add("max_deviation", &s.max_deviation, Range::Positive());
   table.Add("follow_tube", &s.follow_tube);
+  table.Add("tube_force_share", &s.tube_force_share, Range{0.0, 1.0, true, false});
   table.Add("info_on_final_horizon", &s.info_on_final_horizon);
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });

@@ -59,31 +59,44 @@ TEST(LocalModel, SensitivitiesMatchFiniteDifferencesInTheta) {
   }
 }
 
+// With and without the sensitivities' fading memory (forget < 1 scales the inertia sensitivities).
 TEST(LocalModel, StepJacobiansMatchFiniteDifferences) {
   const double m = 9.58;
   const Eigen::Vector3d inertia(0.153, 0.143, 0.162);
   ZVec<double> z = Simulate(m, inertia);
   const UVec<double> u = Excitation()[3];
-  ZVec<double> next;
-  Eigen::Matrix<double, kZ, kZ> a;
-  Eigen::Matrix<double, kZ, kU> b;
-  AugmentedStepJacobians(z, u, m, inertia, kDt, &next, &a, &b);
-  EXPECT_LT((next - AugmentedStep<double>(z, u, m, inertia, kDt)).norm(), 1e-15);
-  const double h = 1e-7;
-  for (int j = 0; j < kZ; ++j) {
-    ZVec<double> zp = z, zm = z;
-    zp(j) += h;
-    zm(j) -= h;
-    const ZVec<double> fd = (AugmentedStep<double>(zp, u, m, inertia, kDt) - AugmentedStep<double>(zm, u, m, inertia, kDt)) / (2 * h);
-    EXPECT_LT((a.col(j) - fd).norm(), 1e-6 * std::max(1.0, fd.norm())) << "column " << j;
+  for (const double forget : {1.0, 0.8}) {
+    ZVec<double> next;
+    Eigen::Matrix<double, kZ, kZ> a;
+    Eigen::Matrix<double, kZ, kU> b;
+    AugmentedStepJacobians(z, u, m, inertia, kDt, &next, &a, &b, forget);
+    EXPECT_LT((next - AugmentedStep<double>(z, u, m, inertia, kDt, forget)).norm(), 1e-15);
+    // Central differences of the step in state column j (inputs: column kZ + j).
+    const auto fd = [&](int j) {
+      constexpr double h = 1e-7;
+      ZVec<double> zp = z, zm = z;
+      UVec<double> up = u, um = u;
+      if (j < kZ) {
+        zp(j) += h;
+        zm(j) -= h;
+      } else {
+        up(j - kZ) += h;
+        um(j - kZ) -= h;
+      }
+      return ZVec<double>((AugmentedStep<double>(zp, up, m, inertia, kDt, forget) -
+                           AugmentedStep<double>(zm, um, m, inertia, kDt, forget)) / (2 * h));
+    };
+    for (int j = 0; j < kZ + kU; ++j) {
+      const ZVec<double> d = fd(j);
+      const ZVec<double> exact = j < kZ ? ZVec<double>(a.col(j)) : ZVec<double>(b.col(j - kZ));
+      EXPECT_LT((exact - d).norm(), 1e-6 * std::max(1.0, d.norm())) << "column " << j << ", forget " << forget;
+    }
   }
-  for (int j = 0; j < kU; ++j) {
-    UVec<double> up = u, um = u;
-    up(j) += h;
-    um(j) -= h;
-    const ZVec<double> fd = (AugmentedStep<double>(z, up, m, inertia, kDt) - AugmentedStep<double>(z, um, m, inertia, kDt)) / (2 * h);
-    EXPECT_LT((b.col(j) - fd).norm(), 1e-6 * std::max(1.0, fd.norm())) << "input " << j;
-  }
+  // Fading touches the inertia sensitivities only.
+  const ZVec<double> plain = AugmentedStep<double>(z, u, m, inertia, kDt);
+  const ZVec<double> faded = AugmentedStep<double>(z, u, m, inertia, kDt, 0.5);
+  EXPECT_EQ((plain.head<kZpw>() - faded.head<kZpw>()).norm(), 0.0);
+  EXPECT_LT((0.5 * plain.tail<9>() - faded.tail<9>()).norm(), 1e-15);
 }
 
 TEST(LocalModel, RotationMatchesTheCoreModelAndStaysUnitNorm) {

@@ -231,6 +231,39 @@ TEST(LocalReference, ShiftedInputsDropTheNodesFlown) {
   EXPECT_EQ(ShiftedInputs(u, -1).size(), 5u);
 }
 
+// The final horizon (no excitation) is the one that reaches the end of the global plan with the goal
+// within reach; a robot behind the plan's clock is not on it yet (it turns to the goal attitude already).
+TEST(LocalReference, FinalHorizonNeedsTheGoalWithinReach) {
+  Fixture f;
+  const double reach = HorizonReach(f.settings, f.scenario.robot.estimate(0));
+  // 12 s at 0.05 m/s and 0.15 N on 15 kg: accelerate 5 s, cruise 2 s, brake 5 s.
+  LocalPlannerSettings s = f.settings;
+  s.force_max = 0.15;
+  s.max_speed = 0.05;
+  EXPECT_NEAR(HorizonReach(s, 15.0), 0.05 * (12.0 - 5.0), 1e-12);
+  s.force_max = 0.015;  // never reaches max_speed: a T^2 / 4
+  EXPECT_NEAR(HorizonReach(s, 15.0), 0.001 * 144.0 / 4.0, 1e-12);
+  ASSERT_GT(reach, 0.0);
+  const Eigen::Vector3d goal = f.scenario.goal.position;
+  const double late = f.plan.Duration();  // the plan's clock has run out
+  rattle::State x = f.problem.x0;
+  x.segment<3>(rattle::kPos) = goal + Eigen::Vector3d(0.0, 0.5 * reach, 0.0);
+  LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, late, x, f.scenario.robot.estimate,
+                                    f.scenario.robot.sigma, f.deployed.weights.gamma0, {});
+  EXPECT_TRUE(p.final_horizon);
+  EXPECT_TRUE(p.ref_attitude.isApprox(f.scenario.goal.orientation));
+  x.segment<3>(rattle::kPos) = goal + Eigen::Vector3d(0.0, 1.5 * reach, 0.0);
+  p = MakeLocalProblem(f.settings, f.scenario, f.plan, late, x, f.scenario.robot.estimate, f.scenario.robot.sigma,
+                       f.deployed.weights.gamma0, {});
+  EXPECT_FALSE(p.final_horizon);  // behind the clock, still far: not settling yet, but turning
+  EXPECT_TRUE(p.ref_attitude.isApprox(f.scenario.goal.orientation));
+  // Near the goal but with the plan's clock still running: not final either.
+  x.segment<3>(rattle::kPos) = goal;
+  p = MakeLocalProblem(f.settings, f.scenario, f.plan, 0.0, x, f.scenario.robot.estimate, f.scenario.robot.sigma,
+                       f.deployed.weights.gamma0, {});
+  EXPECT_EQ(p.final_horizon, f.settings.horizon_nodes * f.settings.dt >= f.plan.Duration());
+}
+
 TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
   Fixture f;
   f.problem.x0.segment<3>(rattle::kPos) = f.scenario.obstacles[0].center;

@@ -9,13 +9,15 @@
 namespace rattle {
 
 struct InfoWeightSettings {
-  // Gamma_0 for (m, Ixx, Iyy, Izz). Izz gets twice the other inertias: even a plain plan learns Izz
-  // from its final 90 deg yaw, and a weaker weight shut off before the informative runs pulled ahead.
-  Theta gamma0 = Theta(50, 20, 20, 40);
+  // Gamma_0 for (m, Ixx, Iyy, Izz). Izz gets four times the other inertias (and a lower floor): even a
+  // plain plan learns Izz from its final 90 deg yaw, and weaker weights shut off before the informative
+  // runs pulled ahead (README, "Tuning").
+  Theta gamma0 = Theta(50, 20, 20, 80);
   double alpha = 2.2;  // shut-off tolerance above the floor: Gamma_i = 0 once sigma_i <= alpha sigma_floor_i
   double beta = 2.0;   // decay rate of Gamma as sigma approaches the floor (5 in the paper; 2 keeps exciting longer)
-  // Noise floors sigma_n [kg, kg m^2 x3]: the precision the weighting aims for (shut-off 6.6e-5 kg m^2).
-  Theta sigma_floor = Theta(0.03, 3e-5, 3e-5, 3e-5);
+  // Noise floors sigma_n [kg, kg m^2 x3]: the precision the weighting aims for (shut-off alpha x floor:
+  // 6.6e-5 kg m^2 for Ixx, Iyy; 4.0e-5 for Izz, where the informative runs ended at 6e-5 with 3e-5).
+  Theta sigma_floor = Theta(0.03, 3e-5, 3e-5, 1.8e-5);
 };
 
 // The keys gamma0, alpha, beta, sigma_floor bound to `s`.

@@ -88,9 +88,13 @@ RotVec<T> RotationalStep(const RotVec<T>& z, const Eigen::Matrix<T, 3, 1>& tau, 
 }
 
 // One step of the augmented dynamics over dt with the input held: the translational part in closed
-// form (RK4 integrates its constant acceleration exactly), the rotational part by RK4.
+// form (RK4 integrates its constant acceleration exactly), the rotational part by RK4. `forget` (0 < f
+// <= 1) scales the rate's sensitivities to the inertias after the step: exp(-dt / memory) gives them a
+// fading memory, the sensitivity of a filter that remembers `memory` seconds (1: the sensitivity since
+// the horizon's start).
 template <typename T>
-ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen::Vector3d& inertia, double dt) {
+ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen::Vector3d& inertia, double dt,
+                      double forget = 1.0) {
   ZVec<T> out;
   for (int i = 0; i < 3; ++i) {
     out(kZr + i) = z(kZr + i) + z(kZv + i) * T(dt) + u(i) * T(0.5 * dt * dt / m);
@@ -99,6 +103,7 @@ ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen:
   }
   const RotVec<T> rot = RotationalStep<T>(z.template segment<kZrot>(kZq), u.template tail<3>(), inertia, dt);
   out.template segment<kZrot>(kZq) = rot;
+  for (int j = 0; j < 9; ++j) out(kZpw + j) *= T(forget);
   return out;
 }
 
@@ -106,6 +111,6 @@ ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen:
 // translational blocks in closed form, the rotational ones by forward-mode automatic differentiation.
 void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double m, const Eigen::Vector3d& inertia,
                             double dt, ZVec<double>* next, Eigen::Matrix<double, kZ, kZ>* a,
-                            Eigen::Matrix<double, kZ, kU>* b);
+                            Eigen::Matrix<double, kZ, kU>* b, double forget = 1.0);
 
 }  // namespace rattle_planner

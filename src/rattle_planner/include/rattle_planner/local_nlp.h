@@ -80,6 +80,7 @@ class LocalNlp {
   double mass_;
   Eigen::Vector3d inertia_;
   double samples_;  // measurements per node
+  double forget_;   // the sensitivities' fading per node (settings.sensitivity_memory)
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<ZVec<double>> z_;
   std::vector<Eigen::Matrix<double, kZ, kZ>> a_;

@@ -31,7 +31,8 @@ struct LocalProblem {
   std::vector<Eigen::Vector3d> ref_position;  // N + 1 reference positions, node 0 .. N [m]
   std::vector<Eigen::Vector3d> ref_velocity;  // N + 1 reference velocities [m/s]
   Eigen::Vector4d ref_attitude = Eigen::Vector4d(0, 0, 0, 1);  // attitude target (x y z w)
-  bool final_horizon = false;  // the horizon reaches the end of the global plan (set by MakeLocalProblem)
+  bool final_horizon = false;  // the horizon reaches the end of the global plan with the goal within reach
+                               //   (set by MakeLocalProblem)
   rattle::Theta theta = rattle::Theta(9.58, 0.153, 0.143, 0.162);  // current estimate
   rattle::Theta sigma = rattle::Theta(1, 0.1, 0.1, 0.1);            // its standard deviations
   rattle::Theta gamma = rattle::Theta::Zero();                       // information weights

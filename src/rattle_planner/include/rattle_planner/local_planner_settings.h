@@ -44,6 +44,16 @@ struct LocalPlannerSettings {
   // estimator then realised on iss_default, so plans barely excited the inertias. At 1 Hz planned
   // and realised information agree within a few times (~8e7 planned per 12 s plan, ~1e8 realised).
   double measurement_rate = 1.0;
+  // Fading memory of the rate's sensitivities to the inertias behind the Fisher information [s] (0: none,
+  // the sensitivity since the horizon's start). The estimator does not integrate a rate over a whole
+  // horizon: the disturbance torque limits what it remembers to about sigma_rate / sqrt(rate x torque
+  // noise / I^2) (1.4 s on iss_default), so what it learns an inertia from is the torque over that window
+  // (information ~ torque^2), not a rate held for long (which the plain sensitivity rewards). (The mass's
+  // window is ~8 s, most of a horizon: its sensitivity is not faded.) Off by default: at 1.4 s with
+  // measurement_rate 1 the faded information is small beside the estimate's own and the plans excited
+  // less (Izz sigma 7.2e-5 against 5.4e-5 without, 4 iss_default runs); the rate that goes with a memory
+  // (the estimator's 62.5 Hz in principle) and the weights would have to be re-tuned together.
+  double sensitivity_memory = 0.0;
   // The information term. "regularised" (default): sum_i Gamma_i kappa_i [(F + diag(sigma^-2))^-1]_ii,
   // the horizon's information added to the current estimate's, so it is finite before anything is
   // excited and says how much the plan would shrink the remaining variance. "paper": eq. 5's

@@ -49,6 +49,11 @@ struct LocalPlannerNodeSettings {
   // limit to the tube's nominal bound, speed limit by sqrt(3) z_v, position bounds by z_p. The tube's
   // guarantee then carries to the obstacle clearance (false: the settings' limits alone).
   bool follow_tube = true;
+  // The share of the tube's nominal force bound the plans use: the nominal MPC keeps the rest to catch
+  // up with the plan. At the whole bound (1.0) a plan accelerating at it for 10 s left the nominal 2 mm/s
+  // behind, 2 cm off the plan beside wall_a, a gap the margin (which covers x - z_bar) does not cover:
+  // clearance 4.5 mm below the tube's bound in one of ten informative runs.
+  double tube_force_share = 0.8;
 };
 
 struct CoordinatorNodeSettings {
