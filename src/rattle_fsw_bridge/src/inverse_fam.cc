@@ -36,8 +36,7 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
   } else {
     const double dt = std::max(0.0, t - last_t_);
     if (dt > 0.0) period_ = std::min(dt, kMaxPeriod);
-    const double step = ramp_rate_ * dt;
-    for (int m = 0; m < fam::kModules; ++m) speeds_(m) += std::clamp(targets_(m) - speeds_(m), -step, step);
+    for (int m = 0; m < fam::kModules; ++m) speeds_(m) = RampedSpeed(m, dt);
     const double slew = slew_counts_per_s_ * dt;
     for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(goals_(n) - positions_(n), -slew, slew);
   }
@@ -75,19 +74,20 @@ double InverseFam::ObserveSpeeds(const std::array<std::uint8_t, fam::kModules>& 
   const double dt = t - last_t_;
   double largest = 0.0;
   for (int m = 0; m < fam::kModules; ++m) {
-    double predicted = speeds_(m);
-    double slack = resolution;
-    if (dt >= 0.0) {
-      predicted += std::clamp(targets_(m) - speeds_(m), -ramp_rate_ * dt, ramp_rate_ * dt);
-    } else {
-      slack += ramp_rate_ * -dt;  // a sample from before the last command: the speed then, within the ramp
-    }
+    const double predicted = dt >= 0.0 ? RampedSpeed(m, dt) : speeds_(m);
+    // A sample from before the last command: the speed then, within the ramp.
+    const double slack = resolution + (dt >= 0.0 ? 0.0 : ramp_rate_ * -dt);
     const double measured = fam::ImpellerTelemetryToSpeed(counts[m]);
     const double correction = std::clamp(predicted, measured - slack, measured + slack) - predicted;
     speeds_(m) = std::max(0.0, speeds_(m) + correction);
     largest = std::max(largest, std::abs(correction));
   }
   return largest;
+}
+
+double InverseFam::RampedSpeed(int module, double dt) const {
+  const double step = ramp_rate_ * dt;
+  return speeds_(module) + std::clamp(targets_(module) - speeds_(module), -step, step);
 }
 
 rattle::Input WrenchAboutOrigin(const rattle::Input& about_com, const Eigen::Vector3d& com) {

@@ -145,7 +145,7 @@ TEST(InverseFam, TelemetryKeepsTheModelledSpeedOnTheImpeller) {
               with);
   EXPECT_NEAR(without, 0.12 * InverseFam::kFswImpellerRampRate, 0.05);
   EXPECT_LE(with, fam::ImpellerTelemetryResolution() + 0.016 * InverseFam::kFswImpellerRampRate + 1e-9);
-  // A malformed stream's samples still cannot make a speed negative.
+  // Telemetry before any command starts the model at the measured speed.
   InverseFam inv;
   EXPECT_EQ(inv.ObserveSpeeds({0, 0}, 0.0), 0.0);  // before any command: starts the model
   EXPECT_EQ(inv.impeller_speeds()(0), 0.0);

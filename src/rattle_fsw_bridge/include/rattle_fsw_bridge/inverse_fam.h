@@ -8,7 +8,7 @@
 // command's speed (a bridge started on a flying robot). The PMCs' telemetry (hw/pmc/telemetry, the
 // measured impeller speed in counts of 1.35 rad/s) keeps that model honest: a command is stamped when the
 // FAM sent it, not when the PMC began to act on it (in a simulated run the first command reached the PMC
-// 0.12 s after its stamp, and the model, ramping from the stamp, blew 2.6 rad/s, 3-6 % of the force, too
+// 0.12 s after its stamp, and the model, ramping from the stamp, blew 2.5 rad/s, 3-6 % of the force, too
 // fast through the whole spin-up), so every telemetry sample moves the modelled speed into the interval
 // its count stands for. Likewise each nozzle flap slews towards its
 // commanded position at most at the servo's rate (62 rad/s: the servo motor's no-load speed through its
@@ -78,6 +78,9 @@ class InverseFam {
   const Eigen::Vector2d& impeller_speeds() const { return speeds_; }
 
  private:
+  // Impeller `module`'s modelled speed `dt` [s] after the last command, ramping towards its target.
+  double RampedSpeed(int module, double dt) const;
+
   double ramp_rate_;
   double slew_counts_per_s_;  // servo_rate in servo counts per second
   static constexpr double kMaxPeriod = 0.1;  // [s] longest command period assumed for the flaps' travel

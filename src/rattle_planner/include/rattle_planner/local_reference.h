@@ -16,14 +16,14 @@ namespace rattle_planner {
 void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3d& goal,
                      const LocalPlannerSettings& settings, LocalProblem* problem);
 
-// The whole problem from a scenario's geometry, a global plan and the current state and estimate;
-// gamma as given. The attitude target is the start attitude while cruising and the goal attitude
-// on the horizons reaching the end of the global plan; the final horizon is the one of those with the
-// goal within HorizonReach of x0.
 // How far a plan can go from rest to rest in one horizon at the settings' force and speed limits for
 // `mass` [m].
 double HorizonReach(const LocalPlannerSettings& settings, double mass);
 
+// The whole problem from a scenario's geometry, a global plan and the current state and estimate;
+// gamma as given. The attitude target is the start attitude while cruising and the goal attitude
+// on the horizons reaching the end of the global plan; the final horizon is the one of those with the
+// goal within HorizonReach of x0.
 LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle::Scenario& scenario,
                               const GlobalPlan& plan, double t_from, const rattle::State& x0,
                               const rattle::Theta& theta, const rattle::Theta& sigma, const rattle::Theta& gamma,
