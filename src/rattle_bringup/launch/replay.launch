@@ -1,8 +1,9 @@
 <launch>
   <!-- A recorded run through the parameter estimator again, with plots (design section 6):
        roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
-       rosbag plays only what the robot records (gnc/ekf, hw/pmc/command, mob/flight_mode, mob/inertia)
-       with the bag's clock; the FSW bridge's inverse FAM turns the PMC commands into the applied wrench, as
+       rosbag plays only what the robot records (gnc/ekf, hw/pmc/command, hw/pmc/telemetry, mob/flight_mode,
+       mob/inertia)
+       with the bag's clock; the FSW bridge's inverse FAM turns the PMC commands (and the impeller speeds told in telemetry) into the applied wrench, as
        in the live run, and a fresh estimator nodelet estimates theta again, and once the estimate stamped like the last
        recorded one has come (or none for 10 s) replay_plotter writes
        replay_estimate.json (final estimate, and its difference to the one recorded in the bag) and
@@ -32,5 +33,5 @@
     </node>
   </group>
   <node pkg="rosbag" type="play" name="play" output="screen"
-        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/hw/pmc/command $(arg ns)/mob/flight_mode $(arg ns)/mob/inertia"/>
+        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/hw/pmc/command $(arg ns)/hw/pmc/telemetry $(arg ns)/mob/flight_mode $(arg ns)/mob/inertia"/>
 </launch>

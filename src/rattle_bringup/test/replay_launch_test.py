@@ -62,7 +62,7 @@ class ReplayLaunchTest(unittest.TestCase):
             self.assertAlmostEqual(replayed["replayed_at_recorded_final"][name] / value, 1.0, delta=1e-6)
         self.assertTrue(os.path.isfile(os.path.join(out, "replay_estimates.png")))
 
-        robot_topics = ["/gnc/ekf", "/hw/pmc/command", "/mob/flight_mode", "/mob/inertia", "/gnc/ctl/command"]
+        robot_topics = ["/gnc/ekf", "/hw/pmc/command", "/hw/pmc/telemetry", "/mob/flight_mode", "/mob/inertia", "/gnc/ctl/command"]
         robot_bag, ekf_bag = os.path.join(self.tmp, "robot.bag"), os.path.join(self.tmp, "ekf.bag")
         for path, expr in ((robot_bag, "topic in %r" % (robot_topics,)), (ekf_bag, "topic == '/gnc/ekf'")):
             f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), path, expr],
