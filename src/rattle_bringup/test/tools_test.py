@@ -47,6 +47,25 @@ class Summary(unittest.TestCase):
         self.assertTrue(np.isinf(got[0]) and np.isinf(got[1]))
         self.assertAlmostEqual(got[2], 0.5 - 0.1 - 0.25)
 
+    def test_tube_report_gives_the_robots_and_the_tubes_clearance_less_z(self):
+        wall = {"center": [1.0, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
+        t = np.array([0.0, 1.0, 2.0])
+        data = _data(t, [[0.0, 0, 0], [0.56, 0, 0], [0.0, 0, 0]], [(0.0, [wall])])
+        data.twist_t, data.velocity = t, np.zeros((3, 3))
+        data.tube_state_t, data.tube_inside = t, np.ones(3, dtype=bool)
+        data.tube_nominal = np.array([[0.0, 0, 0, 0, 0, 0], [0.5, 0, 0, 0, 0, 0], [0.0, 0, 0, 0, 0, 0]])
+        data.tube_t, data.tube_z_max = np.array([0.0]), np.array([[0.08, 0.01]])
+        box = np.vstack([np.eye(6), -np.eye(6)])  # |e_i| <= 0.08 (position), 0.01 (velocity)
+        data.tube_sets = [(0.0, box, np.array([0.08] * 3 + [0.01] * 3 + [0.08] * 3 + [0.01] * 3), None)]
+        data.tube_excursions = data.tube_reinitialisations = 0
+        scenario = {"robot": {"radius": 0.25}}
+        out = summary.tube_report(data, scenario, summary.clearances(data, scenario))
+        self.assertEqual(out["true_error_inside_fraction"], 1.0)
+        # The wall's face is at x = 0.9; the robot is 0.06 m nearer it than the nominal, inside Z.
+        self.assertAlmostEqual(out["min_clearance_minus_z_m"], (0.9 - 0.56 - 0.25) - 0.08)
+        self.assertAlmostEqual(out["z_position_at_min_clearance_m"], 0.08)
+        self.assertAlmostEqual(out["nominal_clearance_minus_z_m"], (0.9 - 0.5 - 0.25) - 0.08)
+
     def test_component_timing_reads_each_nodes_diagnostics(self):
         keys = {"solve_ms_n": 8, "solve_ms_p50": 180.0, "solve_ms_p95": 900.0, "solve_ms_max": 1100.0,
                 "solve_ms_period": 12000.0, "solve_ms_missed": 0}

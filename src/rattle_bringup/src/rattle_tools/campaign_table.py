@@ -73,8 +73,14 @@ def _tube_stats(summaries):
             "worst_run_inside_fraction": min(t["true_error_inside_fraction"] for t in tubes),
             "excursions": sum(t["excursions"] for t in tubes),
             "reinitialisations": sum(t["reinitialisations"] for t in tubes),
-            "min_clearance_minus_z_m": min((t["min_clearance_minus_z_m"] for t in tubes
-                                            if t.get("min_clearance_minus_z_m") is not None), default=None)}
+            "min_clearance_minus_z_m": _min_of(tubes, "min_clearance_minus_z_m"),
+            "clearance_at_least_z_runs": sum(1 for t in tubes if t.get("min_clearance_minus_z_m") is not None
+                                             and t["min_clearance_minus_z_m"] >= 0.0),
+            "nominal_clearance_minus_z_m": _min_of(tubes, "nominal_clearance_minus_z_m")}
+
+
+def _min_of(tubes, key):
+    return min((t[key] for t in tubes if t.get(key) is not None), default=None)
 
 
 def _mode_stats(runs):
@@ -165,6 +171,10 @@ def markdown(result):
                  _fmt(_pct(tp and tp["true_error_inside_fraction"]), "%.2f%%"), ""))
     rows.append(("min clearance - Z position bound [m]", _fmt(ti and ti["min_clearance_minus_z_m"], "%.3f"),
                  _fmt(tp and tp["min_clearance_minus_z_m"], "%.3f"), ""))
+    rows.append(("runs with clearance >= Z position bound", _fmt(ti and "%d/%d" % (ti["clearance_at_least_z_runs"], ti["runs"]), "%s"),
+                 _fmt(tp and "%d/%d" % (tp["clearance_at_least_z_runs"], tp["runs"]), "%s"), ""))
+    rows.append(("tube's clearance: nominal's - Z position bound [m]", _fmt(ti and ti.get("nominal_clearance_minus_z_m"), "%.3f"),
+                 _fmt(tp and tp.get("nominal_clearance_minus_z_m"), "%.3f"), ""))
     rows.append(("local planner p50 [ms]", _fmt(info["local_planner_p50_ms"], "%.0f"),
                  _fmt(plain["local_planner_p50_ms"], "%.0f"), ""))
     rows.append(("missed periods (all components)", str(sum(info["missed_periods"].values())),

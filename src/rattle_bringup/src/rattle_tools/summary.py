@@ -8,17 +8,23 @@ from rattle_tools import geometry
 
 def clearances(data, scenario):
     """Clearance of the robot sphere at every truth pose, against the obstacles in force then."""
+    return clearances_at(data, scenario, data.pose_t, data.position)
+
+
+def clearances_at(data, scenario, t, positions):
+    """Clearance of the robot sphere centred at `positions` (rows, at times `t`), against the obstacles in
+    force at each time."""
     radius = scenario["robot"]["radius"]
-    out = np.full(len(data.pose_t), np.inf)
+    out = np.full(len(t), np.inf)
     if not data.obstacle_sets:
         return out
     stamps = [s for s, _ in data.obstacle_sets] + [np.inf]
     for i, (start, obstacles) in enumerate(data.obstacle_sets):
-        mask = (data.pose_t >= start - 1e-9) & (data.pose_t < stamps[i + 1] - 1e-9)
+        mask = (t >= start - 1e-9) & (t < stamps[i + 1] - 1e-9)
         if i == 0:
-            mask |= data.pose_t < start
+            mask |= t < start
         if obstacles and mask.any():
-            out[mask] = geometry.sphere_clearance(data.position[mask], radius, obstacles)
+            out[mask] = geometry.sphere_clearance(positions[mask], radius, obstacles)
     return out
 
 
@@ -160,10 +166,13 @@ def handover_report(data):
             "handed_back_reason": back[1] if back else None, "final_phase": int(data.handovers[-1][1])}
 
 
-def tube_report(data, clear):
+def tube_report(data, scenario, clear):
     """The tube against the truth: at every control tick (rattle/tube_state) the true error x - z_bar (truth
     interpolated to the tick's stamp) against the Z in force then (rattle/tube's half-spaces), the measured
-    error's excursions the controller counted, and the clearance less Z's position bound at each truth pose."""
+    error's excursions the controller counted; the robot's clearance less Z's position bound at each truth
+    pose (and that bound at the robot's closest approach), and the tube's own clearance: the nominal's
+    clearance less Z's position bound at each tick (>= 0: the tube z_bar (+) Z, which holds the robot, is
+    clear of every obstacle)."""
     if not len(data.tube_state_t) or not data.tube_sets or len(data.pose_t) < 2 or len(data.twist_t) < 2:
         return None
     t = data.tube_state_t
@@ -180,12 +189,16 @@ def tube_report(data, clear):
             inside[mask] = np.all(error[mask] @ h_mat.T <= h_vec + 1e-12, axis=1)
     z_p = np.interp(data.pose_t, data.tube_t, data.tube_z_max[:, 0]) if len(data.tube_t) else np.zeros(len(clear))
     margin = clear - z_p
+    z_tick = np.interp(t, data.tube_t, data.tube_z_max[:, 0]) if len(data.tube_t) else np.zeros(len(t))
+    tube_clear = clearances_at(data, scenario, t, data.tube_nominal[:, :3]) - z_tick
     return {"ticks": int(len(t)), "true_error_inside_fraction": float(np.mean(inside)),
             "measured_error_inside_fraction": float(np.mean(data.tube_inside)),
             "excursions": int(data.tube_excursions), "reinitialisations": int(data.tube_reinitialisations),
             "z_position_max_m": float(np.max(data.tube_z_max[:, 0])) if len(data.tube_z_max) else None,
             "z_position_final_m": float(data.tube_z_max[-1, 0]) if len(data.tube_z_max) else None,
-            "min_clearance_minus_z_m": float(np.min(margin)) if len(margin) else None}
+            "min_clearance_minus_z_m": float(np.min(margin)) if len(margin) else None,
+            "z_position_at_min_clearance_m": float(z_p[np.argmin(clear)]) if len(clear) else None,
+            "nominal_clearance_minus_z_m": float(np.min(tube_clear)) if len(tube_clear) else None}
 
 
 def summarize(data, scenario, mode, wall_time_s, seed):
@@ -262,6 +275,6 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "messages": data.counts,
         "non_finite_messages": data.non_finite,
         "estimator": _estimator_report(data, truth, scenario),
-        "tube": tube_report(data, clear),
+        "tube": tube_report(data, scenario, clear),
         "coordinator": rattle,
     }
