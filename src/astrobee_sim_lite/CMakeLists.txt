@@ -49,6 +49,16 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(astrobee_sim_lite_core_test test/simulator_test.cc test/fam_actuator_test.cc test/main.cc)
   target_link_libraries(astrobee_sim_lite_core_test astrobee_sim_lite_core)
 
+  # The Sim nodelet's scenario loading (rattle::LoadScenarioFile, then a Simulator and a short flight), the
+  # simulator core compiled in under AddressSanitizer and UBSan, for the scenario fuzz test
+  # (rattle_bringup/test/scenario_fuzz_test.py).
+  add_executable(sim_scenario_load_harness test/scenario_load_harness.cc src/simulator.cc src/pmc_model.cc
+    src/hold_controller.cc src/wrench_profile.cc)
+  target_compile_options(sim_scenario_load_harness PRIVATE
+    -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_libraries(sim_scenario_load_harness -fsanitize=address,undefined Eigen3::Eigen ${rattle_core_LIBRARIES} yaml-cpp)
+  install(TARGETS sim_scenario_load_harness RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # fuzzing from an install space too
+
   add_rostest_gtest(sim_rostest test/sim.test test/sim_rostest.cc)
   target_link_libraries(sim_rostest ${catkin_LIBRARIES} astrobee_sim_lite_ros)
   add_dependencies(sim_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})

@@ -17,7 +17,7 @@ catkin_package(
   CFG_EXTRAS rattle_core-extras.cmake
 )
 
-add_library(rattle_core
+set(RATTLE_CORE_SOURCES
   src/quaternion.cc
   src/rigid_body_model.cc
   src/integrator.cc
@@ -31,7 +31,9 @@ add_library(rattle_core
   src/scenario_parser.cc
   src/scenario_validator.cc
   src/scenario_json.cc
+  src/utf8.cc
 )
+add_library(rattle_core ${RATTLE_CORE_SOURCES})
 target_include_directories(rattle_core PUBLIC include)
 target_link_libraries(rattle_core PUBLIC Eigen3::Eigen yaml-cpp)
 
@@ -62,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
     test/scenario_test.cc
     test/settings_table_test.cc
     test/timing_test.cc
+    test/utf8_test.cc
     test/fam_model_test.cc
     test/main.cc)
   target_link_libraries(rattle_core_test rattle_core)
@@ -69,4 +72,13 @@ if(CATKIN_ENABLE_TESTING)
     RATTLE_CORE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     RATTLE_VALIDATE_BIN="$<TARGET_FILE:rattle_validate_scenario>")
   add_dependencies(rattle_core_test rattle_validate_scenario)
+
+  # The scenario loader under AddressSanitizer and UBSan (every rattle_core source instrumented), for the
+  # scenario fuzz test (rattle_bringup/test/scenario_fuzz_test.py).
+  add_executable(rattle_validate_scenario_asan src/validate_scenario_main.cc ${RATTLE_CORE_SOURCES})
+  target_include_directories(rattle_validate_scenario_asan PRIVATE include)
+  target_compile_options(rattle_validate_scenario_asan PRIVATE
+    -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_libraries(rattle_validate_scenario_asan -fsanitize=address,undefined Eigen3::Eigen yaml-cpp)
+  install(TARGETS rattle_validate_scenario_asan RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # fuzzing from an install space too
 endif()

@@ -11,6 +11,7 @@
 #include "rattle_core/flight_modes.h"
 #include "rattle_core/scenario.h"
 #include "rattle_core/settings_table.h"
+#include "rattle_core/utf8.h"
 #include "rattle_core/yaml_read.h"
 
 namespace rattle {
@@ -230,6 +231,16 @@ const char* ScenarioEvent::TypeName() const {
 }
 
 Scenario ParseScenario(const std::string& yaml_text) {
+  const std::size_t bad = InvalidUtf8Offset(yaml_text);
+  if (bad != std::string::npos) {
+    throw ScenarioError("<encoding>", "the file is not valid UTF-8 at " + DescribeByteAt(yaml_text, bad) +
+                                          " (scenario files are UTF-8 text)");
+  }
+  const std::size_t control = NonPrintableOffset(yaml_text);
+  if (control != std::string::npos) {
+    throw ScenarioError("<encoding>", "a control character YAML does not allow at " +
+                                          DescribeByteAt(yaml_text, control));
+  }
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);

@@ -36,6 +36,21 @@ void RequirePositive(double v, const std::string& key) {
   if (!(v > 0.0)) Fail(key, "must be > 0, got " + Fmt(v));
 }
 
+// Physical plausibility for a free-flyer in an ISS module: beyond `most` the value is not a scenario
+// but a typo, and would drive the simulation to infinities (a 1e19 N disturbance on 10 kg).
+template <typename Vec>
+void RequireAtMost(const Vec& v, const Vec& most, const std::string& key, const std::string& unit) {
+  for (int i = 0; i < v.size(); ++i) {
+    if (!(v(i) <= most(i))) Fail(Index(key, i), "must be <= " + Fmt(most(i)) + " " + unit + ", got " + Fmt(v(i)));
+  }
+}
+
+void RequireWithin(double v, double least, double most, const std::string& key, const std::string& unit) {
+  if (!(v >= least && v <= most)) {
+    Fail(key, "must be in [" + Fmt(least) + ", " + Fmt(most) + "] " + unit + ", got " + Fmt(v));
+  }
+}
+
 void RequireInertia(const Eigen::Vector3d& inertia, const std::string& key) {
   RequirePositive(inertia, key);
   if (!InertiaFeasible(inertia)) {
@@ -77,8 +92,13 @@ void ValidateScenario(const Scenario& s) {
   }
 
   RequirePositive(s.robot.radius, "robot.radius");
-  RequirePositive(s.robot.truth.mass, "robot.truth.mass");
+  RequireWithin(s.robot.radius, 0.01, 2.0, "robot.radius", "m");
+  RequireWithin(s.robot.truth.mass, 0.1, 1000.0, "robot.truth.mass", "kg");
   RequireInertia(s.robot.truth.inertia, "robot.truth.inertia");
+  RequireAtMost(s.robot.truth.inertia, Eigen::Vector3d(100.0, 100.0, 100.0), "robot.truth.inertia", "kg m^2");
+  if (!(s.robot.truth.inertia.minCoeff() >= 1e-5)) {
+    Fail("robot.truth.inertia", "each principal inertia must be >= 1e-5 kg m^2, got " + Fmt(s.robot.truth.inertia.minCoeff()));
+  }
   if (!(s.robot.truth.com_offset.norm() < s.robot.radius)) Fail("robot.truth.com_offset", "must lie inside robot.radius");
   RequirePositive(s.robot.estimate(0), "robot.estimate.mass");
   RequireInertia(s.robot.estimate.tail<3>(), "robot.estimate.inertia");
@@ -136,6 +156,9 @@ void ValidateScenario(const Scenario& s) {
   RequireNonNegative(s.noise.process, "noise.process");
   RequireNonNegative(s.noise.measurement, "noise.measurement");
   RequireNonNegative(s.noise.imu, "noise.imu");
+  RequireAtMost(s.noise.process, (Vector6d() << 10, 10, 10, 1, 1, 1).finished(), "noise.process", "(N, N m)");
+  RequireAtMost(s.noise.measurement, Eigen::Vector4d(1.0, 1.0, 1.0, 1.0), "noise.measurement", "(m, m/s, rad, rad/s)");
+  RequireAtMost(s.noise.imu, Eigen::Vector2d(10.0, 1.0), "noise.imu", "(m/s^2, rad/s)");
 
   if (!(s.sim.rate >= 250.0)) Fail("sim.rate", "must be >= 250 Hz, got " + Fmt(s.sim.rate));
   RequirePositive(s.sim.publish_rate, "sim.publish_rate");
@@ -143,7 +166,8 @@ void ValidateScenario(const Scenario& s) {
   if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
     Fail("sim.publish_rate", "sim.rate must be a whole multiple of it");
   }
-  if (!(s.sim.drag_coefficient >= 0.0)) Fail("sim.drag_coefficient", "must be >= 0");
+  RequireWithin(s.sim.drag_coefficient, 0.0, 100.0, "sim.drag_coefficient", "N s^2/m^2");
+  if (!(s.sim.rate <= 100000.0)) Fail("sim.rate", "must be <= 100000 Hz, got " + Fmt(s.sim.rate));
   RequirePositive(s.sim.watchdog_timeout, "sim.watchdog_timeout");
 
   RequirePositive(s.fsw.inertia.mass, "fsw.inertia.mass");

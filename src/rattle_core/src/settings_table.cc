@@ -1,6 +1,7 @@
 #include "rattle_core/settings_table.h"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "rattle_core/yaml_read.h"
@@ -116,9 +117,11 @@ void SettingsTable::AddCustom(const std::string& key, std::function<void(const Y
 void SettingsTable::Apply(const YAML::Node& map) const {
   if (!map || map.IsNull()) return;
   if (!map.IsMap()) throw SettingsError(prefix_.empty() ? "<root>" : prefix_, "must be a mapping of keys to values");
+  std::set<std::string> seen;
   for (const auto& kv : map) {
     if (!kv.first.IsScalar()) throw SettingsError(prefix_.empty() ? "<root>" : prefix_, "keys must be plain strings");
     const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second) throw SettingsError(Path(key), "given twice in the same mapping");
     const Entry* entry = nullptr;
     for (const Entry& e : entries_) {
       if (e.key == key) entry = &e;

@@ -1,6 +1,7 @@
 #include "rattle_core/yaml_read.h"
 
 #include <cmath>
+#include <set>
 
 namespace rattle {
 
@@ -25,9 +26,12 @@ void RequireMap(const YAML::Node& node, const std::string& path) {
 
 void CheckKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
   RequireMap(map, path);
+  std::set<std::string> seen;
   for (const auto& kv : map) {
     if (!kv.first.IsScalar()) Fail(path.empty() ? "<root>" : path, "keys must be plain strings");
     const std::string key = kv.first.Scalar();
+    // yaml-cpp keeps both entries of a repeated key and a lookup finds the first: refuse it.
+    if (!seen.insert(key).second) Fail(Join(path, key), "given twice in the same mapping");
     if (allowed.count(key) == 0) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

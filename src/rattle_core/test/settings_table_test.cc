@@ -85,6 +85,7 @@ TEST(SettingsTable, ErrorsNameTheKey) {
   EXPECT_EQ(ErrorKey("{buffer: 4}"), "buffer");
   EXPECT_EQ(ErrorKey("{dt: }"), "dt");                               // no value
   EXPECT_EQ(ErrorKey("[1, 2]"), "<root>");                           // not a mapping
+  EXPECT_EQ(ErrorKey("{dt: 0.5, nodes: 7, dt: 0.6}"), "dt");         // given twice: neither is silently kept
   EXPECT_EQ(ErrorKey("{dtt: 1}", "/queen/local_planner/"), "/queen/local_planner/dtt");
 }
 

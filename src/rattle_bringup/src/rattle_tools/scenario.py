@@ -19,7 +19,7 @@ def resolve(path_or_name):
 def load(path):
     """Validated scenario as a dict with every default filled in; InputError naming the bad key."""
     out = subprocess.run([binary("rattle_core", "rattle_validate_scenario"), path, "--json"],
-                         capture_output=True, text=True, check=False)
+                         capture_output=True, text=True, encoding="utf-8", errors="replace", check=False)
     if out.returncode != 0:
         message = out.stderr.strip() or "invalid scenario %s" % path
         raise InputError(message[len("error: "):] if message.startswith("error: ") else message)

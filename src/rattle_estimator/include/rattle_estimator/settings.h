@@ -46,7 +46,7 @@ struct EstimatorSettings {
   // relative error drag_uncertainty enters as process noise (ProcessNoise).
   double drag_coefficient = 0.0645;
   double drag_uncertainty = 0.3;
-  double theta_random_walk = 1e-11;    // random walk of theta [units^2 / s] (README, "Tuning notes")
+  double theta_random_walk = 2e-12;    // random walk of theta [units^2 / s] (README, "Tuning notes")
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
   // Process a measurement at t once a wrench stamped after t - wrench_wait arrived [s]. 0: after t, which

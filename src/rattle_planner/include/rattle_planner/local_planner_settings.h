@@ -32,10 +32,13 @@ struct LocalPlannerSettings {
   double r_force = 1.0;         // input weights
   double r_torque = 1.0;
   double robot_radius = 0.25;   // [m]
-  double obstacle_margin = 0.01;   // beyond the robot radius at every node [m]: the 7.5 mm the robot can cut
-                                   //   a corner between nodes, and 2.5 mm. The local planner node adds the
-                                   //   controller's tube (sqrt(3) z_box + z_round, rattle/tube) to it; the
-                                   //   sum stays below the global planner's 0.06 so its plans are feasible here
+  double obstacle_margin = 0.02;   // beyond the robot radius at every node [m]: the 7.5 mm the robot can cut
+                                   //   a corner between nodes, and 12.5 mm for the nominal's lag behind the
+                                   //   plan and the true error's share of Z used, so the robot's own clearance
+                                   //   stays above Z's bound (at 0.01: 3.8 mm below it in 2 of 20 runs). The
+                                   //   local planner node adds the controller's tube (sqrt(3) z_box + z_round,
+                                   //   rattle/tube) to it; the sum (<= 0.048 measured) stays below the global
+                                   //   planner's 0.06 so its plans are feasible here
   double sigma_velocity = 0.0005;  // measurement noise of the velocity the estimator uses [m/s]
   double sigma_rate = 0.0005;      // ... and of the rate [rad/s]
   // Independent measurements per second behind the plan's Fisher information (each node stands for

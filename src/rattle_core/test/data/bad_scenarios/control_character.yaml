@@ -1,0 +1,2 @@
+# expect: <encoding>
+name: tx

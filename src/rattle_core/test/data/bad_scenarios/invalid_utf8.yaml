@@ -1,0 +1,2 @@
+# expect: <encoding>
+name: iss_ÿþ_default
