@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
     rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
     for (const Event& e : events) {
       if (e.is_measurement) {
+        // gnc/ekf describes the state nav.latency ago: the first samples describe t <= 0, which a bag
+        // cannot hold (rosbag's TIME_MIN); a robot's bag starts later anyway.
+        if (!(e.m.t > 0.0)) continue;
         ff_msgs::EkfState msg;
         msg.header.stamp = ros::Time(e.m.t);
         msg.velocity.x = e.m.velocity.x();
