@@ -139,7 +139,7 @@ TEST(EstimatorLive, BagPlayedIntoTheNodeletReproducesTheLiveEstimate) {
   ros::NodeHandle pnh("~");
   std::string bag;
   ASSERT_TRUE(pnh.getParam("bag", bag));
-  ASSERT_EQ(Shell("rosbag play -q -d 2 -r 20 " + bag +
+  ASSERT_EQ(Shell("rosbag play -q -d 2 -r 10 " + bag +
                 " --topics /gnc/ekf /sim/applied_wrench /gnc/ekf:=/replay/gnc/ekf"
                 " /sim/applied_wrench:=/replay/sim/applied_wrench"),  // the /replay estimator remaps it as well
             0);
