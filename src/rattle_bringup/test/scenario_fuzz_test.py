@@ -28,10 +28,11 @@ from rattle_tools import cli, workspace
 MUTANTS = 2000
 SEED = int(os.environ.get("RATTLE_FUZZ_SEED", "20261217"))  # another seed: another 2000 mutants
 TIMEOUT_S = 20
-# "error: FILE: KEY: problem" (the C++ tools), "rattle: error: FILE: KEY: problem" (the command); KEY is a
+# "error: FILE: KEY: problem" (the C++ tools), "rattle: error: FILE: KEY: problem" (the command). KEY is a
 # dotted path with indices (robot.truth.inertia[1]), a <tag> (<yaml>, <encoding>, <root>, <file>), or, for
-# an unknown key, the key as the file spells it (byte flips make odd ones).
-KEY = r"(<[a-z]+>|[A-Za-z_][A-Za-z0-9_]*(\[[0-9]+\])*(\.[A-Za-z_][A-Za-z0-9_]*(\[[0-9]+\])*)*|\S[^\n]*?)"
+# an unknown key, the key as the file spells it (byte flips make odd ones): so any non-blank text up to the
+# first ": " followed by a problem.
+KEY = r"\S[^\n]*?"
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|runtime error:|UndefinedBehaviorSanitizer")
 ENV = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=70",
            UBSAN_OPTIONS="halt_on_error=1:exitcode=71:print_stacktrace=1")
