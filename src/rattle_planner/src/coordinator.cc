@@ -26,6 +26,7 @@ void DescribeCoordinatorSettings(CoordinatorSettings* s, rattle::SettingsTable* 
   t->Add("position_tolerance", &s->position_tolerance, Range::Positive());
   t->Add("navigation_margin", &s->navigation_margin, Range::NonNegative());
   t->Add("attitude_tolerance", &s->attitude_tolerance, Range::Positive());
+  t->Add("attitude_navigation_margin", &s->attitude_navigation_margin, Range::NonNegative());
   t->Add("speed_tolerance", &s->speed_tolerance, Range::Positive());
   t->Add("rate_tolerance", &s->rate_tolerance, Range::Positive());
   t->Add("duration_limit", &s->duration_limit, Range::Positive());
@@ -50,6 +51,8 @@ CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scen
   // estimate is this much inside the tolerance, so the true robot is inside it too.
   s.navigation_margin = 3.9 * std::hypot(scenario.noise.measurement(0), scenario.nav.position_bias);
   s.attitude_tolerance = scenario.goal.attitude_tolerance;
+  // ... and likewise for the attitude (white noise and the slow attitude bias).
+  s.attitude_navigation_margin = 3.9 * std::hypot(scenario.noise.measurement(2), scenario.nav.attitude_bias);
   s.duration_limit = scenario.duration_limit;
   return s;
 }
@@ -132,7 +135,9 @@ bool Coordinator::OnState(double t, const rattle::State& x) {
   const double attitude_error = rattle::QuatAngleBetween(x.segment<4>(rattle::kQuat), settings_.goal_attitude);
   const double inside = std::max(0.2 * settings_.position_tolerance,
                                  settings_.position_tolerance - settings_.navigation_margin);
-  if (position_error <= inside && attitude_error <= settings_.attitude_tolerance &&
+  const double inside_attitude = std::max(0.2 * settings_.attitude_tolerance,
+                                          settings_.attitude_tolerance - settings_.attitude_navigation_margin);
+  if (position_error <= inside && attitude_error <= inside_attitude &&
       x.segment<3>(rattle::kVel).norm() <= settings_.speed_tolerance &&
       x.segment<3>(rattle::kOmega).norm() <= settings_.rate_tolerance) {
     time_to_goal_ = t - t_start_;

@@ -1,7 +1,10 @@
 // The coordinator's state machine: the nominal run, a replan, every fault, and the goal test.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rattle_core/quaternion.h"
+#include "rattle_core/scenario.h"
 #include "rattle_planner/coordinator.h"
 #include "rattle_planner/global_planner_settings.h"
 
@@ -53,6 +56,50 @@ TEST(Coordinator, NominalRunWithOneReplan) {
   EXPECT_NEAR(c.time_to_goal(), 100.0, 1e-12);
   EXPECT_FALSE(c.OnTick(1000.0));  // DONE is final
   EXPECT_EQ(c.faults(), 0u);
+}
+
+// The goal test is made on gnc/ekf's estimate, so the estimate must be inside each tolerance by
+// gnc/ekf's error at 3.9 sigma (found in a run: done at 0.174 rad by the estimate, outside 0.1745 in
+// truth with the 0.5 deg attitude bias).
+TEST(Coordinator, GoalTestLeavesRoomForTheNavigationError) {
+  rattle::Scenario scenario;
+  scenario.goal.position = Eigen::Vector3d(10.5, -7.8, 4.8);
+  scenario.goal.orientation = rattle::QuatFromAxisAngle(Eigen::Vector3d::UnitZ(), M_PI / 2);
+  scenario.goal.tolerance = 0.1;
+  scenario.goal.attitude_tolerance = 0.1745;
+  const CoordinatorSettings s = CoordinatorSettingsFromScenario(scenario);
+  const double attitude_margin = 3.9 * std::hypot(scenario.noise.measurement(2), scenario.nav.attitude_bias);
+  EXPECT_GT(attitude_margin, 0.03);
+  EXPECT_NEAR(s.attitude_navigation_margin, attitude_margin, 1e-12);
+  EXPECT_GT(s.navigation_margin, 0.02);
+  const auto turned = [&](double angle) {
+    return rattle::QuatMultiply(s.goal_attitude, rattle::QuatFromAxisAngle(Eigen::Vector3d::UnitX(), angle));
+  };
+  {
+    Coordinator c(s);
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    // Inside the attitude tolerance, not inside it by the margin: not done.
+    EXPECT_FALSE(c.OnState(50.0, At(s.goal_position, turned(0.174))));
+    EXPECT_FALSE(c.OnState(50.0, At(s.goal_position, turned(0.1745 - attitude_margin + 0.002))));
+    EXPECT_TRUE(c.OnState(51.0, At(s.goal_position, turned(0.1745 - attitude_margin - 0.002))));
+  }
+  {
+    Coordinator c(s);
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    EXPECT_FALSE(c.OnState(50.0, At(s.goal_position + (0.1 - s.navigation_margin + 0.002) * x, s.goal_attitude)));
+    EXPECT_TRUE(c.OnState(51.0, At(s.goal_position + (0.1 - s.navigation_margin - 0.002) * x, s.goal_attitude)));
+  }
+  // A margin larger than the tolerance leaves 20 % of it, so the goal stays reachable.
+  CoordinatorSettings wide = s;
+  wide.attitude_navigation_margin = 1.0;
+  Coordinator c(wide);
+  c.Start(0.0);
+  c.OnGlobalPlan(0.1);
+  EXPECT_FALSE(c.OnState(50.0, At(s.goal_position, turned(0.2 * 0.1745 + 0.002))));
+  EXPECT_TRUE(c.OnState(51.0, At(s.goal_position, turned(0.2 * 0.1745 - 0.002))));
 }
 
 // Found in an ISS run: the replan's plan message arrived before its "replan started" status (two

@@ -35,6 +35,9 @@ struct CoordinatorSettings {
   // The estimate must be this much inside position_tolerance (gnc/ekf's error; at most 80 % of it) [m].
   double navigation_margin = 0.0;
   double attitude_tolerance = 0.1745;  // [rad]
+  // The estimated attitude must be this much inside attitude_tolerance (gnc/ekf's attitude error; at most
+  // 80 % of it) [rad].
+  double attitude_navigation_margin = 0.0;
   double speed_tolerance = 0.01;     // "low speed" at the goal [m/s]
   double rate_tolerance = 0.02;      // ... and low rate [rad/s]
   double duration_limit = 400.0;     // sim time before the run is declared failed [s]
