@@ -231,15 +231,14 @@ const char* ScenarioEvent::TypeName() const {
 }
 
 Scenario ParseScenario(const std::string& yaml_text) {
-  const std::size_t bad = InvalidUtf8Offset(yaml_text);
-  if (bad != std::string::npos) {
-    throw ScenarioError("<encoding>", "the file is not valid UTF-8 at " + DescribeByteAt(yaml_text, bad) +
+  const TextProblem problem = FirstTextProblem(yaml_text);
+  if (problem.kind == TextProblem::Kind::kInvalidUtf8) {
+    throw ScenarioError("<encoding>", "the file is not valid UTF-8 at " + DescribeByteAt(yaml_text, problem.offset) +
                                           " (scenario files are UTF-8 text)");
   }
-  const std::size_t control = NonPrintableOffset(yaml_text);
-  if (control != std::string::npos) {
+  if (problem.kind == TextProblem::Kind::kNonPrintable) {
     throw ScenarioError("<encoding>", "a control character YAML does not allow at " +
-                                          DescribeByteAt(yaml_text, control));
+                                          DescribeByteAt(yaml_text, problem.offset));
   }
   YAML::Node root;
   try {

@@ -51,11 +51,20 @@ void RequireWithin(double v, double least, double most, const std::string& key, 
   }
 }
 
-void RequireInertia(const Eigen::Vector3d& inertia, const std::string& key) {
-  RequirePositive(inertia, key);
+template <typename Vec>
+void RequireWithin(const Vec& v, double least, double most, const std::string& key, const std::string& unit) {
+  for (int i = 0; i < v.size(); ++i) RequireWithin(v(i), least, most, Index(key, i), unit);
+}
+
+void RequireTriangleInequality(const Eigen::Vector3d& inertia, const std::string& key) {
   if (!InertiaFeasible(inertia)) {
     Fail(key, "violates the triangle inequality (each principal inertia must be at most the sum of the other two)");
   }
+}
+
+void RequireInertia(const Eigen::Vector3d& inertia, const std::string& key) {
+  RequirePositive(inertia, key);
+  RequireTriangleInequality(inertia, key);
 }
 
 void RequireUnitQuaternion(const Eigen::Vector4d& q, const std::string& key) {
@@ -91,14 +100,10 @@ void ValidateScenario(const Scenario& s) {
     if (!(s.bounds.min(i) < s.bounds.max(i))) Fail(Index("bounds.max", i), "must be greater than bounds.min[" + std::to_string(i) + "]");
   }
 
-  RequirePositive(s.robot.radius, "robot.radius");
   RequireWithin(s.robot.radius, 0.01, 2.0, "robot.radius", "m");
   RequireWithin(s.robot.truth.mass, 0.1, 1000.0, "robot.truth.mass", "kg");
-  RequireInertia(s.robot.truth.inertia, "robot.truth.inertia");
-  RequireAtMost(s.robot.truth.inertia, Eigen::Vector3d(100.0, 100.0, 100.0), "robot.truth.inertia", "kg m^2");
-  if (!(s.robot.truth.inertia.minCoeff() >= 1e-5)) {
-    Fail("robot.truth.inertia", "each principal inertia must be >= 1e-5 kg m^2, got " + Fmt(s.robot.truth.inertia.minCoeff()));
-  }
+  RequireWithin(s.robot.truth.inertia, 1e-5, 100.0, "robot.truth.inertia", "kg m^2");
+  RequireTriangleInequality(s.robot.truth.inertia, "robot.truth.inertia");
   if (!(s.robot.truth.com_offset.norm() < s.robot.radius)) Fail("robot.truth.com_offset", "must lie inside robot.radius");
   RequirePositive(s.robot.estimate(0), "robot.estimate.mass");
   RequireInertia(s.robot.estimate.tail<3>(), "robot.estimate.inertia");
@@ -160,14 +165,13 @@ void ValidateScenario(const Scenario& s) {
   RequireAtMost(s.noise.measurement, Eigen::Vector4d(1.0, 1.0, 1.0, 1.0), "noise.measurement", "(m, m/s, rad, rad/s)");
   RequireAtMost(s.noise.imu, Eigen::Vector2d(10.0, 1.0), "noise.imu", "(m/s^2, rad/s)");
 
-  if (!(s.sim.rate >= 250.0)) Fail("sim.rate", "must be >= 250 Hz, got " + Fmt(s.sim.rate));
+  RequireWithin(s.sim.rate, 250.0, 100000.0, "sim.rate", "Hz");
   RequirePositive(s.sim.publish_rate, "sim.publish_rate");
   const double ratio = s.sim.rate / s.sim.publish_rate;
   if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
     Fail("sim.publish_rate", "sim.rate must be a whole multiple of it");
   }
   RequireWithin(s.sim.drag_coefficient, 0.0, 100.0, "sim.drag_coefficient", "N s^2/m^2");
-  if (!(s.sim.rate <= 100000.0)) Fail("sim.rate", "must be <= 100000 Hz, got " + Fmt(s.sim.rate));
   RequirePositive(s.sim.watchdog_timeout, "sim.watchdog_timeout");
 
   RequirePositive(s.fsw.inertia.mass, "fsw.inertia.mass");
