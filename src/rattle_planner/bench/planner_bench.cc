@@ -3,6 +3,7 @@
 // when it also passes the independent dense verification. local_planner: see RunLocal.
 // Usage: rattle_planner_bench OUT.json SCENARIO.yaml [PLANS]
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -60,6 +61,41 @@ rattle::BenchStats RunGlobal(const rattle_planner::GlobalPlannerNodeSettings& de
   stats.extra["plan_duration_s"] = successes ? duration / successes : 0.0;
   stats.extra["iterations"] = iterations / plans;
   stats.extra["min_clearance_m"] = successes ? min_clearance : 0.0;
+  return stats;
+}
+
+// global_planner_retries_*: the same problems with a budget cut to `budget` of the deployed one (a
+// stand-in for a loaded machine, iteration-limited so the figures do not depend on the load), solved
+// once and with the node's retries: new seed only (growth 1) or new seed and a grown budget.
+rattle::BenchStats RunRetries(const rattle_planner::GlobalPlannerNodeSettings& deployed, double budget, double growth,
+                              int plans) {
+  rattle_planner::GlobalPlannerSettings settings = deployed.planner;
+  settings.max_iterations = std::max(1, static_cast<int>(budget * settings.max_iterations));
+  settings.time_limit = 1e3;
+  const rattle_planner::GlobalPlanner planner(settings);
+  rattle_planner::GlobalProblem problem = rattle_planner::StartGlobalProblem(deployed.scenario);
+  rattle_planner::GlobalRetrySettings retry = deployed.retry;
+  retry.budget_growth = growth;
+  std::vector<double> times_ms;
+  int first = 0, successes = 0, attempts_sum = 0;
+  for (int seed = 1; seed <= plans; ++seed) {
+    problem.seed = static_cast<unsigned int>(seed);
+    int attempts = 0;
+    double total = 0.0;
+    const auto result = rattle_planner::PlanWithRetries(planner, problem, retry, false, nullptr, &attempts, &total);
+    times_ms.push_back(1e3 * total);
+    attempts_sum += attempts;
+    if (!result.ok()) continue;
+    first += attempts == 1;
+    const auto check = rattle_planner::VerifyGlobalPlan(result.plan, problem.obstacles, deployed.scenario.robot.radius,
+                                                        problem.bounds, settings.max_speed);
+    successes += check.ok;
+  }
+  rattle::BenchStats stats = rattle::Summarize(times_ms);
+  stats.extra["first_attempt_success_rate"] = static_cast<double>(first) / plans;
+  stats.extra["success_rate"] = static_cast<double>(successes) / plans;
+  stats.extra["attempts_mean"] = static_cast<double>(attempts_sum) / plans;
+  stats.extra["budget_iterations"] = settings.max_iterations;
   return stats;
 }
 
@@ -162,6 +198,8 @@ int main(int argc, char** argv) {
   std::map<std::string, rattle::BenchStats> results;
   results["global_planner"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kRrt, plans);
   results["global_planner_ompl_sst"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kSst, plans);
+  results["global_planner_retries_seed_only"] = RunRetries(global, 0.03, 1.0, plans);
+  results["global_planner_retries_grown"] = RunRetries(global, 0.03, global.retry.budget_growth, plans);
   results["local_planner"] = RunLocal(local, global);
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

@@ -81,6 +81,10 @@ GlobalPlanStatus GlobalPlanner::CheckProblem(const GlobalProblem& problem, const
     *reason = Format("mass estimate %.6g kg is not positive", problem.mass);
     return GlobalPlanStatus::kInvalidInput;
   }
+  if (!std::isfinite(problem.budget_scale) || problem.budget_scale <= 0.0 || problem.budget_scale > 1e3) {
+    *reason = Format("budget scale %.6g is not in (0, 1000]", problem.budget_scale);
+    return GlobalPlanStatus::kInvalidInput;
+  }
   if (!problem.bounds.min.allFinite() || !problem.bounds.max.allFinite() ||
       (problem.bounds.min.array() >= problem.bounds.max.array()).any()) {
     *reason = "bounds are empty or not finite";
@@ -208,8 +212,8 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   planner->setup();
 
   int iterations = 0;
-  const int max_iterations = settings_.max_iterations;
-  const double time_limit = settings_.time_limit;
+  const int max_iterations = static_cast<int>(std::lround(problem.budget_scale * settings_.max_iterations));
+  const double time_limit = problem.budget_scale * settings_.time_limit;
   // Evaluated once per planner iteration: stops when a tree state first reaches the goal region,
   // at the iteration cap or at the wall-clock limit (SST would otherwise keep improving its
   // solution until the limit).
@@ -255,6 +259,29 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   }
   result.status = GlobalPlanStatus::kSuccess;
   result.solve_time_s = elapsed();
+  return result;
+}
+
+GlobalPlanResult PlanWithRetries(const GlobalPlanner& planner, GlobalProblem problem, const GlobalRetrySettings& retry,
+                                 bool keep_tree, const GlobalRetryCallback& on_retry, int* attempts,
+                                 double* total_time_s) {
+  const unsigned int first_seed = problem.seed;
+  const double first_scale = problem.budget_scale;
+  double total = 0.0;
+  int made = 0;
+  GlobalPlanResult result;
+  while (true) {
+    result = planner.Plan(problem, keep_tree);
+    ++made;
+    total += result.solve_time_s;
+    if (result.ok() || result.status != GlobalPlanStatus::kTimeout || made > retry.retries) break;
+    if (on_retry) on_retry(made, result);
+    // Seeds far from the node's sequence (+1 per plan), so a retry never repeats another plan's draw.
+    problem.seed = first_seed + 1000003u * static_cast<unsigned int>(made);
+    problem.budget_scale = first_scale * std::pow(retry.budget_growth, made);
+  }
+  if (attempts) *attempts = made;
+  if (total_time_s) *total_time_s = total;
   return result;
 }
 

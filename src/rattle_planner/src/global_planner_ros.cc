@@ -20,15 +20,18 @@ namespace {
 
 constexpr char kNodeName[] = "global_planner";
 
-std::string Describe(const GlobalPlanResult& r, std::uint32_t id, ReplanTrigger trigger, const std::string& detail) {
-  char buf[256];
+std::string Describe(const GlobalPlanResult& r, std::uint32_t id, ReplanTrigger trigger, const std::string& detail,
+                     int attempts) {
+  char buf[320];
+  char tries[48] = "";
+  if (attempts > 1) std::snprintf(tries, sizeof(tries), " after %d attempts", attempts);
   if (r.ok()) {
-    std::snprintf(buf, sizeof(buf), "plan %u (%s%s%s): %zu waypoints, %.0f s, %.2f m, %d iterations, %.1f ms", id,
+    std::snprintf(buf, sizeof(buf), "plan %u (%s%s%s): %zu waypoints, %.0f s, %.2f m, %d iterations, %.1f ms%s", id,
                   ReplanTriggerName(trigger), detail.empty() ? "" : ": ", detail.c_str(), r.plan.waypoints.size(),
-                  r.plan.Duration(), r.plan.PathLength(), r.iterations, 1e3 * r.solve_time_s);
+                  r.plan.Duration(), r.plan.PathLength(), r.iterations, 1e3 * r.solve_time_s, tries);
   } else {
-    std::snprintf(buf, sizeof(buf), "planning failed (%s%s%s): %s: %s", ReplanTriggerName(trigger),
-                  detail.empty() ? "" : ": ", detail.c_str(), GlobalPlanStatusName(r.status), r.reason.c_str());
+    std::snprintf(buf, sizeof(buf), "planning failed (%s%s%s)%s: %s: %s", ReplanTriggerName(trigger),
+                  detail.empty() ? "" : ": ", detail.c_str(), tries, GlobalPlanStatusName(r.status), r.reason.c_str());
   }
   return buf;
 }
@@ -201,12 +204,33 @@ void GlobalPlannerRos::Worker() {
     const ros::Time stamp = state_stamp_;
     const std::uint32_t revision = obstacles_revision_;
     const bool initial = plan_id_ == 0;
+    // A replan for a new mass or on request that fails keeps the current plan (below) and the policy
+    // tries again after its interval: no retries for those, so the robot is not held up by them.
+    GlobalRetrySettings retry = settings_.retry;
+    if (!initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty()) retry.retries = 0;
     planning_ = true;
     lock.unlock();
 
     PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING,
                   std::string(ReplanTriggerName(trigger)) + (detail.empty() ? "" : ": " + detail));
-    const GlobalPlanResult result = planner_->Plan(problem, settings_.publish_tree);
+    // A plan that timed out is retried here, while the robot holds (the coordinator stays in its
+    // planning phase; FSW's controller or the last plan's end holds the robot), before any fault.
+    const std::string why = std::string(ReplanTriggerName(trigger)) + (detail.empty() ? "" : ": " + detail);
+    const auto on_retry = [&](int attempt, const GlobalPlanResult& failed) {
+      {
+        std::lock_guard<std::mutex> guard(mutex_);
+        ++attempts_;
+        ++retries_;
+        solve_ms_.Add(1e3 * failed.solve_time_s);
+      }
+      char buf[320];
+      std::snprintf(buf, sizeof(buf), "retry %d of %d (%s): attempt %d: %s: %s", attempt, settings_.retry.retries,
+                    why.c_str(), attempt, GlobalPlanStatusName(failed.status), failed.reason.c_str());
+      PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING, buf);
+      ROS_WARN_STREAM("rattle_planner: " << buf);
+    };
+    int made = 0;
+    const GlobalPlanResult result = PlanWithRetries(*planner_, problem, retry, settings_.publish_tree, on_retry, &made);
 
     lock.lock();
     planning_ = false;
@@ -231,7 +255,7 @@ void GlobalPlannerRos::Worker() {
       policy_.OnFailed(stamp.toSec());
     }
     last_ok_ = result.ok();
-    last_result_ = Describe(result, plan_id_, trigger, detail);
+    last_result_ = Describe(result, plan_id_, trigger, detail, made);
     const std::uint32_t id = plan_id_;
     // A failed replan for a new mass or on request leaves the current plan valid when it is still
     // clear of every obstacle: keep it (the policy retries after its interval) rather than fault.
@@ -297,6 +321,7 @@ void GlobalPlannerRos::PublishDiagnostics() {
   status.values = {KeyValue("plans", plan_id_),
                    KeyValue("attempts", static_cast<double>(attempts_)),
                    KeyValue("failures", static_cast<double>(failures_.load())),
+                   KeyValue("retries", static_cast<double>(retries_)),
                    KeyValue("replans", static_cast<double>(replans_.load())),
                    KeyValue("triggers_obstacles", static_cast<double>(triggers_obstacles_)),
                    KeyValue("triggers_mass", static_cast<double>(triggers_mass_)),

@@ -40,6 +40,8 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   table.Add("publish_tree", &s.publish_tree);
   table.Add("max_tree_markers", &s.max_tree_markers, Range::NonNegative());
   table.Add("seed", &s.seed);
+  table.Add("plan_retries", &s.retry.retries, Range::Between(0.0, 10.0));
+  table.Add("retry_budget_growth", &s.retry.budget_growth, Range::Between(1.0, 10.0));
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
   // Primitives are world-frame forces: one of norm f fits the body-frame box in any attitude when f is at

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "rattle_core/scenario.h"
 #include "rattle_planner/global_planner.h"
@@ -15,6 +16,7 @@ namespace rattle_planner {
 namespace {
 
 constexpr int kSeeds = 50;
+constexpr int kRetryTestIterations = 300;
 
 rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml"); }
 
@@ -139,6 +141,73 @@ TEST(GlobalPlanner, FailureReasons) {
   EXPECT_TRUE(r.plan.waypoints.empty());
   EXPECT_LT(r.solve_time_s, 1.5);
   EXPECT_NE(r.reason.find("no plan within"), std::string::npos) << r.reason;
+}
+
+// A plan that times out is retried with a new seed and a grown budget. Iteration-limited here (the wall
+// clock is not: this machine is shared), with a cap at which the first attempt often fails.
+TEST(GlobalPlanner, TimeoutsAreRetriedWithNewSeedsAndGrownBudgets) {
+  const rattle::Scenario s = DefaultScenario();
+  GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  settings.time_limit = 100.0;
+  settings.max_iterations = kRetryTestIterations;
+  const GlobalPlanner planner(settings);
+  GlobalRetrySettings retry;
+  ASSERT_EQ(retry.retries, 3);
+  int first_failures = 0, successes = 0, retried = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    GlobalProblem p = ProblemFrom(s);
+    p.seed = seed;
+    first_failures += !planner.Plan(p).ok();
+    std::vector<std::string> reasons;
+    int attempts = 0;
+    double total = 0.0;
+    const GlobalPlanResult r = PlanWithRetries(
+        planner, p, retry, false,
+        [&](int attempt, const GlobalPlanResult& failed) {
+          EXPECT_EQ(attempt, static_cast<int>(reasons.size()) + 1);
+          EXPECT_EQ(failed.status, GlobalPlanStatus::kTimeout);
+          reasons.push_back(failed.reason);
+        },
+        &attempts, &total);
+    EXPECT_EQ(attempts, static_cast<int>(reasons.size()) + 1);
+    EXPECT_GE(total, r.solve_time_s);
+    retried += attempts > 1;
+    // Each attempt's budget is twice the previous one's.
+    for (std::size_t k = 0; k < reasons.size(); ++k) {
+      const std::string cap = std::to_string(kRetryTestIterations << k) + " iterations";
+      EXPECT_NE(reasons[k].find(cap), std::string::npos) << reasons[k];
+    }
+    if (r.ok()) {
+      ++successes;
+      ExpectVerified(r, p, s, settings, "seed " + std::to_string(seed));
+    }
+  }
+  RecordProperty("first_attempt_failures", first_failures);
+  RecordProperty("successes_with_retries", successes);
+  EXPECT_GE(first_failures, 4);  // the cap is tight: retries have something to do
+  EXPECT_EQ(retried, first_failures);
+  EXPECT_EQ(successes, 20);
+
+  // No retries when told so, and none for a failure a retry cannot fix (the goal in an obstacle).
+  GlobalProblem p = ProblemFrom(s);
+  int attempts = 0;
+  retry.retries = 0;
+  int calls = 0;
+  const auto count = [&](int, const GlobalPlanResult&) { ++calls; };
+  for (p.seed = 1; planner.Plan(p).ok(); ++p.seed) {
+  }
+  EXPECT_FALSE(PlanWithRetries(planner, p, retry, false, count, &attempts).ok());
+  EXPECT_EQ(attempts, 1);
+  retry.retries = 3;
+  rattle::Ellipsoid block;
+  block.name = "on_the_goal";
+  block.center = p.goal;
+  block.semi_axes = Eigen::Vector3d::Constant(0.3);
+  p.obstacles.push_back(block);
+  const GlobalPlanResult r = PlanWithRetries(planner, p, retry, false, count, &attempts);
+  EXPECT_EQ(r.status, GlobalPlanStatus::kGoalInCollision);
+  EXPECT_EQ(attempts, 1);
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(GlobalPlanner, InvalidSettingsAreRefusedNamingTheField) {

@@ -5,6 +5,7 @@
 // best-primitive steer, or OMPL's SST on the same setup for comparison. ROS-free.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,7 @@ struct GlobalProblem {
   std::vector<rattle::Ellipsoid> obstacles;
   double mass = 0.0;                                // current mass estimate [kg]
   unsigned int seed = 1;                            // seeds every random choice of this plan
+  double budget_scale = 1.0;                        // multiplies the settings' time_limit and max_iterations
 };
 
 enum class GlobalPlanStatus {
@@ -71,5 +73,14 @@ class GlobalPlanner {
  private:
   GlobalPlannerSettings settings_;
 };
+
+// One failed attempt, reported before the next is made (attempt counts from 1).
+using GlobalRetryCallback = std::function<void(int attempt, const GlobalPlanResult& failed)>;
+
+// Plans `problem` with retries. The result is the last attempt's; `attempts` (if given) receives the
+// number made, `total_time_s` their summed solve time.
+GlobalPlanResult PlanWithRetries(const GlobalPlanner& planner, GlobalProblem problem, const GlobalRetrySettings& retry,
+                                 bool keep_tree, const GlobalRetryCallback& on_retry, int* attempts = nullptr,
+                                 double* total_time_s = nullptr);
 
 }  // namespace rattle_planner

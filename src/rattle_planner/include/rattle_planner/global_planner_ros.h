@@ -77,6 +77,7 @@ class GlobalPlannerRos {
   std::uint32_t plan_id_ = 0;
   std::uint64_t attempts_ = 0;
   std::atomic<std::uint64_t> failures_{0}, replans_{0};  // also read by PublishStatus without the lock
+  std::uint64_t retries_ = 0;  // attempts beyond the first, over all plans (under the lock)
   std::uint64_t request_seq_ = 0;    // requests made
   std::uint64_t completed_seq_ = 0;  // requests answered by a finished attempt
   std::uint64_t rejected_states_ = 0, rejected_masses_ = 0, rejected_obstacles_ = 0;

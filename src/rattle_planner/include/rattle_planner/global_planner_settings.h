@@ -54,4 +54,12 @@ GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenari
 GlobalAlgorithm ParseGlobalAlgorithm(const std::string& name);
 const char* GlobalAlgorithmName(GlobalAlgorithm algorithm);
 
+// Retrying a plan that timed out (a loaded machine, an unlucky seed): each retry has its own seed and the
+// budget (time and iterations) grown by `budget_growth` over the previous attempt's. Other failures
+// (start or goal in collision or out of bounds, bad input) are not retried: the same problem fails again.
+struct GlobalRetrySettings {
+  int retries = 3;             // retries after the first attempt (0: none)
+  double budget_growth = 2.0;  // budget factor per retry (1, 2, 4, 8 x the settings' budget)
+};
+
 }  // namespace rattle_planner

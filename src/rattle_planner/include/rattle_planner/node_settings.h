@@ -28,6 +28,9 @@ struct GlobalPlannerNodeSettings {
   bool publish_tree = true;       // RRT tree markers
   int max_tree_markers = 20000;   // tree edges drawn at most
   int seed = -1;                  // first plan's seed (then +1 per plan); < 0: the scenario's
+  // A plan that timed out is retried (plan_retries, each with a new seed and the budget grown by
+  // retry_budget_growth) while the robot holds; only then is planning reported failed.
+  GlobalRetrySettings retry;
 };
 
 struct LocalPlannerNodeSettings {
