@@ -1,5 +1,6 @@
 #include "rattle_fsw_bridge/handover.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -33,6 +34,12 @@ void HandoverSettings::Validate() const {
   }
   if (flight_mode.empty()) throw rattle::SettingsError("flight_mode", "must name a flight mode");
   if (rattle_controller.empty()) throw rattle::SettingsError("rattle_controller", "must name RATTLE's controller node");
+  if (!(std::isfinite(planner_heartbeat_timeout) && planner_heartbeat_timeout >= 0.0)) {
+    throw rattle::SettingsError("planner_heartbeat_timeout", "must be >= 0, got " + std::to_string(planner_heartbeat_timeout));
+  }
+  if (planner_heartbeat_timeout > 0.0 && rattle_planner.empty()) {
+    throw rattle::SettingsError("rattle_planner", "must name RATTLE's coordinator node");
+  }
 }
 
 void DescribeHandoverSettings(HandoverSettings* s, rattle::SettingsTable* table) {
@@ -44,6 +51,8 @@ void DescribeHandoverSettings(HandoverSettings* s, rattle::SettingsTable* table)
   table->Add("retry_period", &s->retry_period, Range::Positive());
   table->Add("stale_confirm_wall", &s->stale_confirm_wall, Range::NonNegative());
   table->Add("rattle_controller", &s->rattle_controller);
+  table->Add("rattle_planner", &s->rattle_planner);
+  table->Add("planner_heartbeat_timeout", &s->planner_heartbeat_timeout, Range::NonNegative());
 }
 
 Handover::Handover(const HandoverSettings& settings) : settings_(settings) { settings_.Validate(); }
@@ -111,6 +120,8 @@ void Handover::OnRattleCommand(double t) {
   stale_seen_ = false;
 }
 
+void Handover::OnPlannerHeartbeat(double wall) { planner_heartbeat_wall_ = wall; }
+
 void Handover::OnRattleFinished(double t, bool fault, const std::string& reason) {
   const std::string why = fault ? "RATTLE faulted: " + reason : "RATTLE finished: " + reason;
   if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
@@ -146,6 +157,7 @@ void Handover::OnFswCtlRequest(double t, bool enable, bool ok, const std::string
   }
   if (phase_ == HandoverPhase::kDisablingFswCtl) {
     granted_t_ = t;
+    granted_wall_ = -1.0;
     commanded_since_grant_ = false;
     Enter(HandoverPhase::kRattleInControl, "FSW's controller disabled; RATTLE commands the FAM");
   } else if (phase_ == HandoverPhase::kRattleInControl && pending_disable_) {
@@ -190,6 +202,17 @@ HandoverAction Handover::Update(double t, double wall) {
       last_request_t_ = t;
       return HandoverAction::kDisableFswCtl;
     case HandoverPhase::kRattleInControl: {
+      if (settings_.planner_heartbeat_timeout > 0.0 && std::isfinite(wall)) {
+        if (granted_wall_ < 0.0) granted_wall_ = wall;
+        const double heard = std::max(granted_wall_, planner_heartbeat_wall_);
+        if (wall - heard > settings_.planner_heartbeat_timeout) {
+          char buf[160];
+          std::snprintf(buf, sizeof(buf), "heartbeat of RATTLE's '%s' lost (none for %.1f s wall)",
+                        settings_.rattle_planner.c_str(), wall - heard);
+          HandBack(t, buf);
+          return Update(t, wall);
+        }
+      }
       const double since = commanded_since_grant_ ? t - last_command_t_ : t - granted_t_;
       const double limit = commanded_since_grant_ ? settings_.command_timeout : settings_.first_command_timeout;
       if (since > limit && std::isfinite(wall) && settings_.stale_confirm_wall > 0.0) {

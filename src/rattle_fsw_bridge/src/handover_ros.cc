@@ -82,6 +82,11 @@ void HandoverRos::OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg) {
 }
 
 void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
+  if (msg->node == settings_.rattle_planner) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    handover_->OnPlannerHeartbeat(std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+    return;
+  }
   if (msg->node != settings_.rattle_controller) return;
   std::lock_guard<std::mutex> lock(mutex_);
   handover_->OnControllerHeartbeat(ros::Time::now().toSec(), !msg->faults.empty(),

@@ -208,6 +208,47 @@ TEST(Handover, ControllerFaultHandsBack) {
   EXPECT_NE(h.reason().find("gnc/ekf stale"), std::string::npos);
 }
 
+// The MLP-like manager killed: RATTLE's controller keeps commanding (its last plan, then holding), so
+// only the coordinator's missing heartbeat shows that no one plans or ends the mission any more.
+TEST(Handover, LostPlannerHeartbeatHandsBack) {
+  HandoverSettings settings;
+  ASSERT_EQ(settings.rattle_planner, "coordinator");
+  ASSERT_DOUBLE_EQ(settings.planner_heartbeat_timeout, 3.0);
+  Handover h{settings};
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  double wall = 100.0, last = 0.0;
+  for (int k = 0; k < 10; ++k) {  // heartbeats at 1 Hz, commands at 62.5 Hz: stays in control
+    h.OnPlannerHeartbeat(last = wall);
+    for (int i = 0; i < 62; ++i) {
+      h.OnRattleCommand(t += 0.016);
+      EXPECT_EQ(h.Update(t, wall += 0.016), HandoverAction::kNone);
+    }
+  }
+  EXPECT_TRUE(h.rattle_in_control());
+  while (h.rattle_in_control() && wall < last + 10.0) {  // heartbeats stop, commands go on
+    h.OnRattleCommand(t += 0.016);
+    h.Update(t, wall += 0.016);
+  }
+  EXPECT_FALSE(h.rattle_in_control());
+  EXPECT_NEAR(wall - last, 3.0, 0.02);
+  EXPECT_TRUE(h.handed_back_on_fault());
+  EXPECT_NE(h.reason().find("heartbeat of RATTLE's 'coordinator' lost"), std::string::npos) << h.reason();
+
+  // A coordinator never heard of since the grant counts from the grant; 0 disables the watch.
+  settings.planner_heartbeat_timeout = 0.0;
+  Handover off{settings};
+  t = 0.0;
+  ASSERT_EQ(GrantControl(&off, &t), HandoverPhase::kRattleInControl);
+  for (wall = 0.0; wall < 20.0; wall += 0.016) {
+    off.OnRattleCommand(t += 0.016);
+    off.Update(t, wall);
+  }
+  EXPECT_TRUE(off.rattle_in_control());
+  settings.planner_heartbeat_timeout = -1.0;
+  EXPECT_THROW(Handover{settings}, rattle::SettingsError);
+}
+
 TEST(Handover, FinishedBeforeHandoverLeavesFswInControl) {
   Handover h{HandoverSettings()};
   h.OnRattleFinished(1.0, true, "global planning failed");

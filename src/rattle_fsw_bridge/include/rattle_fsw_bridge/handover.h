@@ -42,6 +42,12 @@ struct HandoverSettings {
   double stale_confirm_wall = 0.05;
   double retry_period = 1.0;            // a failed service call is retried this often [s]
   std::string rattle_controller = "control";  // heartbeat node name of RATTLE's controller
+  // RATTLE's MLP-side mission node: its heartbeat missing for longer than planner_heartbeat_timeout (wall
+  // time, as heartbeats are; FSW's sys_monitor allows 1.1 s, a loaded 2-core machine more) while RATTLE
+  // is in control hands back: RATTLE's controller alone would fly out its last plan and hold there,
+  // with no one to replan or end the mission. 0 disables the watch.
+  std::string rattle_planner = "coordinator";
+  double planner_heartbeat_timeout = 3.0;  // [s wall]
   void Validate() const;                // throws rattle::SettingsError naming the field
 };
 
@@ -61,6 +67,7 @@ class Handover {
   void OnPmcStates(double t, bool all_ready);
   void OnControllerHeartbeat(double t, bool has_faults, const std::string& fault_message);
   void OnRattleCommand(double t);
+  void OnPlannerHeartbeat(double wall);  // a heartbeat of settings.rattle_planner, at monotonic wall time
   void OnRattleFinished(double t, bool fault, const std::string& reason);  // coordinator DONE / FAULT
   void OnShutdown(double t);
   // Outcome of the service call the last action asked for.
@@ -106,6 +113,8 @@ class Handover {
   bool stale_seen_ = false;    // the command stream was found stale by a check ...
   double stale_wall_ = 0.0;    // ... first at this wall time, and no command since
   bool handback_fault_ = false;
+  double planner_heartbeat_wall_ = -1.0;  // last heartbeat of rattle_planner (< 0: none yet)
+  double granted_wall_ = -1.0;            // wall time of the first check after the grant (< 0: not yet)
   std::uint32_t handbacks_ = 0, redisables_ = 0;
 };
 
