@@ -16,7 +16,7 @@ target_link_libraries(rattle_record ${catkin_LIBRARIES})
 
 install(TARGETS rattle_record RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/rattle DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-catkin_install_python(PROGRAMS scripts/rattle scripts/rattle_viz DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/rattle scripts/rattle_viz scripts/rattle_fault_agent DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch scenarios rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -27,6 +27,12 @@
   <arg name="mlp_address" default="localhost"/>
   <arg name="llp_env" default=""/>
   <arg name="mlp_env" default=""/>
+  <!-- rattle faults: a fault agent (rattle_fault_agent) with this configuration injects one fault from
+       outside the nodes and ends the run once the outcome is settled; RATTLE then reads gnc/ekf from
+       ekf_topic (the agent's relay) when the fault is on gnc/ekf. -->
+  <arg name="fault_config" default=""/>
+  <arg name="ekf_topic" default="gnc/ekf"/>
+  <arg name="shutdown_delay" default="3"/>
 
   <!-- The ISS and the FSW below RATTLE: the simulator with FSW's FAM, PMCs, controller (holding the robot
        until the hand-over) and choreographer (flight mode "off" at first, as on the ISS). -->
@@ -39,7 +45,7 @@
     <arg name="stop_time" value="$(arg stop_time)"/>
     <arg name="start_delay" value="$(arg start_delay)"/>
     <!-- gnc/ekf: FSW's controller (in the sim's manager), RATTLE's two managers, the recorder; each process once -->
-    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') else 0) + 2 + (1 if arg('record') else 0))"/>
+    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') else 0) + (2 if arg('ekf_topic') == 'gnc/ekf' else 1) + (1 if arg('record') else 0))"/>
     <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') else 0) + (0 if arg('fsw') else 1))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="viz" value="$(arg rviz)"/>
@@ -64,12 +70,20 @@
     <arg name="mlp" value="$(arg mlp)"/>
     <arg name="wait_for_handover" value="$(arg fsw)"/>
     <arg name="applied_wrench" value="$(eval 'rattle/applied_wrench' if arg('fsw') else 'sim/applied_wrench')"/>
-    <arg name="mlp_required" value="$(arg shutdown_when_finished)"/>  <!-- the coordinator's shutdown ends the run -->
+    <arg name="mlp_required" value="$(eval arg('shutdown_when_finished') and arg('fault_config') == '')"/>  <!-- the coordinator's shutdown ends the run -->
+    <arg name="ekf_topic" value="$(arg ekf_topic)"/>
+    <arg name="shutdown_delay" value="$(arg shutdown_delay)"/>
     <arg name="llp_address" value="$(arg llp_address)"/>
     <arg name="mlp_address" value="$(arg mlp_address)"/>
     <arg name="llp_env" value="$(arg llp_env)"/>
     <arg name="mlp_env" value="$(arg mlp_env)"/>
   </include>
+
+  <group unless="$(eval arg('fault_config') == '')" ns="/$(arg ns)">
+    <node pkg="rattle_bringup" type="rattle_fault_agent" name="fault_agent" output="screen" required="true">
+      <rosparam command="load" file="$(arg fault_config)"/>
+    </node>
+  </group>
 
   <!-- The operator's view: obstacles, robot, truth path (sim Viz), RRT tree and path (global planner),
        every global plan, the local plan, the tube and the goal (rattle_viz). -->

@@ -32,6 +32,9 @@
        simulator's ground-truth wrench. Never on the robot. -->
   <arg name="wait_for_handover" default="true"/>
   <arg name="applied_wrench" default="rattle/applied_wrench"/>
+  <!-- Where RATTLE's nodelets read FSW's navigation state (rattle faults puts a relay in between). -->
+  <arg name="ekf_topic" default="gnc/ekf"/>
+  <arg name="shutdown_delay" default="3"/>                 <!-- coordinator: sim seconds from DONE/FAULT to shutdown -->
 
   <machine if="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)"/>
   <machine unless="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)" env-loader="$(arg llp_env)"/>
@@ -52,6 +55,7 @@
 
     <node machine="rattle_llp" pkg="nodelet" type="nodelet" name="estimator" output="screen"
           args="load rattle_estimator/Estimator $(arg llp_manager) --no-bond">
+      <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <remap from="rattle/applied_wrench" to="$(arg applied_wrench)"/>
       <param name="wrench_reference" value="$(eval 'origin' if arg('applied_wrench').endswith('sim/applied_wrench') else 'com')"/>
       <param name="scenario" value="$(arg scenario)"/>
@@ -59,6 +63,7 @@
     </node>
     <node machine="rattle_llp" pkg="nodelet" type="nodelet" name="control" output="screen"
           args="load rattle_control/Control $(arg llp_manager) --no-bond">
+      <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="wait_for_handover" value="$(arg wait_for_handover)"/>
     </node>
@@ -68,20 +73,24 @@
           args="manager" output="screen" required="$(arg mlp_required)"/>
     <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="global_planner" output="screen"
           args="load rattle_planner/GlobalPlanner $(arg mlp_manager) --no-bond">
+      <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="wait_for_handover" value="$(arg wait_for_handover)"/>
       <rosparam command="load" file="$(find rattle_planner)/config/global_planner.yaml"/>
     </node>
     <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="local_planner" output="screen"
           args="load rattle_planner/LocalPlanner $(arg mlp_manager) --no-bond">
+      <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="info_aware" value="$(arg info_aware)"/>
       <rosparam command="load" file="$(find rattle_planner)/config/local_planner.yaml"/>
     </node>
     <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="coordinator" output="screen"
           args="load rattle_planner/Coordinator $(arg mlp_manager) --no-bond">
+      <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
+      <param name="shutdown_delay" value="$(arg shutdown_delay)"/>
       <param name="wait_for_handover" value="$(arg wait_for_handover)"/>
     </node>
   </group>

@@ -21,6 +21,7 @@ _LOCAL_PLAN = "rattle/local_plan"
 _INFO_WEIGHTS = "rattle/info_weights"
 _TUBE = "rattle/tube"
 _TUBE_STATE = "rattle/tube_state"
+_HEARTBEAT = "heartbeat"
 
 
 class RunData:
@@ -33,6 +34,7 @@ class RunData:
         self.wrench_t, self.wrench = [], []
         self.bridge_wrench_t, self.bridge_wrench = [], []
         self.handovers = []      # (t, phase, rattle_in_control, reason)
+        self.heartbeat_faults = []  # (t, node, [(id, msg)]) for every heartbeat that carries faults
         self.fsw_com = None      # the centre of mass FSW was told (last mob/inertia)
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
@@ -126,6 +128,10 @@ def read(path):
                 bridge = topic.endswith(_BRIDGE_WRENCH)
                 (data.bridge_wrench_t if bridge else data.wrench_t).append(msg.header.stamp.to_sec())
                 (data.bridge_wrench if bridge else data.wrench).append(vals)
+            elif topic.endswith(_HEARTBEAT):
+                if msg.faults:
+                    data.heartbeat_faults.append((msg.header.stamp.to_sec(), msg.node,
+                                                  [(f.id, f.msg) for f in msg.faults]))
             elif topic.endswith(_HANDOVER):
                 data.handovers.append((msg.header.stamp.to_sec(), msg.phase, msg.rattle_in_control, msg.reason))
             elif topic.endswith(_FSW_INERTIA) and not topic.endswith("inertia_est"):

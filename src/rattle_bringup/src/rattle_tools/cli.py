@@ -5,6 +5,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
 
   rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
   rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S] [--draw-prior]
+  rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
   rattle replay BAG [--scenario SCENARIO | --robot FILE] [--ns NS] [--json FILE]
@@ -18,8 +19,8 @@ import argparse
 import os
 import sys
 
-from rattle_tools import (bench_command, campaign_command, plot_command, replay_command, run_command,
-                          scenario as scenario_mod, sim_command)
+from rattle_tools import (bench_command, campaign_command, faults_command, plot_command, replay_command,
+                          run_command, scenario as scenario_mod, sim_command)
 from rattle_tools.workspace import InputError
 
 
@@ -45,6 +46,14 @@ def main(argv=None):
     p.add_argument("--jobs", type=int, default=2, help="runs at a time, each with its own master (default 2)")
     p.add_argument("--rtf", type=float, default=5.0, help="real-time factor of every run (default 5)")
     p.add_argument("--draw-prior", action="store_true", help="every run draws its prior mean (see rattle run)")
+
+    p = sub.add_parser("faults", help="run a scenario once per fault of the fault matrix and tabulate the outcomes")
+    p.add_argument("scenario")
+    p.add_argument("--out", required=True, help="output folder (replaced only when the matrix completes)")
+    p.add_argument("--only", default=None, help="comma-separated fault names (default: the whole matrix)")
+    p.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    p.add_argument("--rtf", type=float, default=5.0, help="real-time factor where the fault allows (default 5)")
+    p.add_argument("--seed", type=int, default=None, help="random seed (default: the scenario's)")
 
     p = sub.add_parser("plot", help="write the figures of a recorded run folder again from its run.bag")
     p.add_argument("dir")
@@ -80,6 +89,8 @@ def main(argv=None):
             return run_command.run(args)
         if args.command == "campaign":
             return campaign_command.run(args)
+        if args.command == "faults":
+            return faults_command.run(args)
         if args.command == "plot":
             return plot_command.run(args)
         if args.command == "sim":

@@ -1,0 +1,63 @@
+"""The faults `rattle faults` injects, one run each, and what RATTLE must do under each.
+
+A fault is injected from outside the nodes by rattle_fault_agent (a relay between publisher and
+RATTLE's subscribers, SIGKILL, a nodelet unloaded and loaded again, CPU hogs) or by the scenario itself
+(a payload event). `expect` is the documented outcome: "goal" (reached without collision) or "goal or
+safe stop" (reached, or at rest with FSW's controller holding and a fault naming the cause). `detect_s`
+bounds the time from the injection to the first report (a coordinator FAULT, a heartbeat fault or the
+bridge's hand-back) when the run does not reach the goal.
+"""
+
+# Sim time of the injections that happen mid-run: RATTLE has the robot from ~15 s (impeller spin-up) and is
+# well on its way by then.
+INJECT_AT_S = 45.0
+
+_EKF_RELAY_OUT = "rattle/fault/gnc/ekf"
+
+
+def _ekf_relay(**kw):
+    cfg = {"in": "gnc/ekf", "out": _EKF_RELAY_OUT}
+    cfg.update(kw)
+    return cfg
+
+
+FAULTS = [
+    {"name": "none", "what": "no fault (the reference run)", "expect": "goal"},
+    {"name": "ekf_drop_20pct", "what": "20 % of gnc/ekf to RATTLE dropped, the whole run",
+     "agent": {"relay": _ekf_relay(drop_rate=0.2)}, "expect": "goal"},
+    {"name": "ekf_latency_100ms", "what": "gnc/ekf to RATTLE 100 ms late, +-30 ms jitter (order kept), the whole run",
+     "agent": {"relay": _ekf_relay(latency=0.1, jitter=0.03)}, "expect": "goal",
+     # the simulator's lockstep waits for the controller's answer to each gnc/ekf in sim time, which a
+     # relay delaying in sim time can never give: this one runs in real time, as on the robot
+     "rtf": 1.0},
+    {"name": "ekf_duplicate_reorder", "what": "gnc/ekf to RATTLE: 10 % duplicated, 10 % swapped with the next",
+     "agent": {"relay": _ekf_relay(duplicate_rate=0.1, reorder_rate=0.1)}, "expect": "goal"},
+    {"name": "ekf_outage_2s", "what": "no gnc/ekf to RATTLE for 2 s at t = %.0f s" % INJECT_AT_S,
+     "agent": {"relay": _ekf_relay(outage_start=INJECT_AT_S, outage_duration=2.0)}, "expect": "goal or safe stop",
+     "detect_s": 3.0},
+    {"name": "kill_planner_manager", "what": "the MLP-like manager (planners, coordinator) SIGKILLed at t = %.0f s" %
+     INJECT_AT_S, "agent": {"kill": {"node": "rattle_mlp", "at": INJECT_AT_S}}, "expect": "goal or safe stop",
+     "detect_s": 20.0},
+    {"name": "kill_controller_manager", "what": "the LLP-like manager (estimator, controller) SIGKILLed at t = %.0f s"
+     % INJECT_AT_S, "agent": {"kill": {"node": "rattle_llp", "at": INJECT_AT_S}}, "expect": "goal or safe stop",
+     "detect_s": 2.0},
+    {"name": "estimator_restart", "what": "the estimator nodelet unloaded and loaded again at t = %.0f s" % INJECT_AT_S,
+     "agent": {"restart": {"manager": "rattle_llp", "name": "estimator", "type": "rattle_estimator/Estimator",
+                           "at": INJECT_AT_S}}, "expect": "goal"},
+    {"name": "cpu_hogs", "what": "two busy processes on this 2-core machine from t = 0, at real_time_factor 1",
+     "agent": {"cpu_hogs": {"count": 2, "at": 0.0}}, "expect": "goal", "rtf": 1.0},
+    {"name": "payload_10kg", "what": "a 10 kg payload grasped at t = %.0f s (beyond what the tube was sized for)" %
+     INJECT_AT_S, "events": [{"t": INJECT_AT_S, "type": "attach_payload", "mass": 10.0, "inertia": [0.1, 0.1, 0.1]}],
+     "expect": "goal or safe stop", "detect_s": 30.0},
+]
+
+
+def by_name(names):
+    """The faults named in `names` (all when empty); KeyError naming an unknown one."""
+    if not names:
+        return list(FAULTS)
+    known = {f["name"]: f for f in FAULTS}
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise KeyError(", ".join(unknown))
+    return [known[n] for n in names]
