@@ -22,6 +22,7 @@
   <arg name="ctl" default="$(eval arg('fsw') and not arg('scripted'))"/>  <!-- the scripted wrench is the controller -->
   <arg name="choreographer" default="$(arg fsw)"/>
   <arg name="rviz" default="false"/>                <!-- start rviz (needs `make setup-gui`) -->
+  <arg name="pmc_command_topic" default="hw/pmc/command"/>  <!-- where the simulated PMCs listen (a fault relay) -->
 
   <param name="/use_sim_time" value="true"/>
 
@@ -39,6 +40,7 @@
       <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="wait_for_truth_subscribers" value="$(arg wait_for_truth_subscribers)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
+      <remap from="hw/pmc/command" to="$(arg pmc_command_topic)"/>
     </node>
 
     <node if="$(arg choreographer)" pkg="nodelet" type="nodelet" name="choreographer" output="screen"

@@ -32,6 +32,7 @@
        ekf_topic (the agent's relay) when the fault is on gnc/ekf. -->
   <arg name="fault_config" default=""/>
   <arg name="ekf_topic" default="gnc/ekf"/>
+  <arg name="pmc_command_topic" default="hw/pmc/command"/>  <!-- where the simulated PMCs listen -->
   <arg name="shutdown_delay" default="3"/>
 
   <!-- The ISS and the FSW below RATTLE: the simulator with FSW's FAM, PMCs, controller (holding the robot
@@ -51,6 +52,7 @@
     <arg name="viz" value="$(arg rviz)"/>
     <arg name="rviz" value="false"/>
     <arg name="fsw" value="$(arg fsw)"/>
+    <arg name="pmc_command_topic" value="$(arg pmc_command_topic)"/>
   </include>
 
   <!-- The FSW bridge in the simulator's (FSW's) manager, so its watchdog outlives RATTLE's managers; then

@@ -13,7 +13,7 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import campaign_table, geometry, launcher, plan_markers, summary
+from rattle_tools import campaign_table, fault_matrix, faults_command, geometry, launcher, plan_markers, summary
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -114,6 +114,67 @@ def _plan(positions, dim=13):
     for x in positions:
         p.states += list(x) + [0.0] * (dim - 3)
     return p
+
+
+class FaultJudgement(unittest.TestCase):
+    FAULT = {"name": "x", "expect": "goal or safe stop", "detect_s": 2.0}
+
+    @staticmethod
+    def _summary(reached=False, collisions=0, speed=0.0, final_phase=6):
+        return {"reached_goal": reached, "collisions": collisions, "final": {"velocity": [speed, 0.0, 0.0]},
+                "handover": {"final_phase": final_phase}}
+
+    @staticmethod
+    def _data(statuses=(), heartbeats=(), handovers=()):
+        return types.SimpleNamespace(statuses=list(statuses), heartbeat_faults=list(heartbeats),
+                                     handovers=list(handovers))
+
+    def test_safe_stop_needs_rest_fsw_and_a_report_in_time(self):
+        handed_back = [(45.4, 6, False, "RATTLE's controller faulted: gnc/ekf stale")]
+        data = self._data(statuses=[(44.0, "coordinator", 2, "tracking", 0, 0),
+                                    (45.6, "coordinator", 5, "control handed back", 0, 1)],
+                          heartbeats=[(45.3, "control", [(202, "gnc/ekf stale")]), (46.3, "control", [(202, "again")])],
+                          handovers=handed_back)
+        r = faults_command.judge(self.FAULT, self._summary(), data, 45.0)
+        self.assertEqual(r["outcome"], "safe stop")
+        self.assertTrue(r["passed"])
+        self.assertAlmostEqual(r["detection_s"], 0.3)
+        self.assertEqual(len(r["reports"]), 3)  # each heartbeat fault once, the coordinator, the hand-back
+        # Detected too late, still moving, FSW not holding, nothing reported, or a collision: not as documented.
+        late = self._data(heartbeats=[(48.0, "control", [(202, "late")])],
+                          handovers=[(48.5, 6, False, "RATTLE's controller faulted: late")])
+        self.assertFalse(faults_command.judge(self.FAULT, self._summary(), late, 45.0)["passed"])
+        for summary_, data_ in ((self._summary(speed=0.02), data), (self._summary(final_phase=5), data),
+                                (self._summary(), self._data()), (self._summary(collisions=1), data)):
+            r = faults_command.judge(self.FAULT, summary_, data_, 45.0)
+            self.assertEqual(r["outcome"], "FAILED", (summary_, r))
+            self.assertFalse(r["passed"])
+        # Reports from before the injection do not count.
+        early = self._data(heartbeats=[(10.0, "control", [(202, "old")])], handovers=[])
+        self.assertEqual(faults_command.judge(self.FAULT, self._summary(), early, 45.0)["outcome"], "FAILED")
+
+    def test_goal_only_faults_fail_on_a_safe_stop(self):
+        data = self._data(handovers=[(50.0, 6, False, "heartbeat of RATTLE's 'coordinator' lost")])
+        r = faults_command.judge(dict(self.FAULT, expect="goal"), self._summary(), data, 45.0)
+        self.assertEqual(r["outcome"], "safe stop")
+        self.assertFalse(r["passed"])
+        ok = faults_command.judge(dict(self.FAULT, expect="goal"), self._summary(reached=True), self._data(), None)
+        self.assertEqual(ok["outcome"], "goal")
+        self.assertTrue(ok["passed"])
+        self.assertIsNone(ok["detection_s"])
+        # A normal finish's hand-back is not a fault report.
+        finished = self._data(handovers=[(150.0, 6, False, "RATTLE finished: goal reached")])
+        self.assertEqual(faults_command.judge(self.FAULT, self._summary(), finished, 0.0)["reports"], [])
+
+    def test_matrix_names_are_unique_and_injections_move_with_the_time(self):
+        names = [f["name"] for f in fault_matrix.matrix()]
+        self.assertEqual(len(names), len(set(names)))
+        late = {f["name"]: f for f in fault_matrix.matrix(60.0)}
+        self.assertEqual(late["kill_planner_manager"]["agent"]["kill"]["at"], 60.0)
+        self.assertEqual(late["ekf_outage_2s"]["agent"]["relay"]["outage_start"], 60.0)
+        self.assertEqual(late["payload_10kg"]["events"][0]["t"], 60.0)
+        with self.assertRaises(KeyError):
+            fault_matrix.by_name(["no_such_fault"])
 
 
 class Launcher(unittest.TestCase):

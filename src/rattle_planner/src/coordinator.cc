@@ -115,6 +115,11 @@ bool Coordinator::OnGlobalPlanningFailed(double, const std::string& reason) {
   return Fault("global planning failed: " + reason);
 }
 
+bool Coordinator::OnLocalPlanningFailed(double, const std::string& reason) {
+  if (!active()) return false;
+  return Fault(reason.rfind("local planning failed", 0) == 0 ? reason : "local planning failed: " + reason);
+}
+
 bool Coordinator::OnLocalPlan(double t, bool fallback, const std::string& reason) {
   if (!active()) return false;
   last_local_t_ = t;

@@ -77,6 +77,12 @@ void CoordinatorRos::OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
 }
 
 void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
+  if (msg->node == "local_planner") {
+    if (msg->phase != rattle_msgs::Status::FAULT) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    Publish(coordinator_->OnLocalPlanningFailed(ros::Time::now().toSec(), msg->reason));
+    return;
+  }
   if (msg->node != "global_planner") return;
   std::lock_guard<std::mutex> lock(mutex_);
   const double t = ros::Time::now().toSec();

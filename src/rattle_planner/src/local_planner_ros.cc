@@ -143,6 +143,7 @@ void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
 
 void LocalPlannerRos::OnTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
+  period_retries_ = 0;  // a new period: its own retries (the failure streak goes on)
   requested_ = true;
   request_reason_ = "replan period";
   wake_.notify_one();
@@ -198,9 +199,19 @@ void LocalPlannerRos::Worker() {
       problem.initial_inputs.resize(n, rattle::Input::Zero());
     }
     const rattle::Theta sigma = sigma_;
+    // A retry (after an unsolved plan) gets the solver's limits doubled per retry.
+    std::unique_ptr<LocalPlanner> retry_planner;
+    if (period_retries_ > 0) {
+      LocalPlannerSettings s = planner_->settings();
+      const double scale = std::pow(2.0, period_retries_);
+      s.time_limit *= scale;
+      s.max_iterations = static_cast<int>(std::lround(scale * s.max_iterations));
+      retry_planner = std::make_unique<LocalPlanner>(s);
+    }
+    const LocalPlanner& solver = retry_planner ? *retry_planner : *planner_;
     lock.unlock();
 
-    const LocalPlanResult result = planner_->Plan(problem);
+    const LocalPlanResult result = solver.Plan(problem);
     rattle_msgs::InfoWeights weights_msg;
     InfoWeightsToMsg(weights, settings_.weights, sigma, stamp, &weights_msg);
     pub_weights_.publish(weights_msg);
@@ -208,12 +219,36 @@ void LocalPlannerRos::Worker() {
     lock.lock();
     solve_ms_.Add(1e3 * result.solve_time_s);
     char buf[320];
+    // Unsolved: no plan, or the chain fell back to the previous remainder or to braking (flown meanwhile).
+    const bool unsolved = !result.ok() || result.status == LocalPlanStatus::kFallbackPrevious ||
+                          result.status == LocalPlanStatus::kFallbackBrake;
+    std::string retry_note;
+    bool fault_now = false;
+    if (unsolved) {
+      ++failure_streak_;
+      if (failure_streak_ >= settings_.fault_after_failures) {
+        fault_now = !faulted_;
+        faulted_ = true;
+      } else if (period_retries_ < settings_.plan_retries) {
+        ++period_retries_;
+        ++retries_;
+        requested_ = true;
+        request_reason_ = "retry " + std::to_string(period_retries_) + " of " + std::to_string(settings_.plan_retries);
+        retry_note = "; retrying with the solver's limits x" + std::to_string(1 << period_retries_);
+      }
+    } else {
+      failure_streak_ = 0;
+      period_retries_ = 0;
+      faulted_ = false;
+    }
     if (!result.ok()) {
       ++invalid_;
-      std::snprintf(buf, sizeof(buf), "no local plan (%s): %s", why.c_str(), result.reason.c_str());
+      std::snprintf(buf, sizeof(buf), "no local plan (%s): %s%s", why.c_str(), result.reason.c_str(), retry_note.c_str());
       last_result_ = buf;
+      const std::string fault = fault_now ? FailureStreakReason() : std::string();
       lock.unlock();
-      PublishStatus(rattle_msgs::Status::FAULT, last_result_);
+      PublishStatus(fault.empty() ? rattle_msgs::Status::REPLANNING : rattle_msgs::Status::FAULT,
+                    fault.empty() ? last_result_ : fault);
       lock.lock();
       continue;
     }
@@ -239,18 +274,28 @@ void LocalPlannerRos::Worker() {
       std::snprintf(inside, sizeof(inside), "; start %.1f mm inside the obstacle margin or bounds (recovering)",
                     1e3 * result.start_violation);
     }
-    std::snprintf(buf, sizeof(buf), "local plan %u (%s): %s, %d iterations, %.0f ms, end %.3f m off%s%s%s", id,
+    std::snprintf(buf, sizeof(buf), "local plan %u (%s): %s, %d iterations, %.0f ms, end %.3f m off%s%s%s%s", id,
                   why.c_str(), LocalPlanStatusName(result.status), result.iterations, 1e3 * result.solve_time_s,
-                  result.end_error, inside, result.fallback ? ": " : "", result.fallback ? result.reason.c_str() : "");
+                  result.end_error, inside, result.fallback ? ": " : "", result.fallback ? result.reason.c_str() : "",
+                  retry_note.c_str());
     last_result_ = buf;
+    const std::string fault = fault_now ? FailureStreakReason() : std::string();
     lock.unlock();
 
     rattle_msgs::Plan msg;
     LocalPlanToMsg(result, settings_.planner.dt, stamp, id, &msg);
-    pub_plan_.publish(msg);
-    PublishStatus(result.fallback ? rattle_msgs::Status::REPLANNING : rattle_msgs::Status::TRACKING, last_result_);
+    pub_plan_.publish(msg);  // the fallback (braking, or the previous remainder) is flown in any case
+    PublishStatus(!fault.empty()      ? rattle_msgs::Status::FAULT
+                  : result.fallback ? rattle_msgs::Status::REPLANNING
+                                    : rattle_msgs::Status::TRACKING,
+                  fault.empty() ? last_result_ : fault);
     lock.lock();
   }
+}
+
+std::string LocalPlannerRos::FailureStreakReason() const {
+  return "local planning failed " + std::to_string(failure_streak_) + " times in a row (" +
+         std::to_string(settings_.plan_retries) + " retries per period): " + last_result_;
 }
 
 void LocalPlannerRos::PublishStatus(std::uint8_t phase, const std::string& reason) {
@@ -282,6 +327,8 @@ void LocalPlannerRos::PublishDiagnostics() {
   status.values = {KeyValue("plans", plan_id_),
                    KeyValue("solved", static_cast<double>(solved_)),
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
+                   KeyValue("retries", static_cast<double>(retries_)),
+                   KeyValue("failure_streak", static_cast<double>(failure_streak_)),
                    KeyValue("no_plan", static_cast<double>(invalid_)),
                    KeyValue("starts_inside_margin", static_cast<double>(starts_inside_margin_)),
                    KeyValue("tube_updates", static_cast<double>(tube_updates_)),

@@ -74,6 +74,8 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("follow_tube", &s.follow_tube);
   table.Add("tube_force_share", &s.tube_force_share, Range{0.0, 1.0, true, false});
   table.Add("info_on_final_horizon", &s.info_on_final_horizon);
+  table.Add("plan_retries", &s.plan_retries, Range::Between(0, 10));
+  table.Add("fault_after_failures", &s.fault_after_failures, Range::Between(1, 100));
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
   if (!(s.plan_lead < s.replan_period)) throw SettingsError(table.Path("plan_lead"), "must be below replan_period");

@@ -171,6 +171,17 @@ TEST(Coordinator, FaultsCarryTheirReason) {
     EXPECT_TRUE(c.OnGlobalPlanningFailed(10.5, "no plan within 1.00 s"));
     EXPECT_EQ(c.phase(), Phase::kFault);
   }
+  {
+    // The local planner's FAULT (unsolved plans in a row beyond its retries) ends the mission; before
+    // the start it is nothing to act on.
+    Coordinator c(Settings());
+    EXPECT_FALSE(c.OnLocalPlanningFailed(0.0, "local planning failed 5 times in a row"));
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    EXPECT_TRUE(c.OnLocalPlanningFailed(30.0, "local planning failed 5 times in a row (2 retries per period): brake"));
+    EXPECT_EQ(c.phase(), Phase::kFault);
+    EXPECT_EQ(c.reason().find("local planning failed 5 times"), 0u) << c.reason();
+  }
 }
 
 TEST(Coordinator, NonFiniteStatesAreIgnoredAndBadSettingsRefused) {

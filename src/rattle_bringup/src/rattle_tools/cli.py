@@ -5,7 +5,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
 
   rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
   rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S] [--draw-prior]
-  rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N]
+  rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
   rattle replay BAG [--scenario SCENARIO | --robot FILE] [--ns NS] [--json FILE]
@@ -19,7 +19,7 @@ import argparse
 import os
 import sys
 
-from rattle_tools import (bench_command, campaign_command, faults_command, plot_command, replay_command,
+from rattle_tools import (bench_command, campaign_command, fault_matrix, faults_command, plot_command, replay_command,
                           run_command, scenario as scenario_mod, sim_command)
 from rattle_tools.workspace import InputError
 
@@ -54,6 +54,8 @@ def main(argv=None):
     p.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
     p.add_argument("--rtf", type=float, default=5.0, help="real-time factor where the fault allows (default 5)")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the scenario's)")
+    p.add_argument("--inject-at", type=float, default=fault_matrix.INJECT_AT_S,
+                   help="sim time of the mid-run injections (default %.0f s)" % fault_matrix.INJECT_AT_S)
 
     p = sub.add_parser("plot", help="write the figures of a recorded run folder again from its run.bag")
     p.add_argument("dir")

@@ -8,8 +8,8 @@ bounds the time from the injection to the first report (a coordinator FAULT, a h
 bridge's hand-back) when the run does not reach the goal.
 """
 
-# Sim time of the injections that happen mid-run: RATTLE has the robot from ~15 s (impeller spin-up) and is
-# well on its way by then.
+# Sim time of the injections that happen mid-run (default): RATTLE has the robot from ~15 s (impeller
+# spin-up) and is well on its way by then.
 INJECT_AT_S = 45.0
 
 _EKF_RELAY_OUT = "rattle/fault/gnc/ekf"
@@ -21,42 +21,55 @@ def _ekf_relay(**kw):
     return cfg
 
 
-FAULTS = [
-    {"name": "none", "what": "no fault (the reference run)", "expect": "goal"},
-    {"name": "ekf_drop_20pct", "what": "20 % of gnc/ekf to RATTLE dropped, the whole run",
-     "agent": {"relay": _ekf_relay(drop_rate=0.2)}, "expect": "goal"},
-    {"name": "ekf_latency_100ms", "what": "gnc/ekf to RATTLE 100 ms late, +-30 ms jitter (order kept), the whole run",
-     "agent": {"relay": _ekf_relay(latency=0.1, jitter=0.03)}, "expect": "goal",
-     # the simulator's lockstep waits for the controller's answer to each gnc/ekf in sim time, which a
-     # relay delaying in sim time can never give: this one runs in real time, as on the robot
-     "rtf": 1.0},
-    {"name": "ekf_duplicate_reorder", "what": "gnc/ekf to RATTLE: 10 % duplicated, 10 % swapped with the next",
-     "agent": {"relay": _ekf_relay(duplicate_rate=0.1, reorder_rate=0.1)}, "expect": "goal"},
-    {"name": "ekf_outage_2s", "what": "no gnc/ekf to RATTLE for 2 s at t = %.0f s" % INJECT_AT_S,
-     "agent": {"relay": _ekf_relay(outage_start=INJECT_AT_S, outage_duration=2.0)}, "expect": "goal or safe stop",
-     "detect_s": 3.0},
-    {"name": "kill_planner_manager", "what": "the MLP-like manager (planners, coordinator) SIGKILLed at t = %.0f s" %
-     INJECT_AT_S, "agent": {"kill": {"node": "rattle_mlp", "at": INJECT_AT_S}}, "expect": "goal or safe stop",
-     "detect_s": 20.0},
-    {"name": "kill_controller_manager", "what": "the LLP-like manager (estimator, controller) SIGKILLed at t = %.0f s"
-     % INJECT_AT_S, "agent": {"kill": {"node": "rattle_llp", "at": INJECT_AT_S}}, "expect": "goal or safe stop",
-     "detect_s": 2.0},
-    {"name": "estimator_restart", "what": "the estimator nodelet unloaded and loaded again at t = %.0f s" % INJECT_AT_S,
-     "agent": {"restart": {"manager": "rattle_llp", "name": "estimator", "type": "rattle_estimator/Estimator",
-                           "at": INJECT_AT_S}}, "expect": "goal"},
-    {"name": "cpu_hogs", "what": "two busy processes on this 2-core machine from t = 0, at real_time_factor 1",
-     "agent": {"cpu_hogs": {"count": 2, "at": 0.0}}, "expect": "goal", "rtf": 1.0},
-    {"name": "payload_10kg", "what": "a 10 kg payload grasped at t = %.0f s (beyond what the tube was sized for)" %
-     INJECT_AT_S, "events": [{"t": INJECT_AT_S, "type": "attach_payload", "mass": 10.0, "inertia": [0.1, 0.1, 0.1]}],
-     "expect": "goal or safe stop", "detect_s": 30.0},
-]
+def matrix(at=INJECT_AT_S):
+    """The fault matrix with the mid-run injections at sim time `at`."""
+    return [
+        {"name": "none", "what": "no fault (the reference run)", "expect": "goal"},
+        # The simulator's lockstep waits (up to 0.1 s wall) for the controller's answer to every gnc/ekf it
+        # published, which a relay that drops, delays or reorders in between withholds: the relay faults
+        # run without it, at real_time_factor 2 or 1.
+        {"name": "ekf_drop_20pct", "what": "20 % of gnc/ekf to RATTLE dropped, the whole run",
+         "agent": {"relay": _ekf_relay(drop_rate=0.2)}, "expect": "goal", "rtf": 2.0, "lockstep": False},
+        {"name": "ekf_latency_100ms", "what": "gnc/ekf to RATTLE 100 ms late, +-30 ms jitter (order kept), the whole run",
+         "agent": {"relay": _ekf_relay(latency=0.1, jitter=0.03)}, "expect": "goal", "rtf": 1.0, "lockstep": False},
+        {"name": "ekf_duplicate_reorder", "what": "gnc/ekf to RATTLE: 10 % duplicated, 10 % swapped with the next",
+         "agent": {"relay": _ekf_relay(duplicate_rate=0.1, reorder_rate=0.1)}, "expect": "goal", "rtf": 2.0,
+         "lockstep": False},
+        {"name": "ekf_outage_2s", "what": "no gnc/ekf to RATTLE for 2 s at t = %.0f s" % at,
+         "agent": {"relay": _ekf_relay(outage_start=at, outage_duration=2.0)}, "expect": "goal or safe stop",
+         "detect_s": 3.0},
+        {"name": "pmc_stall_3s", "what": "FSW's FAM -> PMC command path stalled for 3 s at t = %.0f s (the PMCs' "
+         "2 s timeout stops the impellers and closes the nozzles)" % at,
+         "agent": {"relay": {"in": "hw/pmc/command", "out": "rattle/fault/hw/pmc/command", "outage_start": at,
+                             "outage_duration": 3.0}}, "expect": "goal or safe stop", "detect_s": 5.0},
+        {"name": "kill_planner_manager", "what": "the MLP-like manager (planners, coordinator) SIGKILLed at t = %.0f s" %
+         at, "agent": {"kill": {"node": "rattle_mlp", "at": at}}, "expect": "goal or safe stop",
+         "detect_s": 20.0},
+        {"name": "kill_controller_manager", "what": "the LLP-like manager (estimator, controller) SIGKILLed at t = %.0f s"
+         % at, "agent": {"kill": {"node": "rattle_llp", "at": at}}, "expect": "goal or safe stop",
+         "detect_s": 2.0},
+        {"name": "estimator_restart", "what": "the estimator nodelet unloaded and loaded again at t = %.0f s" % at,
+         "agent": {"restart": {"manager": "rattle_llp", "name": "estimator", "type": "rattle_estimator/Estimator",
+                               "at": at}}, "expect": "goal"},
+        {"name": "local_solver_failing", "what": "the local planner reloaded at t = %.0f s with its solver limited to 1 "
+         "iteration: every solve fails (5 in a row and on)" % at,
+         "agent": {"restart": {"manager": "rattle_mlp", "name": "local_planner", "type": "rattle_planner/LocalPlanner",
+                               "at": at, "params": {"max_iterations": 1}}},
+         "expect": "goal or safe stop", "detect_s": 20.0},
+        {"name": "cpu_hogs", "what": "two busy processes on this 2-core machine from t = 0, at real_time_factor 1",
+         "agent": {"cpu_hogs": {"count": 2, "at": 0.0}}, "expect": "goal", "rtf": 1.0},
+        {"name": "payload_10kg", "what": "a 10 kg payload grasped at t = %.0f s (beyond what the tube was sized for)" %
+         at, "events": [{"t": at, "type": "attach_payload", "mass": 10.0, "inertia": [0.1, 0.1, 0.1]}],
+         "expect": "goal or safe stop", "detect_s": 30.0},
+    ]
 
 
-def by_name(names):
-    """The faults named in `names` (all when empty); KeyError naming an unknown one."""
+def by_name(names, at=INJECT_AT_S):
+    """The faults named in `names` (all when empty), injected at `at`; KeyError naming an unknown one."""
+    faults = matrix(at)
     if not names:
-        return list(FAULTS)
-    known = {f["name"]: f for f in FAULTS}
+        return faults
+    known = {f["name"]: f for f in faults}
     unknown = [n for n in names if n not in known]
     if unknown:
         raise KeyError(", ".join(unknown))

@@ -7,6 +7,8 @@ import json
 import os
 import shutil
 import sys
+import threading
+import traceback
 
 import yaml
 
@@ -19,6 +21,9 @@ _SETTLE_S = 20.0           # sim seconds the run goes on after FSW's controller 
 _AT_REST_MPS = 0.01        # "at rest": true speed at the end of the run at most this
 FSW_IN_CONTROL = 6
 COORDINATOR_FAULT = 5
+# Runs go two at a time in threads; matplotlib (and its text parser) is not thread-safe: one report at a
+# time (two threads drawing at once failed with a mathtext parse error on a tick label).
+_REPORT_LOCK = threading.Lock()
 
 
 def _scenario_for(fault, scenario_path, folder):
@@ -91,10 +96,17 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
                    "stop_time": limit + _HANDOVER_ALLOWANCE_S + 5.0, "shutdown_when_finished": "true",
                    "record": "true", "bag": bag, "fsw": "true", "fault_config": config,
                    "ekf_topic": relay["out"] if relay and relay["in"] == "gnc/ekf" else "gnc/ekf"}
+    if relay and relay["in"] == "hw/pmc/command":
+        launch_args["pmc_command_topic"] = relay["out"]
+    if "lockstep" in fault:
+        launch_args["lockstep"] = "true" if fault["lockstep"] else "false"
+    # A fault may slow the run below its real-time factor (the simulator's lockstep waiting for answers
+    # that do not come, CPU hogs): half as much wall time again.
     result = launcher.run(bringup_path("launch", "iss_rattle.launch"), launch_args,
-                          (limit + _HANDOVER_ALLOWANCE_S + 10.0) / rtf + _STARTUP_ALLOWANCE_S,
+                          1.5 * (limit + _HANDOVER_ALLOWANCE_S + 10.0) / rtf + _STARTUP_ALLOWANCE_S,
                           os.path.join(folder, "logs"))
     row = {"name": fault["name"], "what": fault["what"], "expect": fault["expect"], "rtf": rtf,
+           "lockstep": launch_args.get("lockstep", "default"),
            "folder": os.path.basename(folder)}
     if result.timed_out or not os.path.isfile(bag):
         row.update({"outcome": "FAILED", "passed": False,
@@ -108,7 +120,8 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
     injected = [e["t"] for e in injection.get("events", []) if e.get("injected")]
     injected_at = injected[0] if injected else (fault["events"][0]["t"] if fault.get("events") else None)
     loaded = scenario_mod.load(path)
-    summary = report_mod.write(bag, loaded, "informative", result.wall_time_s, seed, folder)
+    with _REPORT_LOCK:
+        summary = report_mod.write(bag, loaded, "informative", result.wall_time_s, seed, folder)
     data = bag_data.read(bag)
     row.update(judge(fault, summary, data, injected_at))
     row.update({"injected_at_s": injected_at, "injection": injection, "reached_goal": summary["reached_goal"],
@@ -118,6 +131,20 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
                 "handed_back": (summary.get("handover") or {}).get("handed_back_reason"),
                 "sim_time_s": summary["sim_time_s"], "wall_time_s": summary["wall_time_s"]})
     return row
+
+
+def _run_fault_safely(fault, scenario_path, scenario, rtf, seed, folder):
+    """_run_fault, with anything it raises reported in the fault's row: one fault's failure does not
+    lose the others' runs."""
+    try:
+        return _run_fault(fault, scenario_path, scenario, rtf, seed, folder)
+    except Exception as e:  # noqa: BLE001 (reported, with the traceback in the folder)
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "error.txt"), "w") as f:
+            f.write(traceback.format_exc())
+        return {"name": fault["name"], "what": fault["what"], "expect": fault["expect"], "outcome": "FAILED",
+                "passed": False, "error": "%s: %s (see %s/error.txt)" % (type(e).__name__, e, fault["name"]),
+                "folder": os.path.basename(folder)}
 
 
 def _fmt(x, spec):
@@ -149,10 +176,12 @@ def run(args):
         raise InputError("--jobs must be >= 1")
     if not args.rtf > 0:
         raise InputError("--rtf must be > 0")
+    if not args.inject_at > 0:
+        raise InputError("--inject-at must be > 0 (sim seconds)")
     try:
-        faults = fault_matrix.by_name([n for n in (args.only or "").split(",") if n])
+        faults = fault_matrix.by_name([n for n in (args.only or "").split(",") if n], args.inject_at)
     except KeyError as e:
-        raise InputError("unknown fault(s) %s; known: %s" % (e.args[0], ", ".join(f["name"] for f in fault_matrix.FAULTS)))
+        raise InputError("unknown fault(s) %s; known: %s" % (e.args[0], ", ".join(f["name"] for f in fault_matrix.matrix())))
     seed = args.seed if args.seed is not None else scenario["seed"]
     out, staging = output.prepare(args.out)
     try:
@@ -160,7 +189,7 @@ def run(args):
               (scenario["name"], len(faults), seed, args.jobs, args.rtf), flush=True)
         rows = []
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-            futures = [pool.submit(_run_fault, f, scenario_path, scenario, args.rtf, seed, os.path.join(staging, f["name"]))
+            futures = [pool.submit(_run_fault_safely, f, scenario_path, scenario, args.rtf, seed, os.path.join(staging, f["name"]))
                        for f in faults]
             for future in concurrent.futures.as_completed(futures):
                 r = future.result()

@@ -1,5 +1,6 @@
 """PNG figures of a run (matplotlib from Debian, headless Agg backend)."""
 import os
+import sys
 
 import matplotlib
 
@@ -125,25 +126,27 @@ def estimates(data, truth, path):
 
 def write_all(data, scenario, clear, out_dir, truth=None, timing_ms=None):
     """Writes every figure into out_dir and returns their file names (the paper's figures when the run
-    has the planners' and the tube's messages)."""
-    trajectory(data, scenario, os.path.join(out_dir, "trajectory.png"))
-    states(data, os.path.join(out_dir, "states.png"))
-    wrench(data, os.path.join(out_dir, "wrench.png"))
-    clearance(data.pose_t, clear, os.path.join(out_dir, "clearance.png"))
-    names = ["trajectory.png", "states.png", "wrench.png", "clearance.png"]
+    has the planners' and the tube's messages). A figure that cannot be drawn is left out with a warning
+    on stderr: the run's summary does not depend on it."""
+    jobs = [("trajectory.png", lambda p: trajectory(data, scenario, p)), ("states.png", lambda p: states(data, p)),
+            ("wrench.png", lambda p: wrench(data, p)), ("clearance.png", lambda p: clearance(data.pose_t, clear, p))]
     if truth is not None and len(data.estimate_t):
-        estimates(data, truth, os.path.join(out_dir, "estimates.png"))
-        names.append("estimates.png")
+        jobs.append(("estimates.png", lambda p: estimates(data, truth, p)))
     if data.local_plans:
-        paper_figures.information(data, os.path.join(out_dir, "information.png"))
-        names.append("information.png")
+        jobs.append(("information.png", lambda p: paper_figures.information(data, p)))
     if len(data.tube_t):
-        paper_figures.tube(data, os.path.join(out_dir, "tube.png"))
-        names.append("tube.png")
+        jobs.append(("tube.png", lambda p: paper_figures.tube(data, p)))
     if data.global_paths:
-        paper_figures.plans(data, scenario, os.path.join(out_dir, "plans.png"))
-        names.append("plans.png")
+        jobs.append(("plans.png", lambda p: paper_figures.plans(data, scenario, p)))
     if timing_ms:
-        paper_figures.timing(timing_ms, os.path.join(out_dir, "timing.png"))
-        names.append("timing.png")
+        jobs.append(("timing.png", lambda p: paper_figures.timing(timing_ms, p)))
+    names = []
+    for name, draw in jobs:
+        try:
+            draw(os.path.join(out_dir, name))
+            names.append(name)
+        except Exception as e:  # noqa: BLE001 (a figure is not worth the run)
+            plt.close("all")
+            print("rattle: warning: figure %s not written: %s: %s" % (name, type(e).__name__, str(e).strip()[:200]),
+                  file=sys.stderr)
     return names

@@ -67,6 +67,8 @@ class Coordinator {
   // A replan failed but the global planner keeps the current plan (still clear): back to TRACKING.
   bool OnGlobalPlanKept(double t, const std::string& reason);
   bool OnGlobalPlanningFailed(double t, const std::string& reason);
+  // The local planner's FAULT: unsolved plans in a row beyond its retries (it flies a braking fallback).
+  bool OnLocalPlanningFailed(double t, const std::string& reason);
   bool OnLocalPlan(double t, bool fallback, const std::string& reason);
   bool OnState(double t, const rattle::State& x);
   bool OnTick(double t);  // time limits and timeouts

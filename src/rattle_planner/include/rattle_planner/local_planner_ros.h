@@ -93,10 +93,15 @@ class LocalPlannerRos {
   rattle::TimingRing<256> solve_ms_;
   std::string config_error_;
 
+  std::string FailureStreakReason() const;  // under mutex_
   std::thread worker_;
   rattle::Heartbeat* heartbeat_ = nullptr;
   static constexpr int kFailingStreak = 3;  // consecutive fallback plans that raise LOCAL_PLANNER_FAILING
   int fallback_streak_ = 0;  // the nodelet host's (FSW fault reporting)
+  int failure_streak_ = 0;   // unsolved plans in a row (brake / previous-remainder fallbacks, invalid input)
+  int period_retries_ = 0;   // retries made since the last solved plan or replan period
+  std::uint64_t retries_ = 0;
+  bool faulted_ = false;     // FAULT reported for the current streak
   ros::Publisher pub_plan_, pub_weights_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_, sub_tube_;
   ros::Timer timer_;

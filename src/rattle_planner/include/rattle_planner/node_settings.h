@@ -57,6 +57,13 @@ struct LocalPlannerNodeSettings {
   // behind, 2 cm off the plan beside wall_a, a gap the margin (which covers x - z_bar) does not cover:
   // clearance 4.5 mm below the tube's bound in one of ten informative runs.
   double tube_force_share = 0.8;
+  // A plan that is not solved (the chain fell back to the previous plan's remainder or to braking;
+  // the fallback is flown meanwhile) is retried at once, up to plan_retries times per replan period,
+  // each with the solver's time and iteration limits doubled. After fault_after_failures unsolved
+  // plans in a row the node reports FAULT (the coordinator ends the mission, FSW's controller takes
+  // the robot); a non-informative fallback is a solved plan.
+  int plan_retries = 2;
+  int fault_after_failures = 5;
 };
 
 struct CoordinatorNodeSettings {
