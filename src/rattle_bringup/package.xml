@@ -24,7 +24,7 @@
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospkg</exec_depend>
   <exec_depend>rosgraph</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nodelet</exec_depend>
   <exec_depend>ff_msgs</exec_depend>
   <exec_depend>rattle_msgs</exec_depend>

@@ -32,6 +32,7 @@
        ekf_topic (the agent's relay) when the fault is on gnc/ekf. -->
   <arg name="fault_config" default=""/>
   <arg name="ekf_topic" default="gnc/ekf"/>
+  <arg name="obstacles_topic" default="rattle/obstacles"/>
   <arg name="pmc_command_topic" default="hw/pmc/command"/>  <!-- where the simulated PMCs listen -->
   <arg name="shutdown_delay" default="3"/>
 
@@ -74,6 +75,7 @@
     <arg name="applied_wrench" value="$(eval 'rattle/applied_wrench' if arg('fsw') else 'sim/applied_wrench')"/>
     <arg name="mlp_required" value="$(eval arg('shutdown_when_finished') and arg('fault_config') == '')"/>  <!-- the coordinator's shutdown ends the run -->
     <arg name="ekf_topic" value="$(arg ekf_topic)"/>
+    <arg name="obstacles_topic" value="$(arg obstacles_topic)"/>
     <arg name="shutdown_delay" value="$(arg shutdown_delay)"/>
     <arg name="llp_address" value="$(arg llp_address)"/>
     <arg name="mlp_address" value="$(arg mlp_address)"/>

@@ -34,6 +34,7 @@
   <arg name="applied_wrench" default="rattle/applied_wrench"/>
   <!-- Where RATTLE's nodelets read FSW's navigation state (rattle faults puts a relay in between). -->
   <arg name="ekf_topic" default="gnc/ekf"/>
+  <arg name="obstacles_topic" default="rattle/obstacles"/>  <!-- where the planners read the obstacle set -->
   <arg name="shutdown_delay" default="3"/>                 <!-- coordinator: sim seconds from DONE/FAULT to shutdown -->
 
   <machine if="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)"/>
@@ -74,6 +75,7 @@
     <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="global_planner" output="screen"
           args="load rattle_planner/GlobalPlanner $(arg mlp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
+      <remap from="rattle/obstacles" to="$(arg obstacles_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="wait_for_handover" value="$(arg wait_for_handover)"/>
       <rosparam command="load" file="$(find rattle_planner)/config/global_planner.yaml"/>
@@ -81,6 +83,7 @@
     <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="local_planner" output="screen"
           args="load rattle_planner/LocalPlanner $(arg mlp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
+      <remap from="rattle/obstacles" to="$(arg obstacles_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="info_aware" value="$(arg info_aware)"/>
       <rosparam command="load" file="$(find rattle_planner)/config/local_planner.yaml"/>

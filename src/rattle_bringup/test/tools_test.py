@@ -149,9 +149,17 @@ class FaultJudgement(unittest.TestCase):
             r = faults_command.judge(self.FAULT, summary_, data_, 45.0)
             self.assertEqual(r["outcome"], "FAILED", (summary_, r))
             self.assertFalse(r["passed"])
-        # Reports from before the injection do not count.
-        early = self._data(heartbeats=[(10.0, "control", [(202, "old")])], handovers=[])
+        # Reports from before the injection do not count, nor does a fault raised before it and still
+        # carried by later heartbeats; a hand-back before the injection fails the run.
+        early = self._data(heartbeats=[(10.0, "control", [(202, "old")]), (50.0, "control", [(202, "old")])],
+                           handovers=[])
         self.assertEqual(faults_command.judge(self.FAULT, self._summary(), early, 45.0)["outcome"], "FAILED")
+        spurious = self._data(heartbeats=[(46.0, "control", [(202, "x")])],
+                              handovers=[(33.0, 6, False, "RATTLE's gnc/ctl/command stale (last 1.05 s ago)")])
+        r = faults_command.judge(self.FAULT, self._summary(), spurious, 45.0)
+        self.assertEqual(r["outcome"], "FAILED")
+        self.assertIsNone(r["detection_s"])
+        self.assertIn("BEFORE the injection", r["reports"][0]["what"])
 
     def test_goal_only_faults_fail_on_a_safe_stop(self):
         data = self._data(handovers=[(50.0, 6, False, "heartbeat of RATTLE's 'coordinator' lost")])

@@ -107,6 +107,14 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
 void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (msg->status == ff_msgs::EkfState::STATUS_INVALID) return;
+  // A duplicate or an older state than the last one (a reordering link) is not stepped on: it would set
+  // the controller back in time (found by rattle faults' duplicate/reorder relay: the controller then
+  // stepped twice at one stamp and judged its state stale).
+  if (have_state_ && !(msg->header.stamp.toSec() > state_time_)) {
+    ++rejected_states_;
+    return;
+  }
+  have_state_ = true;
   state_.segment<3>(rattle::kPos) << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
   state_.segment<3>(rattle::kVel) << msg->velocity.x, msg->velocity.y, msg->velocity.z;
   state_.segment<4>(rattle::kQuat) << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
@@ -163,6 +171,10 @@ void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   }
   if (!msg->rattle_in_control && in_control_) {
     ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << msg->reason);
+    // No longer commanding: not starved any more (the hand-back's reason carries the cause).
+    if (starved_ && heartbeat_) heartbeat_->Clear(rattle::faults::kControlStarved);
+    starved_ = false;
+    bad_since_ = -1.0;
   }
   in_control_ = msg->rattle_in_control;
 }
@@ -248,7 +260,20 @@ void ControlRos::Step(const ros::Time& stamp) {
       pub_status_.publish(st);
     }
   }
-  if (out.mode == ControlMode::kBadState) ++stale_ticks_;
+  if (out.mode == ControlMode::kBadState) {
+    ++stale_ticks_;
+    if (bad_since_ < 0.0) bad_since_ = now;
+    // CONTROL_STARVED once the state has been bad for kStarvedAfter without a break (the bridge then
+    // hands back): a single late navigation update costs one zero-wrench tick, not the mission.
+    if (!starved_ && now - bad_since_ >= kStarvedAfter && heartbeat_) {
+      starved_ = true;
+      heartbeat_->Raise(rattle::faults::kControlStarved, "gnc/ekf stale or invalid while commanding: zero wrench");
+    }
+  } else {
+    bad_since_ = -1.0;
+    if (starved_ && heartbeat_) heartbeat_->Clear(rattle::faults::kControlStarved);
+    starved_ = false;
+  }
   if (out.mode != last_mode_) {
     rattle_msgs::Status st;
     st.header.stamp = stamp;
@@ -311,16 +336,6 @@ void ControlRos::PublishTube() {
 }
 
 void ControlRos::PublishDiagnostics() {
-  if (heartbeat_ && config_error_.empty()) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const bool starved = in_control_ && last_mode_ == ControlMode::kBadState;
-    lock.unlock();
-    if (starved) {
-      heartbeat_->Raise(rattle::faults::kControlStarved, "gnc/ekf stale or invalid while commanding: zero wrench");
-    } else {
-      heartbeat_->Clear(rattle::faults::kControlStarved);
-    }
-  }
   diagnostic_msgs::DiagnosticArray array;
   diagnostic_msgs::DiagnosticStatus status = rattle::ConfigErrorStatus("rattle_control", config_error_);
   if (config_error_.empty()) {
@@ -338,6 +353,7 @@ void ControlRos::PublishDiagnostics() {
                      KeyValue("in_control", in_control_ ? 1.0 : 0.0),
                      KeyValue("bad_state_ticks", stale_ticks_),
                      KeyValue("rejected_plans", rejected_plans_),
+                     KeyValue("rejected_states", rejected_states_),
                      KeyValue("mpc_failures", controller_->mpc_failures()),
                      KeyValue("tube_redesigns", controller_->redesigns()),
                      KeyValue("mass", mass_),

@@ -4,7 +4,6 @@ comparison table (comparison.md) and the comparison figures (paper Figs. 8-9).""
 import concurrent.futures
 import json
 import os
-import shutil
 import subprocess
 import sys
 
@@ -37,8 +36,7 @@ def run(args):
     if not args.rtf > 0:
         raise InputError("--rtf must be > 0")
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
-    out, staging = output.prepare(args.out)
-    try:
+    with output.staged(args.out) as (out, staging):
         jobs = [(mode, seed) for seed in seeds for mode in MODES]
         print("rattle campaign: %s, seeds %d..%d, both modes (%d runs), %d at a time, real_time_factor %g" %
               (scenario["name"], seeds[0], seeds[-1], len(jobs), args.jobs, args.rtf))
@@ -61,15 +59,8 @@ def run(args):
         for r in runs:
             r["folder"] = os.path.relpath(r["folder"], staging)
         result["runs"] = [{k: v for k, v in r.items() if k != "summary"} for r in runs]
-        with open(os.path.join(staging, "campaign.json"), "w") as f:
-            json.dump(result, f, indent=2)
         table = campaign_table.markdown(result)
-        with open(os.path.join(staging, "comparison.md"), "w") as f:
-            f.write(table)
-        output.commit(staging, out)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+        output.write_results(staging, "campaign.json", result, "comparison.md", table)
     print(table)
     print("rattle campaign: wrote %s/campaign.json, comparison.md, %s and one folder per run" %
           (out, ", ".join(result["figures"])))

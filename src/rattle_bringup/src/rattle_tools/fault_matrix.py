@@ -25,15 +25,17 @@ def matrix(at=INJECT_AT_S):
     """The fault matrix with the mid-run injections at sim time `at`."""
     return [
         {"name": "none", "what": "no fault (the reference run)", "expect": "goal"},
-        # The simulator's lockstep waits (up to 0.1 s wall) for the controller's answer to every gnc/ekf it
-        # published, which a relay that drops, delays or reorders in between withholds: the relay faults
-        # run without it, at real_time_factor 2 or 1.
+        # The simulator's lockstep waits (up to 0.1 s wall) for the PMC command answering every gnc/ekf it
+        # published, which a relay that drops, delays or reorders in between withholds; without it, faster
+        # than real time, a process starved for half a second of wall time on this 2-core machine falls a
+        # second of sim time behind (a hand-back for stale commands with no fault injected, at factor 2):
+        # the relay faults run in real time, as on the robot.
         {"name": "ekf_drop_20pct", "what": "20 % of gnc/ekf to RATTLE dropped, the whole run",
-         "agent": {"relay": _ekf_relay(drop_rate=0.2)}, "expect": "goal", "rtf": 2.0, "lockstep": False},
+         "agent": {"relay": _ekf_relay(drop_rate=0.2)}, "expect": "goal", "rtf": 1.0, "lockstep": False},
         {"name": "ekf_latency_100ms", "what": "gnc/ekf to RATTLE 100 ms late, +-30 ms jitter (order kept), the whole run",
          "agent": {"relay": _ekf_relay(latency=0.1, jitter=0.03)}, "expect": "goal", "rtf": 1.0, "lockstep": False},
         {"name": "ekf_duplicate_reorder", "what": "gnc/ekf to RATTLE: 10 % duplicated, 10 % swapped with the next",
-         "agent": {"relay": _ekf_relay(duplicate_rate=0.1, reorder_rate=0.1)}, "expect": "goal", "rtf": 2.0,
+         "agent": {"relay": _ekf_relay(duplicate_rate=0.1, reorder_rate=0.1)}, "expect": "goal", "rtf": 1.0,
          "lockstep": False},
         {"name": "ekf_outage_2s", "what": "no gnc/ekf to RATTLE for 2 s at t = %.0f s" % at,
          "agent": {"relay": _ekf_relay(outage_start=at, outage_duration=2.0)}, "expect": "goal or safe stop",
@@ -41,7 +43,8 @@ def matrix(at=INJECT_AT_S):
         {"name": "pmc_stall_3s", "what": "FSW's FAM -> PMC command path stalled for 3 s at t = %.0f s (the PMCs' "
          "2 s timeout stops the impellers and closes the nozzles)" % at,
          "agent": {"relay": {"in": "hw/pmc/command", "out": "rattle/fault/hw/pmc/command", "outage_start": at,
-                             "outage_duration": 3.0}}, "expect": "goal or safe stop", "detect_s": 5.0},
+                             "outage_duration": 3.0}}, "expect": "goal or safe stop", "detect_s": 5.0,
+         "rtf": 1.0, "lockstep": False},
         {"name": "kill_planner_manager", "what": "the MLP-like manager (planners, coordinator) SIGKILLed at t = %.0f s" %
          at, "agent": {"kill": {"node": "rattle_mlp", "at": at}}, "expect": "goal or safe stop",
          "detect_s": 20.0},
@@ -58,6 +61,11 @@ def matrix(at=INJECT_AT_S):
          "expect": "goal or safe stop", "detect_s": 20.0},
         {"name": "cpu_hogs", "what": "two busy processes on this 2-core machine from t = 0, at real_time_factor 1",
          "agent": {"cpu_hogs": {"count": 2, "at": 0.0}}, "expect": "goal", "rtf": 1.0},
+        {"name": "obstacle_on_robot", "what": "an obstacle (semi-axes 0.3 m) reported centred on the robot at t = %.0f s "
+         "(on rattle/obstacles to the planners; the simulator's own set unchanged)" % at,
+         "agent": {"obstacle": {"in": "rattle/obstacles", "out": "rattle/fault/obstacles", "at": at,
+                                "semi_axes": [0.3, 0.3, 0.3], "name": "fault_on_robot"}},
+         "expect": "goal or safe stop", "detect_s": 5.0},
         {"name": "payload_10kg", "what": "a 10 kg payload grasped at t = %.0f s (beyond what the tube was sized for)" %
          at, "events": [{"t": at, "type": "attach_payload", "mass": 10.0, "inertia": [0.1, 0.1, 0.1]}],
          "expect": "goal or safe stop", "detect_s": 30.0},

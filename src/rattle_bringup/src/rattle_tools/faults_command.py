@@ -5,7 +5,6 @@ min clearance, collisions, what was reported and how long detection took."""
 import concurrent.futures
 import json
 import os
-import shutil
 import sys
 import threading
 import traceback
@@ -43,12 +42,13 @@ def _reports_after(data, t0):
     """(t, what) of every fault RATTLE or the bridge reported at or after t0, earliest first."""
     out = [(t, "coordinator FAULT: " + reason) for t, node, phase, reason, _, _ in data.statuses
            if node == "coordinator" and phase == COORDINATOR_FAULT and t >= t0]
-    seen = set()
+    seen = set()  # each heartbeat fault once, when first raised (one raised before t0 is not a report of it)
     for t, node, faults in data.heartbeat_faults:
         for fid, msg in faults:
-            if t >= t0 and (node, fid) not in seen:
+            if (node, fid) not in seen:
                 seen.add((node, fid))
-                out.append((t, "heartbeat %s fault %d: %s" % (node, fid, msg)))
+                if t >= t0:
+                    out.append((t, "heartbeat %s fault %d: %s" % (node, fid, msg)))
     back = [(t, "handed back: " + reason) for t, phase, _, reason in data.handovers
             if phase == FSW_IN_CONTROL and t >= t0 and not reason.startswith("RATTLE finished")]
     return sorted(out + back[:1])
@@ -63,13 +63,19 @@ def judge(fault, summary, data, injected_at):
     handover = summary.get("handover") or {}
     fsw_holding = handover.get("final_phase") == FSW_IN_CONTROL
     reports = _reports_after(data, injected_at if injected_at is not None else 0.0)
-    if reached:
+    # Handed back for a fault before anything was injected: the run says nothing about the fault.
+    early = [(t, reason) for t, phase, _, reason in data.handovers if phase == FSW_IN_CONTROL and
+             injected_at is not None and t < injected_at and not reason.startswith("RATTLE finished")]
+    if early:
+        reports = [(early[0][0], "handed back BEFORE the injection: " + early[0][1])]
+        outcome = "FAILED"
+    elif reached:
         outcome = "goal"
     elif collisions == 0 and speed <= _AT_REST_MPS and fsw_holding and reports:
         outcome = "safe stop"
     else:
         outcome = "FAILED"
-    detection = reports[0][0] - injected_at if reports and injected_at is not None else None
+    detection = reports[0][0] - injected_at if reports and injected_at is not None and not early else None
     allowed = ("goal",) if fault["expect"] == "goal" else ("goal", "safe stop")
     passed = outcome in allowed and collisions == 0
     bound = fault.get("detect_s")
@@ -96,6 +102,8 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
                    "stop_time": limit + _HANDOVER_ALLOWANCE_S + 5.0, "shutdown_when_finished": "true",
                    "record": "true", "bag": bag, "fsw": "true", "fault_config": config,
                    "ekf_topic": relay["out"] if relay and relay["in"] == "gnc/ekf" else "gnc/ekf"}
+    if agent.get("obstacle"):
+        launch_args["obstacles_topic"] = agent["obstacle"]["out"]
     if relay and relay["in"] == "hw/pmc/command":
         launch_args["pmc_command_topic"] = relay["out"]
     if "lockstep" in fault:
@@ -183,8 +191,7 @@ def run(args):
     except KeyError as e:
         raise InputError("unknown fault(s) %s; known: %s" % (e.args[0], ", ".join(f["name"] for f in fault_matrix.matrix())))
     seed = args.seed if args.seed is not None else scenario["seed"]
-    out, staging = output.prepare(args.out)
-    try:
+    with output.staged(args.out) as (out, staging):
         print("rattle faults: %s, %d faults, seed %d, %d at a time, real_time_factor %g (1 where the fault needs it)" %
               (scenario["name"], len(faults), seed, args.jobs, args.rtf), flush=True)
         rows = []
@@ -199,15 +206,9 @@ def run(args):
                 rows.append(r)
         order = [f["name"] for f in faults]
         rows.sort(key=lambda r: order.index(r["name"]))
-        with open(os.path.join(staging, "faults.json"), "w") as f:
-            json.dump({"scenario": scenario["name"], "seed": seed, "faults": rows}, f, indent=2)
         table = markdown(rows, scenario["name"])
-        with open(os.path.join(staging, "faults.md"), "w") as f:
-            f.write(table)
-        output.commit(staging, out)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+        output.write_results(staging, "faults.json", {"scenario": scenario["name"], "seed": seed, "faults": rows},
+                             "faults.md", table)
     print(table)
     print("rattle faults: wrote %s/faults.json, faults.md and one folder per fault" % out, file=sys.stderr)
     return 0 if all(r["passed"] for r in rows) else 1

@@ -1,5 +1,7 @@
 """Output folders of the commands: written in a staging folder that replaces the target only when the
 run completed, so a failed or interrupted run never leaves half-written results."""
+import contextlib
+import json
 import os
 import shutil
 
@@ -22,3 +24,24 @@ def commit(staging, out):
     """Replaces `out` by the completed staging folder."""
     shutil.rmtree(out, ignore_errors=True)
     os.rename(staging, out)
+
+
+@contextlib.contextmanager
+def staged(out):
+    """with staged(out) as (out, staging): ... -- prepare(), then commit() when the block completes, or the
+    staging folder removed when it raises (Ctrl-C included)."""
+    out, staging = prepare(out)
+    try:
+        yield out, staging
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    commit(staging, out)
+
+
+def write_results(folder, json_name, result, table_name, table):
+    """A command's result as JSON and its markdown table, side by side."""
+    with open(os.path.join(folder, json_name), "w") as f:
+        json.dump(result, f, indent=2)
+    with open(os.path.join(folder, table_name), "w") as f:
+        f.write(table)

@@ -68,6 +68,11 @@ class ControlRos {
   rattle::Heartbeat* heartbeat_ = nullptr;
   bool in_control_ = false;           // rattle/fsw/handover (always true without ~wait_for_handover)
   std::uint64_t stale_ticks_ = 0;     // ticks commanded on a stale state (CONTROL_STARVED)
+  std::uint64_t rejected_states_ = 0;  // gnc/ekf not newer than the last one (duplicates, reordering)
+  static constexpr double kStarvedAfter = 0.5;  // [s] of bad state in a row that raise CONTROL_STARVED
+  double bad_since_ = -1.0;           // first tick of the current run of bad-state ticks (< 0: none)
+  bool starved_ = false;              // CONTROL_STARVED raised
+  bool have_state_ = false;
 
   ros::Publisher pub_command_, pub_traj_, pub_tube_, pub_tube_state_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;

@@ -29,7 +29,10 @@ struct ControllerSettings {
   // which covers x - z_bar only, did not cover that.
   bool force_reference = true;
   double plan_timeout = 1.0;         // [s] a plan that ends more than this ago is stale
-  double state_timeout = 0.2;        // [s] a state older than this is stale
+  // [s] a state older than this is stale (zero wrench): gnc/ekf's 16 ms plus up to ~0.2 s of link
+  // latency and jitter (rattle faults' 100 +- 30 ms relay met 0.2 s with Python's scheduling on top);
+  // the bridge's command timeout is 0.3 s too.
+  double state_timeout = 0.3;
   rattle::Bounds bounds;              // robot centre bounds [m] (the scenario's)
   double speed_limit = 0.05;         // [m/s] per axis
   double redesign_mass_change = 0.01;   // relative change of m that triggers a tube redesign
