@@ -31,8 +31,6 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_nosetests(test/tools_test.py)
   catkin_add_nosetests(test/two_processors_test.py)
-  # Two faults of the matrix through `rattle faults` (~2 min).
-  catkin_add_nosetests(test/rattle_faults_test.py TIMEOUT 900)
   # 2000 mutated scenarios through the sanitized loaders and `rattle validate` (~2-4 min on 2 cores).
   catkin_add_nosetests(test/scenario_fuzz_test.py TIMEOUT 900)
 
@@ -44,6 +42,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/handover_kill.test)
   add_rostest(test/fsw_standalone.test)
   if(RATTLE_SLOW_TESTS)
+    # Two faults of the matrix through `rattle faults` (~2 min, the whole stack twice).
+    catkin_add_nosetests(test/rattle_faults_test.py TIMEOUT 900)
     add_rostest(test/replay_launch.test)
     add_rostest(test/rattle_campaign.test)
   endif()

@@ -83,7 +83,14 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   controller_ = std::make_unique<TubeController>(s);
   in_control_ = !settings.wait_for_handover;
   state_latency_ = settings.state_latency;
-  if (mass_ > 0.0) Redesign();
+  // The prior's tube before the first tick; later ones on the designer thread.
+  mrpi_ms_.set_period_ms(1e3 * mrpi_period);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (mass_ > 0.0 && controller_->SetMass(mass_, mass_sigma_)) {
+    last_mrpi_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    mrpi_ms_.Add(last_mrpi_ms_);
+  }
+  designer_ = std::thread(&ControlRos::Designer, this);
 
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
   pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
@@ -98,7 +105,6 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   command_.header.frame_id = topics::kFrameBody;
   rate_ = rate;
   tick_ms_.set_period_ms(1e3 / rate);
-  mrpi_ms_.set_period_ms(1e3 * mrpi_period);
   timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
   PublishTube();
   return true;
@@ -179,12 +185,42 @@ void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   in_control_ = msg->rattle_in_control;
 }
 
+ControlRos::~ControlRos() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  design_wake_.notify_all();
+  if (designer_.joinable()) designer_.join();
+}
+
 void ControlRos::Redesign() {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (!controller_->SetMass(mass_, mass_sigma_)) return;
-  last_mrpi_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  mrpi_ms_.Add(last_mrpi_ms_);
-  PublishTube();
+  if (!controller_->WantsRedesign(mass_, mass_sigma_)) return;
+  design_mass_ = mass_;
+  design_sigma_ = mass_sigma_;
+  design_pending_ = true;
+  design_wake_.notify_one();
+}
+
+void ControlRos::Designer() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    design_wake_.wait(lock, [this] { return stop_ || design_pending_; });
+    if (stop_) return;
+    design_pending_ = false;
+    const double mass = design_mass_, sigma = design_sigma_;
+    const TubeSettings settings = controller_->tube_settings();
+    lock.unlock();
+    const auto t0 = std::chrono::steady_clock::now();
+    Tube tube = DesignTube(mass, sigma, settings);  // off the control loop
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    lock.lock();
+    if (stop_) return;
+    controller_->InstallTube(mass, sigma, std::move(tube));
+    last_mrpi_ms_ = ms;
+    mrpi_ms_.Add(ms);
+    PublishTube();
+  }
 }
 
 void ControlRos::Tick(const ros::TimerEvent& event) {

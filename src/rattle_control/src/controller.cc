@@ -53,20 +53,24 @@ TubeController::TubeController(const ControllerSettings& settings) : settings_(s
   force_ref_buffer_.setZero(settings.mpc.horizon);
 }
 
-bool TubeController::SetMass(double mass, double sigma) {
+bool TubeController::WantsRedesign(double mass, double sigma) const {
   if (!std::isfinite(mass) || !(mass > 0.0) || !std::isfinite(sigma) || sigma < 0.0) return false;
-  const bool first = mass_ <= 0.0;
+  if (mass_ <= 0.0) return true;
   const bool mass_moved = std::abs(mass - mass_) > settings_.redesign_mass_change * std::max(mass_, 1e-9);
   const bool sigma_moved = std::abs(sigma - sigma_) > settings_.redesign_sigma_change * std::max(sigma_, 1e-9);
-  if (!first && !mass_moved && !sigma_moved) return false;
-  mass_ = mass;
-  sigma_ = sigma;
-  Redesign();
+  return mass_moved || sigma_moved;
+}
+
+bool TubeController::SetMass(double mass, double sigma) {
+  if (!WantsRedesign(mass, sigma)) return false;
+  InstallTube(mass, sigma, DesignTube(mass, sigma, settings_.tube));
   return true;
 }
 
-void TubeController::Redesign() {
-  tube_ = DesignTube(mass_, sigma_, settings_.tube);
+void TubeController::InstallTube(double mass, double sigma, Tube tube) {
+  mass_ = mass;
+  sigma_ = sigma;
+  tube_ = std::move(tube);
   step_model_ = DiscreteDoubleIntegrator(mass_, settings_.tube.sample_time);
   ++redesigns_;
   if (!tube_.ok) return;

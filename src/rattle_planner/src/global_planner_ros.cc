@@ -204,10 +204,10 @@ void GlobalPlannerRos::Worker() {
     const ros::Time stamp = state_stamp_;
     const std::uint32_t revision = obstacles_revision_;
     const bool initial = plan_id_ == 0;
-    // A replan for a new mass or on request that fails keeps the current plan (below) and the policy
-    // tries again after its interval: no retries for those, so the robot is not held up by them.
-    GlobalRetrySettings retry = settings_.retry;
-    if (!initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty()) retry.retries = 0;
+    // Every trigger is retried: meanwhile the robot flies the current plan (or FSW's controller holds it
+    // before the first). A mass replan that failed once kept the plan made for 10.5 kg for 10 s more
+    // after a 10 kg grasp (rattle faults' payload_10kg).
+    const GlobalRetrySettings retry = settings_.retry;
     planning_ = true;
     lock.unlock();
 

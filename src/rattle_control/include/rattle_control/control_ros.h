@@ -20,9 +20,11 @@
 #include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
 
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "rattle_control/controller.h"
 #include "rattle_core/heartbeat.h"
@@ -31,6 +33,7 @@ namespace rattle_control {
 
 class ControlRos {
  public:
+  ~ControlRos();
   void AttachHeartbeat(rattle::Heartbeat* heartbeat) { heartbeat_ = heartbeat; }
   // Reads ~scenario and overrides, subscribes, advertises, starts the control timer. False with a
   // message naming the bad parameter on a configuration error (also on diagnostics).
@@ -46,7 +49,11 @@ class ControlRos {
   void Step(const ros::Time& stamp);
   void PublishTube();
   void PublishDiagnostics();
-  void Redesign();  // tube for mass_, mass_sigma_ if they moved enough; times it and publishes the tube; under mutex_
+  // Asks the designer thread for a tube for mass_, mass_sigma_ if they moved enough; under mutex_. The
+  // mRPI takes 5-300 ms: designed on the control thread it held the control loop (a 0.36 s gap in
+  // gnc/ctl/command after a mass jump, and the bridge handed back).
+  void Redesign();
+  void Designer();  // the designer thread: designs, then installs and publishes under mutex_
 
   std::unique_ptr<TubeController> controller_;
   std::mutex mutex_;
@@ -73,6 +80,11 @@ class ControlRos {
   double bad_since_ = -1.0;           // first tick of the current run of bad-state ticks (< 0: none)
   bool starved_ = false;              // CONTROL_STARVED raised
   bool have_state_ = false;
+  // The designer thread's request (under mutex_).
+  std::thread designer_;
+  std::condition_variable design_wake_;
+  bool design_pending_ = false, stop_ = false;
+  double design_mass_ = 0.0, design_sigma_ = 0.0;
 
   ros::Publisher pub_command_, pub_traj_, pub_tube_, pub_tube_state_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;

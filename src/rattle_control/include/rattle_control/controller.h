@@ -86,7 +86,14 @@ class TubeController {
   explicit TubeController(const ControllerSettings& settings);
 
   // New mass estimate; redesigns the tube (and the MPC) when it changed enough. Returns true if redesigned.
+  // SetMass = WantsRedesign + DesignTube + InstallTube, the last two split for callers that design the
+  // tube (the mRPI, up to hundreds of ms) off the control loop.
   bool SetMass(double mass, double sigma);
+  // Whether (mass, sigma) moved enough from the installed tube's to redesign (always for the first).
+  bool WantsRedesign(double mass, double sigma) const;
+  // Installs a tube designed for (mass, sigma) with this controller's tube settings (and the MPC for it).
+  void InstallTube(double mass, double sigma, Tube tube);
+  const TubeSettings& tube_settings() const { return settings_.tube; }
 
   // New reference. A reference starting after the last step waits until its start; one arriving after its start
   // that continues an ended reference (the robot held that end, where this one starts) is shifted
@@ -106,7 +113,6 @@ class TubeController {
   const Eigen::Vector2d& nominal(int axis) const { return z_bar_[axis]; }
 
  private:
-  void Redesign();
   void ResetNominal(const Eigen::Vector3d& p, const Eigen::Vector3d& v);
 
   ControllerSettings settings_;
