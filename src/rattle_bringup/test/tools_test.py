@@ -82,7 +82,8 @@ def _run(mode, seed, sigma_ixx, reached=True):
     est = dict(truth, ixx=truth["ixx"] * (1.001 if mode == "informative" else 1.1))
     return {"mode": mode, "seed": seed, "exit_code": 0 if reached else 1, "folder": "",
             "summary": {"reached_goal": reached, "collisions": 0, "min_clearance_m": 0.01, "time_to_goal_s": 80.0,
-                        "global_replans": 1, "truth": truth, "estimate": est,
+                        "global_replans": 1, "global_retries": seed, "local_retries": 2 * seed,
+                        "truth": truth, "estimate": est,
                         "sigma": {"mass": 0.01, "ixx": sigma_ixx, "iyy": sigma_ixx, "izz": sigma_ixx},
                         "timing_ms": {}, "missed_periods": {"controller": 1}}}
 
@@ -99,6 +100,8 @@ class CampaignTable(unittest.TestCase):
         self.assertEqual(result["modes"]["informative"]["missed_periods"], {"controller": 2})
         table = campaign_table.markdown(result)
         self.assertIn("| reached goal, no collision | 2/2 | 2/2 |  |", table)
+        self.assertIn("| global plan retries (total) | 3 | 3 |  |", table)
+        self.assertIn("| local plan retries (total) | 6 | 6 |  |", table)
 
     def test_a_failed_run_fails_the_campaign(self):
         runs = [_run("informative", 1, 1e-4, reached=False), _run("non-informative", 1, 1e-2)]

@@ -101,6 +101,7 @@ def _mode_stats(runs):
         "time_to_goal_s": _mean([s.get("time_to_goal_s") for s in done]),
         "global_replans": _mean([s.get("global_replans") for s in done]),
         "global_retries": int(sum(s.get("global_retries") or 0 for s in done)),
+        "local_retries": int(sum(s.get("local_retries") or 0 for s in done)),
         "final_sigma": {p: _mean([(s.get("sigma") or {}).get(p) for s in done]) for p in PARAMS},
         "final_relative_error": {p: _mean([_relative_error(s, p) for s in done]) for p in PARAMS},
         "mean_inertia_relative_error": _mean([_mean([_relative_error(s, p) for p in INERTIAS]) for s in done]),
@@ -151,7 +152,8 @@ def markdown(result):
             ("min clearance [m]", _fmt(info["min_clearance_m"], "%.3f"), _fmt(plain["min_clearance_m"], "%.3f"), ""),
             ("mean time to goal [s]", _fmt(info["time_to_goal_s"], "%.1f"), _fmt(plain["time_to_goal_s"], "%.1f"), ""),
             ("mean global replans", _fmt(info["global_replans"], "%.1f"), _fmt(plain["global_replans"], "%.1f"), ""),
-            ("global plan retries (total)", str(info.get("global_retries", 0)), str(plain.get("global_retries", 0)), "")]
+            ("global plan retries (total)", str(info.get("global_retries", 0)), str(plain.get("global_retries", 0)), ""),
+            ("local plan retries (total)", str(info.get("local_retries", 0)), str(plain.get("local_retries", 0)), "")]
     ratio = result["sigma_ratio_informative_over_non_informative"]
     for p in PARAMS:
         rows.append(("mean final sigma %s" % p, _fmt(info["final_sigma"][p]), _fmt(plain["final_sigma"][p]),

@@ -135,6 +135,7 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
     row.update({"injected_at_s": injected_at, "injection": injection, "reached_goal": summary["reached_goal"],
                 "time_to_goal_s": summary["time_to_goal_s"], "min_clearance_m": summary["min_clearance_m"],
                 "collisions": summary["collisions"], "global_retries": summary.get("global_retries", 0),
+                "local_retries": summary.get("local_retries", 0),
                 "coordinator": (summary.get("coordinator") or {}).get("reason"),
                 "handed_back": (summary.get("handover") or {}).get("handed_back_reason"),
                 "sim_time_s": summary["sim_time_s"], "wall_time_s": summary["wall_time_s"]})

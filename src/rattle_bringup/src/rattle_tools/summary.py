@@ -133,7 +133,8 @@ def _coordinator_report(data):
             "timing_ms": {k: v for k, v in timing.items() if v is not None},
             "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
             "local_plans": len(data.local_plans), "local_fallbacks": sum(1 for p in data.local_plans if p[3]),
-            "global_retries": int(data.diagnostics.get("rattle_planner/global", {}).get("retries", 0))}
+            "global_retries": int(data.diagnostics.get("rattle_planner/global", {}).get("retries", 0)),
+            "local_retries": int(data.diagnostics.get("rattle_planner/local", {}).get("retries", 0))}
 
 
 def bridge_wrench_error(data):
@@ -257,6 +258,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
         "global_replans": rattle["global_replans"] if rattle else 0,
         "global_retries": rattle["global_retries"] if rattle else 0,
+        "local_retries": rattle["local_retries"] if rattle else 0,
         "timing_ms": rattle["timing_ms"] if rattle else {},
         "missed_periods": rattle["missed_periods"] if rattle else {},
         "faults": faults,
