@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 namespace rattle_planner {
 
@@ -54,6 +55,22 @@ bool PlanFree(const GlobalPlan& plan, double from_t, const CollisionChecker& che
     return false;
   }
   return true;
+}
+
+double PlanTimeFrom(const GlobalPlan& plan, double elapsed, const Eigen::Vector3d& p, double step) {
+  if (plan.waypoints.empty() || !(step > 0.0) || !p.allFinite()) return 0.0;  // the whole plan
+  double best_t = 0.0, best = std::numeric_limits<double>::infinity();
+  const double end = plan.Duration();
+  for (double t = 0.0;; t += step) {
+    const double tt = std::min(t, end);
+    const double d = (plan.StateAt(tt).head<3>() - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      best_t = tt;
+    }
+    if (tt >= end) break;
+  }
+  return std::max(0.0, std::min(elapsed, best_t));
 }
 
 }  // namespace rattle_planner

@@ -144,7 +144,8 @@ void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& 
   checker_->SetObstacles(obstacles_);
   if (!policy_.has_plan()) return;
   std::string hit;
-  const bool free = PlanFree(plan_, (state_stamp_ - plan_stamp_).toSec(), *checker_, &hit);
+  const double from_t = PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>());
+  const bool free = PlanFree(plan_, from_t, *checker_, &hit);
   if (policy_.OnObstacles(true, free) == ReplanTrigger::kObstacles) Request(ReplanTrigger::kObstacles, hit);
 }
 

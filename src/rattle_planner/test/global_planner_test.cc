@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "rattle_core/scenario.h"
+#include "rattle_planner/collision_checker.h"
+#include "rattle_planner/global_plan.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/plan_verification.h"
 #include "rattle_planner_fixtures/start_problem.h"
@@ -208,6 +210,36 @@ TEST(GlobalPlanner, TimeoutsAreRetriedWithNewSeedsAndGrownBudgets) {
   EXPECT_EQ(r.status, GlobalPlanStatus::kGoalInCollision);
   EXPECT_EQ(attempts, 1);
   EXPECT_EQ(calls, 0);
+}
+
+// Found by rattle faults: an obstacle reported on a robot that lagged its plan's schedule was checked
+// only against the plan after the elapsed time, which was far ahead of the robot: no replan.
+TEST(GlobalPlan, TheRestOfThePlanStartsWhereTheRobotIsWhenItLags) {
+  GlobalPlan plan;
+  plan.mass = 10.0;
+  for (int k = 0; k <= 30; ++k) {  // 60 s along x at 0.02 m/s
+    GlobalWaypoint w;
+    w.t = 2.0 * k;
+    w.x.head<3>() = Eigen::Vector3d(0.04 * k, 0.0, 0.0);
+    w.x(3) = 0.02;
+    plan.waypoints.push_back(w);
+  }
+  EXPECT_NEAR(PlanTimeFrom(plan, 40.0, Eigen::Vector3d(0.2, 0.01, 0.0)), 10.0, 0.5);  // lagging: where it is
+  EXPECT_NEAR(PlanTimeFrom(plan, 5.0, Eigen::Vector3d(1.0, 0.0, 0.0)), 5.0, 1e-12);    // ahead: the schedule
+  EXPECT_NEAR(PlanTimeFrom(plan, 100.0, Eigen::Vector3d(3.0, 0.0, 0.0)), 60.0, 1e-12);  // past the end
+  EXPECT_EQ(PlanTimeFrom(plan, 40.0, Eigen::Vector3d(NAN, 0.0, 0.0)), 0.0);           // unknown: all of it
+  EXPECT_EQ(PlanTimeFrom(GlobalPlan(), 40.0, Eigen::Vector3d::Zero()), 0.0);
+  // An obstacle on the lagging robot: free after the elapsed time, blocked from where the robot is.
+  CollisionChecker checker(Eigen::Vector3d::Constant(0.25), 0.06);
+  rattle::Ellipsoid on_robot;
+  on_robot.name = "on_robot";
+  on_robot.center = Eigen::Vector3d(0.2, 0.0, 0.0);
+  on_robot.semi_axes = Eigen::Vector3d::Constant(0.1);
+  checker.SetObstacles({on_robot});
+  EXPECT_TRUE(PlanFree(plan, 40.0, checker));
+  std::string hit;
+  EXPECT_FALSE(PlanFree(plan, PlanTimeFrom(plan, 40.0, Eigen::Vector3d(0.2, 0.0, 0.0)), checker, &hit));
+  EXPECT_NE(hit.find("on_robot"), std::string::npos) << hit;
 }
 
 TEST(GlobalPlanner, InvalidSettingsAreRefusedNamingTheField) {

@@ -33,4 +33,10 @@ struct GlobalPlan {
 // otherwise `hit` (optional) names the obstacle in the way and the time of the first bad segment.
 bool PlanFree(const GlobalPlan& plan, double from_t, const CollisionChecker& checker, std::string* hit = nullptr);
 
+// The earliest of `elapsed` and the plan time whose position (sampled every `step` s) is nearest to `p`:
+// where the rest of the plan starts for a robot that may lag its plan's schedule (the local planner
+// tracks the plan with the tube's force limit, and runs took 120-190 s over 60 s plans). An obstacle
+// checked only after `elapsed` on the plan was missed when it appeared on a lagging robot.
+double PlanTimeFrom(const GlobalPlan& plan, double elapsed, const Eigen::Vector3d& p, double step = 0.5);
+
 }  // namespace rattle_planner
