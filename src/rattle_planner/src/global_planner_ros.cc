@@ -205,18 +205,14 @@ void GlobalPlannerRos::Worker() {
     const ros::Time stamp = state_stamp_;
     const std::uint32_t revision = obstacles_revision_;
     const bool initial = plan_id_ == 0;
-    // Every trigger is retried: meanwhile the robot flies the current plan (or FSW's controller holds it
-    // before the first). A mass replan that failed once kept the plan made for 10.5 kg for 10 s more
-    // after a 10 kg grasp (rattle faults' payload_10kg).
-    const GlobalRetrySettings retry = settings_.retry;
     planning_ = true;
     lock.unlock();
 
-    PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING,
-                  std::string(ReplanTriggerName(trigger)) + (detail.empty() ? "" : ": " + detail));
-    // A plan that timed out is retried here, while the robot holds (the coordinator stays in its
-    // planning phase; FSW's controller or the last plan's end holds the robot), before any fault.
     const std::string why = std::string(ReplanTriggerName(trigger)) + (detail.empty() ? "" : ": " + detail);
+    PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING, why);
+    // A plan that timed out is retried here, for every trigger, before any fault: meanwhile the robot
+    // flies the current plan (or FSW's controller holds it before the first). A mass replan that failed
+    // once kept the plan made for 10.5 kg for 10 s more after a 10 kg grasp (rattle faults' payload_10kg).
     const auto on_retry = [&](int attempt, const GlobalPlanResult& failed) {
       {
         std::lock_guard<std::mutex> guard(mutex_);
@@ -231,7 +227,7 @@ void GlobalPlannerRos::Worker() {
       ROS_WARN_STREAM("rattle_planner: " << buf);
     };
     int made = 0;
-    const GlobalPlanResult result = PlanWithRetries(*planner_, problem, retry, settings_.publish_tree, on_retry, &made);
+    const GlobalPlanResult result = PlanWithRetries(*planner_, problem, settings_.retry, settings_.publish_tree, on_retry, &made);
 
     lock.lock();
     planning_ = false;
