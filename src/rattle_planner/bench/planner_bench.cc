@@ -1,13 +1,17 @@
 // global_planner / global_planner_ompl_sst: the default scenario's start-to-goal problem with the
 // prior mass estimate, solved for many seeds with the 1 s limit. A plan counts as a success only
 // when it also passes the independent dense verification. local_planner: see RunLocal.
-// Usage: rattle_planner_bench OUT.json SCENARIO.yaml [PLANS]
+// Usage: see main().
 #include <cstdio>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "rattle_core/bench.h"
 #include "rattle_core/scenario.h"
@@ -99,21 +103,50 @@ rattle::BenchStats RunRetries(const rattle_planner::GlobalPlannerNodeSettings& d
   return stats;
 }
 
-// local_planner: receding-horizon replans every T_l = 12 s along the default scenario's global plan
-// (start at rest, prior estimate, Gamma = Gamma_0), each from the previous plan's end state and
-// warm-started from the previous plan's inputs, for several global plans.
-rattle::BenchStats RunLocal(const rattle_planner::LocalPlannerNodeSettings& deployed,
-                            const rattle_planner::GlobalPlannerNodeSettings& deployed_global) {
+// The local planner's problems along the default scenario's global plans (8 seeds, start at rest, prior
+// estimate, Gamma = Gamma_0), one every replan period, planned as the node plans them.
+struct LocalBench {
+  std::vector<double> times_ms;
+  int solved = 0, total = 0, time_limit_fallbacks = 0;
+  double iterations = 0.0;
+  void Add(const rattle_planner::LocalPlanResult& r) {
+    times_ms.push_back(1e3 * r.solve_time_s);
+    ++total;
+    solved += r.status == rattle_planner::LocalPlanStatus::kSolved;
+    time_limit_fallbacks += r.fallback && r.reason.find("CpuTime") != std::string::npos;
+    iterations += r.iterations;
+  }
+  rattle::BenchStats Stats() const {
+    rattle::BenchStats stats = rattle::Summarize(times_ms);
+    stats.extra["solved_rate"] = total ? static_cast<double>(solved) / total : 0.0;
+    stats.extra["time_limit_fallbacks"] = time_limit_fallbacks;
+    stats.extra["iterations"] = total ? iterations / total : 0.0;
+    return stats;
+  }
+};
+
+// local_planner: each plan from the previous plan's state a replan period in (the robot flew it exactly),
+// warm-started from that plan's remainder, as the node does. local_planner_fixed: problems that do not
+// depend on the planner (the global plan's state every replan period, cruise attitude, at rest in
+// rotation), so that two planners can be compared on them: each problem's information term (the
+// weighted variance the plan leaves, sum_i Gamma_i kappa_i [(F + P)^-1]_ii: lower is more information)
+// and Fisher information are written to PROBLEMS.json and, with a REFERENCE.json of the same form,
+// compared with the reference planner's (info_cost_ratio_*: ours / reference, where the reference
+// solved; <= 1 is at least as informative).
+std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPlannerNodeSettings& deployed,
+                                                   const rattle_planner::GlobalPlannerNodeSettings& deployed_global,
+                                                   const std::string& problems_path,
+                                                   const std::string& reference_path) {
   const rattle::Scenario& scenario = deployed.scenario;
   const rattle_planner::LocalPlannerSettings& settings = deployed.planner;
   const rattle::Theta gamma0 = deployed.weights.gamma0;
   const rattle_planner::LocalPlanner planner(settings);
   const rattle_planner::GlobalPlanner global(deployed_global.planner);
   rattle_planner::GlobalProblem g = rattle_planner::StartGlobalProblem(scenario);
-  std::vector<double> times_ms;
-  int solved = 0, total = 0;
-  double iterations = 0.0;
   const double horizon = settings.horizon_nodes * settings.dt;
+  const int elapsed = static_cast<int>(std::lround(deployed.replan_period / settings.dt));
+  LocalBench chain, fixed;
+  YAML::Node problems(YAML::NodeType::Sequence);
   for (unsigned int seed = 1; seed <= 8; ++seed) {
     g.seed = seed;
     const auto plan = global.Plan(g);
@@ -122,23 +155,70 @@ rattle::BenchStats RunLocal(const rattle_planner::LocalPlannerNodeSettings& depl
     x0.segment<3>(rattle::kPos) = scenario.start.position;
     x0.segment<4>(rattle::kQuat) = scenario.start.orientation;
     std::vector<rattle::Input> previous;
-    for (double t = 0.0; t < plan.plan.Duration() + horizon; t += horizon) {
+    for (double t = 0.0; t < plan.plan.Duration() + horizon; t += elapsed * settings.dt) {
       auto problem = rattle_planner::MakeLocalProblem(settings, scenario, plan.plan, t, x0, scenario.robot.estimate,
                                                       scenario.robot.sigma, gamma0, scenario.obstacles);
-      problem.initial_inputs = previous;
+      problem.initial_inputs = rattle_planner::ShiftedInputs(previous, elapsed);
+      problem.previous_inputs = problem.initial_inputs;
       const auto r = planner.Plan(problem);
-      times_ms.push_back(1e3 * r.solve_time_s);
-      ++total;
-      solved += r.status == rattle_planner::LocalPlanStatus::kSolved;
-      iterations += r.iterations;
+      chain.Add(r);
       if (!r.ok()) break;
       previous = r.inputs;
-      x0 = r.states.back();
+      x0 = r.states[std::min<std::size_t>(elapsed, r.states.size() - 1)];
+    }
+    for (double t = 0.0; t < plan.plan.Duration() + horizon; t += elapsed * settings.dt) {
+      rattle::State start = rattle::State::Zero();
+      start.head<6>() = plan.plan.StateAt(std::min(t, plan.plan.Duration()));
+      start.segment<4>(rattle::kQuat) = scenario.start.orientation;
+      const auto problem = rattle_planner::MakeLocalProblem(settings, scenario, plan.plan, t, start,
+                                                            scenario.robot.estimate, scenario.robot.sigma, gamma0,
+                                                            scenario.obstacles);
+      const auto r = planner.Plan(problem);
+      fixed.Add(r);
+      YAML::Node entry;
+      entry["seed"] = seed;
+      entry["t"] = t;
+      entry["solved"] = r.status == rattle_planner::LocalPlanStatus::kSolved;
+      entry["info_cost"] = r.info_cost;
+      for (int i = 0; i < 4; ++i) entry["fim"].push_back(r.fim_diag(i));
+      entry["iterations"] = r.iterations;
+      entry["solve_ms"] = 1e3 * r.solve_time_s;
+      problems.push_back(entry);
     }
   }
-  rattle::BenchStats stats = rattle::Summarize(times_ms);
-  stats.extra["solved_rate"] = total ? static_cast<double>(solved) / total : 0.0;
-  stats.extra["iterations"] = total ? iterations / total : 0.0;
+  std::map<std::string, rattle::BenchStats> out;
+  out["local_planner"] = chain.Stats();
+  rattle::BenchStats& stats = out["local_planner"];
+  out["local_planner_fixed"] = fixed.Stats();
+  {
+    std::ofstream f(problems_path);
+    f << problems << "\n";
+  }
+  if (!reference_path.empty()) {
+    const YAML::Node reference = YAML::LoadFile(reference_path);
+    std::vector<double> ratios;
+    int above = 0;
+    for (std::size_t i = 0; i < problems.size() && i < reference.size(); ++i) {
+      const YAML::Node a = problems[i], b = reference[i];
+      if (a["seed"].as<int>() != b["seed"].as<int>() || a["t"].as<double>() != b["t"].as<double>()) {
+        std::fprintf(stderr, "local_planner_fixed: %s does not hold the same problems\n", reference_path.c_str());
+        ratios.clear();
+        break;
+      }
+      if (!b["solved"].as<bool>() || !(b["info_cost"].as<double>() > 0.0)) continue;
+      ratios.push_back(a["info_cost"].as<double>() / b["info_cost"].as<double>());
+      above += ratios.back() > 1.1;
+    }
+    if (!ratios.empty()) {
+      std::sort(ratios.begin(), ratios.end());
+      rattle::BenchStats& f = out["local_planner_fixed"];
+      f.extra["info_cost_ratio_max"] = ratios.back();
+      f.extra["info_cost_ratio_p50"] = rattle::Quantile(ratios, 0.5);
+      f.extra["info_cost_ratio_min"] = ratios.front();
+      f.extra["info_cost_compared"] = static_cast<double>(ratios.size());
+      f.extra["info_cost_ratio_above_1_1"] = above;
+    }
+  }
 
   // Information gain, informative (Gamma_0) over non-informative (Gamma = 0), on two fixed problems:
   // the first horizon (cruise attitude held: the plain plan gathers no inertia information at all)
@@ -181,15 +261,18 @@ rattle::BenchStats RunLocal(const rattle_planner::LocalPlannerNodeSettings& depl
     stats.extra["start_end_error_informative_m"] = a.end_error;
     stats.extra["start_end_error_plain_m"] = b.end_error;
   }
-  return stats;
+  return out;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: rattle_planner_bench OUT.json SCENARIO.yaml PLANS GLOBAL_CONFIG.yaml LOCAL_CONFIG.yaml\n"
-                         "  (the configs are rattle_planner's shipped config/global_planner.yaml, local_planner.yaml)\n");
+  if (argc != 6 && argc != 7) {
+    std::fprintf(stderr, "usage: rattle_planner_bench OUT.json SCENARIO.yaml PLANS GLOBAL_CONFIG.yaml LOCAL_CONFIG.yaml "
+                         "[LOCAL_REFERENCE.json]\n"
+                         "  (the configs are rattle_planner's shipped config/global_planner.yaml, local_planner.yaml;\n"
+                         "  the local planner's fixed problems are written to OUT_local_problems.json and compared\n"
+                         "  with LOCAL_REFERENCE.json, a file of that form)\n");
     return 2;
   }
   const int plans = std::atoi(argv[3]);
@@ -200,6 +283,9 @@ int main(int argc, char** argv) {
   results["global_planner_ompl_sst"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kSst, plans);
   results["global_planner_retries_seed_only"] = RunRetries(global, 0.03, 1.0, plans);
   results["global_planner_retries_grown"] = RunRetries(global, 0.03, global.retry.budget_growth, plans);
-  results["local_planner"] = RunLocal(local, global);
+  std::string problems_path = argv[1];
+  if (problems_path.size() > 5 && problems_path.substr(problems_path.size() - 5) == ".json") problems_path.resize(problems_path.size() - 5);
+  problems_path += "_local_problems.json";
+  for (const auto& kv : RunLocal(local, global, problems_path, argc == 7 ? argv[6] : "")) results[kv.first] = kv.second;
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

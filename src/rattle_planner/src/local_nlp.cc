@@ -65,6 +65,8 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
     node_row_[k + 1] = node_row_[k] + static_cast<int>(node_obstacles_[k].size() + 2 + node_axes_[k].size());
   }
   RelaxForStart();
+  row_torque_.assign(node_row_[n_ + 1], 0);
+  for (int k = 1; k <= n_; ++k) row_torque_[node_row_[k] + node_obstacles_[k].size() + 1] = 1;
   // Sparsity: a constraint at node k depends on the inputs of nodes 0 .. k-1 only; translational
   // constraints on their forces, the rate constraint on their torques.
   for (int k = 1; k <= n_; ++k) {
@@ -217,7 +219,19 @@ void LocalNlp::Forward(const Eigen::VectorXd& x, bool jacobians) {
   z0.segment<3>(kZw) = p_.x0.segment<3>(rattle::kOmega);
   for (int k = 0; k < n_; ++k) {
     const UVec<double> u = x.segment<kU>(kU * k).cwiseProduct(scale);
-    if (jacobians) {
+    if (jacobians && !torques_active_) {
+      // Only the forces change: the translational blocks are constant, the rotational ones unused.
+      z_[k + 1] = AugmentedStep<double>(z_[k], u, mass_, inertia_, s_.dt, forget_);
+      a_[k].setZero();
+      b_[k].setZero();
+      for (int i = 0; i < 3; ++i) {
+        a_[k](kZr + i, kZr + i) = a_[k](kZv + i, kZv + i) = a_[k](kZpv + i, kZpv + i) = 1.0;
+        a_[k](kZr + i, kZv + i) = s_.dt;
+        b_[k](kZr + i, i) = 0.5 * s_.dt * s_.dt / mass_;
+        b_[k](kZv + i, i) = s_.dt / mass_;
+        b_[k](kZpv + i, i) = -s_.dt / (mass_ * mass_);
+      }
+    } else if (jacobians) {
       AugmentedStepJacobians(z_[k], u, mass_, inertia_, s_.dt, &z_[k + 1], &a_[k], &b_[k], forget_);
     } else {
       z_[k + 1] = AugmentedStep<double>(z_[k], u, mass_, inertia_, s_.dt, forget_);
@@ -401,11 +415,17 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     // curvature through dv_k/dF_j = dt/m. (The obstacle distance's own curvature is left out: with
     // its non-positive multiplier it could only make the matrix less positive.)
     const int n_obs = static_cast<int>(node_obstacles_[k].size());
-    for (int j = 0; j < k; ++j) coeff_(j) = (k - j - 0.5) * dt * dt / mass_;
-    h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(coeff_.head(k),
-                                                                            obj_factor * 2.0 * w * s_.q_pos);
-    const double diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
-    h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(k), diag_coeff * dv * dv);
+    if (forces_active_) {
+      for (int j = 0; j < k; ++j) coeff_(j) = (k - j - 0.5) * dt * dt / mass_;
+      h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(coeff_.head(k),
+                                                                              obj_factor * 2.0 * w * s_.q_pos);
+      const double diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
+      h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(k), diag_coeff * dv * dv);
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < 3; ++i) d_fim_m_(3 * j + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs;
+      }
+    }
+    if (!torques_active_) continue;
     // Rotational: d[q; omega; psi_w]_k / d tau_j by the chain of the step Jacobians' rotational blocks.
     rot_sens_[k - 1] = b_[k - 1].block<kZrot, 3>(kZq, 3);
     for (int j = 0; j < k - 1; ++j) rot_sens_[j] = a_[k - 1].block<kZrot, kZrot>(kZq, kZq) * rot_sens_[j];
@@ -413,7 +433,6 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     // (j < k); F_II = c_I sum Psi^T Psi with dPsi_k / d tau_j from the chain above.
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> psi(z_[k].data() + kZpw);
     for (int j = 0; j < k; ++j) {
-      for (int i = 0; i < 3; ++i) d_fim_m_(3 * j + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs;
       for (int l = 0; l < 3; ++l) {
         Eigen::Matrix<double, 3, 3, Eigen::RowMajor> d_psi;
         for (int e = 0; e < 9; ++e) d_psi.data()[e] = rot_sens_[j](7 + e, l);
@@ -446,7 +465,7 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     const rattle::Theta prior = p_.sigma.cwiseProduct(p_.sigma).cwiseInverse();
     const double mm = f_mm_ + prior(0);
     const double curv_m = obj_factor * 2.0 * w(0) / (mm * mm * mm);
-    for (int a = 0; a < 3 * n_; ++a) {
+    for (int a = 0; a < 3 * n_ && forces_active_; ++a) {
       for (int b = 0; b <= a; ++b) {
         if (a % 3 != b % 3 && (d_fim_m_(a) == 0.0 || d_fim_m_(b) == 0.0)) continue;
         hessian_(kU * (a / 3) + a % 3, kU * (b / 3) + b % 3) += curv_m * d_fim_m_(a) * d_fim_m_(b);
@@ -456,11 +475,11 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     mi.diagonal() += prior.tail<3>();
     const Eigen::Matrix3d inv = mi.inverse();
     const Eigen::Matrix3d bw = inv * w.tail<3>().asDiagonal() * inv;
-    std::vector<Eigen::Matrix3d> u(3 * n_);
-    for (int a = 0; a < 3 * n_; ++a) u[a] = obj_factor * (inv * d_fim_i_[a] * bw + bw * d_fim_i_[a] * inv);
-    for (int a = 0; a < 3 * n_; ++a) {
+    u_.resize(3 * n_);
+    for (int a = 0; a < 3 * n_; ++a) u_[a] = obj_factor * (inv * d_fim_i_[a] * bw + bw * d_fim_i_[a] * inv);
+    for (int a = 0; a < 3 * n_ && torques_active_; ++a) {
       for (int b = 0; b <= a; ++b) {
-        hessian_(kU * (a / 3) + 3 + a % 3, kU * (b / 3) + 3 + b % 3) += u[a].cwiseProduct(d_fim_i_[b]).sum();
+        hessian_(kU * (a / 3) + 3 + a % 3, kU * (b / 3) + 3 + b % 3) += u_[a].cwiseProduct(d_fim_i_[b]).sum();
       }
     }
   }

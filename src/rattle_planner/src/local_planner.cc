@@ -16,7 +16,9 @@
 namespace rattle_planner {
 namespace {
 
-constexpr double kFeasibilityTolerance = 1e-6;  // asked of Ipopt
+// Asked of Ipopt, in the rows' units: metres for the obstacles and bounds, (m/s)^2 for the speed rows, where
+// 1e-8 is 1e-7 m/s at 0.05 m/s.
+constexpr double kFeasibilityTolerance = 1e-8;
 constexpr double kAcceptViolation = 1e-5;       // accepted from it (rounding at the tolerance)
 
 const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
@@ -138,57 +140,97 @@ std::vector<rattle::Input> LocalPlanner::BrakeInputs(const LocalProblem& problem
   return inputs;
 }
 
-bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure) const {
-  LocalNlp nlp(settings_, problem);
-  std::vector<rattle::Input> guess = problem.initial_inputs;
+std::vector<rattle::Input> LocalPlanner::WarmStart(const LocalProblem& problem) const {
+  // The inputs given (the previous plan's remainder), then a closed-loop rollout that tracks the
+  // reference: its feed-forward plus a PD pull onto it (time constant kTrack), within the input
+  // limits. The reference is collision-free, so the guess starts the solver near a feasible point;
+  // padding with zero inputs instead coasted the robot into obstacles (100+ Ipopt iterations).
+  constexpr double kTrack = 2.0;  // [s]
+  constexpr double kp = 1.0 / (kTrack * kTrack), kd = 2.0 / kTrack;
   const int n = settings_.horizon_nodes;
-  if (static_cast<int>(guess.size()) != n) {
-    // Feed-forward along the reference: the force that changes its velocity node to node.
-    guess.assign(n, rattle::Input::Zero());
-    for (int k = 0; k < n; ++k) {
-      guess[k].head<3>() = problem.theta(0) * (problem.ref_velocity[k + 1] - problem.ref_velocity[k]) / settings_.dt;
-    }
-    // Without rotation the inertias' information has a zero gradient (it is quadratic in the
-    // torque), so an informative solve starts from a small excitation on every weighted axis.
-    constexpr double kPeriods[3] = {12.0, 8.0, 6.0};  // [s], distinct per axis
-    for (int i = 0; i < 3; ++i) {
-      if (!(problem.gamma(1 + i) > 0.0)) continue;
-      for (int k = 0; k < n; ++k) {
-        guess[k](3 + i) = 0.5 * settings_.torque_max * std::sin(2.0 * M_PI * k * settings_.dt / kPeriods[i]);
+  const double m = problem.theta(0), dt = settings_.dt;
+  const Eigen::Vector3d inertia = problem.theta.tail<3>();
+  std::vector<rattle::Input> guess(n, rattle::Input::Zero());
+  ZVec<double> z = ZVec<double>::Zero();
+  z.segment<3>(kZr) = problem.x0.segment<3>(rattle::kPos);
+  z.segment<3>(kZv) = problem.x0.segment<3>(rattle::kVel);
+  z.segment<4>(kZq) = problem.x0.segment<4>(rattle::kQuat).normalized();
+  z.segment<3>(kZw) = problem.x0.segment<3>(rattle::kOmega);
+  const int given = std::min<int>(n, static_cast<int>(problem.initial_inputs.size()));
+  // Without rotation the inertias' information has a zero gradient (it is quadratic in the torque),
+  // so the tracking part carries a small excitation on every weighted axis.
+  constexpr double kPeriods[3] = {12.0, 8.0, 6.0};  // [s], distinct per axis
+  for (int k = 0; k < n; ++k) {
+    if (k < given) {
+      guess[k] = problem.initial_inputs[k];
+    } else {
+      const Eigen::Vector3d accel = (problem.ref_velocity[k + 1] - problem.ref_velocity[k]) / dt +
+                                    kp * (problem.ref_position[k] - z.segment<3>(kZr)) +
+                                    kd * (problem.ref_velocity[k] - z.segment<3>(kZv));
+      guess[k].head<3>() = m * accel;
+      const rattle::Quat q_err = rattle::QuatMultiply(rattle::QuatConjugate(problem.ref_attitude.normalized()),
+                                                      Eigen::Vector4d(z.segment<4>(kZq)));
+      const Eigen::Vector3d e = 2.0 * (q_err(3) < 0.0 ? -1.0 : 1.0) * q_err.head<3>();
+      guess[k].tail<3>() = inertia.cwiseProduct(-kp * e - kd * z.segment<3>(kZw));
+      for (int i = 0; i < 3; ++i) {
+        if (problem.gamma(1 + i) > 0.0) {
+          guess[k](3 + i) += 0.5 * settings_.torque_max * std::sin(2.0 * M_PI * k * dt / kPeriods[i]);
+        }
       }
     }
+    guess[k].head<3>() = guess[k].head<3>().cwiseMax(-settings_.force_max).cwiseMin(settings_.force_max);
+    guess[k].tail<3>() = guess[k].tail<3>().cwiseMax(-settings_.torque_max).cwiseMin(settings_.torque_max);
+    z = AugmentedStep<double>(z, guess[k], m, inertia, dt);
   }
-  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&nlp, nlp.Scale(guess));
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetStringValue("mu_strategy", settings_.mu_strategy);
-  app->Options()->SetNumericValue("tol", settings_.tolerance);
-  app->Options()->SetIntegerValue("max_iter", settings_.max_iterations);
-  app->Options()->SetNumericValue("max_cpu_time", settings_.time_limit);
-  app->Options()->SetNumericValue("acceptable_tol", 1e6);  // decided by the objective change and feasibility
-  app->Options()->SetIntegerValue("acceptable_iter", settings_.acceptable_iterations);
-  app->Options()->SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
-  app->Options()->SetNumericValue("acceptable_constr_viol_tol", kFeasibilityTolerance);
-  // The warm start is primal only (the previous plan's inputs, shifted by the nodes flown): the
-  // constraint rows change from plan to plan with the obstacles and bounds in reach, so there are no
-  // previous multipliers to hand over, and Ipopt initialises them itself (warm_start_init_point "no").
-  app->Options()->SetStringValue("warm_start_init_point", "no");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    *failure = "Ipopt could not be initialised";
-    return false;
-  }
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  return guess;
+}
+
+bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure) const {
+  const auto t_begin = std::chrono::steady_clock::now();
+  LocalNlp nlp(settings_, problem);
+  Eigen::VectorXd x = nlp.Scale(WarmStart(problem));
+  // The torques' NLP, then the forces' (separable, see ipopt_adapter.h), or all at once; the time
+  // limit and the iteration limit are the whole solve's.
+  const std::vector<NlpPart> parts = settings_.decoupled ? std::vector<NlpPart>{NlpPart::kTorques, NlpPart::kForces}
+                                                         : std::vector<NlpPart>{NlpPart::kAll};
   int iterations = 0;
-  if (Ipopt::IsValid(app->Statistics())) iterations = app->Statistics()->IterationCount();
-  const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  if (!converged || adapter->solution().size() != nlp.num_variables() || !adapter->solution().allFinite()) {
-    *failure = std::string("Ipopt: ") + IpoptStatusName(status);
-    return false;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
+  for (const NlpPart part : parts) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&nlp, x, part);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
+    app->Options()->SetStringValue("sb", "yes");
+    app->Options()->SetStringValue("mu_strategy", settings_.mu_strategy);
+    app->Options()->SetNumericValue("tol", settings_.tolerance);
+    app->Options()->SetIntegerValue("max_iter", std::max(1, settings_.max_iterations - iterations));
+    app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, settings_.time_limit - elapsed));
+    app->Options()->SetNumericValue("acceptable_tol", 1e6);  // decided by the objective change and feasibility
+    app->Options()->SetIntegerValue("acceptable_iter", settings_.acceptable_iterations);
+    app->Options()->SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
+    app->Options()->SetNumericValue("acceptable_constr_viol_tol", kFeasibilityTolerance);
+    app->Options()->SetNumericValue("constr_viol_tol", kFeasibilityTolerance);
+    // The warm start is primal only (the previous plan's inputs, shifted by the nodes flown): the
+    // constraint rows change from plan to plan with the obstacles and bounds in reach, so there are no
+    // previous multipliers to hand over, and Ipopt initialises them itself (warm_start_init_point "no").
+    app->Options()->SetStringValue("warm_start_init_point", "no");
+    if (app->Initialize() != Ipopt::Solve_Succeeded) {
+      *failure = "Ipopt could not be initialised";
+      return false;
+    }
+    status = app->OptimizeTNLP(adapter);
+    if (Ipopt::IsValid(app->Statistics())) iterations += app->Statistics()->IterationCount();
+    const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    if (!converged || adapter->solution().size() != nlp.num_variables() || !adapter->solution().allFinite()) {
+      *failure = std::string("Ipopt: ") + IpoptStatusName(status);
+      if (part != NlpPart::kAll) *failure += part == NlpPart::kForces ? " (forces)" : " (torques)";
+      return false;
+    }
+    x = adapter->solution();
   }
   // Accept only a solution that meets every constraint.
   Eigen::VectorXd g, lo, hi;
-  nlp.Constraints(adapter->solution(), &g);
+  nlp.Constraints(x, &g);
   nlp.ConstraintBounds(&lo, &hi);
   const double violation = std::max((lo - g).maxCoeff(), (g - hi).maxCoeff());
   if (!(violation <= kAcceptViolation)) {
@@ -197,7 +239,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
     *failure = buf;
     return false;
   }
-  *result = Rollout(problem, nlp.Unscale(adapter->solution()));
+  *result = Rollout(problem, nlp.Unscale(x));
   result->start_violation = nlp.start_violation();
   result->iterations = iterations;
   result->solver_status = IpoptStatusName(status);

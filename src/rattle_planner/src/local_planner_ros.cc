@@ -190,13 +190,12 @@ void LocalPlannerRos::Worker() {
       // weights topic still carries COVARWEIGHT's; the plan's gamma field what was used.)
       problem.gamma.setZero();
     }
-    // The previous plan's remainder (from the node reached at t0) is the fallback and, padded with
-    // zero inputs, the warm start.
+    // The previous plan's remainder (from the node reached at t0) is the fallback and the warm start's
+    // beginning (the planner completes it by tracking the reference).
     const int n = settings_.planner.horizon_nodes;
     if (static_cast<int>(previous_inputs_.size()) == n) {
       problem.previous_inputs = ShiftedInputs(previous_inputs_, start.elapsed_nodes);
       problem.initial_inputs = problem.previous_inputs;
-      problem.initial_inputs.resize(n, rattle::Input::Zero());
     }
     const rattle::Theta sigma = sigma_;
     // A retry (after an unsolved plan) gets the solver's limits doubled per retry.

@@ -24,6 +24,8 @@ class LocalNlp {
   void ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const;
   const std::vector<int>& jacobian_rows() const { return jac_rows_; }
   const std::vector<int>& jacobian_cols() const { return jac_cols_; }
+  // Does the row constrain the torques (the rate rows) rather than the forces (all others)?
+  bool torque_row(int row) const { return row_torque_[row] != 0; }
 
   double Objective(const Eigen::VectorXd& x);
   double ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd* gradient);
@@ -39,6 +41,14 @@ class LocalNlp {
   int num_hessian_nonzeros() const { return num_variables() * (num_variables() + 1) / 2; }
   void HessianValues(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
                      Eigen::VectorXd* values);
+  // Which variables a solver changes (see ipopt_adapter.h): the Hessian's blocks of the other part are
+  // left zero (the parts do not couple), and the step Jacobians of the torques are not computed when
+  // only the forces change, which saves their cost.
+  void SetActive(bool forces, bool torques) {
+    forces_active_ = forces;
+    torques_active_ = torques;
+    have_rollout_ = false;  // the cached Jacobians may be the other part's
+  }
 
   // Conversions between physical inputs [F world, tau body] and x.
   Eigen::VectorXd Scale(const std::vector<rattle::Input>& inputs) const;
@@ -82,6 +92,7 @@ class LocalNlp {
   double samples_;  // measurements per node
   double forget_;   // the sensitivities' fading per node (settings.sensitivity_memory)
   std::vector<int> jac_rows_, jac_cols_;
+  std::vector<char> row_torque_;
   std::vector<ZVec<double>> z_;
   std::vector<Eigen::Matrix<double, kZ, kZ>> a_;
   std::vector<Eigen::Matrix<double, kZ, kU>> b_;
@@ -92,6 +103,8 @@ class LocalNlp {
   Eigen::MatrixXd hessian_;                             // scratch: dense Hessian
   Eigen::MatrixXd h_trans_, h_rot_, jac_rot_;           // scratch: per-axis force block, torque block, J_k^T
   Eigen::VectorXd coeff_, ones_;                        // scratch
+  std::vector<Eigen::Matrix3d> u_;                      // scratch: the inertias' information curvature
+  bool forces_active_ = true, torques_active_ = true;
   double f_mm_ = 0.0;                        // Fisher information of the mass
   Eigen::Matrix3d f_ii_ = Eigen::Matrix3d::Zero();  // ... and of the inertias
   double info_cost_ = 0.0;

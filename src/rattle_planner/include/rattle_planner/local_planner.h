@@ -38,7 +38,8 @@ struct LocalProblem {
   rattle::Theta gamma = rattle::Theta::Zero();                       // information weights
   std::vector<rattle::Ellipsoid> obstacles;
   rattle::Bounds bounds;
-  // Warm start: N x 6 inputs [F world, tau body] (empty: a feed-forward guess from the reference).
+  // Warm start: up to N inputs [F world, tau body] (the previous plan's remainder), completed by a
+  // rollout tracking the reference (empty: all of it).
   std::vector<rattle::Input> initial_inputs;
   // Previous plan's remainder from x0 on, for the fallback (empty: none): inputs held dt each.
   std::vector<rattle::Input> previous_inputs;
@@ -87,6 +88,7 @@ class LocalPlanner {
  private:
   bool SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure) const;
   LocalPlanResult Rollout(const LocalProblem& problem, const std::vector<rattle::Input>& inputs) const;
+  std::vector<rattle::Input> WarmStart(const LocalProblem& problem) const;
   std::vector<rattle::Input> BrakeInputs(const LocalProblem& problem) const;
   bool RolloutSafe(const LocalProblem& problem, const LocalPlanResult& r) const;
 

@@ -65,10 +65,16 @@ struct LocalPlannerSettings {
   std::string info_form = "regularised";
   // kappa_i = 1 / sigma_floor_i^2 (the scenario's floors replace these, see LocalSettingsFromScenario).
   rattle::Theta info_normalization = rattle::InfoWeightSettings().sigma_floor.cwiseAbs2().cwiseInverse();
+  // Solve the torques' and the forces' NLPs one after the other (they are separable: ipopt_adapter.h)
+  // instead of one NLP of both: the same optimum, each KKT system a quarter of the dense one's size.
+  bool decoupled = true;
   int max_iterations = 200;     // Ipopt
   double time_limit = 1.0;      // Ipopt max_cpu_time [s]
   double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
-  std::string mu_strategy = "monotone";  // Ipopt barrier update: "monotone" (measured faster here) or "adaptive"
+  // Ipopt barrier update, "monotone" or "adaptive": adaptive measured faster with the decoupled parts and the
+  // tracking warm start (make bench, node-like chain: p50 88 / p95 137 ms against 101 / 221 ms, 49 against 85
+  // iterations; the same information on the fixed problems).
+  std::string mu_strategy = "adaptive";
   // Early stop: a feasible point whose objective changed by less than this (relative) over
   // `acceptable_iterations` iterations is accepted. The informative objective is flat near its
   // optimum (the excitation pattern keeps improving by fractions of a percent for tens of
