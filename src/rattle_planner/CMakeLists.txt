@@ -76,6 +76,7 @@ install(TARGETS rattle_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DE
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES bench/local_reference_077f240.json DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc

@@ -15,9 +15,11 @@ def _benchmarks():
             ("rattle_estimator", "rattle_estimator_bench",
              [os.path.join(package_dir("astrobee_sim_lite"), "config", "excitation_120s.yaml")]),
             ("rattle_control", "rattle_control_bench", []),
+            # The local planner's information on fixed problems is compared with the planner of 077f240.
             ("rattle_planner", "rattle_planner_bench",
              ["100", os.path.join(planner_config, "global_planner.yaml"),
-              os.path.join(planner_config, "local_planner.yaml")])]
+              os.path.join(planner_config, "local_planner.yaml"),
+              os.path.join(package_dir("rattle_planner"), "bench", "local_reference_077f240.json")])]
 
 
 def run(args):
@@ -32,6 +34,10 @@ def run(args):
             subprocess.run(["taskset", "-c", "0", binary(package, name), part, scenario_path] + extra, check=True)
             with open(part) as f:
                 merged.update(json.load(f))
+            # The planner benchmark's per-problem figures (the local planner's fixed problems).
+            problems = os.path.join(tmp, name + "_local_problems.json")
+            if os.path.exists(problems):
+                os.replace(problems, os.path.join(args.out, "local_planner_problems.json"))
     path = os.path.join(args.out, "bench.json")
     with open(path + ".tmp", "w") as f:
         json.dump(merged, f, indent=2, sort_keys=True)
