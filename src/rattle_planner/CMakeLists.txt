@@ -40,7 +40,7 @@ target_link_libraries(rattle_planner_coordinator rattle_planner_global Eigen3::E
 
 # Local planner core: Ipopt NLP (eq. 5) with the Fisher information of theta, COVARWEIGHT.
 add_library(rattle_planner_local src/local_planner_settings.cc src/covar_weight.cc src/local_model.cc
-  src/local_nlp.cc src/ipopt_adapter.cc src/local_planner.cc src/local_reference.cc)
+  src/local_nlp.cc src/local_nlp_part.cc src/ipopt_adapter.cc src/local_planner.cc src/local_reference.cc)
 target_include_directories(rattle_planner_local SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
 target_compile_options(rattle_planner_local PRIVATE ${IPOPT_CFLAGS_OTHER})
 target_link_libraries(rattle_planner_local rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES}

@@ -1,26 +1,17 @@
 #pragma once
-// Ipopt's TNLP interface over LocalNlp (private header), for all of its variables or one part of
-// them: the forces and the torques are separable (the translation depends on the world-frame forces
-// only, the attitude on the torques only, the mass information on the forces, the inertias' on the
-// torques; no constraint has both), so each part is its own NLP of half the size, the other part
-// held at its value in x0.
+// Ipopt's TNLP interface over a LocalNlpPart (private header).
 
 #include <IpTNLP.hpp>
 
 #include <Eigen/Core>
-#include <string>
-#include <vector>
 
-#include "rattle_planner/local_nlp.h"
+#include "rattle_planner/local_nlp_part.h"
 
 namespace rattle_planner {
 
-enum class NlpPart { kAll, kForces, kTorques };
-
 class IpoptAdapter final : public Ipopt::TNLP {
  public:
-  // x0: all of LocalNlp's variables (the part's start and the rest's fixed values).
-  IpoptAdapter(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part = NlpPart::kAll);
+  explicit IpoptAdapter(LocalNlpPart* nlp) : nlp_(nlp) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -41,18 +32,15 @@ class IpoptAdapter final : public Ipopt::TNLP {
                          const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
-  const Eigen::VectorXd& solution() const { return x_; }  // all variables
-  bool finite() const { return finite_; }
+  const Eigen::VectorXd& solution() const { return x_; }  // all of LocalNlp's variables
 
  private:
-  const Eigen::VectorXd& Full(const Ipopt::Number* x);  // x_full_ with the part's variables from x
+  static bool Finite(const Ipopt::Number* v, Ipopt::Index n) {
+    return Eigen::Map<const Eigen::VectorXd>(v, n).allFinite();
+  }
 
-  LocalNlp* nlp_;
-  Eigen::VectorXd x0_, x_, x_full_, scratch_, lambda_full_;
-  std::vector<int> vars_, rows_;        // the part's variables and constraint rows (LocalNlp's indices)
-  std::vector<int> jac_, jac_row_, jac_col_;  // the part's Jacobian entries: index in LocalNlp's, row, column
-  std::vector<int> hess_;               // the part's Hessian entries: index in LocalNlp's lower triangle
-  bool finite_ = true;
+  LocalNlpPart* nlp_;
+  Eigen::VectorXd x_;
 };
 
 }  // namespace rattle_planner

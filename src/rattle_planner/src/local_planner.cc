@@ -189,7 +189,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   const auto t_begin = std::chrono::steady_clock::now();
   LocalNlp nlp(settings_, problem);
   Eigen::VectorXd x = nlp.Scale(WarmStart(problem));
-  // The torques' NLP, then the forces' (separable, see ipopt_adapter.h), or all at once; the time
+  // The torques' NLP, then the forces' (separable, see local_nlp_part.h), or all at once; the time
   // limit and the iteration limit are the whole solve's.
   const std::vector<NlpPart> parts = settings_.decoupled ? std::vector<NlpPart>{NlpPart::kTorques, NlpPart::kForces}
                                                          : std::vector<NlpPart>{NlpPart::kAll};
@@ -197,7 +197,8 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
   for (const NlpPart part : parts) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
-    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&nlp, x, part);
+    LocalNlpPart part_nlp(&nlp, x, part);
+    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&part_nlp);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
     app->Options()->SetStringValue("sb", "yes");

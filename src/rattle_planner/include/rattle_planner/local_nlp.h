@@ -41,7 +41,7 @@ class LocalNlp {
   int num_hessian_nonzeros() const { return num_variables() * (num_variables() + 1) / 2; }
   void HessianValues(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
                      Eigen::VectorXd* values);
-  // Which variables a solver changes (see ipopt_adapter.h): the Hessian's blocks of the other part are
+  // Which variables a solver changes (see local_nlp_part.h): the Hessian's blocks of the other part are
   // left zero (the parts do not couple), and the step Jacobians of the torques are not computed when
   // only the forces change, which saves their cost.
   void SetActive(bool forces, bool torques) {

@@ -65,7 +65,7 @@ struct LocalPlannerSettings {
   std::string info_form = "regularised";
   // kappa_i = 1 / sigma_floor_i^2 (the scenario's floors replace these, see LocalSettingsFromScenario).
   rattle::Theta info_normalization = rattle::InfoWeightSettings().sigma_floor.cwiseAbs2().cwiseInverse();
-  // Solve the torques' and the forces' NLPs one after the other (they are separable: ipopt_adapter.h)
+  // Solve the torques' and the forces' NLPs one after the other (they are separable: local_nlp_part.h)
   // instead of one NLP of both: the same optimum, each KKT system a quarter of the dense one's size.
   bool decoupled = true;
   int max_iterations = 200;     // Ipopt
