@@ -1,6 +1,7 @@
-// global_planner / global_planner_ompl_sst: the default scenario's start-to-goal problem with the
-// prior mass estimate, solved for many seeds with the 1 s limit. A plan counts as a success only
-// when it also passes the independent dense verification. local_planner: see RunLocal.
+// global_planner / global_planner_ompl_*: the default scenario's start-to-goal problem with the prior
+// mass estimate, solved for many seeds with the 1 s limit, by RATTLE's planner and by OMPL's SST,
+// KPIECE1 and control RRT (GlobalAlgorithm). A plan counts as a success only when it also passes the
+// independent dense verification. local_planner: see RunLocal.
 // Usage: see main().
 #include <cstdio>
 #include <algorithm>
@@ -279,8 +280,25 @@ int main(int argc, char** argv) {
   const auto global = rattle_planner::LoadGlobalPlannerNodeSettings(ConfigParams(argv[4], argv[2]), std::string(argv[4]) + ": ");
   const auto local = rattle_planner::LoadLocalPlannerNodeSettings(ConfigParams(argv[5], argv[2]), std::string(argv[5]) + ": ");
   std::map<std::string, rattle::BenchStats> results;
+  // RATTLE's global planner and OMPL's planners as peers on the same problems, and ours / the best peer.
   results["global_planner"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kRrt, plans);
-  results["global_planner_ompl_sst"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kSst, plans);
+  const std::pair<const char*, rattle_planner::GlobalAlgorithm> peers[] = {
+      {"global_planner_ompl_sst", rattle_planner::GlobalAlgorithm::kSst},
+      {"global_planner_ompl_kpiece1", rattle_planner::GlobalAlgorithm::kKpiece},
+      {"global_planner_ompl_control_rrt", rattle_planner::GlobalAlgorithm::kControlRrt}};
+  std::string best_peer;
+  for (const auto& peer : peers) {
+    results[peer.first] = RunGlobal(global, peer.second, plans);
+    if (best_peer.empty() || results[peer.first].p50_ms < results[best_peer].p50_ms) best_peer = peer.first;
+  }
+  {
+    rattle::BenchStats ratio;
+    ratio.timing = false;
+    ratio.extra["p50_over_best_peer_p50"] = results["global_planner"].p50_ms / results[best_peer].p50_ms;
+    ratio.extra["p95_over_best_peer_p95"] = results["global_planner"].p95_ms / results[best_peer].p95_ms;
+    std::printf("global planner: best OMPL peer by p50 is %s\n", best_peer.c_str());
+    results["global_planner_vs_peers"] = ratio;
+  }
   results["global_planner_retries_seed_only"] = RunRetries(global, 0.03, 1.0, plans);
   results["global_planner_retries_grown"] = RunRetries(global, 0.03, global.retry.budget_growth, plans);
   std::string problems_path = argv[1];

@@ -5,6 +5,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
@@ -32,6 +33,10 @@ class SeededRrt final : public oc::RRT {
 class SeededSst final : public oc::SST {
  public:
   SeededSst(const oc::SpaceInformationPtr& si, unsigned int seed) : oc::SST(si) { rng_.setLocalSeed(seed); }
+};
+class SeededKpiece final : public oc::KPIECE1 {
+ public:
+  SeededKpiece(const oc::SpaceInformationPtr& si, unsigned int seed) : oc::KPIECE1(si) { rng_.setLocalSeed(seed); }
 };
 
 std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
@@ -179,11 +184,16 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
       si, problem.bounds, settings_.max_speed, settings_.max_speed * settings_.integration_step, &checker));
   const GlobalPlannerSettings* settings = &settings_;
   const double mass = problem.mass;
-  si->setDirectedControlSamplerAllocator([settings, &primitives, bounds, mass, &checker, seed](
-                                             const oc::SpaceInformation* s) {
-    return std::make_shared<detail::PrimitiveSteer>(s, settings, &primitives, bounds, mass, &checker,
-                                                    seed * 15485863u + 5u);
-  });
+  if (settings_.algorithm == GlobalAlgorithm::kRrt) {
+    si->setDirectedControlSamplerAllocator([settings, &primitives, bounds, mass, &checker, seed](
+                                               const oc::SpaceInformation* s) {
+      return std::make_shared<detail::PrimitiveSteer>(s, settings, &primitives, bounds, mass, &checker,
+                                                      seed * 15485863u + 5u);
+    });
+  }
+  if (settings_.algorithm == GlobalAlgorithm::kKpiece) {
+    space->registerDefaultProjection(std::make_shared<detail::PositionProjection>(space.get(), settings_.kpiece_cell_size));
+  }
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -200,6 +210,15 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
     rrt->setGoalBias(settings_.goal_bias);
     rrt->setIntermediateStates(false);
     planner = rrt;
+  } else if (settings_.algorithm == GlobalAlgorithm::kControlRrt) {
+    auto rrt = std::make_shared<SeededRrt>(si, seed);
+    rrt->setGoalBias(settings_.goal_bias);
+    rrt->setIntermediateStates(false);
+    planner = rrt;
+  } else if (settings_.algorithm == GlobalAlgorithm::kKpiece) {
+    auto kpiece = std::make_shared<SeededKpiece>(si, seed);
+    kpiece->setGoalBias(settings_.goal_bias);
+    planner = kpiece;
   } else {
     auto sst = std::make_shared<SeededSst>(si, seed);
     sst->setGoalBias(settings_.goal_bias);

@@ -57,8 +57,10 @@ void DescribeGlobalPlannerSettings(GlobalPlannerSettings* s, rattle::SettingsTab
   t->Add("robot_semi_axes", &s->robot_semi_axes, Range::Positive());
   t->Add("collision_margin", &s->collision_margin, Range::NonNegative());
   t->Add("steer_best_primitive", &s->steer_best_primitive);
+  t->Add("steer_checked_candidates", &s->steer_checked_candidates, Range::AtLeast(0));
   t->Add("sst_selection_radius", &s->sst_selection_radius, Range::Positive());
   t->Add("sst_pruning_radius", &s->sst_pruning_radius, Range::Positive());
+  t->Add("kpiece_cell_size", &s->kpiece_cell_size, Range::Positive());
 }
 
 void GlobalPlannerSettings::Validate() const {
@@ -80,11 +82,19 @@ GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenari
 GlobalAlgorithm ParseGlobalAlgorithm(const std::string& name) {
   if (name == "rrt") return GlobalAlgorithm::kRrt;
   if (name == "sst") return GlobalAlgorithm::kSst;
-  throw SettingsError("algorithm", "must be \"rrt\" or \"sst\", not \"" + name + "\"");
+  if (name == "kpiece") return GlobalAlgorithm::kKpiece;
+  if (name == "control_rrt") return GlobalAlgorithm::kControlRrt;
+  throw SettingsError("algorithm", "must be \"rrt\", \"sst\", \"kpiece\" or \"control_rrt\", not \"" + name + "\"");
 }
 
 const char* GlobalAlgorithmName(GlobalAlgorithm algorithm) {
-  return algorithm == GlobalAlgorithm::kRrt ? "rrt" : "sst";
+  switch (algorithm) {
+    case GlobalAlgorithm::kRrt: return "rrt";
+    case GlobalAlgorithm::kSst: return "sst";
+    case GlobalAlgorithm::kKpiece: return "kpiece";
+    case GlobalAlgorithm::kControlRrt: return "control_rrt";
+  }
+  return "unknown";
 }
 
 }  // namespace rattle_planner

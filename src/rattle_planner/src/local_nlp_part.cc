@@ -1,20 +1,25 @@
 #include "rattle_planner/local_nlp_part.h"
 
+#include <algorithm>
+#include <map>
+#include <utility>
+
 namespace rattle_planner {
 
-LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part)
+LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part, int hold)
     : nlp_(nlp), x0_(x0), x_full_(x0), lambda_full_(Eigen::VectorXd::Zero(nlp->num_constraints())) {
   nlp->SetActive(part != NlpPart::kTorques, part != NlpPart::kForces);
-  // Variable v = kU k + i is a force for i < 3.
-  const auto in_part = [part](int v) {
-    return part == NlpPart::kAll || ((v % kU < 3) == (part == NlpPart::kForces));
-  };
+  if (hold < 1) hold = 1;
+  // Variable v = kU k + i (node k, axis i) is a force for i < 3. The part's variable of v: its block of
+  // nodes k / hold, and its axis among the part's.
+  const int width = part == NlpPart::kAll ? kU : 3;
   std::vector<int> var_pos(nlp->num_variables(), -1), row_pos(nlp->num_constraints(), -1);
   for (int v = 0; v < nlp->num_variables(); ++v) {
-    if (in_part(v)) {
-      var_pos[v] = static_cast<int>(vars_.size());
-      vars_.push_back(v);
-    }
+    const int k = v / kU, i = v % kU;
+    if (part != NlpPart::kAll && (i < 3) != (part == NlpPart::kForces)) continue;
+    var_pos[v] = (k / hold) * width + (part == NlpPart::kAll ? i : i % 3);
+    if (var_pos[v] >= static_cast<int>(members_.size())) members_.resize(var_pos[v] + 1);
+    members_[var_pos[v]].push_back(v);
   }
   for (int r = 0; r < nlp->num_constraints(); ++r) {
     if (part == NlpPart::kAll || nlp->torque_row(r) == (part == NlpPart::kTorques)) {
@@ -22,26 +27,42 @@ LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart par
       rows_.push_back(r);
     }
   }
+  std::map<std::pair<int, int>, int> entries;
   for (int e = 0; e < nlp->num_jacobian_nonzeros(); ++e) {
     const int r = nlp->jacobian_rows()[e], v = nlp->jacobian_cols()[e];
     if (row_pos[r] < 0 || var_pos[v] < 0) continue;
-    jac_.push_back(e);
-    jac_row_.push_back(row_pos[r]);
-    jac_col_.push_back(var_pos[v]);
+    const auto key = std::make_pair(row_pos[r], var_pos[v]);
+    auto it = entries.find(key);
+    if (it == entries.end()) {
+      it = entries.emplace(key, static_cast<int>(jac_row_.size())).first;
+      jac_row_.push_back(key.first);
+      jac_col_.push_back(key.second);
+    }
+    jac_from_.push_back(e);
+    jac_to_.push_back(it->second);
   }
-  for (std::size_t a = 0; a < vars_.size(); ++a) {
-    for (std::size_t b = 0; b <= a; ++b) hess_.push_back(vars_[a] * (vars_[a] + 1) / 2 + vars_[b]);
+  for (int v = 0; v < nlp->num_variables(); ++v) {
+    if (var_pos[v] < 0) continue;
+    for (int w = 0; w <= v; ++w) {
+      if (var_pos[w] < 0) continue;
+      const int a = std::max(var_pos[v], var_pos[w]), b = std::min(var_pos[v], var_pos[w]);
+      hess_.push_back({v * (v + 1) / 2 + w, a * (a + 1) / 2 + b, (v != w && a == b) ? 2.0 : 1.0});
+    }
   }
 }
 
 const Eigen::VectorXd& LocalNlpPart::Set(const double* x) {
-  for (std::size_t i = 0; i < vars_.size(); ++i) x_full_(vars_[i]) = x[i];
+  for (std::size_t p = 0; p < members_.size(); ++p) {
+    for (const int v : members_[p]) x_full_(v) = x[p];
+  }
   return x_full_;
 }
 
 Eigen::VectorXd LocalNlpPart::Full(const double* x) const {
   Eigen::VectorXd full = x0_;
-  for (std::size_t i = 0; i < vars_.size(); ++i) full(vars_[i]) = x[i];
+  for (std::size_t p = 0; p < members_.size(); ++p) {
+    for (const int v : members_[p]) full(v) = x[p];
+  }
   return full;
 }
 
@@ -51,9 +72,13 @@ void LocalNlpPart::Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::V
   nlp_->VariableBounds(&lo, &hi);
   x_lo->resize(num_variables());
   x_hi->resize(num_variables());
-  for (int i = 0; i < num_variables(); ++i) {
-    (*x_lo)(i) = lo(vars_[i]);
-    (*x_hi)(i) = hi(vars_[i]);
+  for (int p = 0; p < num_variables(); ++p) {
+    (*x_lo)(p) = -1e300;
+    (*x_hi)(p) = 1e300;
+    for (const int v : members_[p]) {
+      (*x_lo)(p) = std::max((*x_lo)(p), lo(v));
+      (*x_hi)(p) = std::min((*x_hi)(p), hi(v));
+    }
   }
   nlp_->ConstraintBounds(&lo, &hi);
   g_lo->resize(num_constraints());
@@ -65,8 +90,11 @@ void LocalNlpPart::Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::V
 }
 
 Eigen::VectorXd LocalNlpPart::Start() const {
-  Eigen::VectorXd x(num_variables());
-  for (int i = 0; i < num_variables(); ++i) x(i) = x0_(vars_[i]);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(num_variables());
+  for (int p = 0; p < num_variables(); ++p) {
+    for (const int v : members_[p]) x(p) += x0_(v);
+    x(p) /= static_cast<double>(members_[p].size());
+  }
   return x;
 }
 
@@ -74,7 +102,10 @@ double LocalNlpPart::Objective(const double* x) { return nlp_->Objective(Set(x))
 
 double LocalNlpPart::ObjectiveAndGradient(const double* x, double* gradient) {
   const double f = nlp_->ObjectiveAndGradient(Set(x), &scratch_);
-  for (int i = 0; i < num_variables(); ++i) gradient[i] = scratch_(vars_[i]);
+  for (int p = 0; p < num_variables(); ++p) {
+    gradient[p] = 0.0;
+    for (const int v : members_[p]) gradient[p] += scratch_(v);
+  }
   return f;
 }
 
@@ -85,13 +116,15 @@ void LocalNlpPart::Constraints(const double* x, double* g) {
 
 void LocalNlpPart::JacobianValues(const double* x, double* values) {
   nlp_->JacobianValues(Set(x), &scratch_);
-  for (int i = 0; i < num_jacobian_nonzeros(); ++i) values[i] = scratch_(jac_[i]);
+  for (int i = 0; i < num_jacobian_nonzeros(); ++i) values[i] = 0.0;
+  for (std::size_t e = 0; e < jac_from_.size(); ++e) values[jac_to_[e]] += scratch_(jac_from_[e]);
 }
 
 void LocalNlpPart::HessianValues(const double* x, double obj_factor, const double* lambda, double* values) {
   for (int i = 0; i < num_constraints(); ++i) lambda_full_(rows_[i]) = lambda[i];
   nlp_->HessianValues(Set(x), obj_factor, lambda_full_, &scratch_);
-  for (int i = 0; i < num_hessian_nonzeros(); ++i) values[i] = scratch_(hess_[i]);
+  for (int i = 0; i < num_hessian_nonzeros(); ++i) values[i] = 0.0;
+  for (const HessianTerm& t : hess_) values[t.to] += t.factor * scratch_(t.from);
 }
 
 }  // namespace rattle_planner

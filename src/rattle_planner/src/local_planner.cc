@@ -197,7 +197,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
   for (const NlpPart part : parts) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
-    LocalNlpPart part_nlp(&nlp, x, part);
+    LocalNlpPart part_nlp(&nlp, x, part, settings_.input_hold);
     Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&part_nlp);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);

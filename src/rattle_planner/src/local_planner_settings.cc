@@ -29,6 +29,7 @@ void DescribeLocalPlannerSettings(LocalPlannerSettings* s, rattle::SettingsTable
   t->Add("info_form", &s->info_form, {"regularised", "paper"});
   t->Add("info_normalization", &s->info_normalization, Range::Positive());
   t->Add("decoupled", &s->decoupled);
+  t->Add("input_hold", &s->input_hold, Range::AtLeast(1));
   t->Add("max_iterations", &s->max_iterations, Range::AtLeast(1));
   t->Add("time_limit", &s->time_limit, Range::Positive());
   t->Add("tolerance", &s->tolerance, Range::Positive());

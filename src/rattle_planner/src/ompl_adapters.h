@@ -1,6 +1,7 @@
 #pragma once
 // The pieces that put the global planning problem onto OMPL's control layer (private header).
 
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -35,6 +36,18 @@ class PlannerStateSpace final : public ob::RealVectorStateSpace {
 
  private:
   double velocity_weight_;
+};
+
+// The position, on a grid of `cell` metres (KPIECE1's projection).
+class PositionProjection final : public ob::ProjectionEvaluator {
+ public:
+  PositionProjection(const ob::StateSpace* space, double cell);
+  unsigned int getDimension() const override { return 3; }
+  void defaultCellSizes() override;
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override;
+
+ private:
+  double cell_;
 };
 
 // Uniform samples: position in the bounds, velocity in the speed ball; seeded per plan.

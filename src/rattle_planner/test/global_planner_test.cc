@@ -56,6 +56,33 @@ TEST(GlobalPlanner, DefaultScenarioFiftySeedsWithinOneSecond) {
   RecordProperty("worst_solve_time_s", std::to_string(worst_time));
 }
 
+// The OMPL peers the benchmark compares with run on the same problem through the same interface, and
+// what they return passes the same verification (SST and the control RRT reach the goal on these seeds;
+// KPIECE1 mostly runs out of iterations, which must come back as a timeout, not a bad plan).
+TEST(GlobalPlanner, OmplPeersPlanThroughTheSameInterface) {
+  const rattle::Scenario s = DefaultScenario();
+  GlobalProblem p = ProblemFrom(s);
+  for (const char* name : {"sst", "kpiece", "control_rrt"}) {
+    GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+    settings.algorithm = ParseGlobalAlgorithm(name);
+    EXPECT_STREQ(GlobalAlgorithmName(settings.algorithm), name);
+    settings.time_limit = 100.0;  // iteration-limited, so the outcome does not depend on the load
+    const GlobalPlanner planner(settings);
+    int successes = 0;
+    for (int seed = 1; seed <= 5; ++seed) {
+      p.seed = seed;
+      const GlobalPlanResult r = planner.Plan(p);
+      if (r.ok()) {
+        ++successes;
+        ExpectVerified(r, p, s, settings, std::string(name) + " seed " + std::to_string(seed));
+      } else {
+        EXPECT_EQ(r.status, GlobalPlanStatus::kTimeout) << name << ": " << r.reason;
+      }
+    }
+    if (std::string(name) != "kpiece") EXPECT_EQ(successes, 5) << name;
+  }
+}
+
 GlobalPlanResult PlanDefault(const std::function<void(GlobalProblem*)>& edit) {
   const rattle::Scenario s = DefaultScenario();
   GlobalProblem p = ProblemFrom(s);

@@ -12,6 +12,7 @@
 #include "rattle_core/quaternion.h"
 #include "rattle_core/scenario.h"
 #include "rattle_planner/local_nlp.h"
+#include "rattle_planner/local_nlp_part.h"
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/node_settings.h"
@@ -122,6 +123,97 @@ TEST(LocalNlp, ObjectiveAndConstraintDerivativesMatchFiniteDifferences) {
   }
   EXPECT_LT(worst, kDerivativeTolerance) << "constraint Jacobian (including its sparsity pattern)";
   RecordProperty("constraint_jacobian_worst_rel", std::to_string(worst));
+}
+
+// A part of the NLP with inputs held over 2 nodes is B^T (gradient, Jacobian, Hessian) of the whole for
+// the 0/1 map B from the part's variables to the whole's, and the other part's variables stay fixed.
+TEST(LocalNlpPart, HeldInputsSumTheWholeNlpsDerivatives) {
+  Fixture f;
+  f.problem.x0.segment<3>(rattle::kOmega) << 0.02, -0.03, 0.05;
+  LocalNlp nlp(f.settings, f.problem);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(-0.8, 0.8);
+  Eigen::VectorXd x0(nlp.num_variables());
+  for (int i = 0; i < x0.size(); ++i) x0(i) = uni(rng);
+  for (const NlpPart part : {NlpPart::kForces, NlpPart::kTorques, NlpPart::kAll}) {
+    const int hold = 2;
+    LocalNlpPart view(&nlp, x0, part, hold);
+    const int n = view.num_variables(), m = view.num_constraints();
+    const int width = part == NlpPart::kAll ? kU : 3;
+    ASSERT_EQ(n, width * ((f.settings.horizon_nodes + hold - 1) / hold));
+    // B: the part's variable p drives LocalNlp's variables of its axis on the nodes of its block.
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(nlp.num_variables(), n);
+    for (int k = 0; k < f.settings.horizon_nodes; ++k) {
+      for (int i = 0; i < width; ++i) b(kU * k + i + (part == NlpPart::kTorques ? 3 : 0), (k / hold) * width + i) = 1.0;
+    }
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) y(i) = uni(rng);
+    const Eigen::VectorXd full = view.Full(y.data());
+    const Eigen::VectorXd in_part = b.rowwise().sum();  // 1 for the part's entries of LocalNlp's variables
+    const Eigen::VectorXd expected_full = x0.cwiseProduct(Eigen::VectorXd::Ones(x0.size()) - in_part) + b * y;
+    EXPECT_LT((full - expected_full).cwiseAbs().maxCoeff(), 1e-12) << "the other part stays at x0";
+    Eigen::VectorXd grad_whole, grad(n);
+    nlp.ObjectiveAndGradient(full, &grad_whole);
+    view.ObjectiveAndGradient(y.data(), grad.data());
+    EXPECT_LT((grad - b.transpose() * grad_whole).cwiseAbs().maxCoeff(), 1e-9 * grad_whole.cwiseAbs().maxCoeff());
+    // Jacobian (rows of the part only) and Hessian of the Lagrangian.
+    Eigen::VectorXd values_whole, jac_values(view.num_jacobian_nonzeros());
+    nlp.JacobianValues(full, &values_whole);
+    view.JacobianValues(y.data(), jac_values.data());
+    Eigen::MatrixXd jac_whole = Eigen::MatrixXd::Zero(nlp.num_constraints(), nlp.num_variables());
+    for (int e = 0; e < nlp.num_jacobian_nonzeros(); ++e) jac_whole(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) = values_whole(e);
+    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(m, n);
+    for (int e = 0; e < view.num_jacobian_nonzeros(); ++e) jac(view.jacobian_rows()[e], view.jacobian_cols()[e]) += jac_values(e);
+    std::vector<int> rows;
+    for (int r = 0; r < nlp.num_constraints(); ++r) {
+      if (part == NlpPart::kAll || nlp.torque_row(r) == (part == NlpPart::kTorques)) rows.push_back(r);
+    }
+    ASSERT_EQ(static_cast<int>(rows.size()), m);
+    Eigen::VectorXd lambda(m), lambda_whole = Eigen::VectorXd::Zero(nlp.num_constraints());
+    for (int i = 0; i < m; ++i) {
+      EXPECT_LT((jac.row(i) - jac_whole.row(rows[i]) * b).cwiseAbs().maxCoeff(), 1e-12) << "row " << i;
+      lambda(i) = lambda_whole(rows[i]) = uni(rng);
+    }
+    Eigen::VectorXd hess_whole_values, hess_values(view.num_hessian_nonzeros());
+    nlp.HessianValues(full, 0.7, lambda_whole, &hess_whole_values);
+    view.HessianValues(y.data(), 0.7, lambda.data(), hess_values.data());
+    Eigen::MatrixXd hess_whole(nlp.num_variables(), nlp.num_variables()), hess(n, n);
+    int idx = 0;
+    for (int r = 0; r < nlp.num_variables(); ++r) {
+      for (int c = 0; c <= r; ++c) hess_whole(r, c) = hess_whole(c, r) = hess_whole_values(idx++);
+    }
+    idx = 0;
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c <= r; ++c) hess(r, c) = hess(c, r) = hess_values(idx++);
+    }
+    const Eigen::MatrixXd expected = b.transpose() * hess_whole * b;
+    EXPECT_LT((hess - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  }
+}
+
+// The forces' and the torques' NLPs solved one after the other reach the optimum of the whole NLP solved
+// at once (they are separable): both solved to convergence (no early stop on the flat informative
+// objective, no time limit), an input per node. (With inputs held over 2 nodes the whole NLP, nonconvex in
+// the information term, stops in a worse local optimum from the same start: cost 3529 against 2784.)
+TEST(LocalPlanner, DecoupledPartsReachTheWholeNlpsOptimum) {
+  Fixture f;
+  f.problem.x0.segment<3>(rattle::kOmega) << 0.02, -0.015, 0.01;
+  LocalPlannerSettings converged = f.settings;
+  converged.acceptable_objective_change = 1e-12;
+  converged.tolerance = 1e-7;
+  converged.max_iterations = 3000;
+  converged.time_limit = 100.0;
+  converged.input_hold = 1;
+  LocalPlannerSettings whole = converged;
+  whole.decoupled = false;
+  const LocalPlanResult a = LocalPlanner(converged).Plan(f.problem);
+  const LocalPlanResult b = LocalPlanner(whole).Plan(f.problem);
+  ASSERT_EQ(a.status, LocalPlanStatus::kSolved) << a.reason;
+  ASSERT_EQ(b.status, LocalPlanStatus::kSolved) << b.reason;
+  EXPECT_NEAR(a.cost, b.cost, 1e-4 * b.cost);
+  EXPECT_NEAR(a.info_cost, b.info_cost, 1e-3 * b.info_cost);
+  std::printf("converged: cost decoupled %.6g (%d iterations), whole %.6g (%d iterations)\n", a.cost, a.iterations,
+              b.cost, b.iterations);
 }
 
 // From a start where the plain plan gathers inertia information too (the robot already turning,

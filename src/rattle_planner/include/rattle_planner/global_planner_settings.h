@@ -13,10 +13,14 @@ namespace rattle_planner {
 
 using rattle::SettingsError;
 
-enum class GlobalAlgorithm { kRrt, kSst };
+// kRrt: the kinodynamic RRT with RATTLE's steer (the primitive ending nearest the sample, its whole
+// segment certified). OMPL's planners as peers, with OMPL's own steering (a random primitive, propagated
+// while every step is valid) on the same primitives, propagator and validity checks: kSst, kKpiece
+// (KPIECE1, projection onto the position), kControlRrt (plain control RRT).
+enum class GlobalAlgorithm { kRrt, kSst, kKpiece, kControlRrt };
 
 struct GlobalPlannerSettings {
-  GlobalAlgorithm algorithm = GlobalAlgorithm::kRrt;  // kinodynamic RRT (paper) or OMPL's SST
+  GlobalAlgorithm algorithm = GlobalAlgorithm::kRrt;  // kinodynamic RRT (paper) or an OMPL peer
   double primitive_force = 0.1;    // magnitude of the default primitives: +-F on each world axis, and zero [N]
   std::vector<Eigen::Vector3d> primitives;  // world-frame forces [N]; empty = the 7 default primitives
   double hold_time = 2.0;          // every primitive is held this long; also the waypoint spacing [s]
@@ -30,12 +34,15 @@ struct GlobalPlannerSettings {
   Eigen::Vector3d robot_semi_axes = Eigen::Vector3d::Constant(0.25);  // robot bounding ellipsoid [m]
   double collision_margin = 0.06;  // clearance demanded beyond contact, for tracking error [m] (above the
                                    //   local planner's obstacle_margin, so its plans are feasible there)
-  bool steer_best_primitive = true;  // RRT steer: try every primitive and keep the one ending nearest
-                                     //   the sample (false: one random primitive, OMPL's default)
+  bool steer_best_primitive = true;  // RRT steer: the primitive ending nearest the sample (false: one
+                                     //   random primitive, OMPL's default)
+  int steer_checked_candidates = 1;  // RRT steer: how many of the nearest-ending primitives are checked for
+                                     //   collision before the sample is given up (0: all of them)
   // SST's radii must be well below a primitive's length, which from rest is only
   // F t^2 / 2m = 1.3 cm: with larger ones SST prunes almost every new node.
   double sst_selection_radius = 0.02;  // SST only: selection radius (tree distance units)
   double sst_pruning_radius = 0.005;   // SST only: pruning radius (tree distance units)
+  double kpiece_cell_size = 0.1;       // KPIECE1 only: grid cell of its position projection [m]
 
   // The primitive set in use (the explicit list, or the 7 default primitives).
   std::vector<Eigen::Vector3d> PrimitiveForces() const;
@@ -50,7 +57,7 @@ void DescribeGlobalPlannerSettings(GlobalPlannerSettings* s, rattle::SettingsTab
 // Defaults with the robot's bounding sphere taken from the scenario (`robot.radius`).
 GlobalPlannerSettings GlobalSettingsFromScenario(const rattle::Scenario& scenario);
 
-// "rrt" or "sst"; throws SettingsError for anything else.
+// "rrt", "sst", "kpiece" or "control_rrt"; throws SettingsError for anything else.
 GlobalAlgorithm ParseGlobalAlgorithm(const std::string& name);
 const char* GlobalAlgorithmName(GlobalAlgorithm algorithm);
 

@@ -3,7 +3,11 @@
 // translation depends on the world-frame forces only, the attitude on the torques only, the mass
 // information on the forces, the inertias' on the torques, and no constraint has both. So each part is
 // an NLP of half the size (its variables, its constraint rows), the other part held at its value in x0;
-// solved one after the other they give the optimum of the whole. kAll: the whole NLP. Solver-free.
+// solved one after the other they give the optimum of the whole. kAll: the whole NLP.
+//
+// Inputs may also be held over `hold` nodes (move blocking): one variable per axis for nodes
+// hold j .. hold (j + 1) - 1, so the derivatives are summed over each block (B^T g, B^T J, B^T H B for
+// the 0/1 map B from the part's variables to LocalNlp's). Solver-free.
 
 #include <Eigen/Core>
 #include <vector>
@@ -17,17 +21,17 @@ enum class NlpPart { kAll, kForces, kTorques };
 class LocalNlpPart {
  public:
   // x0: all of LocalNlp's variables (the part's start and the rest's fixed values).
-  LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part);
+  LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part, int hold = 1);
 
-  int num_variables() const { return static_cast<int>(vars_.size()); }
+  int num_variables() const { return static_cast<int>(members_.size()); }
   int num_constraints() const { return static_cast<int>(rows_.size()); }
-  int num_jacobian_nonzeros() const { return static_cast<int>(jac_.size()); }
-  int num_hessian_nonzeros() const { return static_cast<int>(hess_.size()); }  // the dense lower triangle
+  int num_jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
+  int num_hessian_nonzeros() const { return num_variables() * (num_variables() + 1) / 2; }  // dense lower triangle
   const std::vector<int>& jacobian_rows() const { return jac_row_; }
   const std::vector<int>& jacobian_cols() const { return jac_col_; }
 
   void Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::VectorXd* g_lo, Eigen::VectorXd* g_hi) const;
-  Eigen::VectorXd Start() const;  // the part's variables in x0
+  Eigen::VectorXd Start() const;  // the part's variables in x0 (each block's mean)
 
   // x: the part's variables (num_variables()).
   double Objective(const double* x);
@@ -44,9 +48,15 @@ class LocalNlpPart {
 
   LocalNlp* nlp_;
   Eigen::VectorXd x0_, x_full_, scratch_, lambda_full_;
-  std::vector<int> vars_, rows_;              // the part's variables and constraint rows (LocalNlp's indices)
-  std::vector<int> jac_, jac_row_, jac_col_;  // the part's Jacobian entries: index in LocalNlp's, row, column
-  std::vector<int> hess_;                     // the part's Hessian entries: index in LocalNlp's lower triangle
+  std::vector<std::vector<int>> members_;  // LocalNlp's variables of each of the part's
+  std::vector<int> rows_;                  // the part's constraint rows (LocalNlp's indices)
+  std::vector<int> jac_row_, jac_col_;     // the part's Jacobian pattern
+  std::vector<int> jac_from_, jac_to_;     // LocalNlp's Jacobian entry -> the part's entry (summed)
+  struct HessianTerm {
+    int from, to;  // LocalNlp's lower-triangle index -> the part's
+    double factor;  // 2 for an off-diagonal pair inside one block (both halves), else 1
+  };
+  std::vector<HessianTerm> hess_;
 };
 
 }  // namespace rattle_planner

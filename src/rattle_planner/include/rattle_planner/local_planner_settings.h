@@ -68,6 +68,10 @@ struct LocalPlannerSettings {
   // Solve the torques' and the forces' NLPs one after the other (they are separable: local_nlp_part.h)
   // instead of one NLP of both: the same optimum, each KKT system a quarter of the dense one's size.
   bool decoupled = true;
+  // Nodes each planned input is held for (move blocking; 1: an input per node). 2 (0.6 s) halves the NLP:
+  // make bench, node-like chain p50 74 / p95 97 ms against 119 / 164 ms at 1, the information on the fixed
+  // problems within 2.1 % of 077f240's planner (the excitation's periods are 6-12 s).
+  int input_hold = 2;
   int max_iterations = 200;     // Ipopt
   double time_limit = 1.0;      // Ipopt max_cpu_time [s]
   double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
