@@ -83,9 +83,11 @@ def _run(mode, seed, sigma_ixx, reached=True):
     return {"mode": mode, "seed": seed, "exit_code": 0 if reached else 1, "folder": "",
             "summary": {"reached_goal": reached, "collisions": 0, "min_clearance_m": 0.01, "time_to_goal_s": 80.0,
                         "global_replans": 1, "global_retries": seed, "local_retries": 2 * seed,
+                        "local_fallbacks": seed, "local_time_limit_fallbacks": seed - 1,
                         "truth": truth, "estimate": est,
                         "sigma": {"mass": 0.01, "ixx": sigma_ixx, "iyy": sigma_ixx, "izz": sigma_ixx},
-                        "timing_ms": {}, "missed_periods": {"controller": 1}}}
+                        "timing_ms": {"local_planner": {"n": 6, "p50": 40.0, "p95": 90.0 * seed}},
+                        "missed_periods": {"controller": 1}}}
 
 
 class CampaignTable(unittest.TestCase):
@@ -102,6 +104,8 @@ class CampaignTable(unittest.TestCase):
         self.assertIn("| reached goal, no collision | 2/2 | 2/2 |  |", table)
         self.assertIn("| global plan retries (total) | 3 | 3 |  |", table)
         self.assertIn("| local plan retries (total) | 6 | 6 |  |", table)
+        self.assertIn("| local plan fallbacks (total; time limit) | 3; 1 | 3; 1 |  |", table)
+        self.assertIn("| local planner p95, worst run [ms] | 180 | 180 |  |", table)
 
     def test_a_failed_run_fails_the_campaign(self):
         runs = [_run("informative", 1, 1e-4, reached=False), _run("non-informative", 1, 1e-2)]

@@ -114,7 +114,7 @@ struct LocalBench {
     times_ms.push_back(1e3 * r.solve_time_s);
     ++total;
     solved += r.status == rattle_planner::LocalPlanStatus::kSolved;
-    time_limit_fallbacks += r.fallback && r.reason.find("CpuTime") != std::string::npos;
+    time_limit_fallbacks += r.time_limited;
     iterations += r.iterations;
   }
   rattle::BenchStats Stats() const {

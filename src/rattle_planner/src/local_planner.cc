@@ -185,7 +185,8 @@ std::vector<rattle::Input> LocalPlanner::WarmStart(const LocalProblem& problem) 
   return guess;
 }
 
-bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure) const {
+bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure,
+                            bool* time_limited) const {
   const auto t_begin = std::chrono::steady_clock::now();
   LocalNlp nlp(settings_, problem);
   Eigen::VectorXd x = nlp.Scale(WarmStart(problem));
@@ -224,6 +225,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
     const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     if (!converged || adapter->solution().size() != nlp.num_variables() || !adapter->solution().allFinite()) {
       *failure = std::string("Ipopt: ") + IpoptStatusName(status);
+      if (time_limited) *time_limited = status == Ipopt::Maximum_CpuTime_Exceeded;
       if (part != NlpPart::kAll) *failure += part == NlpPart::kForces ? " (forces)" : " (torques)";
       return false;
     }
@@ -270,8 +272,14 @@ LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
       failure = buf;
     }
   }
+  bool time_limited = false;
+  // Every fallback after a solve the time limit ended is flagged as such (summary.json counts them).
+  auto fallback = [&](LocalPlanResult r) {
+    r.time_limited = time_limited;
+    return finish(r);
+  };
   if (failure.empty()) {
-    if (SolveNlp(problem, &result, &failure)) {
+    if (SolveNlp(problem, &result, &failure, &time_limited)) {
       result.status = LocalPlanStatus::kSolved;
       result.fallback = false;
       return finish(result);
@@ -280,10 +288,13 @@ LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
       LocalProblem plain = problem;
       plain.gamma.setZero();
       std::string second;
-      if (SolveNlp(plain, &result, &second)) {
+      bool second_time_limited = false;
+      const bool solved = SolveNlp(plain, &result, &second, &second_time_limited);
+      time_limited = time_limited || second_time_limited;
+      if (solved) {
         result.status = LocalPlanStatus::kFallbackNonInformative;
         result.reason = "informative solve failed (" + failure + "); non-informative plan";
-        return finish(result);
+        return fallback(result);
       }
       failure += "; non-informative: " + second;
     }
@@ -294,7 +305,7 @@ LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
       if (RolloutSafe(problem, result)) {
         result.status = LocalPlanStatus::kFallbackPrevious;
         result.reason = "solver failed (" + failure + "); previous plan's remainder";
-        return finish(result);
+        return fallback(result);
       }
     }
   }
@@ -303,7 +314,7 @@ LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
   result.reason = failure + (RolloutSafe(problem, result) ? "; braking to rest"
                                                            : "; braking to rest (NOT clear: leaves the bounds or "
                                                              "touches an obstacle)");
-  return finish(result);
+  return fallback(result);
 }
 
 }  // namespace rattle_planner

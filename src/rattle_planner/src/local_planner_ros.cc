@@ -253,6 +253,7 @@ void LocalPlannerRos::Worker() {
     }
     if (result.fallback) {
       ++fallbacks_;
+      if (result.time_limited) ++time_limit_fallbacks_;
       // A solver that keeps failing is FSW's business too: raised after kFailingStreak fallbacks in a row.
       if (++fallback_streak_ >= kFailingStreak && heartbeat_) {
         heartbeat_->Raise(rattle::faults::kLocalPlannerFailing,
@@ -326,6 +327,7 @@ void LocalPlannerRos::PublishDiagnostics() {
   status.values = {KeyValue("plans", plan_id_),
                    KeyValue("solved", static_cast<double>(solved_)),
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
+                   KeyValue("time_limit_fallbacks", static_cast<double>(time_limit_fallbacks_)),
                    KeyValue("retries", static_cast<double>(retries_)),
                    KeyValue("failure_streak", static_cast<double>(failure_streak_)),
                    KeyValue("no_plan", static_cast<double>(invalid_)),

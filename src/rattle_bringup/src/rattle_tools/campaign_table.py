@@ -102,6 +102,11 @@ def _mode_stats(runs):
         "global_replans": _mean([s.get("global_replans") for s in done]),
         "global_retries": int(sum(s.get("global_retries") or 0 for s in done)),
         "local_retries": int(sum(s.get("local_retries") or 0 for s in done)),
+        "local_fallbacks": int(sum(s.get("local_fallbacks") or 0 for s in done)),
+        "local_time_limit_fallbacks": int(sum(s.get("local_time_limit_fallbacks") or 0 for s in done)),
+        "local_planner_p95_ms": max((((s.get("timing_ms") or {}).get("local_planner") or {}).get("p95")
+                                     for s in done if ((s.get("timing_ms") or {}).get("local_planner") or {}).get("p95")
+                                     is not None), default=None),
         "final_sigma": {p: _mean([(s.get("sigma") or {}).get(p) for s in done]) for p in PARAMS},
         "final_relative_error": {p: _mean([_relative_error(s, p) for s in done]) for p in PARAMS},
         "mean_inertia_relative_error": _mean([_mean([_relative_error(s, p) for p in INERTIAS]) for s in done]),
@@ -153,7 +158,12 @@ def markdown(result):
             ("mean time to goal [s]", _fmt(info["time_to_goal_s"], "%.1f"), _fmt(plain["time_to_goal_s"], "%.1f"), ""),
             ("mean global replans", _fmt(info["global_replans"], "%.1f"), _fmt(plain["global_replans"], "%.1f"), ""),
             ("global plan retries (total)", str(info.get("global_retries", 0)), str(plain.get("global_retries", 0)), ""),
-            ("local plan retries (total)", str(info.get("local_retries", 0)), str(plain.get("local_retries", 0)), "")]
+            ("local plan retries (total)", str(info.get("local_retries", 0)), str(plain.get("local_retries", 0)), ""),
+            ("local plan fallbacks (total; time limit)",
+             "%d; %d" % (info.get("local_fallbacks", 0), info.get("local_time_limit_fallbacks", 0)),
+             "%d; %d" % (plain.get("local_fallbacks", 0), plain.get("local_time_limit_fallbacks", 0)), ""),
+            ("local planner p95, worst run [ms]", _fmt(info.get("local_planner_p95_ms"), "%.0f"),
+             _fmt(plain.get("local_planner_p95_ms"), "%.0f"), "")]
     ratio = result["sigma_ratio_informative_over_non_informative"]
     for p in PARAMS:
         rows.append(("mean final sigma %s" % p, _fmt(info["final_sigma"][p]), _fmt(plain["final_sigma"][p]),

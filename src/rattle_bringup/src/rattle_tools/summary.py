@@ -134,7 +134,9 @@ def _coordinator_report(data):
             "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
             "local_plans": len(data.local_plans), "local_fallbacks": sum(1 for p in data.local_plans if p[3]),
             "global_retries": int(data.diagnostics.get("rattle_planner/global", {}).get("retries", 0)),
-            "local_retries": int(data.diagnostics.get("rattle_planner/local", {}).get("retries", 0))}
+            "local_retries": int(data.diagnostics.get("rattle_planner/local", {}).get("retries", 0)),
+            "local_time_limit_fallbacks": int(data.diagnostics.get("rattle_planner/local", {})
+                                              .get("time_limit_fallbacks", 0))}
 
 
 def bridge_wrench_error(data):
@@ -259,6 +261,9 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "global_replans": rattle["global_replans"] if rattle else 0,
         "global_retries": rattle["global_retries"] if rattle else 0,
         "local_retries": rattle["local_retries"] if rattle else 0,
+        "local_plans": rattle["local_plans"] if rattle else 0,
+        "local_fallbacks": rattle["local_fallbacks"] if rattle else 0,
+        "local_time_limit_fallbacks": rattle["local_time_limit_fallbacks"] if rattle else 0,
         "timing_ms": rattle["timing_ms"] if rattle else {},
         "missed_periods": rattle["missed_periods"] if rattle else {},
         "faults": faults,

@@ -58,6 +58,7 @@ const char* LocalPlanStatusName(LocalPlanStatus status);
 struct LocalPlanResult {
   LocalPlanStatus status = LocalPlanStatus::kInvalidInput;
   bool fallback = true;
+  bool time_limited = false;              // a fallback because a solve reached the time limit
   std::string reason;                     // why a fallback (or nothing) was produced
   std::vector<rattle::State> states;      // N + 1 states, node 0 = x0
   std::vector<rattle::Input> inputs;      // N inputs [F world, tau body]
@@ -86,7 +87,8 @@ class LocalPlanner {
   const LocalPlannerSettings& settings() const { return settings_; }
 
  private:
-  bool SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure) const;
+  // time_limited: the solver stopped at the settings' time limit.
+  bool SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure, bool* time_limited) const;
   LocalPlanResult Rollout(const LocalProblem& problem, const std::vector<rattle::Input>& inputs) const;
   std::vector<rattle::Input> WarmStart(const LocalProblem& problem) const;
   std::vector<rattle::Input> BrakeInputs(const LocalProblem& problem) const;

@@ -87,7 +87,7 @@ class LocalPlannerRos {
   std::vector<rattle::State> previous_states_;  // ... and its states (where the next plan starts)
   ros::Time previous_stamp_;                    // its start time t0
   std::uint32_t plan_id_ = 0;
-  std::uint64_t solved_ = 0, fallbacks_ = 0, invalid_ = 0, starts_inside_margin_ = 0;
+  std::uint64_t solved_ = 0, fallbacks_ = 0, time_limit_fallbacks_ = 0, invalid_ = 0, starts_inside_margin_ = 0;
   std::uint64_t rejected_states_ = 0, rejected_estimates_ = 0, rejected_plans_ = 0, rejected_obstacles_ = 0;
   std::string last_result_;
   rattle::TimingRing<256> solve_ms_;
