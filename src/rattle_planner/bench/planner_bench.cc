@@ -126,6 +126,14 @@ struct LocalBench {
   }
 };
 
+// The local planner's peer settings: the deployed ones as one NLP, an input per node, monotone barrier.
+rattle_planner::LocalPlannerSettings WholeNlpSettings(rattle_planner::LocalPlannerSettings s) {
+  s.decoupled = false;
+  s.input_hold = 1;
+  s.mu_strategy = "monotone";
+  return s;
+}
+
 // local_planner: each plan from the previous plan's state a replan period in (the robot flew it exactly),
 // warm-started from that plan's remainder, as the node does. local_planner_fixed: problems that do not
 // depend on the planner (the global plan's state every replan period, cruise attitude, at rest in
@@ -146,7 +154,11 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   rattle_planner::GlobalProblem g = rattle_planner::StartGlobalProblem(scenario);
   const double horizon = settings.horizon_nodes * settings.dt;
   const int elapsed = static_cast<int>(std::lround(deployed.replan_period / settings.dt));
-  LocalBench chain, fixed;
+  // The peer on the fixed problems, in the same run: the same NLP as one whole problem with an input per
+  // node and the monotone barrier (the formulation of 077f240, with today's warm start).
+  const rattle_planner::LocalPlanner whole(WholeNlpSettings(settings));
+  LocalBench chain, fixed, fixed_whole;
+  std::vector<double> info_ratio_whole;
   YAML::Node problems(YAML::NodeType::Sequence);
   for (unsigned int seed = 1; seed <= 8; ++seed) {
     g.seed = seed;
@@ -176,6 +188,12 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
                                                             scenario.obstacles);
       const auto r = planner.Plan(problem);
       fixed.Add(r);
+      const auto w = whole.Plan(problem);
+      fixed_whole.Add(w);
+      if (r.status == rattle_planner::LocalPlanStatus::kSolved && w.status == rattle_planner::LocalPlanStatus::kSolved &&
+          w.info_cost > 0.0) {
+        info_ratio_whole.push_back(r.info_cost / w.info_cost);
+      }
       YAML::Node entry;
       entry["seed"] = seed;
       entry["t"] = t;
@@ -191,6 +209,19 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   out["local_planner"] = chain.Stats();
   rattle::BenchStats& stats = out["local_planner"];
   out["local_planner_fixed"] = fixed.Stats();
+  out["local_planner_fixed_whole_nlp"] = fixed_whole.Stats();
+  {
+    rattle::BenchStats ratio;
+    ratio.timing = false;
+    ratio.extra["p50_over_whole_nlp_p50"] = out["local_planner_fixed"].p50_ms / out["local_planner_fixed_whole_nlp"].p50_ms;
+    ratio.extra["p95_over_whole_nlp_p95"] = out["local_planner_fixed"].p95_ms / out["local_planner_fixed_whole_nlp"].p95_ms;
+    if (!info_ratio_whole.empty()) {
+      std::sort(info_ratio_whole.begin(), info_ratio_whole.end());
+      ratio.extra["info_cost_ratio_max"] = info_ratio_whole.back();
+      ratio.extra["info_cost_ratio_p50"] = rattle::Quantile(info_ratio_whole, 0.5);
+    }
+    out["local_planner_vs_whole_nlp"] = ratio;
+  }
   {
     std::ofstream f(problems_path);
     f << problems << "\n";

@@ -94,6 +94,14 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   state_stamp_ = msg->header.stamp;
   have_state_ = true;
   MaybeRequestInitial();
+  const double goal_distance = (x.head<3>() - settings_.scenario.goal.position).norm();
+  if (in_control_ && !planning_ && pending_ == ReplanTrigger::kNone &&
+      policy_.OnGoalDistance(goal_distance, state_stamp_.toSec()) == ReplanTrigger::kStall) {
+    char buf[128];
+    std::snprintf(buf, sizeof(buf), "%.3f m from the goal, no closer by %.2f m for %.0f s", goal_distance,
+                  settings_.replan.stall_progress, settings_.replan.stall_timeout);
+    Request(ReplanTrigger::kStall, buf);
+  }
   if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
 }
 
@@ -170,6 +178,7 @@ void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail)
     case ReplanTrigger::kObstacles: ++triggers_obstacles_; break;
     case ReplanTrigger::kMass: ++triggers_mass_; break;
     case ReplanTrigger::kRequest: ++triggers_request_; break;
+    case ReplanTrigger::kStall: ++triggers_stall_; break;
     default: break;
   }
   // Requests arriving while one is pending are served together, from the latest state.
@@ -323,6 +332,7 @@ void GlobalPlannerRos::PublishDiagnostics() {
                    KeyValue("triggers_obstacles", static_cast<double>(triggers_obstacles_)),
                    KeyValue("triggers_mass", static_cast<double>(triggers_mass_)),
                    KeyValue("triggers_request", static_cast<double>(triggers_request_)),
+                   KeyValue("triggers_stall", static_cast<double>(triggers_stall_)),
                    KeyValue("mass_used_kg", policy_.plan_mass()),
                    KeyValue("obstacles", static_cast<double>(obstacles_.size())),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),

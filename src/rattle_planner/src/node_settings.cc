@@ -35,6 +35,9 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   BeginPlannerTable(params, &GlobalSettingsFromScenario, &DescribeGlobalPlannerSettings, &s, &table);
   table.Add("mass_replan_threshold", &s.replan.mass_threshold, Range::Positive());
   table.Add("mass_replan_min_interval", &s.replan.mass_min_interval, Range::NonNegative());
+  table.Add("stall_replan_timeout", &s.replan.stall_timeout, Range::NonNegative());
+  table.Add("stall_replan_progress", &s.replan.stall_progress, Range::NonNegative());
+  table.Add("stall_replan_goal_distance", &s.replan.stall_goal_distance, Range::NonNegative());
   table.Add("plan_on_start", &s.plan_on_start);
   table.Add("wait_for_handover", &s.wait_for_handover);
   table.Add("publish_tree", &s.publish_tree);

@@ -24,8 +24,10 @@ rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_PLAN
 
 GlobalProblem ProblemFrom(const rattle::Scenario& s) { return StartGlobalProblem(s); }
 
+// `whole_primitives`: every segment is a primitive held hold_time (RATTLE's planner; OMPL's KPIECE1 also
+// keeps a primitive cut short where its next step was invalid).
 void ExpectVerified(const GlobalPlanResult& r, const GlobalProblem& p, const rattle::Scenario& s,
-                    const GlobalPlannerSettings& settings, const std::string& label) {
+                    const GlobalPlannerSettings& settings, const std::string& label, bool whole_primitives = true) {
   ASSERT_TRUE(r.ok()) << label << ": " << r.reason;
   const PlanVerification v = VerifyGlobalPlan(r.plan, p.obstacles, s.robot.radius, p.bounds, settings.max_speed);
   EXPECT_TRUE(v.ok) << label << ": " << v.reason;
@@ -33,7 +35,13 @@ void ExpectVerified(const GlobalPlanResult& r, const GlobalProblem& p, const rat
   EXPECT_LE((r.plan.waypoints.back().x.head<3>() - p.goal).norm(), settings.goal_tolerance) << label;
   EXPECT_EQ((r.plan.waypoints.front().x - p.start).norm(), 0.0) << label;
   for (std::size_t k = 1; k < r.plan.waypoints.size(); ++k) {
-    EXPECT_NEAR(r.plan.waypoints[k].t - r.plan.waypoints[k - 1].t, settings.hold_time, 1e-9) << label;
+    const double dt = r.plan.waypoints[k].t - r.plan.waypoints[k - 1].t;
+    if (whole_primitives) {
+      EXPECT_NEAR(dt, settings.hold_time, 1e-9) << label;
+    } else {
+      EXPECT_GT(dt, 0.0) << label;
+      EXPECT_LE(dt, settings.hold_time + 1e-9) << label;
+    }
   }
 }
 
@@ -58,7 +66,8 @@ TEST(GlobalPlanner, DefaultScenarioFiftySeedsWithinOneSecond) {
 
 // The OMPL peers the benchmark compares with run on the same problem through the same interface, and
 // what they return passes the same verification (SST and the control RRT reach the goal on these seeds;
-// KPIECE1 mostly runs out of iterations, which must come back as a timeout, not a bad plan).
+// KPIECE1 mostly runs out of iterations, which must come back as a timeout, not a bad plan; its outcome
+// also varies from run to run: not all of its random choices follow the plan's seed).
 TEST(GlobalPlanner, OmplPeersPlanThroughTheSameInterface) {
   const rattle::Scenario s = DefaultScenario();
   GlobalProblem p = ProblemFrom(s);
@@ -74,7 +83,8 @@ TEST(GlobalPlanner, OmplPeersPlanThroughTheSameInterface) {
       const GlobalPlanResult r = planner.Plan(p);
       if (r.ok()) {
         ++successes;
-        ExpectVerified(r, p, s, settings, std::string(name) + " seed " + std::to_string(seed));
+        ExpectVerified(r, p, s, settings, std::string(name) + " seed " + std::to_string(seed),
+                       std::string(name) != "kpiece");
       } else {
         EXPECT_EQ(r.status, GlobalPlanStatus::kTimeout) << name << ": " << r.reason;
       }

@@ -81,7 +81,7 @@ class GlobalPlannerRos {
   std::uint64_t request_seq_ = 0;    // requests made
   std::uint64_t completed_seq_ = 0;  // requests answered by a finished attempt
   std::uint64_t rejected_states_ = 0, rejected_masses_ = 0, rejected_obstacles_ = 0;
-  std::uint64_t triggers_obstacles_ = 0, triggers_mass_ = 0, triggers_request_ = 0;
+  std::uint64_t triggers_obstacles_ = 0, triggers_mass_ = 0, triggers_request_ = 0, triggers_stall_ = 0;
   std::string last_result_;
   bool last_ok_ = false;
   unsigned int next_seed_ = 1;

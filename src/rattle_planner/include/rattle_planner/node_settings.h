@@ -22,7 +22,8 @@ struct GlobalPlannerNodeSettings {
   std::string scenario_path;      // scenario: the scenario file (required)
   rattle::Scenario scenario;
   GlobalPlannerSettings planner;
-  ReplanPolicySettings replan;    // mass_replan_threshold, mass_replan_min_interval
+  ReplanPolicySettings replan;    // mass_replan_threshold, mass_replan_min_interval, stall_replan_{timeout,
+                                  // progress, goal_distance}
   bool plan_on_start = true;      // plan as soon as a state arrives (and RATTLE is in control)
   bool wait_for_handover = true;  // the first plan waits for rattle/fsw/handover's rattle_in_control
   bool publish_tree = true;       // RRT tree markers
