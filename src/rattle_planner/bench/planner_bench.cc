@@ -150,7 +150,11 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   const rattle_planner::LocalPlannerSettings& settings = deployed.planner;
   const rattle::Theta gamma0 = deployed.weights.gamma0;
   const rattle_planner::LocalPlanner planner(settings);
-  const rattle_planner::GlobalPlanner global(deployed_global.planner);
+  // The global plans the local problems follow are made with the steer of 077f240 (every candidate
+  // checked), so that they, and with them the fixed problems, are those of the reference file.
+  rattle_planner::GlobalPlannerSettings reference_global = deployed_global.planner;
+  reference_global.steer_checked_candidates = 0;
+  const rattle_planner::GlobalPlanner global(reference_global);
   rattle_planner::GlobalProblem g = rattle_planner::StartGlobalProblem(scenario);
   const double horizon = settings.horizon_nodes * settings.dt;
   const int elapsed = static_cast<int>(std::lround(deployed.replan_period / settings.dt));
