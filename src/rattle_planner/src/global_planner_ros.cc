@@ -230,8 +230,9 @@ void GlobalPlannerRos::Worker() {
         solve_ms_.Add(1e3 * failed.solve_time_s);
       }
       char buf[320];
-      std::snprintf(buf, sizeof(buf), "retry %d of %d (%s): attempt %d: %s: %s", attempt, settings_.retry.retries,
-                    why.c_str(), attempt, GlobalPlanStatusName(failed.status), failed.reason.c_str());
+      std::snprintf(buf, sizeof(buf), "attempt %d failed (%s: %s); retry %d of %d (%s)", attempt,
+                    GlobalPlanStatusName(failed.status), failed.reason.c_str(), attempt, settings_.retry.retries,
+                    why.c_str());
       PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING, buf);
       ROS_WARN_STREAM("rattle_planner: " << buf);
     };
