@@ -205,12 +205,8 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   pdef->setGoal(goal);
 
   ob::PlannerPtr planner;
-  if (settings_.algorithm == GlobalAlgorithm::kRrt) {
-    auto rrt = std::make_shared<SeededRrt>(si, seed);
-    rrt->setGoalBias(settings_.goal_bias);
-    rrt->setIntermediateStates(false);
-    planner = rrt;
-  } else if (settings_.algorithm == GlobalAlgorithm::kControlRrt) {
+  // RATTLE's RRT and the plain control RRT differ only in the steer (set above).
+  if (settings_.algorithm == GlobalAlgorithm::kRrt || settings_.algorithm == GlobalAlgorithm::kControlRrt) {
     auto rrt = std::make_shared<SeededRrt>(si, seed);
     rrt->setGoalBias(settings_.goal_bias);
     rrt->setIntermediateStates(false);

@@ -4,15 +4,10 @@
 
 namespace rattle_planner {
 
-void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double m, const Eigen::Vector3d& inertia,
-                            double dt, ZVec<double>* next, Eigen::Matrix<double, kZ, kZ>* a,
-                            Eigen::Matrix<double, kZ, kU>* b, double forget) {
+void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a, Eigen::Matrix<double, kZ, kU>* b) {
   a->setZero();
   b->setZero();
   for (int i = 0; i < 3; ++i) {
-    (*next)(kZr + i) = z(kZr + i) + z(kZv + i) * dt + u(i) * 0.5 * dt * dt / m;
-    (*next)(kZv + i) = z(kZv + i) + u(i) * dt / m;
-    (*next)(kZpv + i) = z(kZpv + i) - u(i) * dt / (m * m);
     (*a)(kZr + i, kZr + i) = 1.0;
     (*a)(kZr + i, kZv + i) = dt;
     (*a)(kZv + i, kZv + i) = 1.0;
@@ -20,6 +15,17 @@ void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double
     (*b)(kZr + i, i) = 0.5 * dt * dt / m;
     (*b)(kZv + i, i) = dt / m;
     (*b)(kZpv + i, i) = -dt / (m * m);
+  }
+}
+
+void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double m, const Eigen::Vector3d& inertia,
+                            double dt, ZVec<double>* next, Eigen::Matrix<double, kZ, kZ>* a,
+                            Eigen::Matrix<double, kZ, kU>* b, double forget) {
+  TranslationalStepJacobians(m, dt, a, b);
+  for (int i = 0; i < 3; ++i) {
+    (*next)(kZr + i) = z(kZr + i) + z(kZv + i) * dt + u(i) * 0.5 * dt * dt / m;
+    (*next)(kZv + i) = z(kZv + i) + u(i) * dt / m;
+    (*next)(kZpv + i) = z(kZpv + i) - u(i) * dt / (m * m);
   }
   using Derivatives = Eigen::Matrix<double, kZrot + 3, 1>;
   using Ad = Eigen::AutoDiffScalar<Derivatives>;

@@ -222,15 +222,7 @@ void LocalNlp::Forward(const Eigen::VectorXd& x, bool jacobians) {
     if (jacobians && !torques_active_) {
       // Only the forces change: the translational blocks are constant, the rotational ones unused.
       z_[k + 1] = AugmentedStep<double>(z_[k], u, mass_, inertia_, s_.dt, forget_);
-      a_[k].setZero();
-      b_[k].setZero();
-      for (int i = 0; i < 3; ++i) {
-        a_[k](kZr + i, kZr + i) = a_[k](kZv + i, kZv + i) = a_[k](kZpv + i, kZpv + i) = 1.0;
-        a_[k](kZr + i, kZv + i) = s_.dt;
-        b_[k](kZr + i, i) = 0.5 * s_.dt * s_.dt / mass_;
-        b_[k](kZv + i, i) = s_.dt / mass_;
-        b_[k](kZpv + i, i) = -s_.dt / (mass_ * mass_);
-      }
+      TranslationalStepJacobians(mass_, s_.dt, &a_[k], &b_[k]);
     } else if (jacobians) {
       AugmentedStepJacobians(z_[k], u, mass_, inertia_, s_.dt, &z_[k + 1], &a_[k], &b_[k], forget_);
     } else {
@@ -476,7 +468,7 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     const Eigen::Matrix3d inv = mi.inverse();
     const Eigen::Matrix3d bw = inv * w.tail<3>().asDiagonal() * inv;
     u_.resize(3 * n_);
-    for (int a = 0; a < 3 * n_; ++a) u_[a] = obj_factor * (inv * d_fim_i_[a] * bw + bw * d_fim_i_[a] * inv);
+    for (int a = 0; a < 3 * n_ && torques_active_; ++a) u_[a] = obj_factor * (inv * d_fim_i_[a] * bw + bw * d_fim_i_[a] * inv);
     for (int a = 0; a < 3 * n_ && torques_active_; ++a) {
       for (int b = 0; b <= a; ++b) {
         hessian_(kU * (a / 3) + 3 + a % 3, kU * (b / 3) + 3 + b % 3) += u_[a].cwiseProduct(d_fim_i_[b]).sum();

@@ -51,18 +51,20 @@ LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart par
   }
 }
 
-const Eigen::VectorXd& LocalNlpPart::Set(const double* x) {
+void LocalNlpPart::Scatter(const double* x, Eigen::VectorXd* full) const {
   for (std::size_t p = 0; p < members_.size(); ++p) {
-    for (const int v : members_[p]) x_full_(v) = x[p];
+    for (const int v : members_[p]) (*full)(v) = x[p];
   }
+}
+
+const Eigen::VectorXd& LocalNlpPart::Set(const double* x) {
+  Scatter(x, &x_full_);
   return x_full_;
 }
 
 Eigen::VectorXd LocalNlpPart::Full(const double* x) const {
   Eigen::VectorXd full = x0_;
-  for (std::size_t p = 0; p < members_.size(); ++p) {
-    for (const int v : members_[p]) full(v) = x[p];
-  }
+  Scatter(x, &full);
   return full;
 }
 

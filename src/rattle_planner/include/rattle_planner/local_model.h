@@ -107,6 +107,10 @@ ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen:
   return out;
 }
 
+// The translational blocks of the step's Jacobians (constant: the force is held over the step); the
+// rotational blocks are left zero.
+void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a, Eigen::Matrix<double, kZ, kU>* b);
+
 // The step and its exact Jacobians A = dz'/dz (25 x 25) and B = dz'/du (25 x 6): the
 // translational blocks in closed form, the rotational ones by forward-mode automatic differentiation.
 void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double m, const Eigen::Vector3d& inertia,

@@ -44,6 +44,7 @@ class LocalNlpPart {
   Eigen::VectorXd Full(const double* x) const;  // all of LocalNlp's variables, the part's from x
 
  private:
+  void Scatter(const double* x, Eigen::VectorXd* full) const;  // the part's variables into LocalNlp's
   const Eigen::VectorXd& Set(const double* x);
 
   LocalNlp* nlp_;
