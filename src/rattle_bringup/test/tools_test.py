@@ -13,7 +13,7 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import campaign_table, fault_matrix, faults_command, geometry, launcher, plan_markers, summary
+from rattle_tools import campaign_stats, campaign_table, fault_matrix, faults_command, geometry, launcher, plan_markers, summary
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -112,6 +112,57 @@ class CampaignTable(unittest.TestCase):
         result = campaign_table.compare("iss_default", [1], runs)
         self.assertFalse(result["all_reached_without_collision"])
         self.assertIn("0/1", campaign_table.markdown(result))
+
+
+class CampaignStats(unittest.TestCase):
+    def test_wilson_matches_the_published_interval(self):
+        # Newcombe (1998), case 1: 81 of 263 -> 0.2553 to 0.3662; and 0 of 10 -> [0, 0.2775].
+        w = campaign_stats.wilson(81, 263)
+        self.assertAlmostEqual(w["ci95"][0], 0.2553, places=4)
+        self.assertAlmostEqual(w["ci95"][1], 0.3662, places=4)
+        self.assertEqual(campaign_stats.wilson(0, 10)["ci95"][0], 0.0)
+        self.assertAlmostEqual(campaign_stats.wilson(0, 10)["ci95"][1], 0.2775, places=4)
+        self.assertIsNone(campaign_stats.wilson(0, 0))
+
+    def test_bootstrap_interval_covers_the_mean_and_narrows_with_more_runs(self):
+        rng = np.random.default_rng(3)
+        few, many = rng.normal(5.0, 1.0, 10), rng.normal(5.0, 1.0, 400)
+        a, b = campaign_stats.mean_interval(few), campaign_stats.mean_interval(list(many) + [None, float("nan")])
+        self.assertEqual(b["n"], 400)
+        for s in (a, b):
+            self.assertLess(s["ci95"][0], s["mean"])
+            self.assertGreater(s["ci95"][1], s["mean"])
+        self.assertLess(b["ci95"][1] - b["ci95"][0], 0.5 * (a["ci95"][1] - a["ci95"][0]))
+        # ~ 2 x 1.96 sigma / sqrt(n) for the mean of 400 unit-variance draws
+        self.assertAlmostEqual(b["ci95"][1] - b["ci95"][0], 2 * 1.96 / 20.0, delta=0.03)
+        self.assertEqual(campaign_stats.mean_interval(few), a)  # seeded: reproducible
+        self.assertIsNone(campaign_stats.mean_interval([None]))
+        self.assertIsNone(campaign_stats.mean_interval([1.0])["ci95"])
+
+    def test_paired_differences_and_ratio_resample_seeds_together(self):
+        info = {1: 1.0, 2: 2.0, 3: 3.0, 4: None}
+        plain = {1: 2.0, 2: 4.0, 3: 6.0, 4: 1.0}
+        d = campaign_stats.paired([1, 2, 3, 4], info, plain)
+        self.assertEqual(d["n"], 3)
+        self.assertEqual(d["per_seed"], {"1": -1.0, "2": -2.0, "3": -3.0})
+        self.assertAlmostEqual(d["mean"], -2.0)
+        r = campaign_stats.ratio_interval([(info[s], plain[s]) for s in (1, 2, 3)])
+        self.assertAlmostEqual(r["ratio"], 0.5)
+        self.assertAlmostEqual(r["ci95"][0], 0.5)  # every pair has ratio 0.5: so has every resample
+        self.assertAlmostEqual(r["ci95"][1], 0.5)
+
+    def test_campaign_table_carries_the_intervals(self):
+        runs = [_run("informative", s, 1e-4 * s) for s in (1, 2, 3)] + \
+               [_run("non-informative", s, 1e-2) for s in (1, 2, 3)] + \
+               [{"mode": "informative", "seed": 4, "exit_code": 1, "summary": None}]
+        result = campaign_table.compare("iss_default", [1, 2, 3, 4], runs)
+        success = result["modes"]["informative"]["intervals"]["success_rate"]
+        self.assertEqual((success["k"], success["n"]), (3, 4))  # the run that did not complete is a failure
+        self.assertAlmostEqual(result["paired_differences"]["sigma_ixx"]["mean"], 2e-4 - 1e-2)
+        self.assertAlmostEqual(result["sigma_ratio_intervals"]["ixx"]["ratio"], 0.02)
+        table = campaign_table.markdown(result)
+        self.assertIn("## 95 % intervals", table)
+        self.assertIn("| success rate (reached, no collision) | 0.75 [", table)
 
 
 def _plan(positions, dim=13):

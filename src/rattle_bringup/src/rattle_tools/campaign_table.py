@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 
+from rattle_tools import campaign_stats as stats
+
 PARAMS = ("mass", "ixx", "iyy", "izz")
 INERTIAS = ("ixx", "iyy", "izz")
 SIGMA_RATIO_TARGET = 0.6  # informative mean final sigma <= 0.6 x non-informative, per inertia
@@ -118,7 +120,40 @@ def _mode_stats(runs):
         "within_3_sigma_fraction": _mean([float(np.mean(list(((s.get("estimator") or {}).get("within_3_sigma") or {}).values())))
                                           for s in done if (s.get("estimator") or {}).get("within_3_sigma")]),
         "tube": _tube_stats(done),
+        "intervals": _intervals(runs, done),
     }
+
+
+def _intervals(runs, done):
+    """95 % intervals: success (reached without collision) and collision rates over every run (a run that did
+    not complete counts as a failure), means of time to goal, clearance and final sigma over the completed."""
+    ok = sum(1 for s in done if s["reached_goal"] and s["collisions"] == 0)
+    return {
+        "success_rate": stats.wilson(ok, len(runs)),
+        "collision_rate": stats.wilson(sum(1 for s in done if s["collisions"] > 0), len(done)),
+        "time_to_goal_s": stats.mean_interval([s.get("time_to_goal_s") for s in done]),
+        "min_clearance_m": stats.mean_interval([s.get("min_clearance_m") for s in done]),
+        "final_sigma": {p: stats.mean_interval([(s.get("sigma") or {}).get(p) for s in done]) for p in PARAMS},
+    }
+
+
+def _by_seed(runs, mode, value):
+    return {r["seed"]: value(r["summary"]) for r in runs if r["mode"] == mode and r["summary"] is not None}
+
+
+def _paired(seeds, runs):
+    """Per-seed informative - non-informative differences (final sigma, time to goal, min clearance), and the
+    sigma ratios' intervals from resampling the seeds together."""
+    values = {"time_to_goal_s": lambda s: s.get("time_to_goal_s"), "min_clearance_m": lambda s: s.get("min_clearance_m")}
+    for p in PARAMS:
+        values["sigma_" + p] = (lambda q: lambda s: (s.get("sigma") or {}).get(q))(p)
+    diffs = {k: stats.paired(seeds, _by_seed(runs, "informative", f), _by_seed(runs, "non-informative", f))
+             for k, f in values.items()}
+    ratios = {}
+    for p in PARAMS:
+        a, b = _by_seed(runs, "informative", values["sigma_" + p]), _by_seed(runs, "non-informative", values["sigma_" + p])
+        ratios[p] = stats.ratio_interval([(a.get(s), b.get(s)) for s in seeds])
+    return diffs, ratios
 
 
 def compare(name, seeds, runs):
@@ -131,11 +166,14 @@ def compare(name, seeds, runs):
         ratio[p] = a / b if a is not None and b else None
     inertia_ratio_ok = all(ratio[p] is not None and ratio[p] <= SIGMA_RATIO_TARGET for p in INERTIAS)
     ei, ep = info["mean_inertia_relative_error"], plain["mean_inertia_relative_error"]
+    diffs, ratio_intervals = _paired(seeds, runs)
     return {
         "scenario": name,
         "seeds": seeds,
         "modes": by_mode,
         "sigma_ratio_informative_over_non_informative": ratio,
+        "sigma_ratio_intervals": ratio_intervals,
+        "paired_differences": diffs,
         "sigma_ratio_target": SIGMA_RATIO_TARGET,
         "inertia_sigma_ratio_within_target": inertia_ratio_ok,
         "inertia_error_lower_when_informative": bool(ei is not None and ep is not None and ei < ep),
@@ -196,11 +234,39 @@ def markdown(result):
     lines = ["# Campaign: %s, seeds %d..%d" % (result["scenario"], result["seeds"][0], result["seeds"][-1]), "",
              "| | informative | non-informative | ratio |", "|---|---|---|---|"]
     lines += ["| %s | %s | %s | %s |" % row for row in rows]
+    lines += _interval_lines(result)
     lines += ["",
               "Inertia sigma ratio <= %.1f for Ixx, Iyy, Izz: %s. Mean inertia error lower when informative: %s." %
               (result["sigma_ratio_target"], "yes" if result["inertia_sigma_ratio_within_target"] else "NO",
                "yes" if result["inertia_error_lower_when_informative"] else "NO"), ""]
     return "\n".join(lines)
+
+
+def _interval_lines(result):
+    """The 95 % intervals: rates (Wilson), means and sigma ratios (bootstrap over runs / seeds), and the paired
+    per-seed differences."""
+    info, plain = result["modes"]["informative"].get("intervals"), result["modes"]["non-informative"].get("intervals")
+    if not info or not plain:
+        return []
+    rows = [("success rate (reached, no collision)", stats.fmt(info["success_rate"], "%.2f"),
+             stats.fmt(plain["success_rate"], "%.2f"), ""),
+            ("collision rate", stats.fmt(info["collision_rate"], "%.2f"), stats.fmt(plain["collision_rate"], "%.2f"), ""),
+            ("mean time to goal [s]", stats.fmt(info["time_to_goal_s"], "%.1f"), stats.fmt(plain["time_to_goal_s"], "%.1f"),
+             stats.fmt((result.get("paired_differences") or {}).get("time_to_goal_s"), "%.1f")),
+            ("mean min clearance [m]", stats.fmt(info["min_clearance_m"], "%.3f"), stats.fmt(plain["min_clearance_m"], "%.3f"),
+             stats.fmt((result.get("paired_differences") or {}).get("min_clearance_m"), "%.3f"))]
+    for p in PARAMS:
+        rows.append(("mean final sigma %s" % p, stats.fmt(info["final_sigma"][p]), stats.fmt(plain["final_sigma"][p]),
+                     stats.fmt((result.get("paired_differences") or {}).get("sigma_" + p))))
+    for p in PARAMS:
+        rows.append(("sigma ratio %s (informative / non-informative)" % p,
+                     stats.fmt((result.get("sigma_ratio_intervals") or {}).get(p), "%.3f"), "", ""))
+    return ["", "## 95 % intervals", "",
+            "Rates: Wilson score intervals over the runs. Means: percentile bootstrap over the runs (%d resamples). "
+            "Paired: informative - non-informative per seed, bootstrap over the seeds; the sigma ratios resample the "
+            "seeds with both modes together." % stats.RESAMPLES, "",
+            "| | informative | non-informative | paired difference |", "|---|---|---|---|"] + \
+        ["| %s | %s | %s | %s |" % row for row in rows]
 
 
 def _pct(x):

@@ -4,7 +4,8 @@ The command line of the workspace: the installed `rattle` script, the top-level 
 `python3 -m rattle_tools.cli` all run main().
 
   rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
-  rattle campaign SCENARIO --seeds N --out DIR [--jobs J] [--rtf X] [--first-seed S] [--draw-prior]
+  rattle campaign SCENARIO --seeds N --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X|max] [--first-seed S]
+                  [--draw-prior] [--resume]
   rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
@@ -43,8 +44,14 @@ def main(argv=None):
     p.add_argument("--seeds", type=int, required=True, help="number of seeds per mode")
     p.add_argument("--out", required=True, help="output folder (replaced only when the campaign completes)")
     p.add_argument("--first-seed", type=int, default=1, help="first seed (default 1)")
-    p.add_argument("--jobs", type=int, default=2, help="runs at a time, each with its own master (default 2)")
-    p.add_argument("--rtf", type=float, default=5.0, help="real-time factor of every run (default 5)")
+    p.add_argument("--jobs", type=int, default=2,
+                   help="local dask workers, each running one run at a time with its own master (default 2)")
+    p.add_argument("--scheduler", default=None,
+                   help="address of a running dask scheduler (tcp://HOST:PORT) whose workers have the workspace "
+                        "sourced: runs go to its workers instead of local ones")
+    p.add_argument("--resume", action="store_true",
+                   help="complete an interrupted campaign in --out: only runs without a complete folder are run")
+    p.add_argument("--rtf", default="5", help="real-time factor of every run, or 'max' (default 5)")
     p.add_argument("--draw-prior", action="store_true", help="every run draws its prior mean (see rattle run)")
 
     p = sub.add_parser("faults", help="run a scenario once per fault of the fault matrix and tabulate the outcomes")

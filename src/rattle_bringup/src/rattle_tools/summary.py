@@ -270,7 +270,9 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "sim_time_s": sim_time,
         "wall_time_s": wall_time_s,
         "real_time_factor": {"target": sim_diag.get("real_time_factor_target"),
-                             "achieved": sim_time / wall_time_s if wall_time_s > 0 else None},
+                             "achieved": sim_time / wall_time_s if wall_time_s > 0 else None,
+                             # the sim loop's own (from its first step, without start-up and report)
+                             "sim_loop": sim_diag.get("real_time_factor_achieved")},
         "distance_travelled_m": float(np.sum(steps)),
         "bridge_wrench_error": bridge_wrench_error(data),
         "handover": handover_report(data),

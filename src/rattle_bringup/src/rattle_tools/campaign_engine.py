@@ -1,0 +1,165 @@
+"""Campaign runs as tasks on a dask.distributed cluster: a LocalCluster of `jobs` single-threaded workers by
+default, or an existing scheduler whose workers have the workspace built and sourced.
+
+A task is self-contained, so a worker on another machine needs no shared file system: it gets the scenario
+file's text, runs `rattle run` (its own ROS master) in a temporary folder, and returns the run folder as a
+gzipped tar with the summary and the log; the client unpacks it into the campaign folder. A task whose
+worker died (or that raised) is submitted once more; a second failure is recorded as a failed run."""
+import ctypes
+import io
+import json
+import logging
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tarfile
+import tempfile
+import time
+
+_PR_SET_PDEATHSIG = 1
+RETRIES = 1  # extra submissions of a run whose worker crashed
+
+
+class RunSpec:
+    """What one campaign run needs, all of it plain data (pickled to the worker)."""
+
+    def __init__(self, key, scenario_name, scenario_text, mode, seed, rtf, draw_prior=False):
+        self.key = key                      # "informative/seed_3": the run's folder in the campaign
+        self.scenario_name = scenario_name  # the scenario file's name (the run's copy keeps it)
+        self.scenario_text = scenario_text
+        self.mode = mode
+        self.seed = seed
+        self.rtf = rtf                      # a number, or "max"
+        self.draw_prior = draw_prior
+
+
+def _die_with_parent():
+    # The run (and through the launcher its roslaunch) ends when the worker that started it dies: a killed
+    # worker must not leave a ROS stack running on its machine.
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
+    except OSError:
+        pass
+
+
+def execute(spec):
+    """Runs one campaign run on this machine (the task function); returns a dict: exit_code, summary (or
+    None), archive (gzipped tar of the run folder, or None), log, host, wall_s."""
+    start = time.monotonic()
+    work = tempfile.mkdtemp(prefix="rattle_run_")
+    try:
+        scenario = os.path.join(work, spec.scenario_name)
+        with open(scenario, "w") as f:
+            f.write(spec.scenario_text)
+        folder = os.path.join(work, "run")
+        cmd = [sys.executable, "-m", "rattle_tools.cli", "run", scenario, "--out", folder, "--seed", str(spec.seed),
+               "--rtf", str(spec.rtf)] + (["--no-info"] if spec.mode == "non-informative" else []) + \
+              (["--draw-prior"] if spec.draw_prior else [])
+        log_path = os.path.join(work, "run.log")
+        with open(log_path, "w") as log:
+            code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=_die_with_parent)
+        with open(log_path, errors="replace") as f:
+            log_text = f.read()
+        summary, archive = None, None
+        if os.path.isfile(os.path.join(folder, "summary.json")):
+            with open(os.path.join(folder, "summary.json")) as f:
+                summary = json.load(f)
+            buf = io.BytesIO()
+            with tarfile.open(fileobj=buf, mode="w:gz", compresslevel=1) as tar:
+                tar.add(folder, arcname=".")
+            archive = buf.getvalue()
+        return {"exit_code": code, "summary": summary, "archive": archive, "log": log_text,
+                "host": socket.gethostname(), "wall_s": time.monotonic() - start}
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def unpack(result, folder):
+    """Writes a task's run folder (if it completed) into `folder`, through a staging folder so that `folder`
+    holds either a complete run or nothing."""
+    if result.get("archive") is None:
+        return False
+    staging = folder + ".partial"
+    shutil.rmtree(staging, ignore_errors=True)
+    os.makedirs(staging)
+    with tarfile.open(fileobj=io.BytesIO(result["archive"]), mode="r:gz") as tar:
+        for member in tar.getmembers():
+            if member.name.startswith("/") or ".." in member.name.split("/"):
+                raise ValueError("run archive member outside its folder: %s" % member.name)
+        tar.extractall(staging)
+    shutil.rmtree(folder, ignore_errors=True)
+    os.rename(staging, folder)
+    return True
+
+
+class Cluster:
+    """with Cluster(jobs, scheduler) as c: c.run(specs, on_done) -- a LocalCluster of `jobs` workers, or a
+    client of the scheduler at `scheduler` (then `jobs` is the workers' business)."""
+
+    def __init__(self, jobs, scheduler=None):
+        self.jobs = jobs
+        self.scheduler = scheduler
+        self._cluster = None
+        self.client = None
+
+    def __enter__(self):
+        import dask
+        from distributed import Client, LocalCluster
+        if self.scheduler:
+            try:
+                self.client = Client(self.scheduler, timeout=30)
+            except (OSError, TimeoutError) as e:
+                from rattle_tools.workspace import InputError
+                raise InputError("no dask scheduler at %s: %s" % (self.scheduler, e))
+        else:
+            # A worker's nanny must not restart a worker for the memory of the ROS stack it started, and a run
+            # is one task: one thread per worker.
+            dask.config.set({"distributed.worker.daemon": False, "distributed.scheduler.allowed-failures": 0})
+            self._cluster = LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                         dashboard_address=None, memory_limit=0, silence_logs=logging.ERROR)
+            self.client = Client(self._cluster)
+        return self
+
+    def __exit__(self, *exc):
+        if self.client is not None:
+            self.client.close()
+        if self._cluster is not None:
+            self._cluster.close()
+        return False
+
+    def workers(self):
+        return len(self.client.scheduler_info().get("workers", {}))
+
+    def _submit(self, spec, attempt):
+        key = "rattle-%s-%d-%s" % (spec.key.replace("/", "-"), attempt, os.urandom(4).hex())
+        return self.client.submit(execute, spec, key=key, pure=False)
+
+    def run(self, specs, on_done):
+        """Submits every spec; calls on_done(spec, result, attempt, error, final) as each run ends: result is
+        execute()'s dict, or None with `error` when the task failed (final=False: submitted again)."""
+        from distributed import as_completed
+        attempts = {}
+        pending = as_completed()
+        for spec in specs:
+            future = self._submit(spec, 1)
+            attempts[future.key] = (spec, 1)
+            pending.add(future)
+        for future in pending:
+            spec, attempt = attempts.pop(future.key)
+            try:
+                result = future.result()
+            except Exception as e:  # noqa: BLE001  (a worker crash arrives as KilledWorker)
+                error = "%s: %s" % (type(e).__name__, e)
+                if attempt <= RETRIES:
+                    retry = self._submit(spec, attempt + 1)
+                    attempts[retry.key] = (spec, attempt + 1)
+                    pending.add(retry)
+                    on_done(spec, None, attempt, error, False)
+                else:
+                    on_done(spec, None, attempt, error, True)
+                continue
+            future.release()
+            on_done(spec, result, attempt, None, True)
