@@ -37,6 +37,9 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-dask</exec_depend>         <!-- rattle campaign runs its runs on dask.distributed -->
+  <exec_depend>python3-distributed</exec_depend>
+  <test_depend>python3-psutil</test_depend>
   <exec_depend>rviz</exec_depend>  <!-- only with rviz:=true (make setup-gui installs it) -->
   <test_depend>rostest</test_depend>
   <test_depend>std_srvs</test_depend>

@@ -18,15 +18,13 @@ MODES = ("informative", "non-informative")
 
 
 def parse_rtf(text):
-    """--rtf: a positive number, or "max" (the sim paced only by the components)."""
-    if str(text).lower() == "max":
-        return "max"
+    """--rtf: a positive number."""
     try:
         value = float(text)
     except ValueError:
-        raise InputError("--rtf must be a number > 0 or 'max', not '%s'" % text)
+        raise InputError("--rtf must be a number > 0, not '%s'" % text)
     if not value > 0:
-        raise InputError("--rtf must be > 0 (or 'max')")
+        raise InputError("--rtf must be > 0")
     return value
 
 

@@ -5,13 +5,11 @@ A task is self-contained, so a worker on another machine needs no shared file sy
 file's text, runs `rattle run` (its own ROS master) in a temporary folder, and returns the run folder as a
 gzipped tar with the summary and the log; the client unpacks it into the campaign folder. A task whose
 worker died (or that raised) is submitted once more; a second failure is recorded as a failed run."""
-import ctypes
 import io
 import json
 import logging
 import os
 import shutil
-import signal
 import socket
 import subprocess
 import sys
@@ -19,7 +17,8 @@ import tarfile
 import tempfile
 import time
 
-_PR_SET_PDEATHSIG = 1
+from rattle_tools import launcher
+
 RETRIES = 1  # extra submissions of a run whose worker crashed
 
 
@@ -32,17 +31,8 @@ class RunSpec:
         self.scenario_text = scenario_text
         self.mode = mode
         self.seed = seed
-        self.rtf = rtf                      # a number, or "max"
+        self.rtf = rtf                      # the real-time factor
         self.draw_prior = draw_prior
-
-
-def _die_with_parent():
-    # The run (and through the launcher its roslaunch) ends when the worker that started it dies: a killed
-    # worker must not leave a ROS stack running on its machine.
-    try:
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
-    except OSError:
-        pass
 
 
 def execute(spec):
@@ -60,7 +50,7 @@ def execute(spec):
               (["--draw-prior"] if spec.draw_prior else [])
         log_path = os.path.join(work, "run.log")
         with open(log_path, "w") as log:
-            code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=_die_with_parent)
+            code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=launcher.die_with_parent())
         with open(log_path, errors="replace") as f:
             log_text = f.read()
         summary, archive = None, None

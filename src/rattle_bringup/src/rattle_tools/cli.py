@@ -4,7 +4,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
 `python3 -m rattle_tools.cli` all run main().
 
   rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
-  rattle campaign SCENARIO --seeds N --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X|max] [--first-seed S]
+  rattle campaign SCENARIO --seeds N --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X] [--first-seed S]
                   [--draw-prior] [--resume]
   rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
   rattle plot DIR [--scenario SCENARIO]
@@ -51,7 +51,7 @@ def main(argv=None):
                         "sourced: runs go to its workers instead of local ones")
     p.add_argument("--resume", action="store_true",
                    help="complete an interrupted campaign in --out: only runs without a complete folder are run")
-    p.add_argument("--rtf", default="5", help="real-time factor of every run, or 'max' (default 5)")
+    p.add_argument("--rtf", default="5", help="real-time factor of every run (default 5)")
     p.add_argument("--draw-prior", action="store_true", help="every run draws its prior mean (see rattle run)")
 
     p = sub.add_parser("faults", help="run a scenario once per fault of the fault matrix and tabulate the outcomes")

@@ -1,4 +1,5 @@
 """Runs a launch file headless with its own ROS master, bounded in wall time."""
+import ctypes
 import os
 import signal
 import subprocess
@@ -7,6 +8,18 @@ import time
 from rattle_tools.workspace import free_port
 
 _SHUTDOWN_GRACE_S = 20.0
+_PR_SET_PDEATHSIG = 1
+
+
+def die_with_parent(sig=signal.SIGTERM):
+    """Popen preexec_fn: the child gets `sig` when the thread that started it dies (Linux), so a run killed
+    from outside (a campaign worker's SIGKILL) does not leave its ROS stack running."""
+    def preexec():
+        try:
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, int(sig))
+        except OSError:
+            pass
+    return preexec
 
 
 class LaunchResult:
@@ -31,7 +44,8 @@ def run(launch_file, args, timeout_s, log_dir):
     start = time.monotonic()
     timed_out = False
     with open(log_path, "w") as log:
-        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                                preexec_fn=die_with_parent(signal.SIGINT))
         try:
             proc.wait(timeout=timeout_s)
         except subprocess.TimeoutExpired:
