@@ -13,7 +13,7 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import campaign_stats, campaign_table, fault_matrix, faults_command, geometry, launcher, plan_markers, summary
+from rattle_tools import campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry, launcher, plan_markers, summary
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -163,6 +163,68 @@ class CampaignStats(unittest.TestCase):
         table = campaign_table.markdown(result)
         self.assertIn("## 95 % intervals", table)
         self.assertIn("| success rate (reached, no collision) | 0.75 [", table)
+
+
+class Families(unittest.TestCase):
+    def setUp(self):
+        import tempfile
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        import shutil
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def _family(self, **extra):
+        from rattle_tools import scenario
+        with open(scenario.resolve("iss_family")) as f:
+            spec = yaml.safe_load(f)
+        spec.update(extra)
+        path = os.path.join(self.tmp, "fam.yaml")
+        with open(path, "w") as f:
+            yaml.safe_dump(spec, f)
+        return path, spec
+
+    def test_draws_are_valid_reproducible_and_inside_the_ranges(self):
+        from rattle_tools import scenario
+        path, spec = self._family()
+        fam = family.Family(path)
+        a, _ = fam.draw(7)
+        b, _ = family.Family(path).draw(7)
+        self.assertEqual(a, b)  # the same draw from a fresh family object
+        self.assertNotEqual(fam.draw(8)[0], a)
+        payloads = astronauts = 0
+        for k in range(1, 41):
+            out, attempts = fam.write(k, self.tmp)
+            s = scenario.load(out)  # the validator accepts it (start and goal free and inside the bounds)
+            self.assertEqual(s["name"], "iss_family_draw_%d" % k)
+            truth = s["robot"]["truth"]
+            self.assertTrue(spec["truth"]["mass"][0] <= truth["mass"] <= spec["truth"]["mass"][1])
+            for i in range(3):
+                self.assertTrue(spec["truth"]["inertia"]["min"][i] - 1e-9 <= truth["inertia"][i]
+                                <= spec["truth"]["inertia"]["max"][i] + 1e-9)
+            drawn = [o for o in s["obstacles"]]
+            self.assertLessEqual(len(drawn), spec["obstacles"]["count"][1])
+            start, goal = np.array(s["start"]["position"]), np.array(s["goal"]["position"])
+            self.assertGreaterEqual(np.linalg.norm(goal - start), spec["start_goal"]["min_distance"])
+            kinds = [e["type"] for e in s["events"]]
+            payloads += "attach_payload" in kinds
+            astronauts += "add_obstacle" in kinds
+        # 40 draws at probability 0.25: both kinds of event occur, neither every time
+        self.assertTrue(0 < payloads < 40 and 0 < astronauts < 40, (payloads, astronauts))
+
+    def test_bad_family_files_name_the_problem(self):
+        from rattle_tools.workspace import InputError
+        for extra, words in (({"obstacles": {"count": [3, 1], "semi_axes": {"min": [0.1] * 3, "max": [0.2] * 3}}},
+                              "obstacles"),
+                             ({"truth": {"mass": [5.0]}}, "mass"),
+                             ({"payload": {"probability": 1.5, "t": [1, 2], "mass": [1, 2]}}, "probability"),
+                             ({"colour": "red"}, "colour")):
+            path, _ = self._family(**extra)
+            with self.assertRaises(InputError) as ctx:
+                family.Family(path)
+            self.assertIn(words, str(ctx.exception))
+        self.assertTrue(family.is_family(self._family()[0]))
+        self.assertFalse(family.is_family(os.path.join(os.path.dirname(CASES), "ellipsoid_distance_cases.yaml")))
 
 
 def _plan(positions, dim=13):

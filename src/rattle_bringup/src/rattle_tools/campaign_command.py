@@ -11,7 +11,10 @@ import shutil
 import sys
 import time
 
-from rattle_tools import campaign_engine, campaign_figures, campaign_table, output, scenario as scenario_mod
+import yaml
+
+from rattle_tools import (campaign_engine, campaign_figures, campaign_table, family as family_mod, output,
+                          scenario as scenario_mod)
 from rattle_tools.workspace import InputError
 
 MODES = ("informative", "non-informative")
@@ -101,7 +104,7 @@ def run_runs(todo, jobs, scheduler, progress, one_line):
 
     def on_done(spec, result, attempt, error, final):
         _, folder, log_path = todo[spec.key]
-        label = "  %-15s seed %3d" % (spec.mode, spec.seed)
+        label = "  %-28s" % spec.key
         if result is None:
             if final:
                 finished[spec.key] = {"mode": spec.mode, "seed": spec.seed, "exit_code": -1, "summary": None,
@@ -137,42 +140,76 @@ def _achieved_rtf(summary):
     return ((summary or {}).get("real_time_factor") or {}).get("achieved")
 
 
-def run(args):
-    scenario_path = scenario_mod.resolve(args.scenario)
-    scenario = scenario_mod.load(scenario_path)
-    if args.seeds < 1:
+def _plan_scenario(args, staging):
+    """[(index, scenario name, scenario file text)] of the campaign, its name and its unit ("seed" or "draw").
+    A scenario runs over --seeds seeds; a family file over --draws draws (each draw's file written to
+    staging/draws/, once: a resumed campaign reuses the draws it made)."""
+    path = scenario_mod.resolve(args.scenario)
+    if family_mod.is_family(path):
+        fam = family_mod.Family(path)
+        n = args.draws if getattr(args, "draws", None) is not None else fam.default_draws
+        if n < 1:
+            raise InputError("--draws must be >= 1")
+        first = args.first_seed
+        items, described = [], {}
+        folder = os.path.join(staging, "draws")
+        for k in range(first, first + n):
+            draw_path = os.path.join(folder, "draw_%d.yaml" % k)
+            if not os.path.isfile(draw_path):
+                fam.write(k, folder)
+            with open(draw_path) as f:
+                text = f.read()
+            described[str(k)] = family_mod.describe(yaml.safe_load(text))
+            items.append((k, "draw_%d.yaml" % k, text))
+        return items, {"family": fam.name, "file": os.path.basename(path), "draws": described}, "draw"
+    if getattr(args, "draws", None) is not None:
+        raise InputError("--draws is for a family file (a top-level `family:`); %s is a scenario: use --seeds" % path)
+    scenario = scenario_mod.load(path)
+    if args.seeds is None or args.seeds < 1:
         raise InputError("--seeds must be >= 1")
+    with open(path) as f:
+        text = f.read()
+    return [(seed, os.path.basename(path), text) for seed in range(args.first_seed, args.first_seed + args.seeds)], \
+        {"scenario": scenario["name"]}, "seed"
+
+
+def run(args):
     if args.jobs < 1:
         raise InputError("--jobs must be >= 1")
     rtf = parse_rtf(args.rtf)
-    seeds = list(range(args.first_seed, args.first_seed + args.seeds))
-    with open(scenario_path) as f:
-        scenario_text = f.read()
+    scenario_mod.resolve(args.scenario)  # a missing file is bad input before any folder is made
     out, staging = open_campaign(args.out, getattr(args, "resume", False))
     try:
-        jobs = [(mode, seed) for seed in seeds for mode in MODES]
+        items, about, unit = _plan_scenario(args, staging)
+    except BaseException:
+        if not getattr(args, "resume", False):
+            shutil.rmtree(staging, ignore_errors=True)
+        raise
+    name = about.get("family") or about["scenario"]
+    seeds = [k for k, _, _ in items]
+    try:
         todo, runs = {}, []
-        for mode, seed in jobs:
-            key = "%s/seed_%d" % (mode, seed)
-            folder = os.path.join(staging, mode, "seed_%d" % seed)
-            if _complete(folder):
-                runs.append(_load_run(folder, mode, seed))
-                continue
-            spec = campaign_engine.RunSpec(key, os.path.basename(scenario_path), scenario_text, mode, seed, rtf,
-                                           getattr(args, "draw_prior", False))
-            os.makedirs(os.path.dirname(folder), exist_ok=True)
-            todo[key] = (spec, folder, os.path.join(staging, "logs", "%s_seed_%d.log" % (mode, seed)))
+        for k, scenario_name, text in items:
+            for mode in MODES:
+                key = "%s/%s_%d" % (mode, unit, k)
+                folder = os.path.join(staging, key)
+                if _complete(folder):
+                    runs.append(_load_run(folder, mode, k))
+                    continue
+                spec = campaign_engine.RunSpec(key, scenario_name, text, mode, k, rtf, getattr(args, "draw_prior", False))
+                os.makedirs(os.path.dirname(folder), exist_ok=True)
+                todo[key] = (spec, folder, os.path.join(staging, "logs", "%s_%s_%d.log" % (mode, unit, k)))
         engine = ("scheduler %s" % args.scheduler) if getattr(args, "scheduler", None) else \
             "%d local dask workers" % args.jobs
-        print("rattle campaign: %s, seeds %d..%d, both modes (%d runs%s), %s, real_time_factor %s" %
-              (scenario["name"], seeds[0], seeds[-1], len(jobs),
+        print("rattle campaign: %s%s, %ss %d..%d, both modes (%d runs%s), %s, real_time_factor %s" %
+              ("family " if unit == "draw" else "", name, unit, seeds[0], seeds[-1], 2 * len(items),
                "; resumed: %d complete, %d to run" % (len(runs), len(todo)) if getattr(args, "resume", False) else "",
                engine, rtf), flush=True)
-        progress = Progress(len(jobs), len(runs))
+        progress = Progress(2 * len(items), len(runs))
         if todo:
             runs += run_runs(todo, args.jobs, getattr(args, "scheduler", None), progress, _one_line).values()
         progress.close()
-        result = finish(scenario["name"], seeds, runs, staging)
+        result = finish(name, seeds, runs, staging, about, unit)
     except KeyboardInterrupt:
         print("\nrattle campaign: interrupted; the completed runs are kept in %s (rattle campaign ... --resume)" %
               staging, file=sys.stderr)
@@ -185,15 +222,17 @@ def run(args):
     return 0 if result["all_reached_without_collision"] else 1
 
 
-def finish(name, seeds, runs, staging):
+def finish(name, seeds, runs, staging, about, unit="seed"):
     """campaign.json, comparison.md and the figures in `staging`; returns campaign.json's content."""
     runs.sort(key=lambda r: (MODES.index(r["mode"]), r["seed"]))
     result = campaign_table.compare(name, seeds, runs)
+    result["unit"] = unit
+    result.update({k: v for k, v in about.items() if k != "scenario"})
     result["figures"] = campaign_figures.write_all(runs, result, staging)
     result["runs"] = [dict({k: v for k, v in r.items() if k != "summary"}, folder=os.path.relpath(r["folder"], staging))
                       for r in runs]
     # per run: sim time / wall time of the whole `rattle run` (start-up and report included)
-    result["real_time_factor_achieved"] = {"%s/seed_%d" % (r["mode"], r["seed"]): _achieved_rtf(r["summary"])
+    result["real_time_factor_achieved"] = {"%s/%s_%d" % (r["mode"], unit, r["seed"]): _achieved_rtf(r["summary"])
                                            for r in runs if r["summary"]}
     output.write_results(staging, "campaign.json", result, "comparison.md", campaign_table.markdown(result))
     return result

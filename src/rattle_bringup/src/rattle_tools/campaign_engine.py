@@ -98,6 +98,7 @@ class Cluster:
     def __enter__(self):
         import dask
         from distributed import Client, LocalCluster
+        logging.getLogger("distributed").setLevel(logging.WARNING)  # not its INFO lines among the runs'
         if self.scheduler:
             try:
                 self.client = Client(self.scheduler, timeout=30)

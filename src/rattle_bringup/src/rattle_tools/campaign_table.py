@@ -231,7 +231,9 @@ def markdown(result):
                  _fmt(plain["local_planner_p50_ms"], "%.0f"), ""))
     rows.append(("missed periods (all components)", str(sum(info["missed_periods"].values())),
                  str(sum(plain["missed_periods"].values())), ""))
-    lines = ["# Campaign: %s, seeds %d..%d" % (result["scenario"], result["seeds"][0], result["seeds"][-1]), "",
+    unit = result.get("unit", "seed")
+    lines = ["# Campaign: %s%s, %ss %d..%d" % ("family " if unit == "draw" else "", result["scenario"], unit,
+                                              result["seeds"][0], result["seeds"][-1]), "",
              "| | informative | non-informative | ratio |", "|---|---|---|---|"]
     lines += ["| %s | %s | %s | %s |" % row for row in rows]
     lines += _interval_lines(result)

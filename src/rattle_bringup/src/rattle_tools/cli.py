@@ -4,7 +4,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
 `python3 -m rattle_tools.cli` all run main().
 
   rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
-  rattle campaign SCENARIO --seeds N --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X] [--first-seed S]
+  rattle campaign SCENARIO --seeds N | FAMILY [--draws N] --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X] [--first-seed S]
                   [--draw-prior] [--resume]
   rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
   rattle plot DIR [--scenario SCENARIO]
@@ -39,11 +39,15 @@ def main(argv=None):
     p.add_argument("--draw-prior", action="store_true",
                    help="draw the estimator's prior mean from N(truth, sigma^2) with the seed (consistency runs)")
 
-    p = sub.add_parser("campaign", help="run a scenario over many seeds in both modes and compare them")
-    p.add_argument("scenario")
-    p.add_argument("--seeds", type=int, required=True, help="number of seeds per mode")
+    p = sub.add_parser("campaign", help="run a scenario over many seeds (or a family's draws) in both modes and "
+                                        "compare them")
+    p.add_argument("scenario", help="a scenario, or a family file (top-level `family:`: scenarios drawn from "
+                                    "distributions, see rattle_tools/family.py)")
+    p.add_argument("--seeds", type=int, default=None, help="number of seeds per mode (a scenario)")
+    p.add_argument("--draws", type=int, default=None,
+                   help="number of scenarios drawn (a family file; default: the family's `draws`)")
     p.add_argument("--out", required=True, help="output folder (replaced only when the campaign completes)")
-    p.add_argument("--first-seed", type=int, default=1, help="first seed (default 1)")
+    p.add_argument("--first-seed", type=int, default=1, help="first seed, or first draw (default 1)")
     p.add_argument("--jobs", type=int, default=2,
                    help="local dask workers, each running one run at a time with its own master (default 2)")
     p.add_argument("--scheduler", default=None,
