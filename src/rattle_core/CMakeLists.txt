@@ -4,7 +4,7 @@ project(rattle_core)
 # Core (library rattle_core): dynamics (paper eq. 4), quaternions, ellipsoids, scenarios, the
 # settings tables, timing statistics. No roscpp. The ROS side of the settings pipeline and of
 # diagnostics is the separate library rattle_core_ros.
-find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp nodelet diagnostic_msgs ff_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp nodelet diagnostic_msgs ff_msgs rattle_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 include(cmake/rattle_core-extras.cmake)
@@ -12,7 +12,7 @@ include(cmake/rattle_core-extras.cmake)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rattle_core rattle_core_ros
-  CATKIN_DEPENDS roscpp xmlrpcpp nodelet diagnostic_msgs ff_msgs
+  CATKIN_DEPENDS roscpp xmlrpcpp nodelet diagnostic_msgs ff_msgs rattle_msgs
   DEPENDS EIGEN3 YAML_CPP
   CFG_EXTRAS rattle_core-extras.cmake
 )
@@ -37,7 +37,7 @@ add_library(rattle_core ${RATTLE_CORE_SOURCES})
 target_include_directories(rattle_core PUBLIC include)
 target_link_libraries(rattle_core PUBLIC Eigen3::Eigen yaml-cpp)
 
-add_library(rattle_core_ros src/ros_params.cc src/heartbeat.cc)
+add_library(rattle_core_ros src/ros_params.cc src/heartbeat.cc src/sim_lockstep.cc)
 target_include_directories(rattle_core_ros PUBLIC include)
 target_include_directories(rattle_core_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(rattle_core_ros PUBLIC rattle_core ${catkin_LIBRARIES})

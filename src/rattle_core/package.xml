@@ -18,5 +18,6 @@
   <depend>nodelet</depend>
   <depend>diagnostic_msgs</depend>
   <depend>ff_msgs</depend>
+  <depend>rattle_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -12,6 +12,11 @@
   <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf subscribers -->
   <arg name="wait_for_truth_subscribers" default="0"/>  <!-- ... and this many sim/applied_wrench subscribers -->
   <arg name="lockstep" default="false"/>            <!-- wait for the controller's answer to each gnc/ekf -->
+  <!-- deterministic: wait for every component in deterministic_components to answer each gnc/ekf on sim/ack
+       (they read sim_deterministic in the robot's namespace); unpaced: no real-time pacing at all -->
+  <arg name="deterministic" default="false"/>
+  <arg name="deterministic_components" default="[]"/>
+  <arg name="unpaced" default="false"/>
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
   <arg name="viz" default="false"/>                 <!-- markers and truth path for rviz -->
@@ -27,6 +32,7 @@
   <param name="/use_sim_time" value="true"/>
 
   <group ns="/$(arg ns)">
+    <param name="sim_deterministic" value="$(arg deterministic)"/>
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" required="true"/>
 
@@ -40,6 +46,9 @@
       <param name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="wait_for_truth_subscribers" value="$(arg wait_for_truth_subscribers)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="deterministic" value="$(arg deterministic)"/>
+      <rosparam param="deterministic_components" subst_value="true">$(arg deterministic_components)</rosparam>
+      <param name="unpaced" value="$(arg unpaced)"/>
       <remap from="hw/pmc/command" to="$(arg pmc_command_topic)"/>
     </node>
 

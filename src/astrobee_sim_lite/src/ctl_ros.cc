@@ -41,9 +41,13 @@ bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   command_msg_.header.frame_id = topics::kFrameBody;
   command_msg_.control_mode = kControlModeStopping;
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 5);
+  // Deterministic mode: ready once the choreographer's latched flight mode and inertia are in (the sim
+  // must not start before: the first hold would depend on when they arrived). Before the subscriptions:
+  // their callbacks may run before Initialize returns.
+  lockstep_.Start(nh, "ctl", false);
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 1, &CtlRos::EkfCallback, this, ros::TransportHints().tcpNoDelay());
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &CtlRos::FlightModeCallback, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &CtlRos::InertiaCallback, this);
-  sub_ekf_ = nh.subscribe(topics::kGncEkf, 1, &CtlRos::EkfCallback, this, ros::TransportHints().tcpNoDelay());
   srv_enable_ = nh.advertiseService(topics::kGncCtlEnable, &CtlRos::Enable, this);
   diag_timer_ = nh.createTimer(ros::Duration(diagnostics_period), &CtlRos::PublishDiagnostics, this);
   return true;
@@ -80,6 +84,8 @@ void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {
   if (!enabled_) ++enables_;
   enabled_ = true;  // each new flight mode re-enables FSW's controller
   if (!Active()) hold_.Release();
+  heard_mode_ = true;
+  if (heard_inertia_) lockstep_.Ready();
 }
 
 void CtlRos::InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
@@ -93,6 +99,8 @@ void CtlRos::InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(mutex_);
   inertia_.mass = i.m;
   inertia_.inertia = diag;
+  heard_inertia_ = true;
+  if (heard_mode_) lockstep_.Ready();
 }
 
 void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
@@ -102,13 +110,19 @@ void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   now.orientation << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
       msg->pose.orientation.w;
   now.omega = Vector3FromMsg(msg->omega);
+  const bool commanded = Answer(*msg, now);
+  lockstep_.Ack(msg->header.stamp, commanded ? 1 : 0);
+}
+
+bool CtlRos::Answer(const ff_msgs::EkfState& ekf, const NavState& now) {
+  const ff_msgs::EkfState* msg = &ekf;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!now.position.allFinite() || !now.velocity.allFinite() || !now.orientation.allFinite() ||
       !now.omega.allFinite() || now.orientation.norm() < 0.5) {
     ++rejected_nonfinite_;
-    return;
+    return false;
   }
-  if (!Active()) return;
+  if (!Active()) return false;
   if (!hold_.holding()) hold_.Hold(now);  // holds the pose it had when it became active
   Eigen::Vector3d position_error, attitude_error;
   const rattle::Input w = hold_.Wrench(now, inertia_, gains_, &position_error, &attitude_error);
@@ -122,6 +136,7 @@ void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   command_msg_.header.stamp = msg->header.stamp + ros::Duration(state_latency_);
   ++commands_;
   pub_command_.publish(command_msg_);
+  return true;
 }
 
 void CtlRos::PublishDiagnostics(const ros::TimerEvent&) {

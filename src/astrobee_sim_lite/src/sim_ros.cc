@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "astrobee_sim_lite/conversions.h"
 #include "rattle_core/ros_params.h"
@@ -54,9 +55,17 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     table.Add("lockstep", &settings_.lockstep);
     table.Add("lockstep_timeout", &settings_.lockstep_timeout, rattle::Range::Positive());
     table.Add("lockstep_window", &settings_.lockstep_window, rattle::Range::Positive());
+    table.Add("deterministic", &settings_.deterministic);
+    table.Add("deterministic_components", &settings_.deterministic_components);
+    table.Add("deterministic_timeout", &settings_.deterministic_timeout, rattle::Range::Positive());
+    table.Add("unpaced", &settings_.unpaced);
     table.Load(rattle::PrivateParams(pnh));
     if (settings_.scenario_path.empty()) {
       throw rattle::SettingsError(table.Path("scenario"), "is required (path of the scenario YAML file)");
+    }
+    if (settings_.unpaced && !settings_.deterministic) {
+      throw rattle::SettingsError(table.Path("unpaced"),
+                                  "needs deterministic: true (unpaced, only the components' answers pace the sim)");
     }
   } catch (const rattle::SettingsError& e) {
     *error = e.what();
@@ -98,6 +107,10 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
                                 ros::TransportHints().tcpNoDelay());
   }
   if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  if (settings_.deterministic) {
+    for (const std::string& c : settings_.deterministic_components) answers_[c] = Answer();
+    sub_ack_ = nh.subscribe(rattle::topics::kSimAck, 100, &SimRos::AckCallback, this, ros::TransportHints().tcpNoDelay());
+  }
 
   ekf_msg_.header.frame_id = topics::kFrameWorld;
   ekf_msg_.child_frame_id = topics::kFrameBody;
@@ -127,6 +140,7 @@ void SimRos::Start() {
 
 void SimRos::Stop() {
   running_ = false;
+  command_arrived_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -159,6 +173,75 @@ void SimRos::CommandReceived(double stamp) {
   command_arrived_.notify_all();
 }
 
+void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    auto it = answers_.find(msg->component);
+    if (it == answers_.end()) {
+      ++unknown_answers_;
+      return;
+    }
+    if (msg->commands == rattle_msgs::SimAck::READY) {  // ready: before any gnc/ekf (stamps are >= 0)
+      if (it->second.stamp < -1.0) it->second = Answer{-0.5, 0};
+    } else if (msg->header.stamp.toSec() > it->second.stamp) {
+      it->second = Answer{msg->header.stamp.toSec(), msg->commands};
+    }
+  }
+  command_arrived_.notify_all();
+}
+
+bool SimRos::AllReady() {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  for (const auto& a : answers_) {
+    if (a.second.stamp < -1.0) return false;
+  }
+  return true;
+}
+
+bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) {
+  const Clock::time_point start = Clock::now();
+  const Clock::time_point deadline =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.deterministic_timeout));
+  // In slices, so that a shutdown (ROS's or the nodelet's) ends the wait at once.
+  const auto wait = [&](const std::function<bool()>& done) {
+    while (!done()) {
+      if (!running_ || !ros::ok()) return true;
+      if (Clock::now() >= deadline) return false;
+      command_arrived_.wait_for(*lock, std::chrono::milliseconds(50));
+    }
+    return true;
+  };
+  bool commanded = false;
+  const bool answered = wait([&] {
+    commanded = false;
+    for (const auto& a : answers_) {
+      if (a.second.stamp < nav_stamp - 1e-9) return false;
+      commanded = commanded || a.second.commands > 0;
+    }
+    return true;
+  });
+  // A command acts from the gnc/ekf stamp + nav.latency: the FAM's nozzles for it are stamped so.
+  const double acts = nav_stamp + sim_->scenario().nav.latency;
+  const bool nozzles = !answered || !commanded || wait([&] { return last_command_stamp_ >= acts - 1e-9; });
+  answer_wait_s_ += std::chrono::duration<double>(Clock::now() - start).count();
+  if (!answered && running_ && ros::ok()) {
+    // A component that does not answer for deterministic_timeout is gone (unloaded, crashed): the run goes
+    // on without it (no longer deterministic: counted, and said).
+    for (auto it = answers_.begin(); it != answers_.end();) {
+      if (it->second.stamp < nav_stamp - 1e-9) {
+        ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: " << it->first << " has not answered gnc/ekf "
+                                                                   << nav_stamp << " for "
+                                                                   << settings_.deterministic_timeout
+                                                                   << " s; stepping on without it");
+        it = answers_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  return answered && nozzles;
+}
+
 void SimRos::Loop() {
   const Clock::time_point delay_end =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.start_delay));
@@ -173,6 +256,13 @@ void SimRos::Loop() {
       ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and " << m
                                                              << " on sim/applied_wrench");
       return false;
+    }
+    if (connected && settings_.deterministic && !AllReady()) {
+      if (now >= subscriber_deadline) {
+        ROS_WARN_STREAM("astrobee_sim_lite: starting without every deterministic component's answer");
+        return false;
+      }
+      return true;
     }
     return !connected;
   };
@@ -199,7 +289,14 @@ void SimRos::Loop() {
     if (obstacles_changed) PublishObstacles();
     if (step % steps_per_publish_ == 0) {
       const double nav_stamp = PublishTick();
-      if (settings_.lockstep && nav_stamp >= 0.0) {
+      if (settings_.deterministic && nav_stamp >= 0.0) {
+        // Every component answers each navigation update, the controllers with their command: sim time
+        // stands still until they have (deterministic mode).
+        std::unique_lock<std::mutex> lock(sim_mutex_);
+        const Clock::time_point wait_start = Clock::now();
+        if (!AwaitAnswers(nav_stamp, &lock)) ++deterministic_timeouts_;
+        schedule_origin += Clock::now() - wait_start;
+      } else if (settings_.lockstep && nav_stamp >= 0.0) {
         // The controller answers each navigation update; stepping on without its answer would let
         // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped when it acts,
         // >= the gnc/ekf stamp + nav.latency = now (the answer to the previous update is stamped
@@ -238,6 +335,7 @@ void SimRos::Loop() {
       break;
     }
 
+    if (settings_.unpaced) continue;
     // Pace against the wall clock: sim time t is due at origin + (t - sim_origin) / rtf.
     const Clock::time_point due =
         schedule_origin + std::chrono::duration_cast<Clock::duration>(
@@ -383,6 +481,10 @@ void SimRos::PublishDiagnostics(bool final_report) {
                    KeyValue("nan_outputs_suppressed", nan_outputs_suppressed_),
                    KeyValue("pacing_overruns", pacing_overruns_),
                    KeyValue("lockstep_timeouts", lockstep_timeouts_),
+                   KeyValue("deterministic", settings_.deterministic ? 1.0 : 0.0),
+                   KeyValue("deterministic_timeouts", deterministic_timeouts_),
+                   KeyValue("unknown_answers", unknown_answers_),
+                   KeyValue("answer_wait_s", answer_wait_s_),
                    KeyValue("real_time_factor_target", real_time_factor_),
                    KeyValue("real_time_factor_achieved", achieved_rtf_),
                    KeyValue("true_mass", p.mass),

@@ -15,6 +15,11 @@
   <arg name="shutdown_when_finished" default="false"/>  <!-- stop everything 3 s after DONE or FAULT -->
   <arg name="start_delay" default="2"/>        <!-- wall seconds for recorders to connect -->
   <arg name="lockstep" default="$(eval float(arg('real_time_factor')) > 1.0)"/>  <!-- faster than real time: wait for the controller -->
+  <!-- deterministic: sim time stands still until every component has answered each gnc/ekf (sim/ack), plans
+       are charged their lead as latency and solvers stop on iteration limits: the same seed gives the same
+       run on any machine at any load. unpaced (with deterministic): as fast as the components answer. -->
+  <arg name="deterministic" default="false"/>
+  <arg name="unpaced" default="false"/>
   <arg name="rviz" default="false"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env PWD)/run.bag"/>
@@ -50,6 +55,10 @@
     <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') else 0) + (2 if arg('ekf_topic') == 'gnc/ekf' else 1) + (1 if arg('record') else 0))"/>
     <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') else 0) + (0 if arg('fsw') else 1))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="deterministic" value="$(arg deterministic)"/>
+    <arg name="unpaced" value="$(arg unpaced)"/>
+    <!-- who answers: FSW's controller and the bridge's hand-over (when flying through FSW), and RATTLE -->
+    <arg name="deterministic_components" value="$(eval ('[ctl, handover, ' if arg('fsw') else '[') + 'estimator, control' + (', global_planner, local_planner, coordinator' if arg('mlp') else '') + ']')"/>
     <arg name="viz" value="$(arg rviz)"/>
     <arg name="rviz" value="false"/>
     <arg name="fsw" value="$(arg fsw)"/>

@@ -92,6 +92,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   }
   designer_ = std::thread(&ControlRos::Designer, this);
 
+  lockstep_.Start(nh, "control", false);  // before the subscriptions (their callbacks may run at once)
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
   pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
@@ -105,8 +106,10 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   command_.header.frame_id = topics::kFrameBody;
   rate_ = rate;
   tick_ms_.set_period_ms(1e3 / rate);
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
+  // The watchdog steps without navigation updates; in deterministic mode the simulator waits for them.
+  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
   PublishTube();
+  lockstep_.Ready();
   return true;
 }
 
@@ -118,7 +121,7 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   // stepped twice at one stamp and judged its state stale).
   if (have_state_ && !(msg->header.stamp.toSec() > state_time_)) {
     ++rejected_states_;
-    return;
+    return;  // (answered already, deterministic mode)
   }
   have_state_ = true;
   state_.segment<3>(rattle::kPos) << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
@@ -133,6 +136,22 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   // time, the wrench the bridge reconstructs started 16 ms early for the estimator (a false model
   // change, 7 % inertia error); stamped with ros::Time::now() alone, the node's clock (updated every
   // 4 ms sim step, with lag) gave 20 % of the commands the same stamp as the one before.
+  if (lockstep_.on()) {
+    // Deterministic: what arrived from the estimator and the bridge takes effect at the update due, and the
+    // command acts from the stamp + latency exactly (this node's clock may lag the simulator's).
+    const double t = state_time_;
+    mass_inputs_.ApplyDue(t, [&](const MassInput& in) { ApplyMass(in.mass, in.sigma); });
+    inertia_inputs_.ApplyDue(t, [&](const InertiaInput& in) { ApplyInertia(in.mass, in.inertia); });
+    handover_inputs_.ApplyDue(t, [&](const HandoverInput& in) { ApplyHandover(in.rattle_in_control, in.reason); });
+    const ros::Time acts = msg->header.stamp + ros::Duration(state_latency_);
+    lock.unlock();
+    Step(acts);
+    lock.lock();
+    const int commands = in_control_ ? 1 : 0;
+    lock.unlock();
+    lockstep_.Ack(msg->header.stamp, commands);
+    return;
+  }
   const ros::Time acts = std::max(ros::Time::now(), msg->header.stamp + ros::Duration(state_latency_));
   lock.unlock();
   Step(acts);
@@ -155,7 +174,15 @@ void ControlRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const Eigen::Vector3d inertia(msg->inertia.ixx, msg->inertia.iyy, msg->inertia.izz);
   if (!std::isfinite(msg->inertia.m) || !(msg->inertia.m > 0.0) || !rattle::InertiaFeasible(inertia)) return;
-  mass_ = msg->inertia.m;
+  if (lockstep_.on()) {
+    inertia_inputs_.Push(msg->header.stamp.toSec(), InertiaInput{msg->inertia.m, inertia});
+    return;
+  }
+  ApplyInertia(msg->inertia.m, inertia);
+}
+
+void ControlRos::ApplyInertia(double mass, const Eigen::Vector3d& inertia) {
+  mass_ = mass;
   inertia_ = inertia;
   Redesign();
 }
@@ -165,24 +192,40 @@ void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
   if (!std::isfinite(msg->sigma[0]) || msg->sigma[0] < 0.0 || !std::isfinite(msg->theta[0]) || !(msg->theta[0] > 0)) {
     return;
   }
-  mass_ = msg->theta[0];
-  mass_sigma_ = msg->sigma[0];
+  if (lockstep_.on()) {
+    mass_inputs_.Push(msg->header.stamp.toSec(), MassInput{msg->theta[0], msg->sigma[0]});
+    return;
+  }
+  ApplyMass(msg->theta[0], msg->sigma[0]);
+}
+
+void ControlRos::ApplyMass(double mass, double sigma) {
+  mass_ = mass;
+  mass_sigma_ = sigma;
   Redesign();
 }
 
 void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (msg->rattle_in_control && !in_control_) {
-    ROS_INFO_STREAM("rattle_control: in control of the FAM (" << msg->reason << ")");
+  if (lockstep_.on()) {
+    handover_inputs_.Push(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
+    return;
   }
-  if (!msg->rattle_in_control && in_control_) {
-    ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << msg->reason);
+  ApplyHandover(msg->rattle_in_control, msg->reason);
+}
+
+void ControlRos::ApplyHandover(bool rattle_in_control, const std::string& reason) {
+  if (rattle_in_control && !in_control_) {
+    ROS_INFO_STREAM("rattle_control: in control of the FAM (" << reason << ")");
+  }
+  if (!rattle_in_control && in_control_) {
+    ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << reason);
     // No longer commanding: not starved any more (the hand-back's reason carries the cause).
     if (starved_ && heartbeat_) heartbeat_->Clear(rattle::faults::kControlStarved);
     starved_ = false;
     bad_since_ = -1.0;
   }
-  in_control_ = msg->rattle_in_control;
+  in_control_ = rattle_in_control;
 }
 
 ControlRos::~ControlRos() {
@@ -196,10 +239,24 @@ ControlRos::~ControlRos() {
 
 void ControlRos::Redesign() {
   if (!controller_->WantsRedesign(mass_, mass_sigma_)) return;
+  if (lockstep_.on()) {  // deterministic: the tube in force does not depend on the designer's speed
+    Design(mass_, mass_sigma_);
+    return;
+  }
   design_mass_ = mass_;
   design_sigma_ = mass_sigma_;
   design_pending_ = true;
   design_wake_.notify_one();
+}
+
+void ControlRos::Design(double mass, double sigma) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Tube tube = DesignTube(mass, sigma, controller_->tube_settings());
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  controller_->InstallTube(mass, sigma, std::move(tube));
+  last_mrpi_ms_ = ms;
+  mrpi_ms_.Add(ms);
+  PublishTube();
 }
 
 void ControlRos::Designer() {
@@ -329,7 +386,7 @@ constexpr int kTubeDirections = 32;
 void ControlRos::PublishTube() {
   const Tube& t = controller_->tube();
   rattle_msgs::Tube msg;
-  msg.header.stamp = ros::Time::now();
+  msg.header.stamp = lockstep_.on() ? ros::Time(std::max(0.0, state_time_)) : ros::Time::now();
   msg.header.frame_id = topics::kFrameWorld;
   msg.mass = t.mass;
   msg.sigma_mass = t.mass_sigma;

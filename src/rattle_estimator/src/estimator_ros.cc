@@ -37,12 +37,14 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   publish_period_ = 1.0 / rate;
   const double period = settings.period;
   process_ms_.set_period_ms(1e3 * period);
+  lockstep_.Start(nh, "estimator", false);  // before the subscriptions (their callbacks may run at once)
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertiaEst, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
       nh.subscribe(topics::kAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &EstimatorRos::OnInertia, this);
+  lockstep_.Ready();
   const auto& s = est_->settings();
   ROS_INFO_STREAM("rattle_estimator: prior theta [" << s.prior_theta.transpose() << "], sigma ["
                                                     << s.prior_sigma.transpose() << "], publishing at " << rate
@@ -51,12 +53,16 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
 }
 
 void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (msg->status == ff_msgs::EkfState::STATUS_INVALID || msg->confidence == ff_msgs::EkfState::CONFIDENCE_LOST) return;
-  ++ekf_received_;
-  last_ekf_t_ = ros::Time::now().toSec();
-  est_->AddMeasurement(MeasurementFromMsg(*msg));
-  ProcessAndPublish();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (msg->status != ff_msgs::EkfState::STATUS_INVALID && msg->confidence != ff_msgs::EkfState::CONFIDENCE_LOST) {
+      ++ekf_received_;
+      last_ekf_t_ = ros::Time::now().toSec();
+      est_->AddMeasurement(MeasurementFromMsg(*msg));
+      ProcessAndPublish();
+    }
+  }
+  lockstep_.Ack(msg->header.stamp);
 }
 
 void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {

@@ -35,6 +35,13 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   pub_handover_ = nh.advertise<rattle_msgs::Handover>(topics::kFswHandover, 1, true);
   caller_ = std::make_unique<ServiceCaller>(nh, settings_.flight_mode,
                                             [this](const ServiceCaller::Result& r) { OnCallResult(r); });
+  // Deterministic mode: ready once FSW's latched flight mode and inertia and RATTLE's controller's first
+  // heartbeat are in (sent on a wall-clock timer: the hand-over would otherwise start when it happened to
+  // arrive). Before the subscriptions: their callbacks may run before Initialize returns.
+  lockstep_.Start(nh, "handover", false);
+  if (lockstep_.on()) {  // first: subscribed before it can be ready
+    sub_ekf_ = nh.subscribe(topics::kGncEkf, 100, &HandoverRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+  }
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 5, &HandoverRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &HandoverRos::OnInertia, this);
   sub_pmc_ = nh.subscribe(topics::kHwPmcState, 5, &HandoverRos::OnPmcState, this);
@@ -42,7 +49,7 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   sub_command_ =
       nh.subscribe(topics::kGncCtlCommand, 20, &HandoverRos::OnCommand, this, ros::TransportHints().tcpNoDelay());
   sub_status_ = nh.subscribe(topics::kStatus, 20, &HandoverRos::OnStatus, this);
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate), &HandoverRos::OnTimer, this);
+  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0 / rate), &HandoverRos::OnTimer, this);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &HandoverRos::PublishDiagnostics, this);
   std::lock_guard<std::mutex> lock(mutex_);
   PublishIfChanged();
@@ -64,13 +71,17 @@ HandoverRos::~HandoverRos() {
 
 void HandoverRos::OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnFlightMode(ros::Time::now().toSec(), msg->speed, msg->name);
+  handover_->OnFlightMode(Now(), msg->speed, msg->name);
   PublishIfChanged();
+  heard_ |= 1;
+  if (heard_ == 7) lockstep_.Ready();
 }
 
 void HandoverRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnInertia(ros::Time::now().toSec());
+  handover_->OnInertia(Now());
+  heard_ |= 2;
+  if (heard_ == 7) lockstep_.Ready();
 }
 
 void HandoverRos::OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg) {
@@ -78,7 +89,7 @@ void HandoverRos::OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg) {
     return s == ff_hw_msgs::PmcState::READY;
   });
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnPmcStates(ros::Time::now().toSec(), ready);
+  handover_->OnPmcStates(Now(), ready);
 }
 
 void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
@@ -89,36 +100,65 @@ void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
   }
   if (msg->node != settings_.rattle_controller) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnControllerHeartbeat(ros::Time::now().toSec(), !msg->faults.empty(),
+  handover_->OnControllerHeartbeat(Now(), !msg->faults.empty(),
                                    msg->faults.empty() ? std::string() : msg->faults.front().msg);
   PublishIfChanged();
+  heard_ |= 4;
+  if (heard_ == 7) lockstep_.Ready();
 }
 
 void HandoverRos::OnCommand(const ff_msgs::FamCommand::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnRattleCommand(ros::Time::now().toSec());
+  handover_->OnRattleCommand(Now());
 }
 
 void HandoverRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   if (msg->node != coordinator_) return;
   if (msg->phase != rattle_msgs::Status::DONE && msg->phase != rattle_msgs::Status::FAULT) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnRattleFinished(ros::Time::now().toSec(), msg->phase == rattle_msgs::Status::FAULT, msg->reason);
+  if (lockstep_.on()) {  // takes effect at the gnc/ekf after the one the coordinator answered with it
+    finished_.Push(msg->header.stamp.toSec(), Finished{msg->phase == rattle_msgs::Status::FAULT, msg->reason});
+    return;
+  }
+  handover_->OnRattleFinished(Now(), msg->phase == rattle_msgs::Status::FAULT, msg->reason);
   PublishIfChanged();
 }
 
+double HandoverRos::Now() const { return lockstep_.on() ? tick_.toSec() : ros::Time::now().toSec(); }
+
 void HandoverRos::OnTimer(const ros::TimerEvent&) {
-  const double t = ros::Time::now().toSec();
   std::lock_guard<std::mutex> lock(mutex_);
+  Step(ros::Time::now().toSec());
+}
+
+void HandoverRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (have_tick_ && msg->header.stamp <= tick_) return;  // a duplicate or reordered update: answered already
+  have_tick_ = true;
+  tick_ = msg->header.stamp;
+  const double t = tick_.toSec();
+  finished_.ApplyDue(t, [&](const Finished& f) {
+    handover_->OnRattleFinished(t, f.fault, f.reason);
+    PublishIfChanged();
+  });
+  if (Step(t)) {
+    ack_owed_ = true;  // answered with the call's result (OnCallResult)
+    return;
+  }
+  lockstep_.Ack(tick_);
+}
+
+bool HandoverRos::Step(double t) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   const HandoverAction action = handover_->Update(t, wall);
   PublishIfChanged();
   switch (action) {
-    case HandoverAction::kNone: return;
-    case HandoverAction::kSetFlightMode: caller_->Request(ServiceCaller::Call::kSetFlightMode, t); return;
-    case HandoverAction::kDisableFswCtl: caller_->Request(ServiceCaller::Call::kDisableFswCtl, t); return;
-    case HandoverAction::kEnableFswCtl: caller_->Request(ServiceCaller::Call::kEnableFswCtl, t); return;
+    case HandoverAction::kNone: return false;
+    case HandoverAction::kSetFlightMode: return caller_->Request(ServiceCaller::Call::kSetFlightMode, t);
+    case HandoverAction::kDisableFswCtl: return caller_->Request(ServiceCaller::Call::kDisableFswCtl, t);
+    case HandoverAction::kEnableFswCtl: return caller_->Request(ServiceCaller::Call::kEnableFswCtl, t);
   }
+  return false;
 }
 
 void HandoverRos::OnCallResult(const ServiceCaller::Result& r) {
@@ -138,12 +178,16 @@ void HandoverRos::OnCallResult(const ServiceCaller::Result& r) {
     handover_->OnFlightModeRequest(r.t, r.ok, r.message);
   }
   PublishIfChanged();
+  if (ack_owed_) {
+    ack_owed_ = false;
+    lockstep_.Ack(tick_);
+  }
 }
 
 void HandoverRos::PublishIfChanged() {
   if (!handover_->TakeChanged()) return;
   rattle_msgs::Handover msg;
-  msg.header.stamp = ros::Time::now();
+  msg.header.stamp = ros::Time(Now());
   msg.phase = static_cast<std::uint8_t>(handover_->phase());
   msg.rattle_in_control = handover_->rattle_in_control();
   msg.reason = handover_->reason();

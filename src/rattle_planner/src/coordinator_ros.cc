@@ -22,6 +22,7 @@ constexpr char kNodeName[] = "coordinator";
 bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  lockstep_.Start(nh, kNodeName, false);  // before the subscriptions (their callbacks may run at once)
   try {
     const CoordinatorNodeSettings s = LoadCoordinatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     coordinator_ = std::make_unique<Coordinator>(s.coordinator);
@@ -39,28 +40,50 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
   sub_global_ = nh.subscribe(topics::kGlobalPlan, 5, &CoordinatorRos::OnGlobalPlan, this);
   sub_local_ = nh.subscribe(topics::kLocalPlan, 5, &CoordinatorRos::OnLocalPlan, this);
   sub_status_ = nh.subscribe(topics::kStatus, 50, &CoordinatorRos::OnStatus, this);
-  timer_ = nh.createTimer(ros::Duration(1.0), &CoordinatorRos::OnTimer, this);
+  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0), &CoordinatorRos::OnTimer, this);
   std::lock_guard<std::mutex> lock(mutex_);
   Publish(true);
+  lockstep_.Ready();
   return true;
 }
 
 void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   const rattle::State x = StateFromEkf(*msg);
   const double t = msg->header.stamp.toSec();
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (lockstep_.on()) {
+    tick_ = std::max(tick_, t);
+    handover_inputs_.ApplyDue(t, [&](const HandoverInput& in) { ApplyHandover(in.rattle_in_control, in.reason); });
+  }
   bool changed = in_control_ && coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);
   // The global planner starts on the same hand-over and may have published its plan before this start.
-  if (changed && plan_before_start_) changed = coordinator_->OnGlobalPlan(ros::Time::now().toSec()) || changed;
+  if (changed && plan_before_start_) changed = coordinator_->OnGlobalPlan(Now()) || changed;
   changed = coordinator_->OnState(t, x) || changed;
   Publish(changed);
+  if (!lockstep_.on()) return;
+  if (t >= next_check_) {
+    while (next_check_ <= t) next_check_ += 1.0;
+    Tick(t);
+  }
+  lock.unlock();
+  lockstep_.Ack(msg->header.stamp);
 }
+
+double CoordinatorRos::Now() const { return lockstep_.on() ? tick_ : ros::Time::now().toSec(); }
 
 void CoordinatorRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (lockstep_.on()) {
+    handover_inputs_.Push(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
+    return;
+  }
+  ApplyHandover(msg->rattle_in_control, msg->reason);
+}
+
+void CoordinatorRos::ApplyHandover(bool rattle_in_control, const std::string& reason) {
   const bool was = in_control_;
-  in_control_ = msg->rattle_in_control;
-  if (was && !in_control_) Publish(coordinator_->OnHandedBack(ros::Time::now().toSec(), msg->reason));
+  in_control_ = rattle_in_control;
+  if (was && !in_control_) Publish(coordinator_->OnHandedBack(Now(), reason));
 }
 
 void CoordinatorRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
@@ -68,24 +91,24 @@ void CoordinatorRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   if (msg->plan_id == last_global_id_) return;
   last_global_id_ = msg->plan_id;
   if (coordinator_->phase() == Phase::kIdle) plan_before_start_ = true;
-  Publish(coordinator_->OnGlobalPlan(ros::Time::now().toSec()));
+  Publish(coordinator_->OnGlobalPlan(Now()));
 }
 
 void CoordinatorRos::OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Publish(coordinator_->OnLocalPlan(ros::Time::now().toSec(), msg->fallback, msg->reason));
+  Publish(coordinator_->OnLocalPlan(Now(), msg->fallback, msg->reason));
 }
 
 void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   if (msg->node == "local_planner") {
     if (msg->phase != rattle_msgs::Status::FAULT) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    Publish(coordinator_->OnLocalPlanningFailed(ros::Time::now().toSec(), msg->reason));
+    Publish(coordinator_->OnLocalPlanningFailed(Now(), msg->reason));
     return;
   }
   if (msg->node != "global_planner") return;
   std::lock_guard<std::mutex> lock(mutex_);
-  const double t = ros::Time::now().toSec();
+  const double t = Now();
   if (msg->phase == rattle_msgs::Status::REPLANNING) {
     Publish(coordinator_->OnGlobalPlanningStarted(t, msg->reason));
   } else if (msg->phase == rattle_msgs::Status::FAULT) {
@@ -99,7 +122,10 @@ void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
 
 void CoordinatorRos::OnTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double t = ros::Time::now().toSec();
+  Tick(ros::Time::now().toSec());
+}
+
+void CoordinatorRos::Tick(double t) {
   Publish(coordinator_->OnTick(t));
   const bool finished = coordinator_->phase() == Phase::kDone || coordinator_->phase() == Phase::kFault;
   if (finished && finished_t_ < 0.0) finished_t_ = t;
@@ -112,7 +138,7 @@ void CoordinatorRos::OnTimer(const ros::TimerEvent&) {
 void CoordinatorRos::Publish(bool changed) {
   if (!changed) return;
   rattle_msgs::Status st;
-  st.header.stamp = ros::Time::now();
+  st.header.stamp = ros::Time(Now());  // deterministic mode: the bridge acts on it kDeterministicInputLag later
   st.phase = static_cast<std::uint8_t>(coordinator_->phase());
   st.node = kNodeName;
   st.reason = coordinator_->reason();

@@ -51,8 +51,11 @@ GlobalPlannerRos::~GlobalPlannerRos() {
 bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  lockstep_.Start(nh, "global_planner", false);  // ready once subscribed (end of Initialize)
   try {
     settings_ = LoadGlobalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
+    // Deterministic mode: a plan must not depend on the machine's load; max_iterations bounds it instead.
+    if (lockstep_.on()) settings_.planner.time_limit = 1e6;
     planner_ = std::make_unique<GlobalPlanner>(settings_.planner);
   } catch (const std::exception& e) {
     config_error_ = e.what();
@@ -80,19 +83,28 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   srv_replan_ = nh.advertiseService(topics::kReplanService, &GlobalPlannerRos::OnReplan, this);
   worker_ = std::thread(&GlobalPlannerRos::Worker, this);
   PublishStatus(rattle_msgs::Status::IDLE, "waiting for gnc/ekf");
+  lockstep_.Ready();
   return true;
 }
 
 void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   const Vector6d x = StateFromEkf(*msg).head<6>();
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   if (!x.allFinite() || (have_state_ && msg->header.stamp < state_stamp_)) {
     ++rejected_states_;
+    lock.unlock();
+    lockstep_.Ack(msg->header.stamp);
     return;
   }
   state_ = x;
   state_stamp_ = msg->header.stamp;
   have_state_ = true;
+  if (lockstep_.on()) {
+    const double t = state_stamp_.toSec();
+    handover_inputs_.ApplyDue(t, [&](bool in_control) { ApplyHandover(in_control); });
+    mass_inputs_.ApplyDue(t, [&](double m) { ApplyMass(m); });
+    obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
+  }
   MaybeRequestInitial();
   const double goal_distance = (x.head<3>() - settings_.scenario.goal.position).norm();
   if (in_control_ && !planning_ && pending_ == ReplanTrigger::kNone &&
@@ -101,6 +113,17 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     std::snprintf(buf, sizeof(buf), "%.3f m from the goal, no closer by %.2f m for %.0f s", goal_distance,
                   settings_.replan.stall_progress, settings_.replan.stall_timeout);
     Request(ReplanTrigger::kStall, buf);
+  }
+  if (lockstep_.on()) {
+    if (pending_ != ReplanTrigger::kNone) {
+      released_ = true;
+      wake_.notify_one();
+      done_.wait(lock, [&] { return stop_ || (pending_ == ReplanTrigger::kNone && !planning_); });
+      released_ = false;
+    }
+    lock.unlock();
+    lockstep_.Ack(msg->header.stamp);
+    return;
   }
   if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
 }
@@ -113,9 +136,17 @@ void GlobalPlannerRos::MaybeRequestInitial() {
 
 void GlobalPlannerRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  in_control_ = msg->rattle_in_control;
+  if (lockstep_.on()) {
+    handover_inputs_.Push(msg->header.stamp.toSec(), msg->rattle_in_control != 0);
+    return;
+  }
+  ApplyHandover(msg->rattle_in_control);
+}
+
+void GlobalPlannerRos::ApplyHandover(bool rattle_in_control) {
+  in_control_ = rattle_in_control;
   MaybeRequestInitial();
-  if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
+  if (pending_ != ReplanTrigger::kNone && !lockstep_.on()) wake_.notify_one();
 }
 
 void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
@@ -125,6 +156,14 @@ void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& 
     ++rejected_masses_;
     return;
   }
+  if (lockstep_.on()) {
+    mass_inputs_.Push(msg->header.stamp.toSec(), m);
+    return;
+  }
+  ApplyMass(m);
+}
+
+void GlobalPlannerRos::ApplyMass(double m) {
   mass_ = m;
   // While a plan is being computed the policy still compares with the previous plan's mass: wait.
   if (!planning_ && pending_ == ReplanTrigger::kNone &&
@@ -136,15 +175,23 @@ void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& 
 }
 
 void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (lockstep_.on()) {
+    obstacle_inputs_.Push(msg->header.stamp.toSec(), msg);
+    return;
+  }
+  ApplyObstacles(*msg);
+}
+
+void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
+  const rattle_msgs::EllipsoidArray* msg = &m;
   std::vector<rattle::Ellipsoid> obstacles;
   std::string reason;
   if (!EllipsoidsFromMsg(*msg, &obstacles, &reason)) {
-    std::lock_guard<std::mutex> lock(mutex_);
     ++rejected_obstacles_;
     ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: obstacle set rejected: " << reason);
     return;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
   if (have_obstacles_msg_ && msg->revision == obstacles_revision_) return;
   have_obstacles_msg_ = true;
   obstacles_revision_ = msg->revision;
@@ -193,7 +240,9 @@ void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail)
 void GlobalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    wake_.wait(lock, [&] { return stop_ || (pending_ != ReplanTrigger::kNone && have_state_); });
+    wake_.wait(lock, [&] {
+      return stop_ || (pending_ != ReplanTrigger::kNone && have_state_ && (released_ || !lockstep_.on()));
+    });
     if (stop_) return;
     const ReplanTrigger trigger = pending_;
     const std::string detail = pending_detail_;

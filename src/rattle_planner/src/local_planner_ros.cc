@@ -19,6 +19,7 @@ namespace topics = rattle::topics;
 namespace {
 
 constexpr char kNodeName[] = "local_planner";
+constexpr double kDeterministicTimeLimit = 1e6;  // [s]: no wall-clock limit
 
 }  // namespace
 
@@ -28,14 +29,19 @@ LocalPlannerRos::~LocalPlannerRos() {
     stop_ = true;
   }
   wake_.notify_all();
+  idle_.notify_all();
   if (worker_.joinable()) worker_.join();
 }
 
 bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  lockstep_.Start(nh, kNodeName, false);  // ready once subscribed (end of Initialize)
   try {
     settings_ = LoadLocalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
+    // Deterministic mode: the solver's wall-clock limit would make the plan depend on the machine's load;
+    // it stops on max_iterations (the retries' doubled) instead.
+    if (lockstep_.on()) settings_.planner.time_limit = kDeterministicTimeLimit;
     planner_ = std::make_unique<LocalPlanner>(settings_.planner);
   } catch (const std::exception& e) {
     config_error_ = e.what();
@@ -54,24 +60,52 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &LocalPlannerRos::OnObstacles, this);
   if (settings_.follow_tube) sub_tube_ = nh.subscribe(topics::kTube, 2, &LocalPlannerRos::OnTube, this);
   solve_ms_.set_period_ms(1e3 * settings_.replan_period);  // a plan must be ready before the next is due
-  timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
+  next_period_ = settings_.replan_period;
+  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
   worker_ = std::thread(&LocalPlannerRos::Worker, this);
   PublishStatus(rattle_msgs::Status::IDLE, "waiting for a global plan");
+  lockstep_.Ready();
   return true;
 }
 
 void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   rattle::State x = StateFromEkf(*msg);
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   if (!x.allFinite() || std::abs(x.segment<4>(rattle::kQuat).norm() - 1.0) > 0.1 ||
       (have_state_ && msg->header.stamp < state_stamp_)) {
     ++rejected_states_;
-    return;
+  } else {
+    x.segment<4>(rattle::kQuat).normalize();
+    state_ = x;
+    state_stamp_ = msg->header.stamp;
+    have_state_ = true;
   }
-  x.segment<4>(rattle::kQuat).normalize();
-  state_ = x;
-  state_stamp_ = msg->header.stamp;
-  have_state_ = true;
+  if (!lockstep_.on()) return;
+  // Deterministic mode: the inputs due, the plan due, and the answer once it is out.
+  const double t = msg->header.stamp.toSec();
+  estimate_inputs_.ApplyDue(t, [&](const Estimate& e) {
+    theta_ = e.theta;
+    sigma_ = e.sigma;
+  });
+  obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
+  tube_inputs_.ApplyDue(t, [&](const TubeTightening& tube) {
+    tube_ = tube;
+    ++tube_updates_;
+  });
+  if (t >= next_period_) {
+    while (next_period_ <= t) next_period_ += settings_.replan_period;
+    period_retries_ = 0;
+    requested_ = true;
+    request_reason_ = "replan period";
+  }
+  if (requested_ && have_state_ && have_global_) {
+    released_ = true;
+    wake_.notify_one();
+    idle_.wait(lock, [&] { return stop_ || (!requested_ && !busy_); });
+    released_ = false;
+  }
+  lock.unlock();
+  lockstep_.Ack(msg->header.stamp);
 }
 
 void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
@@ -83,6 +117,10 @@ void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg
   std::lock_guard<std::mutex> lock(mutex_);
   if (!theta.allFinite() || !sigma.allFinite() || (theta.array() <= 0.0).any() || (sigma.array() <= 0.0).any()) {
     ++rejected_estimates_;
+    return;
+  }
+  if (lockstep_.on()) {
+    estimate_inputs_.Push(msg->header.stamp.toSec(), Estimate{theta, sigma});
     return;
   }
   theta_ = theta;
@@ -103,17 +141,27 @@ void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   global_stamp_ = msg->header.stamp;
   global_id_ = msg->plan_id;
   have_global_ = true;
-  // A new global plan replaces the guidance at once (e.g. a replan around a new obstacle).
+  // A new global plan replaces the guidance at once (e.g. a replan around a new obstacle); in
+  // deterministic mode at the next gnc/ekf (the global planner sends it while answering one).
   requested_ = true;
   request_reason_ = "global plan " + std::to_string(msg->plan_id);
-  wake_.notify_one();
+  if (!lockstep_.on()) wake_.notify_one();
 }
 
 void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (lockstep_.on()) {
+    obstacle_inputs_.Push(msg->header.stamp.toSec(), msg);
+    return;
+  }
+  ApplyObstacles(*msg);
+}
+
+void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
+  const rattle_msgs::EllipsoidArray* msg = &m;
   std::vector<rattle::Ellipsoid> obstacles;
   std::string reason;
   const bool ok = EllipsoidsFromMsg(*msg, &obstacles, &reason);
-  std::lock_guard<std::mutex> lock(mutex_);
   if (!ok) {
     ++rejected_obstacles_;
     return;
@@ -137,6 +185,10 @@ void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
     ++rejected_tubes_;
     return;
   }
+  if (lockstep_.on()) {
+    tube_inputs_.Push(msg->header.stamp.toSec(), t);
+    return;
+  }
   tube_ = t;
   ++tube_updates_;
 }
@@ -152,8 +204,13 @@ void LocalPlannerRos::OnTimer(const ros::TimerEvent&) {
 void LocalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    wake_.wait(lock, [&] { return stop_ || (requested_ && have_state_ && have_global_); });
+    busy_ = false;
+    idle_.notify_all();
+    wake_.wait(lock, [&] {
+      return stop_ || (requested_ && have_state_ && have_global_ && (released_ || !lockstep_.on()));
+    });
     if (stop_) return;
+    busy_ = true;
     requested_ = false;
     const std::string why = request_reason_;
     // Every plan (periodic, or for a new global plan) starts plan_lead ahead on the plan being flown:

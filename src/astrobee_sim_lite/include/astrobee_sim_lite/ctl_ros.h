@@ -17,6 +17,7 @@
 #include <string>
 
 #include "astrobee_sim_lite/hold_controller.h"
+#include "rattle_core/sim_lockstep.h"
 
 namespace astrobee_sim_lite {
 
@@ -26,6 +27,7 @@ class CtlRos {
 
  private:
   void EkfCallback(const ff_msgs::EkfState::ConstPtr& msg);
+  bool Answer(const ff_msgs::EkfState& msg, const NavState& now);  // true: commanded
   void FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg);
   void InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   bool Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
@@ -42,6 +44,8 @@ class CtlRos {
   std::string mode_name_ = "none";
   std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0;
   ros::Publisher pub_command_, pub_diag_;
+  rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf
+  bool heard_mode_ = false, heard_inertia_ = false;
   ros::Subscriber sub_ekf_, sub_mode_, sub_inertia_;
   ros::ServiceServer srv_enable_;
   ros::Timer diag_timer_;

@@ -12,6 +12,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/SimAck.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/Imu.h>
@@ -22,6 +23,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <map>
 #include <thread>
 #include <vector>
 
@@ -49,6 +51,13 @@ struct SimRosSettings {
   int wait_for_subscribers = 0;      // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
                                      //   gnc/ekf has this many subscribers (a process's nodelets count once)
   int wait_for_truth_subscribers = 0;  // ~wait_for_truth_subscribers: ... and sim/applied_wrench this many
+  // ~deterministic: do not step past a gnc/ekf until every component in ~deterministic_components has
+  // answered it on sim/ack (rattle_msgs/SimAck), and then, when one of them commanded, until the FAM's
+  // nozzle command for it has arrived. The run then does not depend on the machine's speed or load.
+  bool deterministic = false;
+  std::vector<std::string> deterministic_components;
+  double deterministic_timeout = 60.0;  // ~deterministic_timeout: wall seconds an answer may take (then step on, counted)
+  bool unpaced = false;              // ~unpaced: as fast as the components answer (real_time_factor ignored)
 };
 
 class SimRos {
@@ -76,6 +85,11 @@ class SimRos {
   void CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg);
   void PmcCommandCallback(const ff_hw_msgs::PmcCommand::ConstPtr& msg);
   void CommandReceived(double stamp);
+  void AckCallback(const rattle_msgs::SimAck::ConstPtr& msg);
+  // Deterministic mode: waits for every answer to the gnc/ekf stamped nav_stamp (and for the nozzles when
+  // a controller commanded); false when deterministic_timeout ran out.
+  bool AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock);
+  bool AllReady();
   void PublishPmc(double t);
 
   SimRosSettings settings_;
@@ -84,6 +98,13 @@ class SimRos {
   std::condition_variable command_arrived_;
   double last_command_stamp_ = -1e300;  // guarded by sim_mutex_
   std::uint64_t lockstep_timeouts_ = 0;
+  struct Answer {
+    double stamp = -2.0;  // latest gnc/ekf stamp answered (-0.5: ready, nothing answered; -2: not ready)
+    int commands = 0;
+  };
+  std::map<std::string, Answer> answers_;  // guarded by sim_mutex_; keys: deterministic_components
+  std::uint64_t deterministic_timeouts_ = 0, unknown_answers_ = 0;
+  double answer_wait_s_ = 0.0;         // wall time spent waiting for answers (deterministic mode)
   std::thread thread_;
   std::atomic<bool> running_{false};
   int steps_per_publish_ = 4;
@@ -95,7 +116,7 @@ class SimRos {
 
   ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
   ros::Publisher pub_pmc_state_, pub_pmc_telemetry_;  // actuator: fam
-  ros::Subscriber sub_command_;
+  ros::Subscriber sub_command_, sub_ack_;
   ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics
   std::string config_error_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;

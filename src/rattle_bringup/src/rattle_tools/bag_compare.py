@@ -1,14 +1,18 @@
-"""Compares two run bags topic by topic, message by message (serialized bytes), to tell whether two runs
-are the same run: `python3 -m rattle_tools.bag_compare A.bag B.bag`.
+"""Compares two run bags topic by topic, message by message, to tell whether two runs are the same run:
+`python3 -m rattle_tools.bag_compare A.bag B.bag`.
 
-Topics whose content carries wall-clock figures are left out by default: /diagnostics (solve times, rates),
-/rosout, and the status and heartbeat topics (their texts quote solve times in ms)."""
+What carries wall-clock figures is left out: the topics /diagnostics (solve times, rates), /rosout, the
+status and heartbeat topics (their texts quote solve times in ms) and the plan markers; and the fields
+Plan.solve_time and Tube.compute_time (set to 0 before comparing). Everything else is compared byte for
+byte as serialized."""
 import hashlib
+import io
 import sys
 
 import rosbag
 
 WALL_TIME_TOPICS = ("/diagnostics", "/rosout", "/rosout_agg", "rattle/status", "/heartbeat", "rattle/global_plan/markers")
+WALL_TIME_FIELDS = {"rattle_msgs/Plan": "solve_time", "rattle_msgs/Tube": "compute_time"}
 
 
 def _ignored(topic, ignore):
@@ -23,6 +27,14 @@ def digests(bag_path, ignore=WALL_TIME_TOPICS):
             if _ignored(topic, ignore):
                 continue
             data = raw[1]
+            field = WALL_TIME_FIELDS.get(raw[0])
+            if field:
+                msg = raw[4]()
+                msg.deserialize(data)
+                setattr(msg, field, 0.0)
+                buf = io.BytesIO()
+                msg.serialize(buf)
+                data = buf.getvalue()
             out.setdefault(topic, []).append((t.to_sec(), hashlib.sha1(data).hexdigest()))
     return out
 

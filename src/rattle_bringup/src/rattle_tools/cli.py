@@ -3,7 +3,7 @@
 The command line of the workspace: the installed `rattle` script, the top-level ./rattle and
 `python3 -m rattle_tools.cli` all run main().
 
-  rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X] [--draw-prior]
+  rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X | --deterministic [--rtf max]] [--draw-prior]
   rattle campaign SCENARIO --seeds N | FAMILY [--draws N] --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X] [--first-seed S]
                   [--draw-prior] [--resume]
   rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
@@ -35,7 +35,11 @@ def main(argv=None):
     p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
     p.add_argument("--no-info", action="store_true", help="non-informative planning (Gamma = 0)")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the scenario's)")
-    p.add_argument("--rtf", type=float, default=None, help="real-time factor (default: the scenario's)")
+    p.add_argument("--rtf", default=None,
+                   help="real-time factor (default: the scenario's), or 'max' with --deterministic")
+    p.add_argument("--deterministic", action="store_true",
+                   help="sim time waits for every component's answer to each navigation update, solvers stop on "
+                        "iteration limits: the same seed gives the same run on any machine at any load")
     p.add_argument("--draw-prior", action="store_true",
                    help="draw the estimator's prior mean from N(truth, sigma^2) with the seed (consistency runs)")
 

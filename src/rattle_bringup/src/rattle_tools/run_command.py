@@ -17,9 +17,19 @@ def run(args):
     scenario_path = scenario_mod.resolve(args.scenario)
     scenario = scenario_mod.load(scenario_path)
     fsw = scenario_mod.flies_through_fsw(scenario)
-    if args.rtf is not None and not args.rtf > 0:
-        raise InputError("--rtf must be > 0")
-    rtf = args.rtf if args.rtf is not None else scenario["real_time_factor"]
+    deterministic = bool(getattr(args, "deterministic", False))
+    unpaced = args.rtf is not None and str(args.rtf).lower() == "max"
+    if unpaced and not deterministic:
+        raise InputError("--rtf max needs --deterministic (only the components' answers pace the sim then)")
+    if unpaced:
+        rtf = "max"
+    else:
+        try:
+            rtf = float(args.rtf) if args.rtf is not None else scenario["real_time_factor"]
+        except ValueError:
+            raise InputError("--rtf must be a number > 0 or 'max', not '%s'" % args.rtf)
+        if not rtf > 0:
+            raise InputError("--rtf must be > 0")
     seed = args.seed if args.seed is not None else scenario["seed"]
     mode = "non-informative" if args.no_info else "informative"
     limit = scenario["duration_limit"]
@@ -32,15 +42,17 @@ def run(args):
             print("rattle run: prior mean drawn from N(truth, sigma^2): m %.3f kg, I [%.4f %.4f %.4f] kg m^2" %
                   tuple(prior))
         bag = os.path.join(staging, "run.bag")
-        launch_args = {"scenario": scenario_path, "real_time_factor": rtf, "seed": seed,
+        launch_args = {"scenario": scenario_path, "real_time_factor": 1.0 if unpaced else rtf, "seed": seed,
+                       "deterministic": "true" if deterministic else "false", "unpaced": "true" if unpaced else "false",
                        "info_aware": "false" if args.no_info else "true", "stop_time": limit + _AFTER_LIMIT_S + (_HANDOVER_ALLOWANCE_S if fsw else 0.0),
                        "shutdown_when_finished": "true", "record": "true", "bag": bag,
                        "fsw": "true" if fsw else "false"}
-        print("rattle run: %s (%s), seed %d, real_time_factor %g, at most %.0f s of sim time%s" %
-              (scenario["name"], mode, seed, rtf, limit,
+        print("rattle run: %s (%s), seed %d, real_time_factor %s%s, at most %.0f s of sim time%s" %
+              (scenario["name"], mode, seed, rtf, ", deterministic" if deterministic else "", limit,
                " after FSW hands over" if fsw else " (ideal actuator: no FSW below RATTLE)"))
         result = launcher.run(bringup_path("launch", "iss_rattle.launch"), launch_args,
-                              (limit + _AFTER_LIMIT_S + _HANDOVER_ALLOWANCE_S) / rtf + _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
+                              (limit + _AFTER_LIMIT_S + _HANDOVER_ALLOWANCE_S) / (1.0 if unpaced else rtf) +
+                              _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
         if result.timed_out or not os.path.isfile(bag):
             print("rattle run: the run did not complete (%s); see %s" %
                   ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)

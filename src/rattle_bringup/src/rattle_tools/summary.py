@@ -273,6 +273,10 @@ def summarize(data, scenario, mode, wall_time_s, seed):
                              "achieved": sim_time / wall_time_s if wall_time_s > 0 else None,
                              # the sim loop's own (from its first step, without start-up and report)
                              "sim_loop": sim_diag.get("real_time_factor_achieved")},
+        # deterministic mode: sim time waited for every component's answer (timeouts: a component that did
+        # not answer, so the run was not deterministic after all); the wall time spent waiting
+        "deterministic": {"on": bool(sim_diag.get("deterministic")), "timeouts": sim_diag.get("deterministic_timeouts"),
+                          "answer_wait_s": sim_diag.get("answer_wait_s")},
         "distance_travelled_m": float(np.sum(steps)),
         "bridge_wrench_error": bridge_wrench_error(data),
         "handover": handover_report(data),

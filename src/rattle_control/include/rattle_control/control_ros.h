@@ -28,6 +28,8 @@
 
 #include "rattle_control/controller.h"
 #include "rattle_core/heartbeat.h"
+#include "rattle_core/lagged_input.h"
+#include "rattle_core/sim_lockstep.h"
 
 namespace rattle_control {
 
@@ -54,6 +56,11 @@ class ControlRos {
   // gnc/ctl/command after a mass jump, and the bridge handed back).
   void Redesign();
   void Designer();  // the designer thread: designs, then installs and publishes under mutex_
+  void Design(double mass, double sigma);  // designs, installs and publishes: the designer's work (under mutex_)
+  // The inputs' effects (under mutex_): on arrival, or in deterministic mode at the gnc/ekf due.
+  void ApplyMass(double mass, double sigma);
+  void ApplyInertia(double mass, const Eigen::Vector3d& inertia);
+  void ApplyHandover(bool rattle_in_control, const std::string& reason);
 
   std::unique_ptr<TubeController> controller_;
   std::mutex mutex_;
@@ -90,6 +97,23 @@ class ControlRos {
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
+  // Deterministic mode: answers each gnc/ekf with its command; the estimator's and the bridge's inputs
+  // take effect after their stamps (LaggedInput), and tubes are designed on the control thread.
+  rattle::SimLockstep lockstep_;
+  struct MassInput {
+    double mass, sigma;
+  };
+  struct InertiaInput {
+    double mass;
+    Eigen::Vector3d inertia;
+  };
+  struct HandoverInput {
+    bool rattle_in_control;
+    std::string reason;
+  };
+  rattle::LaggedInput<MassInput> mass_inputs_;
+  rattle::LaggedInput<InertiaInput> inertia_inputs_;
+  rattle::LaggedInput<HandoverInput> handover_inputs_{rattle::kNextUpdate};
   ff_msgs::FamCommand command_;
   ff_msgs::ControlState traj_;
 };

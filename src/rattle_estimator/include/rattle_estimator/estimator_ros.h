@@ -18,6 +18,7 @@
 #include <string>
 
 #include "rattle_core/heartbeat.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_estimator/param_estimator.h"
 
 namespace rattle_estimator {
@@ -58,6 +59,7 @@ class EstimatorRos {
 
   ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
+  rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf once processed
   std::string com_source_ = "configuration";  // where the centre of mass in use came from
   ros::WallTimer diag_timer_;
   rattle_msgs::ParamEstimate estimate_msg_;

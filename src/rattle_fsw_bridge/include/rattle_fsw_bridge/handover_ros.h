@@ -9,6 +9,7 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_hw_msgs/PmcState.h>
+#include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
 #include <ff_msgs/FlightMode.h>
 #include <ff_msgs/Heartbeat.h>
@@ -22,6 +23,8 @@
 #include <string>
 
 #include "rattle_core/heartbeat.h"
+#include "rattle_core/lagged_input.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_fsw_bridge/handover.h"
 #include "rattle_fsw_bridge/service_caller.h"
 
@@ -42,6 +45,11 @@ class HandoverRos {
   void OnCommand(const ff_msgs::FamCommand::ConstPtr& msg);
   void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
+  // Deterministic mode: the handover steps on each gnc/ekf (its stamp is the clock) and answers it once
+  // no service call it made for it is still in flight.
+  void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
+  bool Step(double t);  // under mutex_; true when a service call was started
+  double Now() const;   // under mutex_: the last gnc/ekf stamp (deterministic mode) or ros::Time::now()
   void OnCallResult(const ServiceCaller::Result& r);  // on the caller's thread
   void PublishIfChanged();                        // under mutex_
   void PublishDiagnostics(const ros::WallTimerEvent&);
@@ -57,6 +65,17 @@ class HandoverRos {
   ros::Subscriber sub_mode_, sub_inertia_, sub_pmc_, sub_heartbeat_, sub_command_, sub_status_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
+  rattle::SimLockstep lockstep_;
+  ros::Subscriber sub_ekf_;
+  ros::Time tick_;               // deterministic mode: the gnc/ekf being answered
+  bool have_tick_ = false;
+  bool ack_owed_ = false;        // ... answered when the service call in flight returns
+  int heard_ = 0;                // flight mode 1, inertia 2, RATTLE's controller's heartbeat 4: ready at 7
+  struct Finished {
+    bool fault;
+    std::string reason;
+  };
+  rattle::LaggedInput<Finished> finished_{rattle::kNextUpdate};  // the coordinator's DONE / FAULT, deterministic mode
   std::unique_ptr<ServiceCaller> caller_;  // last: destroyed first (its results use the members above)
 };
 

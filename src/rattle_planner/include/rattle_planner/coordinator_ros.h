@@ -10,12 +10,14 @@
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <ros/ros.h>
-#include "rattle_core/heartbeat.h"
 
 #include <memory>
 #include <mutex>
 #include <string>
 
+#include "rattle_core/heartbeat.h"
+#include "rattle_core/lagged_input.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/coordinator.h"
 
 namespace rattle_planner {
@@ -37,6 +39,9 @@ class CoordinatorRos {
   void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
   void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
+  void Tick(double t);         // the 1 Hz checks (timer, or deterministic mode's gnc/ekf); under mutex_
+  void ApplyHandover(bool rattle_in_control, const std::string& reason);  // under mutex_
+  double Now() const;          // under mutex_: the gnc/ekf answered (deterministic mode) or ros::Time::now()
   void Publish(bool changed);  // caller holds mutex_
   void PublishDiagnostics();
 
@@ -54,6 +59,16 @@ class CoordinatorRos {
   ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
+  // Deterministic mode: the gnc/ekf stamps are the clock, the 1 Hz checks run on them, and the hand-over
+  // takes effect at the update after the one it was sent on.
+  rattle::SimLockstep lockstep_;
+  double tick_ = 0.0;
+  double next_check_ = 1.0;
+  struct HandoverInput {
+    bool rattle_in_control;
+    std::string reason;
+  };
+  rattle::LaggedInput<HandoverInput> handover_inputs_{rattle::kNextUpdate};
 };
 
 }  // namespace rattle_planner

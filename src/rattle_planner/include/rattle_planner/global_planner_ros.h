@@ -11,7 +11,6 @@
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/Handover.h>
 #include <ros/ros.h>
-#include "rattle_core/heartbeat.h"
 #include <std_srvs/Trigger.h>
 
 #include <atomic>
@@ -22,7 +21,10 @@
 #include <thread>
 #include <vector>
 
+#include "rattle_core/heartbeat.h"
+#include "rattle_core/lagged_input.h"
 #include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
@@ -92,6 +94,17 @@ class GlobalPlannerRos {
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   ros::Publisher pub_plan_, pub_markers_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_;
+  // Deterministic mode: plans while answering the gnc/ekf that triggered it (answered once the plan and
+  // its retries are out); the mass estimate, the obstacles and the hand-over take effect
+  // after their stamps (LaggedInput); the planner stops on its iteration budget only.
+  rattle::SimLockstep lockstep_;
+  bool released_ = false;  // OnEkf lets the worker plan
+  rattle::LaggedInput<double> mass_inputs_;
+  rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
+  rattle::LaggedInput<bool> handover_inputs_{rattle::kNextUpdate};
+  void ApplyMass(double m);                                     // under mutex_
+  void ApplyObstacles(const rattle_msgs::EllipsoidArray& msg);  // under mutex_
+  void ApplyHandover(bool rattle_in_control);                   // under mutex_
   ros::ServiceServer srv_replan_;
   ros::WallTimer diag_timer_;
 };

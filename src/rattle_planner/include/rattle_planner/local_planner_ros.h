@@ -13,7 +13,6 @@
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
-#include "rattle_core/heartbeat.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -23,7 +22,10 @@
 #include <thread>
 #include <vector>
 
+#include "rattle_core/heartbeat.h"
+#include "rattle_core/lagged_input.h"
 #include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
@@ -106,6 +108,21 @@ class LocalPlannerRos {
   ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_, sub_tube_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
+  // Deterministic mode: plans on the gnc/ekf due (a replan period's, or the first after a new global plan),
+  // answers it once the plan (and its retries) is out, and takes the estimate, the obstacles and the tube
+  // after their stamps (LaggedInput); the solver stops on its iteration limit only.
+  rattle::SimLockstep lockstep_;
+  std::condition_variable idle_;  // the worker has nothing requested and is not solving
+  bool busy_ = false;
+  bool released_ = false;          // OnEkf lets the worker plan (deterministic mode)
+  double next_period_ = 0.0;      // [s sim time] the next replan period's plan is due
+  struct Estimate {
+    rattle::Theta theta, sigma;
+  };
+  rattle::LaggedInput<Estimate> estimate_inputs_;
+  rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
+  rattle::LaggedInput<TubeTightening> tube_inputs_{rattle::kNextUpdate};
+  void ApplyObstacles(const rattle_msgs::EllipsoidArray& msg);  // under mutex_
 };
 
 }  // namespace rattle_planner

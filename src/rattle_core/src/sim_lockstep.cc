@@ -1,0 +1,32 @@
+#include "rattle_core/sim_lockstep.h"
+
+#include <rattle_msgs/SimAck.h>
+
+#include "rattle_core/topics.h"
+
+namespace rattle {
+
+void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool ready_now) {
+  on_ = nh.param<bool>(topics::kDeterministicParam, false);
+  component_ = component;
+  if (!on_) return;
+  pub_ = nh.advertise<rattle_msgs::SimAck>(topics::kSimAck, 10, true);
+  if (ready_now) Ready();
+}
+
+void SimLockstep::Ready() {
+  if (!on_ || ready_) return;
+  ready_ = true;
+  Ack(ros::Time(0), rattle_msgs::SimAck::READY);
+}
+
+void SimLockstep::Ack(const ros::Time& stamp, int commands) {
+  if (!on_) return;
+  rattle_msgs::SimAck msg;
+  msg.header.stamp = stamp;
+  msg.component = component_;
+  msg.commands = static_cast<std::uint8_t>(commands);
+  pub_.publish(msg);
+}
+
+}  // namespace rattle
