@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""`rattle campaign` over one seed: both modes run at once (each its own master), every run reaches
-the goal without a collision, and the campaign folder holds the per-run folders, campaign.json,
-comparison.md and the comparison figures; `rattle plot` then rewrites a run's figures from its bag.
+"""`rattle campaign` over one seed, deterministic and unpaced (the defaults): both modes run at once (each
+its own master), every run reaches the goal without a collision, and the campaign folder holds the
+per-run folders (summaries and bags, no per-run figures), campaign.json, comparison.md and the comparison
+figures; `rattle plot` then draws a run's figures from its bag.
 Bad input to both commands exits 2 and writes nothing."""
 import json
 import os
@@ -27,8 +28,9 @@ class RattleCampaignTest(unittest.TestCase):
 
     def test_one_seed_both_modes_then_plot(self):
         out = os.path.join(self.tmp, "campaign")
-        result = subprocess.run([RATTLE, "campaign", "iss_default", "--seeds", "1", "--out", out, "--rtf", "5"],
+        result = subprocess.run([RATTLE, "campaign", "iss_default", "--seeds", "1", "--out", out],
                                 capture_output=True, text=True, timeout=300)
+        self.assertIn("real_time_factor max, deterministic", result.stdout)
         self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
         with open(os.path.join(out, "campaign.json")) as f:
             campaign = json.load(f)
@@ -40,6 +42,9 @@ class RattleCampaignTest(unittest.TestCase):
             with open(os.path.join(out, mode, "seed_1", "summary.json")) as f:
                 summary = json.load(f)
             self.assertEqual(summary["info_aware"], mode == "informative")
+            self.assertTrue(summary["deterministic"]["on"], mode)
+            self.assertEqual(summary["deterministic"]["timeouts"], 0, mode)
+            self.assertGreater(summary["real_time_factor"]["sim_loop"], 1.0, mode)
             for component in ("global_planner", "local_planner", "controller", "mrpi", "estimator"):
                 self.assertIn(component, summary["timing_ms"], mode)
                 self.assertGreater(summary["timing_ms"][component]["n"], 0, (mode, component))
@@ -52,8 +57,7 @@ class RattleCampaignTest(unittest.TestCase):
         self.assertFalse(os.path.exists(out + ".partial"))
 
         run = os.path.join(out, "informative", "seed_1")
-        for name in ("plans.png", "timing.png"):
-            os.remove(os.path.join(run, name))
+        self.assertFalse(os.path.exists(os.path.join(run, "plans.png")))  # per-run figures: rattle plot
         plot = subprocess.run([RATTLE, "plot", run], capture_output=True, text=True, timeout=120)
         self.assertEqual(plot.returncode, 0, plot.stdout + plot.stderr)
         for name in ("trajectory.png", "estimates.png", "information.png", "tube.png", "plans.png", "timing.png"):

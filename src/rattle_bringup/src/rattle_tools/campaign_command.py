@@ -20,12 +20,16 @@ from rattle_tools.workspace import InputError
 MODES = ("informative", "non-informative")
 
 
-def parse_rtf(text):
-    """--rtf: a positive number."""
+def parse_rtf(text, deterministic):
+    """--rtf: a positive number, or "max" (deterministic runs: the sim paced only by the components)."""
+    if str(text).lower() == "max":
+        if not deterministic:
+            raise InputError("--rtf max needs deterministic runs (without --nondeterministic)")
+        return "max"
     try:
         value = float(text)
     except ValueError:
-        raise InputError("--rtf must be a number > 0, not '%s'" % text)
+        raise InputError("--rtf must be a number > 0 or 'max', not '%s'" % text)
     if not value > 0:
         raise InputError("--rtf must be > 0")
     return value
@@ -176,7 +180,9 @@ def _plan_scenario(args, staging):
 def run(args):
     if args.jobs < 1:
         raise InputError("--jobs must be >= 1")
-    rtf = parse_rtf(args.rtf)
+    deterministic = not getattr(args, "nondeterministic", False)
+    given = getattr(args, "rtf", None)
+    rtf = parse_rtf(given if given is not None else ("max" if deterministic else "5"), deterministic)
     scenario_mod.resolve(args.scenario)  # a missing file is bad input before any folder is made
     out, staging = open_campaign(args.out, getattr(args, "resume", False))
     try:
@@ -196,15 +202,16 @@ def run(args):
                 if _complete(folder):
                     runs.append(_load_run(folder, mode, k))
                     continue
-                spec = campaign_engine.RunSpec(key, scenario_name, text, mode, k, rtf, getattr(args, "draw_prior", False))
+                spec = campaign_engine.RunSpec(key, scenario_name, text, mode, k, rtf, getattr(args, "draw_prior", False),
+                                               deterministic, getattr(args, "figures", False))
                 os.makedirs(os.path.dirname(folder), exist_ok=True)
                 todo[key] = (spec, folder, os.path.join(staging, "logs", "%s_%s_%d.log" % (mode, unit, k)))
         engine = ("scheduler %s" % args.scheduler) if getattr(args, "scheduler", None) else \
             "%d local dask workers" % args.jobs
-        print("rattle campaign: %s%s, %ss %d..%d, both modes (%d runs%s), %s, real_time_factor %s" %
+        print("rattle campaign: %s%s, %ss %d..%d, both modes (%d runs%s), %s, real_time_factor %s, %s" %
               ("family " if unit == "draw" else "", name, unit, seeds[0], seeds[-1], 2 * len(items),
                "; resumed: %d complete, %d to run" % (len(runs), len(todo)) if getattr(args, "resume", False) else "",
-               engine, rtf), flush=True)
+               engine, rtf, "deterministic" if deterministic else "paced against the wall clock"), flush=True)
         progress = Progress(2 * len(items), len(runs))
         if todo:
             runs += run_runs(todo, args.jobs, getattr(args, "scheduler", None), progress, _one_line).values()

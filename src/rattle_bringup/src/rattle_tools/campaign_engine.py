@@ -25,7 +25,8 @@ RETRIES = 1  # extra submissions of a run whose worker crashed
 class RunSpec:
     """What one campaign run needs, all of it plain data (pickled to the worker)."""
 
-    def __init__(self, key, scenario_name, scenario_text, mode, seed, rtf, draw_prior=False):
+    def __init__(self, key, scenario_name, scenario_text, mode, seed, rtf, draw_prior=False, deterministic=True,
+                 figures=False):
         self.key = key                      # "informative/seed_3": the run's folder in the campaign
         self.scenario_name = scenario_name  # the scenario file's name (the run's copy keeps it)
         self.scenario_text = scenario_text
@@ -33,6 +34,8 @@ class RunSpec:
         self.seed = seed
         self.rtf = rtf                      # the real-time factor
         self.draw_prior = draw_prior
+        self.deterministic = deterministic  # rattle run --deterministic
+        self.figures = figures              # the run's own figures too
 
 
 def execute(spec):
@@ -47,7 +50,8 @@ def execute(spec):
         folder = os.path.join(work, "run")
         cmd = [sys.executable, "-m", "rattle_tools.cli", "run", scenario, "--out", folder, "--seed", str(spec.seed),
                "--rtf", str(spec.rtf)] + (["--no-info"] if spec.mode == "non-informative" else []) + \
-              (["--draw-prior"] if spec.draw_prior else [])
+              (["--draw-prior"] if spec.draw_prior else []) + (["--deterministic"] if spec.deterministic else []) + \
+              ([] if spec.figures else ["--no-figures"])
         log_path = os.path.join(work, "run.log")
         with open(log_path, "w") as log:
             code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=launcher.die_with_parent())

@@ -4,8 +4,8 @@ The command line of the workspace: the installed `rattle` script, the top-level 
 `python3 -m rattle_tools.cli` all run main().
 
   rattle run SCENARIO --out DIR [--no-info] [--seed N] [--rtf X | --deterministic [--rtf max]] [--draw-prior]
-  rattle campaign SCENARIO --seeds N | FAMILY [--draws N] --out DIR [--jobs J | --scheduler ADDRESS] [--rtf X] [--first-seed S]
-                  [--draw-prior] [--resume]
+  rattle campaign SCENARIO --seeds N | FAMILY [--draws N] --out DIR [--jobs J | --scheduler ADDRESS]
+                  [--rtf max|X] [--nondeterministic] [--first-seed S] [--draw-prior] [--figures] [--resume]
   rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
@@ -42,6 +42,7 @@ def main(argv=None):
                         "iteration limits: the same seed gives the same run on any machine at any load")
     p.add_argument("--draw-prior", action="store_true",
                    help="draw the estimator's prior mean from N(truth, sigma^2) with the seed (consistency runs)")
+    p.add_argument("--no-figures", action="store_true", help="summary only; `rattle plot DIR` draws the figures later")
 
     p = sub.add_parser("campaign", help="run a scenario over many seeds (or a family's draws) in both modes and "
                                         "compare them")
@@ -59,7 +60,14 @@ def main(argv=None):
                         "sourced: runs go to its workers instead of local ones")
     p.add_argument("--resume", action="store_true",
                    help="complete an interrupted campaign in --out: only runs without a complete folder are run")
-    p.add_argument("--rtf", default="5", help="real-time factor of every run (default 5)")
+    p.add_argument("--rtf", default=None,
+                   help="real-time factor of every run, or 'max' (deterministic runs only; the default, 5 with "
+                        "--nondeterministic)")
+    p.add_argument("--nondeterministic", action="store_true",
+                   help="runs paced against the wall clock as `rattle run` without --deterministic (then --rtf "
+                        "is a number, default 5)")
+    p.add_argument("--figures", action="store_true",
+                   help="every run draws its own figures too (default: the campaign's only; rattle plot DIR later)")
     p.add_argument("--draw-prior", action="store_true", help="every run draws its prior mean (see rattle run)")
 
     p = sub.add_parser("faults", help="run a scenario once per fault of the fault matrix and tabulate the outcomes")

@@ -47,6 +47,9 @@ def run(args):
                        "info_aware": "false" if args.no_info else "true", "stop_time": limit + _AFTER_LIMIT_S + (_HANDOVER_ALLOWANCE_S if fsw else 0.0),
                        "shutdown_when_finished": "true", "record": "true", "bag": bag,
                        "fsw": "true" if fsw else "false"}
+        if deterministic:
+            # The simulator waits for the recorder's subscription and every component's "ready" anyway.
+            launch_args["start_delay"] = 0
         print("rattle run: %s (%s), seed %d, real_time_factor %s%s, at most %.0f s of sim time%s" %
               (scenario["name"], mode, seed, rtf, ", deterministic" if deterministic else "", limit,
                " after FSW hands over" if fsw else " (ideal actuator: no FSW below RATTLE)"))
@@ -57,7 +60,8 @@ def run(args):
             print("rattle run: the run did not complete (%s); see %s" %
                   ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)
             return 1
-        report = report_mod.write(bag, scenario, mode, result.wall_time_s, seed, staging)
+        report = report_mod.write(bag, scenario, mode, result.wall_time_s, seed, staging,
+                                  with_figures=not getattr(args, "no_figures", False))
         output.commit(staging, out)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
@@ -77,5 +81,6 @@ def run(args):
         e, s = report["estimate"], report["sigma"]
         print("rattle run: estimate m %.3f (sigma %.3g) kg, Ixx %.4f (%.2g), Iyy %.4f (%.2g), Izz %.4f (%.2g)" %
               (e["mass"], s["mass"], e["ixx"], s["ixx"], e["iyy"], s["iyy"], e["izz"], s["izz"]))
-    print("rattle run: wrote %s/summary.json, run.bag and %s" % (out, ", ".join(report["figures"])))
+    print("rattle run: wrote %s/summary.json, run.bag and %s" %
+          (out, ", ".join(report["figures"]) or "no figures (rattle plot %s draws them)" % out))
     return 0 if report["reached_goal"] and report["collisions"] == 0 else 1
