@@ -284,10 +284,15 @@ void SimRos::Loop() {
       t = sim_->time();
     }
     ++step;
-    clock_msg_.clock = ros::Time(t);
-    pub_clock_.publish(clock_msg_);
+    // Deterministic mode: /clock at the navigation rate only. No component decides on ros::Time::now() then
+    // (gnc/ekf stamps are their clock), and each /clock goes to every process: a third of the messages.
+    const bool tick = step % steps_per_publish_ == 0;
+    if (tick || !settings_.deterministic) {
+      clock_msg_.clock = ros::Time(t);
+      pub_clock_.publish(clock_msg_);
+    }
     if (obstacles_changed) PublishObstacles();
-    if (step % steps_per_publish_ == 0) {
+    if (tick) {
       const double nav_stamp = PublishTick();
       if (settings_.deterministic && nav_stamp >= 0.0) {
         // Every component answers each navigation update, the controllers with their command: sim time
