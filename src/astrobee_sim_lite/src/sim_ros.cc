@@ -301,6 +301,9 @@ void SimRos::Loop() {
         const Clock::time_point wait_start = Clock::now();
         if (!AwaitAnswers(nav_stamp, &lock)) ++deterministic_timeouts_;
         schedule_origin += Clock::now() - wait_start;
+        // Shutting down (the coordinator's end of the run): no step past the last answered update, so a
+        // bag ends at the same update whatever the teardown's timing.
+        if (!running_ || !ros::ok()) break;
       } else if (settings_.lockstep && nav_stamp >= 0.0) {
         // The controller answers each navigation update; stepping on without its answer would let
         // sim time run ahead of a loaded machine. Wait (bounded) for the command stamped when it acts,

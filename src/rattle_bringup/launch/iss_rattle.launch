@@ -20,6 +20,9 @@
        run on any machine at any load. unpaced (with deterministic): as fast as the components answer. -->
   <arg name="deterministic" default="false"/>
   <arg name="unpaced" default="false"/>
+  <!-- one_process: RATTLE's LLP- and MLP-like nodelets in the simulator's manager too (messages between them
+       intraprocess, no TCP): for fast campaigns; the robot's layout keeps them apart. -->
+  <arg name="one_process" default="false"/>
   <arg name="rviz" default="false"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env PWD)/run.bag"/>
@@ -52,7 +55,7 @@
     <arg name="stop_time" value="$(arg stop_time)"/>
     <arg name="start_delay" value="$(arg start_delay)"/>
     <!-- gnc/ekf: FSW's controller (in the sim's manager), RATTLE's two managers, the recorder; each process once -->
-    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') else 0) + (2 if arg('ekf_topic') == 'gnc/ekf' else 1) + (1 if arg('record') else 0))"/>
+    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') or arg('one_process') else 0) + (0 if arg('one_process') else (2 if arg('ekf_topic') == 'gnc/ekf' else 1)) + (1 if arg('record') else 0))"/>
     <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') else 0) + (0 if arg('fsw') else 1))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="deterministic" value="$(arg deterministic)"/>
@@ -90,6 +93,10 @@
     <arg name="mlp_address" value="$(arg mlp_address)"/>
     <arg name="llp_env" value="$(arg llp_env)"/>
     <arg name="mlp_env" value="$(arg mlp_env)"/>
+    <arg if="$(arg one_process)" name="llp_manager" value="$(arg sim_manager)"/>
+    <arg if="$(arg one_process)" name="mlp_manager" value="$(arg sim_manager)"/>
+    <arg if="$(arg one_process)" name="start_llp_manager" value="false"/>
+    <arg if="$(arg one_process)" name="start_mlp_manager" value="false"/>
   </include>
 
   <group unless="$(eval arg('fault_config') == '')" ns="/$(arg ns)">

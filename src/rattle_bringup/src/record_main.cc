@@ -12,7 +12,11 @@
 #include <topic_tools/shape_shifter.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <thread>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -63,6 +67,13 @@ class Recorder {
     }
   }
 
+ public:
+  std::size_t written() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return written_;
+  }
+
+ private:
   std::string path_;
   rosbag::Bag bag_;
   std::mutex mutex_;
@@ -70,10 +81,16 @@ class Recorder {
   std::size_t written_ = 0;
 };
 
+std::atomic<bool> g_stop{false};
+void OnSigint(int) { g_stop = true; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "rattle_record");
+  // Our own SIGINT handler: on Ctrl-C / roslaunch's shutdown the messages already sent to us (still in the
+  // sockets and the callback queue) are written before the bag closes, so a bag ends where the run did.
+  ros::init(argc, argv, "rattle_record", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, OnSigint);
   ros::NodeHandle pnh("~");
   std::string path;
   std::vector<std::string> topics;
@@ -107,10 +124,24 @@ int main(int argc, char** argv) {
     ros::AsyncSpinner spinner(1);  // one thread: messages are written in arrival order
     spinner.start();
     ROS_INFO("rattle_record: recording %zu topics into %s", topics.size(), path.c_str());
-    ros::waitForShutdown();
+    while (ros::ok() && !g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // Drain: until nothing has arrived for 0.3 s (at most 5 s).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    std::size_t seen = recorder.written();
+    auto quiet_since = std::chrono::steady_clock::now();
+    while (ros::ok() && std::chrono::steady_clock::now() < give_up &&
+           std::chrono::steady_clock::now() - quiet_since < std::chrono::milliseconds(300)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      const std::size_t now_written = recorder.written();
+      if (now_written != seen) {
+        seen = now_written;
+        quiet_since = std::chrono::steady_clock::now();
+      }
+    }
     spinner.stop();
     const std::size_t n = recorder.Close();
     std::printf("rattle_record: wrote %zu messages to %s\n", n, path.c_str());
+    ros::shutdown();
   } catch (const rosbag::BagException& e) {
     ROS_FATAL("rattle_record: %s: %s", path.c_str(), e.what());
     return 2;

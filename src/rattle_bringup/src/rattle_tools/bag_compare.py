@@ -3,8 +3,8 @@
 
 What carries wall-clock figures is left out: the topics /diagnostics (solve times, rates), /rosout, the
 status and heartbeat topics (their texts quote solve times in ms) and the plan markers; and the fields
-Plan.solve_time and Tube.compute_time (set to 0 before comparing). Everything else is compared byte for
-byte as serialized."""
+Plan.solve_time and Tube.compute_time (set to 0 before comparing), and Header.seq (what the transport
+counted). Everything else is compared byte for byte as serialized."""
 import hashlib
 import io
 import sys
@@ -27,6 +27,8 @@ def digests(bag_path, ignore=WALL_TIME_TOPICS):
             if _ignored(topic, ignore):
                 continue
             data = raw[1]
+            if getattr(raw[4], "_has_header", False):
+                data = b"\0\0\0\0" + data[4:]  # Header.seq: the transport's count (1-process vs TCP)
             field = WALL_TIME_FIELDS.get(raw[0])
             if field:
                 msg = raw[4]()

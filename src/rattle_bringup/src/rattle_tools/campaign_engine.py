@@ -34,7 +34,7 @@ class RunSpec:
         self.seed = seed
         self.rtf = rtf                      # the real-time factor
         self.draw_prior = draw_prior
-        self.deterministic = deterministic  # rattle run --deterministic
+        self.deterministic = deterministic  # rattle run --deterministic --one-process
         self.figures = figures              # the run's own figures too
 
 
@@ -50,7 +50,7 @@ def execute(spec):
         folder = os.path.join(work, "run")
         cmd = [sys.executable, "-m", "rattle_tools.cli", "run", scenario, "--out", folder, "--seed", str(spec.seed),
                "--rtf", str(spec.rtf)] + (["--no-info"] if spec.mode == "non-informative" else []) + \
-              (["--draw-prior"] if spec.draw_prior else []) + (["--deterministic"] if spec.deterministic else []) + \
+              (["--draw-prior"] if spec.draw_prior else []) + (["--deterministic", "--one-process"] if spec.deterministic else []) + \
               ([] if spec.figures else ["--no-figures"])
         log_path = os.path.join(work, "run.log")
         with open(log_path, "w") as log:

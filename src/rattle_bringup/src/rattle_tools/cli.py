@@ -43,6 +43,9 @@ def main(argv=None):
     p.add_argument("--draw-prior", action="store_true",
                    help="draw the estimator's prior mean from N(truth, sigma^2) with the seed (consistency runs)")
     p.add_argument("--no-figures", action="store_true", help="summary only; `rattle plot DIR` draws the figures later")
+    p.add_argument("--one-process", action="store_true",
+                   help="RATTLE's nodelets in the simulator's manager (no TCP between them): faster; the robot's "
+                        "layout keeps the LLP- and MLP-like managers apart")
 
     p = sub.add_parser("campaign", help="run a scenario over many seeds (or a family's draws) in both modes and "
                                         "compare them")

@@ -50,6 +50,8 @@ def run(args):
         if deterministic:
             # The simulator waits for the recorder's subscription and every component's "ready" anyway.
             launch_args["start_delay"] = 0
+        if getattr(args, "one_process", False):
+            launch_args["one_process"] = "true"
         print("rattle run: %s (%s), seed %d, real_time_factor %s%s, at most %.0f s of sim time%s" %
               (scenario["name"], mode, seed, rtf, ", deterministic" if deterministic else "", limit,
                " after FSW hands over" if fsw else " (ideal actuator: no FSW below RATTLE)"))
