@@ -7,9 +7,11 @@ from rattle_tools.workspace import InputError, binary, bringup_path
 
 
 def resolve(path_or_name):
-    """A scenario path, or the name of one in rattle_bringup's scenarios/ (with or without .yaml)."""
+    """A scenario path, or the name of one in rattle_bringup's scenarios/ or of a family file in
+    scenarios/families/ (with or without .yaml)."""
     scenarios = bringup_path("scenarios")
-    candidates = [path_or_name, os.path.join(scenarios, path_or_name), os.path.join(scenarios, path_or_name + ".yaml")]
+    families = os.path.join(scenarios, "families")
+    candidates = [path_or_name] + [os.path.join(d, path_or_name + ext) for d in (scenarios, families) for ext in ("", ".yaml")]
     for c in candidates:
         if os.path.isfile(c):
             return os.path.abspath(c)
