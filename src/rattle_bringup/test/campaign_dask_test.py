@@ -7,6 +7,7 @@
   the resumed campaign runs only the missing ones."""
 import json
 import os
+import re
 import shutil
 import signal
 import socket
@@ -159,7 +160,8 @@ class CampaignOnDask(unittest.TestCase):
         second = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, timeout=400)
         self.assertEqual(second.returncode, 0, second.stdout[-4000:] + second.stderr[-2000:])
         self.assertIn("resumed: %d complete, %d to run" % (len(kept), 2 - len(kept)), second.stdout)
-        self.assertEqual(second.stdout.count(" seed "), 2 - len(kept), second.stdout[-4000:])  # one line per run done
+        done_lines = re.findall(r"^\s+(?:informative|non-informative)/seed_\d+\s*:", second.stdout, re.M)
+        self.assertEqual(len(done_lines), 2 - len(kept), second.stdout[-4000:])  # one line per run done
         self.assertEqual(len(_runs_complete(out)), 2)
         self.assertEqual(os.stat(os.path.join(out, done_first[0], "summary.json")).st_mtime, mtime)
         self.assertFalse(os.path.exists(out + ".partial"))
