@@ -16,6 +16,8 @@
        (they read sim_deterministic in the robot's namespace); unpaced: no real-time pacing at all -->
   <arg name="deterministic" default="false"/>
   <arg name="deterministic_components" default="[]"/>
+  <!-- ... and then, in order, each link after the nozzles to answer the messages the link before it published -->
+  <arg name="deterministic_chain" default="[]"/>
   <arg name="unpaced" default="false"/>
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
@@ -48,6 +50,7 @@
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="deterministic" value="$(arg deterministic)"/>
       <rosparam param="deterministic_components" subst_value="true">$(arg deterministic_components)</rosparam>
+      <rosparam param="deterministic_chain" subst_value="true">$(arg deterministic_chain)</rosparam>
       <param name="unpaced" value="$(arg unpaced)"/>
       <remap from="hw/pmc/command" to="$(arg pmc_command_topic)"/>
     </node>

@@ -1,5 +1,6 @@
 #include "astrobee_sim_lite/sim_ros.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -57,6 +58,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     table.Add("lockstep_window", &settings_.lockstep_window, rattle::Range::Positive());
     table.Add("deterministic", &settings_.deterministic);
     table.Add("deterministic_components", &settings_.deterministic_components);
+    table.Add("deterministic_chain", &settings_.deterministic_chain);
     table.Add("deterministic_timeout", &settings_.deterministic_timeout, rattle::Range::Positive());
     table.Add("unpaced", &settings_.unpaced);
     table.Load(rattle::PrivateParams(pnh));
@@ -109,6 +111,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   if (settings_.deterministic) {
     for (const std::string& c : settings_.deterministic_components) answers_[c] = Answer();
+    for (const std::string& c : settings_.deterministic_chain) chain_.push_back(LinkAnswer{c});
     sub_ack_ = nh.subscribe(rattle::topics::kSimAck, 100, &SimRos::AckCallback, this, ros::TransportHints().tcpNoDelay());
   }
 
@@ -168,7 +171,12 @@ void SimRos::PmcCommandCallback(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
 void SimRos::CommandReceived(double stamp) {
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
-    last_command_stamp_ = std::max(last_command_stamp_, stamp);
+    if (std::abs(stamp - last_command_stamp_) < 1e-9) {
+      ++commands_at_last_stamp_;
+    } else if (stamp > last_command_stamp_) {
+      last_command_stamp_ = stamp;
+      commands_at_last_stamp_ = 1;
+    }
   }
   command_arrived_.notify_all();
 }
@@ -176,6 +184,21 @@ void SimRos::CommandReceived(double stamp) {
 void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
+    late_inputs_[msg->component] = msg->late_inputs;
+    const double stamp = msg->header.stamp.toSec();
+    auto link = std::find_if(chain_.begin(), chain_.end(), [&](const LinkAnswer& l) { return l.name == msg->component; });
+    if (link != chain_.end()) {
+      if (std::abs(stamp - link->stamp) < 1e-9) {
+        ++link->answers;
+        link->forwarded += msg->commands;
+      } else if (stamp > link->stamp) {
+        link->stamp = stamp;
+        link->answers = 1;
+        link->forwarded = msg->commands;
+      }
+      command_arrived_.notify_all();
+      return;
+    }
     auto it = answers_.find(msg->component);
     if (it == answers_.end()) {
       ++unknown_answers_;
@@ -223,6 +246,23 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
   // A command acts from the gnc/ekf stamp + nav.latency: the FAM's nozzles for it are stamped so.
   const double acts = nav_stamp + sim_->scenario().nav.latency;
   const bool nozzles = !answered || !commanded || wait([&] { return last_command_stamp_ >= acts - 1e-9; });
+  // Then the chain: each link answers every message the one before it published for these nozzles.
+  bool chained = true;
+  if (answered && commanded && nozzles) {
+    int expected = last_command_stamp_ < acts + 1e-9 ? commands_at_last_stamp_ : 0;
+    for (auto link = chain_.begin(); link != chain_.end() && expected > 0 && chained;) {
+      chained = wait([&] { return link->stamp > acts + 1e-9 || (link->stamp > acts - 1e-9 && link->answers >= expected); });
+      if (!chained && running_ && ros::ok()) {
+        ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: " << link->name << " has not answered the commands for "
+                                                                   << acts << " for " << settings_.deterministic_timeout
+                                                                   << " s; stepping on without it");
+        link = chain_.erase(link);
+        break;
+      }
+      expected = std::abs(link->stamp - acts) < 1e-9 ? link->forwarded : 0;
+      ++link;
+    }
+  }
   answer_wait_s_ += std::chrono::duration<double>(Clock::now() - start).count();
   if (!answered && running_ && ros::ok()) {
     // A component that does not answer for deterministic_timeout is gone (unloaded, crashed): the run goes
@@ -239,7 +279,14 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
       }
     }
   }
-  return answered && nozzles;
+  return answered && nozzles && chained;
+}
+
+std::uint64_t SimRos::LateInputs() {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  std::uint64_t n = 0;
+  for (const auto& c : late_inputs_) n += c.second;
+  return n;
 }
 
 void SimRos::Loop() {
@@ -491,6 +538,7 @@ void SimRos::PublishDiagnostics(bool final_report) {
                    KeyValue("lockstep_timeouts", lockstep_timeouts_),
                    KeyValue("deterministic", settings_.deterministic ? 1.0 : 0.0),
                    KeyValue("deterministic_timeouts", deterministic_timeouts_),
+                   KeyValue("deterministic_late_inputs", LateInputs()),
                    KeyValue("unknown_answers", unknown_answers_),
                    KeyValue("answer_wait_s", answer_wait_s_),
                    KeyValue("real_time_factor_target", real_time_factor_),

@@ -62,6 +62,8 @@
     <arg name="unpaced" value="$(arg unpaced)"/>
     <!-- who answers: FSW's controller and the bridge's hand-over (when flying through FSW), and RATTLE -->
     <arg name="deterministic_components" value="$(eval ('[ctl, handover, ' if arg('fsw') else '[') + 'estimator, control' + (', global_planner, local_planner, coordinator' if arg('mlp') else '') + ']')"/>
+    <!-- through FSW: the nozzles' wrench (the bridge's inverse FAM), then the estimator's use of it -->
+    <arg name="deterministic_chain" value="$(eval '[inverse_fam, estimator_wrench]' if arg('fsw') else '[]')"/>
     <arg name="viz" value="$(arg rviz)"/>
     <arg name="rviz" value="false"/>
     <arg name="fsw" value="$(arg fsw)"/>

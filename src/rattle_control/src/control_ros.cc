@@ -148,6 +148,7 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     Step(acts);
     lock.lock();
     const int commands = in_control_ ? 1 : 0;
+    lockstep_.set_late_inputs(mass_inputs_.late() + inertia_inputs_.late() + handover_inputs_.late());
     lock.unlock();
     lockstep_.Ack(msg->header.stamp, commands);
     return;

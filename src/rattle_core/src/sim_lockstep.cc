@@ -21,11 +21,19 @@ void SimLockstep::Ready() {
 }
 
 void SimLockstep::Ack(const ros::Time& stamp, int commands) {
-  if (!on_) return;
+  if (on_) Publish(component_, stamp, commands);
+}
+
+void SimLockstep::AnswerLink(const std::string& link, const ros::Time& stamp, int forwarded) {
+  if (on_) Publish(link, stamp, forwarded);
+}
+
+void SimLockstep::Publish(const std::string& component, const ros::Time& stamp, int commands) {
   rattle_msgs::SimAck msg;
   msg.header.stamp = stamp;
-  msg.component = component_;
+  msg.component = component;
   msg.commands = static_cast<std::uint8_t>(commands);
+  msg.late_inputs = static_cast<std::uint32_t>(late_inputs_);
   pub_.publish(msg);
 }
 

@@ -17,6 +17,10 @@ namespace rattle_estimator {
 namespace topics = rattle::topics;
 using rattle::KeyValue;
 
+namespace {
+const char* const kWrenchLink = "estimator_wrench";  // its name in the simulator's ~deterministic_chain
+}  // namespace
+
 bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
@@ -84,15 +88,20 @@ void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg)
 }
 
 void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  ++wrench_received_;
-  last_wrench_t_ = ros::Time::now().toSec();
-  WrenchSample w = WrenchFromMsg(*msg);
-  if (wrench_about_com_) {
-    w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, est_->com_offset());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++wrench_received_;
+    last_wrench_t_ = ros::Time::now().toSec();
+    WrenchSample w = WrenchFromMsg(*msg);
+    if (wrench_about_com_) {
+      w.wrench = rattle_fsw_bridge::WrenchAboutOrigin(w.wrench, est_->com_offset());
+    }
+    est_->AddWrench(w);
+    ProcessAndPublish();
   }
-  est_->AddWrench(w);
-  ProcessAndPublish();
+  // Deterministic mode: the estimate the wrench completed is out before the simulator steps on (the last
+  // link of its ~deterministic_chain: nozzles, inverse FAM, here).
+  lockstep_.AnswerLink(kWrenchLink, msg->header.stamp);
 }
 
 void EstimatorRos::ProcessAndPublish() {

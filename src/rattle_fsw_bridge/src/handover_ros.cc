@@ -41,6 +41,7 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   lockstep_.Start(nh, "handover", false);
   if (lockstep_.on()) {  // first: subscribed before it can be ready
     sub_ekf_ = nh.subscribe(topics::kGncEkf, 100, &HandoverRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+    sub_ack_ = nh.subscribe(topics::kSimAck, 100, &HandoverRos::OnSimAck, this, ros::TransportHints().tcpNoDelay());
   }
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 5, &HandoverRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &HandoverRos::OnInertia, this);
@@ -141,6 +142,7 @@ void HandoverRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     handover_->OnRattleFinished(t, f.fault, f.reason);
     PublishIfChanged();
   });
+  lockstep_.set_late_inputs(finished_.late());
   if (Step(t)) {
     ack_owed_ = true;  // answered with the call's result (OnCallResult)
     return;
@@ -154,11 +156,34 @@ bool HandoverRos::Step(double t) {
   PublishIfChanged();
   switch (action) {
     case HandoverAction::kNone: return false;
-    case HandoverAction::kSetFlightMode: return caller_->Request(ServiceCaller::Call::kSetFlightMode, t);
-    case HandoverAction::kDisableFswCtl: return caller_->Request(ServiceCaller::Call::kDisableFswCtl, t);
-    case HandoverAction::kEnableFswCtl: return caller_->Request(ServiceCaller::Call::kEnableFswCtl, t);
+    case HandoverAction::kSetFlightMode: return Call(ServiceCaller::Call::kSetFlightMode, t);
+    case HandoverAction::kDisableFswCtl: return Call(ServiceCaller::Call::kDisableFswCtl, t);
+    case HandoverAction::kEnableFswCtl: return Call(ServiceCaller::Call::kEnableFswCtl, t);
   }
   return false;
+}
+
+bool HandoverRos::Call(ServiceCaller::Call call, double t) {
+  if (!lockstep_.on() || ctl_answered_ >= t - 1e-9 || call_pending_) return caller_->Request(call, t);
+  // FSW's controller may still be computing its command for t: a flight mode or enable arriving first
+  // would change that command. The call goes out with its answer (OnSimAck).
+  call_pending_ = true;
+  pending_call_ = call;
+  pending_t_ = t;
+  return true;
+}
+
+void HandoverRos::OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg) {
+  if (msg->component != "ctl" || msg->commands == rattle_msgs::SimAck::READY) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  ctl_answered_ = std::max(ctl_answered_, msg->header.stamp.toSec());
+  if (!call_pending_ || ctl_answered_ < pending_t_ - 1e-9) return;
+  call_pending_ = false;
+  if (caller_->Request(pending_call_, pending_t_)) return;
+  if (ack_owed_) {  // not queued (one in flight: not in deterministic mode): answered now, as without a call
+    ack_owed_ = false;
+    lockstep_.Ack(tick_);
+  }
 }
 
 void HandoverRos::OnCallResult(const ServiceCaller::Result& r) {

@@ -31,6 +31,7 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   fam_ = InverseFam(ramp_rate);
   wrench_msg_.header.frame_id = topics::kFrameBody;
   pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 100);
+  lockstep_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &InverseFamRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &InverseFamRos::OnInertia, this);
   sub_pmc_ = nh.subscribe(topics::kHwPmcCommand, 100, &InverseFamRos::OnPmcCommand, this,
@@ -56,28 +57,42 @@ void InverseFamRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg
 }
 
 void InverseFamRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  int published = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    published = Reconstruct(*msg) ? 1 : 0;
+    lockstep_.set_late_inputs(telemetry_inputs_.late());
+  }
+  lockstep_.Ack(msg->header.stamp, published);  // deterministic mode: the wrench (if any) is out
+}
+
+bool InverseFamRos::Reconstruct(const ff_hw_msgs::PmcCommand& msg) {
   ++commands_;
   NozzleCommand command;
   std::string reason;
-  if (!NozzleCommandFromMsg(*msg, &command, &reason)) {
+  if (!NozzleCommandFromMsg(msg, &command, &reason)) {
     ++malformed_;
     last_malformed_ = reason;
-    return;
+    return false;
   }
-  const InverseFamOutput out = fam_.Apply(command, msg->header.stamp.toSec());
+  const double t = msg.header.stamp.toSec();
+  if (lockstep_.on()) {
+    telemetry_inputs_.ApplyDue(t, [&](const Telemetry& m) { ObserveTelemetry(m.counts, m.t); });
+  }
+  const InverseFamOutput out = fam_.Apply(command, t);
   if (out.status == InverseFamStatus::kNoInertia) {
     if (++without_inertia_ == 1 && heartbeat_) {
       heartbeat_->Raise(rattle::faults::kInverseFamStarved, "hw/pmc/command without mob/inertia: no applied wrench");
     }
-    return;
+    return false;
   }
   if (out.status == InverseFamStatus::kSpeedMismatch) ++speed_mismatch_;
   if (out.status == InverseFamStatus::kRamping) ++ramping_;
-  wrench_msg_.header.stamp = msg->header.stamp;
+  wrench_msg_.header.stamp = msg.header.stamp;
   WrenchToMsg(out.wrench, &wrench_msg_.wrench);
   pub_wrench_.publish(wrench_msg_);
   ++published_;
+  return true;
 }
 
 void InverseFamRos::OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg) {
@@ -90,7 +105,15 @@ void InverseFamRos::OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg
     return;
   }
   ++telemetry_;
-  const double correction = fam_.ObserveSpeeds(counts, msg->header.stamp.toSec());
+  if (lockstep_.on()) {
+    telemetry_inputs_.Push(msg->header.stamp.toSec(), Telemetry{counts, msg->header.stamp.toSec()});
+    return;
+  }
+  ObserveTelemetry(counts, msg->header.stamp.toSec());
+}
+
+void InverseFamRos::ObserveTelemetry(const std::array<std::uint8_t, rattle::fam::kModules>& counts, double t) {
+  const double correction = fam_.ObserveSpeeds(counts, t);
   if (correction > 0.0) ++speed_corrections_;
   max_speed_correction_ = std::max(max_speed_correction_, correction);
 }

@@ -2,7 +2,13 @@
 # simulator on sim/ack. The simulator does not step past a navigation update (gnc/ekf) until every component
 # it waits for (its ~deterministic_components) has answered it, so a run does not depend on how fast the
 # machine is. Each component's publisher is latched: its latest answer reaches a late subscriber.
+# A link of the simulator's ~deterministic_chain (what follows the FAM's nozzles: the bridge's inverse FAM,
+# then the estimator's wrench input) answers each message it received from the link before it, stamped as
+# that message.
 uint8 READY = 255  # commands: the component is ready, nothing answered yet (the simulator starts once all are)
-Header header      # stamp: the gnc/ekf stamp answered
-string component   # who answers (a name in the simulator's ~deterministic_components)
-uint8 commands     # gnc/ctl/command messages published for this update (the simulator then waits for the FAM's nozzles), or READY
+Header header      # stamp: the gnc/ekf stamp answered (a chain link: the stamp of the message answered)
+string component   # who answers (a name in the simulator's ~deterministic_components or ~deterministic_chain)
+uint8 commands     # gnc/ctl/command messages published for this update (the simulator then waits for the FAM's
+                   # nozzles), or READY; a chain link: the messages it published for the next link
+uint32 late_inputs # inputs from other components so far that arrived after the update they were due at (the
+                   # run is then not reproducible: the simulator reports the sum)

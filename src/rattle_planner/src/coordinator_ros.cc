@@ -20,6 +20,7 @@ constexpr char kNodeName[] = "coordinator";
 }  // namespace
 
 bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
+  nh_ = nh;
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   lockstep_.Start(nh, kNodeName, false);  // before the subscriptions (their callbacks may run at once)
@@ -63,8 +64,11 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   if (!lockstep_.on()) return;
   if (t >= next_check_) {
     while (next_check_ <= t) next_check_ += 1.0;
-    Tick(t);
+    // The end of the run: this update is not answered, so the simulator stands at it until the shutdown
+    // reaches it, and every run ends at the same update (answered, it would step on while ROS shuts down).
+    if (Tick(t)) return;
   }
+  lockstep_.set_late_inputs(handover_inputs_.late());
   lock.unlock();
   lockstep_.Ack(msg->header.stamp);
 }
@@ -125,14 +129,26 @@ void CoordinatorRos::OnTimer(const ros::TimerEvent&) {
   Tick(ros::Time::now().toSec());
 }
 
-void CoordinatorRos::Tick(double t) {
+bool CoordinatorRos::Tick(double t) {
   Publish(coordinator_->OnTick(t));
   const bool finished = coordinator_->phase() == Phase::kDone || coordinator_->phase() == Phase::kFault;
   if (finished && finished_t_ < 0.0) finished_t_ = t;
   if (finished && shutdown_when_finished_ && t - finished_t_ >= shutdown_delay_) {
+    if (shutdown_requested_) return true;
+    shutdown_requested_ = true;
     ROS_INFO_STREAM("rattle coordinator: " << PhaseName(coordinator_->phase()) << ", shutting down");
-    ros::requestShutdown();
+    if (!lockstep_.on()) {
+      ros::requestShutdown();
+      return true;
+    }
+    // Deterministic mode: the simulator stands at this update (not answered); the others' answers to it
+    // reach the recorder before the shutdown does, so every run's bag ends with the same messages.
+    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(kFinalDrain), [](const ros::WallTimerEvent&) {
+      ros::requestShutdown();
+    }, true);
+    return true;
   }
+  return false;
 }
 
 void CoordinatorRos::Publish(bool changed) {

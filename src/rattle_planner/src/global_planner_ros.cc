@@ -104,6 +104,7 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     handover_inputs_.ApplyDue(t, [&](bool in_control) { ApplyHandover(in_control); });
     mass_inputs_.ApplyDue(t, [&](double m) { ApplyMass(m); });
     obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
+    lockstep_.set_late_inputs(handover_inputs_.late() + mass_inputs_.late() + obstacle_inputs_.late());
   }
   MaybeRequestInitial();
   const double goal_distance = (x.head<3>() - settings_.scenario.goal.position).norm();

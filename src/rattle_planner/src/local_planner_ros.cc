@@ -104,6 +104,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     idle_.wait(lock, [&] { return stop_ || (!requested_ && !busy_); });
     released_ = false;
   }
+  lockstep_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
   lock.unlock();
   lockstep_.Ack(msg->header.stamp);
 }

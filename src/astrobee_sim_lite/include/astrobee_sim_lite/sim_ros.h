@@ -56,6 +56,11 @@ struct SimRosSettings {
   // nozzle command for it has arrived. The run then does not depend on the machine's speed or load.
   bool deterministic = false;
   std::vector<std::string> deterministic_components;
+  // ~deterministic_chain: what follows the nozzles, in order (the bridge's inverse FAM, then the estimator's
+  // wrench input): after the nozzles for an update, wait until each link has answered every message the
+  // link before it published for them (the first link: every nozzle command), so that what the chain
+  // computes from them is out before the next update.
+  std::vector<std::string> deterministic_chain;
   double deterministic_timeout = 60.0;  // ~deterministic_timeout: wall seconds an answer may take (then step on, counted)
   bool unpaced = false;              // ~unpaced: as fast as the components answer (real_time_factor ignored)
 };
@@ -103,6 +108,16 @@ class SimRos {
     int commands = 0;
   };
   std::map<std::string, Answer> answers_;  // guarded by sim_mutex_; keys: deterministic_components
+  struct LinkAnswer {
+    std::string name;
+    double stamp = -1e300;  // the latest message stamp it answered
+    int answers = 0;        // ... how many times at that stamp
+    int forwarded = 0;      // ... and the messages it published for the next link then
+  };
+  std::vector<LinkAnswer> chain_;  // guarded by sim_mutex_; deterministic_chain, in order
+  int commands_at_last_stamp_ = 0;  // nozzle (or body wrench) commands stamped last_command_stamp_
+  std::map<std::string, std::uint32_t> late_inputs_;  // guarded by sim_mutex_: per component, from its answers
+  std::uint64_t LateInputs();
   std::uint64_t deterministic_timeouts_ = 0, unknown_answers_ = 0;
   double answer_wait_s_ = 0.0;         // wall time spent waiting for answers (deterministic mode)
   std::thread thread_;

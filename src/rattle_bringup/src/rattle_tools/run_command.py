@@ -83,6 +83,10 @@ def run(args):
         e, s = report["estimate"], report["sigma"]
         print("rattle run: estimate m %.3f (sigma %.3g) kg, Ixx %.4f (%.2g), Iyy %.4f (%.2g), Izz %.4f (%.2g)" %
               (e["mass"], s["mass"], e["ixx"], s["ixx"], e["iyy"], s["iyy"], e["izz"], s["izz"]))
+    det = report.get("deterministic") or {}
+    if det.get("on") and (det.get("timeouts") or det.get("late_inputs")):
+        print("rattle run: WARNING: not reproducible after all: %s components timed out, %s inputs arrived late "
+              "(summary.json deterministic)" % (det.get("timeouts"), det.get("late_inputs")))
     print("rattle run: wrote %s/summary.json, run.bag and %s" %
           (out, ", ".join(report["figures"]) or "no figures (rattle plot %s draws them)" % out))
     return 0 if report["reached_goal"] and report["collisions"] == 0 else 1

@@ -274,8 +274,10 @@ def summarize(data, scenario, mode, wall_time_s, seed):
                              # the sim loop's own (from its first step, without start-up and report)
                              "sim_loop": sim_diag.get("real_time_factor_achieved")},
         # deterministic mode: sim time waited for every component's answer (timeouts: a component that did
-        # not answer, so the run was not deterministic after all); the wall time spent waiting
+        # not answer; late inputs: another component's input that arrived after the update it was due at --
+        # either way the run was not deterministic after all); the wall time spent waiting
         "deterministic": {"on": bool(sim_diag.get("deterministic")), "timeouts": sim_diag.get("deterministic_timeouts"),
+                          "late_inputs": sim_diag.get("deterministic_late_inputs"),
                           "answer_wait_s": sim_diag.get("answer_wait_s")},
         "distance_travelled_m": float(np.sum(steps)),
         "bridge_wrench_error": bridge_wrench_error(data),

@@ -24,12 +24,21 @@ class SimLockstep {
   // This component has done all it does for the navigation update stamped `stamp`, having published
   // `commands` gnc/ctl/command messages for it. No-op unless on.
   void Ack(const ros::Time& stamp, int commands = 0);
+  // As a link of the simulator's ~deterministic_chain named `link`: this component has done all it does
+  // for the message stamped `stamp` that the link before it published, having published `forwarded`
+  // messages for the next link. No-op unless on.
+  void AnswerLink(const std::string& link, const ros::Time& stamp, int forwarded = 0);
+  // The inputs from other components so far that arrived after the update they were due at (the sum of
+  // LaggedInput::late()): sent with every answer.
+  void set_late_inputs(std::uint64_t late) { late_inputs_ = late; }
 
  private:
   bool on_ = false;
   bool ready_ = false;
   std::string component_;
+  std::uint64_t late_inputs_ = 0;
   ros::Publisher pub_;
+  void Publish(const std::string& component, const ros::Time& stamp, int commands);
 };
 
 }  // namespace rattle

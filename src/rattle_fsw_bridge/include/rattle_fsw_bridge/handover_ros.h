@@ -15,6 +15,7 @@
 #include <ff_msgs/Heartbeat.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <rattle_msgs/Handover.h>
+#include <rattle_msgs/SimAck.h>
 #include <rattle_msgs/Status.h>
 #include <ros/ros.h>
 
@@ -70,6 +71,15 @@ class HandoverRos {
   ros::Time tick_;               // deterministic mode: the gnc/ekf being answered
   bool have_tick_ = false;
   bool ack_owed_ = false;        // ... answered when the service call in flight returns
+  // Deterministic mode: a call decided at update t goes out once FSW's controller has answered t, so that
+  // its command for t never depends on whether the call reached it first (sim/ack).
+  void OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg);
+  bool Call(ServiceCaller::Call call, double t);
+  ros::Subscriber sub_ack_;
+  double ctl_answered_ = -1e300;  // the latest gnc/ekf stamp FSW's controller answered
+  bool call_pending_ = false;
+  ServiceCaller::Call pending_call_ = ServiceCaller::Call::kSetFlightMode;
+  double pending_t_ = 0.0;
   int heard_ = 0;                // flight mode 1, inertia 2, RATTLE's controller's heartbeat 4: ready at 7
   struct Finished {
     bool fault;

@@ -13,11 +13,14 @@
 #include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 
+#include <array>
 #include <cstdint>
 #include <mutex>
 #include <string>
 
 #include "rattle_core/heartbeat.h"
+#include "rattle_core/lagged_input.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
 
 namespace rattle_fsw_bridge {
@@ -34,6 +37,8 @@ class InverseFamRos {
   void OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg);
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void PublishDiagnostics(const ros::WallTimerEvent&);
+  bool Reconstruct(const ff_hw_msgs::PmcCommand& msg);  // publishes the wrench; false when there is none
+  void ObserveTelemetry(const std::array<std::uint8_t, rattle::fam::kModules>& counts, double t);
 
   std::mutex mutex_;
   InverseFam fam_;  // FSW's impeller ramp unless ~impeller_ramp_rate
@@ -47,6 +52,15 @@ class InverseFamRos {
   ros::Subscriber sub_pmc_, sub_telemetry_, sub_mode_, sub_inertia_;
   ros::WallTimer diag_timer_;
   geometry_msgs::WrenchStamped wrench_msg_;
+  // Deterministic mode: a link of the simulator's ~deterministic_chain (answers each nozzle command once its
+  // wrench is out), and the impeller telemetry taken at the first command a lag after its stamp (it comes
+  // from the simulator, the commands from the FAM: which arrives first depends on the machine's timing).
+  rattle::SimLockstep lockstep_;
+  struct Telemetry {
+    std::array<std::uint8_t, rattle::fam::kModules> counts;
+    double t;
+  };
+  rattle::LaggedInput<Telemetry> telemetry_inputs_;
 };
 
 }  // namespace rattle_fsw_bridge

@@ -39,7 +39,12 @@ class CoordinatorRos {
   void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
   void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
-  void Tick(double t);         // the 1 Hz checks (timer, or deterministic mode's gnc/ekf); under mutex_
+  // The 1 Hz checks (timer, or deterministic mode's gnc/ekf); under mutex_. True once it asked ROS to shut down.
+  bool Tick(double t);
+  bool shutdown_requested_ = false;
+  ros::WallTimer shutdown_timer_;
+  ros::NodeHandle nh_;
+  static constexpr double kFinalDrain = 1.0;  // [s wall] deterministic mode: the last update's answers, then shut down
   void ApplyHandover(bool rattle_in_control, const std::string& reason);  // under mutex_
   double Now() const;          // under mutex_: the gnc/ekf answered (deterministic mode) or ros::Time::now()
   void Publish(bool changed);  // caller holds mutex_
