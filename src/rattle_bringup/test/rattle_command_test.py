@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""`rattle run` on bad input: a missing file, a malformed scenario and a start in collision each exit 2
-with a message naming the problem and leave no (half-written) output folder."""
+"""`rattle run` on bad input: a missing file, a malformed scenario, a start in collision and options that do
+not go together each exit 2 with a message naming the problem and leave no (half-written) output folder."""
 import os
 import shutil
 import subprocess
@@ -24,12 +24,12 @@ class RattleRunBadInputTest(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def _run(self, scenario):
-        return subprocess.run([RATTLE, "run", scenario, "--out", self.out, "--rtf", "5"],
+    def _run(self, scenario, *extra):
+        return subprocess.run([RATTLE, "run", scenario, "--out", self.out, "--rtf", "5"] + list(extra),
                               capture_output=True, text=True, timeout=60)
 
-    def _expect_refused(self, scenario, words):
-        result = self._run(scenario)
+    def _expect_refused(self, scenario, words, *extra):
+        result = self._run(scenario, *extra)
         self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
         for w in words:
             self.assertIn(w, result.stderr)
@@ -44,6 +44,9 @@ class RattleRunBadInputTest(unittest.TestCase):
 
     def test_start_in_collision(self):
         self._expect_refused(os.path.join(BAD, "start_in_obstacle.yaml"), ["start.position", "collision"])
+
+    def test_separate_managers_without_deterministic(self):
+        self._expect_refused("iss_default", ["--separate-managers", "--deterministic"], "--separate-managers")
 
 
 if __name__ == "__main__":

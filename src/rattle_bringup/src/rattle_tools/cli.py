@@ -45,7 +45,10 @@ def main(argv=None):
     p.add_argument("--no-figures", action="store_true", help="summary only; `rattle plot DIR` draws the figures later")
     p.add_argument("--one-process", action="store_true",
                    help="RATTLE's nodelets in the simulator's manager (no TCP between them): faster; the robot's "
-                        "layout keeps the LLP- and MLP-like managers apart")
+                        "layout keeps the LLP- and MLP-like managers apart (the default with --deterministic)")
+    p.add_argument("--separate-managers", action="store_true",
+                   help="with --deterministic: the robot's layout of managers (then an input sent for the next "
+                        "update can cross processes late under load: counted in summary.json)")
 
     p = sub.add_parser("campaign", help="run a scenario over many seeds (or a family's draws) in both modes and "
                                         "compare them")

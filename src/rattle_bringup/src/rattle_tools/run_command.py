@@ -19,6 +19,9 @@ def run(args):
     fsw = scenario_mod.flies_through_fsw(scenario)
     deterministic = bool(getattr(args, "deterministic", False))
     unpaced = args.rtf is not None and str(args.rtf).lower() == "max"
+    separate = getattr(args, "separate_managers", False)
+    if separate and (not deterministic or getattr(args, "one_process", False)):
+        raise InputError("--separate-managers is for --deterministic runs, without --one-process")
     if unpaced and not deterministic:
         raise InputError("--rtf max needs --deterministic (only the components' answers pace the sim then)")
     if unpaced:
@@ -50,7 +53,9 @@ def run(args):
         if deterministic:
             # The simulator waits for the recorder's subscription and every component's "ready" anyway.
             launch_args["start_delay"] = 0
-        if getattr(args, "one_process", False):
+        # Deterministic runs in one process unless asked: every message between components is then
+        # intraprocess and in order (across managers an input for the next update can be read late).
+        if getattr(args, "one_process", False) or (deterministic and not separate):
             launch_args["one_process"] = "true"
         print("rattle run: %s (%s), seed %d, real_time_factor %s%s, at most %.0f s of sim time%s" %
               (scenario["name"], mode, seed, rtf, ", deterministic" if deterministic else "", limit,
