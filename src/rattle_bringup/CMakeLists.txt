@@ -3,18 +3,27 @@ project(rattle_bringup)
 
 # The whole stack: launch files, scenarios, rviz view, the recorder, the `rattle` command and its
 # Python package, and the whole-stack tests. rattle_core's CFG_EXTRAS set the build type and flags.
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msgs rattle_core rattle_estimator rattle_control
-  rattle_planner)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msgs nodelet pluginlib rattle_core
+  rattle_estimator rattle_control rattle_planner)
 
 catkin_python_setup()
-catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs)
+catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet)
 
-# A recorder that does not drop messages under load (see src/record_main.cc).
+# A recorder that does not drop messages under load (include/rattle_bringup/bag_recorder.h): a process of
+# its own (rattle_record), or a nodelet in the manager whose topics it records (rattle_bringup/Recorder).
+add_library(rattle_bringup_recorder src/bag_recorder.cc)
+target_include_directories(rattle_bringup_recorder PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(rattle_bringup_recorder ${catkin_LIBRARIES})
 add_executable(rattle_record src/record_main.cc)
-target_include_directories(rattle_record PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(rattle_record ${catkin_LIBRARIES})
+target_link_libraries(rattle_record rattle_bringup_recorder ${catkin_LIBRARIES})
+add_library(rattle_bringup_nodelets src/record_nodelet.cc)
+target_link_libraries(rattle_bringup_nodelets rattle_bringup_recorder ${catkin_LIBRARIES})
 
 install(TARGETS rattle_record RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS rattle_bringup_recorder rattle_bringup_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/rattle DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/rattle scripts/rattle_viz scripts/rattle_fault_agent DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch scenarios rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

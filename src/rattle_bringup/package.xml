@@ -25,7 +25,8 @@
   <exec_depend>rospkg</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>nodelet</exec_depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <exec_depend>ff_msgs</exec_depend>
   <exec_depend>rattle_msgs</exec_depend>
   <exec_depend>rattle_core</exec_depend>
@@ -44,4 +45,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>std_srvs</test_depend>
   <test_depend>rosunit</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -18,6 +18,8 @@
   <arg name="deterministic_components" default="[]"/>
   <!-- ... and then, in order, each link after the nozzles to answer the messages the link before it published -->
   <arg name="deterministic_chain" default="[]"/>
+  <!-- ... and, before the first step, for these to say they are ready (no answers: the recorder) -->
+  <arg name="deterministic_ready_only" default="[]"/>
   <arg name="unpaced" default="false"/>
   <arg name="scripted" default="false"/>            <!-- drive the sim with a scripted wrench profile -->
   <arg name="profile" default="$(find astrobee_sim_lite)/config/demo_profile.yaml"/>
@@ -51,6 +53,7 @@
       <param name="deterministic" value="$(arg deterministic)"/>
       <rosparam param="deterministic_components" subst_value="true">$(arg deterministic_components)</rosparam>
       <rosparam param="deterministic_chain" subst_value="true">$(arg deterministic_chain)</rosparam>
+      <rosparam param="deterministic_ready_only" subst_value="true">$(arg deterministic_ready_only)</rosparam>
       <param name="unpaced" value="$(arg unpaced)"/>
       <remap from="hw/pmc/command" to="$(arg pmc_command_topic)"/>
     </node>

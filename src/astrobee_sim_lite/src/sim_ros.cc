@@ -59,6 +59,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     table.Add("deterministic", &settings_.deterministic);
     table.Add("deterministic_components", &settings_.deterministic_components);
     table.Add("deterministic_chain", &settings_.deterministic_chain);
+    table.Add("deterministic_ready_only", &settings_.deterministic_ready_only);
     table.Add("deterministic_timeout", &settings_.deterministic_timeout, rattle::Range::Positive());
     table.Add("unpaced", &settings_.unpaced);
     table.Load(rattle::PrivateParams(pnh));
@@ -112,6 +113,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   if (settings_.deterministic) {
     for (const std::string& c : settings_.deterministic_components) answers_[c] = Answer();
     for (const std::string& c : settings_.deterministic_chain) chain_.push_back(LinkAnswer{c});
+    for (const std::string& c : settings_.deterministic_ready_only) answers_[c].ready_only = true;
     sub_ack_ = nh.subscribe(rattle::topics::kSimAck, 100, &SimRos::AckCallback, this, ros::TransportHints().tcpNoDelay());
   }
 
@@ -205,9 +207,9 @@ void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
       return;
     }
     if (msg->commands == rattle_msgs::SimAck::READY) {  // ready: before any gnc/ekf (stamps are >= 0)
-      if (it->second.stamp < -1.0) it->second = Answer{-0.5, 0};
+      if (it->second.stamp < -1.0) it->second = Answer{-0.5, 0, it->second.ready_only};
     } else if (msg->header.stamp.toSec() > it->second.stamp) {
-      it->second = Answer{msg->header.stamp.toSec(), msg->commands};
+      it->second = Answer{msg->header.stamp.toSec(), msg->commands, it->second.ready_only};
     }
   }
   command_arrived_.notify_all();
@@ -238,6 +240,7 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
   const bool answered = wait([&] {
     commanded = false;
     for (const auto& a : answers_) {
+      if (a.second.ready_only) continue;
       if (a.second.stamp < nav_stamp - 1e-9) return false;
       commanded = commanded || a.second.commands > 0;
     }
@@ -268,7 +271,7 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
     // A component that does not answer for deterministic_timeout is gone (unloaded, crashed): the run goes
     // on without it (no longer deterministic: counted, and said).
     for (auto it = answers_.begin(); it != answers_.end();) {
-      if (it->second.stamp < nav_stamp - 1e-9) {
+      if (!it->second.ready_only && it->second.stamp < nav_stamp - 1e-9) {
         ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: " << it->first << " has not answered gnc/ekf "
                                                                    << nav_stamp << " for "
                                                                    << settings_.deterministic_timeout

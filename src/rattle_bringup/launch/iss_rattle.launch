@@ -30,6 +30,18 @@
        bridge; RATTLE commands the body wrench directly and reads the simulator's ground-truth wrench. -->
   <arg name="fsw" default="true"/>
   <arg name="sim_manager" default="sim_manager"/>  <!-- the simulator and FSW's stand-ins (FAM, controller, choreographer) -->
+  <!-- A deterministic run in one process records from inside that manager (rattle_bringup/Recorder): the
+       messages reach the recorder intraprocess, a quarter less wall time than a recorder process. -->
+  <arg name="sim_manager_path" value="$(eval '/' + (arg('ns') + '/' if arg('ns') else '') + arg('sim_manager'))"/>
+  <arg name="record_in_manager" value="$(eval arg('record') and arg('one_process') and arg('deterministic'))"/>
+  <arg name="record_topics" value="[/clock, /tf, /diagnostics,
+                                     $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
+                                     $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
+                                     $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
+                                     $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est, $(arg ns)/rattle/global_plan,
+                                     $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube, $(arg ns)/rattle/tube_state,
+                                     $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers, $(arg ns)/rattle/applied_wrench,
+                                     $(arg ns)/rattle/fsw/handover, $(arg ns)/gnc/ctl/traj, $(arg ns)/heartbeat]"/>
   <arg name="mlp" default="true"/>               <!-- false: RATTLE's MLP-like half runs elsewhere (another host) -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
@@ -55,8 +67,8 @@
     <arg name="stop_time" value="$(arg stop_time)"/>
     <arg name="start_delay" value="$(arg start_delay)"/>
     <!-- gnc/ekf: FSW's controller (in the sim's manager), RATTLE's two managers, the recorder; each process once -->
-    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') or arg('one_process') else 0) + (0 if arg('one_process') else (2 if arg('ekf_topic') == 'gnc/ekf' else 1)) + (1 if arg('record') else 0))"/>
-    <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') else 0) + (0 if arg('fsw') else 1))"/>
+    <arg name="wait_for_subscribers" value="$(eval (1 if arg('fsw') or arg('one_process') else 0) + (0 if arg('one_process') else (2 if arg('ekf_topic') == 'gnc/ekf' else 1)) + (1 if arg('record') and not arg('record_in_manager') else 0))"/>
+    <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') and not arg('record_in_manager') else 0) + (0 if arg('fsw') else 1))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="deterministic" value="$(arg deterministic)"/>
     <arg name="unpaced" value="$(arg unpaced)"/>
@@ -64,6 +76,7 @@
     <arg name="deterministic_components" value="$(eval ('[ctl, handover, ' if arg('fsw') else '[') + 'estimator, control' + (', global_planner, local_planner, coordinator' if arg('mlp') else '') + ']')"/>
     <!-- through FSW: the nozzles' wrench (the bridge's inverse FAM), then the estimator's use of it -->
     <arg name="deterministic_chain" value="$(eval '[inverse_fam, estimator_wrench]' if arg('fsw') else '[]')"/>
+    <arg name="deterministic_ready_only" value="$(eval '[record]' if arg('record_in_manager') else '[]')"/>
     <arg name="viz" value="$(arg rviz)"/>
     <arg name="rviz" value="false"/>
     <arg name="fsw" value="$(arg fsw)"/>
@@ -119,17 +132,15 @@
   <!-- rattle_record, not rosbag record: rosbag's 100-message subscriber queues drop messages when
        the machine is loaded at real_time_factor > 1, and a lossy bag does not replay to the same
        estimate. Writes bag.active, renamed to bag when it closes. -->
-  <node if="$(arg record)" pkg="rattle_bringup" type="rattle_record" name="record" output="log">
+  <node if="$(eval arg('record') and not arg('record_in_manager'))" pkg="rattle_bringup" type="rattle_record"
+        name="record" output="log">
     <param name="bag" value="$(arg bag)"/>
-    <rosparam param="topics" subst_value="true">
-      [/clock, /tf, /diagnostics,
-       $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
-       $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
-       $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
-       $(arg ns)/rattle/param_est, $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est, $(arg ns)/rattle/global_plan,
-       $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights, $(arg ns)/rattle/tube, $(arg ns)/rattle/tube_state,
-       $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers, $(arg ns)/rattle/applied_wrench,
-       $(arg ns)/rattle/fsw/handover, $(arg ns)/gnc/ctl/traj, $(arg ns)/heartbeat]
-    </rosparam>
+    <rosparam param="topics" subst_value="true">$(arg record_topics)</rosparam>
+  </node>
+  <node if="$(arg record_in_manager)" pkg="nodelet" type="nodelet" name="record" output="log"
+        args="load rattle_bringup/Recorder $(arg sim_manager_path) --no-bond">
+    <param name="bag" value="$(arg bag)"/>
+    <param name="robot_ns" value="/$(arg ns)"/>
+    <rosparam param="topics" subst_value="true">$(arg record_topics)</rosparam>
   </node>
 </launch>

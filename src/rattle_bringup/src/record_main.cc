@@ -1,15 +1,9 @@
-// rattle_record: records topics into a bag without dropping messages under load.
-//
-// `rosbag record` subscribes with a queue of 100 messages per topic; at real_time_factor 5 a
-// 125 Hz topic fills that in 0.16 s of wall time, so on a loaded machine (two runs at once on two
-// cores) it loses messages, and a bag replayed through the estimator then no longer reproduces the
-// live estimate. This recorder subscribes with a deep queue (~queue, default 50000 per topic) and
-// its own threads, writes PATH.active and renames it to PATH when it closes (like rosbag record).
+// rattle_record: records topics into a bag without dropping messages under load (bag_recorder.h), in a
+// process of its own; ~queue (default 50000) messages per topic.
 //   rosrun rattle_bringup rattle_record _bag:=/abs/run.bag _topics:="[/clock, gnc/ekf, ...]"
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
-#include <topic_tools/shape_shifter.h>
 
 #include <algorithm>
 #include <atomic>
@@ -21,65 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "rattle_bringup/bag_recorder.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 
 namespace {
-
-class Recorder {
- public:
-  Recorder(const std::string& path, const std::vector<std::string>& topics, int queue) : path_(path) {
-    bag_.open(path_ + ".active", rosbag::bagmode::Write);
-    ros::NodeHandle nh;
-    for (const std::string& topic : topics) {
-      const std::string resolved = nh.resolveName(topic);
-      subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
-          resolved, static_cast<uint32_t>(queue),
-          [this, resolved](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) { Write(resolved, event); },
-          ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
-    }
-  }
-
-  // Closes the bag and renames it; returns the number of messages written.
-  std::size_t Close() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    subs_.clear();
-    if (!bag_.isOpen()) return written_;
-    bag_.close();
-    std::rename((path_ + ".active").c_str(), path_.c_str());
-    return written_;
-  }
-
- private:
-  void Write(const std::string& topic, const ros::MessageEvent<topic_tools::ShapeShifter const>& event) {
-    // Bag time as rosbag record's: the clock on receipt (sim time once /clock runs; messages before
-    // the first clock tick get the smallest time a bag can hold).
-    const ros::Time t = std::max(event.getReceiptTime(), ros::TIME_MIN);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!bag_.isOpen()) return;
-    try {
-      bag_.write(topic, t, event.getConstMessage(), event.getConnectionHeaderPtr());
-      ++written_;
-    } catch (const rosbag::BagException& e) {
-      ROS_ERROR_THROTTLE(5.0, "rattle_record: %s: message on %s not written: %s", path_.c_str(), topic.c_str(),
-                         e.what());
-    }
-  }
-
- public:
-  std::size_t written() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return written_;
-  }
-
- private:
-  std::string path_;
-  rosbag::Bag bag_;
-  std::mutex mutex_;
-  std::vector<ros::Subscriber> subs_;
-  std::size_t written_ = 0;
-};
 
 std::atomic<bool> g_stop{false};
 void OnSigint(int) { g_stop = true; }
@@ -120,7 +61,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    Recorder recorder(path, topics, queue);
+    rattle_bringup::BagRecorder recorder(ros::NodeHandle(), path, topics, queue);
     ros::AsyncSpinner spinner(1);  // one thread: messages are written in arrival order
     spinner.start();
     ROS_INFO("rattle_record: recording %zu topics into %s", topics.size(), path.c_str());

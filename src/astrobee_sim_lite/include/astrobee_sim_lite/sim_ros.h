@@ -61,6 +61,9 @@ struct SimRosSettings {
   // link before it published for them (the first link: every nozzle command), so that what the chain
   // computes from them is out before the next update.
   std::vector<std::string> deterministic_chain;
+  // ~deterministic_ready_only: components that say "ready" before the simulator starts but answer no update
+  // (the recorder in the simulator's manager: the first messages are recorded).
+  std::vector<std::string> deterministic_ready_only;
   double deterministic_timeout = 60.0;  // ~deterministic_timeout: wall seconds an answer may take (then step on, counted)
   bool unpaced = false;              // ~unpaced: as fast as the components answer (real_time_factor ignored)
 };
@@ -106,6 +109,7 @@ class SimRos {
   struct Answer {
     double stamp = -2.0;  // latest gnc/ekf stamp answered (-0.5: ready, nothing answered; -2: not ready)
     int commands = 0;
+    bool ready_only = false;  // ~deterministic_ready_only: its readiness is waited for, no answer
   };
   std::map<std::string, Answer> answers_;  // guarded by sim_mutex_; keys: deterministic_components
   struct LinkAnswer {

@@ -1,0 +1,64 @@
+// rattle_bringup/Recorder: bag_recorder.h as a nodelet, for a run whose nodelets all share one manager
+// (rattle run --deterministic, rattle campaign): the messages reach it intraprocess, without the TCP sends
+// and context switches a recorder process costs every publisher (a quarter of such a run's wall time).
+// Same parameters as rattle_record (~bag, ~topics, ~queue); the bag is closed when the nodelet is unloaded
+// or its manager exits. In deterministic mode (sim_deterministic in ~robot_ns) it tells the simulator it is
+// ready once subscribed (the simulator's ~deterministic_ready_only), so the first messages are recorded.
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rattle_bringup/bag_recorder.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_core/sim_lockstep.h"
+#include "rattle_core/settings_table.h"
+
+namespace rattle_bringup {
+
+class RecorderNodelet : public nodelet::Nodelet {
+ public:
+  ~RecorderNodelet() override {
+    if (!recorder_) return;
+    const std::size_t n = recorder_->Close();
+    std::printf("rattle_bringup/Recorder: wrote %zu messages to %s\n", n, path_.c_str());
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle pnh = getPrivateNodeHandle();
+    std::vector<std::string> topics;
+    int queue = 50000;
+    std::string robot_ns = "/";  // where sim_deterministic is (the robot's namespace, absolute)
+    try {
+      rattle::SettingsTable table(rattle::ParamPrefix(pnh));
+      table.Add("bag", &path_);
+      table.Add("topics", &topics);
+      table.Add("queue", &queue, rattle::Range::AtLeast(1));
+      table.Add("robot_ns", &robot_ns);
+      table.Load(rattle::PrivateParams(pnh));
+      if (path_.empty() || topics.empty()) {
+        throw rattle::SettingsError("bag", "~bag (a file path) and ~topics (a non-empty list) are required");
+      }
+      recorder_ = std::make_unique<BagRecorder>(getNodeHandle(), path_, topics, queue);
+    } catch (const std::exception& e) {
+      // No bag means no run: the manager goes down and the launch fails visibly.
+      NODELET_FATAL_STREAM("rattle_bringup/Recorder: " << e.what());
+      ros::requestShutdown();
+      return;
+    }
+    lockstep_.Start(ros::NodeHandle(robot_ns), "record");  // subscribed: ready
+    NODELET_INFO_STREAM("rattle_bringup/Recorder: recording " << topics.size() << " topics into " << path_);
+  }
+
+  std::string path_;
+  std::unique_ptr<BagRecorder> recorder_;
+  rattle::SimLockstep lockstep_;
+};
+
+}  // namespace rattle_bringup
+
+PLUGINLIB_EXPORT_CLASS(rattle_bringup::RecorderNodelet, nodelet::Nodelet)
