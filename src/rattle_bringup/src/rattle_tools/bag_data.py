@@ -22,6 +22,9 @@ _INFO_WEIGHTS = "rattle/info_weights"
 _TUBE = "rattle/tube"
 _TUBE_STATE = "rattle/tube_state"
 _HEARTBEAT = "heartbeat"
+# What read() deserializes (by the end of the topic name).
+_READ = (_TRUTH_POSE, _TRUTH_TWIST, _EKF, _WRENCH, _BRIDGE_WRENCH, _HANDOVER, _FSW_INERTIA, _COMMAND, _OBSTACLES,
+         _DIAGNOSTICS, _PARAM_EST, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
 
 
 class RunData:
@@ -100,8 +103,12 @@ def read(path):
     """RunData of the bag at `path`."""
     data = RunData()
     with rosbag.Bag(path) as bag:
-        for topic, msg, _ in bag.read_messages():
-            data.counts[topic] = data.counts.get(topic, 0) + 1
+        # Counted from the index; only the topics read below are deserialized (the clock, TF, IMU and PMC
+        # telemetry are half the messages and most of the reading time).
+        info = bag.get_type_and_topic_info().topics
+        data.counts = {topic: int(t.message_count) for topic, t in info.items()}
+        wanted = [topic for topic in info if topic.endswith(_READ)]
+        for topic, msg, _ in bag.read_messages(topics=wanted):
             if topic.endswith(_TRUTH_POSE):
                 p, q = msg.pose.position, msg.pose.orientation
                 vals = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]

@@ -17,12 +17,17 @@ SCENARIO is a path or the name of a file in scenarios/. Exit codes: 0 success, 1
 2 bad input (the message names the problem).
 """
 import argparse
+import importlib
 import os
 import sys
 
-from rattle_tools import (bench_command, campaign_command, fault_matrix, faults_command, plot_command, replay_command,
-                          run_command, scenario as scenario_mod, sim_command)
+from rattle_tools import fault_matrix, scenario as scenario_mod
 from rattle_tools.workspace import InputError
+
+# Each command's module, imported when it runs (matplotlib and dask cost a `rattle run` 2 s otherwise: a
+# campaign starts one per run).
+_COMMANDS = {"run": "run_command", "campaign": "campaign_command", "faults": "faults_command", "plot": "plot_command",
+             "sim": "sim_command", "replay": "replay_command", "bench": "bench_command"}
 
 
 def main(argv=None):
@@ -116,24 +121,12 @@ def main(argv=None):
 
     args = parser.parse_args(argv)
     try:
-        if args.command == "run":
-            return run_command.run(args)
-        if args.command == "campaign":
-            return campaign_command.run(args)
-        if args.command == "faults":
-            return faults_command.run(args)
-        if args.command == "plot":
-            return plot_command.run(args)
-        if args.command == "sim":
-            return sim_command.run(args)
-        if args.command == "replay":
-            return replay_command.run(args)
         if args.command == "validate":
             s = scenario_mod.load(scenario_mod.resolve(args.scenario))
             print("%s: ok (%d obstacles, %d events)" % (s["name"], len(s["obstacles"]), len(s["events"])))
             return 0
-        if args.command == "bench":
-            return bench_command.run(args)
+        if args.command in _COMMANDS:
+            return importlib.import_module("rattle_tools." + _COMMANDS[args.command]).run(args)
     except InputError as e:
         print("rattle: error: %s" % e, file=sys.stderr)
         return 2

@@ -3,7 +3,7 @@ import json
 import os
 import shutil
 
-from rattle_tools import bag_data, figures, summary
+from rattle_tools import bag_data, summary
 
 
 def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
@@ -13,6 +13,8 @@ def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
     shutil.copyfile(scenario["_file"], os.path.join(folder, "scenario.yaml"))
     data = bag_data.read(bag)
     result = summary.summarize(data, scenario, mode, wall_time_s, seed)
+    if with_figures:
+        from rattle_tools import figures  # matplotlib: only when drawing
     result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"],
                                           result["timing_ms"]) if with_figures else []
     with open(os.path.join(folder, "summary.json"), "w") as f:
