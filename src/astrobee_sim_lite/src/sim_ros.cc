@@ -389,7 +389,12 @@ void SimRos::Loop() {
       PublishDiagnostics(true);
       ROS_INFO_STREAM("astrobee_sim_lite: stop_time " << settings_.stop_time << " s reached");
       running_ = false;
-      if (settings_.shutdown_at_stop) ros::requestShutdown();
+      if (settings_.shutdown_at_stop) {
+        // Deterministic mode: the answers to the last update (and this report) reach a recorder in this
+        // manager before the shutdown drops what is still queued, so the bag ends the same in every run.
+        if (settings_.deterministic) std::this_thread::sleep_for(std::chrono::seconds(1));
+        ros::requestShutdown();
+      }
       break;
     }
 

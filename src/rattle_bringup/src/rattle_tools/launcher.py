@@ -30,8 +30,10 @@ class LaunchResult:
         self.log_path = log_path
 
 
-def run(launch_file, args, timeout_s, log_dir):
-    """roslaunch `launch_file` with `args` (dict) on a private master; returns a LaunchResult."""
+def run(launch_file, args, timeout_s, log_dir, finished_file=None):
+    """roslaunch `launch_file` with `args` (dict) on a private master; returns a LaunchResult. With
+    `finished_file`, the run is over once that file exists (a bag the recorder closed in a manager that has
+    exited): the rest of the launch is then ended at once instead of process by process (2-3 s a run)."""
     port = free_port()
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
@@ -47,7 +49,10 @@ def run(launch_file, args, timeout_s, log_dir):
         proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
                                 preexec_fn=die_with_parent(signal.SIGINT))
         try:
-            proc.wait(timeout=timeout_s)
+            if finished_file is None:
+                proc.wait(timeout=timeout_s)
+            else:
+                _wait_for_file(proc, finished_file, start + timeout_s)
         except subprocess.TimeoutExpired:
             timed_out = True
             os.killpg(proc.pid, signal.SIGINT)
@@ -60,6 +65,21 @@ def run(launch_file, args, timeout_s, log_dir):
     return LaunchResult(proc.returncode, time.monotonic() - start, timed_out, log_path)
 
 
+def _wait_for_file(proc, path, deadline):
+    """Until `proc` exits or `path` exists (then `proc`'s group is ended); TimeoutExpired at `deadline`."""
+    while proc.poll() is None:
+        if os.path.exists(path):
+            try:
+                proc.wait(timeout=0.3)  # an orderly end, if it comes at once
+            except subprocess.TimeoutExpired:
+                _reap_group(proc.pid, grace_s=1.0)
+                proc.wait()
+            return
+        if time.monotonic() >= deadline:
+            raise subprocess.TimeoutExpired(proc.args, 0)
+        time.sleep(0.05)
+
+
 def _group_alive(pgid):
     try:
         os.killpg(pgid, 0)
@@ -68,11 +88,11 @@ def _group_alive(pgid):
         return False
 
 
-def _reap_group(pgid):
+def _reap_group(pgid, grace_s=_SHUTDOWN_GRACE_S):
     """Ends whatever of the launch's process group outlived roslaunch: a roslaunch that died or gave up
     left its master and nodelets running (a campaign's failed runs kept ~40 processes busy for 15 minutes,
     slowing every later run)."""
-    for sig, grace in ((signal.SIGTERM, _SHUTDOWN_GRACE_S), (signal.SIGKILL, 1.0)):
+    for sig, grace in ((signal.SIGTERM, grace_s), (signal.SIGKILL, 1.0)):
         if not _group_alive(pgid):
             return
         try:

@@ -60,9 +60,13 @@ def run(args):
         print("rattle run: %s (%s), seed %d, real_time_factor %s%s, at most %.0f s of sim time%s" %
               (scenario["name"], mode, seed, rtf, ", deterministic" if deterministic else "", limit,
                " after FSW hands over" if fsw else " (ideal actuator: no FSW below RATTLE)"))
+        # Recorded inside the simulator's manager (iss_rattle.launch's record_in_manager): the bag is closed
+        # when that manager has exited, and the run is over then.
+        in_manager = deterministic and launch_args.get("one_process") == "true"
         result = launcher.run(bringup_path("launch", "iss_rattle.launch"), launch_args,
                               (limit + _AFTER_LIMIT_S + _HANDOVER_ALLOWANCE_S) / (1.0 if unpaced else rtf) +
-                              _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"))
+                              _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"),
+                              finished_file=bag if in_manager else None)
         if result.timed_out or not os.path.isfile(bag):
             print("rattle run: the run did not complete (%s); see %s" %
                   ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)
