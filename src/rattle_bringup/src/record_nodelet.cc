@@ -8,8 +8,12 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 
+#include <atomic>
+#include <chrono>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "rattle_bringup/bag_recorder.h"
@@ -22,9 +26,9 @@ namespace rattle_bringup {
 class RecorderNodelet : public nodelet::Nodelet {
  public:
   ~RecorderNodelet() override {
-    if (!recorder_) return;
-    const std::size_t n = recorder_->Close();
-    std::printf("rattle_bringup/Recorder: wrote %zu messages to %s\n", n, path_.c_str());
+    stop_ = true;
+    if (watcher_.joinable()) watcher_.join();
+    Close();
   }
 
  private:
@@ -51,11 +55,29 @@ class RecorderNodelet : public nodelet::Nodelet {
       return;
     }
     lockstep_.Start(ros::NodeHandle(robot_ns), "record");  // subscribed: ready
+    // The bag is closed as soon as ROS shuts down, not when the manager gets round to unloading this
+    // nodelet (after the others: a nodelet slow to go would leave no bag).
+    watcher_ = std::thread([this] {
+      while (!stop_ && ros::ok()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (!stop_) Close();
+    });
     NODELET_INFO_STREAM("rattle_bringup/Recorder: recording " << topics.size() << " topics into " << path_);
+  }
+
+  void Close() {
+    std::lock_guard<std::mutex> lock(close_mutex_);
+    if (!recorder_ || closed_) return;
+    closed_ = true;
+    const std::size_t n = recorder_->Close();
+    std::printf("rattle_bringup/Recorder: wrote %zu messages to %s\n", n, path_.c_str());
   }
 
   std::string path_;
   std::unique_ptr<BagRecorder> recorder_;
+  std::atomic<bool> stop_{false};
+  std::mutex close_mutex_;
+  bool closed_ = false;
+  std::thread watcher_;
   rattle::SimLockstep lockstep_;
 };
 

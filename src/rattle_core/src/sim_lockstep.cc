@@ -9,6 +9,7 @@ namespace rattle {
 void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool ready_now) {
   on_ = nh.param<bool>(topics::kDeterministicParam, false);
   component_ = component;
+  nh_ = nh;
   if (!on_) return;
   pub_ = nh.advertise<rattle_msgs::SimAck>(topics::kSimAck, 10, true);
   if (ready_now) Ready();
@@ -18,6 +19,13 @@ void SimLockstep::Ready() {
   if (!on_ || ready_) return;
   ready_ = true;
   Ack(ros::Time(0), rattle_msgs::SimAck::READY);
+  ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+    if (ros::Time::now() > ros::Time(0)) {
+      ready_timer_.stop();  // the simulator has started: it had every ready
+      return;
+    }
+    Ack(ros::Time(0), rattle_msgs::SimAck::READY);
+  });
 }
 
 void SimLockstep::Ack(const ros::Time& stamp, int commands) {

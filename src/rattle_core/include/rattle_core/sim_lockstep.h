@@ -19,7 +19,10 @@ class SimLockstep {
   // `ready_now` is false, answers "ready" (SimAck::READY). The simulator starts once every component is ready: a
   // component whose start depends on latched inputs (the flight mode, ...) calls Ready() once it has them.
   void Start(ros::NodeHandle nh, const std::string& component, bool ready_now = true);
-  void Ready();  // answers "ready" (once)
+  // Answers "ready", and again every half second of wall time until sim time has started: in one process
+  // the components share sim/ack's latched message, so a simulator that subscribes late would see only
+  // the last component's.
+  void Ready();
   bool on() const { return on_; }
   // This component has done all it does for the navigation update stamped `stamp`, having published
   // `commands` gnc/ctl/command messages for it. No-op unless on.
@@ -35,6 +38,8 @@ class SimLockstep {
  private:
   bool on_ = false;
   bool ready_ = false;
+  ros::NodeHandle nh_;
+  ros::WallTimer ready_timer_;
   std::string component_;
   std::uint64_t late_inputs_ = 0;
   ros::Publisher pub_;
