@@ -12,7 +12,7 @@
   <arg name="wait_for_subscribers" default="0"/>    <!-- wait for this many gnc/ekf subscribers -->
   <arg name="wait_for_truth_subscribers" default="0"/>  <!-- ... and this many sim/applied_wrench subscribers -->
   <arg name="lockstep" default="false"/>            <!-- wait for the controller's answer to each gnc/ekf -->
-  <!-- deterministic: wait for every component in deterministic_components to answer each gnc/ekf on sim/ack
+  <!-- deterministic: wait for every component in deterministic_components to answer each gnc/ekf on sim/ack/NAME
        (they read sim_deterministic in the robot's namespace); unpaced: no real-time pacing at all -->
   <arg name="deterministic" default="false"/>
   <arg name="deterministic_components" default="[]"/>

@@ -8,6 +8,7 @@
 #include "astrobee_sim_lite/conversions.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
 
@@ -112,9 +113,15 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   if (settings_.deterministic) {
     for (const std::string& c : settings_.deterministic_components) answers_[c] = Answer();
-    for (const std::string& c : settings_.deterministic_chain) chain_.push_back(LinkAnswer{c});
+    for (const std::string& c : settings_.deterministic_chain) chain_.push_back(LinkAnswer{c, StampCount()});
     for (const std::string& c : settings_.deterministic_ready_only) answers_[c].ready_only = true;
-    sub_ack_ = nh.subscribe(rattle::topics::kSimAck, 100, &SimRos::AckCallback, this, ros::TransportHints().tcpNoDelay());
+    // One latched topic per component (sim/ack/<name>): a simulator subscribing late gets every latest answer.
+    const auto listen = [&](const std::string& name) {
+      sub_acks_.push_back(nh.subscribe(std::string(rattle::topics::kSimAck) + "/" + name, 100, &SimRos::AckCallback,
+                                       this, ros::TransportHints().tcpNoDelay()));
+    };
+    for (const auto& a : answers_) listen(a.first);
+    for (const LinkAnswer& l : chain_) listen(l.name);
   }
 
   ekf_msg_.header.frame_id = topics::kFrameWorld;
@@ -173,12 +180,7 @@ void SimRos::PmcCommandCallback(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
 void SimRos::CommandReceived(double stamp) {
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
-    if (std::abs(stamp - last_command_stamp_) < 1e-9) {
-      ++commands_at_last_stamp_;
-    } else if (stamp > last_command_stamp_) {
-      last_command_stamp_ = stamp;
-      commands_at_last_stamp_ = 1;
-    }
+    commands_.Add(stamp, 0);
   }
   command_arrived_.notify_all();
 }
@@ -190,14 +192,7 @@ void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
     const double stamp = msg->header.stamp.toSec();
     auto link = std::find_if(chain_.begin(), chain_.end(), [&](const LinkAnswer& l) { return l.name == msg->component; });
     if (link != chain_.end()) {
-      if (std::abs(stamp - link->stamp) < 1e-9) {
-        ++link->answers;
-        link->forwarded += msg->commands;
-      } else if (stamp > link->stamp) {
-        link->stamp = stamp;
-        link->answers = 1;
-        link->forwarded = msg->commands;
-      }
+      link->answered.Add(stamp, static_cast<int>(msg->commands));
       command_arrived_.notify_all();
       return;
     }
@@ -248,22 +243,22 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
   });
   // A command acts from the gnc/ekf stamp + nav.latency: the FAM's nozzles for it are stamped so.
   const double acts = nav_stamp + sim_->scenario().nav.latency;
-  const bool nozzles = !answered || !commanded || wait([&] { return last_command_stamp_ >= acts - 1e-9; });
+  const bool nozzles = !answered || !commanded || wait([&] { return commands_.stamp >= acts - 1e-9; });
   // Then the chain: each link answers every message the one before it published for these nozzles.
   bool chained = true;
   if (answered && commanded && nozzles) {
-    int expected = last_command_stamp_ < acts + 1e-9 ? commands_at_last_stamp_ : 0;
-    for (auto link = chain_.begin(); link != chain_.end() && expected > 0 && chained;) {
-      chained = wait([&] { return link->stamp > acts + 1e-9 || (link->stamp > acts - 1e-9 && link->answers >= expected); });
-      if (!chained && running_ && ros::ok()) {
+    int expected = commands_.stamp < acts + 1e-9 ? commands_.count : 0;
+    for (auto link = chain_.begin(); link != chain_.end() && expected > 0; ++link) {
+      const StampCount& a = link->answered;
+      chained = wait([&] { return a.stamp > acts + 1e-9 || (a.stamp > acts - 1e-9 && a.count >= expected); });
+      if (!chained) {  // its deadline passed: the link is gone, the run goes on without it (said and counted)
         ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: " << link->name << " has not answered the commands for "
                                                                    << acts << " for " << settings_.deterministic_timeout
                                                                    << " s; stepping on without it");
-        link = chain_.erase(link);
+        chain_.erase(link);
         break;
       }
-      expected = std::abs(link->stamp - acts) < 1e-9 ? link->forwarded : 0;
-      ++link;
+      expected = std::abs(a.stamp - acts) < 1e-9 ? a.forwarded : 0;
     }
   }
   answer_wait_s_ += std::chrono::duration<double>(Clock::now() - start).count();
@@ -361,12 +356,12 @@ void SimRos::Loop() {
         // exactly the next update's stamp: waiting for >= the stamp alone never waited with latency on,
         // and RATTLE's commands went stale under load). A dropped gnc/ekf has no answer to wait for.
         std::unique_lock<std::mutex> lock(sim_mutex_);
-        const bool commanding = last_command_stamp_ >= nav_stamp - settings_.lockstep_window;
+        const bool commanding = commands_.stamp >= nav_stamp - settings_.lockstep_window;
         const double answer = nav_stamp + sim_->scenario().nav.latency;
         const Clock::time_point wait_start = Clock::now();
         const bool answered = !commanding || command_arrived_.wait_for(
             lock, std::chrono::duration<double>(settings_.lockstep_timeout),
-            [this, answer] { return last_command_stamp_ >= answer - 1e-9 || !running_; });
+            [this, answer] { return commands_.stamp >= answer - 1e-9 || !running_; });
         if (!answered) ++lockstep_timeouts_;
         // Waiting pauses the schedule: the sim must not catch the wait up later in a burst faster than
         // real_time_factor (after a stalled controller that burst ran sim time 12x faster than the wall,
@@ -392,7 +387,9 @@ void SimRos::Loop() {
       if (settings_.shutdown_at_stop) {
         // Deterministic mode: the answers to the last update (and this report) reach a recorder in this
         // manager before the shutdown drops what is still queued, so the bag ends the same in every run.
-        if (settings_.deterministic) std::this_thread::sleep_for(std::chrono::seconds(1));
+        if (settings_.deterministic) {
+          std::this_thread::sleep_for(std::chrono::duration<double>(rattle::kDeterministicFinalDrain));
+        }
         ros::requestShutdown();
       }
       break;

@@ -6,12 +6,14 @@
 
 namespace rattle {
 
-void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool ready_now) {
+void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool ready_now, const std::string& link) {
   on_ = nh.param<bool>(topics::kDeterministicParam, false);
   component_ = component;
-  nh_ = nh;
+  link_ = link;
   if (!on_) return;
-  pub_ = nh.advertise<rattle_msgs::SimAck>(topics::kSimAck, 10, true);
+  const std::string prefix = std::string(topics::kSimAck) + "/";
+  pub_ = nh.advertise<rattle_msgs::SimAck>(prefix + component, 10, true);
+  if (!link.empty()) link_pub_ = nh.advertise<rattle_msgs::SimAck>(prefix + link, 10, true);
   if (ready_now) Ready();
 }
 
@@ -19,30 +21,24 @@ void SimLockstep::Ready() {
   if (!on_ || ready_) return;
   ready_ = true;
   Ack(ros::Time(0), rattle_msgs::SimAck::READY);
-  ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-    if (ros::Time::now() > ros::Time(0)) {
-      ready_timer_.stop();  // the simulator has started: it had every ready
-      return;
-    }
-    Ack(ros::Time(0), rattle_msgs::SimAck::READY);
-  });
 }
 
 void SimLockstep::Ack(const ros::Time& stamp, int commands) {
-  if (on_) Publish(component_, stamp, commands);
+  if (on_) Publish(pub_, component_, stamp, commands);
 }
 
-void SimLockstep::AnswerLink(const std::string& link, const ros::Time& stamp, int forwarded) {
-  if (on_) Publish(link, stamp, forwarded);
+void SimLockstep::AnswerLink(const ros::Time& stamp, int forwarded) {
+  if (on_ && !link_.empty()) Publish(link_pub_, link_, stamp, forwarded);
 }
 
-void SimLockstep::Publish(const std::string& component, const ros::Time& stamp, int commands) {
-  rattle_msgs::SimAck msg;
+void SimLockstep::Publish(const ros::Publisher& pub, const std::string& component, const ros::Time& stamp,
+                          int commands) {
+  rattle_msgs::SimAck msg;  // a local: components answer from several callback threads
   msg.header.stamp = stamp;
   msg.component = component;
   msg.commands = static_cast<std::uint8_t>(commands);
   msg.late_inputs = static_cast<std::uint32_t>(late_inputs_);
-  pub_.publish(msg);
+  pub.publish(msg);
 }
 
 }  // namespace rattle

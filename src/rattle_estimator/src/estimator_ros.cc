@@ -41,7 +41,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   publish_period_ = 1.0 / rate;
   const double period = settings.period;
   process_ms_.set_period_ms(1e3 * period);
-  lockstep_.Start(nh, "estimator", false);  // before the subscriptions (their callbacks may run at once)
+  lockstep_.Start(nh, "estimator", false, kWrenchLink);  // before the subscriptions (their callbacks may run at once)
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertiaEst, 10, true);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
@@ -101,7 +101,7 @@ void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   }
   // Deterministic mode: the estimate the wrench completed is out before the simulator steps on (the last
   // link of its ~deterministic_chain: nozzles, inverse FAM, here).
-  lockstep_.AnswerLink(kWrenchLink, msg->header.stamp);
+  lockstep_.AnswerLink(msg->header.stamp);
 }
 
 void EstimatorRos::ProcessAndPublish() {

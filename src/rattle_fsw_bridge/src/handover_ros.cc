@@ -22,6 +22,7 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
     rattle::SettingsTable table(rattle::ParamPrefix(pnh));
     DescribeHandoverSettings(&settings_, &table);
     table.Add("coordinator", &coordinator_);
+    table.Add("fsw_controller", &fsw_controller_);
     table.Add("rate", &rate, rattle::Range::Positive());
     table.Add("shutdown_on_error", &shutdown_on_error);
     table.Load(rattle::PrivateParams(pnh));
@@ -41,7 +42,8 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   lockstep_.Start(nh, "handover", false);
   if (lockstep_.on()) {  // first: subscribed before it can be ready
     sub_ekf_ = nh.subscribe(topics::kGncEkf, 100, &HandoverRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
-    sub_ack_ = nh.subscribe(topics::kSimAck, 100, &HandoverRos::OnSimAck, this, ros::TransportHints().tcpNoDelay());
+    sub_ack_ = nh.subscribe(std::string(topics::kSimAck) + "/" + fsw_controller_, 100, &HandoverRos::OnSimAck, this,
+                            ros::TransportHints().tcpNoDelay());
   }
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 5, &HandoverRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &HandoverRos::OnInertia, this);
@@ -174,7 +176,7 @@ bool HandoverRos::Call(ServiceCaller::Call call, double t) {
 }
 
 void HandoverRos::OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg) {
-  if (msg->component != "ctl" || msg->commands == rattle_msgs::SimAck::READY) return;
+  if (msg->commands == rattle_msgs::SimAck::READY) return;
   std::lock_guard<std::mutex> lock(mutex_);
   ctl_answered_ = std::max(ctl_answered_, msg->header.stamp.toSec());
   if (!call_pending_ || ctl_answered_ < pending_t_ - 1e-9) return;

@@ -1,7 +1,8 @@
 # Deterministic mode (`rattle run --deterministic`, rattle campaign's default): a component's answer to the
 # simulator on sim/ack. The simulator does not step past a navigation update (gnc/ekf) until every component
 # it waits for (its ~deterministic_components) has answered it, so a run does not depend on how fast the
-# machine is. Each component's publisher is latched: its latest answer reaches a late subscriber.
+# machine is. Each component answers on its own latched topic, sim/ack/<component>: every latest answer
+# reaches a late subscriber, and one who waits for a single component reads only its answers.
 # A link of the simulator's ~deterministic_chain (what follows the FAM's nozzles: the bridge's inverse FAM,
 # then the estimator's wrench input) answers each message it received from the link before it, stamped as
 # that message.

@@ -19,6 +19,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -52,7 +53,7 @@ struct SimRosSettings {
                                      //   gnc/ekf has this many subscribers (a process's nodelets count once)
   int wait_for_truth_subscribers = 0;  // ~wait_for_truth_subscribers: ... and sim/applied_wrench this many
   // ~deterministic: do not step past a gnc/ekf until every component in ~deterministic_components has
-  // answered it on sim/ack (rattle_msgs/SimAck), and then, when one of them commanded, until the FAM's
+  // answered it on sim/ack/<component> (rattle_msgs/SimAck), and then, when one of them commanded, until the FAM's
   // nozzle command for it has arrived. The run then does not depend on the machine's speed or load.
   bool deterministic = false;
   std::vector<std::string> deterministic_components;
@@ -104,7 +105,24 @@ class SimRos {
   std::unique_ptr<Simulator> sim_;
   std::mutex sim_mutex_;  // guards sim_ between the loop and the command callback
   std::condition_variable command_arrived_;
-  double last_command_stamp_ = -1e300;  // guarded by sim_mutex_
+  // Messages at the latest stamp seen (an older stamp is ignored): how many, and how many messages they
+  // say they published on for the next link of the deterministic chain.
+  struct StampCount {
+    double stamp = -1e300;
+    int count = 0;
+    int forwarded = 0;
+    void Add(double at, int published) {
+      if (std::abs(at - stamp) < 1e-9) {
+        ++count;
+        forwarded += published;
+      } else if (at > stamp) {
+        stamp = at;
+        count = 1;
+        forwarded = published;
+      }
+    }
+  };
+  StampCount commands_;  // guarded by sim_mutex_: nozzle (or body wrench) commands
   std::uint64_t lockstep_timeouts_ = 0;
   struct Answer {
     double stamp = -2.0;  // latest gnc/ekf stamp answered (-0.5: ready, nothing answered; -2: not ready)
@@ -114,12 +132,9 @@ class SimRos {
   std::map<std::string, Answer> answers_;  // guarded by sim_mutex_; keys: deterministic_components
   struct LinkAnswer {
     std::string name;
-    double stamp = -1e300;  // the latest message stamp it answered
-    int answers = 0;        // ... how many times at that stamp
-    int forwarded = 0;      // ... and the messages it published for the next link then
+    StampCount answered;  // its answers at the latest message stamp it answered
   };
   std::vector<LinkAnswer> chain_;  // guarded by sim_mutex_; deterministic_chain, in order
-  int commands_at_last_stamp_ = 0;  // nozzle (or body wrench) commands stamped last_command_stamp_
   std::map<std::string, std::uint32_t> late_inputs_;  // guarded by sim_mutex_: per component, from its answers
   std::uint64_t LateInputs();
   std::uint64_t deterministic_timeouts_ = 0, unknown_answers_ = 0;
@@ -135,7 +150,8 @@ class SimRos {
 
   ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
   ros::Publisher pub_pmc_state_, pub_pmc_telemetry_;  // actuator: fam
-  ros::Subscriber sub_command_, sub_ack_;
+  ros::Subscriber sub_command_;
+  std::vector<ros::Subscriber> sub_acks_;  // deterministic mode: sim/ack/<component>, one per component and link
   ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics
   std::string config_error_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;

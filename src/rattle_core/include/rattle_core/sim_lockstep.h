@@ -13,24 +13,29 @@
 
 namespace rattle {
 
+// [s wall] The end of a deterministic run (the coordinator's DONE or FAULT, the simulator's stop_time): the
+// simulator stands at its last update and ROS is shut down this long after, once the other components'
+// answers to that update have reached a recorder, so every run's bag ends with the same messages.
+constexpr double kDeterministicFinalDrain = 1.0;
+
 class SimLockstep {
  public:
-  // Reads `sim_deterministic` from nh's namespace; when set, advertises sim/ack (latched) and, unless
-  // `ready_now` is false, answers "ready" (SimAck::READY). The simulator starts once every component is ready: a
-  // component whose start depends on latched inputs (the flight mode, ...) calls Ready() once it has them.
-  void Start(ros::NodeHandle nh, const std::string& component, bool ready_now = true);
-  // Answers "ready", and again every half second of wall time until sim time has started: in one process
-  // the components share sim/ack's latched message, so a simulator that subscribes late would see only
-  // the last component's.
+  // Reads `sim_deterministic` from nh's namespace; when set, advertises sim/ack/<component> (latched; and
+  // sim/ack/<link> when this component is also the chain link `link`) and, unless `ready_now` is false,
+  // answers "ready" (SimAck::READY). The simulator starts once every component is ready: a component whose
+  // start depends on latched inputs (the flight mode, ...) calls Ready() once it has them. A topic per
+  // component: a late subscriber gets every component's latest answer, and a component that waits for
+  // one other (the hand-over for FSW's controller) reads only that one's.
+  void Start(ros::NodeHandle nh, const std::string& component, bool ready_now = true, const std::string& link = "");
   void Ready();
   bool on() const { return on_; }
   // This component has done all it does for the navigation update stamped `stamp`, having published
   // `commands` gnc/ctl/command messages for it. No-op unless on.
   void Ack(const ros::Time& stamp, int commands = 0);
-  // As a link of the simulator's ~deterministic_chain named `link`: this component has done all it does
+  // As the link of the simulator's ~deterministic_chain named in Start: this component has done all it does
   // for the message stamped `stamp` that the link before it published, having published `forwarded`
   // messages for the next link. No-op unless on.
-  void AnswerLink(const std::string& link, const ros::Time& stamp, int forwarded = 0);
+  void AnswerLink(const ros::Time& stamp, int forwarded = 0);
   // The inputs from other components so far that arrived after the update they were due at (the sum of
   // LaggedInput::late()): sent with every answer.
   void set_late_inputs(std::uint64_t late) { late_inputs_ = late; }
@@ -38,12 +43,10 @@ class SimLockstep {
  private:
   bool on_ = false;
   bool ready_ = false;
-  ros::NodeHandle nh_;
-  ros::WallTimer ready_timer_;
-  std::string component_;
+  std::string component_, link_;
   std::uint64_t late_inputs_ = 0;
-  ros::Publisher pub_;
-  void Publish(const std::string& component, const ros::Time& stamp, int commands);
+  ros::Publisher pub_, link_pub_;
+  void Publish(const ros::Publisher& pub, const std::string& component, const ros::Time& stamp, int commands);
 };
 
 }  // namespace rattle

@@ -40,7 +40,7 @@ constexpr char kTube[] = "rattle/tube";                      // rattle_msgs/Tube
 constexpr char kTubeState[] = "rattle/tube_state";          // rattle_msgs/TubeState (every control tick)
 constexpr char kStatus[] = "rattle/status";                  // rattle_msgs/Status
 constexpr char kDiagnostics[] = "diagnostics";               // diagnostic_msgs/DiagnosticArray
-constexpr char kSimAck[] = "sim/ack";                        // rattle_msgs/SimAck (deterministic mode)
+constexpr char kSimAck[] = "sim/ack";  // + "/" + component: rattle_msgs/SimAck, latched (deterministic mode)
 constexpr char kDeterministicParam[] = "sim_deterministic";  // bool param in the robot's namespace
 constexpr char kClock[] = "/clock";                          // rosgraph_msgs/Clock (global)
 

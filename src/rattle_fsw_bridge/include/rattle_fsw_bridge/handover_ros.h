@@ -59,6 +59,7 @@ class HandoverRos {
   std::unique_ptr<Handover> handover_;
   HandoverSettings settings_;
   std::string coordinator_ = "coordinator";
+  std::string fsw_controller_ = "ctl";  // FSW's controller's name on sim/ack (deterministic mode)
   rattle::Heartbeat* heartbeat_ = nullptr;
   std::string config_error_;
   ros::NodeHandle nh_;
@@ -72,7 +73,7 @@ class HandoverRos {
   bool have_tick_ = false;
   bool ack_owed_ = false;        // ... answered when the service call in flight returns
   // Deterministic mode: a call decided at update t goes out once FSW's controller has answered t, so that
-  // its command for t never depends on whether the call reached it first (sim/ack).
+  // its command for t never depends on whether the call reached it first (sim/ack/ctl).
   void OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg);
   bool Call(ServiceCaller::Call call, double t);
   ros::Subscriber sub_ack_;

@@ -44,7 +44,6 @@ class CoordinatorRos {
   bool shutdown_requested_ = false;
   ros::WallTimer shutdown_timer_;
   ros::NodeHandle nh_;
-  static constexpr double kFinalDrain = 1.0;  // [s wall] deterministic mode: the last update's answers, then shut down
   void ApplyHandover(bool rattle_in_control, const std::string& reason);  // under mutex_
   double Now() const;          // under mutex_: the gnc/ekf answered (deterministic mode) or ros::Time::now()
   void Publish(bool changed);  // caller holds mutex_
