@@ -202,6 +202,9 @@ class Families(unittest.TestCase):
             for i in range(3):
                 self.assertTrue(spec["truth"]["inertia"]["min"][i] - 1e-9 <= truth["inertia"][i]
                                 <= spec["truth"]["inertia"]["max"][i] + 1e-9)
+            # FSW is configured with the drawn centre of mass (no com_error in the family)
+            self.assertEqual(s["fsw"]["inertia"]["com_offset"], truth["com_offset"])
+            self.assertTrue(all(abs(c) <= spec["truth"]["com_offset"] for c in truth["com_offset"]))
             drawn = [o for o in s["obstacles"]]
             self.assertLessEqual(len(drawn), spec["obstacles"]["count"][1])
             start, goal = np.array(s["start"]["position"]), np.array(s["goal"]["position"])
@@ -212,11 +215,24 @@ class Families(unittest.TestCase):
         # 40 draws at probability 0.25: both kinds of event occur, neither every time
         self.assertTrue(0 < payloads < 40 and 0 < astronauts < 40, (payloads, astronauts))
 
+    def test_com_error_makes_fsw_belief_wrong_within_its_bound(self):
+        from rattle_tools import scenario
+        path, spec = self._family(truth={"mass": [8.0, 12.0], "com_offset": 0.005, "com_error": 0.003})
+        errors = []
+        for k in range(1, 11):
+            s = scenario.load(family.Family(path).write(k, self.tmp)[0])
+            err = np.array(s["fsw"]["inertia"]["com_offset"]) - np.array(s["robot"]["truth"]["com_offset"])
+            self.assertTrue(np.all(np.abs(err) <= 0.003 + 1e-5), err)
+            errors.append(np.linalg.norm(err))
+        self.assertGreater(min(errors), 0.0)  # every draw's belief is off
+
     def test_bad_family_files_name_the_problem(self):
         from rattle_tools.workspace import InputError
         for extra, words in (({"obstacles": {"count": [3, 1], "semi_axes": {"min": [0.1] * 3, "max": [0.2] * 3}}},
                               "obstacles"),
                              ({"truth": {"mass": [5.0]}}, "mass"),
+                             ({"truth": {"com_offset": -0.01}}, "com_offset"),
+                             ({"truth": {"com_error": 0.002}}, "com_error"),
                              ({"payload": {"probability": 1.5, "t": [1, 2], "mass": [1, 2]}}, "probability"),
                              ({"colour": "red"}, "colour")):
             path, _ = self._family(**extra)

@@ -14,7 +14,8 @@
     truth:                        # the robot's true parameters (the estimator's prior stays the base's)
       mass: [8.0, 14.0]
       inertia: {min: [0.12, 0.12, 0.12], max: [0.2, 0.2, 0.2]}   # redrawn to satisfy the triangle inequality
-      com_offset: 0.005           #   each axis uniform in +- this [m]
+      com_offset: 0.005           #   each axis uniform in +- this [m]; FSW is configured with it (fsw.inertia)
+      com_error: 0.0              #   [m] ... off by each axis uniform in +- this (FSW's belief is wrong)
     payload: {probability: 0.3, t: [30, 80], mass: [1.0, 5.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.06, 0.06, 0.06]}}
     astronaut: {probability: 0.3, t: [5, 15], semi_axes: [0.12, 0.12, 0.4], distance_from_start: 0.6}
     noise: {scale: [0.5, 2.0]}    # process and measurement noise of the base, times a factor drawn uniformly
@@ -104,6 +105,11 @@ class Family:
                 _range(t, "mass", section="truth")
             if "inertia" in t:
                 _range(t, "inertia", 3, "truth")
+            for key in ("com_offset", "com_error"):
+                if key in t and not (isinstance(t[key], (int, float)) and 0.0 <= t[key] <= 0.05):
+                    raise InputError("family: truth.%s must be a number of metres in [0, 0.05], not %r" % (key, t[key]))
+            if "com_error" in t and "com_offset" not in t:
+                raise InputError("family: truth.com_error needs truth.com_offset (the error is about the drawn one)")
         for event in ("payload", "astronaut"):
             if event in s:
                 p = s[event].get("probability", 1.0)
@@ -192,7 +198,17 @@ class Family:
                 truth["inertia"] = _round(inertia, 5)
             if "com_offset" in t:
                 c = float(t["com_offset"])
-                truth["com_offset"] = _round(rng.uniform(-c, c, 3), 5)
+                com = rng.uniform(-c, c, 3)
+                truth["com_offset"] = _round(com, 5)
+                # The drawn robot's centre of mass is measured, as iss.config's is: FSW (and, through mob/inertia,
+                # RATTLE's estimator) is configured with it, unless com_error asks for a wrong belief. Left at the
+                # base's, an unmodelled torque bias F x (c_true - c_fsw) of up to 4 mN m (5 % of the torque limit)
+                # made every draw's filter inconsistent (time-averaged NEES 10-26000, false model changes).
+                err = float(t.get("com_error", 0.0))
+                configured = com + rng.uniform(-err, err, 3) if err > 0.0 else com
+                fsw = dict(text.get("fsw") or {})
+                fsw["inertia"] = dict(fsw.get("inertia") or {}, com_offset=_round(configured, 5))
+                text["fsw"] = fsw
         robot["truth"] = truth
         text["robot"] = robot
         events = [e for e in (text.get("events") or [])]
