@@ -332,6 +332,22 @@ class Launcher(unittest.TestCase):
         self.assertFalse(launcher._group_alive(proc.pid))
         self.assertLess(time.monotonic() - start, 10.0)
 
+    def test_what_left_the_launch_in_its_own_session_is_ended(self):
+        # As roslaunch starts its master and nodes: each in a session of its own (not in the launch's group).
+        env = dict(os.environ, **{launcher._MARK: "test-%d" % os.getpid()})
+        proc = subprocess.Popen(["setsid", "sh", "-c", "sleep 300 & exec sleep 300"], env=env)
+        deadline = time.monotonic() + 5.0
+        while len(launcher._marked("test-%d" % os.getpid())) < 2 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertEqual(len(launcher._marked("test-%d" % os.getpid())), 2)
+        self.assertEqual(launcher._marked("another-launch"), [])
+        launcher._reap_marked("test-%d" % os.getpid())
+        proc.wait(timeout=5)
+        deadline = time.monotonic() + 5.0
+        while launcher._marked("test-%d" % os.getpid()) and time.monotonic() < deadline:
+            time.sleep(0.05)  # the orphaned sleep: its zombie is reaped by init
+        self.assertEqual(launcher._marked("test-%d" % os.getpid()), [])
+
 
 class PlanMarkers(unittest.TestCase):
     def test_every_global_plan_newest_opaque(self):

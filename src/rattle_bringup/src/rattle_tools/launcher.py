@@ -9,6 +9,7 @@ from rattle_tools.workspace import free_port
 
 _SHUTDOWN_GRACE_S = 20.0
 _PR_SET_PDEATHSIG = 1
+_MARK = "RATTLE_LAUNCH_ID"  # in the environment of every process of one launch (inherited)
 
 
 def die_with_parent(sig=signal.SIGTERM):
@@ -41,6 +42,8 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None):
     env["ROS_LOG_DIR"] = log_dir
     env["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"
     env.pop("ROS_HOSTNAME", None)
+    token = "%d-%s" % (os.getpid(), os.urandom(6).hex())
+    env[_MARK] = token
     cmd = ["roslaunch", "-p", str(port), "--disable-title", launch_file] + ["%s:=%s" % kv for kv in args.items()]
     log_path = os.path.join(log_dir, "roslaunch.log")
     start = time.monotonic()
@@ -62,6 +65,7 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None):
                 os.killpg(proc.pid, signal.SIGKILL)
                 proc.wait()
         _reap_group(proc.pid)
+        _reap_marked(token)
     return LaunchResult(proc.returncode, time.monotonic() - start, timed_out, log_path)
 
 
@@ -86,6 +90,41 @@ def _group_alive(pgid):
         return True
     except (ProcessLookupError, PermissionError):
         return False
+
+
+def _marked(token):
+    """Pids of the processes that carry `token` in their environment: every process of one launch. roslaunch
+    starts each node, its master and rosout in a session of their own, so they are not in its process group,
+    and a roslaunch that is ended before it has ended them leaves them behind (42 masters, rosouts and
+    nodelets had piled up on this machine in an hour of runs)."""
+    entry = ("%s=%s" % (_MARK, token)).encode()
+    pids = []
+    for name in os.listdir("/proc"):
+        if not name.isdigit() or int(name) == os.getpid():
+            continue
+        try:
+            with open("/proc/%s/environ" % name, "rb") as f:
+                if entry in f.read().split(b"\0"):
+                    pids.append(int(name))
+        except OSError:  # gone meanwhile, or not ours
+            pass
+    return pids
+
+
+def _reap_marked(token, grace_s=2.0):
+    """Ends every process of the launch `token` that is still running: SIGTERM, then SIGKILL after `grace_s`."""
+    for sig, grace in ((signal.SIGTERM, grace_s), (signal.SIGKILL, 0.0)):
+        pids = _marked(token)
+        if not pids:
+            return
+        for pid in pids:
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                pass
+        deadline = time.monotonic() + grace
+        while time.monotonic() < deadline and _marked(token):
+            time.sleep(0.05)
 
 
 def _reap_group(pgid, grace_s=_SHUTDOWN_GRACE_S):
