@@ -36,6 +36,18 @@ class RunSpec:
         self.draw_prior = draw_prior
         self.deterministic = deterministic  # rattle run --deterministic --one-process
         self.figures = figures              # the run's own figures too
+        self.pin = False                    # the run's processes on one core, the worker's (a LocalCluster's)
+
+
+def _worker_cpu():
+    """The core of this LocalCluster worker (its name is its index), or None outside such a worker."""
+    try:
+        from distributed import get_worker
+        name = get_worker().name
+    except (ImportError, ValueError):
+        return None
+    cpus = sorted(os.sched_getaffinity(0))
+    return cpus[name % len(cpus)] if isinstance(name, int) else None
 
 
 def execute(spec):
@@ -53,8 +65,17 @@ def execute(spec):
               (["--draw-prior"] if spec.draw_prior else []) + (["--deterministic", "--one-process"] if spec.deterministic else []) + \
               ([] if spec.figures else ["--no-figures"])
         log_path = os.path.join(work, "run.log")
+        cpu = _worker_cpu() if spec.pin else None
+        die = launcher.die_with_parent()
+
+        def preexec():
+            die()
+            if cpu is not None:
+                # A deterministic run is a chain of hand-offs between its threads (the simulator waits for each
+                # answer): on one core a hand-off is a context switch, across cores a cross-CPU wake-up.
+                os.sched_setaffinity(0, {cpu})
         with open(log_path, "w") as log:
-            code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=launcher.die_with_parent())
+            code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=preexec)
         with open(log_path, errors="replace") as f:
             log_text = f.read()
         summary, archive = None, None
@@ -136,6 +157,9 @@ class Cluster:
         """Submits every spec; calls on_done(spec, result, attempt, error, final) as each run ends: result is
         execute()'s dict, or None with `error` when the task failed (final=False: submitted again)."""
         from distributed import as_completed
+        if self._cluster is not None and self.jobs <= len(os.sched_getaffinity(0)):
+            for spec in specs:
+                spec.pin = True
         attempts = {}
         pending = as_completed()
         for spec in specs:
