@@ -113,31 +113,32 @@ def _marked(token):
 
 def _reap_marked(token, grace_s=2.0):
     """Ends every process of the launch `token` that is still running: SIGTERM, then SIGKILL after `grace_s`."""
-    for sig, grace in ((signal.SIGTERM, grace_s), (signal.SIGKILL, 0.0)):
-        pids = _marked(token)
-        if not pids:
-            return
-        for pid in pids:
-            try:
-                os.kill(pid, sig)
-            except ProcessLookupError:
-                pass
-        deadline = time.monotonic() + grace
-        while time.monotonic() < deadline and _marked(token):
-            time.sleep(0.05)
+    def send(sig):
+        for pid in _marked(token):
+            _quietly(os.kill, pid, sig)
+    _end(lambda: bool(_marked(token)), send, grace_s, 0.0)
 
 
 def _reap_group(pgid, grace_s=_SHUTDOWN_GRACE_S):
     """Ends whatever of the launch's process group outlived roslaunch: a roslaunch that died or gave up
     left its master and nodelets running (a campaign's failed runs kept ~40 processes busy for 15 minutes,
     slowing every later run)."""
-    for sig, grace in ((signal.SIGTERM, grace_s), (signal.SIGKILL, 1.0)):
-        if not _group_alive(pgid):
+    _end(lambda: _group_alive(pgid), lambda sig: _quietly(os.killpg, pgid, sig), grace_s, 1.0)
+
+
+def _quietly(kill, target, sig):
+    try:
+        kill(target, sig)
+    except ProcessLookupError:  # gone meanwhile
+        pass
+
+
+def _end(alive, send, term_grace_s, kill_grace_s):
+    """SIGTERM, then SIGKILL: each sent (send(sig)) while alive() and waited for up to its grace."""
+    for sig, grace in ((signal.SIGTERM, term_grace_s), (signal.SIGKILL, kill_grace_s)):
+        if not alive():
             return
-        try:
-            os.killpg(pgid, sig)
-        except ProcessLookupError:
-            return
+        send(sig)
         deadline = time.monotonic() + grace
-        while time.monotonic() < deadline and _group_alive(pgid):
-            time.sleep(0.1)
+        while time.monotonic() < deadline and alive():
+            time.sleep(0.05)
