@@ -40,7 +40,7 @@ target_link_libraries(rattle_planner_coordinator rattle_planner_global Eigen3::E
 
 # Local planner core: Ipopt NLP (eq. 5) with the Fisher information of theta, COVARWEIGHT.
 add_library(rattle_planner_local src/local_planner_settings.cc src/covar_weight.cc src/local_model.cc
-  src/local_nlp.cc src/local_nlp_part.cc src/ipopt_adapter.cc src/local_planner.cc src/local_reference.cc)
+  src/local_nlp.cc src/local_nlp_part.cc src/dense_ip.cc src/ipopt_adapter.cc src/local_planner.cc src/local_reference.cc)
 target_include_directories(rattle_planner_local SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
 target_compile_options(rattle_planner_local PRIVATE ${IPOPT_CFLAGS_OTHER})
 target_link_libraries(rattle_planner_local rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES}
@@ -80,7 +80,8 @@ install(FILES bench/local_reference_077f240.json DESTINATION ${CATKIN_PACKAGE_SH
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc
-    test/replan_policy_test.cc test/covar_weight_test.cc test/local_model_test.cc test/local_planner_test.cc
+    test/replan_policy_test.cc test/covar_weight_test.cc test/local_model_test.cc test/dense_ip_test.cc
+    test/local_planner_test.cc
     test/coordinator_test.cc test/node_settings_test.cc test/main.cc)
   target_link_libraries(rattle_planner_core_test rattle_planner_fixtures rattle_planner_settings)
   target_compile_definitions(rattle_planner_core_test PRIVATE

@@ -131,6 +131,7 @@ rattle_planner::LocalPlannerSettings WholeNlpSettings(rattle_planner::LocalPlann
   s.decoupled = false;
   s.input_hold = 1;
   s.mu_strategy = "monotone";
+  s.solver = "ipopt";
   return s;
 }
 
@@ -161,8 +162,12 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   // The peer on the fixed problems, in the same run: the same NLP as one whole problem with an input per
   // node and the monotone barrier (the formulation of 077f240, with today's warm start).
   const rattle_planner::LocalPlanner whole(WholeNlpSettings(settings));
-  LocalBench chain, fixed, fixed_whole;
-  std::vector<double> info_ratio_whole;
+  // And the deployed NLP solved by Ipopt, to compare the solvers on the same formulation.
+  rattle_planner::LocalPlannerSettings ipopt_settings = settings;
+  ipopt_settings.solver = "ipopt";
+  const rattle_planner::LocalPlanner by_ipopt(ipopt_settings);
+  LocalBench chain, fixed, fixed_whole, fixed_ipopt;
+  std::vector<double> info_ratio_whole, info_ratio_ipopt;
   YAML::Node problems(YAML::NodeType::Sequence);
   for (unsigned int seed = 1; seed <= 8; ++seed) {
     g.seed = seed;
@@ -198,6 +203,12 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
           w.info_cost > 0.0) {
         info_ratio_whole.push_back(r.info_cost / w.info_cost);
       }
+      const auto i = by_ipopt.Plan(problem);
+      fixed_ipopt.Add(i);
+      if (r.status == rattle_planner::LocalPlanStatus::kSolved && i.status == rattle_planner::LocalPlanStatus::kSolved &&
+          i.info_cost > 0.0) {
+        info_ratio_ipopt.push_back(r.info_cost / i.info_cost);
+      }
       YAML::Node entry;
       entry["seed"] = seed;
       entry["t"] = t;
@@ -225,6 +236,20 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
       ratio.extra["info_cost_ratio_p50"] = rattle::Quantile(info_ratio_whole, 0.5);
     }
     out["local_planner_vs_whole_nlp"] = ratio;
+  }
+  out["local_planner_fixed_ipopt"] = fixed_ipopt.Stats();
+  {
+    rattle::BenchStats ratio;
+    ratio.timing = false;
+    ratio.extra["p50_over_ipopt_p50"] = out["local_planner_fixed"].p50_ms / out["local_planner_fixed_ipopt"].p50_ms;
+    ratio.extra["p95_over_ipopt_p95"] = out["local_planner_fixed"].p95_ms / out["local_planner_fixed_ipopt"].p95_ms;
+    if (!info_ratio_ipopt.empty()) {
+      std::sort(info_ratio_ipopt.begin(), info_ratio_ipopt.end());
+      ratio.extra["info_cost_ratio_max"] = info_ratio_ipopt.back();
+      ratio.extra["info_cost_ratio_p50"] = rattle::Quantile(info_ratio_ipopt, 0.5);
+      ratio.extra["info_cost_ratio_min"] = info_ratio_ipopt.front();
+    }
+    out["local_planner_vs_ipopt"] = ratio;
   }
   {
     std::ofstream f(problems_path);
@@ -300,13 +325,40 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   return out;
 }
 
+// RATTLE's global planner and OMPL's planners as peers on the same problems, ours / the best peer, and the
+// retries.
+void RunGlobalBench(const rattle_planner::GlobalPlannerNodeSettings& global, int plans,
+                    std::map<std::string, rattle::BenchStats>* results) {
+  (*results)["global_planner"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kRrt, plans);
+  const std::pair<const char*, rattle_planner::GlobalAlgorithm> peers[] = {
+      {"global_planner_ompl_sst", rattle_planner::GlobalAlgorithm::kSst},
+      {"global_planner_ompl_kpiece1", rattle_planner::GlobalAlgorithm::kKpiece},
+      {"global_planner_ompl_control_rrt", rattle_planner::GlobalAlgorithm::kControlRrt}};
+  std::string best_peer;
+  for (const auto& peer : peers) {
+    (*results)[peer.first] = RunGlobal(global, peer.second, plans);
+    if (best_peer.empty() || (*results)[peer.first].p50_ms < (*results)[best_peer].p50_ms) best_peer = peer.first;
+  }
+  {
+    rattle::BenchStats ratio;
+    ratio.timing = false;
+    ratio.extra["p50_over_best_peer_p50"] = (*results)["global_planner"].p50_ms / (*results)[best_peer].p50_ms;
+    ratio.extra["p95_over_best_peer_p95"] = (*results)["global_planner"].p95_ms / (*results)[best_peer].p95_ms;
+    std::printf("global planner: best OMPL peer by p50 is %s\n", best_peer.c_str());
+    (*results)["global_planner_vs_peers"] = ratio;
+  }
+  (*results)["global_planner_retries_seed_only"] = RunRetries(global, 0.03, 1.0, plans);
+  (*results)["global_planner_retries_grown"] = RunRetries(global, 0.03, global.retry.budget_growth, plans);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 6 && argc != 7) {
     std::fprintf(stderr, "usage: rattle_planner_bench OUT.json SCENARIO.yaml PLANS GLOBAL_CONFIG.yaml LOCAL_CONFIG.yaml "
                          "[LOCAL_REFERENCE.json]\n"
-                         "  (the configs are rattle_planner's shipped config/global_planner.yaml, local_planner.yaml;\n"
+                         "  (PLANS: global planner problems, 0 for the local planner alone; the configs are\n"
+                         "  rattle_planner's shipped config/global_planner.yaml, local_planner.yaml;\n"
                          "  the local planner's fixed problems are written to OUT_local_problems.json and compared\n"
                          "  with LOCAL_REFERENCE.json, a file of that form)\n");
     return 2;
@@ -315,27 +367,7 @@ int main(int argc, char** argv) {
   const auto global = rattle_planner::LoadGlobalPlannerNodeSettings(ConfigParams(argv[4], argv[2]), std::string(argv[4]) + ": ");
   const auto local = rattle_planner::LoadLocalPlannerNodeSettings(ConfigParams(argv[5], argv[2]), std::string(argv[5]) + ": ");
   std::map<std::string, rattle::BenchStats> results;
-  // RATTLE's global planner and OMPL's planners as peers on the same problems, and ours / the best peer.
-  results["global_planner"] = RunGlobal(global, rattle_planner::GlobalAlgorithm::kRrt, plans);
-  const std::pair<const char*, rattle_planner::GlobalAlgorithm> peers[] = {
-      {"global_planner_ompl_sst", rattle_planner::GlobalAlgorithm::kSst},
-      {"global_planner_ompl_kpiece1", rattle_planner::GlobalAlgorithm::kKpiece},
-      {"global_planner_ompl_control_rrt", rattle_planner::GlobalAlgorithm::kControlRrt}};
-  std::string best_peer;
-  for (const auto& peer : peers) {
-    results[peer.first] = RunGlobal(global, peer.second, plans);
-    if (best_peer.empty() || results[peer.first].p50_ms < results[best_peer].p50_ms) best_peer = peer.first;
-  }
-  {
-    rattle::BenchStats ratio;
-    ratio.timing = false;
-    ratio.extra["p50_over_best_peer_p50"] = results["global_planner"].p50_ms / results[best_peer].p50_ms;
-    ratio.extra["p95_over_best_peer_p95"] = results["global_planner"].p95_ms / results[best_peer].p95_ms;
-    std::printf("global planner: best OMPL peer by p50 is %s\n", best_peer.c_str());
-    results["global_planner_vs_peers"] = ratio;
-  }
-  results["global_planner_retries_seed_only"] = RunRetries(global, 0.03, 1.0, plans);
-  results["global_planner_retries_grown"] = RunRetries(global, 0.03, global.retry.budget_growth, plans);
+  if (plans > 0) RunGlobalBench(global, plans, &results);  // PLANS 0: the local planner only
   std::string problems_path = argv[1];
   if (problems_path.size() > 5 && problems_path.substr(problems_path.size() - 5) == ".json") problems_path.resize(problems_path.size() - 5);
   problems_path += "_local_problems.json";

@@ -81,7 +81,7 @@ bool IpoptAdapter::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::N
 void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x, const Ipopt::Number*,
                                      const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
                                      Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
-  x_ = nlp_->Full(x);
+  x_ = Eigen::Map<const Eigen::VectorXd>(x, nlp_->num_variables());
 }
 
 }  // namespace rattle_planner

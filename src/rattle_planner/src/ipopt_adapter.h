@@ -32,7 +32,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
                          const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
-  const Eigen::VectorXd& solution() const { return x_; }  // all of LocalNlp's variables
+  const Eigen::VectorXd& solution() const { return x_; }  // the part's variables
 
  private:
   static bool Finite(const Ipopt::Number* v, Ipopt::Index n) {

@@ -11,7 +11,9 @@
 #include "ipopt_adapter.h"
 #include "rattle_core/quaternion.h"
 #include "rattle_planner/global_planner_settings.h"
+#include "rattle_planner/dense_ip.h"
 #include "rattle_planner/local_nlp.h"
+#include "rattle_planner/local_nlp_part.h"
 
 namespace rattle_planner {
 namespace {
@@ -185,6 +187,62 @@ std::vector<rattle::Input> LocalPlanner::WarmStart(const LocalProblem& problem) 
   return guess;
 }
 
+LocalPlanner::PartSolve LocalPlanner::SolveWithIpopt(LocalNlpPart* part, int max_iterations,
+                                                     double time_limit) const {
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(part);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("mu_strategy", settings_.mu_strategy);
+  app->Options()->SetNumericValue("tol", settings_.tolerance);
+  app->Options()->SetIntegerValue("max_iter", max_iterations);
+  app->Options()->SetNumericValue("max_cpu_time", time_limit);
+  app->Options()->SetNumericValue("acceptable_tol", 1e6);  // decided by the objective change and feasibility
+  app->Options()->SetIntegerValue("acceptable_iter", settings_.acceptable_iterations);
+  app->Options()->SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", kFeasibilityTolerance);
+  app->Options()->SetNumericValue("constr_viol_tol", kFeasibilityTolerance);
+  // The warm start is primal only (the previous plan's inputs, shifted by the nodes flown): the
+  // constraint rows change from plan to plan with the obstacles and bounds in reach, so there are no
+  // previous multipliers to hand over, and Ipopt initialises them itself (warm_start_init_point "no").
+  app->Options()->SetStringValue("warm_start_init_point", "no");
+  PartSolve out;
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    out.status = "Ipopt could not be initialised";
+    return out;
+  }
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
+  out.status = std::string("Ipopt: ") + IpoptStatusName(status);
+  out.converged = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+                  adapter->solution().size() == part->num_variables();
+  out.time_limited = status == Ipopt::Maximum_CpuTime_Exceeded;
+  out.x = adapter->solution();
+  return out;
+}
+
+LocalPlanner::PartSolve LocalPlanner::SolveWithInteriorPoint(LocalNlpPart* part, int max_iterations,
+                                                             double time_limit) const {
+  DenseIpOptions options;
+  options.max_iterations = max_iterations;
+  options.time_limit = time_limit;
+  options.tolerance = settings_.tolerance;
+  options.feasibility_tolerance = kFeasibilityTolerance;
+  options.acceptable_objective_change = settings_.acceptable_objective_change;
+  options.acceptable_iterations = settings_.acceptable_iterations;
+  options.print = settings_.solver_print_level > 0;
+  DenseIpSolver solver(options);
+  const DenseIpResult r = solver.Solve(part, part->Start());
+  if (options.print) std::printf("ip end: %s after %d iterations\n", DenseIpStatusName(r.status), r.iterations);
+  PartSolve out;
+  out.status = std::string("interior point: ") + DenseIpStatusName(r.status);
+  out.converged = r.converged();
+  out.time_limited = r.status == DenseIpStatus::kTimeLimit;
+  out.iterations = r.iterations;
+  out.x = r.x;
+  return out;
+}
+
 bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure,
                             bool* time_limited) const {
   const auto t_begin = std::chrono::steady_clock::now();
@@ -195,41 +253,22 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   const std::vector<NlpPart> parts = settings_.decoupled ? std::vector<NlpPart>{NlpPart::kTorques, NlpPart::kForces}
                                                          : std::vector<NlpPart>{NlpPart::kAll};
   int iterations = 0;
-  Ipopt::ApplicationReturnStatus status = Ipopt::Solve_Succeeded;
+  PartSolve solve;
   for (const NlpPart part : parts) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
     LocalNlpPart part_nlp(&nlp, x, part, settings_.input_hold);
-    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(&part_nlp);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetStringValue("mu_strategy", settings_.mu_strategy);
-    app->Options()->SetNumericValue("tol", settings_.tolerance);
-    app->Options()->SetIntegerValue("max_iter", std::max(1, settings_.max_iterations - iterations));
-    app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, settings_.time_limit - elapsed));
-    app->Options()->SetNumericValue("acceptable_tol", 1e6);  // decided by the objective change and feasibility
-    app->Options()->SetIntegerValue("acceptable_iter", settings_.acceptable_iterations);
-    app->Options()->SetNumericValue("acceptable_obj_change_tol", settings_.acceptable_objective_change);
-    app->Options()->SetNumericValue("acceptable_constr_viol_tol", kFeasibilityTolerance);
-    app->Options()->SetNumericValue("constr_viol_tol", kFeasibilityTolerance);
-    // The warm start is primal only (the previous plan's inputs, shifted by the nodes flown): the
-    // constraint rows change from plan to plan with the obstacles and bounds in reach, so there are no
-    // previous multipliers to hand over, and Ipopt initialises them itself (warm_start_init_point "no").
-    app->Options()->SetStringValue("warm_start_init_point", "no");
-    if (app->Initialize() != Ipopt::Solve_Succeeded) {
-      *failure = "Ipopt could not be initialised";
-      return false;
-    }
-    status = app->OptimizeTNLP(adapter);
-    if (Ipopt::IsValid(app->Statistics())) iterations += app->Statistics()->IterationCount();
-    const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-    if (!converged || adapter->solution().size() != nlp.num_variables() || !adapter->solution().allFinite()) {
-      *failure = std::string("Ipopt: ") + IpoptStatusName(status);
-      if (time_limited) *time_limited = status == Ipopt::Maximum_CpuTime_Exceeded;
+    const int max_iterations = std::max(1, settings_.max_iterations - iterations);
+    const double time_limit = std::max(1e-3, settings_.time_limit - elapsed);
+    solve = settings_.solver == "ipopt" ? SolveWithIpopt(&part_nlp, max_iterations, time_limit)
+                                        : SolveWithInteriorPoint(&part_nlp, max_iterations, time_limit);
+    iterations += solve.iterations;
+    if (!solve.converged || !solve.x.allFinite()) {
+      *failure = solve.status;
+      if (time_limited) *time_limited = solve.time_limited;
       if (part != NlpPart::kAll) *failure += part == NlpPart::kForces ? " (forces)" : " (torques)";
       return false;
     }
-    x = adapter->solution();
+    x = part_nlp.Full(solve.x.data());
   }
   // Accept only a solution that meets every constraint.
   Eigen::VectorXd g, lo, hi;
@@ -238,14 +277,14 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   const double violation = std::max((lo - g).maxCoeff(), (g - hi).maxCoeff());
   if (!(violation <= kAcceptViolation)) {
     char buf[96];
-    std::snprintf(buf, sizeof(buf), "Ipopt: %s but constraints violated by %.2g", IpoptStatusName(status), violation);
+    std::snprintf(buf, sizeof(buf), "%s but constraints violated by %.2g", solve.status.c_str(), violation);
     *failure = buf;
     return false;
   }
   *result = Rollout(problem, nlp.Unscale(x));
   result->start_violation = nlp.start_violation();
   result->iterations = iterations;
-  result->solver_status = IpoptStatusName(status);
+  result->solver_status = solve.status;
   return true;
 }
 

@@ -33,6 +33,7 @@ void DescribeLocalPlannerSettings(LocalPlannerSettings* s, rattle::SettingsTable
   t->Add("max_iterations", &s->max_iterations, Range::AtLeast(1));
   t->Add("time_limit", &s->time_limit, Range::Positive());
   t->Add("tolerance", &s->tolerance, Range::Positive());
+  t->Add("solver", &s->solver, {"interior_point", "ipopt"});
   t->Add("mu_strategy", &s->mu_strategy, {"monotone", "adaptive"});
   t->Add("acceptable_objective_change", &s->acceptable_objective_change, Range::Positive());
   t->Add("acceptable_iterations", &s->acceptable_iterations, Range::AtLeast(1));

@@ -12,34 +12,35 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "rattle_planner/dense_ip.h"
 #include "rattle_planner/local_nlp.h"
 
 namespace rattle_planner {
 
 enum class NlpPart { kAll, kForces, kTorques };
 
-class LocalNlpPart {
+class LocalNlpPart final : public SmallNlp {
  public:
   // x0: all of LocalNlp's variables (the part's start and the rest's fixed values).
   LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part, int hold = 1);
 
-  int num_variables() const { return static_cast<int>(members_.size()); }
-  int num_constraints() const { return static_cast<int>(rows_.size()); }
-  int num_jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
+  int num_variables() const override { return static_cast<int>(members_.size()); }
+  int num_constraints() const override { return static_cast<int>(rows_.size()); }
+  int num_jacobian_nonzeros() const override { return static_cast<int>(jac_row_.size()); }
   int num_hessian_nonzeros() const { return num_variables() * (num_variables() + 1) / 2; }  // dense lower triangle
-  const std::vector<int>& jacobian_rows() const { return jac_row_; }
-  const std::vector<int>& jacobian_cols() const { return jac_col_; }
+  const std::vector<int>& jacobian_rows() const override { return jac_row_; }
+  const std::vector<int>& jacobian_cols() const override { return jac_col_; }
 
-  void Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::VectorXd* g_lo, Eigen::VectorXd* g_hi) const;
+  void Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::VectorXd* g_lo, Eigen::VectorXd* g_hi) const override;
   Eigen::VectorXd Start() const;  // the part's variables in x0 (each block's mean)
 
   // x: the part's variables (num_variables()).
-  double Objective(const double* x);
-  double ObjectiveAndGradient(const double* x, double* gradient);
-  void Constraints(const double* x, double* g);
-  void JacobianValues(const double* x, double* values);  // at jacobian_rows() / jacobian_cols()
+  double Objective(const double* x) override;
+  double ObjectiveAndGradient(const double* x, double* gradient) override;
+  void Constraints(const double* x, double* g) override;
+  void JacobianValues(const double* x, double* values) override;  // at jacobian_rows() / jacobian_cols()
   // Lower triangle, row by row (row >= col), of the Hessian of obj_factor f + lambda^T g.
-  void HessianValues(const double* x, double obj_factor, const double* lambda, double* values);
+  void HessianValues(const double* x, double obj_factor, const double* lambda, double* values) override;
 
   Eigen::VectorXd Full(const double* x) const;  // all of LocalNlp's variables, the part's from x
 

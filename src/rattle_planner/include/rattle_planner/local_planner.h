@@ -71,10 +71,12 @@ struct LocalPlanResult {
   double min_clearance = 1e300;           // smallest node clearance (robot sphere vs obstacles) [m]
   double start_violation = 0.0;           // how far the start lay inside the margin / bounds (LocalNlp) [m]
   int iterations = 0;
-  std::string solver_status;              // Ipopt's return status of the accepted solve
+  std::string solver_status;              // the solver's return status of the accepted solve
   double solve_time_s = 0.0;
   bool ok() const { return status != LocalPlanStatus::kInvalidInput; }
 };
+
+class LocalNlpPart;
 
 class LocalPlanner {
  public:
@@ -89,6 +91,16 @@ class LocalPlanner {
  private:
   // time_limited: the solver stopped at the settings' time limit.
   bool SolveNlp(const LocalProblem& problem, LocalPlanResult* result, std::string* failure, bool* time_limited) const;
+  // One part's NLP by the configured solver (settings.solver), from the part's start.
+  struct PartSolve {
+    bool converged = false;
+    bool time_limited = false;
+    int iterations = 0;
+    std::string status;  // the solver and its status, e.g. "interior point: Solve_Succeeded"
+    Eigen::VectorXd x;   // the part's variables
+  };
+  PartSolve SolveWithIpopt(LocalNlpPart* part, int max_iterations, double time_limit) const;
+  PartSolve SolveWithInteriorPoint(LocalNlpPart* part, int max_iterations, double time_limit) const;
   LocalPlanResult Rollout(const LocalProblem& problem, const std::vector<rattle::Input>& inputs) const;
   std::vector<rattle::Input> WarmStart(const LocalProblem& problem) const;
   std::vector<rattle::Input> BrakeInputs(const LocalProblem& problem) const;

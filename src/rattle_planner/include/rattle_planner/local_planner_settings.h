@@ -72,6 +72,10 @@ struct LocalPlannerSettings {
   // make bench, node-like chain p50 74 / p95 97 ms against 119 / 164 ms at 1, the information on the fixed
   // problems within 2.1 % of 077f240's planner (the excitation's periods are 6-12 s).
   int input_hold = 2;
+  // The NLP solver: "interior_point" (dense_ip.h: the condensed Newton system, a dense Cholesky per
+  // iteration) or "ipopt" (Ipopt with MUMPS on the sparse KKT system). Both take the iteration and time
+  // limits, the tolerance and the acceptable-objective-change stop below.
+  std::string solver = "interior_point";
   int max_iterations = 200;     // Ipopt
   double time_limit = 1.0;      // Ipopt max_cpu_time [s]
   double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
