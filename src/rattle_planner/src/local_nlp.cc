@@ -22,6 +22,20 @@ Eigen::Vector3d DistanceGradient(const rattle::Ellipsoid& o, const Eigen::Vector
   return (r - o.center).cwiseQuotient(o.semi_axes.cwiseProduct(o.semi_axes)).normalized();
 }
 
+// s <- A_rot s for the rotational block of a step Jacobian and a sensitivity d[q; omega; psi_w] / d tau_j,
+// by the block's structure: q' depends on q and omega, omega' on omega, psi' on omega and psi (the other
+// blocks are zero). Coefficient-wise products: Eigen's blocked GEMM, which it picks for 16 x 16 times
+// 16 x 3, spent most of the Hessian's time packing.
+void AdvanceRotationalSensitivity(const Eigen::Matrix<double, kZ, kZ>& a, Eigen::Matrix<double, kZrot, 3>* s) {
+  constexpr int q = kZq, w = kZw, p = kZpw;  // rows / columns of the blocks in a
+  const Eigen::Matrix<double, 4, 3> sq = s->topRows<4>();
+  const Eigen::Matrix3d sw = s->middleRows<3>(4);
+  const Eigen::Matrix<double, 9, 3> sp = s->bottomRows<9>();
+  s->topRows<4>().noalias() = a.block<4, 4>(q, q).lazyProduct(sq) + a.block<4, 3>(q, w).lazyProduct(sw);
+  s->middleRows<3>(4).noalias() = a.block<3, 3>(w, w).lazyProduct(sw);
+  s->bottomRows<9>().noalias() = a.block<9, 3>(p, w).lazyProduct(sw) + a.block<9, 9>(p, p).lazyProduct(sp);
+}
+
 }  // namespace
 
 LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& problem)
@@ -420,7 +434,7 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     if (!torques_active_) continue;
     // Rotational: d[q; omega; psi_w]_k / d tau_j by the chain of the step Jacobians' rotational blocks.
     rot_sens_[k - 1] = b_[k - 1].block<kZrot, 3>(kZq, 3);
-    for (int j = 0; j < k - 1; ++j) rot_sens_[j] = a_[k - 1].block<kZrot, kZrot>(kZq, kZq) * rot_sens_[j];
+    for (int j = 0; j < k - 1; ++j) AdvanceRotationalSensitivity(a_[k - 1], &rot_sens_[j]);
     // Derivatives of the Fisher information: F_mm = c_m sum |psi_v|^2 with d psi_v,k / dF_j = -dt/m^2
     // (j < k); F_II = c_I sum Psi^T Psi with dPsi_k / d tau_j from the chain above.
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> psi(z_[k].data() + kZpw);

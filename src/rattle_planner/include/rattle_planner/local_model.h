@@ -112,7 +112,7 @@ ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen:
 void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a, Eigen::Matrix<double, kZ, kU>* b);
 
 // The step and its exact Jacobians A = dz'/dz (25 x 25) and B = dz'/du (25 x 6): the
-// translational blocks in closed form, the rotational ones by forward-mode automatic differentiation.
+// translational blocks in closed form, the rotational ones by carrying the tangent through the RK4 stages.
 void AugmentedStepJacobians(const ZVec<double>& z, const UVec<double>& u, double m, const Eigen::Vector3d& inertia,
                             double dt, ZVec<double>* next, Eigen::Matrix<double, kZ, kZ>* a,
                             Eigen::Matrix<double, kZ, kU>* b, double forget = 1.0);
