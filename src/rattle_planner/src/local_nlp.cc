@@ -390,18 +390,20 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
 }
 
 void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
-                             Eigen::VectorXd* values) {
+                             Eigen::VectorXd* values, int hold) {
   Forward(x, true);
-  const int nv = num_variables();
+  hold = std::max(1, hold);
+  const int nb = (n_ + hold - 1) / hold;  // input blocks
+  const int nv = kU * nb;
   hessian_.setZero(nv, nv);
-  h_trans_.setZero(n_, n_);
-  h_rot_.setZero(3 * n_, 3 * n_);
-  jac_rot_.setZero(3 * n_, 6);
-  coeff_.setZero(n_);
-  ones_.setOnes(n_);
-  rot_sens_.resize(n_);
-  d_fim_i_.assign(3 * n_, Eigen::Matrix3d::Zero());
-  d_fim_m_.setZero(3 * n_);
+  h_trans_.setZero(nb, nb);
+  h_rot_.setZero(3 * nb, 3 * nb);
+  jac_rot_.setZero(3 * nb, 6);
+  coeff_.setZero(nb);
+  ones_.setZero(nb);
+  rot_sens_.assign(nb, Eigen::Matrix<double, kZrot, 3>::Zero());
+  d_fim_i_.assign(3 * nb, Eigen::Matrix3d::Zero());
+  d_fim_m_.setZero(3 * nb);
   const double cm = samples_ / (s_.sigma_velocity * s_.sigma_velocity);
   const double ci = samples_ / (s_.sigma_rate * s_.sigma_rate);
   const double dt = s_.dt, fs = s_.force_max, ts = s_.torque_max;
@@ -416,45 +418,58 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
     const double w = k == n_ ? s_.terminal_weight : 1.0;
-    // Translational: the same N x N block for each axis, sum of rank-one terms over the nodes:
-    // position weight through dr_k/dF_j = c_kj, velocity weight and the speed constraint's exact
-    // curvature through dv_k/dF_j = dt/m. (The obstacle distance's own curvature is left out: with
-    // its non-positive multiplier it could only make the matrix less positive.)
+    const int blocks = (k - 1) / hold + 1;  // the blocks with an input before node k
+    // Translational: the same nb x nb block for each axis, sum of rank-one terms over the nodes:
+    // position weight through dr_k/dF_b = sum_{j in b, j < k} c_kj, velocity weight and the speed
+    // constraint's exact curvature through dv_k/dF_b = (inputs of b before k) dt/m. (The obstacle
+    // distance's own curvature is left out: with its non-positive multiplier it could only make the
+    // matrix less positive.)
     const int n_obs = static_cast<int>(node_obstacles_[k].size());
     if (forces_active_) {
-      for (int j = 0; j < k; ++j) coeff_(j) = (k - j - 0.5) * dt * dt / mass_;
-      h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(coeff_.head(k),
-                                                                              obj_factor * 2.0 * w * s_.q_pos);
-      const double diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
-      h_trans_.topLeftCorner(k, k).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(k), diag_coeff * dv * dv);
+      coeff_.head(blocks).setZero();
+      ones_.head(blocks).setZero();
       for (int j = 0; j < k; ++j) {
-        for (int i = 0; i < 3; ++i) d_fim_m_(3 * j + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs;
+        coeff_(j / hold) += (k - j - 0.5) * dt * dt / mass_;
+        ones_(j / hold) += 1.0;
+      }
+      h_trans_.topLeftCorner(blocks, blocks).selfadjointView<Eigen::Lower>().rankUpdate(
+          coeff_.head(blocks), obj_factor * 2.0 * w * s_.q_pos);
+      const double diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
+      h_trans_.topLeftCorner(blocks, blocks).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(blocks),
+                                                                                        diag_coeff * dv * dv);
+      for (int b = 0; b < blocks; ++b) {
+        for (int i = 0; i < 3; ++i) {
+          d_fim_m_(3 * b + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs * ones_(b);
+        }
       }
     }
     if (!torques_active_) continue;
-    // Rotational: d[q; omega; psi_w]_k / d tau_j by the chain of the step Jacobians' rotational blocks.
-    rot_sens_[k - 1] = b_[k - 1].block<kZrot, 3>(kZq, 3);
-    for (int j = 0; j < k - 1; ++j) AdvanceRotationalSensitivity(a_[k - 1], &rot_sens_[j]);
+    // Rotational: d[q; omega; psi_w]_k / d tau_b, advanced by the step Jacobians' rotational blocks, and
+    // the input k - 1 added to its block.
+    for (int b = 0; b < blocks && b * hold < k - 1; ++b) AdvanceRotationalSensitivity(a_[k - 1], &rot_sens_[b]);
+    rot_sens_[(k - 1) / hold] += b_[k - 1].block<kZrot, 3>(kZq, 3);
     // Derivatives of the Fisher information: F_mm = c_m sum |psi_v|^2 with d psi_v,k / dF_j = -dt/m^2
-    // (j < k); F_II = c_I sum Psi^T Psi with dPsi_k / d tau_j from the chain above.
+    // (j < k); F_II = c_I sum Psi^T Psi with dPsi_k / d tau_b from the chain above.
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> psi(z_[k].data() + kZpw);
-    for (int j = 0; j < k; ++j) {
+    for (int b = 0; b < blocks; ++b) {
       for (int l = 0; l < 3; ++l) {
         Eigen::Matrix<double, 3, 3, Eigen::RowMajor> d_psi;
-        for (int e = 0; e < 9; ++e) d_psi.data()[e] = rot_sens_[j](7 + e, l);
-        d_fim_i_[3 * j + l] += ci * (psi.transpose() * d_psi + d_psi.transpose() * psi) * ts;
+        for (int e = 0; e < 9; ++e) d_psi.data()[e] = rot_sens_[b](7 + e, l);
+        const Eigen::Matrix3d product = psi.transpose().lazyProduct(d_psi);
+        d_fim_i_[3 * b + l] += (ci * ts) * (product + product.transpose());
       }
     }
     // Rotational Gauss-Newton: J_k = [sqrt(wa) att dq_k/dtau; sqrt(ww) domega_k/dtau], H += J_k^T J_k.
     const double wa = obj_factor * 2.0 * w * s_.q_att;
     const double ww = std::max(obj_factor * 2.0 * w * s_.q_rate + lambda(row0 + n_obs + 1) * 2.0, 0.0);
-    for (int j = 0; j < k; ++j) {
-      jac_rot_.block<3, 3>(3 * j, 0) = (std::sqrt(wa) * ts) * (att * rot_sens_[j].topRows<4>()).transpose();
-      jac_rot_.block<3, 3>(3 * j, 3) = (std::sqrt(ww) * ts) * rot_sens_[j].middleRows<3>(4).transpose();
+    for (int b = 0; b < blocks; ++b) {
+      jac_rot_.block<3, 3>(3 * b, 0) = (std::sqrt(wa) * ts) * att.lazyProduct(rot_sens_[b].topRows<4>()).transpose();
+      jac_rot_.block<3, 3>(3 * b, 3) = (std::sqrt(ww) * ts) * rot_sens_[b].middleRows<3>(4).transpose();
     }
-    h_rot_.topLeftCorner(3 * k, 3 * k).selfadjointView<Eigen::Lower>().rankUpdate(jac_rot_.topRows(3 * k), 1.0);
+    h_rot_.topLeftCorner(3 * blocks, 3 * blocks).selfadjointView<Eigen::Lower>().rankUpdate(jac_rot_.topRows(3 * blocks),
+                                                                                            1.0);
   }
-  for (int j = 0; j < n_; ++j) {
+  for (int j = 0; j < nb; ++j) {
     for (int jj = 0; jj <= j; ++jj) {
       for (int i = 0; i < 3; ++i) hessian_(kU * j + i, kU * jj + i) += h_trans_(j, jj) * fs * fs;
       for (int l = 0; l < 3; ++l) {
@@ -471,7 +486,7 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     const rattle::Theta prior = p_.sigma.cwiseProduct(p_.sigma).cwiseInverse();
     const double mm = f_mm_ + prior(0);
     const double curv_m = obj_factor * 2.0 * w(0) / (mm * mm * mm);
-    for (int a = 0; a < 3 * n_ && forces_active_; ++a) {
+    for (int a = 0; a < 3 * nb && forces_active_; ++a) {
       for (int b = 0; b <= a; ++b) {
         if (a % 3 != b % 3 && (d_fim_m_(a) == 0.0 || d_fim_m_(b) == 0.0)) continue;
         hessian_(kU * (a / 3) + a % 3, kU * (b / 3) + b % 3) += curv_m * d_fim_m_(a) * d_fim_m_(b);
@@ -481,25 +496,29 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     mi.diagonal() += prior.tail<3>();
     const Eigen::Matrix3d inv = mi.inverse();
     const Eigen::Matrix3d bw = inv * w.tail<3>().asDiagonal() * inv;
-    u_.resize(3 * n_);
-    for (int a = 0; a < 3 * n_ && torques_active_; ++a) u_[a] = obj_factor * (inv * d_fim_i_[a] * bw + bw * d_fim_i_[a] * inv);
-    for (int a = 0; a < 3 * n_ && torques_active_; ++a) {
+    u_.resize(3 * nb);
+    for (int a = 0; a < 3 * nb && torques_active_; ++a) {
+      u_[a] = obj_factor * (inv.lazyProduct(d_fim_i_[a]).lazyProduct(bw) + bw.lazyProduct(d_fim_i_[a]).lazyProduct(inv));
+    }
+    for (int a = 0; a < 3 * nb && torques_active_; ++a) {
       for (int b = 0; b <= a; ++b) {
         hessian_(kU * (a / 3) + 3 + a % 3, kU * (b / 3) + 3 + b % 3) += u_[a].cwiseProduct(d_fim_i_[b]).sum();
       }
     }
   }
-  for (int k = 0; k < n_; ++k) {
+  // Input weights: a held input counts once per node it is held over.
+  for (int b = 0; b < nb; ++b) {
+    const double count = std::min(hold, n_ - b * hold);
     for (int i = 0; i < 3; ++i) {
-      hessian_(kU * k + i, kU * k + i) += obj_factor * 2.0 * s_.r_force * fs * fs;
-      hessian_(kU * k + 3 + i, kU * k + 3 + i) += obj_factor * 2.0 * s_.r_torque * ts * ts;
+      hessian_(kU * b + i, kU * b + i) += count * obj_factor * 2.0 * s_.r_force * fs * fs;
+      hessian_(kU * b + 3 + i, kU * b + 3 + i) += count * obj_factor * 2.0 * s_.r_torque * ts * ts;
     }
   }
-  values->resize(num_hessian_nonzeros());
+  values->resize(nv * (nv + 1) / 2);
   int idx = 0;
   for (int row = 0; row < nv; ++row) {
     for (int col = 0; col <= row; ++col) {
-      // Accumulated in the lower triangle (later node >= earlier node); diagonal 3 x 3 torque
+      // Accumulated in the lower triangle (later block >= earlier block); diagonal 3 x 3 torque
       // blocks are symmetric and stored whole.
       (*values)(idx++) = hessian_(row, col);
     }

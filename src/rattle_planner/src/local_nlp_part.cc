@@ -7,9 +7,9 @@
 namespace rattle_planner {
 
 LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part, int hold)
-    : nlp_(nlp), x0_(x0), x_full_(x0), lambda_full_(Eigen::VectorXd::Zero(nlp->num_constraints())) {
+    : nlp_(nlp), hold_(std::max(1, hold)), x0_(x0), x_full_(x0), lambda_full_(Eigen::VectorXd::Zero(nlp->num_constraints())) {
   nlp->SetActive(part != NlpPart::kTorques, part != NlpPart::kForces);
-  if (hold < 1) hold = 1;
+  hold = hold_;
   // Variable v = kU k + i (node k, axis i) is a force for i < 3. The part's variable of v: its block of
   // nodes k / hold, and its axis among the part's.
   const int width = part == NlpPart::kAll ? kU : 3;
@@ -41,12 +41,22 @@ LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart par
     jac_from_.push_back(e);
     jac_to_.push_back(it->second);
   }
-  for (int v = 0; v < nlp->num_variables(); ++v) {
-    if (var_pos[v] < 0) continue;
+  // The Hessian comes from LocalNlp in the held variables (kU b + i for axis i of block b), so each of the
+  // part's variables is one of them.
+  const int blocks = (nlp->num_variables() / kU + hold - 1) / hold;
+  std::vector<int> held_pos(kU * blocks, -1);
+  for (int b = 0; b < blocks; ++b) {
+    for (int i = 0; i < kU; ++i) {
+      if (part != NlpPart::kAll && (i < 3) != (part == NlpPart::kForces)) continue;
+      held_pos[kU * b + i] = b * width + (part == NlpPart::kAll ? i : i % 3);
+    }
+  }
+  for (int v = 0; v < kU * blocks; ++v) {
+    if (held_pos[v] < 0) continue;
     for (int w = 0; w <= v; ++w) {
-      if (var_pos[w] < 0) continue;
-      const int a = std::max(var_pos[v], var_pos[w]), b = std::min(var_pos[v], var_pos[w]);
-      hess_.push_back({v * (v + 1) / 2 + w, a * (a + 1) / 2 + b, (v != w && a == b) ? 2.0 : 1.0});
+      if (held_pos[w] < 0) continue;
+      const int a = std::max(held_pos[v], held_pos[w]), b = std::min(held_pos[v], held_pos[w]);
+      hess_.push_back({v * (v + 1) / 2 + w, a * (a + 1) / 2 + b});
     }
   }
 }
@@ -124,9 +134,9 @@ void LocalNlpPart::JacobianValues(const double* x, double* values) {
 
 void LocalNlpPart::HessianValues(const double* x, double obj_factor, const double* lambda, double* values) {
   for (int i = 0; i < num_constraints(); ++i) lambda_full_(rows_[i]) = lambda[i];
-  nlp_->HessianValues(Set(x), obj_factor, lambda_full_, &scratch_);
+  nlp_->HessianValues(Set(x), obj_factor, lambda_full_, &scratch_, hold_);
   for (int i = 0; i < num_hessian_nonzeros(); ++i) values[i] = 0.0;
-  for (const HessianTerm& t : hess_) values[t.to] += t.factor * scratch_(t.from);
+  for (const HessianTerm& t : hess_) values[t.to] += scratch_(t.from);
 }
 
 }  // namespace rattle_planner

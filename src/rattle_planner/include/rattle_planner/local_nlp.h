@@ -38,9 +38,17 @@ class LocalNlp {
   // speed constraints (quadratic in the positions and velocities, which are linear in the forces),
   // Gauss-Newton for the rate constraint, and for the information term its convex part
   // J''(F)[dF, dF] (J is convex in F; the curvature of F in psi is left out, as Gauss-Newton does).
-  int num_hessian_nonzeros() const { return num_variables() * (num_variables() + 1) / 2; }
+  //
+  // With inputs held over `hold` nodes (see local_nlp_part.h) it is the Hessian in the held variables,
+  // B^T H B (variable kU b + i: axis i of block b), computed as such: the sensitivities per block, so the
+  // chains and rank updates are over N / hold blocks rather than N nodes (the Hessian of the torques
+  // was 80 % of a solver iteration's time). hold 1: the variables above.
+  int num_hessian_nonzeros(int hold = 1) const {
+    const int nv = kU * ((n_ + hold - 1) / hold);
+    return nv * (nv + 1) / 2;
+  }
   void HessianValues(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
-                     Eigen::VectorXd* values);
+                     Eigen::VectorXd* values, int hold = 1);
   // Which variables a solver changes (see local_nlp_part.h): the Hessian's blocks of the other part are
   // left zero (the parts do not couple), and the step Jacobians of the torques are not computed when
   // only the forces change, which saves their cost.
@@ -97,9 +105,9 @@ class LocalNlp {
   std::vector<Eigen::Matrix<double, kZ, kZ>> a_;
   std::vector<Eigen::Matrix<double, kZ, kU>> b_;
   std::vector<Eigen::Matrix3d> rate_sens_;  // scratch for the rate constraint's chain
-  std::vector<Eigen::Matrix<double, kZrot, 3>> rot_sens_;  // scratch: d[q; omega; psi_w]_k / d tau_j
-  std::vector<Eigen::Matrix3d> d_fim_i_;                  // scratch: dF_II / d tau (per torque variable)
-  Eigen::VectorXd d_fim_m_;                               // scratch: dF_mm / dF (per force variable)
+  std::vector<Eigen::Matrix<double, kZrot, 3>> rot_sens_;  // scratch: d[q; omega; psi_w]_k / d tau_b
+  std::vector<Eigen::Matrix3d> d_fim_i_;                  // scratch: dF_II / d tau (per held torque variable)
+  Eigen::VectorXd d_fim_m_;                               // scratch: dF_mm / dF (per held force variable)
   Eigen::MatrixXd hessian_;                             // scratch: dense Hessian
   Eigen::MatrixXd h_trans_, h_rot_, jac_rot_;           // scratch: per-axis force block, torque block, J_k^T
   Eigen::VectorXd coeff_, ones_;                        // scratch

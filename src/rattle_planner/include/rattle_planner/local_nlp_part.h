@@ -7,7 +7,7 @@
 //
 // Inputs may also be held over `hold` nodes (move blocking): one variable per axis for nodes
 // hold j .. hold (j + 1) - 1, so the derivatives are summed over each block (B^T g, B^T J, B^T H B for
-// the 0/1 map B from the part's variables to LocalNlp's). Solver-free.
+// the 0/1 map B from the part's variables to LocalNlp's; LocalNlp computes B^T H B itself). Solver-free.
 
 #include <Eigen/Core>
 #include <vector>
@@ -49,14 +49,14 @@ class LocalNlpPart final : public SmallNlp {
   const Eigen::VectorXd& Set(const double* x);
 
   LocalNlp* nlp_;
+  int hold_;
   Eigen::VectorXd x0_, x_full_, scratch_, lambda_full_;
   std::vector<std::vector<int>> members_;  // LocalNlp's variables of each of the part's
   std::vector<int> rows_;                  // the part's constraint rows (LocalNlp's indices)
   std::vector<int> jac_row_, jac_col_;     // the part's Jacobian pattern
   std::vector<int> jac_from_, jac_to_;     // LocalNlp's Jacobian entry -> the part's entry (summed)
   struct HessianTerm {
-    int from, to;  // LocalNlp's lower-triangle index -> the part's
-    double factor;  // 2 for an off-diagonal pair inside one block (both halves), else 1
+    int from, to;  // LocalNlp's lower-triangle index (held variables) -> the part's
   };
   std::vector<HessianTerm> hess_;
 };
