@@ -135,6 +135,22 @@ rattle_planner::LocalPlannerSettings WholeNlpSettings(rattle_planner::LocalPlann
   return s;
 }
 
+// Ours / a peer on the same fixed problems: p50 and p95 time, and the information term's ratios.
+rattle::BenchStats PeerRatio(const rattle::BenchStats& ours, const rattle::BenchStats& peer, const std::string& name,
+                             std::vector<double>* info_ratios) {
+  rattle::BenchStats ratio;
+  ratio.timing = false;
+  ratio.extra["p50_over_" + name + "_p50"] = ours.p50_ms / peer.p50_ms;
+  ratio.extra["p95_over_" + name + "_p95"] = ours.p95_ms / peer.p95_ms;
+  if (!info_ratios->empty()) {
+    std::sort(info_ratios->begin(), info_ratios->end());
+    ratio.extra["info_cost_ratio_max"] = info_ratios->back();
+    ratio.extra["info_cost_ratio_p50"] = rattle::Quantile(*info_ratios, 0.5);
+    ratio.extra["info_cost_ratio_min"] = info_ratios->front();
+  }
+  return ratio;
+}
+
 // local_planner: each plan from the previous plan's state a replan period in (the robot flew it exactly),
 // warm-started from that plan's remainder, as the node does. local_planner_fixed: problems that do not
 // depend on the planner (the global plan's state every replan period, cruise attitude, at rest in
@@ -225,32 +241,11 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   rattle::BenchStats& stats = out["local_planner"];
   out["local_planner_fixed"] = fixed.Stats();
   out["local_planner_fixed_whole_nlp"] = fixed_whole.Stats();
-  {
-    rattle::BenchStats ratio;
-    ratio.timing = false;
-    ratio.extra["p50_over_whole_nlp_p50"] = out["local_planner_fixed"].p50_ms / out["local_planner_fixed_whole_nlp"].p50_ms;
-    ratio.extra["p95_over_whole_nlp_p95"] = out["local_planner_fixed"].p95_ms / out["local_planner_fixed_whole_nlp"].p95_ms;
-    if (!info_ratio_whole.empty()) {
-      std::sort(info_ratio_whole.begin(), info_ratio_whole.end());
-      ratio.extra["info_cost_ratio_max"] = info_ratio_whole.back();
-      ratio.extra["info_cost_ratio_p50"] = rattle::Quantile(info_ratio_whole, 0.5);
-    }
-    out["local_planner_vs_whole_nlp"] = ratio;
-  }
+  out["local_planner_vs_whole_nlp"] = PeerRatio(out["local_planner_fixed"], out["local_planner_fixed_whole_nlp"],
+                                                "whole_nlp", &info_ratio_whole);
   out["local_planner_fixed_ipopt"] = fixed_ipopt.Stats();
-  {
-    rattle::BenchStats ratio;
-    ratio.timing = false;
-    ratio.extra["p50_over_ipopt_p50"] = out["local_planner_fixed"].p50_ms / out["local_planner_fixed_ipopt"].p50_ms;
-    ratio.extra["p95_over_ipopt_p95"] = out["local_planner_fixed"].p95_ms / out["local_planner_fixed_ipopt"].p95_ms;
-    if (!info_ratio_ipopt.empty()) {
-      std::sort(info_ratio_ipopt.begin(), info_ratio_ipopt.end());
-      ratio.extra["info_cost_ratio_max"] = info_ratio_ipopt.back();
-      ratio.extra["info_cost_ratio_p50"] = rattle::Quantile(info_ratio_ipopt, 0.5);
-      ratio.extra["info_cost_ratio_min"] = info_ratio_ipopt.front();
-    }
-    out["local_planner_vs_ipopt"] = ratio;
-  }
+  out["local_planner_vs_ipopt"] = PeerRatio(out["local_planner_fixed"], out["local_planner_fixed_ipopt"], "ipopt",
+                                            &info_ratio_ipopt);
   {
     std::ofstream f(problems_path);
     f << problems << "\n";

@@ -236,6 +236,11 @@ LocalPlanner::PartSolve LocalPlanner::SolveWithInteriorPoint(LocalNlpPart* part,
   if (options.print) std::printf("ip end: %s after %d iterations\n", DenseIpStatusName(r.status), r.iterations);
   PartSolve out;
   out.status = std::string("interior point: ") + DenseIpStatusName(r.status);
+  if (!r.converged() && r.violation > kFeasibilityTolerance) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), " at a constraint violation of %.2g", r.violation);
+    out.status += buf;  // e.g. no feasible plan from this start
+  }
   out.converged = r.converged();
   out.time_limited = r.status == DenseIpStatus::kTimeLimit;
   out.iterations = r.iterations;

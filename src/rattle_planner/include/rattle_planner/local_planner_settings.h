@@ -74,12 +74,13 @@ struct LocalPlannerSettings {
   int input_hold = 2;
   // The NLP solver: "interior_point" (dense_ip.h: the condensed Newton system, a dense Cholesky per
   // iteration) or "ipopt" (Ipopt with MUMPS on the sparse KKT system). Both take the iteration and time
-  // limits, the tolerance and the acceptable-objective-change stop below.
+  // limits, the tolerance and the acceptable-objective-change stop below. make bench, fixed problems, one
+  // core: 13.8 ms p50 against 92 ms for Ipopt on the same NLP, the information term within 1 %.
   std::string solver = "interior_point";
-  int max_iterations = 200;     // Ipopt
-  double time_limit = 1.0;      // Ipopt max_cpu_time [s]
-  double tolerance = 1e-4;      // Ipopt tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
-  // Ipopt barrier update, "monotone" or "adaptive": adaptive measured faster with the decoupled parts and the
+  int max_iterations = 200;     // of both parts together
+  double time_limit = 1.0;      // CPU time of both parts together [s] (Ipopt: max_cpu_time)
+  double tolerance = 1e-4;      // tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
+  // Ipopt's barrier update (solver "ipopt" only), "monotone" or "adaptive": adaptive measured faster with the decoupled parts and the
   // tracking warm start (make bench, node-like chain: p50 88 / p95 137 ms against 101 / 221 ms, 49 against 85
   // iterations; the same information on the fixed problems).
   std::string mu_strategy = "adaptive";
@@ -89,7 +90,8 @@ struct LocalPlannerSettings {
   // iterations), so this is where the time goes.
   double acceptable_objective_change = 3e-3;
   int acceptable_iterations = 3;
-  int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout)
+  int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout); the interior
+                                //   point prints a line per iteration at >= 1
   int bounds_stride = 2;        // position bounds on every this-many-th node (and the last), tightened
                                 //   by max_speed * dt * floor(stride / 2) so the nodes between stay inside
   double waypoint_tolerance = 0.1;  // reported: does the plan end within this of its reference [m]
