@@ -75,7 +75,7 @@ struct LocalPlannerSettings {
   // The NLP solver: "interior_point" (dense_ip.h: the condensed Newton system, a dense Cholesky per
   // iteration) or "ipopt" (Ipopt with MUMPS on the sparse KKT system). Both take the iteration and time
   // limits, the tolerance and the acceptable-objective-change stop below. make bench, fixed problems, one
-  // core: 13.8 ms p50 against 92 ms for Ipopt on the same NLP, the information term within 1 %.
+  // core: 12.5 ms p50 against 93 ms for Ipopt on the same NLP, the information term within 1 %.
   std::string solver = "interior_point";
   int max_iterations = 200;     // of both parts together
   double time_limit = 1.0;      // CPU time of both parts together [s] (Ipopt: max_cpu_time)
