@@ -142,11 +142,16 @@ double DenseIpSolver::MaxStep(const Eigen::VectorXd& v, const Eigen::VectorXd& d
 DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
   const double t_begin = ThreadCpuSeconds();
   DenseIpResult result;
+  // Every return: the status, and with `print` the solve's last line.
+  const auto finish = [&](DenseIpStatus status) {
+    result.status = status;
+    if (o_.print) std::printf("ip end: %s after %d iterations\n", DenseIpStatusName(status), result.iterations);
+    return result;
+  };
   Setup(nlp);
   if (x0.size() != n_ || (x_lo_.array() > x_hi_.array()).any() || (g_lo_.array() > g_hi_.array()).any()) {
-    result.status = DenseIpStatus::kInvalidProblem;
     result.x = x0;
-    return result;
+    return finish(DenseIpStatus::kInvalidProblem);
   }
   for (int j = 0; j < n_; ++j) {
     const double lo = x_lo_(j), hi = x_hi_(j);
@@ -163,9 +168,8 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
   obj_scale_ = 1.0;
   double f = nlp->Objective(x_.data());
   if (!std::isfinite(f) || !Evaluate(nlp, true)) {
-    result.status = DenseIpStatus::kNumericalFailure;
     result.x = x_;
-    return result;
+    return finish(DenseIpStatus::kNumericalFailure);
   }
   const double max_gradient = grad_.lpNorm<Eigen::Infinity>();
   if (max_gradient > kGradientScale) {
@@ -213,20 +217,16 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
     result.violation = violation;
     result.x = x_;
     if (feasible && dual <= o_.tolerance && compl_max <= o_.tolerance) {
-      result.status = DenseIpStatus::kSolved;
-      return result;
+      return finish(DenseIpStatus::kSolved);
     }
     if (acceptable_count >= o_.acceptable_iterations) {
-      result.status = DenseIpStatus::kAcceptable;
-      return result;
+      return finish(DenseIpStatus::kAcceptable);
     }
     if (iter >= o_.max_iterations) {
-      result.status = DenseIpStatus::kMaxIterations;
-      return result;
+      return finish(DenseIpStatus::kMaxIterations);
     }
     if (ThreadCpuSeconds() - t_begin > o_.time_limit) {
-      result.status = DenseIpStatus::kTimeLimit;
-      return result;
+      return finish(DenseIpStatus::kTimeLimit);
     }
     // The condensed matrix H + J^T diag(w) J + box terms, factorised once for both directions.
     nlp->HessianValues(x_.data(), obj_scale_, lambda_.data(), hess_values_.data());
@@ -235,8 +235,7 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
       for (int col = 0; col <= r; ++col) h_(r, col) = hess_values_(idx++);
     }
     if (!hess_values_.allFinite()) {
-      result.status = DenseIpStatus::kNumericalFailure;
-      return result;
+      return finish(DenseIpStatus::kNumericalFailure);
     }
     w_.setZero();
     k_.triangularView<Eigen::Lower>() = h_.triangularView<Eigen::Lower>();
@@ -255,8 +254,7 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
       llt_.compute(k_);  // reads the lower triangle
       if (llt_.info() == Eigen::Success) break;
       if (attempt == 20) {
-        result.status = DenseIpStatus::kNumericalFailure;
-        return result;
+        return finish(DenseIpStatus::kNumericalFailure);
       }
       const double next = shift == 0.0 ? 1e-8 * std::max(1.0, k_.diagonal().cwiseAbs().maxCoeff()) : 10.0 * shift;
       k_.diagonal().array() += next - shift;
@@ -296,8 +294,7 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
     rc_.array() -= mu_target;
     Direction();
     if (!dx_.allFinite() || !ds_.allFinite() || !dy_.allFinite()) {
-      result.status = DenseIpStatus::kNumericalFailure;
-      return result;
+      return finish(DenseIpStatus::kNumericalFailure);
     }
     // Backtracking from the fraction to the boundary, accepting as Ipopt's filter line search does against
     // the current point (theta = |c - s|_1 of the rows, phi = f - mu sum log s): while the point is nearly
@@ -341,8 +338,7 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
     if (!accepted) {
       if (++line_search_failures >= kLineSearchFailures || !std::isfinite(f_trial)) {
         x_ = trial_x_;
-        result.status = DenseIpStatus::kLineSearchFailed;
-        return result;
+        return finish(DenseIpStatus::kLineSearchFailed);
       }
     } else {
       line_search_failures = 0;
@@ -352,8 +348,7 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
     previous_f = f;
     f = f_trial;
     if (!Evaluate(nlp, true)) {
-      result.status = DenseIpStatus::kNumericalFailure;
-      return result;
+      return finish(DenseIpStatus::kNumericalFailure);
     }
     for (int i = p_rows_; i < p_; ++i) s_(i) = std::max(c_(i), 1e-300);
   }

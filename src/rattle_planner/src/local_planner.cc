@@ -233,7 +233,6 @@ LocalPlanner::PartSolve LocalPlanner::SolveWithInteriorPoint(LocalNlpPart* part,
   options.print = settings_.solver_print_level > 0;
   DenseIpSolver solver(options);
   const DenseIpResult r = solver.Solve(part, part->Start());
-  if (options.print) std::printf("ip end: %s after %d iterations\n", DenseIpStatusName(r.status), r.iterations);
   PartSolve out;
   out.status = std::string("interior point: ") + DenseIpStatusName(r.status);
   if (!r.converged() && r.violation > kFeasibilityTolerance) {
