@@ -9,6 +9,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msg
 catkin_python_setup()
 catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet)
 
+# load_nodelet: `nodelet load` that exits once its nodelet is loaded (src/load_nodelet_main.cc).
 # A recorder that does not drop messages under load (include/rattle_bringup/bag_recorder.h): a process of
 # its own (rattle_record), or a nodelet in the manager whose topics it records (rattle_bringup/Recorder).
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -16,10 +17,12 @@ add_library(rattle_bringup_recorder src/bag_recorder.cc)
 target_link_libraries(rattle_bringup_recorder ${catkin_LIBRARIES})
 add_executable(rattle_record src/record_main.cc)
 target_link_libraries(rattle_record rattle_bringup_recorder ${catkin_LIBRARIES})
+add_executable(load_nodelet src/load_nodelet_main.cc)
+target_link_libraries(load_nodelet ${catkin_LIBRARIES})
 add_library(rattle_bringup_nodelets src/record_nodelet.cc)
 target_link_libraries(rattle_bringup_nodelets rattle_bringup_recorder ${catkin_LIBRARIES})
 
-install(TARGETS rattle_record RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS rattle_record load_nodelet RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS rattle_bringup_recorder rattle_bringup_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

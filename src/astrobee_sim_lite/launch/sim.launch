@@ -32,6 +32,10 @@
   <arg name="choreographer" default="$(arg fsw)"/>
   <arg name="rviz" default="false"/>                <!-- start rviz (needs `make setup-gui`) -->
   <arg name="pmc_command_topic" default="hw/pmc/command"/>  <!-- where the simulated PMCs listen (a fault relay) -->
+  <!-- What loads each nodelet into its manager: nodelet's own client, which stays up for the run (the robot), or
+       rattle_bringup's load_nodelet, which exits once loaded (the simulator: no process per nodelet on /clock). -->
+  <arg name="loader_pkg" default="nodelet"/>
+  <arg name="loader_type" default="nodelet"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -40,7 +44,7 @@
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" required="true"/>
 
-    <node pkg="nodelet" type="nodelet" name="sim" output="screen"
+    <node pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="sim" output="screen"
           args="load astrobee_sim_lite/Sim $(arg manager) --no-bond">
       <param name="scenario" value="$(arg scenario)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -58,23 +62,23 @@
       <remap from="hw/pmc/command" to="$(arg pmc_command_topic)"/>
     </node>
 
-    <node if="$(arg choreographer)" pkg="nodelet" type="nodelet" name="choreographer" output="screen"
+    <node if="$(arg choreographer)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="choreographer" output="screen"
           args="load astrobee_sim_lite/Choreographer $(arg manager) --no-bond">
       <param name="scenario" value="$(arg scenario)"/>
     </node>
-    <node if="$(arg fam)" pkg="nodelet" type="nodelet" name="fam" output="screen"
+    <node if="$(arg fam)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="fam" output="screen"
           args="load astrobee_sim_lite/Fam $(arg manager) --no-bond"/>
-    <node if="$(arg ctl)" pkg="nodelet" type="nodelet" name="ctl" output="screen"
+    <node if="$(arg ctl)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="ctl" output="screen"
           args="load astrobee_sim_lite/Ctl $(arg manager) --no-bond">
       <param name="scenario" value="$(arg scenario)"/>
     </node>
 
-    <node if="$(arg scripted)" pkg="nodelet" type="nodelet" name="scripted_wrench" output="screen"
+    <node if="$(arg scripted)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="scripted_wrench" output="screen"
           args="load astrobee_sim_lite/ScriptedWrench $(arg manager) --no-bond">
       <rosparam command="load" file="$(arg profile)"/>
     </node>
 
-    <node if="$(eval arg('viz') or arg('rviz'))" pkg="nodelet" type="nodelet" name="viz" output="screen"
+    <node if="$(eval arg('viz') or arg('rviz'))" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="viz" output="screen"
           args="load astrobee_sim_lite/Viz $(arg manager) --no-bond"/>
   </group>
 

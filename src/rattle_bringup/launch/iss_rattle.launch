@@ -55,6 +55,11 @@
   <arg name="obstacles_topic" default="rattle/obstacles"/>
   <arg name="pmc_command_topic" default="hw/pmc/command"/>  <!-- where the simulated PMCs listen -->
   <arg name="shutdown_delay" default="3"/>
+  <!-- What loads each nodelet: rattle_bringup's load_nodelet exits once its nodelet is in the manager. nodelet's
+       own client stays up for the run as a node on sim time, and at many times real time the 13 of them, each
+       receiving /clock, took a sixth of a run's CPU. loader_pkg:=nodelet loader_type:=nodelet for nodelet's. -->
+  <arg name="loader_pkg" default="rattle_bringup"/>
+  <arg name="loader_type" default="load_nodelet"/>
 
   <!-- The ISS and the FSW below RATTLE: the simulator with FSW's FAM, PMCs, controller (holding the robot
        until the hand-over) and choreographer (flight mode "off" at first, as on the ISS). -->
@@ -81,6 +86,8 @@
     <arg name="rviz" value="false"/>
     <arg name="fsw" value="$(arg fsw)"/>
     <arg name="pmc_command_topic" value="$(arg pmc_command_topic)"/>
+    <arg name="loader_pkg" value="$(arg loader_pkg)"/>
+    <arg name="loader_type" value="$(arg loader_type)"/>
   </include>
 
   <!-- The FSW bridge in the simulator's (FSW's) manager, so its watchdog outlives RATTLE's managers; then
@@ -90,6 +97,8 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="manager" value="$(arg sim_manager)"/>
     <arg name="set_flight_mode" value="true"/>
+    <arg name="loader_pkg" value="$(arg loader_pkg)"/>
+    <arg name="loader_type" value="$(arg loader_type)"/>
   </include>
   <include file="$(dirname)/rattle_fsw.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -112,6 +121,8 @@
     <arg if="$(arg one_process)" name="mlp_manager" value="$(arg sim_manager)"/>
     <arg if="$(arg one_process)" name="start_llp_manager" value="false"/>
     <arg if="$(arg one_process)" name="start_mlp_manager" value="false"/>
+    <arg name="loader_pkg" value="$(arg loader_pkg)"/>
+    <arg name="loader_type" value="$(arg loader_type)"/>
   </include>
 
   <group unless="$(eval arg('fault_config') == '')" ns="/$(arg ns)">
@@ -137,7 +148,7 @@
     <param name="bag" value="$(arg bag)"/>
     <rosparam param="topics" subst_value="true">$(arg record_topics)</rosparam>
   </node>
-  <node if="$(arg record_in_manager)" pkg="nodelet" type="nodelet" name="record" output="log"
+  <node if="$(arg record_in_manager)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="record" output="log"
         args="load rattle_bringup/Recorder $(arg sim_manager_path) --no-bond">
     <param name="bag" value="$(arg bag)"/>
     <param name="robot_ns" value="/$(arg ns)"/>

@@ -36,6 +36,10 @@
   <arg name="ekf_topic" default="gnc/ekf"/>
   <arg name="obstacles_topic" default="rattle/obstacles"/>  <!-- where the planners read the obstacle set -->
   <arg name="shutdown_delay" default="3"/>                 <!-- coordinator: sim seconds from DONE/FAULT to shutdown -->
+  <!-- What loads each nodelet into its manager: nodelet's own client, which stays up for the run (the robot), or
+       rattle_bringup's load_nodelet, which exits once loaded (the simulator: no process per nodelet on /clock). -->
+  <arg name="loader_pkg" default="nodelet"/>
+  <arg name="loader_type" default="nodelet"/>
 
   <machine if="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)"/>
   <machine unless="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)" env-loader="$(arg llp_env)"/>
@@ -48,13 +52,15 @@
     <arg name="start_manager" value="$(arg start_bridge_manager)"/>
     <arg name="machine" value="rattle_llp"/>
     <arg name="set_flight_mode" value="$(arg set_flight_mode)"/>
+    <arg name="loader_pkg" value="$(arg loader_pkg)"/>
+    <arg name="loader_type" value="$(arg loader_type)"/>
   </include>
 
   <group if="$(arg llp)" ns="/$(arg ns)">
     <node if="$(arg start_llp_manager)" machine="rattle_llp" pkg="nodelet" type="nodelet" name="$(arg llp_manager)"
           args="manager" output="screen"/>
 
-    <node machine="rattle_llp" pkg="nodelet" type="nodelet" name="estimator" output="screen"
+    <node machine="rattle_llp" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="estimator" output="screen"
           args="load rattle_estimator/Estimator $(arg llp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <remap from="rattle/applied_wrench" to="$(arg applied_wrench)"/>
@@ -62,7 +68,7 @@
       <param name="scenario" value="$(arg scenario)"/>
       <rosparam command="load" file="$(find rattle_estimator)/config/estimator.yaml"/>
     </node>
-    <node machine="rattle_llp" pkg="nodelet" type="nodelet" name="control" output="screen"
+    <node machine="rattle_llp" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="control" output="screen"
           args="load rattle_control/Control $(arg llp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>
@@ -72,7 +78,7 @@
   <group if="$(arg mlp)" ns="/$(arg ns)">
     <node if="$(arg start_mlp_manager)" machine="rattle_mlp" pkg="nodelet" type="nodelet" name="$(arg mlp_manager)"
           args="manager" output="screen" required="$(arg mlp_required)"/>
-    <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="global_planner" output="screen"
+    <node machine="rattle_mlp" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="global_planner" output="screen"
           args="load rattle_planner/GlobalPlanner $(arg mlp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <remap from="rattle/obstacles" to="$(arg obstacles_topic)"/>
@@ -80,7 +86,7 @@
       <param name="wait_for_handover" value="$(arg wait_for_handover)"/>
       <rosparam command="load" file="$(find rattle_planner)/config/global_planner.yaml"/>
     </node>
-    <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="local_planner" output="screen"
+    <node machine="rattle_mlp" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="local_planner" output="screen"
           args="load rattle_planner/LocalPlanner $(arg mlp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <remap from="rattle/obstacles" to="$(arg obstacles_topic)"/>
@@ -88,7 +94,7 @@
       <param name="info_aware" value="$(arg info_aware)"/>
       <rosparam command="load" file="$(find rattle_planner)/config/local_planner.yaml"/>
     </node>
-    <node machine="rattle_mlp" pkg="nodelet" type="nodelet" name="coordinator" output="screen"
+    <node machine="rattle_mlp" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="coordinator" output="screen"
           args="load rattle_planner/Coordinator $(arg mlp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>
       <param name="scenario" value="$(arg scenario)"/>

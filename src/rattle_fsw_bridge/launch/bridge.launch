@@ -7,6 +7,10 @@
   <arg name="manager" default="fsw_bridge"/>
   <arg name="start_manager" default="false"/>     <!-- true: start `manager` here (a bridge of its own) -->
   <arg name="machine" default=""/>                <!-- a <machine> name declared by the including file, or none -->
+  <!-- What loads each nodelet into its manager: nodelet's own client, which stays up for the run (the robot), or
+       rattle_bringup's load_nodelet, which exits once loaded (the simulator: no process per nodelet on /clock). -->
+  <arg name="loader_pkg" default="nodelet"/>
+  <arg name="loader_type" default="nodelet"/>
   <arg name="inverse_fam" default="true"/>
   <arg name="handover" default="true"/>
   <arg name="inertia_relay" default="true"/>
@@ -18,16 +22,16 @@
   <group ns="/$(arg ns)">
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" machine="$(arg machine)"/>
-    <node if="$(arg inverse_fam)" pkg="nodelet" type="nodelet" name="inverse_fam" output="screen"
+    <node if="$(arg inverse_fam)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="inverse_fam" output="screen"
           machine="$(arg machine)" args="load rattle_fsw_bridge/InverseFam $(arg manager) --no-bond"/>
-    <node if="$(arg handover)" pkg="nodelet" type="nodelet" name="handover" output="screen"
+    <node if="$(arg handover)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="handover" output="screen"
           machine="$(arg machine)" args="load rattle_fsw_bridge/Handover $(arg manager) --no-bond">
       <param name="set_flight_mode" value="$(arg set_flight_mode)"/>
       <param if="$(eval arg('flight_mode') != '')" name="flight_mode" value="$(arg flight_mode)"/>
       <param if="$(eval arg('command_timeout') != '')" name="command_timeout" value="$(arg command_timeout)"/>
       <param if="$(eval arg('rattle_controller') != '')" name="rattle_controller" value="$(arg rattle_controller)"/>
     </node>
-    <node if="$(arg inertia_relay)" pkg="nodelet" type="nodelet" name="inertia_relay" output="screen"
+    <node if="$(arg inertia_relay)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="inertia_relay" output="screen"
           machine="$(arg machine)" args="load rattle_fsw_bridge/InertiaRelay $(arg manager) --no-bond"/>
   </group>
 </launch>
