@@ -24,11 +24,15 @@
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospkg</exec_depend>
   <exec_depend>rosgraph</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
-  <exec_depend>ff_msgs</exec_depend>
-  <exec_depend>rattle_msgs</exec_depend>
+  <!-- the recorder records the navigation update's messages by type (bag_recorder.cc) -->
+  <depend>ff_msgs</depend>
+  <depend>ff_hw_msgs</depend>
+  <depend>rattle_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <exec_depend>rattle_core</exec_depend>
   <exec_depend>astrobee_sim_lite</exec_depend>
   <exec_depend>rattle_estimator</exec_depend>

@@ -1,21 +1,98 @@
 #include "rattle_bringup/bag_recorder.h"
 
+#include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
+#include <ff_msgs/ControlState.h>
+#include <ff_msgs/EkfState.h>
+#include <ff_msgs/FamCommand.h>
+#include <geometry_msgs/InertiaStamped.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/TubeState.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Imu.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <sstream>
+#include <stdexcept>
 
 namespace rattle_bringup {
 
-BagRecorder::BagRecorder(ros::NodeHandle nh, const std::string& path, const std::vector<std::string>& topics,
-                         int queue)
-    : path_(path) {
-  bag_.open(path_ + ".active", rosbag::bagmode::Write);
-  for (const std::string& topic : topics) {
-    const std::string resolved = nh.resolveName(topic);
-    subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
-        resolved, static_cast<uint32_t>(queue),
-        [this, resolved](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) { Write(resolved, event); },
-        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+namespace {
+
+// "TOPIC" or "TOPIC TYPE".
+std::pair<std::string, std::string> TopicAndType(const std::string& entry) {
+  std::istringstream in(entry);
+  std::string topic, type, extra;
+  in >> topic >> type >> extra;
+  if (topic.empty() || !extra.empty()) {
+    throw std::invalid_argument("~topics: \"" + entry + "\" is not \"TOPIC\" or \"TOPIC TYPE\"");
   }
+  return {topic, type};
+}
+
+}  // namespace
+
+template <class M>
+ros::Subscriber BagRecorder::Subscribe(BagRecorder* recorder, ros::NodeHandle& nh, const std::string& topic,
+                                       std::uint32_t queue) {
+  return nh.subscribe<M>(
+      topic, queue, [recorder, topic](const ros::MessageEvent<M const>& event) { recorder->Write(topic, event); },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+}
+
+const std::vector<std::pair<std::string, BagRecorder::Subscriber>>& BagRecorder::Recordings() {
+  static const std::vector<std::pair<std::string, Subscriber>> recordings = {
+      {ros::message_traits::datatype<rosgraph_msgs::Clock>(), &Subscribe<rosgraph_msgs::Clock>},
+      {ros::message_traits::datatype<ff_msgs::EkfState>(), &Subscribe<ff_msgs::EkfState>},
+      {ros::message_traits::datatype<ff_msgs::FamCommand>(), &Subscribe<ff_msgs::FamCommand>},
+      {ros::message_traits::datatype<ff_msgs::ControlState>(), &Subscribe<ff_msgs::ControlState>},
+      {ros::message_traits::datatype<ff_hw_msgs::PmcCommand>(), &Subscribe<ff_hw_msgs::PmcCommand>},
+      {ros::message_traits::datatype<ff_hw_msgs::PmcTelemetry>(), &Subscribe<ff_hw_msgs::PmcTelemetry>},
+      {ros::message_traits::datatype<geometry_msgs::PoseStamped>(), &Subscribe<geometry_msgs::PoseStamped>},
+      {ros::message_traits::datatype<geometry_msgs::TwistStamped>(), &Subscribe<geometry_msgs::TwistStamped>},
+      {ros::message_traits::datatype<geometry_msgs::WrenchStamped>(), &Subscribe<geometry_msgs::WrenchStamped>},
+      {ros::message_traits::datatype<geometry_msgs::InertiaStamped>(), &Subscribe<geometry_msgs::InertiaStamped>},
+      {ros::message_traits::datatype<sensor_msgs::Imu>(), &Subscribe<sensor_msgs::Imu>},
+      {ros::message_traits::datatype<rattle_msgs::ParamEstimate>(), &Subscribe<rattle_msgs::ParamEstimate>},
+      {ros::message_traits::datatype<rattle_msgs::TubeState>(), &Subscribe<rattle_msgs::TubeState>},
+  };
+  return recordings;
+}
+
+std::vector<std::string> BagRecorder::TypedRecordings() {
+  std::vector<std::string> types;
+  for (const auto& r : Recordings()) types.push_back(r.first);
+  return types;
+}
+
+BagRecorder::BagRecorder(ros::NodeHandle nh, const std::string& path, const std::vector<std::string>& topics,
+                         int queue, bool typed)
+    : path_(path) {
+  // Every entry checked before the bag is opened: a bad list leaves no file behind.
+  std::vector<std::pair<std::string, Subscriber>> plan;
+  for (const std::string& entry : topics) {
+    const auto topic_type = TopicAndType(entry);
+    Subscriber subscribe = &Subscribe<topic_tools::ShapeShifter>;
+    if (!topic_type.second.empty()) {
+      const auto& recordings = Recordings();
+      const auto it = std::find_if(recordings.begin(), recordings.end(),
+                                   [&](const auto& r) { return r.first == topic_type.second; });
+      if (it == recordings.end()) {
+        std::string known;
+        for (const auto& r : recordings) known += (known.empty() ? "" : ", ") + r.first;
+        throw std::invalid_argument("~topics: " + topic_type.first + " cannot be recorded as " + topic_type.second +
+                                    " (types: " + known + "; or give no type)");
+      }
+      if (typed) subscribe = it->second;
+    }
+    plan.emplace_back(nh.resolveName(topic_type.first), subscribe);
+  }
+  bag_.open(path_ + ".active", rosbag::bagmode::Write);
+  for (const auto& p : plan) subs_.push_back(p.second(this, nh, p.first, static_cast<std::uint32_t>(queue)));
 }
 
 std::size_t BagRecorder::Close() {
@@ -37,7 +114,8 @@ std::size_t BagRecorder::written() {
   return written_;
 }
 
-void BagRecorder::Write(const std::string& topic, const ros::MessageEvent<topic_tools::ShapeShifter const>& event) {
+template <class M>
+void BagRecorder::Write(const std::string& topic, const ros::MessageEvent<M const>& event) {
   // Bag time as rosbag record's: the clock on receipt (sim time once /clock runs; messages before the first
   // clock tick get the smallest time a bag can hold).
   const ros::Time t = std::max(event.getReceiptTime(), ros::TIME_MIN);

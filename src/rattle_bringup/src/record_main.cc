@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <thread>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,9 @@ int main(int argc, char** argv) {
     ros::shutdown();
   } catch (const rosbag::BagException& e) {
     ROS_FATAL("rattle_record: %s: %s", path.c_str(), e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a bad ~topics entry
+    ROS_FATAL("rattle_record: %s", e.what());
     return 2;
   }
   return 0;

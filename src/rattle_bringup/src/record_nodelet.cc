@@ -4,8 +4,12 @@
 // Same parameters as rattle_record (~bag, ~topics, ~queue); the bag is closed when the nodelet is unloaded
 // or its manager exits. In deterministic mode (sim_deterministic in ~robot_ns) it tells the simulator it is
 // ready once subscribed (the simulator's ~deterministic_ready_only), so the first messages are recorded.
+// Its subscriptions have a callback queue of their own, which one thread empties every 5 ms of wall time:
+// served by the manager's threads, each of the ~15 messages of a navigation update woke two of them (the
+// manager's dispatcher, then a worker), which cost a deterministic run a fifth of its loop.
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <atomic>
@@ -47,7 +51,9 @@ class RecorderNodelet : public nodelet::Nodelet {
       if (path_.empty() || topics.empty()) {
         throw rattle::SettingsError("bag", "~bag (a file path) and ~topics (a non-empty list) are required");
       }
-      recorder_ = std::make_unique<BagRecorder>(getNodeHandle(), path_, topics, queue);
+      ros::NodeHandle nh(getNodeHandle());
+      nh.setCallbackQueue(&queue_);
+      recorder_ = std::make_unique<BagRecorder>(nh, path_, topics, queue, /*typed=*/true);
     } catch (const std::exception& e) {
       // No bag means no run: the manager goes down and the launch fails visibly.
       NODELET_FATAL_STREAM("rattle_bringup/Recorder: " << e.what());
@@ -58,7 +64,11 @@ class RecorderNodelet : public nodelet::Nodelet {
     // The bag is closed as soon as ROS shuts down, not when the manager gets round to unloading this
     // nodelet (after the others: a nodelet slow to go would leave no bag).
     watcher_ = std::thread([this] {
-      while (!stop_ && ros::ok()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      while (!stop_ && ros::ok()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        queue_.callAvailable(ros::WallDuration(0));
+      }
+      queue_.callAvailable(ros::WallDuration(0));
       if (!stop_) Close();
     });
     NODELET_INFO_STREAM("rattle_bringup/Recorder: recording " << topics.size() << " topics into " << path_);
@@ -73,6 +83,7 @@ class RecorderNodelet : public nodelet::Nodelet {
   }
 
   std::string path_;
+  ros::CallbackQueue queue_;  // declared before recorder_: it outlives the subscriptions that feed it
   std::unique_ptr<BagRecorder> recorder_;
   std::atomic<bool> stop_{false};
   std::mutex close_mutex_;

@@ -31,8 +31,8 @@ void SimLockstep::AnswerLink(const ros::Time& stamp, int forwarded) {
   if (on_ && !link_.empty()) Publish(link_pub_, link_, stamp, forwarded);
 }
 
-void SimLockstep::Publish(const ros::Publisher& pub, const std::string& component, const ros::Time& stamp,
-                          int commands) {
+void SimLockstep::Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component,
+                          const ros::Time& stamp, int commands) {
   rattle_msgs::SimAck msg;  // a local: components answer from several callback threads
   msg.header.stamp = stamp;
   msg.component = component;

@@ -18,6 +18,7 @@
 
 #include "astrobee_sim_lite/hold_controller.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 
@@ -43,7 +44,8 @@ class CtlRos {
   bool flight_enabled_ = false;         // flight mode: speed > 0 and control_enabled
   std::string mode_name_ = "none";
   std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0;
-  ros::Publisher pub_command_, pub_diag_;
+  rattle::SharedPublisher<ff_msgs::FamCommand> pub_command_;
+  ros::Publisher pub_diag_;
   rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf
   bool heard_mode_ = false, heard_inertia_ = false;
   ros::Subscriber sub_ekf_, sub_mode_, sub_inertia_;

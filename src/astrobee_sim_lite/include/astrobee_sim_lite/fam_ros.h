@@ -15,6 +15,7 @@
 #include <string>
 
 #include "rattle_core/fam_model.h"
+#include "rattle_core/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 
@@ -34,7 +35,8 @@ class FamRos {
   bool inertia_received_ = false;
   std::uint64_t commands_ = 0, waiting_for_inertia_ = 0, rejected_nonfinite_ = 0, bad_speed_ = 0, saturated_ = 0;
   double last_shortfall_ = 0.0;  // |commanded - achievable| of the last saturated command [N, N m]
-  ros::Publisher pub_pmc_, pub_diag_;
+  rattle::SharedPublisher<ff_hw_msgs::PmcCommand> pub_pmc_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_command_, sub_mode_, sub_inertia_;
   ros::Timer diag_timer_;
   ff_hw_msgs::PmcCommand pmc_msg_;

@@ -27,6 +27,7 @@
 #include <map>
 #include <thread>
 #include <vector>
+#include "rattle_core/shared_publisher.h"
 
 #include "astrobee_sim_lite/simulator.h"
 
@@ -148,8 +149,15 @@ class SimRos {
   std::uint64_t nan_outputs_suppressed_ = 0;
   std::atomic<std::uint64_t> malformed_pmc_commands_{0};  // counted by the subscriber, read by the loop
 
-  ros::Publisher pub_ekf_, pub_pose_, pub_twist_, pub_imu_, pub_wrench_, pub_obstacles_, pub_clock_, pub_diag_;
-  ros::Publisher pub_pmc_state_, pub_pmc_telemetry_;  // actuator: fam
+  // Every navigation update's messages through shared pointers (rattle_core/shared_publisher.h).
+  rattle::SharedPublisher<ff_msgs::EkfState> pub_ekf_;
+  rattle::SharedPublisher<geometry_msgs::PoseStamped> pub_pose_;
+  rattle::SharedPublisher<geometry_msgs::TwistStamped> pub_twist_;
+  rattle::SharedPublisher<sensor_msgs::Imu> pub_imu_;
+  rattle::SharedPublisher<geometry_msgs::WrenchStamped> pub_wrench_;
+  rattle::SharedPublisher<rosgraph_msgs::Clock> pub_clock_;
+  rattle::SharedPublisher<ff_hw_msgs::PmcTelemetry> pub_pmc_telemetry_;  // actuator: fam
+  ros::Publisher pub_obstacles_, pub_diag_, pub_pmc_state_;
   ros::Subscriber sub_command_;
   std::vector<ros::Subscriber> sub_acks_;  // deterministic mode: sim/ack/<component>, one per component and link
   ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics

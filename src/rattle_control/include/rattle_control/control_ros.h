@@ -30,6 +30,7 @@
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 
 namespace rattle_control {
 
@@ -93,7 +94,10 @@ class ControlRos {
   bool design_pending_ = false, stop_ = false;
   double design_mass_ = 0.0, design_sigma_ = 0.0;
 
-  ros::Publisher pub_command_, pub_traj_, pub_tube_, pub_tube_state_, pub_status_, pub_diag_;
+  rattle::SharedPublisher<ff_msgs::FamCommand> pub_command_;
+  rattle::SharedPublisher<ff_msgs::ControlState> pub_traj_;
+  rattle::SharedPublisher<rattle_msgs::TubeState> pub_tube_state_;
+  ros::Publisher pub_tube_, pub_status_, pub_diag_;
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;

@@ -6,10 +6,13 @@
 // LaggedInput. The simulator waits for every answer before it steps on (astrobee_sim_lite's
 // ~deterministic_components), so a run is the same on any machine, at any load and any speed.
 
+#include <rattle_msgs/SimAck.h>
 #include <ros/ros.h>
 
 #include <cstdint>
 #include <string>
+
+#include "rattle_core/shared_publisher.h"
 
 namespace rattle {
 
@@ -45,8 +48,9 @@ class SimLockstep {
   bool ready_ = false;
   std::string component_, link_;
   std::uint64_t late_inputs_ = 0;
-  ros::Publisher pub_, link_pub_;
-  void Publish(const ros::Publisher& pub, const std::string& component, const ros::Time& stamp, int commands);
+  SharedPublisher<rattle_msgs::SimAck> pub_, link_pub_;
+  void Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component, const ros::Time& stamp,
+               int commands);
 };
 
 }  // namespace rattle

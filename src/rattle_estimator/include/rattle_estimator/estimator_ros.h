@@ -19,6 +19,7 @@
 
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 #include "rattle_estimator/param_estimator.h"
 
 namespace rattle_estimator {
@@ -57,7 +58,9 @@ class EstimatorRos {
 
   rattle::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
 
-  ros::Publisher pub_estimate_, pub_inertia_, pub_diag_;
+  rattle::SharedPublisher<rattle_msgs::ParamEstimate> pub_estimate_;
+  rattle::SharedPublisher<geometry_msgs::InertiaStamped> pub_inertia_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
   rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf once processed
   std::string com_source_ = "configuration";  // where the centre of mass in use came from

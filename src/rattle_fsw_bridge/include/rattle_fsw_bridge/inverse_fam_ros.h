@@ -21,6 +21,7 @@
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
 
 namespace rattle_fsw_bridge {
@@ -48,7 +49,8 @@ class InverseFamRos {
                 bad_flight_modes_ = 0, bad_inertia_ = 0, telemetry_ = 0, speed_corrections_ = 0;
   double max_speed_correction_ = 0.0;  // [rad/s]
   std::string last_malformed_;
-  ros::Publisher pub_wrench_, pub_diag_;
+  rattle::SharedPublisher<geometry_msgs::WrenchStamped> pub_wrench_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_pmc_, sub_telemetry_, sub_mode_, sub_inertia_;
   ros::WallTimer diag_timer_;
   geometry_msgs::WrenchStamped wrench_msg_;
