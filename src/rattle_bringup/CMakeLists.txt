@@ -4,7 +4,7 @@ project(rattle_bringup)
 # The whole stack: launch files, scenarios, rviz view, the recorder, the `rattle` command and its
 # Python package, and the whole-stack tests. rattle_core's CFG_EXTRAS set the build type and flags.
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msgs nodelet pluginlib rattle_core
-  rattle_estimator rattle_control rattle_planner ff_msgs ff_hw_msgs rattle_msgs geometry_msgs sensor_msgs rosgraph_msgs)
+  rattle_estimator rattle_control rattle_planner ff_msgs ff_hw_msgs rattle_msgs geometry_msgs sensor_msgs rosgraph_msgs visualization_msgs)
 
 catkin_python_setup()
 catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet)

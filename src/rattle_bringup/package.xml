@@ -33,6 +33,7 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>rattle_core</exec_depend>
   <exec_depend>astrobee_sim_lite</exec_depend>
   <exec_depend>rattle_estimator</exec_depend>

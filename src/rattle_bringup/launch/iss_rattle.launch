@@ -34,22 +34,22 @@
        messages reach the recorder intraprocess, a quarter less wall time than a recorder process. -->
   <arg name="sim_manager_path" value="$(eval '/' + (arg('ns') + '/' if arg('ns') else '') + arg('sim_manager'))"/>
   <arg name="record_in_manager" value="$(eval arg('record') and arg('one_process') and arg('deterministic'))"/>
-  <!-- What a run records; "TOPIC TYPE" for a navigation update's topics: the recorder in the manager takes
-       those as their type (no serialisation for it), a recorder process as bytes (rattle_bringup/bag_recorder.h) -->
+  <!-- What a run records, "TOPIC TYPE" where the publisher is a shared pointer's: the recorder in the manager
+       takes those as their type (no serialisation for it), a recorder process as bytes (bag_recorder.h) -->
   <arg name="record_topics" value="[/clock rosgraph_msgs/Clock, /tf, /diagnostics,
                                      $(arg ns)/gnc/ekf ff_msgs/EkfState, $(arg ns)/gnc/ctl/command ff_msgs/FamCommand,
                                      $(arg ns)/loc/truth/pose geometry_msgs/PoseStamped,
                                      $(arg ns)/loc/truth/twist geometry_msgs/TwistStamped, $(arg ns)/hw/imu sensor_msgs/Imu,
                                      $(arg ns)/sim/applied_wrench geometry_msgs/WrenchStamped,
-                                     $(arg ns)/hw/pmc/command ff_hw_msgs/PmcCommand, $(arg ns)/hw/pmc/state,
-                                     $(arg ns)/hw/pmc/telemetry ff_hw_msgs/PmcTelemetry, $(arg ns)/mob/flight_mode,
-                                     $(arg ns)/rattle/obstacles, $(arg ns)/rattle/param_est rattle_msgs/ParamEstimate,
-                                     $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est geometry_msgs/InertiaStamped,
-                                     $(arg ns)/rattle/global_plan, $(arg ns)/rattle/local_plan, $(arg ns)/rattle/info_weights,
-                                     $(arg ns)/rattle/tube, $(arg ns)/rattle/tube_state rattle_msgs/TubeState,
-                                     $(arg ns)/rattle/status, $(arg ns)/rattle/global_plan/markers,
+                                     $(arg ns)/hw/pmc/command ff_hw_msgs/PmcCommand, $(arg ns)/hw/pmc/state ff_hw_msgs/PmcState,
+                                     $(arg ns)/hw/pmc/telemetry ff_hw_msgs/PmcTelemetry, $(arg ns)/mob/flight_mode ff_msgs/FlightMode,
+                                     $(arg ns)/rattle/obstacles rattle_msgs/EllipsoidArray, $(arg ns)/rattle/param_est rattle_msgs/ParamEstimate,
+                                     $(arg ns)/mob/inertia geometry_msgs/InertiaStamped, $(arg ns)/mob/inertia_est geometry_msgs/InertiaStamped,
+                                     $(arg ns)/rattle/global_plan rattle_msgs/Plan, $(arg ns)/rattle/local_plan rattle_msgs/Plan, $(arg ns)/rattle/info_weights rattle_msgs/InfoWeights,
+                                     $(arg ns)/rattle/tube rattle_msgs/Tube, $(arg ns)/rattle/tube_state rattle_msgs/TubeState,
+                                     $(arg ns)/rattle/status rattle_msgs/Status, $(arg ns)/rattle/global_plan/markers visualization_msgs/MarkerArray,
                                      $(arg ns)/rattle/applied_wrench geometry_msgs/WrenchStamped,
-                                     $(arg ns)/rattle/fsw/handover, $(arg ns)/gnc/ctl/traj ff_msgs/ControlState, $(arg ns)/heartbeat]"/>
+                                     $(arg ns)/rattle/fsw/handover rattle_msgs/Handover, $(arg ns)/gnc/ctl/traj ff_msgs/ControlState, $(arg ns)/heartbeat]"/>
   <arg name="mlp" default="true"/>               <!-- false: RATTLE's MLP-like half runs elsewhere (another host) -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>

@@ -1,18 +1,27 @@
 #include "rattle_bringup/bag_recorder.h"
 
 #include <ff_hw_msgs/PmcCommand.h>
+#include <ff_hw_msgs/PmcState.h>
 #include <ff_hw_msgs/PmcTelemetry.h>
 #include <ff_msgs/ControlState.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
+#include <ff_msgs/FlightMode.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Handover.h>
+#include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Status.h>
+#include <rattle_msgs/Tube.h>
 #include <rattle_msgs/TubeState.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/Imu.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -59,6 +68,15 @@ const std::vector<std::pair<std::string, BagRecorder::Subscriber>>& BagRecorder:
       {ros::message_traits::datatype<sensor_msgs::Imu>(), &Subscribe<sensor_msgs::Imu>},
       {ros::message_traits::datatype<rattle_msgs::ParamEstimate>(), &Subscribe<rattle_msgs::ParamEstimate>},
       {ros::message_traits::datatype<rattle_msgs::TubeState>(), &Subscribe<rattle_msgs::TubeState>},
+      {ros::message_traits::datatype<ff_hw_msgs::PmcState>(), &Subscribe<ff_hw_msgs::PmcState>},
+      {ros::message_traits::datatype<ff_msgs::FlightMode>(), &Subscribe<ff_msgs::FlightMode>},
+      {ros::message_traits::datatype<rattle_msgs::EllipsoidArray>(), &Subscribe<rattle_msgs::EllipsoidArray>},
+      {ros::message_traits::datatype<rattle_msgs::Plan>(), &Subscribe<rattle_msgs::Plan>},
+      {ros::message_traits::datatype<rattle_msgs::InfoWeights>(), &Subscribe<rattle_msgs::InfoWeights>},
+      {ros::message_traits::datatype<rattle_msgs::Tube>(), &Subscribe<rattle_msgs::Tube>},
+      {ros::message_traits::datatype<rattle_msgs::Status>(), &Subscribe<rattle_msgs::Status>},
+      {ros::message_traits::datatype<rattle_msgs::Handover>(), &Subscribe<rattle_msgs::Handover>},
+      {ros::message_traits::datatype<visualization_msgs::MarkerArray>(), &Subscribe<visualization_msgs::MarkerArray>},
   };
   return recordings;
 }

@@ -8,6 +8,7 @@ namespace rattle {
 
 namespace {
 constexpr std::size_t kMaxFaultMessage = 128;  // ff_util::FreeFlyerNodelet::AssertFault
+constexpr double kFirstBeat = 0.05;             // [s wall] after Start
 }  // namespace
 
 void Heartbeat::Start(ros::NodeHandle nh, const std::string& node, double rate) {
@@ -15,10 +16,12 @@ void Heartbeat::Start(ros::NodeHandle nh, const std::string& node, double rate) 
   msg_.node = node;
   msg_.nodelet_manager = ros::this_node::getName();
   pub_ = nh.advertise<ff_msgs::Heartbeat>(topics::kHeartbeat, 5);
-  timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), [this](const ros::WallTimerEvent&) {
+  const auto beat = [this](const ros::WallTimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     Publish();
-  });
+  };
+  first_ = nh.createWallTimer(ros::WallDuration(std::min(kFirstBeat, 1.0 / rate)), beat, /*oneshot=*/true);
+  timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), beat);
 }
 
 void Heartbeat::Raise(std::uint32_t id, const std::string& message) {

@@ -17,6 +17,7 @@
 
 #include "rattle_core/flight_modes.h"
 #include "rattle_core/rigid_body_model.h"
+#include "rattle_core/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 
@@ -34,7 +35,9 @@ class ChoreographerRos {
   bool SetInertia(ff_msgs::SetInertia::Request& req, ff_msgs::SetInertia::Response& res);
   void PublishMode(const rattle::FlightModeSpec& mode);
 
-  ros::Publisher pub_mode_, pub_inertia_, pub_diag_;
+  rattle::SharedPublisher<ff_msgs::FlightMode> pub_mode_;
+  rattle::SharedPublisher<geometry_msgs::InertiaStamped> pub_inertia_;
+  ros::Publisher pub_diag_;
   ros::ServiceServer srv_mode_, srv_inertia_;
   geometry_msgs::InertiaStamped inertia_msg_;
 };

@@ -2,6 +2,7 @@
 // ROS layer of astrobee_sim_lite: owns the parameters, publishers and subscriber, and runs the
 // simulator on its own thread, paced to `real_time_factor` against the wall clock.
 
+#include <rattle_msgs/EllipsoidArray.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_hw_msgs/PmcCommand.h>
 #include <ff_hw_msgs/PmcState.h>
@@ -157,7 +158,9 @@ class SimRos {
   rattle::SharedPublisher<geometry_msgs::WrenchStamped> pub_wrench_;
   rattle::SharedPublisher<rosgraph_msgs::Clock> pub_clock_;
   rattle::SharedPublisher<ff_hw_msgs::PmcTelemetry> pub_pmc_telemetry_;  // actuator: fam
-  ros::Publisher pub_obstacles_, pub_diag_, pub_pmc_state_;
+  rattle::SharedPublisher<rattle_msgs::EllipsoidArray> pub_obstacles_;
+  rattle::SharedPublisher<ff_hw_msgs::PmcState> pub_pmc_state_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_command_;
   std::vector<ros::Subscriber> sub_acks_;  // deterministic mode: sim/ack/<component>, one per component and link
   ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics

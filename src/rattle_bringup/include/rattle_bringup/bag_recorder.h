@@ -38,7 +38,8 @@ class BagRecorder {
   // Unsubscribes, closes the bag and renames it; returns the number of messages written. Idempotent.
   std::size_t Close();
   std::size_t written();
-  // The message types a topic can be recorded as ("ff_msgs/EkfState", ...): those of every navigation update.
+  // The message types a topic can be recorded as ("ff_msgs/EkfState", ...): those the simulator and RATTLE
+  // publish as shared pointers (all but diagnostics and heartbeats).
   static std::vector<std::string> TypedRecordings();
 
  private:

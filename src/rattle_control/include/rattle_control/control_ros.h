@@ -97,7 +97,9 @@ class ControlRos {
   rattle::SharedPublisher<ff_msgs::FamCommand> pub_command_;
   rattle::SharedPublisher<ff_msgs::ControlState> pub_traj_;
   rattle::SharedPublisher<rattle_msgs::TubeState> pub_tube_state_;
-  ros::Publisher pub_tube_, pub_status_, pub_diag_;
+  rattle::SharedPublisher<rattle_msgs::Tube> pub_tube_;
+  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;

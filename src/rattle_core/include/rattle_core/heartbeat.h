@@ -2,7 +2,9 @@
 // A node's ff_msgs/Heartbeat, as FSW's ff_util::FreeFlyerNodelet sends it (library rattle_core_ros):
 // on `heartbeat` at 1 Hz of wall time (FSW's sys_monitor times heartbeats out after 1.1 s), with the
 // node's name, the nodelet manager it runs in, and the faults it currently has. A raised fault is
-// published at once, as FSW does, and again with every heartbeat until cleared. Thread-safe.
+// published at once, as FSW does, and again with every heartbeat until cleared. The first heartbeat goes
+// out 50 ms after Start, not a period later: a deterministic run's hand-over waits for the controller's
+// first heartbeat before the simulator starts. Thread-safe.
 
 #include <ff_msgs/Heartbeat.h>
 #include <ros/ros.h>
@@ -30,7 +32,7 @@ class Heartbeat {
   mutable std::mutex mutex_;
   ff_msgs::Heartbeat msg_;
   ros::Publisher pub_;
-  ros::WallTimer timer_;
+  ros::WallTimer first_, timer_;
 };
 
 }  // namespace rattle

@@ -26,6 +26,7 @@
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 #include "rattle_fsw_bridge/handover.h"
 #include "rattle_fsw_bridge/service_caller.h"
 
@@ -63,7 +64,8 @@ class HandoverRos {
   rattle::Heartbeat* heartbeat_ = nullptr;
   std::string config_error_;
   ros::NodeHandle nh_;
-  ros::Publisher pub_handover_, pub_diag_;
+  rattle::SharedPublisher<rattle_msgs::Handover> pub_handover_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_mode_, sub_inertia_, sub_pmc_, sub_heartbeat_, sub_command_, sub_status_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;

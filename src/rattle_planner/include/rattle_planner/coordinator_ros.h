@@ -18,6 +18,7 @@
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 #include "rattle_planner/coordinator.h"
 
 namespace rattle_planner {
@@ -59,7 +60,8 @@ class CoordinatorRos {
   bool in_control_ = false;   // rattle/fsw/handover (true without ~wait_for_handover)
   bool plan_before_start_ = false;  // a global plan arrived while IDLE (it counts once started)
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
-  ros::Publisher pub_status_, pub_diag_;
+  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;

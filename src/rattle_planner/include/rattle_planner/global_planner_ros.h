@@ -5,6 +5,9 @@
 // blocks the rest of the plan, when the mass estimate moves past the threshold, or on the
 // rattle/replan service. Publishes rattle/global_plan (latched), markers, rattle/status, diagnostics.
 
+#include <visualization_msgs/MarkerArray.h>
+#include <rattle_msgs/Status.h>
+#include <rattle_msgs/Plan.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
@@ -25,6 +28,7 @@
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
@@ -92,7 +96,10 @@ class GlobalPlannerRos {
 
   std::thread worker_;
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
-  ros::Publisher pub_plan_, pub_markers_, pub_status_, pub_diag_;
+  rattle::SharedPublisher<rattle_msgs::Plan> pub_plan_;
+  rattle::SharedPublisher<visualization_msgs::MarkerArray> pub_markers_;
+  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_;
   // Deterministic mode: plans while answering the gnc/ekf that triggered it (answered once the plan and
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect

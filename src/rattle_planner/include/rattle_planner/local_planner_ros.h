@@ -6,6 +6,8 @@
 // from the latest state, warm-started from the previous plan, and publishes rattle/local_plan,
 // rattle/info_weights, rattle/status (node local_planner) and diagnostics.
 
+#include <rattle_msgs/Status.h>
+#include <rattle_msgs/InfoWeights.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
 #include <rattle_msgs/EllipsoidArray.h>
@@ -26,6 +28,7 @@
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/sim_lockstep.h"
+#include "rattle_core/shared_publisher.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
@@ -104,7 +107,10 @@ class LocalPlannerRos {
   int period_retries_ = 0;   // retries made since the last solved plan or replan period
   std::uint64_t retries_ = 0;
   bool faulted_ = false;     // FAULT reported for the current streak
-  ros::Publisher pub_plan_, pub_weights_, pub_status_, pub_diag_;
+  rattle::SharedPublisher<rattle_msgs::Plan> pub_plan_;
+  rattle::SharedPublisher<rattle_msgs::InfoWeights> pub_weights_;
+  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_, sub_tube_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
