@@ -16,6 +16,7 @@
        (they read sim_deterministic in the robot's namespace); unpaced: no real-time pacing at all -->
   <arg name="deterministic" default="false"/>
   <arg name="deterministic_components" default="[]"/>
+  <arg name="deterministic_drain" default="1.0"/>   <!-- wall seconds from the last update to the shutdown -->
   <!-- ... and then, in order, each link after the nozzles to answer the messages the link before it published -->
   <arg name="deterministic_chain" default="[]"/>
   <!-- ... and, before the first step, for these to say they are ready (no answers: the recorder) -->
@@ -41,6 +42,7 @@
 
   <group ns="/$(arg ns)">
     <param name="sim_deterministic" value="$(arg deterministic)"/>
+    <param name="sim_deterministic_drain" value="$(arg deterministic_drain)"/>
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" required="true"/>
 

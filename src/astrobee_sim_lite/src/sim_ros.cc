@@ -64,6 +64,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     table.Add("deterministic_timeout", &settings_.deterministic_timeout, rattle::Range::Positive());
     table.Add("unpaced", &settings_.unpaced);
     table.Load(rattle::PrivateParams(pnh));
+    final_drain_ = rattle::FinalDrain(nh);
     if (settings_.scenario_path.empty()) {
       throw rattle::SettingsError(table.Path("scenario"), "is required (path of the scenario YAML file)");
     }
@@ -388,7 +389,7 @@ void SimRos::Loop() {
         // Deterministic mode: the answers to the last update (and this report) reach a recorder in this
         // manager before the shutdown drops what is still queued, so the bag ends the same in every run.
         if (settings_.deterministic) {
-          std::this_thread::sleep_for(std::chrono::duration<double>(rattle::kDeterministicFinalDrain));
+          std::this_thread::sleep_for(std::chrono::duration<double>(final_drain_));
         }
         ros::requestShutdown();
       }

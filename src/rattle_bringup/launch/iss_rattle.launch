@@ -84,6 +84,8 @@
     <arg name="wait_for_truth_subscribers" value="$(eval (1 if arg('record') and not arg('record_in_manager') else 0) + (0 if arg('fsw') else 1))"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="deterministic" value="$(arg deterministic)"/>
+    <!-- the end's drain: everything in one manager with its recorder, messages are delivered on publication -->
+    <arg name="deterministic_drain" value="$(eval 0.25 if arg('one_process') and (arg('record_in_manager') or not arg('record')) else 1.0)"/>
     <arg name="unpaced" value="$(arg unpaced)"/>
     <!-- who answers: FSW's controller and the bridge's hand-over (when flying through FSW), and RATTLE -->
     <arg name="deterministic_components" value="$(eval ('[ctl, handover, ' if arg('fsw') else '[') + 'estimator, control' + (', global_planner, local_planner, coordinator' if arg('mlp') else '') + ']')"/>

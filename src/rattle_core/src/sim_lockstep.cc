@@ -4,6 +4,9 @@
 
 #include "rattle_core/topics.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace rattle {
 
 void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool ready_now, const std::string& link) {
@@ -15,6 +18,12 @@ void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool r
   pub_ = nh.advertise<rattle_msgs::SimAck>(prefix + component, 10, true);
   if (!link.empty()) link_pub_ = nh.advertise<rattle_msgs::SimAck>(prefix + link, 10, true);
   if (ready_now) Ready();
+}
+
+double FinalDrain(const ros::NodeHandle& nh) {
+  double drain = kDeterministicFinalDrain;
+  nh.param<double>(topics::kDeterministicDrainParam, drain, kDeterministicFinalDrain);
+  return std::isfinite(drain) ? std::max(0.0, drain) : kDeterministicFinalDrain;
 }
 
 void SimLockstep::Ready() {

@@ -143,7 +143,7 @@ bool CoordinatorRos::Tick(double t) {
     }
     // Deterministic mode: the simulator stands at this update (not answered); the others' answers to it
     // reach the recorder before the shutdown does, so every run's bag ends with the same messages.
-    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(rattle::kDeterministicFinalDrain), [](const ros::WallTimerEvent&) {
+    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(rattle::FinalDrain(nh_)), [](const ros::WallTimerEvent&) {
       ros::requestShutdown();
     }, true);
     return true;

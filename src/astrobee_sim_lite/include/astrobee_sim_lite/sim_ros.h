@@ -146,6 +146,7 @@ class SimRos {
   int steps_per_publish_ = 4;
   double real_time_factor_ = 1.0;
   double achieved_rtf_ = 0.0;
+  double final_drain_ = 1.0;  // [s wall] rattle::FinalDrain (set in Initialize)
   std::uint64_t pacing_overruns_ = 0;
   std::uint64_t nan_outputs_suppressed_ = 0;
   std::atomic<std::uint64_t> malformed_pmc_commands_{0};  // counted by the subscriber, read by the loop

@@ -20,6 +20,10 @@ namespace rattle {
 // simulator stands at its last update and ROS is shut down this long after, once the other components'
 // answers to that update have reached a recorder, so every run's bag ends with the same messages.
 constexpr double kDeterministicFinalDrain = 1.0;
+// The drain of this run: `sim_deterministic_drain` in nh's namespace (the launch sets 0.25 s when every
+// component and the recorder share one manager, where messages are delivered as they are published and the
+// recorder empties its queue every 5 ms), else kDeterministicFinalDrain; never negative.
+double FinalDrain(const ros::NodeHandle& nh);
 
 class SimLockstep {
  public:

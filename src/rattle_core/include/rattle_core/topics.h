@@ -42,6 +42,7 @@ constexpr char kStatus[] = "rattle/status";                  // rattle_msgs/Stat
 constexpr char kDiagnostics[] = "diagnostics";               // diagnostic_msgs/DiagnosticArray
 constexpr char kSimAck[] = "sim/ack";  // + "/" + component: rattle_msgs/SimAck, latched (deterministic mode)
 constexpr char kDeterministicParam[] = "sim_deterministic";  // bool param in the robot's namespace
+constexpr char kDeterministicDrainParam[] = "sim_deterministic_drain";  // [s wall] (FinalDrain in sim_lockstep.h)
 constexpr char kClock[] = "/clock";                          // rosgraph_msgs/Clock (global)
 
 constexpr char kFrameWorld[] = "world";
