@@ -204,6 +204,7 @@ def run(args):
                     continue
                 spec = campaign_engine.RunSpec(key, scenario_name, text, mode, k, rtf, getattr(args, "draw_prior", False),
                                                deterministic, getattr(args, "figures", False))
+                spec.folder = os.path.abspath(folder)  # used by a LocalCluster's workers only
                 os.makedirs(os.path.dirname(folder), exist_ok=True)
                 todo[key] = (spec, folder, os.path.join(staging, "logs", "%s_%s_%d.log" % (mode, unit, k)))
         engine = ("scheduler %s" % args.scheduler) if getattr(args, "scheduler", None) else \

@@ -4,7 +4,9 @@ default, or an existing scheduler whose workers have the workspace built and sou
 A task is self-contained, so a worker on another machine needs no shared file system: it gets the scenario
 file's text, runs `rattle run` (its own ROS master) in a temporary folder, and returns the run folder as a
 gzipped tar with the summary and the log; the client unpacks it into the campaign folder. A task whose
-worker died (or that raised) is submitted once more; a second failure is recorded as a failed run."""
+worker died (or that raised) is submitted once more; a second failure is recorded as a failed run. A
+LocalCluster's worker shares the client's file system: it moves the run folder next to its place in the
+campaign instead (packing and unpacking a 30 MB bag took about a second a run)."""
 import io
 import json
 import logging
@@ -37,6 +39,7 @@ class RunSpec:
         self.deterministic = deterministic  # rattle run --deterministic --one-process
         self.figures = figures              # the run's own figures too
         self.pin = False                    # the run's processes on one core, the worker's (a LocalCluster's)
+        self.folder = None                  # a LocalCluster's: the run's folder in the campaign (moved there)
 
 
 def _worker_cpu():
@@ -52,7 +55,8 @@ def _worker_cpu():
 
 def execute(spec):
     """Runs one campaign run on this machine (the task function); returns a dict: exit_code, summary (or
-    None), archive (gzipped tar of the run folder, or None), log, host, wall_s."""
+    None), archive (gzipped tar of the run folder, or None), delivered (with spec.folder: where the run
+    folder was moved, FOLDER.delivered, or None), log, host, wall_s."""
     start = time.monotonic()
     work = tempfile.mkdtemp(prefix="rattle_run_")
     try:
@@ -78,15 +82,20 @@ def execute(spec):
             code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=preexec)
         with open(log_path, errors="replace") as f:
             log_text = f.read()
-        summary, archive = None, None
+        summary, archive, delivered = None, None, None
         if os.path.isfile(os.path.join(folder, "summary.json")):
             with open(os.path.join(folder, "summary.json")) as f:
                 summary = json.load(f)
-            buf = io.BytesIO()
-            with tarfile.open(fileobj=buf, mode="w:gz", compresslevel=1) as tar:
-                tar.add(folder, arcname=".")
-            archive = buf.getvalue()
-        return {"exit_code": code, "summary": summary, "archive": archive, "log": log_text,
+            if spec.folder:
+                delivered = spec.folder + ".delivered"
+                shutil.rmtree(delivered, ignore_errors=True)
+                shutil.move(folder, delivered)
+            else:
+                buf = io.BytesIO()
+                with tarfile.open(fileobj=buf, mode="w:gz", compresslevel=1) as tar:
+                    tar.add(folder, arcname=".")
+                archive = buf.getvalue()
+        return {"exit_code": code, "summary": summary, "archive": archive, "delivered": delivered, "log": log_text,
                 "host": socket.gethostname(), "wall_s": time.monotonic() - start}
     finally:
         shutil.rmtree(work, ignore_errors=True)
@@ -95,6 +104,10 @@ def execute(spec):
 def unpack(result, folder):
     """Writes a task's run folder (if it completed) into `folder`, through a staging folder so that `folder`
     holds either a complete run or nothing."""
+    if result.get("delivered"):
+        shutil.rmtree(folder, ignore_errors=True)
+        os.rename(result["delivered"], folder)
+        return True
     if result.get("archive") is None:
         return False
     staging = folder + ".partial"
@@ -157,9 +170,12 @@ class Cluster:
         """Submits every spec; calls on_done(spec, result, attempt, error, final) as each run ends: result is
         execute()'s dict, or None with `error` when the task failed (final=False: submitted again)."""
         from distributed import as_completed
-        if self._cluster is not None and self.jobs <= len(os.sched_getaffinity(0)):
+        if self._cluster is not None:
             for spec in specs:
-                spec.pin = True
+                spec.pin = self.jobs <= len(os.sched_getaffinity(0))
+        else:
+            for spec in specs:
+                spec.folder = None  # a remote worker: the folder comes back packed
         attempts = {}
         pending = as_completed()
         for spec in specs:
