@@ -13,8 +13,16 @@ _PARAMS = (("mass", "m"), ("ixx", "Ixx"), ("iyy", "Iyy"), ("izz", "Izz"))
 _COLORS = {"informative": "tab:blue", "non-informative": "tab:orange"}
 
 
-def _estimate_series(bag_path):
-    """(t, theta n x 4, sigma n x 4) of rattle/param_est in the bag."""
+def _estimate_series(folder):
+    """(t, theta n x 4, sigma n x 4) of rattle/param_est: from the run's estimates.npz (report.py), or from
+    its bag when the run predates that file."""
+    saved = os.path.join(folder, "estimates.npz")
+    if os.path.isfile(saved):
+        with np.load(saved) as f:
+            return f["t"], f["theta"].reshape(-1, 4), f["sigma"].reshape(-1, 4)
+    bag_path = os.path.join(folder, "run.bag")
+    if not os.path.isfile(bag_path):
+        return np.zeros(0), np.zeros((0, 4)), np.zeros((0, 4))
     t, theta, sigma = [], [], []
     with rosbag.Bag(bag_path) as bag:
         topics = [name for name in bag.get_type_and_topic_info().topics if name.endswith("rattle/param_est")]
@@ -28,10 +36,9 @@ def _estimate_series(bag_path):
 def _series(runs):
     out = []
     for r in runs:
-        bag = os.path.join(r["folder"], "run.bag")
-        if r["summary"] is None or not os.path.isfile(bag):
+        if r["summary"] is None:
             continue
-        t, theta, sigma = _estimate_series(bag)
+        t, theta, sigma = _estimate_series(r["folder"])
         if len(t):
             out.append((r, t, theta, sigma))
     return out

@@ -1,15 +1,23 @@
-"""The results of a recorded run: summary.json and the figures, written next to its bag."""
+"""The results of a recorded run: summary.json, the estimate's time series and the figures, written next to
+its bag."""
 import json
 import os
 import shutil
 
+import numpy as np
+
 from rattle_tools import bag_data, summary
+
+
+ESTIMATES = "estimates.npz"
 
 
 def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
     """Reads `bag`, writes `folder`/summary.json, a copy of the scenario file (scenario.yaml, so that
     `rattle plot` and a rerun need nothing else) and the figures (unless not `with_figures`: `rattle plot`
-    draws them later from the bag); returns the summary dict."""
+    draws them later from the bag); returns the summary dict. Also `folder`/estimates.npz: rattle/param_est's
+    t, theta and sigma (ESTIMATES), what a campaign's comparison figures draw, so that they need not open
+    every run's bag again (that was most of a 100-run campaign's report)."""
     shutil.copyfile(scenario["_file"], os.path.join(folder, "scenario.yaml"))
     data = bag_data.read(bag)
     result = summary.summarize(data, scenario, mode, wall_time_s, seed)
@@ -17,6 +25,8 @@ def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
         from rattle_tools import figures  # matplotlib: only when drawing
     result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"],
                                           result["timing_ms"]) if with_figures else []
-    with open(os.path.join(folder, "summary.json"), "w") as f:
+    np.savez(os.path.join(folder, ESTIMATES), t=data.estimate_t, theta=np.reshape(data.theta, (-1, 4)),
+             sigma=np.reshape(data.sigma, (-1, 4)))
+    with open(os.path.join(folder, "summary.json"), "w") as f:  # last: a folder with a summary is complete
         json.dump(result, f, indent=2)
     return result
