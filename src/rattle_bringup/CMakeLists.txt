@@ -13,7 +13,7 @@ catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet)
 # A recorder that does not drop messages under load (include/rattle_bringup/bag_recorder.h): a process of
 # its own (rattle_record), or a nodelet in the manager whose topics it records (rattle_bringup/Recorder).
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_library(rattle_bringup_recorder src/bag_recorder.cc)
+add_library(rattle_bringup_recorder src/bag_recorder.cc src/bag_writer.cc)
 target_link_libraries(rattle_bringup_recorder ${catkin_LIBRARIES})
 add_executable(rattle_record src/record_main.cc)
 target_link_libraries(rattle_record rattle_bringup_recorder ${catkin_LIBRARIES})

@@ -24,6 +24,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
+#include <map>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +42,18 @@ std::pair<std::string, std::string> TopicAndType(const std::string& entry) {
     throw std::invalid_argument("~topics: \"" + entry + "\" is not \"TOPIC\" or \"TOPIC TYPE\"");
   }
   return {topic, type};
+}
+
+// A connection header for a message that came without one.
+template <class M>
+std::map<std::string, std::string> ConnectionFields(const M&) {
+  return {{"type", ros::message_traits::datatype<M>()},
+          {"md5sum", ros::message_traits::md5sum<M>()},
+          {"message_definition", ros::message_traits::definition<M>()}};
+}
+
+std::map<std::string, std::string> ConnectionFields(const topic_tools::ShapeShifter& msg) {
+  return {{"type", msg.getDataType()}, {"md5sum", msg.getMD5Sum()}, {"message_definition", msg.getMessageDefinition()}};
 }
 
 }  // namespace
@@ -109,7 +122,7 @@ BagRecorder::BagRecorder(ros::NodeHandle nh, const std::string& path, const std:
     }
     plan.emplace_back(nh.resolveName(topic_type.first), subscribe);
   }
-  bag_.open(path_ + ".active", rosbag::bagmode::Write);
+  bag_.Open(path_ + ".active");
   for (const auto& p : plan) subs_.push_back(p.second(this, nh, p.first, static_cast<std::uint32_t>(queue)));
 }
 
@@ -121,8 +134,13 @@ std::size_t BagRecorder::Close() {
   }
   subs.clear();  // outside the lock: a callback in flight may be waiting for it
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!bag_.isOpen()) return written_;
-  bag_.close();
+  if (!bag_.is_open()) return written_;
+  try {
+    bag_.Close();
+  } catch (const std::runtime_error& e) {
+    ROS_ERROR("rattle_record: %s", e.what());  // the bag stays PATH.active: not a complete recording
+    return written_;
+  }
   std::rename((path_ + ".active").c_str(), path_.c_str());
   return written_;
 }
@@ -137,12 +155,17 @@ void BagRecorder::Write(const std::string& topic, const ros::MessageEvent<M cons
   // Bag time as rosbag record's: the clock on receipt (sim time once /clock runs; messages before the first
   // clock tick get the smallest time a bag can hold).
   const ros::Time t = std::max(event.getReceiptTime(), ros::TIME_MIN);
+  const M& msg = *event.getConstMessage();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!bag_.isOpen()) return;
+  if (!bag_.is_open()) return;
   try {
-    bag_.write(topic, t, event.getConstMessage(), event.getConnectionHeaderPtr());
+    const std::uint32_t n = ros::serialization::serializationLength(msg);
+    ros::serialization::OStream out(bag_.Reserve(n), n);
+    ros::serialization::serialize(out, msg);
+    const auto header = event.getConnectionHeaderPtr();
+    bag_.Write(topic, t, header ? *header : ConnectionFields(msg));
     ++written_;
-  } catch (const rosbag::BagException& e) {
+  } catch (const std::exception& e) {
     ROS_ERROR_THROTTLE(5.0, "rattle_record: %s: message on %s not written: %s", path_.c_str(), topic.c_str(), e.what());
   }
 }

@@ -3,7 +3,6 @@
 //   rosrun rattle_bringup rattle_record _bag:=/abs/run.bag _topics:="[/clock, gnc/ekf, ...]"
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
-#include <rosbag/bag.h>
 
 #include <algorithm>
 #include <atomic>
@@ -84,7 +83,7 @@ int main(int argc, char** argv) {
     const std::size_t n = recorder.Close();
     std::printf("rattle_record: wrote %zu messages to %s\n", n, path.c_str());
     ros::shutdown();
-  } catch (const rosbag::BagException& e) {
+  } catch (const std::runtime_error& e) {  // the bag cannot be created
     ROS_FATAL("rattle_record: %s: %s", path.c_str(), e.what());
     return 2;
   } catch (const std::invalid_argument& e) {  // a bad ~topics entry

@@ -15,8 +15,9 @@
 // pointer (rattle_core/shared_publisher.h) instead of making roscpp serialise every message for it and
 // hand it over through its poll thread, a hop that cost a deterministic run about a third of its loop.
 #include <ros/ros.h>
-#include <rosbag/bag.h>
 #include <topic_tools/shape_shifter.h>
+
+#include "rattle_bringup/bag_writer.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -29,7 +30,7 @@ namespace rattle_bringup {
 
 class BagRecorder {
  public:
-  // Opens PATH.active (rosbag::BagException when it cannot) and subscribes to `topics` through `nh`, those
+  // Opens PATH.active (std::runtime_error when it cannot) and subscribes to `topics` through `nh`, those
   // with a type as that type when `typed`. std::invalid_argument, naming it, for a type that is not one of
   // TypedRecordings(), or an entry that is not "TOPIC" or "TOPIC TYPE".
   BagRecorder(ros::NodeHandle nh, const std::string& path, const std::vector<std::string>& topics, int queue,
@@ -52,7 +53,7 @@ class BagRecorder {
   static const std::vector<std::pair<std::string, Subscriber>>& Recordings();
 
   std::string path_;
-  rosbag::Bag bag_;
+  BagWriter bag_;
   std::mutex mutex_;
   std::vector<ros::Subscriber> subs_;
   std::size_t written_ = 0;
