@@ -7,7 +7,8 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msg
   rattle_estimator rattle_control rattle_planner ff_msgs ff_hw_msgs rattle_msgs geometry_msgs sensor_msgs rosgraph_msgs visualization_msgs)
 
 catkin_python_setup()
-catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet)
+catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet ff_msgs ff_hw_msgs rattle_msgs geometry_msgs sensor_msgs
+  rosgraph_msgs visualization_msgs)
 
 # load_nodelet: `nodelet load` that exits once its nodelet is loaded (src/load_nodelet_main.cc).
 # A recorder that does not drop messages under load (include/rattle_bringup/bag_recorder.h): a process of
@@ -40,6 +41,10 @@ if(CATKIN_ENABLE_TESTING)
     RATTLE_BRINGUP_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     RATTLE_PLANNER_CONFIG="${rattle_planner_SOURCE_PREFIX}/config"
     RATTLE_ESTIMATOR_CONFIG="${rattle_estimator_SOURCE_PREFIX}/config")
+
+  # The recorder's bag writer against rosbag's reader.
+  catkin_add_gtest(rattle_bringup_bag_writer_test test/bag_writer_test.cc)
+  target_link_libraries(rattle_bringup_bag_writer_test rattle_bringup_recorder ${catkin_LIBRARIES})
 
   catkin_add_nosetests(test/tools_test.py)
   catkin_add_nosetests(test/two_processors_test.py)

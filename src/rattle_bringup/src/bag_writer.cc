@@ -110,6 +110,8 @@ std::uint32_t BagWriter::ConnectionId(const std::string& topic, const std::map<s
 void BagWriter::Write(const std::string& topic, const ros::Time& time,
                       const std::map<std::string, std::string>& connection) {
   if (!file_) return;
+  // rosbag's readers skip a message stamped 0 ("invalid time"), so it cannot be written (as rosbag::Bag).
+  if (time < ros::TIME_MIN) throw std::runtime_error("bag time must be at least ros::TIME_MIN (1 ns)");
   const std::uint32_t id = ConnectionId(topic, connection);
   if (chunk_index_.empty()) {
     chunk_start_ = chunk_end_ = time;

@@ -38,7 +38,7 @@ class BagWriter {
   std::uint8_t* Reserve(std::uint32_t size);
   // Appends the message last serialized into Reserve()'s buffer on `topic` at `time`; `connection` is its
   // connection header (type, md5sum, message_definition, callerid, latching: the topic field is replaced).
-  // std::runtime_error when the file cannot be written.
+  // std::runtime_error when the file cannot be written or `time` is before ros::TIME_MIN.
   void Write(const std::string& topic, const ros::Time& time, const std::map<std::string, std::string>& connection);
   // Writes the open chunk and the index, and closes the file. Idempotent; std::runtime_error on a write error.
   void Close();
