@@ -2,6 +2,7 @@
 import ctypes
 import os
 import signal
+import socket
 import subprocess
 import time
 
@@ -31,10 +32,14 @@ class LaunchResult:
         self.log_path = log_path
 
 
-def run(launch_file, args, timeout_s, log_dir, finished_file=None):
+def run(launch_file, args, timeout_s, log_dir, finished_file=None, rosout=True):
     """roslaunch `launch_file` with `args` (dict) on a private master; returns a LaunchResult. With
     `finished_file`, the run is over once that file exists (a bag the recorder closed in a manager that has
-    exited): the rest of the launch is then ended at once instead of process by process (2-3 s a run)."""
+    exited): the rest of the launch is then ended at once instead of process by process (2-3 s a run).
+    Without `rosout`, the master is started here and roslaunch, finding it running, starts no rosout: the
+    nodes' log lines stay in their own logs and on the console, and no process but the nodes' is on
+    /clock (rosout received every /clock over TCP, which cost a deterministic run's manager a tenth of its
+    loop in roscpp's poll thread)."""
     port = free_port()
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
@@ -49,6 +54,11 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None):
     start = time.monotonic()
     timed_out = False
     with open(log_path, "w") as log:
+        if not rosout:
+            master = subprocess.Popen(["rosmaster", "--core", "-p", str(port), "-w", "3"], env=env, stdout=log,
+                                      stderr=subprocess.STDOUT, start_new_session=True,
+                                      preexec_fn=die_with_parent(signal.SIGINT))
+            _wait_for_master(port, master, start + min(timeout_s, _MASTER_START_S))
         proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
                                 preexec_fn=die_with_parent(signal.SIGINT))
         try:
@@ -67,6 +77,19 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None):
         _reap_group(proc.pid)
         _reap_marked(token)
     return LaunchResult(proc.returncode, time.monotonic() - start, timed_out, log_path)
+
+
+_MASTER_START_S = 20.0
+
+
+def _wait_for_master(port, master, deadline):
+    """Until the master on `port` accepts connections (or has died, or `deadline`: roslaunch then says so)."""
+    while master.poll() is None and time.monotonic() < deadline:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
+                return
+        except OSError:
+            time.sleep(0.02)
 
 
 def _wait_for_file(proc, path, deadline):

@@ -66,7 +66,7 @@ def run(args):
         result = launcher.run(bringup_path("launch", "iss_rattle.launch"), launch_args,
                               (limit + _AFTER_LIMIT_S + _HANDOVER_ALLOWANCE_S) / (1.0 if unpaced else rtf) +
                               _STARTUP_ALLOWANCE_S, os.path.join(staging, "logs"),
-                              finished_file=bag if in_manager else None)
+                              finished_file=bag if in_manager else None, rosout=not deterministic)
         if result.timed_out or not os.path.isfile(bag):
             print("rattle run: the run did not complete (%s); see %s" %
                   ("timed out" if result.timed_out else "no bag written", result.log_path), file=sys.stderr)
