@@ -53,6 +53,7 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None, rosout=True):
     log_path = os.path.join(log_dir, "roslaunch.log")
     start = time.monotonic()
     timed_out = False
+    master = None
     with open(log_path, "w") as log:
         if not rosout:
             master = subprocess.Popen(["rosmaster", "--core", "-p", str(port), "-w", "3"], env=env, stdout=log,
@@ -75,6 +76,9 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None, rosout=True):
                 os.killpg(proc.pid, signal.SIGKILL)
                 proc.wait()
         _reap_group(proc.pid)
+        if master is not None:  # ours, with nothing to save: ended at once (it took up to 2 s on SIGTERM)
+            master.kill()
+            master.wait()
         _reap_marked(token)
     return LaunchResult(proc.returncode, time.monotonic() - start, timed_out, log_path)
 
@@ -99,7 +103,7 @@ def _wait_for_file(proc, path, deadline):
             try:
                 proc.wait(timeout=0.3)  # an orderly end, if it comes at once
             except subprocess.TimeoutExpired:
-                _reap_group(proc.pid, grace_s=1.0)
+                _reap_group(proc.pid, grace_s=1.0, proc=proc)
                 proc.wait()
             return
         if time.monotonic() >= deadline:
@@ -142,11 +146,16 @@ def _reap_marked(token, grace_s=2.0):
     _end(lambda: bool(_marked(token)), send, grace_s, 0.0)
 
 
-def _reap_group(pgid, grace_s=_SHUTDOWN_GRACE_S):
+def _reap_group(pgid, grace_s=_SHUTDOWN_GRACE_S, proc=None):
     """Ends whatever of the launch's process group outlived roslaunch: a roslaunch that died or gave up
     left its master and nodelets running (a campaign's failed runs kept ~40 processes busy for 15 minutes,
-    slowing every later run)."""
-    _end(lambda: _group_alive(pgid), lambda sig: _quietly(os.killpg, pgid, sig), grace_s, 1.0)
+    slowing every later run). `proc`, the group's leader if ours, is reaped while waiting: as a zombie it
+    kept the group alive for both graces (2 s a run)."""
+    def alive():
+        if proc is not None:
+            proc.poll()
+        return _group_alive(pgid)
+    _end(alive, lambda sig: _quietly(os.killpg, pgid, sig), grace_s, 1.0)
 
 
 def _quietly(kill, target, sig):
