@@ -13,7 +13,8 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry, launcher, plan_markers, summary
+from rattle_tools import (bag_scan, campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry,
+                          launcher, plan_markers, summary)
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -347,6 +348,46 @@ class Launcher(unittest.TestCase):
         while launcher._marked("test-%d" % os.getpid()) and time.monotonic() < deadline:
             time.sleep(0.05)  # the orphaned sleep: its zombie is reaped by init
         self.assertEqual(launcher._marked("test-%d" % os.getpid()), [])
+
+
+class BagScan(unittest.TestCase):
+    """bag_scan against rosbag's reader on bags rosbag wrote as a recorder does (each connection in time
+    order): connections in the chunks, several chunks, two publishers of one topic, equal times."""
+
+    def _bag(self, compression):
+        import rosbag
+        import rospy
+        from std_msgs.msg import Float64, String
+        path = "/tmp/rattle_bag_scan_test_%d_%s.bag" % (os.getpid(), compression)
+        self.addCleanup(lambda: os.path.exists(path) and os.remove(path))
+
+        def header(callerid, msg_type):
+            return {"topic": "/robot/rattle/status", "type": msg_type._type, "md5sum": msg_type._md5sum,
+                    "message_definition": msg_type._full_text, "callerid": callerid}
+        with rosbag.Bag(path, "w", compression=compression, chunk_threshold=4096) as bag:
+            for i in range(600):
+                t = rospy.Time(1, 0) + rospy.Duration(0.016 * (i // 2))  # pairs of equal times
+                bag.write("/robot/gnc/ekf_like", Float64(data=0.5 * i), t)
+                if i % 50 == 0:
+                    bag.write("/robot/rattle/status", String(data="s%d" % i), t,
+                              connection_header=header("/planner" if i % 100 == 0 else "/control", String))
+                    bag.write("/other", String(data="not read"), t)
+        return path
+
+    def test_same_messages_and_order_as_rosbag(self):
+        import rosbag
+        path = self._bag("none")
+        counts, got = bag_scan.read(path, ("gnc/ekf_like", "rattle/status"))
+        with rosbag.Bag(path) as bag:
+            want = [(t, m) for t, m, _ in bag.read_messages(topics=["/robot/gnc/ekf_like", "/robot/rattle/status"])]
+            info = bag.get_type_and_topic_info().topics
+        self.assertEqual(counts, {name: t.message_count for name, t in info.items()})
+        self.assertEqual(len(got), 612)
+        self.assertEqual([(t, m.data) for t, m in got], [(t, m.data) for t, m in want])
+
+    def test_compressed_bag_is_left_to_rosbag(self):
+        with self.assertRaises(bag_scan.Unsupported):
+            bag_scan.read(self._bag("bz2"), ("rattle/status",))
 
 
 class PlanMarkers(unittest.TestCase):

@@ -4,6 +4,8 @@ import math
 import numpy as np
 import rosbag
 
+from rattle_tools import bag_scan
+
 _TRUTH_POSE = "loc/truth/pose"
 _TRUTH_TWIST = "loc/truth/twist"
 _EKF = "gnc/ekf"
@@ -99,109 +101,118 @@ def shutoff_times(data):
     return out
 
 
+def _read_with_rosbag(path):
+    """bag_scan.read's result for a bag it does not read (compressed): counts from the index."""
+    with rosbag.Bag(path) as bag:
+        info = bag.get_type_and_topic_info().topics
+        counts = {topic: int(t.message_count) for topic, t in info.items()}
+        wanted = [topic for topic in info if topic.endswith(_READ)]
+        return counts, [(topic, msg) for topic, msg, _ in bag.read_messages(topics=wanted)]
+
+
 def read(path):
     """RunData of the bag at `path`."""
     data = RunData()
-    with rosbag.Bag(path) as bag:
-        # Counted from the index; only the topics read below are deserialized (the clock, TF, IMU and PMC
-        # telemetry are half the messages and most of the reading time).
-        info = bag.get_type_and_topic_info().topics
-        data.counts = {topic: int(t.message_count) for topic, t in info.items()}
-        wanted = [topic for topic in info if topic.endswith(_READ)]
-        for topic, msg, _ in bag.read_messages(topics=wanted):
-            if topic.endswith(_TRUTH_POSE):
-                p, q = msg.pose.position, msg.pose.orientation
-                vals = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
-                data.non_finite += 0 if _finite(vals) else 1
-                data.pose_t.append(msg.header.stamp.to_sec())
-                data.position.append(vals[:3])
-                data.orientation.append(vals[3:])
-            elif topic.endswith(_TRUTH_TWIST):
-                lin, ang = msg.twist.linear, msg.twist.angular
-                vals = [lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]
-                data.non_finite += 0 if _finite(vals) else 1
-                data.twist_t.append(msg.header.stamp.to_sec())
-                data.velocity.append(vals[:3])
-                data.omega.append(vals[3:])
-            elif topic.endswith(_EKF):
-                vals = [msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, msg.velocity.x, msg.velocity.y,
-                        msg.velocity.z, msg.omega.x, msg.omega.y, msg.omega.z, msg.pose.orientation.w]
-                data.non_finite += 0 if _finite(vals) else 1
-                data.ekf_t.append(msg.header.stamp.to_sec())
-            elif topic.endswith(_WRENCH) or topic.endswith(_BRIDGE_WRENCH):
-                f, tq = msg.wrench.force, msg.wrench.torque
-                vals = [f.x, f.y, f.z, tq.x, tq.y, tq.z]
-                data.non_finite += 0 if _finite(vals) else 1
-                bridge = topic.endswith(_BRIDGE_WRENCH)
-                (data.bridge_wrench_t if bridge else data.wrench_t).append(msg.header.stamp.to_sec())
-                (data.bridge_wrench if bridge else data.wrench).append(vals)
-            elif topic.endswith(_HEARTBEAT):
-                if msg.faults:
-                    data.heartbeat_faults.append((msg.header.stamp.to_sec(), msg.node,
-                                                  [(f.id, f.msg) for f in msg.faults]))
-            elif topic.endswith(_HANDOVER):
-                data.handovers.append((msg.header.stamp.to_sec(), msg.phase, msg.rattle_in_control, msg.reason))
-            elif topic.endswith(_FSW_INERTIA) and not topic.endswith("inertia_est"):
-                data.fsw_com = [msg.inertia.com.x, msg.inertia.com.y, msg.inertia.com.z]
-            elif topic.endswith(_COMMAND):
-                f, tq = msg.wrench.force, msg.wrench.torque
-                data.command_t.append(msg.header.stamp.to_sec())
-                data.command.append([f.x, f.y, f.z, tq.x, tq.y, tq.z])
-            elif topic.endswith(_OBSTACLES):
-                obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
-                              "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z]} for e in msg.ellipsoids]
-                data.obstacle_sets.append((msg.header.stamp.to_sec(), obstacles))
-            elif topic.endswith(_PARAM_EST):
-                vals = list(msg.theta) + list(msg.sigma)
-                data.non_finite += 0 if _finite(vals) else 1
-                data.estimate_t.append(msg.header.stamp.to_sec())
-                data.theta.append(list(msg.theta))
-                data.sigma.append(list(msg.sigma))
-                data.covariance.append(list(msg.covariance))
-                data.estimate_resets = msg.reset_count
-                data.model_changes = msg.model_change_count
-            elif topic.endswith(_STATUS):
-                data.statuses.append((msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans,
-                                      msg.faults))
-            elif topic.endswith(_GLOBAL_PLAN) and not topic.endswith("markers"):
-                data.non_finite += 0 if _finite(msg.states) else 1
-                data.global_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time))
-                data.global_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
-            elif topic.endswith(_LOCAL_PLAN):
-                data.non_finite += 0 if _finite(list(msg.states) + list(msg.wrenches)) else 1
-                data.local_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time, msg.fallback, msg.reason,
-                                         list(msg.fim_diag), list(msg.gamma)))
-                data.local_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
-            elif topic.endswith(_INFO_WEIGHTS):
-                data.weights_t.append(msg.header.stamp.to_sec())
-                data.gamma.append(list(msg.gamma))
-                data.weights_sigma.append(list(msg.sigma))
-                data.weights_active.append([bool(a) for a in msg.active])
-                data.sigma_floor, data.alpha = list(msg.sigma_floor), msg.alpha
-            elif topic.endswith(_TUBE):
-                data.tube_t.append(msg.header.stamp.to_sec())
-                data.tube_mass.append(msg.mass)
-                data.tube_sigma_mass.append(msg.sigma_mass)
-                data.tube_z_max.append([msg.z_max[0], msg.z_max[3]])
-                rows = len(msg.z_h)
-                data.tube_sets.append((msg.header.stamp.to_sec(), np.asarray(msg.z_H, dtype=float).reshape(rows, 6),
-                                       np.asarray(msg.z_h, dtype=float), bool(getattr(msg, "feasible", True))))
-            elif topic.endswith(_TUBE_STATE):
-                data.tube_state_t.append(msg.header.stamp.to_sec())
-                data.tube_nominal.append(list(msg.nominal_position) + list(msg.nominal_velocity))
-                data.tube_inside.append(1.0 if msg.inside else 0.0)
-                data.tube_excursions = msg.excursions
-                data.tube_reinitialisations += 1 if msg.reinitialised else 0
-            elif topic.endswith(_DIAGNOSTICS):
-                for status in msg.status:
-                    values = {}
-                    for kv in status.values:
-                        try:
-                            values[kv.key] = float(kv.value)
-                        except ValueError:
-                            values[kv.key] = kv.value
-                    values["_level"] = status.level
-                    values["_message"] = status.message
-                    data.diagnostics[status.name] = values
+    # Only the topics read below are deserialized (the clock, TF, IMU and PMC telemetry are half the
+    # messages and most of the reading time).
+    try:
+        data.counts, messages = bag_scan.read(path, _READ)
+    except bag_scan.Unsupported:
+        data.counts, messages = _read_with_rosbag(path)
+    for topic, msg in messages:
+        if topic.endswith(_TRUTH_POSE):
+            p, q = msg.pose.position, msg.pose.orientation
+            vals = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
+            data.non_finite += 0 if _finite(vals) else 1
+            data.pose_t.append(msg.header.stamp.to_sec())
+            data.position.append(vals[:3])
+            data.orientation.append(vals[3:])
+        elif topic.endswith(_TRUTH_TWIST):
+            lin, ang = msg.twist.linear, msg.twist.angular
+            vals = [lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]
+            data.non_finite += 0 if _finite(vals) else 1
+            data.twist_t.append(msg.header.stamp.to_sec())
+            data.velocity.append(vals[:3])
+            data.omega.append(vals[3:])
+        elif topic.endswith(_EKF):
+            vals = [msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, msg.velocity.x, msg.velocity.y,
+                    msg.velocity.z, msg.omega.x, msg.omega.y, msg.omega.z, msg.pose.orientation.w]
+            data.non_finite += 0 if _finite(vals) else 1
+            data.ekf_t.append(msg.header.stamp.to_sec())
+        elif topic.endswith(_WRENCH) or topic.endswith(_BRIDGE_WRENCH):
+            f, tq = msg.wrench.force, msg.wrench.torque
+            vals = [f.x, f.y, f.z, tq.x, tq.y, tq.z]
+            data.non_finite += 0 if _finite(vals) else 1
+            bridge = topic.endswith(_BRIDGE_WRENCH)
+            (data.bridge_wrench_t if bridge else data.wrench_t).append(msg.header.stamp.to_sec())
+            (data.bridge_wrench if bridge else data.wrench).append(vals)
+        elif topic.endswith(_HEARTBEAT):
+            if msg.faults:
+                data.heartbeat_faults.append((msg.header.stamp.to_sec(), msg.node,
+                                              [(f.id, f.msg) for f in msg.faults]))
+        elif topic.endswith(_HANDOVER):
+            data.handovers.append((msg.header.stamp.to_sec(), msg.phase, msg.rattle_in_control, msg.reason))
+        elif topic.endswith(_FSW_INERTIA) and not topic.endswith("inertia_est"):
+            data.fsw_com = [msg.inertia.com.x, msg.inertia.com.y, msg.inertia.com.z]
+        elif topic.endswith(_COMMAND):
+            f, tq = msg.wrench.force, msg.wrench.torque
+            data.command_t.append(msg.header.stamp.to_sec())
+            data.command.append([f.x, f.y, f.z, tq.x, tq.y, tq.z])
+        elif topic.endswith(_OBSTACLES):
+            obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
+                          "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z]} for e in msg.ellipsoids]
+            data.obstacle_sets.append((msg.header.stamp.to_sec(), obstacles))
+        elif topic.endswith(_PARAM_EST):
+            vals = list(msg.theta) + list(msg.sigma)
+            data.non_finite += 0 if _finite(vals) else 1
+            data.estimate_t.append(msg.header.stamp.to_sec())
+            data.theta.append(list(msg.theta))
+            data.sigma.append(list(msg.sigma))
+            data.covariance.append(list(msg.covariance))
+            data.estimate_resets = msg.reset_count
+            data.model_changes = msg.model_change_count
+        elif topic.endswith(_STATUS):
+            data.statuses.append((msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans,
+                                  msg.faults))
+        elif topic.endswith(_GLOBAL_PLAN) and not topic.endswith("markers"):
+            data.non_finite += 0 if _finite(msg.states) else 1
+            data.global_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time))
+            data.global_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
+        elif topic.endswith(_LOCAL_PLAN):
+            data.non_finite += 0 if _finite(list(msg.states) + list(msg.wrenches)) else 1
+            data.local_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time, msg.fallback, msg.reason,
+                                     list(msg.fim_diag), list(msg.gamma)))
+            data.local_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
+        elif topic.endswith(_INFO_WEIGHTS):
+            data.weights_t.append(msg.header.stamp.to_sec())
+            data.gamma.append(list(msg.gamma))
+            data.weights_sigma.append(list(msg.sigma))
+            data.weights_active.append([bool(a) for a in msg.active])
+            data.sigma_floor, data.alpha = list(msg.sigma_floor), msg.alpha
+        elif topic.endswith(_TUBE):
+            data.tube_t.append(msg.header.stamp.to_sec())
+            data.tube_mass.append(msg.mass)
+            data.tube_sigma_mass.append(msg.sigma_mass)
+            data.tube_z_max.append([msg.z_max[0], msg.z_max[3]])
+            rows = len(msg.z_h)
+            data.tube_sets.append((msg.header.stamp.to_sec(), np.asarray(msg.z_H, dtype=float).reshape(rows, 6),
+                                   np.asarray(msg.z_h, dtype=float), bool(getattr(msg, "feasible", True))))
+        elif topic.endswith(_TUBE_STATE):
+            data.tube_state_t.append(msg.header.stamp.to_sec())
+            data.tube_nominal.append(list(msg.nominal_position) + list(msg.nominal_velocity))
+            data.tube_inside.append(1.0 if msg.inside else 0.0)
+            data.tube_excursions = msg.excursions
+            data.tube_reinitialisations += 1 if msg.reinitialised else 0
+        elif topic.endswith(_DIAGNOSTICS):
+            for status in msg.status:
+                values = {}
+                for kv in status.values:
+                    try:
+                        values[kv.key] = float(kv.value)
+                    except ValueError:
+                        values[kv.key] = kv.value
+                values["_level"] = status.level
+                values["_message"] = status.message
+                data.diagnostics[status.name] = values
     data.obstacle_sets.sort(key=lambda item: item[0])
     return data.finish()
