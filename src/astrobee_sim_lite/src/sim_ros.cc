@@ -335,6 +335,11 @@ void SimRos::Loop() {
     const bool tick = step % steps_per_publish_ == 0;
     if (tick || !settings_.deterministic) {
       clock_msg_.clock = ros::Time(t);
+      // Deterministic mode: this process's clock is set here, before anything is published for t. Through
+      // its own /clock subscription (roscpp's internal thread) it changed whenever that thread ran, and a
+      // message published for t could be stamped on receipt with the time before t (seen with SCHED_BATCH,
+      // where a woken thread waits its turn). Other processes keep their /clock.
+      if (settings_.deterministic) ros::Time::setNow(clock_msg_.clock);
       pub_clock_.publish(clock_msg_);
     }
     if (obstacles_changed) PublishObstacles();

@@ -13,7 +13,7 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import (bag_scan, campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry,
+from rattle_tools import (bag_data, bag_scan, campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry,
                           launcher, plan_markers, summary)
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
@@ -388,6 +388,50 @@ class BagScan(unittest.TestCase):
     def test_compressed_bag_is_left_to_rosbag(self):
         with self.assertRaises(bag_scan.Unsupported):
             bag_scan.read(self._bag("bz2"), ("rattle/status",))
+
+
+class BagDataBulk(unittest.TestCase):
+    """The run report's bulk decoding of the per-update topics equals message-by-message deserialization,
+    and messages that are not all alike (a frame_id of another length) fall back to it."""
+
+    def _bag(self, frames):
+        import rosbag
+        import rospy
+        from geometry_msgs.msg import PoseStamped, WrenchStamped
+        path = "/tmp/rattle_bag_bulk_test_%d_%d.bag" % (os.getpid(), len(set(frames)))
+        self.addCleanup(lambda: os.path.exists(path) and os.remove(path))
+        with rosbag.Bag(path, "w") as bag:
+            for i, frame in enumerate(frames):
+                t = rospy.Time(1, 0) + rospy.Duration(0.016 * i)
+                pose = PoseStamped()
+                pose.header.stamp, pose.header.frame_id = t, frame
+                pose.pose.position.x, pose.pose.orientation.w = 0.01 * i, 1.0
+                pose.pose.orientation.z = float("nan") if i == 3 else 0.0
+                bag.write("/loc/truth/pose", pose, t)
+                wrench = WrenchStamped()
+                wrench.header.stamp, wrench.header.frame_id = t, "body"
+                wrench.wrench.force.y, wrench.wrench.torque.z = -0.5 * i, 1e-3 * i
+                bag.write("/sim/applied_wrench", wrench, t)
+        return path
+
+    def _same(self, path):
+        bulk, one_by_one = bag_data.read(path), bag_data._read(path, bulk=False)
+        for name in ("pose_t", "position", "orientation", "wrench_t", "wrench"):
+            np.testing.assert_array_equal(getattr(bulk, name), getattr(one_by_one, name), err_msg=name)
+        self.assertEqual(bulk.non_finite, one_by_one.non_finite)
+        return bulk
+
+    def test_bulk_equals_one_by_one(self):
+        data = self._same(self._bag(["world"] * 50))
+        self.assertEqual(data.position.shape, (50, 3))
+        self.assertEqual(data.non_finite, 1)  # the NaN orientation
+        self.assertAlmostEqual(data.wrench[7, 1], -3.5)
+
+    def test_messages_of_other_lengths_are_read_one_by_one(self):
+        with self.assertRaises(bag_data._NotAlike):
+            bag_data._read(self._bag(["world"] * 10 + ["w"] * 10), bulk=True)
+        data = self._same(self._bag(["world"] * 10 + ["w"] * 10))
+        self.assertEqual(len(data.pose_t), 20)
 
 
 class PlanMarkers(unittest.TestCase):

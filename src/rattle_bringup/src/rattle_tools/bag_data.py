@@ -110,16 +110,113 @@ def _read_with_rosbag(path):
         return counts, [(topic, msg) for topic, msg, _ in bag.read_messages(topics=wanted)]
 
 
+# The navigation update's topics, decoded all at once from their bytes (_bulk): a Header, then `strings` more
+# strings, then the columns read: (name, dtype, count). A message of each per update is most of a bag, and
+# deserializing them one by one was most of a run's report.
+_BULK = {
+    _TRUTH_POSE: (0, [("pose", "<f8", 7)]),
+    _TRUTH_TWIST: (0, [("twist", "<f8", 6)]),
+    _EKF: (1, [("pose", "<f8", 7), ("velocity", "<f8", 3), ("omega", "<f8", 3)]),
+    _WRENCH: (0, [("wrench", "<f8", 6)]),
+    _BRIDGE_WRENCH: (0, [("wrench", "<f8", 6)]),
+    _COMMAND: (0, [("wrench", "<f8", 6)]),
+    _TUBE_STATE: (0, [("states", "<f8", 12), ("inside", "u1", 1), ("reinitialised", "u1", 1), ("excursions", "<u8", 1)]),
+}
+
+
+class _NotAlike(Exception):
+    """A bulk topic whose messages differ in length: read message by message instead."""
+
+
+def _bulk(raws, strings, layout):
+    """(stamps, {column: n x count array}) of serialized messages laid out as _BULK says."""
+    if not raws:
+        return np.zeros(0), {name: np.zeros((0, count), dtype=dtype) for name, dtype, count in layout}
+    n = len(raws[0])
+    if any(len(r) != n for r in raws):
+        raise _NotAlike()
+    rows = np.frombuffer(b"".join(raws), dtype=np.uint8).reshape(len(raws), n)
+
+    def column(offset, dtype, count):
+        size = np.dtype(dtype).itemsize * count
+        if offset + size > n:
+            raise _NotAlike()
+        return np.ascontiguousarray(rows[:, offset:offset + size]).view(dtype).reshape(len(raws), count)
+    offset = 12  # the header's seq and stamp; then its frame_id and the strings that follow
+    for _ in range(1 + strings):
+        lengths = column(offset, "<u4", 1)[:, 0]
+        if (lengths != lengths[0]).any():
+            raise _NotAlike()
+        offset += 4 + int(lengths[0])
+    stamp = column(4, "<u4", 2).astype(float)
+    out = {}
+    for name, dtype, count in layout:
+        out[name] = column(offset, dtype, count)
+        offset += np.dtype(dtype).itemsize * count
+    return stamp[:, 0] + stamp[:, 1] / 1e9, out  # as genpy's to_sec()
+
+
+def _non_finite(values):
+    return int((~np.isfinite(values)).any(axis=1).sum()) if len(values) else 0
+
+
+def _take_bulk(data, raws):
+    """RunData's per-update series from the bulk topics' bytes ({suffix: [bytes]})."""
+    for suffix, (strings, layout) in _BULK.items():
+        t, c = _bulk(raws.get(suffix, []), strings, layout)
+        if suffix == _TRUTH_POSE:
+            data.non_finite += _non_finite(c["pose"])
+            data.pose_t, data.position, data.orientation = list(t), c["pose"][:, :3], c["pose"][:, 3:]
+        elif suffix == _TRUTH_TWIST:
+            data.non_finite += _non_finite(c["twist"])
+            data.twist_t, data.velocity, data.omega = list(t), c["twist"][:, :3], c["twist"][:, 3:]
+        elif suffix == _EKF:
+            checked = np.hstack([c["pose"][:, :3], c["velocity"], c["omega"], c["pose"][:, 6:7]])
+            data.non_finite += _non_finite(checked)
+            data.ekf_t = list(t)
+        elif suffix in (_WRENCH, _BRIDGE_WRENCH):
+            data.non_finite += _non_finite(c["wrench"])
+            if suffix == _BRIDGE_WRENCH:
+                data.bridge_wrench_t, data.bridge_wrench = list(t), c["wrench"]
+            else:
+                data.wrench_t, data.wrench = list(t), c["wrench"]
+        elif suffix == _COMMAND:
+            data.command_t, data.command = list(t), c["wrench"]
+        elif suffix == _TUBE_STATE:
+            data.tube_state_t, data.tube_nominal = list(t), c["states"][:, :6]
+            data.tube_inside = c["inside"][:, 0].astype(float)
+            if len(t):
+                data.tube_excursions = int(c["excursions"][-1, 0])
+            data.tube_reinitialisations += int(c["reinitialised"].astype(bool).sum())
+
+
+def _bulk_suffix(topic):
+    """The _BULK key `topic` ends with."""
+    return next(suffix for suffix in _BULK if topic.endswith(suffix))
+
+
 def read(path):
     """RunData of the bag at `path`."""
+    try:
+        return _read(path, bulk=True)
+    except _NotAlike:
+        return _read(path, bulk=False)
+
+
+def _read(path, bulk):
     data = RunData()
     # Only the topics read below are deserialized (the clock, TF, IMU and PMC telemetry are half the
     # messages and most of the reading time).
+    raws = {}
     try:
-        data.counts, messages = bag_scan.read(path, _READ)
+        data.counts, messages = bag_scan.read(path, _READ, raw=tuple(_BULK) if bulk else ())
     except bag_scan.Unsupported:
         data.counts, messages = _read_with_rosbag(path)
+        bulk = False
     for topic, msg in messages:
+        if bulk and isinstance(msg, bytes):
+            raws.setdefault(_bulk_suffix(topic), []).append(msg)
+            continue
         if topic.endswith(_TRUTH_POSE):
             p, q = msg.pose.position, msg.pose.orientation
             vals = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
@@ -214,5 +311,7 @@ def read(path):
                 values["_level"] = status.level
                 values["_message"] = status.message
                 data.diagnostics[status.name] = values
+    if bulk:
+        _take_bulk(data, raws)
     data.obstacle_sets.sort(key=lambda item: item[0])
     return data.finish()

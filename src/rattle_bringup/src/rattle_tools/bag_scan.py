@@ -48,11 +48,12 @@ def _records(buf, start, end):
         start = data_start + data_len
 
 
-def read(path, suffixes):
+def read(path, suffixes, raw=()):
     """(counts {topic: messages}, [(topic, message)] of the topics ending with one of `suffixes`, in rosbag's
-    order)."""
+    order). A topic that also ends with one of `raw` comes as its serialized bytes."""
     with open(path, "rb") as f:
         buf = f.read()
+    raw = tuple(raw)
     if not buf.startswith(_VERSION):
         raise Unsupported("not a version 2.0 bag")
     connections = {}   # id -> (topic, wanted, datatype, definition)
@@ -84,8 +85,9 @@ def read(path, suffixes):
                     connection(inner, s, e)
     classes = {}
     for topic, wanted, datatype, definition in connections.values():
-        if wanted and datatype not in classes:
+        if wanted and not topic.endswith(raw) and datatype not in classes:
             classes[datatype] = genpy.dynamic.generate_dynamic(datatype, definition)[datatype]
     merged = heapq.merge(*(found[conn] for conn in sorted(found)), key=lambda m: m[0])
-    messages = [(topic, classes[datatype]().deserialize(buf[s:e])) for _, topic, datatype, s, e in merged]
+    messages = [(topic, buf[s:e] if topic.endswith(raw) else classes[datatype]().deserialize(buf[s:e]))
+                for _, topic, datatype, s, e in merged]
     return counts, messages

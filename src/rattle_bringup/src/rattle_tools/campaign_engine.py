@@ -78,6 +78,14 @@ def execute(spec):
                 # A deterministic run is a chain of hand-offs between its threads (the simulator waits for each
                 # answer): on one core a hand-off is a context switch, across cores a cross-CPU wake-up.
                 os.sched_setaffinity(0, {cpu})
+            # A campaign's run is batch work: under SCHED_BATCH a woken thread does not preempt the running one,
+            # so each thread of the chain runs until it blocks instead of being switched out at every message
+            # it publishes (one run on one core: loop 32x -> 40x, involuntary context switches 130k -> 900).
+            # The run is the same (its bag too): nothing it decides depends on the order threads run in.
+            try:
+                os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
+            except (AttributeError, OSError):
+                pass
         with open(log_path, "w") as log:
             code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=preexec)
         with open(log_path, errors="replace") as f:
