@@ -161,6 +161,9 @@ void CoordinatorRos::Publish(bool changed) {
   st.global_replans = coordinator_->global_replans();
   st.faults = coordinator_->faults();
   pub_status_.publish(st);
+  // The end's figures (time to the goal, ...) go out at once, so that every recording of the run has them,
+  // not only those in which the 1 Hz wall-clock timer happened to fire between the end and the shutdown.
+  if (coordinator_->phase() == Phase::kDone || coordinator_->phase() == Phase::kFault) PublishOwnDiagnostics();
   if (coordinator_->phase() == Phase::kFault) {
     ROS_ERROR_STREAM("rattle coordinator: FAULT: " << st.reason);
     if (heartbeat_) heartbeat_->Raise(rattle::faults::kCoordinatorFault, st.reason);
@@ -177,10 +180,16 @@ void CoordinatorRos::PublishDiagnostics() {
     pub_diag_.publish(array);
     return;
   }
+  std::lock_guard<std::mutex> lock(mutex_);
+  PublishOwnDiagnostics();
+}
+
+void CoordinatorRos::PublishOwnDiagnostics() {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
   diagnostic_msgs::DiagnosticStatus status;
   status.name = "rattle_planner/coordinator";
   status.hardware_id = "rattle";
-  std::lock_guard<std::mutex> lock(mutex_);
   status.level = coordinator_->phase() == Phase::kFault ? diagnostic_msgs::DiagnosticStatus::ERROR
                                                         : diagnostic_msgs::DiagnosticStatus::OK;
   status.message = std::string(PhaseName(coordinator_->phase())) + ": " + coordinator_->reason();

@@ -49,6 +49,7 @@ class CoordinatorRos {
   double Now() const;          // under mutex_: the gnc/ekf answered (deterministic mode) or ros::Time::now()
   void Publish(bool changed);  // caller holds mutex_
   void PublishDiagnostics();
+  void PublishOwnDiagnostics();  // under mutex_ (no configuration error)
 
   std::unique_ptr<Coordinator> coordinator_;
   std::mutex mutex_;
