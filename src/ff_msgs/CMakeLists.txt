@@ -3,7 +3,8 @@ project(ff_msgs)
 
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 
-add_message_files(FILES FamCommand.msg EkfState.msg ControlState.msg FlightMode.msg Fault.msg FaultData.msg Heartbeat.msg)
+add_message_files(FILES FamCommand.msg EkfState.msg ControlState.msg FlightMode.msg Fault.msg FaultData.msg Heartbeat.msg
+                  MotionState.msg)
 add_service_files(FILES SetInertia.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

@@ -61,6 +61,8 @@ if(CATKIN_ENABLE_TESTING)
   if(RATTLE_SLOW_TESTS)
     # Two faults of the matrix through `rattle faults` (~2 min, the whole stack twice).
     catkin_add_nosetests(test/rattle_faults_test.py TIMEOUT 900)
+    # FSW as its current code behaves: a robot hovering at speed, Gazebo's PMC telemetry, a STOP from FSW.
+    catkin_add_nosetests(test/fsw_as_it_is_test.py TIMEOUT 1500)
     add_rostest(test/replay_launch.test)
     add_rostest(test/rattle_campaign.test)
     add_rostest(test/campaign_dask.test)

@@ -15,6 +15,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>std_srvs</depend>
+  <depend>topic_tools</depend>
   <depend>ff_msgs</depend>
   <depend>ff_hw_msgs</depend>
   <depend>rattle_msgs</depend>

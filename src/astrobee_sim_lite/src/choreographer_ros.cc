@@ -11,6 +11,10 @@ namespace astrobee_sim_lite {
 
 namespace topics = rattle::topics;
 
+namespace {
+constexpr const char* kStateNames[] = {"INITIALIZING", "IDLE", "STOPPED", "IDLING", "STOPPING"};
+}  // namespace
+
 void FlightModeToMsg(const rattle::FlightModeSpec& mode, ff_msgs::FlightMode* msg) {
   msg->name = mode.name;
   msg->control_enabled = mode.control_enabled;
@@ -47,7 +51,10 @@ bool ChoreographerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);
   std::string scenario_path;
   rattle::Scenario scenario;
-  const auto describe = [&](rattle::SettingsTable* t) { t->Add("scenario", &scenario_path); };
+  const auto describe = [&](rattle::SettingsTable* t) {
+    t->Add("scenario", &scenario_path);
+    t->Add("stop_settle", &stop_settle_, rattle::Range::Positive());
+  };
   const auto load_scenario = [&](const rattle::SettingsTable& t) {
     if (scenario_path.empty()) {
       throw rattle::SettingsError(t.Path("scenario"), "is required (path of the scenario YAML file)");
@@ -67,6 +74,42 @@ bool ChoreographerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   PublishMode(*rattle::FindFlightMode(scenario.fsw.initial_flight_mode));
   srv_mode_ = nh.advertiseService(topics::kMobSetFlightMode, &ChoreographerRos::SetFlightMode, this);
   srv_inertia_ = nh.advertiseService(topics::kMobSetInertia, &ChoreographerRos::SetInertia, this);
+  nh_ = nh;
+  pub_state_ = nh.advertise<ff_msgs::MotionState>(topics::kMobState, 5, true);
+  PublishState(ff_msgs::MotionState::IDLE, "READY");
+  ctl_stop_ = nh.serviceClient<std_srvs::Trigger>(topics::kGncCtlStop);
+  srv_stop_ = nh.advertiseService(topics::kMobStop, &ChoreographerRos::Stop, this);
+  return true;
+}
+
+void ChoreographerRos::PublishState(std::int8_t state, const std::string& event) {
+  ff_msgs::MotionState msg;
+  msg.header.stamp = ros::Time::now();
+  msg.state = state;
+  msg.fsm_event = event;
+  msg.fsm_state = state >= 0 && state <= ff_msgs::MotionState::STOPPING ? kStateNames[state] : "UNKNOWN";
+  pub_state_.publish(msg);
+}
+
+bool ChoreographerRos::Stop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  // As FSW's STOP transition: the flight mode again, the controller's STOP, then STOPPING. The call to the
+  // controller goes out from a timer, off this service's callback.
+  const rattle::FlightModeSpec* mode = rattle::FindFlightMode(mode_name_);
+  if (mode != nullptr) PublishMode(*mode);
+  PublishState(ff_msgs::MotionState::STOPPING, "GOAL_STOP");
+  stop_timer_ = nh_.createTimer(
+      ros::Duration(0.001),
+      [this](const ros::TimerEvent&) {
+        std_srvs::Trigger call;
+        if (!ctl_stop_.call(call)) ROS_WARN("choreographer: %s unavailable", topics::kGncCtlStop);
+      },
+      true);
+  stopped_timer_ = nh_.createTimer(
+      ros::Duration(stop_settle_),
+      [this](const ros::TimerEvent&) { PublishState(ff_msgs::MotionState::STOPPED, "CONTROL_SUCCESS"); }, true);
+  ROS_INFO("choreographer: STOP (flight mode '%s' again, controller stopped)", mode_name_.c_str());
+  res.success = true;
+  res.message = "stopping";
   return true;
 }
 
@@ -75,6 +118,7 @@ void ChoreographerRos::PublishMode(const rattle::FlightModeSpec& mode) {
   FlightModeToMsg(mode, &msg);
   msg.header.stamp = ros::Time::now();
   pub_mode_.publish(msg);
+  mode_name_ = mode.name;
   ROS_INFO_STREAM("choreographer: flight mode '" << mode.name << "' (speed gain " << mode.speed << ")");
 }
 

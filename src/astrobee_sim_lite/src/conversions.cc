@@ -109,11 +109,12 @@ void PmcCommandToMsg(const PmcCommand& command, ff_hw_msgs::PmcCommand* msg) {
   }
 }
 
-void PmcToTelemetryMsg(const PmcActuator& pmc, ff_hw_msgs::PmcTelemetry* msg) {
+void PmcToTelemetryMsg(const PmcActuator& pmc, bool gazebo_rpm, ff_hw_msgs::PmcTelemetry* msg) {
   msg->statuses.resize(rattle::fam::kModules);
   for (int m = 0; m < rattle::fam::kModules; ++m) {
     ff_hw_msgs::PmcStatus& st = msg->statuses[m];
-    st.motor_speed = rattle::fam::ImpellerSpeedToTelemetry(pmc.impeller_speed()(m));
+    const double speed = pmc.impeller_speed()(m);
+    st.motor_speed = gazebo_rpm ? rattle::fam::ImpellerSpeedToGazeboRpm(speed) : rattle::fam::ImpellerSpeedToTelemetry(speed);
     // Plenum pressure in Pa, clamped to the field (the ICD's counts are not public).
     st.pressure = static_cast<std::uint16_t>(std::clamp(pmc.output().delta_pressure(m), 0.0, 65535.0));
     st.command_id = 0;

@@ -31,7 +31,9 @@ bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   const auto load_scenario = [&](const rattle::SettingsTable&) {
     if (scenario_path.empty()) return;
     try {
-      state_latency_ = rattle::LoadScenarioFile(scenario_path).nav.latency;
+      const rattle::Scenario scenario = rattle::LoadScenarioFile(scenario_path);
+      state_latency_ = scenario.nav.latency;
+      reenable_on_flight_mode_ = scenario.fsw.ctl_version == "old";
     } catch (const rattle::ScenarioError& e) {
       throw rattle::SettingsError(scenario_path, e.what());
     }
@@ -49,6 +51,7 @@ bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &CtlRos::FlightModeCallback, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &CtlRos::InertiaCallback, this);
   srv_enable_ = nh.advertiseService(topics::kGncCtlEnable, &CtlRos::Enable, this);
+  srv_stop_ = nh.advertiseService(topics::kGncCtlStop, &CtlRos::Stop, this);
   diag_timer_ = nh.createTimer(ros::Duration(diagnostics_period), &CtlRos::PublishDiagnostics, this);
   return true;
 }
@@ -68,6 +71,17 @@ bool CtlRos::Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response
   return true;
 }
 
+bool CtlRos::Stop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // FSW's MODE_STOP: damp to rest, then hold where it stopped. Here: hold from the next gnc/ekf's pose.
+  // It takes effect only while the controller runs (ctl_ros.cc steps only when enabled and flying).
+  hold_.Release();
+  ++stops_;
+  res.success = true;
+  res.message = Active() ? "stopping" : "stop mode set; the controller is not running";
+  return true;
+}
+
 void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   gains_.att_kp = Vector3FromMsg(msg->att_kp);
@@ -81,8 +95,10 @@ void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {
   }
   mode_name_ = msg->name;
   flight_enabled_ = msg->speed > 0 && msg->control_enabled;
-  if (!enabled_) ++enables_;
-  enabled_ = true;  // each new flight mode re-enables FSW's controller
+  if (reenable_on_flight_mode_) {  // the old ctl.cc: one flag, which every flight mode sets
+    if (!enabled_) ++enables_;
+    enabled_ = true;
+  }
   if (!Active()) hold_.Release();
   heard_mode_ = true;
   if (heard_inertia_) lockstep_.Ready();
@@ -148,7 +164,8 @@ void CtlRos::PublishDiagnostics(const ros::TimerEvent&) {
   st.level = rejected_nonfinite_ > 0 ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
   st.message = Active() ? "holding" : (enabled_ ? "enabled, flight mode '" + mode_name_ + "' does not fly" : "disabled");
   st.values = {KeyValue("enabled", enabled_ ? 1.0 : 0.0), KeyValue("active", Active() ? 1.0 : 0.0),
-               KeyValue("commands", commands_), KeyValue("enables", enables_), KeyValue("disables", disables_),
+               KeyValue("commands", commands_), KeyValue("enables", enables_), KeyValue("disables", disables_), KeyValue("stops", stops_),
+               KeyValue("version", reenable_on_flight_mode_ ? "old" : "new"),
                KeyValue("rejected_inputs", rejected_nonfinite_)};
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

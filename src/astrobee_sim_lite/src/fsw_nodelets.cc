@@ -7,6 +7,7 @@
 #include "astrobee_sim_lite/fam_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(astrobee_sim_lite, FamNodelet, FamRos, "fam", true)
-RATTLE_NODELET(astrobee_sim_lite, CtlNodelet, CtlRos, "ctl", true)
-RATTLE_NODELET(astrobee_sim_lite, ChoreographerNodelet, ChoreographerRos, "choreographer", true)
+RATTLE_NODELET(astrobee_sim_lite, FamNodelet, FamRos, "fam", true, kFamStandInInitFailed)
+RATTLE_NODELET(astrobee_sim_lite, CtlNodelet, CtlRos, "ctl", true, kCtlStandInInitFailed)
+RATTLE_NODELET(astrobee_sim_lite, ChoreographerNodelet, ChoreographerRos, "choreographer", true,
+               kChoreographerStandInInitFailed)

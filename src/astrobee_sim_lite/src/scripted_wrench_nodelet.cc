@@ -4,4 +4,5 @@
 #include "astrobee_sim_lite/scripted_wrench_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(astrobee_sim_lite, ScriptedWrenchNodelet, ScriptedWrenchRos, "scripted_wrench", true)
+RATTLE_NODELET(astrobee_sim_lite, ScriptedWrenchNodelet, ScriptedWrenchRos, "scripted_wrench", true,
+               kScriptedWrenchInitFailed)

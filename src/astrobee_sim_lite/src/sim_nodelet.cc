@@ -4,4 +4,4 @@
 #include "astrobee_sim_lite/sim_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(astrobee_sim_lite, SimNodelet, SimRos, "astrobee_sim_lite", true)
+RATTLE_NODELET(astrobee_sim_lite, SimNodelet, SimRos, "astrobee_sim_lite", true, kSimInitFailed)

@@ -90,6 +90,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   real_time_factor_ = settings_.real_time_factor > 0.0 ? settings_.real_time_factor : scenario.real_time_factor;
   steps_per_publish_ = static_cast<int>(std::lround(scenario.sim.rate / scenario.sim.publish_rate));
   sim_ = std::make_unique<Simulator>(scenario);
+  gazebo_rpm_telemetry_ = scenario.fsw.pmc_telemetry == "gazebo_rpm";
 
   pub_ekf_ = nh.advertise<ff_msgs::EkfState>(topics::kGncEkf, kPublisherQueue);
   pub_pose_ = nh.advertise<geometry_msgs::PoseStamped>(topics::kLocTruthPose, kPublisherQueue);
@@ -102,7 +103,10 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     // Astrobee's path: FSW's FAM (or the Fam stand-in) turns gnc/ctl/command into nozzle commands.
     sub_command_ = nh.subscribe(topics::kHwPmcCommand, 10, &SimRos::PmcCommandCallback, this,
                                 ros::TransportHints().tcpNoDelay());
-    pub_pmc_state_ = nh.advertise<ff_hw_msgs::PmcState>(topics::kHwPmcState, 5, true);
+    // Not latched, published on change, as FSW's current pmc_actuator nodelet (hardware/pmc_actuator/src/
+    // pmc_actuator_nodelet/pmc_actuator_nodelet.cc: its comment says latched, its advertise does not) and
+    // FSW's Gazebo PMC plugin: a node that starts on a robot already at speed hears no state.
+    pub_pmc_state_ = nh.advertise<ff_hw_msgs::PmcState>(topics::kHwPmcState, 5, false);
     pub_pmc_telemetry_ = nh.advertise<ff_hw_msgs::PmcTelemetry>(topics::kHwPmcTelemetry, kPublisherQueue);
     pmc_state_msg_.header.frame_id = topics::kFrameBody;
     pmc_state_msg_.states.assign(2, -1);  // none published yet: the first tick publishes
@@ -483,7 +487,7 @@ void SimRos::PublishPmc(double t) {
       state_changed = state_changed || st != pmc_state_msg_.states[m];
       pmc_state_msg_.states[m] = st;
     }
-    PmcToTelemetryMsg(pmc, &pmc_telemetry_msg_);
+    PmcToTelemetryMsg(pmc, gazebo_rpm_telemetry_, &pmc_telemetry_msg_);
   }
   pmc_telemetry_msg_.header.stamp = ros::Time(t);
   pub_pmc_telemetry_.publish(pmc_telemetry_msg_);

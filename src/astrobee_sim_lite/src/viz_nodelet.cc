@@ -4,4 +4,4 @@
 #include "astrobee_sim_lite/viz_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(astrobee_sim_lite, VizNodelet, VizRos, "viz", false)
+RATTLE_NODELET(astrobee_sim_lite, VizNodelet, VizRos, "viz", false, kVizInitFailed)

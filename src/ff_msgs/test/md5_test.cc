@@ -9,6 +9,7 @@
 #include <ff_msgs/FaultData.h>
 #include <ff_msgs/FlightMode.h>
 #include <ff_msgs/Heartbeat.h>
+#include <ff_msgs/MotionState.h>
 #include <ff_msgs/SetInertia.h>
 
 #include <string>
@@ -38,6 +39,10 @@ TEST(FfMsgsMd5, FlightModeMatchesAstrobee) {
 TEST(FfMsgsMd5, FaultMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::Fault>(), "67f951d3568a6651a818ff487dcc2650"); }
 TEST(FfMsgsMd5, FaultDataMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::FaultData>(), "632c6de83aa53364cbd36514ffa5c853"); }
 TEST(FfMsgsMd5, HeartbeatMatchesAstrobee) { EXPECT_EQ(Md5<ff_msgs::Heartbeat>(), "00da4d5a529de9d778f78787c87e306c"); }
+// FSW's MotionState.msg at nasa/astrobee 5b52aa3d (the version with fsm_event / fsm_state).
+TEST(FfMsgsMd5, MotionStateMatchesAstrobee) {
+  EXPECT_EQ(Md5<ff_msgs::MotionState>(), "621f6b00006846cfd8ab0d6df0cc610a");
+}
 TEST(FfMsgsMd5, SetInertiaMatchesAstrobee) {
   EXPECT_EQ(ros::service_traits::MD5Sum<ff_msgs::SetInertia>::value(), "bed413bb59ac0b22ecff0ffcb6e7dcc2");
 }

@@ -53,8 +53,8 @@
   <arg name="mlp" default="true"/>               <!-- false: RATTLE's MLP-like half runs elsewhere (another host) -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
-  <arg name="llp_env" default=""/>
-  <arg name="mlp_env" default=""/>
+  <arg name="llp_env" default="/opt/astrobee/env_wrapper.sh"/>  <!-- env-loaders of a remote half (FSW's) -->
+  <arg name="mlp_env" default="/opt/astrobee/env_wrapper.sh"/>
   <!-- rattle faults: a fault agent (rattle_fault_agent) with this configuration injects one fault from
        outside the nodes and ends the run once the outcome is settled; RATTLE then reads gnc/ekf from
        ekf_topic (the agent's relay) when the fault is on gnc/ekf. -->

@@ -19,10 +19,15 @@
   <!-- Which halves to start here (two hosts: start each half on its own host against one master). -->
   <arg name="llp" default="true"/>
   <arg name="mlp" default="true"/>              <!-- true: the MLP-like manager's exit ends the launch -->
+  <!-- Hosts, as FSW's astrobee.launch declares its machines: this host ("localhost") or an address (the robot's
+       LLP is 10.42.0.x, astrobee/config/robots/<robot>.config robot_llp_address), reached as FSW's user with
+       FSW's env-loader (astrobee/launch/astrobee.launch: user="astrobee", env-loader="/opt/astrobee/env_wrapper.sh",
+       timeout 10 s). Where the estimator runs: see the README's porting section. -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
-  <arg name="llp_env" default=""/>                         <!-- machine env-loader (a script setting ROS_IP ...), or none -->
-  <arg name="mlp_env" default=""/>
+  <arg name="user" default="astrobee"/>
+  <arg name="llp_env" default="/opt/astrobee/env_wrapper.sh"/>  <!-- env-loader on a remote LLP -->
+  <arg name="mlp_env" default="/opt/astrobee/env_wrapper.sh"/>
   <!-- The bridge in a manager of its own on the LLP (on the robot it may go into FSW's llp manager instead). -->
   <arg name="bridge" default="true"/>
   <arg name="bridge_manager" default="fsw_bridge"/>
@@ -41,10 +46,14 @@
   <arg name="loader_pkg" default="nodelet"/>
   <arg name="loader_type" default="nodelet"/>
 
-  <machine if="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)"/>
-  <machine unless="$(eval arg('llp_env') == '')" name="rattle_llp" address="$(arg llp_address)" env-loader="$(arg llp_env)"/>
-  <machine if="$(eval arg('mlp_env') == '')" name="rattle_mlp" address="$(arg mlp_address)"/>
-  <machine unless="$(eval arg('mlp_env') == '')" name="rattle_mlp" address="$(arg mlp_address)" env-loader="$(arg mlp_env)"/>
+  <arg name="llp_local" value="$(eval arg('llp_address') in ('localhost', '127.0.0.1', 'local'))"/>
+  <arg name="mlp_local" value="$(eval arg('mlp_address') in ('localhost', '127.0.0.1', 'local'))"/>
+  <machine if="$(arg llp_local)" name="rattle_llp" address="localhost"/>
+  <machine unless="$(arg llp_local)" name="rattle_llp" address="$(arg llp_address)" user="$(arg user)"
+           env-loader="$(arg llp_env)" timeout="10"/>
+  <machine if="$(arg mlp_local)" name="rattle_mlp" address="localhost"/>
+  <machine unless="$(arg mlp_local)" name="rattle_mlp" address="$(arg mlp_address)" user="$(arg user)"
+           env-loader="$(arg mlp_env)" timeout="10"/>
 
   <include if="$(eval arg('bridge') and arg('llp'))" file="$(find rattle_fsw_bridge)/launch/bridge.launch">
     <arg name="ns" value="$(arg ns)"/>

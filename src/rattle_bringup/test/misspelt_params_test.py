@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """A misspelt or mistyped parameter on a node of each package is a configuration error on
 diagnostics naming the key (misspelt_params.test starts the nodes), and, for the nodelets, a fault
-(INITIALIZATION_FAILED, id 200) in the node's FSW heartbeat naming it too."""
+(INITIALIZATION_FAILED, the node's own id) in the node's FSW heartbeat naming it too."""
 import threading
 import time
 import unittest
@@ -31,7 +31,10 @@ HEARTBEAT_FAULTS = {  # heartbeat node -> the bad key its INITIALIZATION_FAILED 
     "fam": "/fam/diagnostics_perod", "ctl": "/ctl/enabled", "choreographer": "/choreographer/initial_flight_mode",
     "inverse_fam": "/inverse_fam/impeller_ramp_rat", "handover": "/handover/command_timout",
 }
-INITIALIZATION_FAILED = 200  # rattle_core/fault_table.h
+# INITIALIZATION_FAILED, one id per node (rattle_core/fault_table.h).
+INITIALIZATION_FAILED = {"estimator": 210, "control": 211, "local_planner": 212, "global_planner": 213, "coordinator": 214,
+                         "handover": 215, "inverse_fam": 216, "inertia_relay": 217, "sim": 290, "viz": 291, "fam": 292,
+                         "ctl": 293, "choreographer": 294, "scripted_wrench": 295}
 
 
 class MisspeltParamsTest(unittest.TestCase):
@@ -50,7 +53,7 @@ class MisspeltParamsTest(unittest.TestCase):
         def on_heartbeat(msg):
             with lock:
                 for f in msg.faults:
-                    if f.id == INITIALIZATION_FAILED:
+                    if f.id == INITIALIZATION_FAILED.get(msg.node):
                         faults[msg.node] = f.msg
 
         sub = rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag)

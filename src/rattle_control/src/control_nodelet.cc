@@ -4,4 +4,4 @@
 #include "rattle_control/control_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(rattle_control, ControlNodelet, ControlRos, "rattle_control", false)
+RATTLE_NODELET(rattle_control, ControlNodelet, ControlRos, "rattle_control", false, kControlInitFailed)

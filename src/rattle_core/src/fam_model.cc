@@ -125,6 +125,13 @@ double ImpellerTelemetryToSpeed(std::uint8_t counts) { return counts * kTelemetr
 
 double ImpellerTelemetryResolution() { return 0.5 * kTelemetryScale; }
 
+std::uint8_t ImpellerSpeedToGazeboRpm(double speed) {
+  const double rpm = std::round(speed / kRpm);
+  return (rpm < 0.0 || rpm > kGazeboRpmClip) ? 0 : static_cast<std::uint8_t>(rpm);
+}
+
+double GazeboRpmToSpeed(std::uint8_t rpm) { return rpm * kRpm; }
+
 const Eigen::Matrix<double, kNozzles, 3>& NozzlePositions() {
   static const Eigen::Matrix<double, kNozzles, 3> p = [] {
     Eigen::Matrix<double, kNozzles, 3> m;

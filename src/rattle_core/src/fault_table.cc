@@ -5,7 +5,20 @@ namespace faults {
 
 const char* FaultKey(std::uint32_t id) {
   switch (id) {
-    case kInitializationFailed: return "INITIALIZATION_FAILED";
+    case kEstimatorInitFailed:
+    case kControlInitFailed:
+    case kLocalPlannerInitFailed:
+    case kGlobalPlannerInitFailed:
+    case kCoordinatorInitFailed:
+    case kHandoverInitFailed:
+    case kInverseFamInitFailed:
+    case kInertiaRelayInitFailed:
+    case kSimInitFailed:
+    case kVizInitFailed:
+    case kFamStandInInitFailed:
+    case kCtlStandInInitFailed:
+    case kChoreographerStandInInitFailed:
+    case kScriptedWrenchInitFailed: return "INITIALIZATION_FAILED";
     case kEstimatorStarved: return "ESTIMATOR_STARVED";
     case kControlStarved: return "CONTROL_STARVED";
     case kLocalPlannerFailing: return "LOCAL_PLANNER_FAILING";

@@ -84,7 +84,9 @@ std::string ScenarioToJson(const Scenario& s) {
   os << "  \"fsw\": {\"initial_flight_mode\": " << Quote(s.fsw.initial_flight_mode) << ", \"default_flight_mode\": "
      << Quote(s.fsw.default_flight_mode) << ", \"pmc_timeout\": " << Num(s.fsw.pmc_timeout) << ", \"impeller_spinup\": "
      << Num(s.fsw.impeller_spinup) << ", \"servo_rate\": " << Num(s.fsw.servo_rate) << ", \"pmc_arrive_tolerance\": "
-     << Num(s.fsw.pmc_arrive_tolerance) << ", \"torque_share\": " << Num(s.fsw.torque_share) << ", \"inertia\": {\"mass\": "
+     << Num(s.fsw.pmc_arrive_tolerance) << ", \"torque_share\": " << Num(s.fsw.torque_share)
+     << ", \"pmc_telemetry\": " << Quote(s.fsw.pmc_telemetry) << ", \"ctl_version\": " << Quote(s.fsw.ctl_version)
+     << ", \"robot_config\": " << Quote(s.fsw.robot_config) << ", \"inertia\": {\"mass\": "
      << Num(s.fsw.inertia.mass) << ", \"inertia\": " << List(s.fsw.inertia.inertia) << ", \"com_offset\": "
      << List(s.fsw.inertia.com_offset) << "}},\n";
   os << "  \"nav\": {\"position_bias\": " << Num(s.nav.position_bias) << ", \"attitude_bias\": " << Num(s.nav.attitude_bias)

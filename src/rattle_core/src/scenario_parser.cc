@@ -201,6 +201,9 @@ Scenario FromYaml(const YAML::Node& root) {
     table.Add("servo_rate", &s.fsw.servo_rate, Range::Positive());
     table.Add("pmc_arrive_tolerance", &s.fsw.pmc_arrive_tolerance, Range::Positive());
     table.Add("torque_share", &s.fsw.torque_share, Range::Between(0.01, 0.99));
+    table.Add("pmc_telemetry", &s.fsw.pmc_telemetry, {"counts", "gazebo_rpm"});
+    table.Add("ctl_version", &s.fsw.ctl_version, {"new", "old"});
+    table.Add("robot_config", &s.fsw.robot_config);
     table.AddCustom("inertia", [&s](const YAML::Node& m, const std::string& q) { ReadInertial(m, q, &s.fsw.inertia); });
     table.Load(n);
   });

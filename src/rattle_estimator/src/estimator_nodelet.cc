@@ -4,4 +4,4 @@
 #include "rattle_estimator/estimator_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(rattle_estimator, EstimatorNodelet, EstimatorRos, "rattle_estimator", false)
+RATTLE_NODELET(rattle_estimator, EstimatorNodelet, EstimatorRos, "rattle_estimator", false, kEstimatorInitFailed)

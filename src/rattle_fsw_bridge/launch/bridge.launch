@@ -14,7 +14,10 @@
   <arg name="inverse_fam" default="true"/>
   <arg name="handover" default="true"/>
   <arg name="inertia_relay" default="true"/>
-  <arg name="set_flight_mode" default="true"/>    <!-- false on the robot: the operator sets the flight mode -->
+  <!-- false (the robot): FSW has no mob/set_flight_mode; its choreographer publishes a flight mode on motion goals, so
+       the operator sets one (setOperatingLimits, then a motion such as a prepare). true: ask the simulator's
+       choreographer stand-in. -->
+  <arg name="set_flight_mode" default="false"/>
   <!-- Empty: the Handover's own defaults (rattle_fsw_bridge/handover.h). -->
   <arg name="flight_mode" default=""/>            <!-- asked for when the impellers are off (nominal) -->
   <arg name="command_timeout" default=""/>        <!-- RATTLE's gnc/ctl/command stale this long -> hand back [s] (0.3) -->

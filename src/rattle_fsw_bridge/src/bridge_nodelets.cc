@@ -7,6 +7,9 @@
 #include "rattle_fsw_bridge/inertia_relay_ros.h"
 #include "rattle_fsw_bridge/inverse_fam_ros.h"
 
-RATTLE_NODELET(rattle_fsw_bridge, InverseFamNodelet, InverseFamRos, "rattle_fsw_bridge/InverseFam", false)
-RATTLE_NODELET(rattle_fsw_bridge, HandoverNodelet, HandoverRos, "rattle_fsw_bridge/Handover", false)
-RATTLE_NODELET(rattle_fsw_bridge, InertiaRelayNodelet, InertiaRelayRos, "rattle_fsw_bridge/InertiaRelay", false)
+RATTLE_NODELET(rattle_fsw_bridge, InverseFamNodelet, InverseFamRos, "rattle_fsw_bridge/InverseFam", false,
+               kInverseFamInitFailed)
+RATTLE_NODELET(rattle_fsw_bridge, HandoverNodelet, HandoverRos, "rattle_fsw_bridge/Handover", false,
+               kHandoverInitFailed)
+RATTLE_NODELET(rattle_fsw_bridge, InertiaRelayNodelet, InertiaRelayRos, "rattle_fsw_bridge/InertiaRelay", false,
+               kInertiaRelayInitFailed)

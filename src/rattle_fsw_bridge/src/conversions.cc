@@ -1,6 +1,7 @@
 #include "rattle_fsw_bridge/conversions.h"
 
 #include <cmath>
+#include <cstring>
 
 #include "rattle_core/scenario.h"
 
@@ -68,6 +69,18 @@ bool MergeInertia(const geometry_msgs::InertiaStamped& estimate, const geometry_
   merged->inertia.iyy = e.iyy;
   merged->inertia.izz = e.izz;
   merged->inertia.ixy = merged->inertia.ixz = merged->inertia.iyz = 0.0;
+  return true;
+}
+
+bool MotionStateFromBytes(const std::uint8_t* data, std::size_t size, int* state) {
+  // std_msgs/Header: uint32 seq, time stamp (2 x uint32), string frame_id (uint32 length + bytes).
+  constexpr std::size_t kFixed = 12;
+  if (size < kFixed + 4) return false;
+  std::uint32_t length = 0;
+  std::memcpy(&length, data + kFixed, sizeof(length));  // little-endian, as ROS 1 serializes
+  const std::size_t at = kFixed + 4 + static_cast<std::size_t>(length);
+  if (length > size || at >= size) return false;
+  *state = static_cast<std::int8_t>(data[at]);
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "rattle_core/fam_model.h"
 #include "rattle_core/settings_error.h"
 
 namespace rattle_fsw_bridge {
@@ -37,6 +38,16 @@ void HandoverSettings::Validate() const {
   if (!(std::isfinite(planner_heartbeat_timeout) && planner_heartbeat_timeout >= 0.0)) {
     throw rattle::SettingsError("planner_heartbeat_timeout", "must be >= 0, got " + std::to_string(planner_heartbeat_timeout));
   }
+  positive("arrive_tolerance", arrive_tolerance);
+  positive("depart_tolerance", depart_tolerance);
+  positive("telemetry_steady", telemetry_steady);
+  positive("impeller_ramp_rate", impeller_ramp_rate);
+  if (!(std::isfinite(command_spinup_margin) && command_spinup_margin >= 0.0)) {
+    throw rattle::SettingsError("command_spinup_margin", "must be >= 0, got " + std::to_string(command_spinup_margin));
+  }
+  if (!(std::isfinite(redisable_grace) && redisable_grace >= 0.0)) {
+    throw rattle::SettingsError("redisable_grace", "must be >= 0, got " + std::to_string(redisable_grace));
+  }
   if (planner_heartbeat_timeout > 0.0 && rattle_planner.empty()) {
     throw rattle::SettingsError("rattle_planner", "must name RATTLE's coordinator node");
   }
@@ -53,6 +64,12 @@ void DescribeHandoverSettings(HandoverSettings* s, rattle::SettingsTable* table)
   table->Add("rattle_controller", &s->rattle_controller);
   table->Add("rattle_planner", &s->rattle_planner);
   table->Add("planner_heartbeat_timeout", &s->planner_heartbeat_timeout, Range::NonNegative());
+  table->Add("arrive_tolerance", &s->arrive_tolerance, Range::Positive());
+  table->Add("depart_tolerance", &s->depart_tolerance, Range::Positive());
+  table->Add("telemetry_steady", &s->telemetry_steady, Range::Positive());
+  table->Add("impeller_ramp_rate", &s->impeller_ramp_rate, Range::Positive());
+  table->Add("command_spinup_margin", &s->command_spinup_margin, Range::NonNegative());
+  table->Add("redisable_grace", &s->redisable_grace, Range::NonNegative());
 }
 
 Handover::Handover(const HandoverSettings& settings) : settings_(settings) { settings_.Validate(); }
@@ -79,10 +96,23 @@ void Handover::HandBack(double t, const std::string& reason, bool fault) {
   Enter(HandoverPhase::kFswInControl, reason);
 }
 
+double Handover::ModeSpeed() const { return std::max(0.0, rattle::fam::ImpellerSpeed(speed_gain_)); }
+
+void Handover::SetReady(bool ready, const std::string& how) {
+  if (ready && !pmc_ready_) {
+    ready_how_ = how;
+    ready_gain_ = speed_gain_;
+  }
+  pmc_ready_ = ready;
+}
+
 void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
-  // A new impeller speed: the PMCs' READY of the old one no longer counts (hw/pmc/state is published on
+  // A new impeller speed: what showed the old one no longer counts (hw/pmc/state is published on
   // change, so the READY for the new speed comes after the ramp).
-  if (!heard_mode_ || speed_gain != speed_gain_) pmc_ready_ = false;
+  if (!heard_mode_ || speed_gain != speed_gain_) {
+    pmc_ready_ = false;
+    steady_since_ = commanded_since_ = -1.0;
+  }
   heard_mode_ = true;
   speed_gain_ = speed_gain;
   if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
@@ -90,9 +120,10 @@ void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
       HandBack(t, "flight mode '" + name + "' has the impellers off");
       return;
     }
-    // FSW's controller re-enables itself on every flight mode: disable it again.
+    // FSW's older controller re-enables itself on every flight mode: disable it again, unless FSW's
+    // mobility turns out to be stopping (the choreographer republishes the mode first).
     pending_disable_ = true;
-    last_request_t_ = -1.0;
+    redisable_due_ = t + settings_.redisable_grace;
   }
   if (phase_ == HandoverPhase::kSpinningUp && speed_gain <= 0) {
     Enter(HandoverPhase::kWaitingForFsw, "flight mode '" + name + "' has the impellers off");
@@ -101,9 +132,81 @@ void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
 
 void Handover::OnInertia(double) { heard_inertia_ = true; }
 
-void Handover::OnPmcStates(double, bool all_ready) {
+void Handover::OnPmcStates(double t, bool all_ready, bool any_ramping) {
   heard_pmc_ = true;
-  pmc_ready_ = all_ready && heard_mode_;
+  if (any_ramping) ramping_since_command_ = true;
+  const bool in_control = phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl;
+  if (in_control && any_ramping && speed_gain_ == ready_gain_) {
+    // Nobody changed the speed: the impellers are leaving it (FSW's PMC watchdog shuts them down after
+    // 0.32 s without a command).
+    HandBack(t, "the PMCs left READY at the flight mode's speed (impellers spinning down: PMC watchdog?)");
+    return;
+  }
+  if (all_ready && heard_mode_) {
+    SetReady(true, "hw/pmc/state READY");
+  } else if (!all_ready) {
+    pmc_ready_ = false;
+  }
+}
+
+void Handover::OnPmcSpeeds(double t, double speed0, double speed1) {
+  heard_pmc_ = true;
+  if (!heard_mode_ || !std::isfinite(speed0) || !std::isfinite(speed1)) {
+    steady_since_ = -1.0;
+    return;
+  }
+  const double target = ModeSpeed();
+  const double off = std::max(std::abs(speed0 - target), std::abs(speed1 - target));
+  const bool in_control = phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl;
+  // Read as counts, FSW's Gazebo rpm (0 at flight speeds) would look like impellers at rest: a departure
+  // counts only once the readings have shown the real PMC's convention (steady at a flight speed).
+  if (in_control && counts_confirmed_ && speed_gain_ == ready_gain_ &&
+      target - std::min(speed0, speed1) > settings_.depart_tolerance) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "the PMCs' impellers dropped to %.0f rad/s of the flight mode's %.0f (PMC watchdog?)",
+                  std::min(speed0, speed1), target);
+    HandBack(t, buf);
+    return;
+  }
+  if (target <= 0.0 || off > settings_.arrive_tolerance) {
+    steady_since_ = -1.0;
+    return;
+  }
+  if (steady_since_ < 0.0) steady_since_ = t;
+  if (t - steady_since_ < settings_.telemetry_steady) return;
+  counts_confirmed_ = true;  // a Gazebo rpm reading passes a flight speed's count within milliseconds
+  SetReady(true, "hw/pmc/telemetry at the flight mode's speed");
+}
+
+void Handover::OnPmcCommandSpeed(double t, double speed) {
+  heard_pmc_ = true;
+  const double target = ModeSpeed();
+  if (!heard_mode_ || target <= 0.0 || std::abs(speed - target) > settings_.arrive_tolerance) {
+    commanded_since_ = -1.0;
+    return;
+  }
+  if (commanded_since_ < 0.0) {
+    commanded_since_ = t;
+    ramping_since_command_ = false;
+  }
+  const double needed = target / settings_.impeller_ramp_rate + settings_.command_spinup_margin;
+  if (!ramping_since_command_ && t - commanded_since_ >= needed) {
+    SetReady(true, "hw/pmc/command at the flight mode's speed for the whole ramp");
+  }
+}
+
+void Handover::OnMobilityState(double t, int state) {
+  mobility_state_ = state;
+  // ff_msgs/MotionState: INITIALIZING 0, IDLE 1, STOPPED 2 are at rest; from IDLING (3) on FSW's mobility
+  // acts (STOPPING 4 on a STOP, then planning, controlling ...), in every version of the message.
+  if (state < 3) return;
+  if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
+    const std::string name = state == 3   ? std::string("IDLING")
+                             : state == 4 ? std::string("STOPPING")
+                                          : "active (state " + std::to_string(state) + ")";
+    pending_disable_ = false;
+    HandBack(t, "FSW's mobility is " + name + ": FSW takes the robot (a stop from the operator or a fault response)");
+  }
 }
 
 void Handover::OnControllerHeartbeat(double t, bool has_faults, const std::string& fault_message) {
@@ -191,7 +294,7 @@ HandoverAction Handover::Update(double t, double wall) {
     case HandoverPhase::kSpinningUp:
       if (!pmc_ready_) return HandoverAction::kNone;
       Enter(HandoverPhase::kWaitingForRattle,
-            "PMCs ready; waiting for the heartbeat of '" + settings_.rattle_controller + "'");
+            "PMCs at speed (" + ready_how_ + "); waiting for the heartbeat of '" + settings_.rattle_controller + "'");
       return Update(t, wall);
     case HandoverPhase::kWaitingForRattle:
       if (!controller_alive_) return HandoverAction::kNone;
@@ -229,7 +332,7 @@ HandoverAction Handover::Update(double t, double wall) {
         HandBack(t, buf);
         return Update(t, wall);
       }
-      if (!pending_disable_ || !Due(t)) return HandoverAction::kNone;
+      if (!pending_disable_ || t < redisable_due_ || !Due(t)) return HandoverAction::kNone;
       last_request_t_ = t;
       return HandoverAction::kDisableFswCtl;
     }

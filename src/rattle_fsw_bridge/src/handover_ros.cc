@@ -7,6 +7,7 @@
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
+#include "rattle_fsw_bridge/conversions.h"
 
 namespace rattle_fsw_bridge {
 
@@ -48,6 +49,9 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 5, &HandoverRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &HandoverRos::OnInertia, this);
   sub_pmc_ = nh.subscribe(topics::kHwPmcState, 5, &HandoverRos::OnPmcState, this);
+  sub_telemetry_ = nh.subscribe(topics::kHwPmcTelemetry, 5, &HandoverRos::OnPmcTelemetry, this);
+  sub_pmc_command_ = nh.subscribe(topics::kHwPmcCommand, 5, &HandoverRos::OnPmcCommand, this);
+  sub_mob_state_ = nh.subscribe(topics::kMobState, 5, &HandoverRos::OnMobilityState, this);
   sub_heartbeat_ = nh.subscribe(topics::kHeartbeat, 50, &HandoverRos::OnHeartbeat, this);
   sub_command_ =
       nh.subscribe(topics::kGncCtlCommand, 20, &HandoverRos::OnCommand, this, ros::TransportHints().tcpNoDelay());
@@ -91,8 +95,46 @@ void HandoverRos::OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg) {
   const bool ready = !msg->states.empty() && std::all_of(msg->states.begin(), msg->states.end(), [](std::int32_t s) {
     return s == ff_hw_msgs::PmcState::READY;
   });
+  const bool ramping = std::any_of(msg->states.begin(), msg->states.end(), [](std::int32_t s) {
+    return s == ff_hw_msgs::PmcState::RAMPING_UP || s == ff_hw_msgs::PmcState::RAMPING_DOWN;
+  });
   std::lock_guard<std::mutex> lock(mutex_);
-  handover_->OnPmcStates(Now(), ready);
+  handover_->OnPmcStates(Now(), ready, ramping);
+  PublishIfChanged();
+}
+
+void HandoverRos::OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg) {
+  std::array<std::uint8_t, rattle::fam::kModules> counts;
+  std::string reason;
+  if (!ImpellerCountsFromMsg(*msg, &counts, &reason)) return;  // the inverse FAM reports malformed telemetry
+  std::lock_guard<std::mutex> lock(mutex_);
+  // On the telemetry's own stamp: the same tick whichever of it and gnc/ekf arrives first.
+  handover_->OnPmcSpeeds(msg->header.stamp.toSec(), rattle::fam::ImpellerTelemetryToSpeed(counts[0]),
+                         rattle::fam::ImpellerTelemetryToSpeed(counts[1]));
+  PublishIfChanged();
+}
+
+void HandoverRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
+  NozzleCommand command;
+  std::string reason;
+  if (!NozzleCommandFromMsg(*msg, &command, &reason)) return;
+  const double speed = rattle::fam::ImpellerCommandToSpeed(std::min(command.motor_speed[0], command.motor_speed[1]));
+  std::lock_guard<std::mutex> lock(mutex_);
+  handover_->OnPmcCommandSpeed(msg->header.stamp.toSec(), speed);
+}
+
+void HandoverRos::OnMobilityState(const topic_tools::ShapeShifter::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  mob_state_bytes_.resize(msg->size());
+  ros::serialization::OStream stream(mob_state_bytes_.data(), static_cast<std::uint32_t>(mob_state_bytes_.size()));
+  msg->write(stream);
+  int state = 0;
+  if (!MotionStateFromBytes(mob_state_bytes_.data(), mob_state_bytes_.size(), &state)) {
+    ++bad_mob_states_;
+    return;
+  }
+  handover_->OnMobilityState(Now(), state);
+  PublishIfChanged();
 }
 
 void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
@@ -103,6 +145,7 @@ void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
   }
   if (msg->node != settings_.rattle_controller) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  rattle_manager_ = msg->nodelet_manager;
   handover_->OnControllerHeartbeat(Now(), !msg->faults.empty(),
                                    msg->faults.empty() ? std::string() : msg->faults.front().msg);
   PublishIfChanged();
@@ -110,8 +153,14 @@ void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
   if (heard_ == 7) lockstep_.Ready();
 }
 
-void HandoverRos::OnCommand(const ff_msgs::FamCommand::ConstPtr&) {
+void HandoverRos::OnCommand(const ros::MessageEvent<ff_msgs::FamCommand const>& event) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // FSW's own controller publishes on the same topic (and its older version re-enables itself): only
+  // RATTLE's controller's commands feed the watchdog.
+  if (!rattle_manager_.empty() && event.getPublisherName() != rattle_manager_) {
+    ++foreign_commands_;
+    return;
+  }
   handover_->OnRattleCommand(Now());
 }
 
@@ -240,7 +289,8 @@ void HandoverRos::PublishDiagnostics(const ros::WallTimerEvent&) {
                  KeyValue("rattle_in_control", handover_->rattle_in_control() ? 1.0 : 0.0),
                  KeyValue("handbacks", handover_->handbacks()), KeyValue("redisables", handover_->redisables()),
                  KeyValue("handback_time", handover_->handback_time()),
-                 KeyValue("last_command_time", handover_->last_command_time())};
+                 KeyValue("last_command_time", handover_->last_command_time()),
+                 KeyValue("foreign_commands", foreign_commands_), KeyValue("bad_mob_states", bad_mob_states_)};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

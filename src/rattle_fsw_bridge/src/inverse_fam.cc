@@ -6,8 +6,9 @@ namespace rattle_fsw_bridge {
 
 namespace fam = rattle::fam;
 
-InverseFam::InverseFam(double impeller_ramp_rate, double servo_rate)
+InverseFam::InverseFam(double impeller_ramp_rate, double servo_rate, double pmc_timeout)
     : ramp_rate_(impeller_ramp_rate),
+      pmc_timeout_(pmc_timeout),
       slew_counts_per_s_(servo_rate * fam::kServoMax / (fam::NozzleAngle(fam::kServoMax) - fam::NozzleAngle(0.0))) {}
 
 bool InverseFam::SetSpeedGain(int speed_gain) {
@@ -37,8 +38,15 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
     const double dt = std::max(0.0, t - last_t_);
     if (dt > 0.0) period_ = std::min(dt, kMaxPeriod);
     for (int m = 0; m < fam::kModules; ++m) speeds_(m) = RampedSpeed(m, dt);
-    const double slew = slew_counts_per_s_ * dt;
+    // After the watchdog the PMCs head for the null nozzle positions (128, untrimmed, as FSW's pmc_actuator).
+    const double to_goal = std::min(dt, pmc_timeout_);
+    const double slew = slew_counts_per_s_ * to_goal;
     for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(goals_(n) - positions_(n), -slew, slew);
+    if (dt > pmc_timeout_) {
+      ++pmc_timeouts_;
+      const double rest = slew_counts_per_s_ * (dt - pmc_timeout_);
+      for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(128.0 - positions_(n), -rest, rest);
+    }
   }
   last_t_ = std::max(last_t_, t);
   targets_ = target;
@@ -63,11 +71,14 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
   return out;
 }
 
-double InverseFam::ObserveSpeeds(const std::array<std::uint8_t, fam::kModules>& counts, double t) {
-  const double resolution = fam::ImpellerTelemetryResolution();
+double InverseFam::ObserveSpeeds(const std::array<std::uint8_t, fam::kModules>& readings, double t) {
+  double measured = 0.0, half_width = 0.0;
   if (!started_) {
-    // No command yet: the telemetry is the speed the first command's ramp starts from.
-    for (int m = 0; m < fam::kModules; ++m) speeds_(m) = fam::ImpellerTelemetryToSpeed(counts[m]);
+    // No command yet: a reading of known meaning is the speed the first command's ramp starts from.
+    for (int m = 0; m < fam::kModules; ++m) {
+      if (!decoder_.Speed(readings[m], &measured, &half_width)) return 0.0;
+      speeds_(m) = measured;
+    }
     speeds_observed_ = true;
     return 0.0;
   }
@@ -75,9 +86,10 @@ double InverseFam::ObserveSpeeds(const std::array<std::uint8_t, fam::kModules>& 
   double largest = 0.0;
   for (int m = 0; m < fam::kModules; ++m) {
     const double predicted = dt >= 0.0 ? RampedSpeed(m, dt) : speeds_(m);
+    decoder_.Observe(readings[m], predicted);
+    if (!decoder_.Speed(readings[m], &measured, &half_width)) continue;
     // A sample from before the last command: the speed then, within the ramp.
-    const double slack = resolution + (dt >= 0.0 ? 0.0 : ramp_rate_ * -dt);
-    const double measured = fam::ImpellerTelemetryToSpeed(counts[m]);
+    const double slack = half_width + (dt >= 0.0 ? 0.0 : ramp_rate_ * -dt);
     const double correction = std::clamp(predicted, measured - slack, measured + slack) - predicted;
     speeds_(m) = std::max(0.0, speeds_(m) + correction);
     largest = std::max(largest, std::abs(correction));
@@ -86,8 +98,11 @@ double InverseFam::ObserveSpeeds(const std::array<std::uint8_t, fam::kModules>& 
 }
 
 double InverseFam::RampedSpeed(int module, double dt) const {
-  const double step = ramp_rate_ * dt;
-  return speeds_(module) + std::clamp(targets_(module) - speeds_(module), -step, step);
+  const double to_target = std::min(dt, pmc_timeout_);
+  const double step = ramp_rate_ * to_target;
+  double speed = speeds_(module) + std::clamp(targets_(module) - speeds_(module), -step, step);
+  if (dt > pmc_timeout_) speed = std::max(0.0, speed - ramp_rate_ * (dt - pmc_timeout_));  // shut down: to rest
+  return speed;
 }
 
 rattle::Input WrenchAboutOrigin(const rattle::Input& about_com, const Eigen::Vector3d& com) {

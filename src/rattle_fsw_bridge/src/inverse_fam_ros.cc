@@ -17,10 +17,12 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   double diagnostics_period = 1.0;
   bool shutdown_on_error = false;
   double ramp_rate = InverseFam::kFswImpellerRampRate;
+  double pmc_timeout = InverseFam::kFswPmcTimeout;
   try {
     rattle::SettingsTable table(rattle::ParamPrefix(pnh));
     table.Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
     table.Add("impeller_ramp_rate", &ramp_rate, rattle::Range::Positive());
+    table.Add("pmc_timeout", &pmc_timeout, rattle::Range::Positive());
     table.Add("shutdown_on_error", &shutdown_on_error);
     table.Load(rattle::PrivateParams(pnh));
   } catch (const rattle::SettingsError& e) {
@@ -28,7 +30,7 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
     PublishDiagnostics(ros::WallTimerEvent());
     return false;
   }
-  fam_ = InverseFam(ramp_rate);
+  fam_ = InverseFam(ramp_rate, InverseFam::kServoRate, pmc_timeout);
   wrench_msg_.header.frame_id = topics::kFrameBody;
   pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 100);
   lockstep_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
@@ -131,13 +133,17 @@ void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
     } else if (malformed_ > 0) {
       st.level = diagnostic_msgs::DiagnosticStatus::WARN;
       st.message = "malformed PMC message ignored: " + last_malformed_;
+    } else if (telemetry_ > 0 && fam_.telemetry_convention() == TelemetryConvention::kUnknown) {
+      st.message = "running; hw/pmc/telemetry's convention (counts or Gazebo rpm) not yet known: speeds from the ramp model";
     }
     st.values = {KeyValue("pmc_commands", commands_),          KeyValue("published", published_),
                  KeyValue("without_inertia", without_inertia_), KeyValue("malformed", malformed_),
                  KeyValue("speed_mismatch", speed_mismatch_),   KeyValue("ramping", ramping_),
                  KeyValue("bad_flight_modes", bad_flight_modes_), KeyValue("bad_inertia", bad_inertia_),
                  KeyValue("telemetry", telemetry_),            KeyValue("speed_corrections", speed_corrections_),
-                 KeyValue("max_speed_correction_rad_s", max_speed_correction_)};
+                 KeyValue("max_speed_correction_rad_s", max_speed_correction_),
+                 KeyValue("telemetry_convention", TelemetryConventionName(fam_.telemetry_convention())),
+                 KeyValue("pmc_timeouts", fam_.pmc_timeouts())};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

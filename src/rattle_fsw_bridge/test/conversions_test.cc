@@ -1,6 +1,10 @@
 // Message conversions of the bridge (no master).
 #include <gtest/gtest.h>
 
+#include <ff_msgs/MotionState.h>
+
+#include <vector>
+
 #include "rattle_fsw_bridge/conversions.h"
 
 namespace rattle_fsw_bridge {
@@ -18,6 +22,21 @@ TEST(Conversions, PmcCommandNeedsTwoGoals) {
   ASSERT_TRUE(NozzleCommandFromMsg(msg, &c, &reason));
   EXPECT_EQ(c.motor_speed[0], 200);
   EXPECT_EQ(c.nozzle_positions(11), 77.0);
+}
+
+// mob/state read as bytes: the state after the header, whatever FSW's version of the message.
+TEST(Conversions, MotionStateFromBytesReadsTheState) {
+  ff_msgs::MotionState msg;
+  msg.header.frame_id = "body";
+  msg.state = ff_msgs::MotionState::STOPPING;
+  msg.fsm_event = "GOAL_STOP";
+  std::vector<std::uint8_t> bytes(ros::serialization::serializationLength(msg));
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::serialize(out, msg);
+  int state = -1;
+  ASSERT_TRUE(MotionStateFromBytes(bytes.data(), bytes.size(), &state));
+  EXPECT_EQ(state, ff_msgs::MotionState::STOPPING);
+  EXPECT_FALSE(MotionStateFromBytes(bytes.data(), 17, &state));  // cut inside the frame id
 }
 
 TEST(Conversions, MergeKeepsFswCentreOfMass) {

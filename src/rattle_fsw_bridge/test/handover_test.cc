@@ -147,6 +147,9 @@ TEST(Handover, FlightModeChangeRedisablesFswController) {
   ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
   h.OnRattleCommand(t);
   h.OnFlightMode(t, 1, "quiet");
+  // Not at once: a STOP republishes the flight mode just before FSW's mobility enters STOPPING.
+  EXPECT_EQ(h.Update(t + 0.2), HandoverAction::kNone);
+  h.OnRattleCommand(t += 0.26);
   EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
   h.OnFswCtlRequest(t, false, true, "Onboard controller disabled.");
   EXPECT_EQ(h.redisables(), 1u);
@@ -257,6 +260,109 @@ TEST(Handover, FinishedBeforeHandoverLeavesFswInControl) {
   EXPECT_EQ(h.Update(2.0), HandoverAction::kNone);  // FSW's controller was never disabled
   h.OnControllerHeartbeat(3.0, false, "");
   EXPECT_EQ(h.Update(3.0), HandoverAction::kNone);
+}
+
+// FSW's choreographer on a STOP (mobility/choreographer/src/choreographer_nodelet.cc): the flight mode
+// again, then its controller's STOP, then mob/state STOPPING. The bridge must hand back, never re-disable.
+TEST(Handover, StopFromFswHandsBackAndNeverRedisables) {
+  Handover h{HandoverSettings()};
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.OnMobilityState(t, 1);  // IDLE
+  h.OnRattleCommand(t);
+  EXPECT_TRUE(h.rattle_in_control());
+  h.OnFlightMode(t += 0.01, 2, "nominal");
+  h.OnRattleCommand(t);
+  EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  h.OnMobilityState(t += 0.01, 4);  // STOPPING
+  EXPECT_FALSE(h.rattle_in_control());
+  EXPECT_NE(h.reason().find("STOPPING"), std::string::npos) << h.reason();
+  EXPECT_TRUE(h.handed_back_on_fault());
+  for (int k = 0; k < 10; ++k) EXPECT_NE(h.Update(t += 0.1), HandoverAction::kDisableFswCtl);
+  EXPECT_EQ(h.redisables(), 0u);
+}
+
+// FSW's current pmc_actuator publishes hw/pmc/state on change and not latched: a bridge started on a robot
+// already at speed hears no state. The real PMC's telemetry (counts) at the flight mode's speed, steady
+// for telemetry_steady, shows it.
+TEST(Handover, RobotAlreadyAtSpeedHandsOverFromTelemetry) {
+  HandoverSettings s;
+  Handover h(s);
+  const double speed = 2500.0 * 2.0 * 3.14159265358979323846 / 60.0;
+  h.OnFlightMode(0.0, 2, "nominal");
+  h.OnInertia(0.0);
+  h.OnControllerHeartbeat(0.0, false, "");
+  double t = 0.0;
+  for (; t < 0.9; t += 0.016) {
+    h.OnPmcSpeeds(t, speed - 1.0, speed + 0.5);
+    EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  }
+  for (; t < 1.2; t += 0.016) h.OnPmcSpeeds(t, speed, speed);
+  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+  EXPECT_NE(h.reason().find("disabling"), std::string::npos);
+}
+
+// FSW's Gazebo plugin reports rpm, 0 above 255: read as counts the impellers look at rest, forever.
+// Neither a handover from it nor, once in control, a hand-back for "spinning down".
+TEST(Handover, GazeboRpmTelemetryNeitherHandsOverNorBack) {
+  Handover h{HandoverSettings()};
+  h.OnFlightMode(0.0, 2, "nominal");
+  h.OnInertia(0.0);
+  h.OnControllerHeartbeat(0.0, false, "");
+  for (double t = 0.0; t < 5.0; t += 0.016) {
+    h.OnPmcSpeeds(t, 0.0, 0.0);
+    EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  }
+  EXPECT_EQ(h.phase(), HandoverPhase::kSpinningUp);
+  Handover flying{HandoverSettings()};
+  double t = 10.0;
+  ASSERT_EQ(GrantControl(&flying, &t), HandoverPhase::kRattleInControl);
+  flying.OnRattleCommand(t);
+  flying.OnPmcSpeeds(t, 0.0, 0.0);
+  EXPECT_TRUE(flying.rattle_in_control());
+}
+
+// With neither state nor readable telemetry: the PMC commands at the flight mode's speed for the whole of
+// FSW's ramp (200 rpm/s) and a margin.
+TEST(Handover, CommandsAtSpeedForTheWholeRampShowTheSpeed) {
+  HandoverSettings s;
+  Handover h(s);
+  const double speed = 2500.0 * 2.0 * 3.14159265358979323846 / 60.0;
+  h.OnFlightMode(0.0, 2, "nominal");
+  h.OnInertia(0.0);
+  h.OnControllerHeartbeat(0.0, false, "");
+  const double needed = speed / s.impeller_ramp_rate + s.command_spinup_margin;
+  double t = 0.0;
+  for (; t < needed - 0.05; t += 0.016) {
+    h.OnPmcCommandSpeed(t, speed + 0.5);
+    EXPECT_EQ(h.Update(t), HandoverAction::kNone);
+  }
+  for (; t < needed + 0.05; t += 0.016) h.OnPmcCommandSpeed(t, speed + 0.5);
+  EXPECT_EQ(h.Update(t), HandoverAction::kDisableFswCtl);
+}
+
+// FSW's PMC watchdog (0.32 s without a command) shuts the impellers down: the PMCs report RAMPING_DOWN at
+// an unchanged flight mode, or the telemetry (once seen in counts) drops. RATTLE hands back and says so.
+TEST(Handover, PmcsSpinningDownHandBack) {
+  for (int via_telemetry = 0; via_telemetry < 2; ++via_telemetry) {
+    Handover h{HandoverSettings()};
+    const double speed = 2500.0 * 2.0 * 3.14159265358979323846 / 60.0;
+    double t = 0.0;
+    ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+    for (double end = t + 1.1; t < end; t += 0.016) {
+      h.OnPmcSpeeds(t, speed, speed);
+      h.OnRattleCommand(t);
+      h.Update(t);
+    }
+    ASSERT_TRUE(h.rattle_in_control());
+    if (via_telemetry) {
+      h.OnPmcSpeeds(t, speed - 35.0, speed);
+    } else {
+      h.OnPmcStates(t, false, true);
+    }
+    EXPECT_FALSE(h.rattle_in_control());
+    EXPECT_NE(h.reason().find("PMC watchdog"), std::string::npos) << h.reason();
+  }
 }
 
 TEST(Handover, BadSettingsNameTheKey) {

@@ -104,12 +104,18 @@ TEST(InverseFam, ImpellerRampsFromRestAfterFlightModeOff) {
   InverseFamOutput out = inv.Apply(c, 10.0);
   EXPECT_EQ(out.status, InverseFamStatus::kRamping);
   EXPECT_LT(out.wrench.norm(), 1e-12);  // at rest: nothing blows yet
-  out = inv.Apply(c, 10.0 + 0.5 * spinup);
+  // Commands at FSW's 62.5 Hz (a gap longer than the PMC watchdog would shut the PMCs down).
+  const auto command_until = [&](double end) {
+    for (double t = 10.016; t < end - 1e-9; t += 0.016) inv.Apply(c, t);
+    return inv.Apply(c, end);
+  };
+  out = command_until(10.0 + 0.5 * spinup);
   EXPECT_EQ(out.status, InverseFamStatus::kRamping);
   EXPECT_NEAR(inv.impeller_speeds()(0), 0.5 * nominal, 1e-9);
   EXPECT_GT(out.wrench(0), 0.0);
   EXPECT_LT(out.wrench(0), 0.05);
-  out = inv.Apply(c, 10.0 + spinup + 0.1);
+  EXPECT_EQ(inv.pmc_timeouts(), 0u);
+  out = command_until(10.0 + spinup + 0.1);
   EXPECT_EQ(out.status, InverseFamStatus::kOk);
   EXPECT_NEAR(out.wrench(0), 0.05, kRoundingForce);
 }

@@ -4,4 +4,5 @@
 #include "rattle_planner/coordinator_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(rattle_planner, CoordinatorNodelet, CoordinatorRos, "rattle_planner/Coordinator", false)
+RATTLE_NODELET(rattle_planner, CoordinatorNodelet, CoordinatorRos, "rattle_planner/Coordinator", false,
+               kCoordinatorInitFailed)

@@ -4,4 +4,5 @@
 #include "rattle_planner/global_planner_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(rattle_planner, GlobalPlannerNodelet, GlobalPlannerRos, "rattle_planner/GlobalPlanner", false)
+RATTLE_NODELET(rattle_planner, GlobalPlannerNodelet, GlobalPlannerRos, "rattle_planner/GlobalPlanner", false,
+               kGlobalPlannerInitFailed)

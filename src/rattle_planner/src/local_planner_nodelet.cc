@@ -4,4 +4,5 @@
 #include "rattle_planner/local_planner_ros.h"
 #include "rattle_core/nodelet_host.h"
 
-RATTLE_NODELET(rattle_planner, LocalPlannerNodelet, LocalPlannerRos, "rattle_planner/LocalPlanner", false)
+RATTLE_NODELET(rattle_planner, LocalPlannerNodelet, LocalPlannerRos, "rattle_planner/LocalPlanner", false,
+               kLocalPlannerInitFailed)

@@ -37,8 +37,10 @@ void ImuToMsg(const ImuSample& imu, const Eigen::Vector2d& sigma, sensor_msgs::I
 // hw/pmc/command <-> PmcCommand. False (command untouched) when the message does not hold two PMCs.
 bool PmcCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, PmcCommand* command);
 void PmcCommandToMsg(const PmcCommand& command, ff_hw_msgs::PmcCommand* msg);
-// hw/pmc/telemetry of the actuator (stamp untouched; msg->statuses preallocated or resized once).
-void PmcToTelemetryMsg(const PmcActuator& pmc, ff_hw_msgs::PmcTelemetry* msg);
+// hw/pmc/telemetry of the actuator (stamp untouched; msg->statuses preallocated or resized once). The
+// impeller speed in the real PMC's counts, or with `gazebo_rpm` as FSW's Gazebo plugin writes it (rpm, 0
+// above 255).
+void PmcToTelemetryMsg(const PmcActuator& pmc, bool gazebo_rpm, ff_hw_msgs::PmcTelemetry* msg);
 
 void EllipsoidsToMsg(const std::vector<rattle::Ellipsoid>& obstacles, rattle_msgs::EllipsoidArray* msg);
 

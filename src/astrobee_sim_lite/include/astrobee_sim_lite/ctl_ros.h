@@ -1,8 +1,11 @@
 #pragma once
 // Stand-in for FSW's own controller (gnc/ctl): ON by default as on the robot; while enabled and the
 // flight mode has the impellers on and control enabled, it holds the pose it had when it became active
-// and commands gnc/ctl/command on every gnc/ekf. gnc/ctl/enable (std_srvs/SetBool) switches it; every
-// new mob/flight_mode re-enables it, as FSW's does.
+// and commands gnc/ctl/command on every gnc/ekf. gnc/ctl/enable (std_srvs/SetBool) switches it. Two
+// versions of FSW, by the scenario's fsw.ctl_version: "new" (gnc/ctl/src/ctl_ros.cc: the enable and the
+// flight mode are separate flags, a flight mode never re-enables) and "old" (ctl.cc before the split:
+// every mob/flight_mode re-enables it). gnc/ctl/stop (std_srvs/Trigger) stands in for the gnc/control
+// action's STOP goal, which FSW's choreographer sends on a STOP: it holds from where it is then.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
@@ -11,6 +14,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
 
 #include <cstdint>
 #include <mutex>
@@ -32,6 +36,7 @@ class CtlRos {
   void FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg);
   void InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   bool Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  bool Stop(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void PublishDiagnostics(const ros::TimerEvent&);
   bool Active() const { return enabled_ && flight_enabled_; }
 
@@ -42,14 +47,15 @@ class CtlRos {
   bool enabled_ = true;                 // gnc/ctl/enable
   double state_latency_ = 0.0;          // gnc/ekf's age when published [s] (the scenario's nav.latency)
   bool flight_enabled_ = false;         // flight mode: speed > 0 and control_enabled
+  bool reenable_on_flight_mode_ = false;  // fsw.ctl_version "old"
   std::string mode_name_ = "none";
-  std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0;
+  std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0, stops_ = 0;
   rattle::SharedPublisher<ff_msgs::FamCommand> pub_command_;
   ros::Publisher pub_diag_;
   rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf
   bool heard_mode_ = false, heard_inertia_ = false;
   ros::Subscriber sub_ekf_, sub_mode_, sub_inertia_;
-  ros::ServiceServer srv_enable_;
+  ros::ServiceServer srv_enable_, srv_stop_;
   ros::Timer diag_timer_;
   ff_msgs::FamCommand command_msg_;
 };

@@ -177,6 +177,7 @@ class SimRos {
   rosgraph_msgs::Clock clock_msg_;
   ff_hw_msgs::PmcState pmc_state_msg_;
   ff_hw_msgs::PmcTelemetry pmc_telemetry_msg_;
+  bool gazebo_rpm_telemetry_ = false;  // fsw.pmc_telemetry: gazebo_rpm
   std::vector<geometry_msgs::TransformStamped> tf_msgs_;
 };
 

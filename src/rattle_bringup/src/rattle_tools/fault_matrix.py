@@ -2,8 +2,9 @@
 
 A fault is injected from outside the nodes by rattle_fault_agent (a relay between publisher and
 RATTLE's subscribers, SIGKILL, a nodelet unloaded and loaded again, CPU hogs) or by the scenario itself
-(a payload event). `expect` is the documented outcome: "goal" (reached without collision) or "goal or
-safe stop" (reached, or at rest with FSW's controller holding and a fault naming the cause). `detect_s`
+(a payload event, or `scenario` settings merged into the scenario). `expect` is the documented outcome:
+"goal" (reached without collision), "safe stop" (at rest with FSW's controller holding and a report naming
+the cause) or "goal or safe stop". `detect_s`
 bounds the time from the injection to the first report (a coordinator FAULT, a heartbeat fault or the
 bridge's hand-back) when the run does not reach the goal.
 """
@@ -66,6 +67,16 @@ def matrix(at=INJECT_AT_S):
          "agent": {"obstacle": {"in": "rattle/obstacles", "out": "rattle/fault/obstacles", "at": at,
                                 "semi_axes": [0.3, 0.3, 0.3], "name": "fault_on_robot"}},
          "expect": "goal or safe stop", "detect_s": 5.0},
+        # FSW takes the robot back: its choreographer, on a STOP (an operator's, or a fault response's
+        # stopAllMotion), publishes the flight mode again and stops its controller (mobility/choreographer/src/
+        # choreographer_nodelet.cc). The bridge must hand back within 0.5 s and never disable FSW's controller
+        # again, with FSW's current controller (ctl_ros.cc: a flight mode does not re-enable it) and its older
+        # one (ctl.cc: every flight mode re-enables it).
+        {"name": "fsw_stop", "what": "a STOP to FSW's choreographer at t = %.0f s (FSW's current controller)" % at,
+         "agent": {"stop": {"at": at}}, "expect": "safe stop", "detect_s": 0.5},
+        {"name": "fsw_stop_old_ctl", "what": "a STOP to FSW's choreographer at t = %.0f s (FSW's older controller, "
+         "which every flight mode re-enables)" % at, "agent": {"stop": {"at": at}}, "expect": "safe stop",
+         "detect_s": 0.5, "scenario": {"fsw": {"ctl_version": "old"}}},
         {"name": "payload_10kg", "what": "a 10 kg payload grasped at t = %.0f s (beyond what the tube was sized for)" %
          at, "events": [{"t": at, "type": "attach_payload", "mass": 10.0, "inertia": [0.1, 0.1, 0.1]}],
          "expect": "goal or safe stop", "detect_s": 30.0},

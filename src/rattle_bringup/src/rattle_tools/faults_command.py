@@ -25,12 +25,22 @@ COORDINATOR_FAULT = 5
 _REPORT_LOCK = threading.Lock()
 
 
+def _merge(base, extra):
+    """`extra` merged into the mapping `base`, key by key (mappings merged, anything else replaced)."""
+    out = dict(base or {})
+    for key, value in extra.items():
+        out[key] = _merge(out.get(key), value) if isinstance(value, dict) else value
+    return out
+
+
 def _scenario_for(fault, scenario_path, folder):
-    if not fault.get("events"):
+    if not fault.get("events") and not fault.get("scenario"):
         return scenario_path
     with open(scenario_path) as f:
         text = yaml.safe_load(f)
-    text["events"] = list(text.get("events") or []) + fault["events"]
+    if fault.get("events"):
+        text["events"] = list(text.get("events") or []) + fault["events"]
+    text = _merge(text, fault.get("scenario") or {})
     path = os.path.join(folder, "scenario_fault.yaml")
     with open(path, "w") as f:
         f.write("# %s with the fault %s (rattle faults)\n" % (os.path.basename(scenario_path), fault["name"]))
@@ -76,7 +86,7 @@ def judge(fault, summary, data, injected_at):
     else:
         outcome = "FAILED"
     detection = reports[0][0] - injected_at if reports and injected_at is not None and not early else None
-    allowed = ("goal",) if fault["expect"] == "goal" else ("goal", "safe stop")
+    allowed = {"goal": ("goal",), "safe stop": ("safe stop",)}.get(fault["expect"], ("goal", "safe stop"))
     passed = outcome in allowed and collisions == 0
     bound = fault.get("detect_s")
     if outcome == "safe stop" and bound is not None and (detection is None or detection > bound):

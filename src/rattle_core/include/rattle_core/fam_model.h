@@ -41,6 +41,12 @@ std::uint8_t ImpellerSpeedToTelemetry(double speed);
 // interval's half width [rad/s]: a count c means a speed in [c - 1/2, c + 1/2] x the telemetry scale.
 double ImpellerTelemetryToSpeed(std::uint8_t counts);
 double ImpellerTelemetryResolution();
+// FSW's Gazebo PMC plugin's telemetry: the impeller speed in rpm, rounded, and 0 outside 0..255 rpm
+// (simulation/src/gazebo_model_plugin_pmc/gazebo_model_plugin_pmc.cc): at flight speeds it reads 0.
+std::uint8_t ImpellerSpeedToGazeboRpm(double speed);
+// The speed [rad/s] a Gazebo reading of 1..255 rpm stands for (a 0 reads as "0 or above 255 rpm").
+double GazeboRpmToSpeed(std::uint8_t rpm);
+constexpr double kGazeboRpmClip = 255.0;  // [rpm]
 
 // Nozzle geometry in the body frame, about the body origin [m], and the blowing directions.
 const Eigen::Matrix<double, kNozzles, 3>& NozzlePositions();

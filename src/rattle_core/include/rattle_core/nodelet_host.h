@@ -10,6 +10,7 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -23,9 +24,10 @@ namespace rattle {
 template <class Node>
 class NodeletHost : public nodelet::Nodelet {
  public:
-  // `name` prefixes log lines; `shutdown_on_error` is the default of ~shutdown_on_error.
-  explicit NodeletHost(std::string name, bool shutdown_on_error = false)
-      : name_(std::move(name)), shutdown_on_error_(shutdown_on_error) {}
+  // `name` prefixes log lines; `shutdown_on_error` is the default of ~shutdown_on_error; `init_fault` is
+  // the node's INITIALIZATION_FAILED id (rattle_core/fault_table.h).
+  NodeletHost(std::string name, bool shutdown_on_error, std::uint32_t init_fault)
+      : name_(std::move(name)), shutdown_on_error_(shutdown_on_error), init_fault_(init_fault) {}
 
  protected:
   Node& node() { return *node_; }
@@ -50,7 +52,7 @@ class NodeletHost : public nodelet::Nodelet {
     std::string error;
     if (!node_->Initialize(getNodeHandle(), getPrivateNodeHandle(), &error)) {
       NODELET_FATAL_STREAM(name_ << ": configuration error: " << error);
-      heartbeat_.Raise(faults::kInitializationFailed, "configuration error: " + error);
+      heartbeat_.Raise(init_fault_, "configuration error: " + error);
       if (getPrivateNodeHandle().param("shutdown_on_error", shutdown_on_error_)) ros::requestShutdown();
       return;
     }
@@ -59,6 +61,7 @@ class NodeletHost : public nodelet::Nodelet {
 
   std::string name_;
   bool shutdown_on_error_;
+  std::uint32_t init_fault_;
   Heartbeat heartbeat_;  // outlives node_ (declared first), which may hold a pointer to it
   std::unique_ptr<Node> node_;
 };
@@ -66,12 +69,13 @@ class NodeletHost : public nodelet::Nodelet {
 }  // namespace rattle
 
 // Defines the nodelet class NS::NAME hosting ROS_CLASS (log name LOG_NAME, default of
-// ~shutdown_on_error SHUTDOWN) and exports it to pluginlib (include pluginlib/class_list_macros.hpp).
-#define RATTLE_NODELET(NS, NAME, ROS_CLASS, LOG_NAME, SHUTDOWN)                   \
+// ~shutdown_on_error SHUTDOWN, INITIALIZATION_FAILED id INIT_FAULT from rattle_core/fault_table.h) and
+// exports it to pluginlib (include pluginlib/class_list_macros.hpp).
+#define RATTLE_NODELET(NS, NAME, ROS_CLASS, LOG_NAME, SHUTDOWN, INIT_FAULT)       \
   namespace NS {                                                                    \
   class NAME final : public rattle::NodeletHost<ROS_CLASS> {                        \
    public:                                                                          \
-    NAME() : NodeletHost(LOG_NAME, SHUTDOWN) {}                                     \
+    NAME() : NodeletHost(LOG_NAME, SHUTDOWN, rattle::faults::INIT_FAULT) {}         \
   };                                                                                \
   }                                                                                 \
   PLUGINLIB_EXPORT_CLASS(NS::NAME, nodelet::Nodelet)

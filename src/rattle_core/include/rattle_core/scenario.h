@@ -82,11 +82,26 @@ enum class Actuator {
 struct FswSpec {
   std::string initial_flight_mode = "off";      // at start (iss.config world_initial_flight_mode)
   std::string default_flight_mode = "nominal";  // RATTLE flies in it (iss.config world_default_flight_mode)
-  double pmc_timeout = 2.0;            // PMC falls back to impellers off without commands [s] (pmc_actuator.config max_timeout)
+  // PMC watchdog: without a command for this long the PMCs shut down (null speed, nozzles at 128) [s].
+  // FSW's 20 / control_rate_hz = 0.32 s at 62.5 Hz (hardware/pmc_actuator/src/pmc_actuator_nodelet/
+  // pmc_actuator_nodelet.cc; pmc_actuator.config's max_timeout, 2 s, only bounds hw/pmc/set_timeout).
+  double pmc_timeout = 0.32;
   double impeller_spinup = 12.5;       // rest -> nominal impeller speed [s] (pmc_sim.cc ramps 200 rpm/s to 2500 rpm)
   double servo_rate = 62.0;            // nozzle flap slew limit [rad/s] (servo no-load speed, 6 V / k, 1:100 and 2:1 gears, pmc/shared.h)
   double pmc_arrive_tolerance = 10.0;  // PMC READY within this of the commanded speed [rad/s] (pmc_actuator.config)
   double torque_share = 0.25;          // share of the FAM's corner budget RATTLE's box gives torque (fam::AchievableBox)
+  // How hw/pmc/telemetry's motor_speed reads: "counts" (the real PMC, x 1.34587 rad/s, pmc_actuator.config
+  // state_telemetry_scale) or "gazebo_rpm" (FSW's Gazebo PMC plugin: rpm, and 0 above 255,
+  // simulation/src/gazebo_model_plugin_pmc/gazebo_model_plugin_pmc.cc).
+  std::string pmc_telemetry = "counts";
+  // FSW's controller the stand-in plays: "new" (gnc/ctl/src/ctl_ros.cc: gnc/ctl/enable and the flight mode
+  // are separate flags, a flight mode never re-enables) or "old" (the autocode-era ctl.cc: one flag, set
+  // by each flight mode).
+  std::string ctl_version = "new";
+  // Per-robot nozzle trims as FSW's robot config gives them (robot_stbd/port_nozzle_calibration: per PMC a
+  // row of low and a row of high trims, counts), applied by the PMC as FSW's pmc_actuator Trim() does.
+  // Empty: "" (no trims, as FSW's simulated robot). Otherwise the path of an FSW robot config file.
+  std::string robot_config;
   // What the choreographer publishes on mob/inertia (iss.config world_inertia_*; 4 batteries, measured 2019).
   InertialParams inertia{9.583788668, Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759),
                          Eigen::Vector3d(0.003713818, -0.000326347, -0.002532192)};

@@ -1,6 +1,6 @@
 #pragma once
-// Topic names, relative to the robot namespace. Astrobee's names (ff_names.h) wherever Astrobee has
-// the concept, so the nodelets drop into the flight software unchanged.
+// Topic names, relative to the robot namespace (but /clock and /diagnostics, global as in FSW). Astrobee's
+// names (ff_names.h) wherever Astrobee has the concept, so the nodelets drop into the flight software unchanged.
 
 namespace rattle {
 namespace topics {
@@ -22,12 +22,19 @@ constexpr char kForwardInertia[] = "rattle/fsw/forward_inertia";  // std_srvs/Tr
 // The simulator's ground truth of the wrench the actuator applied, for checking only (no robot has it).
 constexpr char kSimAppliedWrench[] = "sim/applied_wrench";   // geometry_msgs/WrenchStamped
 constexpr char kHwPmcCommand[] = "hw/pmc/command";           // ff_hw_msgs/PmcCommand (FAM -> PMCs)
-constexpr char kHwPmcState[] = "hw/pmc/state";               // ff_hw_msgs/PmcState (latched)
+constexpr char kHwPmcState[] = "hw/pmc/state";               // ff_hw_msgs/PmcState (on change, not latched)
 constexpr char kHwPmcTelemetry[] = "hw/pmc/telemetry";       // ff_hw_msgs/PmcTelemetry
 constexpr char kMobFlightMode[] = "mob/flight_mode";         // ff_msgs/FlightMode (latched, choreographer)
 constexpr char kMobSetInertia[] = "mob/set_inertia";         // ff_msgs/SetInertia service (choreographer)
 constexpr char kMobSetFlightMode[] = "mob/set_flight_mode";  // rattle_msgs/SetFlightMode service (choreographer stand-in)
 constexpr char kGncCtlEnable[] = "gnc/ctl/enable";           // std_srvs/SetBool service (FSW's controller)
+// std_srvs/Trigger service of the controller stand-in: the gnc/control action's STOP goal, in the simulator only.
+constexpr char kGncCtlStop[] = "gnc/ctl/stop";
+// ff_msgs/MotionState (latched, FSW's choreographer): what FSW's mobility is doing (STOPPING on a STOP).
+constexpr char kMobState[] = "mob/state";
+// std_srvs/Trigger service of the choreographer stand-in: a STOP motion goal (an operator's stop, or a fault
+// response's stopAllMotion), in the simulator only.
+constexpr char kMobStop[] = "mob/stop";
 constexpr char kHeartbeat[] = "heartbeat";                   // ff_msgs/Heartbeat
 constexpr char kParamEst[] = "rattle/param_est";             // rattle_msgs/ParamEstimate
 constexpr char kObstacles[] = "rattle/obstacles";            // rattle_msgs/EllipsoidArray (latched)
@@ -39,7 +46,7 @@ constexpr char kInfoWeights[] = "rattle/info_weights";       // rattle_msgs/Info
 constexpr char kTube[] = "rattle/tube";                      // rattle_msgs/Tube
 constexpr char kTubeState[] = "rattle/tube_state";          // rattle_msgs/TubeState (every control tick)
 constexpr char kStatus[] = "rattle/status";                  // rattle_msgs/Status
-constexpr char kDiagnostics[] = "diagnostics";               // diagnostic_msgs/DiagnosticArray
+constexpr char kDiagnostics[] = "/diagnostics";  // diagnostic_msgs/DiagnosticArray: global, as FSW (ff_names.h TOPIC_DIAGNOSTICS)
 constexpr char kSimAck[] = "sim/ack";  // + "/" + component: rattle_msgs/SimAck, latched (deterministic mode)
 constexpr char kDeterministicParam[] = "sim_deterministic";  // bool param in the robot's namespace
 constexpr char kDeterministicDrainParam[] = "sim_deterministic_drain";  // [s wall] (FinalDrain in sim_lockstep.h)

@@ -21,6 +21,10 @@ bool NozzleCommandFromMsg(const ff_hw_msgs::PmcCommand& msg, NozzleCommand* comm
 // hw/pmc/telemetry -> the measured impeller speeds (counts); false with a reason unless two statuses.
 bool ImpellerCountsFromMsg(const ff_hw_msgs::PmcTelemetry& msg, std::array<std::uint8_t, rattle::fam::kModules>* counts,
                            std::string* reason);
+// The `state` of a serialized ff_msgs/MotionState (mob/state), whatever the version of FSW's definition:
+// the byte after the std_msgs/Header (FSW's versions number the states past HALTING differently, so their
+// MD5 sums differ; the bridge subscribes to the bytes). False when the buffer is too short.
+bool MotionStateFromBytes(const std::uint8_t* data, std::size_t size, int* state);
 // [F; tau] -> geometry_msgs/Wrench.
 void WrenchToMsg(const rattle::Input& wrench, geometry_msgs::Wrench* msg);
 // mob/inertia's centre of mass.

@@ -1,14 +1,18 @@
 #pragma once
 // ROS layer of the hand-over (rattle_fsw_bridge/handover.h): mob/flight_mode, mob/inertia, hw/pmc/state,
-// heartbeat (RATTLE's controller's), gnc/ctl/command and the coordinator's rattle/status in; service
-// calls to mob/set_flight_mode (rattle_msgs/SetFlightMode: the simulator's choreographer stand-in; on the
-// robot set ~set_flight_mode false and the operator sets it) and gnc/ctl/enable (std_srvs/SetBool,
-// FSW's controller); rattle/fsw/handover (latched, on every change) and diagnostics out. The state
-// machine steps on a 50 Hz ROS-time timer, so the command watchdog runs in the bridge, not in the
-// nodes that might die. On unload it hands back to FSW's controller.
+// hw/pmc/telemetry, hw/pmc/command, mob/state (FSW's choreographer, read as bytes: its MD5 differs between
+// FSW's versions), heartbeat (RATTLE's controller's and coordinator's), gnc/ctl/command (RATTLE's only:
+// the publisher must be the manager RATTLE's controller heartbeats from) and the coordinator's
+// rattle/status in; service calls to mob/set_flight_mode (rattle_msgs/SetFlightMode: the simulator's
+// choreographer stand-in; on the robot set ~set_flight_mode false and the operator sets it) and
+// gnc/ctl/enable (std_srvs/SetBool, FSW's controller); rattle/fsw/handover (latched, on every change) and
+// /diagnostics out. The state machine steps on a 50 Hz ROS-time timer, so the command watchdog runs in
+// the bridge, not in the nodes that might die. On unload it hands back to FSW's controller.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ff_hw_msgs/PmcCommand.h>
 #include <ff_hw_msgs/PmcState.h>
+#include <ff_hw_msgs/PmcTelemetry.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
 #include <ff_msgs/FlightMode.h>
@@ -18,10 +22,12 @@
 #include <rattle_msgs/SimAck.h>
 #include <rattle_msgs/Status.h>
 #include <ros/ros.h>
+#include <topic_tools/shape_shifter.h>
 
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
@@ -44,7 +50,10 @@ class HandoverRos {
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg);
   void OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg);
-  void OnCommand(const ff_msgs::FamCommand::ConstPtr& msg);
+  void OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg);
+  void OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg);
+  void OnMobilityState(const topic_tools::ShapeShifter::ConstPtr& msg);
+  void OnCommand(const ros::MessageEvent<ff_msgs::FamCommand const>& event);
   void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
   // Deterministic mode: the handover steps on each gnc/ekf (its stamp is the clock) and answers it once
@@ -67,6 +76,11 @@ class HandoverRos {
   rattle::SharedPublisher<rattle_msgs::Handover> pub_handover_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_mode_, sub_inertia_, sub_pmc_, sub_heartbeat_, sub_command_, sub_status_;
+  ros::Subscriber sub_telemetry_, sub_pmc_command_, sub_mob_state_;
+  std::string rattle_manager_;          // the manager RATTLE's controller heartbeats from
+  std::uint64_t foreign_commands_ = 0;  // gnc/ctl/command from anyone else (FSW's controller)
+  std::uint64_t bad_mob_states_ = 0;
+  std::vector<std::uint8_t> mob_state_bytes_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
   rattle::SimLockstep lockstep_;

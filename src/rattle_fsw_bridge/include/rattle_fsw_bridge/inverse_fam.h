@@ -23,6 +23,7 @@
 
 #include "rattle_core/fam_model.h"
 #include "rattle_core/rigid_body_model.h"
+#include "rattle_fsw_bridge/pmc_telemetry.h"
 
 namespace rattle_fsw_bridge {
 
@@ -47,13 +48,18 @@ struct InverseFamOutput {
 
 class InverseFam {
  public:
-  // `impeller_ramp_rate`: how fast an impeller changes speed [rad/s^2].
-  explicit InverseFam(double impeller_ramp_rate = kFswImpellerRampRate, double servo_rate = kServoRate);
+  // `impeller_ramp_rate`: how fast an impeller changes speed [rad/s^2]; `pmc_timeout`: FSW's PMC watchdog,
+  // after which without a command the PMCs shut down (null speed, nozzles at 128) [s].
+  explicit InverseFam(double impeller_ramp_rate = kFswImpellerRampRate, double servo_rate = kServoRate,
+                      double pmc_timeout = kFswPmcTimeout);
 
   // FSW's PMC model: 200 rpm/s.
   static constexpr double kFswImpellerRampRate = 200.0 * 2.0 * 3.14159265358979323846 / 60.0;
   // The nozzle servo's slew limit [rad/s of flap angle].
   static constexpr double kServoRate = 62.0;
+  // FSW's PMC watchdog: 20 / control_rate_hz at 62.5 Hz (hardware/pmc_actuator/src/pmc_actuator_nodelet/
+  // pmc_actuator_nodelet.cc, and the same in FSW's Gazebo PMC plugin).
+  static constexpr double kFswPmcTimeout = 20.0 / 62.5;
 
   // From mob/flight_mode: false (and ignored) for a speed gain outside 0..3.
   bool SetSpeedGain(int speed_gain);
@@ -68,20 +74,28 @@ class InverseFam {
   // is taken as simultaneous). A flight mode heard that implies another speed than the command's is
   // reported as kSpeedMismatch.
   InverseFamOutput Apply(const NozzleCommand& command, double t);
-  // From hw/pmc/telemetry: the measured impeller speeds in telemetry counts, stamped `t` [s]. The
-  // modelled speed at `t` (ramped on from the last command) is moved into the count's rounding interval,
-  // widened by the ramp over the time between `t` and the last command when the sample is older. Returns
-  // the largest correction [rad/s] (0 when the model agreed; before the first command the sample starts
-  // the model).
-  double ObserveSpeeds(const std::array<std::uint8_t, rattle::fam::kModules>& counts, double t);
+  // From hw/pmc/telemetry: the PMCs' motor_speed readings, stamped `t` [s]. Which convention they follow
+  // (the real PMC's counts or FSW's Gazebo rpm, pmc_telemetry.h) is detected against the model; once it
+  // is known, the modelled speed at `t` (ramped on from the last command) is moved into the reading's
+  // interval, widened by the ramp over the time between `t` and the last command when the sample is
+  // older. Returns the largest correction [rad/s] (0 when the model agreed or the reading carries no
+  // speed; before the first command a known reading starts the model).
+  double ObserveSpeeds(const std::array<std::uint8_t, rattle::fam::kModules>& readings, double t);
+  TelemetryConvention telemetry_convention() const { return decoder_.convention(); }
+  // Command gaps longer than the PMC watchdog (the PMCs shut down in between, and the model with them).
+  std::uint64_t pmc_timeouts() const { return pmc_timeouts_; }
   // The modelled impeller speeds [rad/s].
   const Eigen::Vector2d& impeller_speeds() const { return speeds_; }
 
  private:
-  // Impeller `module`'s modelled speed `dt` [s] after the last command, ramping towards its target.
+  // Impeller `module`'s modelled speed `dt` [s] after the last command: ramping towards its target, and
+  // towards rest once the PMC watchdog has run out.
   double RampedSpeed(int module, double dt) const;
 
   double ramp_rate_;
+  double pmc_timeout_;
+  TelemetryDecoder decoder_;
+  std::uint64_t pmc_timeouts_ = 0;
   double slew_counts_per_s_;  // servo_rate in servo counts per second
   static constexpr double kMaxPeriod = 0.1;  // [s] longest command period assumed for the flaps' travel
   double period_ = 0.016;     // the last command period [s] (FSW's 62.5 Hz until measured)
