@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "astrobee_sim_lite/conversions.h"
+#include "rattle_core/flight_modes.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/sim_lockstep.h"
@@ -110,6 +111,10 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     pub_pmc_telemetry_ = nh.advertise<ff_hw_msgs::PmcTelemetry>(topics::kHwPmcTelemetry, kPublisherQueue);
     pmc_state_msg_.header.frame_id = topics::kFrameBody;
     pmc_state_msg_.states.assign(2, -1);  // none published yet: the first tick publishes
+    if (rattle::FindFlightMode(scenario.fsw.initial_flight_mode)->speed > 0) {
+      // A robot already hovering: its PMCs' READY went out long before t = 0, and nothing changes now.
+      for (int m = 0; m < 2; ++m) pmc_state_msg_.states[m] = static_cast<std::int32_t>(sim_->pmc().state(m));
+    }
     pmc_telemetry_msg_.header.frame_id = topics::kFrameBody;
   } else {
     sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
