@@ -7,6 +7,7 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+catkin_python_setup()  # astrobee_sim_lite (Python): the sys_monitor stand-in's core
 
 catkin_package(
   INCLUDE_DIRS include
@@ -19,7 +20,8 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Core: no roscpp.
-add_library(astrobee_sim_lite_core src/simulator.cc src/pmc_model.cc src/hold_controller.cc src/wrench_profile.cc)
+add_library(astrobee_sim_lite_core src/simulator.cc src/pmc_model.cc src/fsw_blower.cc src/fsw_blower_tables.cc
+            src/hold_controller.cc src/wrench_profile.cc)
 target_link_libraries(astrobee_sim_lite_core Eigen3::Eigen ${rattle_core_LIBRARIES} yaml-cpp)
 
 # ROS layer and nodelets.
@@ -40,20 +42,23 @@ install(TARGETS astrobee_sim_lite_core astrobee_sim_lite_ros astrobee_sim_lite_n
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS astrobee_sim_lite_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/sys_monitor_standin DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(astrobee_sim_lite_core_test test/simulator_test.cc test/fam_actuator_test.cc test/main.cc)
+  catkin_add_nosetests(test/sys_monitor_test.py)
+  catkin_add_gtest(astrobee_sim_lite_core_test test/simulator_test.cc test/fam_actuator_test.cc test/fsw_blower_test.cc
+    test/main.cc)
   target_link_libraries(astrobee_sim_lite_core_test astrobee_sim_lite_core)
 
   # The Sim nodelet's scenario loading (rattle::LoadScenarioFile, then a Simulator and a short flight), the
   # simulator core compiled in under AddressSanitizer and UBSan, for the scenario fuzz test
   # (rattle_bringup/test/scenario_fuzz_test.py).
   add_executable(sim_scenario_load_harness test/scenario_load_harness.cc src/simulator.cc src/pmc_model.cc
-    src/hold_controller.cc src/wrench_profile.cc)
+    src/fsw_blower.cc src/fsw_blower_tables.cc src/hold_controller.cc src/wrench_profile.cc)
   target_compile_options(sim_scenario_load_harness PRIVATE
     -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_libraries(sim_scenario_load_harness -fsanitize=address,undefined Eigen3::Eigen ${rattle_core_LIBRARIES} yaml-cpp)
@@ -68,4 +73,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(fsw_rostest test/fsw.test test/fsw_rostest.cc)
   target_link_libraries(fsw_rostest ${catkin_LIBRARIES})
   add_dependencies(fsw_rostest astrobee_sim_lite_nodelets ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/fsw_old_ctl.test DEPENDENCIES fsw_rostest)
 endif()

@@ -25,8 +25,10 @@
   <depend>diagnostic_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <exec_depend>rospy</exec_depend>  <!-- the sys_monitor stand-in -->
   <exec_depend>rviz</exec_depend>  <!-- only with rviz:=true (make setup-gui installs it) -->
   <test_depend>rostest</test_depend>
+  <test_depend>rattle_fsw_bridge</test_depend>  <!-- its fault-table recipe, read by the sys_monitor stand-in's test -->
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

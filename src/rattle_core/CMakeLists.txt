@@ -26,6 +26,7 @@ set(RATTLE_CORE_SOURCES
   src/settings_table.cc
   src/info_weight_settings.cc
   src/fam_model.cc
+  src/nozzle_trims.cc
   src/flight_modes.cc
   src/fault_table.cc
   src/scenario_parser.cc
@@ -58,6 +59,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_core_test
+    test/nozzle_trims_test.cc
     test/quaternion_test.cc
     test/rigid_body_model_test.cc
     test/ellipsoid_test.cc

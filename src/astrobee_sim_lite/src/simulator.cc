@@ -23,7 +23,7 @@ Simulator::Simulator(const rattle::Scenario& scenario)
     : scenario_(scenario),
       dt_(1.0 / scenario.sim.rate),
       params_(scenario.robot.truth),
-      pmc_(scenario.fsw),
+      pmc_(scenario.fsw, scenario.actuator == rattle::Actuator::kFswSim),
       obstacles_(scenario.obstacles),
       process_rng_(static_cast<std::uint64_t>(scenario.seed)),
       measurement_rng_(static_cast<std::uint64_t>(scenario.seed) ^ 0x9e3779b97f4a7c15ULL),
@@ -99,7 +99,7 @@ Input Simulator::SampleDisturbance() {
 bool Simulator::Step() {
   if (fam_actuator()) {
     // The PMC's own timeout (fsw.pmc_timeout) stops the impellers; the nozzles blow what they reach.
-    pmc_.Step(dt_, t_ + dt_);
+    pmc_.Step(dt_, t_ + dt_, x_.segment<3>(rattle::kOmega));
     counters_.watchdog_trips = pmc_.timeouts();
     applied_ = pmc_.output().wrench;
   } else {

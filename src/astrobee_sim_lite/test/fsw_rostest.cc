@@ -173,8 +173,18 @@ TEST(FswLayers, ControllerHandoverFlightModesAndPmcTimeout) {
   EXPECT_GT(world.position().x() - before_push.x(), 0.03);
   EXPECT_GT(world.velocity().x(), 0.02);
 
-  // 3. A new flight mode re-enables Ctl, which holds again (after braking).
+  // 3. A new flight mode: FSW's older controller (ctl.cc) re-enables itself; its current one (ctl_ros.cc,
+  // separate enable and flight flags) stays disabled until gnc/ctl/enable true. Either way it then holds
+  // again (after braking).
+  std::string version = "new";
+  ros::NodeHandle("~").getParam("ctl_version", version);
   ASSERT_TRUE(SetMode("nominal"));
+  if (version == "new") {
+    SimSleep(2.0);
+    EXPECT_LE(world.ctl_commands - ctl_before, 1) << "FSW's current controller re-enabled by a flight mode";
+    EXPECT_GT(world.velocity().x(), 0.01) << "nobody should be braking the robot";
+    ASSERT_TRUE(SetEnabled(true));
+  }
   SimSleep(8.0);
   EXPECT_GT(world.ctl_commands - ctl_before, 100);
   EXPECT_LT(world.velocity().norm(), 0.005);

@@ -107,6 +107,7 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="manager" value="$(arg sim_manager)"/>
     <arg name="set_flight_mode" value="true"/>
+    <arg name="scenario" value="$(arg scenario)"/>  <!-- the inverse FAM's nozzle trims: the scenario's robot -->
     <arg name="loader_pkg" value="$(arg loader_pkg)"/>
     <arg name="loader_type" value="$(arg loader_type)"/>
   </include>

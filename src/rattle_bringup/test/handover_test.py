@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The port kit's hand-over on iss_default through FSW's interfaces (handover.test starts iss_rattle.launch):
 before RATTLE starts, FSW's controller holds the robot; while RATTLE flies, FSW's controller stays disabled
-across a new mob/flight_mode (which re-enables FSW's); a normal finish hands back to FSW's controller. On the way: mob/inertia is
+across a new mob/flight_mode (which re-enables FSW's older controller); a normal finish hands back to FSW's controller. On the way: mob/inertia is
 published by the choreographer stand-in only, and the inertia relay forwards RATTLE's estimate to it on
 request with FSW's centre of mass; every RATTLE nodelet's heartbeat arrives at 1 Hz without faults."""
 import time
@@ -34,8 +34,9 @@ class HandoverTest(unittest.TestCase):
         self.assertTrue(held and max(held) < 0.005, "robot moved before the hand-over: %.4f m/s" % max(held or [0]))
         self.assertGreater(granted, 10.0, "handed over before the impellers could spin up (t = %.2f s)" % granted)
 
-        # RATTLE flies: a new flight mode re-enables FSW's controller (FSW's does on every mob/flight_mode), which
-        # the bridge disables again. The mode is selected anew at the same impeller speed: a change to
+        # RATTLE flies: a new flight mode re-enables FSW's older controller (ctl.cc, on every mob/flight_mode), which
+        # the bridge disables again; FSW's current one (ctl_ros.cc, fsw.ctl_version new) stays disabled, and the
+        # bridge's request finds it so. The mode is selected anew at the same impeller speed: a change to
         # "difficult" (2500 -> 2800 rpm mid-run) was also re-disabled, but RATTLE's estimate and tube did not
         # ride through the impeller change and grazed wall_a in 1 of 3 runs (issue 15).
         w.wait(lambda: w.sim_time() > granted + 20.0, 60, "20 s of RATTLE flight")
@@ -51,7 +52,11 @@ class HandoverTest(unittest.TestCase):
             self.assertEqual(after, {RATTLE_LLP}, "FSW's controller commanded after the flight-mode change")
             self.assertTrue(w.handovers[-1].rattle_in_control, w.handovers[-1].reason)
             disables = float(w.ctl_diag.get("disables", 0))
-        self.assertGreaterEqual(disables, 2, "FSW's controller was not disabled again (disables %g)" % disables)
+            enables = float(w.ctl_diag.get("enables", 0))
+        if scenario["fsw"]["ctl_version"] == "old":
+            self.assertGreaterEqual(disables, 2, "FSW's controller was not disabled again (disables %g)" % disables)
+        else:
+            self.assertEqual((disables, enables), (1.0, 0.0), "FSW's current controller re-enabled by a flight mode")
 
         # A normal finish hands back to FSW's controller, which holds the robot.
         w.wait(lambda: any(s.phase == 4 for s in w.coordinator), 200, "the coordinator's DONE")

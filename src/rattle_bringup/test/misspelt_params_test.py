@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """A misspelt or mistyped parameter on a node of each package is a configuration error on
 diagnostics naming the key (misspelt_params.test starts the nodes), and, for the nodelets, a fault
-(INITIALIZATION_FAILED, the node's own id) in the node's FSW heartbeat naming it too."""
+(INITIALIZATION_FAILED, the node's own id) in the node's FSW heartbeat naming it too, which FSW's
+sys_monitor (its stand-in, loaded with rattle_fsw_bridge/config/fault_table_rattle.config) acts on against
+that node; the simulator's nodes, not in the table, are unrecognized."""
 import threading
 import time
 import unittest
@@ -31,6 +33,8 @@ HEARTBEAT_FAULTS = {  # heartbeat node -> the bad key its INITIALIZATION_FAILED 
     "fam": "/fam/diagnostics_perod", "ctl": "/ctl/enabled", "choreographer": "/choreographer/initial_flight_mode",
     "inverse_fam": "/inverse_fam/impeller_ramp_rat", "handover": "/handover/command_timout",
 }
+# RATTLE's nodes started here that rattle_fsw_bridge/config/fault_table_rattle.config lists.
+RECIPE_NODES = ["estimator", "control", "local_planner", "global_planner", "inverse_fam", "handover"]
 # INITIALIZATION_FAILED, one id per node (rattle_core/fault_table.h).
 INITIALIZATION_FAILED = {"estimator": 210, "control": 211, "local_planner": 212, "global_planner": 213, "coordinator": 214,
                          "handover": 215, "inverse_fam": 216, "inertia_relay": 217, "sim": 290, "viz": 291, "fam": 292,
@@ -42,9 +46,14 @@ class MisspeltParamsTest(unittest.TestCase):
         errors = {}
         lock = threading.Lock()
 
+        monitor = {}
+
         def on_diag(msg):
             with lock:
                 for s in msg.status:
+                    if s.name == "sys_monitor":
+                        monitor.clear()
+                        monitor.update({kv.key: kv.value for kv in s.values})
                     if s.level == DiagnosticStatus.ERROR and s.message.startswith("configuration error"):
                         errors[s.name] = s.message
 
@@ -61,7 +70,8 @@ class MisspeltParamsTest(unittest.TestCase):
         deadline = time.time() + 30.0
         while time.time() < deadline:
             with lock:
-                if all(name in errors for name in EXPECTED) and all(n in faults for n in HEARTBEAT_FAULTS):
+                acted = all("fault %d" % INITIALIZATION_FAILED[n] in monitor for n in RECIPE_NODES)
+                if all(name in errors for name in EXPECTED) and all(n in faults for n in HEARTBEAT_FAULTS) and acted:
                     break
             time.sleep(0.2)
         sub.unregister()
@@ -72,6 +82,13 @@ class MisspeltParamsTest(unittest.TestCase):
         for name, key in EXPECTED.items():
             self.assertIn(name, errors, "no configuration error from %s (got %s)" % (name, sorted(errors)))
             self.assertIn(key, errors[name], errors[name])
+        # FSW's sys_monitor stand-in, with the README's recipe: every RATTLE node's fault against that node.
+        for node in RECIPE_NODES:
+            key = "fault %d" % INITIALIZATION_FAILED[node]
+            self.assertIn(key, monitor, "sys_monitor did not act on %s's INITIALIZATION_FAILED: %s" % (node, monitor))
+            self.assertTrue(monitor[key].startswith(node + ":"), monitor[key])
+        for node in ("sim", "fam", "ctl", "choreographer"):  # not in FSW's table: heartbeats ignored
+            self.assertIn(node, monitor.get("unrecognized", "").split(), monitor)
         self.assertIn("unknown key", errors["rattle_planner/local"])
         self.assertIn("must be a number", errors["rattle_planner/global"])
 

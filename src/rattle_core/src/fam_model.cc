@@ -164,6 +164,8 @@ double NozzleArea(int nozzle, double angle) {
   return opening * kFlapsPerNozzle * kWidths[nozzle % kNozzlesPerModule];
 }
 
+double DischargeCoefficient(int nozzle) { return kDischarge[nozzle]; }
+
 Eigen::Matrix<double, 6, kNozzles> ThrustToWrench(const Eigen::Vector3d& point) {
   // A nozzle blowing along d pushes the body along -d.
   Eigen::Matrix<double, 6, kNozzles> m;

@@ -187,8 +187,10 @@ Scenario FromYaml(const YAML::Node& root) {
   });
   Optional(root, "", "actuator", [&s](const YAML::Node& n, const std::string& p) {
     const std::string name = ReadString(n, p);
-    if (name != "fam" && name != "ideal") Fail(p, "must be one of fam, ideal, got '" + name + "'");
-    s.actuator = name == "ideal" ? Actuator::kIdeal : Actuator::kFam;
+    if (name != "fam" && name != "fsw_sim" && name != "ideal") {
+      Fail(p, "must be one of fam, fsw_sim, ideal, got '" + name + "'");
+    }
+    s.actuator = name == "ideal" ? Actuator::kIdeal : name == "fsw_sim" ? Actuator::kFswSim : Actuator::kFam;
   });
   Optional(root, "", "fsw", [&s](const YAML::Node& n, const std::string& p) {
     SettingsTable table(p);
@@ -216,7 +218,7 @@ Scenario FromYaml(const YAML::Node& root) {
     table.Add("drop_rate", &s.nav.drop_rate, Range::Between(0.0, 0.5));
     table.Load(n);
   });
-  if (s.actuator == Actuator::kFam) DeriveFamLimits(root, &s);
+  if (FliesThroughFam(s.actuator)) DeriveFamLimits(root, &s);
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
   return s;
@@ -224,7 +226,16 @@ Scenario FromYaml(const YAML::Node& root) {
 
 }  // namespace
 
-const char* ActuatorName(Actuator actuator) { return actuator == Actuator::kIdeal ? "ideal" : "fam"; }
+const char* ActuatorName(Actuator actuator) {
+  switch (actuator) {
+    case Actuator::kFam: return "fam";
+    case Actuator::kFswSim: return "fsw_sim";
+    case Actuator::kIdeal: return "ideal";
+  }
+  return "fam";
+}
+
+bool FliesThroughFam(Actuator actuator) { return actuator != Actuator::kIdeal; }
 
 const char* ScenarioEvent::TypeName() const {
   return std::visit(Overloaded{[](const AddObstacleEvent&) { return "add_obstacle"; },
@@ -271,7 +282,20 @@ Scenario LoadScenarioFile(const std::string& path) {
   if (!in) throw ScenarioError("<file>", "cannot read scenario file '" + path + "'");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return ParseScenario(buffer.str());
+  Scenario s = ParseScenario(buffer.str());
+  if (!s.fsw.robot_config.empty()) {
+    if (s.fsw.robot_config.front() != '/') {
+      const std::size_t slash = path.find_last_of('/');
+      s.fsw.robot_config = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" +
+                           s.fsw.robot_config;
+    }
+    try {
+      s.fsw.nozzle_trims = fam::ReadFswNozzleTrims(s.fsw.robot_config);
+    } catch (const SettingsError& e) {
+      throw ScenarioError("fsw.robot_config", e.what());
+    }
+  }
+  return s;
 }
 
 }  // namespace rattle

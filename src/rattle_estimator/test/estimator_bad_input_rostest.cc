@@ -216,12 +216,14 @@ int main(int argc, char** argv) {
       [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex);
         for (const auto& s : m->status) {
-          if (s.name == "rattle_estimator" && s.level == diagnostic_msgs::DiagnosticStatus::ERROR) {
+          // Both instances report on the global /diagnostics (as FSW's nodes): the misconfigured one's error.
+          if (s.name == "rattle_estimator" && s.level == diagnostic_msgs::DiagnosticStatus::ERROR &&
+              s.message.find("configuration error") != std::string::npos) {
             misconfigured_error = s.message;
           }
         }
       };
-  ros::Subscriber b = nh.subscribe<diagnostic_msgs::DiagnosticArray>("misconfigured/diagnostics", 100, on_diag);
+  ros::Subscriber b = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 100, on_diag);
   const int result = RUN_ALL_TESTS();
   estimate_sub.shutdown();
   spinner.stop();

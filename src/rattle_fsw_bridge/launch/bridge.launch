@@ -12,6 +12,10 @@
   <arg name="loader_pkg" default="nodelet"/>
   <arg name="loader_type" default="nodelet"/>
   <arg name="inverse_fam" default="true"/>
+  <!-- The robot's nozzle trims for the inverse FAM: FSW's robot config file (on the robot, e.g.
+       /opt/astrobee/config/robots/queen.config), or the simulator's scenario (its fsw.robot_config). -->
+  <arg name="robot_config" default=""/>
+  <arg name="scenario" default=""/>
   <arg name="handover" default="true"/>
   <arg name="inertia_relay" default="true"/>
   <!-- false (the robot): FSW has no mob/set_flight_mode; its choreographer publishes a flight mode on motion goals, so
@@ -26,7 +30,10 @@
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
           output="screen" machine="$(arg machine)"/>
     <node if="$(arg inverse_fam)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="inverse_fam" output="screen"
-          machine="$(arg machine)" args="load rattle_fsw_bridge/InverseFam $(arg manager) --no-bond"/>
+          machine="$(arg machine)" args="load rattle_fsw_bridge/InverseFam $(arg manager) --no-bond">
+      <param if="$(eval arg('robot_config') != '')" name="robot_config" value="$(arg robot_config)"/>
+      <param if="$(eval arg('scenario') != '')" name="scenario" value="$(arg scenario)"/>
+    </node>
     <node if="$(arg handover)" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="handover" output="screen"
           machine="$(arg machine)" args="load rattle_fsw_bridge/Handover $(arg manager) --no-bond">
       <param name="set_flight_mode" value="$(arg set_flight_mode)"/>

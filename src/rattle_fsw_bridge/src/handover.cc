@@ -139,7 +139,7 @@ void Handover::OnPmcStates(double t, bool all_ready, bool any_ramping) {
   if (in_control && any_ramping && speed_gain_ == ready_gain_) {
     // Nobody changed the speed: the impellers are leaving it (FSW's PMC watchdog shuts them down after
     // 0.32 s without a command).
-    HandBack(t, "the PMCs left READY at the flight mode's speed (impellers spinning down: PMC watchdog?)");
+    HandBack(t, PmcDepartReason(t, "the PMCs left READY at the flight mode's speed"));
     return;
   }
   if (all_ready && heard_mode_) {
@@ -162,10 +162,10 @@ void Handover::OnPmcSpeeds(double t, double speed0, double speed1) {
   // counts only once the readings have shown the real PMC's convention (steady at a flight speed).
   if (in_control && counts_confirmed_ && speed_gain_ == ready_gain_ &&
       target - std::min(speed0, speed1) > settings_.depart_tolerance) {
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "the PMCs' impellers dropped to %.0f rad/s of the flight mode's %.0f (PMC watchdog?)",
+    char buf[120];
+    std::snprintf(buf, sizeof(buf), "the PMCs' impellers dropped to %.0f rad/s of the flight mode's %.0f",
                   std::min(speed0, speed1), target);
-    HandBack(t, buf);
+    HandBack(t, PmcDepartReason(t, buf));
     return;
   }
   if (target <= 0.0 || off > settings_.arrive_tolerance) {
@@ -176,6 +176,18 @@ void Handover::OnPmcSpeeds(double t, double speed0, double speed1) {
   if (t - steady_since_ < settings_.telemetry_steady) return;
   counts_confirmed_ = true;  // a Gazebo rpm reading passes a flight speed's count within milliseconds
   SetReady(true, "hw/pmc/telemetry at the flight mode's speed");
+}
+
+std::string Handover::PmcDepartReason(double t, const std::string& what) const {
+  const double since = commanded_since_grant_ ? t - last_command_t_ : t - granted_t_;
+  if (since > settings_.command_timeout) {
+    // The cause, and what it did: FSW's PMC watchdog stops the impellers 0.32 s after the last command.
+    char buf[120];
+    std::snprintf(buf, sizeof(buf), "RATTLE's gnc/ctl/command stale (%s %.2f s ago): ",
+                  commanded_since_grant_ ? "last" : "none since the grant", since);
+    return buf + what + " (FSW's PMC watchdog spins the impellers down)";
+  }
+  return what + " (impellers spinning down)";
 }
 
 void Handover::OnPmcCommandSpeed(double t, double speed) {

@@ -25,8 +25,10 @@ bool InverseFam::SetCenterOfMass(const Eigen::Vector3d& com) {
   return true;
 }
 
-InverseFamOutput InverseFam::Apply(const NozzleCommand& command, double t) {
+InverseFamOutput InverseFam::Apply(const NozzleCommand& raw, double t) {
   InverseFamOutput out;
+  NozzleCommand command = raw;
+  if (!trims_.Empty()) command.nozzle_positions = fam::TrimPositions(raw.nozzle_positions, trims_);
   const Eigen::Vector2d target(fam::ImpellerCommandToSpeed(command.motor_speed[0]),
                                fam::ImpellerCommandToSpeed(command.motor_speed[1]));
   // The impellers ramp whether or not a wrench can be computed: advance the model first.

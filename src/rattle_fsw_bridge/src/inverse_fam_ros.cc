@@ -2,7 +2,9 @@
 
 #include "rattle_core/fault_table.h"
 #include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/nozzle_trims.h"
 #include "rattle_core/ros_params.h"
+#include "rattle_core/scenario.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_fsw_bridge/conversions.h"
@@ -18,19 +20,33 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   bool shutdown_on_error = false;
   double ramp_rate = InverseFam::kFswImpellerRampRate;
   double pmc_timeout = InverseFam::kFswPmcTimeout;
+  std::string robot_config, scenario_path;
+  rattle::fam::NozzleTrims trims;
   try {
     rattle::SettingsTable table(rattle::ParamPrefix(pnh));
     table.Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
     table.Add("impeller_ramp_rate", &ramp_rate, rattle::Range::Positive());
     table.Add("pmc_timeout", &pmc_timeout, rattle::Range::Positive());
+    // The robot's nozzle trims: FSW's robot config file (on the robot), or the simulator's scenario's.
+    table.Add("robot_config", &robot_config);
+    table.Add("scenario", &scenario_path);
     table.Add("shutdown_on_error", &shutdown_on_error);
     table.Load(rattle::PrivateParams(pnh));
+    if (!robot_config.empty()) {
+      trims = rattle::fam::ReadFswNozzleTrims(robot_config);
+      trims_source_ = robot_config;
+    } else if (!scenario_path.empty()) {
+      const rattle::Scenario scenario = rattle::LoadScenarioFile(scenario_path);
+      trims = scenario.fsw.nozzle_trims;
+      trims_source_ = scenario.fsw.robot_config.empty() ? "none (scenario)" : scenario.fsw.robot_config;
+    }
   } catch (const rattle::SettingsError& e) {
     *error = config_error_ = e.what();
     PublishDiagnostics(ros::WallTimerEvent());
     return false;
   }
   fam_ = InverseFam(ramp_rate, InverseFam::kServoRate, pmc_timeout);
+  fam_.SetNozzleTrims(trims);
   wrench_msg_.header.frame_id = topics::kFrameBody;
   pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 100);
   lockstep_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
@@ -143,7 +159,7 @@ void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
                  KeyValue("telemetry", telemetry_),            KeyValue("speed_corrections", speed_corrections_),
                  KeyValue("max_speed_correction_rad_s", max_speed_correction_),
                  KeyValue("telemetry_convention", TelemetryConventionName(fam_.telemetry_convention())),
-                 KeyValue("pmc_timeouts", fam_.pmc_timeouts())};
+                 KeyValue("pmc_timeouts", fam_.pmc_timeouts()), KeyValue("nozzle_trims", trims_source_)};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

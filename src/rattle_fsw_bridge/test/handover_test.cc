@@ -361,8 +361,17 @@ TEST(Handover, PmcsSpinningDownHandBack) {
       h.OnPmcStates(t, false, true);
     }
     EXPECT_FALSE(h.rattle_in_control());
-    EXPECT_NE(h.reason().find("PMC watchdog"), std::string::npos) << h.reason();
+    EXPECT_NE(h.reason().find("spinning down"), std::string::npos) << h.reason();
+    EXPECT_EQ(h.reason().find("stale"), std::string::npos) << h.reason();
   }
+  // RATTLE's commands stopped (its manager killed): the PMC watchdog is the effect, the stale stream the cause.
+  Handover h{HandoverSettings()};
+  double t = 0.0;
+  ASSERT_EQ(GrantControl(&h, &t), HandoverPhase::kRattleInControl);
+  h.OnRattleCommand(t);
+  h.OnPmcStates(t + 0.33, false, true);
+  EXPECT_NE(h.reason().find("stale"), std::string::npos) << h.reason();
+  EXPECT_NE(h.reason().find("PMC watchdog"), std::string::npos) << h.reason();
 }
 
 TEST(Handover, BadSettingsNameTheKey) {

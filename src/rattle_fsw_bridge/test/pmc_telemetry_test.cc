@@ -116,5 +116,32 @@ TEST(PmcTelemetry, InverseFamSpinsDownAfterThePmcWatchdog) {
               at_speed - InverseFam::kFswImpellerRampRate * (gap - InverseFam::kFswPmcTimeout), 1e-6);
 }
 
+// FSW's pmc_actuator trims every commanded position (queen.config's trims here): the inverse FAM, told the
+// same trims, blows what the trimmed servos blow; without them it is off by the trims' effect.
+TEST(PmcTelemetry, InverseFamAppliesTheRobotsNozzleTrims) {
+  fam::NozzleTrims trims;
+  trims.high = {0, 5, 0, 5, 0, 0, 0, 10, 5, 5, 0, 0};
+  NozzleCommand c;
+  const double nominal = fam::ImpellerSpeed(fam::kSpeedNominal);
+  c.motor_speed = {fam::ImpellerSpeedToCommand(nominal), fam::ImpellerSpeedToCommand(nominal)};
+  for (int n = 0; n < fam::kNozzles; ++n) c.nozzle_positions(n) = 40.0 + 17.0 * n;
+  const Eigen::Vector2d speeds = Eigen::Vector2d::Constant(fam::ImpellerCommandToSpeed(c.motor_speed[0]));
+  const rattle::Input blown =
+      fam::ShiftWrench(fam::BlowerWrench(fam::TrimPositions(c.nozzle_positions, trims), speeds).wrench,
+                       Eigen::Vector3d::Zero(), kIssCom);
+  InverseFam trimmed, untrimmed;
+  for (InverseFam* inv : {&trimmed, &untrimmed}) ASSERT_TRUE(inv->SetCenterOfMass(kIssCom));
+  trimmed.SetNozzleTrims(trims);
+  rattle::Input a, b;
+  for (int k = 0; k < 20; ++k) {  // steady: the flaps at their goals
+    a = trimmed.Apply(c, k * 0.016).wrench;
+    b = untrimmed.Apply(c, k * 0.016).wrench;
+  }
+  std::printf("queen's trims: the untrimmed inverse FAM is off by %.2e N, the trimmed by %.2e N\n",
+              (b - blown).head<3>().norm(), (a - blown).head<3>().norm());
+  EXPECT_LT((a - blown).norm(), 1e-12);
+  EXPECT_GT((b - blown).head<3>().norm(), 1e-3);
+}
+
 }  // namespace
 }  // namespace rattle_fsw_bridge

@@ -2,12 +2,14 @@
 // The propulsion hardware below FSW's FAM: two PMCs, each an impeller that ramps towards its commanded
 // speed and six nozzle servos that slew towards their commanded positions at a bounded rate. When commands
 // stop for longer than the PMC timeout, the PMCs fall back to the null command (impellers off, nozzles
-// half open), as FSW's pmc_actuator does. What the body feels is rattle::fam::BlowerWrench of the
+// half open), as FSW's pmc_actuator does; commanded positions are trimmed with the robot's nozzle trims
+// (fsw.robot_config) as FSW's pmc_actuator trims them. What the body feels is rattle::fam::BlowerWrench of the
 // positions and speeds actually reached. ROS-free.
 
 #include <array>
 #include <cstdint>
 
+#include "astrobee_sim_lite/fsw_blower.h"
 #include "rattle_core/fam_model.h"
 #include "rattle_core/scenario.h"
 
@@ -25,12 +27,15 @@ enum class PmcState : std::int32_t { kUnknown = 0, kRampingUp = 1, kRampingDown 
 class PmcActuator {
  public:
   // Starts at rest, or -- when fsw.initial_flight_mode flies -- with the impellers already at its speed.
-  explicit PmcActuator(const rattle::FswSpec& spec);
+  // `fsw_blower`: the nozzles, servos and impellers are FSW's simulator's (fsw_blower.h, stepped at its
+  // 62.5 Hz) instead of the slew-limited servos and ramped impellers blowing what the FAM's model predicts.
+  explicit PmcActuator(const rattle::FswSpec& spec, bool fsw_blower = false);
 
   // A command received at sim time t (non-finite positions are rejected by the caller).
   void Command(const PmcCommand& command, double t);
-  // Advances the impellers and servos by dt, ending at sim time t.
-  void Step(double dt, double t);
+  // Advances the impellers and servos by dt, ending at sim time t; `body_rates` [rad/s] for the
+  // impellers' gyroscopic torque (FSW's blower only).
+  void Step(double dt, double t, const Eigen::Vector3d& body_rates = Eigen::Vector3d::Zero());
 
   const rattle::fam::BlowerOutput& output() const { return output_; }
   const Eigen::Vector2d& impeller_speed() const { return speed_; }   // [rad/s]
@@ -49,6 +54,9 @@ class PmcActuator {
   Eigen::Vector2d speed_ = Eigen::Vector2d::Zero();
   rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Constant(128.0);
   rattle::fam::BlowerOutput output_;
+  bool use_fsw_blower_ = false;
+  FswBlower fsw_blower_;
+  double next_blower_step_ = 0.0;  // sim time of FSW's blower's next 62.5 Hz step
 };
 
 }  // namespace astrobee_sim_lite

@@ -82,7 +82,7 @@ class Simulator {
   const State& state() const { return x_; }
   const rattle::InertialParams& params() const { return params_; }
   const Input& applied_wrench() const { return applied_; }
-  bool fam_actuator() const { return scenario_.actuator == rattle::Actuator::kFam; }
+  bool fam_actuator() const { return rattle::FliesThroughFam(scenario_.actuator); }
   const PmcActuator& pmc() const { return pmc_; }
   const Input& disturbance() const { return disturbance_; }
   const rattle::BodyAcceleration& body_acceleration() const { return accel_; }

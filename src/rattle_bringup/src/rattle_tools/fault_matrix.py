@@ -42,7 +42,7 @@ def matrix(at=INJECT_AT_S):
          "agent": {"relay": _ekf_relay(outage_start=at, outage_duration=2.0)}, "expect": "goal or safe stop",
          "detect_s": 3.0},
         {"name": "pmc_stall_3s", "what": "FSW's FAM -> PMC command path stalled for 3 s at t = %.0f s (the PMCs' "
-         "2 s timeout stops the impellers and closes the nozzles)" % at,
+         "0.32 s watchdog stops the impellers and closes the nozzles)" % at,
          "agent": {"relay": {"in": "hw/pmc/command", "out": "rattle/fault/hw/pmc/command", "outage_start": at,
                              "outage_duration": 3.0}}, "expect": "goal or safe stop", "detect_s": 5.0,
          "rtf": 1.0, "lockstep": False},

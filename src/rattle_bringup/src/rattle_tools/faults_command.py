@@ -190,7 +190,7 @@ def run(args):
     scenario_path = scenario_mod.resolve(args.scenario)
     scenario = scenario_mod.load(scenario_path)
     if not scenario_mod.flies_through_fsw(scenario):
-        raise InputError("rattle faults needs a scenario flown through FSW (actuator: fam): the safe stop is FSW's")
+        raise InputError("rattle faults needs a scenario flown through FSW (actuator: fam or fsw_sim): the safe stop is FSW's")
     if args.jobs < 1:
         raise InputError("--jobs must be >= 1")
     if not args.rtf > 0:

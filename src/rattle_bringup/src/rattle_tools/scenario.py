@@ -32,9 +32,9 @@ def load(path):
 
 def flies_through_fsw(scenario):
     """Whether RATTLE flies this scenario through FSW's interfaces (FAM, PMC, flight mode, FSW's controller,
-    the bridge): every `actuator: fam` scenario. `actuator: ideal` is for algorithm tests only: RATTLE then
-    commands the body wrench directly and its estimator reads the simulator's ground truth."""
-    return scenario.get("actuator") == "fam"
+    the bridge): every `actuator: fam` or `fsw_sim` scenario. `actuator: ideal` is for algorithm tests only:
+    RATTLE then commands the body wrench directly and its estimator reads the simulator's ground truth."""
+    return scenario.get("actuator") in ("fam", "fsw_sim")
 
 
 def draw_prior(path, seed, out_path):

@@ -27,7 +27,7 @@ def run(args):
                        "stop_time": args.duration, "record": "true", "bag": os.path.join(staging, "run.bag")}
         if profile:
             launch_args["profile"] = profile
-        if scenario.get("actuator") != "fam":
+        if not scenario_mod.flies_through_fsw(scenario):
             launch_args["applied_wrench"] = "sim/applied_wrench"  # no PMC commands to invert
         print("rattle sim: %s, %.0f s of sim time at real_time_factor %g" % (scenario["name"], args.duration, rtf))
         result = launcher.run(bringup_path("launch", "sim_scripted.launch"), launch_args,

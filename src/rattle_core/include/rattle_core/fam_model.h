@@ -54,6 +54,8 @@ const Eigen::Matrix<double, kNozzles, 3>& NozzleDirections();
 // Nozzle flap angle [rad] for a servo position 0..255 (clamped), and the open area [m^2] it gives nozzle i.
 double NozzleAngle(double servo_position);
 double NozzleArea(int nozzle, double angle);
+// Nozzle i's discharge coefficient (FSW's, determined by test).
+double DischargeCoefficient(int nozzle);
 
 // thrust -> [force; torque] about `point` (body frame): column i is the wrench of 1 N from nozzle i.
 Eigen::Matrix<double, 6, kNozzles> ThrustToWrench(const Eigen::Vector3d& point);

@@ -12,6 +12,7 @@
 
 #include "rattle_core/ellipsoid.h"
 #include "rattle_core/info_weight_settings.h"
+#include "rattle_core/nozzle_trims.h"
 #include "rattle_core/rigid_body_model.h"
 #include "rattle_core/settings_error.h"
 
@@ -74,8 +75,11 @@ struct SimSpec {
 
 // What turns a commanded wrench into force on the body.
 enum class Actuator {
-  kFam,    // Astrobee's: gnc/ctl/command -> FAM -> hw/pmc/command -> PMC nozzles (the default)
-  kIdeal,  // gnc/ctl/command applied directly, clamped per axis to robot.force_limit / torque_limit
+  kFam,     // Astrobee's: gnc/ctl/command -> FAM -> hw/pmc/command -> PMC nozzles blowing what FSW's FAM
+            // model predicts (the default)
+  kFswSim,  // the same path, the nozzles blowing as FSW's own simulator's blower (pmc_sim.cc: servo and
+            // impeller dynamics, per-PMC leak areas, x 1.25 thrust): FSW's FAM's model is then not exact
+  kIdeal,   // gnc/ctl/command applied directly, clamped per axis to robot.force_limit / torque_limit
 };
 
 // The `fsw:` block: Astrobee FSW below RATTLE, as the simulator's stand-ins play it.
@@ -98,10 +102,11 @@ struct FswSpec {
   // are separate flags, a flight mode never re-enables) or "old" (the autocode-era ctl.cc: one flag, set
   // by each flight mode).
   std::string ctl_version = "new";
-  // Per-robot nozzle trims as FSW's robot config gives them (robot_stbd/port_nozzle_calibration: per PMC a
-  // row of low and a row of high trims, counts), applied by the PMC as FSW's pmc_actuator Trim() does.
-  // Empty: "" (no trims, as FSW's simulated robot). Otherwise the path of an FSW robot config file.
+  // FSW's robot config file whose nozzle trims (robot_stbd/port_nozzle_calibration) the PMCs apply, as
+  // FSW's pmc_actuator Trim() does (rattle_core/nozzle_trims.h): absolute, or relative to the scenario
+  // file (LoadScenarioFile makes it absolute and reads nozzle_trims). "": no trims.
   std::string robot_config;
+  fam::NozzleTrims nozzle_trims;  // from robot_config
   // What the choreographer publishes on mob/inertia (iss.config world_inertia_*; 4 batteries, measured 2019).
   InertialParams inertia{9.583788668, Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759),
                          Eigen::Vector3d(0.003713818, -0.000326347, -0.002532192)};
@@ -175,8 +180,10 @@ struct Scenario {
   NavSpec nav;
 };
 
-// "fam" / "ideal".
+// "fam" / "fsw_sim" / "ideal".
 const char* ActuatorName(Actuator actuator);
+// Whether the actuator is Astrobee's path (FAM, PMC commands, the FSW stand-ins): kFam or kFswSim.
+bool FliesThroughFam(Actuator actuator);
 
 // Parses and validates YAML text. Throws ScenarioError.
 Scenario ParseScenario(const std::string& yaml_text);

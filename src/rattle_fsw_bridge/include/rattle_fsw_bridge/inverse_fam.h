@@ -22,6 +22,7 @@
 #include <string>
 
 #include "rattle_core/fam_model.h"
+#include "rattle_core/nozzle_trims.h"
 #include "rattle_core/rigid_body_model.h"
 #include "rattle_fsw_bridge/pmc_telemetry.h"
 
@@ -65,6 +66,9 @@ class InverseFam {
   bool SetSpeedGain(int speed_gain);
   // From mob/inertia: false (and ignored) when not finite.
   bool SetCenterOfMass(const Eigen::Vector3d& com);
+  // The robot's nozzle trims (FSW's robot config): FSW's pmc_actuator trims every commanded position before
+  // the servos see it, so the model does too.
+  void SetNozzleTrims(const rattle::fam::NozzleTrims& trims) { trims_ = trims; }
 
   bool has_inertia() const { return has_com_; }
   bool has_flight_mode() const { return speed_gain_ >= 0; }
@@ -108,6 +112,7 @@ class InverseFam {
   rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Zero();  // modelled flap positions [counts]
   rattle::fam::NozzleVector goals_ = rattle::fam::NozzleVector::Zero();      // the last command's
   int speed_gain_ = -1;
+  rattle::fam::NozzleTrims trims_;
   bool has_com_ = false;
   Eigen::Vector3d com_ = Eigen::Vector3d::Zero();
 };

@@ -45,6 +45,7 @@ class InverseFamRos {
   InverseFam fam_;  // FSW's impeller ramp unless ~impeller_ramp_rate
   rattle::Heartbeat* heartbeat_ = nullptr;
   std::string config_error_;
+  std::string trims_source_ = "none";  // where the nozzle trims came from
   std::uint64_t commands_ = 0, published_ = 0, without_inertia_ = 0, malformed_ = 0, speed_mismatch_ = 0, ramping_ = 0,
                 bad_flight_modes_ = 0, bad_inertia_ = 0, telemetry_ = 0, speed_corrections_ = 0;
   double max_speed_correction_ = 0.0;  // [rad/s]

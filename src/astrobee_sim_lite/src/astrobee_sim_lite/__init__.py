@@ -1,0 +1,1 @@
+"""Python parts of the simulator's FSW stand-ins."""
