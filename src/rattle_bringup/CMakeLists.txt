@@ -48,6 +48,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_nosetests(test/tools_test.py)
   catkin_add_nosetests(test/two_processors_test.py)
+  catkin_add_nosetests(test/launch_machines_test.py)
   # 2000 mutated scenarios through the sanitized loaders and `rattle validate` (~2-4 min on 2 cores).
   catkin_add_nosetests(test/scenario_fuzz_test.py TIMEOUT 900)
 

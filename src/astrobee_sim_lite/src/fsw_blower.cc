@@ -1,5 +1,6 @@
 #include "astrobee_sim_lite/fsw_blower.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

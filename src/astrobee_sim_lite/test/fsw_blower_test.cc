@@ -102,5 +102,25 @@ TEST(FswBlower, PmcActuatorStartsHoveringAndTimesOut) {
   EXPECT_EQ(pmc.state(0), PmcState::kRampingDown);
 }
 
+// FSW's PMC watchdog: 20 / control_rate_hz = 0.32 s (hardware/pmc_actuator/src/pmc_actuator_nodelet/
+// pmc_actuator_nodelet.cc); pmc_actuator.config's max_timeout (2 s) only bounds hw/pmc/set_timeout.
+TEST(FswPmc, WatchdogIsFswsAndTrimsAreApplied) {
+  rattle::FswSpec spec;
+  EXPECT_NEAR(spec.pmc_timeout, 20.0 / 62.5, 1e-12);
+  spec.nozzle_trims.high = {0, 5, 0, 5, 0, 0, 0, 10, 5, 5, 0, 0};  // queen.config
+  PmcActuator pmc(spec);
+  PmcCommand c;
+  c.motor_speed = {200, 200};
+  c.nozzle_positions.setConstant(255.0);
+  pmc.Command(c, 0.0);
+  for (int k = 1; k <= 75; ++k) pmc.Step(0.004, k * 0.004);  // 0.30 s
+  EXPECT_FALSE(pmc.timed_out());
+  EXPECT_EQ(pmc.nozzle_positions()(0), 255.0);
+  EXPECT_EQ(pmc.nozzle_positions()(1), 250.0);  // 255 * (255 - 5) / 255: FSW's Trim()
+  EXPECT_EQ(pmc.nozzle_positions()(7), 245.0);
+  for (int k = 76; k <= 85; ++k) pmc.Step(0.004, k * 0.004);  // past 0.32 s
+  EXPECT_TRUE(pmc.timed_out());
+}
+
 }  // namespace
 }  // namespace astrobee_sim_lite

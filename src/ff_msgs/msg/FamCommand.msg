@@ -3,7 +3,7 @@
 
 Header header                                     # stamp = command time; frame_id = body
 
-geometry_msgs/Wrench wrench                       # commanded body-frame force [N] and torque [N m] about the body origin
+geometry_msgs/Wrench wrench                       # commanded body-frame force [N] and torque [N m] about mob/inertia's centre of mass (FSW's FAM allocates about it, gnc/pmc/src/fam.cc UpdateCOM)
 
 geometry_msgs/Vector3 accel                       # commanded linear acceleration [m/s^2], body frame
 geometry_msgs/Vector3 alpha                       # commanded angular acceleration [rad/s^2], body frame

@@ -27,6 +27,7 @@ class Watch:
         self.inertia = []           # (publisher, msg) on mob/inertia
         self.heartbeats = {}        # node -> [(wall t, msg)]
         self.ctl_diag = {}
+        self.handover_diag = {}
         self.pose = []              # (sim t, position)
         self.speed = []             # (sim t, |v|)
         self.coordinator = []       # Status from the coordinator
@@ -62,6 +63,8 @@ class Watch:
             for s in msg.status:
                 if s.name == "ctl":
                     self.ctl_diag = {kv.key: kv.value for kv in s.values}
+                elif s.name == "rattle_handover":
+                    self.handover_diag = {kv.key: kv.value for kv in s.values}
 
     def _on_pose(self, msg):
         p = msg.pose.position

@@ -58,6 +58,12 @@ class HandoverTest(unittest.TestCase):
         else:
             self.assertEqual((disables, enables), (1.0, 0.0), "FSW's current controller re-enabled by a flight mode")
 
+        # The bridge's command watchdog counts only RATTLE's commands: FSW's controller's (before the grant)
+        # were seen on gnc/ctl/command and left out.
+        with w.lock:
+            foreign = float(w.handover_diag.get("foreign_commands", 0))
+        self.assertGreater(foreign, 100, "FSW's controller's commands not told apart (%g)" % foreign)
+
         # A normal finish hands back to FSW's controller, which holds the robot.
         w.wait(lambda: any(s.phase == 4 for s in w.coordinator), 200, "the coordinator's DONE")
         w.wait(lambda: w.phase_time(FSW_IN_CONTROL) is not None, 10, "the hand-back")

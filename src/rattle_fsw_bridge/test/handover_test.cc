@@ -282,16 +282,22 @@ TEST(Handover, StopFromFswHandsBackAndNeverRedisables) {
   EXPECT_EQ(h.redisables(), 0u);
 }
 
+// A robot hovering in "nominal" as the bridge starts: flight mode, inertia and RATTLE's controller heard, no
+// PMC message yet. Returns the flight mode's impeller speed [rad/s].
+double HeardHoveringRobot(Handover* h) {
+  h->OnFlightMode(0.0, 2, "nominal");
+  h->OnInertia(0.0);
+  h->OnControllerHeartbeat(0.0, false, "");
+  return 2500.0 * 2.0 * 3.14159265358979323846 / 60.0;
+}
+
 // FSW's current pmc_actuator publishes hw/pmc/state on change and not latched: a bridge started on a robot
 // already at speed hears no state. The real PMC's telemetry (counts) at the flight mode's speed, steady
 // for telemetry_steady, shows it.
 TEST(Handover, RobotAlreadyAtSpeedHandsOverFromTelemetry) {
   HandoverSettings s;
   Handover h(s);
-  const double speed = 2500.0 * 2.0 * 3.14159265358979323846 / 60.0;
-  h.OnFlightMode(0.0, 2, "nominal");
-  h.OnInertia(0.0);
-  h.OnControllerHeartbeat(0.0, false, "");
+  const double speed = HeardHoveringRobot(&h);
   double t = 0.0;
   for (; t < 0.9; t += 0.016) {
     h.OnPmcSpeeds(t, speed - 1.0, speed + 0.5);
@@ -306,9 +312,7 @@ TEST(Handover, RobotAlreadyAtSpeedHandsOverFromTelemetry) {
 // Neither a handover from it nor, once in control, a hand-back for "spinning down".
 TEST(Handover, GazeboRpmTelemetryNeitherHandsOverNorBack) {
   Handover h{HandoverSettings()};
-  h.OnFlightMode(0.0, 2, "nominal");
-  h.OnInertia(0.0);
-  h.OnControllerHeartbeat(0.0, false, "");
+  HeardHoveringRobot(&h);
   for (double t = 0.0; t < 5.0; t += 0.016) {
     h.OnPmcSpeeds(t, 0.0, 0.0);
     EXPECT_EQ(h.Update(t), HandoverAction::kNone);
@@ -327,10 +331,7 @@ TEST(Handover, GazeboRpmTelemetryNeitherHandsOverNorBack) {
 TEST(Handover, CommandsAtSpeedForTheWholeRampShowTheSpeed) {
   HandoverSettings s;
   Handover h(s);
-  const double speed = 2500.0 * 2.0 * 3.14159265358979323846 / 60.0;
-  h.OnFlightMode(0.0, 2, "nominal");
-  h.OnInertia(0.0);
-  h.OnControllerHeartbeat(0.0, false, "");
+  const double speed = HeardHoveringRobot(&h);
   const double needed = speed / s.impeller_ramp_rate + s.command_spinup_margin;
   double t = 0.0;
   for (; t < needed - 0.05; t += 0.016) {
