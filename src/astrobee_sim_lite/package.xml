@@ -17,6 +17,7 @@
   <depend>ff_msgs</depend>
   <depend>ff_hw_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>std_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
   <depend>geometry_msgs</depend>

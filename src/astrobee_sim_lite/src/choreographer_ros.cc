@@ -77,7 +77,7 @@ bool ChoreographerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   nh_ = nh;
   pub_state_ = nh.advertise<ff_msgs::MotionState>(topics::kMobState, 5, true);
   PublishState(ff_msgs::MotionState::IDLE, "READY");
-  ctl_stop_ = nh.serviceClient<std_srvs::Trigger>(topics::kGncCtlStop);
+  pub_ctl_stop_ = nh.advertise<std_msgs::Empty>(topics::kGncCtlStop, 5);
   srv_stop_ = nh.advertiseService(topics::kMobStop, &ChoreographerRos::Stop, this);
   return true;
 }
@@ -92,18 +92,13 @@ void ChoreographerRos::PublishState(std::int8_t state, const std::string& event)
 }
 
 bool ChoreographerRos::Stop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  // As FSW's STOP transition: the flight mode again, the controller's STOP, then STOPPING. The call to the
-  // controller goes out from a timer, off this service's callback.
+  // As FSW's STOP transition: the flight mode again, the controller's STOP (one-way, as an action goal: a
+  // blocking call from a callback of this manager could wait for a callback thread that never frees), then
+  // STOPPING.
   const rattle::FlightModeSpec* mode = rattle::FindFlightMode(mode_name_);
   if (mode != nullptr) PublishMode(*mode);
+  pub_ctl_stop_.publish(std_msgs::Empty());
   PublishState(ff_msgs::MotionState::STOPPING, "GOAL_STOP");
-  stop_timer_ = nh_.createTimer(
-      ros::Duration(0.001),
-      [this](const ros::TimerEvent&) {
-        std_srvs::Trigger call;
-        if (!ctl_stop_.call(call)) ROS_WARN("choreographer: %s unavailable", topics::kGncCtlStop);
-      },
-      true);
   stopped_timer_ = nh_.createTimer(
       ros::Duration(stop_settle_),
       [this](const ros::TimerEvent&) { PublishState(ff_msgs::MotionState::STOPPED, "CONTROL_SUCCESS"); }, true);

@@ -51,7 +51,7 @@ bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &CtlRos::FlightModeCallback, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &CtlRos::InertiaCallback, this);
   srv_enable_ = nh.advertiseService(topics::kGncCtlEnable, &CtlRos::Enable, this);
-  srv_stop_ = nh.advertiseService(topics::kGncCtlStop, &CtlRos::Stop, this);
+  sub_stop_ = nh.subscribe(topics::kGncCtlStop, 5, &CtlRos::StopCallback, this);
   diag_timer_ = nh.createTimer(ros::Duration(diagnostics_period), &CtlRos::PublishDiagnostics, this);
   return true;
 }
@@ -71,15 +71,12 @@ bool CtlRos::Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response
   return true;
 }
 
-bool CtlRos::Stop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+void CtlRos::StopCallback(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
   // FSW's MODE_STOP: damp to rest, then hold where it stopped. Here: hold from the next gnc/ekf's pose.
   // It takes effect only while the controller runs (ctl_ros.cc steps only when enabled and flying).
   hold_.Release();
   ++stops_;
-  res.success = true;
-  res.message = Active() ? "stopping" : "stop mode set; the controller is not running";
-  return true;
 }
 
 void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {

@@ -16,6 +16,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <rattle_msgs/SetFlightMode.h>
 #include <ros/ros.h>
+#include <std_msgs/Empty.h>
 #include <std_srvs/Trigger.h>
 
 #include <string>
@@ -47,8 +48,8 @@ class ChoreographerRos {
   ros::Publisher pub_diag_;
   ros::ServiceServer srv_mode_, srv_inertia_, srv_stop_;
   ros::Publisher pub_state_;
-  ros::ServiceClient ctl_stop_;
-  ros::Timer stop_timer_, stopped_timer_;
+  ros::Publisher pub_ctl_stop_;
+  ros::Timer stopped_timer_;
   ros::NodeHandle nh_;
   double stop_settle_ = 2.0;  // STOPPING -> STOPPED after this [s]
   std::string mode_name_;     // the flight mode published last

@@ -4,8 +4,8 @@
 // and commands gnc/ctl/command on every gnc/ekf. gnc/ctl/enable (std_srvs/SetBool) switches it. Two
 // versions of FSW, by the scenario's fsw.ctl_version: "new" (gnc/ctl/src/ctl_ros.cc: the enable and the
 // flight mode are separate flags, a flight mode never re-enables) and "old" (ctl.cc before the split:
-// every mob/flight_mode re-enables it). gnc/ctl/stop (std_srvs/Trigger) stands in for the gnc/control
-// action's STOP goal, which FSW's choreographer sends on a STOP: it holds from where it is then.
+// every mob/flight_mode re-enables it). gnc/ctl/stop (std_msgs/Empty, one-way like the action goal it stands
+// in for: the gnc/control action's STOP, which FSW's choreographer sends on a STOP) holds from where it is.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
@@ -14,7 +14,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
-#include <std_srvs/Trigger.h>
+#include <std_msgs/Empty.h>
 
 #include <cstdint>
 #include <mutex>
@@ -36,7 +36,7 @@ class CtlRos {
   void FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg);
   void InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   bool Enable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
-  bool Stop(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void StopCallback(const std_msgs::Empty::ConstPtr& msg);
   void PublishDiagnostics(const ros::TimerEvent&);
   bool Active() const { return enabled_ && flight_enabled_; }
 
@@ -55,7 +55,8 @@ class CtlRos {
   rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf
   bool heard_mode_ = false, heard_inertia_ = false;
   ros::Subscriber sub_ekf_, sub_mode_, sub_inertia_;
-  ros::ServiceServer srv_enable_, srv_stop_;
+  ros::ServiceServer srv_enable_;
+  ros::Subscriber sub_stop_;
   ros::Timer diag_timer_;
   ff_msgs::FamCommand command_msg_;
 };

@@ -28,7 +28,7 @@ constexpr char kMobFlightMode[] = "mob/flight_mode";         // ff_msgs/FlightMo
 constexpr char kMobSetInertia[] = "mob/set_inertia";         // ff_msgs/SetInertia service (choreographer)
 constexpr char kMobSetFlightMode[] = "mob/set_flight_mode";  // rattle_msgs/SetFlightMode service (choreographer stand-in)
 constexpr char kGncCtlEnable[] = "gnc/ctl/enable";           // std_srvs/SetBool service (FSW's controller)
-// std_srvs/Trigger service of the controller stand-in: the gnc/control action's STOP goal, in the simulator only.
+// std_msgs/Empty to the controller stand-in: the gnc/control action's STOP goal, in the simulator only.
 constexpr char kGncCtlStop[] = "gnc/ctl/stop";
 // ff_msgs/MotionState (latched, FSW's choreographer): what FSW's mobility is doing (STOPPING on a STOP).
 constexpr char kMobState[] = "mob/state";
