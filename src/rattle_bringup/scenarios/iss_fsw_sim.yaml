@@ -1,0 +1,31 @@
+# iss_default flown through FSW's own simulator's blower (`actuator: fsw_sim`: nasa/astrobee
+# gnc/pmc/src/pmc_sim.cc's servo and impeller dynamics, per-PMC leak areas, x 1.25 thrust), which FSW's
+# FAM and RATTLE's inverse FAM do not model: the world of FSW's Gazebo. What the estimator learns here is
+# relative to the FAM's thrust model (docs/fsw-integration.md). Schema: README.
+name: iss_fsw_sim
+seed: 1
+duration_limit: 400          # s of sim time before the run is declared failed
+real_time_factor: 1.0
+bounds: {min: [10.3, -9.8, 4.2], max: [11.2, -7.5, 5.3]}   # limits on the robot's centre
+start: {position: [10.9, -9.6, 4.8], orientation: [0, 0, 0, 1]}      # quaternion x y z w
+goal:  {position: [10.5, -7.8, 4.8], orientation: [0, 0, 0.7071068, 0.7071068], tolerance: 0.1}
+robot:
+  radius: 0.25               # bounding sphere used for collision checks and clearance
+  truth: {mass: 9.583788668, inertia: [0.153427995, 0.14271405, 0.162302759], com_offset: [0.003713818, -0.000326347, -0.002532192]}   # ISS CoM (iss.config)
+  estimate: {mass: 15.0, inertia: [0.1, 0.1, 0.1], sigma: [3.87, 0.0707, 0.0707, 0.0707]}
+obstacles:
+  - {name: wall_a, center: [10.55, -8.9, 4.75], semi_axes: [0.25, 0.1, 0.55]}
+events: []
+noise:
+  process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
+  measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
+rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")
+# Flown through FSW's interfaces: the FAM's nozzles and FSW's simulator's PMCs (below), the flight mode
+# ("off" at first, as on the ISS), FSW's controller holding the robot until the bridge hands over.
+# gnc/ekf's errors beyond white noise are on: a slow 5 mm position bias, the 0.5 deg attitude bias, 16 ms
+# latency and 1 % drops (the `nav:` defaults but the bias). The controller's tube bounds them (README, "The
+# tube") and the local planner's obstacle margin grows by the tube, so the clearance the tube guarantees
+# holds under them. The default 2 cm bias ("several centimetres", FSW docs) gives a tube of ~8 cm: the
+# passage past wall_a (0.15 m of play) could not be flown with that guarantee.
+nav: {position_bias: 0.005}
+actuator: fsw_sim
