@@ -124,6 +124,7 @@ void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
     // mobility turns out to be stopping (the choreographer republishes the mode first).
     pending_disable_ = true;
     redisable_due_ = t + settings_.redisable_grace;
+    last_request_t_ = -1.0;  // due at redisable_due_, whatever the last call's retry period
   }
   if (phase_ == HandoverPhase::kSpinningUp && speed_gain <= 0) {
     Enter(HandoverPhase::kWaitingForFsw, "flight mode '" + name + "' has the impellers off");
