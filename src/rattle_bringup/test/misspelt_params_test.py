@@ -35,6 +35,7 @@ HEARTBEAT_FAULTS = {  # heartbeat node -> the bad key its INITIALIZATION_FAILED 
 }
 # RATTLE's nodes started here that rattle_fsw_bridge/config/fault_table_rattle.config lists.
 RECIPE_NODES = ["estimator", "control", "local_planner", "global_planner", "inverse_fam", "handover"]
+SIM_NODES = ["sim", "fam", "ctl", "choreographer"]  # the simulator's, not in FSW's fault table
 # INITIALIZATION_FAILED, one id per node (rattle_core/fault_table.h).
 INITIALIZATION_FAILED = {"estimator": 210, "control": 211, "local_planner": 212, "global_planner": 213, "coordinator": 214,
                          "handover": 215, "inverse_fam": 216, "inertia_relay": 217, "sim": 290, "viz": 291, "fam": 292,
@@ -70,7 +71,8 @@ class MisspeltParamsTest(unittest.TestCase):
         deadline = time.time() + 30.0
         while time.time() < deadline:
             with lock:
-                acted = all("fault %d" % INITIALIZATION_FAILED[n] in monitor for n in RECIPE_NODES)
+                acted = (all("fault %d" % INITIALIZATION_FAILED[n] in monitor for n in RECIPE_NODES) and
+                         set(SIM_NODES) <= set(monitor.get("unrecognized", "").split()))
                 if all(name in errors for name in EXPECTED) and all(n in faults for n in HEARTBEAT_FAULTS) and acted:
                     break
             time.sleep(0.2)
@@ -87,7 +89,7 @@ class MisspeltParamsTest(unittest.TestCase):
             key = "fault %d" % INITIALIZATION_FAILED[node]
             self.assertIn(key, monitor, "sys_monitor did not act on %s's INITIALIZATION_FAILED: %s" % (node, monitor))
             self.assertTrue(monitor[key].startswith(node + ":"), monitor[key])
-        for node in ("sim", "fam", "ctl", "choreographer"):  # not in FSW's table: heartbeats ignored
+        for node in SIM_NODES:  # not in FSW's table: heartbeats ignored
             self.assertIn(node, monitor.get("unrecognized", "").split(), monitor)
         self.assertIn("unknown key", errors["rattle_planner/local"])
         self.assertIn("must be a number", errors["rattle_planner/global"])

@@ -21,7 +21,9 @@ _AT_REST_MPS = 0.01        # "at rest": true speed at the end of the run at most
 FSW_IN_CONTROL = 6
 COORDINATOR_FAULT = 5
 # Runs go two at a time in threads; matplotlib (and its text parser) is not thread-safe: one report at a
-# time (two threads drawing at once failed with a mathtext parse error on a tick label).
+# time (two threads drawing at once failed with a mathtext parse error on a tick label), and one bag read
+# (two threads reading bags at once failed in a generated message module: "name '_get_struct_18d' is not
+# defined").
 _REPORT_LOCK = threading.Lock()
 
 
@@ -138,9 +140,9 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
     injected = [e["t"] for e in injection.get("events", []) if e.get("injected")]
     injected_at = injected[0] if injected else (fault["events"][0]["t"] if fault.get("events") else None)
     loaded = scenario_mod.load(path)
-    with _REPORT_LOCK:
+    with _REPORT_LOCK:  # and the bag's message classes, which genpy generates and imports non-thread-safely
         summary = report_mod.write(bag, loaded, "informative", result.wall_time_s, seed, folder)
-    data = bag_data.read(bag)
+        data = bag_data.read(bag)
     row.update(judge(fault, summary, data, injected_at))
     row.update({"injected_at_s": injected_at, "injection": injection, "reached_goal": summary["reached_goal"],
                 "time_to_goal_s": summary["time_to_goal_s"], "min_clearance_m": summary["min_clearance_m"],
