@@ -53,7 +53,7 @@ void PmcActuator::Step(double dt, double t, const Eigen::Vector3d& body_rates) {
     ++timeouts_;
   }
   const Eigen::Vector2d target = target_speed();
-  const fam::NozzleVector goal = timed_out_ ? fam::NozzleVector::Constant(128.0) : command_.nozzle_positions;
+  const fam::NozzleVector goal = timed_out_ ? fam::NozzleVector::Constant(fam::kNullServoPosition) : command_.nozzle_positions;
   if (use_fsw_blower_) {
     // FSW's blower steps at its own 62.5 Hz on the commands the PMCs hold; the wrench is held in between.
     const std::array<std::uint8_t, fam::kModules> speeds =

@@ -115,7 +115,7 @@ void Handover::OnFlightMode(double t, int speed_gain, const std::string& name) {
   }
   heard_mode_ = true;
   speed_gain_ = speed_gain;
-  if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
+  if (InControl()) {
     if (speed_gain <= 0) {
       HandBack(t, "flight mode '" + name + "' has the impellers off");
       return;
@@ -136,8 +136,7 @@ void Handover::OnInertia(double) { heard_inertia_ = true; }
 void Handover::OnPmcStates(double t, bool all_ready, bool any_ramping) {
   heard_pmc_ = true;
   if (any_ramping) ramping_since_command_ = true;
-  const bool in_control = phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl;
-  if (in_control && any_ramping && speed_gain_ == ready_gain_) {
+  if (InControl() && any_ramping && speed_gain_ == ready_gain_) {
     // Nobody changed the speed: the impellers are leaving it (FSW's PMC watchdog shuts them down after
     // 0.32 s without a command).
     HandBack(t, PmcDepartReason(t, "the PMCs left READY at the flight mode's speed"));
@@ -158,10 +157,9 @@ void Handover::OnPmcSpeeds(double t, double speed0, double speed1) {
   }
   const double target = ModeSpeed();
   const double off = std::max(std::abs(speed0 - target), std::abs(speed1 - target));
-  const bool in_control = phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl;
   // Read as counts, FSW's Gazebo rpm (0 at flight speeds) would look like impellers at rest: a departure
   // counts only once the readings have shown the real PMC's convention (steady at a flight speed).
-  if (in_control && counts_confirmed_ && speed_gain_ == ready_gain_ &&
+  if (InControl() && counts_confirmed_ && speed_gain_ == ready_gain_ &&
       target - std::min(speed0, speed1) > settings_.depart_tolerance) {
     char buf[120];
     std::snprintf(buf, sizeof(buf), "the PMCs' impellers dropped to %.0f rad/s of the flight mode's %.0f",
@@ -213,7 +211,7 @@ void Handover::OnMobilityState(double t, int state) {
   // ff_msgs/MotionState: INITIALIZING 0, IDLE 1, STOPPED 2 are at rest; from IDLING (3) on FSW's mobility
   // acts (STOPPING 4 on a STOP, then planning, controlling ...), in every version of the message.
   if (state < 3) return;
-  if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
+  if (InControl()) {
     const std::string name = state == 3   ? std::string("IDLING")
                              : state == 4 ? std::string("STOPPING")
                                           : "active (state " + std::to_string(state) + ")";
@@ -224,7 +222,7 @@ void Handover::OnMobilityState(double t, int state) {
 
 void Handover::OnControllerHeartbeat(double t, bool has_faults, const std::string& fault_message) {
   controller_alive_ = !has_faults;
-  if (has_faults && (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl)) {
+  if (has_faults && InControl()) {
     HandBack(t, "RATTLE's controller faulted: " + fault_message);
   }
 }
@@ -240,7 +238,7 @@ void Handover::OnPlannerHeartbeat(double wall) { planner_heartbeat_wall_ = wall;
 
 void Handover::OnRattleFinished(double t, bool fault, const std::string& reason) {
   const std::string why = fault ? "RATTLE faulted: " + reason : "RATTLE finished: " + reason;
-  if (phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl) {
+  if (InControl()) {
     HandBack(t, why, fault);
   } else if (phase_ != HandoverPhase::kFswInControl) {
     // Never handed over: FSW's controller still has the robot, and keeps it.

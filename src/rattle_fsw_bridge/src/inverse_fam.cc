@@ -40,14 +40,14 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& raw, double t) {
     const double dt = std::max(0.0, t - last_t_);
     if (dt > 0.0) period_ = std::min(dt, kMaxPeriod);
     for (int m = 0; m < fam::kModules; ++m) speeds_(m) = RampedSpeed(m, dt);
-    // After the watchdog the PMCs head for the null nozzle positions (128, untrimmed, as FSW's pmc_actuator).
+    // After the watchdog the PMCs head for the null nozzle positions (untrimmed, as FSW's pmc_actuator).
     const double to_goal = std::min(dt, pmc_timeout_);
     const double slew = slew_counts_per_s_ * to_goal;
     for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(goals_(n) - positions_(n), -slew, slew);
     if (dt > pmc_timeout_) {
       ++pmc_timeouts_;
       const double rest = slew_counts_per_s_ * (dt - pmc_timeout_);
-      for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(128.0 - positions_(n), -rest, rest);
+      for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(fam::kNullServoPosition - positions_(n), -rest, rest);
     }
   }
   last_t_ = std::max(last_t_, t);

@@ -18,7 +18,7 @@ namespace astrobee_sim_lite {
 // One hw/pmc/command: per PMC an impeller speed command (counts) and six servo positions (0..255).
 struct PmcCommand {
   std::array<std::uint8_t, rattle::fam::kModules> motor_speed{{0, 0}};
-  rattle::fam::NozzleVector nozzle_positions = rattle::fam::NozzleVector::Constant(128.0);
+  rattle::fam::NozzleVector nozzle_positions = rattle::fam::NozzleVector::Constant(rattle::fam::kNullServoPosition);
 };
 
 // ff_hw_msgs/PmcState values.
@@ -52,7 +52,7 @@ class PmcActuator {
   bool timed_out_ = true;  // no command yet: null command
   std::uint64_t timeouts_ = 0;
   Eigen::Vector2d speed_ = Eigen::Vector2d::Zero();
-  rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Constant(128.0);
+  rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Constant(rattle::fam::kNullServoPosition);
   rattle::fam::BlowerOutput output_;
   bool use_fsw_blower_ = false;
   FswBlower fsw_blower_;

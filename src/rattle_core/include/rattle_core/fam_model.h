@@ -24,6 +24,8 @@ constexpr int kNozzles = 12;      // 1-6 on PMC 1 (starboard, +y), 7-12 on PMC 2
 constexpr int kModules = 2;
 constexpr int kNozzlesPerModule = 6;
 constexpr double kServoMax = 255.0;  // servo position range 0 (closed) .. 255 (open)
+// The PMCs' null nozzle position: FSW's pmc_actuator sends it (untrimmed) on a watchdog timeout.
+constexpr double kNullServoPosition = 128.0;
 
 using NozzleVector = Eigen::Matrix<double, kNozzles, 1>;
 

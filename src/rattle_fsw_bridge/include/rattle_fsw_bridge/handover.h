@@ -128,6 +128,10 @@ class Handover {
   void HandBack(double t, const std::string& reason, bool fault = true);
   bool Due(double t) const { return last_request_t_ < 0.0 || t - last_request_t_ >= settings_.retry_period; }
   double ModeSpeed() const;  // the flight mode's impeller speed [rad/s]
+  // RATTLE in control, or being given it (FSW's controller being disabled).
+  bool InControl() const {
+    return phase_ == HandoverPhase::kRattleInControl || phase_ == HandoverPhase::kDisablingFswCtl;
+  }
   // Why the PMCs leaving their speed hands back: RATTLE's commands stale (the PMC watchdog's cause) or not.
   std::string PmcDepartReason(double t, const std::string& what) const;
   void SetReady(bool ready, const std::string& how);
