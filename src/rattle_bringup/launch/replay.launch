@@ -1,9 +1,9 @@
 <launch>
-  <!-- A recorded run through the parameter estimator again, with plots (design section 6):
+  <!-- A recorded run through the parameter estimator again, with plots (README, "Replay"):
        roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
-       rosbag plays only what the robot records (gnc/ekf, hw/pmc/command, hw/pmc/telemetry, mob/flight_mode,
-       mob/inertia)
-       with the bag's clock; the FSW bridge's inverse FAM turns the PMC commands (and the impeller speeds told in telemetry) into the applied wrench, as
+       replay_plotter plays (rosbag play, once the estimator publishes to it and every played topic has a
+       subscriber) only what the robot records (gnc/ekf, hw/pmc/command, hw/pmc/telemetry, mob/flight_mode,
+       mob/inertia) with the bag's clock; the FSW bridge's inverse FAM turns the PMC commands (and the impeller speeds told in telemetry) into the applied wrench, as
        in the live run, and a fresh estimator nodelet estimates theta again, and once the estimate stamped like the last
        recorded one has come (or none for 10 s) replay_plotter writes
        replay_estimate.json (final estimate, and its difference to the one recorded in the bag) and
@@ -15,7 +15,6 @@
   <arg name="ns" default=""/>
   <arg name="out" default="$(env PWD)/replay"/>
   <arg name="rate" default="10"/>             <!-- rosbag play rate -->
-  <arg name="delay" default="3"/>             <!-- wall seconds before playing, for the subscribers to connect -->
   <param name="/use_sim_time" value="true"/>
 
   <group ns="/$(arg ns)">
@@ -30,8 +29,9 @@
     <node pkg="rattle_estimator" type="replay_plotter.py" name="replay_plotter" output="screen" required="true">
       <param name="bag" value="$(arg bag)"/>
       <param name="out" value="$(arg out)"/>
+      <param name="rate" value="$(arg rate)"/>
+      <!-- the bag's names of the robot's own topics -->
+      <rosparam param="topics" subst_value="true">[$(arg ns)/gnc/ekf, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/mob/inertia]</rosparam>
     </node>
   </group>
-  <node pkg="rosbag" type="play" name="play" output="screen"
-        args="--clock -q -d $(arg delay) -r $(arg rate) $(arg bag) --topics $(arg ns)/gnc/ekf $(arg ns)/hw/pmc/command $(arg ns)/hw/pmc/telemetry $(arg ns)/mob/flight_mode $(arg ns)/mob/inertia"/>
 </launch>

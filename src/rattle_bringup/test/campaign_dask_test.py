@@ -48,10 +48,13 @@ def write_hop_scenario(folder):
     return path
 
 
-def _runs_complete(out):
-    return sorted("%s/%s" % (m, d) for m in MODES if os.path.isdir(os.path.join(out, m))
+def _runs_complete(out, delivered=False):
+    """The runs with a complete folder in `out` ("informative/seed_1"); with `delivered`, also those a worker
+    finished and moved next to their folder (seed_1.delivered) that the campaign had not yet put in place."""
+    return sorted("%s/%s" % (m, d.split(".")[0]) for m in MODES if os.path.isdir(os.path.join(out, m))
                   for d in os.listdir(os.path.join(out, m))
-                  if os.path.isfile(os.path.join(out, m, d, "summary.json")))
+                  if ("." not in d or (delivered and d.endswith(".delivered")))
+                  and os.path.isfile(os.path.join(out, m, d, "summary.json")))
 
 
 def _flying(pid):
@@ -152,7 +155,7 @@ class CampaignOnDask(unittest.TestCase):
         self.assertNotEqual(first.returncode, 0)
         self.assertIn("--resume", stdout)
         self.assertFalse(os.path.exists(out))
-        kept = _runs_complete(out + ".partial")
+        kept = sorted(set(_runs_complete(out + ".partial", delivered=True)))  # --resume puts delivered ones in place
         self.assertEqual(kept[:1], done_first)
         summary = os.path.join(out + ".partial", done_first[0], "summary.json")
         mtime = os.stat(summary).st_mtime

@@ -1,11 +1,16 @@
 #!/usr/bin/python3
-"""Collects rattle/param_est while a recorded bag replays through the estimator (launch/replay.launch)
-and, once the estimate with the stamp of the last one recorded in the bag has come (or nothing has
-come for ~idle_timeout wall seconds), writes into ~out and shuts the launch down: replay_estimate.json (the final estimate, and the replayed
-estimate at the stamp of the last one recorded in the bag, with their largest relative difference) and
-replay_estimates.png (replayed estimates with 3-sigma bounds over the recorded ones)."""
+"""Plays a recorded bag through the estimator (launch/replay.launch) and collects rattle/param_est: it
+subscribes first, waits until the estimator publishes to it, then starts `rosbag play` itself (waiting for
+the inverse FAM's and the estimator's subscriptions), so no estimate is lost to a slow start. Once the
+estimate with the stamp of the last one recorded in the bag has come (or nothing has come for
+~idle_timeout wall seconds) it writes into ~out and shuts the launch down: replay_estimate.json (the final
+estimate, and the replayed estimate at the stamp of the last one recorded in the bag, with their largest
+relative difference, and the recorded stamps with no replayed estimate) and replay_estimates.png
+(replayed estimates with 3-sigma bounds over the recorded ones)."""
 import json
 import os
+import subprocess
+import sys
 import time
 
 import matplotlib
@@ -35,12 +40,40 @@ class ReplayPlotter:
         self.out = rospy.get_param("~out")
         self.bag = rospy.get_param("~bag")
         self.idle_timeout = rospy.get_param("~idle_timeout", 10.0)
-        self.recorded = recorded_estimates(self.bag)
-        self.final_stamp = self.recorded[-1][0] if self.recorded else None
         self.series = []
         self.last_arrival = None
         self.written = False
-        self.sub = rospy.Subscriber("rattle/param_est", ParamEstimate, self.on_estimate, queue_size=5000)
+        self.play = None
+        # Subscribed before anything else (reading the bag below takes seconds on a busy machine).
+        self.sub = rospy.Subscriber("rattle/param_est", ParamEstimate, self.on_estimate, queue_size=100000)
+        self.recorded = recorded_estimates(self.bag)
+        self.final_stamp = self.recorded[-1][0] if self.recorded else None
+
+    def start_playback(self, rate, topics, connect_timeout):
+        """rosbag play of `topics` once the estimator publishes to this node; it waits for a subscriber on
+        each topic (the inverse FAM's, the estimator's) before it publishes."""
+        deadline = time.monotonic() + connect_timeout
+        while self.sub.get_num_connections() == 0:
+            if rospy.is_shutdown():
+                return False
+            if time.monotonic() > deadline:
+                rospy.logfatal("replay_plotter: no estimator publishes rattle/param_est after %.0f s; not playing %s",
+                               connect_timeout, self.bag)
+                return False
+            time.sleep(0.05)
+        env = dict(os.environ)
+        env.pop("ROS_NAMESPACE", None)  # the bag's topic names are absolute; /clock is global
+        self.play = subprocess.Popen(["rosbag", "play", "--clock", "-q", "--queue=100000", "--wait-for-subscribers",
+                                      "-r", str(rate), self.bag, "--topics"] + topics, env=env)
+        return True
+
+    def stop_playback(self):
+        if self.play is not None and self.play.poll() is None:
+            self.play.terminate()
+            try:
+                self.play.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.play.kill()
 
     def on_estimate(self, msg):
         self.series.append((msg.header.stamp.to_sec(), list(msg.theta), list(msg.sigma)))
@@ -64,6 +97,9 @@ class ReplayPlotter:
         in_span = [s for s in self.series if first <= s[0] <= last]
         result = {"bag": self.bag, "estimates": len(in_span), "recorded_estimates": len(recorded),
                   "estimates_before_recording": sum(1 for s in self.series if s[0] < first)}
+        replayed_stamps = set(round(s[0], 6) for s in in_span)
+        missing = [r[0] for r in recorded if round(r[0], 6) not in replayed_stamps]
+        result["missing_recorded_stamps"] = {"count": len(missing), "first": missing[:20]}
         if self.series:
             result["final"] = {"stamp": self.series[-1][0], "theta": dict(zip(NAMES, self.series[-1][1])),
                                "sigma": dict(zip(NAMES, self.series[-1][2]))}
@@ -111,9 +147,16 @@ def main():
     rospy.init_node("replay_plotter")
     plotter = ReplayPlotter()
     rospy.on_shutdown(plotter.write)
+    rospy.on_shutdown(plotter.stop_playback)
+    topics = rospy.get_param("~topics", [])
+    if topics and not plotter.start_playback(rospy.get_param("~rate", 10.0), topics,
+                                             rospy.get_param("~connect_timeout", 60.0)):
+        rospy.signal_shutdown("no estimator")
+        sys.exit(1)
     while not rospy.is_shutdown() and not plotter.finished():
         time.sleep(0.1)  # wall time: the bag's clock stops with the bag
     plotter.write()
+    plotter.stop_playback()
     rospy.signal_shutdown("replay finished")
 
 

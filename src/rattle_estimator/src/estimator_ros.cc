@@ -42,11 +42,13 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   const double period = settings.period;
   process_ms_.set_period_ms(1e3 * period);
   lockstep_.Start(nh, "estimator", false, kWrenchLink);  // before the subscriptions (their callbacks may run at once)
-  pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 10);
+  // Every estimate is a record (the summary, the bag, a replay compare them one by one): a queue deep enough that
+  // a slow subscriber (a replay played at 20x, a busy machine) loses none. A queue of 10 lost 114 of 3365 in CI.
+  pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 1000);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertiaEst, 10, true);
-  sub_ekf_ = nh.subscribe(topics::kGncEkf, 1000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
+  sub_ekf_ = nh.subscribe(topics::kGncEkf, 4000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
-      nh.subscribe(topics::kAppliedWrench, 2000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
+      nh.subscribe(topics::kAppliedWrench, 4000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &EstimatorRos::OnInertia, this);
   lockstep_.Ready();
   const auto& s = est_->settings();

@@ -48,13 +48,15 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   fam_ = InverseFam(ramp_rate, InverseFam::kServoRate, pmc_timeout);
   fam_.SetNozzleTrims(trims);
   wrench_msg_.header.frame_id = topics::kFrameBody;
-  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 100);
+  // Every command changes the modelled PMC state and every wrench is a measurement: queues deep enough that a
+  // busy machine or a bag replayed at 20x loses none (100 lost some in CI's replay).
+  pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 2000);
   lockstep_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
-  sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &InverseFamRos::OnFlightMode, this);
+  sub_mode_ = nh.subscribe(topics::kMobFlightMode, 10, &InverseFamRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &InverseFamRos::OnInertia, this);
-  sub_pmc_ = nh.subscribe(topics::kHwPmcCommand, 100, &InverseFamRos::OnPmcCommand, this,
+  sub_pmc_ = nh.subscribe(topics::kHwPmcCommand, 2000, &InverseFamRos::OnPmcCommand, this,
                           ros::TransportHints().tcpNoDelay());
-  sub_telemetry_ = nh.subscribe(topics::kHwPmcTelemetry, 100, &InverseFamRos::OnPmcTelemetry, this,
+  sub_telemetry_ = nh.subscribe(topics::kHwPmcTelemetry, 2000, &InverseFamRos::OnPmcTelemetry, this,
                                 ros::TransportHints().tcpNoDelay());
   diag_timer_ = nh.createWallTimer(ros::WallDuration(diagnostics_period), &InverseFamRos::PublishDiagnostics, this);
   return true;

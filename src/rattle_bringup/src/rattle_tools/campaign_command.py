@@ -199,6 +199,9 @@ def run(args):
             for mode in MODES:
                 key = "%s/%s_%d" % (mode, unit, k)
                 folder = os.path.join(staging, key)
+                if not _complete(folder) and _complete(folder + ".delivered"):
+                    # A run a worker finished and moved next to its folder, interrupted before it was put in place.
+                    campaign_engine.unpack({"delivered": folder + ".delivered"}, folder)
                 if _complete(folder):
                     runs.append(_load_run(folder, mode, k))
                     continue
