@@ -59,6 +59,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/handover.test)
   add_rostest(test/handover_kill.test)
   add_rostest(test/fsw_standalone.test)
+  # A passage narrower than the tube allows: refused, naming it, within 30 s of the hand-over (~1 min).
+  catkin_add_nosetests(test/narrow_passage_test.py TIMEOUT 900)
   if(RATTLE_SLOW_TESTS)
     # Two faults of the matrix through `rattle faults` (~2 min, the whole stack twice).
     catkin_add_nosetests(test/rattle_faults_test.py TIMEOUT 900)

@@ -406,6 +406,11 @@ void ControlRos::PublishTube() {
   msg.z_box_position = t.z_box_position;
   msg.z_round_position = t.z_round_position;
   msg.control_sigma = t.control_sigma;
+  msg.z_part_force_error = t.parts.force_error;
+  msg.z_part_mass = t.parts.mass;
+  msg.z_part_white = t.parts.white;
+  msg.z_part_bias = t.parts.bias;
+  msg.z_part_latency = t.parts.latency;
   msg.feasible = t.ok;
   msg.robustly_stable = t.robustly_stable;
   if (t.ok) {

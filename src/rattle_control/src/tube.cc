@@ -41,15 +41,62 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   const MrpiResult z1 = ComputeMrpi(a_k, w1, settings.mrpi);
   if (!z0.ok || !z1.ok) return t;
 
-  // Stochastic part: the uniform force disturbance (variance b^2 / 3), the white navigation noise
-  // through K, and the bias's increments, all through B at the lowest mass of the interval.
+  // Stochastic part, with the bias as a state of its own. The controller acts on x_hat = x + b + eta, so
+  // the true error e = x - z_bar and the bias b evolve together (plant mass m):
+  //   [e; b]+ = [A + B(m) K, B(m) k_p; 0, rho] [e; b] + [B(m) (K eta + d); w_b],  rho = exp(-h / tau),
+  // d the uniform force disturbance (variance b^2 / 3), w_b the bias's white increment. The loop follows
+  // the bias (e -> -b at low frequency), so the true error's covariance holds the bias once, not as a
+  // box c sigma_b added to an ellipse that also carries its increments (that counted it ~1.4 times:
+  // Z's position bound 0.107 m at the 2 cm default bias, now ~0.08 m). Its stationary covariance at the
+  // estimate and at both ends of the mass's interval (where stable), the first scaled to contain the others.
   const NavErrorSpec& nav = settings.nav;
-  const Vec2 b_lo(0.5 * h * h / m_lo, h / m_lo);
   const Vec2 noise_var(nav.sigma_position * nav.sigma_position, nav.sigma_velocity * nav.sigma_velocity);
   const double k_noise = k(0) * k(0) * noise_var(0) + k(1) * k(1) * noise_var(1);  // var(K eta)
-  Mat2 qs = b_lo * b_lo.transpose() * (settings.force_noise * settings.force_noise / 3.0 + k_noise);
-  qs(0, 0) += nav.position_bias * nav.position_bias * (1.0 - std::exp(-2.0 * h / nav.bias_time_constant));
-  t.covariance = StationaryCovariance(a_k, qs);
+  const double rho = std::exp(-h / nav.bias_time_constant);
+  const double white_var = settings.force_noise * settings.force_noise / 3.0 + k_noise;
+  const double bias_var = nav.position_bias * nav.position_bias * (1.0 - rho * rho);
+  auto joint = [&](double m, double white, double bias) {
+    const AxisModel plant = DiscreteDoubleIntegrator(m, h);
+    Mat3 a = Mat3::Zero(), q = Mat3::Zero();
+    a.topLeftCorner<2, 2>() = plant.A + plant.B * t.k;
+    a.block<2, 1>(0, 2) = plant.B * k(0);
+    a(2, 2) = rho;
+    q.topLeftCorner<2, 2>() = plant.B * plant.B.transpose() * white;
+    q(2, 2) = bias;
+    return StationaryCovariance(a, q);
+  };
+  auto stable = [&](double m) {
+    const AxisModel plant = DiscreteDoubleIntegrator(m, h);
+    return (plant.A + plant.B * t.k).eigenvalues().cwiseAbs().maxCoeff() < 1.0;
+  };
+  Eigen::Matrix<double, 2, 3> to_nav;  // e_f = e + [b; 0]: the error in the navigation frame
+  to_nav << 1.0, 0.0, 1.0, 0.0, 1.0, 0.0;
+  auto covariances = [&](double white, double bias, Mat2* s_true, Mat2* s_nav) {
+    const Mat3 at_estimate = joint(mass, white, bias);
+    *s_true = at_estimate.topLeftCorner<2, 2>();
+    *s_nav = to_nav * at_estimate * to_nav.transpose();
+    double grow_true = 1.0, grow_nav = 1.0;
+    for (const double m : {m_lo, m_hi}) {
+      if (!stable(m)) continue;
+      const Mat3 other = joint(m, white, bias);
+      const Mat2 other_true = other.topLeftCorner<2, 2>(), other_nav = to_nav * other * to_nav.transpose();
+      const Mat2 floor = Mat2::Identity() * 1e-30;
+      grow_true = std::max(grow_true, Eigen::GeneralizedSelfAdjointEigenSolver<Mat2>(other_true, *s_true + floor,
+                                                                                    Eigen::EigenvaluesOnly)
+                                          .eigenvalues()
+                                          .maxCoeff());
+      grow_nav = std::max(grow_nav, Eigen::GeneralizedSelfAdjointEigenSolver<Mat2>(other_nav, *s_nav + floor,
+                                                                                  Eigen::EigenvaluesOnly)
+                                        .eigenvalues()
+                                        .maxCoeff());
+    }
+    *s_true *= grow_true;
+    *s_nav *= grow_nav;
+  };
+  Mat2 s_true, s_nav;
+  covariances(white_var, bias_var, &s_true, &s_nav);
+  t.covariance = s_nav;
+  t.true_covariance = s_true;
   t.control_sigma = std::sqrt(std::max(0.0, k.dot(t.covariance * k) + k_noise));
   const double c = settings.confidence;
 
@@ -69,11 +116,10 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   t.u_tightened = settings.force_max - z_det.Support(k) - c * t.control_sigma;
 
   t.z_f = z_det.Plus(Zonotope2(EllipseGenerators(t.covariance, c)));
-  const Zonotope2& z_f = t.z_f;
   const double a_max = settings.force_max / m_lo;
-  const Vec2 nav_box(c * nav.position_bias + settings.speed_limit * nav.latency, a_max * nav.latency);
-  t.z = z_f.Plus(Zonotope2::Box(nav_box));
-  t.z_measured = z_f.Plus(Zonotope2::Box(c * noise_var.cwiseSqrt()));
+  const Vec2 latency_box(settings.speed_limit * nav.latency, a_max * nav.latency);  // the state's age
+  t.z = z_det.Plus(Zonotope2(EllipseGenerators(s_true, c))).Plus(Zonotope2::Box(latency_box));
+  t.z_measured = t.z_f.Plus(Zonotope2::Box(c * noise_var.cwiseSqrt()));
   // Build Z_meas's half-spaces here (the controller checks it every tick; built lazily, the first check
   // after a redesign took up to 18 ms on the control thread).
   t.z_measured.Contains(Vec2::Zero());
@@ -81,6 +127,15 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   t.z_measured_max = t.z_measured.BoxBounds();
   t.z_box_position = z_det.Support(Vec2::UnitX());
   t.z_round_position = t.z_max(0) - t.z_box_position;
+  // What Z's position bound is made of, each part alone.
+  Mat2 white_true, bias_true, unused;
+  covariances(white_var, 0.0, &white_true, &unused);
+  covariances(0.0, bias_var, &bias_true, &unused);
+  t.parts.force_error = z0.set.BoxBounds()(0);
+  t.parts.mass = t.u_nominal * z1.set.BoxBounds()(0);
+  t.parts.white = c * std::sqrt(white_true(0, 0));
+  t.parts.bias = c * std::sqrt(bias_true(0, 0));
+  t.parts.latency = latency_box(0);
   t.ok = limit > 0.0 && t.u_nominal > 0.0;
   return t;
 }

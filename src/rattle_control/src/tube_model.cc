@@ -48,18 +48,6 @@ Vec2 DisturbanceBound(const DisturbanceSpec& spec) {
   return b_unit * (spec.force_error / lo + inv_change * spec.nominal_force);
 }
 
-Mat2 StationaryCovariance(const Mat2& a, const Mat2& q) {
-  Mat2 s = q, power = a;
-  for (int i = 0; i < 60; ++i) {
-    const Mat2 next = s + power * s * power.transpose();
-    power = power * power;
-    const double change = (next - s).cwiseAbs().maxCoeff();
-    s = 0.5 * (next + next.transpose());
-    if (change <= 1e-15 * std::max(1e-300, s.cwiseAbs().maxCoeff())) break;
-  }
-  return s;
-}
-
 std::vector<Vec2> EllipseGenerators(const Mat2& cov, double c, int n) {
   std::vector<Vec2> out;
   if (!(cov.trace() > 0.0) || !(c > 0.0) || n < 2) return out;

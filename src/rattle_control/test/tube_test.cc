@@ -166,34 +166,47 @@ TEST(Tube, FeasibleFromThePapersPriorWithNavigationError) {
   EXPECT_LT(learned.z_max(0), prior.z_max(0));
 }
 
-// The stochastic part: the error system driven by the noise the tube assumes (Gaussian navigation
-// noise, uniform force disturbance, bias increments) and the bounded part at its bounds stays inside
-// Z_f on >= 99.9 % of steps.
+// The stochastic part: the loop driven by the noise the tube assumes (Gaussian navigation noise, a
+// Gauss-Markov bias in the navigation estimate, uniform force disturbance) and the bounded part at its
+// bounds: the true error x - z_bar stays inside Z and the navigation-frame error inside Z_f on >= 99.9 %
+// of steps, at the shipped scenarios' bias and at the schema's default (2 cm), where Z's position bound
+// is below the bias counted twice (c sigma_b as a box beside the increments' ellipse, 0.107 m before).
 TEST(Tube, ErrorDrivenByTheAssumedNoiseStaysInside) {
-  const TubeSettings s = ScenarioLikeSettings();
-  const Tube t = DesignTube(kMass, 0.2, s);
-  ASSERT_TRUE(t.ok);
-  const AxisModel m = DiscreteDoubleIntegrator(kMass, s.sample_time);
-  const Mat2 a_k = m.A + m.B * t.k;
-  std::mt19937 rng(5);
-  std::normal_distribution<double> normal;
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  const double bias_step = s.nav.position_bias * std::sqrt(1.0 - std::exp(-2.0 * s.sample_time / s.nav.bias_time_constant));
-  Vec2 e = Vec2::Zero();
-  int outside = 0;
-  const Zonotope2& z_f = t.z_f;
-  for (int k = 0; k < kInvarianceSteps; ++k) {
-    const Vec2 eta(s.nav.sigma_position * normal(rng), s.nav.sigma_velocity * normal(rng));
-    const double d = s.force_noise * uniform(rng);
-    Vec2 w = m.B * (t.k.dot(eta) + d);
-    w(0) += bias_step * normal(rng);
-    w += t.w_max.cwiseProduct(Vec2(uniform(rng) < 0 ? -1.0 : 1.0, uniform(rng) < 0 ? -1.0 : 1.0));
-    e = a_k * e + w;
-    outside += z_f.Contains(e, 1e-12) ? 0 : 1;
+  for (const double bias : {0.005, 0.02}) {
+    TubeSettings s = ScenarioLikeSettings();
+    s.nav.position_bias = bias;
+    const Tube t = DesignTube(kMass, 0.2, s);
+    ASSERT_TRUE(t.ok);
+    const AxisModel m = DiscreteDoubleIntegrator(kMass, s.sample_time);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    const double rho = std::exp(-s.sample_time / s.nav.bias_time_constant);
+    const double bias_step = bias * std::sqrt(1.0 - rho * rho);
+    Vec2 e = Vec2::Zero();  // true error x - z_bar
+    double b = bias * normal(rng);
+    const int steps = 2 * kInvarianceSteps;  // 3200 s: ~100 bias correlation times
+    int outside = 0, outside_nav = 0;
+    for (int k = 0; k < steps; ++k) {
+      const Vec2 eta(s.nav.sigma_position * normal(rng), s.nav.sigma_velocity * normal(rng));
+      const Vec2 measured = e + Vec2(b, 0.0) + eta;  // x_hat - z_bar
+      const double d = s.force_noise * uniform(rng);
+      Vec2 w = t.w_max.cwiseProduct(Vec2(uniform(rng) < 0 ? -1.0 : 1.0, uniform(rng) < 0 ? -1.0 : 1.0));
+      e = m.A * e + m.B * (t.k.dot(measured) + d) + w;
+      b = rho * b + bias_step * normal(rng);
+      outside += t.z.Contains(e, 1e-12) ? 0 : 1;
+      outside_nav += t.z_f.Contains(e + Vec2(b, 0.0), 1e-12) ? 0 : 1;
+    }
+    std::printf("bias %.3f m: Z position %.4f m (force error %.4f, mass %.4f, white %.4f, bias %.4f, latency %.4f); "
+                "%d of %d steps outside Z, %d outside Z_f\n",
+                bias, t.z_max(0), t.parts.force_error, t.parts.mass, t.parts.white, t.parts.bias, t.parts.latency,
+                outside, steps, outside_nav);
+    EXPECT_LE(outside, steps / 1000);
+    EXPECT_LE(outside_nav, steps / 1000);
+    EXPECT_GE(t.z_max(0), 3.5 * bias);                                    // the bias is in it ...
+    EXPECT_LT(t.z_max(0), 3.9 * bias + 3.9 * 0.01 + 0.01);                // ... once
+    EXPECT_NEAR(t.parts.bias, 3.9 * bias, 0.1 * 3.9 * bias);
   }
-  std::printf("stochastic: %d of %d steps outside Z_f (%.4f%%)\n", outside, kInvarianceSteps,
-              100.0 * outside / kInvarianceSteps);
-  EXPECT_LE(outside, kInvarianceSteps / 1000);
 }
 
 }  // namespace

@@ -21,3 +21,12 @@ float64 z_round_position     # ... and of its isotropic part (Gaussian terms, na
 float64 control_sigma        # standard deviation of the feedback K e_hat [N]
 bool feasible                # the tube exists at this estimate (u_nominal > 0)
 bool robustly_stable         # A + B(m) K stable at both ends of the mass's 95 % interval
+# What Z's position bound z_max[0] is made of, each part alone [m] (rattle_control/tube.h): the bounded
+# force error's invariant set, the mass term's at u_nominal, the white terms (force disturbance and
+# navigation noise through the loop) and the navigation bias at the confidence level, the latency. The
+# sets add; the two Gaussian parts add as variances.
+float64 z_part_force_error
+float64 z_part_mass
+float64 z_part_white
+float64 z_part_bias
+float64 z_part_latency

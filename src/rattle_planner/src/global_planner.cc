@@ -139,7 +139,7 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   // A start inside the margin but clear (the robot tracked its plan a little close) is planned from
   // with the margin shrunk to half its clearance, rather than refused: the robot is there already,
   // and the plan still keeps it clear. Only a start in contact is in collision.
-  double margin = settings_.collision_margin;
+  double margin = problem.margin >= 0.0 ? problem.margin : settings_.collision_margin;
   if (problem.start.allFinite() && !problem.obstacles.empty()) {
     CollisionChecker probe(settings_.robot_semi_axes, 0.0);
     probe.SetObstacles(problem.obstacles);

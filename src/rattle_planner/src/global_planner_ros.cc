@@ -64,6 +64,8 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   }
   solve_ms_.set_period_ms(1e3 * settings_.planner.time_limit);  // the planner's own deadline
   checker_ = std::make_unique<CollisionChecker>(settings_.planner.robot_semi_axes, settings_.planner.collision_margin);
+  clearance_.local_margin = settings_.local_obstacle_margin;
+  clearance_.slack = settings_.clearance_slack;
   obstacles_ = settings_.scenario.obstacles;  // until rattle/obstacles says otherwise
   checker_->SetObstacles(obstacles_);
   mass_ = settings_.scenario.robot.estimate(0);
@@ -80,6 +82,7 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
     sub_handover_ = nh.subscribe(topics::kFswHandover, 5, &GlobalPlannerRos::OnHandover, this);
   }
   sub_obstacles_ = nh.subscribe(topics::kObstacles, 5, &GlobalPlannerRos::OnObstacles, this);
+  if (settings_.follow_tube) sub_tube_ = nh.subscribe(topics::kTube, 5, &GlobalPlannerRos::OnTube, this);
   srv_replan_ = nh.advertiseService(topics::kReplanService, &GlobalPlannerRos::OnReplan, this);
   worker_ = std::thread(&GlobalPlannerRos::Worker, this);
   PublishStatus(rattle_msgs::Status::IDLE, "waiting for gnc/ekf");
@@ -104,7 +107,9 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     handover_inputs_.ApplyDue(t, [&](bool in_control) { ApplyHandover(in_control); });
     mass_inputs_.ApplyDue(t, [&](double m) { ApplyMass(m); });
     obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
-    lockstep_.set_late_inputs(handover_inputs_.late() + mass_inputs_.late() + obstacle_inputs_.late());
+    tube_inputs_.ApplyDue(t, [&](const TubeClearance& tube) { ApplyTube(tube); });
+    lockstep_.set_late_inputs(handover_inputs_.late() + mass_inputs_.late() + obstacle_inputs_.late() +
+                              tube_inputs_.late());
   }
   MaybeRequestInitial();
   const double goal_distance = (x.head<3>() - settings_.scenario.goal.position).norm();
@@ -114,6 +119,12 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     std::snprintf(buf, sizeof(buf), "%.3f m from the goal, no closer by %.2f m for %.0f s", goal_distance,
                   settings_.replan.stall_progress, settings_.replan.stall_timeout);
     Request(ReplanTrigger::kStall, buf);
+  }
+  // A route refused for the tube is tried once more when the wait is over (then refused for good).
+  if (waiting_for_tube_ && !planning_ && pending_ == ReplanTrigger::kNone &&
+      state_stamp_.toSec() - refused_since_ >= settings_.tube_wait) {
+    waiting_for_tube_ = false;
+    Request(ReplanTrigger::kTube, "waited for the tube to shrink");
   }
   if (lockstep_.on()) {
     if (pending_ != ReplanTrigger::kNone) {
@@ -175,6 +186,57 @@ void GlobalPlannerRos::ApplyMass(double m) {
   }
 }
 
+void GlobalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
+  TubeClearance tube;
+  tube.margin = std::sqrt(3.0) * msg->z_box_position + msg->z_round_position;
+  tube.position = msg->z_max[0];
+  // Once the mass is known the mass term is gone: the rest of Z's position bound, along any normal.
+  tube.floor = std::sqrt(3.0) * msg->z_part_force_error +
+               std::sqrt(msg->z_part_white * msg->z_part_white + msg->z_part_bias * msg->z_part_bias) +
+               msg->z_part_latency;
+  std::lock_guard<std::mutex> lock(mutex_);
+  // An infeasible tube (the controller holds) or a malformed one leaves the last clearance in force.
+  if (!msg->feasible || !std::isfinite(tube.margin) || !std::isfinite(tube.position) || !std::isfinite(tube.floor) ||
+      tube.margin < 0.0 || tube.position < 0.0 || tube.floor < 0.0) {
+    return;
+  }
+  if (lockstep_.on()) {
+    tube_inputs_.Push(msg->header.stamp.toSec(), tube);
+    return;
+  }
+  ApplyTube(tube);
+}
+
+double GlobalPlannerRos::CurrentMargin() const {
+  return have_tube_ ? clearance_.GlobalMargin(tube_) : settings_.planner.collision_margin;
+}
+
+void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
+  const double before = CurrentMargin();
+  tube_ = tube;
+  have_tube_ = true;
+  const double margin = CurrentMargin();
+  if (std::fabs(margin - before) > 1e-4) {
+    checker_ = std::make_unique<CollisionChecker>(settings_.planner.robot_semi_axes, margin);
+    checker_->SetObstacles(obstacles_);
+  }
+  if (planning_ || pending_ != ReplanTrigger::kNone) return;
+  char buf[160];
+  if (refused_since_ >= 0.0 && margin < refused_margin_ - 0.002) {
+    std::snprintf(buf, sizeof(buf), "the tube shrank: clearance %.3f m (the route was refused at %.3f m)", margin,
+                  refused_margin_);
+    Request(ReplanTrigger::kTube, buf);
+    return;
+  }
+  // The tube grew (a grasp, a drifting estimate): the plan must still keep the new clearance.
+  std::string hit;
+  if (policy_.has_plan() && margin > plan_margin_ + 0.005 &&
+      !PlanFree(plan_, PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>()), *checker_, &hit)) {
+    std::snprintf(buf, sizeof(buf), "clearance %.3f m -> %.3f m: ", plan_margin_, margin);
+    Request(ReplanTrigger::kTube, buf + hit);
+  }
+}
+
 void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (lockstep_.on()) {
@@ -227,6 +289,7 @@ void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail)
     case ReplanTrigger::kMass: ++triggers_mass_; break;
     case ReplanTrigger::kRequest: ++triggers_request_; break;
     case ReplanTrigger::kStall: ++triggers_stall_; break;
+    case ReplanTrigger::kTube: ++triggers_tube_; break;
     default: break;
   }
   // Requests arriving while one is pending are served together, from the latest state.
@@ -258,6 +321,12 @@ void GlobalPlannerRos::Worker() {
     if (speed > cap) problem.start.tail<3>() *= cap / speed;
     problem.goal = settings_.scenario.goal.position;
     problem.bounds = settings_.scenario.bounds;
+    problem.margin = CurrentMargin();
+    if (have_tube_) {
+      problem.bounds = clearance_.GlobalBounds(problem.bounds, tube_, problem.start.head<3>(), problem.goal);
+    }
+    const TubeClearance tube = tube_;
+    const bool have_tube = have_tube_;
     problem.obstacles = obstacles_;
     problem.mass = mass_;
     problem.seed = next_seed_++;
@@ -288,12 +357,40 @@ void GlobalPlannerRos::Worker() {
     };
     int made = 0;
     const GlobalPlanResult result = PlanWithRetries(*planner_, problem, settings_.retry, settings_.publish_tree, on_retry, &made);
+    // No route with the clearance the tube needs: is there one with less (the tube is what closes it)?
+    // Margins from the tube's down to none, largest first; the first that plans bounds the route's room.
+    double flyable = -1.0, not_flyable = problem.margin;
+    if (!result.ok() && have_tube && result.status == GlobalPlanStatus::kTimeout) {
+      const double none = clearance_.local_margin + clearance_.slack;
+      for (int k = 3; k >= 0 && flyable < 0.0; --k) {
+        GlobalProblem relaxed = problem;
+        relaxed.margin = none + (problem.margin - none) * k / 4.0;
+        if (k < 3) not_flyable = none + (problem.margin - none) * (k + 1) / 4.0;
+        relaxed.bounds = settings_.scenario.bounds;
+        relaxed.budget_scale = 4.0;
+        relaxed.seed = problem.seed + 7777u * static_cast<unsigned int>(k + 1);
+        if (planner_->Plan(relaxed).ok()) flyable = relaxed.margin;
+      }
+    }
 
     lock.lock();
     planning_ = false;
     ++attempts_;
     solve_ms_.Add(1e3 * result.solve_time_s);
     bool publish = false;
+    std::string refusal;
+    bool wait_for_tube = false;
+    if (flyable >= 0.0) {
+      refusal = DescribeNarrowPassage(flyable, not_flyable, problem.margin, clearance_, tube);
+      const double t_now = stamp.toSec();
+      if (refused_since_ < 0.0) refused_since_ = t_now;
+      refused_margin_ = problem.margin;
+      ++tube_refusals_;
+      // It can still open: the clearance once the mass is known fits, and the wait is not over.
+      wait_for_tube = clearance_.FloorMargin(tube) <= flyable && t_now - refused_since_ < settings_.tube_wait;
+    } else if (result.ok()) {
+      refused_since_ = -1.0;
+    }
     if (result.ok()) {
       std::string hit;
       if (obstacles_revision_ != revision && !PlanFree(result.plan, 0.0, *checker_, &hit)) {
@@ -302,6 +399,7 @@ void GlobalPlannerRos::Worker() {
         continue;
       }
       plan_ = result.plan;
+      plan_margin_ = problem.margin;
       plan_stamp_ = stamp;
       ++plan_id_;
       if (!initial) ++replans_;
@@ -313,6 +411,13 @@ void GlobalPlannerRos::Worker() {
     }
     last_ok_ = result.ok();
     last_result_ = Describe(result, plan_id_, trigger, detail, made);
+    if (!refusal.empty()) {
+      char wait[96];
+      std::snprintf(wait, sizeof(wait), "; waiting up to %.0f s for the tube to shrink",
+                    settings_.tube_wait - (stamp.toSec() - refused_since_));
+      last_result_ = refusal + (wait_for_tube ? std::string(wait) : " (" + why + ")");
+      waiting_for_tube_ = wait_for_tube;
+    }
     const std::uint32_t id = plan_id_;
     // A failed replan for a new mass or on request leaves the current plan valid when it is still
     // clear of every obstacle: keep it (the policy retries after its interval) rather than fault.
@@ -320,6 +425,16 @@ void GlobalPlannerRos::Worker() {
     std::string blocked;
     const bool keep = !publish && !initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty() &&
                       PlanFree(plan_, 0.0, *checker_, &blocked);
+    if (wait_for_tube && !keep) {
+      // Hold (the controller holds the robot without a plan) until the tube shrinks, or the wait ends.
+      lock.unlock();
+      PublishStatus(rattle_msgs::Status::TRACKING, last_result_);
+      ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: " << last_result_);
+      lock.lock();
+      completed_seq_ = serving;
+      done_.notify_all();
+      continue;
+    }
     lock.unlock();
 
     if (publish) {
@@ -384,6 +499,9 @@ void GlobalPlannerRos::PublishDiagnostics() {
                    KeyValue("triggers_mass", static_cast<double>(triggers_mass_)),
                    KeyValue("triggers_request", static_cast<double>(triggers_request_)),
                    KeyValue("triggers_stall", static_cast<double>(triggers_stall_)),
+                   KeyValue("triggers_tube", static_cast<double>(triggers_tube_)),
+                   KeyValue("tube_refusals", static_cast<double>(tube_refusals_)),
+                   KeyValue("clearance_margin_m", CurrentMargin()),
                    KeyValue("mass_used_kg", policy_.plan_mass()),
                    KeyValue("obstacles", static_cast<double>(obstacles_.size())),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),

@@ -45,6 +45,10 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   table.Add("seed", &s.seed);
   table.Add("plan_retries", &s.retry.retries, Range::Between(0.0, 10.0));
   table.Add("retry_budget_growth", &s.retry.budget_growth, Range::Between(1.0, 10.0));
+  table.Add("follow_tube", &s.follow_tube);
+  table.Add("local_obstacle_margin", &s.local_obstacle_margin, Range::NonNegative());
+  table.Add("clearance_slack", &s.clearance_slack, Range::NonNegative());
+  table.Add("tube_wait", &s.tube_wait, Range::NonNegative());
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
   // Primitives are world-frame forces: one of norm f fits the body-frame box in any attitude when f is at

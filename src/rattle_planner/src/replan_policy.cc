@@ -13,6 +13,7 @@ const char* ReplanTriggerName(ReplanTrigger trigger) {
     case ReplanTrigger::kObstacles: return "obstacle on the plan";
     case ReplanTrigger::kMass: return "mass estimate changed";
     case ReplanTrigger::kStall: return "no progress toward the goal";
+    case ReplanTrigger::kTube: return "the tube's clearance changed";
   }
   return "unknown";
 }

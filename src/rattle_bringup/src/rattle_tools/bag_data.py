@@ -23,6 +23,7 @@ _LOCAL_PLAN = "rattle/local_plan"
 _INFO_WEIGHTS = "rattle/info_weights"
 _TUBE = "rattle/tube"
 _TUBE_STATE = "rattle/tube_state"
+TUBE_PARTS = ("force_error", "mass", "white", "bias", "latency")  # rattle_msgs/Tube's z_part_*
 _HEARTBEAT = "heartbeat"
 # What read() deserializes (by the end of the topic name).
 _READ = (_TRUTH_POSE, _TRUTH_TWIST, _EKF, _WRENCH, _BRIDGE_WRENCH, _HANDOVER, _FSW_INERTIA, _COMMAND, _OBSTACLES,
@@ -58,6 +59,7 @@ class RunData:
         self.sigma_floor, self.alpha = None, None
         self.tube_t, self.tube_sigma_mass, self.tube_mass, self.tube_z_max = [], [], [], []
         self.tube_sets = []      # (t, H (m x 6), h (m), feasible) of every rattle/tube
+        self.tube_parts = []     # (t, {part: position half-width [m]}) of every rattle/tube that has them
         self.tube_state_t, self.tube_nominal, self.tube_inside = [], [], []  # rattle/tube_state per tick
         self.tube_excursions, self.tube_reinitialisations = 0, 0
 
@@ -294,6 +296,9 @@ def _read(path, bulk):
             rows = len(msg.z_h)
             data.tube_sets.append((msg.header.stamp.to_sec(), np.asarray(msg.z_H, dtype=float).reshape(rows, 6),
                                    np.asarray(msg.z_h, dtype=float), bool(getattr(msg, "feasible", True))))
+            if hasattr(msg, "z_part_bias"):  # bags from before the tube published its parts have none
+                data.tube_parts.append((msg.header.stamp.to_sec(), {
+                    part: getattr(msg, "z_part_" + part) for part in TUBE_PARTS}))
         elif topic.endswith(_TUBE_STATE):
             data.tube_state_t.append(msg.header.stamp.to_sec())
             data.tube_nominal.append(list(msg.nominal_position) + list(msg.nominal_velocity))

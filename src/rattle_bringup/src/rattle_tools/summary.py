@@ -202,7 +202,20 @@ def tube_report(data, scenario, clear):
             "z_position_final_m": float(data.tube_z_max[-1, 0]) if len(data.tube_z_max) else None,
             "min_clearance_minus_z_m": float(np.min(margin)) if len(margin) else None,
             "z_position_at_min_clearance_m": float(z_p[np.argmin(clear)]) if len(clear) else None,
-            "nominal_clearance_minus_z_m": float(np.min(tube_clear)) if len(tube_clear) else None}
+            "nominal_clearance_minus_z_m": float(np.min(tube_clear)) if len(tube_clear) else None,
+            "z_position_parts_m": tube_parts(data)}
+
+
+def tube_parts(data):
+    """What Z's position bound was made of (rattle/tube's parts, each alone), at the first tube, the last
+    and where the bound was largest; None for a bag without them."""
+    if not data.tube_parts:
+        return None
+    z_at = dict(zip(data.tube_t, data.tube_z_max[:, 0]))
+    largest = max(data.tube_parts, key=lambda p: z_at.get(p[0], 0.0))
+    return {name: dict(t=float(p[0]), z_position_m=float(z_at.get(p[0], float("nan"))),
+                       **{k: float(v) for k, v in p[1].items()})
+            for name, p in (("first", data.tube_parts[0]), ("largest", largest), ("last", data.tube_parts[-1]))}
 
 
 def summarize(data, scenario, mode, wall_time_s, seed):

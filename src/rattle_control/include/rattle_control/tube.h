@@ -12,12 +12,13 @@
 //     (B(m) - B(m_hat)) v over the 95 % interval of m for |v| <= v_max, v_max being the nominal force
 //     bound this tube allows (below). As in the paper, the mass mismatch of the feedback part K e is
 //     left out (A + B(m) K is checked stable at both ends of the interval);
-//   * stochastic (white): d, eta and db through the loop, with its stationary covariance S; bounded
-//     by the ellipse e' S^-1 e <= c^2 (c = `confidence` standard deviations per dimension), carried as
-//     a zonotope that contains it.
-// Z_f = Z_det (+) E(S, c). The true error e = x - z_bar = e_f - b lies in Z = Z_f (+) B_nav, where
-// B_nav is the box of the bias (c sigma_b) and the latency (v_max L on position, a_max L on velocity);
-// the measured one e_hat = x_hat - z_bar = e_f + eta in Z_meas = Z_f (+) c [sigma_p, sigma_v].
+//   * stochastic: d, eta and the bias b (Gauss-Markov) through the loop. The error and the bias are one
+//     linear system ([e; b], tube.cc), whose stationary covariance gives the true error's S_e and the
+//     navigation-frame error's S_f (e_f = e + [b; 0]); each bounded by its ellipse e' S^-1 e <= c^2
+//     (c = `confidence` standard deviations per dimension), carried as a zonotope that contains it.
+// Z_f = Z_det (+) E(S_f, c). The true error e = x - z_bar lies in Z = Z_det (+) E(S_e, c) (+) B_lat, B_lat
+// the box of the latency (v_max L on position, a_max L on velocity); the measured one
+// e_hat = x_hat - z_bar = e_f + eta in Z_meas = Z_f (+) c [sigma_p, sigma_v].
 // The applied force v + K e_hat stays within force_max when
 //   |v| <= v_max = (force_max - h_Zdet0(K) - c sigma_Ke) / (1 + h_Z1(K))
 // (Z_det = Z_0 (+) v_max Z_1 is linear in v_max; sigma_Ke the standard deviation of K e_hat), which
@@ -63,7 +64,8 @@ struct Tube {
   Eigen::RowVector2d k = Eigen::RowVector2d::Zero();  // same gain on every axis: u = v + k [p_err, v_err]
   Vec2 w_max = Vec2::Zero();      // deterministic W half-widths per axis at v_max (paper eq. 8)
   MrpiResult mrpi;                // Z_det's approximation (terms, alpha of the mass part; its set = Z_det)
-  Mat2 covariance = Mat2::Zero();  // S: stationary covariance of the stochastic part of e_f
+  Mat2 covariance = Mat2::Zero();  // S_f: stationary covariance of the stochastic part of e_f
+  Mat2 true_covariance = Mat2::Zero();  // S_e: ... of the true error's (the bias in it)
   double control_sigma = 0.0;     // standard deviation of K e_hat [N]
   Zonotope2 z_f;                  // Z_f: the error in the navigation frame, x + b - z_bar
   Zonotope2 z;                    // Z: the true error x - z_bar
@@ -75,6 +77,12 @@ struct Tube {
   // needs |n|_1 z_box + z_round <= sqrt(3) z_box + z_round.
   double z_box_position = 0.0;
   double z_round_position = 0.0;
+  // What Z's position bound is made of, each part alone [m] (the sets add; the Gaussian parts, white and
+  // bias, add as variances): the bounded force error's mRPI, the mass term's at v_max, the white terms
+  // (force disturbance and navigation noise through the loop) and the bias at c sigma, the latency.
+  struct Parts {
+    double force_error = 0.0, mass = 0.0, white = 0.0, bias = 0.0, latency = 0.0;
+  } parts;
   double u_nominal = 0.0;         // v_max: nominal force bound per axis [N]
   double u_tightened = 0.0;       // force_max - max |K e_hat| (>= u_nominal when ok)
   bool robustly_stable = false;   // A + B(m) K stable at both ends of the mass interval

@@ -5,12 +5,14 @@
 // are computed per axis in 2-D and combined as products.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 namespace rattle_control {
 
 using Mat2 = Eigen::Matrix2d;
 using Vec2 = Eigen::Vector2d;
+using Mat3 = Eigen::Matrix3d;
 
 struct AxisModel {
   Mat2 A = Mat2::Identity();  // x_{k+1} = A x_k + B u_k
@@ -42,7 +44,18 @@ void MassInterval(double mass, double sigma, double percentile_z, double* lo, do
 Vec2 DisturbanceBound(const DisturbanceSpec& spec);
 
 // Stationary covariance S = a S a' + q of a stable a (doubling: exact to rounding in ~40 squarings).
-Mat2 StationaryCovariance(const Mat2& a, const Mat2& q);
+template <typename M>
+M StationaryCovariance(const M& a, const M& q) {
+  M s = q, power = a;
+  for (int i = 0; i < 60; ++i) {
+    const M next = s + power * s * power.transpose();
+    power = power * power;
+    const double change = (next - s).cwiseAbs().maxCoeff();
+    s = 0.5 * (next + next.transpose());
+    if (change <= 1e-15 * std::max(1e-300, s.cwiseAbs().maxCoeff())) break;
+  }
+  return s;
+}
 
 // Generators of a zonotope (a regular 2n-gon mapped by chol(cov)) that contains the ellipse
 // {e : e' cov^-1 e <= c^2}; empty for a zero covariance.

@@ -29,6 +29,7 @@ struct GlobalProblem {
   double mass = 0.0;                                // current mass estimate [kg]
   unsigned int seed = 1;                            // seeds every random choice of this plan
   double budget_scale = 1.0;                        // multiplies the settings' time_limit and max_iterations
+  double margin = -1.0;                             // clearance beyond contact [m]; < 0: the settings'
 };
 
 enum class GlobalPlanStatus {

@@ -13,6 +13,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/Handover.h>
+#include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 
@@ -29,6 +30,7 @@
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_planner/clearance_model.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
@@ -100,7 +102,7 @@ class GlobalPlannerRos {
   rattle::SharedPublisher<visualization_msgs::MarkerArray> pub_markers_;
   rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
   ros::Publisher pub_diag_;
-  ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_;
+  ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_, sub_tube_;
   // Deterministic mode: plans while answering the gnc/ekf that triggered it (answered once the plan and
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect
   // after their stamps (LaggedInput); the planner stops on its iteration budget only.
@@ -109,6 +111,22 @@ class GlobalPlannerRos {
   rattle::LaggedInput<double> mass_inputs_;
   rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
   rattle::LaggedInput<bool> handover_inputs_{rattle::kNextUpdate};
+  rattle::LaggedInput<TubeClearance> tube_inputs_{rattle::kNextUpdate};
+  // The clearance model (clearance_model.h): the tube's last clearance, and the margin the current plan
+  // was made with. With no tube heard (no controller), the settings' collision_margin.
+  ClearanceModel clearance_;
+  TubeClearance tube_;
+  bool have_tube_ = false;
+  double plan_margin_ = 0.0;
+  // A route refused for the tube (it exists with less clearance): since when (sim time, < 0: none), and
+  // the tube margin it was refused at (a retry waits for it to shrink).
+  double refused_since_ = -1.0;
+  double refused_margin_ = 0.0;
+  bool waiting_for_tube_ = false;
+  std::uint64_t tube_refusals_ = 0, triggers_tube_ = 0;
+  double CurrentMargin() const;                                 // under mutex_
+  void ApplyTube(const TubeClearance& tube);                    // under mutex_
+  void OnTube(const rattle_msgs::Tube::ConstPtr& msg);
   void ApplyMass(double m);                                     // under mutex_
   void ApplyObstacles(const rattle_msgs::EllipsoidArray& msg);  // under mutex_
   void ApplyHandover(bool rattle_in_control);                   // under mutex_

@@ -32,6 +32,15 @@ struct GlobalPlannerNodeSettings {
   // A plan that timed out is retried (plan_retries, each with a new seed and the budget grown by
   // retry_budget_growth) while the robot holds; only then is planning reported failed.
   GlobalRetrySettings retry;
+  // One clearance model with the local planner (clearance_model.h): plan with its obstacle margin
+  // (local_obstacle_margin, the local planner's obstacle_margin) plus rattle/tube's margin plus
+  // clearance_slack, within the bounds less Z's position bound (follow_tube). A route that exists only
+  // with less clearance waits up to tube_wait s of sim time for the tube to shrink enough (when it can:
+  // its margin once the mass is known fits), else it is refused at once, naming the passage.
+  bool follow_tube = true;
+  double local_obstacle_margin = 0.02;
+  double clearance_slack = 0.01;
+  double tube_wait = 30.0;
 };
 
 struct LocalPlannerNodeSettings {

@@ -21,7 +21,7 @@ struct ReplanPolicySettings {
   double stall_goal_distance = 0.2;   // [m] (the goal region)
 };
 
-enum class ReplanTrigger { kNone, kInitial, kRequest, kObstacles, kMass, kStall };
+enum class ReplanTrigger { kNone, kInitial, kRequest, kObstacles, kMass, kStall, kTube };
 
 const char* ReplanTriggerName(ReplanTrigger trigger);
 

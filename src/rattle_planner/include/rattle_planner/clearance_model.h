@@ -1,0 +1,41 @@
+#pragma once
+// One clearance model for both planners. The local planner keeps the robot's bounding sphere plus its
+// obstacle_margin plus the tube's margin along an obstacle's normal (sqrt(3) z_box + z_round, from
+// rattle/tube) from every obstacle, and its positions Z's position bound inside the scenario's bounds.
+// The global planner plans with the same clearance and a slack beyond it, so that every passage it
+// routes through is one the local planner can fly at the current estimate (before, it planned with a
+// fixed 0.06 m and routed through passages the tube then closed). ROS-free.
+
+#include <string>
+
+#include "rattle_core/scenario.h"
+
+namespace rattle_planner {
+
+// What the tube asks of a plan (rattle_msgs/Tube).
+struct TubeClearance {
+  double margin = 0.0;     // along any obstacle normal: sqrt(3) z_box + z_round [m]
+  double position = 0.0;   // Z's position bound: the bounds shrink by it [m]
+  double floor = 0.0;      // the margin once the mass is known (Z's parts but the mass term) [m]
+};
+
+struct ClearanceModel {
+  double local_margin = 0.02;  // the local planner's obstacle_margin [m]
+  double slack = 0.01;         // the global plan's distance from the local planner's limit [m]
+
+  // Clearance beyond contact the global planner demands with this tube.
+  double GlobalMargin(const TubeClearance& tube) const { return local_margin + tube.margin + slack; }
+  // ... and once the mass is known.
+  double FloorMargin(const TubeClearance& tube) const { return local_margin + tube.floor + slack; }
+  // The bounds shrunk by Z's position bound, but never past `start` or `goal` on any side (the robot is
+  // there already; a goal that near a bound is the scenario's choice), nor to nothing.
+  rattle::Bounds GlobalBounds(const rattle::Bounds& bounds, const TubeClearance& tube, const Eigen::Vector3d& start,
+                              const Eigen::Vector3d& goal) const;
+};
+
+// Why no route is flyable: a route was found with `found` of clearance beyond contact but none with
+// `not_found` (the next margin tried), and the current tube needs `needed`.
+std::string DescribeNarrowPassage(double found, double not_found, double needed, const ClearanceModel& model,
+                                  const TubeClearance& tube);
+
+}  // namespace rattle_planner

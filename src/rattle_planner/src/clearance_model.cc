@@ -1,0 +1,35 @@
+#include "rattle_planner/clearance_model.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rattle_planner {
+
+rattle::Bounds ClearanceModel::GlobalBounds(const rattle::Bounds& bounds, const TubeClearance& tube,
+                                            const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const {
+  rattle::Bounds out = bounds;
+  const double shrink = std::max(0.0, tube.position);
+  for (int i = 0; i < 3; ++i) {
+    const double lo = std::min({bounds.min(i) + shrink, start(i), goal(i)});
+    const double hi = std::max({bounds.max(i) - shrink, start(i), goal(i)});
+    if (lo < hi) {
+      out.min(i) = std::max(bounds.min(i), lo);
+      out.max(i) = std::min(bounds.max(i), hi);
+    }
+  }
+  return out;
+}
+
+std::string DescribeNarrowPassage(double found, double not_found, double needed, const ClearanceModel& model,
+                                  const TubeClearance& tube) {
+  char buf[400];
+  std::snprintf(buf, sizeof(buf),
+                "no route flyable with the current tube: the narrowest passage leaves %.3f-%.3f m beside the robot "
+                "(a route with %.3f m, none with %.3f m), flying needs %.3f m (local margin %.3f + tube %.3f + "
+                "slack %.3f; %.3f m once the mass is known)",
+                found, not_found, found, not_found, needed, model.local_margin, tube.margin, model.slack,
+                model.FloorMargin(tube));
+  return buf;
+}
+
+}  // namespace rattle_planner

@@ -1,0 +1,48 @@
+// The clearance model shared by the planners (clearance_model.h).
+#include <gtest/gtest.h>
+
+#include "rattle_planner/clearance_model.h"
+
+namespace rattle_planner {
+namespace {
+
+TEST(ClearanceModel, GlobalMarginIsTheLocalPlannersPlusTheTubesPlusSlack) {
+  ClearanceModel model;
+  TubeClearance tube;
+  tube.margin = 0.077;
+  tube.floor = 0.070;
+  EXPECT_DOUBLE_EQ(model.GlobalMargin(tube), 0.02 + 0.077 + 0.01);
+  EXPECT_DOUBLE_EQ(model.FloorMargin(tube), 0.02 + 0.070 + 0.01);
+}
+
+TEST(ClearanceModel, BoundsShrinkByZButNeverPastTheStartOrGoal) {
+  ClearanceModel model;
+  TubeClearance tube;
+  tube.position = 0.08;
+  rattle::Bounds b;
+  b.min = Eigen::Vector3d(0.0, 0.0, 0.0);
+  b.max = Eigen::Vector3d(1.0, 1.0, 0.1);
+  const Eigen::Vector3d start(0.03, 0.5, 0.05), goal(0.5, 0.99, 0.05);
+  const rattle::Bounds out = model.GlobalBounds(b, tube, start, goal);
+  EXPECT_DOUBLE_EQ(out.min(0), 0.03);  // the start is nearer the bound than Z: the bound stops at it
+  EXPECT_DOUBLE_EQ(out.max(0), 0.92);
+  EXPECT_DOUBLE_EQ(out.min(1), 0.08);
+  EXPECT_DOUBLE_EQ(out.max(1), 0.99);  // the goal likewise
+  EXPECT_DOUBLE_EQ(out.min(2), 0.0);  // 0.1 m high, shrunk by 0.08 m each side: nothing left, kept as it is
+  EXPECT_DOUBLE_EQ(out.max(2), 0.1);
+}
+
+TEST(ClearanceModel, RefusalNamesThePassageAndWhatItNeeds) {
+  ClearanceModel model;
+  TubeClearance tube;
+  tube.margin = 0.077;
+  tube.floor = 0.075;
+  const std::string s = DescribeNarrowPassage(0.030, 0.049, model.GlobalMargin(tube), model, tube);
+  EXPECT_NE(s.find("no route flyable with the current tube"), std::string::npos) << s;
+  EXPECT_NE(s.find("0.030-0.049 m"), std::string::npos) << s;
+  EXPECT_NE(s.find("needs 0.107 m"), std::string::npos) << s;
+  EXPECT_NE(s.find("0.105 m once the mass is known"), std::string::npos) << s;
+}
+
+}  // namespace
+}  // namespace rattle_planner
