@@ -95,6 +95,20 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   };
   Mat2 s_true, s_nav;
   covariances(white_var, bias_var, &s_true, &s_nav);
+  // The navigation-frame error (what the controller measures, checked against Z_meas) keeps the
+  // conservative form: the white terms through B at the lowest mass and the bias's increments as white
+  // noise, 3-4 % above the joint system's (which is exact only for the modelled noise).
+  {
+    const Vec2 b_lo(0.5 * h * h / m_lo, h / m_lo);
+    Mat2 qs = b_lo * b_lo.transpose() * white_var;
+    qs(0, 0) += nav.position_bias * nav.position_bias * (1.0 - std::exp(-2.0 * h / nav.bias_time_constant));
+    const Mat2 conservative = StationaryCovariance(a_k, qs);
+    const double grow = Eigen::GeneralizedSelfAdjointEigenSolver<Mat2>(s_nav, conservative + Mat2::Identity() * 1e-30,
+                                                                       Eigen::EigenvaluesOnly)
+                            .eigenvalues()
+                            .maxCoeff();
+    s_nav = conservative * std::max(1.0, grow);
+  }
   t.covariance = s_nav;
   t.true_covariance = s_true;
   t.control_sigma = std::sqrt(std::max(0.0, k.dot(t.covariance * k) + k_noise));
