@@ -6,6 +6,17 @@
 
 namespace rattle_control {
 
+namespace {
+
+// The factor by which covariance `inner` must grow for its ellipse to contain `outer`'s (>= 1).
+double GrowthToContain(const Mat2& outer, const Mat2& inner) {
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Mat2> solver(outer, inner + Mat2::Identity() * 1e-30,
+                                                               Eigen::EigenvaluesOnly);
+  return std::max(1.0, solver.eigenvalues().maxCoeff());
+}
+
+}  // namespace
+
 Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   Tube t;
   t.mass = mass;
@@ -80,15 +91,8 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
       if (!stable(m)) continue;
       const Mat3 other = joint(m, white, bias);
       const Mat2 other_true = other.topLeftCorner<2, 2>(), other_nav = to_nav * other * to_nav.transpose();
-      const Mat2 floor = Mat2::Identity() * 1e-30;
-      grow_true = std::max(grow_true, Eigen::GeneralizedSelfAdjointEigenSolver<Mat2>(other_true, *s_true + floor,
-                                                                                    Eigen::EigenvaluesOnly)
-                                          .eigenvalues()
-                                          .maxCoeff());
-      grow_nav = std::max(grow_nav, Eigen::GeneralizedSelfAdjointEigenSolver<Mat2>(other_nav, *s_nav + floor,
-                                                                                  Eigen::EigenvaluesOnly)
-                                        .eigenvalues()
-                                        .maxCoeff());
+      grow_true = std::max(grow_true, GrowthToContain(other_true, *s_true));
+      grow_nav = std::max(grow_nav, GrowthToContain(other_nav, *s_nav));
     }
     *s_true *= grow_true;
     *s_nav *= grow_nav;
@@ -103,11 +107,7 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
     Mat2 qs = b_lo * b_lo.transpose() * white_var;
     qs(0, 0) += nav.position_bias * nav.position_bias * (1.0 - std::exp(-2.0 * h / nav.bias_time_constant));
     const Mat2 conservative = StationaryCovariance(a_k, qs);
-    const double grow = Eigen::GeneralizedSelfAdjointEigenSolver<Mat2>(s_nav, conservative + Mat2::Identity() * 1e-30,
-                                                                       Eigen::EigenvaluesOnly)
-                            .eigenvalues()
-                            .maxCoeff();
-    s_nav = conservative * std::max(1.0, grow);
+    s_nav = conservative * GrowthToContain(s_nav, conservative);
   }
   t.covariance = s_nav;
   t.true_covariance = s_true;
