@@ -59,9 +59,12 @@ class Summary(unittest.TestCase):
         box = np.vstack([np.eye(6), -np.eye(6)])  # |e_i| <= 0.08 (position), 0.01 (velocity)
         data.tube_sets = [(0.0, box, np.array([0.08] * 3 + [0.01] * 3 + [0.08] * 3 + [0.01] * 3), None)]
         data.tube_excursions = data.tube_reinitialisations = 0
+        data.tube_parts = [(0.0, {"bias": 0.07, "white": 0.001})]
         scenario = {"robot": {"radius": 0.25}}
         out = summary.tube_report(data, scenario, summary.clearances(data, scenario))
         self.assertEqual(out["true_error_inside_fraction"], 1.0)
+        self.assertEqual(out["z_position_parts_m"]["largest"], {"t": 0.0, "z_position_m": 0.08, "bias": 0.07,
+                                                                  "white": 0.001})
         # The wall's face is at x = 0.9; the robot is 0.06 m nearer it than the nominal, inside Z.
         self.assertAlmostEqual(out["min_clearance_minus_z_m"], (0.9 - 0.56 - 0.25) - 0.08)
         self.assertAlmostEqual(out["z_position_at_min_clearance_m"], 0.08)
