@@ -37,6 +37,9 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("q_pos", &c.tube.q_pos, Range::Positive());
   table.Add("q_vel", &c.tube.q_vel, Range::Positive());
   table.Add("r", &c.tube.r, Range::Positive());
+  table.Add("r_max", &c.tube.r_max, Range::Positive());
+  table.Add("gain_candidates", &c.tube.gain_candidates, Range::Between(1, 16));
+  table.Add("z_tolerance", &c.tube.z_tolerance, Range::NonNegative());
   table.Add("force_max", &c.tube.force_max, Range::Positive());
   table.Add("epsilon", &c.tube.mrpi.epsilon, Range::Positive());
   table.Add("force_error", &c.tube.force_error, Range::NonNegative());

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rattle_control {
 
@@ -18,15 +19,42 @@ double GrowthToContain(const Mat2& outer, const Mat2& inner) {
 }  // namespace
 
 Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
+  // The ancillary gain is chosen, not fixed: softer gains follow the navigation bias's wander less and
+  // spend less force on it (at the 2 cm default and a known mass, r = 0.1 left the nominal 0.009 N of a
+  // 0.066 N box, r = 1 leaves 0.040 N with a Z 1 mm smaller), but the mass term grows with softness while
+  // the mass is uncertain, and a grasp (a mass the tube did not know) pushes a softer loop further: with
+  // r up to 10 iss_payload's true error left Z on 31 ticks after its 4 kg grasp, with r up to 1 on none.
+  // Among the candidates whose Z is within z_tolerance of the smallest, the one leaving the most force.
+  const int count = std::min(std::max(1, settings.gain_candidates), 16);
+  std::vector<Tube> tubes(count);
+  double z_min = INFINITY;
+  for (int i = 0; i < count; ++i) {
+    const double r = count == 1 ? settings.r
+                                : settings.r * std::pow(std::max(settings.r_max / settings.r, 1.0), double(i) / (count - 1));
+    tubes[i] = DesignTubeWithGain(mass, sigma, settings, r);
+    if (tubes[i].ok && tubes[i].robustly_stable) z_min = std::min(z_min, tubes[i].z_max(0));
+  }
+  int chosen = -1;
+  for (int i = 0; i < count; ++i) {
+    const Tube& t = tubes[i];
+    if (!t.ok || !t.robustly_stable || t.z_max(0) > z_min + settings.z_tolerance) continue;
+    if (chosen < 0 || t.u_nominal > tubes[chosen].u_nominal) chosen = i;
+  }
+  if (chosen < 0) return tubes[0];  // none feasible: the stiffest gain's tube says why
+  return tubes[chosen];
+}
+
+Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings, double r) {
   Tube t;
   t.mass = mass;
   t.mass_sigma = sigma;
+  t.r = r;
   const double h = settings.sample_time;
   const AxisModel model = DiscreteDoubleIntegrator(mass, h);
   Mat2 q = Mat2::Zero();
   q(0, 0) = settings.q_pos;
   q(1, 1) = settings.q_vel;
-  if (!DiscreteLqr(model, q, settings.r, &t.k)) return t;
+  if (!DiscreteLqr(model, q, r, &t.k)) return t;
   const Mat2 a_k = model.A + model.B * t.k;
   const Vec2 k = t.k.transpose();
 

@@ -176,7 +176,7 @@ TEST(ClosedLoop, FallbacksHoldOrZeroAndNeverNaN) {
   // Navigation noise so large that the feedback alone needs more than the force budget: no tube (no
   // nominal force is left), hold with the ancillary law.
   ControllerSettings noisy;
-  noisy.tube.nav.sigma_position = 0.05;
+  noisy.tube.nav.sigma_position = 1.0;  // even the softest gain (r_max) spends more than the box on it
   TubeController infeasible(noisy);
   infeasible.SetMass(9.6, 0.05);
   EXPECT_FALSE(infeasible.tube().ok);

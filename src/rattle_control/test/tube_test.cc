@@ -166,6 +166,32 @@ TEST(Tube, FeasibleFromThePapersPriorWithNavigationError) {
   EXPECT_LT(learned.z_max(0), prior.z_max(0));
 }
 
+// The ancillary gain is chosen: at the schema's 2 cm bias and a known mass the stiffest gain (r = 0.1)
+// spends most of the FAM's box following the bias; the chosen one leaves several times the nominal force
+// with a Z no larger (beyond the tolerance), and it is one of the candidates, robustly stable. At the
+// paper's prior, where the mass term grows with softness, the choice still keeps Z within the tolerance.
+TEST(Tube, TheChosenGainLeavesMoreForceForNoLargerZ) {
+  TubeSettings s = ScenarioLikeSettings();
+  s.nav.position_bias = 0.02;
+  for (const auto& [mass, sigma] : {std::pair<double, double>{kMass, 0.01}, {15.0, 3.87}}) {
+    const Tube stiff = DesignTubeWithGain(mass, sigma, s, s.r);
+    const Tube chosen = DesignTube(mass, sigma, s);
+    std::printf("m %.2f sigma %.2f: r %.3f -> %.3f, u_nominal %.4f -> %.4f N, Z %.4f -> %.4f m\n", mass, sigma, s.r,
+                chosen.r, stiff.u_nominal, chosen.u_nominal, stiff.z_max(0), chosen.z_max(0));
+    ASSERT_TRUE(chosen.ok);
+    EXPECT_TRUE(chosen.robustly_stable);
+    EXPECT_GE(chosen.r, s.r);
+    EXPECT_LE(chosen.r, s.r_max * (1.0 + 1e-12));
+    EXPECT_GE(chosen.u_nominal, stiff.u_nominal);
+    EXPECT_LE(chosen.z_max(0), stiff.z_max(0) + s.z_tolerance);
+    if (sigma < 0.1) {
+      EXPECT_GT(chosen.u_nominal, 3.0 * stiff.u_nominal);
+    }
+  }
+  s.gain_candidates = 1;  // the stiffest alone: the tube of r
+  EXPECT_EQ(DesignTube(kMass, 0.01, s).r, s.r);
+}
+
 // The stochastic part: the loop driven by the noise the tube assumes (Gaussian navigation noise, a
 // Gauss-Markov bias in the navigation estimate, uniform force disturbance) and the bounded part at its
 // bounds: the true error x - z_bar stays inside Z and the navigation-frame error inside Z_f on >= 99.9 %

@@ -42,6 +42,7 @@ CollisionChecker::~CollisionChecker() = default;
 
 void CollisionChecker::SetObstacles(const std::vector<rattle::Ellipsoid>& obstacles) {
   obstacles_ = obstacles;
+  escape_ = Escape();
   shapes_.clear();
   obstacle_radius_bound_.clear();
   for (const auto& o : obstacles_) {
@@ -73,6 +74,23 @@ double CollisionChecker::ExactDistance(std::size_t i, const Eigen::Vector3d& p) 
   return -kGjkAbsoluteSlack;  // overlapping; the depth is not needed and not computed (EPA is costly)
 }
 
+void CollisionChecker::SetEscape(Escape escape) {
+  escape_ = Escape();
+  const auto& m = escape.start_margin;
+  if (m.size() != obstacles_.size() || std::none_of(m.begin(), m.end(), [this](double x) { return x < margin_; })) {
+    return;
+  }
+  escape.free_radius = std::max(escape.free_radius, 0.0);
+  escape.growth = std::max(escape.growth, 0.0);
+  escape_ = std::move(escape);
+}
+
+double CollisionChecker::EscapeCredit(std::size_t i, const Eigen::Vector3d& p) const {
+  if (escape_.start_margin.empty() || escape_.start_margin[i] >= margin_) return 0.0;
+  const double away = std::max((p - escape_.anchor).norm() - escape_.free_radius, 0.0);
+  return std::max(margin_ - (escape_.start_margin[i] + escape_.growth * away), 0.0);
+}
+
 double CollisionChecker::Clearance(const Eigen::Vector3d& p, double cutoff, int* nearest) const {
   double best = std::numeric_limits<double>::infinity();
   int best_index = -1;
@@ -81,14 +99,15 @@ double CollisionChecker::Clearance(const Eigen::Vector3d& p, double cutoff, int*
     // box distance less the robot's largest semi-axis bounds the clearance from below.
     const Eigen::Vector3d outside =
         ((p - obstacles_[i].center).cwiseAbs() - obstacles_[i].semi_axes).cwiseMax(0.0);
-    const double bound = outside.norm() - robot_radius_bound_;
+    const double credit = EscapeCredit(i, p);
+    const double bound = outside.norm() - robot_radius_bound_ + credit;
     if (bound >= best) continue;
     if (bound > cutoff) {
       best = bound;
       best_index = static_cast<int>(i);
       continue;
     }
-    const double d = ExactDistance(i, p);
+    const double d = ExactDistance(i, p) + credit;
     if (d < best) {
       best = d;
       best_index = static_cast<int>(i);
@@ -107,11 +126,12 @@ bool CollisionChecker::SegmentFree(const Vector6d& x0, const Eigen::Vector3d& ac
   if (hit) *hit = -1;
   int n = 0;
   const double v_max = SegmentMaxSpeed(x0, accel, duration);
+  const double lipschitz = 1.0 + (escape_.start_margin.empty() ? 0.0 : escape_.growth);  // of the credited clearance
   double t = 0.0;
   bool free = false;
   while (n < kMaxChecksPerSegment) {
     const Eigen::Vector3d p = x0.head<3>() + x0.tail<3>() * t + 0.5 * accel * t * t;
-    const double remaining = v_max * (duration - t);  // longest path still to travel [m]
+    const double remaining = lipschitz * v_max * (duration - t);  // most the clearance can still fall [m]
     int index = -1;
     const double c = Clearance(p, margin_ + std::min(remaining, kCheapAdvance), &index) - margin_;
     ++n;
@@ -123,7 +143,7 @@ bool CollisionChecker::SegmentFree(const Vector6d& x0, const Eigen::Vector3d& ac
       free = true;
       break;
     }
-    const double dt = c / v_max;
+    const double dt = c / (lipschitz * v_max);
     if (dt < kMinAdvance) {
       if (hit) *hit = index;
       break;

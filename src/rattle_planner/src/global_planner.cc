@@ -132,23 +132,49 @@ GlobalPlanStatus GlobalPlanner::CheckProblem(const GlobalProblem& problem, const
   return GlobalPlanStatus::kSuccess;
 }
 
+std::vector<std::string> GlobalPlanner::SetEscape(const GlobalProblem& problem, CollisionChecker* checker) const {
+  std::vector<std::string> names;
+  double force = 0.0;
+  for (const auto& f : settings_.PrimitiveForces()) force = std::max(force, f.cwiseAbs().maxCoeff());
+  const double speed = problem.start.tail<3>().norm();
+  // Braking on each axis at the primitives' force keeps the robot within this distance of the start.
+  const double stop = force > 0.0 ? speed * speed * problem.mass / (2.0 * force) : 0.0;
+  CollisionChecker probe(settings_.robot_semi_axes, 0.0);
+  Escape escape;
+  escape.anchor = problem.start.head<3>();
+  escape.free_radius = stop;
+  escape.growth = kEscapeGrowth;
+  escape.start_margin.assign(problem.obstacles.size(), checker->margin());
+  for (std::size_t j = 0; j < problem.obstacles.size(); ++j) {
+    probe.SetObstacles({problem.obstacles[j]});
+    const double c = probe.Clearance(problem.start.head<3>());
+    if (c > 0.0 && c < checker->margin()) {
+      escape.start_margin[j] = 0.5 * std::max(c - stop, 0.0);
+      names.push_back(problem.obstacles[j].name);
+    }
+  }
+  checker->SetEscape(std::move(escape));
+  return names;
+}
+
 GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tree) const {
   const auto t_begin = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count(); };
   GlobalPlanResult result;
-  // A start inside the margin but clear (the robot tracked its plan a little close) is planned from
-  // with the margin shrunk to half its clearance, rather than refused: the robot is there already,
-  // and the plan still keeps it clear. Only a start in contact is in collision.
-  double margin = problem.margin >= 0.0 ? problem.margin : settings_.collision_margin;
-  if (problem.start.allFinite() && !problem.obstacles.empty()) {
-    CollisionChecker probe(settings_.robot_semi_axes, 0.0);
-    probe.SetObstacles(problem.obstacles);
-    const double c = probe.Clearance(problem.start.head<3>(), 1e300, nullptr);
-    if (c > 0.0 && c < margin) margin = 0.5 * c;
-  }
+  // A start inside the margin of some obstacles but clear of them (one appeared beside the robot, or it
+  // tracked its plan a little close) is not refused: those obstacles' margin starts at half the clearance
+  // the robot keeps while it stops, and grows back to the full margin at kEscapeGrowth per metre beyond its
+  // stopping distance, so the plan first gets away from them, then goes on with the full margin (before,
+  // the whole plan took half the start's clearance as its margin, and routed through passages the local
+  // planner could not fly). Only a start in contact is in collision.
+  const double margin = problem.margin >= 0.0 ? problem.margin : settings_.collision_margin;
   result.collision_margin = margin;
   CollisionChecker checker(settings_.robot_semi_axes, margin);
   checker.SetObstacles(problem.obstacles);
+  if (problem.start.allFinite() && std::isfinite(problem.mass) && problem.mass > 0.0) {
+    result.escaping = SetEscape(problem, &checker);
+    result.escape = checker.escape();
+  }
   result.status = CheckProblem(problem, checker, &result.reason);
   if (!result.ok()) {
     result.solve_time_s = elapsed();

@@ -29,6 +29,11 @@ std::string Describe(const GlobalPlanResult& r, std::uint32_t id, ReplanTrigger 
     std::snprintf(buf, sizeof(buf), "plan %u (%s%s%s): %zu waypoints, %.0f s, %.2f m, %d iterations, %.1f ms%s", id,
                   ReplanTriggerName(trigger), detail.empty() ? "" : ": ", detail.c_str(), r.plan.waypoints.size(),
                   r.plan.Duration(), r.plan.PathLength(), r.iterations, 1e3 * r.solve_time_s, tries);
+    if (!r.escaping.empty()) {
+      std::string names;
+      for (const auto& n : r.escaping) names += (names.empty() ? "" : ", ") + n;
+      return std::string(buf) + "; getting away from " + names + " first (the start was inside its margin)";
+    }
   } else {
     std::snprintf(buf, sizeof(buf), "planning failed (%s%s%s)%s: %s: %s", ReplanTriggerName(trigger),
                   detail.empty() ? "" : ": ", detail.c_str(), tries, GlobalPlanStatusName(r.status), r.reason.c_str());
@@ -399,6 +404,8 @@ void GlobalPlannerRos::Worker() {
         continue;
       }
       plan_ = result.plan;
+      // An escape plan is checked from now on with the margins it was made with (SetObstacles clears them).
+      if (obstacles_revision_ == revision && checker_->margin() == problem.margin) checker_->SetEscape(result.escape);
       plan_margin_ = problem.margin;
       plan_stamp_ = stamp;
       ++plan_id_;

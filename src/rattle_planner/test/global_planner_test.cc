@@ -119,18 +119,72 @@ TEST(GlobalPlanner, StartNearTheSpeedLimitPlans) {
 }
 
 // Found in an ISS run: a mass replan from 1.6 cm beside the wall (inside the 2 cm margin, clear of
-// it) was refused as "start in collision" and the run faulted. It is planned with half the start's
-// clearance as the margin; a start in contact is still refused.
-TEST(GlobalPlanner, StartInsideTheMarginButClearPlans) {
+// it) was refused as "start in collision" and the run faulted; then half the start's clearance became
+// the margin of the whole plan, which routed through passages the local planner could not fly. Now the
+// plan gets away from that obstacle first: its margin grows from half the start's clearance back to the
+// full margin with the distance from the start; every other obstacle keeps the full margin. A start in
+// contact is still refused.
+TEST(GlobalPlanner, StartInsideTheMarginGetsAwayFirst) {
   const rattle::Scenario s = DefaultScenario();
   const GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  for (const double vx : {0.0, -0.004}) {  // at rest, and still closing on the wall (it stops in 1 mm)
+    GlobalProblem p = ProblemFrom(s);
+    p.start.head<3>() = Eigen::Vector3d(11.06, -8.9, 4.75);  // wall_a's +x face is at 10.80; radius 0.25
+    p.start(3) = vx;
+    const GlobalPlanResult r = GlobalPlanner(settings).Plan(p);
+    const std::string label = "1 cm from wall_a, vx " + std::to_string(vx);
+    ExpectVerified(r, p, s, settings, label);
+    EXPECT_DOUBLE_EQ(r.collision_margin, settings.collision_margin) << label;
+    ASSERT_EQ(r.escaping, std::vector<std::string>{"wall_a"}) << label;
+    const Escape& e = r.escape;
+    ASSERT_EQ(e.start_margin.size(), 1u);
+    EXPECT_LT(e.start_margin[0], 0.005 + 1e-9) << label;
+    // Every point of the plan keeps the escape's clearance from wall_a (exact distance, every 10 ms),
+    // and the plan ends with the full margin.
+    const rattle::Ellipsoid& wall = p.obstacles[0];
+    double worst = 1e300;
+    for (double t = 0.0; t <= r.plan.Duration(); t += 0.01) {
+      const Eigen::Vector3d q = r.plan.StateAt(t).head<3>();
+      const double away = std::max((q - e.anchor).norm() - e.free_radius, 0.0);
+      const double needed = std::min(settings.collision_margin, e.start_margin[0] + e.growth * away);
+      worst = std::min(worst, wall.SignedDistance(q) - s.robot.radius - needed);
+    }
+    EXPECT_GE(worst, -1e-6) << label;
+    EXPECT_GE(wall.SignedDistance(r.plan.waypoints.back().x.head<3>()) - s.robot.radius, settings.collision_margin);
+  }
   GlobalProblem p = ProblemFrom(s);
-  p.start.head<3>() = Eigen::Vector3d(11.06, -8.9, 4.75);  // wall_a's +x face is at 10.80; radius 0.25
-  const GlobalPlanResult r = GlobalPlanner(settings).Plan(p);
-  ExpectVerified(r, p, s, settings, "1 cm from wall_a");
-  EXPECT_NEAR(r.collision_margin, 0.005, 1e-3);
-  p.start(0) = 11.04;  // 1 cm into the wall
+  p.start.head<3>() = Eigen::Vector3d(11.04, -8.9, 4.75);  // 1 cm into the wall
   EXPECT_EQ(GlobalPlanner(settings).Plan(p).status, GlobalPlanStatus::kStartInCollision);
+}
+
+// The checker's escape: the credited clearance equals the true clearance less the escape's margin, and
+// the segment check honours it (a segment moving along the wall at constant clearance is refused once
+// the margin has grown past that clearance; one moving straight away is free).
+TEST(CollisionChecker, EscapeMarginGrowsBackWithTheDistance) {
+  CollisionChecker checker(Eigen::Vector3d::Constant(0.25), 0.1);
+  rattle::Ellipsoid wall;
+  wall.name = "wall";
+  wall.center = Eigen::Vector3d(0.0, 0.0, 0.0);
+  wall.semi_axes = Eigen::Vector3d(0.1, 5.0, 5.0);
+  checker.SetObstacles({wall});
+  const Eigen::Vector3d start(0.1 + 0.25 + 0.02, 0.0, 0.0);  // 2 cm from the wall's face
+  EXPECT_FALSE(checker.PointFree(start));
+  Escape e;
+  e.anchor = start;
+  e.growth = 0.5;
+  e.start_margin = {0.01};
+  checker.SetEscape(e);
+  EXPECT_TRUE(checker.PointFree(start));
+  EXPECT_NEAR(checker.Clearance(start), 0.02 + (0.1 - 0.01), 1e-4);  // GJK: a lower bound within 1e-4 relative
+  Vector6d x0 = Vector6d::Zero();
+  x0.head<3>() = start;
+  x0(3) = 0.05;  // straight away from the wall for 2 s: clearance +0.1 m, margin +0.05 m
+  EXPECT_TRUE(checker.SegmentFree(x0, Eigen::Vector3d::Zero(), 2.0));
+  x0(3) = 0.0;
+  x0(4) = 0.05;  // along the wall: the margin passes the 2 cm clearance after 2 cm beyond 0.04 m... refused
+  EXPECT_FALSE(checker.SegmentFree(x0, Eigen::Vector3d::Zero(), 2.0));
+  checker.SetObstacles({wall});  // new obstacles clear the escape
+  EXPECT_FALSE(checker.PointFree(start));
 }
 
 TEST(GlobalPlanner, FailureReasons) {

@@ -33,7 +33,8 @@ struct ControlNodeSettings {
   Eigen::Vector3d prior_inertia = rattle::InertialParams().inertia;  // [kg m^2]
 };
 
-// Keys: scenario, q_pos, q_vel, r (LQR and nominal MPC weights alike), force_max, epsilon (mRPI),
+// Keys: scenario, q_pos, q_vel, r (LQR and nominal MPC weights alike; r the stiffest ancillary gain), r_max,
+// gain_candidates, z_tolerance (the ancillary gain chosen in [r, r_max], tube.h), force_max, epsilon (mRPI),
 // force_error, confidence, nominal_margin (the tube), reinit_factor, reinit_ticks (excursions),
 // mpc_period, plan_timeout, state_timeout, speed_limit, rate, mrpi_period, wait_for_handover. The
 // scenario gives the bounds, the disturbance, gnc/ekf's error (noise.measurement, nav:) and drag.

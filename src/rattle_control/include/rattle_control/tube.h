@@ -45,7 +45,10 @@ struct NavErrorSpec {
 struct TubeSettings {
   double q_pos = 1.0;           // LQR state weight on position error
   double q_vel = 1.0;           // LQR state weight on velocity error
-  double r = 0.1;               // LQR input weight
+  double r = 0.1;               // LQR input weight: the stiffest ancillary gain tried
+  double r_max = 1.0;           // ... the softest (r = 1 at 10 kg: natural frequency ~0.32 rad/s)
+  int gain_candidates = 3;      // log-spaced in [r, r_max] (at most 16; 1: r alone)
+  double z_tolerance = 0.005;   // [m]: gains whose Z's position bound is this near the smallest compete on force
   double sample_time = 0.016;   // ancillary control period [s] (62.5 Hz)
   double force_noise = 0.002;   // uniform force disturbance bound per world axis [N] (stochastic part)
   double force_error = 2e-4;    // bounded force error per axis (drag at 0.05 m/s, actuator) [N]
@@ -61,6 +64,7 @@ struct Tube {
   bool ok = false;           // designed and feasible (u_nominal > 0)
   double mass = 0.0;
   double mass_sigma = 0.0;
+  double r = 0.0;                 // the LQR input weight of the chosen gain
   Eigen::RowVector2d k = Eigen::RowVector2d::Zero();  // same gain on every axis: u = v + k [p_err, v_err]
   Vec2 w_max = Vec2::Zero();      // deterministic W half-widths per axis at v_max (paper eq. 8)
   MrpiResult mrpi;                // Z_det's approximation (terms, alpha of the mass part; its set = Z_det)
@@ -88,7 +92,13 @@ struct Tube {
   bool robustly_stable = false;   // A + B(m) K stable at both ends of the mass interval
 };
 
-// Designs the tube for mass estimate `mass` with standard deviation `sigma`.
+// Designs the tube for mass estimate `mass` with standard deviation `sigma`, choosing the ancillary gain
+// (settings.gain_candidates LQR input weights in [r, r_max]): of those whose tube is feasible and robustly
+// stable and whose Z position bound is within z_tolerance of the smallest, the one with the largest
+// nominal force. None feasible: the tube of the stiffest gain (not ok).
 Tube DesignTube(double mass, double sigma, const TubeSettings& settings);
+
+// The tube for one LQR input weight r.
+Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings, double r);
 
 }  // namespace rattle_control

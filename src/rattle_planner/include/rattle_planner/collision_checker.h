@@ -22,6 +22,14 @@ namespace rattle_planner {
 
 class EllipsoidShape;
 
+// See CollisionChecker::SetEscape.
+struct Escape {
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+  double free_radius = 0.0;
+  double growth = 0.0;
+  std::vector<double> start_margin;  // per obstacle; empty: no escape
+};
+
 class CollisionChecker {
  public:
   // `robot_semi_axes`: the robot's bounding ellipsoid (world-aligned; a sphere when the attitude is
@@ -51,8 +59,18 @@ class CollisionChecker {
   // True when the robot at p keeps `margin` + `extra` clearance.
   bool PointFree(const Eigen::Vector3d& p, double extra = 0.0) const;
 
+  // An escape from a start inside the margin of some obstacles (one appeared beside the robot, or it
+  // drifted there): obstacle j's margin is `start_margin[j]` (< margin) within `free_radius` of `anchor`
+  // (the robot's stopping distance), and grows back to the full margin at `growth` per metre beyond it.
+  // A plan must so first get away from such an obstacle, then go on; the others keep the full margin.
+  // Clearance() credits the difference, so every check above is unchanged. An empty `start_margin` (or
+  // entries >= margin) clears the escape. The credited clearance is (1 + growth)-Lipschitz.
+  void SetEscape(Escape escape);
+  const Escape& escape() const { return escape_; }
+
  private:
   double ExactDistance(std::size_t i, const Eigen::Vector3d& p) const;
+  double EscapeCredit(std::size_t i, const Eigen::Vector3d& p) const;
 
   Eigen::Vector3d robot_semi_axes_;
   double robot_radius_bound_;  // largest robot semi-axis
@@ -62,6 +80,7 @@ class CollisionChecker {
   std::vector<rattle::Ellipsoid> obstacles_;
   std::vector<std::unique_ptr<EllipsoidShape>> shapes_;
   std::vector<double> obstacle_radius_bound_;  // largest semi-axis of each obstacle
+  Escape escape_;
 };
 
 }  // namespace rattle_planner

@@ -12,6 +12,7 @@
 
 #include "rattle_core/ellipsoid.h"
 #include "rattle_core/scenario.h"
+#include "rattle_planner/collision_checker.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/global_planner_settings.h"
 
@@ -52,7 +53,9 @@ struct GlobalPlanResult {
   int iterations = 0;
   int tree_size = 0;
   double solve_time_s = 0.0;  // wall clock, including set-up
-  double collision_margin = 0.0;  // margin used: the setting, or half the start's clearance if less
+  double collision_margin = 0.0;  // margin used: the problem's, or the settings'
+  std::vector<std::string> escaping;  // obstacles the start was inside the margin of (the plan gets away first)
+  Escape escape;                      // the margins that let it (check the plan with them: SetEscape)
   bool ok() const { return status == GlobalPlanStatus::kSuccess; }
 };
 
@@ -71,7 +74,14 @@ class GlobalPlanner {
 
   const GlobalPlannerSettings& settings() const { return settings_; }
 
+  // How fast an escaping obstacle's margin grows back, per metre from the start (see Plan): moving
+  // straight away gains clearance at 1 per metre, so any heading within 60 degrees of that gets clear.
+  static constexpr double kEscapeGrowth = 0.5;
+
  private:
+  // Sets the checker's escape for the obstacles problem.start is inside the margin of; their names.
+  std::vector<std::string> SetEscape(const GlobalProblem& problem, CollisionChecker* checker) const;
+
   GlobalPlannerSettings settings_;
 };
 
