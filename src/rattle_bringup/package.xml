@@ -41,6 +41,7 @@
   <exec_depend>rattle_control</exec_depend>
   <exec_depend>rattle_planner</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-dask</exec_depend>         <!-- rattle campaign runs its runs on dask.distributed -->

@@ -11,6 +11,7 @@ namespace rattle_control {
 void AxisMpc::Configure(double mass, const AxisBounds& bounds, const NominalMpcSettings& settings) {
   settings_ = settings;
   bounds_ = bounds;
+  accel_ = bounds.force / mass;
   n_ = settings.horizon;
   const AxisModel m = DiscreteDoubleIntegrator(mass, settings.step);
   a_ = m.A;
@@ -66,14 +67,25 @@ MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref,
   for (int k = 0; k < n_; ++k) err_.segment<2>(2 * k) = phi_.block<2, 2>(2 * k, 0) * z0 - ref.row(k).transpose();
   f_.noalias() = gamma_.transpose() * (q_bar_ * err_);
   if (force_ref != nullptr && force_ref->size() == n_) f_.noalias() -= settings_.r * *force_ref;
+  // A nominal outside its bounds (they tightened when the tube grew, the robot was re-initialised out
+  // there) may come back: the position bounds widen to where it can stop at full force (plus the
+  // discretisation's half step), the speed bound to what it can slow to by each node. Before, the QP was
+  // infeasible on every tick, the nominal coasted at its speed and the robot with it (1.8 m through a
+  // module's floor in a passage draw).
+  const double v0 = z0(1);
+  const double slack = 0.5 * accel_ * settings_.step * settings_.step + 1e-6;
+  const double p_lo = std::min(bounds_.p_min, z0(0) - (v0 < 0.0 ? v0 * v0 / (2.0 * accel_) : 0.0) - slack);
+  const double p_hi = std::max(bounds_.p_max, z0(0) + (v0 > 0.0 ? v0 * v0 / (2.0 * accel_) : 0.0) + slack);
+  relaxed_ = p_lo < bounds_.p_min || p_hi > bounds_.p_max || std::fabs(v0) > bounds_.speed;
   for (int k = 0; k < n_; ++k) {
     const Eigen::Vector2d free = phi_.block<2, 2>(2 * k, 0) * z0;
+    const double speed = std::max(bounds_.speed, std::fabs(v0) - accel_ * settings_.step * (k + 1) + 1e-6);
     l_(k) = -bounds_.force;
     u_(k) = bounds_.force;
-    l_(n_ + k) = bounds_.p_min - free(0);
-    u_(n_ + k) = bounds_.p_max - free(0);
-    l_(2 * n_ + k) = -bounds_.speed - free(1);
-    u_(2 * n_ + k) = bounds_.speed - free(1);
+    l_(n_ + k) = p_lo - free(0);
+    u_(n_ + k) = p_hi - free(0);
+    l_(2 * n_ + k) = -speed - free(1);
+    u_(2 * n_ + k) = speed - free(1);
   }
   if (!warm_) {
     x_.setZero();

@@ -150,7 +150,11 @@ TEST(NominalMpc, WarmStartNeedsFewerIterations) {
   EXPECT_LE(mpc.iterations(), cold);
 }
 
-TEST(NominalMpc, ReportsInfeasibleAndReturnsBoundedForces) {
+// A nominal that cannot keep the bounds from where it is (moving at 0.2 m/s toward a bound 5 cm away with
+// 0.01 N; the bounds tightened past it) was infeasible on every tick, and the nominal coasted on. The
+// bounds now widen to where it can stop: it brakes at full force, the forces stay bounded, and it says so.
+// Once inside again, the bounds are the given ones.
+TEST(NominalMpc, ANominalOutsideItsBoundsBrakesAndComesBack) {
   AxisBounds bounds;
   bounds.force = 0.01;
   bounds.p_min = 10.3;
@@ -161,10 +165,18 @@ TEST(NominalMpc, ReportsInfeasibleAndReturnsBoundedForces) {
   Eigen::MatrixX2d ref = Eigen::MatrixX2d::Zero(5, 2);
   ref.col(0).setConstant(11.1);
   Eigen::VectorXd forces;
-  // Moving at 0.2 m/s toward the wall 5 cm away with 0.01 N: the bounds cannot all hold.
-  EXPECT_EQ(mpc.Solve(Eigen::Vector2d(11.15, 0.2), ref, &forces), MpcStatus::kInfeasible);
+  EXPECT_EQ(mpc.Solve(Eigen::Vector2d(11.15, 0.2), ref, &forces), MpcStatus::kSolved);
+  EXPECT_TRUE(mpc.relaxed());
   EXPECT_TRUE(forces.allFinite());
-  EXPECT_LE(forces.cwiseAbs().maxCoeff(), bounds.force);
+  EXPECT_LE(forces.cwiseAbs().maxCoeff(), bounds.force + 1e-12);
+  EXPECT_NEAR(forces(0), -bounds.force, 1e-6);  // brakes
+  // Outside and at rest: it comes back toward the bound, never farther out.
+  EXPECT_EQ(mpc.Solve(Eigen::Vector2d(11.3, 0.0), ref, &forces), MpcStatus::kSolved);
+  EXPECT_TRUE(mpc.relaxed());
+  for (int k = 1; k <= 5; ++k) EXPECT_LE(mpc.Predicted(k)(0), 11.3 + 1e-9) << k;
+  EXPECT_LT(forces(0), 0.0);
+  EXPECT_EQ(mpc.Solve(Eigen::Vector2d(11.0, 0.0), ref, &forces), MpcStatus::kSolved);
+  EXPECT_FALSE(mpc.relaxed());
 }
 
 }  // namespace

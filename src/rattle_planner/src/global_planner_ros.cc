@@ -233,9 +233,11 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
     Request(ReplanTrigger::kTube, buf);
     return;
   }
-  // The tube grew (a grasp, a drifting estimate): the plan must still keep the new clearance.
+  // The tube grew (a grasp, a drifting estimate): the plan must still keep the new clearance. Not again
+  // for a clearance already refused (each rattle/tube after a refusal asked again: a replan every 50 ms).
   std::string hit;
-  if (policy_.has_plan() && margin > plan_margin_ + 0.005 &&
+  const bool refused = refused_since_ >= 0.0 && margin <= refused_margin_ + 0.005;
+  if (policy_.has_plan() && !refused && margin > plan_margin_ + 0.005 &&
       !PlanFree(plan_, PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>()), *checker_, &hit)) {
     std::snprintf(buf, sizeof(buf), "clearance %.3f m -> %.3f m: ", plan_margin_, margin);
     Request(ReplanTrigger::kTube, buf + hit);

@@ -126,14 +126,21 @@ void LocalNlp::RelaxForStart() {
   const double speed = v0.norm();
   const double stop = speed > 0.0 ? speed * speed / (2.0 * accel) : 0.0;
   const Eigen::Vector3d heading = speed > 0.0 ? Eigen::Vector3d(v0 / speed) : Eigen::Vector3d::Zero();
+  // The relaxation never goes below contact (or below where the start already is, if that is deeper): with
+  // a small force bound the stopping line runs for metres, through the obstacle, and relaxing to it let a
+  // plan fly into a wall (a slalom draw: the mass estimate jumped to 18 kg, the stopping line at 0.005 N
+  // was 1.6 m long, the nominal went 6 cm into the wall's edge). Such a start is infeasible instead: the
+  // fallback brakes.
+  const double contact = s_.robot_radius - rho;  // the row's value at contact: -(obstacle_margin)
   for (int j = 0; j < n_obs_; ++j) {
     const auto& o = p_.obstacles[j];
-    double held = o.SignedDistance(p0) - rho;
+    const double now = o.SignedDistance(p0) - rho;
+    double held = now;
     for (int i = 1; i <= kStopSamples && stop > 0.0; ++i) {
       held = std::min(held, o.SignedDistance(p0 + heading * (stop * i / kStopSamples)) - rho);
     }
     if (held < 0.0) {
-      obstacle_floor_[j] = held - kSlack;
+      obstacle_floor_[j] = std::max(held, std::min(now, contact)) - kSlack;
       start_violation_ = std::max(start_violation_, -held);
     }
   }

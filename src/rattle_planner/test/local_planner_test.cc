@@ -410,6 +410,31 @@ TEST(LocalPlanner, StartInsideTheMarginIsSolvedAndReported) {
   EXPECT_EQ(clear.start_violation(), 0.0);
 }
 
+// Found in a slalom draw: the tube's force bound collapsed (the mass estimate jumped to 18 kg), the
+// straight stopping line from 3 cm/s ran 1.6 m, through a wall, and relaxing the wall's rows to it let the
+// plan fly 6 cm into the wall. The relaxation stops at contact: the plan never goes into the obstacle
+// (here it cannot stop before the margin: it is solved within it, or flagged and braked).
+TEST(LocalPlanner, AStartThatCannotStopIsNeverPlannedIntoContact) {
+  Fixture f;
+  f.settings.obstacle_margin = 0.05;
+  f.settings.force_max = 0.005;
+  const rattle::Ellipsoid& wall = f.scenario.obstacles[0];
+  const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
+  rattle::State x0 = rattle::State::Zero();
+  x0.segment<3>(rattle::kPos) = wall.center + Eigen::Vector3d(wall.semi_axes.x() + rho + 0.02, 0.0, 0.0);
+  x0.segment<3>(rattle::kVel) << -0.03, 0.0, 0.0;  // 7 cm from contact, stopping takes 1.4 m at 15 kg
+  x0.segment<4>(rattle::kQuat) = f.scenario.start.orientation;
+  LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 30.0, x0, f.scenario.robot.estimate,
+                                    f.scenario.robot.sigma, f.deployed.weights.gamma0, f.scenario.obstacles);
+  const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
+  ExpectFinite(r);
+  if (!r.fallback) {
+    EXPECT_GE(r.min_clearance, -0.0021) << LocalPlanStatusName(r.status) << ": " << r.reason;
+  }
+  std::printf("cannot stop: %s, min clearance %.4f m, violation %.4f m\n", LocalPlanStatusName(r.status),
+              r.min_clearance, r.start_violation);
+}
+
 TEST(LocalPlanner, HorizonThroughAnObstacleIsRoutedAroundOrFlagged) {
   Fixture f;
   // Mid-plan, moving: an obstacle dropped on the reference 9 s ahead.

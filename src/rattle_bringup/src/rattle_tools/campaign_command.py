@@ -163,7 +163,12 @@ def _plan_scenario(args, staging):
                 fam.write(k, folder)
             with open(draw_path) as f:
                 text = f.read()
-            described[str(k)] = family_mod.describe(yaml.safe_load(text))
+            route_path = os.path.join(folder, "draw_%d.route.json" % k)
+            route = None
+            if os.path.isfile(route_path):
+                with open(route_path) as f:
+                    route = json.load(f)
+            described[str(k)] = family_mod.describe(yaml.safe_load(text), route)
             items.append((k, "draw_%d.yaml" % k, text))
         return items, {"family": fam.name, "file": os.path.basename(path), "draws": described}, "draw"
     if getattr(args, "draws", None) is not None:

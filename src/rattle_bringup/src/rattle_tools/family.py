@@ -19,22 +19,41 @@
     payload: {probability: 0.3, t: [30, 80], mass: [1.0, 5.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.06, 0.06, 0.06]}}
     astronaut: {probability: 0.3, t: [5, 15], semi_axes: [0.12, 0.12, 0.4], distance_from_start: 0.6}
     noise: {scale: [0.5, 2.0]}    # process and measurement noise of the base, times a factor drawn uniformly
+    module:                       # the volume, one of these drawn uniformly (limits on the robot's centre);
+      - {name: lab, min: [0, 0, 0], max: [1.0, 4.0, 1.0]}   #   the base's obstacles and events are dropped
+    walls:                        # walls across the volume's longest axis, each with one opening
+      count: [1, 2]
+      gap: [0.7, 1.1]             #   the opening, obstacle face to face [m]
+      thickness: 0.1              #   [m]
+      gap_axis: wide              #   the opening spans the narrow cross axis and is placed along the wide one
+      alternate: false            #   a slalom: successive openings on alternate sides
+    astronaut: {..., placement: anywhere}   # or on_path, beside_path (on the start-goal line, or beside it),
+                                  #   beside_start (inside the planners' margin, not touching: an escape)
+    route: {clearance: 0.03}      # reject draws with no route keeping this beyond contact at zero error
+    nav: {}                       # the draws' nav: block, replacing the base's ({}: the schema's defaults)
 
-Every section is optional (absent: the base's value). A draw is a complete scenario file, validated by the
+With `walls`, the start is drawn before the first wall and the goal after the last. Base events whose
+obstacle lands on a drawn start or goal are dropped. Every section is optional (absent: the base's value). A draw is a complete scenario file, validated by the
 same C++ validator as every scenario (start and goal free and in bounds ...); an invalid draw is drawn again
 (a new attempt of the same stream), so draw k is the same file on any machine."""
 import copy
+import json
 import math
 import os
+import tempfile
 
 import numpy as np
 import yaml
 
+from rattle_tools import route as route_mod
 from rattle_tools import scenario as scenario_mod
 from rattle_tools.workspace import InputError
 
 MAX_ATTEMPTS = 200
-_SECTIONS = {"family", "base", "seed", "draws", "obstacles", "start_goal", "truth", "payload", "astronaut", "noise"}
+_SECTIONS = {"family", "base", "seed", "draws", "obstacles", "start_goal", "truth", "payload", "astronaut", "noise",
+             "module", "walls", "route", "nav"}
+_PLACEMENTS = ("anywhere", "on_path", "beside_path", "beside_start")
+ROUTE_RESOLUTION = 0.03  # [m] grid of the route checks (rattle_tools.route)
 
 
 def is_family(path):
@@ -45,6 +64,17 @@ def is_family(path):
     except (OSError, yaml.YAMLError):
         return False
     return isinstance(text, dict) and "family" in text
+
+
+def _box(box, name):
+    """(min, max) of a {name, min, max} entry, checked."""
+    try:
+        lo, hi = np.array(box["min"], dtype=float), np.array(box["max"], dtype=float)
+    except (KeyError, TypeError, ValueError):
+        raise InputError("family: %s must be {name, min: [3 numbers], max: [3 numbers]}, not %r" % (name, box))
+    if lo.shape != (3,) or hi.shape != (3,) or not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))) or np.any(lo > hi):
+        raise InputError("family: %s must be {name, min: [3 numbers], max: [3 numbers]} with min <= max" % name)
+    return lo, hi
 
 
 def _range(spec, key, n=None, section=""):
@@ -96,6 +126,7 @@ class Family:
 
     def _check(self):
         s = self.spec
+        self.no_route = 0  # draws rejected because no route kept route.clearance
         if "obstacles" in s:
             _range(s["obstacles"], "count", section="obstacles")
             _range(s["obstacles"], "semi_axes", 3, "obstacles")
@@ -120,6 +151,31 @@ class Family:
             _range(s["payload"], "mass", section="payload")
         if "noise" in s:
             _range(s["noise"], "scale", section="noise")
+        if "module" in s:
+            m = s["module"]
+            if not isinstance(m, list) or not m:
+                raise InputError("family: module must be a list of {name, min, max}")
+            for i, box in enumerate(m):
+                lo, hi = _box(box, "module[%d]" % i)
+                if np.any(hi - lo < 0.1):
+                    raise InputError("family: module[%d] is thinner than 0.1 m on an axis" % i)
+        if "walls" in s:
+            w = s["walls"]
+            _range(w, "count", section="walls")
+            lo, hi = _range(w, "gap", section="walls")
+            if lo <= 0.0:
+                raise InputError("family: walls.gap must be positive")
+            if w.get("gap_axis", "wide") not in ("wide", "narrow"):
+                raise InputError("family: walls.gap_axis must be wide or narrow, not %r" % w.get("gap_axis"))
+        if "astronaut" in s and s["astronaut"].get("placement", "anywhere") not in _PLACEMENTS:
+            raise InputError("family: astronaut.placement must be one of %s, not %r" %
+                             (", ".join(_PLACEMENTS), s["astronaut"].get("placement")))
+        if "nav" in s and not isinstance(s["nav"], dict):
+            raise InputError("family: nav must be a mapping (the draws' nav: block; {} for the schema's defaults)")
+        if "route" in s:
+            c = (s["route"] or {}).get("clearance", 0.03)
+            if not isinstance(c, (int, float)) or not 0.0 <= c < 1.0:
+                raise InputError("family: route.clearance must be a number of metres in [0, 1), not %r" % c)
 
     def draw(self, k):
         """(scenario dict for YAML, attempts) of draw k (k >= 1); InputError if no valid draw was found."""
@@ -136,16 +192,11 @@ class Family:
         raise InputError("family %s: no valid draw %d in %d attempts (last: %s)" % (self.name, k, MAX_ATTEMPTS, last))
 
     def _validate(self, text):
-        import tempfile
-        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
-            yaml.safe_dump(text, f, sort_keys=False)
         try:
-            scenario_mod.load(f.name)
+            _load(text)
             return True, None
         except InputError as e:
             return False, str(e)
-        finally:
-            os.remove(f.name)
 
     def _draw_once(self, rng, k):
         s, base = self.spec, self.base
@@ -155,6 +206,12 @@ class Family:
         lo, hi = np.array(base["bounds"]["min"], float), np.array(base["bounds"]["max"], float)
         radius = float(base["robot"]["radius"])
         obstacles = list(copy.deepcopy(text.get("obstacles") or []))
+        base_events = list(text.get("events") or [])
+        if "module" in s:
+            box = s["module"][int(rng.integers(len(s["module"])))]
+            lo, hi = _box(box, "module")
+            text["bounds"] = {"min": _round(lo), "max": _round(hi)}
+            obstacles, base_events = [], []  # they belong to the base's volume
         if "obstacles" in s:
             o = s["obstacles"]
             if not o.get("keep_base", True):
@@ -164,15 +221,26 @@ class Family:
             for i in range(int(rng.integers(int(n_lo), int(n_hi) + 1))):
                 obstacles.append({"name": "drawn_%d" % i, "center": _round(rng.uniform(lo, hi)),
                                   "semi_axes": _round(rng.uniform(a_lo, a_hi))})
+        walls = _walls(s["walls"], rng, lo, hi, radius) if "walls" in s else None
+        if walls is not None:
+            obstacles += walls["obstacles"]
         text["obstacles"] = obstacles
-        if "start_goal" in s:
-            sg = s["start_goal"]
+        if "start_goal" in s or walls is not None:
+            sg = s.get("start_goal") or {}
             margin = radius + float(sg.get("clearance", 0.1))
             inner_lo, inner_hi = lo + radius, hi - radius
             if np.any(inner_lo > inner_hi):
                 raise InputError("family %s: the bounds are smaller than the robot" % self.name)
-            start = rng.uniform(inner_lo, inner_hi)
-            goal = rng.uniform(inner_lo, inner_hi)
+            if walls is not None:  # before the first wall, after the last
+                a = walls["axis"]
+                s_lo, s_hi, g_lo, g_hi = inner_lo.copy(), inner_hi.copy(), inner_lo.copy(), inner_hi.copy()
+                s_hi[a] = min(inner_hi[a], walls["first"] - margin)
+                g_lo[a] = max(inner_lo[a], walls["last"] + margin)
+                if s_hi[a] < s_lo[a] or g_hi[a] < g_lo[a]:
+                    return None
+                start, goal = rng.uniform(s_lo, s_hi), rng.uniform(g_lo, g_hi)
+            else:
+                start, goal = rng.uniform(inner_lo, inner_hi), rng.uniform(inner_lo, inner_hi)
             if np.linalg.norm(goal - start) < float(sg.get("min_distance", 0.5)):
                 return None
             if not all(_free(p, obstacles, margin) for p in (start, goal)):
@@ -184,6 +252,7 @@ class Family:
                 goal_entry["orientation"] = _round([0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)])
             text["goal"] = goal_entry
         start = np.array(text["start"]["position"], float)
+        goal = np.array(text["goal"]["position"], float)
         robot = copy.deepcopy(text.get("robot") or {})
         truth = dict(robot.get("truth") or {})
         if "truth" in s:
@@ -211,7 +280,10 @@ class Family:
                 text["fsw"] = fsw
         robot["truth"] = truth
         text["robot"] = robot
-        events = [e for e in (text.get("events") or [])]
+        # A base event whose obstacle lands on the drawn start or goal is dropped (an astronaut appearing on
+        # the robot); the drawn astronaut below is placed where it may be.
+        events = [e for e in base_events if e.get("type") != "add_obstacle" or
+                  all(_free(p, [e["obstacle"]], radius + 0.05) for p in (start, goal))]
         if "payload" in s and rng.uniform() < float(s["payload"].get("probability", 1.0)):
             p = s["payload"]
             event = {"t": float(np.round(rng.uniform(*_range(p, "t")), 2)), "type": "attach_payload",
@@ -219,34 +291,46 @@ class Family:
             if "inertia" in p:
                 event["inertia"] = _round(rng.uniform(*_range(p, "inertia", 3)), 5)
             events.append(event)
+        escape = None
         if "astronaut" in s and rng.uniform() < float(s["astronaut"].get("probability", 1.0)):
             a = s["astronaut"]
-            axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
-            away = float(a.get("distance_from_start", 0.6))
-            goal = np.array(text["goal"]["position"], float)
-            # Where it appears is drawn again until it is `away` from the start (robot centre to the astronaut's
-            # farthest semi-axis) and leaves the goal free: not the whole draw, which would make draws with an
-            # astronaut rarer than `probability`.
-            for _ in range(100):
-                centre = rng.uniform(lo, hi)
-                if np.linalg.norm(centre - start) >= away + float(np.max(axes)) and \
-                        _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
-                    break
-            else:
+            centre = _place_astronaut(a, rng, lo, hi, start, goal, radius)
+            if centre is None:
                 return None
+            axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
+            crew = {"name": "astronaut", "center": _round(centre), "semi_axes": _round(axes)}
+            if a.get("placement", "anywhere") == "beside_start":
+                escape = crew
             events.append({"t": float(np.round(rng.uniform(*_range(a, "t")), 2)), "type": "add_obstacle",
-                           "obstacle": {"name": "astronaut", "center": _round(centre), "semi_axes": _round(axes)}})
+                           "obstacle": crew})
         text["events"] = sorted(events, key=lambda e: e["t"])
+        if "nav" in s:
+            if s["nav"]:
+                text["nav"] = copy.deepcopy(s["nav"])
+            else:
+                text.pop("nav", None)
         if "noise" in s:
             scale = rng.uniform(*_range(s["noise"], "scale"))
             noise = dict(text.get("noise") or {})
             for key in ("process", "measurement"):
                 noise[key] = _round(np.array(base["noise"][key], float) * scale, 7)
             text["noise"] = noise
+        if "route" in s:
+            # A route at zero error, with every obstacle that appears on the way (not one beside the start:
+            # the robot escapes it), or the draw is drawn again.
+            need = float((s["route"] or {}).get("clearance", 0.03))
+            appearing = [e["obstacle"] for e in text["events"] if e.get("type") == "add_obstacle" and e["obstacle"] is not escape]
+            scene = dict(text, bounds={"min": list(lo), "max": list(hi)}, robot={"radius": radius})
+            grid = route_mod.Grid(scene, ROUTE_RESOLUTION).with_obstacles(appearing)
+            if route_mod.bottleneck(grid, start, goal, upper=need + 0.01) < need:
+                self.no_route += 1
+                return None
         return text
 
     def write(self, k, folder):
-        """Draws k and writes it to folder/draw_K.yaml; returns (path, attempts)."""
+        """Draws k and writes it to folder/draw_K.yaml, and what its routes are to folder/draw_K.route.json
+        (route_info); returns (path, attempts)."""
+        no_route = self.no_route
         text, attempts = self.draw(k)
         os.makedirs(folder, exist_ok=True)
         path = os.path.join(folder, "draw_%d.yaml" % k)
@@ -254,18 +338,133 @@ class Family:
             f.write("# draw %d of family %s (%s), seed %d, attempt %d\n" % (k, self.name, os.path.basename(self.path),
                                                                         self.seed, attempts))
             yaml.safe_dump(text, f, sort_keys=False)
+        info = dict(route_info(text), attempts=attempts, rejected_no_route=self.no_route - no_route)
+        with open(os.path.join(folder, "draw_%d.route.json" % k), "w") as f:
+            json.dump(info, f, indent=1)
         return path, attempts
 
 
-def describe(text):
-    """What was drawn, in a few numbers (campaign.json's per-draw record)."""
+def route_info(text, speed=0.05):
+    """The draw's routes at zero error (rattle_tools.route, every obstacle that appears included but one
+    appearing beside the start): the clearance beside the robot in the best route's narrowest passage, the
+    shortest route keeping the planners' zero-error clearance (local margin 0.02 + slack 0.01 m), and the
+    time to fly it from rest to rest at the FAM's force (its per-axis box, the truth's mass) and `speed`."""
+    scenario = _load(text)
+    start, goal = np.array(scenario["start"]["position"]), np.array(scenario["goal"]["position"])
+    radius = float(scenario["robot"]["radius"])
+    appearing = [e["obstacle"] for e in scenario.get("events") or [] if e.get("type") == "add_obstacle" and
+                 _free(start, [e["obstacle"]], radius + 0.05)]
+    grid = route_mod.Grid(scenario, ROUTE_RESOLUTION).with_obstacles(appearing)
+    length = route_mod.shortest(grid, start, goal, 0.03)
+    force = float(np.min(scenario["robot"]["force_limit"]))
+    mass = float(scenario["robot"]["truth"]["mass"])
+    return {"bottleneck_m": _finite_or_none(route_mod.bottleneck(grid, start, goal)),
+            "straight_m": float(np.linalg.norm(goal - start)),
+            "shortest_m": length, "force_n": force,
+            "lower_bound_s": None if length is None else route_mod.min_time(length, force / mass, speed)}
+
+
+def _load(text):
+    """The scenario dict `text` validated (the C++ validator), defaults filled in; InputError if invalid."""
+    with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+        yaml.safe_dump(text, f, sort_keys=False)
+    try:
+        return scenario_mod.load(f.name)
+    finally:
+        os.remove(f.name)
+
+
+def _finite_or_none(x):
+    return float(x) if np.isfinite(x) else None
+
+
+def describe(text, route=None):
+    """What was drawn, in a few numbers (campaign.json's per-draw record); `route`: its route_info."""
     events = text.get("events") or []
     truth = (text.get("robot") or {}).get("truth") or {}
     return {"obstacles": len(text.get("obstacles") or []),
             "distance_m": float(np.linalg.norm(np.array(text["goal"]["position"]) - np.array(text["start"]["position"]))),
             "payload": any(e.get("type") == "attach_payload" for e in events),
             "astronaut": any(e.get("type") == "add_obstacle" for e in events),
-            "mass": truth.get("mass"), "noise_process": (text.get("noise") or {}).get("process")}
+            "mass": truth.get("mass"), "noise_process": (text.get("noise") or {}).get("process"),
+            "route": route}
+
+
+def _walls(spec, rng, lo, hi, radius):
+    """Walls across the longest axis of the centre's box [lo, hi], each two ellipsoids leaving one opening
+    of the drawn width (face to face at their tips). The module's own walls are a radius beyond the box."""
+    extent = hi - lo
+    a = int(np.argmax(extent))
+    cross = [i for i in range(3) if i != a]
+    cross.sort(key=lambda i: extent[i])
+    narrow, wide = cross
+    u, w = (wide, narrow) if spec.get("gap_axis", "wide") == "wide" else (narrow, wide)
+    n = int(rng.integers(int(spec["count"][0]), int(spec["count"][1]) + 1))
+    thick = float(spec.get("thickness", 0.1))
+    room_lo, room_hi = lo[u] - radius, hi[u] + radius  # the module's inside along u
+    depth = 0.5 * (hi[w] - lo[w]) + radius  # half the module's inside along w
+    out, positions = [], []
+    side = 1 if rng.uniform() < 0.5 else -1
+    for i in range(n):
+        pos = lo[a] + extent[a] * (i + 1) / (n + 1) + rng.uniform(-0.15, 0.15) * extent[a] / (n + 1)
+        positions.append(pos)
+        gap = rng.uniform(*[float(x) for x in spec["gap"]])
+        if gap >= room_hi - room_lo:
+            continue  # no wall: the opening is the whole module
+        if spec.get("alternate", False):
+            side = -side
+            # The opening against one side or the other, a little drawn away from it.
+            g0 = room_lo + rng.uniform(0.0, 0.15) if side < 0 else room_hi - gap - rng.uniform(0.0, 0.15)
+            g0 = min(max(g0, room_lo), room_hi - gap)
+        else:
+            g0 = rng.uniform(room_lo, room_hi - gap)
+        for name, (p0, p1) in (("a", (room_lo - 0.3, g0)), ("b", (g0 + gap, room_hi + 0.3))):
+            if p1 - p0 <= 0.31:
+                continue  # the opening is against the module's side: no part on this side
+            c = np.zeros(3)
+            axes = np.zeros(3)
+            c[a], axes[a] = pos, 0.5 * thick
+            c[u], axes[u] = 0.5 * (p0 + p1), 0.5 * (p1 - p0)
+            c[w], axes[w] = 0.5 * (lo[w] + hi[w]), 3.0 * depth  # tall: its taper stays outside the module
+            out.append({"name": "wall_%d%s" % (i + 1, name), "center": _round(c), "semi_axes": _round(axes)})
+    return {"axis": a, "obstacles": out, "first": min(positions) - 0.5 * thick, "last": max(positions) + 0.5 * thick}
+
+
+def _place_astronaut(a, rng, lo, hi, start, goal, radius):
+    """The astronaut's centre for its placement, or None (the draw is drawn again)."""
+    axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
+    placement = a.get("placement", "anywhere")
+    line = goal - start
+    length = float(np.linalg.norm(line))
+    direction = line / length if length > 0 else np.array([1.0, 0.0, 0.0])
+    for _ in range(100):
+        if placement == "beside_start":
+            # Inside the planners' margin of the start (1-4 cm of clearance), not touching the robot.
+            normal = rng.normal(size=3)
+            normal[2] = 0.0
+            normal /= max(np.linalg.norm(normal), 1e-9)
+            gap = rng.uniform(0.01, 0.04)
+            centre = start + normal * (radius + gap + float(np.max(axes[:2])))
+            if _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
+                return centre
+            continue
+        if placement in ("on_path", "beside_path"):
+            centre = start + line * rng.uniform(0.35, 0.75)
+            if placement == "beside_path":
+                side = np.cross(direction, [0.0, 0.0, 1.0])
+                side = side / max(np.linalg.norm(side), 1e-9) * (1 if rng.uniform() < 0.5 else -1)
+                centre = centre + side * (float(np.max(axes[:2])) + radius + rng.uniform(0.0, 0.15))
+            centre = np.clip(centre, lo, hi)
+        else:
+            centre = rng.uniform(lo, hi)
+        away = float(a.get("distance_from_start", 0.6))
+        # Where it appears is drawn again until it is `away` from the start (robot centre to the astronaut's
+        # farthest semi-axis) and leaves the goal free: not the whole draw, which would make draws with an
+        # astronaut rarer than `probability`.
+        if np.linalg.norm(centre - start) >= away + float(np.max(axes)) and \
+                _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
+            return centre
+    return None
 
 
 def _free(point, obstacles, margin):

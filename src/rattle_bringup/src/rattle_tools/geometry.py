@@ -6,7 +6,7 @@ depth is exact except exactly on the smallest axis' plane, where it is an upper 
 """
 import numpy as np
 
-_ITERATIONS = 100
+_ITERATIONS = 60  # the bracket shrinks 2^60-fold: exact to rounding
 
 
 def signed_distance(points, center, semi_axes):

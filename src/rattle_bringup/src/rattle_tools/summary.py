@@ -218,11 +218,22 @@ def tube_parts(data):
             for name, p in (("first", data.tube_parts[0]), ("largest", largest), ("last", data.tube_parts[-1]))}
 
 
+def bounds_excursion(data, scenario):
+    """How far outside the scenario's bounds the truth's centre is at each pose [m] (0 inside)."""
+    if not len(data.pose_t) or "bounds" not in scenario:
+        return np.zeros(len(data.pose_t))
+    lo, hi = np.asarray(scenario["bounds"]["min"], float), np.asarray(scenario["bounds"]["max"], float)
+    return np.max(np.maximum(lo - data.position, data.position - hi).clip(min=0.0), axis=1)
+
+
 def summarize(data, scenario, mode, wall_time_s, seed):
     """Dict for summary.json. `data` is bag_data.RunData, `scenario` the validated scenario dict."""
     goal = scenario["goal"]
     clear = clearances(data, scenario)
-    in_collision = clear < 0.0
+    # The bounds limit the robot's centre (the module's walls are a radius beyond): leaving them is contact
+    # too, counted with the obstacles' (a passage draw's robot once sank 1.8 m through the floor unseen).
+    outside = bounds_excursion(data, scenario)
+    in_collision = (clear < 0.0) | (outside > 0.0) if len(outside) == len(clear) else clear < 0.0
     collisions = int(np.sum(in_collision[1:] & ~in_collision[:-1]) + (1 if len(clear) and in_collision[0] else 0))
 
     time_to_goal = None
@@ -267,6 +278,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "time_to_goal_s": time_to_goal,
         "min_clearance_m": _finite_or_none(min_clear),
         "collisions": collisions,
+        "bounds_excursion_m": float(np.max(outside)) if len(outside) else 0.0,
         "truth": truth,
         "prior": _named([scenario["robot"]["estimate"]["mass"]] + list(scenario["robot"]["estimate"]["inertia"])),
         "estimate": _named(data.theta[-1]) if len(data.theta) else None,

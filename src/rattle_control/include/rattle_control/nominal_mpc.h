@@ -49,6 +49,8 @@ class AxisMpc {
   Eigen::Vector2d Predicted(int k) const;
 
   int iterations() const { return iterations_; }
+  // The last Solve started outside the bounds and widened them to where z0 can stop.
+  bool relaxed() const { return relaxed_; }
   double objective() const { return objective_; }
   const Eigen::MatrixXd& hessian() const { return h_; }
   const Eigen::MatrixXd& constraints() const { return c_; }
@@ -59,6 +61,8 @@ class AxisMpc {
  private:
   NominalMpcSettings settings_;
   AxisBounds bounds_;
+  double accel_ = 0.0;    // bounds_.force / mass
+  bool relaxed_ = false;  // the last Solve widened the bounds for z0 (see Solve)
   int n_ = 0;                       // horizon
   Eigen::Matrix2d a_;               // one MPC step
   Eigen::Vector2d b_;
