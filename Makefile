@@ -25,7 +25,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/pyth
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 ENV := source $(WS)/devel/setup.bash
 
-.PHONY: setup setup-gui build lint test test-fast demo bench memcheck install check-catkin-build check-install clean
+.PHONY: setup setup-gui build lint test test-fast demo bench bench-missions memcheck install check-catkin-build check-install clean
 
 setup:
 	sh scripts/setup.sh
@@ -87,6 +87,11 @@ memcheck: build
 
 bench: build
 	$(ENV) && ./rattle bench --out results/bench
+
+# The generalisation benchmark (issue 31): 4 scenario families x DRAWS draws x both modes, deterministic.
+DRAWS ?= 25
+bench-missions: build
+	$(ENV) && ./rattle missions --out results/missions --draws $(DRAWS)
 
 clean:
 	rm -rf build devel install logs results

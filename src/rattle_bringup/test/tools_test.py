@@ -57,18 +57,24 @@ class Summary(unittest.TestCase):
         data.tube_nominal = np.array([[0.0, 0, 0, 0, 0, 0], [0.5, 0, 0, 0, 0, 0], [0.0, 0, 0, 0, 0, 0]])
         data.tube_t, data.tube_z_max = np.array([0.0]), np.array([[0.08, 0.01]])
         box = np.vstack([np.eye(6), -np.eye(6)])  # |e_i| <= 0.08 (position), 0.01 (velocity)
-        data.tube_sets = [(0.0, box, np.array([0.08] * 3 + [0.01] * 3 + [0.08] * 3 + [0.01] * 3), None)]
+        data.tube_sets = [(0.0, box, np.array([0.08] * 3 + [0.01] * 3 + [0.08] * 3 + [0.01] * 3), True)]
         data.tube_excursions = data.tube_reinitialisations = 0
         data.tube_parts = [(0.0, {"bias": 0.07, "white": 0.001})]
         scenario = {"robot": {"radius": 0.25}}
         out = summary.tube_report(data, scenario, summary.clearances(data, scenario))
         self.assertEqual(out["true_error_inside_fraction"], 1.0)
+        self.assertEqual(out["infeasible_ticks"], 0)
         self.assertEqual(out["z_position_parts_m"]["largest"], {"t": 0.0, "z_position_m": 0.08, "bias": 0.07,
                                                                   "white": 0.001})
         # The wall's face is at x = 0.9; the robot is 0.06 m nearer it than the nominal, inside Z.
         self.assertAlmostEqual(out["min_clearance_minus_z_m"], (0.9 - 0.56 - 0.25) - 0.08)
         self.assertAlmostEqual(out["z_position_at_min_clearance_m"], 0.08)
         self.assertAlmostEqual(out["nominal_clearance_minus_z_m"], (0.9 - 0.5 - 0.25) - 0.08)
+
+    def test_leaving_the_bounds_is_measured(self):
+        data = _data([0.0, 1.0, 2.0], [[0.5, 0.5, 0.5], [0.5, 0.5, -0.2], [0.5, 1.3, 0.5]], [])
+        got = summary.bounds_excursion(data, {"bounds": {"min": [0, 0, 0], "max": [1, 1, 1]}})
+        np.testing.assert_allclose(got, [0.0, 0.2, 0.3])
 
     def test_component_timing_reads_each_nodes_diagnostics(self):
         keys = {"solve_ms_n": 8, "solve_ms_p50": 180.0, "solve_ms_p95": 900.0, "solve_ms_max": 1100.0,

@@ -366,17 +366,33 @@ void GlobalPlannerRos::Worker() {
     const GlobalPlanResult result = PlanWithRetries(*planner_, problem, settings_.retry, settings_.publish_tree, on_retry, &made);
     // No route with the clearance the tube needs: is there one with less (the tube is what closes it)?
     // Margins from the tube's down to none, largest first; the first that plans bounds the route's room.
+    // First the clearance once the mass is known (the tube's floor): a route there means waiting for the
+    // tube to shrink can open it (before, the ladder's coarse steps could fall between the floor and the
+    // route's room, and a flyable passage was refused). Then down to none, for the message.
     double flyable = -1.0, not_flyable = problem.margin;
     if (!result.ok() && have_tube && result.status == GlobalPlanStatus::kTimeout) {
       const double none = clearance_.local_margin + clearance_.slack;
-      for (int k = 3; k >= 0 && flyable < 0.0; --k) {
+      const double floor = std::min(clearance_.FloorMargin(tube), problem.margin);
+      auto plans = [&](double margin, unsigned int salt) {
         GlobalProblem relaxed = problem;
-        relaxed.margin = none + (problem.margin - none) * k / 4.0;
-        if (k < 3) not_flyable = none + (problem.margin - none) * (k + 1) / 4.0;
+        relaxed.margin = margin;
         relaxed.bounds = settings_.scenario.bounds;
         relaxed.budget_scale = 4.0;
-        relaxed.seed = problem.seed + 7777u * static_cast<unsigned int>(k + 1);
-        if (planner_->Plan(relaxed).ok()) flyable = relaxed.margin;
+        relaxed.seed = problem.seed + 7777u * salt;
+        return planner_->Plan(relaxed).ok();
+      };
+      if (floor < problem.margin - 1e-4 && plans(floor, 5u)) {
+        flyable = floor;
+      } else {
+        not_flyable = floor;
+        for (int k = 3; k >= 0 && flyable < 0.0; --k) {
+          const double margin = none + (floor - none) * k / 4.0;
+          if (plans(margin, static_cast<unsigned int>(k + 1))) {
+            flyable = margin;
+          } else {
+            not_flyable = margin;
+          }
+        }
       }
     }
 

@@ -12,6 +12,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
   rattle replay BAG [--scenario SCENARIO | --robot FILE] [--ns NS] [--json FILE]
   rattle validate SCENARIO
   rattle bench [--out DIR] [--scenario SCENARIO]
+  rattle missions --out DIR [--draws N] [--first-draw K] [--families A,B] [--jobs J] [--report-only]
 
 SCENARIO is a path or the name of a file in scenarios/. Exit codes: 0 success, 1 the run failed,
 2 bad input (the message names the problem).
@@ -27,7 +28,7 @@ from rattle_tools.workspace import InputError
 # Each command's module, imported when it runs (matplotlib and dask cost a `rattle run` 2 s otherwise: a
 # campaign starts one per run).
 _COMMANDS = {"run": "run_command", "campaign": "campaign_command", "faults": "faults_command", "plot": "plot_command",
-             "sim": "sim_command", "replay": "replay_command", "bench": "bench_command"}
+             "sim": "sim_command", "replay": "replay_command", "bench": "bench_command", "missions": "missions"}
 
 
 def main(argv=None):
@@ -118,6 +119,17 @@ def main(argv=None):
     p = sub.add_parser("bench", help="run the component benchmarks")
     p.add_argument("--out", default=os.path.join("results", "bench"))
     p.add_argument("--scenario", default="iss_default")
+
+    p = sub.add_parser("missions", help="the generalisation benchmark: each scenario family a deterministic "
+                                        "campaign in both modes, and how the missions ended")
+    p.add_argument("--out", required=True)
+    p.add_argument("--draws", type=int, default=25, help="draws per family (default 25)")
+    p.add_argument("--first-draw", type=int, default=1)
+    p.add_argument("--families", type=lambda v: [x for x in v.split(",") if x], default=None,
+                   help="comma-separated names in scenarios/families/ (default: %s)" % ",".join(
+                       ("passage", "slalom", "corridor", "cluttered_node")))
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--report-only", action="store_true", help="report the campaigns already in --out")
 
     args = parser.parse_args(argv)
     try:

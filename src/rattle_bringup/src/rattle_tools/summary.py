@@ -186,6 +186,10 @@ def tube_report(data, scenario, clear):
     set_t = np.array([s[0] for s in data.tube_sets])
     which = np.clip(np.searchsorted(set_t, t, side="right") - 1, 0, len(set_t) - 1)
     inside = np.zeros(len(t), dtype=bool)
+    feasible = np.array([bool(data.tube_sets[k][3]) for k in which], dtype=bool)
+    # Ticks without a feasible tube (the controller holds: no nominal force), and of those the ticks the
+    # nominal still moved (> 2 mm/s): flown without a guarantee.
+    moving = np.linalg.norm(data.tube_nominal[:, 3:], axis=1) > 0.002
     for k in np.unique(which):
         _, h_mat, h_vec, _ = data.tube_sets[k]
         mask = which == k
@@ -196,6 +200,7 @@ def tube_report(data, scenario, clear):
     z_tick = np.interp(t, data.tube_t, data.tube_z_max[:, 0]) if len(data.tube_t) else np.zeros(len(t))
     tube_clear = clearances_at(data, scenario, t, data.tube_nominal[:, :3]) - z_tick
     return {"ticks": int(len(t)), "true_error_inside_fraction": float(np.mean(inside)),
+            "infeasible_ticks": int(np.sum(~feasible)), "infeasible_moving_ticks": int(np.sum(~feasible & moving)),
             "measured_error_inside_fraction": float(np.mean(data.tube_inside)),
             "excursions": int(data.tube_excursions), "reinitialisations": int(data.tube_reinitialisations),
             "z_position_max_m": float(np.max(data.tube_z_max[:, 0])) if len(data.tube_z_max) else None,

@@ -1,0 +1,178 @@
+"""The generalisation benchmark (`rattle missions`): the scenario families under scenarios/families/, each a
+deterministic campaign in both modes, and per family and mode how the missions ended.
+
+A run ends well when it reaches the goal with no collision, or when it refuses correctly: a FAULT that
+names the narrowest passage ("no route flyable with the current tube"), at rest, where the clearance the
+guarantee needs (the planner's "flying needs X m") is more than the draw's best route leaves beside the
+robot at zero error (rattle_tools.route's bottleneck: the check independent of the planner). Everything else
+is a failure, listed with its cause."""
+import json
+import math
+import os
+import re
+
+import numpy as np
+
+FAMILIES = ("passage", "slalom", "corridor", "cluttered_node")
+_NEEDS = re.compile(r"flying needs ([0-9.]+) m")
+INERTIAS = ("ixx", "iyy", "izz")
+
+
+def classify(summary, route):
+    """(outcome, detail) of one run: outcome is goal, refused (correctly), or failed."""
+    if summary is None:
+        return "failed", "did not complete"
+    if summary["collisions"]:
+        return "failed", "collision (min clearance %s m, out of bounds by %.3f m)" % (
+            _fmt(summary.get("min_clearance_m")), summary.get("bounds_excursion_m") or 0.0)
+    if summary["reached_goal"]:
+        return "goal", ""
+    faults = summary.get("faults") or []
+    reason = faults[-1] if faults else "no goal within the duration limit (%.0f s)" % summary.get("sim_time_s", 0.0)
+    refusal = next((f for f in faults if "no route flyable" in f), None)
+    if refusal:
+        needs = _NEEDS.search(refusal)
+        needed = float(needs.group(1)) if needs else math.inf
+        room = (route or {}).get("bottleneck_m")
+        speed = np.linalg.norm((summary.get("final") or {}).get("velocity") or [0.0, 0.0, 0.0])
+        hand = summary.get("handover") or {}
+        after = None
+        if hand.get("handed_back_at_s") is not None and hand.get("rattle_in_control_at_s") is not None:
+            after = hand["handed_back_at_s"] - hand["rattle_in_control_at_s"]
+        detail = "refused: needs %.3f m, the best route leaves %s m%s, final speed %.3f m/s" % (
+            needed, _fmt(room), "" if after is None else ", %.1f s after the hand-over" % after, speed)
+        if room is not None and room < needed and speed < 0.01:
+            return "refused", detail
+        return "failed", "wrongly " + detail
+    return "failed", reason[:200]
+
+
+def _fmt(x):
+    return "-" if x is None else "%.3f" % x
+
+
+def family_report(campaign):
+    """Per mode: the counts, the ratios and the failures of one family's campaign.json (its runs' summaries
+    read from their folders)."""
+    draws = campaign.get("draws") or {}
+    out = {}
+    for mode in ("informative", "non-informative"):
+        runs = [r for r in campaign["runs"] if r["mode"] == mode]
+        rows = []
+        for r in runs:
+            summary = r.get("summary")
+            route = (draws.get(str(r["seed"])) or {}).get("route")
+            outcome, detail = classify(summary, route)
+            lb = (route or {}).get("lower_bound_s")
+            t = (summary or {}).get("time_to_goal_s")
+            tube = (summary or {}).get("tube") or {}
+            rows.append({"draw": r["seed"], "outcome": outcome, "detail": detail,
+                         "time_ratio": t / lb if (t is not None and lb) else None,
+                         "replans": (summary or {}).get("global_replans"),
+                         "ticks": tube.get("ticks") or 0, "inside": tube.get("true_error_inside_fraction"),
+                         "infeasible_moving_ticks": tube.get("infeasible_moving_ticks"),
+                         "sigma": (summary or {}).get("sigma")})
+        n = len(rows)
+        goal = sum(r["outcome"] == "goal" for r in rows)
+        refused = sum(r["outcome"] == "refused" for r in rows)
+        ticks = sum(r["ticks"] for r in rows)
+        inside = sum(r["ticks"] * r["inside"] for r in rows if r["inside"] is not None)
+        ratios = [r["time_ratio"] for r in rows if r["time_ratio"] is not None]
+        out[mode] = {
+            "draws": n, "goal": goal, "refused": refused, "ends_well_fraction": (goal + refused) / n if n else None,
+            "refused_fraction": refused / n if n else None,
+            "collisions": sum(1 for r in rows if r["detail"].startswith("collision")),
+            "true_error_inside_fraction": inside / ticks if ticks else None,
+            "infeasible_moving_ticks": sum(r["infeasible_moving_ticks"] or 0 for r in rows),
+            "median_time_over_lower_bound": float(np.median(ratios)) if ratios else None,
+            "median_replans": float(np.median([r["replans"] for r in rows if r["replans"] is not None]))
+            if rows else None,
+            "final_sigma_mean": {p: _mean([(r["sigma"] or {}).get(p) for r in rows]) for p in INERTIAS},
+            "failures": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "failed"],
+            "refusals": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "refused"],
+        }
+    info, non = out["informative"]["final_sigma_mean"], out["non-informative"]["final_sigma_mean"]
+    out["sigma_ratio"] = {p: (info[p] / non[p] if info[p] and non[p] else None) for p in INERTIAS}
+    return out
+
+
+def _mean(values):
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.mean(values)) if values else None
+
+
+def load_campaign(folder):
+    """campaign.json of a finished campaign, each run with its summary."""
+    with open(os.path.join(folder, "campaign.json")) as f:
+        campaign = json.load(f)
+    for r in campaign["runs"]:
+        path = os.path.join(folder, r["folder"], "summary.json")
+        r["summary"] = json.load(open(path)) if os.path.isfile(path) else None
+    return campaign
+
+
+def markdown(reports):
+    lines = ["| family | mode | draws | goal | refused | ends well | collisions | true error in Z | "
+             "moving w/o tube (ticks) | time / lower bound (median) | replans (median) | sigma info/non-info "
+             "(Ixx, Iyy, Izz) |", "|" + "---|" * 12]
+    for name, rep in reports.items():
+        for mode in ("informative", "non-informative"):
+            m = rep[mode]
+            ratio = rep["sigma_ratio"]
+            lines.append("| %s | %s | %d | %d | %d | %s | %d | %s | %d | %s | %s | %s |" % (
+                name, mode, m["draws"], m["goal"], m["refused"], _pct(m["ends_well_fraction"]), m["collisions"],
+                _pct(m["true_error_inside_fraction"], 3), m["infeasible_moving_ticks"],
+                _fmt2(m["median_time_over_lower_bound"]), _fmt2(m["median_replans"]),
+                ", ".join(_fmt2(ratio[p]) for p in INERTIAS) if mode == "informative" else ""))
+    lines.append("")
+    for name, rep in reports.items():
+        for mode in ("informative", "non-informative"):
+            for kind in ("failures", "refusals"):
+                for line in rep[mode][kind]:
+                    lines.append("- %s, %s, %s: %s" % (name, mode, kind[:-1], line))
+    return "\n".join(lines) + "\n"
+
+
+def _pct(x, digits=0):
+    return "-" if x is None else ("%." + str(digits) + "f %%") % (100.0 * x)
+
+
+def _fmt2(x):
+    return "-" if x is None else "%.2f" % x
+
+
+def families_folder():
+    from rattle_tools import workspace
+    return workspace.bringup_path(os.path.join("scenarios", "families"))
+
+
+def run(args):
+    """`rattle missions`: a deterministic campaign per family (rattle campaign FAMILY --draws N), then the
+    report, printed and written to OUT/missions.md and OUT/missions.json."""
+    from rattle_tools import campaign_command, output
+    families = args.families or list(FAMILIES)
+    os.makedirs(args.out, exist_ok=True)
+    reports = {}
+    for name in families:
+        path = os.path.join(families_folder(), name + ".yaml")
+        folder = os.path.join(args.out, name)
+        if not (getattr(args, "report_only", False) and os.path.isfile(os.path.join(folder, "campaign.json"))):
+            campaign_command.run(_campaign_args(path, folder, args))
+        reports[name] = family_report(load_campaign(folder))
+    text = markdown(reports)
+    print(text)
+    output.write_results(args.out, "missions.json", {"families": reports, "draws": args.draws,
+                                                      "first_draw": args.first_draw}, "missions.md", text)
+    return 0
+
+
+class _CampaignArgs:
+    pass
+
+
+def _campaign_args(path, folder, args):
+    a = _CampaignArgs()
+    a.scenario, a.out, a.draws, a.first_seed, a.jobs = path, folder, args.draws, args.first_draw, args.jobs
+    a.seeds, a.scheduler, a.resume, a.rtf, a.nondeterministic, a.figures, a.draw_prior = \
+        None, None, os.path.isdir(folder + ".partial"), None, False, False, False
+    return a
