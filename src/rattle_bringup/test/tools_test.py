@@ -14,7 +14,7 @@ import yaml
 from rattle_msgs.msg import Plan, Tube
 
 from rattle_tools import (bag_data, bag_scan, campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry,
-                          launcher, plan_markers, summary)
+                          launcher, missions, plan_markers, route, summary)
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -33,6 +33,97 @@ class Geometry(unittest.TestCase):
         inside = np.array([0.3, 0.2, 0.1])
         got = geometry.sphere_clearance([[2.5, 0, 0], inside], 0.25, obstacles)
         np.testing.assert_allclose(got, [1.25, np.linalg.norm(inside) - 1.0 - 0.25], atol=1e-9)
+
+
+class Route(unittest.TestCase):
+    # A wall across a 1 x 3 x 1 box (limits on a 0.25 m robot's centre) with a 0.8 m opening: the best route
+    # leaves (0.8 - 0.5) / 2 = 0.15 m beside the robot; the shortest route is the straight line through it;
+    # closed, there is none.
+    SCENE = {"bounds": {"min": [0, 0, 0], "max": [1.0, 3.0, 1.0]}, "robot": {"radius": 0.25},
+             "obstacles": [{"center": [-0.6, 1.5, 0.5], "semi_axes": [0.7, 0.05, 3.0]},   # x up to 0.1
+                           {"center": [1.6, 1.5, 0.5], "semi_axes": [0.7, 0.05, 3.0]}]}  # x from 0.9
+
+    def test_bottleneck_shortest_route_and_time(self):
+        grid = route.Grid(self.SCENE, 0.02)
+        start, goal = [0.5, 0.3, 0.5], [0.5, 2.7, 0.5]
+        self.assertAlmostEqual(route.bottleneck(grid, start, goal), 0.15, delta=0.025)
+        self.assertAlmostEqual(route.shortest(grid, start, goal, 0.03), 2.4, delta=0.01)
+        closed = route.Grid(dict(self.SCENE, obstacles=self.SCENE["obstacles"] + [
+            {"center": [0.5, 1.5, 0.5], "semi_axes": [0.45, 0.05, 3.0]}]), 0.02)
+        self.assertEqual(route.bottleneck(closed, start, goal), -np.inf)
+        self.assertIsNone(route.shortest(closed, start, goal, 0.03))
+        self.assertAlmostEqual(route.min_time(2.4, 0.005, 0.05), 2.4 / 0.05 + 0.05 / 0.005)
+        self.assertAlmostEqual(route.min_time(0.1, 0.005, 0.05), 2.0 * np.sqrt(0.1 / 0.005))
+
+
+class GeneralisationFamilies(unittest.TestCase):
+    def test_the_generalisation_families_draw_what_they_say(self):
+        folder = missions.families_folder()
+        for name in missions.FAMILIES:
+            fam = family.Family(os.path.join(folder, name + ".yaml"))
+            text, _ = fam.draw(1)
+            self.assertNotIn("nav", text, name)  # the schema's navigation defaults
+            lo, hi = np.array(text["bounds"]["min"]), np.array(text["bounds"]["max"])
+            start, goal = np.array(text["start"]["position"]), np.array(text["goal"]["position"])
+            self.assertTrue(np.all(start >= lo) and np.all(start <= hi) and np.all(goal >= lo) and np.all(goal <= hi))
+            walls = [o for o in text["obstacles"] if o["name"].startswith("wall_")]
+            if name in ("passage", "slalom"):
+                self.assertTrue(walls, name)
+                axis = int(np.argmax(hi - lo))
+                self.assertLess(start[axis], min(o["center"][axis] for o in walls), name)
+                self.assertGreater(goal[axis], max(o["center"][axis] for o in walls), name)
+            crew = [e for e in text["events"] if e["type"] == "add_obstacle"]
+            for e in crew:  # never on the start or the goal
+                d = [geometry.sphere_clearance([p], 0.25, [e["obstacle"]])[0] for p in (start, goal)]
+                self.assertGreater(min(d), 0.0, name)
+
+    def test_a_base_event_on_a_drawn_start_is_dropped(self):
+        base = os.path.join(workspace_scenarios(), "iss_replan.yaml")
+        with open(base) as f:
+            events = yaml.safe_load(f)["events"]
+        crew = next(e for e in events if e["type"] == "add_obstacle")
+        spec = {"family": "t", "base": base, "seed": 3,
+                "start_goal": {"min_distance": 0.5, "clearance": 0.05, "yaw": False}}
+        path = os.path.join(self._tmp(), "f.yaml")
+        with open(path, "w") as f:
+            yaml.safe_dump(spec, f)
+        fam = family.Family(path)
+        kept = dropped = 0
+        for k in range(1, 40):
+            text, _ = fam.draw(k)
+            start, goal = np.array(text["start"]["position"]), np.array(text["goal"]["position"])
+            on = min(geometry.sphere_clearance([p], 0.25 + 0.05, [crew["obstacle"]])[0] for p in (start, goal)) <= 0.0
+            there = any(e.get("obstacle", {}).get("name") == crew["obstacle"]["name"] for e in text["events"])
+            self.assertFalse(on and there, "draw %d keeps the crew on its start or goal" % k)
+            kept += there
+            dropped += not there
+        self.assertGreater(kept, 0)
+        self.assertGreater(dropped, 0)
+
+    def _tmp(self):
+        import tempfile
+        d = tempfile.mkdtemp()
+        self.addCleanup(lambda: __import__("shutil").rmtree(d, ignore_errors=True))
+        return d
+
+
+def workspace_scenarios():
+    return os.path.join(rospkg.RosPack().get_path("rattle_bringup"), "scenarios")
+
+
+class Missions(unittest.TestCase):
+    def test_outcomes(self):
+        goal = {"collisions": 0, "reached_goal": True}
+        self.assertEqual(missions.classify(goal, {})[0], "goal")
+        self.assertEqual(missions.classify(dict(goal, collisions=1), {})[0], "failed")
+        refusal = {"collisions": 0, "reached_goal": False, "final": {"velocity": [0.001, 0, 0]},
+                   "faults": ["global planning failed: no route flyable with the current tube: ... flying needs 0.106 m"],
+                   "handover": {"rattle_in_control_at_s": 12.0, "handed_back_at_s": 20.0}}
+        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09})[0], "refused")
+        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.12})[0], "failed")  # the route was there
+        moving = dict(refusal, final={"velocity": [0.03, 0, 0]})
+        self.assertEqual(missions.classify(moving, {"bottleneck_m": 0.09})[0], "failed")  # not at rest
+        self.assertEqual(missions.classify(None, {})[0], "failed")
 
 
 def _data(times, positions, obstacle_sets, diagnostics=None):

@@ -377,7 +377,9 @@ void GlobalPlannerRos::Worker() {
         GlobalProblem relaxed = problem;
         relaxed.margin = margin;
         relaxed.bounds = settings_.scenario.bounds;
-        relaxed.budget_scale = 4.0;
+        // Twice the first attempt's budget each: in deterministic mode the world waits for the planner,
+        // and the retries and a ladder at 4x (~370k RRT iterations at ~0.5 ms) stalled it for a minute.
+        relaxed.budget_scale = 2.0;
         relaxed.seed = problem.seed + 7777u * salt;
         return planner_->Plan(relaxed).ok();
       };
