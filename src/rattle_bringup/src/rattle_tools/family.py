@@ -439,11 +439,12 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius):
     direction = line / length if length > 0 else np.array([1.0, 0.0, 0.0])
     for _ in range(100):
         if placement == "beside_start":
-            # Inside the planners' margin of the start (1-4 cm of clearance), not touching the robot.
+            # Inside the planners' margin of the start (2-5 cm of clearance), not touching the robot: FSW's
+            # controller holds the start to ~1 cm, and with 1 cm a held-out draw's robot was touching it (-1 mm).
             normal = rng.normal(size=3)
             normal[2] = 0.0
             normal /= max(np.linalg.norm(normal), 1e-9)
-            gap = rng.uniform(0.01, 0.04)
+            gap = rng.uniform(0.02, 0.05)
             centre = start + normal * (radius + gap + float(np.max(axes[:2])))
             if _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
                 return centre
