@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace rattle_control {
@@ -64,11 +65,13 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
   spec.sample_time = h;
   double m_lo, m_hi;
   MassInterval(mass, sigma, spec.percentile_z, &m_lo, &m_hi);
-  t.robustly_stable = true;
-  for (const double m : {m_lo, m_hi}) {
-    const AxisModel end = DiscreteDoubleIntegrator(m, h);
-    t.robustly_stable &= (end.A + end.B * t.k).eigenvalues().cwiseAbs().maxCoeff() < 1.0;
-  }
+  // A + B(m) K stable at a mass m of the interval.
+  auto stable = [&](double m) {
+    const AxisModel plant = DiscreteDoubleIntegrator(m, h);
+    return (plant.A + plant.B * t.k).eigenvalues().cwiseAbs().maxCoeff() < 1.0;
+  };
+  const bool stable_lo = stable(m_lo), stable_hi = stable(m_hi);
+  t.robustly_stable = stable_lo && stable_hi;
 
   // Deterministic part, linear in the nominal force bound v_max: Z_det = Z_0 (+) v_max Z_1.
   spec.force_error = settings.force_error;
@@ -104,10 +107,6 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
     q(2, 2) = bias;
     return StationaryCovariance(a, q);
   };
-  auto stable = [&](double m) {
-    const AxisModel plant = DiscreteDoubleIntegrator(m, h);
-    return (plant.A + plant.B * t.k).eigenvalues().cwiseAbs().maxCoeff() < 1.0;
-  };
   Eigen::Matrix<double, 2, 3> to_nav;  // e_f = e + [b; 0]: the error in the navigation frame
   to_nav << 1.0, 0.0, 1.0, 0.0, 1.0, 0.0;
   auto covariances = [&](double white, double bias, Mat2* s_true, Mat2* s_nav) {
@@ -115,8 +114,8 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
     *s_true = at_estimate.topLeftCorner<2, 2>();
     *s_nav = to_nav * at_estimate * to_nav.transpose();
     double grow_true = 1.0, grow_nav = 1.0;
-    for (const double m : {m_lo, m_hi}) {
-      if (!stable(m)) continue;
+    for (const auto& [m, stable_there] : {std::pair<double, bool>{m_lo, stable_lo}, {m_hi, stable_hi}}) {
+      if (!stable_there) continue;
       const Mat3 other = joint(m, white, bias);
       const Mat2 other_true = other.topLeftCorner<2, 2>(), other_nav = to_nav * other * to_nav.transpose();
       grow_true = std::max(grow_true, GrowthToContain(other_true, *s_true));
@@ -133,7 +132,7 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
   {
     const Vec2 b_lo(0.5 * h * h / m_lo, h / m_lo);
     Mat2 qs = b_lo * b_lo.transpose() * white_var;
-    qs(0, 0) += nav.position_bias * nav.position_bias * (1.0 - std::exp(-2.0 * h / nav.bias_time_constant));
+    qs(0, 0) += bias_var;
     const Mat2 conservative = StationaryCovariance(a_k, qs);
     s_nav = conservative * GrowthToContain(s_nav, conservative);
   }

@@ -291,7 +291,6 @@ class Family:
             if "inertia" in p:
                 event["inertia"] = _round(rng.uniform(*_range(p, "inertia", 3)), 5)
             events.append(event)
-        escape = None
         if "astronaut" in s and rng.uniform() < float(s["astronaut"].get("probability", 1.0)):
             a = s["astronaut"]
             centre = _place_astronaut(a, rng, lo, hi, start, goal, radius)
@@ -299,8 +298,6 @@ class Family:
                 return None
             axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
             crew = {"name": "astronaut", "center": _round(centre), "semi_axes": _round(axes)}
-            if a.get("placement", "anywhere") == "beside_start":
-                escape = crew
             events.append({"t": float(np.round(rng.uniform(*_range(a, "t")), 2)), "type": "add_obstacle",
                            "obstacle": crew})
         text["events"] = sorted(events, key=lambda e: e["t"])
@@ -319,9 +316,7 @@ class Family:
             # A route at zero error, with every obstacle that appears on the way (not one beside the start:
             # the robot escapes it), or the draw is drawn again.
             need = float((s["route"] or {}).get("clearance", 0.03))
-            appearing = [e["obstacle"] for e in text["events"] if e.get("type") == "add_obstacle" and e["obstacle"] is not escape]
-            scene = dict(text, bounds={"min": list(lo), "max": list(hi)}, robot={"radius": radius})
-            grid = route_mod.Grid(scene, ROUTE_RESOLUTION).with_obstacles(appearing)
+            grid = _route_grid(dict(text, bounds={"min": list(lo), "max": list(hi)}, robot={"radius": radius}))
             if route_mod.bottleneck(grid, start, goal, upper=need + 0.01) < need:
                 self.no_route += 1
                 return None
@@ -351,10 +346,7 @@ def route_info(text, speed=0.05):
     time to fly it from rest to rest at the FAM's force (its per-axis box, the truth's mass) and `speed`."""
     scenario = _load(text)
     start, goal = np.array(scenario["start"]["position"]), np.array(scenario["goal"]["position"])
-    radius = float(scenario["robot"]["radius"])
-    appearing = [e["obstacle"] for e in scenario.get("events") or [] if e.get("type") == "add_obstacle" and
-                 _free(start, [e["obstacle"]], radius + 0.05)]
-    grid = route_mod.Grid(scenario, ROUTE_RESOLUTION).with_obstacles(appearing)
+    grid = _route_grid(scenario)
     length = route_mod.shortest(grid, start, goal, 0.03)
     force = float(np.min(scenario["robot"]["force_limit"]))
     mass = float(scenario["robot"]["truth"]["mass"])
@@ -362,6 +354,16 @@ def route_info(text, speed=0.05):
             "straight_m": float(np.linalg.norm(goal - start)),
             "shortest_m": length, "force_n": force,
             "lower_bound_s": None if length is None else route_mod.min_time(length, force / mass, speed)}
+
+
+def _route_grid(scene):
+    """The route grid of a scene ({bounds, robot.radius, start, obstacles, events}) with every obstacle that
+    appears on the way, but one appearing within 5 cm of the start's sphere: the robot escapes that one."""
+    start = np.array(scene["start"]["position"], float)
+    radius = float(scene["robot"]["radius"])
+    appearing = [e["obstacle"] for e in scene.get("events") or [] if e.get("type") == "add_obstacle" and
+                 _free(start, [e["obstacle"]], radius + 0.05)]
+    return route_mod.Grid(scene, ROUTE_RESOLUTION).with_obstacles(appearing)
 
 
 def _load(text):
