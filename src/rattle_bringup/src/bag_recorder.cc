@@ -14,6 +14,7 @@
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/InfoWeights.h>
+#include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
@@ -80,6 +81,7 @@ const std::vector<std::pair<std::string, BagRecorder::Subscriber>>& BagRecorder:
       {ros::message_traits::datatype<geometry_msgs::InertiaStamped>(), &Subscribe<geometry_msgs::InertiaStamped>},
       {ros::message_traits::datatype<sensor_msgs::Imu>(), &Subscribe<sensor_msgs::Imu>},
       {ros::message_traits::datatype<rattle_msgs::ParamEstimate>(), &Subscribe<rattle_msgs::ParamEstimate>},
+      {ros::message_traits::datatype<rattle_msgs::ComEstimate>(), &Subscribe<rattle_msgs::ComEstimate>},
       {ros::message_traits::datatype<rattle_msgs::TubeState>(), &Subscribe<rattle_msgs::TubeState>},
       {ros::message_traits::datatype<ff_hw_msgs::PmcState>(), &Subscribe<ff_hw_msgs::PmcState>},
       {ros::message_traits::datatype<ff_msgs::FlightMode>(), &Subscribe<ff_msgs::FlightMode>},

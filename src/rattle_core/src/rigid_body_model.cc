@@ -88,6 +88,15 @@ void LinearizeDynamics(const State& x, const Input& u, const InertialParams& p, 
   jac->G.block<3, 4>(kOmega, 0) = dalpha_dtheta;
 }
 
+void LinearizeInComOffset(const Eigen::Vector3d& omega, const Input& u, const InertialParams& p,
+                          Eigen::Matrix3d* da_dc, Eigen::Matrix3d* dalpha_dc) {
+  const BodyAcceleration acc = ComputeBodyAcceleration(omega, u, p);
+  // g = tau - c x F - ... = tau + [F]x c - ...
+  *dalpha_dc = p.inertia.cwiseInverse().asDiagonal() * Skew(u.head<3>());
+  const Eigen::Matrix3d skew_w = Skew(omega);
+  *da_dc = -Skew(acc.angular) + Skew(p.com_offset) * (*dalpha_dc) - skew_w * skew_w;
+}
+
 namespace {
 
 // World-frame velocity of the centre of mass.

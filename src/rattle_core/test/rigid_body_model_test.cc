@@ -144,6 +144,25 @@ TEST(RigidBodyModel, AnalyticJacobiansMatchCentralDifferences) {
   EXPECT_GT(jac.G.col(0).norm(), 0.0);
 }
 
+TEST(RigidBodyModel, ComOffsetJacobianMatchesCentralDifferences) {
+  const InertialParams p = AstrobeeParams({0.0037, -0.0003, -0.0025});
+  const State x = TumblingState();
+  Input u;
+  u << 0.12, -0.08, 0.05, 0.004, -0.006, 0.003;
+  Eigen::Matrix3d da_dc, dalpha_dc;
+  LinearizeInComOffset(x.segment<3>(kOmega), u, p, &da_dc, &dalpha_dc);
+  const auto fd = CentralDifference(p.com_offset, 1e-6, [&](const Eigen::Vector3d& c) {
+    InertialParams pc = p;
+    pc.com_offset = c;
+    return StateDerivative(x, u, pc);
+  });
+  const Eigen::Matrix3d rot = QuatToRotation(x.segment<4>(kQuat));
+  const Eigen::Matrix3d dv = rot * da_dc;
+  EXPECT_LT(RelativeError(dv, Eigen::Matrix3d(fd.block<3, 3>(kVel, 0))), kJacobianTol) << dv - fd.block<3, 3>(kVel, 0);
+  EXPECT_LT(RelativeError(dalpha_dc, Eigen::Matrix3d(fd.block<3, 3>(kOmega, 0))), kJacobianTol);
+  EXPECT_GT(dalpha_dc.norm(), 0.0);
+}
+
 TEST(RigidBodyModel, Rk4KeepsQuaternionUnit) {
   const InertialParams p = AstrobeeParams({0, 0, 0});
   State x = TumblingState();

@@ -46,14 +46,28 @@ void EstimateToMsg(const ParamEstimator& est, bool reset, bool model_change, rat
   msg->rejected_stale = c.rejected_stale;
 }
 
+void EstimateToComMsg(const ParamEstimator& est, rattle_msgs::ComEstimate* msg) {
+  msg->header.stamp = ros::Time(std::max(0.0, est.time()));
+  msg->header.frame_id = "body";
+  const Eigen::Vector3d com = est.com_estimate();
+  const Eigen::Matrix3d cov = est.com_covariance();
+  for (int i = 0; i < 3; ++i) {
+    msg->com[i] = com(i);
+    msg->com_believed[i] = est.com_offset()(i);
+    msg->sigma[i] = std::sqrt(std::max(0.0, cov(i, i)));
+    for (int j = 0; j < 3; ++j) msg->covariance[3 * i + j] = cov(i, j);
+  }
+}
+
 void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamped* msg) {
   msg->header.stamp = ros::Time(std::max(0.0, est.time()));
   msg->header.frame_id = "body";
   const rattle::Theta theta = est.theta();
   msg->inertia.m = theta(0);
-  msg->inertia.com.x = est.com_offset().x();
-  msg->inertia.com.y = est.com_offset().y();
-  msg->inertia.com.z = est.com_offset().z();
+  const Eigen::Vector3d com = est.com_estimate();
+  msg->inertia.com.x = com.x();
+  msg->inertia.com.y = com.y();
+  msg->inertia.com.z = com.z();
   msg->inertia.ixx = theta(1);
   msg->inertia.iyy = theta(2);
   msg->inertia.izz = theta(3);

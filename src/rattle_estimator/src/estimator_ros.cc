@@ -46,6 +46,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   // a slow subscriber (a replay played at 20x, a busy machine) loses none. A queue of 10 lost 114 of 3365 in CI.
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 1000);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertiaEst, 10, true);
+  pub_com_ = nh.advertise<rattle_msgs::ComEstimate>(topics::kComEst, 1000);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 4000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
       nh.subscribe(topics::kAppliedWrench, 4000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
@@ -126,8 +127,10 @@ void EstimatorRos::PublishIfDue() {
   }
   EstimateToMsg(*est_, reset_since_publish_, change_since_publish_, &estimate_msg_);
   EstimateToInertiaMsg(*est_, &inertia_msg_);
+  EstimateToComMsg(*est_, &com_msg_);
   pub_estimate_.publish(estimate_msg_);
   pub_inertia_.publish(inertia_msg_);
+  pub_com_.publish(com_msg_);
   ++published_;
   reset_since_publish_ = change_since_publish_ = false;
   // On a fixed grid of stamps, so the average rate is publish_rate whatever the measurement rate.

@@ -45,11 +45,12 @@ ParamEkf::ParamEkf(const Eigen::Vector3d& com_offset) : com_offset_(com_offset) 
 
 void ParamEkf::Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                           const rattle::Theta& theta, const rattle::Theta& theta_variance) {
-  s_ << v, omega, theta.cwiseInverse(), Eigen::Vector3d::Zero();
+  s_ << v, omega, theta.cwiseInverse(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero();
   p_.setZero();
   p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
   p_.block<4, 4>(kPhi, kPhi) = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
   p_.block<3, 3>(kDelta, kDelta).diagonal().setConstant(attitude_bias_sigma_ * attitude_bias_sigma_);
+  p_.block<3, 3>(kCom, kCom).diagonal().setConstant(com_error_sigma_ * com_error_sigma_);
 }
 
 Eigen::Matrix4d ParamEkf::theta_covariance() const {
@@ -59,7 +60,7 @@ Eigen::Matrix4d ParamEkf::theta_covariance() const {
 
 VecS ParamEkf::Derivative(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
   rattle::InertialParams p;
-  p.com_offset = com_offset_;
+  p.com_offset = com_offset_ + s.segment<3>(kCom);
   p = p.WithTheta(ThetaOf(s));
   // The world force through the corrected attitude; the body rates see the body force as it is.
   const rattle::State x = FullState(s, q);
@@ -67,7 +68,7 @@ VecS ParamEkf::Derivative(const VecS& s, const rattle::Input& u, const Eigen::Ve
   const rattle::State xdot = rattle::StateDerivative(x, u, p);
   VecS d;
   d << xdot_corrected.segment<3>(kVel), xdot.segment<3>(kOmega), Eigen::Vector4d::Zero(),
-      -s.segment<3>(kDelta) / attitude_bias_time_;
+      -s.segment<3>(kDelta) / attitude_bias_time_, Eigen::Vector3d::Zero();
   // Air drag on the body's velocity (world frame), through 1/m.
   const Eigen::Vector3d v = s.head<3>();
   d.head<3>() -= drag_ * v.norm() * v * s(6);
@@ -76,7 +77,7 @@ VecS ParamEkf::Derivative(const VecS& s, const rattle::Input& u, const Eigen::Ve
 
 MatS ParamEkf::Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const {
   rattle::InertialParams p;
-  p.com_offset = com_offset_;
+  p.com_offset = com_offset_ + s.segment<3>(kCom);
   const rattle::Theta theta = ThetaOf(s);
   p = p.WithTheta(theta);
   rattle::ModelJacobians jac, jac_v;  // jac_v: the velocity rows, at the corrected force
@@ -94,6 +95,13 @@ MatS ParamEkf::Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vect
   // delta: the corrected body force F + F x delta = F + [F]x delta reaches v through df/du.
   f.block<3, 3>(0, kDelta) = jac_v.B.block<3, 3>(kVel, 0) * rattle::Skew(u.head<3>());
   f.block<3, 3>(kDelta, kDelta) = -Eigen::Matrix3d::Identity() / attitude_bias_time_;
+  // dc: the torque it adds, - dc x F, and the origin's acceleration through c x alpha and omega x (omega x c).
+  Eigen::Matrix3d da_dc, dalpha_dc, da_dc_v, dalpha_dc_v;
+  const Eigen::Vector3d omega = s.segment<3>(3);
+  rattle::LinearizeInComOffset(omega, u, p, &da_dc, &dalpha_dc);
+  rattle::LinearizeInComOffset(omega, CorrectedInput(s, u), p, &da_dc_v, &dalpha_dc_v);
+  f.block<3, 3>(0, kCom) = rattle::QuatToRotation(q) * da_dc_v;
+  f.block<3, 3>(3, kCom) = dalpha_dc;
   const Eigen::Vector3d v = s.head<3>();
   const double speed = v.norm();
   if (drag_ > 0.0 && speed > 0.0) {
@@ -129,17 +137,37 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   // delta's Gauss-Markov drive, keeping its stationary spread.
   const double delta_psd = 2.0 * attitude_bias_sigma_ * attitude_bias_sigma_ / attitude_bias_time_;
   for (int i = 0; i < 3; ++i) p_(kDelta + i, kDelta + i) += delta_psd * dt;
+  if (com_error_sigma_ > 0.0) {
+    for (int i = 0; i < 3; ++i) p_(kCom + i, kCom + i) += noise.com_random_walk * dt;
+    // The linearisation drops dc's products with the other unknowns: dc x (alpha - alpha_hat) in the
+    // origin's acceleration and (phi - phi_hat) (F x dc) in the body's; while both are uncertain that
+    // product is a bias the filter would read as information (its second-order term, as noise correlated
+    // over com_product_correlation). It vanishes as either is learnt.
+    const double var_dc = p_.block<3, 3>(kCom, kCom).trace() / 3.0;
+    if (var_dc > 0.0 && noise.com_product_correlation > 0.0) {
+      const Eigen::Vector3d omega = s0.segment<3>(3);
+      const Eigen::Vector3d g = u.tail<3>() - (com_offset_ + s0.segment<3>(kCom)).cross(u.head<3>()) -
+                                omega.cross(inertia.cwiseProduct(omega));
+      const Eigen::Vector3d var_phi = p_.block<3, 3>(kPhi + 1, kPhi + 1).diagonal().cwiseMax(0.0);
+      const double var_alpha = (g.cwiseAbs2().cwiseProduct(var_phi)).sum();
+      const double f2 = u.head<3>().squaredNorm();
+      const double q = noise.com_product_correlation * var_dc;
+      p_.block<3, 3>(0, 0).diagonal().array() += dt * q * var_alpha;
+      for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * q * f2 * var_phi(i);
+    }
+  }
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
 }
 
-UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance) {
+UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, bool estimate_com) {
   UpdateResult r;
   r.innovation = z - s_.head<6>();
   Mat6 s_mat = p_.topLeftCorner<6, 6>();
   s_mat.diagonal() += meas_variance;
   const Eigen::LDLT<Mat6> ldlt(s_mat);
   const Eigen::Matrix<double, kDim, kMeasDim> pht = p_.leftCols<6>();
-  const Eigen::Matrix<double, kDim, kMeasDim> gain = ldlt.solve(pht.transpose()).transpose();
+  Eigen::Matrix<double, kDim, kMeasDim> gain = ldlt.solve(pht.transpose()).transpose();
+  if (!estimate_com) gain.middleRows<3>(kCom).setZero();  // the Joseph form below holds for any gain
   s_ += gain * r.innovation;
   // Joseph form with H = [I 0]: P = (I - K H) P (I - K H)' + K R K'.
   MatS ikh = MatS::Identity();
@@ -175,6 +203,24 @@ bool ParamEkf::ProjectTheta(const rattle::Theta& theta_max) {
     }
   }
   return moved;
+}
+
+void ParamEkf::InflateComError(double sigma) {
+  VecS full = VecS::Ones();
+  for (int i = 0; i < 3; ++i) {
+    const double current = p_(kCom + i, kCom + i);
+    const double target = sigma * sigma;
+    if (current < target) full(kCom + i) = current > 0.0 ? std::sqrt(target / current) : 1.0;
+    if (!(current > 0.0)) p_(kCom + i, kCom + i) = target;  // no cross terms to scale
+  }
+  p_ = full.asDiagonal() * p_ * full.asDiagonal();
+}
+
+void ParamEkf::ResetComError(double sigma) {
+  s_.segment<3>(kCom).setZero();
+  p_.middleRows<3>(kCom).setZero();
+  p_.middleCols<3>(kCom).setZero();
+  p_.block<3, 3>(kCom, kCom).diagonal().setConstant(sigma * sigma);
 }
 
 void ParamEkf::InflateTheta(const rattle::Theta& theta_variance) {

@@ -33,6 +33,9 @@ ParamEstimator::ParamEstimator(const EstimatorSettings& settings)
   noise_.alpha_psd = settings.alpha_noise_psd;
   noise_.theta_random_walk = settings.theta_random_walk;
   noise_.drag_uncertainty = settings.drag_uncertainty;
+  noise_.com_random_walk = settings.com_random_walk;
+  noise_.com_product_correlation = settings.com_product_correlation;
+  ekf_.SetComErrorSigma(settings.com_error_sigma);
   ekf_.SetDrag(settings.drag_coefficient);
   ekf_.SetAttitudeBias(settings.attitude_bias_sigma, settings.attitude_bias_time);
   prior_variance_ = settings.prior_sigma.cwiseProduct(settings.prior_sigma);
@@ -184,7 +187,13 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     Propagate(last_t_, m.t, last_q_, q.dot(last_q_) < 0.0 ? Eigen::Vector4d(-q) : q);
     Vec6 z;
     z << m.velocity, m.omega;
-    last_update_ = ekf_.Update(z, variance);
+    // dc is learnt once theta is: before, the torque it adds (- dc x F, through 1/I) is a product of two
+    // unknowns the linearisation gets wrong, and learning both at once made the inertias overconfident
+    // (held-out NEES 4 -> 500); until then it is a consider state, its spread weighing every update.
+    const Eigen::Vector4d relative =
+        ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(ekf_.theta().cwiseAbs());
+    const bool estimate_com = (relative.array() < settings_.com_learn_after).all();
+    last_update_ = ekf_.Update(z, variance, estimate_com);
     if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
     if (!Feasible(ekf_.theta()) || !ekf_.covariance().allFinite()) {
       ekf_.ResetTheta(settings_.prior_theta, prior_variance_);
@@ -199,6 +208,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
         // far more than its covariance said (a learned model trusts its prediction), and left as it was, that
         // lag was read as information on the new mass (a pushes-only grasp ended 6 sigma off).
         ekf_.InflateTheta(prior_variance_);
+        ekf_.InflateComError(std::max(settings_.com_error_sigma, settings_.com_error_after_change));
         ekf_.RestartKinematics(z, variance);
       }
     }
@@ -277,7 +287,9 @@ bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {
     return false;
   }
   if (com_offset != ekf_.com_offset()) {
+    // A new belief: the error learnt about the old one says nothing about it.
     ekf_.SetComOffset(com_offset);
+    ekf_.ResetComError(settings_.com_error_sigma);
     ++counters_.com_updates;
   }
   return true;

@@ -23,6 +23,11 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("drag_coefficient", &s->drag_coefficient, Range::NonNegative());
   t->Add("drag_uncertainty", &s->drag_uncertainty, Range::NonNegative());
   t->Add("theta_random_walk", &s->theta_random_walk, Range::NonNegative());
+  t->Add("com_error_sigma", &s->com_error_sigma, Range::NonNegative());
+  t->Add("com_error_after_change", &s->com_error_after_change, Range::NonNegative());
+  t->Add("com_random_walk", &s->com_random_walk, Range::NonNegative());
+  t->Add("com_product_correlation", &s->com_product_correlation, Range::NonNegative());
+  t->Add("com_learn_after", &s->com_learn_after, Range::Positive());
   t->Add("max_substep", &s->max_substep, Range::Positive());
   t->Add("wrench_wait", &s->wrench_wait, Range::NonNegative());
   t->Add("max_latency", &s->max_latency, Range::Positive());

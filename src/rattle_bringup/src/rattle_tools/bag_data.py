@@ -17,6 +17,7 @@ _COMMAND = "gnc/ctl/command"
 _OBSTACLES = "rattle/obstacles"
 _DIAGNOSTICS = "diagnostics"
 _PARAM_EST = "rattle/param_est"
+_COM_EST = "rattle/com_est"
 _STATUS = "rattle/status"
 _GLOBAL_PLAN = "rattle/global_plan"
 _LOCAL_PLAN = "rattle/local_plan"
@@ -27,7 +28,7 @@ TUBE_PARTS = ("force_error", "mass", "white", "bias", "latency")  # rattle_msgs/
 _HEARTBEAT = "heartbeat"
 # What read() deserializes (by the end of the topic name).
 _READ = (_TRUTH_POSE, _TRUTH_TWIST, _EKF, _WRENCH, _BRIDGE_WRENCH, _HANDOVER, _FSW_INERTIA, _COMMAND, _OBSTACLES,
-         _DIAGNOSTICS, _PARAM_EST, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
+         _DIAGNOSTICS, _PARAM_EST, _COM_EST, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
 
 
 class RunData:
@@ -42,6 +43,7 @@ class RunData:
         self.handovers = []      # (t, phase, rattle_in_control, reason)
         self.heartbeat_faults = []  # (t, node, [(id, msg)]) for every heartbeat that carries faults
         self.fsw_com = None      # the centre of mass FSW was told (last mob/inertia)
+        self.com_estimate = None  # the last rattle/com_est: (stamp, com, sigma, com_believed)
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
         self.estimate_t, self.theta, self.sigma, self.covariance = [], [], [], []
@@ -270,6 +272,8 @@ def _read(path, bulk):
             data.covariance.append(list(msg.covariance))
             data.estimate_resets = msg.reset_count
             data.model_changes = msg.model_change_count
+        elif topic.endswith(_COM_EST):
+            data.com_estimate = (msg.header.stamp.to_sec(), list(msg.com), list(msg.sigma), list(msg.com_believed))
         elif topic.endswith(_STATUS):
             data.statuses.append((msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans,
                                   msg.faults))

@@ -16,7 +16,9 @@
       inertia: {min: [0.12, 0.12, 0.12], max: [0.2, 0.2, 0.2]}   # redrawn to satisfy the triangle inequality
       com_offset: 0.005           #   each axis uniform in +- this [m]; FSW is configured with it (fsw.inertia)
       com_error: 0.0              #   [m] ... off by each axis uniform in +- this (FSW's belief is wrong)
-    payload: {probability: 0.3, t: [30, 80], mass: [1.0, 5.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.06, 0.06, 0.06]}}
+    payload: {probability: 0.3, t: [30, 80], mass: [1.0, 5.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.06, 0.06, 0.06]},
+              offset: 0.2}            #   the payload's own centre, each axis uniform in +- this [m] (body frame):
+                                  #   the event's com_offset is the robot's with it (none: the robot's stays)
     astronaut: {probability: 0.3, t: [5, 15], semi_axes: [0.12, 0.12, 0.4], distance_from_start: 0.6}
     noise: {scale: [0.5, 2.0]}    # process and measurement noise of the base, times a factor drawn uniformly
     module:                       # the volume, one of these drawn uniformly (limits on the robot's centre);
@@ -149,6 +151,9 @@ class Family:
                 _range(s[event], "t", section=event)
         if "payload" in s:
             _range(s["payload"], "mass", section="payload")
+            off = s["payload"].get("offset", 0.0)
+            if not (isinstance(off, (int, float)) and 0.0 <= off <= 0.5):
+                raise InputError("family: payload.offset must be a number of metres in [0, 0.5], not %r" % (off,))
         if "noise" in s:
             _range(s["noise"], "scale", section="noise")
         if "module" in s:
@@ -290,6 +295,11 @@ class Family:
                      "mass": float(np.round(rng.uniform(*_range(p, "mass")), 3))}
             if "inertia" in p:
                 event["inertia"] = _round(rng.uniform(*_range(p, "inertia", 3)), 5)
+            if p.get("offset"):
+                own = rng.uniform(-float(p["offset"]), float(p["offset"]), 3)
+                com = np.array(truth.get("com_offset") or [0.0, 0.0, 0.0], float)
+                m = float(truth["mass"])
+                event["com_offset"] = _round((m * com + event["mass"] * own) / (m + event["mass"]), 5)
             events.append(event)
         if "astronaut" in s and rng.uniform() < float(s["astronaut"].get("probability", 1.0)):
             a = s["astronaut"]

@@ -52,6 +52,30 @@ def truth_theta_at(scenario, t):
     return theta
 
 
+def truth_com_at(scenario, t):
+    """The simulator's centre of mass (body frame) at sim time t: robot.truth's, or the last payload's own
+    com_offset attached by then (astrobee_sim_lite/simulator.cc takes it as the robot's)."""
+    com = np.array(scenario["robot"]["truth"].get("com_offset") or [0.0, 0.0, 0.0], dtype=float)
+    for e in scenario.get("events") or []:
+        if e.get("type") == "attach_payload" and e["t"] <= t and e.get("com_offset") is not None:
+            com = np.array(e["com_offset"], dtype=float)
+    return com
+
+
+def _com_report(data, scenario):
+    """The estimated centre of mass at the end against the truth: error, sigma, inside 3 sigma per axis, and
+    how far FSW's belief was."""
+    if data.com_estimate is None:
+        return None
+    t, com, sigma, believed = data.com_estimate
+    truth = truth_com_at(scenario, t)
+    err = np.asarray(com) - truth
+    return {"estimate_m": [float(x) for x in com], "truth_m": [float(x) for x in truth],
+            "error_m": [float(x) for x in err], "sigma_m": [float(x) for x in sigma],
+            "within_3_sigma": [bool(abs(e) <= 3 * s) for e, s in zip(err, sigma)],
+            "belief_error_m": float(np.linalg.norm(np.asarray(believed) - truth))}
+
+
 # Time-averaged NEES: one sample per this much stamp time, and none this close after a payload event
 # (the estimator cannot know of a grasp before it has seen its effect).
 NEES_PERIOD_S = 1.0
@@ -88,7 +112,7 @@ def _estimator_report(data, truth, scenario):
             "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(names)},
             "nees_time_averaged": nees, "nees_samples": samples,
             "resets": int(data.estimate_resets), "model_changes": int(data.model_changes),
-            "estimates": int(len(data.theta))}
+            "estimates": int(len(data.theta)), "centre_of_mass": _com_report(data, scenario)}
 
 
 # timing_ms component -> (diagnostics status name, key prefix); each node counts its own compute times

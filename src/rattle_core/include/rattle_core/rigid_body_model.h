@@ -62,6 +62,11 @@ State StateDerivative(const State& x, const Input& u, const InertialParams& p);
 // Analytic Jacobians of StateDerivative at (x, u, theta).
 void LinearizeDynamics(const State& x, const Input& u, const InertialParams& p, ModelJacobians* jac);
 
+// Jacobian of StateDerivative's velocity and rate rows in the CoM offset c, both body-frame accelerations:
+// d alpha / d c = I^-1 [F]x, d a / d c = -[alpha]x + [c]x d alpha / d c - [omega]x^2 (the velocity row is R da/dc).
+void LinearizeInComOffset(const Eigen::Vector3d& omega, const Input& u, const InertialParams& p,
+                          Eigen::Matrix3d* da_dc, Eigen::Matrix3d* dalpha_dc);
+
 // Kinetic energy 0.5 m |v_cm|^2 + 0.5 omega' I omega [J].
 double KineticEnergy(const State& x, const InertialParams& p);
 

@@ -4,6 +4,7 @@
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/ParamEstimate.h>
 
 #include "rattle_estimator/param_estimator.h"
@@ -20,7 +21,10 @@ WrenchSample WrenchFromMsg(const geometry_msgs::WrenchStamped& msg);
 // say whether one happened since the previous message.
 void EstimateToMsg(const ParamEstimator& est, bool reset, bool model_change, rattle_msgs::ParamEstimate* msg);
 
-// Current estimate -> mob/inertia (principal axes = body axes, CoM offset as configured).
+// Current centre-of-mass estimate -> rattle/com_est.
+void EstimateToComMsg(const ParamEstimator& est, rattle_msgs::ComEstimate* msg);
+
+// Current estimate -> mob/inertia_est (principal axes = body axes, the estimated centre of mass).
 void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamped* msg);
 
 }  // namespace rattle_estimator

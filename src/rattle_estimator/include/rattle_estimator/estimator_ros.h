@@ -1,7 +1,7 @@
 #pragma once
 // ROS layer of the estimator: gnc/ekf and rattle/applied_wrench (the FSW bridge's inverse FAM: torque
 // about the centre of mass, moved here to the body origin of the model) in; rattle/param_est,
-// mob/inertia_est (RATTLE's estimate; mob/inertia is FSW's, the choreographer's) and diagnostics out.
+// rattle/com_est, mob/inertia_est (RATTLE's estimate; mob/inertia is FSW's, the choreographer's) and diagnostics out.
 // Publishing is decimated by message stamps, so the output of a live run and of a bag played into this
 // node are the same. Inputs that stop are raised as ESTIMATOR_STARVED in the node's heartbeat.
 
@@ -9,6 +9,7 @@
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
@@ -60,12 +61,14 @@ class EstimatorRos {
 
   rattle::SharedPublisher<rattle_msgs::ParamEstimate> pub_estimate_;
   rattle::SharedPublisher<geometry_msgs::InertiaStamped> pub_inertia_;
+  rattle::SharedPublisher<rattle_msgs::ComEstimate> pub_com_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
   rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf once processed
   std::string com_source_ = "configuration";  // where the centre of mass in use came from
   ros::WallTimer diag_timer_;
   rattle_msgs::ParamEstimate estimate_msg_;
+  rattle_msgs::ComEstimate com_msg_;
   geometry_msgs::InertiaStamped inertia_msg_;
 };
 

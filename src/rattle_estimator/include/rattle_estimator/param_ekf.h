@@ -1,9 +1,10 @@
 #pragma once
 // Augmented-state EKF for the inertial parameters (paper section III-D).
 //
-// State s = [v (3), omega (3), phi (4), delta (3)]: world-frame velocity of the body origin, body rates,
-// the inverse parameters phi = [1/m, 1/Ixx, 1/Iyy, 1/Izz] and the measured attitude's slow error delta
-// (body frame: q_measured = q exp(delta), first-order Gauss-Markov). Propagated through the eq. 4 model
+// State s = [v (3), omega (3), phi (4), delta (3), dc (3)]: world-frame velocity of the body origin, body
+// rates, the inverse parameters phi = [1/m, 1/Ixx, 1/Iyy, 1/Izz], the measured attitude's slow error delta
+// (body frame: q_measured = q exp(delta), first-order Gauss-Markov) and the error dc of the centre of mass
+// FSW believes (mob/inertia's c_b; the true one is c_b + dc, a random constant). Propagated through the eq. 4 model
 // (rattle_core) with the applied, post-saturation body wrench held constant over each sub-step and the
 // measured attitude corrected by delta; updated with measurements of v and omega (Astrobee's gnc/ekf).
 // Fixed-size Eigen: no heap.
@@ -13,6 +14,11 @@
 // density (2 sigma_b^2 T) it made the velocity's process noise 200x the disturbance's, the velocity
 // estimate followed each noisy measurement, and with the controller's feedback on that same noise the
 // force correlated with the velocity error: every closed-loop run's mass ended 2 sigma low (-0.37 %).
+//
+// Why dc is a state: FSW's FAM allocates the torque about c_b, so the true torque about the true centre of
+// mass is tau - dc x F on every command. Unmodelled, a 4.5 mm error put Izz outside 3 sigma on 41 % of a
+// run's estimates (an unmodelled torque read as inertia). With forces applied, dc is observable (the
+// torque it adds is linear in F); its prior is the range of errors the user may meet (5 mm).
 //
 // Why the inverse: v_dot = F / m and omega_dot = I^-1 (tau - ...) are linear in 1/m and 1/I, so the
 // sensitivity of the measurements to phi does not depend on phi. In theta it does (d v_dot / d m =
@@ -27,9 +33,10 @@
 
 namespace rattle_estimator {
 
-constexpr int kDim = 13;
+constexpr int kDim = 16;
 constexpr int kPhi = 6;    // phi's first index in s
 constexpr int kDelta = 10;  // delta's first index in s
+constexpr int kCom = 13;   // dc's first index in s
 constexpr int kMeasDim = 6;
 using VecS = Eigen::Matrix<double, kDim, 1>;  // the state s
 using MatS = Eigen::Matrix<double, kDim, kDim>;
@@ -46,6 +53,8 @@ struct ProcessNoise {
   double accel_psd = 2e-10;       // floor on v_dot [(m/s^2)^2 s]
   double alpha_psd = 5e-9;        // floor on omega_dot [(rad/s^2)^2 s]
   double theta_random_walk = 1e-8;  // theta [units^2 / s]
+  double com_random_walk = 0.0;     // dc [m^2 / s]
+  double com_product_correlation = 5.0;  // [s] of dc's second-order products (ParamEkf::Predict)
   // The drag model's error: a force of drag_uncertainty x the modelled drag, correlated over
   // drag_correlation (so white with density (drag_uncertainty k |v|^2)^2 drag_correlation).
   double drag_uncertainty = 0.3;
@@ -61,9 +70,12 @@ struct UpdateResult {
 
 class ParamEkf {
  public:
-  // Known CoM offset (not estimated).
+  // com_offset: the centre of mass FSW believes (c_b, the point the wrench's torque is about before the
+  // node moves it to the origin); the state's dc is the error of that belief.
   explicit ParamEkf(const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
   void SetComOffset(const Eigen::Vector3d& com_offset) { com_offset_ = com_offset; }
+  // The prior spread of dc per axis [m] (0: dc stays 0, the belief taken as exact). Call before Initialize.
+  void SetComErrorSigma(double sigma) { com_error_sigma_ = sigma; }
   // Air drag F = -k |v| v on the body (world frame) [N s^2 / m^2]; 0: none.
   void SetDrag(double k) { drag_ = k; }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
@@ -83,8 +95,10 @@ class ParamEkf {
   // Propagates over dt with body wrench u and attitude q (world <- body, x y z w) held constant.
   void Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise);
 
-  // Updates with z = [v (world), omega (body)] of variances `meas_variance`.
-  UpdateResult Update(const Vec6& z, const Vec6& meas_variance);
+  // Updates with z = [v (world), omega (body)] of variances `meas_variance`. With estimate_com false, dc is
+  // a consider state (Schmidt): its uncertainty weighs the update, but its gain rows are zero, so neither
+  // dc nor its covariance learns from this measurement.
+  UpdateResult Update(const Vec6& z, const Vec6& meas_variance, bool estimate_com = true);
 
   // Replaces theta and its covariance block (cross-covariances cleared), e.g. on reset.
   void ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance);
@@ -101,10 +115,17 @@ class ParamEkf {
 
   // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
   void InflateTheta(const rattle::Theta& theta_variance);
+  // Raises dc's variance per axis to at least sigma^2 (cross terms scaled to match).
+  void InflateComError(double sigma);
+  // dc back to 0 with variance sigma^2 per axis, cross-covariances cleared (a new belief c_b).
+  void ResetComError(double sigma);
 
   const VecS& state() const { return s_; }       // [v, omega, phi, delta]
   const MatS& covariance() const { return p_; }  // of [v, omega, phi, delta]
   Eigen::Vector3d attitude_error() const { return s_.segment<3>(kDelta); }
+  Eigen::Vector3d com_error() const { return s_.segment<3>(kCom); }             // dc [m]
+  Eigen::Vector3d com_estimate() const { return com_offset_ + s_.segment<3>(kCom); }  // c_b + dc [m]
+  Eigen::Matrix3d com_covariance() const { return p_.block<3, 3>(kCom, kCom); }
   // 1 / phi; a component with phi <= 0 comes out as -1 (infeasible: the estimator resets).
   rattle::Theta theta() const {
     return (s_.segment<4>(kPhi).array() > 0.0).select(s_.segment<4>(kPhi).cwiseInverse(), -1.0);
@@ -122,6 +143,7 @@ class ParamEkf {
   double drag_ = 0.0;
   double attitude_bias_sigma_ = 0.0;
   double attitude_bias_time_ = 30.0;
+  double com_error_sigma_ = 0.0;
   VecS s_ = VecS::Zero();
   MatS p_ = MatS::Identity();
 };

@@ -73,7 +73,13 @@ class ParamEstimator {
   static constexpr double kMaxComOffset = 0.5;  // [m]
   static constexpr double kThetaMaxOverPrior = 20.0;  // estimates are kept below this multiple of the prior
   bool SetComOffset(const Eigen::Vector3d& com_offset);
-  const Eigen::Vector3d& com_offset() const { return ekf_.com_offset(); }
+  const Eigen::Vector3d& com_offset() const { return ekf_.com_offset(); }  // FSW's belief c_b
+  // The estimated centre of mass c_b + dc [m, body frame] and its covariance.
+  Eigen::Vector3d com_estimate() const { return initialized_ ? ekf_.com_estimate() : ekf_.com_offset(); }
+  Eigen::Matrix3d com_covariance() const {
+    return initialized_ ? ekf_.com_covariance()
+                        : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * settings_.com_error_sigma * settings_.com_error_sigma);
+  }
 
   bool initialized() const { return initialized_; }
   double time() const { return last_t_; }  // stamp of the last processed measurement

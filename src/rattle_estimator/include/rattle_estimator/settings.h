@@ -47,6 +47,15 @@ struct EstimatorSettings {
   double drag_coefficient = 0.0645;
   double drag_uncertainty = 0.3;
   double theta_random_walk = 2e-12;    // random walk of theta [units^2 / s] (README, "Tuning notes")
+  // The error of FSW's centre of mass (com_offset, mob/inertia's), estimated as a state (ParamEkf's dc):
+  // its prior sigma per axis [m] (the range a user may meet without a payload: a battery swap, FSW's
+  // configuration of another robot; 0: the belief is taken as exact), the sigma it is raised to on a model
+  // change (a payload's own offset: 2 kg held 0.2 m out moves a 10 kg robot's by 3.3 cm), and a random walk.
+  double com_error_sigma = 0.005;
+  double com_error_after_change = 0.03;
+  double com_random_walk = 0.0;        // [m^2 / s]
+  double com_product_correlation = 5.0;  // [s] dc's second-order products as noise (ParamEkf::Predict)
+  double com_learn_after = 0.02;       // dc is learnt (else only considered) once every sigma_i / theta_i is below this
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
   // Process a measurement at t once a wrench stamped after t - wrench_wait arrived [s]. 0: after t, which
