@@ -117,9 +117,23 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   const VecS s0 = s_;
   s_ = rattle::Rk4(s_, dt, [this, &u, &q](const VecS& s) { return Derivative(s, u, q); });
   // Second-order transition and first-order discrete noise.
+  // Phi = I + F dt + (F dt)^2 / 2 has the structure of F: only the kinematic rows (v, omega) are dense, delta's
+  // rows are its diagonal and the parameters' (phi, dc) are the identity. P <- Phi P Phi' by those rows and
+  // columns alone (a third of the dense products' work).
   const MatS fdt = f * dt;
-  const MatS phi = MatS::Identity() + fdt + 0.5 * fdt * fdt;
-  p_ = phi * p_ * phi.transpose();
+  Eigen::Matrix<double, 6, kDim> e_top = fdt.topRows<6>();
+  e_top.noalias() += 0.5 * fdt.topRows<6>() * fdt;
+  Eigen::Vector3d delta_scale;
+  for (int i = 0; i < 3; ++i) {
+    const double d = fdt(kDelta + i, kDelta + i);
+    delta_scale(i) = 1.0 + d + 0.5 * d * d;
+  }
+  const Eigen::Matrix<double, 6, kDim> rows_top = p_.topRows<6>() + e_top * p_;  // (Phi P)'s kinematic rows
+  p_.topRows<6>() = rows_top;
+  p_.middleRows<3>(kDelta) = delta_scale.asDiagonal() * p_.middleRows<3>(kDelta);
+  const Eigen::Matrix<double, kDim, 6> cols_top = p_.leftCols<6>() + p_ * e_top.transpose();  // (.. Phi')'s
+  p_.leftCols<6>() = cols_top;
+  p_.middleCols<3>(kDelta) = p_.middleCols<3>(kDelta) * delta_scale.asDiagonal();
   // The noise at the estimate the step started from (floored so an estimate heading for a reset
   // cannot blow it up). The random walk is given in theta's units: in phi, var * phi^4.
   const rattle::Theta theta = ThetaOf(s0).cwiseMin(1e6);
