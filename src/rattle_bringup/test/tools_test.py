@@ -167,6 +167,25 @@ class Summary(unittest.TestCase):
         got = summary.bounds_excursion(data, {"bounds": {"min": [0, 0, 0], "max": [1, 1, 1]}})
         np.testing.assert_allclose(got, [0.0, 0.2, 0.3])
 
+    def test_learning_times_and_per_parameter_nees_against_the_truth_in_force(self):
+        # The mass reaches 1 % at t = 2 and keeps it; Ixx leaves 3 % again at the end (not learned); a grasp at
+        # t = 3 moves the truth, which the learning time follows.
+        scenario = {"robot": {"truth": {"mass": 10.0, "inertia": [0.1, 0.1, 0.1]}},
+                    "events": [{"t": 3.0, "type": "attach_payload", "mass": 0.0, "inertia": [0.0, 0.0, 0.1]}]}
+        data = types.SimpleNamespace(
+            estimate_t=[0.0, 1.0, 2.0, 3.0, 4.0],
+            theta=[[12.0, 0.2, 0.1, 0.1], [10.5, 0.1, 0.1, 0.1], [10.05, 0.1, 0.1, 0.1], [10.05, 0.1, 0.1, 0.1],
+                   [10.0, 0.2, 0.1, 0.2]],
+            sigma=[[1.0, 0.1, 0.01, 0.01]] * 5)
+        got = summary.learning_times(data, scenario, handover_at=1.5)
+        self.assertEqual(got["mass"], {"from_start_s": 2.0, "from_handover_s": 0.5})
+        self.assertIsNone(got["ixx"]["from_start_s"])
+        self.assertEqual(got["iyy"]["from_start_s"], 0.0)
+        self.assertEqual(got["izz"]["from_start_s"], 4.0)  # 0.1 against 0.2 at t = 3 after the grasp
+        nees = summary.nees_per_parameter(data, scenario)  # t = 0, 1, 2 (t >= 3 is within 10 s of the grasp)
+        self.assertAlmostEqual(nees["mass"], (4.0 + 0.25 + 0.0025) / 3)
+        self.assertAlmostEqual(nees["ixx"], 1.0 / 3)
+
     def test_component_timing_reads_each_nodes_diagnostics(self):
         keys = {"solve_ms_n": 8, "solve_ms_p50": 180.0, "solve_ms_p95": 900.0, "solve_ms_max": 1100.0,
                 "solve_ms_period": 12000.0, "solve_ms_missed": 0}

@@ -117,11 +117,36 @@ def _mode_stats(runs):
         "missed_periods": missed,
         "nees": nees_stats(done),
         "model_changes": int(sum(((s.get("estimator") or {}).get("model_changes") or 0) for s in done)),
+        # runs whose own time-averaged NEES is outside a run's band (summary.NEES_RUN_BAND): flagged, not averaged away
+        "inconsistent_runs": [s.get("seed") for s in done if (s.get("estimator") or {}).get("inconsistent")],
+        "learned_from_handover_s": {p: _learned_stats(done, p) for p in PARAMS},
         "within_3_sigma_fraction": _mean([float(np.mean(list(((s.get("estimator") or {}).get("within_3_sigma") or {}).values())))
                                           for s in done if (s.get("estimator") or {}).get("within_3_sigma")]),
         "tube": _tube_stats(done),
         "intervals": _intervals(runs, done),
     }
+
+
+def _learned_stats(done, p):
+    """Median time from RATTLE's hand-over until parameter p stayed learned (summary.LEARNED_WITHIN), over the
+    runs that learned it, and how many did."""
+    times = [(((s.get("estimator") or {}).get("learned") or {}).get(p) or {}).get("from_handover_s") for s in done]
+    got = [t for t in times if t is not None]
+    return {"median_s": float(np.median(got)) if got else None, "learned": len(got), "runs": len(done)}
+
+
+def _flagged(mode):
+    runs = mode.get("inconsistent_runs")
+    if runs is None:
+        return "-"
+    return "%d%s" % (len(runs), (" (%s)" % ", ".join(str(r) for r in runs)) if runs else "")
+
+
+def _learned(mode, p):
+    st = (mode.get("learned_from_handover_s") or {}).get(p)
+    if not st:
+        return "-"
+    return "%s in %d/%d" % (_fmt(st["median_s"], "%.1f"), st["learned"], st["runs"])
 
 
 def _intervals(runs, done):
@@ -215,6 +240,11 @@ def markdown(result):
         a, b = info.get("nees"), plain.get("nees")
         rows.append((label, _fmt(a and a[key], "%.2f"), _fmt(b and b[key], "%.2f"),
                      "95 %% band [%.2f, %.2f]" % tuple((a or b)["band_95"]) if (a or b) else ""))
+    rows.append(("runs with NEES outside a run's 95 % band (flagged)", _flagged(info), _flagged(plain),
+                 "[%.2f, %.2f]" % (0.484, 11.143)))
+    for p in PARAMS:
+        rows.append(("%s learned (%s), median from hand-over [s]" % (p, "1 %" if p == "mass" else "3 %"),
+                     _learned(info, p), _learned(plain, p), ""))
     rows.append(("model changes detected (total)", str(info.get("model_changes", 0)), str(plain.get("model_changes", 0)), ""))
     rows.append(("parameters inside 3 sigma at the end", _fmt(_pct(info.get("within_3_sigma_fraction")), "%.0f%%"),
                  _fmt(_pct(plain.get("within_3_sigma_fraction")), "%.0f%%"), ""))

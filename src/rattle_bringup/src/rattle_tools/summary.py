@@ -101,16 +101,69 @@ def time_averaged_nees(data, scenario):
     return (float(np.mean(values)) if values else None), len(values)
 
 
+# Learned: the mass within 1 %, each inertia within 3 % of the truth in force (issue 32's figures).
+LEARNED_WITHIN = (0.01, 0.03, 0.03, 0.03)
+# One run's time-averaged NEES outside the 95 % band of a single chi-square(4) is flagged (the time average
+# of correlated samples varies less than one sample, so this flags fewer runs than it could).
+NEES_RUN_BAND = (0.484, 11.143)
+
+
+def learning_times(data, scenario, handover_at):
+    """Per parameter, the stamp from which the relative error against the truth in force stays within
+    LEARNED_WITHIN to the end (None: not learned at the end), from the start and from RATTLE's hand-over."""
+    names = ("mass", "ixx", "iyy", "izz")
+    out = {}
+    if not len(data.theta):
+        return out
+    t = np.asarray(data.estimate_t, float)
+    truth = np.array([truth_theta_at(scenario, x) for x in t])
+    rel = np.abs(np.asarray(data.theta, float) - truth) / truth
+    for i, n in enumerate(names):
+        bad = np.nonzero(rel[:, i] > LEARNED_WITHIN[i])[0]
+        if len(bad) and bad[-1] == len(t) - 1:
+            at = None
+        else:
+            at = float(t[bad[-1] + 1]) if len(bad) else float(t[0])
+        out[n] = {"from_start_s": at,
+                  "from_handover_s": (max(0.0, at - handover_at) if at is not None and handover_at is not None else None)}
+    return out
+
+
+def nees_per_parameter(data, scenario):
+    """Time-averaged e_i^2 / sigma_i^2 per parameter (chi-square(1): mean 1), sampled as time_averaged_nees."""
+    names = ("mass", "ixx", "iyy", "izz")
+    events = [e["t"] for e in scenario.get("events") or [] if e.get("type") == "attach_payload"]
+    values, next_t = [], -math.inf
+    for t, theta, sigma in zip(data.estimate_t, data.theta, data.sigma):
+        if t < next_t or any(0.0 <= t - te < NEES_EVENT_SKIP_S for te in events):
+            continue
+        next_t = t + NEES_PERIOD_S
+        sig = np.maximum(np.asarray(sigma, float), 1e-300)
+        values.append(((np.asarray(theta) - truth_theta_at(scenario, t)) / sig) ** 2)
+    if not values:
+        return None
+    mean = np.mean(values, axis=0)
+    return {n: float(mean[i]) for i, n in enumerate(names)}
+
+
 def _estimator_report(data, truth, scenario):
-    """Final relative errors, whether the truth lies within 3 sigma per parameter, and the time-averaged NEES."""
+    """Final relative errors, whether the truth lies within 3 sigma per parameter, the time-averaged NEES (and
+    whether it is outside a run's band), per parameter, and when each parameter was learned."""
     if not len(data.theta):
         return None
     names = ("mass", "ixx", "iyy", "izz")
     final, sigma = data.theta[-1], data.sigma[-1]
     nees, samples = time_averaged_nees(data, scenario)
+    handover_at = (handover_report(data) or {}).get("rattle_in_control_at_s")
     return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(names)},
             "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(names)},
             "nees_time_averaged": nees, "nees_samples": samples,
+            "nees_per_parameter": nees_per_parameter(data, scenario),
+            "inconsistent": (bool(not NEES_RUN_BAND[0] <= nees <= NEES_RUN_BAND[1]) if nees is not None else None),
+            "learned": learning_times(data, scenario, handover_at),
+            # With FSW's simulator's blower (actuator: fsw_sim) the applied force is not what the FAM's model
+            # says: theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
+            "relative_to": "fam_thrust_model" if scenario.get("actuator") == "fsw_sim" else "robot",
             "resets": int(data.estimate_resets), "model_changes": int(data.model_changes),
             "estimates": int(len(data.theta)), "centre_of_mass": _com_report(data, scenario)}
 
