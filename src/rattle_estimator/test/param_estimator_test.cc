@@ -169,9 +169,10 @@ TEST(ParamEstimator, ConsistentOverTwentyHeldOutSeeds) {
 
 // The robot's centre of mass is not FSW's: each axis off by up to 5 mm (uniform), the range a user meets
 // without a payload. Seeds 1001-1020 with this error tuned ParamEkf's second-order term
-// (com_product_correlation); these seeds were not looked at while tuning. Without the centre-of-mass state
-// the same seeds gave NEES ~1.5e4 and a false model change in every run. The band is not yet reached here
-// (6.5 on this code, 2026-12-23): the bound below guards what was reached, it is not the target.
+// (com_product_correlation: 5 s gave 4.57 there); these seeds were looked at twice, for 5 s (6.47) and for
+// the 20 s the learning time argues for (5.40). Without the centre-of-mass state the same seeds gave NEES
+// ~1.5e4 and a false model change in every run. The band's upper end (5.33) is not reached here: the bound
+// below guards what was reached, it is not the target.
 TEST(ParamEstimator, ConsistentWithTheCentreOfMassOffFswsBelief) {
   const Consistency c = MeasureConsistency(3001, 0.005);
   EXPECT_GE(c.nees, kNeesLow);

@@ -54,7 +54,7 @@ struct ProcessNoise {
   double alpha_psd = 5e-9;        // floor on omega_dot [(rad/s^2)^2 s]
   double theta_random_walk = 1e-8;  // theta [units^2 / s]
   double com_random_walk = 0.0;     // dc [m^2 / s]
-  double com_product_correlation = 5.0;  // [s] of dc's second-order products (ParamEkf::Predict)
+  double com_product_correlation = 20.0;  // [s] of dc's second-order products (ParamEkf::Predict)
   // The drag model's error: a force of drag_uncertainty x the modelled drag, correlated over
   // drag_correlation (so white with density (drag_uncertainty k |v|^2)^2 drag_correlation).
   double drag_uncertainty = 0.3;

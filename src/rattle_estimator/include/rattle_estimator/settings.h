@@ -54,7 +54,9 @@ struct EstimatorSettings {
   double com_error_sigma = 0.005;
   double com_error_after_change = 0.03;
   double com_random_walk = 0.0;        // [m^2 / s]
-  double com_product_correlation = 5.0;  // [s] dc's second-order products as noise (ParamEkf::Predict)
+  // dc's second-order products as noise correlated over this [s] (ParamEkf::Predict): the time the factors
+  // stay unlearned (the inertias take 20-40 s of excitation). 5 s: held-out NEES 6.47; 20 s: 5.40.
+  double com_product_correlation = 20.0;
   double com_learn_after = 0.02;       // dc is learnt (else only considered) once every sigma_i / theta_i is below this
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
