@@ -82,18 +82,26 @@ NEES_PERIOD_S = 1.0
 NEES_EVENT_SKIP_S = 10.0
 
 
+def _nees_samples(data, scenario):
+    """The estimates NEES is sampled at: (index, error against the truth in force) one per NEES_PERIOD_S of
+    stamp time, none within NEES_EVENT_SKIP_S after a payload event."""
+    events = [e["t"] for e in scenario.get("events") or [] if e.get("type") == "attach_payload"]
+    next_t = -math.inf
+    for i, (t, theta) in enumerate(zip(data.estimate_t, data.theta)):
+        if t < next_t or any(0.0 <= t - te < NEES_EVENT_SKIP_S for te in events):
+            continue
+        next_t = t + NEES_PERIOD_S
+        yield i, np.asarray(theta) - truth_theta_at(scenario, t)
+
+
 def time_averaged_nees(data, scenario):
     """Mean over the run of (theta - truth)' P^-1 (theta - truth) at 1 Hz of the estimate's stamps (4 dof:
     chi-square(4) for a consistent filter, mean 4), with the number of samples."""
     if not len(data.covariance):
         return None, 0
-    events = [e["t"] for e in scenario.get("events") or [] if e.get("type") == "attach_payload"]
-    values, next_t = [], -math.inf
-    for t, theta, cov in zip(data.estimate_t, data.theta, data.covariance):
-        if t < next_t or any(0.0 <= t - te < NEES_EVENT_SKIP_S for te in events):
-            continue
-        next_t = t + NEES_PERIOD_S
-        err = np.asarray(theta) - truth_theta_at(scenario, t)
+    values = []
+    for i, err in _nees_samples(data, scenario):
+        cov = data.covariance[i]
         try:
             values.append(float(err @ np.linalg.solve(np.asarray(cov).reshape(4, 4), err)))
         except np.linalg.LinAlgError:
@@ -132,14 +140,8 @@ def learning_times(data, scenario, handover_at):
 def nees_per_parameter(data, scenario):
     """Time-averaged e_i^2 / sigma_i^2 per parameter (chi-square(1): mean 1), sampled as time_averaged_nees."""
     names = ("mass", "ixx", "iyy", "izz")
-    events = [e["t"] for e in scenario.get("events") or [] if e.get("type") == "attach_payload"]
-    values, next_t = [], -math.inf
-    for t, theta, sigma in zip(data.estimate_t, data.theta, data.sigma):
-        if t < next_t or any(0.0 <= t - te < NEES_EVENT_SKIP_S for te in events):
-            continue
-        next_t = t + NEES_PERIOD_S
-        sig = np.maximum(np.asarray(sigma, float), 1e-300)
-        values.append(((np.asarray(theta) - truth_theta_at(scenario, t)) / sig) ** 2)
+    values = [(err / np.maximum(np.asarray(data.sigma[i], float), 1e-300)) ** 2
+              for i, err in _nees_samples(data, scenario)]
     if not values:
         return None
     mean = np.mean(values, axis=0)
