@@ -195,6 +195,10 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     const bool estimate_com = (relative.array() < settings_.com_learn_after).all();
     last_update_ = ekf_.Update(z, variance, estimate_com);
     if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
+    if (!(ekf_.com_estimate().norm() <= kMaxComOffset)) {  // not a robot's centre of mass: start dc again
+      ekf_.ResetComError(std::max(settings_.com_error_sigma, settings_.com_error_after_change));
+      ++counters_.projections;
+    }
     if (!Feasible(ekf_.theta()) || !ekf_.covariance().allFinite()) {
       ekf_.ResetTheta(settings_.prior_theta, prior_variance_);
       ++counters_.resets;

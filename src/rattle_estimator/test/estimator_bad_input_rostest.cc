@@ -95,7 +95,7 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
     ++n;
     rattle_estimator::Measurement good = m;
     if (!spiked && m.t > 2.3) {  // drives the estimate out of range: a reset or a projection expected
-      good.velocity.x() += 0.5;
+      good.velocity.x() -= 0.5;  // against the push: far "heavier", 1/m through zero
       spiked = true;
     }
     if (n % 97 == 13) {

@@ -45,7 +45,8 @@ struct EstimatorCounters {
   std::uint32_t superseded = 0;  // wrenches replaced by a later one with the same stamp (not rejected)
   std::uint32_t com_updates = 0;  // centre-of-mass changes taken (mob/inertia re-read)
   std::uint32_t triangle_violations = 0;  // updates after which the inertias broke the triangle inequality
-  std::uint32_t projections = 0;  // updates whose estimate was projected back to theta <= 20 x the prior
+  std::uint32_t projections = 0;  // updates whose estimate was projected back to theta <= 20 x the prior, or whose
+                                  // centre of mass left kMaxComOffset (dc started again)
   std::uint32_t rejected() const {
     return rejected_nonfinite + rejected_duplicate + rejected_out_of_order + rejected_stale;
   }
