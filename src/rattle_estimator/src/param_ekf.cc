@@ -165,9 +165,9 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
       const Eigen::Vector3d var_phi = p_.block<3, 3>(kPhi + 1, kPhi + 1).diagonal().cwiseMax(0.0);
       const double var_alpha = (g.cwiseAbs2().cwiseProduct(var_phi)).sum();
       const double f2 = u.head<3>().squaredNorm();
-      const double q = noise.com_product_correlation * var_dc;
-      p_.block<3, 3>(0, 0).diagonal().array() += dt * q * var_alpha;
-      for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * q * f2 * var_phi(i);
+      const double product_psd = noise.com_product_correlation * var_dc;
+      p_.block<3, 3>(0, 0).diagonal().array() += dt * product_psd * var_alpha;
+      for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * product_psd * f2 * var_phi(i);
     }
   }
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_

@@ -196,7 +196,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     last_update_ = ekf_.Update(z, variance, estimate_com);
     if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
     if (!(ekf_.com_estimate().norm() <= kMaxComOffset)) {  // not a robot's centre of mass: start dc again
-      ekf_.ResetComError(std::max(settings_.com_error_sigma, settings_.com_error_after_change));
+      ekf_.ResetComError(ComErrorAfterChange());
       ++counters_.projections;
     }
     if (!Feasible(ekf_.theta()) || !ekf_.covariance().allFinite()) {
@@ -212,7 +212,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
         // far more than its covariance said (a learned model trusts its prediction), and left as it was, that
         // lag was read as information on the new mass (a pushes-only grasp ended 6 sigma off).
         ekf_.InflateTheta(prior_variance_);
-        ekf_.InflateComError(std::max(settings_.com_error_sigma, settings_.com_error_after_change));
+        ekf_.InflateComError(ComErrorAfterChange());
         ekf_.RestartKinematics(z, variance);
       }
     }
@@ -246,7 +246,7 @@ bool ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   const bool inertia_learned = (relative.tail<3>().array() < settings_.change_converged).all();
   // A large centre-of-mass offset couples the blocks (the origin's acceleration carries omega_dot x c); the
   // ISS robot's 4.6 mm does not (omega_dot x c ~ 1e-5 m/s^2 against F / m ~ 1e-2).
-  const bool coupled = ekf_.com_offset().norm() > settings_.change_coupling_offset;
+  const bool coupled = ekf_.com_estimate().norm() > settings_.change_coupling_offset;
   const bool learned[2] = {relative(0) < settings_.change_converged && (!coupled || inertia_learned),
                            inertia_learned && (!coupled || relative(0) < settings_.change_converged)};
   Vec6 w = r.innovation.cwiseQuotient(r.innovation_sigma);
@@ -297,6 +297,11 @@ bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {
     ++counters_.com_updates;
   }
   return true;
+}
+
+double ParamEstimator::ComErrorAfterChange() const {
+  // com_error_sigma 0: the belief is taken as exact, and stays so after a change.
+  return settings_.com_error_sigma > 0.0 ? std::max(settings_.com_error_sigma, settings_.com_error_after_change) : 0.0;
 }
 
 bool ParamEstimator::TakeResetFlag() {

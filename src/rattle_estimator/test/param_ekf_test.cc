@@ -37,6 +37,34 @@ TEST(ParamEkf, JacobianMatchesCentralDifferences) {
   }
 }
 
+// Predict propagates P by the transition's dense rows only: without process noise it must equal the dense
+// Phi P Phi' (Phi = I + F dt + (F dt)^2 / 2), for a P with every cross-covariance filled in.
+TEST(ParamEkf, SparsePropagationEqualsTheDenseTransition) {
+  ParamEkf ekf(Eigen::Vector3d(0.0037, -0.0003, -0.0025));
+  ekf.SetAttitudeBias(0.0087, 30.0);
+  ekf.SetComErrorSigma(0.005);
+  ekf.Initialize(Eigen::Vector3d(0.01, -0.02, 0.005), Eigen::Vector3d(0.2, -0.1, 0.3), Vec6::Constant(1e-6),
+                 rattle::Theta(9.6, 0.153, 0.143, 0.162), rattle::Theta(1.0, 1e-3, 1e-3, 1e-3));
+  rattle::Input u;
+  u << 0.1, -0.05, 0.02, 0.004, -0.006, 0.002;
+  const Eigen::Vector4d q = rattle::QuatFromAxisAngle(Eigen::Vector3d(1, -2, 0.5), 0.8);
+  ProcessNoise none;
+  none.accel_psd = none.alpha_psd = none.theta_random_walk = none.drag_uncertainty = 0.0;
+  none.com_product_correlation = 0.0;
+  for (int k = 0; k < 20; ++k) {  // fill the cross-covariances
+    ekf.Predict(u, q, 0.016, none);
+    ekf.Update(ekf.state().head<6>() + Vec6::Constant(1e-4), Vec6::Constant(1e-6));
+  }
+  const MatS f = ekf.Jacobian(ekf.state(), u, q);
+  const double dt = 0.016;
+  const MatS phi = MatS::Identity() + f * dt + 0.5 * (f * dt) * (f * dt);
+  MatS expected = phi * ekf.covariance() * phi.transpose();
+  // delta's Gauss-Markov drive is Predict's only noise left with these settings.
+  for (int i = 0; i < 3; ++i) expected(kDelta + i, kDelta + i) += 2.0 * 0.0087 * 0.0087 / 30.0 * dt;
+  ekf.Predict(u, q, dt, none);
+  EXPECT_LT((ekf.covariance() - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
+}
+
 TEST(ParamEkf, UpdateShrinksCovarianceAndKeepsItSymmetric) {
   ParamEkf ekf;
   Vec6 var = Vec6::Constant(1e-6);

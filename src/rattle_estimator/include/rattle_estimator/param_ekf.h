@@ -120,8 +120,8 @@ class ParamEkf {
   // dc back to 0 with variance sigma^2 per axis, cross-covariances cleared (a new belief c_b).
   void ResetComError(double sigma);
 
-  const VecS& state() const { return s_; }       // [v, omega, phi, delta]
-  const MatS& covariance() const { return p_; }  // of [v, omega, phi, delta]
+  const VecS& state() const { return s_; }       // [v, omega, phi, delta, dc]
+  const MatS& covariance() const { return p_; }  // of [v, omega, phi, delta, dc]
   Eigen::Vector3d attitude_error() const { return s_.segment<3>(kDelta); }
   Eigen::Vector3d com_error() const { return s_.segment<3>(kCom); }             // dc [m]
   Eigen::Vector3d com_estimate() const { return com_offset_ + s_.segment<3>(kCom); }  // c_b + dc [m]
@@ -132,7 +132,8 @@ class ParamEkf {
   }
   Eigen::Matrix4d theta_covariance() const;
 
-  // Continuous-time derivative of s = [v, omega, phi, delta] and its Jacobian (exposed for tests).
+  // Continuous-time derivative of s = [v, omega, phi, delta, dc] and its Jacobian (exposed for tests). Predict
+  // relies on the Jacobian's structure: rows of phi and dc zero, delta's rows only its diagonal.
   VecS Derivative(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
   MatS Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
   // The body wrench as the measured attitude's frame sees it (force rotated by delta, first order).

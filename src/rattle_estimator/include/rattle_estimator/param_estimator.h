@@ -107,6 +107,7 @@ class ParamEstimator {
   void ClearChangeWindow();
   rattle::Input WrenchAt(double t) const;
   bool Feasible(const rattle::Theta& theta) const;
+  double ComErrorAfterChange() const;  // dc's sigma after a model change [m]
   Vec6 VarianceOf(const Measurement& m) const;
 
   EstimatorSettings settings_;
