@@ -4,7 +4,6 @@
   <arg name="scenario"/>                            <!-- scenario YAML (required) -->
   <arg name="ns" default=""/>                       <!-- robot namespace, e.g. queen -->
   <arg name="manager" default="rattle_manager"/>    <!-- nodelet manager name -->
-  <arg name="manager_threads" default="8"/>          <!-- its worker threads (below) -->
   <arg name="start_manager" default="true"/>        <!-- false: load into an existing manager -->
   <arg name="real_time_factor" default="0"/>        <!-- > 0 overrides the scenario's -->
   <arg name="seed" default="-1"/>                   <!-- >= 0 overrides the scenario's -->
@@ -45,14 +44,7 @@
     <param name="sim_deterministic" value="$(arg deterministic)"/>
     <param name="sim_deterministic_drain" value="$(arg deterministic_drain)"/>
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
-          output="screen" required="true">
-      <!-- More worker threads than cores: in deterministic mode a component's gnc/ekf callback waits (blocks
-           its thread) while its worker plans; with nodelet's default (one per core, 2 here) a long global
-           plan and a local solve held both, and every other nodelet in the manager starved: FSW's FAM
-           stand-in sent no PMC command, the coordinator no heartbeat, the bridge handed back on the lost
-           heartbeat and the robot coasted out of its bounds with FSW's controller commanding into nothing. -->
-      <param name="num_worker_threads" value="$(arg manager_threads)"/>
-    </node>
+          output="screen" required="true"/>
 
     <node pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="sim" output="screen"
           args="load astrobee_sim_lite/Sim $(arg manager) --no-bond">

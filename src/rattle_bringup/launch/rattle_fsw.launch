@@ -86,11 +86,7 @@
   </group>
   <group if="$(arg mlp)" ns="/$(arg ns)">
     <node if="$(arg start_mlp_manager)" machine="rattle_mlp" pkg="nodelet" type="nodelet" name="$(arg mlp_manager)"
-          args="manager" output="screen" required="$(arg mlp_required)">
-      <!-- The MLP's 4 cores (nodelet's default, one per core, said here: in deterministic runs the planners'
-           callbacks wait for their workers, and on a 2-core machine two waits starved the coordinator). -->
-      <param name="num_worker_threads" value="4"/>
-    </node>
+          args="manager" output="screen" required="$(arg mlp_required)"/>
     <node machine="rattle_mlp" pkg="$(arg loader_pkg)" type="$(arg loader_type)" name="global_planner" output="screen"
           args="load rattle_planner/GlobalPlanner $(arg mlp_manager) --no-bond">
       <remap from="gnc/ekf" to="$(arg ekf_topic)"/>

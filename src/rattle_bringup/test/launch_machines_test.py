@@ -11,16 +11,11 @@ import roslaunch.xmlloader
 from rattle_tools import workspace
 
 LAUNCH = workspace.bringup_path("launch", "rattle_fsw.launch")
-ISS_LAUNCH = workspace.bringup_path("launch", "iss_rattle.launch")
-# In deterministic mode these components' gnc/ekf callbacks wait (each holding a manager thread) while their
-# workers compute: the one-process manager needs threads for them and for the rest (FSW's FAM stand-in, the
-# coordinator's heartbeat, the bridge), or a long plan starves FSW's FAM of its commands.
-BLOCKING_IN_DETERMINISTIC_MODE = ("global_planner", "local_planner", "control")
 
 
-def load(*args, launch=LAUNCH):
+def load(*args):
     loader = roslaunch.xmlloader.XmlLoader()
-    return roslaunch.config.load_config_default([(launch, ["scenario:=/tmp/none.yaml"] + list(args))], None,
+    return roslaunch.config.load_config_default([(LAUNCH, ["scenario:=/tmp/none.yaml"] + list(args))], None,
                                                 loader=loader, verbose=False)
 
 
@@ -47,14 +42,6 @@ class LaunchMachinesTest(unittest.TestCase):
     def test_bridge_asks_for_no_flight_mode_on_the_robot(self):
         config = load()
         self.assertIs(config.params["/handover/set_flight_mode"].value, False)
-
-    def test_the_one_process_manager_has_threads_beyond_the_blocking_components(self):
-        config = load("one_process:=true", "deterministic:=true", launch=ISS_LAUNCH)
-        nodes = {n.name for n in config.nodes}
-        self.assertTrue(set(BLOCKING_IN_DETERMINISTIC_MODE) <= nodes)
-        threads = [p.value for k, p in config.params.items() if k.endswith("/num_worker_threads")]
-        self.assertEqual(len(threads), 1)
-        self.assertGreaterEqual(threads[0], len(BLOCKING_IN_DETERMINISTIC_MODE) + 2)
 
 
 if __name__ == "__main__":
