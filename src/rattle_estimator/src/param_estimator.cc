@@ -190,9 +190,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     // dc is learnt once theta is: before, the torque it adds (- dc x F, through 1/I) is a product of two
     // unknowns the linearisation gets wrong, and learning both at once made the inertias overconfident
     // (held-out NEES 4 -> 500); until then it is a consider state, its spread weighing every update.
-    const Eigen::Vector4d relative =
-        ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(ekf_.theta().cwiseAbs());
-    const bool estimate_com = (relative.array() < settings_.com_learn_after).all();
+    const bool estimate_com = (RelativeSigma().array() < settings_.com_learn_after).all();
     last_update_ = ekf_.Update(z, variance, estimate_com);
     if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
     if (!(ekf_.com_estimate().norm() <= kMaxComOffset)) {  // not a robot's centre of mass: start dc again
@@ -241,8 +239,7 @@ bool ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   // innovations on the inertias (also through the gyroscopic coupling), so each block is tested once
   // its own parameters are learned to `change_converged` and have settled: a payload grasped while
   // the inertias are still unknown (a non-informative run) is still detected through the mass.
-  const rattle::Theta theta = ekf_.theta();
-  const Eigen::Vector4d relative = ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(theta.cwiseAbs());
+  const Eigen::Vector4d relative = RelativeSigma();
   const bool inertia_learned = (relative.tail<3>().array() < settings_.change_converged).all();
   // A large centre-of-mass offset couples the blocks (the origin's acceleration carries omega_dot x c); the
   // ISS robot's 4.6 mm does not (omega_dot x c ~ 1e-5 m/s^2 against F / m ~ 1e-2).
@@ -297,6 +294,10 @@ bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {
     ++counters_.com_updates;
   }
   return true;
+}
+
+Eigen::Vector4d ParamEstimator::RelativeSigma() const {
+  return ekf_.theta_covariance().diagonal().cwiseSqrt().cwiseQuotient(ekf_.theta().cwiseAbs());
 }
 
 double ParamEstimator::ComErrorAfterChange() const {

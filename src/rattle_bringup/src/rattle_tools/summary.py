@@ -33,8 +33,11 @@ def _angle_between(q1, q2):
     return 2.0 * math.acos(d)
 
 
+PARAM_NAMES = ("mass", "ixx", "iyy", "izz")  # theta's components, in order
+
+
 def _named(values):
-    return {"mass": float(values[0]), "ixx": float(values[1]), "iyy": float(values[2]), "izz": float(values[3])}
+    return {n: float(values[i]) for i, n in enumerate(PARAM_NAMES)}
 
 
 def _finite_or_none(x):
@@ -119,14 +122,13 @@ NEES_RUN_BAND = (0.484, 11.143)
 def learning_times(data, scenario, handover_at):
     """Per parameter, the stamp from which the relative error against the truth in force stays within
     LEARNED_WITHIN to the end (None: not learned at the end), from the start and from RATTLE's hand-over."""
-    names = ("mass", "ixx", "iyy", "izz")
     out = {}
     if not len(data.theta):
         return out
     t = np.asarray(data.estimate_t, float)
     truth = np.array([truth_theta_at(scenario, x) for x in t])
     rel = np.abs(np.asarray(data.theta, float) - truth) / truth
-    for i, n in enumerate(names):
+    for i, n in enumerate(PARAM_NAMES):
         bad = np.nonzero(rel[:, i] > LEARNED_WITHIN[i])[0]
         if len(bad) and bad[-1] == len(t) - 1:
             at = None
@@ -139,13 +141,12 @@ def learning_times(data, scenario, handover_at):
 
 def nees_per_parameter(data, scenario):
     """Time-averaged e_i^2 / sigma_i^2 per parameter (chi-square(1): mean 1), sampled as time_averaged_nees."""
-    names = ("mass", "ixx", "iyy", "izz")
     values = [(err / np.maximum(np.asarray(data.sigma[i], float), 1e-300)) ** 2
               for i, err in _nees_samples(data, scenario)]
     if not values:
         return None
     mean = np.mean(values, axis=0)
-    return {n: float(mean[i]) for i, n in enumerate(names)}
+    return {n: float(mean[i]) for i, n in enumerate(PARAM_NAMES)}
 
 
 def _estimator_report(data, truth, scenario):
@@ -153,12 +154,11 @@ def _estimator_report(data, truth, scenario):
     whether it is outside a run's band), per parameter, and when each parameter was learned."""
     if not len(data.theta):
         return None
-    names = ("mass", "ixx", "iyy", "izz")
     final, sigma = data.theta[-1], data.sigma[-1]
     nees, samples = time_averaged_nees(data, scenario)
     handover_at = (handover_report(data) or {}).get("rattle_in_control_at_s")
-    return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(names)},
-            "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(names)},
+    return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(PARAM_NAMES)},
+            "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(PARAM_NAMES)},
             "nees_time_averaged": nees, "nees_samples": samples,
             "nees_per_parameter": nees_per_parameter(data, scenario),
             "inconsistent": (bool(not NEES_RUN_BAND[0] <= nees <= NEES_RUN_BAND[1]) if nees is not None else None),

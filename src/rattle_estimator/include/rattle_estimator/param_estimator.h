@@ -108,6 +108,7 @@ class ParamEstimator {
   rattle::Input WrenchAt(double t) const;
   bool Feasible(const rattle::Theta& theta) const;
   double ComErrorAfterChange() const;  // dc's sigma after a model change [m]
+  Eigen::Vector4d RelativeSigma() const;  // sigma_i / |theta_i| at the current estimate
   Vec6 VarianceOf(const Measurement& m) const;
 
   EstimatorSettings settings_;
