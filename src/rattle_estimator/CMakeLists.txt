@@ -18,7 +18,7 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # Core: no roscpp.
-add_library(rattle_estimator_core src/settings.cc src/param_ekf.cc src/param_estimator.cc)
+add_library(rattle_estimator_core src/settings.cc src/param_ekf.cc src/param_estimator.cc src/thrust_calibration.cc)
 target_link_libraries(rattle_estimator_core Eigen3::Eigen ${rattle_core_LIBRARIES})
 
 # ROS layer, nodelet, offline bag replay.
@@ -60,7 +60,7 @@ if(CATKIN_ENABLE_TESTING)
   else()
     set(sim_lite_share ${astrobee_sim_lite_PREFIX}/share/astrobee_sim_lite)
   endif()
-  catkin_add_gtest(rattle_estimator_core_test test/param_ekf_test.cc test/param_estimator_test.cc
+  catkin_add_gtest(rattle_estimator_core_test test/param_ekf_test.cc test/param_estimator_test.cc test/thrust_calibration_test.cc
     test/settings_test.cc test/main.cc)
   target_link_libraries(rattle_estimator_core_test rattle_estimator_fixtures)
   target_compile_definitions(rattle_estimator_core_test PRIVATE

@@ -15,6 +15,7 @@
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/ComEstimate.h>
+#include <rattle_msgs/ThrustCalibration.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
@@ -82,6 +83,7 @@ const std::vector<std::pair<std::string, BagRecorder::Subscriber>>& BagRecorder:
       {ros::message_traits::datatype<sensor_msgs::Imu>(), &Subscribe<sensor_msgs::Imu>},
       {ros::message_traits::datatype<rattle_msgs::ParamEstimate>(), &Subscribe<rattle_msgs::ParamEstimate>},
       {ros::message_traits::datatype<rattle_msgs::ComEstimate>(), &Subscribe<rattle_msgs::ComEstimate>},
+      {ros::message_traits::datatype<rattle_msgs::ThrustCalibration>(), &Subscribe<rattle_msgs::ThrustCalibration>},
       {ros::message_traits::datatype<rattle_msgs::TubeState>(), &Subscribe<rattle_msgs::TubeState>},
       {ros::message_traits::datatype<ff_hw_msgs::PmcState>(), &Subscribe<ff_hw_msgs::PmcState>},
       {ros::message_traits::datatype<ff_msgs::FlightMode>(), &Subscribe<ff_msgs::FlightMode>},

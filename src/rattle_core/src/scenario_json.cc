@@ -79,7 +79,8 @@ std::string ScenarioToJson(const Scenario& s) {
      << Num(s.sim.watchdog_timeout) << "},\n";
   os << "  \"rattle\": {\"info_aware\": " << (s.rattle.info_aware ? "true" : "false") << ", \"gamma0\": "
      << List(s.rattle.gamma0) << ", \"alpha\": " << Num(s.rattle.alpha) << ", \"beta\": " << Num(s.rattle.beta)
-     << ", \"sigma_floor\": " << List(s.rattle.sigma_floor) << "},\n";
+     << ", \"sigma_floor\": " << List(s.rattle.sigma_floor)
+     << ", \"thrust_calibration\": " << (s.rattle.thrust_calibration ? "true" : "false") << "},\n";
   os << "  \"actuator\": " << Quote(ActuatorName(s.actuator)) << ",\n";
   os << "  \"fsw\": {\"initial_flight_mode\": " << Quote(s.fsw.initial_flight_mode) << ", \"default_flight_mode\": "
      << Quote(s.fsw.default_flight_mode) << ", \"pmc_timeout\": " << Num(s.fsw.pmc_timeout) << ", \"impeller_spinup\": "

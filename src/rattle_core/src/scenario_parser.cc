@@ -182,6 +182,7 @@ Scenario FromYaml(const YAML::Node& root) {
   Optional(root, "", "rattle", [&s](const YAML::Node& n, const std::string& p) {
     SettingsTable table(p);
     table.Add("info_aware", &s.rattle.info_aware);
+    table.Add("thrust_calibration", &s.rattle.thrust_calibration);
     DescribeInfoWeights(&s.rattle, &table);
     table.Load(n);
   });

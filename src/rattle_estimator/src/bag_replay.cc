@@ -95,6 +95,7 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
         const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
         inverse_fam.SetCenterOfMass(com);
         est.SetComOffset(com);
+        est.SetKnownMass(msg->inertia.m);  // the thrust-scale calibration's, as the live node
       }
       continue;
     } else if (topic == telemetry_topic) {

@@ -59,6 +59,21 @@ void EstimateToComMsg(const ParamEstimator& est, rattle_msgs::ComEstimate* msg) 
   }
 }
 
+void EstimateToCalibrationMsg(const ParamEstimator& est, rattle_msgs::ThrustCalibration* msg) {
+  msg->header.stamp = ros::Time(std::max(0.0, est.time()));
+  msg->header.frame_id = "body";
+  const ThrustCalibration& c = est.calibration();
+  msg->phase = static_cast<std::uint8_t>(c.phase());
+  msg->known_mass = c.known_mass();
+  msg->thrust_scale = c.scale();
+  msg->thrust_scale_sigma = c.scale_sigma();
+  for (int i = 0; i < 4; ++i) {
+    msg->theta[i] = c.theta()(i);
+    msg->sigma[i] = std::sqrt(std::max(0.0, c.covariance()(i, i)));
+    for (int j = 0; j < 4; ++j) msg->covariance[4 * i + j] = c.covariance()(i, j);
+  }
+}
+
 void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamped* msg) {
   msg->header.stamp = ros::Time(std::max(0.0, est.time()));
   msg->header.frame_id = "body";

@@ -47,6 +47,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 1000);
   pub_inertia_ = nh.advertise<geometry_msgs::InertiaStamped>(topics::kMobInertiaEst, 10, true);
   pub_com_ = nh.advertise<rattle_msgs::ComEstimate>(topics::kComEst, 1000);
+  pub_calibration_ = nh.advertise<rattle_msgs::ThrustCalibration>(topics::kCalibration, 1000);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 4000, &EstimatorRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_wrench_ =
       nh.subscribe(topics::kAppliedWrench, 4000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
@@ -74,9 +75,13 @@ void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
 
 void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
   // FSW's centre of mass (the choreographer's mob/inertia: the robot's configuration, or what the
-  // operator set after a grasp). Only the centre of mass is taken: mass and inertia are what RATTLE learns.
+  // operator set after a grasp), and its mass for the thrust-scale calibration (used only while the robot
+  // is still that robot: thrust_calibration.h). Mass and inertia are otherwise what RATTLE learns.
   const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!est_->SetKnownMass(msg->inertia.m)) {
+    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_estimator: mob/inertia mass rejected (not finite and positive): " << msg->inertia.m);
+  }
   const Eigen::Vector3d before = est_->com_offset();
   if (!est_->SetComOffset(com)) {
     ROS_WARN_STREAM_THROTTLE(5.0, "rattle_estimator: mob/inertia centre of mass rejected (non-finite or farther than "
@@ -128,9 +133,11 @@ void EstimatorRos::PublishIfDue() {
   EstimateToMsg(*est_, reset_since_publish_, change_since_publish_, &estimate_msg_);
   EstimateToInertiaMsg(*est_, &inertia_msg_);
   EstimateToComMsg(*est_, &com_msg_);
+  EstimateToCalibrationMsg(*est_, &calibration_msg_);
   pub_estimate_.publish(estimate_msg_);
   pub_inertia_.publish(inertia_msg_);
   pub_com_.publish(com_msg_);
+  pub_calibration_.publish(calibration_msg_);
   ++published_;
   reset_since_publish_ = change_since_publish_ = false;
   // On a fixed grid of stamps, so the average rate is publish_rate whatever the measurement rate.
@@ -182,6 +189,9 @@ void EstimatorRos::PublishDiagnostics() {
                      KeyValue("triangle_violations", c.triangle_violations),
                      KeyValue("projections", c.projections),
                      KeyValue("com_source", com_source_),
+                     KeyValue("calibration", CalibrationPhaseName(est_->calibration().phase())),
+                     KeyValue("thrust_scale", est_->calibration().scale()),
+                     KeyValue("thrust_scale_sigma", est_->calibration().scale_sigma()),
                      KeyValue("com_x", est_->com_offset().x()),
                      KeyValue("com_y", est_->com_offset().y()),
                      KeyValue("com_z", est_->com_offset().z()),

@@ -24,10 +24,13 @@ void InsertSorted(std::vector<Sample>* v, const Sample& s) {
 }  // namespace
 
 ParamEstimator::ParamEstimator(const EstimatorSettings& settings)
-    : settings_(settings), ekf_(settings.com_offset), window_(settings.change_window, Vec6::Zero()) {
+    : settings_(settings),
+      ekf_(settings.com_offset),
+      calibration_(settings.thrust_calibration, settings.known_mass_sigma, settings.calibration_lookback),
+      window_(settings.change_window, Vec6::Zero()) {
   settings_.Validate();
-  noise_.force_psd = settings.force_noise_psd;
-  noise_.torque_psd = settings.torque_noise_psd;
+  noise_.force_psd = settings.force_noise_psd + settings.actuator_force_psd;
+  noise_.torque_psd = settings.torque_noise_psd + settings.actuator_torque_psd;
   noise_.attitude_psd = settings.attitude_error_psd;
   noise_.accel_psd = settings.accel_noise_psd;
   noise_.alpha_psd = settings.alpha_noise_psd;
@@ -67,11 +70,14 @@ SampleStatus ParamEstimator::AddMeasurement(const Measurement& m) {
   return SampleStatus::kAccepted;
 }
 
-SampleStatus ParamEstimator::AddWrench(const WrenchSample& w) {
-  if (!std::isfinite(w.t) || !w.wrench.allFinite()) {
+SampleStatus ParamEstimator::AddWrench(const WrenchSample& raw) {
+  if (!std::isfinite(raw.t) || !raw.wrench.allFinite()) {
     ++counters_.rejected_nonfinite;
     return SampleStatus::kNonFinite;
   }
+  // What the PMCs blow: the commanded wrench from actuator_delay later (its stamp moved), low-passed.
+  WrenchSample w = raw;
+  w.t += settings_.actuator_delay;
   const auto same = std::find_if(wrenches_.begin(), wrenches_.end(),
                                  [&w](const WrenchSample& s) { return std::abs(s.t - w.t) < kSameStamp; });
   if (same != wrenches_.end()) {
@@ -79,7 +85,7 @@ SampleStatus ParamEstimator::AddWrench(const WrenchSample& w) {
     // controllers commanding in one tick, as FSW's does for a moment after each flight-mode change),
     // unless the interval it starts has already been integrated.
     if (!initialized_ || w.t > last_t_ - kSameStamp) {  // the interval it starts is not integrated yet
-      same->wrench = w.wrench;
+      same->wrench = ActuatorResponse(w, true);
       ++counters_.superseded;
       return SampleStatus::kAccepted;
     }
@@ -94,11 +100,36 @@ SampleStatus ParamEstimator::AddWrench(const WrenchSample& w) {
     ++counters_.rejected_out_of_order;
     return SampleStatus::kOutOfOrder;
   }
+  w.wrench = ActuatorResponse(w, false);
   InsertSorted(&wrenches_, w);
   newest_wrench_t_ = std::max(newest_wrench_t_, w.t);
   ++counters_.wrenches_used;
   if (wrenches_.size() > settings_.buffer_size) wrenches_.erase(wrenches_.begin());
   return SampleStatus::kAccepted;
+}
+
+rattle::Input ParamEstimator::ActuatorResponse(const WrenchSample& w, bool supersedes) {
+  // A first-order lag sampled at the commands' stamps, each command held until the next (the servo's
+  // response over one 16 ms tick, as the fit in settings.h). A superseding command redoes the last step.
+  const double tau = settings_.actuator_time_constant;
+  if (!(tau > 0.0)) return w.wrench;
+  if (supersedes) {
+    lag_state_ = lag_before_ + lag_gain_ * (w.wrench - lag_before_);
+    return lag_state_;
+  }
+  if (!(lag_t_ > -1e299)) {
+    lag_gain_ = 1.0;  // the first command: taken as settled
+    lag_before_ = w.wrench;
+  } else if (w.t > lag_t_) {
+    const double dt = std::min(w.t - lag_t_, settings_.max_age);
+    lag_gain_ = dt / (tau + dt);
+    lag_before_ = lag_state_;
+  } else {
+    return w.wrench;  // out of order before the first measurement: not filtered
+  }
+  lag_t_ = w.t;
+  lag_state_ = lag_before_ + lag_gain_ * (w.wrench - lag_before_);
+  return lag_state_;
 }
 
 int ParamEstimator::Process(bool flush) {
@@ -204,7 +235,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
       ClearChangeWindow();
     } else {
       if (!rattle::InertiaFeasible(ekf_.theta().tail<3>())) ++counters_.triangle_violations;
-      if (settings_.detect_model_change && TestModelChange(last_update_, m.t)) {
+      if (settings_.detect_model_change && (TestModelChange(last_update_, m.t) || TestDrift(m.t))) {
         // The parameters are re-learned from the prior's spread, and the kinematic states start again from
         // this measurement: between the change and its detection the velocity estimate lagged the truth by
         // far more than its covariance said (a learned model trusts its prediction), and left as it was, that
@@ -212,9 +243,11 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
         ekf_.InflateTheta(prior_variance_);
         ekf_.InflateComError(ComErrorAfterChange());
         ekf_.RestartKinematics(z, variance);
+        calibration_.OnModelChange(m.t);
       }
     }
   }
+  calibration_.Update(m.t, ekf_.theta(), ekf_.theta_covariance());
   ++counters_.measurements_used;
   last_t_ = m.t;
   last_q_ = q;
@@ -274,12 +307,41 @@ bool ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
     }
   }
   if (!(change_statistic_ > settings_.change_threshold)) return false;
+  OnChangeDetected(t);
+  return true;
+}
+
+void ParamEstimator::OnChangeDetected(double t) {
   ++counters_.model_changes;
   change_flag_ = true;
   holdoff_until_ = t + settings_.change_holdoff;
   learned_since_[0] = learned_since_[1] = 1e300;
   ClearChangeWindow();
-  return true;
+  drift_.t = -1e300;  // the next drift snapshot after the re-inflation
+}
+
+bool ParamEstimator::TestDrift(double t) {
+  // A consistent filter's estimate moves between two instants by a change whose covariance is P_then - P_now
+  // (the information gained meanwhile). A learned parameter that moves by far more drifts with a model it
+  // no longer fits: a change the innovation test is too slow to see where the actuators' error is white noise
+  // of its own (FSW's simulator's blower: a 3.7 kg grasp moved m by 8 % over 50 s, sigma 0.3 %, unflagged).
+  if (!(settings_.drift_period > 0.0)) return false;
+  const rattle::Theta theta = ekf_.theta();
+  const Eigen::Vector4d var = ekf_.theta_covariance().diagonal();
+  if (t < drift_.t + settings_.drift_period) return false;
+  bool drifted = false;
+  if (drift_.t > -1e299 && t >= holdoff_until_) {
+    for (int i = 0; i < 4; ++i) {
+      const double learned = std::sqrt(drift_.var(i)) / std::abs(drift_.theta(i)) < settings_.change_converged;
+      // The floor, a hundredth of the older variance: with no information gained no move is significant.
+      const double gained = std::max(drift_.var(i) - var(i), 0.01 * drift_.var(i));
+      const double d = theta(i) - drift_.theta(i);
+      if (learned && d * d > settings_.drift_threshold * gained) drifted = true;
+    }
+  }
+  drift_ = {t, theta, var};
+  if (drifted) OnChangeDetected(t);
+  return drifted;
 }
 
 bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {

@@ -29,6 +29,13 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("com_product_correlation", &s->com_product_correlation, Range::NonNegative());
   t->Add("com_learn_after", &s->com_learn_after, Range::Positive());
   t->Add("max_substep", &s->max_substep, Range::Positive());
+  t->Add("actuator_delay", &s->actuator_delay, Range::NonNegative());
+  t->Add("actuator_time_constant", &s->actuator_time_constant, Range::NonNegative());
+  t->Add("actuator_force_psd", &s->actuator_force_psd, Range::NonNegative());
+  t->Add("actuator_torque_psd", &s->actuator_torque_psd, Range::NonNegative());
+  t->Add("thrust_calibration", &s->thrust_calibration);
+  t->Add("known_mass_sigma", &s->known_mass_sigma, Range::NonNegative());
+  t->Add("calibration_lookback", &s->calibration_lookback, Range::NonNegative());
   t->Add("wrench_wait", &s->wrench_wait, Range::NonNegative());
   t->Add("max_latency", &s->max_latency, Range::Positive());
   t->Add("max_age", &s->max_age, Range::Positive());
@@ -39,6 +46,8 @@ void DescribeEstimatorSettings(EstimatorSettings* s, rattle::SettingsTable* t) {
   t->Add("change_converged", &s->change_converged, Range::Positive());
   t->Add("change_settle", &s->change_settle, Range::NonNegative());
   t->Add("change_holdoff", &s->change_holdoff, Range::NonNegative());
+  t->Add("drift_period", &s->drift_period, Range::NonNegative());
+  t->Add("drift_threshold", &s->drift_threshold, Range::Positive());
   t->Add("change_coupling_offset", &s->change_coupling_offset, Range::NonNegative());
   t->Add("min_mass", &s->min_mass, Range::Positive());
 }
@@ -72,6 +81,12 @@ EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
   s.attitude_error_psd = sigma_att * sigma_att / scenario.sim.publish_rate;
   s.attitude_bias_sigma = scenario.nav.attitude_bias;
   s.attitude_bias_time = scenario.nav.bias_time_constant;
+  s.thrust_calibration = scenario.rattle.thrust_calibration;
+  // The PMCs' response: FSW's simulator's (the defaults) unless the world blows exactly the FAM's model.
+  if (scenario.actuator != rattle::Actuator::kFswSim) {
+    s.actuator_delay = s.actuator_time_constant = 0.0;
+    s.actuator_force_psd = s.actuator_torque_psd = 0.0;
+  }
   return s;
 }
 

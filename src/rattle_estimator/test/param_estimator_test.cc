@@ -39,9 +39,12 @@ struct RunResult {
 
 // Simulates a run and feeds the estimator live (processing after every sample, as the nodelet does).
 RunResult Simulate(rattle::Scenario scenario, double t_end, const std::function<void(ParamEstimator*, double)>& hook = {},
-                   const astrobee_sim_lite::WrenchProfile& profile = Excitation()) {
+                   const astrobee_sim_lite::WrenchProfile& profile = Excitation(),
+                   const std::function<void(EstimatorSettings*)>& tune = {}) {
   astrobee_sim_lite::Simulator sim(scenario);
-  ParamEstimator est(SettingsFromScenario(scenario));
+  EstimatorSettings settings = SettingsFromScenario(scenario);
+  if (tune) tune(&settings);
+  ParamEstimator est(settings);
   SimFeedSink sink;
   sink.on_measurement = [&](const Measurement& m) {
     est.AddMeasurement(m);
@@ -217,6 +220,31 @@ TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
               mass_at_check, new_mass, 100 * err);
   EXPECT_GE(changes_after, 1);
   EXPECT_LT(err, 0.03);
+}
+
+// The drift test alone (the innovation test switched off by its threshold) sees the grasp and the mass is
+// re-learned; without it the change goes unseen.
+TEST(ParamEstimator, DriftRevealsAChangeTheInnovationTestMisses) {
+  const rattle::Scenario scenario = WithGrasp(DefaultScenario(), 50.0);
+  const double new_mass = scenario.robot.truth.mass + kPayloadMass;
+  for (const double period : {10.0, 0.0}) {
+    int changes_after = 0;
+    const RunResult r = Simulate(
+        scenario, kRunLength, [&](ParamEstimator* e, double t) { changes_after += e->TakeModelChangeFlag() && t >= 50.0; },
+        Excitation(), [period](EstimatorSettings* s) {
+          s->change_threshold = 1e12;
+          s->drift_period = period;
+        });
+    std::printf("drift period %.0f s: changes after the grasp %d, final mass %.4f (truth %.4f, sigma %.4f)\n", period,
+                changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)));
+    if (period > 0.0) {
+      EXPECT_EQ(r.counters.model_changes, 1u);
+      EXPECT_EQ(changes_after, 1);
+      EXPECT_LT(std::abs(r.theta(0) - new_mass), 3.0 * std::sqrt(r.cov(0, 0)));
+    } else {
+      EXPECT_EQ(r.counters.model_changes, 0u);
+    }
+  }
 }
 
 // A non-informative flight excites the mass but hardly the inertias: a grasp must still be detected

@@ -18,6 +18,10 @@ _OBSTACLES = "rattle/obstacles"
 _DIAGNOSTICS = "diagnostics"
 _PARAM_EST = "rattle/param_est"
 _COM_EST = "rattle/com_est"
+_CALIBRATION = "rattle/calibration"
+# rattle_msgs/ThrustCalibration's phases in which its theta is the robot's own (calibrated against a known mass).
+CALIBRATION_PHASES = {0: "off", 1: "waiting", 2: "calibrating", 3: "calibrated", 4: "uncalibrated"}
+_CALIBRATED_PHASES = (2, 3)
 _STATUS = "rattle/status"
 _GLOBAL_PLAN = "rattle/global_plan"
 _LOCAL_PLAN = "rattle/local_plan"
@@ -28,7 +32,7 @@ TUBE_PARTS = ("force_error", "mass", "white", "bias", "latency")  # rattle_msgs/
 _HEARTBEAT = "heartbeat"
 # What read() deserializes (by the end of the topic name).
 _READ = (_TRUTH_POSE, _TRUTH_TWIST, _EKF, _WRENCH, _BRIDGE_WRENCH, _HANDOVER, _FSW_INERTIA, _COMMAND, _OBSTACLES,
-         _DIAGNOSTICS, _PARAM_EST, _COM_EST, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
+         _DIAGNOSTICS, _PARAM_EST, _COM_EST, _CALIBRATION, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
 
 
 class RunData:
@@ -47,6 +51,12 @@ class RunData:
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
         self.estimate_t, self.theta, self.sigma, self.covariance = [], [], [], []
+        # rattle/calibration: (t, phase, thrust_scale, its sigma, known_mass, theta, sigma, covariance). When the
+        # last one is calibrated, finish() makes theta / sigma / covariance the robot's parameters from it and
+        # keeps rattle/param_est's (relative to the FAM's thrust model) as fam_theta / fam_sigma.
+        self.calibration = []
+        self.calibrated = False
+        self.fam_theta, self.fam_sigma = [], []
         self.estimate_resets = 0
         self.model_changes = 0   # model changes the estimator detected (covariance re-inflated)
         self.diagnostics = {}    # name -> {key: value} of the latest message
@@ -66,8 +76,15 @@ class RunData:
         self.tube_excursions, self.tube_reinitialisations = 0, 0
 
     def finish(self):
+        if self.calibration and self.calibration[-1][1] in _CALIBRATED_PHASES:
+            self.calibrated = True
+            self.fam_theta, self.fam_sigma = self.theta, self.sigma
+            self.estimate_t = [c[0] for c in self.calibration]
+            self.theta = [c[5] for c in self.calibration]
+            self.sigma = [c[6] for c in self.calibration]
+            self.covariance = [c[7] for c in self.calibration]
         for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
-                     "wrench", "bridge_wrench_t", "bridge_wrench", "command_t", "command", "estimate_t", "theta", "sigma", "covariance", "weights_t", "gamma",
+                     "wrench", "bridge_wrench_t", "bridge_wrench", "command_t", "command", "estimate_t", "theta", "sigma", "covariance", "fam_theta", "fam_sigma", "weights_t", "gamma",
                      "weights_sigma", "weights_active", "tube_t", "tube_sigma_mass", "tube_mass", "tube_z_max",
                      "tube_state_t", "tube_nominal", "tube_inside"):
             setattr(self, name, np.asarray(getattr(self, name), dtype=float))
@@ -272,6 +289,11 @@ def _read(path, bulk):
             data.covariance.append(list(msg.covariance))
             data.estimate_resets = msg.reset_count
             data.model_changes = msg.model_change_count
+        elif topic.endswith(_CALIBRATION):
+            vals = list(msg.theta) + list(msg.sigma) + [msg.thrust_scale]
+            data.non_finite += 0 if _finite(vals) else 1
+            data.calibration.append((msg.header.stamp.to_sec(), msg.phase, msg.thrust_scale, msg.thrust_scale_sigma,
+                                     msg.known_mass, list(msg.theta), list(msg.sigma), list(msg.covariance)))
         elif topic.endswith(_COM_EST):
             data.com_estimate = (msg.header.stamp.to_sec(), list(msg.com), list(msg.sigma), list(msg.com_believed))
         elif topic.endswith(_STATUS):

@@ -33,6 +33,12 @@
                                   #   beside_start (inside the planners' margin, not touching: an escape)
     route: {clearance: 0.03}      # reject draws with no route keeping this beyond contact at zero error
     nav: {}                       # the draws' nav: block, replacing the base's ({}: the schema's defaults)
+    actuator: fsw_sim             # the draws' actuator (else the base's)
+    rattle: {thrust_calibration: true}   # merged over the base's rattle: block
+    fsw: {robot_config: [a.config, b.config]}   # merged over the base's fsw: block; a robot_config list is
+                                  #   drawn from uniformly (paths relative to the family file)
+    truth: {mass_known: 0.005}    # FSW is configured with the drawn mass (fsw.inertia.mass), off by a
+                                  #   relative normal error of this sigma (the robot's own mass is measured)
 
 With `walls`, the start is drawn before the first wall and the goal after the last. Base events whose
 obstacle lands on a drawn start or goal are dropped. Every section is optional (absent: the base's value). A draw is a complete scenario file, validated by the
@@ -53,7 +59,7 @@ from rattle_tools.workspace import InputError
 
 MAX_ATTEMPTS = 200
 _SECTIONS = {"family", "base", "seed", "draws", "obstacles", "start_goal", "truth", "payload", "astronaut", "noise",
-             "module", "walls", "route", "nav"}
+             "module", "walls", "route", "nav", "actuator", "rattle", "fsw"}
 _PLACEMENTS = ("anywhere", "on_path", "beside_path", "beside_start")
 ROUTE_RESOLUTION = 0.03  # [m] grid of the route checks (rattle_tools.route)
 
@@ -143,6 +149,23 @@ class Family:
                     raise InputError("family: truth.%s must be a number of metres in [0, 0.05], not %r" % (key, t[key]))
             if "com_error" in t and "com_offset" not in t:
                 raise InputError("family: truth.com_error needs truth.com_offset (the error is about the drawn one)")
+            if "mass_known" in t:
+                if "mass" not in t:
+                    raise InputError("family: truth.mass_known needs truth.mass (FSW's belief is about the drawn one)")
+                if not (isinstance(t["mass_known"], (int, float)) and 0.0 <= t["mass_known"] <= 0.1):
+                    raise InputError("family: truth.mass_known must be a relative error in [0, 0.1], not %r" %
+                                     (t["mass_known"],))
+        if "actuator" in s and s["actuator"] not in ("fam", "fsw_sim", "ideal"):
+            raise InputError("family: actuator must be one of fam, fsw_sim, ideal, not %r" % (s["actuator"],))
+        for block in ("rattle", "fsw"):
+            if block in s and not isinstance(s[block], dict):
+                raise InputError("family: %s must be a mapping (merged over the base's %s: block)" % (block, block))
+        configs = (s.get("fsw") or {}).get("robot_config")
+        if configs is not None:
+            for c in configs if isinstance(configs, list) else [configs]:
+                if not isinstance(c, str) or not os.path.isfile(self._relative(c)):
+                    raise InputError("family: fsw.robot_config %r is not a file (paths are relative to %s)" %
+                                     (c, os.path.dirname(self.path)))
         for event in ("payload", "astronaut"):
             if event in s:
                 p = s[event].get("probability", 1.0)
@@ -181,6 +204,9 @@ class Family:
             c = (s["route"] or {}).get("clearance", 0.03)
             if not isinstance(c, (int, float)) or not 0.0 <= c < 1.0:
                 raise InputError("family: route.clearance must be a number of metres in [0, 1), not %r" % c)
+
+    def _relative(self, path):
+        return path if os.path.isabs(path) else os.path.join(os.path.dirname(self.path), path)
 
     def draw(self, k):
         """(scenario dict for YAML, attempts) of draw k (k >= 1); InputError if no valid draw was found."""
@@ -283,6 +309,11 @@ class Family:
                 fsw = dict(text.get("fsw") or {})
                 fsw["inertia"] = dict(fsw.get("inertia") or {}, com_offset=_round(configured, 5))
                 text["fsw"] = fsw
+            if "mass_known" in t:
+                fsw = dict(text.get("fsw") or {})
+                believed = truth["mass"] * (1.0 + float(t["mass_known"]) * rng.standard_normal())
+                fsw["inertia"] = dict(fsw.get("inertia") or {}, mass=float(np.round(believed, 4)))
+                text["fsw"] = fsw
         robot["truth"] = truth
         text["robot"] = robot
         # A base event whose obstacle lands on the drawn start or goal is dropped (an astronaut appearing on
@@ -316,6 +347,17 @@ class Family:
                 text["nav"] = copy.deepcopy(s["nav"])
             else:
                 text.pop("nav", None)
+        if "actuator" in s:
+            text["actuator"] = s["actuator"]
+        if "rattle" in s:
+            text["rattle"] = dict(text.get("rattle") or {}, **s["rattle"])
+        if "fsw" in s:
+            fsw = dict(text.get("fsw") or {}, **{k: v for k, v in s["fsw"].items() if k != "robot_config"})
+            configs = s["fsw"].get("robot_config")
+            if configs is not None:
+                configs = configs if isinstance(configs, list) else [configs]
+                fsw["robot_config"] = os.path.abspath(self._relative(configs[int(rng.integers(len(configs)))]))
+            text["fsw"] = fsw
         if "noise" in s:
             scale = rng.uniform(*_range(s["noise"], "scale"))
             noise = dict(text.get("noise") or {})

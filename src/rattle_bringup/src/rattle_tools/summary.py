@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 
-from rattle_tools import geometry
+from rattle_tools import bag_data, geometry
 
 
 def clearances(data, scenario):
@@ -149,6 +149,17 @@ def nees_per_parameter(data, scenario):
     return {n: float(mean[i]) for i, n in enumerate(PARAM_NAMES)}
 
 
+def _calibration_report(data):
+    """The thrust-scale calibration at the end (rattle/calibration), or None when the run has none."""
+    if not data.calibration:
+        return None
+    t, phase, k, k_sigma, known_mass = data.calibration[-1][:5]
+    frozen = next((c[0] for c in data.calibration if c[1] == 3), None)
+    return {"phase": bag_data.CALIBRATION_PHASES.get(phase, str(phase)), "thrust_scale": k,
+            "thrust_scale_sigma": k_sigma, "known_mass": known_mass, "frozen_at_s": frozen,
+            "fam_relative_estimate": _named(data.fam_theta[-1]) if data.calibrated and len(data.fam_theta) else None}
+
+
 def _estimator_report(data, truth, scenario):
     """Final relative errors, whether the truth lies within 3 sigma per parameter, the time-averaged NEES (and
     whether it is outside a run's band), per parameter, and when each parameter was learned."""
@@ -164,8 +175,10 @@ def _estimator_report(data, truth, scenario):
             "inconsistent": (bool(not NEES_RUN_BAND[0] <= nees <= NEES_RUN_BAND[1]) if nees is not None else None),
             "learned": learning_times(data, scenario, handover_at),
             # With FSW's simulator's blower (actuator: fsw_sim) the applied force is not what the FAM's model
-            # says: theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
-            "relative_to": "fam_thrust_model" if scenario.get("actuator") == "fsw_sim" else "robot",
+            # says: uncalibrated, theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
+            "relative_to": ("robot (thrust scale calibrated against mob/inertia's mass)" if data.calibrated else
+                            "fam_thrust_model" if scenario.get("actuator") == "fsw_sim" else "robot"),
+            "calibration": _calibration_report(data),
             "resets": int(data.estimate_resets), "model_changes": int(data.model_changes),
             "estimates": int(len(data.theta)), "centre_of_mass": _com_report(data, scenario)}
 

@@ -129,6 +129,11 @@ struct NavSpec {
 // The `rattle:` block: COVARWEIGHT's settings (defaults in InfoWeightSettings) and the mode.
 struct RattleSpec : InfoWeightSettings {
   bool info_aware = true;  // information-aware local planning
+  // The robot starts as FSW's configuration (fsw.inertia's mass) knows it: the estimator calibrates the
+  // thrust scale against that mass until the first model change (rattle_estimator/thrust_calibration.h).
+  // false: the mass is unknown from the start (the paper's protocol), the estimate relative to the FAM's
+  // thrust model.
+  bool thrust_calibration = false;
 };
 
 // Scenario events. Each is handled with std::visit, so a new event type is a compile error

@@ -38,6 +38,7 @@ constexpr char kMobStop[] = "mob/stop";
 constexpr char kHeartbeat[] = "heartbeat";                   // ff_msgs/Heartbeat
 constexpr char kParamEst[] = "rattle/param_est";             // rattle_msgs/ParamEstimate
 constexpr char kComEst[] = "rattle/com_est";                 // rattle_msgs/ComEstimate
+constexpr char kCalibration[] = "rattle/calibration";       // rattle_msgs/ThrustCalibration
 constexpr char kObstacles[] = "rattle/obstacles";            // rattle_msgs/EllipsoidArray (latched)
 constexpr char kGlobalPlan[] = "rattle/global_plan";         // rattle_msgs/Plan (latched)
 constexpr char kGlobalPlanMarkers[] = "rattle/global_plan/markers";  // visualization_msgs/MarkerArray: tree, path

@@ -6,6 +6,7 @@
 #include <geometry_msgs/WrenchStamped.h>
 #include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/ThrustCalibration.h>
 
 #include "rattle_estimator/param_estimator.h"
 
@@ -23,6 +24,9 @@ void EstimateToMsg(const ParamEstimator& est, bool reset, bool model_change, rat
 
 // Current centre-of-mass estimate -> rattle/com_est.
 void EstimateToComMsg(const ParamEstimator& est, rattle_msgs::ComEstimate* msg);
+
+// Current thrust-scale calibration and the robot's parameters it gives -> rattle/calibration.
+void EstimateToCalibrationMsg(const ParamEstimator& est, rattle_msgs::ThrustCalibration* msg);
 
 // Current estimate -> mob/inertia_est (principal axes = body axes, the estimated centre of mass).
 void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamped* msg);

@@ -10,6 +10,7 @@
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <rattle_msgs/ComEstimate.h>
+#include <rattle_msgs/ThrustCalibration.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
@@ -62,6 +63,7 @@ class EstimatorRos {
   rattle::SharedPublisher<rattle_msgs::ParamEstimate> pub_estimate_;
   rattle::SharedPublisher<geometry_msgs::InertiaStamped> pub_inertia_;
   rattle::SharedPublisher<rattle_msgs::ComEstimate> pub_com_;
+  rattle::SharedPublisher<rattle_msgs::ThrustCalibration> pub_calibration_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
   rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf once processed
@@ -69,6 +71,7 @@ class EstimatorRos {
   ros::WallTimer diag_timer_;
   rattle_msgs::ParamEstimate estimate_msg_;
   rattle_msgs::ComEstimate com_msg_;
+  rattle_msgs::ThrustCalibration calibration_msg_;
   geometry_msgs::InertiaStamped inertia_msg_;
 };
 

@@ -12,6 +12,7 @@
 
 #include "rattle_estimator/param_ekf.h"
 #include "rattle_estimator/settings.h"
+#include "rattle_estimator/thrust_calibration.h"
 
 namespace rattle_estimator {
 
@@ -58,6 +59,8 @@ class ParamEstimator {
   explicit ParamEstimator(const EstimatorSettings& settings);
 
   SampleStatus AddMeasurement(const Measurement& m);
+  // `w` as the inverse FAM computed it from the commands; the estimator models the PMCs' response to it
+  // (settings' actuator_delay and actuator_time_constant).
   SampleStatus AddWrench(const WrenchSample& w);
 
   // Processes every pending measurement whose interval is covered; returns how many. With
@@ -82,6 +85,11 @@ class ParamEstimator {
                         : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * settings_.com_error_sigma * settings_.com_error_sigma);
   }
 
+  // The robot's own mass (mob/inertia's) for the thrust-scale calibration; false for a bad one.
+  bool SetKnownMass(double mass) { return calibration_.SetKnownMass(mass); }
+  // The calibration and the robot's parameters it gives (theta() is relative to the FAM's thrust model).
+  const ThrustCalibration& calibration() const { return calibration_; }
+
   bool initialized() const { return initialized_; }
   double time() const { return last_t_; }  // stamp of the last processed measurement
   rattle::Theta theta() const { return initialized_ ? ekf_.theta() : settings_.prior_theta; }
@@ -92,6 +100,9 @@ class ParamEstimator {
   const EstimatorCounters& counters() const { return counters_; }
   const UpdateResult& last_update() const { return last_update_; }
   const EstimatorSettings& settings() const { return settings_; }
+  // The wrench the estimator models as acting at t: the applied wrench through the actuator response (kept
+  // only from the last processed measurement on).
+  rattle::Input ModelledWrenchAt(double t) const { return WrenchAt(t); }
   // Latest model-change test statistic (0 while the model is not yet learned).
   double change_statistic() const { return change_statistic_; }
 
@@ -104,17 +115,23 @@ class ParamEstimator {
   void Propagate(double t0, double t1, const Eigen::Vector4d& q0, const Eigen::Vector4d& q1);
   // True when a model change is detected at t (counted, flagged; the caller re-inflates).
   bool TestModelChange(const UpdateResult& r, double t);
+  // True when a learned parameter moved between drift snapshots by far more than the information gained
+  // allows (counted, flagged like TestModelChange).
+  bool TestDrift(double t);
+  void OnChangeDetected(double t);
   void ClearChangeWindow();
   rattle::Input WrenchAt(double t) const;
   bool Feasible(const rattle::Theta& theta) const;
   double ComErrorAfterChange() const;  // dc's sigma after a model change [m]
   Eigen::Vector4d RelativeSigma() const;  // sigma_i / |theta_i| at the current estimate
   Vec6 VarianceOf(const Measurement& m) const;
+  rattle::Input ActuatorResponse(const WrenchSample& w, bool supersedes);  // the lagged wrench from w
 
   EstimatorSettings settings_;
   ProcessNoise noise_;
   rattle::Theta prior_variance_;
   ParamEkf ekf_;
+  ThrustCalibration calibration_;
   bool initialized_ = false;
   double last_t_ = -1e300;
   Eigen::Vector4d last_q_ = Eigen::Vector4d(0, 0, 0, 1);
@@ -125,6 +142,11 @@ class ParamEstimator {
   EstimatorCounters counters_;
   UpdateResult last_update_;
   std::function<void()> on_processed_;
+  // The actuator lag's state: after and before the last command, that command's gain and (delayed) stamp.
+  rattle::Input lag_state_ = rattle::Input::Zero();
+  rattle::Input lag_before_ = rattle::Input::Zero();
+  double lag_gain_ = 1.0;
+  double lag_t_ = -1e300;
   bool reset_flag_ = false;
   bool change_flag_ = false;
 
@@ -138,7 +160,12 @@ class ParamEstimator {
   int window_count_[2] = {0, 0};
   double holdoff_until_ = -1e300;
   double change_statistic_ = 0.0;
-  double learned_since_[2] = {1e300, 1e300};  // per block: time since which its parameters are learned
+  double learned_since_[2] = {1e300, 1e300};
+  struct DriftSnapshot {
+    double t = -1e300;
+    rattle::Theta theta = rattle::Theta::Zero();
+    Eigen::Vector4d var = Eigen::Vector4d::Zero();
+  } drift_;  // per block: time since which its parameters are learned
 };
 
 }  // namespace rattle_estimator

@@ -57,8 +57,28 @@ struct EstimatorSettings {
   // dc's second-order products as noise correlated over this [s] (ParamEkf::Predict): the time the factors
   // stay unlearned (the inertias take 20-40 s of excitation). 5 s: held-out NEES 6.47; 20 s: 5.40.
   double com_product_correlation = 20.0;
-  double com_learn_after = 0.02;       // dc is learnt (else only considered) once every sigma_i / theta_i is below this
+  double com_learn_after = 0.05;       // dc is learnt (else only considered) once every sigma_i / theta_i is below this
   double max_substep = 0.02;           // longest propagation sub-step [s]
+
+  // What the PMCs blow against what the inverse FAM says (FSW's FAM's model: instantaneous nozzles). The
+  // defaults are the PMCs of FSW's own simulator (nasa/astrobee gnc/pmc/src/pmc_sim.cc: each servo a PID
+  // and a DC motor through a geared backlash, 63 % of a step at 64 ms), fitted to its blower's wrench: the
+  // applied wrench delayed by actuator_delay and low-passed with actuator_time_constant (a 62.5 Hz
+  // stream: 0.032 s and 0.024 s took the residual force from 6.2e-3 to 1.5e-3 N rms in iss_fsw_sim), and the
+  // rest as white noise of these densities (its measured ones: force 2.5e-7 to 9.2e-7 N^2 s, torque 2e-9
+  // to 1e-8 (N m)^2 s). 0 for a world that blows the FAM's model (SettingsFromScenario, `actuator: fam`).
+  double actuator_delay = 0.032;           // [s]
+  double actuator_time_constant = 0.024;   // [s]
+  double actuator_force_psd = 1e-6;        // [N^2 s]
+  double actuator_torque_psd = 1e-8;       // [(N m)^2 s]
+  // Thrust-scale calibration (thrust_calibration.h): true when the robot starts as FSW's configuration
+  // knows it, so that mob/inertia's mass (known to known_mass_sigma, relative) calibrates what the PMCs
+  // blow against the FAM's model until the first model change; k is then frozen at its value from
+  // calibration_lookback before the detection. false (the default: the paper's protocol, the mass unknown
+  // from the start): the parameters are relative to the FAM's thrust model.
+  bool thrust_calibration = false;
+  double known_mass_sigma = 0.005;
+  double calibration_lookback = 20.0;    // [s] (two drift periods: a drift is seen up to that late)
 
   // Process a measurement at t once a wrench stamped after t - wrench_wait arrived [s]. 0: after t, which
   // makes the result independent of arrival order (with 4 ms, a replay of a run with gnc/ekf's latency
@@ -76,6 +96,11 @@ struct EstimatorSettings {
   double change_converged = 0.01;      // testing starts once every sigma_i / theta_i is below this ...
   double change_settle = 5.0;          // ... continuously for this long [s] (EKF transients decay first)
   double change_holdoff = 5.0;         // [s] after a detection before the next test
+  // The drift test (ParamEstimator::TestDrift): every drift_period [s] (0: off), a parameter learned to
+  // change_converged that moved by more than sqrt(drift_threshold) x the standard deviation of the
+  // information gained since the last snapshot is a model change.
+  double drift_period = 10.0;
+  double drift_threshold = 36.0;
   double change_coupling_offset = 0.02;  // a CoM offset above this [m] tests the mass only with the inertias learned
   double min_mass = 0.1;               // feasibility floor [kg]
 
