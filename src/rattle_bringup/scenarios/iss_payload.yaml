@@ -21,7 +21,9 @@ noise:
   process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
   measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
 rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")
-# Flown through FSW's interfaces (the default `actuator: fam`): the FAM's nozzles and PMCs, the flight mode
+# Flown through FSW's interfaces: the FAM's nozzles and, by default (`actuator: fsw_sim`), the PMCs of FSW's
+# own simulator (gnc/pmc/src/pmc_sim.cc: x 1.28 of the FAM's thrust model, servo lag), whose thrust scale
+# the estimator calibrates against FSW's configured mass (rattle.thrust_calibration), the flight mode
 # ("off" at first, as on the ISS), FSW's controller holding the robot until the bridge hands over.
 # gnc/ekf's errors beyond white noise are on: a slow 5 mm position bias, the 0.5 deg attitude bias, 16 ms
 # latency and 1 % drops (the `nav:` defaults but the bias). The controller's tube bounds them (README, "The

@@ -43,6 +43,10 @@ class ReplayLaunchTest(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         with open(os.path.join(run, "summary.json")) as f:
             summary = json.load(f)
+        # rattle/param_est's last estimate (relative to the FAM's thrust model); the summary's `estimate` is the
+        # robot's own when the thrust scale was calibrated (rattle/calibration).
+        calibration = summary["estimator"]["calibration"] or {}
+        recorded = calibration.get("fam_relative_estimate") or summary["estimate"]
         port = free_port()
         env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1",
                    ROS_LOG_DIR=os.path.join(self.tmp, "logs"))
@@ -59,7 +63,7 @@ class ReplayLaunchTest(unittest.TestCase):
               (replayed["estimates"], replayed["recorded_estimates"], replayed["max_relative_difference"]))
         self.assertEqual(replayed["estimates"], replayed["recorded_estimates"])
         self.assertLess(replayed["max_relative_difference"], 1e-4)
-        for name, value in summary["estimate"].items():  # the summary's estimate is the last recorded one
+        for name, value in recorded.items():
             self.assertAlmostEqual(replayed["replayed_at_recorded_final"][name] / value, 1.0, delta=1e-4)
         self.assertTrue(os.path.isfile(os.path.join(out, "replay_estimates.png")))
 
@@ -77,8 +81,8 @@ class ReplayLaunchTest(unittest.TestCase):
         with open(estimate) as f:
             theta = json.load(f)["theta"]
         for value, name in zip(theta, ("mass", "ixx", "iyy", "izz")):
-            print("robot-topic replay %s: %.9g (live %.9g)" % (name, value, summary["estimate"][name]))
-            self.assertAlmostEqual(value / summary["estimate"][name], 1.0, delta=1e-3)
+            print("robot-topic replay %s: %.9g (live %.9g)" % (name, value, recorded[name]))
+            self.assertAlmostEqual(value / recorded[name], 1.0, delta=1e-3)
         refused = subprocess.run([RATTLE, "replay", ekf_bag, "--scenario", os.path.join(run, "scenario.yaml")],
                                  capture_output=True, text=True, timeout=120)
         self.assertEqual(refused.returncode, 2, refused.stdout + refused.stderr)

@@ -220,6 +220,12 @@ Scenario FromYaml(const YAML::Node& root) {
     table.Load(n);
   });
   if (FliesThroughFam(s.actuator)) DeriveFamLimits(root, &s);
+  // rattle.thrust_calibration's default: the robot starts as FSW's configuration knows it when its true mass is
+  // the configured one (the scenario says so by not giving the two apart).
+  const YAML::Node rattle = root["rattle"];
+  if (!(rattle && rattle.IsMap() && rattle["thrust_calibration"])) {
+    s.rattle.thrust_calibration = s.robot.truth.mass == s.fsw.inertia.mass;
+  }
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
   return s;

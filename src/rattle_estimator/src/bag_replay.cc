@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rattle_core/lagged_input.h"
 #include "rattle_core/topics.h"
 #include "rattle_estimator/conversions.h"
 #include "rattle_fsw_bridge/conversions.h"
@@ -73,6 +74,8 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   rosbag::View view(bag, rosbag::TopicQuery(topics));
   ParamEstimator est(settings);
   rattle_fsw_bridge::InverseFam inverse_fam;
+  using StampedCounts = std::pair<std::array<std::uint8_t, rattle::fam::kModules>, double>;
+  rattle::LaggedInput<StampedCounts> telemetry;
   double first = std::numeric_limits<double>::infinity();
   for (const rosbag::MessageInstance& m : view) {
     ++r.messages;
@@ -103,7 +106,7 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       std::array<std::uint8_t, rattle::fam::kModules> counts;
       std::string reason;
       if (msg && rattle_fsw_bridge::ImpellerCountsFromMsg(*msg, &counts, &reason)) {
-        inverse_fam.ObserveSpeeds(counts, msg->header.stamp.toSec());
+        telemetry.Push(msg->header.stamp.toSec(), {counts, msg->header.stamp.toSec()});
       }
       continue;
     } else if (topic == pmc_topic) {
@@ -111,6 +114,8 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       rattle_fsw_bridge::NozzleCommand command;
       std::string reason;
       if (!msg || !rattle_fsw_bridge::NozzleCommandFromMsg(*msg, &command, &reason)) continue;
+      // The telemetry due at this command, at the bridge's lag (InverseFamRos: the same corrections as live).
+      telemetry.ApplyDue(msg->header.stamp.toSec(), [&](const StampedCounts& c) { inverse_fam.ObserveSpeeds(c.first, c.second); });
       const rattle_fsw_bridge::InverseFamOutput out = inverse_fam.Apply(command, msg->header.stamp.toSec());
       if (out.status == rattle_fsw_bridge::InverseFamStatus::kNoInertia) {
         ++r.wrenches_without_inertia;

@@ -317,7 +317,7 @@ void ParamEstimator::OnChangeDetected(double t) {
   holdoff_until_ = t + settings_.change_holdoff;
   learned_since_[0] = learned_since_[1] = 1e300;
   ClearChangeWindow();
-  drift_.t = -1e300;  // the next drift snapshot after the re-inflation
+  drift_count_ = 0;  // snapshots again from the re-inflated estimate
 }
 
 bool ParamEstimator::TestDrift(double t) {
@@ -326,20 +326,25 @@ bool ParamEstimator::TestDrift(double t) {
   // no longer fits: a change the innovation test is too slow to see where the actuators' error is white noise
   // of its own (FSW's simulator's blower: a 3.7 kg grasp moved m by 8 % over 50 s, sigma 0.3 %, unflagged).
   if (!(settings_.drift_period > 0.0)) return false;
+  const double step = settings_.drift_period / kDriftSteps;
+  const int newest = (drift_next_ + kDriftSteps) % (kDriftSteps + 1);
+  if (drift_count_ > 0 && t < drift_[newest].t + step) return false;
   const rattle::Theta theta = ekf_.theta();
   const Eigen::Vector4d var = ekf_.theta_covariance().diagonal();
-  if (t < drift_.t + settings_.drift_period) return false;
   bool drifted = false;
-  if (drift_.t > -1e299 && t >= holdoff_until_) {
+  if (drift_count_ == kDriftSteps + 1 && t >= holdoff_until_) {
+    const DriftSnapshot& then = drift_[drift_next_];  // the oldest kept: a drift_period ago
     for (int i = 0; i < 4; ++i) {
-      const double learned = std::sqrt(drift_.var(i)) / std::abs(drift_.theta(i)) < settings_.change_converged;
+      const bool learned = std::sqrt(then.var(i)) / std::abs(then.theta(i)) < settings_.change_converged;
       // The floor, a hundredth of the older variance: with no information gained no move is significant.
-      const double gained = std::max(drift_.var(i) - var(i), 0.01 * drift_.var(i));
-      const double d = theta(i) - drift_.theta(i);
+      const double gained = std::max(then.var(i) - var(i), 0.01 * then.var(i));
+      const double d = theta(i) - then.theta(i);
       if (learned && d * d > settings_.drift_threshold * gained) drifted = true;
     }
   }
-  drift_ = {t, theta, var};
+  drift_[drift_next_] = {t, theta, var};
+  drift_next_ = (drift_next_ + 1) % (kDriftSteps + 1);
+  drift_count_ = std::min(drift_count_ + 1, kDriftSteps + 1);
   if (drifted) OnChangeDetected(t);
   return drifted;
 }

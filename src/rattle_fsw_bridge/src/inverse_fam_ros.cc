@@ -96,9 +96,10 @@ bool InverseFamRos::Reconstruct(const ff_hw_msgs::PmcCommand& msg) {
     return false;
   }
   const double t = msg.header.stamp.toSec();
-  if (lockstep_.on()) {
-    telemetry_inputs_.ApplyDue(t, [&](const Telemetry& m) { ObserveTelemetry(m.counts, m.t); });
-  }
+  // Telemetry is taken at a fixed lag behind the commands, paced or deterministic, as the offline replay
+  // does: the correction it makes then depends on stamps only, not on how the two topics interleave (on
+  // arrival, a replay's speeds differed from the live run's by a count and the estimate by 0.9 %).
+  telemetry_inputs_.ApplyDue(t, [&](const Telemetry& m) { ObserveTelemetry(m.counts, m.t); });
   const InverseFamOutput out = fam_.Apply(command, t);
   if (out.status == InverseFamStatus::kNoInertia) {
     if (++without_inertia_ == 1 && heartbeat_) {
@@ -125,11 +126,7 @@ void InverseFamRos::OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg
     return;
   }
   ++telemetry_;
-  if (lockstep_.on()) {
-    telemetry_inputs_.Push(msg->header.stamp.toSec(), Telemetry{counts, msg->header.stamp.toSec()});
-    return;
-  }
-  ObserveTelemetry(counts, msg->header.stamp.toSec());
+  telemetry_inputs_.Push(msg->header.stamp.toSec(), Telemetry{counts, msg->header.stamp.toSec()});
 }
 
 void InverseFamRos::ObserveTelemetry(const std::array<std::uint8_t, rattle::fam::kModules>& counts, double t) {

@@ -21,3 +21,6 @@ truth:
 payload: {probability: 0.5, t: [40, 70], mass: [1.0, 4.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.05, 0.05, 0.05]},
           offset: 0.15}
 nav: {}
+# The FAM-model blower (exact: what the centre of mass does alone, without the thrust scale of the default
+# world); learning_fsw.yaml is the same robots through FSW's simulator's blower.
+actuator: fam

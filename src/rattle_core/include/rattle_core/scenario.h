@@ -75,10 +75,11 @@ struct SimSpec {
 
 // What turns a commanded wrench into force on the body.
 enum class Actuator {
-  kFam,     // Astrobee's: gnc/ctl/command -> FAM -> hw/pmc/command -> PMC nozzles blowing what FSW's FAM
-            // model predicts (the default)
+  kFam,     // Astrobee's: gnc/ctl/command -> FAM -> hw/pmc/command -> PMC nozzles blowing exactly what FSW's
+            // FAM model predicts (algorithm tests)
   kFswSim,  // the same path, the nozzles blowing as FSW's own simulator's blower (pmc_sim.cc: servo and
-            // impeller dynamics, per-PMC leak areas, x 1.25 thrust): FSW's FAM's model is then not exact
+            // impeller dynamics, per-PMC leak areas, x 1.25 thrust): FSW's FAM's model is then not exact (the
+            // default: the world FSW's Gazebo flies)
   kIdeal,   // gnc/ctl/command applied directly, clamped per axis to robot.force_limit / torque_limit
 };
 
@@ -131,9 +132,9 @@ struct RattleSpec : InfoWeightSettings {
   bool info_aware = true;  // information-aware local planning
   // The robot starts as FSW's configuration (fsw.inertia's mass) knows it: the estimator calibrates the
   // thrust scale against that mass until the first model change (rattle_estimator/thrust_calibration.h).
-  // false: the mass is unknown from the start (the paper's protocol), the estimate relative to the FAM's
-  // thrust model.
-  bool thrust_calibration = false;
+  // false: the robot's mass is not FSW's configured one, the estimate is relative to the FAM's thrust model.
+  // Default (the parser): true exactly when robot.truth.mass equals fsw.inertia.mass.
+  bool thrust_calibration = true;
 };
 
 // Scenario events. Each is handled with std::visit, so a new event type is a compile error
@@ -180,7 +181,7 @@ struct Scenario {
   NoiseSpec noise;
   SimSpec sim;
   RattleSpec rattle;
-  Actuator actuator = Actuator::kFam;
+  Actuator actuator = Actuator::kFswSim;
   FswSpec fsw;
   NavSpec nav;
 };

@@ -6,6 +6,7 @@
 // arrival interleaving, so a live run and a bag replay agree.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -160,12 +161,17 @@ class ParamEstimator {
   int window_count_[2] = {0, 0};
   double holdoff_until_ = -1e300;
   double change_statistic_ = 0.0;
-  double learned_since_[2] = {1e300, 1e300};
+  double learned_since_[2] = {1e300, 1e300};  // per block: time since which its parameters are learned
+  // The drift test's snapshots, one every drift_period / kDriftSteps: the newest compared with the one a
+  // drift_period before (a sliding comparison: a drift is seen within a step of reaching significance).
+  static constexpr int kDriftSteps = 10;
   struct DriftSnapshot {
     double t = -1e300;
     rattle::Theta theta = rattle::Theta::Zero();
     Eigen::Vector4d var = Eigen::Vector4d::Zero();
-  } drift_;  // per block: time since which its parameters are learned
+  };
+  std::array<DriftSnapshot, kDriftSteps + 1> drift_;
+  int drift_next_ = 0, drift_count_ = 0;
 };
 
 }  // namespace rattle_estimator

@@ -78,7 +78,7 @@ struct EstimatorSettings {
   // from the start): the parameters are relative to the FAM's thrust model.
   bool thrust_calibration = false;
   double known_mass_sigma = 0.005;
-  double calibration_lookback = 20.0;    // [s] (two drift periods: a drift is seen up to that late)
+  double calibration_lookback = 20.0;    // [s] (a drift can be seen that late after the change began)
 
   // Process a measurement at t once a wrench stamped after t - wrench_wait arrived [s]. 0: after t, which
   // makes the result independent of arrival order (with 4 ms, a replay of a run with gnc/ekf's latency
@@ -96,9 +96,9 @@ struct EstimatorSettings {
   double change_converged = 0.01;      // testing starts once every sigma_i / theta_i is below this ...
   double change_settle = 5.0;          // ... continuously for this long [s] (EKF transients decay first)
   double change_holdoff = 5.0;         // [s] after a detection before the next test
-  // The drift test (ParamEstimator::TestDrift): every drift_period [s] (0: off), a parameter learned to
-  // change_converged that moved by more than sqrt(drift_threshold) x the standard deviation of the
-  // information gained since the last snapshot is a model change.
+  // The drift test (ParamEstimator::TestDrift): every drift_period / 10, a parameter learned to
+  // change_converged that moved over the last drift_period [s] (0: off) by more than sqrt(drift_threshold) x
+  // the standard deviation of the information gained meanwhile is a model change.
   double drift_period = 10.0;
   double drift_threshold = 36.0;
   double change_coupling_offset = 0.02;  // a CoM offset above this [m] tests the mass only with the inertias learned

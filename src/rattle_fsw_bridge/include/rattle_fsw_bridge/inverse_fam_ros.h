@@ -56,9 +56,10 @@ class InverseFamRos {
   ros::WallTimer diag_timer_;
   geometry_msgs::WrenchStamped wrench_msg_;
   // Deterministic mode: a link of the simulator's ~deterministic_chain (answers each nozzle command once its
-  // wrench is out), and the impeller telemetry taken at the first command a lag after its stamp (it comes
-  // from the simulator, the commands from the FAM: which arrives first depends on the machine's timing).
+  // wrench is out).
   rattle::SimLockstep lockstep_;
+  // The impeller telemetry, taken at the first command a lag after its stamp in every mode (it comes from the
+  // PMCs, the commands from the FAM: which arrives first depends on the machine's timing), as the replay does.
   struct Telemetry {
     std::array<std::uint8_t, rattle::fam::kModules> counts;
     double t;
