@@ -12,11 +12,14 @@ namespace {
 namespace fam = rattle::fam;
 
 // A quiet scenario plus `extra` keys; without a nav block of its own, no nav errors.
-rattle::Scenario FamScenario(const std::string& extra = "") {
+// The FAM-model world (`actuator: fam`: the PMCs blow FSW's FAM model exactly); `actuator` = "" leaves the
+// scenario's default (FSW's simulator's blower).
+rattle::Scenario FamScenario(const std::string& extra = "", const std::string& actuator = "fam") {
   const std::string nav = extra.find("nav:") == std::string::npos
                               ? "nav: {position_bias: 0, attitude_bias: 0, latency: 0, drop_rate: 0}\n"
                               : "";
-  return rattle::ParseScenario(R"(
+  const std::string world = actuator.empty() ? "" : "actuator: " + actuator + "\n";
+  return rattle::ParseScenario(world + R"(
 name: fam_actuator_test
 start: {position: [10.9, -9.6, 4.8]}
 goal: {position: [10.5, -7.8, 4.8]}
@@ -49,9 +52,10 @@ void Fly(Simulator* sim, const PmcCommand& c, double seconds, bool send = true) 
   }
 }
 
-TEST(FamActuator, DefaultScenarioUsesTheFamAndItsAchievableBox) {
-  const rattle::Scenario s = FamScenario();
-  EXPECT_EQ(s.actuator, rattle::Actuator::kFam);
+TEST(FamActuator, DefaultScenarioUsesFswsSimulatorsBlowerAndTheFamsAchievableBox) {
+  const rattle::Scenario s = FamScenario("", "");
+  EXPECT_EQ(s.actuator, rattle::Actuator::kFswSim);  // the default world: FSW's own simulator's PMCs
+  EXPECT_TRUE(s.rattle.thrust_calibration);        // its truth is FSW's configured robot
   EXPECT_EQ(s.fsw.initial_flight_mode, "off");
   // RATTLE's box is the FAM's at the nominal speed, far inside the old 0.849 N per-axis clamp.
   EXPECT_LT(s.robot.force_limit.maxCoeff(), 0.3);
@@ -133,7 +137,7 @@ TEST(FamActuator, ServosSlewAtTheirRateLimit) {
 TEST(FamActuator, TheOtherActuatorsCommandsAreIgnoredAndCounted) {
   Simulator fam_sim(FamScenario());
   EXPECT_EQ(fam_sim.SetCommand(ForceX(0.1)), CommandResult::kWrongActuator);
-  Simulator ideal(FamScenario("actuator: ideal\n"));
+  Simulator ideal(FamScenario("", "ideal"));
   EXPECT_EQ(ideal.SetPmcCommand(PmcCommand()), CommandResult::kWrongActuator);
   EXPECT_EQ(ideal.counters().wrong_actuator, 1u);
   PmcCommand bad;
@@ -142,8 +146,8 @@ TEST(FamActuator, TheOtherActuatorsCommandsAreIgnoredAndCounted) {
 }
 
 TEST(NavModel, LatencyDelaysTheStateAndTheStamp) {
-  Simulator sim(FamScenario("actuator: ideal\nnav: {position_bias: 0, attitude_bias: 0, latency: 0.1, drop_rate: 0}\n"
-                            "robot: {truth: {com_offset: [0, 0, 0]}}\n"));
+  Simulator sim(FamScenario("nav: {position_bias: 0, attitude_bias: 0, latency: 0.1, drop_rate: 0}\n"
+                            "robot: {truth: {com_offset: [0, 0, 0]}}\n", "ideal"));
   for (int k = 0; k < 500; ++k) {
     sim.SetCommand(ForceX(0.2));
     sim.Step();
@@ -157,8 +161,8 @@ TEST(NavModel, LatencyDelaysTheStateAndTheStamp) {
 
 TEST(NavModel, DropsAtTheConfiguredRateAndBiasHasTheConfiguredSpread) {
   Simulator sim(FamScenario(
-      "actuator: ideal\nnav: {position_bias: 0.02, attitude_bias: 0.01, bias_time_constant: 2.0, latency: 0, "
-      "drop_rate: 0.1}\n"));
+      "nav: {position_bias: 0.02, attitude_bias: 0.01, bias_time_constant: 2.0, latency: 0, drop_rate: 0.1}\n",
+      "ideal"));
   int dropped = 0, n = 0;
   double sum_sq = 0.0;
   NavMeasurement m;

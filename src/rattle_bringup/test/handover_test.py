@@ -10,6 +10,7 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+from rattle_msgs.msg import ThrustCalibration
 from rattle_msgs.srv import SetFlightMode
 from std_srvs.srv import Trigger
 
@@ -92,8 +93,11 @@ class HandoverTest(unittest.TestCase):
         w.wait(lambda: len(w.inertia) > n_before, 10, "mob/inertia after forwarding")
         with w.lock:
             forwarded = w.inertia[-1][1].inertia
+        # What is forwarded is RATTLE's model in the FAM's units (what FSW's controller commands in), the robot's
+        # own mass over the thrust scale the estimator calibrated (k = 1.28 through FSW's simulator's blower).
+        k = rospy.wait_for_message("/rattle/calibration", ThrustCalibration, 10).thrust_scale
         truth = scenario["robot"]["truth"]
-        self.assertAlmostEqual(forwarded.m / truth["mass"], 1.0, delta=0.02)
+        self.assertAlmostEqual(forwarded.m * k / truth["mass"], 1.0, delta=0.02)
         self.assertEqual((forwarded.com.x, forwarded.com.y, forwarded.com.z), (com.x, com.y, com.z))
 
         # Heartbeats: every RATTLE nodelet at 1 Hz (wall), none with a fault after a clean run.

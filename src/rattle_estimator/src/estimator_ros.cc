@@ -75,8 +75,8 @@ void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
 
 void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
   // FSW's centre of mass (the choreographer's mob/inertia: the robot's configuration, or what the
-  // operator set after a grasp), and its mass for the thrust-scale calibration (used only while the robot
-  // is still that robot: thrust_calibration.h). Mass and inertia are otherwise what RATTLE learns.
+  // operator set after a grasp), and the first one's mass for the thrust-scale calibration (the robot FSW is
+  // configured with: thrust_calibration.h). Mass and inertia are otherwise what RATTLE learns.
   const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!est_->SetKnownMass(msg->inertia.m)) {

@@ -24,8 +24,11 @@ ThrustCalibration::ThrustCalibration(bool enabled, double known_mass_sigma, doub
 
 bool ThrustCalibration::SetKnownMass(double mass) {
   if (!std::isfinite(mass) || !(mass > 0.0)) return false;
+  // The first one only: FSW's configuration the robot starts as. A later mob/inertia is someone's new belief
+  // (the inertia relay forwarding RATTLE's own estimate, in the FAM's units: taken, it made k = 1).
+  if (phase_ != CalibrationPhase::kWaiting) return true;
   known_mass_ = mass;
-  if (phase_ == CalibrationPhase::kWaiting) phase_ = CalibrationPhase::kCalibrating;
+  phase_ = CalibrationPhase::kCalibrating;
   return true;
 }
 

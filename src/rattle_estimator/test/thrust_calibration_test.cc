@@ -28,6 +28,8 @@ TEST(ThrustCalibration, CalibratesAgainstTheKnownMassAndFreezesFromBeforeTheChan
   EXPECT_EQ(c.phase(), CalibrationPhase::kWaiting);
   ASSERT_TRUE(c.SetKnownMass(9.6));
   EXPECT_EQ(c.phase(), CalibrationPhase::kCalibrating);
+  c.SetKnownMass(7.5);  // a later mob/inertia (RATTLE's own estimate forwarded to FSW): not the robot's mass
+  EXPECT_EQ(c.known_mass(), 9.6);
   // The FAM-relative mass 7.5 (k = 1.28) until t = 40, then a grasp drags it up before the detection at 55.
   for (int k = 0; k <= 55 * 62; ++k) {
     const double t = k / 62.0;

@@ -86,7 +86,7 @@ class ParamEstimator {
                         : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * settings_.com_error_sigma * settings_.com_error_sigma);
   }
 
-  // The robot's own mass (mob/inertia's) for the thrust-scale calibration; false for a bad one.
+  // The robot's own mass (the first mob/inertia's) for the thrust-scale calibration; false for a bad one.
   bool SetKnownMass(double mass) { return calibration_.SetKnownMass(mass); }
   // The calibration and the robot's parameters it gives (theta() is relative to the FAM's thrust model).
   const ThrustCalibration& calibration() const { return calibration_; }

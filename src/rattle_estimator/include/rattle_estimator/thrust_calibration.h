@@ -37,7 +37,8 @@ class ThrustCalibration {
   // that mass's relative standard deviation; lookback [s] (history kept for measurements up to 125 Hz).
   ThrustCalibration(bool enabled, double known_mass_sigma, double lookback);
 
-  // mob/inertia's mass [kg]; used while calibrating (false, ignored, for a non-finite or non-positive one).
+  // mob/inertia's mass [kg]: the first one is the robot's (FSW's configuration at the start), later ones are
+  // ignored (false, ignored, for a non-finite or non-positive one).
   bool SetKnownMass(double mass);
   // After each EKF update at t with the EKF's (FAM-relative) theta and covariance.
   void Update(double t, const rattle::Theta& theta_fam, const Eigen::Matrix4d& covariance_fam);
