@@ -24,7 +24,7 @@
   <arg name="set_flight_mode" default="false"/>
   <!-- Empty: the Handover's own defaults (rattle_fsw_bridge/handover.h). -->
   <arg name="flight_mode" default=""/>            <!-- asked for when the impellers are off (nominal) -->
-  <arg name="command_timeout" default=""/>        <!-- RATTLE's gnc/ctl/command stale this long -> hand back [s] (0.3) -->
+  <arg name="command_timeout" default=""/>        <!-- RATTLE's gnc/ctl/command stale this long -> hand back [s] (0.2) -->
   <arg name="rattle_controller" default=""/>      <!-- heartbeat node name of RATTLE's controller (control) -->
   <group ns="/$(arg ns)">
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"

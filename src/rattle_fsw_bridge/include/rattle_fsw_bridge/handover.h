@@ -43,7 +43,10 @@ const char* HandoverPhaseName(HandoverPhase phase);
 struct HandoverSettings {
   std::string flight_mode = "nominal";  // asked for when the flight mode has the impellers off
   bool set_flight_mode = true;          // false: wait for the operator to set one (as on the robot)
-  double command_timeout = 0.3;         // RATTLE's gnc/ctl/command older than this while in control -> hand back [s]
+  // RATTLE's gnc/ctl/command older than this while in control -> hand back [s]: with the wall-time confirmation
+  // and the timer's period, FSW's controller then commands before FSW's PMC watchdog (0.32 s) shuts the PMCs
+  // down (at 0.3 s a killed LLP manager was detected at 0.34 s: the impellers spun down, the robot drifted).
+  double command_timeout = 0.2;
   // ... and for the first command after the grant [s]. No longer than FSW's PMC watchdog (0.32 s): without
   // a command the PMCs shut down and lose the 12.5 s spin-up.
   double first_command_timeout = 0.3;
