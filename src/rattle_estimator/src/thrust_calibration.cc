@@ -33,6 +33,7 @@ bool ThrustCalibration::SetKnownMass(double mass) {
 }
 
 void ThrustCalibration::Update(double t, const rattle::Theta& theta_fam, const Eigen::Matrix4d& covariance_fam) {
+  if (!theta_fam.allFinite() || !(theta_fam(0) > 0.0) || !covariance_fam.allFinite()) return;  // keep the last
   if (calibrating()) {
     // k = m0 / m_fam; theta = (m0, k I_fam). Jacobian of theta in (m0, m_fam, I_fam).
     const double m0 = known_mass_, mf = theta_fam(0);

@@ -69,6 +69,10 @@ TEST(ThrustCalibration, CalibratingCovarianceIsTheJacobiansOfTheKnownMassAndTheE
   EXPECT_NEAR(c.covariance()(0, 0), 0.01, 1e-15);  // the known mass's own spread
   EXPECT_NEAR(c.covariance()(0, 1), 0.01 * 0.0125, 1e-15);  // through m0 alone
   EXPECT_NEAR(c.scale(), 1.25, 1e-12);
+  c.Update(2.0, rattle::Theta(-1.0, 0.1, 0.1, 0.1), cov);  // an infeasible estimate: ignored, nothing non-finite
+  c.Update(3.0, rattle::Theta(8.0, NAN, 0.1, 0.1), cov);
+  EXPECT_NEAR(c.scale(), 1.25, 1e-12);
+  EXPECT_TRUE(c.theta().allFinite() && c.covariance().allFinite());
 }
 
 TEST(ThrustCalibration, AChangeBeforeAKnownMassLeavesItUncalibrated) {

@@ -40,7 +40,8 @@ class ThrustCalibration {
   // mob/inertia's mass [kg]: the first one is the robot's (FSW's configuration at the start), later ones are
   // ignored (false, ignored, for a non-finite or non-positive one).
   bool SetKnownMass(double mass);
-  // After each EKF update at t with the EKF's (FAM-relative) theta and covariance.
+  // After each EKF update at t with the EKF's (FAM-relative) theta and covariance (a non-finite one or a
+  // non-positive mass is ignored: the last result stays).
   void Update(double t, const rattle::Theta& theta_fam, const Eigen::Matrix4d& covariance_fam);
   // A model change detected at t: freezes k (or gives up the calibration).
   void OnModelChange(double t);
