@@ -92,6 +92,14 @@ def run(args):
         e, s = report["estimate"], report["sigma"]
         print("rattle run: estimate m %.3f (sigma %.3g) kg, Ixx %.4f (%.2g), Iyy %.4f (%.2g), Izz %.4f (%.2g)" %
               (e["mass"], s["mass"], e["ixx"], s["ixx"], e["iyy"], s["iyy"], e["izz"], s["izz"]))
+        est = report.get("estimator") or {}
+        cal = est.get("calibration") or {}
+        if cal.get("phase") in ("calibrating", "calibrated"):
+            print("rattle run: the robot's own parameters: thrust scale %.4f (sigma %.2g) %s against mob/inertia's "
+                  "%.3f kg%s" % (cal["thrust_scale"], cal["thrust_scale_sigma"], cal["phase"], cal["known_mass"],
+                                 "" if cal["phase"] == "calibrated" else " (the mass is that one)"))
+        elif est.get("relative_to") == "fam_thrust_model":
+            print("rattle run: the estimate is relative to the FAM's thrust model (no thrust-scale calibration)")
     det = report.get("deterministic") or {}
     if det.get("on") and (det.get("timeouts") or det.get("late_inputs")):
         print("rattle run: WARNING: not reproducible after all: %s components timed out, %s inputs arrived late "
