@@ -97,7 +97,9 @@ class HandoverTest(unittest.TestCase):
         # own mass over the thrust scale the estimator calibrated (k = 1.28 through FSW's simulator's blower).
         k = rospy.wait_for_message("/rattle/calibration", ThrustCalibration, 10).thrust_scale
         truth = scenario["robot"]["truth"]
+        self.assertAlmostEqual(k, 1.29, delta=0.04)  # FSW's blower: 1.28 in steady state, 1.29-1.30 in closed loop
         self.assertAlmostEqual(forwarded.m * k / truth["mass"], 1.0, delta=0.02)
+        self.assertAlmostEqual(forwarded.m / (truth["mass"] / 1.29), 1.0, delta=0.04)
         self.assertEqual((forwarded.com.x, forwarded.com.y, forwarded.com.z), (com.x, com.y, com.z))
 
         # Heartbeats: every RATTLE nodelet at 1 Hz (wall), none with a fault after a clean run.

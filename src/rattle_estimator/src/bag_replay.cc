@@ -106,6 +106,8 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       std::array<std::uint8_t, rattle::fam::kModules> counts;
       std::string reason;
       if (msg && rattle_fsw_bridge::ImpellerCountsFromMsg(*msg, &counts, &reason)) {
+        // Applied at the commands only: a bag is finite, and its recorder may store a later telemetry before an
+        // earlier command (the live bridge, in deterministic mode, never sees it so).
         telemetry.Push(msg->header.stamp.toSec(), {counts, msg->header.stamp.toSec()});
       }
       continue;

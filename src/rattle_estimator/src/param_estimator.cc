@@ -84,7 +84,9 @@ SampleStatus ParamEstimator::AddWrench(const WrenchSample& raw) {
     // A later command at the same instant supersedes the earlier one (it is what the PMCs blow: two
     // controllers commanding in one tick, as FSW's does for a moment after each flight-mode change),
     // unless the interval it starts has already been integrated.
-    if (!initialized_ || w.t > last_t_ - kSameStamp) {  // the interval it starts is not integrated yet
+    // ... and only the newest command: the lag filter can redo its last step, not an older one.
+    const bool newest = std::abs(w.t - newest_wrench_t_) < kSameStamp;
+    if ((!initialized_ || w.t > last_t_ - kSameStamp) && newest) {  // the interval it starts is not integrated yet
       same->wrench = ActuatorResponse(w, true);
       ++counters_.superseded;
       return SampleStatus::kAccepted;
@@ -254,6 +256,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
 }
 
 void ParamEstimator::ClearChangeWindow() {
+  drift_count_ = 0;  // the drift test's snapshots too: they describe the estimate before the reset or change
   window_count_[0] = window_count_[1] = 0;
   window_next_ = 0;
   window_sum_.setZero();
@@ -317,7 +320,6 @@ void ParamEstimator::OnChangeDetected(double t) {
   holdoff_until_ = t + settings_.change_holdoff;
   learned_since_[0] = learned_since_[1] = 1e300;
   ClearChangeWindow();
-  drift_count_ = 0;  // snapshots again from the re-inflated estimate
 }
 
 bool ParamEstimator::TestDrift(double t) {
@@ -332,8 +334,9 @@ bool ParamEstimator::TestDrift(double t) {
   const rattle::Theta theta = ekf_.theta();
   const Eigen::Vector4d var = ekf_.theta_covariance().diagonal();
   bool drifted = false;
-  if (drift_count_ == kDriftSteps + 1 && t >= holdoff_until_) {
-    const DriftSnapshot& then = drift_[drift_next_];  // the oldest kept: a drift_period ago
+  if (drift_count_ >= kDriftSteps && t >= holdoff_until_) {
+    // kDriftSteps steps before this one (the newest kept is one step back, at drift_next_ - 1).
+    const DriftSnapshot& then = drift_[(drift_next_ + 1) % (kDriftSteps + 1)];
     for (int i = 0; i < 4; ++i) {
       const bool learned = std::sqrt(then.var(i)) / std::abs(then.theta(i)) < settings_.change_converged;
       // The floor, a hundredth of the older variance: with no information gained no move is significant.

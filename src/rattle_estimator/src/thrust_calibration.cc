@@ -68,6 +68,10 @@ void ThrustCalibration::OnModelChange(double t) {
     return;
   }
   if (!calibrating()) return;
+  if (count_ == 0) {  // no calibrated sample yet: nothing to freeze
+    phase_ = CalibrationPhase::kUncalibrated;
+    return;
+  }
   // The newest sample at least lookback before the detection (else the oldest kept).
   for (std::size_t n = 1; n <= count_; ++n) {
     const Sample& s = history_[(next_ + history_.size() - n) % history_.size()];

@@ -107,6 +107,21 @@ TEST(ParamEstimator, ActuatorResponseDelaysAndLagsTheAppliedWrench) {
   ASSERT_EQ(est.AddWrench(again), SampleStatus::kAccepted);
   const double before = est.ModelledWrenchAt(0.016 * 69 + 0.033)(0);
   EXPECT_NEAR(est.ModelledWrenchAt(0.016 * 70 + 0.033)(0), before + 0.4 * (0.5 - before), 1e-12);
+  // One for an older stamp cannot be redone through the filter: refused, the newest unchanged.
+  WrenchSample older;
+  older.t = 0.016 * 69;
+  older.wrench(0) = -3.0;
+  const double newest = est.ModelledWrenchAt(0.016 * 70 + 0.033)(0);
+  EXPECT_EQ(est.AddWrench(older), SampleStatus::kDuplicate);
+  EXPECT_EQ(est.ModelledWrenchAt(0.016 * 70 + 0.033)(0), newest);
+}
+
+TEST(ThrustCalibration, AChangeBeforeAnyCalibratedSampleFreezesNothing) {
+  ThrustCalibration c(true, 0.005, 20.0);
+  c.SetKnownMass(9.6);
+  c.OnModelChange(1.0);
+  EXPECT_EQ(c.phase(), CalibrationPhase::kUncalibrated);
+  EXPECT_EQ(c.scale(), 1.0);
 }
 
 }  // namespace

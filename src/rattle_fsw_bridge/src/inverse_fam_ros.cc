@@ -126,7 +126,11 @@ void InverseFamRos::OnPmcTelemetry(const ff_hw_msgs::PmcTelemetry::ConstPtr& msg
     return;
   }
   ++telemetry_;
-  telemetry_inputs_.Push(msg->header.stamp.toSec(), Telemetry{counts, msg->header.stamp.toSec()});
+  const double t = msg->header.stamp.toSec();
+  telemetry_inputs_.Push(t, Telemetry{counts, t});
+  // What is due by this telemetry's own stamp too, so the queue stays one lag long while no commands come
+  // (deterministic: the simulator steps past a command only once its wrench is out).
+  telemetry_inputs_.ApplyDue(t, [&](const Telemetry& m) { ObserveTelemetry(m.counts, m.t); });
 }
 
 void InverseFamRos::ObserveTelemetry(const std::array<std::uint8_t, rattle::fam::kModules>& counts, double t) {
