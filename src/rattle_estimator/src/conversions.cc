@@ -22,16 +22,24 @@ WrenchSample WrenchFromMsg(const geometry_msgs::WrenchStamped& msg) {
   return w;
 }
 
-void EstimateToMsg(const ParamEstimator& est, bool reset, bool model_change, rattle_msgs::ParamEstimate* msg) {
-  msg->header.stamp = ros::Time(std::max(0.0, est.time()));
-  msg->header.frame_id = "body";
-  const rattle::Theta theta = est.theta();
-  const Eigen::Matrix4d cov = est.theta_covariance();
+namespace {
+
+// theta, its covariance (row-major) and sigma into a message's theta / covariance / sigma arrays.
+template <typename Msg>
+void ThetaToMsg(const rattle::Theta& theta, const Eigen::Matrix4d& cov, Msg* msg) {
   for (int i = 0; i < 4; ++i) {
     msg->theta[i] = theta(i);
     msg->sigma[i] = std::sqrt(std::max(0.0, cov(i, i)));
     for (int j = 0; j < 4; ++j) msg->covariance[4 * i + j] = cov(i, j);
   }
+}
+
+}  // namespace
+
+void EstimateToMsg(const ParamEstimator& est, bool reset, bool model_change, rattle_msgs::ParamEstimate* msg) {
+  msg->header.stamp = ros::Time(std::max(0.0, est.time()));
+  msg->header.frame_id = "body";
+  ThetaToMsg(est.theta(), est.theta_covariance(), msg);
   const EstimatorCounters& c = est.counters();
   msg->reset = reset;
   msg->reset_count = c.resets;
@@ -67,11 +75,7 @@ void EstimateToCalibrationMsg(const ParamEstimator& est, rattle_msgs::ThrustCali
   msg->known_mass = c.known_mass();
   msg->thrust_scale = c.scale();
   msg->thrust_scale_sigma = c.scale_sigma();
-  for (int i = 0; i < 4; ++i) {
-    msg->theta[i] = c.theta()(i);
-    msg->sigma[i] = std::sqrt(std::max(0.0, c.covariance()(i, i)));
-    for (int j = 0; j < 4; ++j) msg->covariance[4 * i + j] = c.covariance()(i, j);
-  }
+  ThetaToMsg(c.theta(), c.covariance(), msg);
 }
 
 void EstimateToInertiaMsg(const ParamEstimator& est, geometry_msgs::InertiaStamped* msg) {

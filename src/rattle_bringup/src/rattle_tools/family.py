@@ -160,12 +160,10 @@ class Family:
         for block in ("rattle", "fsw"):
             if block in s and not isinstance(s[block], dict):
                 raise InputError("family: %s must be a mapping (merged over the base's %s: block)" % (block, block))
-        configs = (s.get("fsw") or {}).get("robot_config")
-        if configs is not None:
-            for c in configs if isinstance(configs, list) else [configs]:
-                if not isinstance(c, str) or not os.path.isfile(self._relative(c)):
-                    raise InputError("family: fsw.robot_config %r is not a file (paths are relative to %s)" %
-                                     (c, os.path.dirname(self.path)))
+        for c in self._robot_configs():
+            if not isinstance(c, str) or not os.path.isfile(self._relative(c)):
+                raise InputError("family: fsw.robot_config %r is not a file (paths are relative to %s)" %
+                                 (c, os.path.dirname(self.path)))
         for event in ("payload", "astronaut"):
             if event in s:
                 p = s[event].get("probability", 1.0)
@@ -204,6 +202,11 @@ class Family:
             c = (s["route"] or {}).get("clearance", 0.03)
             if not isinstance(c, (int, float)) or not 0.0 <= c < 1.0:
                 raise InputError("family: route.clearance must be a number of metres in [0, 1), not %r" % c)
+
+    def _robot_configs(self):
+        """fsw.robot_config as a list (one file or a list to draw from; [] when not given)."""
+        configs = (self.spec.get("fsw") or {}).get("robot_config")
+        return [] if configs is None else configs if isinstance(configs, list) else [configs]
 
     def _relative(self, path):
         return path if os.path.isabs(path) else os.path.join(os.path.dirname(self.path), path)
@@ -353,9 +356,8 @@ class Family:
             text["rattle"] = dict(text.get("rattle") or {}, **s["rattle"])
         if "fsw" in s:
             fsw = dict(text.get("fsw") or {}, **{k: v for k, v in s["fsw"].items() if k != "robot_config"})
-            configs = s["fsw"].get("robot_config")
-            if configs is not None:
-                configs = configs if isinstance(configs, list) else [configs]
+            configs = self._robot_configs()
+            if configs:
                 fsw["robot_config"] = os.path.abspath(self._relative(configs[int(rng.integers(len(configs)))]))
             text["fsw"] = fsw
         if "noise" in s:
