@@ -132,11 +132,15 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     Request(ReplanTrigger::kTube, "waited for the tube to shrink");
   }
   if (lockstep_.on()) {
-    if (pending_ != ReplanTrigger::kNone) {
+    if (pending_ != ReplanTrigger::kNone || planning_ || ack_owed_) {
+      // The worker answers once the plan is out. Waiting here held one of the manager's threads for the
+      // seconds a refused route's ladder takes, and every nodelet queue that thread serves: the
+      // coordinator's wall-clock heartbeat stopped for 3 s and the hand-over handed back (iss_replan).
+      owed_stamp_ = msg->header.stamp;
+      ack_owed_ = true;
       released_ = true;
       wake_.notify_one();
-      done_.wait(lock, [&] { return stop_ || (pending_ == ReplanTrigger::kNone && !planning_); });
-      released_ = false;
+      return;
     }
     lock.unlock();
     lockstep_.Ack(msg->header.stamp);
@@ -311,10 +315,21 @@ void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail)
 void GlobalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
+    const auto settle = [&] { return ack_owed_ && (pending_ == ReplanTrigger::kNone || !have_state_); };
+    if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
+      ack_owed_ = false;
+      released_ = false;
+      const ros::Time stamp = owed_stamp_;
+      lock.unlock();
+      lockstep_.Ack(stamp);
+      lock.lock();
+      continue;
+    }
     wake_.wait(lock, [&] {
-      return stop_ || (pending_ != ReplanTrigger::kNone && have_state_ && (released_ || !lockstep_.on()));
+      return stop_ || settle() || (pending_ != ReplanTrigger::kNone && have_state_ && (released_ || !lockstep_.on()));
     });
     if (stop_) return;
+    if (settle()) continue;
     const ReplanTrigger trigger = pending_;
     const std::string detail = pending_detail_;
     pending_ = ReplanTrigger::kNone;

@@ -98,13 +98,16 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     requested_ = true;
     request_reason_ = "replan period";
   }
-  if (requested_ && have_state_ && have_global_) {
+  lockstep_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
+  if ((requested_ && have_state_ && have_global_) || busy_ || ack_owed_) {
+    // The worker answers once the plan is out. Waiting here held one of the manager's threads, and with it
+    // every nodelet queue that thread serves (their wall-clock heartbeats stopped: a hand-back).
+    owed_stamp_ = msg->header.stamp;
+    ack_owed_ = true;
     released_ = true;
     wake_.notify_one();
-    idle_.wait(lock, [&] { return stop_ || (!requested_ && !busy_); });
-    released_ = false;
+    return;
   }
-  lockstep_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
   lock.unlock();
   lockstep_.Ack(msg->header.stamp);
 }
@@ -207,9 +210,20 @@ void LocalPlannerRos::Worker() {
   while (true) {
     busy_ = false;
     idle_.notify_all();
+    const auto settle = [&] { return ack_owed_ && !(requested_ && have_state_ && have_global_); };
+    if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
+      ack_owed_ = false;
+      released_ = false;
+      const ros::Time stamp = owed_stamp_;
+      lock.unlock();
+      lockstep_.Ack(stamp);
+      lock.lock();
+      continue;
+    }
     wake_.wait(lock, [&] {
-      return stop_ || (requested_ && have_state_ && have_global_ && (released_ || !lockstep_.on()));
+      return stop_ || settle() || (requested_ && have_state_ && have_global_ && (released_ || !lockstep_.on()));
     });
+    if (settle()) continue;
     if (stop_) return;
     busy_ = true;
     requested_ = false;
