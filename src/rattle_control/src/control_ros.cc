@@ -103,6 +103,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   sub_inertia_ = nh.subscribe(topics::kMobInertiaEst, 2, &ControlRos::OnInertia, this);
   sub_param_ = nh.subscribe(topics::kParamEst, 2, &ControlRos::OnParamEst, this);
   if (settings.wait_for_handover) sub_handover_ = nh.subscribe(topics::kFswHandover, 2, &ControlRos::OnHandover, this);
+  sub_status_ = nh.subscribe(topics::kStatus, 50, &ControlRos::OnStatus, this);
   command_.header.frame_id = topics::kFrameBody;
   rate_ = rate;
   tick_ms_.set_period_ms(1e3 / rate);
@@ -143,12 +144,14 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     mass_inputs_.ApplyDue(t, [&](const MassInput& in) { ApplyMass(in.mass, in.sigma); });
     inertia_inputs_.ApplyDue(t, [&](const InertiaInput& in) { ApplyInertia(in.mass, in.inertia); });
     handover_inputs_.ApplyDue(t, [&](const HandoverInput& in) { ApplyHandover(in.rattle_in_control, in.reason); });
+    stop_inputs_.ApplyDue(t, [&](bool) { controller_->Stop(); });
     const ros::Time acts = msg->header.stamp + ros::Duration(state_latency_);
     lock.unlock();
     Step(acts);
     lock.lock();
     const int commands = in_control_ ? 1 : 0;
-    lockstep_.set_late_inputs(mass_inputs_.late() + inertia_inputs_.late() + handover_inputs_.late());
+    lockstep_.set_late_inputs(mass_inputs_.late() + inertia_inputs_.late() + handover_inputs_.late() +
+                              stop_inputs_.late());
     lock.unlock();
     lockstep_.Ack(msg->header.stamp, commands);
     return;
@@ -213,6 +216,18 @@ void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
     return;
   }
   ApplyHandover(msg->rattle_in_control, msg->reason);
+}
+
+void ControlRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
+  if (msg->node != "coordinator" || msg->phase != rattle_msgs::Status::STOPPING) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (controller_->stopping()) return;
+  ROS_WARN_STREAM("rattle_control: braking to rest: " << msg->reason);
+  if (lockstep_.on()) {
+    stop_inputs_.Push(msg->header.stamp.toSec(), true);
+    return;
+  }
+  controller_->Stop();
 }
 
 void ControlRos::ApplyHandover(bool rattle_in_control, const std::string& reason) {

@@ -21,6 +21,8 @@ const char* ModeName(ControlMode mode) {
       return "zero wrench: missing, stale or non-finite state";
     case ControlMode::kNoTube:
       return "zero wrench: no mass estimate yet";
+    case ControlMode::kStopping:
+      return "stopping: braking to rest for the coordinator's FAULT";
   }
   return "unknown";
 }
@@ -85,7 +87,17 @@ void TubeController::InstallTube(double mass, double sigma, Tube tube) {
   next_mpc_ = -1e300;  // re-solve at the next tick with the new model
 }
 
+void TubeController::Stop() {
+  if (stopping_) return;
+  stopping_ = true;
+  reference_ = Reference();
+  pending_ = Reference();
+  holding_ = false;  // the hold point is taken at the next step
+  next_mpc_ = -1e300;
+}
+
 void TubeController::SetReference(const Reference& reference) {
+  if (stopping_) return;
   if (!reference.empty() && reference.t.front() > last_t_) {
     pending_ = reference;
     return;
@@ -142,7 +154,9 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
 
   // Reference, or a hold point when there is none or it is stale.
   ControlMode mode = ControlMode::kTracking;
-  if (reference_.empty()) {
+  if (stopping_) {
+    mode = ControlMode::kStopping;
+  } else if (reference_.empty()) {
     mode = ControlMode::kHoldNoPlan;
   } else if (t > reference_.t.back() + settings_.plan_timeout) {
     mode = ControlMode::kHoldStalePlan;
@@ -154,7 +168,7 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     next_mpc_ = -1e300;
   }
   const bool feasible_tube = tube_.ok;
-  if (!feasible_tube) mode = ControlMode::kHoldInfeasible;
+  if (!feasible_tube && !stopping_) mode = ControlMode::kHoldInfeasible;
 
   if (!have_nominal_) ResetNominal(p, v);
   // A late call (a missed timer tick) first advances the nominal by the ticks it missed, so z_bar
@@ -207,8 +221,19 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     reference_.Sample(t, &p_ref, &v_ref, &q_ref);
   }
 
-  // Nominal MPC every mpc_period.
-  if (t >= next_mpc_ && feasible_tube) {
+  if (stopping_) {
+    // Brake the nominal to rest (see Stop), per axis, within the box less the feedback's share; a tube
+    // that does not exist leaves half the box.
+    const double limit = settings_.tube.force_max;
+    const double brake = (feasible_tube && tube_.u_tightened > 0.1 * limit ? tube_.u_tightened : 0.5 * limit) *
+                         mass_ / (mass_ + 3.0 * sigma_);
+    for (int axis = 0; axis < 3; ++axis) {
+      const double v_bar = z_bar_[axis](1);
+      nominal_force_(axis) =
+          std::max(-brake, std::min(brake, -mass_ * v_bar / settings_.tube.sample_time));
+    }
+  } else if (t >= next_mpc_ && feasible_tube) {
+    // Nominal MPC every mpc_period.
     next_mpc_ = t + settings_.mpc_period - 1e-9;
     const bool tracking = !holding_ && !reference_.empty();
     for (int axis = 0; axis < 3; ++axis) {
@@ -234,7 +259,7 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
       }
     }
   }
-  if (!feasible_tube) {
+  if (!feasible_tube && !stopping_) {
     // No usable tube: the ancillary law alone holds the current nominal point.
     nominal_force_.setZero();
   }
@@ -281,6 +306,7 @@ void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode
     case ControlMode::kHoldNoPlan:
     case ControlMode::kHoldStalePlan:
     case ControlMode::kHoldInfeasible:
+    case ControlMode::kStopping:
       *status = 1;  // holding a point: FSW's "stop" mode
       *control_mode = 1;
       return;

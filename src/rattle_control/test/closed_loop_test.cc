@@ -203,6 +203,61 @@ Reference Line(const Eigen::Vector3d& from, double t0, double duration, double s
   return r;
 }
 
+// The coordinator's STOPPING: the robot, flying a plan at 3 cm/s, brakes to rest along its line and holds
+// there; plans arriving afterwards are not flown. With the mass known, no farther than the nominal's
+// braking distance at the tube's u_tightened (plus the tube); a robot twice as heavy as believed (a grasp
+// not yet detected) also comes to rest, the feedback making up what the nominal assumed.
+TEST(ClosedLoop, StopBrakesToRestAndIgnoresLaterPlans) {
+  for (const double truth : {9.6, 19.6}) {
+    rattle::Scenario scenario = QuietScenario(0.0);
+    scenario.robot.truth.mass = truth;
+    astrobee_sim_lite::Simulator sim(scenario);
+    ControllerSettings settings;
+    settings.bounds.min << 0, -20, 0;  // room for the 3 cm/s line
+    settings.bounds.max << 20, 0, 10;
+    TubeController ctl(settings);
+    const Eigen::Vector3d inertia = sim.params().inertia;
+    const Eigen::Vector3d p0 = sim.state().segment<3>(rattle::kPos);
+    const double speed = 0.03;
+    ctl.SetMass(9.6, 0.05);
+    ASSERT_TRUE(ctl.tube().ok);
+    ctl.SetReference(Line(p0, 0.0, 200.0, speed));
+    ControlOutput out;
+    double t = 0.0;
+    const auto fly = [&](double until) {
+      for (; t < until; t += kTick) {
+        out = ctl.Step(sim.time(), sim.time(), sim.state(), inertia);
+        sim.SetCommand(out.wrench);
+        for (int k = 0; k < 4; ++k) sim.Step();
+      }
+    };
+    fly(40.0);
+    ASSERT_EQ(out.mode, ControlMode::kTracking);
+    ASSERT_NEAR(sim.state()(rattle::kVel), speed, 0.01) << truth;
+    const Eigen::Vector3d at_stop = sim.state().segment<3>(rattle::kPos);
+    const double v0 = sim.state().segment<3>(rattle::kVel).norm();
+    ctl.Stop();
+    EXPECT_TRUE(ctl.stopping());
+    fly(45.0);
+    ctl.SetReference(Line(sim.state().segment<3>(rattle::kPos), t, 100.0, speed));  // not flown
+    fly(100.0);
+    EXPECT_EQ(out.mode, ControlMode::kStopping);
+    const double travelled = (sim.state().segment<3>(rattle::kPos) - at_stop).norm();
+    EXPECT_LT(sim.state().segment<3>(rattle::kVel).norm(), 1e-3) << truth;
+    const double brake = ctl.tube().u_tightened * 9.6 / (9.6 + 3 * 0.05);
+    const double nominal_distance = v0 * v0 * 9.6 / (2.0 * brake);
+    std::printf("stop: truth %.1f kg, %.3f m/s -> rest after %.3f m (nominal's braking distance %.3f m)\n", truth,
+                v0, travelled, nominal_distance);
+    if (truth == 9.6) {
+      EXPECT_LT(travelled, nominal_distance + ctl.tube().z_max(0)) << truth;
+    } else {
+      EXPECT_LT(travelled, v0 * v0 * truth / (2.0 * brake) + ctl.tube().z_max(0)) << truth;
+    }
+    // at rest where it stopped: the plan given after the stop moved nothing
+    EXPECT_LT(travelled, 0.5);
+  }
+}
+
 // Local plans start ahead of time (the planner's lead): a plan stamped in the future waits for its
 // start; one arriving late after the flown plan ended (the robot held its end, where the new plan
 // starts) is flown from its beginning, shifted to now.

@@ -17,6 +17,7 @@ const char* PhaseName(Phase phase) {
     case Phase::kReplanning: return "REPLANNING";
     case Phase::kDone: return "DONE";
     case Phase::kFault: return "FAULT";
+    case Phase::kStopping: return "STOPPING";
   }
   return "UNKNOWN";
 }
@@ -32,6 +33,7 @@ void DescribeCoordinatorSettings(CoordinatorSettings* s, rattle::SettingsTable* 
   t->Add("duration_limit", &s->duration_limit, Range::Positive());
   t->Add("state_timeout", &s->state_timeout, Range::Positive());
   t->Add("local_plan_timeout", &s->local_plan_timeout, Range::Positive());
+  t->Add("stopping_timeout", &s->stopping_timeout, Range::Positive());
 }
 
 void CoordinatorSettings::Validate() const {
@@ -59,9 +61,11 @@ CoordinatorSettings CoordinatorSettingsFromScenario(const rattle::Scenario& scen
 
 Coordinator::Coordinator(const CoordinatorSettings& settings) : settings_(settings) { settings_.Validate(); }
 
-bool Coordinator::active() const {
+bool Coordinator::flying() const {
   return phase_ == Phase::kGlobalPlanning || phase_ == Phase::kTracking || phase_ == Phase::kReplanning;
 }
+
+bool Coordinator::active() const { return flying() || phase_ == Phase::kStopping; }
 
 bool Coordinator::Enter(Phase phase, const std::string& reason) {
   const bool changed = phase != phase_ || reason != reason_;
@@ -73,6 +77,13 @@ bool Coordinator::Enter(Phase phase, const std::string& reason) {
 bool Coordinator::Fault(const std::string& reason) {
   ++faults_;
   return Enter(Phase::kFault, reason);
+}
+
+bool Coordinator::Stop(double t, const std::string& reason) {
+  if (!flying()) return false;
+  stop_t_ = t;
+  stop_reason_ = reason;
+  return Enter(Phase::kStopping, "braking to rest before the FAULT: " + reason);
 }
 
 bool Coordinator::OnHandedBack(double, const std::string& reason) {
@@ -88,7 +99,7 @@ bool Coordinator::Start(double t) {
 }
 
 bool Coordinator::OnGlobalPlan(double t) {
-  if (!active()) return false;
+  if (!flying()) return false;
   if (have_global_plan_ && phase_ == Phase::kReplanning) ++global_replans_;
   have_global_plan_ = true;
   last_local_t_ = t;  // the local planner answers a new global plan at once; the timeout starts now
@@ -110,18 +121,16 @@ bool Coordinator::OnGlobalPlanningStarted(double, const std::string& why) {
   return Enter(Phase::kReplanning, "global replan: " + why);
 }
 
-bool Coordinator::OnGlobalPlanningFailed(double, const std::string& reason) {
-  if (!active()) return false;
-  return Fault("global planning failed: " + reason);
+bool Coordinator::OnGlobalPlanningFailed(double t, const std::string& reason) {
+  return Stop(t, "global planning failed: " + reason);
 }
 
-bool Coordinator::OnLocalPlanningFailed(double, const std::string& reason) {
-  if (!active()) return false;
-  return Fault(reason.rfind("local planning failed", 0) == 0 ? reason : "local planning failed: " + reason);
+bool Coordinator::OnLocalPlanningFailed(double t, const std::string& reason) {
+  return Stop(t, reason.rfind("local planning failed", 0) == 0 ? reason : "local planning failed: " + reason);
 }
 
 bool Coordinator::OnLocalPlan(double t, bool fallback, const std::string& reason) {
-  if (!active()) return false;
+  if (!flying()) return false;
   last_local_t_ = t;
   if (fallback) {
     ++local_fallbacks_;
@@ -135,6 +144,15 @@ bool Coordinator::OnLocalPlan(double t, bool fallback, const std::string& reason
 bool Coordinator::OnState(double t, const rattle::State& x) {
   if (!x.allFinite()) return false;
   last_state_t_ = t;
+  if (phase_ == Phase::kStopping) {
+    if (x.segment<3>(rattle::kVel).norm() > settings_.speed_tolerance ||
+        x.segment<3>(rattle::kOmega).norm() > settings_.rate_tolerance) {
+      return false;
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), " (at rest %.1f s after it)", t - stop_t_);
+    return Fault(stop_reason_ + buf);
+  }
   if (phase_ != Phase::kTracking) return false;
   const double position_error = (x.segment<3>(rattle::kPos) - settings_.goal_position).norm();
   const double attitude_error = rattle::QuatAngleBetween(x.segment<4>(rattle::kQuat), settings_.goal_attitude);
@@ -157,17 +175,22 @@ bool Coordinator::OnState(double t, const rattle::State& x) {
 bool Coordinator::OnTick(double t) {
   if (!active()) return false;
   char buf[160];
+  if (t - last_state_t_ > settings_.state_timeout) {  // nothing to brake with: at once
+    std::snprintf(buf, sizeof(buf), "no state (gnc/ekf) for %.1f s", t - last_state_t_);
+    return Fault(phase_ == Phase::kStopping ? stop_reason_ + "; then " + buf : std::string(buf));
+  }
+  if (phase_ == Phase::kStopping) {
+    if (t - stop_t_ <= settings_.stopping_timeout) return false;
+    std::snprintf(buf, sizeof(buf), " (not at rest %.0f s after it)", settings_.stopping_timeout);
+    return Fault(stop_reason_ + buf);
+  }
   if (t - t_start_ > settings_.duration_limit) {
     std::snprintf(buf, sizeof(buf), "duration limit %.0f s reached before the goal", settings_.duration_limit);
-    return Fault(buf);
-  }
-  if (t - last_state_t_ > settings_.state_timeout) {
-    std::snprintf(buf, sizeof(buf), "no state (gnc/ekf) for %.1f s", t - last_state_t_);
-    return Fault(buf);
+    return Stop(t, buf);
   }
   if (phase_ == Phase::kTracking && t - last_local_t_ > settings_.local_plan_timeout) {
     std::snprintf(buf, sizeof(buf), "no local plan for %.1f s", t - last_local_t_);
-    return Fault(buf);
+    return Stop(t, buf);
   }
   return false;
 }

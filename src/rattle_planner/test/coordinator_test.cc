@@ -132,6 +132,9 @@ TEST(Coordinator, FaultsCarryTheirReason) {
     Coordinator c(Settings());
     c.Start(0.0);
     EXPECT_TRUE(c.OnGlobalPlanningFailed(0.5, "start in collision: obstacle wall_a"));
+    EXPECT_EQ(c.phase(), Phase::kStopping);
+    EXPECT_EQ(c.faults(), 0u);
+    EXPECT_TRUE(c.OnState(0.6, At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity())));
     EXPECT_EQ(c.phase(), Phase::kFault);
     EXPECT_NE(c.reason().find("wall_a"), std::string::npos);
     EXPECT_EQ(c.faults(), 1u);
@@ -169,7 +172,39 @@ TEST(Coordinator, FaultsCarryTheirReason) {
     c.OnGlobalPlan(0.1);
     c.OnGlobalPlanningStarted(10.0, "mass estimate changed");
     EXPECT_TRUE(c.OnGlobalPlanningFailed(10.5, "no plan within 1.00 s"));
+    EXPECT_EQ(c.phase(), Phase::kStopping);  // braking first; at rest, the FAULT with the same reason
+    EXPECT_FALSE(c.OnGlobalPlan(10.6));      // a plan arriving now is not flown
+    EXPECT_EQ(c.phase(), Phase::kStopping);
+    EXPECT_TRUE(c.OnState(11.0, At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity())));
     EXPECT_EQ(c.phase(), Phase::kFault);
+    EXPECT_EQ(c.reason().find("global planning failed: no plan within 1.00 s (at rest 0.5 s after it)"), 0u)
+        << c.reason();
+    EXPECT_EQ(c.faults(), 1u);
+  }
+  {
+    // Not at rest within stopping_timeout: the FAULT anyway, saying so; FSW taking the robot back while
+    // stopping: the FAULT at once.
+    Coordinator c(Settings());
+    c.Start(0.0);
+    c.OnGlobalPlan(0.1);
+    rattle::State moving = At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity());
+    moving.segment<3>(rattle::kVel) << 0.03, 0.0, 0.0;
+    EXPECT_TRUE(c.OnLocalPlanningFailed(20.0, "local planning failed 5 times in a row"));
+    for (double t = 20.0; t <= 50.0; t += 0.5) {
+      EXPECT_FALSE(c.OnState(t, moving));
+      EXPECT_FALSE(c.OnTick(t)) << t;
+    }
+    EXPECT_EQ(c.phase(), Phase::kStopping);
+    c.OnState(50.5, moving);
+    EXPECT_TRUE(c.OnTick(50.5));
+    EXPECT_EQ(c.phase(), Phase::kFault);
+    EXPECT_NE(c.reason().find("(not at rest 30 s after it)"), std::string::npos) << c.reason();
+    Coordinator d(Settings());
+    d.Start(0.0);
+    d.OnGlobalPlan(0.1);
+    EXPECT_TRUE(d.OnLocalPlanningFailed(20.0, "local planning failed 5 times in a row"));
+    EXPECT_TRUE(d.OnHandedBack(21.0, "RATTLE's commands stale"));
+    EXPECT_EQ(d.phase(), Phase::kFault);
   }
   {
     // The local planner's FAULT (unsolved plans in a row beyond its retries) ends the mission; before
@@ -179,6 +214,8 @@ TEST(Coordinator, FaultsCarryTheirReason) {
     c.Start(0.0);
     c.OnGlobalPlan(0.1);
     EXPECT_TRUE(c.OnLocalPlanningFailed(30.0, "local planning failed 5 times in a row (2 retries per period): brake"));
+    EXPECT_EQ(c.phase(), Phase::kStopping);
+    EXPECT_TRUE(c.OnState(30.1, At(Eigen::Vector3d(11, -9, 4.8), rattle::QuatIdentity())));
     EXPECT_EQ(c.phase(), Phase::kFault);
     EXPECT_EQ(c.reason().find("local planning failed 5 times"), 0u) << c.reason();
   }

@@ -48,6 +48,7 @@ class ControlRos {
   void OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg);
   void OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg);
   void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
+  void OnStatus(const rattle_msgs::Status::ConstPtr& msg);  // the coordinator's STOPPING: brake to rest
   void Tick(const ros::TimerEvent& event);
   void Step(const ros::Time& stamp);
   void PublishTube();
@@ -102,7 +103,7 @@ class ControlRos {
   rattle::SharedPublisher<rattle_msgs::Tube> pub_tube_;
   rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
   ros::Publisher pub_diag_;
-  ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_;
+  ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_, sub_status_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
   // Deterministic mode: answers each gnc/ekf with its command; the estimator's and the bridge's inputs
@@ -122,6 +123,7 @@ class ControlRos {
   rattle::LaggedInput<MassInput> mass_inputs_;
   rattle::LaggedInput<InertiaInput> inertia_inputs_;
   rattle::LaggedInput<HandoverInput> handover_inputs_{rattle::kNextUpdate};
+  rattle::LaggedInput<bool> stop_inputs_{rattle::kNextUpdate};
   ff_msgs::FamCommand command_;
   ff_msgs::ControlState traj_;
 };

@@ -53,7 +53,7 @@ struct Reference {
   void Sample(double s, Eigen::Vector3d* p_out, Eigen::Vector3d* v_out, Eigen::Vector4d* q_out) const;
 };
 
-enum class ControlMode { kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube };
+enum class ControlMode { kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube, kStopping };
 
 const char* ModeName(ControlMode mode);
 
@@ -100,6 +100,15 @@ class TubeController {
   // to start now.
   void SetReference(const Reference& reference);
 
+  // Brake to rest and hold there, for good (the coordinator's STOPPING: a FAULT follows): plans are
+  // ignored from now on. The nominal brakes along its velocity at the force the box leaves beside the
+  // feedback (the tube's u_tightened, not its nominal bound: after a grasp the mass term shrinks that
+  // to nothing), decelerating as the heaviest robot of the mass interval (mass + 3 sigma) can; a lighter
+  // robot stops sooner and the feedback holds it to the nominal. Not inside the tube's mass-term
+  // guarantee, but along the braking line only: the robot stops no farther than the nominal does.
+  void Stop();
+  bool stopping() const { return stopping_; }
+
   // One ancillary tick at time t with the estimated state. Never returns non-finite values.
   ControlOutput Step(double t, double state_time, const rattle::State& x, const Eigen::Vector3d& inertia);
 
@@ -133,6 +142,7 @@ class TubeController {
   Eigen::Vector3d hold_p_ = Eigen::Vector3d::Zero();
   Eigen::Vector4d hold_q_ = Eigen::Vector4d(0, 0, 0, 1);
   bool holding_ = false;
+  bool stopping_ = false;
   int redesigns_ = 0;
   int mpc_failures_ = 0;
   std::uint64_t excursion_ticks_ = 0, excursions_ = 0, reinitialisations_ = 0;

@@ -11,6 +11,12 @@
 //                        v                             v  |
 //                      FAULT <--planning failed-- REPLANNING <--replan started-- TRACKING
 //   any active phase --time limit / no state / no local plan for too long--> FAULT
+//
+// A fault while RATTLE still flies the robot (planning failed, no local plan, the time limit) first
+// brakes it: STOPPING (the controller brakes to rest and holds), then FAULT with the same reason once the
+// robot is at rest (speed_tolerance, rate_tolerance) or after stopping_timeout. Handed back to FSW with
+// the robot moving, FSW's controller holds it with FSW's belief of the mass, which a grasped payload made
+// wrong (rattle faults' payload_10kg left the bounds so). No state, or FSW took the robot: FAULT at once.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -24,7 +30,9 @@ namespace rattle_planner {
 
 using rattle::SettingsError;
 
-enum class Phase : std::uint8_t { kIdle = 0, kGlobalPlanning = 1, kTracking = 2, kReplanning = 3, kDone = 4, kFault = 5 };
+enum class Phase : std::uint8_t {
+  kIdle = 0, kGlobalPlanning = 1, kTracking = 2, kReplanning = 3, kDone = 4, kFault = 5, kStopping = 6
+};
 
 const char* PhaseName(Phase phase);
 
@@ -43,6 +51,7 @@ struct CoordinatorSettings {
   double duration_limit = 400.0;     // sim time before the run is declared failed [s]
   double state_timeout = 2.0;        // no state for longer while active -> FAULT [s]
   double local_plan_timeout = 30.0;  // no local plan for longer while tracking -> FAULT [s]
+  double stopping_timeout = 30.0;    // STOPPING for longer (not at rest) -> FAULT anyway [s]
   void Validate() const;             // throws SettingsError
 };
 
@@ -82,11 +91,16 @@ class Coordinator {
   std::uint32_t faults() const { return faults_; }
   std::uint32_t local_fallbacks() const { return local_fallbacks_; }
   double time_to_goal() const { return time_to_goal_; }  // sim time from Start to DONE (< 0 until then)
-  bool active() const;
+  bool active() const;  // RATTLE is flying the robot: planning, tracking, replanning or stopping
 
  private:
   bool Enter(Phase phase, const std::string& reason);
   bool Fault(const std::string& reason);
+  bool Stop(double t, const std::string& reason);  // STOPPING, then Fault(reason) at rest
+  bool flying() const;  // active() but STOPPING: the phases that follow plans
+
+  double stop_t_ = -1.0;
+  std::string stop_reason_;
 
   CoordinatorSettings settings_;
   Phase phase_ = Phase::kIdle;
