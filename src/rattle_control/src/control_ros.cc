@@ -59,6 +59,7 @@ bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* 
     r.v.emplace_back(s[3], s[4], s[5]);
     r.q.push_back(dim == 13 ? rattle::QuatNormalized(Eigen::Vector4d(s[6], s[7], s[8], s[9])) : Eigen::Vector4d(0, 0, 0, 1));
   }
+  r.brake = msg.brake;
   *ref = r;
   return true;
 }

@@ -23,6 +23,8 @@ const char* ModeName(ControlMode mode) {
       return "zero wrench: no mass estimate yet";
     case ControlMode::kStopping:
       return "stopping: braking to rest for the coordinator's FAULT";
+    case ControlMode::kBraking:
+      return "braking to rest: the local planner's braking fallback";
   }
   return "unknown";
 }
@@ -154,8 +156,11 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
 
   // Reference, or a hold point when there is none or it is stale.
   ControlMode mode = ControlMode::kTracking;
+  const bool braking = stopping_ || (!reference_.empty() && reference_.brake);
   if (stopping_) {
     mode = ControlMode::kStopping;
+  } else if (braking) {
+    mode = ControlMode::kBraking;
   } else if (reference_.empty()) {
     mode = ControlMode::kHoldNoPlan;
   } else if (t > reference_.t.back() + settings_.plan_timeout) {
@@ -168,7 +173,7 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     next_mpc_ = -1e300;
   }
   const bool feasible_tube = tube_.ok;
-  if (!feasible_tube && !stopping_) mode = ControlMode::kHoldInfeasible;
+  if (!feasible_tube && !braking) mode = ControlMode::kHoldInfeasible;
 
   if (!have_nominal_) ResetNominal(p, v);
   // A late call (a missed timer tick) first advances the nominal by the ticks it missed, so z_bar
@@ -221,16 +226,15 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
     reference_.Sample(t, &p_ref, &v_ref, &q_ref);
   }
 
-  if (stopping_) {
-    // Brake the nominal to rest (see Stop), per axis, within the box less the feedback's share; a tube
-    // that does not exist leaves half the box.
+  // Braking (see Stop): the nominal is a robot of the interval's heaviest mass pushed by the whole brake
+  // force, per axis, the box less the feedback's share (a tube that does not exist leaves half the box).
+  const double heavy = mass_ + 3.0 * sigma_;
+  if (braking) {
     const double limit = settings_.tube.force_max;
-    const double brake = (feasible_tube && tube_.u_tightened > 0.1 * limit ? tube_.u_tightened : 0.5 * limit) *
-                         mass_ / (mass_ + 3.0 * sigma_);
+    const double brake = feasible_tube && tube_.u_tightened > 0.1 * limit ? tube_.u_tightened : 0.5 * limit;
     for (int axis = 0; axis < 3; ++axis) {
       const double v_bar = z_bar_[axis](1);
-      nominal_force_(axis) =
-          std::max(-brake, std::min(brake, -mass_ * v_bar / settings_.tube.sample_time));
+      nominal_force_(axis) = std::max(-brake, std::min(brake, -heavy * v_bar / settings_.tube.sample_time));
     }
   } else if (t >= next_mpc_ && feasible_tube) {
     // Nominal MPC every mpc_period.
@@ -259,7 +263,7 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
       }
     }
   }
-  if (!feasible_tube && !stopping_) {
+  if (!feasible_tube && !braking) {
     // No usable tube: the ancillary law alone holds the current nominal point.
     nominal_force_.setZero();
   }
@@ -277,7 +281,10 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
   }
   // The nominal advances to the next tick.
   last_step_time_ = t;
-  for (int axis = 0; axis < 3; ++axis) z_bar_[axis] = step_model_.A * z_bar_[axis] + step_model_.B * nominal_force_(axis);
+  const AxisModel& nominal_model = braking ? DiscreteDoubleIntegrator(heavy, settings_.tube.sample_time) : step_model_;
+  for (int axis = 0; axis < 3; ++axis) {
+    z_bar_[axis] = nominal_model.A * z_bar_[axis] + nominal_model.B * nominal_force_(axis);
+  }
   out.inside_tube = inside;
 
   out.wrench.head<3>() = rattle::QuatRotate(rattle::QuatConjugate(q), out.force_world);
@@ -307,6 +314,7 @@ void IcdCodes(ControlMode mode, std::uint8_t* status, std::uint8_t* control_mode
     case ControlMode::kHoldStalePlan:
     case ControlMode::kHoldInfeasible:
     case ControlMode::kStopping:
+    case ControlMode::kBraking:
       *status = 1;  // holding a point: FSW's "stop" mode
       *control_mode = 1;
       return;

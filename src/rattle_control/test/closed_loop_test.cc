@@ -205,8 +205,8 @@ Reference Line(const Eigen::Vector3d& from, double t0, double duration, double s
 
 // The coordinator's STOPPING: the robot, flying a plan at 3 cm/s, brakes to rest along its line and holds
 // there; plans arriving afterwards are not flown. With the mass known, no farther than the nominal's
-// braking distance at the tube's u_tightened (plus the tube); a robot twice as heavy as believed (a grasp
-// not yet detected) also comes to rest, the feedback making up what the nominal assumed.
+// braking distance (u_tightened pushing mass + 3 sigma) plus the tube; a robot twice as heavy as believed
+// (a grasp not yet detected) also comes to rest, no farther than that force would stop it.
 TEST(ClosedLoop, StopBrakesToRestAndIgnoresLaterPlans) {
   for (const double truth : {9.6, 19.6}) {
     rattle::Scenario scenario = QuietScenario(0.0);
@@ -244,8 +244,8 @@ TEST(ClosedLoop, StopBrakesToRestAndIgnoresLaterPlans) {
     EXPECT_EQ(out.mode, ControlMode::kStopping);
     const double travelled = (sim.state().segment<3>(rattle::kPos) - at_stop).norm();
     EXPECT_LT(sim.state().segment<3>(rattle::kVel).norm(), 1e-3) << truth;
-    const double brake = ctl.tube().u_tightened * 9.6 / (9.6 + 3 * 0.05);
-    const double nominal_distance = v0 * v0 * 9.6 / (2.0 * brake);
+    const double brake = ctl.tube().u_tightened;
+    const double nominal_distance = v0 * v0 * (9.6 + 3 * 0.05) / (2.0 * brake);
     std::printf("stop: truth %.1f kg, %.3f m/s -> rest after %.3f m (nominal's braking distance %.3f m)\n", truth,
                 v0, travelled, nominal_distance);
     if (truth == 9.6) {

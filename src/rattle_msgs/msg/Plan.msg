@@ -19,3 +19,5 @@ float64 cost                   # objective value of the solved problem
 float64 solve_time             # wall-clock compute time [s]
 bool fallback                  # true when this is a fallback, not a fresh solution
 string reason                  # why a fallback was used (empty otherwise)
+bool brake                     # a braking fallback (nothing else usable): the controller brakes to rest at its
+                               # own authority (rattle_control's Stop law) until a plan that is not one

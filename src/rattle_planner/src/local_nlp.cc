@@ -149,13 +149,16 @@ void LocalNlp::RelaxForStart() {
     bound_hi_(axis) = p_.bounds.max(axis) - bound_margin_;
     const double low = p0(axis) - brake(-v0(axis));
     const double high = p0(axis) + brake(v0(axis));
+    // Likewise never beyond the bounds themselves (the module's wall, less the radius), or beyond where
+    // the start already is: at a force bound collapsed by a grasp the stopping line ran 2.8 m and a
+    // "recovering" plan flew 0.27 m out of the bounds. Such a start is infeasible: the fallback brakes.
     if (low < bound_lo_(axis)) {
       start_violation_ = std::max(start_violation_, bound_lo_(axis) - low);
-      bound_lo_(axis) = low - kSlack;
+      bound_lo_(axis) = std::min(std::max(low, p_.bounds.min(axis)), p0(axis)) - kSlack;
     }
     if (high > bound_hi_(axis)) {
       start_violation_ = std::max(start_violation_, high - bound_hi_(axis));
-      bound_hi_(axis) = high + kSlack;
+      bound_hi_(axis) = std::max(std::min(high, p_.bounds.max(axis)), p0(axis)) + kSlack;
     }
   }
 }

@@ -138,6 +138,7 @@ void LocalPlanToMsg(const LocalPlanResult& plan, double dt, const ros::Time& sta
   msg->solve_time = plan.solve_time_s;
   msg->fallback = plan.fallback;
   msg->reason = plan.reason;
+  msg->brake = plan.status == LocalPlanStatus::kFallbackBrake;
 }
 
 void InfoWeightsToMsg(const InfoWeights& weights, const CovarWeightSettings& settings, const rattle::Theta& sigma,

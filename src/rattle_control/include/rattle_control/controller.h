@@ -48,12 +48,18 @@ struct Reference {
   std::vector<double> t;
   std::vector<Eigen::Vector3d> p, v;
   std::vector<Eigen::Vector4d> q;  // world <- body
+  // The local planner's braking fallback: the controller brakes to rest (the Stop law, not this reference's
+  // deceleration, which the planner's tube-tightened force bound and an unlearnt grasp can make far too
+  // weak: a 10 kg grasp drifted 0.3 m out of the bounds on such plans) until a reference that is not one.
+  bool brake = false;
   bool empty() const { return t.empty(); }
   // Linear interpolation at time s, held at the ends.
   void Sample(double s, Eigen::Vector3d* p_out, Eigen::Vector3d* v_out, Eigen::Vector4d* q_out) const;
 };
 
-enum class ControlMode { kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube, kStopping };
+enum class ControlMode {
+  kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube, kStopping, kBraking
+};
 
 const char* ModeName(ControlMode mode);
 
@@ -103,9 +109,9 @@ class TubeController {
   // Brake to rest and hold there, for good (the coordinator's STOPPING: a FAULT follows): plans are
   // ignored from now on. The nominal brakes along its velocity at the force the box leaves beside the
   // feedback (the tube's u_tightened, not its nominal bound: after a grasp the mass term shrinks that
-  // to nothing), decelerating as the heaviest robot of the mass interval (mass + 3 sigma) can; a lighter
-  // robot stops sooner and the feedback holds it to the nominal. Not inside the tube's mass-term
-  // guarantee, but along the braking line only: the robot stops no farther than the nominal does.
+  // to nothing), as a robot of the mass interval's heaviest end (mass + 3 sigma) would: a lighter robot
+  // would stop sooner, and the feedback holds it to the nominal's braking line. Not inside the tube's
+  // mass-term guarantee; a robot heavier than that end (a grasp not yet detected) stops later.
   void Stop();
   bool stopping() const { return stopping_; }
 
