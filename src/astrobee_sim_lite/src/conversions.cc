@@ -131,6 +131,7 @@ void EllipsoidsToMsg(const std::vector<rattle::Ellipsoid>& obstacles, rattle_msg
     out.center.y = e.center.y();
     out.center.z = e.center.z();
     Vector3ToMsg(e.semi_axes, &out.semi_axes);
+    out.perceived = e.perceived;
   }
 }
 

@@ -99,6 +99,7 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   pub_imu_ = nh.advertise<sensor_msgs::Imu>(topics::kHwImu, kPublisherQueue);
   pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kSimAppliedWrench, kPublisherQueue);
   pub_obstacles_ = nh.advertise<rattle_msgs::EllipsoidArray>(topics::kObstacles, 1, true);
+  pub_truth_obstacles_ = nh.advertise<rattle_msgs::EllipsoidArray>(topics::kLocTruthObstacles, 1, true);
   pub_clock_ = nh.advertise<rosgraph_msgs::Clock>(topics::kClock, kPublisherQueue);
   if (sim_->fam_actuator()) {
     // Astrobee's path: FSW's FAM (or the Fam stand-in) turns gnc/ctl/command into nozzle commands.
@@ -503,15 +504,18 @@ void SimRos::PublishPmc(double t) {
 }
 
 void SimRos::PublishObstacles() {
-  rattle_msgs::EllipsoidArray msg;
+  // What the robot knows (perceived obstacles in its navigation frame), and the truth beside it.
+  rattle_msgs::EllipsoidArray msg, truth;
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
-    EllipsoidsToMsg(sim_->obstacles(), &msg);
-    msg.revision = sim_->obstacle_revision();
-    msg.header.stamp = ros::Time(sim_->time());
+    EllipsoidsToMsg(sim_->ReportedObstacles(), &msg);
+    EllipsoidsToMsg(sim_->obstacles(), &truth);
+    msg.revision = truth.revision = sim_->obstacle_revision();
+    msg.header.stamp = truth.header.stamp = ros::Time(sim_->time());
   }
-  msg.header.frame_id = topics::kFrameWorld;
+  msg.header.frame_id = truth.header.frame_id = topics::kFrameWorld;
   pub_obstacles_.publish(msg);
+  pub_truth_obstacles_.publish(truth);
 }
 
 void SimRos::PublishDiagnostics(bool final_report) {

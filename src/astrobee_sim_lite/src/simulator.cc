@@ -1,5 +1,6 @@
 #include "astrobee_sim_lite/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rattle_core/integrator.h"
@@ -125,7 +126,25 @@ bool Simulator::Step() {
   ++counters_.steps;
   t_ = static_cast<double>(step_index_) * dt_;
   RecordHistory();
-  return ApplyDueEvents();
+  if (ApplyDueEvents()) {
+    detected_bias_ = position_bias_;  // a new set: every perceived obstacle seen now
+    return true;
+  }
+  const bool perceived = std::any_of(obstacles_.begin(), obstacles_.end(), [](const rattle::Ellipsoid& o) {
+    return o.perceived;
+  });
+  if (!perceived || (position_bias_ - detected_bias_).norm() <= kRedetectShift) return false;
+  detected_bias_ = position_bias_;
+  ++obstacle_revision_;
+  return true;
+}
+
+std::vector<rattle::Ellipsoid> Simulator::ReportedObstacles() const {
+  std::vector<rattle::Ellipsoid> out = obstacles_;
+  for (rattle::Ellipsoid& o : out) {
+    if (o.perceived) o.center += detected_bias_;
+  }
+  return out;
 }
 
 bool Simulator::ApplyDueEvents() {

@@ -110,6 +110,44 @@ TEST(Simulator, EventsChangeObstaclesAndDynamicsOnTime) {
   EXPECT_NEAR(sim.body_acceleration().linear.x(), 0.2 / (m0 + 4.0), 1e-12);
 }
 
+// rattle/obstacles tells the robot where it sees a perceived obstacle: in its navigation frame, the truth
+// plus the position bias at its last detection, re-detected (a new revision) whenever the bias has moved
+// kRedetectShift since. The module's own obstacles are reported where they are.
+TEST(Simulator, PerceivedObstaclesAreReportedInTheNavigationFrame) {
+  rattle::Scenario scenario = QuietScenario();
+  scenario.nav.position_bias = 0.02;
+  scenario.obstacles.push_back(scenario.obstacles.empty() ? rattle::Ellipsoid() : scenario.obstacles[0]);
+  scenario.obstacles.back().name = "rack";
+  scenario.obstacles.back().center = Eigen::Vector3d(11.0, -9.0, 4.8);
+  scenario.obstacles.back().perceived = false;
+  Simulator sim(scenario);
+  NavMeasurement m;
+  std::uint32_t revision = sim.obstacle_revision();
+  int redetections = 0, steps = 0;
+  while (sim.time() < 2.9) {
+    const bool changed = sim.Step();  // re-detects against the bias of the last measurement
+    const std::vector<rattle::Ellipsoid> reported = sim.ReportedObstacles();
+    ASSERT_EQ(reported.size(), sim.obstacles().size());
+    for (std::size_t i = 0; i < reported.size(); ++i) {
+      const Eigen::Vector3d shift = reported[i].center - sim.obstacles()[i].center;
+      if (!sim.obstacles()[i].perceived) {
+        EXPECT_EQ(shift.norm(), 0.0) << sim.obstacles()[i].name;
+        continue;
+      }
+      EXPECT_EQ(sim.obstacles()[i].name, "astronaut");
+      // the report stays within the re-detection shift of the bias now
+      EXPECT_LE((shift - sim.position_bias()).norm(), Simulator::kRedetectShift + 1e-12);
+    }
+    if (++steps % 4 == 0) sim.MeasureNav(&m);  // gnc/ekf's rate: the bias moves then
+    if (changed) {
+      EXPECT_GT(sim.obstacle_revision(), revision);
+      revision = sim.obstacle_revision();
+      if (sim.time() > 1.0 + sim.dt() && sim.time() < 3.0 - sim.dt()) ++redetections;
+    }
+  }
+  EXPECT_GT(redetections, 0);  // a 2 cm bias moves 5 mm within the 2 s the astronaut is there
+}
+
 TEST(Simulator, ConstantForceGivesExpectedVelocity) {
   Simulator sim(QuietScenario());
   const double m = sim.params().mass;

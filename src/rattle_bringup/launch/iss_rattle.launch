@@ -43,7 +43,7 @@
                                      $(arg ns)/sim/applied_wrench geometry_msgs/WrenchStamped,
                                      $(arg ns)/hw/pmc/command ff_hw_msgs/PmcCommand, $(arg ns)/hw/pmc/state ff_hw_msgs/PmcState,
                                      $(arg ns)/hw/pmc/telemetry ff_hw_msgs/PmcTelemetry, $(arg ns)/mob/flight_mode ff_msgs/FlightMode,
-                                     $(arg ns)/rattle/obstacles rattle_msgs/EllipsoidArray, $(arg ns)/rattle/param_est rattle_msgs/ParamEstimate, $(arg ns)/rattle/com_est rattle_msgs/ComEstimate, $(arg ns)/rattle/calibration rattle_msgs/ThrustCalibration,
+                                     $(arg ns)/rattle/obstacles rattle_msgs/EllipsoidArray, $(arg ns)/loc/truth/obstacles rattle_msgs/EllipsoidArray, $(arg ns)/rattle/param_est rattle_msgs/ParamEstimate, $(arg ns)/rattle/com_est rattle_msgs/ComEstimate, $(arg ns)/rattle/calibration rattle_msgs/ThrustCalibration,
                                      $(arg ns)/mob/inertia geometry_msgs/InertiaStamped, $(arg ns)/mob/inertia_est geometry_msgs/InertiaStamped,
                                      $(arg ns)/rattle/global_plan rattle_msgs/Plan, $(arg ns)/rattle/local_plan rattle_msgs/Plan, $(arg ns)/rattle/info_weights rattle_msgs/InfoWeights,
                                      $(arg ns)/rattle/tube rattle_msgs/Tube, $(arg ns)/rattle/tube_state rattle_msgs/TubeState,

@@ -50,7 +50,7 @@
       [/clock, /tf, /diagnostics,
        $(arg ns)/gnc/ekf, $(arg ns)/gnc/ctl/command, $(arg ns)/loc/truth/pose, $(arg ns)/loc/truth/twist,
        $(arg ns)/hw/imu, $(arg ns)/sim/applied_wrench, $(arg ns)/hw/pmc/command, $(arg ns)/hw/pmc/state,
-       $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles,
+       $(arg ns)/hw/pmc/telemetry, $(arg ns)/mob/flight_mode, $(arg ns)/rattle/obstacles, $(arg ns)/loc/truth/obstacles,
        $(arg ns)/rattle/param_est, $(arg ns)/rattle/com_est, $(arg ns)/rattle/calibration, $(arg ns)/mob/inertia, $(arg ns)/mob/inertia_est, $(arg ns)/rattle/applied_wrench]
     </rosparam>
   </node>

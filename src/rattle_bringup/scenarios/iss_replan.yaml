@@ -15,7 +15,10 @@ robot:
 obstacles:
   - {name: wall_a, center: [10.55, -8.9, 4.75], semi_axes: [0.25, 0.1, 0.55]}
 events:
-  - {t: 20, type: add_obstacle, obstacle: {name: astronaut, center: [10.75, -8.3, 4.8], semi_axes: [0.12, 0.12, 0.4]}}
+  # 7 cm toward -x of where it floated until 2026-12-24 (10.75): there the widest way past it, by the module's
+  # +x wall, left 0.318 m of clearance, and flying it at the default navigation errors needs 0.332 m (the
+  # robot's 0.25 m radius, the local margin, the tube's navigation-frame part and the perception's lag).
+  - {t: 20, type: add_obstacle, obstacle: {name: astronaut, center: [10.68, -8.3, 4.8], semi_axes: [0.12, 0.12, 0.4]}}
 noise:
   process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
   measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
@@ -24,9 +27,8 @@ rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defa
 # own simulator (gnc/pmc/src/pmc_sim.cc: x 1.28 of the FAM's thrust model, servo lag), whose thrust scale
 # the estimator calibrates against FSW's configured mass (rattle.thrust_calibration), the flight mode
 # ("off" at first, as on the ISS), FSW's controller holding the robot until the bridge hands over.
-# gnc/ekf's errors beyond white noise are on: a slow 5 mm position bias, the 0.5 deg attitude bias, 16 ms
-# latency and 1 % drops (the `nav:` defaults but the bias). The controller's tube bounds them (README, "The
-# tube") and the local planner's obstacle margin grows by the tube, so the clearance the tube guarantees
-# holds under them. The default 2 cm bias ("several centimetres", FSW docs) gives a tube of ~8 cm: the
-# passage past wall_a (0.15 m of play) could not be flown with that guarantee.
-nav: {position_bias: 0.005}
+# gnc/ekf's errors beyond white noise are the schema's `nav:` defaults: a slow 2 cm position bias ("several
+# centimetres", FSW's localization manager docs), the 0.5 deg attitude bias, 16 ms latency and 1 % drops.
+# The controller's tube bounds them (README, "The tube": ~8 cm at the 2 cm bias) and both planners keep
+# its clearance; from an obstacle the robot perceives (`perceived`, an event's obstacle by default) the
+# bias cancels and less is needed.

@@ -421,6 +421,7 @@ void ControlRos::PublishTube() {
   }
   msg.z_box_position = t.z_box_position;
   msg.z_round_position = t.z_round_position;
+  msg.z_round_perceived = t.z_round_perceived;
   msg.control_sigma = t.control_sigma;
   msg.z_part_force_error = t.parts.force_error;
   msg.z_part_mass = t.parts.mass;

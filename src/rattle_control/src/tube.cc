@@ -168,6 +168,7 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
   t.z_measured_max = t.z_measured.BoxBounds();
   t.z_box_position = z_det.Support(Vec2::UnitX());
   t.z_round_position = t.z_max(0) - t.z_box_position;
+  t.z_round_perceived = t.z_f.BoxBounds()(0) - t.z_box_position + latency_box(0);
   // What Z's position bound is made of, each part alone.
   Mat2 white_true, bias_true, unused;
   covariances(white_var, 0.0, &white_true, &unused);

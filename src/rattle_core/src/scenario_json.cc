@@ -31,7 +31,8 @@ std::string Num(double v) {
 }
 
 std::string EllipsoidJson(const Ellipsoid& e) {
-  return "{\"name\": " + Quote(e.name) + ", \"center\": " + List(e.center) + ", \"semi_axes\": " + List(e.semi_axes) + "}";
+  return "{\"name\": " + Quote(e.name) + ", \"center\": " + List(e.center) + ", \"semi_axes\": " + List(e.semi_axes) +
+         ", \"perceived\": " + (e.perceived ? "true" : "false") + "}";
 }
 
 std::string EventJson(const ScenarioEvent& ev) {

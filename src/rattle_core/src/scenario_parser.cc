@@ -34,12 +34,16 @@ Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string
   return yaml::ReadFixed<N>(node, path);
 }
 
-Ellipsoid ReadEllipsoid(const YAML::Node& node, const std::string& path) {
-  CheckKeys(node, path, {"name", "center", "semi_axes"});
+// `perceived` defaults to false for the scenario's obstacles (the module's fixtures, known in the map) and
+// to true for an add_obstacle event's (crew, cargo: seen by the robot when they appear).
+Ellipsoid ReadEllipsoid(const YAML::Node& node, const std::string& path, bool perceived) {
+  CheckKeys(node, path, {"name", "center", "semi_axes", "perceived"});
   Ellipsoid e;
   e.name = ReadString(Required(node, path, "name"), Join(path, "name"));
   e.center = ReadVector<3>(Required(node, path, "center"), Join(path, "center"));
   e.semi_axes = ReadVector<3>(Required(node, path, "semi_axes"), Join(path, "semi_axes"));
+  e.perceived = perceived;
+  Optional(node, path, "perceived", [&e](const YAML::Node& n, const std::string& p) { e.perceived = ReadBool(n, p); });
   return e;
 }
 
@@ -79,7 +83,7 @@ ScenarioEvent ReadEvent(const YAML::Node& node, const std::string& path) {
   const std::string type = ReadString(Required(node, path, "type"), Join(path, "type"));
   if (type == "add_obstacle") {
     CheckKeys(node, path, {"t", "type", "obstacle"});
-    ev.action = AddObstacleEvent{ReadEllipsoid(Required(node, path, "obstacle"), Join(path, "obstacle"))};
+    ev.action = AddObstacleEvent{ReadEllipsoid(Required(node, path, "obstacle"), Join(path, "obstacle"), true)};
   } else if (type == "remove_obstacle") {
     CheckKeys(node, path, {"t", "type", "name"});
     ev.action = RemoveObstacleEvent{ReadString(Required(node, path, "name"), Join(path, "name"))};
@@ -157,7 +161,7 @@ Scenario FromYaml(const YAML::Node& root) {
   Optional(root, "", "robot", [&s](const YAML::Node& n, const std::string& p) { ReadRobot(n, p, &s.robot); });
   Optional(root, "", "obstacles", [&s](const YAML::Node& n, const std::string& p) {
     if (!n.IsSequence()) Fail(p, "must be a list of obstacles");
-    for (std::size_t i = 0; i < n.size(); ++i) s.obstacles.push_back(ReadEllipsoid(n[i], Index(p, i)));
+    for (std::size_t i = 0; i < n.size(); ++i) s.obstacles.push_back(ReadEllipsoid(n[i], Index(p, i), false));
   });
   Optional(root, "", "events", [&s](const YAML::Node& n, const std::string& p) {
     if (!n.IsSequence()) Fail(p, "must be a list of events");

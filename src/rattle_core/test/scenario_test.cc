@@ -62,6 +62,22 @@ events:
   ASSERT_TRUE(std::holds_alternative<rattle::RemoveObstacleEvent>(s.events[2].action));
   EXPECT_EQ(std::get<rattle::RemoveObstacleEvent>(s.events[2].action).name, "astronaut");
   EXPECT_NE(ScenarioToJson(s).find("\"astronaut\""), std::string::npos);
+  // An event's obstacle is perceived by default (the robot sees it appear), the module's own are not.
+  EXPECT_TRUE(std::get<rattle::AddObstacleEvent>(s.events[0].action).obstacle.perceived);
+  const Scenario t = ParseScenario(R"(
+name: perceived
+start: {position: [10.9, -9.6, 4.8]}
+goal: {position: [10.5, -7.8, 4.8]}
+obstacles:
+  - {name: rack, center: [10.6, -8.9, 4.8], semi_axes: [0.2, 0.1, 0.5]}
+  - {name: bag, center: [10.9, -8.9, 4.8], semi_axes: [0.1, 0.1, 0.1], perceived: true}
+events:
+  - {t: 5, type: add_obstacle, obstacle: {name: box, center: [10.6, -8.3, 4.8], semi_axes: [0.2, 0.2, 0.2], perceived: false}}
+)");
+  EXPECT_FALSE(t.obstacles[0].perceived);
+  EXPECT_TRUE(t.obstacles[1].perceived);
+  EXPECT_FALSE(std::get<rattle::AddObstacleEvent>(t.events[0].action).obstacle.perceived);
+  EXPECT_NE(ScenarioToJson(t).find("\"perceived\": true"), std::string::npos);
 }
 
 TEST(Scenario, EveryMalformedFileFailsNamingItsKey) {

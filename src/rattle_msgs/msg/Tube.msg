@@ -18,6 +18,8 @@ float64[6] z_measured_max    # Z_meas box bounds on [r, v]
 float64[3] u_nominal         # nominal force bound per axis the tube allows (the nominal MPC and local planner plan within it) [N]
 float64 z_box_position       # position half-width of Z's per-axis part [m] (obstacle margin: sqrt(3) z_box + z_round)
 float64 z_round_position     # ... and of its isotropic part (Gaussian terms, navigation bias and latency) [m]
+float64 z_round_perceived    # ... that part relative to a perceived obstacle (the robot's navigation frame, where
+                             # the slow bias cancels: the bias's increments and latency) [m]
 float64 control_sigma        # standard deviation of the feedback K e_hat [N]
 bool feasible                # the tube exists at this estimate (u_nominal > 0)
 bool robustly_stable         # A + B(m) K stable at both ends of the mass's 95 % interval

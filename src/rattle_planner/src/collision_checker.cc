@@ -85,10 +85,16 @@ void CollisionChecker::SetEscape(Escape escape) {
   escape_ = std::move(escape);
 }
 
+void CollisionChecker::SetPerceivedMargin(double margin) {
+  perceived_credit_ = margin < 0.0 || !std::isfinite(margin) ? 0.0 : std::max(0.0, margin_ - margin);
+}
+
 double CollisionChecker::EscapeCredit(std::size_t i, const Eigen::Vector3d& p) const {
-  if (escape_.start_margin.empty() || escape_.start_margin[i] >= margin_) return 0.0;
+  // The margin needed is the smaller of the escape's and a perceived obstacle's.
+  const double perceived = obstacles_[i].perceived ? perceived_credit_ : 0.0;
+  if (escape_.start_margin.empty() || escape_.start_margin[i] >= margin_) return perceived;
   const double away = std::max((p - escape_.anchor).norm() - escape_.free_radius, 0.0);
-  return std::max(margin_ - (escape_.start_margin[i] + escape_.growth * away), 0.0);
+  return std::max({margin_ - (escape_.start_margin[i] + escape_.growth * away), perceived, 0.0});
 }
 
 double CollisionChecker::Clearance(const Eigen::Vector3d& p, double cutoff, int* nearest) const {

@@ -148,7 +148,7 @@ std::vector<std::string> GlobalPlanner::SetEscape(const GlobalProblem& problem, 
   for (std::size_t j = 0; j < problem.obstacles.size(); ++j) {
     probe.SetObstacles({problem.obstacles[j]});
     const double c = probe.Clearance(problem.start.head<3>());
-    if (c > 0.0 && c < checker->margin()) {
+    if (c > 0.0 && c < checker->MarginFor(j)) {
       escape.start_margin[j] = 0.5 * std::max(c - stop, 0.0);
       names.push_back(problem.obstacles[j].name);
     }
@@ -171,6 +171,7 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   result.collision_margin = margin;
   CollisionChecker checker(settings_.robot_semi_axes, margin);
   checker.SetObstacles(problem.obstacles);
+  checker.SetPerceivedMargin(problem.perceived_margin);
   if (problem.start.allFinite() && std::isfinite(problem.mass) && problem.mass > 0.0) {
     result.escaping = SetEscape(problem, &checker);
     result.escape = checker.escape();

@@ -203,6 +203,10 @@ void GlobalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
   tube.floor = std::sqrt(3.0) * msg->z_part_force_error +
                std::sqrt(msg->z_part_white * msg->z_part_white + msg->z_part_bias * msg->z_part_bias) +
                msg->z_part_latency;
+  // (a tube without the perceived part, from an older controller: no relief)
+  tube.perceived = msg->z_round_perceived > 0.0 && std::isfinite(msg->z_round_perceived)
+                       ? std::sqrt(3.0) * msg->z_box_position + msg->z_round_perceived
+                       : -1.0;
   std::lock_guard<std::mutex> lock(mutex_);
   // An infeasible tube (the controller holds) or a malformed one leaves the last clearance in force.
   if (!msg->feasible || !std::isfinite(tube.margin) || !std::isfinite(tube.position) || !std::isfinite(tube.floor) ||
@@ -229,6 +233,10 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
     checker_ = std::make_unique<CollisionChecker>(settings_.planner.robot_semi_axes, margin);
     checker_->SetObstacles(obstacles_);
   }
+  // The plan in force is checked against each re-detection of a perceived obstacle (it moves with the
+  // navigation bias, ~5 mm every 0.3 s at the 2 cm default) with the local planner's clearance, not the new
+  // plans' slack beyond it: at the slack's edge every re-detection blocked the plan (52 replans in iss_replan).
+  checker_->SetPerceivedMargin(clearance_.PerceivedMargin(tube_) - clearance_.slack);
   if (planning_ || pending_ != ReplanTrigger::kNone) return;
   char buf[160];
   if (refused_since_ >= 0.0 && margin < refused_margin_ - 0.002) {
@@ -247,6 +255,28 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
     Request(ReplanTrigger::kTube, buf + hit);
   }
 }
+
+namespace {
+
+// [m] How far perceived obstacles may have moved since a plan was made (re-detections as the navigation
+// bias drifts) before the plan is checked against them again.
+constexpr double kPerceivedShiftTolerance = 0.03;
+
+// The same obstacles as `before` (names, sizes, kinds, map obstacles where they were), perceived ones moved
+// by at most `tolerance` each.
+bool OnlyPerceivedMoved(const std::vector<rattle::Ellipsoid>& before, const std::vector<rattle::Ellipsoid>& now,
+                        double tolerance) {
+  if (before.size() != now.size()) return false;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    const rattle::Ellipsoid& a = before[i];
+    const rattle::Ellipsoid& b = now[i];
+    if (a.name != b.name || a.perceived != b.perceived || a.semi_axes != b.semi_axes) return false;
+    if ((a.center - b.center).norm() > (a.perceived ? tolerance : 0.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -272,6 +302,10 @@ void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   obstacles_ = std::move(obstacles);
   checker_->SetObstacles(obstacles_);
   if (!policy_.has_plan()) return;
+  // A re-detection that moved perceived obstacles a little since the plan was made leaves its route as
+  // viable as it was; the local planner keeps their margins at every replan (checked, it blocked the plan
+  // at nearly every re-detection where the route passes one at its margin: 27 replans in iss_replan).
+  if (OnlyPerceivedMoved(plan_obstacles_, obstacles_, kPerceivedShiftTolerance)) return;
   std::string hit;
   const double from_t = PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>());
   const bool free = PlanFree(plan_, from_t, *checker_, &hit);
@@ -344,6 +378,7 @@ void GlobalPlannerRos::Worker() {
     problem.goal = settings_.scenario.goal.position;
     problem.bounds = settings_.scenario.bounds;
     problem.margin = CurrentMargin();
+    problem.perceived_margin = have_tube_ ? clearance_.PerceivedMargin(tube_) : -1.0;
     if (have_tube_) {
       problem.bounds = clearance_.GlobalBounds(problem.bounds, tube_, problem.start.head<3>(), problem.goal);
     }
@@ -391,6 +426,7 @@ void GlobalPlannerRos::Worker() {
       auto plans = [&](double margin, unsigned int salt) {
         GlobalProblem relaxed = problem;
         relaxed.margin = margin;
+        relaxed.perceived_margin = problem.perceived_margin < 0.0 ? -1.0 : std::min(margin, problem.perceived_margin);
         relaxed.bounds = settings_.scenario.bounds;
         // Twice the first attempt's budget each: in deterministic mode the world waits for the planner,
         // and the retries and a ladder at 4x (~370k RRT iterations at ~0.5 ms) stalled it for a minute.
@@ -442,6 +478,7 @@ void GlobalPlannerRos::Worker() {
       // An escape plan is checked from now on with the margins it was made with (SetObstacles clears them).
       if (obstacles_revision_ == revision && checker_->margin() == problem.margin) checker_->SetEscape(result.escape);
       plan_margin_ = problem.margin;
+      plan_obstacles_ = problem.obstacles;
       plan_stamp_ = stamp;
       ++plan_id_;
       if (!initial) ++replans_;

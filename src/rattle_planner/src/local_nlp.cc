@@ -62,12 +62,11 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
   node_axes_.assign(n_ + 1, {});
   const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
   const double speed = std::max(p_.x0.segment<3>(rattle::kVel).norm(), s_.max_speed);
-  const double rho0 = s_.robot_radius + s_.obstacle_margin;
   for (int k = 1; k <= n_; ++k) {
     const double reach = speed * k * s_.dt + 1e-9;
     for (int j = 0; j < n_obs_; ++j) {
       const auto& o = p_.obstacles[j];
-      const Eigen::Vector3d half = o.semi_axes + Eigen::Vector3d::Constant(rho0);
+      const Eigen::Vector3d half = o.semi_axes + Eigen::Vector3d::Constant(Rho(j));
       if (((p0 - o.center).cwiseAbs() - half).cwiseMax(0.0).norm() <= reach) node_obstacles_[k].push_back(j);
     }
     for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
@@ -116,7 +115,6 @@ void LocalNlp::RelaxForStart() {
   const double accel = s_.force_max / mass_;
   const auto brake = [accel](double closing) { return closing > 0.0 ? closing * closing / (2.0 * accel) : 0.0; };
   constexpr double kSlack = 2e-3;  // [m]
-  const double rho = s_.robot_radius + s_.obstacle_margin;
   obstacle_floor_.assign(n_obs_, 0.0);
   // An obstacle: the clearance left along the straight stopping line p0 + s v0/|v0|, s in [0, |v0|^2 / 2a]
   // (a force box of half-width force_max holds every direction's force_max). Not the closing speed's own
@@ -131,9 +129,10 @@ void LocalNlp::RelaxForStart() {
   // plan fly into a wall (a slalom draw: the mass estimate jumped to 18 kg, the stopping line at 0.005 N
   // was 1.6 m long, the nominal went 6 cm into the wall's edge). Such a start is infeasible instead: the
   // fallback brakes.
-  const double contact = s_.robot_radius - rho;  // the row's value at contact: -(obstacle_margin)
   for (int j = 0; j < n_obs_; ++j) {
     const auto& o = p_.obstacles[j];
+    const double rho = Rho(j);
+    const double contact = s_.robot_radius - rho;  // the row's value at contact: -(its margin)
     const double now = o.SignedDistance(p0) - rho;
     double held = now;
     for (int i = 1; i <= kStopSamples && stop > 0.0; ++i) {
@@ -351,13 +350,13 @@ double LocalNlp::ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd*
 void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
   Forward(x, false);
   g->resize(num_constraints());
-  const double rho = s_.robot_radius + s_.obstacle_margin;
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
     const int n_obs = static_cast<int>(node_obstacles_[k].size());
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
     for (int c = 0; c < n_obs; ++c) {
-      (*g)(row0 + c) = p_.obstacles[node_obstacles_[k][c]].SignedDistance(r) - rho;
+      const int j = node_obstacles_[k][c];
+      (*g)(row0 + c) = p_.obstacles[j].SignedDistance(r) - Rho(j);
     }
     (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
     (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;

@@ -9,6 +9,7 @@
 #include "rattle_core/ros_params.h"
 #include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
+#include "rattle_planner/clearance_model.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/planner_conversions.h"
 
@@ -179,6 +180,12 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
 void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
   TubeTightening t;
   t.margin = std::sqrt(3.0) * msg->z_box_position + msg->z_round_position;
+  if (msg->z_round_perceived > 0.0 && std::isfinite(msg->z_round_perceived)) {
+    TubeClearance c;
+    c.margin = t.margin;
+    c.perceived = std::sqrt(3.0) * msg->z_box_position + msg->z_round_perceived;
+    t.perceived_relief = ClearanceModel().PerceivedRelief(c);
+  }
   t.force = msg->u_nominal[0];
   t.speed = std::sqrt(3.0) * msg->z_max[3];
   t.position = msg->z_max[0];
@@ -235,6 +242,7 @@ void LocalPlannerRos::Worker() {
       // The planner as configured, tightened by the controller's current tube.
       LocalPlannerSettings s = settings_.planner;
       s.obstacle_margin += tube_.margin;
+      s.perceived_relief = tube_.perceived_relief;
       if (tube_.force > 0.0) s.force_max = std::min(s.force_max, settings_.tube_force_share * tube_.force);
       s.max_speed = std::max(0.2 * settings_.planner.max_speed, s.max_speed - tube_.speed);
       s.terminal_speed = std::min(s.terminal_speed, s.max_speed);

@@ -22,6 +22,7 @@ void DescribeLocalPlannerSettings(LocalPlannerSettings* s, rattle::SettingsTable
   t->Add("r_torque", &s->r_torque, Range::NonNegative());
   t->Add("robot_radius", &s->robot_radius, Range::Positive());
   t->Add("obstacle_margin", &s->obstacle_margin, Range::NonNegative());
+  t->Add("perceived_relief", &s->perceived_relief, Range::NonNegative());
   t->Add("sigma_velocity", &s->sigma_velocity, Range::Positive());
   t->Add("sigma_rate", &s->sigma_rate, Range::Positive());
   t->Add("measurement_rate", &s->measurement_rate, Range::Positive());

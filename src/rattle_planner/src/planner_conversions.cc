@@ -53,6 +53,7 @@ bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattl
     o.name = e.name;
     o.center = Eigen::Vector3d(e.center.x, e.center.y, e.center.z);
     o.semi_axes = Eigen::Vector3d(e.semi_axes.x, e.semi_axes.y, e.semi_axes.z);
+    o.perceived = e.perceived;
     if (!o.center.allFinite() || !o.semi_axes.allFinite() || (o.semi_axes.array() <= 0.0).any()) {
       *reason = "obstacle \"" + e.name + "\" has a non-finite centre or non-positive semi-axes";
       return false;

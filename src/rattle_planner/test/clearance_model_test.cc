@@ -15,6 +15,21 @@ TEST(ClearanceModel, GlobalMarginIsTheLocalPlannersPlusTheTubesPlusSlack) {
   EXPECT_DOUBLE_EQ(model.FloorMargin(tube), 0.02 + 0.070 + 0.01);
 }
 
+// A perceived obstacle needs the tube's navigation-frame part plus the perception's staleness, never more
+// than the others; a tube without that part gives no relief.
+TEST(ClearanceModel, PerceivedObstaclesNeedTheNavigationFramePartAndTheStaleness) {
+  ClearanceModel model;
+  TubeClearance tube;
+  tube.margin = 0.077;
+  EXPECT_DOUBLE_EQ(model.PerceivedRelief(tube), 0.0);  // perceived < 0: unknown
+  EXPECT_DOUBLE_EQ(model.PerceivedMargin(tube), model.GlobalMargin(tube));
+  tube.perceived = 0.044;
+  EXPECT_NEAR(model.PerceivedRelief(tube), 0.077 - 0.044 - model.perception_staleness, 1e-12);
+  EXPECT_NEAR(model.PerceivedMargin(tube), 0.02 + 0.044 + model.perception_staleness + 0.01, 1e-12);
+  tube.perceived = 0.09;  // larger than the whole: no relief, never a larger margin
+  EXPECT_DOUBLE_EQ(model.PerceivedRelief(tube), 0.0);
+}
+
 TEST(ClearanceModel, BoundsShrinkByZButNeverPastTheStartOrGoal) {
   ClearanceModel model;
   TubeClearance tube;

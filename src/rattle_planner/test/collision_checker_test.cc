@@ -107,5 +107,27 @@ TEST(CollisionChecker, SegmentKeepsTheMarginThroughout) {
   }
 }
 
+// A perceived obstacle needs the perceived margin, the others the full one; Clearance() credits the
+// difference, so a point between the two margins is free only beside the perceived one.
+TEST(CollisionChecker, PerceivedObstaclesNeedThePerceivedMargin) {
+  const double r = 0.25;
+  auto crew = MakeEllipsoid("crew", {10.6, -8.3, 4.8}, {0.12, 0.12, 0.4});
+  const Eigen::Vector3d p = crew.center + Eigen::Vector3d(0.12 + r + 0.06, 0.0, 0.0);  // 6 cm beyond contact
+  for (const bool perceived : {false, true}) {
+    crew.perceived = perceived;
+    CollisionChecker checker(Eigen::Vector3d::Constant(r), 0.10);
+    checker.SetObstacles({crew});
+    checker.SetPerceivedMargin(0.04);
+    EXPECT_NEAR(checker.MarginFor(0), perceived ? 0.04 : 0.10, 1e-12);
+    EXPECT_EQ(checker.PointFree(p), perceived) << perceived;
+    EXPECT_NEAR(checker.Clearance(p), 0.06 + (perceived ? 0.06 : 0.0), 1e-3);
+  }
+  CollisionChecker unset(Eigen::Vector3d::Constant(r), 0.10);
+  crew.perceived = true;
+  unset.SetObstacles({crew});
+  unset.SetPerceivedMargin(-1.0);  // none: the full margin
+  EXPECT_FALSE(unset.PointFree(p));
+}
+
 }  // namespace
 }  // namespace rattle_planner

@@ -410,6 +410,37 @@ TEST(LocalPlanner, StartInsideTheMarginIsSolvedAndReported) {
   EXPECT_EQ(clear.start_violation(), 0.0);
 }
 
+// A perceived obstacle (the robot sees it in its navigation frame) keeps the margin less perceived_relief: a
+// start between the two margins is inside a map obstacle's margin (relaxed), not a perceived one's; the
+// rows' value at the start differs by the relief.
+TEST(LocalPlanner, PerceivedObstacleKeepsTheSmallerMargin) {
+  Fixture f;
+  f.settings.obstacle_margin = 0.08;
+  f.settings.perceived_relief = 0.05;
+  rattle::Ellipsoid wall = f.scenario.obstacles[0];
+  rattle::State x0 = rattle::State::Zero();
+  // 4 cm beyond contact: inside the 8 cm margin, outside the perceived 3 cm
+  x0.segment<3>(rattle::kPos) =
+      wall.center + Eigen::Vector3d(wall.semi_axes.x() + f.settings.robot_radius + 0.04, 0.0, 0.0);
+  x0.segment<4>(rattle::kQuat) = f.scenario.start.orientation;
+  for (const bool perceived : {false, true}) {
+    wall.perceived = perceived;
+    LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 30.0, x0, f.scenario.robot.estimate,
+                                      f.scenario.robot.sigma, f.deployed.weights.gamma0, {wall});
+    LocalNlp nlp(f.settings, p);
+    if (perceived) {
+      EXPECT_EQ(nlp.start_violation(), 0.0);
+    } else {
+      EXPECT_NEAR(nlp.start_violation(), 0.04, 1e-6);
+    }
+    Eigen::VectorXd g;
+    nlp.Constraints(Eigen::VectorXd::Zero(nlp.num_variables()), &g);
+    ASSERT_GT(g.size(), 0);
+    // node 1's first row is the wall's: clearance less the margin it keeps
+    EXPECT_NEAR(g(0), 0.04 - (perceived ? 0.03 : 0.08), 2e-3) << perceived;
+  }
+}
+
 // Found in a slalom draw: the tube's force bound collapsed (the mass estimate jumped to 18 kg), the
 // straight stopping line from 3 cm/s ran 1.6 m, through a wall, and relaxing the wall's rows to it let the
 // plan fly 6 cm into the wall. The relaxation stops at contact: the plan never goes into the obstacle

@@ -159,7 +159,7 @@ class SimRos {
   rattle::SharedPublisher<geometry_msgs::WrenchStamped> pub_wrench_;
   rattle::SharedPublisher<rosgraph_msgs::Clock> pub_clock_;
   rattle::SharedPublisher<ff_hw_msgs::PmcTelemetry> pub_pmc_telemetry_;  // actuator: fam
-  rattle::SharedPublisher<rattle_msgs::EllipsoidArray> pub_obstacles_;
+  rattle::SharedPublisher<rattle_msgs::EllipsoidArray> pub_obstacles_, pub_truth_obstacles_;
   rattle::SharedPublisher<ff_hw_msgs::PmcState> pub_pmc_state_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_command_;

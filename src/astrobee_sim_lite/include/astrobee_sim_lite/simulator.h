@@ -86,9 +86,18 @@ class Simulator {
   const PmcActuator& pmc() const { return pmc_; }
   const Input& disturbance() const { return disturbance_; }
   const rattle::BodyAcceleration& body_acceleration() const { return accel_; }
-  const std::vector<rattle::Ellipsoid>& obstacles() const { return obstacles_; }
+  const std::vector<rattle::Ellipsoid>& obstacles() const { return obstacles_; }  // the truth
+  // The obstacles as the robot knows them (rattle/obstacles): the module's own where they are, a perceived
+  // one (Ellipsoid::perceived) where the robot's navigation frame puts it, its centre plus gnc/ekf's
+  // position bias at its last detection. The robot re-detects perceived obstacles whenever the bias has
+  // moved kRedetectShift since (a new revision), so what it was told stays within that of where it would
+  // see them now (plus one navigation step's bias increment).
+  std::vector<rattle::Ellipsoid> ReportedObstacles() const;
+  static constexpr double kRedetectShift = 0.005;  // [m]
+  // Changes with every change of the set and every re-detection.
   std::uint32_t obstacle_revision() const { return obstacle_revision_; }
   const SimCounters& counters() const { return counters_; }
+  const Eigen::Vector3d& position_bias() const { return position_bias_; }  // gnc/ekf's, now
   const rattle::Scenario& scenario() const { return scenario_; }
 
  private:
@@ -112,6 +121,7 @@ class Simulator {
   bool watchdog_tripped_ = false;
   std::vector<rattle::Ellipsoid> obstacles_;
   std::uint32_t obstacle_revision_ = 0;
+  Eigen::Vector3d detected_bias_ = Eigen::Vector3d::Zero();  // position bias at the last detection
   std::size_t next_event_ = 0;
   SimCounters counters_;
   std::mt19937_64 process_rng_;

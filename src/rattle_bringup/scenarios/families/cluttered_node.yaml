@@ -22,4 +22,4 @@ truth:
 payload: {probability: 0.25, t: [30, 90], mass: [1.0, 4.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.05, 0.05, 0.05]}}
 astronaut: {probability: 0.5, t: [3, 10], semi_axes: [0.12, 0.12, 0.4], placement: beside_start}
 route: {clearance: 0.03}
-nav: {}   # the schema's navigation defaults (the base iss_default lowers the bias)
+nav: {}   # the schema's navigation defaults

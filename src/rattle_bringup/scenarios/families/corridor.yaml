@@ -18,4 +18,4 @@ truth:
   com_error: 0.005
 astronaut: {probability: 1.0, t: [3, 11], semi_axes: [0.15, 0.15, 0.4], placement: on_path, distance_from_start: 0.3}
 route: {clearance: 0.03}
-nav: {}   # the schema's navigation defaults (the base iss_default lowers the bias)
+nav: {}   # the schema's navigation defaults

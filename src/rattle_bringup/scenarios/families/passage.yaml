@@ -19,4 +19,4 @@ truth:
   com_error: 0.005
 astronaut: {probability: 0.5, t: [5, 40], semi_axes: [0.12, 0.12, 0.4], placement: beside_path, distance_from_start: 0.3}
 route: {clearance: 0.03}
-nav: {}   # the schema's navigation defaults (the base iss_default lowers the bias)
+nav: {}   # the schema's navigation defaults

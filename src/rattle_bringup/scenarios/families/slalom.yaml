@@ -17,4 +17,4 @@ truth:
   com_error: 0.005
 payload: {probability: 0.25, t: [30, 90], mass: [1.0, 4.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.05, 0.05, 0.05]}}
 route: {clearance: 0.03}
-nav: {}   # the schema's navigation defaults (the base iss_default lowers the bias)
+nav: {}   # the schema's navigation defaults

@@ -14,7 +14,8 @@ _BRIDGE_WRENCH = "rattle/applied_wrench"   # the FSW bridge's inverse FAM (torqu
 _HANDOVER = "rattle/fsw/handover"
 _FSW_INERTIA = "mob/inertia"
 _COMMAND = "gnc/ctl/command"
-_OBSTACLES = "rattle/obstacles"
+_OBSTACLES = "rattle/obstacles"             # what the robot knows (a perceived obstacle where it sees it)
+_TRUTH_OBSTACLES = "loc/truth/obstacles"   # where they are (bags before it: rattle/obstacles, the same then)
 _DIAGNOSTICS = "diagnostics"
 _PARAM_EST = "rattle/param_est"
 _COM_EST = "rattle/com_est"
@@ -32,6 +33,7 @@ TUBE_PARTS = ("force_error", "mass", "white", "bias", "latency")  # rattle_msgs/
 _HEARTBEAT = "heartbeat"
 # What read() deserializes (by the end of the topic name).
 _READ = (_TRUTH_POSE, _TRUTH_TWIST, _EKF, _WRENCH, _BRIDGE_WRENCH, _HANDOVER, _FSW_INERTIA, _COMMAND, _OBSTACLES,
+         _TRUTH_OBSTACLES,
          _DIAGNOSTICS, _PARAM_EST, _COM_EST, _CALIBRATION, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
 
 
@@ -49,7 +51,8 @@ class RunData:
         self.fsw_com = None      # the centre of mass FSW was told (last mob/inertia)
         self.com_estimate = None  # the last rattle/com_est: (stamp, com, sigma, com_believed)
         self.command_t, self.command = [], []
-        self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ])
+        self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ]): the truth (clearances, collisions)
+        self.reported_obstacle_sets = []  # ... as rattle/obstacles told the robot
         self.estimate_t, self.theta, self.sigma, self.covariance = [], [], [], []
         # rattle/calibration: (t, phase, thrust_scale, its sigma, known_mass, theta, sigma, covariance). When the
         # last one is calibrated, finish() makes theta / sigma / covariance the robot's parameters from it and
@@ -276,10 +279,11 @@ def _read(path, bulk):
             f, tq = msg.wrench.force, msg.wrench.torque
             data.command_t.append(msg.header.stamp.to_sec())
             data.command.append([f.x, f.y, f.z, tq.x, tq.y, tq.z])
-        elif topic.endswith(_OBSTACLES):
+        elif topic.endswith(_OBSTACLES) or topic.endswith(_TRUTH_OBSTACLES):
             obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
                           "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z]} for e in msg.ellipsoids]
-            data.obstacle_sets.append((msg.header.stamp.to_sec(), obstacles))
+            sets = data.obstacle_sets if topic.endswith(_TRUTH_OBSTACLES) else data.reported_obstacle_sets
+            sets.append((msg.header.stamp.to_sec(), obstacles))
         elif topic.endswith(_PARAM_EST):
             vals = list(msg.theta) + list(msg.sigma)
             data.non_finite += 0 if _finite(vals) else 1
@@ -344,5 +348,8 @@ def _read(path, bulk):
                 data.diagnostics[status.name] = values
     if bulk:
         _take_bulk(data, raws)
+    if not data.obstacle_sets:  # a bag from before loc/truth/obstacles: rattle/obstacles was the truth then
+        data.obstacle_sets = list(data.reported_obstacle_sets)
     data.obstacle_sets.sort(key=lambda item: item[0])
+    data.reported_obstacle_sets.sort(key=lambda item: item[0])
     return data.finish()

@@ -81,6 +81,10 @@ struct Tube {
   // needs |n|_1 z_box + z_round <= sqrt(3) z_box + z_round.
   double z_box_position = 0.0;
   double z_round_position = 0.0;
+  // ... and the isotropic part relative to what the robot perceives (an obstacle its sensors report in
+  // its navigation frame, where the slow bias cancels): Z_f's Gaussian part (the bias's increments only)
+  // and the latency. Below z_round_position by about the bias at c sigma.
+  double z_round_perceived = 0.0;
   // What Z's position bound is made of, each part alone [m] (the sets add; the Gaussian parts, white and
   // bias, add as variances): the bounded force error's mRPI, the mass term's at v_max, the white terms
   // (force disturbance and navigation noise through the loop) and the bias at c sigma, the latency.

@@ -9,6 +9,7 @@ constexpr char kGncEkf[] = "gnc/ekf";                        // ff_msgs/EkfState
 constexpr char kGncCtlCommand[] = "gnc/ctl/command";         // ff_msgs/FamCommand
 constexpr char kLocTruthPose[] = "loc/truth/pose";           // geometry_msgs/PoseStamped
 constexpr char kLocTruthTwist[] = "loc/truth/twist";         // geometry_msgs/TwistStamped
+constexpr char kLocTruthObstacles[] = "loc/truth/obstacles";  // rattle_msgs/EllipsoidArray (latched): where they are
 constexpr char kHwImu[] = "hw/imu";                          // sensor_msgs/Imu
 // geometry_msgs/InertiaStamped (latched): FSW's model, the choreographer's; RATTLE's estimate on _est.
 constexpr char kMobInertia[] = "mob/inertia";

@@ -5,7 +5,14 @@
 // The global planner plans with the same clearance and a slack beyond it, so that every passage it
 // routes through is one the local planner can fly at the current estimate (before, it planned with a
 // fixed 0.06 m and routed through passages the tube then closed). ROS-free.
+//
+// A perceived obstacle (Ellipsoid::perceived: crew, cargo, seen by the robot's sensors and reported in
+// its navigation frame) needs less: between the robot and what it sees the slow navigation bias cancels,
+// so the tube's part is its navigation-frame error (sqrt(3) z_box + z_round_perceived), plus how far the
+// perception's report may lag the bias (perception_staleness). The module's own obstacles and the bounds,
+// known in the map, keep the true error's whole Z.
 
+#include <algorithm>
 #include <string>
 
 #include "rattle_core/scenario.h"
@@ -17,16 +24,27 @@ struct TubeClearance {
   double margin = 0.0;     // along any obstacle normal: sqrt(3) z_box + z_round [m]
   double position = 0.0;   // Z's position bound: the bounds shrink by it [m]
   double floor = 0.0;      // the margin once the mass is known (Z's parts but the mass term) [m]
+  double perceived = -1.0; // along a perceived obstacle's normal: sqrt(3) z_box + z_round_perceived [m]; < 0: margin
 };
 
 struct ClearanceModel {
   double local_margin = 0.02;  // the local planner's obstacle_margin [m]
   double slack = 0.01;         // the global plan's distance from the local planner's limit [m]
+  // How far a perceived obstacle's reported centre may be from where the robot would see it now: the
+  // simulator re-detects when the navigation bias has moved 5 mm (astrobee_sim_lite Simulator::
+  // kRedetectShift), plus one navigation step's bias increment at 3.9 sigma (2.5 mm at the 2 cm default).
+  double perception_staleness = 0.0075;  // [m]
 
   // Clearance beyond contact the global planner demands with this tube.
   double GlobalMargin(const TubeClearance& tube) const { return local_margin + tube.margin + slack; }
   // ... and once the mass is known.
   double FloorMargin(const TubeClearance& tube) const { return local_margin + tube.floor + slack; }
+  // How much less of the tube a perceived obstacle needs than the others (>= 0).
+  double PerceivedRelief(const TubeClearance& tube) const {
+    return tube.perceived < 0.0 ? 0.0 : std::max(0.0, tube.margin - (tube.perceived + perception_staleness));
+  }
+  // The global planner's clearance from a perceived obstacle with this tube.
+  double PerceivedMargin(const TubeClearance& tube) const { return GlobalMargin(tube) - PerceivedRelief(tube); }
   // The bounds shrunk by Z's position bound, but never past `start` or `goal` on any side (the robot is
   // there already; a goal that near a bound is the scenario's choice), nor to nothing.
   rattle::Bounds GlobalBounds(const rattle::Bounds& bounds, const TubeClearance& tube, const Eigen::Vector3d& start,

@@ -43,6 +43,13 @@ class CollisionChecker {
   void SetObstacles(const std::vector<rattle::Ellipsoid>& obstacles);
   const std::vector<rattle::Ellipsoid>& obstacles() const { return obstacles_; }
   double margin() const { return margin_; }
+  // The clearance a perceived obstacle (Ellipsoid::perceived) needs instead of margin (clamped to it;
+  // < 0: margin). Clearance() credits the difference, so every check above is unchanged.
+  void SetPerceivedMargin(double margin);
+  // The margin obstacle i needs (margin(), or the perceived one's).
+  double MarginFor(std::size_t i) const {
+    return margin_ - (i < obstacles_.size() && obstacles_[i].perceived ? perceived_credit_ : 0.0);
+  }
 
   // Certified lower bound on the distance between the robot at `p` and the nearest obstacle (< 0:
   // overlap; for a spherical robot the exact signed value while its centre is outside). Obstacles whose bounding sphere is farther than `cutoff`
@@ -75,6 +82,7 @@ class CollisionChecker {
   Eigen::Vector3d robot_semi_axes_;
   double robot_radius_bound_;  // largest robot semi-axis
   double margin_;
+  double perceived_credit_ = 0.0;  // margin_ less a perceived obstacle's margin
   std::unique_ptr<EllipsoidShape> robot_shape_;
   std::unique_ptr<btSphereShape> robot_point_;  // set for a spherical robot: its centre for GJK
   std::vector<rattle::Ellipsoid> obstacles_;

@@ -31,6 +31,7 @@ struct GlobalProblem {
   unsigned int seed = 1;                            // seeds every random choice of this plan
   double budget_scale = 1.0;                        // multiplies the settings' time_limit and max_iterations
   double margin = -1.0;                             // clearance beyond contact [m]; < 0: the settings'
+  double perceived_margin = -1.0;                   // ... from a perceived obstacle (<= margin); < 0: margin
 };
 
 enum class GlobalPlanStatus {

@@ -120,6 +120,7 @@ class GlobalPlannerRos {
   TubeClearance tube_;
   bool have_tube_ = false;
   double plan_margin_ = 0.0;
+  std::vector<rattle::Ellipsoid> plan_obstacles_;  // the obstacle set the plan in force was made with
   // A route refused for the tube (it exists with less clearance): since when (sim time, < 0: none), and
   // the tube margin it was refused at (a retry waits for it to shrink).
   double refused_since_ = -1.0;

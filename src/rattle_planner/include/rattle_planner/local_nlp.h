@@ -78,6 +78,10 @@ class LocalNlp {
 
  private:
   void RelaxForStart();  // obstacle_floor_, bound_lo_/hi_, start_violation_
+  // The radius plus the margin obstacle j's row keeps (less for a perceived one).
+  double Rho(int j) const {
+    return s_.robot_radius + s_.obstacle_margin - (p_.obstacles[j].perceived ? s_.perceived_relief : 0.0);
+  }
   void Forward(const Eigen::VectorXd& x, bool jacobians);
   double StageCost(int k, const ZVec<double>& z, ZVec<double>* grad) const;
   double InfoCost(Eigen::Matrix4d* d_info_d_fim) const;

@@ -82,8 +82,10 @@ class LocalPlannerRos {
     double force = 0.0;        // per-axis force bound (0: none) [N]
     double speed = 0.0;        // subtracted from the speed limit [m/s]
     double position = 0.0;     // per-axis bound tightening [m]
+    double perceived_relief = 0.0;  // a perceived obstacle's margin is this much less (ClearanceModel) [m]
     bool operator==(const TubeTightening& o) const {
-      return margin == o.margin && force == o.force && speed == o.speed && position == o.position;
+      return margin == o.margin && force == o.force && speed == o.speed && position == o.position &&
+             perceived_relief == o.perceived_relief;
     }
   };
   TubeTightening tube_, applied_tube_;

@@ -39,6 +39,10 @@ struct LocalPlannerSettings {
                                    //   local planner node adds the controller's tube (sqrt(3) z_box + z_round,
                                    //   rattle/tube) to it; the sum (<= 0.048 measured) stays below the global
                                    //   planner's 0.06 so its plans are feasible here
+  // A perceived obstacle (Ellipsoid::perceived: the robot sees it in its navigation frame, where the slow
+  // navigation bias cancels) needs this much less margin than the others [m] (the node sets it from
+  // rattle/tube: the bias's share of Z less the perception's staleness).
+  double perceived_relief = 0.0;
   double sigma_velocity = 0.0005;  // measurement noise of the velocity the estimator uses [m/s]
   double sigma_rate = 0.0005;      // ... and of the rate [rad/s]
   // Independent measurements per second behind the plan's Fisher information (each node stands for
