@@ -90,14 +90,24 @@ class FswAsItIsTest(unittest.TestCase):
                 self.assertTrue(summary["reached_goal"], (world, convention, summary.get("coordinator")))
                 data = bag_data.read(os.path.join(out, "run.bag"))
                 wrenches[convention] = (np.asarray(data.bridge_wrench_t), np.asarray(data.bridge_wrench),
-                                        summary["bridge_wrench_error"])
-            (t_c, w_c, err_c), (t_g, w_g, err_g) = wrenches["counts"], wrenches["gazebo_rpm"]
+                                        summary["bridge_wrench_error"], np.asarray(data.command_t),
+                                        np.asarray(data.command))
+            (t_c, w_c, err_c, ct_c, c_c), (t_g, w_g, err_g, ct_g, c_g) = wrenches["counts"], wrenches["gazebo_rpm"]
             common, i_c, i_g = np.intersect1d(np.round(t_c, 6), np.round(t_g, 6), return_indices=True)
-            self.assertGreater(len(common), 1000)
+            # Where both runs commanded the same (to 0.5 mN): the difference is then the telemetry's alone. The
+            # runs part after a while (the estimators see slightly different wrenches; at the 2 cm navigation
+            # bias the plans then differ), and comparing the wrenches of different trajectories tests nothing.
+            last_c = np.searchsorted(ct_c, t_c[i_c], side="right") - 1
+            last_g = np.searchsorted(ct_g, t_g[i_g], side="right") - 1
+            ok = (last_c >= 0) & (last_g >= 0)
+            same = np.zeros(len(common), dtype=bool)
+            same[ok] = np.linalg.norm(c_c[last_c[ok], :3] - c_g[last_g[ok], :3], axis=1) < 5e-4
+            i_c, i_g = i_c[same], i_g[same]
+            self.assertGreater(len(i_c), 500)
             diff = np.linalg.norm(w_c[i_c, :3] - w_g[i_g, :3], axis=1)
-            print("%s: applied wrench, Gazebo rpm telemetry against counts: %d commands, force difference median "
+            print("%s: applied wrench, Gazebo rpm telemetry against counts: %d commands alike, force difference median "
                   "%.2e N, p95 %.2e N, max %.2e N; against the truth: %s (counts) / %s (gazebo_rpm)" %
-                  (world, len(common), np.median(diff), np.percentile(diff, 95), np.max(diff), err_c, err_g))
+                  (world, len(i_c), np.median(diff), np.percentile(diff, 95), np.max(diff), err_c, err_g))
             self.assertLess(np.median(diff), median_bound)
             if world == "fam":
                 self.assertLess(np.percentile(diff, 95), 2e-3)

@@ -32,7 +32,9 @@ class HandoverTest(unittest.TestCase):
             held = [s for t, s in w.speed if t < granted]
         # Before the hand-over only FSW's controller commanded the FAM, and the robot stayed put.
         self.assertEqual(before, {FSW_MANAGER}, "commands before the hand-over came from %s" % before)
-        self.assertTrue(held and max(held) < 0.005, "robot moved before the hand-over: %.4f m/s" % max(held or [0]))
+        # At rest (the coordinator's speed tolerance): FSW's controller holds gnc/ekf's estimate, which wanders
+        # with the 2 cm navigation bias (the robot then moves up to ~7 mm/s).
+        self.assertTrue(held and max(held) < 0.01, "robot moved before the hand-over: %.4f m/s" % max(held or [0]))
         self.assertGreater(granted, 10.0, "handed over before the impellers could spin up (t = %.2f s)" % granted)
 
         # RATTLE flies: a new flight mode re-enables FSW's older controller (ctl.cc, on every mob/flight_mode), which

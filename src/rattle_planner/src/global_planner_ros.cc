@@ -132,12 +132,11 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     Request(ReplanTrigger::kTube, "waited for the tube to shrink");
   }
   if (lockstep_.on()) {
-    if (pending_ != ReplanTrigger::kNone || planning_ || ack_owed_) {
+    if (pending_ != ReplanTrigger::kNone || planning_ || ack_.owed()) {
       // The worker answers once the plan is out. Waiting here held one of the manager's threads for the
       // seconds a refused route's ladder takes, and every nodelet queue that thread serves: the
       // coordinator's wall-clock heartbeat stopped for 3 s and the hand-over handed back (iss_replan).
-      owed_stamp_ = msg->header.stamp;
-      ack_owed_ = true;
+      ack_.Owe(msg->header.stamp);
       released_ = true;
       wake_.notify_one();
       return;
@@ -349,14 +348,10 @@ void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail)
 void GlobalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    const auto settle = [&] { return ack_owed_ && (pending_ == ReplanTrigger::kNone || !have_state_); };
+    const auto settle = [&] { return ack_.owed() && (pending_ == ReplanTrigger::kNone || !have_state_); };
     if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
-      ack_owed_ = false;
       released_ = false;
-      const ros::Time stamp = owed_stamp_;
-      lock.unlock();
-      lockstep_.Ack(stamp);
-      lock.lock();
+      ack_.Settle(&lockstep_, &lock);
       continue;
     }
     wake_.wait(lock, [&] {

@@ -100,11 +100,10 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     request_reason_ = "replan period";
   }
   lockstep_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
-  if ((requested_ && have_state_ && have_global_) || busy_ || ack_owed_) {
+  if ((requested_ && have_state_ && have_global_) || busy_ || ack_.owed()) {
     // The worker answers once the plan is out. Waiting here held one of the manager's threads, and with it
     // every nodelet queue that thread serves (their wall-clock heartbeats stopped: a hand-back).
-    owed_stamp_ = msg->header.stamp;
-    ack_owed_ = true;
+    ack_.Owe(msg->header.stamp);
     released_ = true;
     wake_.notify_one();
     return;
@@ -217,14 +216,10 @@ void LocalPlannerRos::Worker() {
   while (true) {
     busy_ = false;
     idle_.notify_all();
-    const auto settle = [&] { return ack_owed_ && !(requested_ && have_state_ && have_global_); };
+    const auto settle = [&] { return ack_.owed() && !(requested_ && have_state_ && have_global_); };
     if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
-      ack_owed_ = false;
       released_ = false;
-      const ros::Time stamp = owed_stamp_;
-      lock.unlock();
-      lockstep_.Ack(stamp);
-      lock.lock();
+      ack_.Settle(&lockstep_, &lock);
       continue;
     }
     wake_.wait(lock, [&] {

@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 
 #include <cstdint>
+#include <mutex>
 #include <string>
 
 #include "rattle_core/shared_publisher.h"
@@ -55,6 +56,30 @@ class SimLockstep {
   SharedPublisher<rattle_msgs::SimAck> pub_, link_pub_;
   void Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component, const ros::Time& stamp,
                int commands);
+};
+
+// A navigation update a component answers later, from its worker thread, once the work the update started
+// is done (the planners: waiting in the gnc/ekf callback held one of the nodelet manager's threads, and
+// every queue it serves, for the seconds a plan can take). Used under the component's own mutex.
+class DeferredAck {
+ public:
+  void Owe(const ros::Time& stamp) {
+    stamp_ = stamp;
+    owed_ = true;
+  }
+  bool owed() const { return owed_; }
+  // Answers the owed update on `lockstep`, `lock` released meanwhile.
+  void Settle(SimLockstep* lockstep, std::unique_lock<std::mutex>* lock) {
+    owed_ = false;
+    const ros::Time stamp = stamp_;
+    lock->unlock();
+    lockstep->Ack(stamp);
+    lock->lock();
+  }
+
+ private:
+  bool owed_ = false;
+  ros::Time stamp_;
 };
 
 }  // namespace rattle

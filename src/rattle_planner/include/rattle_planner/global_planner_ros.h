@@ -108,8 +108,7 @@ class GlobalPlannerRos {
   // after their stamps (LaggedInput); the planner stops on its iteration budget only.
   rattle::SimLockstep lockstep_;
   bool released_ = false;  // OnEkf lets the worker plan
-  bool ack_owed_ = false;  // deterministic mode: the worker answers owed_stamp_ when done
-  ros::Time owed_stamp_;
+  rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
   rattle::LaggedInput<double> mass_inputs_;
   rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
   rattle::LaggedInput<bool> handover_inputs_{rattle::kNextUpdate};

@@ -123,8 +123,7 @@ class LocalPlannerRos {
   std::condition_variable idle_;  // the worker has nothing requested and is not solving
   bool busy_ = false;
   bool released_ = false;          // OnEkf lets the worker plan (deterministic mode)
-  bool ack_owed_ = false;          // deterministic mode: the worker answers owed_stamp_ when done
-  ros::Time owed_stamp_;
+  rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
   double next_period_ = 0.0;      // [s sim time] the next replan period's plan is due
   struct Estimate {
     rattle::Theta theta, sigma;
