@@ -495,12 +495,14 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius):
     direction = line / length if length > 0 else np.array([1.0, 0.0, 0.0])
     for _ in range(100):
         if placement == "beside_start":
-            # Inside the planners' margin of the start (2-5 cm of clearance), not touching the robot: FSW's
-            # controller holds the start to ~1 cm, and with 1 cm a held-out draw's robot was touching it (-1 mm).
+            # Inside the planners' margin of the start (5-8 cm of clearance; a perceived obstacle's margin is
+            # ~8 cm at the navigation defaults), not touching the robot: it appears while FSW's controller still
+            # holds the start, which follows gnc/ekf's wandering bias (2 cm default); with 1 cm a held-out draw's
+            # robot touched it (-1 mm) at a 5 mm bias, with 2.8 cm at the 2 cm default (cluttered_node 24, -1 cm).
             normal = rng.normal(size=3)
             normal[2] = 0.0
             normal /= max(np.linalg.norm(normal), 1e-9)
-            gap = rng.uniform(0.02, 0.05)
+            gap = rng.uniform(0.05, 0.08)
             centre = start + normal * (radius + gap + float(np.max(axes[:2])))
             if _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
                 return centre
