@@ -196,16 +196,13 @@ void GlobalPlannerRos::ApplyMass(double m) {
 
 void GlobalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
   TubeClearance tube;
-  tube.margin = std::sqrt(3.0) * msg->z_box_position + msg->z_round_position;
+  tube.margin = TubeMargin(msg->z_box_position, msg->z_round_position);
   tube.position = msg->z_max[0];
   // Once the mass is known the mass term is gone: the rest of Z's position bound, along any normal.
   tube.floor = std::sqrt(3.0) * msg->z_part_force_error +
                std::sqrt(msg->z_part_white * msg->z_part_white + msg->z_part_bias * msg->z_part_bias) +
                msg->z_part_latency;
-  // (a tube without the perceived part, from an older controller: no relief)
-  tube.perceived = msg->z_round_perceived > 0.0 && std::isfinite(msg->z_round_perceived)
-                       ? std::sqrt(3.0) * msg->z_box_position + msg->z_round_perceived
-                       : -1.0;
+  tube.perceived = PerceivedTubeMargin(msg->z_box_position, msg->z_round_perceived);
   std::lock_guard<std::mutex> lock(mutex_);
   // An infeasible tube (the controller holds) or a malformed one leaves the last clearance in force.
   if (!msg->feasible || !std::isfinite(tube.margin) || !std::isfinite(tube.position) || !std::isfinite(tube.floor) ||

@@ -30,7 +30,6 @@ LocalPlannerRos::~LocalPlannerRos() {
     stop_ = true;
   }
   wake_.notify_all();
-  idle_.notify_all();
   if (worker_.joinable()) worker_.join();
 }
 
@@ -178,12 +177,12 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
 
 void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
   TubeTightening t;
-  t.margin = std::sqrt(3.0) * msg->z_box_position + msg->z_round_position;
-  if (msg->z_round_perceived > 0.0 && std::isfinite(msg->z_round_perceived)) {
+  t.margin = TubeMargin(msg->z_box_position, msg->z_round_position);
+  {
     TubeClearance c;
     c.margin = t.margin;
-    c.perceived = std::sqrt(3.0) * msg->z_box_position + msg->z_round_perceived;
-    t.perceived_relief = ClearanceModel().PerceivedRelief(c);
+    c.perceived = PerceivedTubeMargin(msg->z_box_position, msg->z_round_perceived);
+    t.perceived_relief = ClearanceModel().PerceivedRelief(c);  // 0 without the perceived part
   }
   t.force = msg->u_nominal[0];
   t.speed = std::sqrt(3.0) * msg->z_max[3];
@@ -215,7 +214,6 @@ void LocalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     busy_ = false;
-    idle_.notify_all();
     const auto settle = [&] { return ack_.owed() && !(requested_ && have_state_ && have_global_); };
     if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
       released_ = false;

@@ -13,6 +13,7 @@
 // known in the map, keep the true error's whole Z.
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "rattle_core/scenario.h"
@@ -26,6 +27,13 @@ struct TubeClearance {
   double floor = 0.0;      // the margin once the mass is known (Z's parts but the mass term) [m]
   double perceived = -1.0; // along a perceived obstacle's normal: sqrt(3) z_box + z_round_perceived [m]; < 0: margin
 };
+
+// The tube's margin along any obstacle normal from rattle/tube's parts: sqrt(3) z_box + z_round.
+inline double TubeMargin(double z_box, double z_round) { return std::sqrt(3.0) * z_box + z_round; }
+// ... from a perceived obstacle (z_round_perceived); -1 (no relief) when the tube does not give that part.
+inline double PerceivedTubeMargin(double z_box, double z_round_perceived) {
+  return z_round_perceived > 0.0 && std::isfinite(z_round_perceived) ? TubeMargin(z_box, z_round_perceived) : -1.0;
+}
 
 struct ClearanceModel {
   double local_margin = 0.02;  // the local planner's obstacle_margin [m]

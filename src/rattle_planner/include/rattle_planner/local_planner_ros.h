@@ -120,7 +120,6 @@ class LocalPlannerRos {
   // answers it once the plan (and its retries) is out, and takes the estimate, the obstacles and the tube
   // after their stamps (LaggedInput); the solver stops on its iteration limit only.
   rattle::SimLockstep lockstep_;
-  std::condition_variable idle_;  // the worker has nothing requested and is not solving
   bool busy_ = false;
   bool released_ = false;          // OnEkf lets the worker plan (deterministic mode)
   rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
