@@ -26,6 +26,7 @@ PmcActuator::PmcActuator(const rattle::FswSpec& spec, bool fsw_blower) : spec_(s
     last_command_time_ = 0.0;
     timed_out_ = false;
   }
+  stepped_target_ = target_speed();
   output_ = fam::BlowerWrench(positions_, speed_);
   if (use_fsw_blower_) {
     fsw_blower_.Settle(speed_, positions_);
@@ -53,6 +54,7 @@ void PmcActuator::Step(double dt, double t, const Eigen::Vector3d& body_rates) {
     ++timeouts_;
   }
   const Eigen::Vector2d target = target_speed();
+  stepped_target_ = target;
   const fam::NozzleVector goal = timed_out_ ? fam::NozzleVector::Constant(fam::kNullServoPosition) : command_.nozzle_positions;
   if (use_fsw_blower_) {
     // FSW's blower steps at its own 62.5 Hz on the commands the PMCs hold; the wrench is held in between.
@@ -78,7 +80,7 @@ void PmcActuator::Step(double dt, double t, const Eigen::Vector3d& body_rates) {
 }
 
 PmcState PmcActuator::state(int module) const {
-  const double error = speed_(module) - target_speed()(module);
+  const double error = speed_(module) - stepped_target_(module);
   if (std::abs(error) <= spec_.pmc_arrive_tolerance) return PmcState::kReady;
   return error < 0.0 ? PmcState::kRampingUp : PmcState::kRampingDown;
 }

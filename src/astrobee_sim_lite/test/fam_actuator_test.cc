@@ -91,6 +91,19 @@ TEST(FamActuator, ImpellersSpinUpInTheConfiguredTime) {
   EXPECT_LT(sim.applied_wrench().tail<3>().norm(), 5e-4);
 }
 
+// hw/pmc/state tells what the PMCs stepped with: a command received between two steps shows from the next
+// step, whenever in between it arrived (the determinism test saw a state published for t that held a command
+// received after the step to t, or not, as the threads ran).
+TEST(FamActuator, StateShowsACommandFromTheStepAfterIt) {
+  Simulator sim(FamScenario());
+  EXPECT_EQ(sim.pmc().state(0), PmcState::kReady);  // at rest, nothing commanded
+  ASSERT_EQ(sim.SetPmcCommand(Command(ForceX(0.1), fam::kSpeedNominal)), CommandResult::kAccepted);
+  EXPECT_EQ(sim.pmc().state(0), PmcState::kReady);
+  sim.Step();
+  EXPECT_EQ(sim.pmc().state(0), PmcState::kRampingUp);
+  EXPECT_EQ(sim.pmc().state(1), PmcState::kRampingUp);
+}
+
 TEST(FamActuator, StartingInAFlyingModeStartsWithTheImpellersAtSpeed) {
   Simulator sim(FamScenario("fsw: {initial_flight_mode: nominal}\n"));
   EXPECT_NEAR(sim.pmc().impeller_speed()(0), fam::ImpellerSpeed(fam::kSpeedNominal), 1.0 / 0.792095);

@@ -41,6 +41,10 @@ class PmcActuator {
   const Eigen::Vector2d& impeller_speed() const { return speed_; }   // [rad/s]
   Eigen::Vector2d target_speed() const;                               // [rad/s]
   const rattle::fam::NozzleVector& nozzle_positions() const { return positions_; }
+  // What the PMC reports for `module`: its impeller against the speed it last stepped toward. A command
+  // received since the last Step shows from the next one (the simulator's loop receives commands between
+  // its steps; reported on receipt, a state published for t could show a command that acts after t, or
+  // not, as the threads ran).
   PmcState state(int module) const;
   bool timed_out() const { return timed_out_; }
   std::uint64_t timeouts() const { return timeouts_; }
@@ -52,6 +56,7 @@ class PmcActuator {
   bool timed_out_ = true;  // no command yet: null command
   std::uint64_t timeouts_ = 0;
   Eigen::Vector2d speed_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d stepped_target_ = Eigen::Vector2d::Zero();  // [rad/s] the target of the last Step
   rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Constant(rattle::fam::kNullServoPosition);
   rattle::fam::BlowerOutput output_;
   bool use_fsw_blower_ = false;
