@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Smoke test of the generalisation benchmark (`rattle missions`): six draws of the scenario families under
 scenarios/families/ that were not used for tuning (draws 201+; tuning looked at draws 1-4), deterministic,
-informative mode, two at a time. Each must end well as the benchmark counts it (rattle_tools.missions.classify:
+informative mode, unpaced in one process as the benchmark runs them, two at a time. Each must end well as the benchmark counts it (rattle_tools.missions.classify:
 the goal without collision, or a correct refusal: a FAULT naming a passage narrower than the guarantee needs,
 per the independent route check, at rest). A draw that does neither fails the test with its cause."""
 import concurrent.futures
@@ -25,7 +25,8 @@ def _run(folder, name, k):
     with open(path.replace(".yaml", ".route.json")) as f:
         route = json.load(f)
     out = os.path.join(folder, "%s_%d" % (name, k))
-    r = subprocess.run([RATTLE, "run", path, "--out", out, "--deterministic", "--no-figures"],
+    r = subprocess.run([RATTLE, "run", path, "--out", out, "--deterministic", "--one-process", "--rtf", "max",
+                        "--no-figures"],
                        capture_output=True, text=True, timeout=900)
     summary = None
     if os.path.isfile(os.path.join(out, "summary.json")):
