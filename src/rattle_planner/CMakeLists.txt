@@ -28,7 +28,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 include_directories(SYSTEM ${OMPL_INCLUDE_DIRS} ${BULLET_DOUBLE_INCLUDE_DIR})
 
 add_library(rattle_planner_global src/translational_model.cc src/ellipsoid_shape.cc src/collision_checker.cc
-  src/global_planner_settings.cc src/global_plan.cc src/ompl_adapters.cc src/global_planner.cc
+  src/global_planner_settings.cc src/global_plan.cc src/plan_shortcut.cc src/ompl_adapters.cc src/global_planner.cc
   src/plan_verification.cc src/replan_policy.cc src/clearance_model.cc)
 target_compile_definitions(rattle_planner_global PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES} ${OMPL_LIBRARIES}
@@ -81,7 +81,7 @@ install(FILES bench/local_reference_077f240.json DESTINATION ${CATKIN_PACKAGE_SH
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc
     test/replan_policy_test.cc test/clearance_model_test.cc test/covar_weight_test.cc test/local_model_test.cc test/dense_ip_test.cc
-    test/local_planner_test.cc
+    test/local_planner_test.cc test/plan_shortcut_test.cc
     test/coordinator_test.cc test/node_settings_test.cc test/main.cc)
   target_link_libraries(rattle_planner_core_test rattle_planner_fixtures rattle_planner_settings)
   target_compile_definitions(rattle_planner_core_test PRIVATE

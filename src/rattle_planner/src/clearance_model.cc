@@ -32,4 +32,19 @@ std::string DescribeNarrowPassage(double found, double not_found, double needed,
   return buf;
 }
 
+int MovedPerceivedNear(const std::vector<rattle::Ellipsoid>& planned, const std::vector<rattle::Ellipsoid>& now,
+                       const Eigen::Vector3d& p, double robot_radius, double reach, double shift) {
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    const rattle::Ellipsoid& o = now[i];
+    if (!o.perceived) continue;
+    const auto was = std::find_if(planned.begin(), planned.end(),
+                                  [&](const rattle::Ellipsoid& e) { return e.name == o.name && e.perceived; });
+    if (was != planned.end() && (was->center - o.center).norm() <= shift && was->semi_axes == o.semi_axes) continue;
+    // The box distance bounds the ellipsoid's from below.
+    const double clearance = ((p - o.center).cwiseAbs() - o.semi_axes).cwiseMax(0.0).norm() - robot_radius;
+    if (clearance < reach) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace rattle_planner

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "ompl_adapters.h"
+#include "rattle_planner/plan_shortcut.h"
 
 namespace rattle_planner {
 namespace {
@@ -298,6 +299,16 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
       t += path->getControlDuration(k);
     }
     result.plan.waypoints.push_back(w);
+  }
+  result.found_duration = result.plan.Duration();
+  if (settings_.shortcut) {
+    ShortcutLimits limits;
+    limits.hold_time = settings_.hold_time;
+    limits.max_speed = settings_.max_speed;
+    limits.max_force = 0.0;
+    for (const auto& f : primitives) limits.max_force = std::max(limits.max_force, f.norm());
+    limits.max_candidates = settings_.shortcut_candidates;
+    result.shortcuts = ShortcutPlan(checker, problem.bounds, limits, &result.plan).shortcuts;
   }
   result.status = GlobalPlanStatus::kSuccess;
   result.solve_time_s = elapsed();

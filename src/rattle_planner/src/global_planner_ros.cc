@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "rattle_core/ros_params.h"
 #include "rattle_core/fault_table.h"
@@ -29,6 +30,10 @@ std::string Describe(const GlobalPlanResult& r, std::uint32_t id, ReplanTrigger 
     std::snprintf(buf, sizeof(buf), "plan %u (%s%s%s): %zu waypoints, %.0f s, %.2f m, %d iterations, %.1f ms%s", id,
                   ReplanTriggerName(trigger), detail.empty() ? "" : ": ", detail.c_str(), r.plan.waypoints.size(),
                   r.plan.Duration(), r.plan.PathLength(), r.iterations, 1e3 * r.solve_time_s, tries);
+    if (r.shortcuts > 0) {
+      const std::size_t n = std::strlen(buf);
+      std::snprintf(buf + n, sizeof(buf) - n, " (%d shortcuts; %.0f s as found)", r.shortcuts, r.found_duration);
+    }
     if (!r.escaping.empty()) {
       std::string names;
       for (const auto& n : r.escaping) names += (names.empty() ? "" : ", ") + n;
@@ -232,7 +237,7 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
   // The plan in force is checked against each re-detection of a perceived obstacle (it moves with the
   // navigation bias, ~5 mm every 0.3 s at the 2 cm default) with the local planner's clearance, not the new
   // plans' slack beyond it: at the slack's edge every re-detection blocked the plan (52 replans in iss_replan).
-  checker_->SetPerceivedMargin(clearance_.PerceivedMargin(tube_) - clearance_.slack);
+  checker_->SetPerceivedMargin(clearance_.LocalPerceivedMargin(tube_));
   if (planning_ || pending_ != ReplanTrigger::kNone) return;
   char buf[160];
   if (refused_since_ >= 0.0 && margin < refused_margin_ - 0.002) {
@@ -253,10 +258,6 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
 }
 
 namespace {
-
-// [m] How far perceived obstacles may have moved since a plan was made (re-detections as the navigation
-// bias drifts) before the plan is checked against them again.
-constexpr double kPerceivedShiftTolerance = 0.03;
 
 // The same obstacles as `before` (names, sizes, kinds, map obstacles where they were), perceived ones moved
 // by at most `tolerance` each.
@@ -298,13 +299,17 @@ void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   obstacles_ = std::move(obstacles);
   checker_->SetObstacles(obstacles_);
   if (!policy_.has_plan()) return;
-  // A re-detection that moved perceived obstacles a little since the plan was made leaves its route as
-  // viable as it was; the local planner keeps their margins at every replan (checked, it blocked the plan
-  // at nearly every re-detection where the route passes one at its margin: 27 replans in iss_replan).
-  if (OnlyPerceivedMoved(plan_obstacles_, obstacles_, kPerceivedShiftTolerance)) return;
+  // Re-detections that only moved perceived obstacles, each by less than the local planner's clearance
+  // from them (one that moved further is checked in full): the plan keeps half that clearance from them
+  // (ClearanceModel::KeptPlanPerceivedMargin). At the whole, every report that wandered toward a route
+  // passing one at its margin blocked the plan (27 replans in iss_replan; 4 with a 3 cm dead band).
+  const bool drift =
+      have_tube_ && OnlyPerceivedMoved(plan_obstacles_, obstacles_, clearance_.LocalPerceivedMargin(tube_));
+  if (drift) checker_->SetPerceivedMargin(clearance_.KeptPlanPerceivedMargin(tube_));
   std::string hit;
   const double from_t = PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>());
   const bool free = PlanFree(plan_, from_t, *checker_, &hit);
+  if (drift) checker_->SetPerceivedMargin(clearance_.LocalPerceivedMargin(tube_));
   if (policy_.OnObstacles(true, free) == ReplanTrigger::kObstacles) Request(ReplanTrigger::kObstacles, hit);
 }
 

@@ -58,6 +58,8 @@ void DescribeGlobalPlannerSettings(GlobalPlannerSettings* s, rattle::SettingsTab
   t->Add("collision_margin", &s->collision_margin, Range::NonNegative());
   t->Add("steer_best_primitive", &s->steer_best_primitive);
   t->Add("steer_checked_candidates", &s->steer_checked_candidates, Range::AtLeast(0));
+  t->Add("shortcut", &s->shortcut);
+  t->Add("shortcut_candidates", &s->shortcut_candidates, Range::AtLeast(0));
   t->Add("sst_selection_radius", &s->sst_selection_radius, Range::Positive());
   t->Add("sst_pruning_radius", &s->sst_pruning_radius, Range::Positive());
   t->Add("kpiece_cell_size", &s->kpiece_cell_size, Range::Positive());

@@ -158,6 +158,7 @@ void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& m
     return;
   }
   ApplyObstacles(*msg);
+  if (requested_) wake_.notify_one();
 }
 
 void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
@@ -173,6 +174,17 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   have_obstacles_msg_ = true;
   obstacles_revision_ = msg->revision;
   obstacles_ = std::move(obstacles);
+  // A perceived obstacle re-detected where the robot can reach before the next period: plan again now
+  // (ClearanceModel's MovedPerceivedNear). Between periods the relief would not hold (iss_replan flew 4.4
+  // cm inside an astronaut's margin as its report wandered toward a 12 s old plan).
+  if (requested_ || !have_state_ || previous_states_.empty()) return;
+  const double reach = settings_.planner.obstacle_margin + applied_tube_.margin +
+                       settings_.planner.max_speed * settings_.replan_period;
+  const int moved = MovedPerceivedNear(plan_obstacles_, obstacles_, state_.head<3>(),
+                                       settings_.scenario.robot.radius, reach, ClearanceModel().replan_shift);
+  if (moved < 0) return;
+  requested_ = true;
+  request_reason_ = obstacles_[static_cast<std::size_t>(moved)].name + " re-detected";
 }
 
 void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
@@ -256,6 +268,7 @@ void LocalPlannerRos::Worker() {
     const InfoWeights weights = settings_.info_aware ? CovarWeight(sigma_, settings_.weights) : InfoWeights();
     LocalProblem problem = MakeLocalProblem(planner_->settings(), settings_.scenario, global_, t_from, start.x0, theta_,
                                             sigma_, weights.gamma, obstacles_);
+    plan_obstacles_ = obstacles_;
     problem.bounds.min.array() += applied_tube_.position;
     problem.bounds.max.array() -= applied_tube_.position;
     if (problem.final_horizon && !settings_.info_on_final_horizon) {

@@ -15,8 +15,9 @@ TEST(ClearanceModel, GlobalMarginIsTheLocalPlannersPlusTheTubesPlusSlack) {
   EXPECT_DOUBLE_EQ(model.FloorMargin(tube), 0.02 + 0.070 + 0.01);
 }
 
-// A perceived obstacle needs the tube's navigation-frame part plus the perception's staleness, never more
-// than the others; a tube without that part gives no relief.
+// A perceived obstacle needs the tube's navigation-frame part plus the perception's staleness and the
+// report's shift the local planner lets pass before it plans again, never more than the others; a tube
+// without that part gives no relief.
 TEST(ClearanceModel, PerceivedObstaclesNeedTheNavigationFramePartAndTheStaleness) {
   ClearanceModel model;
   TubeClearance tube;
@@ -24,10 +25,41 @@ TEST(ClearanceModel, PerceivedObstaclesNeedTheNavigationFramePartAndTheStaleness
   EXPECT_DOUBLE_EQ(model.PerceivedRelief(tube), 0.0);  // perceived < 0: unknown
   EXPECT_DOUBLE_EQ(model.PerceivedMargin(tube), model.GlobalMargin(tube));
   tube.perceived = 0.044;
-  EXPECT_NEAR(model.PerceivedRelief(tube), 0.077 - 0.044 - model.perception_staleness, 1e-12);
-  EXPECT_NEAR(model.PerceivedMargin(tube), 0.02 + 0.044 + model.perception_staleness + 0.01, 1e-12);
+  const double lag = model.perception_staleness + model.replan_shift;
+  EXPECT_NEAR(model.PerceivedRelief(tube), 0.077 - 0.044 - lag, 1e-12);
+  EXPECT_NEAR(model.PerceivedMargin(tube), 0.02 + 0.044 + lag + 0.01, 1e-12);
+  EXPECT_NEAR(model.LocalPerceivedMargin(tube), 0.02 + 0.044 + lag, 1e-12);
+  // A plan in force keeps half the local planner's clearance from a perceived obstacle that only moved.
+  EXPECT_NEAR(model.KeptPlanPerceivedMargin(tube), 0.5 * (0.02 + 0.044 + lag), 1e-12);
   tube.perceived = 0.09;  // larger than the whole: no relief, never a larger margin
   EXPECT_DOUBLE_EQ(model.PerceivedRelief(tube), 0.0);
+}
+
+// The local planner plans again when a perceived obstacle it can reach was re-detected more than the shift
+// away from the report its plan was made with (or is new); map obstacles and far ones do not count.
+TEST(ClearanceModel, AReachablePerceivedObstacleThatMovedAsksForANewLocalPlan) {
+  rattle::Ellipsoid crew;
+  crew.name = "crew";
+  crew.center = Eigen::Vector3d(1.0, 0.0, 0.0);
+  crew.semi_axes = Eigen::Vector3d(0.1, 0.1, 0.3);
+  crew.perceived = true;
+  rattle::Ellipsoid wall = crew;
+  wall.name = "wall";
+  wall.perceived = false;
+  wall.center = Eigen::Vector3d(0.0, 1.0, 0.0);
+  const std::vector<rattle::Ellipsoid> planned = {wall, crew};
+  const Eigen::Vector3d p(0.4, 0.0, 0.0);  // box clearance 0.5 - 0.25 = 0.25 m
+  std::vector<rattle::Ellipsoid> now = planned;
+  EXPECT_EQ(MovedPerceivedNear(planned, now, p, 0.25, 0.3, 0.01), -1);
+  now[1].center.x() -= 0.008;  // within the shift
+  EXPECT_EQ(MovedPerceivedNear(planned, now, p, 0.25, 0.3, 0.01), -1);
+  now[1].center.x() -= 0.004;
+  EXPECT_EQ(MovedPerceivedNear(planned, now, p, 0.25, 0.3, 0.01), 1);
+  EXPECT_EQ(MovedPerceivedNear(planned, now, p, 0.25, 0.2, 0.01), -1);  // out of reach
+  now = planned;
+  now[0].center.x() += 0.05;  // a map obstacle: not re-detected
+  EXPECT_EQ(MovedPerceivedNear(planned, now, p, 0.25, 0.3, 0.01), -1);
+  EXPECT_EQ(MovedPerceivedNear({wall}, planned, p, 0.25, 0.3, 0.01), 1);  // new to the plan
 }
 
 TEST(ClearanceModel, BoundsShrinkByZButNeverPastTheStartOrGoal) {

@@ -64,6 +64,25 @@ TEST(GlobalPlanner, DefaultScenarioFiftySeedsWithinOneSecond) {
   RecordProperty("worst_solve_time_s", std::to_string(worst_time));
 }
 
+// With `shortcut` on, the plans found are shortcut (plan_shortcut.h) and still pass the verification: never
+// longer than found, every piece hold_time long.
+TEST(GlobalPlanner, ShortcutPlansAreVerifiedAndNeverLonger) {
+  const rattle::Scenario s = DefaultScenario();
+  GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  settings.shortcut = true;
+  const GlobalPlanner planner(settings);
+  GlobalProblem p = ProblemFrom(s);
+  int shortened = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    p.seed = seed;
+    const GlobalPlanResult r = planner.Plan(p);
+    ExpectVerified(r, p, s, settings, "seed " + std::to_string(seed));
+    EXPECT_LE(r.plan.Duration(), r.found_duration + 1e-9);
+    shortened += r.plan.Duration() < r.found_duration - 1e-9;
+  }
+  EXPECT_GT(shortened, 0);
+}
+
 // The OMPL peers the benchmark compares with run on the same problem through the same interface, and
 // what they return passes the same verification (SST and the control RRT reach the goal on these seeds;
 // KPIECE1 mostly runs out of iterations, which must come back as a timeout, not a bad plan; its outcome

@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "rattle_core/ellipsoid.h"
 #include "rattle_core/scenario.h"
 
 namespace rattle_planner {
@@ -42,6 +44,10 @@ struct ClearanceModel {
   // simulator re-detects when the navigation bias has moved 5 mm (astrobee_sim_lite Simulator::
   // kRedetectShift), plus one navigation step's bias increment at 3.9 sigma (2.5 mm at the 2 cm default).
   double perception_staleness = 0.0075;  // [m]
+  // How far a perceived obstacle's report may move from the one the local plan in force was made with
+  // before the local planner plans again (MovedPerceivedNear): the robot flies the plan in its navigation
+  // frame, so it moved as much against the obstacle.
+  double replan_shift = 0.01;  // [m]
 
   // Clearance beyond contact the global planner demands with this tube.
   double GlobalMargin(const TubeClearance& tube) const { return local_margin + tube.margin + slack; }
@@ -49,15 +55,32 @@ struct ClearanceModel {
   double FloorMargin(const TubeClearance& tube) const { return local_margin + tube.floor + slack; }
   // How much less of the tube a perceived obstacle needs than the others (>= 0).
   double PerceivedRelief(const TubeClearance& tube) const {
-    return tube.perceived < 0.0 ? 0.0 : std::max(0.0, tube.margin - (tube.perceived + perception_staleness));
+    return tube.perceived < 0.0 ? 0.0
+                                : std::max(0.0, tube.margin - (tube.perceived + perception_staleness + replan_shift));
   }
   // The global planner's clearance from a perceived obstacle with this tube.
   double PerceivedMargin(const TubeClearance& tube) const { return GlobalMargin(tube) - PerceivedRelief(tube); }
+  // The local planner's clearance from a perceived obstacle (the global plan's less the slack).
+  double LocalPerceivedMargin(const TubeClearance& tube) const { return PerceivedMargin(tube) - slack; }
+  // What the plan in force must keep from a perceived obstacle that has only moved since the plan was made
+  // (each report carries the navigation bias of its detection, so the reports wander with it against the
+  // plan): half the local planner's clearance. The local planner keeps the whole from the current report,
+  // so it flies at most the other half beside such a plan's reference, which stays clear of contact by as
+  // much. Map obstacles, new obstacles and a tube that grew are checked with the full clearance.
+  double KeptPlanPerceivedMargin(const TubeClearance& tube) const { return 0.5 * LocalPerceivedMargin(tube); }
   // The bounds shrunk by Z's position bound, but never past `start` or `goal` on any side (the robot is
   // there already; a goal that near a bound is the scenario's choice), nor to nothing.
   rattle::Bounds GlobalBounds(const rattle::Bounds& bounds, const TubeClearance& tube, const Eigen::Vector3d& start,
                               const Eigen::Vector3d& goal) const;
 };
+
+// A perceived obstacle's relief holds while the plan in force was made with its current report: the robot
+// flies its plan in the navigation frame, so a report that moved since (the bias at its detection moved)
+// moved the robot against the obstacle by as much. The index in `now` of the first perceived obstacle
+// that moved more than `shift` since `planned` (matched by name; a new one counts) and whose box is within
+// `reach` of a robot of radius `robot_radius` at `p`; -1 when none.
+int MovedPerceivedNear(const std::vector<rattle::Ellipsoid>& planned, const std::vector<rattle::Ellipsoid>& now,
+                       const Eigen::Vector3d& p, double robot_radius, double reach, double shift);
 
 // Why no route is flyable: a route was found with `found` of clearance beyond contact but none with
 // `not_found` (the next margin tried), and the current tube needs `needed`.

@@ -57,6 +57,8 @@ struct GlobalPlanResult {
   double collision_margin = 0.0;  // margin used: the problem's, or the settings'
   std::vector<std::string> escaping;  // obstacles the start was inside the margin of (the plan gets away first)
   Escape escape;                      // the margins that let it (check the plan with them: SetEscape)
+  int shortcuts = 0;                  // shortcuts made in the path found (plan_shortcut.h)
+  double found_duration = 0.0;        // the path's duration as found, before them [s]
   bool ok() const { return status == GlobalPlanStatus::kSuccess; }
 };
 

@@ -43,6 +43,8 @@ struct GlobalPlannerSettings {
   double sst_selection_radius = 0.02;  // SST only: selection radius (tree distance units)
   double sst_pruning_radius = 0.005;   // SST only: pruning radius (tree distance units)
   double kpiece_cell_size = 0.1;       // KPIECE1 only: grid cell of its position projection [m]
+  bool shortcut = false;               // shortcut the path found (plan_shortcut.h), whichever the algorithm
+  int shortcut_candidates = 4000;      // joins a shortcut tries at most
 
   // The primitive set in use (the explicit list, or the 7 default primitives).
   std::vector<Eigen::Vector3d> PrimitiveForces() const;

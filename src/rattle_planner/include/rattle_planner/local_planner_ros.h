@@ -74,6 +74,7 @@ class LocalPlannerRos {
   ros::Time global_stamp_;
   std::uint32_t global_id_ = 0;
   std::vector<rattle::Ellipsoid> obstacles_;
+  std::vector<rattle::Ellipsoid> plan_obstacles_;  // what the last plan was solved with
   std::uint32_t obstacles_revision_ = 0;
   bool have_obstacles_msg_ = false;
   // The controller's tube (rattle/tube) and what it tightens; the planner is rebuilt when it changes.
