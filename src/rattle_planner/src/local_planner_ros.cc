@@ -86,6 +86,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   estimate_inputs_.ApplyDue(t, [&](const Estimate& e) {
     theta_ = e.theta;
     sigma_ = e.sigma;
+    if (e.model_change) model_change_t_ = t;
   });
   obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
   tube_inputs_.ApplyDue(t, [&](const TubeTightening& tube) {
@@ -123,11 +124,12 @@ void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg
     return;
   }
   if (lockstep_.on()) {
-    estimate_inputs_.Push(msg->header.stamp.toSec(), Estimate{theta, sigma});
+    estimate_inputs_.Push(msg->header.stamp.toSec(), Estimate{theta, sigma, msg->model_change != 0});
     return;
   }
   theta_ = theta;
   sigma_ = sigma;
+  if (msg->model_change) model_change_t_ = msg->header.stamp.toSec();
 }
 
 void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
@@ -309,9 +311,20 @@ void LocalPlannerRos::Worker() {
                           result.status == LocalPlanStatus::kFallbackBrake;
     std::string retry_note;
     bool fault_now = false;
+    const double since_change = model_change_t_ < 0.0 ? -1.0 : stamp.toSec() - model_change_t_;
     if (unsolved) {
       ++failure_streak_;
-      if (failure_streak_ >= settings_.fault_after_failures) {
+      const bool relearning = failure_streak_ >= settings_.fault_after_failures &&
+                              !LocalFailuresFault(settings_, failure_streak_, since_change);
+      if (relearning) {
+        // Braking and holding while the estimator learns the new model: one more failure after the wait ends it.
+        failure_streak_ = settings_.fault_after_failures - 1;
+        char note[128];
+        std::snprintf(note, sizeof(note), "; holding while the model is learned again (model change %.0f s ago)",
+                      since_change);
+        retry_note = note;
+      }
+      if (LocalFailuresFault(settings_, failure_streak_, since_change)) {
         fault_now = !faulted_;
         faulted_ = true;
       } else if (period_retries_ < settings_.plan_retries) {
@@ -319,7 +332,7 @@ void LocalPlannerRos::Worker() {
         ++retries_;
         requested_ = true;
         request_reason_ = "retry " + std::to_string(period_retries_) + " of " + std::to_string(settings_.plan_retries);
-        retry_note = "; retrying with the solver's limits x" + std::to_string(1 << period_retries_);
+        retry_note += "; retrying with the solver's limits x" + std::to_string(1 << period_retries_);
       }
     } else {
       failure_streak_ = 0;

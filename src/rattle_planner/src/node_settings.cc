@@ -83,6 +83,7 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("info_on_final_horizon", &s.info_on_final_horizon);
   table.Add("plan_retries", &s.plan_retries, Range::Between(0, 10));
   table.Add("fault_after_failures", &s.fault_after_failures, Range::Between(1, 100));
+  table.Add("relearn_wait", &s.relearn_wait, Range::AtLeast(0.0));
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
   if (!(s.plan_lead < s.replan_period)) throw SettingsError(table.Path("plan_lead"), "must be below replan_period");
@@ -101,6 +102,11 @@ CoordinatorNodeSettings LoadCoordinatorNodeSettings(const YAML::Node& params, co
   table.Load(params);
   table.ValidateWith([&s] { s.coordinator.Validate(); });
   return s;
+}
+
+bool LocalFailuresFault(const LocalPlannerNodeSettings& s, int streak, double since_change) {
+  const bool relearning = since_change >= 0.0 && since_change < s.relearn_wait;
+  return streak >= s.fault_after_failures && !relearning;
 }
 
 }  // namespace rattle_planner

@@ -127,7 +127,9 @@ class LocalPlannerRos {
   double next_period_ = 0.0;      // [s sim time] the next replan period's plan is due
   struct Estimate {
     rattle::Theta theta, sigma;
+    bool model_change = false;
   };
+  double model_change_t_ = -1.0;  // stamp of the estimator's last reported model change [s]; < 0: none
   rattle::LaggedInput<Estimate> estimate_inputs_;
   rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
   rattle::LaggedInput<TubeTightening> tube_inputs_{rattle::kNextUpdate};

@@ -74,7 +74,16 @@ struct LocalPlannerNodeSettings {
   // the robot); a non-informative fallback is a solved plan.
   int plan_retries = 2;
   int fault_after_failures = 5;
+  // For this long after the estimator reports a model change (a grasp), unsolved plans do not end the
+  // mission: the covariance is back at the prior's spread, the tube's nominal force bound collapses (0.043
+  // -> 0.002 N after a 10 kg grasp) until the mass is learned again, and no plan can be flown meanwhile.
+  // The robot brakes and holds (the braking fallback) while it learns; then the streak counts again.
+  double relearn_wait = 30.0;  // [s sim time]
 };
+
+// Whether `streak` unsolved local plans in a row end the mission, `since_change` s after the estimator's
+// last model change (< 0: none yet).
+bool LocalFailuresFault(const LocalPlannerNodeSettings& s, int streak, double since_change);
 
 struct CoordinatorNodeSettings {
   std::string scenario_path;            // scenario: the scenario file (required)
