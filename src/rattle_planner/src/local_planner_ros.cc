@@ -282,8 +282,15 @@ void LocalPlannerRos::Worker() {
     // beginning (the planner completes it by tracking the reference).
     const int n = settings_.planner.horizon_nodes;
     if (static_cast<int>(previous_inputs_.size()) == n) {
-      problem.previous_inputs = ShiftedInputs(previous_inputs_, start.elapsed_nodes);
-      problem.initial_inputs = problem.previous_inputs;
+      problem.initial_inputs = ShiftedInputs(previous_inputs_, start.elapsed_nodes);
+      // The previous plan's remainder is no fallback while the model is learned again after a change (a
+      // grasp), nor for a plan made before it: its rollout at the estimate still converging looks safe, and
+      // flown on a robot 10 kg heavier it carried the robot 6 cm out of the bounds (rattle faults'
+      // payload_10kg, seed 7). The fallback is then braking, at the controller's own authority.
+      const bool made_before_change = model_change_t_ >= previous_stamp_.toSec() - settings_.plan_lead;
+      const double since = model_change_t_ < 0.0 ? -1.0 : start.t0 - model_change_t_;
+      const bool relearning = since >= 0.0 && since < settings_.relearn_wait;
+      if (!made_before_change && !relearning) problem.previous_inputs = problem.initial_inputs;
     }
     const rattle::Theta sigma = sigma_;
     // A retry (after an unsolved plan) gets the solver's limits doubled per retry.
