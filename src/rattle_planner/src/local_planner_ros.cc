@@ -179,7 +179,7 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   // A perceived obstacle re-detected where the robot can reach before the next period: plan again now
   // (ClearanceModel's MovedPerceivedNear). Between periods the relief would not hold (iss_replan flew 4.4
   // cm inside an astronaut's margin as its report wandered toward a 12 s old plan).
-  if (requested_ || !have_state_ || previous_states_.empty()) return;
+  if (!settings_.replan_on_redetection || requested_ || !have_state_ || previous_states_.empty()) return;
   const double reach = settings_.planner.obstacle_margin + applied_tube_.margin +
                        settings_.planner.max_speed * settings_.replan_period;
   const int moved = MovedPerceivedNear(plan_obstacles_, obstacles_, state_.head<3>(),

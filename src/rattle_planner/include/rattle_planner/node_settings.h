@@ -79,6 +79,11 @@ struct LocalPlannerNodeSettings {
   // -> 0.002 N after a 10 kg grasp) until the mass is learned again, and no plan can be flown meanwhile.
   // The robot brakes and holds (the braking fallback) while it learns; then the streak counts again.
   double relearn_wait = 30.0;  // [s sim time]
+  // Plan again when a perceived obstacle within reach is re-detected more than ClearanceModel::replan_shift
+  // from the report the plan in force was made with. Off: on fresh corridor draws 326-350 the replans,
+  // each starting plan_lead ahead on the last, carried the robot into the crew member's margin (5 collisions
+  // in 50 runs); the relief keeps the shift's 1 cm either way.
+  bool replan_on_redetection = false;
 };
 
 // Whether `streak` unsolved local plans in a row end the mission, `since_change` s after the estimator's
