@@ -146,11 +146,36 @@ std::vector<std::string> GlobalPlanner::SetEscape(const GlobalProblem& problem, 
   escape.free_radius = stop;
   escape.growth = kEscapeGrowth;
   escape.start_margin.assign(problem.obstacles.size(), checker->margin());
+  // The path of braking on each axis at the primitives' force (each velocity component to zero).
+  const Eigen::Vector3d p0 = problem.start.head<3>(), v0 = problem.start.tail<3>();
+  const double accel = force > 0.0 && problem.mass > 0.0 ? force / problem.mass : 0.0;
+  const double t_stop = accel > 0.0 ? v0.cwiseAbs().maxCoeff() / accel : 0.0;
+  auto braking = [&](double t) {
+    Eigen::Vector3d p = p0;
+    for (int a = 0; a < 3; ++a) {
+      const double ta = std::min(t, std::fabs(v0(a)) / accel);
+      p(a) += v0(a) * ta - 0.5 * std::copysign(accel, v0(a)) * ta * ta;
+    }
+    return p;
+  };
+  constexpr int kBrakingSamples = 12;
   for (std::size_t j = 0; j < problem.obstacles.size(); ++j) {
     probe.SetObstacles({problem.obstacles[j]});
-    const double c = probe.Clearance(problem.start.head<3>());
-    if (c > 0.0 && c < checker->MarginFor(j)) {
+    const double c = probe.Clearance(p0);
+    const double need = checker->MarginFor(j);
+    if (c > 0.0 && c < need) {
       escape.start_margin[j] = 0.5 * std::max(c - stop, 0.0);
+      names.push_back(problem.obstacles[j].name);
+      continue;
+    }
+    if (c < need || t_stop <= 0.0) continue;
+    // Outside the margin but unable to brake before it (every primitive from the start entered it: fresh
+    // corridor draw 327, a crew member appearing ahead of a robot at speed, was refused as a narrow
+    // passage): the margin near the start is half the clearance kept while braking.
+    double kept = c;
+    for (int k = 1; k <= kBrakingSamples; ++k) kept = std::min(kept, probe.Clearance(braking(t_stop * k / kBrakingSamples)));
+    if (kept < need) {
+      escape.start_margin[j] = 0.5 * std::max(kept, 0.0);
       names.push_back(problem.obstacles[j].name);
     }
   }

@@ -261,6 +261,13 @@ namespace {
 
 // The same obstacles as `before` (names, sizes, kinds, map obstacles where they were), perceived ones moved
 // by at most `tolerance` each.
+// Whether the robot at the goal touches nothing (it may still be inside the margin).
+bool GoalClear(const GlobalProblem& problem, const Eigen::Vector3d& robot_semi_axes) {
+  CollisionChecker probe(robot_semi_axes, 0.0);
+  probe.SetObstacles(problem.obstacles);
+  return probe.Clearance(problem.goal) > 0.0;
+}
+
 bool OnlyPerceivedMoved(const std::vector<rattle::Ellipsoid>& before, const std::vector<rattle::Ellipsoid>& now,
                         double tolerance) {
   if (before.size() != now.size()) return false;
@@ -306,6 +313,11 @@ void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   const bool drift =
       have_tube_ && OnlyPerceivedMoved(plan_obstacles_, obstacles_, clearance_.LocalPerceivedMargin(tube_));
   if (drift) checker_->SetPerceivedMargin(clearance_.KeptPlanPerceivedMargin(tube_));
+  // An escape plan keeps its escape margins through such re-detections (SetObstacles cleared them): a crew
+  // member appearing beside the robot is re-detected every few tenths of a second, and checked with the
+  // full margin the escape was blocked at once, the replans from ever deeper inside the margin failed, and
+  // the mission ended in a FAULT and a straight braking into the crew member (fresh passage draw 326).
+  if (drift && checker_->margin() == plan_margin_) checker_->SetEscape(plan_escape_);
   std::string hit;
   const double from_t = PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>());
   const bool free = PlanFree(plan_, from_t, *checker_, &hit);
@@ -350,14 +362,16 @@ void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail)
 void GlobalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    const auto settle = [&] { return ack_.owed() && (pending_ == ReplanTrigger::kNone || !have_state_); };
+    // A retried escape waits for a state newer than the one it failed from.
+    const auto ready = [&] { return have_state_ && state_stamp_ > retry_after_; };
+    const auto settle = [&] { return ack_.owed() && (pending_ == ReplanTrigger::kNone || !ready()); };
     if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
       released_ = false;
       ack_.Settle(&lockstep_, &lock);
       continue;
     }
     wake_.wait(lock, [&] {
-      return stop_ || settle() || (pending_ != ReplanTrigger::kNone && have_state_ && (released_ || !lockstep_.on()));
+      return stop_ || settle() || (pending_ != ReplanTrigger::kNone && ready() && (released_ || !lockstep_.on()));
     });
     if (stop_) return;
     if (settle()) continue;
@@ -417,7 +431,16 @@ void GlobalPlannerRos::Worker() {
     // tube to shrink can open it (before, the ladder's coarse steps could fall between the floor and the
     // route's room, and a flyable passage was refused). Then down to none, for the message.
     double flyable = -1.0, not_flyable = problem.margin;
-    if (!result.ok() && have_tube && result.status == GlobalPlanStatus::kTimeout) {
+    // A start inside some obstacle's margin (one appeared beside the robot) is no evidence of a narrow passage:
+    // the escape from it is what failed (a crew member appearing 0.1 m from a robot flying at it, fresh
+    // corridor draw 327: refused at the full margin, planned 0.2 s later from the next state).
+    // A goal inside the margin but clear of contact is the same question: the ladder says how much room it
+    // leaves (fresh cluttered_node draw 369: the goal 0.099 m from an obstacle, the tube needing 0.110 m, was
+    // a "goal in collision", not a refusal naming the room).
+    const bool narrow = result.status == GlobalPlanStatus::kTimeout ||
+                        (result.status == GlobalPlanStatus::kGoalInCollision &&
+                         GoalClear(problem, settings_.planner.robot_semi_axes));
+    if (!result.ok() && have_tube && narrow && result.escaping.empty()) {
       const double none = clearance_.local_margin + clearance_.slack;
       const double floor = std::min(clearance_.FloorMargin(tube), problem.margin);
       auto plans = [&](double margin, unsigned int salt) {
@@ -474,6 +497,7 @@ void GlobalPlannerRos::Worker() {
       plan_ = result.plan;
       // An escape plan is checked from now on with the margins it was made with (SetObstacles clears them).
       if (obstacles_revision_ == revision && checker_->margin() == problem.margin) checker_->SetEscape(result.escape);
+      plan_escape_ = result.escape;
       plan_margin_ = problem.margin;
       plan_obstacles_ = problem.obstacles;
       plan_stamp_ = stamp;
@@ -501,6 +525,27 @@ void GlobalPlannerRos::Worker() {
     std::string blocked;
     const bool keep = !publish && !initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty() &&
                       PlanFree(plan_, 0.0, *checker_, &blocked);
+    // An escape that failed is planned again from the next state, up to kEscapeRetries times in a row, before
+    // the FAULT: the robot brakes meanwhile (the local planner keeps its own clearance), and each state is a
+    // new problem, further from the obstacle or slower.
+    const bool retry_escape =
+        !publish && !keep && !wait_for_tube && !result.escaping.empty() && escape_failures_ < kEscapeRetries;
+    escape_failures_ = retry_escape ? escape_failures_ + 1 : 0;
+    if (retry_escape) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "; escape %d of %d failed, planning again from the next state", escape_failures_,
+                    kEscapeRetries);
+      last_result_ += buf;
+      lock.unlock();
+      PublishStatus(rattle_msgs::Status::REPLANNING, last_result_);
+      ROS_WARN_STREAM("rattle_planner: " << last_result_);
+      lock.lock();
+      completed_seq_ = serving;
+      done_.notify_all();
+      retry_after_ = stamp;
+      Request(trigger, detail);
+      continue;
+    }
     if (wait_for_tube && !keep) {
       // Hold (the controller holds the robot without a plan) until the tube shrinks, or the wait ends.
       lock.unlock();

@@ -176,6 +176,35 @@ TEST(GlobalPlanner, StartInsideTheMarginGetsAwayFirst) {
   EXPECT_EQ(GlobalPlanner(settings).Plan(p).status, GlobalPlanStatus::kStartInCollision);
 }
 
+// Found on fresh corridor draw 327: a crew member appeared ahead of a robot at speed, outside the margin
+// but closer than the robot can brake: every primitive from the start entered the margin ("tree of 1
+// states"), and the failure was reported as a passage too narrow for the tube. Now such a start escapes
+// too: the margin near it is half the clearance the robot keeps while braking on each axis. (From a start
+// closing on a flat wall at 0.015-0.02 m/s the RRT still finds the way back out in only some seeds: the
+// node plans again from the next state, GlobalPlannerRos's escape retries.)
+TEST(GlobalPlanner, StartBrakingIntoTheMarginEscapes) {
+  const rattle::Scenario s = DefaultScenario();
+  const GlobalPlannerSettings settings = GlobalSettingsFromScenario(s);
+  GlobalProblem p = ProblemFrom(s);
+  // wall_a's +x face is at 10.80; radius 0.25: 1 cm beyond the margin, closing on the wall.
+  p.start.head<3>() = Eigen::Vector3d(10.80 + 0.25 + settings.collision_margin + 0.01, -8.9, 4.75);
+  p.start(3) = -0.02;  // brakes in 3 cm at the primitives' 0.1 N: into the margin, not into the wall
+  const GlobalPlanResult r = GlobalPlanner(settings).Plan(p);
+  ASSERT_EQ(r.escaping, std::vector<std::string>{"wall_a"});
+  ASSERT_EQ(r.escape.start_margin.size(), 1u);
+  // Half of what braking keeps: 0.07 m less the 0.03 m braking distance.
+  EXPECT_NEAR(r.escape.start_margin[0], 0.5 * (settings.collision_margin + 0.01 - 0.03), 2e-3);
+  if (r.ok()) ExpectVerified(r, p, s, settings, "closing on wall_a");
+  // Slower, braking stays outside the margin: nothing to escape from, and it plans.
+  p.start(3) = -0.01;
+  const GlobalPlanResult slow = GlobalPlanner(settings).Plan(p);
+  EXPECT_TRUE(slow.escaping.empty());
+  ExpectVerified(slow, p, s, settings, "closing slowly on wall_a");
+  // Moving away, nothing either.
+  p.start(3) = 0.02;
+  EXPECT_TRUE(GlobalPlanner(settings).Plan(p).escaping.empty());
+}
+
 // The checker's escape: the credited clearance equals the true clearance less the escape's margin, and
 // the segment check honours it (a segment moving along the wall at constant clearance is refused once
 // the margin has grown past that clearance; one moving straight away is free).

@@ -19,6 +19,7 @@
 #include "rattle_core/scenario.h"
 #include "rostest_helpers.h"
 #include "rattle_planner/covar_weight.h"
+#include "rattle_planner/node_settings.h"
 
 namespace rattle_planner {
 namespace {
@@ -69,11 +70,13 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
   ros::Subscriber d = nh.subscribe("loc/truth/pose", 500, OnTruth);
   ASSERT_TRUE(WaitFor([] { return !global_plans.empty(); }, 60.0)) << "no global plan";
   ASSERT_TRUE(WaitFor([] { return !local_plans.empty(); }, 30.0)) << "no local plan after the global plan";
-  // Two replan periods later there are more plans (the third is due at t_first + 27 s, published up to
-  // plan_lead before that; waited for rather than expected at a fixed time, the gaps below check the period).
+  // Two replan periods later there are more plans (the third is due at t_first + 2 T_l + plan_lead, published
+  // up to plan_lead before that; waited for rather than expected at a fixed time, the gaps below check the period).
+  const LocalPlannerNodeSettings defaults;
+  const double period = defaults.replan_period;
   const double t_first = local_plans.front().header.stamp.toSec();
-  const bool three = WaitFor([&] { return local_plans.size() >= 3 && ros::Time::now().toSec() > t_first + 26.0; },
-                             90.0);
+  const bool three = WaitFor(
+      [&] { return local_plans.size() >= 3 && ros::Time::now().toSec() > t_first + 2.0 * period + 2.0; }, 90.0);
   std::lock_guard<std::mutex> lock(mutex);
   ASSERT_TRUE(three) << "not replanned every period: " << local_plans.size() << " plans by t = "
                      << ros::Time::now().toSec() << " (first at " << t_first << ")";
@@ -96,13 +99,13 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
                 p.fallback ? ": " : "", p.reason.c_str());
     if (i + 1 < local_plans.size()) {
       // Plans are stamped with their start, plan_lead (3 s) ahead on the plan being flown, at one of
-      // its nodes; the first (from the state, now) has ended by then, so the second starts 3 s after
-      // the timer, and from there each starts at the end node of the one before: 12 s.
+      // its nodes; the first (from the state, now) starts at once, the second plan_lead after the timer,
+      // and from there each starts T_l after the one before, at a node of it.
       const double gap = (local_plans[i + 1].header.stamp - p.header.stamp).toSec();
       if (i == 0) {
-        EXPECT_LE(gap, 12.0 + 3.0 + 0.5) << "replan period";
+        EXPECT_LE(gap, period + defaults.plan_lead + 0.5) << "replan period";
       } else {
-        EXPECT_NEAR(gap, 12.0, 1e-6) << "the next plan starts at the end node of this one";
+        EXPECT_NEAR(gap, period, 1e-6) << "the next plan starts T_l after this one";
       }
     }
   }

@@ -120,6 +120,10 @@ class GlobalPlannerRos {
   bool have_tube_ = false;
   double plan_margin_ = 0.0;
   std::vector<rattle::Ellipsoid> plan_obstacles_;  // the obstacle set the plan in force was made with
+  int escape_failures_ = 0;  // failed plans in a row from a start inside some obstacle's margin
+  static constexpr int kEscapeRetries = 5;
+  ros::Time retry_after_;  // the state an escape failed from (the retry plans from a newer one)
+  Escape plan_escape_;  // the escape margins it was made with (none: empty start_margin)
   // A route refused for the tube (it exists with less clearance): since when (sim time, < 0: none), and
   // the tube margin it was refused at (a retry waits for it to shrink).
   double refused_since_ = -1.0;

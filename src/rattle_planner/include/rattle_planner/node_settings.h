@@ -49,7 +49,12 @@ struct LocalPlannerNodeSettings {
   LocalPlannerSettings planner;
   CovarWeightSettings weights;   // gamma0, alpha, beta, sigma_floor: the scenario's unless set here
   bool info_aware = true;        // default: the scenario's rattle.info_aware
-  double replan_period = 12.0;   // T_l [s sim time] (= N dt)
+  // T_l [s sim time]: half the horizon (N dt = 12 s). A plan ends nearly at rest (terminal_speed), so at
+  // T_l = N dt the robot flew every plan's braking to its end and crept at a third of the speed limit
+  // (median time to goal 1.8-3.0x the lower bound on the fresh family draws 326-350); at N dt / 2 it flies the
+  // first half of each and the braking is the fallback, not the flight (1.6-2.2x on draws 326-335). The paper
+  // replans every 12 s (Fig. 11) for a 2-7 s solve on the robot's processor; ours takes ~20 ms.
+  double replan_period = 6.0;
   // Plans start this far ahead on the plan being flown (a node: a multiple of dt), so the solve runs
   // while the robot flies on and the controller switches at t0 without a jump. It must cover the
   // solve time in sim time: informative p95 ~0.6 s wall = 3 s of sim time at real_time_factor 5.
