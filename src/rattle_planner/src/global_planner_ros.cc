@@ -437,10 +437,12 @@ void GlobalPlannerRos::Worker() {
     // A goal inside the margin but clear of contact is the same question: the ladder says how much room it
     // leaves (fresh cluttered_node draw 369: the goal 0.099 m from an obstacle, the tube needing 0.110 m, was
     // a "goal in collision", not a refusal naming the room).
-    const bool narrow = result.status == GlobalPlanStatus::kTimeout ||
+    // (Checked before any search, so whether the start escapes does not matter: fresh passage draw 384, a
+    // crew member appearing 0.102 m from the goal, the robot near it.)
+    const bool narrow = (result.status == GlobalPlanStatus::kTimeout && result.escaping.empty()) ||
                         (result.status == GlobalPlanStatus::kGoalInCollision &&
                          GoalClear(problem, settings_.planner.robot_semi_axes));
-    if (!result.ok() && have_tube && narrow && result.escaping.empty()) {
+    if (!result.ok() && have_tube && narrow) {
       const double none = clearance_.local_margin + clearance_.slack;
       const double floor = std::min(clearance_.FloorMargin(tube), problem.margin);
       auto plans = [&](double margin, unsigned int salt) {
@@ -529,7 +531,8 @@ void GlobalPlannerRos::Worker() {
     // the FAULT: the robot brakes meanwhile (the local planner keeps its own clearance), and each state is a
     // new problem, further from the obstacle or slower.
     const bool retry_escape =
-        !publish && !keep && !wait_for_tube && !result.escaping.empty() && escape_failures_ < kEscapeRetries;
+        !publish && !keep && !wait_for_tube && result.status == GlobalPlanStatus::kTimeout &&
+        !result.escaping.empty() && escape_failures_ < kEscapeRetries;
     escape_failures_ = retry_escape ? escape_failures_ + 1 : 0;
     if (retry_escape) {
       char buf[96];
