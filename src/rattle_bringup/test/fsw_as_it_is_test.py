@@ -91,8 +91,9 @@ class FswAsItIsTest(unittest.TestCase):
                 data = bag_data.read(os.path.join(out, "run.bag"))
                 wrenches[convention] = (np.asarray(data.bridge_wrench_t), np.asarray(data.bridge_wrench),
                                         summary["bridge_wrench_error"], np.asarray(data.command_t),
-                                        np.asarray(data.command))
-            (t_c, w_c, err_c, ct_c, c_c), (t_g, w_g, err_g, ct_g, c_g) = wrenches["counts"], wrenches["gazebo_rpm"]
+                                        np.asarray(data.command), np.asarray(data.wrench_t), np.asarray(data.wrench))
+            (t_c, w_c, err_c, ct_c, c_c, tt_c, tw_c), (t_g, w_g, err_g, ct_g, c_g, tt_g, tw_g) = \
+                wrenches["counts"], wrenches["gazebo_rpm"]
             common, i_c, i_g = np.intersect1d(np.round(t_c, 6), np.round(t_g, 6), return_indices=True)
             # Where both runs commanded the same (to 0.5 mN): the difference is then the telemetry's alone. The
             # runs part after a while (the estimators see slightly different wrenches; at the 2 cm navigation
@@ -112,7 +113,15 @@ class FswAsItIsTest(unittest.TestCase):
             if world == "fam":
                 self.assertLess(np.percentile(diff, 95), 2e-3)
             else:
-                self.assertAlmostEqual(err_g["force_mean_n"] / err_c["force_mean_n"], 1.0, delta=0.05)
+                # Against each run's own truth over the same stretch (the commands alike): whole-run means
+                # compare different trajectories (the runs last differently after they part).
+                def truth_error(t, w, tt, tw, i):
+                    j = np.clip(np.searchsorted(tt, t[i], side="right") - 1, 0, len(tt) - 1)
+                    return float(np.mean(np.linalg.norm(w[i, :3] - tw[j, :3], axis=1)))
+                e_c, e_g = truth_error(t_c, w_c, tt_c, tw_c, i_c), truth_error(t_g, w_g, tt_g, tw_g, i_g)
+                print("fsw_sim: force error against the truth over those commands: %.3e N (counts), %.3e N "
+                      "(gazebo_rpm)" % (e_c, e_g))
+                self.assertAlmostEqual(e_g / e_c, 1.0, delta=0.05)
 
     def _faults(self, names, scenario="iss_default"):
         out = os.path.join(self.tmp, "faults_" + names.replace(",", "_"))
