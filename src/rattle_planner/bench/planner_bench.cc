@@ -153,7 +153,7 @@ rattle::BenchStats PeerRatio(const rattle::BenchStats& ours, const rattle::Bench
 
 // local_planner: each plan from the previous plan's state a replan period in (the robot flew it exactly),
 // warm-started from that plan's remainder, as the node does. local_planner_fixed: problems that do not
-// depend on the planner (the global plan's state every replan period, cruise attitude, at rest in
+// depend on the planner (the global plan's state every horizon, cruise attitude, at rest in
 // rotation), so that two planners can be compared on them: each problem's information term (the
 // weighted variance the plan leaves, sum_i Gamma_i kappa_i [(F + P)^-1]_ii: lower is more information)
 // and Fisher information are written to PROBLEMS.json and, with a REFERENCE.json of the same form,
@@ -204,7 +204,8 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
       previous = r.inputs;
       x0 = r.states[std::min<std::size_t>(elapsed, r.states.size() - 1)];
     }
-    for (double t = 0.0; t < plan.plan.Duration() + horizon; t += elapsed * settings.dt) {
+    // One problem per horizon (12 s), whatever the node's replan period: the reference file's problems.
+    for (double t = 0.0; t < plan.plan.Duration() + horizon; t += horizon) {
       rattle::State start = rattle::State::Zero();
       start.head<6>() = plan.plan.StateAt(std::min(t, plan.plan.Duration()));
       start.segment<4>(rattle::kQuat) = scenario.start.orientation;
