@@ -168,7 +168,7 @@ std::vector<std::string> GlobalPlanner::SetEscape(const GlobalProblem& problem, 
       names.push_back(problem.obstacles[j].name);
       continue;
     }
-    if (c < need || t_stop <= 0.0) continue;
+    if (c <= 0.0 || t_stop <= 0.0) continue;  // in contact (refused), or at rest
     // Outside the margin but unable to brake before it (every primitive from the start entered it: fresh
     // corridor draw 327, a crew member appearing ahead of a robot at speed, was refused as a narrow
     // passage): the margin near the start is half the clearance kept while braking.

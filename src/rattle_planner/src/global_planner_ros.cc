@@ -259,8 +259,6 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
 
 namespace {
 
-// The same obstacles as `before` (names, sizes, kinds, map obstacles where they were), perceived ones moved
-// by at most `tolerance` each.
 // Whether the robot at the goal touches nothing (it may still be inside the margin).
 bool GoalClear(const GlobalProblem& problem, const Eigen::Vector3d& robot_semi_axes) {
   CollisionChecker probe(robot_semi_axes, 0.0);
@@ -268,6 +266,8 @@ bool GoalClear(const GlobalProblem& problem, const Eigen::Vector3d& robot_semi_a
   return probe.Clearance(problem.goal) > 0.0;
 }
 
+// The same obstacles as `before` (names, sizes, kinds, map obstacles where they were), perceived ones moved
+// by at most `tolerance` each.
 bool OnlyPerceivedMoved(const std::vector<rattle::Ellipsoid>& before, const std::vector<rattle::Ellipsoid>& now,
                         double tolerance) {
   if (before.size() != now.size()) return false;
@@ -439,7 +439,8 @@ void GlobalPlannerRos::Worker() {
     // a "goal in collision", not a refusal naming the room).
     // (Checked before any search, so whether the start escapes does not matter: fresh passage draw 384, a
     // crew member appearing 0.102 m from the goal, the robot near it.)
-    const bool narrow = (result.status == GlobalPlanStatus::kTimeout && result.escaping.empty()) ||
+    const bool escape_failed = result.status == GlobalPlanStatus::kTimeout && !result.escaping.empty();
+    const bool narrow = (result.status == GlobalPlanStatus::kTimeout && !escape_failed) ||
                         (result.status == GlobalPlanStatus::kGoalInCollision &&
                          GoalClear(problem, settings_.planner.robot_semi_axes));
     if (!result.ok() && have_tube && narrow) {
@@ -530,9 +531,7 @@ void GlobalPlannerRos::Worker() {
     // An escape that failed is planned again from the next state, up to kEscapeRetries times in a row, before
     // the FAULT: the robot brakes meanwhile (the local planner keeps its own clearance), and each state is a
     // new problem, further from the obstacle or slower.
-    const bool retry_escape =
-        !publish && !keep && !wait_for_tube && result.status == GlobalPlanStatus::kTimeout &&
-        !result.escaping.empty() && escape_failures_ < kEscapeRetries;
+    const bool retry_escape = !publish && !keep && !wait_for_tube && escape_failed && escape_failures_ < kEscapeRetries;
     escape_failures_ = retry_escape ? escape_failures_ + 1 : 0;
     if (retry_escape) {
       char buf[96];
