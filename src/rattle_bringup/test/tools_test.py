@@ -162,6 +162,20 @@ class Summary(unittest.TestCase):
         self.assertAlmostEqual(out["z_position_at_min_clearance_m"], 0.08)
         self.assertAlmostEqual(out["nominal_clearance_minus_z_m"], (0.9 - 0.5 - 0.25) - 0.08)
 
+    def test_sigma_at_the_goal_is_the_last_estimate_by_then(self):
+        data = types.SimpleNamespace(estimate_t=[1.0, 2.0, 3.0],
+                                     sigma=np.array([[1.0, 0.1, 0.1, 0.1], [0.5, 0.05, 0.05, 0.05], [2.0, 0.2, 0.2, 0.2]]))
+        self.assertEqual(summary._sigma_at(data, 2.5)["ixx"], 0.05)  # a later re-inflation (a grasp) is not it
+        self.assertEqual(summary._sigma_at(data, 2.0)["mass"], 0.5)
+        self.assertIsNone(summary._sigma_at(data, 0.5))
+        self.assertIsNone(summary._sigma_at(data, None))
+        # the benchmark judges the information effect there
+        rows = {"runs": [{"mode": m, "seed": 1, "summary": {"collisions": 0, "reached_goal": True,
+                                                             "sigma": {"ixx": 9.0, "iyy": 9.0, "izz": 9.0},
+                                                             "sigma_at_goal": {"ixx": s, "iyy": s, "izz": s}}}
+                          for m, s in (("informative", 0.01), ("non-informative", 0.04))]}
+        self.assertAlmostEqual(missions.family_report(rows)["sigma_ratio"]["izz"], 0.25)
+
     def test_leaving_the_bounds_is_measured(self):
         data = _data([0.0, 1.0, 2.0], [[0.5, 0.5, 0.5], [0.5, 0.5, -0.2], [0.5, 1.3, 0.5]], [])
         got = summary.bounds_excursion(data, {"bounds": {"min": [0, 0, 0], "max": [1, 1, 1]}})

@@ -116,6 +116,7 @@ void LocalNlp::RelaxForStart() {
   const auto brake = [accel](double closing) { return closing > 0.0 ? closing * closing / (2.0 * accel) : 0.0; };
   constexpr double kSlack = 2e-3;  // [m]
   obstacle_floor_.assign(n_obs_, 0.0);
+  obstacle_violation_.assign(n_obs_, 0.0);
   // An obstacle: the clearance left along the straight stopping line p0 + s v0/|v0|, s in [0, |v0|^2 / 2a]
   // (a force box of half-width force_max holds every direction's force_max). Not the closing speed's own
   // braking distance: a robot following a convex wall closes on its nearest point while its straight
@@ -140,6 +141,7 @@ void LocalNlp::RelaxForStart() {
     }
     if (held < 0.0) {
       obstacle_floor_[j] = std::max(held, std::min(now, contact)) - kSlack;
+      obstacle_violation_[j] = -held;
       start_violation_ = std::max(start_violation_, -held);
     }
   }
@@ -152,14 +154,15 @@ void LocalNlp::RelaxForStart() {
     // the start already is: at a force bound collapsed by a grasp the stopping line ran 2.8 m and a
     // "recovering" plan flew 0.27 m out of the bounds. Such a start is infeasible: the fallback brakes.
     if (low < bound_lo_(axis)) {
-      start_violation_ = std::max(start_violation_, bound_lo_(axis) - low);
+      bounds_violation_ = std::max(bounds_violation_, bound_lo_(axis) - low);
       bound_lo_(axis) = std::min(std::max(low, p_.bounds.min(axis)), p0(axis)) - kSlack;
     }
     if (high > bound_hi_(axis)) {
-      start_violation_ = std::max(start_violation_, high - bound_hi_(axis));
+      bounds_violation_ = std::max(bounds_violation_, high - bound_hi_(axis));
       bound_hi_(axis) = std::max(std::min(high, p_.bounds.max(axis)), p0(axis)) + kSlack;
     }
   }
+  start_violation_ = std::max(start_violation_, bounds_violation_);
 }
 
 Eigen::Matrix<double, kU, 1> LocalNlp::InputScale() const {
@@ -345,6 +348,31 @@ double LocalNlp::ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd*
     gradient->segment<kU>(kU * (k - 1)) = g.cwiseProduct(scale);
   }
   return cost;
+}
+
+void LocalNlp::RaiseFloorsTo(const Eigen::VectorXd& x) {
+  constexpr double kSlack = 2e-3;  // [m], as RelaxForStart's
+  if (std::none_of(obstacle_floor_.begin(), obstacle_floor_.end(), [](double f) { return f < 0.0; })) return;
+  Eigen::VectorXd g;
+  Constraints(x, &g);
+  if (!g.allFinite()) return;
+  std::vector<double> kept(n_obs_, kInf);  // the rollout's lowest row per obstacle
+  for (int k = 1; k <= n_; ++k) {
+    // At the last node a row at 0 also needs the stopping distance from the terminal speed (ConstraintBounds).
+    const double stop = k == n_ ? s_.terminal_speed * s_.terminal_speed / (2.0 * s_.force_max / mass_) : 0.0;
+    for (std::size_t c = 0; c < node_obstacles_[k].size(); ++c) {
+      const int j = node_obstacles_[k][c];
+      kept[j] = std::min(kept[j], g(node_row_[k] + static_cast<int>(c)) - stop);
+    }
+  }
+  start_violation_ = bounds_violation_;
+  for (int j = 0; j < n_obs_; ++j) {
+    if (obstacle_floor_[j] < 0.0 && kept[j] > obstacle_floor_[j] + kSlack) {
+      obstacle_floor_[j] = kept[j] >= 0.0 ? 0.0 : kept[j] - kSlack;
+      obstacle_violation_[j] = std::max(0.0, -kept[j]);
+    }
+    start_violation_ = std::max(start_violation_, obstacle_violation_[j]);
+  }
 }
 
 void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {

@@ -144,6 +144,7 @@ void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   }
   global_ = std::move(plan);
   global_stamp_ = msg->header.stamp;
+  global_progress_ = 0.0;
   global_id_ = msg->plan_id;
   have_global_ = true;
   // A new global plan replaces the guidance at once (e.g. a replan around a new obstacle); in
@@ -266,7 +267,13 @@ void LocalPlannerRos::Worker() {
                                             state_stamp_.toSec(), state_, settings_.plan_lead,
                                             settings_.max_deviation);
     const ros::Time stamp(start.t0);
-    const double t_from = (stamp - global_stamp_).toSec();
+    // The reference starts at most reference_lead ahead of where the plan's start is on the global plan
+    // (searched forward from the last plan's: the robot does not go back along it), at most at the clock's
+    // time on it.
+    const double clock = (stamp - global_stamp_).toSec();
+    global_progress_ = PlanProgress(global_, start.x0.segment<3>(rattle::kPos), global_progress_, clock,
+                                    0.5 * settings_.planner.dt);
+    const double t_from = std::max(global_progress_, std::min(clock, global_progress_ + settings_.reference_lead));
     const InfoWeights weights = settings_.info_aware ? CovarWeight(sigma_, settings_.weights) : InfoWeights();
     LocalProblem problem = MakeLocalProblem(planner_->settings(), settings_.scenario, global_, t_from, start.x0, theta_,
                                             sigma_, weights.gamma, obstacles_);

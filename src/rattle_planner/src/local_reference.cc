@@ -25,6 +25,47 @@ void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3
   }
 }
 
+double PlanProgress(const GlobalPlan& plan, const Eigen::Vector3d& position, double t_lo, double t_hi,
+                    double step) {
+  if (plan.waypoints.empty()) return t_lo;
+  t_lo = std::max(0.0, std::min(t_lo, plan.Duration()));
+  t_hi = std::max(t_lo, std::min(t_hi, plan.Duration()));
+  if (!(step > 0.0)) return t_hi;
+  const auto distance = [&](double t) { return (plan.StateAt(t).head<3>() - position).squaredNorm(); };
+  double best_t = t_lo, best = distance(t_lo);
+  const int samples = static_cast<int>(std::ceil((t_hi - t_lo) / step));
+  for (int i = 1; i <= samples; ++i) {
+    const double t = std::min(t_hi, t_lo + i * step);
+    const double d = distance(t);
+    if (d < best) {
+      best = d;
+      best_t = t;
+    }
+  }
+  // Golden-section search between the samples beside the nearest (the distance is smooth there).
+  double a = std::max(t_lo, best_t - step), b = std::min(t_hi, best_t + step);
+  constexpr double kInvPhi = 0.6180339887498949;
+  double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
+  double fc = distance(c), fd = distance(d);
+  for (int i = 0; i < 30 && b - a > 1e-4; ++i) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - kInvPhi * (b - a);
+      fc = distance(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + kInvPhi * (b - a);
+      fd = distance(d);
+    }
+  }
+  const double refined = 0.5 * (a + b);
+  return distance(refined) < best ? refined : best_t;
+}
+
 double HorizonReach(const LocalPlannerSettings& settings, double mass) {
   const double horizon = settings.horizon_nodes * settings.dt;
   const double accel = settings.force_max / std::max(mass, 1e-6);

@@ -78,6 +78,7 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("replan_period", &s.replan_period, Range::Positive());
   table.Add("plan_lead", &s.plan_lead, Range::NonNegative());
   table.Add("max_deviation", &s.max_deviation, Range::Positive());
+  table.Add("reference_lead", &s.reference_lead, Range::NonNegative());
   table.Add("follow_tube", &s.follow_tube);
   table.Add("tube_force_share", &s.tube_force_share, Range{0.0, 1.0, true, false});
   table.Add("info_on_final_horizon", &s.info_on_final_horizon);

@@ -356,6 +356,81 @@ TEST(LocalReference, FinalHorizonNeedsTheGoalWithinReach) {
   EXPECT_EQ(p.final_horizon, f.settings.horizon_nodes * f.settings.dt >= f.plan.Duration());
 }
 
+// The local reference starts where the robot is on the global plan, not at the clock's time: a robot that fell
+// behind the clock is not pulled toward a point far ahead along the path.
+TEST(LocalReference, PlanProgressFindsTheRobotOnThePlan) {
+  Fixture f;
+  const double duration = f.plan.Duration();
+  ASSERT_GT(duration, 10.0);
+  const double t_true = 0.4 * duration;
+  ASSERT_GT(f.plan.StateAt(t_true).tail<3>().norm(), 1e-3) << "test premise: the plan moves there";
+  // 1 cm off the plan, across its direction there
+  const Eigen::Vector3d along = f.plan.StateAt(t_true).tail<3>().normalized();
+  const Eigen::Vector3d across = along.cross(std::abs(along.z()) < 0.9 ? Eigen::Vector3d::UnitZ()
+                                                                         : Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Vector3d p = f.plan.StateAt(t_true).head<3>() + 0.01 * across;
+  const double step = 0.5 * f.settings.dt;
+  EXPECT_NEAR(PlanProgress(f.plan, p, 0.0, duration, step), t_true, 0.05);
+  EXPECT_NEAR(PlanProgress(f.plan, p, 0.0, 0.9 * duration, step), t_true, 0.05);  // the clock ahead
+  EXPECT_GE(PlanProgress(f.plan, p, 0.6 * duration, duration, step), 0.6 * duration);  // never back
+  EXPECT_LE(PlanProgress(f.plan, p, 0.0, 0.2 * duration, step), 0.2 * duration);     // never past the clock
+  EXPECT_EQ(PlanProgress(GlobalPlan(), p, 3.0, 5.0, step), 3.0);
+  // The reference sampled from there starts at the robot's point of the plan.
+  rattle::State x0 = f.problem.x0;
+  x0.segment<3>(rattle::kPos) = p;
+  const LocalProblem lp = MakeLocalProblem(f.settings, f.scenario, f.plan, PlanProgress(f.plan, p, 0.0, duration, step),
+                                           x0, f.scenario.robot.estimate, f.scenario.robot.sigma,
+                                           f.deployed.weights.gamma0, {});
+  EXPECT_LT((lp.ref_position[0] - p).norm(), 0.011);
+}
+
+// Found in a passage draw: braking along the previous plan toward a gap, the straight stopping line (at the
+// force box's inscribed sphere) entered the margin, so the rows were relaxed to contact for the whole
+// horizon and the next plans flew to the wall. Per axis the force box brakes faster: inputs that do so keep
+// the margin, and given as the warm start (the previous plan's remainder) they keep the rows at it.
+TEST(LocalPlanner, AWarmStartThatKeepsTheMarginKeepsTheRows) {
+  Fixture f;
+  f.settings.obstacle_margin = 0.05;
+  f.settings.force_max = 0.03;
+  const double m = f.scenario.robot.estimate(0), a = f.settings.force_max / m, v = 0.03;
+  const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
+  // Toward the wall the straight stopping line covers v^2 / a / sqrt(2) (0.71 v^2 / a), braking per axis
+  // v^2 / (2 a).
+  const double gap = 0.66 * v * v / a;
+  rattle::State x0 = rattle::State::Zero();
+  x0.segment<3>(rattle::kPos) = f.scenario.start.position;
+  x0.segment<3>(rattle::kVel) << -v, v, 0.0;
+  x0.segment<4>(rattle::kQuat) = f.scenario.start.orientation;
+  rattle::Ellipsoid wall;
+  wall.name = "flat";
+  wall.semi_axes << 0.05, 3.0, 3.0;
+  wall.center = x0.segment<3>(rattle::kPos) - Eigen::Vector3d(0.05 + rho + gap, 0.0, 0.0);
+  LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 0.0, x0, f.scenario.robot.estimate,
+                                    f.scenario.robot.sigma, f.deployed.weights.gamma0, {wall});
+  const int n = f.settings.horizon_nodes;
+  std::vector<rattle::Input> braking(n, rattle::Input::Zero());
+  double vx = -v, vy = v;
+  for (int k = 0; k < n; ++k) {  // full force against each axis' velocity until it stops
+    braking[k](0) = std::min(f.settings.force_max, -vx * m / f.settings.dt);
+    braking[k](1) = -std::min(f.settings.force_max, vy * m / f.settings.dt);
+    vx += braking[k](0) / m * f.settings.dt;
+    vy += braking[k](1) / m * f.settings.dt;
+  }
+  p.initial_inputs = braking;
+  LocalNlp nlp(f.settings, p);
+  ASSERT_GT(nlp.start_violation(), 0.0) << "test premise: the straight stopping line enters the margin";
+  nlp.RaiseFloorsTo(nlp.Scale(braking));
+  EXPECT_EQ(nlp.start_violation(), 0.0);
+  const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
+  ExpectFinite(r);
+  EXPECT_EQ(r.start_violation, 0.0);
+  if (!r.fallback) {
+    EXPECT_GE(r.min_clearance, f.settings.obstacle_margin - 1e-3) << LocalPlanStatusName(r.status);
+  }
+  std::printf("braking per axis toward a wall: %s, min clearance %.4f m (margin %.3f m)\n",
+              LocalPlanStatusName(r.status), r.min_clearance, f.settings.obstacle_margin);
+}
+
 TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
   Fixture f;
   f.problem.x0.segment<3>(rattle::kPos) = f.scenario.obstacles[0].center;

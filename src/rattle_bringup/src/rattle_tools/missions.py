@@ -71,7 +71,8 @@ def family_report(campaign):
                          "replans": (summary or {}).get("global_replans"),
                          "ticks": tube.get("ticks") or 0, "inside": tube.get("true_error_inside_fraction"),
                          "infeasible_moving_ticks": tube.get("infeasible_moving_ticks"),
-                         "sigma": (summary or {}).get("sigma")})
+                         # the information effect is judged where the mission ended: at the goal when reached
+                         "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma")})
         n = len(rows)
         goal = sum(r["outcome"] == "goal" for r in rows)
         refused = sum(r["outcome"] == "refused" for r in rows)

@@ -28,6 +28,14 @@ def clearances_at(data, scenario, t, positions):
     return out
 
 
+def _sigma_at(data, t):
+    """The estimate's sigma (named) of the last estimate at or before sim time t; None without one."""
+    if t is None or not len(data.sigma):
+        return None
+    k = int(np.searchsorted(np.asarray(data.estimate_t, dtype=float), t + 1e-9, side="right")) - 1
+    return _named(data.sigma[k]) if k >= 0 else None
+
+
 def _angle_between(q1, q2):
     d = min(1.0, abs(float(np.dot(q1, q2)) / (np.linalg.norm(q1) * np.linalg.norm(q2))))
     return 2.0 * math.acos(d)
@@ -380,6 +388,9 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "prior": _named([scenario["robot"]["estimate"]["mass"]] + list(scenario["robot"]["estimate"]["inertia"])),
         "estimate": _named(data.theta[-1]) if len(data.theta) else None,
         "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
+        # ... as the robot arrived: the mission's end (a run holds at the goal for a while after it, and a grasp
+        # there re-inflates the covariance of a mission already flown)
+        "sigma_at_goal": _sigma_at(data, time_to_goal),
         "global_replans": rattle["global_replans"] if rattle else 0,
         "global_retries": rattle["global_retries"] if rattle else 0,
         "local_retries": rattle["local_retries"] if rattle else 0,

@@ -75,6 +75,13 @@ class LocalNlp {
   // clearance after braking (less 2 mm), a bound row likewise, and the speed and rate rows allow what
   // braking at full input leaves at node k. The cost then pulls the robot back out.
   double start_violation() const { return start_violation_; }
+  // The stopping line above is one way to be held (straight, at the force box's inscribed sphere); the
+  // inputs the planner starts from (the previous plan's remainder) may be a better one. Where their rollout
+  // keeps an obstacle's row higher than the stopping line does, the row's floor rises to it (less the 2 mm):
+  // to 0 where that rollout keeps the whole margin, so a start the stopping line would have relaxed keeps
+  // the margin on every node. (A passage draw: a robot braking along the previous plan into a gap was
+  // relaxed by the straight line to contact for the whole horizon, and the next plans flew to it.)
+  void RaiseFloorsTo(const Eigen::VectorXd& x);
 
  private:
   void RelaxForStart();  // obstacle_floor_, bound_lo_/hi_, start_violation_
@@ -99,6 +106,8 @@ class LocalNlp {
   std::vector<double> obstacle_floor_;  // lower bound of each obstacle's row (0, or < 0 from a start inside)
   Eigen::Vector3d bound_lo_, bound_hi_;  // position bounds of the rows (tightened; widened to a start outside)
   double start_violation_ = 0.0;
+  double bounds_violation_ = 0.0;  // the bounds' share of start_violation_
+  std::vector<double> obstacle_violation_;  // each obstacle's share (how deep its stopping line goes) [m]
   double mass_;
   Eigen::Vector3d inertia_;
   double samples_;  // measurements per node

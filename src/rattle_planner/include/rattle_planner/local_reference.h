@@ -16,6 +16,15 @@ namespace rattle_planner {
 void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3d& goal,
                      const LocalPlannerSettings& settings, LocalProblem* problem);
 
+// Where on the global plan the robot is: the plan time in [t_lo, t_hi] whose position is nearest
+// `position` (scanned every `step` seconds, then exact between the two samples beside the nearest).
+// The local reference starts there rather than at the clock's time on the plan: local plans end near
+// rest, so the robot falls behind the plan's clock, and a reference sampled by the clock ran ahead of it
+// along the path (20 s, 0.3 m, in a passage draw) and pulled every plan across the corner toward it,
+// against the obstacles' margins.
+double PlanProgress(const GlobalPlan& plan, const Eigen::Vector3d& position, double t_lo, double t_hi,
+                    double step);
+
 // How far a plan can go from rest to rest in one horizon at the settings' force and speed limits for
 // `mass` [m].
 double HorizonReach(const LocalPlannerSettings& settings, double mass);

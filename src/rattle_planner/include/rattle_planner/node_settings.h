@@ -59,6 +59,12 @@ struct LocalPlannerNodeSettings {
   // while the robot flies on and the controller switches at t0 without a jump. It must cover the
   // solve time in sim time: informative p95 ~0.6 s wall = 3 s of sim time at real_time_factor 5.
   double plan_lead = 3.0;        // [s sim time]
+  // The local reference runs at most this far ahead of where the plan's start is on the global plan [s sim
+  // time] (the clock's time on it, when the robot is not that far behind). Local plans end near rest, so
+  // the robot falls behind the global plan's clock; some lead makes up for it, an unbounded one (20 s in a
+  // passage draw) pulled each plan across the corner toward a point far along the path, against the
+  // obstacles' margins.
+  double reference_lead = 6.0;
   double max_deviation = 0.05;   // farther than this from the plan being flown: plan from the current state [m]
   // Gamma = 0 on the horizon that ends at the goal, so the robot settles at the goal attitude (with
   // it on, 5 of 10 informative runs ended outside the attitude tolerance).
