@@ -47,4 +47,17 @@ int MovedPerceivedNear(const std::vector<rattle::Ellipsoid>& planned, const std:
   return -1;
 }
 
+int AppearedNear(const std::vector<rattle::Ellipsoid>& planned, const std::vector<rattle::Ellipsoid>& now,
+                 const Eigen::Vector3d& p, double robot_radius, double reach) {
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    const rattle::Ellipsoid& o = now[i];
+    if (std::any_of(planned.begin(), planned.end(), [&](const rattle::Ellipsoid& e) { return e.name == o.name; })) {
+      continue;
+    }
+    const double clearance = ((p - o.center).cwiseAbs() - o.semi_axes).cwiseMax(0.0).norm() - robot_radius;
+    if (clearance < reach) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace rattle_planner

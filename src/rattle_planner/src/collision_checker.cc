@@ -85,6 +85,28 @@ void CollisionChecker::SetEscape(Escape escape) {
   escape_ = std::move(escape);
 }
 
+Escape CarryEscape(const Escape& escape, const std::vector<rattle::Ellipsoid>& before,
+                   const std::vector<rattle::Ellipsoid>& now, double tolerance) {
+  Escape out = escape;
+  out.start_margin.clear();
+  if (escape.start_margin.size() != before.size()) return out;
+  bool any = false;
+  std::vector<double> margins(now.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < now.size(); ++j) {
+    const rattle::Ellipsoid& b = now[j];
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const rattle::Ellipsoid& a = before[i];
+      if (a.name != b.name || a.perceived != b.perceived || a.semi_axes != b.semi_axes) continue;
+      if ((a.center - b.center).norm() > (a.perceived ? tolerance : 0.0)) continue;
+      margins[j] = escape.start_margin[i];
+      any = any || std::isfinite(margins[j]);
+      break;
+    }
+  }
+  if (any) out.start_margin = std::move(margins);
+  return out;
+}
+
 void CollisionChecker::SetPerceivedMargin(double margin) {
   perceived_credit_ = margin < 0.0 || !std::isfinite(margin) ? 0.0 : std::max(0.0, margin_ - margin);
 }

@@ -233,6 +233,7 @@ void GlobalPlannerRos::ApplyTube(const TubeClearance& tube) {
   if (std::fabs(margin - before) > 1e-4) {
     checker_ = std::make_unique<CollisionChecker>(settings_.planner.robot_semi_axes, margin);
     checker_->SetObstacles(obstacles_);
+    KeepPlanEscape();
   }
   // The plan in force is checked against each re-detection of a perceived obstacle (it moves with the
   // navigation bias, ~5 mm every 0.3 s at the 2 cm default) with the local planner's clearance, not the new
@@ -313,16 +314,27 @@ void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   const bool drift =
       have_tube_ && OnlyPerceivedMoved(plan_obstacles_, obstacles_, clearance_.LocalPerceivedMargin(tube_));
   if (drift) checker_->SetPerceivedMargin(clearance_.KeptPlanPerceivedMargin(tube_));
-  // An escape plan keeps its escape margins through such re-detections (SetObstacles cleared them): a crew
+  // An escape plan keeps its escape margins through re-detections (SetObstacles cleared them): a crew
   // member appearing beside the robot is re-detected every few tenths of a second, and checked with the
   // full margin the escape was blocked at once, the replans from ever deeper inside the margin failed, and
   // the mission ended in a FAULT and a straight braking into the crew member (fresh passage draw 326).
-  if (drift && checker_->margin() == plan_margin_) checker_->SetEscape(plan_escape_);
+  KeepPlanEscape();
   std::string hit;
   const double from_t = PlanTimeFrom(plan_, (state_stamp_ - plan_stamp_).toSec(), state_.head<3>());
   const bool free = PlanFree(plan_, from_t, *checker_, &hit);
   if (drift) checker_->SetPerceivedMargin(clearance_.LocalPerceivedMargin(tube_));
   if (policy_.OnObstacles(true, free) == ReplanTrigger::kObstacles) Request(ReplanTrigger::kObstacles, hit);
+}
+
+void GlobalPlannerRos::KeepPlanEscape() {
+  // Within the dead band the tube's growth is judged with (ApplyTube), the plan's margin is the checker's.
+  constexpr double kSameMargin = 0.005;  // [m]
+  if (plan_escape_.start_margin.empty() || std::fabs(checker_->margin() - plan_margin_) > kSameMargin) {
+    checker_->SetEscape(Escape());
+    return;
+  }
+  const double tolerance = have_tube_ ? clearance_.LocalPerceivedMargin(tube_) : 0.0;
+  checker_->SetEscape(CarryEscape(plan_escape_, plan_obstacles_, obstacles_, tolerance));
 }
 
 bool GlobalPlannerRos::OnReplan(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -498,11 +510,11 @@ void GlobalPlannerRos::Worker() {
         continue;
       }
       plan_ = result.plan;
-      // An escape plan is checked from now on with the margins it was made with (SetObstacles clears them).
-      if (obstacles_revision_ == revision && checker_->margin() == problem.margin) checker_->SetEscape(result.escape);
       plan_escape_ = result.escape;
       plan_margin_ = problem.margin;
       plan_obstacles_ = problem.obstacles;
+      // An escape plan is checked from now on with the margins it was made with (SetObstacles clears them).
+      KeepPlanEscape();
       plan_stamp_ = stamp;
       ++plan_id_;
       if (!initial) ++replans_;
@@ -528,15 +540,15 @@ void GlobalPlannerRos::Worker() {
     std::string blocked;
     const bool keep = !publish && !initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty() &&
                       PlanFree(plan_, 0.0, *checker_, &blocked);
-    // An escape that failed is planned again from the next state, up to kEscapeRetries times in a row, before
+    // An escape that failed is planned again from a later state, up to kEscapeRetries times in a row, before
     // the FAULT: the robot brakes meanwhile (the local planner keeps its own clearance), and each state is a
     // new problem, further from the obstacle or slower.
     const bool retry_escape = !publish && !keep && !wait_for_tube && escape_failed && escape_failures_ < kEscapeRetries;
     escape_failures_ = retry_escape ? escape_failures_ + 1 : 0;
     if (retry_escape) {
       char buf[96];
-      std::snprintf(buf, sizeof(buf), "; escape %d of %d failed, planning again from the next state", escape_failures_,
-                    kEscapeRetries);
+      std::snprintf(buf, sizeof(buf), "; escape %d of %d failed, planning again from the state %.1f s later",
+                    escape_failures_, kEscapeRetries, kEscapeRetryWait);
       last_result_ += buf;
       lock.unlock();
       PublishStatus(rattle_msgs::Status::REPLANNING, last_result_);
@@ -544,7 +556,7 @@ void GlobalPlannerRos::Worker() {
       lock.lock();
       completed_seq_ = serving;
       done_.notify_all();
-      retry_after_ = stamp;
+      retry_after_ = stamp + ros::Duration(kEscapeRetryWait);
       Request(trigger, detail);
       continue;
     }

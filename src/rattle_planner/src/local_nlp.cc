@@ -109,42 +109,32 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
 }
 
 void LocalNlp::RelaxForStart() {
-  // Braking at the smallest acceleration the force box guarantees in any direction.
   const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
   const Eigen::Vector3d v0 = p_.x0.segment<3>(rattle::kVel);
   const double accel = s_.force_max / mass_;
   const auto brake = [accel](double closing) { return closing > 0.0 ? closing * closing / (2.0 * accel) : 0.0; };
   constexpr double kSlack = 2e-3;  // [m]
-  obstacle_floor_.assign(n_obs_, 0.0);
+  // An obstacle: its rows start from a witness, a way to be held that is flown and checked node by node:
+  // braking each axis at force_max (the force box's own braking, the fastest there is along any axis; the
+  // straight stopping line at the box's inscribed sphere was slower by up to sqrt(3) and relaxed starts
+  // that could keep the margin: a passage draw flew to the wall it allowed). Node k's row then keeps what
+  // the witness keeps at node k, never below half the margin (FloorsFrom). (A single floor for the whole
+  // horizon, the witness's deepest, let a plan close in on a crew member who appeared 0.125 m ahead.)
+  row_floor_.assign(node_row_[n_ + 1], 0.0);
   obstacle_violation_.assign(n_obs_, 0.0);
-  // An obstacle: the clearance left along the straight stopping line p0 + s v0/|v0|, s in [0, |v0|^2 / 2a]
-  // (a force box of half-width force_max holds every direction's force_max). Not the closing speed's own
-  // braking distance: a robot following a convex wall closes on its nearest point while its straight
-  // stopping line leaves the wall, and that test relaxed the margin (by 3-7 mm) at most starts beside one.
-  constexpr int kStopSamples = 16;
-  const double speed = v0.norm();
-  const double stop = speed > 0.0 ? speed * speed / (2.0 * accel) : 0.0;
-  const Eigen::Vector3d heading = speed > 0.0 ? Eigen::Vector3d(v0 / speed) : Eigen::Vector3d::Zero();
-  // The relaxation never goes below contact (or below where the start already is, if that is deeper): with
-  // a small force bound the stopping line runs for metres, through the obstacle, and relaxing to it let a
-  // plan fly into a wall (a slalom draw: the mass estimate jumped to 18 kg, the stopping line at 0.005 N
-  // was 1.6 m long, the nominal went 6 cm into the wall's edge). Such a start is infeasible instead: the
-  // fallback brakes.
-  for (int j = 0; j < n_obs_; ++j) {
-    const auto& o = p_.obstacles[j];
-    const double rho = Rho(j);
-    const double contact = s_.robot_radius - rho;  // the row's value at contact: -(its margin)
-    const double now = o.SignedDistance(p0) - rho;
-    double held = now;
-    for (int i = 1; i <= kStopSamples && stop > 0.0; ++i) {
-      held = std::min(held, o.SignedDistance(p0 + heading * (stop * i / kStopSamples)) - rho);
+  if (n_obs_ > 0) {
+    std::vector<rattle::Input> braking(n_, rattle::Input::Zero());
+    Eigen::Vector3d v = v0;
+    for (int k = 0; k < n_; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        const double f = std::min(s_.force_max, std::fabs(v(i)) * mass_ / s_.dt);
+        braking[k](i) = v(i) > 0.0 ? -f : f;
+        v(i) += braking[k](i) / mass_ * s_.dt;
+      }
     }
-    if (held < 0.0) {
-      obstacle_floor_[j] = std::max(held, std::min(now, contact)) - kSlack;
-      obstacle_violation_[j] = -held;
-      start_violation_ = std::max(start_violation_, -held);
-    }
+    FloorsFrom(Scale(braking), false);
   }
+  // A bound: braking its axis at force_max.
   for (int axis = 0; axis < 3; ++axis) {
     bound_lo_(axis) = p_.bounds.min(axis) + bound_margin_;
     bound_hi_(axis) = p_.bounds.max(axis) - bound_margin_;
@@ -204,7 +194,7 @@ void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const 
     // obstacle left its successor starting "inside" it (6-7 mm at the tube's 0.03 N).
     const double stop = k == n_ ? s_.terminal_speed * s_.terminal_speed / (2.0 * s_.force_max / mass_) : 0.0;
     for (int c = 0; c < n_obs; ++c) {
-      const double floor = obstacle_floor_[node_obstacles_[k][c]];
+      const double floor = row_floor_[row0 + c];
       (*lo)(row0 + c) = floor < 0.0 ? floor : floor + stop;
       (*hi)(row0 + c) = kInf;
     }
@@ -350,29 +340,48 @@ double LocalNlp::ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd*
   return cost;
 }
 
-void LocalNlp::RaiseFloorsTo(const Eigen::VectorXd& x) {
-  constexpr double kSlack = 2e-3;  // [m], as RelaxForStart's
-  if (std::none_of(obstacle_floor_.begin(), obstacle_floor_.end(), [](double f) { return f < 0.0; })) return;
+void LocalNlp::RaiseFloorsTo(const Eigen::VectorXd& x) { FloorsFrom(x, true); }
+
+bool LocalNlp::FloorsFrom(const Eigen::VectorXd& x, bool only_if_better) {
+  constexpr double kSlack = 2e-3;  // [m]
+  if (only_if_better && !(witness_worst_ < 0.0)) return false;  // nothing relaxed
   Eigen::VectorXd g;
   Constraints(x, &g);
-  if (!g.allFinite()) return;
-  std::vector<double> kept(n_obs_, kInf);  // the rollout's lowest row per obstacle
+  if (!g.allFinite()) return false;
+  // At the last node a row at 0 also needs the stopping distance from the terminal speed (ConstraintBounds).
+  const double stop = s_.terminal_speed * s_.terminal_speed / (2.0 * s_.force_max / mass_);
+  const auto kept = [&](int k, std::size_t c) { return g(node_row_[k] + static_cast<int>(c)) - (k == n_ ? stop : 0.0); };
+  double worst = kInf;
   for (int k = 1; k <= n_; ++k) {
-    // At the last node a row at 0 also needs the stopping distance from the terminal speed (ConstraintBounds).
-    const double stop = k == n_ ? s_.terminal_speed * s_.terminal_speed / (2.0 * s_.force_max / mass_) : 0.0;
+    for (std::size_t c = 0; c < node_obstacles_[k].size(); ++c) worst = std::min(worst, kept(k, c));
+  }
+  if (only_if_better && !(worst > witness_worst_)) return false;
+  witness_worst_ = worst;
+  const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
+  std::fill(obstacle_violation_.begin(), obstacle_violation_.end(), 0.0);
+  for (int k = 1; k <= n_; ++k) {
     for (std::size_t c = 0; c < node_obstacles_[k].size(); ++c) {
       const int j = node_obstacles_[k][c];
-      kept[j] = std::min(kept[j], g(node_row_[k] + static_cast<int>(c)) - stop);
+      const double value = kept(k, c);
+      double& floor = row_floor_[node_row_[k] + static_cast<int>(c)];
+      if (value >= 0.0) {
+        floor = 0.0;
+        continue;
+      }
+      // Never deeper than half the margin (or than the start, if deeper): the margin holds the tube, and a plan
+      // at contact put the true robot 6 mm into a crew member who appeared 0.125 m ahead of it (fresh passage
+      // draw 433). A start whose witness goes deeper is infeasible unless the plan swerves: then the fallback
+      // brakes at the controller's authority.
+      const double deepest = 0.5 * (s_.robot_radius - Rho(j));  // the row's value half way to contact
+      const double now = p_.obstacles[j].SignedDistance(p0) - Rho(j);
+      floor = std::max(value, std::min(now, deepest)) - kSlack;
+      // how deep the start must go into the margin (the row itself, without the last node's stopping distance)
+      obstacle_violation_[j] = std::max(obstacle_violation_[j], -g(node_row_[k] + static_cast<int>(c)));
     }
   }
   start_violation_ = bounds_violation_;
-  for (int j = 0; j < n_obs_; ++j) {
-    if (obstacle_floor_[j] < 0.0 && kept[j] > obstacle_floor_[j] + kSlack) {
-      obstacle_floor_[j] = kept[j] >= 0.0 ? 0.0 : kept[j] - kSlack;
-      obstacle_violation_[j] = std::max(0.0, -kept[j]);
-    }
-    start_violation_ = std::max(start_violation_, obstacle_violation_[j]);
-  }
+  for (double v : obstacle_violation_) start_violation_ = std::max(start_violation_, v);
+  return true;
 }
 
 void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {

@@ -180,9 +180,23 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   // A perceived obstacle re-detected where the robot can reach before the next period: plan again now
   // (ClearanceModel's MovedPerceivedNear). Between periods the relief would not hold (iss_replan flew 4.4
   // cm inside an astronaut's margin as its report wandered toward a 12 s old plan).
-  if (!settings_.replan_on_redetection || requested_ || !have_state_ || previous_states_.empty()) return;
+  if (!have_state_ || previous_states_.empty()) return;
   const double reach = settings_.planner.obstacle_margin + applied_tube_.margin +
                        settings_.planner.max_speed * settings_.replan_period;
+  // An obstacle that appeared within reach (a crew member): plan again at once, from the current state, not
+  // plan_lead ahead on a plan made without it (fresh passage draw 433: a crew member appearing 0.125 m ahead
+  // of a robot closing at 3.6 cm/s; flying 3 s more of the old plan first, the braking came too late).
+  const int appeared = AppearedNear(plan_obstacles_, obstacles_, state_.head<3>(), settings_.scenario.robot.radius,
+                                    reach);
+  if (appeared >= 0) {
+    plan_now_ = true;
+    if (!requested_) {
+      requested_ = true;
+      request_reason_ = obstacles_[static_cast<std::size_t>(appeared)].name + " appeared";
+    }
+    return;
+  }
+  if (!settings_.replan_on_redetection || requested_) return;
   const int moved = MovedPerceivedNear(plan_obstacles_, obstacles_, state_.head<3>(),
                                        settings_.scenario.robot.radius, reach, ClearanceModel().replan_shift);
   if (moved < 0) return;
@@ -264,8 +278,9 @@ void LocalPlannerRos::Worker() {
       }
     }
     const PlanStart start = ChoosePlanStart(previous_states_, previous_stamp_.toSec(), settings_.planner.dt,
-                                            state_stamp_.toSec(), state_, settings_.plan_lead,
+                                            state_stamp_.toSec(), state_, plan_now_ ? 0.0 : settings_.plan_lead,
                                             settings_.max_deviation);
+    plan_now_ = false;
     const ros::Time stamp(start.t0);
     // The reference starts at most reference_lead ahead of where the plan's start is on the global plan
     // (searched forward from the last plan's: the robot does not go back along it), at most at the clock's

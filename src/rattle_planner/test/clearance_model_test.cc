@@ -62,6 +62,27 @@ TEST(ClearanceModel, AReachablePerceivedObstacleThatMovedAsksForANewLocalPlan) {
   EXPECT_EQ(MovedPerceivedNear({wall}, planned, p, 0.25, 0.3, 0.01), 1);  // new to the plan
 }
 
+// A crew member who appeared within reach makes the local planner plan again at once, from the current state;
+// one that was already planned with (whatever it did since), or out of reach, does not.
+TEST(ClearanceModel, AnObstacleThatAppearedWithinReachIsFound) {
+  rattle::Ellipsoid crew;
+  crew.name = "crew";
+  crew.center = Eigen::Vector3d(1.0, 0.0, 0.0);
+  crew.semi_axes = Eigen::Vector3d(0.1, 0.1, 0.3);
+  crew.perceived = true;
+  rattle::Ellipsoid wall = crew;
+  wall.name = "wall";
+  wall.perceived = false;
+  wall.center = Eigen::Vector3d(0.0, 1.0, 0.0);
+  const Eigen::Vector3d p(0.4, 0.0, 0.0);  // crew's box clearance 0.5 - 0.25 = 0.25 m
+  EXPECT_EQ(AppearedNear({wall}, {wall, crew}, p, 0.25, 0.3), 1);
+  EXPECT_EQ(AppearedNear({wall}, {wall, crew}, p, 0.25, 0.2), -1);  // out of reach
+  rattle::Ellipsoid moved = crew;
+  moved.center.x() -= 0.2;
+  EXPECT_EQ(AppearedNear({wall, crew}, {wall, moved}, p, 0.25, 0.3), -1);  // known: a re-detection
+  EXPECT_EQ(AppearedNear({}, {}, p, 0.25, 0.3), -1);
+}
+
 TEST(ClearanceModel, BoundsShrinkByZButNeverPastTheStartOrGoal) {
   ClearanceModel model;
   TubeClearance tube;

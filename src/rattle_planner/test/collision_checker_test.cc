@@ -1,6 +1,8 @@
 // Bullet ellipsoid checks against rattle_core's exact analytic distances, and whole-segment checks.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "rattle_planner/collision_checker.h"
@@ -127,6 +129,46 @@ TEST(CollisionChecker, PerceivedObstaclesNeedThePerceivedMargin) {
   unset.SetObstacles({crew});
   unset.SetPerceivedMargin(-1.0);  // none: the full margin
   EXPECT_FALSE(unset.PointFree(p));
+}
+
+// An escape made for one obstacle set carries to the next by identity: a wall the robot escapes keeps its
+// start margin when a crew member beside it is re-detected (moved within the tolerance) or appears; one
+// that moved further, or a new one, gets none; nothing left to escape from clears it.
+TEST(CollisionChecker, AnEscapeCarriesToTheSameObstacles) {
+  rattle::Ellipsoid crew = MakeEllipsoid("crew", Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.12, 0.12, 0.4));
+  crew.perceived = true;
+  const rattle::Ellipsoid wall = MakeEllipsoid("wall", Eigen::Vector3d(0.0, 0.5, 0.0), Eigen::Vector3d(2.0, 0.05, 0.4));
+  Escape escape;
+  escape.anchor = Eigen::Vector3d(0.0, 0.2, 0.0);
+  escape.free_radius = 0.05;
+  escape.start_margin = {0.01, std::numeric_limits<double>::infinity()};  // wall, crew
+  const std::vector<rattle::Ellipsoid> before = {wall, crew};
+  rattle::Ellipsoid moved = crew;
+  moved.center.x() += 0.005;
+  const Escape same = CarryEscape(escape, before, {moved, wall}, 0.01);  // reordered, crew re-detected
+  ASSERT_EQ(same.start_margin.size(), 2u);
+  EXPECT_TRUE(std::isinf(same.start_margin[0]));
+  EXPECT_EQ(same.start_margin[1], 0.01);
+  EXPECT_EQ(same.anchor, escape.anchor);
+  rattle::Ellipsoid other = MakeEllipsoid("crew_2", Eigen::Vector3d(-1.0, 0.0, 0.0), Eigen::Vector3d(0.12, 0.12, 0.4));
+  const Escape added = CarryEscape(escape, before, {wall, crew, other}, 0.01);
+  ASSERT_EQ(added.start_margin.size(), 3u);
+  EXPECT_EQ(added.start_margin[0], 0.01);
+  EXPECT_TRUE(std::isinf(added.start_margin[2]));
+  // The escaped wall moved (a map obstacle moves only if the map changed): nothing to escape, cleared.
+  rattle::Ellipsoid shifted = wall;
+  shifted.center.y() += 0.001;
+  EXPECT_TRUE(CarryEscape(escape, before, {shifted, crew}, 0.01).start_margin.empty());
+  EXPECT_TRUE(CarryEscape(Escape(), before, {wall, crew}, 0.01).start_margin.empty());
+  // Carried to a checker of the new set, the wall's margin near the anchor is the escape's.
+  CollisionChecker checker(Eigen::Vector3d::Constant(0.25), 0.1);
+  checker.SetObstacles({moved, wall});
+  checker.SetEscape(same);
+  const Eigen::Vector3d p(0.0, 0.2, 0.0);  // 0.3 m from the wall's centre plane: clearance 0.0 to its surface
+  CollisionChecker plain(Eigen::Vector3d::Constant(0.25), 0.1);
+  plain.SetObstacles({moved, wall});
+  EXPECT_FALSE(plain.PointFree(p));
+  EXPECT_TRUE(checker.PointFree(p + Eigen::Vector3d(0.0, -0.02, 0.0)));
 }
 
 }  // namespace

@@ -386,9 +386,8 @@ TEST(LocalReference, PlanProgressFindsTheRobotOnThePlan) {
 
 // Found in a passage draw: braking along the previous plan toward a gap, the straight stopping line (at the
 // force box's inscribed sphere) entered the margin, so the rows were relaxed to contact for the whole
-// horizon and the next plans flew to the wall. Per axis the force box brakes faster: inputs that do so keep
-// the margin, and given as the warm start (the previous plan's remainder) they keep the rows at it.
-TEST(LocalPlanner, AWarmStartThatKeepsTheMarginKeepsTheRows) {
+// horizon and the next plans flew to the wall. The rows start from braking per axis, which keeps the margin.
+TEST(LocalPlanner, BrakingPerAxisKeepsTheMarginTheStraightLineWouldNot) {
   Fixture f;
   f.settings.obstacle_margin = 0.05;
   f.settings.force_max = 0.03;
@@ -407,19 +406,7 @@ TEST(LocalPlanner, AWarmStartThatKeepsTheMarginKeepsTheRows) {
   wall.center = x0.segment<3>(rattle::kPos) - Eigen::Vector3d(0.05 + rho + gap, 0.0, 0.0);
   LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 0.0, x0, f.scenario.robot.estimate,
                                     f.scenario.robot.sigma, f.deployed.weights.gamma0, {wall});
-  const int n = f.settings.horizon_nodes;
-  std::vector<rattle::Input> braking(n, rattle::Input::Zero());
-  double vx = -v, vy = v;
-  for (int k = 0; k < n; ++k) {  // full force against each axis' velocity until it stops
-    braking[k](0) = std::min(f.settings.force_max, -vx * m / f.settings.dt);
-    braking[k](1) = -std::min(f.settings.force_max, vy * m / f.settings.dt);
-    vx += braking[k](0) / m * f.settings.dt;
-    vy += braking[k](1) / m * f.settings.dt;
-  }
-  p.initial_inputs = braking;
   LocalNlp nlp(f.settings, p);
-  ASSERT_GT(nlp.start_violation(), 0.0) << "test premise: the straight stopping line enters the margin";
-  nlp.RaiseFloorsTo(nlp.Scale(braking));
   EXPECT_EQ(nlp.start_violation(), 0.0);
   const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
   ExpectFinite(r);
@@ -429,6 +416,53 @@ TEST(LocalPlanner, AWarmStartThatKeepsTheMarginKeepsTheRows) {
   }
   std::printf("braking per axis toward a wall: %s, min clearance %.4f m (margin %.3f m)\n",
               LocalPlanStatusName(r.status), r.min_clearance, f.settings.obstacle_margin);
+}
+
+// A crew member appears ahead, inside the margin of a robot that cannot stop before it. The rows keep, node
+// by node, what braking keeps (not its deepest point over the whole horizon, which let a plan close in to
+// contact); a warm start that swerves and keeps more is taken instead, one that keeps less is not.
+TEST(LocalPlanner, AppearingAheadTheRowsKeepTheBestWitnessNodeByNode) {
+  Fixture f;
+  f.settings.obstacle_margin = 0.05;
+  f.settings.force_max = 0.03;
+  const double m = f.scenario.robot.estimate(0), a = f.settings.force_max / m, v = 0.03;
+  const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
+  const double braking = v * v / (2.0 * a);
+  rattle::State x0 = rattle::State::Zero();
+  x0.segment<3>(rattle::kPos) = f.scenario.start.position;
+  x0.segment<3>(rattle::kVel) << v, 0.0, 0.0;
+  x0.segment<4>(rattle::kQuat) = f.scenario.start.orientation;
+  rattle::Ellipsoid crew;
+  crew.name = "crew";
+  crew.perceived = false;
+  crew.semi_axes << 0.05, 0.05, 0.05;
+  // braking ends 3 cm inside the margin, 7 cm clear of contact
+  crew.center = x0.segment<3>(rattle::kPos) + Eigen::Vector3d(braking + 0.05 + rho - 0.03, 0.0, 0.0);
+  LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 0.0, x0, f.scenario.robot.estimate,
+                                    f.scenario.robot.sigma, f.deployed.weights.gamma0, {crew});
+  LocalNlp nlp(f.settings, p);
+  const double before = nlp.start_violation();
+  EXPECT_GT(before, 0.01);  // braking goes into the margin (by ~3 cm: the nodes' discrete braking a little less)
+  EXPECT_LT(before, 0.035);
+  // Coasting keeps less: not taken.
+  nlp.RaiseFloorsTo(Eigen::VectorXd::Zero(nlp.num_variables()));
+  EXPECT_EQ(nlp.start_violation(), before);
+  // Braking in x and swerving in y at full force keeps more.
+  const int n = f.settings.horizon_nodes;
+  std::vector<rattle::Input> swerve(n, rattle::Input::Zero());
+  double vx = v;
+  for (int k = 0; k < n; ++k) {
+    swerve[k](0) = -std::min(f.settings.force_max, vx * m / f.settings.dt);
+    swerve[k](1) = f.settings.force_max;
+    vx += swerve[k](0) / m * f.settings.dt;
+  }
+  nlp.RaiseFloorsTo(nlp.Scale(swerve));
+  EXPECT_LT(nlp.start_violation(), before - 0.005);
+  const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
+  ExpectFinite(r);
+  EXPECT_GE(r.min_clearance, f.settings.obstacle_margin - 0.03 - 0.0021) << LocalPlanStatusName(r.status) << r.reason;
+  std::printf("appearing ahead: %s, min clearance %.4f m (braking keeps %.3f m), violation %.4f m\n",
+              LocalPlanStatusName(r.status), r.min_clearance, f.settings.obstacle_margin - 0.03, r.start_violation);
 }
 
 TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {

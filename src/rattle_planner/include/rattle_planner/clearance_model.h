@@ -82,6 +82,11 @@ struct ClearanceModel {
 int MovedPerceivedNear(const std::vector<rattle::Ellipsoid>& planned, const std::vector<rattle::Ellipsoid>& now,
                        const Eigen::Vector3d& p, double robot_radius, double reach, double shift);
 
+// The first obstacle of `now` that is not in `planned` at all (by name; a crew member who just appeared) and
+// whose box lies within `reach` of the robot sphere at p, or -1.
+int AppearedNear(const std::vector<rattle::Ellipsoid>& planned, const std::vector<rattle::Ellipsoid>& now,
+                 const Eigen::Vector3d& p, double robot_radius, double reach);
+
 // Why no route is flyable: a route was found with `found` of clearance beyond contact but none with
 // `not_found` (the next margin tried), and the current tube needs `needed`.
 std::string DescribeNarrowPassage(double found, double not_found, double needed, const ClearanceModel& model,

@@ -30,6 +30,16 @@ struct Escape {
   std::vector<double> start_margin;  // per obstacle; empty: no escape
 };
 
+// `escape`, made for the obstacle set `before`, for the set `now`: an obstacle of `now` that is one of
+// `before` (same name, kind and size; a map obstacle where it was, a perceived one moved by at most
+// `tolerance`) keeps its start margin, any other (new, or moved further) none. The checker is rebuilt when
+// the tube's clearance changes and re-given the obstacles at each re-detection: an escape plan is checked
+// with its own margins through both (without them it was blocked near its start at once, and the escapes
+// planned again and again from ever deeper in the margin: 7 replans in 3 s, then a minute-long final
+// attempt, fresh passage draw 412).
+Escape CarryEscape(const Escape& escape, const std::vector<rattle::Ellipsoid>& before,
+                   const std::vector<rattle::Ellipsoid>& now, double tolerance);
+
 class CollisionChecker {
  public:
   // `robot_semi_axes`: the robot's bounding ellipsoid (world-aligned; a sphere when the attitude is

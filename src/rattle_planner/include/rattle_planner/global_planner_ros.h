@@ -122,6 +122,10 @@ class GlobalPlannerRos {
   std::vector<rattle::Ellipsoid> plan_obstacles_;  // the obstacle set the plan in force was made with
   int escape_failures_ = 0;  // failed plans in a row from a start inside some obstacle's margin
   static constexpr int kEscapeRetries = 5;
+  // ... each from a state this much later [s sim time]: the robot brakes meanwhile, so each try is a new
+  // problem (from the next navigation update, all five failed within 0.1 s of a crew member appearing, and the
+  // escape that existed 2.2 s later came after the FAULT: fresh passage draw 433).
+  static constexpr double kEscapeRetryWait = 0.5;
   ros::Time retry_after_;  // the state an escape failed from (the retry plans from a newer one)
   Escape plan_escape_;  // the escape margins it was made with (none: empty start_margin)
   // A route refused for the tube (it exists with less clearance): since when (sim time, < 0: none), and
@@ -134,6 +138,7 @@ class GlobalPlannerRos {
   void ApplyTube(const TubeClearance& tube);                    // under mutex_
   void OnTube(const rattle_msgs::Tube::ConstPtr& msg);
   void ApplyMass(double m);                                     // under mutex_
+  void KeepPlanEscape();  // the plan's escape margins on the checker (see CarryEscape)
   void ApplyObstacles(const rattle_msgs::EllipsoidArray& msg);  // under mutex_
   void ApplyHandover(bool rattle_in_control);                   // under mutex_
   ros::ServiceServer srv_replan_;

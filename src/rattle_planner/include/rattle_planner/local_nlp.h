@@ -75,16 +75,16 @@ class LocalNlp {
   // clearance after braking (less 2 mm), a bound row likewise, and the speed and rate rows allow what
   // braking at full input leaves at node k. The cost then pulls the robot back out.
   double start_violation() const { return start_violation_; }
-  // The stopping line above is one way to be held (straight, at the force box's inscribed sphere); the
-  // inputs the planner starts from (the previous plan's remainder) may be a better one. Where their rollout
-  // keeps an obstacle's row higher than the stopping line does, the row's floor rises to it (less the 2 mm):
-  // to 0 where that rollout keeps the whole margin, so a start the stopping line would have relaxed keeps
-  // the margin on every node. (A passage draw: a robot braking along the previous plan into a gap was
-  // relaxed by the straight line to contact for the whole horizon, and the next plans flew to it.)
+  // Braking is one way to be held; the inputs the planner starts from (the previous plan's remainder, a
+  // swerve) may be a better one: when their rollout's lowest obstacle row is higher than braking's, the
+  // rows' floors are theirs, node by node (0 where they keep the whole margin).
   void RaiseFloorsTo(const Eigen::VectorXd& x);
 
  private:
-  void RelaxForStart();  // obstacle_floor_, bound_lo_/hi_, start_violation_
+  void RelaxForStart();  // row_floor_, bound_lo_/hi_, start_violation_
+  // The obstacle rows' floors from the rollout of x (see RelaxForStart); with only_if_better, only when its
+  // lowest row is higher than the witness in force. Whether they were taken.
+  bool FloorsFrom(const Eigen::VectorXd& x, bool only_if_better);
   // The radius plus the margin obstacle j's row keeps (less for a perceived one).
   double Rho(int j) const {
     return s_.robot_radius + s_.obstacle_margin - (p_.obstacles[j].perceived ? s_.perceived_relief : 0.0);
@@ -103,7 +103,8 @@ class LocalNlp {
   std::vector<std::vector<int>> node_obstacles_;  // obstacles with a row at node k (reachable by then)
   std::vector<std::vector<int>> node_axes_;       // bound axes with a row at node k
   double bound_margin_ = 0.0;  // tightening of the position bounds [m]
-  std::vector<double> obstacle_floor_;  // lower bound of each obstacle's row (0, or < 0 from a start inside)
+  std::vector<double> row_floor_;  // lower bound of each obstacle row (0, or < 0 from a start inside), by row
+  double witness_worst_ = 0.0;     // the floors' witness's lowest obstacle row (>= 0: nothing relaxed)
   Eigen::Vector3d bound_lo_, bound_hi_;  // position bounds of the rows (tightened; widened to a start outside)
   double start_violation_ = 0.0;
   double bounds_violation_ = 0.0;  // the bounds' share of start_violation_

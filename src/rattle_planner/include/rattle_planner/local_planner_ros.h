@@ -72,6 +72,7 @@ class LocalPlannerRos {
   bool have_global_ = false;
   GlobalPlan global_;
   ros::Time global_stamp_;
+  bool plan_now_ = false;  // the next plan starts from the current state (an obstacle appeared)
   double global_progress_ = 0.0;  // plan time on global_ the last local plan started from [s]
   std::uint32_t global_id_ = 0;
   std::vector<rattle::Ellipsoid> obstacles_;
