@@ -37,16 +37,21 @@ TEST(ClearanceModel, PerceivedObstaclesNeedTheNavigationFramePartAndTheStaleness
 
 // The local planner plans again when a perceived obstacle it can reach was re-detected more than the shift
 // away from the report its plan was made with (or is new); map obstacles and far ones do not count.
+// A perceived crew member 1 m along x and a map wall 1 m along y, both 0.1 x 0.1 x 0.3 m.
+void CrewAndWall(rattle::Ellipsoid* crew, rattle::Ellipsoid* wall) {
+  crew->name = "crew";
+  crew->center = Eigen::Vector3d(1.0, 0.0, 0.0);
+  crew->semi_axes = Eigen::Vector3d(0.1, 0.1, 0.3);
+  crew->perceived = true;
+  *wall = *crew;
+  wall->name = "wall";
+  wall->perceived = false;
+  wall->center = Eigen::Vector3d(0.0, 1.0, 0.0);
+}
+
 TEST(ClearanceModel, AReachablePerceivedObstacleThatMovedAsksForANewLocalPlan) {
-  rattle::Ellipsoid crew;
-  crew.name = "crew";
-  crew.center = Eigen::Vector3d(1.0, 0.0, 0.0);
-  crew.semi_axes = Eigen::Vector3d(0.1, 0.1, 0.3);
-  crew.perceived = true;
-  rattle::Ellipsoid wall = crew;
-  wall.name = "wall";
-  wall.perceived = false;
-  wall.center = Eigen::Vector3d(0.0, 1.0, 0.0);
+  rattle::Ellipsoid crew, wall;
+  CrewAndWall(&crew, &wall);
   const std::vector<rattle::Ellipsoid> planned = {wall, crew};
   const Eigen::Vector3d p(0.4, 0.0, 0.0);  // box clearance 0.5 - 0.25 = 0.25 m
   std::vector<rattle::Ellipsoid> now = planned;
@@ -65,15 +70,8 @@ TEST(ClearanceModel, AReachablePerceivedObstacleThatMovedAsksForANewLocalPlan) {
 // A crew member who appeared within reach makes the local planner plan again at once, from the current state;
 // one that was already planned with (whatever it did since), or out of reach, does not.
 TEST(ClearanceModel, AnObstacleThatAppearedWithinReachIsFound) {
-  rattle::Ellipsoid crew;
-  crew.name = "crew";
-  crew.center = Eigen::Vector3d(1.0, 0.0, 0.0);
-  crew.semi_axes = Eigen::Vector3d(0.1, 0.1, 0.3);
-  crew.perceived = true;
-  rattle::Ellipsoid wall = crew;
-  wall.name = "wall";
-  wall.perceived = false;
-  wall.center = Eigen::Vector3d(0.0, 1.0, 0.0);
+  rattle::Ellipsoid crew, wall;
+  CrewAndWall(&crew, &wall);
   const Eigen::Vector3d p(0.4, 0.0, 0.0);  // crew's box clearance 0.5 - 0.25 = 0.25 m
   EXPECT_EQ(AppearedNear({wall}, {wall, crew}, p, 0.25, 0.3), 1);
   EXPECT_EQ(AppearedNear({wall}, {wall, crew}, p, 0.25, 0.2), -1);  // out of reach

@@ -384,14 +384,19 @@ TEST(LocalReference, PlanProgressFindsTheRobotOnThePlan) {
   EXPECT_LT((lp.ref_position[0] - p).norm(), 0.011);
 }
 
+// The start-inside-the-margin tests below: a 5 cm margin and 0.03 N (a tube's); returns the mass.
+double SetUpMarginStart(Fixture* f) {
+  f->settings.obstacle_margin = 0.05;
+  f->settings.force_max = 0.03;
+  return f->scenario.robot.estimate(0);
+}
+
 // Found in a passage draw: braking along the previous plan toward a gap, the straight stopping line (at the
 // force box's inscribed sphere) entered the margin, so the rows were relaxed to contact for the whole
 // horizon and the next plans flew to the wall. The rows start from braking per axis, which keeps the margin.
 TEST(LocalPlanner, BrakingPerAxisKeepsTheMarginTheStraightLineWouldNot) {
   Fixture f;
-  f.settings.obstacle_margin = 0.05;
-  f.settings.force_max = 0.03;
-  const double m = f.scenario.robot.estimate(0), a = f.settings.force_max / m, v = 0.03;
+  const double m = SetUpMarginStart(&f), a = f.settings.force_max / m, v = 0.03;
   const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
   // Toward the wall the straight stopping line covers v^2 / a / sqrt(2) (0.71 v^2 / a), braking per axis
   // v^2 / (2 a).
@@ -423,9 +428,7 @@ TEST(LocalPlanner, BrakingPerAxisKeepsTheMarginTheStraightLineWouldNot) {
 // contact); a warm start that swerves and keeps more is taken instead, one that keeps less is not.
 TEST(LocalPlanner, AppearingAheadTheRowsKeepTheBestWitnessNodeByNode) {
   Fixture f;
-  f.settings.obstacle_margin = 0.05;
-  f.settings.force_max = 0.03;
-  const double m = f.scenario.robot.estimate(0), a = f.settings.force_max / m, v = 0.03;
+  const double m = SetUpMarginStart(&f), a = f.settings.force_max / m, v = 0.03;
   const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
   const double braking = v * v / (2.0 * a);
   rattle::State x0 = rattle::State::Zero();
