@@ -169,6 +169,14 @@ class Summary(unittest.TestCase):
         self.assertEqual(summary._sigma_at(data, 2.0)["mass"], 0.5)
         self.assertIsNone(summary._sigma_at(data, 0.5))
         self.assertIsNone(summary._sigma_at(data, None))
+        # the coordinator's time to the goal counts from its start; DONE's own stamp is the sim time to read at
+        run = types.SimpleNamespace(statuses=[(0.0, "coordinator", 0, "", 0, 0), (12.3, "coordinator", 2, "", 0, 0),
+                                              (112.7, "coordinator", 4, "", 0, 0)],
+                                    diagnostics={"rattle_planner/coordinator": {"time_to_goal_s": 100.4}},
+                                    local_plans=[])
+        report = summary._coordinator_report(run)
+        self.assertAlmostEqual(report["time_to_goal_s"], 100.4)
+        self.assertAlmostEqual(report["done_at_s"], 112.7)
         # the benchmark judges the information effect there
         rows = {"runs": [{"mode": m, "seed": 1, "summary": {"collisions": 0, "reached_goal": True,
                                                              "sigma": {"ixx": 9.0, "iyy": 9.0, "izz": 9.0},

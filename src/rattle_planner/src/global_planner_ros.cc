@@ -327,9 +327,7 @@ void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
 }
 
 void GlobalPlannerRos::KeepPlanEscape() {
-  // Within the dead band the tube's growth is judged with (ApplyTube), the plan's margin is the checker's.
-  constexpr double kSameMargin = 0.005;  // [m]
-  if (plan_escape_.start_margin.empty() || std::fabs(checker_->margin() - plan_margin_) > kSameMargin) {
+  if (plan_escape_.start_margin.empty() || std::fabs(checker_->margin() - plan_margin_) > kSameEscapeMargin) {
     checker_->SetEscape(Escape());
     return;
   }
@@ -504,10 +502,21 @@ void GlobalPlannerRos::Worker() {
     }
     if (result.ok()) {
       std::string hit;
-      if (obstacles_revision_ != revision && !PlanFree(result.plan, 0.0, *checker_, &hit)) {
-        // The obstacles changed while planning and the new plan is already blocked: plan again.
-        Request(ReplanTrigger::kObstacles, hit);
-        continue;
+      if (obstacles_revision_ != revision) {
+        // The obstacles changed while planning: checked with its own escape margins (carried to the new set),
+        // a new plan already blocked is planned again. (With the old plan's margins an escape, which starts
+        // inside a margin, was always blocked.)
+        const Escape kept = checker_->escape();
+        const double tolerance = have_tube_ ? clearance_.LocalPerceivedMargin(tube_) : 0.0;
+        checker_->SetEscape(std::fabs(checker_->margin() - problem.margin) <= kSameEscapeMargin
+                                ? CarryEscape(result.escape, problem.obstacles, obstacles_, tolerance)
+                                : Escape());
+        const bool blocked = !PlanFree(result.plan, 0.0, *checker_, &hit);
+        checker_->SetEscape(kept);
+        if (blocked) {
+          Request(ReplanTrigger::kObstacles, hit);
+          continue;
+        }
       }
       plan_ = result.plan;
       plan_escape_ = result.escape;

@@ -229,6 +229,8 @@ def _coordinator_report(data):
             "done": bool(final and final[2] == 4),
             "time_to_goal_s": (None if done is None else own_time if own_time is not None and own_time > 0.0
                                else (done - start) if start is not None else None),
+            # when it was DONE, in sim time (time_to_goal_s counts from the coordinator's start, the hand-over)
+            "done_at_s": done,
             "global_replans": int(final[4]) if final else 0, "faults": faults,
             "timing_ms": {k: v for k, v in timing.items() if v is not None},
             "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
@@ -390,7 +392,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "sigma": _named(data.sigma[-1]) if len(data.sigma) else None,
         # ... as the robot arrived: the mission's end (a run holds at the goal for a while after it, and a grasp
         # there re-inflates the covariance of a mission already flown)
-        "sigma_at_goal": _sigma_at(data, time_to_goal),
+        "sigma_at_goal": _sigma_at(data, rattle["done_at_s"] if rattle else time_to_goal),
         "global_replans": rattle["global_replans"] if rattle else 0,
         "global_retries": rattle["global_retries"] if rattle else 0,
         "local_retries": rattle["local_retries"] if rattle else 0,

@@ -126,6 +126,9 @@ class GlobalPlannerRos {
   // problem (from the next navigation update, all five failed within 0.1 s of a crew member appearing, and the
   // escape that existed 2.2 s later came after the FAULT: fresh passage draw 433).
   static constexpr double kEscapeRetryWait = 0.5;
+  // Within the dead band the tube's growth is judged with (ApplyTube), a plan's margin is the checker's: its
+  // escape margins apply [m].
+  static constexpr double kSameEscapeMargin = 0.005;
   ros::Time retry_after_;  // the state an escape failed from (the retry plans from a newer one)
   Escape plan_escape_;  // the escape margins it was made with (none: empty start_margin)
   // A route refused for the tube (it exists with less clearance): since when (sim time, < 0: none), and
