@@ -67,7 +67,8 @@ std::string ScenarioToJson(const Scenario& s) {
      << ", \"inertia\": " << List(s.robot.truth.inertia) << ", \"com_offset\": " << List(s.robot.truth.com_offset)
      << "}, \"estimate\": {\"mass\": " << Num(s.robot.estimate(0)) << ", \"inertia\": " << List(s.robot.estimate.tail<3>())
      << ", \"sigma\": " << List(s.robot.sigma) << "}, \"force_limit\": " << List(s.robot.force_limit)
-     << ", \"torque_limit\": " << List(s.robot.torque_limit) << "},\n";
+     << ", \"torque_limit\": " << List(s.robot.torque_limit) << ", \"max_payload\": " << Num(s.robot.max_payload)
+     << "},\n";
   os << "  \"obstacles\": [";
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) os << (i ? ", " : "") << EllipsoidJson(s.obstacles[i]);
   os << "],\n  \"events\": [";

@@ -61,7 +61,7 @@ void ReadInertial(const YAML::Node& node, const std::string& path, InertialParam
 }
 
 void ReadRobot(const YAML::Node& node, const std::string& path, RobotSpec* robot) {
-  CheckKeys(node, path, {"radius", "truth", "estimate", "force_limit", "torque_limit"});
+  CheckKeys(node, path, {"radius", "truth", "estimate", "force_limit", "torque_limit", "max_payload"});
   Optional(node, path, "radius", [robot](const YAML::Node& n, const std::string& p) { robot->radius = ReadDouble(n, p); });
   Optional(node, path, "truth", [robot](const YAML::Node& n, const std::string& p) { ReadInertial(n, p, &robot->truth); });
   Optional(node, path, "estimate", [robot](const YAML::Node& n, const std::string& p) {
@@ -75,6 +75,8 @@ void ReadRobot(const YAML::Node& node, const std::string& path, RobotSpec* robot
            [robot](const YAML::Node& n, const std::string& p) { robot->force_limit = ReadVector<3>(n, p); });
   Optional(node, path, "torque_limit",
            [robot](const YAML::Node& n, const std::string& p) { robot->torque_limit = ReadVector<3>(n, p); });
+  Optional(node, path, "max_payload",
+           [robot](const YAML::Node& n, const std::string& p) { robot->max_payload = ReadDouble(n, p); });
 }
 
 ScenarioEvent ReadEvent(const YAML::Node& node, const std::string& path) {

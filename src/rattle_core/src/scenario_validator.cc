@@ -101,6 +101,7 @@ void ValidateScenario(const Scenario& s) {
   }
 
   RequireWithin(s.robot.radius, 0.01, 2.0, "robot.radius", "m");
+  RequireWithin(s.robot.max_payload, 0.0, 1000.0, "robot.max_payload", "kg");
   RequireWithin(s.robot.truth.mass, 0.1, 1000.0, "robot.truth.mass", "kg");
   RequireWithin(s.robot.truth.inertia, 1e-5, 100.0, "robot.truth.inertia", "kg m^2");
   RequireTriangleInequality(s.robot.truth.inertia, "robot.truth.inertia");

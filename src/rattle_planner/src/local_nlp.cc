@@ -60,22 +60,33 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
   node_row_.assign(n_ + 2, 0);
   node_obstacles_.assign(n_ + 1, {});
   node_axes_.assign(n_ + 1, {});
+  node_rest_obstacles_.assign(n_ + 1, {});
+  node_rest_axes_.assign(n_ + 1, {});
+  heavy_accel_ = std::max(s_.brake_force, 1e-9) / (mass_ + s_.payload_max);
   const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
   const double speed = std::max(p_.x0.segment<3>(rattle::kVel).norm(), s_.max_speed);
+  // How far beyond a node its rest point can lie.
+  const double rest_extent = stopping_rows() ? speed * (speed / (2.0 * heavy_accel_) + s_.brake_reaction) : -1.0;
   for (int k = 1; k <= n_; ++k) {
     const double reach = speed * k * s_.dt + 1e-9;
     for (int j = 0; j < n_obs_; ++j) {
       const auto& o = p_.obstacles[j];
       const Eigen::Vector3d half = o.semi_axes + Eigen::Vector3d::Constant(Rho(j));
-      if (((p0 - o.center).cwiseAbs() - half).cwiseMax(0.0).norm() <= reach) node_obstacles_[k].push_back(j);
+      const double gap = ((p0 - o.center).cwiseAbs() - half).cwiseMax(0.0).norm();
+      if (gap <= reach) node_obstacles_[k].push_back(j);
+      if (gap <= reach + rest_extent) node_rest_obstacles_[k].push_back(j);
     }
-    for (int axis = 0; axis < 3 && HasBounds(k); ++axis) {
-      if (p0(axis) - (p_.bounds.min(axis) + bound_margin_) <= reach ||
-          (p_.bounds.max(axis) - bound_margin_) - p0(axis) <= reach) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (HasBounds(k) && (p0(axis) - (p_.bounds.min(axis) + bound_margin_) <= reach ||
+                           (p_.bounds.max(axis) - bound_margin_) - p0(axis) <= reach)) {
         node_axes_[k].push_back(axis);
       }
+      if (p0(axis) - p_.bounds.min(axis) <= reach + rest_extent || p_.bounds.max(axis) - p0(axis) <= reach + rest_extent) {
+        node_rest_axes_[k].push_back(axis);
+      }
     }
-    node_row_[k + 1] = node_row_[k] + static_cast<int>(node_obstacles_[k].size() + 2 + node_axes_[k].size());
+    node_row_[k + 1] = node_row_[k] + static_cast<int>(node_obstacles_[k].size() + 2 + node_axes_[k].size() +
+                                                       node_rest_obstacles_[k].size() + node_rest_axes_[k].size());
   }
   RelaxForStart();
   row_torque_.assign(node_row_[n_ + 1], 0);
@@ -105,6 +116,22 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
         jac_cols_.push_back(kU * j + node_axes_[k][a]);
       }
     }
+    const int rest0 = RestRow(k);
+    for (std::size_t c = 0; c < node_rest_obstacles_[k].size(); ++c) {  // stopping rows: obstacles
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < 3; ++i) {
+          jac_rows_.push_back(rest0 + static_cast<int>(c));
+          jac_cols_.push_back(kU * j + i);
+        }
+      }
+    }
+    const int rest_axes0 = rest0 + static_cast<int>(node_rest_obstacles_[k].size());
+    for (std::size_t a = 0; a < node_rest_axes_[k].size(); ++a) {  // ... and bounds
+      for (int j = 0; j < k; ++j) {
+        jac_rows_.push_back(rest_axes0 + static_cast<int>(a));
+        jac_cols_.push_back(kU * j + node_rest_axes_[k][a]);
+      }
+    }
   }
 }
 
@@ -122,7 +149,17 @@ void LocalNlp::RelaxForStart() {
   // horizon, the witness's deepest, let a plan close in on a crew member who appeared 0.125 m ahead.)
   row_floor_.assign(node_row_[n_ + 1], 0.0);
   obstacle_violation_.assign(n_obs_, 0.0);
-  if (n_obs_ > 0) {
+  // The stopping rows keep the margin and the bounds, unless the witness's rollout does not (RelaxRestRows).
+  rest_lo_.assign(node_row_[n_ + 1], 0.0);
+  rest_hi_.assign(node_row_[n_ + 1], kInf);
+  for (int k = 1; k <= n_; ++k) {
+    const int rest_axes0 = RestRow(k) + static_cast<int>(node_rest_obstacles_[k].size());
+    for (std::size_t a = 0; a < node_rest_axes_[k].size(); ++a) {
+      rest_lo_[rest_axes0 + a] = p_.bounds.min(node_rest_axes_[k][a]);
+      rest_hi_[rest_axes0 + a] = p_.bounds.max(node_rest_axes_[k][a]);
+    }
+  }
+  if (n_obs_ > 0 || stopping_rows()) {
     std::vector<rattle::Input> braking(n_, rattle::Input::Zero());
     Eigen::Vector3d v = v0;
     for (int k = 0; k < n_; ++k) {
@@ -132,7 +169,8 @@ void LocalNlp::RelaxForStart() {
         v(i) += braking[k](i) / mass_ * s_.dt;
       }
     }
-    FloorsFrom(Scale(braking), false);
+    braking_x_ = Scale(braking);
+    FloorsFrom(braking_x_, false);
   }
   // A bound: braking its axis at force_max.
   for (int axis = 0; axis < 3; ++axis) {
@@ -215,6 +253,12 @@ void LocalNlp::ConstraintBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const 
       const double bound_stop = relaxed ? 0.0 : std::min(stop, 0.25 * (bound_hi_(axis) - bound_lo_(axis)));
       (*lo)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_lo_(axis) + bound_stop;
       (*hi)(row0 + n_obs + 2 + static_cast<int>(a)) = bound_hi_(axis) - bound_stop;
+    }
+    const int rest0 = RestRow(k);
+    const int rest1 = rest0 + static_cast<int>(node_rest_obstacles_[k].size() + node_rest_axes_[k].size());
+    for (int r = rest0; r < rest1; ++r) {
+      (*lo)(r) = rest_lo_[r];
+      (*hi)(r) = rest_hi_[r];
     }
   }
 }
@@ -357,6 +401,7 @@ bool LocalNlp::FloorsFrom(const Eigen::VectorXd& x, bool only_if_better) {
   }
   if (only_if_better && !(worst > witness_worst_)) return false;
   witness_worst_ = worst;
+  if (!only_if_better) RelaxRestRows(g);  // braking's; a warm start that keeps the margin may still fly too fast
   const Eigen::Vector3d p0 = p_.x0.segment<3>(rattle::kPos);
   std::fill(obstacle_violation_.begin(), obstacle_violation_.end(), 0.0);
   for (int k = 1; k <= n_; ++k) {
@@ -384,6 +429,44 @@ bool LocalNlp::FloorsFrom(const Eigen::VectorXd& x, bool only_if_better) {
   return true;
 }
 
+void LocalNlp::RelaxRestRows(const Eigen::VectorXd& g) {
+  // A start too fast for the heavy robot to stop in time (a grasp just detected, a plan made at a lighter
+  // estimate): the rows allow what the witness keeps, less a slack, so the witness stays feasible.
+  constexpr double kSlack = 2e-3;  // [m]
+  for (int k = 1; k <= n_; ++k) {
+    const int rest0 = RestRow(k);
+    const int rows = static_cast<int>(node_rest_obstacles_[k].size() + node_rest_axes_[k].size());
+    for (int r = rest0; r < rest0 + rows; ++r) {
+      if (g(r) < rest_lo_[r]) rest_lo_[r] = g(r) - kSlack;
+      if (g(r) > rest_hi_[r]) rest_hi_[r] = g(r) + kSlack;
+    }
+  }
+}
+
+double LocalNlp::RestViolation(const Eigen::VectorXd& g) const {
+  double worst = 0.0;
+  for (int k = 1; k <= n_; ++k) {
+    const int rest0 = RestRow(k);
+    const int rows = static_cast<int>(node_rest_obstacles_[k].size() + node_rest_axes_[k].size());
+    for (int r = rest0; r < rest0 + rows; ++r) worst = std::max({worst, rest_lo_[r] - g(r), g(r) - rest_hi_[r]});
+  }
+  return worst;
+}
+
+Eigen::VectorXd LocalNlp::WithinStoppingRows(const Eigen::VectorXd& x) {
+  if (!stopping_rows() || braking_x_.size() != x.size()) return x;
+  Eigen::VectorXd g;
+  Constraints(x, &g);
+  if (!(RestViolation(g) > 0.0)) return x;
+  double lo = 0.0, hi = 1.0;  // braking_x_ + s (x - braking_x_): s = lo keeps the rows
+  for (int i = 0; i < 12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    Constraints(braking_x_ + mid * (x - braking_x_), &g);
+    (RestViolation(g) > 0.0 ? hi : lo) = mid;
+  }
+  return braking_x_ + lo * (x - braking_x_);
+}
+
 void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
   Forward(x, false);
   g->resize(num_constraints());
@@ -398,6 +481,11 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
     (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;
     for (std::size_t a = 0; a < node_axes_[k].size(); ++a) (*g)(row0 + n_obs + 2 + static_cast<int>(a)) = r(node_axes_[k][a]);
+    if (node_rest_obstacles_[k].empty() && node_rest_axes_[k].empty()) continue;
+    const Eigen::Vector3d rest = RestPoint(r, z_[k].segment<3>(kZv));
+    int row = RestRow(k);
+    for (int j : node_rest_obstacles_[k]) (*g)(row++) = p_.obstacles[j].SignedDistance(rest) - Rho(j);
+    for (int axis : node_rest_axes_[k]) (*g)(row++) = rest(axis);
   }
 }
 
@@ -432,6 +520,20 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
     for (std::size_t a = 0; a < node_axes_[k].size(); ++a) {
       for (int jj = 0; jj < k; ++jj) (*values)(idx++) = (k - jj - 0.5) * dt * dt / mass_ * fs;
     }
+    if (node_rest_obstacles_[k].empty() && node_rest_axes_[k].empty()) continue;
+    // Stopping rows: d rest_i / dF_j,i = dr_k,i/dF_j + slope_i dv_k,i/dF_j.
+    const Eigen::Vector3d rest = RestPoint(r, v);
+    const Eigen::Vector3d slope = RestPointSlope(v);
+    for (int j : node_rest_obstacles_[k]) {
+      const Eigen::Vector3d dg_dr = DistanceGradient(p_.obstacles[j], rest);
+      for (int jj = 0; jj < k; ++jj) {
+        const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
+        for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * (c + slope(i) * dt / mass_ * fs);
+      }
+    }
+    for (int axis : node_rest_axes_[k]) {
+      for (int jj = 0; jj < k; ++jj) (*values)(idx++) = ((k - jj - 0.5) * dt * dt + slope(axis) * dt) / mass_ * fs;
+    }
   }
 }
 
@@ -443,6 +545,9 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
   const int nv = kU * nb;
   hessian_.setZero(nv, nv);
   h_trans_.setZero(nb, nb);
+  for (auto& h : h_rest_) {
+    if (stopping_rows()) h.setZero(nb, nb);
+  }
   h_rot_.setZero(3 * nb, 3 * nb);
   jac_rot_.setZero(3 * nb, 6);
   coeff_.setZero(nb);
@@ -488,6 +593,22 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
           d_fim_m_(3 * b + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs * ones_(b);
         }
       }
+      // Stopping rows: the rest point's curvature in v, d2 rest_i / dv_i^2 = sign(v_i) / a, weighted by the
+      // rows' multipliers along axis i (kept where it is positive: the rows the robot closes on).
+      if (!node_rest_obstacles_[k].empty() || !node_rest_axes_[k].empty()) {
+        const Eigen::Vector3d v = z_[k].segment<3>(kZv);
+        const Eigen::Vector3d rest = RestPoint(z_[k].segment<3>(kZr), v);
+        Eigen::Vector3d weight = Eigen::Vector3d::Zero();
+        int row = RestRow(k);
+        for (int j : node_rest_obstacles_[k]) weight += lambda(row++) * DistanceGradient(p_.obstacles[j], rest);
+        for (int axis : node_rest_axes_[k]) weight(axis) += lambda(row++);
+        for (int i = 0; i < 3; ++i) {
+          const double curvature = weight(i) * ((v(i) > 0.0) - (v(i) < 0.0)) / heavy_accel_;
+          if (curvature <= 0.0) continue;
+          h_rest_[i].topLeftCorner(blocks, blocks).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(blocks),
+                                                                                            curvature * dv * dv);
+        }
+      }
     }
     if (!torques_active_) continue;
     // Rotational: d[q; omega; psi_w]_k / d tau_b, advanced by the step Jacobians' rotational blocks, and
@@ -517,7 +638,9 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
   }
   for (int j = 0; j < nb; ++j) {
     for (int jj = 0; jj <= j; ++jj) {
-      for (int i = 0; i < 3; ++i) hessian_(kU * j + i, kU * jj + i) += h_trans_(j, jj) * fs * fs;
+      for (int i = 0; i < 3; ++i) {
+        hessian_(kU * j + i, kU * jj + i) += (h_trans_(j, jj) + (stopping_rows() ? h_rest_[i](j, jj) : 0.0)) * fs * fs;
+      }
       for (int l = 0; l < 3; ++l) {
         for (int ll = 0; ll < 3; ++ll) {
           if (3 * j + l >= 3 * jj + ll) hessian_(kU * j + 3 + l, kU * jj + 3 + ll) += h_rot_(3 * j + l, 3 * jj + ll);

@@ -253,6 +253,7 @@ bool LocalPlanner::SolveNlp(const LocalProblem& problem, LocalPlanResult* result
   LocalNlp nlp(settings_, problem);
   Eigen::VectorXd x = nlp.Scale(WarmStart(problem));
   nlp.RaiseFloorsTo(x);
+  x = nlp.WithinStoppingRows(x);
   // The torques' NLP, then the forces' (separable, see local_nlp_part.h), or all at once; the time
   // limit and the iteration limit are the whole solve's.
   const std::vector<NlpPart> parts = settings_.decoupled ? std::vector<NlpPart>{NlpPart::kTorques, NlpPart::kForces}

@@ -23,6 +23,9 @@ void DescribeLocalPlannerSettings(LocalPlannerSettings* s, rattle::SettingsTable
   t->Add("robot_radius", &s->robot_radius, Range::Positive());
   t->Add("obstacle_margin", &s->obstacle_margin, Range::NonNegative());
   t->Add("perceived_relief", &s->perceived_relief, Range::NonNegative());
+  t->Add("payload_max", &s->payload_max, Range::NonNegative());
+  t->Add("brake_force", &s->brake_force, Range::NonNegative());
+  t->Add("brake_reaction", &s->brake_reaction, Range::NonNegative());
   t->Add("sigma_velocity", &s->sigma_velocity, Range::Positive());
   t->Add("sigma_rate", &s->sigma_rate, Range::Positive());
   t->Add("measurement_rate", &s->measurement_rate, Range::Positive());
@@ -56,6 +59,8 @@ LocalPlannerSettings LocalSettingsFromScenario(const rattle::Scenario& scenario)
   s.info_normalization = scenario.rattle.sigma_floor.cwiseAbs2().cwiseInverse();
   s.torque_max = std::min(s.torque_max, scenario.robot.torque_limit.minCoeff());
   s.force_max = std::min(s.force_max, scenario.robot.force_limit.minCoeff());
+  s.payload_max = scenario.robot.max_payload;
+  s.brake_force = 0.5 * scenario.robot.force_limit.minCoeff();
   return s;
 }
 

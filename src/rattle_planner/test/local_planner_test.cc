@@ -468,6 +468,68 @@ TEST(LocalPlanner, AppearingAheadTheRowsKeepTheBestWitnessNodeByNode) {
               LocalPlanStatusName(r.status), r.min_clearance, f.settings.obstacle_margin - 0.03, r.start_violation);
 }
 
+// Speeds that survive a grasp: flying toward a wall across the reference, the plan keeps at every node a
+// rest point clear of the margin for the robot payload_max heavier braking each axis at brake_force after
+// brake_reaction. Without the stopping rows the same plan closes faster than that robot could stop.
+TEST(LocalPlanner, AHeavierRobotCouldStopClearOfTheWallAtEveryNode) {
+  Fixture f;
+  // The FAM's box at nominal (robot.force_limit through the FAM: its least side 0.066 N), so the heavy robot
+  // brakes at 0.033 N where the plan may use 0.066 N.
+  f.settings.force_max = 0.066;
+  f.settings.brake_force = 0.5 * f.settings.force_max;
+  rattle::State x0 = rattle::State::Zero();
+  const Vector6d x = f.plan.StateAt(20.0);
+  x0 << x.head<3>(), Eigen::Vector3d::Zero(), f.scenario.start.orientation, Eigen::Vector3d::Zero();  // at rest
+  // Non-informative: the tracking cost alone pulls the robot toward the wall.
+  LocalProblem p = MakeLocalProblem(f.settings, f.scenario, f.plan, 20.0, x0, f.scenario.robot.estimate,
+                                    f.scenario.robot.sigma, rattle::Theta::Zero(), {});
+  // A wall across the reference's main axis, 0.15 m beyond the margin from the start, short of where the
+  // reference ends.
+  const Eigen::Vector3d dir = p.ref_position[40] - x0.head<3>();
+  int axis = 0;
+  dir.cwiseAbs().maxCoeff(&axis);
+  const double sign = dir(axis) > 0.0 ? 1.0 : -1.0;
+  const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
+  rattle::Ellipsoid wall;
+  wall.name = "wall";
+  wall.semi_axes = Eigen::Vector3d::Constant(3.0);
+  wall.semi_axes(axis) = 0.05;
+  wall.center = x0.head<3>();
+  wall.center(axis) += sign * (0.05 + rho + 0.15);
+  ASSERT_LT(sign * (wall.center(axis) - x0(axis)) - 0.05 - rho, sign * (p.ref_position[40](axis) - x0(axis)))
+      << "test premise: the wall's margin is short of where the reference ends";
+  p.obstacles.push_back(wall);
+  const double a = f.settings.brake_force / (p.theta(0) + f.settings.payload_max);
+  const auto worst_rest = [&](const LocalPlanResult& r) {
+    double worst = 1e300;
+    for (const auto& s : r.states) {
+      const Eigen::Vector3d v = s.segment<3>(rattle::kVel);
+      const Eigen::Vector3d rest = s.segment<3>(rattle::kPos) +
+                                   v.cwiseProduct(v.cwiseAbs() / (2.0 * a) + Eigen::Vector3d::Constant(f.settings.brake_reaction));
+      worst = std::min(worst, wall.SignedDistance(rest) - rho);
+    }
+    return worst;
+  };
+  const auto advance = [&](const LocalPlanResult& r) { return sign * (r.states.back()(axis) - x0(axis)); };
+  const LocalPlanResult r = LocalPlanner(f.settings).Plan(p);
+  ExpectFinite(r);
+  ASSERT_EQ(r.status, LocalPlanStatus::kSolved) << r.reason;
+  EXPECT_GE(r.min_clearance, f.settings.obstacle_margin - 1e-3);
+  const double with = worst_rest(r);
+  // Checked at the nodes; the rows hold to the solver's tolerance.
+  EXPECT_GE(with, -1e-3) << "a heavier robot could not stop before the margin";
+  LocalPlannerSettings off = f.settings;
+  off.brake_force = 0.0;
+  const LocalPlanResult b = LocalPlanner(off).Plan(p);
+  ASSERT_EQ(b.status, LocalPlanStatus::kSolved) << b.reason;
+  const double without = worst_rest(b);
+  EXPECT_LT(without, -0.01) << "test premise: without the stopping rows the plan closes faster";
+  // Slower, not held: the plan still closes on the wall.
+  EXPECT_GT(advance(r), 0.5 * advance(b));
+  std::printf("toward a wall: the heavy robot's rest point %.4f m beyond the margin with the stopping rows, %.4f m "
+              "without; advance %.3f / %.3f m\n", with, without, advance(r), advance(b));
+}
+
 TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
   Fixture f;
   f.problem.x0.segment<3>(rattle::kPos) = f.scenario.obstacles[0].center;

@@ -53,6 +53,10 @@ struct RobotSpec {
   Theta sigma = Theta(3.87, 0.0707, 0.0707, 0.0707);    // prior standard deviations
   Eigen::Vector3d force_limit = Eigen::Vector3d(0.849, 0.406, 0.486);     // FAM per-axis |F| limit [N]
   Eigen::Vector3d torque_limit = Eigen::Vector3d(0.0849, 0.0406, 0.0486);  // FAM per-axis |tau| limit [N m]
+  // The heaviest payload the mission may grasp [kg]: near obstacles the local planner flies only as fast as
+  // the robot this much heavier could still stop (LocalPlannerSettings::payload_max). 10 kg: the fault
+  // matrix's grasp, about the robot's own mass (Astrobee's 9.58 kg, iss.config).
+  double max_payload = 10.0;
 };
 
 struct NoiseSpec {

@@ -79,12 +79,27 @@ class LocalNlp {
   // swerve) may be a better one: when their rollout's lowest obstacle row is higher than braking's, the
   // rows' floors are theirs, node by node (0 where they keep the whole margin).
   void RaiseFloorsTo(const Eigen::VectorXd& x);
+  // x, or, where its rollout breaks a stopping row, the furthest point toward it from braking (the
+  // floors' first witness, which keeps them) that does not: a tracking warm start that flies toward a wall
+  // faster than the heavy robot could stop left the interior point solver nowhere to go (Line_Search_Failed).
+  Eigen::VectorXd WithinStoppingRows(const Eigen::VectorXd& x);
 
  private:
   void RelaxForStart();  // row_floor_, bound_lo_/hi_, start_violation_
   // The obstacle rows' floors from the rollout of x (see RelaxForStart); with only_if_better, only when its
   // lowest row is higher than the witness in force. Whether they were taken.
   bool FloorsFrom(const Eigen::VectorXd& x, bool only_if_better);
+  void RelaxRestRows(const Eigen::VectorXd& g);  // g: the constraints at a witness
+  // Stopping rows (settings payload_max, brake_force, brake_reaction): where a robot payload_max heavier
+  // than the plan's would come to rest from (r, v), braking each axis at brake_force after brake_reaction:
+  // r + v (|v| / (2 a) + t_r), and its derivative along each axis, |v| / a + t_r.
+  bool stopping_rows() const { return s_.brake_force > 0.0; }
+  Eigen::Vector3d RestPoint(const Eigen::Vector3d& r, const Eigen::Vector3d& v) const {
+    return r + v.cwiseProduct(v.cwiseAbs() / (2.0 * heavy_accel_) + Eigen::Vector3d::Constant(s_.brake_reaction));
+  }
+  Eigen::Vector3d RestPointSlope(const Eigen::Vector3d& v) const {
+    return v.cwiseAbs() / heavy_accel_ + Eigen::Vector3d::Constant(s_.brake_reaction);
+  }
   // The radius plus the margin obstacle j's row keeps (less for a perceived one).
   double Rho(int j) const {
     return s_.robot_radius + s_.obstacle_margin - (p_.obstacles[j].perceived ? s_.perceived_relief : 0.0);
@@ -102,6 +117,16 @@ class LocalNlp {
   std::vector<int> node_row_;  // first constraint row of node k (k = 1 .. N; [N + 1] = total)
   std::vector<std::vector<int>> node_obstacles_;  // obstacles with a row at node k (reachable by then)
   std::vector<std::vector<int>> node_axes_;       // bound axes with a row at node k
+  // Stopping rows, after the bound rows of node k: obstacles whose margin the rest point can reach, then
+  // the axes whose bounds it can, on every node.
+  std::vector<std::vector<int>> node_rest_obstacles_, node_rest_axes_;
+  std::vector<double> rest_lo_, rest_hi_;  // the stopping rows' bounds (relaxed to the witnesses' rollouts), by row
+  double heavy_accel_ = 1.0;               // brake_force / (plan's mass + payload_max) [m/s^2]
+  Eigen::VectorXd braking_x_;              // braking at force_max on each axis (RelaxForStart), scaled
+  double RestViolation(const Eigen::VectorXd& g) const;  // the stopping rows' worst violation at g
+  int RestRow(int k) const {  // the first stopping row of node k
+    return node_row_[k] + static_cast<int>(node_obstacles_[k].size()) + 2 + static_cast<int>(node_axes_[k].size());
+  }
   double bound_margin_ = 0.0;  // tightening of the position bounds [m]
   std::vector<double> row_floor_;  // lower bound of each obstacle row (0, or < 0 from a start inside), by row
   double witness_worst_ = 0.0;     // the floors' witness's lowest obstacle row (>= 0: nothing relaxed)
@@ -124,6 +149,7 @@ class LocalNlp {
   Eigen::VectorXd d_fim_m_;                               // scratch: dF_mm / dF (per held force variable)
   Eigen::MatrixXd hessian_;                             // scratch: dense Hessian
   Eigen::MatrixXd h_trans_, h_rot_, jac_rot_;           // scratch: per-axis force block, torque block, J_k^T
+  Eigen::MatrixXd h_rest_[3];  // scratch: the stopping rows' curvature, one force block per axis
   Eigen::VectorXd coeff_, ones_;                        // scratch
   std::vector<Eigen::Matrix3d> u_;                      // scratch: the inertias' information curvature
   bool forces_active_ = true, torques_active_ = true;

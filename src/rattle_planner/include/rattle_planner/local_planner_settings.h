@@ -39,6 +39,15 @@ struct LocalPlannerSettings {
                                    //   local planner node adds the controller's tube (sqrt(3) z_box + z_round,
                                    //   rattle/tube) to it; the sum (<= 0.048 measured) stays below the global
                                    //   planner's 0.06 so its plans are feasible here
+  // Speeds that survive a grasp: near an obstacle or a bound the robot flies only as fast as a robot
+  // payload_max heavier (robot.max_payload) could still stop, braking each axis at brake_force after
+  // brake_reaction: at every node the point where that robot would come to rest keeps the same clearance
+  // as the node (the "stopping rows"; brake_force 0: none). The grasp is not known until the estimator
+  // detects it (seconds), and after a grasp the controller brakes at the force its box leaves (the Stop law:
+  // half the box without a tube), not the plan's.
+  double payload_max = 10.0;     // [kg]
+  double brake_force = 0.033;    // per axis [N] (LocalSettingsFromScenario: half robot.force_limit's least)
+  double brake_reaction = 0.5;   // [s]
   // A perceived obstacle (Ellipsoid::perceived: the robot sees it in its navigation frame, where the slow
   // navigation bias cancels) needs this much less margin than the others [m] (the node sets it from
   // rattle/tube: the bias's share of Z less the perception's staleness).
