@@ -10,7 +10,6 @@ import os
 import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -25,12 +24,6 @@ from rattle_tools import scenario as scenario_mod, workspace
 
 RATTLE = workspace.binary("rattle_bringup", "rattle")
 MODES = ("informative", "non-informative")
-
-
-def _free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def write_hop_scenario(folder):
@@ -95,7 +88,7 @@ class CampaignOnDask(unittest.TestCase):
         return p
 
     def test_scheduler_and_two_workers_one_killed_mid_run(self):
-        port = _free_port()
+        port = workspace.free_port()
         address = "tcp://127.0.0.1:%d" % port
         # The scheduler hands a crashed run back to the client at once (allowed-failures 0), which submits it
         # again: rattle's one retry, the same on any scheduler.

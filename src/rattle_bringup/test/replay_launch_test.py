@@ -10,7 +10,6 @@ naming the missing topics."""
 import json
 import os
 import shutil
-import socket
 import subprocess
 import tempfile
 import unittest
@@ -21,12 +20,6 @@ import rostest
 from rattle_tools import workspace
 
 RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class ReplayLaunchTest(unittest.TestCase):
@@ -47,7 +40,7 @@ class ReplayLaunchTest(unittest.TestCase):
         # robot's own when the thrust scale was calibrated (rattle/calibration).
         calibration = summary["estimator"]["calibration"] or {}
         recorded = calibration.get("fam_relative_estimate") or summary["estimate"]
-        port = free_port()
+        port = workspace.free_port()
         env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1",
                    ROS_LOG_DIR=os.path.join(self.tmp, "logs"))
         env.pop("ROS_HOSTNAME", None)

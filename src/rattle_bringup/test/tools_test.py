@@ -2,6 +2,7 @@
 """Unit tests of rattle_tools (no master): geometry against the C++ distance's shared cases, the
 summary's clearance and timing, and the campaign comparison table."""
 import os
+import socket
 import subprocess
 import time
 import types
@@ -14,7 +15,7 @@ import yaml
 from rattle_msgs.msg import Plan, Tube
 
 from rattle_tools import (bag_data, bag_scan, campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry,
-                          launcher, missions, plan_markers, route, summary)
+                          launcher, missions, plan_markers, route, summary, workspace)
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -489,6 +490,17 @@ class Launcher(unittest.TestCase):
         while launcher._marked("test-%d" % os.getpid()) and time.monotonic() < deadline:
             time.sleep(0.05)  # the orphaned sleep: its zombie is reaped by init
         self.assertEqual(launcher._marked("test-%d" % os.getpid()), [])
+
+
+class FreePort(unittest.TestCase):
+    def test_a_private_masters_port_is_free_and_below_the_ephemeral_range(self):
+        low, _ = workspace._ephemeral_range()
+        ports = {workspace.free_port() for _ in range(20)}
+        for port in ports:
+            self.assertLess(port, low)
+            with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+                s.bind(("127.0.0.1", port))  # free when handed out
+        self.assertGreater(len(ports), 1)  # drawn, not one fixed port every run shares
 
 
 class BagScan(unittest.TestCase):

@@ -2,6 +2,7 @@
 ROS package path and catkin's workspaces, so the same code works from a devel space and from an
 install space with no source tree."""
 import os
+import random
 import socket
 
 import rospkg
@@ -33,8 +34,32 @@ def binary(package, name):
     raise InputError("%s of package %s is not built (run `make build`)" % (name, package))
 
 
+def _ephemeral_range():
+    """The kernel's range for ports bound to 0 (every ROS node's XML-RPC and TCPROS servers)."""
+    try:
+        with open("/proc/sys/net/ipv4/ip_local_port_range") as f:
+            low, high = (int(v) for v in f.read().split())
+        return low, high
+    except (OSError, ValueError):
+        return 32768, 60999
+
+
 def free_port():
-    """A TCP port on localhost that is free now (for a private ROS master)."""
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+    """A TCP port on localhost that is free now (for a private ROS master), drawn below the ephemeral
+    range: a port the kernel handed out and took back could be handed to a node of a run next to this one
+    before this run's master binds it (two `rattle faults` at once: "Unable to start XML-RPC server, port
+    33983 is already in use")."""
+    low, _ = _ephemeral_range()
+    first, last = 20000, max(20001, min(low, 65536) - 1)
+    rng = random.SystemRandom()
+    for _ in range(200):
+        port = rng.randint(first, last)
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:  # all taken: the kernel's choice
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
