@@ -74,14 +74,15 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
       const Eigen::Vector3d half = o.semi_axes + Eigen::Vector3d::Constant(Rho(j));
       const double gap = ((p0 - o.center).cwiseAbs() - half).cwiseMax(0.0).norm();
       if (gap <= reach) node_obstacles_[k].push_back(j);
-      if (gap <= reach + rest_extent) node_rest_obstacles_[k].push_back(j);
+      if (stopping_rows() && gap <= reach + rest_extent) node_rest_obstacles_[k].push_back(j);
     }
     for (int axis = 0; axis < 3; ++axis) {
       if (HasBounds(k) && (p0(axis) - (p_.bounds.min(axis) + bound_margin_) <= reach ||
                            (p_.bounds.max(axis) - bound_margin_) - p0(axis) <= reach)) {
         node_axes_[k].push_back(axis);
       }
-      if (p0(axis) - p_.bounds.min(axis) <= reach + rest_extent || p_.bounds.max(axis) - p0(axis) <= reach + rest_extent) {
+      if (stopping_rows() && (p0(axis) - p_.bounds.min(axis) <= reach + rest_extent ||
+                              p_.bounds.max(axis) - p0(axis) <= reach + rest_extent)) {
         node_rest_axes_[k].push_back(axis);
       }
     }
@@ -171,6 +172,11 @@ void LocalNlp::RelaxForStart() {
     }
     braking_x_ = Scale(braking);
     FloorsFrom(braking_x_, false);
+    if (stopping_rows() && s_.input_hold > 1) {  // the solver flies braking held over input_hold nodes
+      Eigen::VectorXd g;
+      Constraints(Held(braking_x_), &g);
+      if (g.allFinite()) RelaxRestRows(g);
+    }
   }
   // A bound: braking its axis at force_max.
   for (int axis = 0; axis < 3; ++axis) {
@@ -453,18 +459,55 @@ double LocalNlp::RestViolation(const Eigen::VectorXd& g) const {
   return worst;
 }
 
+Eigen::VectorXd LocalNlp::Held(const Eigen::VectorXd& x) const {
+  const int hold = std::max(1, s_.input_hold);
+  Eigen::VectorXd out = x;
+  for (int first = 0; first < n_; first += hold) {
+    const int count = std::min(hold, n_ - first);
+    Eigen::Matrix<double, kU, 1> mean = Eigen::Matrix<double, kU, 1>::Zero();
+    for (int j = 0; j < count; ++j) mean += x.segment<kU>(kU * (first + j));
+    mean /= static_cast<double>(count);
+    for (int j = 0; j < count; ++j) out.segment<kU>(kU * (first + j)) = mean;
+  }
+  return out;
+}
+
 Eigen::VectorXd LocalNlp::WithinStoppingRows(const Eigen::VectorXd& x) {
   if (!stopping_rows() || braking_x_.size() != x.size()) return x;
-  Eigen::VectorXd g;
-  Constraints(x, &g);
-  if (!(RestViolation(g) > 0.0)) return x;
-  double lo = 0.0, hi = 1.0;  // braking_x_ + s (x - braking_x_): s = lo keeps the rows
+  // What the solver starts from: the inputs held over input_hold nodes (LocalNlpPart::Start).
+  const Eigen::VectorXd target = Held(x), anchor = Held(braking_x_);
+  Eigen::VectorXd g, lo, hi;
+  ConstraintBounds(&lo, &hi);
+  // The worst violation of the stopping rows, and of the others.
+  const auto violations = [&](const Eigen::VectorXd& y, double* rest, double* other) {
+    Constraints(y, &g);
+    *rest = RestViolation(g);
+    *other = 0.0;
+    for (int k = 1; k <= n_; ++k) {
+      for (int r = node_row_[k]; r < RestRow(k); ++r) *other = std::max({*other, lo(r) - g(r), g(r) - hi(r)});
+    }
+    if (!g.allFinite()) *rest = *other = kInf;
+  };
+  double rest = 0.0, other_target = 0.0, other = 0.0;
+  violations(target, &rest, &other_target);
+  if (!(rest > 0.0)) return x;
+  // Only the forces move (the rows depend on nothing else), and no further from the other rows than x.
+  const auto blend = [&](double t) {
+    Eigen::VectorXd y = target;
+    for (int k = 0; k < n_; ++k) y.segment<3>(kU * k) = anchor.segment<3>(kU * k) + t * (target.segment<3>(kU * k) - anchor.segment<3>(kU * k));
+    return y;
+  };
+  const auto keeps = [&](double t) {
+    violations(blend(t), &rest, &other);
+    return !(rest > 0.0) && !(other > other_target + 1e-9);
+  };
+  if (!keeps(0.0)) return x;  // braking itself breaks a row x keeps: leave the start to the solver
+  double low = 0.0, high = 1.0;  // keeps(low), !keeps(high)
   for (int i = 0; i < 12; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    Constraints(braking_x_ + mid * (x - braking_x_), &g);
-    (RestViolation(g) > 0.0 ? hi : lo) = mid;
+    const double mid = 0.5 * (low + high);
+    (keeps(mid) ? low : high) = mid;
   }
-  return braking_x_ + lo * (x - braking_x_);
+  return blend(low);
 }
 
 void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {

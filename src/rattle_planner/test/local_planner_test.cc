@@ -530,6 +530,72 @@ TEST(LocalPlanner, AHeavierRobotCouldStopClearOfTheWallAtEveryNode) {
               "without; advance %.3f / %.3f m\n", with, without, advance(r), advance(b));
 }
 
+// The warm start drawn back toward braking: full force at a wall breaks the stopping rows; the start the
+// solver gets (held as it holds inputs) keeps them and breaks nothing more than the push did.
+TEST(LocalNlp, AStartFlyingAtAWallIsDrawnBackUntilTheStoppingRowsHold) {
+  Fixture f;
+  f.settings.force_max = 0.066;
+  f.settings.brake_force = 0.033;
+  ASSERT_GT(f.settings.input_hold, 1) << "test premise: the deployed solver holds inputs";
+  LocalProblem p = f.problem;
+  p.x0.segment<3>(rattle::kVel).setZero();
+  rattle::Ellipsoid wall;
+  wall.name = "wall";
+  wall.semi_axes = Eigen::Vector3d(0.05, 3.0, 3.0);
+  wall.center = p.x0.segment<3>(rattle::kPos) + Eigen::Vector3d(0.05 + f.settings.robot_radius + f.settings.obstacle_margin + 0.2, 0, 0);
+  p.obstacles = {wall};
+  LocalNlp nlp(f.settings, p);
+  Eigen::VectorXd push = Eigen::VectorXd::Zero(nlp.num_variables());
+  for (int k = 0; k < f.settings.horizon_nodes; ++k) push(kU * k) = 1.0;  // full force at the wall
+  Eigen::VectorXd lo, hi;
+  nlp.ConstraintBounds(&lo, &hi);
+  const auto violation = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd g;
+    nlp.Constraints(x, &g);
+    return std::max((lo - g).maxCoeff(), (g - hi).maxCoeff());
+  };
+  // Held as LocalNlpPart::Start holds it: pairs averaged (the push is constant, so unchanged).
+  const double pushed = violation(push);
+  ASSERT_GT(pushed, 0.05) << "test premise: the push breaks a row";
+  const Eigen::VectorXd start = nlp.WithinStoppingRows(push);
+  const double left = violation(start);  // the rollout of start is now in nlp.states()
+  const double a = f.settings.brake_force / (p.theta(0) + f.settings.payload_max);
+  const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
+  for (std::size_t k = 1; k < nlp.states().size(); ++k) {
+    const Eigen::Vector3d r = nlp.states()[k].segment<3>(kZr), v = nlp.states()[k].segment<3>(kZv);
+    const Eigen::Vector3d rest = r + v.cwiseProduct(v.cwiseAbs() / (2.0 * a) + Eigen::Vector3d::Constant(f.settings.brake_reaction));
+    EXPECT_GE(wall.SignedDistance(rest) - rho, -1e-9) << "node " << k << ": the heavy robot could not stop";
+  }
+  EXPECT_LT(left, 1e-3) << "the other rows: no more than a trace of the push's violation";
+  EXPECT_GT(start(0), 0.0) << "drawn back, not replaced: it still pushes at the wall";
+  EXPECT_LT(start(0), 1.0);
+  for (int k = 0; k < f.settings.horizon_nodes; ++k) {
+    EXPECT_NEAR(start(kU * k + 3), push(kU * k + 3), 1e-12) << "torques are left alone";
+  }
+  std::printf("a push at a wall: violation %.3f m; drawn back to %.3f of it, violation %.2g\n", pushed, start(0), left);
+}
+
+// With the stopping rows off (brake_force 0) none is built, however fast the start: a 0.12 m/s start made
+// rows with a braking of 1e-9 m/s^2 and a Hessian written past its scratch.
+TEST(LocalPlanner, NoStoppingRowsWhenBrakeForceIsZeroEvenFromAFastStart) {
+  Fixture f;
+  LocalPlannerSettings off = f.settings;
+  off.brake_force = 0.0;
+  LocalProblem p = f.problem;
+  p.x0.segment<3>(rattle::kVel) = Eigen::Vector3d(0.12, 0.0, 0.0);
+  LocalNlp with_rows(f.settings, p), without(off, p);
+  EXPECT_LT(without.num_constraints(), with_rows.num_constraints()) << "test premise: the rows exist when on";
+  const Eigen::VectorXd x = Eigen::VectorXd::Constant(without.num_variables(), 0.1);
+  Eigen::VectorXd g, values;
+  without.Constraints(x, &g);
+  EXPECT_TRUE(g.allFinite());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(without.num_constraints(), -1.0);
+  without.HessianValues(x, 1.0, lambda, &values, off.input_hold);
+  EXPECT_TRUE(values.allFinite());
+  const LocalPlanResult r = LocalPlanner(off).Plan(p);
+  ExpectFinite(r);
+}
+
 TEST(LocalPlanner, InfeasibleStartInsideAnObstacleBrakesFlagged) {
   Fixture f;
   f.problem.x0.segment<3>(rattle::kPos) = f.scenario.obstacles[0].center;

@@ -79,9 +79,10 @@ class LocalNlp {
   // swerve) may be a better one: when their rollout's lowest obstacle row is higher than braking's, the
   // rows' floors are theirs, node by node (0 where they keep the whole margin).
   void RaiseFloorsTo(const Eigen::VectorXd& x);
-  // x, or, where its rollout breaks a stopping row, the furthest point toward it from braking (the
-  // floors' first witness, which keeps them) that does not: a tracking warm start that flies toward a wall
-  // faster than the heavy robot could stop left the interior point solver nowhere to go (Line_Search_Failed).
+  // x, or, where its rollout (inputs held as the solver holds them) breaks a stopping row, the furthest
+  // forces toward it from braking (which keeps them) that do not, and no further from the other rows than
+  // x: a tracking warm start that flies toward a wall faster than the heavy robot could stop left the
+  // interior point solver nowhere to go (Line_Search_Failed). x when braking itself breaks another row.
   Eigen::VectorXd WithinStoppingRows(const Eigen::VectorXd& x);
 
  private:
@@ -124,6 +125,7 @@ class LocalNlp {
   double heavy_accel_ = 1.0;               // brake_force / (plan's mass + payload_max) [m/s^2]
   Eigen::VectorXd braking_x_;              // braking at force_max on each axis (RelaxForStart), scaled
   double RestViolation(const Eigen::VectorXd& g) const;  // the stopping rows' worst violation at g
+  Eigen::VectorXd Held(const Eigen::VectorXd& x) const;  // each input averaged over its input_hold block
   int RestRow(int k) const {  // the first stopping row of node k
     return node_row_[k] + static_cast<int>(node_obstacles_[k].size()) + 2 + static_cast<int>(node_axes_[k].size());
   }
