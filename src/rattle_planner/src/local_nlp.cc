@@ -74,14 +74,14 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
       const Eigen::Vector3d half = o.semi_axes + Eigen::Vector3d::Constant(Rho(j));
       const double gap = ((p0 - o.center).cwiseAbs() - half).cwiseMax(0.0).norm();
       if (gap <= reach) node_obstacles_[k].push_back(j);
-      if (stopping_rows() && HasBounds(k) && gap <= reach + rest_extent) node_rest_obstacles_[k].push_back(j);
+      if (stopping_rows() && gap <= reach + rest_extent) node_rest_obstacles_[k].push_back(j);
     }
     for (int axis = 0; axis < 3; ++axis) {
       if (HasBounds(k) && (p0(axis) - (p_.bounds.min(axis) + bound_margin_) <= reach ||
                            (p_.bounds.max(axis) - bound_margin_) - p0(axis) <= reach)) {
         node_axes_[k].push_back(axis);
       }
-      if (stopping_rows() && HasBounds(k) && (p0(axis) - p_.bounds.min(axis) <= reach + rest_extent ||
+      if (stopping_rows() && (p0(axis) - p_.bounds.min(axis) <= reach + rest_extent ||
                               p_.bounds.max(axis) - p0(axis) <= reach + rest_extent)) {
         node_rest_axes_[k].push_back(axis);
       }

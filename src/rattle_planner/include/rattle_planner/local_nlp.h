@@ -119,8 +119,7 @@ class LocalNlp {
   std::vector<std::vector<int>> node_obstacles_;  // obstacles with a row at node k (reachable by then)
   std::vector<std::vector<int>> node_axes_;       // bound axes with a row at node k
   // Stopping rows, after the bound rows of node k: obstacles whose margin the rest point can reach, then
-  // the axes whose bounds it can, on the nodes the bounds are checked on (HasBounds: every node cost 50 % of
-  // the solve time in make bench, every second one 25 %).
+  // the axes whose bounds it can, on every node.
   std::vector<std::vector<int>> node_rest_obstacles_, node_rest_axes_;
   std::vector<double> rest_lo_, rest_hi_;  // the stopping rows' bounds (relaxed to the witnesses' rollouts), by row
   double heavy_accel_ = 1.0;               // brake_force / (plan's mass + payload_max) [m/s^2]

@@ -41,10 +41,10 @@ struct LocalPlannerSettings {
                                    //   planner's 0.06 so its plans are feasible here
   // Speeds that survive a grasp: near an obstacle or a bound the robot flies only as fast as a robot
   // payload_max heavier (robot.max_payload) could still stop, braking each axis at brake_force after
-  // brake_reaction: at every checked node (bounds_stride) the point where that robot would come to rest
-  // keeps the same clearance as the node (the "stopping rows"; brake_force 0: none). The grasp is not known
-  // until the estimator detects it (seconds), and after a grasp the controller brakes at the force its box
-  // leaves (the Stop law: half the box without a tube), not the plan's.
+  // brake_reaction: at every node the point where that robot would come to rest keeps the same clearance
+  // as the node (the "stopping rows"; brake_force 0: none). The grasp is not known until the estimator
+  // detects it (seconds), and after a grasp the controller brakes at the force its box leaves (the Stop law:
+  // half the box without a tube), not the plan's.
   double payload_max = 10.0;     // [kg]
   double brake_force = 0.033;    // per axis [N] (LocalSettingsFromScenario: half robot.force_limit's least)
   double brake_reaction = 0.5;   // [s]
