@@ -1,6 +1,7 @@
 // The whole stack flown to the goal: the coordinator goes GLOBAL_PLANNING -> TRACKING -> DONE
 // without a fault, the truth ends within the goal tolerance, and the robot never touches an obstacle.
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <rattle_msgs/Status.h>
 #include <ros/ros.h>
@@ -33,6 +34,8 @@ void OnTruth(const geometry_msgs::PoseStamped::ConstPtr& m) {
   min_clearance = std::min(min_clearance, rattle::MinSphereDistance(obstacles, p, robot_radius));
 }
 
+void OnWrench(const geometry_msgs::WrenchStamped::ConstPtr&) {}
+
 TEST(CoordinatorRos, FliesTheWholeStackToTheGoal) {
   ros::NodeHandle nh, pnh("~");
   std::string scenario_path;
@@ -45,6 +48,14 @@ TEST(CoordinatorRos, FliesTheWholeStackToTheGoal) {
   }
   ros::Subscriber a = nh.subscribe("rattle/status", 50, OnStatus);
   ros::Subscriber b = nh.subscribe("loc/truth/pose", 50, OnTruth);
+  // The coordinator's first phase is published once: the simulator starts only when this node listens
+  // (its ~wait_for_truth_subscribers counts the subscription below), and this node subscribes there only
+  // once the manager's rattle/status is connected, so a slow start cannot lose GLOBAL_PLANNING.
+  const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (ros::ok() && a.getNumPublishers() == 0 && ros::WallTime::now() < connect_deadline)
+    ros::WallDuration(0.01).sleep();
+  ASSERT_GT(a.getNumPublishers(), 0u) << "no rattle/status publisher after 60 s";
+  ros::Subscriber c = nh.subscribe("sim/applied_wrench", 1, OnWrench);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(240.0);
   bool finished = false;
   while (ros::ok() && ros::WallTime::now() < deadline && !finished) {
