@@ -185,6 +185,26 @@ class Summary(unittest.TestCase):
                           for m, s in (("informative", 0.01), ("non-informative", 0.04))]}
         self.assertAlmostEqual(missions.family_report(rows)["sigma_ratio"]["izz"], 0.25)
 
+    def test_the_information_effect_is_judged_draw_by_draw_and_like_with_like(self):
+        def run(mode, seed, s, done_at):
+            return {"mode": mode, "seed": seed, "summary": {
+                "collisions": 0, "reached_goal": True, "coordinator": {"done_at_s": done_at},
+                "sigma_at_goal": {"ixx": s, "iyy": s, "izz": s}}}
+        campaign = {"draws": {"1": {"payload": False}, "2": {"payload": False},
+                              "3": {"payload": True, "grasps_s": [80.0]}, "4": {"payload": True, "grasps_s": [50.0]}},
+                    "runs": [run("informative", 1, 0.01, 60.0), run("non-informative", 1, 0.04, 50.0),
+                             run("informative", 2, 0.02, 60.0), run("non-informative", 2, 0.02, 50.0),
+                             # the grasp at 80 s came before the informative run's end only: left out
+                             run("informative", 3, 9.0, 81.0), run("non-informative", 3, 0.001, 70.0),
+                             # both ended after the grasp at 50 s: compared
+                             run("informative", 4, 0.5, 90.0), run("non-informative", 4, 1.0, 70.0)]}
+        report = missions.family_report(campaign)
+        self.assertEqual(report["sigma_pairs"], 3)
+        self.assertEqual(report["sigma_pairs_left_out"], [3])
+        self.assertAlmostEqual(report["sigma_ratio"]["izz"], (0.25 * 1.0 * 0.5) ** (1.0 / 3.0))
+        # the ratio of the mean sigmas over every draw is still there, and is the few largest sigmas' statistic
+        self.assertAlmostEqual(report["sigma_ratio_all_draws"]["izz"], (0.01 + 0.02 + 9.0 + 0.5) / (0.04 + 0.02 + 0.001 + 1.0))
+
     def test_leaving_the_bounds_is_measured(self):
         data = _data([0.0, 1.0, 2.0], [[0.5, 0.5, 0.5], [0.5, 0.5, -0.2], [0.5, 1.3, 0.5]], [])
         got = summary.bounds_excursion(data, {"bounds": {"min": [0, 0, 0], "max": [1, 1, 1]}})

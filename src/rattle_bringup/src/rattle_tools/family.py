@@ -441,6 +441,7 @@ def describe(text, route=None):
     return {"obstacles": len(text.get("obstacles") or []),
             "distance_m": float(np.linalg.norm(np.array(text["goal"]["position"]) - np.array(text["start"]["position"]))),
             "payload": any(e.get("type") == "attach_payload" for e in events),
+            "grasps_s": sorted(float(e["t"]) for e in events if e.get("type") == "attach_payload"),
             "astronaut": any(e.get("type") == "add_obstacle" for e in events),
             "mass": truth.get("mass"), "noise_process": (text.get("noise") or {}).get("process"),
             "route": route}

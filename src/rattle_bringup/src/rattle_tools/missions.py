@@ -12,6 +12,7 @@ import os
 import re
 
 import numpy as np
+import yaml
 
 FAMILIES = ("passage", "slalom", "corridor", "cluttered_node")
 _NEEDS = re.compile(r"flying needs ([0-9.]+) m")
@@ -72,7 +73,8 @@ def family_report(campaign):
                          "ticks": tube.get("ticks") or 0, "inside": tube.get("true_error_inside_fraction"),
                          "infeasible_moving_ticks": tube.get("infeasible_moving_ticks"),
                          # the information effect is judged where the mission ended: at the goal when reached
-                         "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma")})
+                         "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma"),
+                         "grasps_before_end": _grasps_before_end(summary, draws.get(str(r["seed"])))})
         n = len(rows)
         goal = sum(r["outcome"] == "goal" for r in rows)
         refused = sum(r["outcome"] == "refused" for r in rows)
@@ -92,9 +94,49 @@ def family_report(campaign):
             "failures": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "failed"],
             "refusals": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "refused"],
         }
+        out[mode]["rows"] = rows
     info, non = out["informative"]["final_sigma_mean"], out["non-informative"]["final_sigma_mean"]
-    out["sigma_ratio"] = {p: (info[p] / non[p] if info[p] and non[p] else None) for p in INERTIAS}
+    out["sigma_ratio_all_draws"] = {p: (info[p] / non[p] if info[p] and non[p] else None) for p in INERTIAS}
+    # Judged draw by draw, the same robot and scene in both modes: the ratio of the two final sigmas, and over
+    # the draws their geometric mean (ratios average in the log). A mean of sigmas would be the statistic of
+    # the few largest: runs that ended just after a grasp re-inflated the covariance. And like with like: a
+    # draw whose grasp came before one mode's end and after the other's compares a covariance just
+    # re-inflated with one that had the whole flight (an informative run is slower, so it meets a late grasp
+    # more often). Those draws are left out, and counted.
+    pairs = {}
+    for mode in ("informative", "non-informative"):
+        for r in out[mode].pop("rows"):
+            pairs.setdefault(r["draw"], {})[mode] = r
+    same = [p for p in pairs.values() if len(p) == 2 and p["informative"]["grasps_before_end"] is not None and
+            p["informative"]["grasps_before_end"] == p["non-informative"]["grasps_before_end"]]
+    out["sigma_pairs"] = len(same)
+    out["sigma_pairs_left_out"] = sorted(d for d, p in pairs.items() if not any(p is q for q in same))
+    ratio = {}
+    for p in INERTIAS:
+        logs = []
+        for q in same:
+            a, b = (q["informative"]["sigma"] or {}).get(p), (q["non-informative"]["sigma"] or {}).get(p)
+            if a and b and math.isfinite(a) and math.isfinite(b) and a > 0 and b > 0:
+                logs.append(math.log(a / b))
+        ratio[p] = math.exp(float(np.mean(logs))) if logs else None
+    out["sigma_ratio"] = ratio
     return out
+
+
+def _grasps_before_end(summary, draw):
+    """How many of the draw's grasps had happened when the run ended (at DONE, else at the end of the run);
+    None when unknown."""
+    if summary is None:
+        return None
+    grasps = (draw or {}).get("grasps_s")
+    if grasps is None:
+        return 0 if not (draw or {}).get("payload") else None
+    end = ((summary.get("coordinator") or {}).get("done_at_s"))
+    if end is None:
+        end = summary.get("sim_time_s")
+    if end is None:
+        return None
+    return sum(1 for t in grasps if t <= end)
 
 
 def _mean(values):
@@ -106,6 +148,12 @@ def load_campaign(folder):
     """campaign.json of a finished campaign, each run with its summary."""
     with open(os.path.join(folder, "campaign.json")) as f:
         campaign = json.load(f)
+    for seed, draw in (campaign.get("draws") or {}).items():
+        path = os.path.join(folder, "draws", "draw_%s.yaml" % seed)
+        if "grasps_s" not in draw and os.path.isfile(path):  # a campaign from before describe() kept them
+            with open(path) as f:
+                events = (yaml.safe_load(f) or {}).get("events") or []
+            draw["grasps_s"] = sorted(float(e["t"]) for e in events if e.get("type") == "attach_payload")
     for r in campaign["runs"]:
         path = os.path.join(folder, r["folder"], "summary.json")
         r["summary"] = json.load(open(path)) if os.path.isfile(path) else None
@@ -126,6 +174,13 @@ def markdown(reports):
                 _fmt2(m["median_time_over_lower_bound"]), _fmt2(m["median_replans"]),
                 ", ".join(_fmt2(ratio[p]) for p in INERTIAS) if mode == "informative" else ""))
     lines.append("")
+    for name, rep in reports.items():
+        left = rep.get("sigma_pairs_left_out") or []
+        lines.append("- %s: sigma ratio (geometric mean over draws) on %d draws%s; the ratio of the mean sigmas "
+                     "over every draw %s" % (
+            name, rep.get("sigma_pairs", 0),
+            " (left out, a grasp between the two modes' ends or no end: %s)" % ", ".join(map(str, left)) if left else "",
+            ", ".join(_fmt2(rep["sigma_ratio_all_draws"][p]) for p in INERTIAS)))
     for name, rep in reports.items():
         for mode in ("informative", "non-informative"):
             for kind in ("failures", "refusals"):
