@@ -8,36 +8,51 @@
 namespace rattle {
 namespace {
 
-constexpr int kMaxBisections = 200;
+constexpr int kMaxIterations = 200;
 
-// Root s of sum_i (r_i z_i / (s + r_i))^2 = 1 by bisection; F is strictly decreasing for s > -1
-// when the last z is positive (r sorted with r_last = 1 the smallest).
+// Root s of F(s) = sum_i (r_i z_i / (s + r_i))^2 - 1 = 0 (r sorted with r_last = 1 the smallest, the last z
+// positive). F is strictly decreasing and convex for s > -1, so Newton's method from the left of the root
+// climbs to it monotonically (each tangent lies below F); the bracket [s0, s1] with F(s0) >= 0 >= F(s1)
+// guards against rounding, a bisection taking any step that would leave it. A few iterations where
+// bisection to the last bit took some sixty.
 template <int N>
-double BisectRoot(const std::array<double, N>& r, const std::array<double, N>& z, double g) {
+double NewtonRoot(const std::array<double, N>& r, const std::array<double, N>& z, double g) {
   std::array<double, N> n;
   double nsq = 0.0;
   for (int i = 0; i < N; ++i) {
     n[i] = r[i] * z[i];
     nsq += n[i] * n[i];
   }
-  double s0 = z[N - 1] - 1.0;
-  double s1 = g < 0.0 ? 0.0 : std::sqrt(nsq) - 1.0;
-  double s = 0.0;
-  for (int it = 0; it < kMaxBisections; ++it) {
-    s = 0.5 * (s0 + s1);
-    if (s == s0 || s == s1) break;
-    double f = -1.0;
+  // A lower bound of the root to start from (F(s0) >= 0): each term alone reaches 1 at r_i (z_i - 1), and
+  // all of them with the largest r at sqrt(nsq) - r_0.
+  double s0 = std::sqrt(nsq) - r[0];
+  for (int i = 0; i < N; ++i) s0 = std::max(s0, r[i] * (z[i] - 1.0));
+  double s1 = g < 0.0 ? 0.0 : std::sqrt(nsq) - 1.0;  // F(s1) <= 0
+  double s = s0;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    double f = -1.0, df = 0.0;
     for (int i = 0; i < N; ++i) {
-      const double ratio = n[i] / (s + r[i]);
+      const double inv = 1.0 / (s + r[i]);
+      const double ratio = n[i] * inv;
       f += ratio * ratio;
+      df -= 2.0 * ratio * ratio * inv;
     }
     if (f > 0.0) {
       s0 = s;
     } else if (f < 0.0) {
       s1 = s;
     } else {
-      break;
+      return s;
     }
+    double next = df < 0.0 ? s - f / df : 0.5 * (s0 + s1);
+    if (!(next >= s0 && next <= s1)) next = 0.5 * (s0 + s1);
+    // The closest point is x_i = r_i y_i / (s + r_i): a step below 1e-12 of the smallest s + r_i (the last)
+    // moves it by less than that share, and with quadratic convergence the error left is smaller still.
+    if (std::abs(next - s) <= 1e-12 * (next + r[N - 1]) ||
+        s1 - s0 <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(s))) {
+      return next;
+    }
+    s = next;
   }
   return s;
 }
@@ -50,7 +65,7 @@ double DistanceEllipse(double e0, double e1, double y0, double y1, double* x0, d
       const double g = z0 * z0 + z1 * z1 - 1.0;
       if (g != 0.0) {
         const double r0 = (e0 / e1) * (e0 / e1);
-        const double s = BisectRoot<2>({r0, 1.0}, {z0, z1}, g);
+        const double s = NewtonRoot<2>({r0, 1.0}, {z0, z1}, g);
         *x0 = r0 * y0 / (s + r0);
         *x1 = y1 / (s + 1.0);
       } else {
@@ -86,7 +101,7 @@ double DistanceEllipsoidSorted(const std::array<double, 3>& e, const std::array<
         const double g = z[0] * z[0] + z[1] * z[1] + z[2] * z[2] - 1.0;
         if (g != 0.0) {
           const std::array<double, 3> r = {(e[0] / e[2]) * (e[0] / e[2]), (e[1] / e[2]) * (e[1] / e[2]), 1.0};
-          const double s = BisectRoot<3>(r, z, g);
+          const double s = NewtonRoot<3>(r, z, g);
           for (int i = 0; i < 3; ++i) xo[i] = r[i] * y[i] / (s + r[i]);
         } else {
           xo = y;

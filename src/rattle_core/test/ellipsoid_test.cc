@@ -1,3 +1,4 @@
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,6 +75,48 @@ TEST(Ellipsoid, MatchesBruteForceOutsideAndInside) {
     EXPECT_NEAR((closest - e.center).cwiseQuotient(e.semi_axes).norm(), 1.0, 1e-9);
     EXPECT_NEAR((closest - p).norm(), std::abs(d), 1e-9);
     EXPECT_EQ(d < 0, e.Contains(p));
+  }
+}
+
+// The root solve's answer is the true nearest point for many shapes and points (flat and needle-like
+// ellipsoids, points far away, near the surface, near an axis): on the surface, with p - x along the
+// surface normal at x, and never farther than a brute-force sample of the surface.
+TEST(Ellipsoid, TheNearestPointIsOnTheSurfaceAlongItsNormal) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> axis(0.01, 2.0), unit(-1.0, 1.0), scale(0.0, 1.0);
+  for (int trial = 0; trial < 3000; ++trial) {
+    Ellipsoid e;
+    e.center << unit(rng), unit(rng), unit(rng);
+    e.semi_axes << axis(rng), axis(rng), axis(rng);
+    Eigen::Vector3d dir(unit(rng), unit(rng), unit(rng));
+    if (trial % 5 == 0) dir(trial % 3) *= 1e-7;  // near a principal plane
+    const double reach = trial % 7 == 0 ? 50.0 : 3.0 * scale(rng);
+    const Eigen::Vector3d p = e.center + reach * dir.cwiseProduct(e.semi_axes);
+    Eigen::Vector3d x;
+    const double d = e.SignedDistance(p, &x);
+    ASSERT_TRUE(std::isfinite(d)) << "trial " << trial;
+    // On the surface to a micrometre (near a principal plane of a flat ellipsoid the closest point is
+    // ill-conditioned: up to 2e-7 m off it, with bisection to the last bit as with Newton's method).
+    const Eigen::Vector3d u = (x - e.center).cwiseQuotient(e.semi_axes);
+    const double off_surface = std::abs(u.squaredNorm() - 1.0) /
+                               (2.0 * (x - e.center).cwiseQuotient(e.semi_axes.cwiseProduct(e.semi_axes)).norm());
+    EXPECT_LT(off_surface, 1e-6) << "trial " << trial;
+    EXPECT_NEAR((x - p).norm(), std::abs(d), 1e-9 * std::max(1.0, std::abs(d))) << "trial " << trial;
+    const Eigen::Vector3d normal = (x - e.center).cwiseQuotient(e.semi_axes.cwiseProduct(e.semi_axes)).normalized();
+    if (std::abs(d) > 1e-6) {
+      EXPECT_LT(normal.cross((p - x).normalized()).norm(), 1e-6) << "trial " << trial << " d " << d;
+    }
+    // No surface point of a coarse sample is nearer (inside, the nearest of the stationary points).
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 40; ++i) {
+      for (int j = 0; j < 80; ++j) {
+        const double th = M_PI * i / 40, ph = M_PI * j / 40;
+        const Eigen::Vector3d q(e.semi_axes.x() * std::sin(th) * std::cos(ph),
+                                e.semi_axes.y() * std::sin(th) * std::sin(ph), e.semi_axes.z() * std::cos(th));
+        sampled = std::min(sampled, (e.center + q - p).norm());
+      }
+    }
+    EXPECT_LE(std::abs(d), sampled + 1e-9) << "trial " << trial;
   }
 }
 

@@ -12,14 +12,18 @@ namespace {
 constexpr double kInf = 1e20;  // Ipopt's infinity
 constexpr double kPaperRegularisation = 1e-6;  // info_form "paper": share of the estimate's information kept
 
-// Gradient of the signed distance from r to the ellipsoid: the unit vector from the nearest surface
+// The signed distance from r to the ellipsoid, and its gradient: the unit vector from the nearest surface
 // point (outward also inside); on the surface itself, the surface normal.
-Eigen::Vector3d DistanceGradient(const rattle::Ellipsoid& o, const Eigen::Vector3d& r) {
+double DistanceAndGradient(const rattle::Ellipsoid& o, const Eigen::Vector3d& r, Eigen::Vector3d* gradient) {
   Eigen::Vector3d closest;
   const double d = o.SignedDistance(r, &closest);
   const Eigen::Vector3d delta = r - closest;
-  if (delta.norm() > 1e-12) return (d >= 0.0 ? 1.0 : -1.0) * delta.normalized();
-  return (r - o.center).cwiseQuotient(o.semi_axes.cwiseProduct(o.semi_axes)).normalized();
+  if (delta.norm() > 1e-12) {
+    *gradient = (d >= 0.0 ? 1.0 : -1.0) * delta.normalized();
+  } else {
+    *gradient = (r - o.center).cwiseQuotient(o.semi_axes.cwiseProduct(o.semi_axes)).normalized();
+  }
+  return d;
 }
 
 // s <- A_rot s for the rotational block of a step Jacobian and a sensitivity d[q; omega; psi_w] / d tau_j,
@@ -89,6 +93,9 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
     node_row_[k + 1] = node_row_[k] + static_cast<int>(node_obstacles_[k].size() + 2 + node_axes_[k].size() +
                                                        node_rest_obstacles_[k].size() + node_rest_axes_[k].size());
   }
+  row_rollout_.assign(node_row_[n_ + 1], 0);
+  row_distance_.assign(node_row_[n_ + 1], 0.0);
+  row_gradient_.assign(node_row_[n_ + 1], Eigen::Vector3d::Zero());
   RelaxForStart();
   row_torque_.assign(node_row_[n_ + 1], 0);
   for (int k = 1; k <= n_; ++k) row_torque_[node_row_[k] + node_obstacles_[k].size() + 1] = 1;
@@ -276,6 +283,7 @@ void LocalNlp::Forward(const Eigen::VectorXd& x, bool jacobians) {
   last_x_ = x;
   have_rollout_ = true;
   have_jacobians_ = jacobians;
+  ++rollout_;  // the rows' cached distances were another point's
   const auto scale = InputScale();
   ZVec<double>& z0 = z_[0];
   z0.setZero();
@@ -510,6 +518,15 @@ Eigen::VectorXd LocalNlp::WithinStoppingRows(const Eigen::VectorXd& x) {
   return blend(low);
 }
 
+double LocalNlp::RowDistance(int row, int j, const Eigen::Vector3d& p, const Eigen::Vector3d** gradient) {
+  if (row_rollout_[row] != rollout_) {
+    row_distance_[row] = DistanceAndGradient(p_.obstacles[j], p, &row_gradient_[row]);
+    row_rollout_[row] = rollout_;
+  }
+  if (gradient) *gradient = &row_gradient_[row];
+  return row_distance_[row];
+}
+
 void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
   Forward(x, false);
   g->resize(num_constraints());
@@ -519,7 +536,7 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
     for (int c = 0; c < n_obs; ++c) {
       const int j = node_obstacles_[k][c];
-      (*g)(row0 + c) = p_.obstacles[j].SignedDistance(r) - Rho(j);
+      (*g)(row0 + c) = RowDistance(row0 + c, j, r) - Rho(j);
     }
     (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
     (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;
@@ -527,7 +544,10 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     if (node_rest_obstacles_[k].empty() && node_rest_axes_[k].empty()) continue;
     const Eigen::Vector3d rest = RestPoint(r, z_[k].segment<3>(kZv));
     int row = RestRow(k);
-    for (int j : node_rest_obstacles_[k]) (*g)(row++) = p_.obstacles[j].SignedDistance(rest) - Rho(j);
+    for (int j : node_rest_obstacles_[k]) {
+      (*g)(row) = RowDistance(row, j, rest) - Rho(j);
+      ++row;
+    }
     for (int axis : node_rest_axes_[k]) (*g)(row++) = rest(axis);
   }
 }
@@ -540,8 +560,10 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
   for (int k = 1; k <= n_; ++k) {
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
     // Exact for the constant-force step: dr_k/dF_j = (k - j - 1/2) dt^2 / m, dv_k/dF_j = dt / m.
-    for (int j : node_obstacles_[k]) {
-      const Eigen::Vector3d dg_dr = DistanceGradient(p_.obstacles[j], r);
+    for (std::size_t c = 0; c < node_obstacles_[k].size(); ++c) {
+      const Eigen::Vector3d* gradient;
+      RowDistance(node_row_[k] + static_cast<int>(c), node_obstacles_[k][c], r, &gradient);
+      const Eigen::Vector3d dg_dr = *gradient;
       for (int jj = 0; jj < k; ++jj) {
         const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
         for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * c;
@@ -567,8 +589,11 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
     // Stopping rows: d rest_i / dF_j,i = dr_k,i/dF_j + slope_i dv_k,i/dF_j.
     const Eigen::Vector3d rest = RestPoint(r, v);
     const Eigen::Vector3d slope = RestPointSlope(v);
+    int row = RestRow(k);
     for (int j : node_rest_obstacles_[k]) {
-      const Eigen::Vector3d dg_dr = DistanceGradient(p_.obstacles[j], rest);
+      const Eigen::Vector3d* gradient;
+      RowDistance(row++, j, rest, &gradient);
+      const Eigen::Vector3d dg_dr = *gradient;
       for (int jj = 0; jj < k; ++jj) {
         const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
         for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * (c + slope(i) * dt / mass_ * fs);
@@ -643,7 +668,11 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
         const Eigen::Vector3d rest = RestPoint(z_[k].segment<3>(kZr), v);
         Eigen::Vector3d weight = Eigen::Vector3d::Zero();
         int row = RestRow(k);
-        for (int j : node_rest_obstacles_[k]) weight += lambda(row++) * DistanceGradient(p_.obstacles[j], rest);
+        for (int j : node_rest_obstacles_[k]) {
+          const Eigen::Vector3d* gradient;
+          RowDistance(row, j, rest, &gradient);
+          weight += lambda(row++) * *gradient;
+        }
         for (int axis : node_rest_axes_[k]) weight(axis) += lambda(row++);
         for (int i = 0; i < 3; ++i) {
           const double curvature = weight(i) * ((v(i) > 0.0) - (v(i) < 0.0)) / heavy_accel_;

@@ -5,6 +5,7 @@
 // the derivatives can be tested against finite differences on their own.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "rattle_planner/local_model.h"
@@ -160,6 +161,14 @@ class LocalNlp {
   double info_cost_ = 0.0;
   Eigen::VectorXd last_x_;  // point of the cached rollout
   bool have_rollout_ = false, have_jacobians_ = false;
+  // Each obstacle row's signed distance (before Rho) and its gradient, computed once per rollout: the
+  // constraints, their Jacobian and the Hessian's stopping-row curvature are asked for at the same point in
+  // turn, and the ellipsoid distance is the rows' main cost. Valid where row_rollout_[row] == rollout_.
+  double RowDistance(int row, int j, const Eigen::Vector3d& p, const Eigen::Vector3d** gradient = nullptr);
+  std::uint64_t rollout_ = 0;
+  std::vector<std::uint64_t> row_rollout_;
+  std::vector<double> row_distance_;
+  std::vector<Eigen::Vector3d> row_gradient_;
 };
 
 }  // namespace rattle_planner
