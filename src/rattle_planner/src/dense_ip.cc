@@ -69,10 +69,42 @@ void DenseIpSolver::Setup(SmallNlp* nlp) {
   w_.resize(m_);
   jac_values_.resize(nlp->num_jacobian_nonzeros());
   hess_values_.resize(n_ * (n_ + 1) / 2);
-  jac_.resize(m_, n_);
   h_.resize(n_, n_);
   k_.resize(n_, n_);
-  scaled_jac_.resize(m_, n_);
+  BuildRows(nlp->jacobian_rows(), nlp->jacobian_cols());
+}
+
+void DenseIpSolver::BuildRows(const std::vector<int>& rows, const std::vector<int>& cols) {
+  const int nnz = static_cast<int>(rows.size());
+  // The entries bucketed by row (counting sort), then each row's by column (insertion sort: the rows come
+  // nearly in order), equal columns sharing a slot.
+  fill_.assign(m_ + 1, 0);
+  for (int e = 0; e < nnz; ++e) ++fill_[rows[e] + 1];
+  for (int r = 0; r < m_; ++r) fill_[r + 1] += fill_[r];
+  entry_order_.resize(nnz);
+  row_start_.assign(fill_.begin(), fill_.end());  // the buckets' starts, for now
+  for (int e = 0; e < nnz; ++e) entry_order_[fill_[rows[e]]++] = e;
+  entry_slot_.resize(nnz);
+  slot_col_.clear();
+  for (int r = 0; r < m_; ++r) {
+    const int begin = row_start_[r], end = row_start_[r + 1];
+    for (int a = begin + 1; a < end; ++a) {
+      const int e = entry_order_[a];
+      int b = a;
+      for (; b > begin && cols[entry_order_[b - 1]] > cols[e]; --b) entry_order_[b] = entry_order_[b - 1];
+      entry_order_[b] = e;
+    }
+    row_start_[r] = static_cast<int>(slot_col_.size());
+    for (int a = begin; a < end; ++a) {
+      const int e = entry_order_[a];
+      if (static_cast<int>(slot_col_.size()) == row_start_[r] || slot_col_.back() != cols[e]) {
+        slot_col_.push_back(cols[e]);
+      }
+      entry_slot_[e] = static_cast<int>(slot_col_.size()) - 1;
+    }
+  }
+  row_start_[m_] = static_cast<int>(slot_col_.size());
+  slot_value_.resize(static_cast<Eigen::Index>(slot_col_.size()));
 }
 
 double DenseIpSolver::Violation(const Eigen::VectorXd& c) const {
@@ -86,11 +118,9 @@ bool DenseIpSolver::Evaluate(SmallNlp* nlp, bool derivatives) {
     nlp->ObjectiveAndGradient(x_.data(), grad_.data());
     grad_ *= obj_scale_;
     nlp->JacobianValues(x_.data(), jac_values_.data());
-    jac_.setZero();
-    const auto& rows = nlp->jacobian_rows();
-    const auto& cols = nlp->jacobian_cols();
-    for (int e = 0; e < jac_values_.size(); ++e) jac_(rows[e], cols[e]) += jac_values_(e);
-    if (!grad_.allFinite() || !jac_.allFinite()) return false;
+    slot_value_.setZero();
+    for (int e = 0; e < jac_values_.size(); ++e) slot_value_(entry_slot_[e]) += jac_values_(e);
+    if (!grad_.allFinite() || !slot_value_.allFinite()) return false;
   }
   nlp->Constraints(x_.data(), g_.data());
   for (int i = 0; i < p_; ++i) {
@@ -120,9 +150,17 @@ void DenseIpSolver::Direction() {
       rhs_(q.index) -= q.sign * ti;
     }
   }
-  rhs_.noalias() -= jac_.transpose() * t;
+  for (int r = 0; r < m_; ++r) {  // rhs -= J^T t
+    const double tr = t(r);
+    if (tr == 0.0) continue;
+    for (int a = row_start_[r]; a < row_start_[r + 1]; ++a) rhs_(slot_col_[a]) -= slot_value_(a) * tr;
+  }
   dx_ = llt_.solve(rhs_);
-  row_scratch_.noalias() = jac_ * dx_;
+  for (int r = 0; r < m_; ++r) {  // J dx
+    double v = 0.0;
+    for (int a = row_start_[r]; a < row_start_[r + 1]; ++a) v += slot_value_(a) * dx_(slot_col_[a]);
+    row_scratch_(r) = v;
+  }
   for (int i = 0; i < p_; ++i) {
     const Inequality& q = ineq_[i];
     const double a_dx = q.sign * (i < p_rows_ ? row_scratch_(q.index) : dx_(q.index));
@@ -198,7 +236,11 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
       }
       rp_(i) = i < p_rows_ ? c_(i) - s_(i) : 0.0;
     }
-    rd_.noalias() += jac_.transpose() * lambda_;  // - sum_rows sign y J_r = + J^T lambda
+    for (int r = 0; r < m_; ++r) {  // - sum_rows sign y J_r = + J^T lambda
+      const double l = lambda_(r);
+      if (l == 0.0) continue;
+      for (int a = row_start_[r]; a < row_start_[r + 1]; ++a) rd_(slot_col_[a]) += slot_value_(a) * l;
+    }
     const double violation = Violation(c_);
     const double compl_max = (s_.array() * y_.array()).maxCoeff();
     const double scale_d = std::max(100.0, y_.lpNorm<1>() / std::max(1, p_ + n_)) / 100.0;
@@ -247,8 +289,16 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
         k_(ineq_[i].index, ineq_[i].index) += d;
       }
     }
-    scaled_jac_ = w_.cwiseSqrt().asDiagonal() * jac_;
-    k_.selfadjointView<Eigen::Lower>().rankUpdate(scaled_jac_.transpose(), 1.0);
+    for (int r = 0; r < m_; ++r) {  // += J^T diag(w) J, row by row over its slots (the lower triangle)
+      const double wr = w_(r);
+      if (wr == 0.0) continue;
+      const int begin = row_start_[r], end = row_start_[r + 1];
+      for (int b = begin; b < end; ++b) {
+        const double vb = wr * slot_value_(b);
+        double* column = k_.col(slot_col_[b]).data();
+        for (int a = b; a < end; ++a) column[slot_col_[a]] += slot_value_(a) * vb;
+      }
+    }
     double shift = 0.0;
     for (int attempt = 0;; ++attempt) {
       llt_.compute(k_);  // reads the lower triangle

@@ -92,7 +92,7 @@ class DenseIpSolver {
     double bound;
   };
   void Setup(SmallNlp* nlp);
-  bool Evaluate(SmallNlp* nlp, bool derivatives);  // at x_: c_, and with derivatives grad_, jac_
+  bool Evaluate(SmallNlp* nlp, bool derivatives);  // at x_: c_, and with derivatives grad_, slot_value_
   double Barrier(double f, const Eigen::VectorXd& s, double mu) const;  // f - mu sum log s
   // The condensed system's step for the residuals rc_ (complementarity), into dx_, ds_, dy_.
   void Direction();
@@ -107,8 +107,17 @@ class DenseIpSolver {
   Eigen::VectorXd x_lo_, x_hi_, g_lo_, g_hi_;
   Eigen::VectorXd x_, s_, y_, c_, g_, grad_, jac_values_, hess_values_, lambda_;
   Eigen::VectorXd rp_, rc_, rd_, w_, rhs_, dx_, ds_, dy_, trial_x_, trial_s_, row_scratch_;
-  Eigen::MatrixXd jac_, h_, k_, scaled_jac_;
+  Eigen::MatrixXd h_, k_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  // The Jacobian by rows, each row's structural columns once and ascending (a row of the local planner
+  // touches the inputs before its node only, a bound row one axis of them: J^T W J by rows costs the sum
+  // of the rows' nonzeros squared, a third or less of the dense product's, and J v their count).
+  void BuildRows(const std::vector<int>& rows, const std::vector<int>& cols);
+  std::vector<int> row_start_;  // row r's slots: [row_start_[r], row_start_[r + 1])
+  std::vector<int> slot_col_;   // column of each slot
+  std::vector<int> entry_slot_;  // slot of each structural entry (duplicates add up)
+  std::vector<int> entry_order_, fill_;  // scratch for BuildRows
+  Eigen::VectorXd slot_value_;
 };
 
 }  // namespace rattle_planner
