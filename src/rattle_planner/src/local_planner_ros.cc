@@ -43,6 +43,11 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
     // it stops on max_iterations (the retries' doubled) instead.
     if (lockstep_.on()) settings_.planner.time_limit = kDeterministicTimeLimit;
     planner_ = std::make_unique<LocalPlanner>(settings_.planner);
+    ReplanPolicySettings mass;
+    mass.mass_threshold = settings_.mass_replan_threshold;
+    mass.mass_min_interval = settings_.mass_replan_interval;
+    mass.stall_timeout = 0.0;
+    mass_replan_ = ReplanPolicy(mass);
   } catch (const std::exception& e) {
     config_error_ = e.what();
     *error = config_error_;
@@ -87,6 +92,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     theta_ = e.theta;
     sigma_ = e.sigma;
     if (e.model_change) model_change_t_ = t;
+    RequestForEstimate(e.theta(0), e.model_change, t);
   });
   obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
   tube_inputs_.ApplyDue(t, [&](const TubeTightening& tube) {
@@ -130,6 +136,23 @@ void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg
   theta_ = theta;
   sigma_ = sigma;
   if (msg->model_change) model_change_t_ = msg->header.stamp.toSec();
+  RequestForEstimate(theta(0), msg->model_change != 0, msg->header.stamp.toSec());
+  if (requested_) wake_.notify_one();
+}
+
+void LocalPlannerRos::RequestForEstimate(double mass, bool model_change, double t) {
+  if (requested_ || !mass_replan_.has_plan()) return;
+  if (!model_change && mass_replan_.OnMass(mass, t) != ReplanTrigger::kMass) return;
+  char why[96];
+  if (model_change) {
+    std::snprintf(why, sizeof(why), "model change");
+  } else {
+    std::snprintf(why, sizeof(why), "mass estimate changed: %.3f -> %.3f kg", mass_replan_.plan_mass(), mass);
+  }
+  request_reason_ = why;
+  requested_ = true;
+  plan_now_ = true;  // from where the robot is: the plan in force was made for the other mass
+  mass_replan_.OnFailed(t);  // the interval counts from this request
 }
 
 void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
@@ -325,6 +348,7 @@ void LocalPlannerRos::Worker() {
       retry_planner = std::make_unique<LocalPlanner>(s);
     }
     const LocalPlanner& solver = retry_planner ? *retry_planner : *planner_;
+    const double made_at = state_stamp_.toSec();  // for the mass trigger's interval (t0 is plan_lead ahead)
     lock.unlock();
 
     const LocalPlanResult result = solver.Plan(problem);
@@ -395,6 +419,7 @@ void LocalPlannerRos::Worker() {
     previous_inputs_ = result.inputs;
     previous_states_ = result.states;
     previous_stamp_ = stamp;
+    mass_replan_.OnPlanned(problem.theta(0), made_at);
     const std::uint32_t id = ++plan_id_;
     if (result.start_violation > 0.0) ++starts_inside_margin_;
     char inside[96] = "";

@@ -86,6 +86,8 @@ LocalPlannerNodeSettings LoadLocalPlannerNodeSettings(const YAML::Node& params, 
   table.Add("fault_after_failures", &s.fault_after_failures, Range::Between(1, 100));
   table.Add("relearn_wait", &s.relearn_wait, Range::AtLeast(0.0));
   table.Add("replan_on_redetection", &s.replan_on_redetection);
+  table.Add("mass_replan_threshold", &s.mass_replan_threshold, Range::Positive());
+  table.Add("mass_replan_interval", &s.mass_replan_interval, Range::NonNegative());
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
   if (!(s.plan_lead < s.replan_period)) throw SettingsError(table.Path("plan_lead"), "must be below replan_period");

@@ -33,6 +33,7 @@
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/node_settings.h"
+#include "rattle_planner/replan_policy.h"
 
 namespace rattle_planner {
 
@@ -73,6 +74,9 @@ class LocalPlannerRos {
   GlobalPlan global_;
   ros::Time global_stamp_;
   bool plan_now_ = false;  // the next plan starts from the current state (an obstacle appeared)
+  ReplanPolicy mass_replan_;  // the mass the plan in force was made with, and when to plan again for a new one
+  // A replan now when the estimate at time t moved from the plan's mass, or with a model change.
+  void RequestForEstimate(double mass, bool model_change, double t);
   double global_progress_ = 0.0;  // plan time on global_ the last local plan started from [s]
   std::uint32_t global_id_ = 0;
   std::vector<rattle::Ellipsoid> obstacles_;

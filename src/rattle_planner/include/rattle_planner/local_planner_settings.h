@@ -47,7 +47,9 @@ struct LocalPlannerSettings {
   // half the box without a tube), not the plan's.
   double payload_max = 10.0;     // [kg]
   double brake_force = 0.033;    // per axis [N] (LocalSettingsFromScenario: half robot.force_limit's least)
-  double brake_reaction = 0.5;   // [s]
+  // The reaction covers the estimator's detection of the grasp: 1.4-3.4 s after a 10 kg grasp in
+  // rattle faults' payload_10kg seeds 1-10 (at 0.5 s, seed 3 left the bounds by 0.8-3.5 cm).
+  double brake_reaction = 3.0;   // [s]
   // A perceived obstacle (Ellipsoid::perceived: the robot sees it in its navigation frame, where the slow
   // navigation bias cancels) needs this much less margin than the others [m] (the node sets it from
   // rattle/tube: the bias's share of Z less the perception's staleness).

@@ -95,6 +95,13 @@ struct LocalPlannerNodeSettings {
   // each starting plan_lead ahead on the last, carried the robot into the crew member's margin (5 collisions
   // in 50 runs); the relief keeps the shift's 1 cm either way.
   bool replan_on_redetection = false;
+  // Plan again at once when the mass estimate moved more than mass_replan_threshold (relative) from the
+  // mass the plan in force was made with (at most once per mass_replan_interval), or the estimator reports
+  // a model change: a plan made for the old mass brakes too late for the new one. After a 10 kg grasp
+  // flying at 0.029 m/s toward the bounds 0.39 m away (rattle faults' payload_10kg, seed 3), the next
+  // replan period came 7 s later, from 0.13 m: the braking fallback carried the robot 3.5 cm out.
+  double mass_replan_threshold = 0.1;
+  double mass_replan_interval = 2.0;  // [s sim time]
 };
 
 // Whether `streak` unsolved local plans in a row end the mission, `since_change` s after the estimator's
