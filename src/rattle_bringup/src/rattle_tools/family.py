@@ -511,9 +511,12 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius):
         if placement in ("on_path", "beside_path"):
             centre = start + line * rng.uniform(0.35, 0.75)
             if placement == "beside_path":
+                # 0.1-0.25 m beside a robot on the straight line: inside or near the planners' margin, never on
+                # the robot, whose path strays from the line (with 0-0.15 m, fresh passage draw 505's crew
+                # member appeared 1.4 cm into a robot 5.5 cm off the line).
                 side = np.cross(direction, [0.0, 0.0, 1.0])
                 side = side / max(np.linalg.norm(side), 1e-9) * (1 if rng.uniform() < 0.5 else -1)
-                centre = centre + side * (float(np.max(axes[:2])) + radius + rng.uniform(0.0, 0.15))
+                centre = centre + side * (float(np.max(axes[:2])) + radius + rng.uniform(0.1, 0.25))
             centre = np.clip(centre, lo, hi)
         else:
             centre = rng.uniform(lo, hi)
