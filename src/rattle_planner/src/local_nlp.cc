@@ -518,12 +518,11 @@ Eigen::VectorXd LocalNlp::WithinStoppingRows(const Eigen::VectorXd& x) {
   return blend(low);
 }
 
-double LocalNlp::RowDistance(int row, int j, const Eigen::Vector3d& p, const Eigen::Vector3d** gradient) {
+double LocalNlp::RowDistance(int row, int j, const Eigen::Vector3d& p) {
   if (row_rollout_[row] != rollout_) {
     row_distance_[row] = DistanceAndGradient(p_.obstacles[j], p, &row_gradient_[row]);
     row_rollout_[row] = rollout_;
   }
-  if (gradient) *gradient = &row_gradient_[row];
   return row_distance_[row];
 }
 
@@ -561,9 +560,7 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
     const Eigen::Vector3d r = z_[k].segment<3>(kZr);
     // Exact for the constant-force step: dr_k/dF_j = (k - j - 1/2) dt^2 / m, dv_k/dF_j = dt / m.
     for (std::size_t c = 0; c < node_obstacles_[k].size(); ++c) {
-      const Eigen::Vector3d* gradient;
-      RowDistance(node_row_[k] + static_cast<int>(c), node_obstacles_[k][c], r, &gradient);
-      const Eigen::Vector3d dg_dr = *gradient;
+      const Eigen::Vector3d& dg_dr = RowGradient(node_row_[k] + static_cast<int>(c), node_obstacles_[k][c], r);
       for (int jj = 0; jj < k; ++jj) {
         const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
         for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * c;
@@ -591,9 +588,7 @@ void LocalNlp::JacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd* values)
     const Eigen::Vector3d slope = RestPointSlope(v);
     int row = RestRow(k);
     for (int j : node_rest_obstacles_[k]) {
-      const Eigen::Vector3d* gradient;
-      RowDistance(row++, j, rest, &gradient);
-      const Eigen::Vector3d dg_dr = *gradient;
+      const Eigen::Vector3d& dg_dr = RowGradient(row++, j, rest);
       for (int jj = 0; jj < k; ++jj) {
         const double c = (k - jj - 0.5) * dt * dt / mass_ * fs;
         for (int i = 0; i < 3; ++i) (*values)(idx++) = dg_dr(i) * (c + slope(i) * dt / mass_ * fs);
@@ -669,9 +664,8 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
         Eigen::Vector3d weight = Eigen::Vector3d::Zero();
         int row = RestRow(k);
         for (int j : node_rest_obstacles_[k]) {
-          const Eigen::Vector3d* gradient;
-          RowDistance(row, j, rest, &gradient);
-          weight += lambda(row++) * *gradient;
+          weight += lambda(row) * RowGradient(row, j, rest);
+          ++row;
         }
         for (int axis : node_rest_axes_[k]) weight(axis) += lambda(row++);
         for (int i = 0; i < 3; ++i) {

@@ -434,6 +434,11 @@ def _finite_or_none(x):
     return float(x) if np.isfinite(x) else None
 
 
+def grasp_times(events):
+    """The times of a scenario's grasps (attach_payload events), ascending."""
+    return sorted(float(e["t"]) for e in events or [] if e.get("type") == "attach_payload")
+
+
 def describe(text, route=None):
     """What was drawn, in a few numbers (campaign.json's per-draw record); `route`: its route_info."""
     events = text.get("events") or []
@@ -441,7 +446,7 @@ def describe(text, route=None):
     return {"obstacles": len(text.get("obstacles") or []),
             "distance_m": float(np.linalg.norm(np.array(text["goal"]["position"]) - np.array(text["start"]["position"]))),
             "payload": any(e.get("type") == "attach_payload" for e in events),
-            "grasps_s": sorted(float(e["t"]) for e in events if e.get("type") == "attach_payload"),
+            "grasps_s": grasp_times(events),
             "astronaut": any(e.get("type") == "add_obstacle" for e in events),
             "mass": truth.get("mass"), "noise_process": (text.get("noise") or {}).get("process"),
             "route": route}

@@ -14,6 +14,8 @@ import re
 import numpy as np
 import yaml
 
+from rattle_tools import family
+
 FAMILIES = ("passage", "slalom", "corridor", "cluttered_node")
 _NEEDS = re.compile(r"flying needs ([0-9.]+) m")
 INERTIAS = ("ixx", "iyy", "izz")
@@ -152,8 +154,7 @@ def load_campaign(folder):
         path = os.path.join(folder, "draws", "draw_%s.yaml" % seed)
         if "grasps_s" not in draw and os.path.isfile(path):  # a campaign from before describe() kept them
             with open(path) as f:
-                events = (yaml.safe_load(f) or {}).get("events") or []
-            draw["grasps_s"] = sorted(float(e["t"]) for e in events if e.get("type") == "attach_payload")
+                draw["grasps_s"] = family.grasp_times((yaml.safe_load(f) or {}).get("events"))
     for r in campaign["runs"]:
         path = os.path.join(folder, r["folder"], "summary.json")
         r["summary"] = json.load(open(path)) if os.path.isfile(path) else None

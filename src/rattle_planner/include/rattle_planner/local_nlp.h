@@ -164,7 +164,11 @@ class LocalNlp {
   // Each obstacle row's signed distance (before Rho) and its gradient, computed once per rollout: the
   // constraints, their Jacobian and the Hessian's stopping-row curvature are asked for at the same point in
   // turn, and the ellipsoid distance is the rows' main cost. Valid where row_rollout_[row] == rollout_.
-  double RowDistance(int row, int j, const Eigen::Vector3d& p, const Eigen::Vector3d** gradient = nullptr);
+  double RowDistance(int row, int j, const Eigen::Vector3d& p);
+  const Eigen::Vector3d& RowGradient(int row, int j, const Eigen::Vector3d& p) {
+    RowDistance(row, j, p);
+    return row_gradient_[row];
+  }
   std::uint64_t rollout_ = 0;
   std::vector<std::uint64_t> row_rollout_;
   std::vector<double> row_distance_;
