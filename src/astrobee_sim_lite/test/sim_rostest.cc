@@ -196,10 +196,35 @@ Eigen::Matrix<double, 6, 1> AppliedAt(double t) {
   return w;
 }
 
-void ExpectAcceleration(double t0, double t1, const Eigen::Vector3d& expected) {
-  const Sample s0 = TwistNear(t0), s1 = TwistNear(t1);
-  const Eigen::Vector3d a = (s1.v - s0.v) / (s1.t - s0.t);
-  std::printf("acceleration over [%.1f, %.1f] s: relative error %.2e\n", t0, t1,
+// The acceleration over the longest stretch of [t0, t1] through which the simulator applied `force` at
+// every published step, against force / mass. The stretch, not the whole window: this test's command timer
+// can stall under load past the simulator's watchdog, which then (rightly) zeroes the wrench for a while.
+void ExpectAcceleration(double t0, double t1, const Eigen::Vector3d& force, double mass) {
+  constexpr double kPeriod = 1.0 / kEkfRate;  // sim/applied_wrench's spacing
+  double best_begin = 0.0, best_end = -1.0;
+  {
+    std::lock_guard<std::mutex> lock(recorder->mutex);
+    double begin = NAN, last = NAN;
+    for (const WrenchSample& s : recorder->wrench) {
+      if (s.t < t0 || s.t > t1) continue;
+      const bool applied = (s.w.head<3>() - force).norm() < 1e-9 && s.w.tail<3>().norm() < 1e-9;
+      const bool contiguous = std::isfinite(last) && s.t - last < 1.5 * kPeriod;
+      if (!applied) {
+        begin = NAN;
+      } else if (!std::isfinite(begin) || !contiguous) {
+        begin = s.t;
+      }
+      if (applied && s.t - begin > best_end - best_begin) best_begin = begin, best_end = s.t;
+      last = s.t;
+    }
+  }
+  // A sample stamped t is the wrench over the step [t, t + dt); twist stamps are step ends.
+  const double span = best_end - best_begin;
+  std::printf("force %.3f N applied through %.2f s of [%.1f, %.1f] s\n", force.norm(), span, t0, t1);
+  ASSERT_GE(span, 0.5) << "the commanded force reached the simulator for only " << span << " s";
+  const Sample s0 = TwistNear(best_begin + kSimStep), s1 = TwistNear(best_end + kSimStep);
+  const Eigen::Vector3d a = (s1.v - s0.v) / (s1.t - s0.t), expected = force / mass;
+  std::printf("acceleration over [%.3f, %.3f] s: relative error %.2e\n", s0.t, s1.t,
               (a - expected).norm() / expected.norm());
   EXPECT_LT((a - expected).norm(), kAccelTol * expected.norm()) << "measured " << a.transpose() << " expected "
                                                                  << expected.transpose();
@@ -209,7 +234,7 @@ TEST(SimFull, ConstantForceGivesFOverM) {
   WaitUntil(0.5);
   commander->Set(0.2, 0.1, -0.1);
   WaitUntil(2.6);
-  ExpectAcceleration(1.0, 2.5, Eigen::Vector3d(0.2, 0.1, -0.1) / truth_mass);
+  ExpectAcceleration(1.0, 2.5, Eigen::Vector3d(0.2, 0.1, -0.1), truth_mass);
 }
 
 TEST(SimFull, ObstacleEventAppearsWithinOneTick) {
@@ -244,7 +269,7 @@ TEST(SimFull, AttachPayloadChangesTrueDynamics) {
   WaitUntil(4.5);
   commander->Set(0.25, 0.0, 0.0);
   WaitUntil(6.6);
-  ExpectAcceleration(5.0, 6.5, Eigen::Vector3d(0.25, 0, 0) / (truth_mass + 4.0));
+  ExpectAcceleration(5.0, 6.5, Eigen::Vector3d(0.25, 0, 0), truth_mass + 4.0);
   EXPECT_NEAR(recorder->Diag("true_mass"), truth_mass + 4.0, 1e-6);
 }
 
