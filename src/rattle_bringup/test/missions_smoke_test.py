@@ -32,7 +32,8 @@ def _run(folder, name, k):
     if os.path.isfile(os.path.join(out, "summary.json")):
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
-    return name, k, route, summary, r.stdout[-1500:] + r.stderr[-1500:]
+    room = missions.refusal_room(out, path, summary)
+    return name, k, route, summary, room, r.stdout[-1500:] + r.stderr[-1500:]
 
 
 class MissionsSmokeTest(unittest.TestCase):
@@ -46,8 +47,8 @@ class MissionsSmokeTest(unittest.TestCase):
         with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
             results = list(pool.map(lambda d: _run(self.tmp, *d), DRAWS))
         bad = []
-        for name, k, route, summary, tail in results:
-            outcome, detail = missions.classify(summary, route)
+        for name, k, route, summary, room, tail in results:
+            outcome, detail = missions.classify(summary, route, room)
             t = (summary or {}).get("time_to_goal_s")
             print("%s draw %d: %s %s (time %s s, lower bound %.1f s)" % (
                 name, k, outcome, detail, "-" if t is None else "%.1f" % t, route.get("lower_bound_s") or 0.0))

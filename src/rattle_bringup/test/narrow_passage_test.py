@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 import unittest
 
-from rattle_tools import workspace
+from rattle_tools import missions, workspace
 
 RATTLE = workspace.binary("rattle_bringup", "rattle")
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "narrow_passage_refused.yaml")
@@ -45,6 +45,11 @@ class NarrowPassageTest(unittest.TestCase):
         speed = sum(v * v for v in s["final"]["velocity"]) ** 0.5
         print("final speed %.4f m/s" % speed)
         self.assertLess(speed, 0.01)
+        # The check independent of the planner agrees: no route from where the robot stopped keeps what the
+        # guarantee needs (the benchmark's rattle_tools.missions.classify).
+        room = missions.refusal_room(out, SCENARIO, s)
+        print("independent route check: %s" % room)
+        self.assertEqual(missions.classify(s, None, room)[0], "refused", missions.classify(s, None, room)[1])
 
 
 if __name__ == "__main__":

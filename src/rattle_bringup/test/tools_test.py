@@ -124,6 +124,11 @@ class Missions(unittest.TestCase):
         self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.12})[0], "failed")  # the route was there
         moving = dict(refusal, final={"velocity": [0.03, 0, 0]})
         self.assertEqual(missions.classify(moving, {"bottleneck_m": 0.09})[0], "failed")  # not at rest
+        # From where the robot stopped, as it saw the world: that decides, not the zero-error route.
+        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.12}, {"seen": 0.08, "truth": 0.09})[0],
+                         "refused")
+        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09}, {"seen": 0.11, "truth": 0.11})[0],
+                         "failed")
         self.assertEqual(missions.classify(None, {})[0], "failed")
 
 

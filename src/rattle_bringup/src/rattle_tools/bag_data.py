@@ -281,7 +281,8 @@ def _read(path, bulk):
             data.command.append([f.x, f.y, f.z, tq.x, tq.y, tq.z])
         elif topic.endswith(_OBSTACLES) or topic.endswith(_TRUTH_OBSTACLES):
             obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
-                          "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z]} for e in msg.ellipsoids]
+                          "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z],
+                          "perceived": bool(getattr(e, "perceived", False))} for e in msg.ellipsoids]
             sets = data.obstacle_sets if topic.endswith(_TRUTH_OBSTACLES) else data.reported_obstacle_sets
             sets.append((msg.header.stamp.to_sec(), obstacles))
         elif topic.endswith(_PARAM_EST):

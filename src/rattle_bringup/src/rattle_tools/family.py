@@ -227,7 +227,7 @@ class Family:
 
     def _validate(self, text):
         try:
-            _load(text)
+            load_scenario(text)
             return True, None
         except InputError as e:
             return False, str(e)
@@ -398,7 +398,7 @@ def route_info(text, speed=0.05):
     appearing beside the start): the clearance beside the robot in the best route's narrowest passage, the
     shortest route keeping the planners' zero-error clearance (local margin 0.02 + slack 0.01 m), and the
     time to fly it from rest to rest at the FAM's force (its per-axis box, the truth's mass) and `speed`."""
-    scenario = _load(text)
+    scenario = load_scenario(text)
     start, goal = np.array(scenario["start"]["position"]), np.array(scenario["goal"]["position"])
     grid = _route_grid(scenario)
     length = route_mod.shortest(grid, start, goal, 0.03)
@@ -420,7 +420,7 @@ def _route_grid(scene):
     return route_mod.Grid(scene, ROUTE_RESOLUTION).with_obstacles(appearing)
 
 
-def _load(text):
+def load_scenario(text):
     """The scenario dict `text` validated (the C++ validator), defaults filled in; InputError if invalid."""
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
         yaml.safe_dump(text, f, sort_keys=False)

@@ -2,10 +2,12 @@
 deterministic campaign in both modes, and per family and mode how the missions ended.
 
 A run ends well when it reaches the goal with no collision, or when it refuses correctly: a FAULT that
-names the narrowest passage ("no route flyable with the current tube"), at rest, where the clearance the
-guarantee needs (the planner's "flying needs X m") is more than the draw's best route leaves beside the
-robot at zero error (rattle_tools.route's bottleneck: the check independent of the planner). Everything else
-is a failure, listed with its cause."""
+names the narrowest passage ("no route flyable with the current tube"), at rest, where no route from where
+the robot stopped keeps the clearance the guarantee needs (the planner's "flying needs X m") from every
+obstacle with the robot Z's position bound inside the bounds (the planners shrink the bounds by it):
+rattle_tools.route's bottleneck, the check independent of the planner, in the obstacles as the robot was told
+of them when it refused (a perceived obstacle, the crew, is seen displaced by the navigation bias of the
+moment) and, printed beside, as they were. Everything else is a failure, listed with its cause."""
 import json
 import math
 import os
@@ -14,15 +16,18 @@ import re
 import numpy as np
 import yaml
 
-from rattle_tools import family
+from rattle_tools import bag_data, family
+from rattle_tools import route as route_mod
 
 FAMILIES = ("passage", "slalom", "corridor", "cluttered_node")
 _NEEDS = re.compile(r"flying needs ([0-9.]+) m")
+_TUBE = re.compile(r"\+ tube ([0-9.]+)")
 INERTIAS = ("ixx", "iyy", "izz")
 
 
-def classify(summary, route):
-    """(outcome, detail) of one run: outcome is goal, refused (correctly), or failed."""
+def classify(summary, route, room=None):
+    """(outcome, detail) of one run: outcome is goal, refused (correctly), or failed. `room`: for a refusal,
+    refusal_room's {"seen", "truth"}; without it (no bag) the draw's zero-error bottleneck from the start."""
     if summary is None:
         return "failed", "did not complete"
     if summary["collisions"]:
@@ -36,18 +41,47 @@ def classify(summary, route):
     if refusal:
         needs = _NEEDS.search(refusal)
         needed = float(needs.group(1)) if needs else math.inf
-        room = (route or {}).get("bottleneck_m")
         speed = np.linalg.norm((summary.get("final") or {}).get("velocity") or [0.0, 0.0, 0.0])
         hand = summary.get("handover") or {}
         after = None
         if hand.get("handed_back_at_s") is not None and hand.get("rattle_in_control_at_s") is not None:
             after = hand["handed_back_at_s"] - hand["rattle_in_control_at_s"]
-        detail = "refused: needs %.3f m, the best route leaves %s m%s, final speed %.3f m/s" % (
-            needed, _fmt(room), "" if after is None else ", %.1f s after the hand-over" % after, speed)
-        if room is not None and room < needed and speed < 0.01:
+        seen = (route or {}).get("bottleneck_m") if room is None else room.get("seen")
+        where = "(zero error, from the start: %s m)" % _fmt((route or {}).get("bottleneck_m")) if room is None else \
+            "from where it stopped, as the robot saw the world (as it was: %s m)" % _fmt(room.get("truth"))
+        detail = "refused: needs %.3f m, the best route leaves %s m %s%s, final speed %.3f m/s" % (
+            needed, _fmt(seen), where, "" if after is None else ", %.1f s after the hand-over" % after, speed)
+        if seen is not None and seen < needed and speed < 0.01:
             return "refused", detail
         return "failed", "wrongly " + detail
     return "failed", reason[:200]
+
+
+def refusal_room(run_folder, draw_yaml, summary):
+    """For a refusal: the best route's clearance (rattle_tools.route's bottleneck) from the robot's final
+    position to the goal with the bounds shrunk by the refusal's tube, in the obstacles rattle/obstacles held
+    when RATTLE handed back ("seen") and in the truth's then ("truth"), from the run's bag; else None."""
+    faults = (summary or {}).get("faults") or []
+    refusal = next((f for f in faults if "no route flyable" in f), None)
+    bag = os.path.join(run_folder, "run.bag")
+    if refusal is None or not os.path.isfile(bag) or not os.path.isfile(draw_yaml):
+        return None
+    tube = _TUBE.search(refusal)
+    data = bag_data.read(bag)
+    back = (summary.get("handover") or {}).get("handed_back_at_s")
+    back = summary.get("sim_time_s", math.inf) if back is None else back
+    with open(draw_yaml) as f:
+        scene = family.load_scenario(yaml.safe_load(f))
+    start, goal = summary["final"]["position"], scene["goal"]["position"]
+    out = {}
+    for key, sets in (("seen", data.reported_obstacle_sets), ("truth", data.obstacle_sets)):
+        held = [obstacles for t, obstacles in sets if t <= back + 1e-9]
+        grid = route_mod.Grid(dict(scene, obstacles=held[-1] if held else scene["obstacles"]),
+                              family.ROUTE_RESOLUTION, shrink=float(tube.group(1)) if tube else 0.0,
+                              keep=(start, goal))
+        room = route_mod.bottleneck(grid, start, goal)
+        out[key] = float(room) if math.isfinite(room) else -math.inf
+    return out
 
 
 def _fmt(x):
@@ -65,7 +99,7 @@ def family_report(campaign):
         for r in runs:
             summary = r.get("summary")
             route = (draws.get(str(r["seed"])) or {}).get("route")
-            outcome, detail = classify(summary, route)
+            outcome, detail = classify(summary, route, r.get("refusal_room"))
             lb = (route or {}).get("lower_bound_s")
             t = (summary or {}).get("time_to_goal_s")
             tube = (summary or {}).get("tube") or {}
@@ -158,6 +192,8 @@ def load_campaign(folder):
     for r in campaign["runs"]:
         path = os.path.join(folder, r["folder"], "summary.json")
         r["summary"] = json.load(open(path)) if os.path.isfile(path) else None
+        r["refusal_room"] = refusal_room(os.path.join(folder, r["folder"]),
+                                         os.path.join(folder, "draws", "draw_%s.yaml" % r["seed"]), r["summary"])
     return campaign
 
 

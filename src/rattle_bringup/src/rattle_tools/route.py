@@ -22,10 +22,13 @@ CAP = 0.6  # [m]: clearances above this are not needed exactly
 
 
 class Grid:
-    def __init__(self, scenario, resolution=0.02, shrink=0.0):
-        """`shrink`: the bounds shrunk by this on every side (the planners shrink them by Z's position bound)."""
+    def __init__(self, scenario, resolution=0.02, shrink=0.0, keep=()):
+        """`shrink`: the bounds shrunk by this on every side (the planners shrink them by Z's position bound),
+        but never past a point of `keep` (as the planners: the robot's start and goal stay inside)."""
         lo = np.array(scenario["bounds"]["min"], float) + shrink
         hi = np.array(scenario["bounds"]["max"], float) - shrink
+        for p in keep:
+            lo, hi = np.minimum(lo, np.asarray(p, float)), np.maximum(hi, np.asarray(p, float))
         if np.any(lo > hi):
             lo = hi = 0.5 * (lo + hi)
         h = float(resolution)
