@@ -476,6 +476,7 @@ void ControlRos::PublishDiagnostics() {
                      KeyValue("mass_sigma", mass_sigma_),
                      KeyValue("z_max_position", controller_->tube().z_max(0)),
                      KeyValue("z_measured_max_position", controller_->tube().z_measured_max(0)),
+                     KeyValue("bias_confidence", controller_->tube().bias_confidence),
                      KeyValue("u_tightened", controller_->tube().u_tightened),
                      KeyValue("u_nominal", controller_->tube().u_nominal),
                      KeyValue("tube_feasible", controller_->tube().ok ? 1.0 : 0.0),

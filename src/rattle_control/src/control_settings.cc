@@ -44,6 +44,7 @@ ControlNodeSettings LoadControlNodeSettings(const YAML::Node& params, const std:
   table.Add("epsilon", &c.tube.mrpi.epsilon, Range::Positive());
   table.Add("force_error", &c.tube.force_error, Range::NonNegative());
   table.Add("confidence", &c.tube.confidence, Range::Positive());
+  table.Add("bias_exceedance_hours", &c.tube.bias_exceedance_hours, Range::Positive());
   table.Add("nominal_margin", &c.tube.nominal_margin, Range::Between(0.0, 0.9));
   table.Add("reinit_factor", &c.reinit_factor, Range::AtLeast(1.0));
   table.Add("reinit_ticks", &c.reinit_ticks, Range::AtLeast(1));

@@ -19,6 +19,23 @@ double GrowthToContain(const Mat2& outer, const Mat2& inner) {
 
 }  // namespace
 
+double BiasExceedanceRate(double u, double time_constant) {
+  const double tail = 0.5 * std::erfc(u / std::sqrt(2.0));
+  return 6.0 * u * u * tail / time_constant;
+}
+
+double BiasConfidence(double time_constant, double interval, double floor) {
+  if (!(time_constant > 0.0) || !(interval > 0.0)) return floor;
+  const double target = 1.0 / interval;
+  if (BiasExceedanceRate(std::max(floor, 1.0), time_constant) <= target) return floor;
+  double lo = std::max(floor, 1.0), hi = 12.0;  // the rate falls with u above 1
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (BiasExceedanceRate(mid, time_constant) > target ? lo : hi) = mid;
+  }
+  return hi;
+}
+
 Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   // The ancillary gain is chosen, not fixed: softer gains follow the navigation bias's wander less and
   // spend less force on it (at the 2 cm default and a known mass, r = 0.1 left the nominal 0.009 N of a
@@ -96,7 +113,13 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
   const double k_noise = k(0) * k(0) * noise_var(0) + k(1) * k(1) * noise_var(1);  // var(K eta)
   const double rho = std::exp(-h / nav.bias_time_constant);
   const double white_var = settings.force_noise * settings.force_noise / 3.0 + k_noise;
-  const double bias_var = nav.position_bias * nav.position_bias * (1.0 - rho * rho);
+  // The white terms at c per tick; the bias, whose samples are ~tau apart, at the c_b for which it leaves
+  // its bound once per bias_exceedance_hours of flight (BiasConfidence): its variance is scaled by
+  // (c_b / c)^2 below, so the covariances here hold each part at its own confidence under one ellipse at c.
+  const double c = settings.confidence;
+  t.bias_confidence = BiasConfidence(nav.bias_time_constant, 3600.0 * settings.bias_exceedance_hours, c);
+  const double bias_scale = (t.bias_confidence / c) * (t.bias_confidence / c);
+  const double bias_var = bias_scale * nav.position_bias * nav.position_bias * (1.0 - rho * rho);
   auto joint = [&](double m, double white, double bias) {
     const AxisModel plant = DiscreteDoubleIntegrator(m, h);
     Mat3 a = Mat3::Zero(), q = Mat3::Zero();
@@ -139,7 +162,6 @@ Tube DesignTubeWithGain(double mass, double sigma, const TubeSettings& settings,
   t.covariance = s_nav;
   t.true_covariance = s_true;
   t.control_sigma = std::sqrt(std::max(0.0, k.dot(t.covariance * k) + k_noise));
-  const double c = settings.confidence;
 
   // The largest nominal force whose applied force v + K e_hat stays within force_max.
   const double h0 = z0.set.Support(k), h1 = z1.set.Support(k);

@@ -229,10 +229,44 @@ TEST(Tube, ErrorDrivenByTheAssumedNoiseStaysInside) {
                 outside, steps, outside_nav);
     EXPECT_LE(outside, steps / 1000);
     EXPECT_LE(outside_nav, steps / 1000);
-    EXPECT_GE(t.z_max(0), 3.5 * bias);                                    // the bias is in it ...
-    EXPECT_LT(t.z_max(0), 3.9 * bias + 3.9 * 0.01 + 0.01);                // ... once
-    EXPECT_NEAR(t.parts.bias, 3.9 * bias, 0.1 * 3.9 * bias);
+    const double cb = t.bias_confidence;
+    EXPECT_GE(t.z_max(0), 0.9 * cb * bias);                               // the bias is in it ...
+    EXPECT_LT(t.z_max(0), cb * bias + 3.9 * 0.01 + 0.01);                 // ... once
+    EXPECT_NEAR(t.parts.bias, cb * bias, 0.1 * cb * bias);
   }
+}
+
+// The bias's level c_b: a Gauss-Markov process simulated at the controller's 62.5 Hz (the simulator's
+// model) leaves +-u sigma within a 150 s flight as often as BiasExceedanceRate says (within 20 %, and
+// not less often: the asymptotic is slightly conservative at these levels), and BiasConfidence inverts it.
+TEST(Tube, TheBiasLeavesItsBoundAsOftenAsStated) {
+  const double tau = 30.0, h = 0.016, window = 150.0, u = 3.0;
+  const double rho = std::exp(-h / tau), step = std::sqrt(1.0 - rho * rho);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  double x = normal(rng);
+  const int windows = 2000, per_window = static_cast<int>(window / h);
+  int hits = 0;
+  for (int w = 0; w < windows; ++w) {
+    bool hit = false;
+    for (int k = 0; k < per_window; ++k) {
+      x = rho * x + step * normal(rng);
+      hit = hit || std::abs(x) > u;
+    }
+    hits += hit ? 1 : 0;
+  }
+  const double simulated = double(hits) / windows;
+  const double stated = 1.0 - std::exp(-window * BiasExceedanceRate(u, tau) / 3.0);  // one axis of three
+  std::printf("P(|b| > %.1f sigma within %.0f s): simulated %.4f (%d windows), stated %.4f\n", u, window, simulated,
+              windows, stated);
+  EXPECT_NEAR(simulated, stated, 0.2 * stated);
+
+  const double cb = BiasConfidence(tau, 5.0 * 3600.0, 3.9);
+  std::printf("c_b at tau %.0f s, once per 5 h: %.3f\n", tau, cb);
+  EXPECT_NEAR(BiasExceedanceRate(cb, tau), 1.0 / (5.0 * 3600.0), 1e-3 / (5.0 * 3600.0));
+  EXPECT_GT(cb, BiasConfidence(tau, 3600.0, 0.0));     // a rarer exceedance needs a higher level
+  EXPECT_EQ(BiasConfidence(tau, 60.0, 3.9), 3.9);      // never below the per-tick c
+  EXPECT_EQ(BiasConfidence(0.0, 3600.0, 3.9), 3.9);    // no time constant: the floor
 }
 
 }  // namespace

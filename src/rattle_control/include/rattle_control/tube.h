@@ -16,6 +16,9 @@
 //     linear system ([e; b], tube.cc), whose stationary covariance gives the true error's S_e and the
 //     navigation-frame error's S_f (e_f = e + [b; 0]); each bounded by its ellipse e' S^-1 e <= c^2
 //     (c = `confidence` standard deviations per dimension), carried as a zonotope that contains it.
+//     The bias's samples are ~tau apart, not a tick: a per-tick c is not its risk. It is held at c_b, the
+//     level it leaves once per `bias_exceedance_hours` of flight (BiasConfidence), by scaling its
+//     variance by (c_b / c)^2 in S_e and S_f (which are therefore not the plain stationary covariances).
 // Z_f = Z_det (+) E(S_f, c). The true error e = x - z_bar lies in Z = Z_det (+) E(S_e, c) (+) B_lat, B_lat
 // the box of the latency (v_max L on position, a_max L on velocity); the measured one
 // e_hat = x_hat - z_bar = e_f + eta in Z_meas = Z_f (+) c [sigma_p, sigma_v].
@@ -54,7 +57,9 @@ struct TubeSettings {
   double force_error = 2e-4;    // bounded force error per axis (drag at 0.05 m/s, actuator) [N]
   double force_max = 0.15;      // force the controller may apply per axis [N]
   double speed_limit = 0.05;    // [m/s], for the latency term
-  double confidence = 3.9;      // c: standard deviations per dimension of the stochastic part
+  double confidence = 3.9;      // c: standard deviations per dimension of the stochastic part, per tick
+  // Mean flight time between the navigation bias leaving Z's bound on some axis [h] (sets c_b >= c).
+  double bias_exceedance_hours = 5.0;
   double nominal_margin = 0.05;  // v_max is this fraction below the feasibility limit
   NavErrorSpec nav;
   MrpiSettings mrpi;
@@ -68,8 +73,9 @@ struct Tube {
   Eigen::RowVector2d k = Eigen::RowVector2d::Zero();  // same gain on every axis: u = v + k [p_err, v_err]
   Vec2 w_max = Vec2::Zero();      // deterministic W half-widths per axis at v_max (paper eq. 8)
   MrpiResult mrpi;                // Z_det's approximation (terms, alpha of the mass part; its set = Z_det)
-  Mat2 covariance = Mat2::Zero();  // S_f: stationary covariance of the stochastic part of e_f
-  Mat2 true_covariance = Mat2::Zero();  // S_e: ... of the true error's (the bias in it)
+  Mat2 covariance = Mat2::Zero();  // S_f: stationary covariance of the stochastic part of e_f (bias scaled)
+  Mat2 true_covariance = Mat2::Zero();  // S_e: ... of the true error's (the bias in it, scaled)
+  double bias_confidence = 0.0;   // c_b: the bias's standard deviations in Z
   double control_sigma = 0.0;     // standard deviation of K e_hat [N]
   Zonotope2 z_f;                  // Z_f: the error in the navigation frame, x + b - z_bar
   Zonotope2 z;                    // Z: the true error x - z_bar
@@ -95,6 +101,15 @@ struct Tube {
   double u_tightened = 0.0;       // force_max - max |K e_hat| (>= u_nominal when ok)
   bool robustly_stable = false;   // A + B(m) K stable at both ends of the mass interval
 };
+
+// The rate [1/s] at which a three-axis Gauss-Markov bias (correlation time `time_constant` [s], each axis
+// independent) leaves +-u of its stationary sigma on some axis: 6 u^2 Psi(u) / tau, Pickands' asymptotic
+// for a stationary Gaussian process with correlation exp(-|t| / tau) (both signs, three axes; Psi the
+// standard normal's upper tail). Sampled at the 62.5 Hz of the controller the rate is slightly lower.
+double BiasExceedanceRate(double u, double time_constant);
+
+// The u at which BiasExceedanceRate is 1 / interval [s], at least `floor`.
+double BiasConfidence(double time_constant, double interval, double floor);
 
 // Designs the tube for mass estimate `mass` with standard deviation `sigma`, choosing the ancillary gain
 // (settings.gain_candidates LQR input weights in [r, r_max]): of those whose tube is feasible and robustly
