@@ -101,6 +101,14 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
   for (int k = 1; k <= n_; ++k) row_torque_[node_row_[k] + node_obstacles_[k].size() + 1] = 1;
   // Sparsity: a constraint at node k depends on the inputs of nodes 0 .. k-1 only; translational
   // constraints on their forces, the rate constraint on their torques.
+  std::size_t nonzeros = 0;
+  for (int k = 1; k <= n_; ++k) {
+    nonzeros += static_cast<std::size_t>(k) *
+                (3 * (node_obstacles_[k].size() + 2 + node_rest_obstacles_[k].size()) + node_axes_[k].size() +
+                 node_rest_axes_[k].size());
+  }
+  jac_rows_.reserve(nonzeros);
+  jac_cols_.reserve(nonzeros);
   for (int k = 1; k <= n_; ++k) {
     const int row0 = node_row_[k];
     const int n_obs = static_cast<int>(node_obstacles_[k].size());

@@ -1,7 +1,7 @@
 #include "rattle_planner/local_nlp_part.h"
 
 #include <algorithm>
-#include <map>
+#include <vector>
 #include <utility>
 
 namespace rattle_planner {
@@ -27,19 +27,23 @@ LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart par
       rows_.push_back(r);
     }
   }
-  std::map<std::pair<int, int>, int> entries;
+  // The part's entry of each (row, variable) pair, in the order first met (a dense table: a std::map of the
+  // ~18k pairs took ~8 % of a plan's time).
+  const std::size_t part_vars = members_.size();
+  std::vector<int> entry(rows_.size() * part_vars, -1);
+  jac_from_.reserve(nlp->num_jacobian_nonzeros());
+  jac_to_.reserve(nlp->num_jacobian_nonzeros());
   for (int e = 0; e < nlp->num_jacobian_nonzeros(); ++e) {
     const int r = nlp->jacobian_rows()[e], v = nlp->jacobian_cols()[e];
     if (row_pos[r] < 0 || var_pos[v] < 0) continue;
-    const auto key = std::make_pair(row_pos[r], var_pos[v]);
-    auto it = entries.find(key);
-    if (it == entries.end()) {
-      it = entries.emplace(key, static_cast<int>(jac_row_.size())).first;
-      jac_row_.push_back(key.first);
-      jac_col_.push_back(key.second);
+    int& slot = entry[static_cast<std::size_t>(row_pos[r]) * part_vars + var_pos[v]];
+    if (slot < 0) {
+      slot = static_cast<int>(jac_row_.size());
+      jac_row_.push_back(row_pos[r]);
+      jac_col_.push_back(var_pos[v]);
     }
     jac_from_.push_back(e);
-    jac_to_.push_back(it->second);
+    jac_to_.push_back(slot);
   }
   // The Hessian comes from LocalNlp in the held variables (kU b + i for axis i of block b), so each of the
   // part's variables is one of them.
