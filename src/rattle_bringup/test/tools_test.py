@@ -122,6 +122,8 @@ class Missions(unittest.TestCase):
                    "handover": {"rattle_in_control_at_s": 12.0, "handed_back_at_s": 20.0}}
         self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09})[0], "refused")
         self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.12})[0], "failed")  # the route was there
+        late = dict(refusal, handover={"rattle_in_control_at_s": 12.0, "handed_back_at_s": 42.5})
+        self.assertEqual(missions.classify(late, {"bottleneck_m": 0.09})[0], "failed")  # not within 30 s
         moving = dict(refusal, final={"velocity": [0.03, 0, 0]})
         self.assertEqual(missions.classify(moving, {"bottleneck_m": 0.09})[0], "failed")  # not at rest
         # From where the robot stopped, as it saw the world: that decides, not the zero-error route.
@@ -130,6 +132,10 @@ class Missions(unittest.TestCase):
         self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09}, {"seen": 0.11, "truth": 0.11})[0],
                          "failed")
         self.assertEqual(missions.classify(None, {})[0], "failed")
+        # Contact only from an obstacle that appeared on the robot: the draw's event, counted apart.
+        appeared = dict(goal, reached_goal=False, collisions=1, collisions_by_appearance=1)
+        self.assertEqual(missions.classify(appeared, {})[0], "invalid")
+        self.assertEqual(missions.classify(dict(appeared, collisions=2), {})[0], "failed")
 
 
 def _data(times, positions, obstacle_sets, diagnostics=None):
@@ -167,6 +173,18 @@ class Summary(unittest.TestCase):
         self.assertAlmostEqual(out["min_clearance_minus_z_m"], (0.9 - 0.56 - 0.25) - 0.08)
         self.assertAlmostEqual(out["z_position_at_min_clearance_m"], 0.08)
         self.assertAlmostEqual(out["nominal_clearance_minus_z_m"], (0.9 - 0.5 - 0.25) - 0.08)
+
+    def test_a_contact_that_began_as_an_obstacle_appeared_is_counted_as_the_events(self):
+        crew = {"center": [0.3, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
+        wall = {"center": [2.0, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
+        # The crew appears at t = 1.5 on the robot (clear at 1.0, in contact at 2.0); later the robot drives
+        # into the wall by itself (clear at 3.0, in contact at 4.0).
+        data = _data([0.0, 1.0, 2.0, 3.0, 4.0, 5.0], [[0, 0, 0]] * 3 + [[1.4, 0, 0], [1.75, 0, 0], [1.75, 0, 0]],
+                     [(0.0, [wall]), (1.5, [wall, crew]), (2.5, [wall])])
+        clear = summary.clearances(data, {"robot": {"radius": 0.25}})
+        in_contact = clear < 0.0
+        self.assertEqual(list(in_contact), [False, False, True, False, True, True])
+        self.assertEqual(summary.collisions_by_appearance(data, clear, in_contact), 1)
 
     def test_sigma_at_the_goal_is_the_last_estimate_by_then(self):
         data = types.SimpleNamespace(estimate_t=[1.0, 2.0, 3.0],

@@ -11,8 +11,8 @@ TEST(ClearanceModel, GlobalMarginIsTheLocalPlannersPlusTheTubesPlusSlack) {
   TubeClearance tube;
   tube.margin = 0.077;
   tube.floor = 0.070;
-  EXPECT_DOUBLE_EQ(model.GlobalMargin(tube), 0.02 + 0.077 + 0.01);
-  EXPECT_DOUBLE_EQ(model.FloorMargin(tube), 0.02 + 0.070 + 0.01);
+  EXPECT_DOUBLE_EQ(model.GlobalMargin(tube), 0.02 + 0.077 + 0.005);
+  EXPECT_DOUBLE_EQ(model.FloorMargin(tube), 0.02 + 0.070 + 0.005);
 }
 
 // A perceived obstacle needs the tube's navigation-frame part plus the perception's staleness and the
@@ -27,7 +27,7 @@ TEST(ClearanceModel, PerceivedObstaclesNeedTheNavigationFramePartAndTheStaleness
   tube.perceived = 0.044;
   const double lag = model.perception_staleness + model.replan_shift;
   EXPECT_NEAR(model.PerceivedRelief(tube), 0.077 - 0.044 - lag, 1e-12);
-  EXPECT_NEAR(model.PerceivedMargin(tube), 0.02 + 0.044 + lag + 0.01, 1e-12);
+  EXPECT_NEAR(model.PerceivedMargin(tube), 0.02 + 0.044 + lag + 0.005, 1e-12);
   EXPECT_NEAR(model.LocalPerceivedMargin(tube), 0.02 + 0.044 + lag, 1e-12);
   // A plan in force keeps half the local planner's clearance from a perceived obstacle that only moved.
   EXPECT_NEAR(model.KeptPlanPerceivedMargin(tube), 0.5 * (0.02 + 0.044 + lag), 1e-12);
@@ -106,8 +106,8 @@ TEST(ClearanceModel, RefusalNamesThePassageAndWhatItNeeds) {
   const std::string s = DescribeNarrowPassage(0.030, 0.049, model.GlobalMargin(tube), model, tube);
   EXPECT_NE(s.find("no route flyable with the current tube"), std::string::npos) << s;
   EXPECT_NE(s.find("0.030-0.049 m"), std::string::npos) << s;
-  EXPECT_NE(s.find("needs 0.107 m"), std::string::npos) << s;
-  EXPECT_NE(s.find("0.105 m once the mass is known"), std::string::npos) << s;
+  EXPECT_NE(s.find("needs 0.102 m"), std::string::npos) << s;
+  EXPECT_NE(s.find("0.100 m once the mass is known"), std::string::npos) << s;
 }
 
 }  // namespace

@@ -337,7 +337,18 @@ class Family:
             events.append(event)
         if "astronaut" in s and rng.uniform() < float(s["astronaut"].get("probability", 1.0)):
             a = s["astronaut"]
-            centre = _place_astronaut(a, rng, lo, hi, start, goal, radius)
+            route = None
+            if a.get("placement") == "beside_path":  # beside the route the robot will fly, not the line
+                scene = dict(text, bounds={"min": list(lo), "max": list(hi)}, robot={"radius": radius},
+                             start={"position": list(start)}, events=[])
+                grid = route_mod.Grid(scene, ROUTE_RESOLUTION)
+                # At about the clearance the planners keep at the navigation defaults (local margin + Z +
+                # slack, ~0.11 m): a route at 0.03 m hugs an opening's edge the robot keeps well away from.
+                for c in (0.12, 0.08, 0.03):
+                    route = route_mod.shortest_path(grid, start, goal, c)
+                    if route is not None:
+                        break
+            centre = _place_astronaut(a, rng, lo, hi, start, goal, radius, route)
             if centre is None:
                 return None
             axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
@@ -396,8 +407,8 @@ class Family:
 def route_info(text, speed=0.05):
     """The draw's routes at zero error (rattle_tools.route, every obstacle that appears included but one
     appearing beside the start): the clearance beside the robot in the best route's narrowest passage, the
-    shortest route keeping the planners' zero-error clearance (local margin 0.02 + slack 0.01 m), and the
-    time to fly it from rest to rest at the FAM's force (its per-axis box, the truth's mass) and `speed`."""
+    shortest route keeping 0.03 m (about the planners' zero-error clearance: local margin 0.02 + slack 0.005
+    m), and the time to fly it from rest to rest at the FAM's force (its per-axis box, the truth's mass) and `speed`."""
     scenario = load_scenario(text)
     start, goal = np.array(scenario["start"]["position"]), np.array(scenario["goal"]["position"])
     grid = _route_grid(scenario)
@@ -492,8 +503,9 @@ def _walls(spec, rng, lo, hi, radius):
     return {"axis": a, "obstacles": out, "first": min(positions) - 0.5 * thick, "last": max(positions) + 0.5 * thick}
 
 
-def _place_astronaut(a, rng, lo, hi, start, goal, radius):
-    """The astronaut's centre for its placement, or None (the draw is drawn again)."""
+def _place_astronaut(a, rng, lo, hi, start, goal, radius, route=None):
+    """The astronaut's centre for its placement, or None (the draw is drawn again). `route`: the zero-error
+    shortest route (a polyline) for beside_path; the straight line without it."""
     axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
     placement = a.get("placement", "anywhere")
     line = goal - start
@@ -514,14 +526,25 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius):
                 return centre
             continue
         if placement in ("on_path", "beside_path"):
-            centre = start + line * rng.uniform(0.35, 0.75)
+            fraction = rng.uniform(0.35, 0.75)
+            centre, along = start + line * fraction, direction
             if placement == "beside_path":
-                # 0.1-0.25 m beside a robot on the straight line: inside or near the planners' margin, never on
-                # the robot, whose path strays from the line (with 0-0.15 m, fresh passage draw 505's crew
-                # member appeared 1.4 cm into a robot 5.5 cm off the line).
-                side = np.cross(direction, [0.0, 0.0, 1.0])
+                # 0.1-0.25 m beside a robot on the zero-error shortest route: inside or near the planners'
+                # margin, never on the robot, whose path strays from the route (with 0-0.15 m beside the
+                # straight line, fresh passage draw 505's crew member appeared 1.4 cm into a robot 5.5 cm off
+                # the line; with 0.1-0.25 m, draw 533's 0.13 m into a robot flying the passage 0.27 m off it).
+                if route is not None:
+                    centre, along = route_mod.point_along(route, fraction)
+                side = np.cross(along, [0.0, 0.0, 1.0])
+                if np.linalg.norm(side) < 1e-6:  # a vertical stretch of the route
+                    side = np.cross(along, [1.0, 0.0, 0.0])
                 side = side / max(np.linalg.norm(side), 1e-9) * (1 if rng.uniform() < 0.5 else -1)
-                centre = centre + side * (float(np.max(axes[:2])) + radius + rng.uniform(0.1, 0.25))
+                offset = float(np.max(axes[:2])) + radius + rng.uniform(0.1, 0.25)
+                centre = np.clip(centre + side * offset, lo, hi)
+                # Clipped into the module it may have come back onto the route: drawn again then.
+                if _polyline_distance_xy(centre, route if route is not None else [start, goal]) < \
+                        float(np.max(axes[:2])) + radius + 0.1:
+                    continue
             centre = np.clip(centre, lo, hi)
         else:
             centre = rng.uniform(lo, hi)
@@ -533,6 +556,18 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius):
                 _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
             return centre
     return None
+
+
+def _polyline_distance_xy(point, path):
+    """The horizontal distance from `point` to a polyline (the astronaut stands: its long axis is z)."""
+    p = np.asarray(point, float)[:2]
+    best = math.inf
+    for a, b in zip(path[:-1], path[1:]):
+        a, b = np.asarray(a, float)[:2], np.asarray(b, float)[:2]
+        ab = b - a
+        t = float(np.clip(np.dot(p - a, ab) / max(float(np.dot(ab, ab)), 1e-12), 0.0, 1.0))
+        best = min(best, float(np.linalg.norm(p - (a + t * ab))))
+    return best
 
 
 def _free(point, obstacles, margin):

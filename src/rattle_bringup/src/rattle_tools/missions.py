@@ -7,7 +7,9 @@ the robot stopped keeps the clearance the guarantee needs (the planner's "flying
 obstacle with the robot Z's position bound inside the bounds (the planners shrink the bounds by it):
 rattle_tools.route's bottleneck, the check independent of the planner, in the obstacles as the robot was told
 of them when it refused (a perceived obstacle, the crew, is seen displaced by the navigation bias of the
-moment) and, printed beside, as they were. Everything else is a failure, listed with its cause."""
+moment) and, printed beside, as they were. A draw whose only contact began as an obstacle appeared (its
+event put the crew on the robot, wherever the robot's route took it) is invalid: listed, and left out of
+every figure. Everything else is a failure, listed with its cause."""
 import json
 import math
 import os
@@ -31,8 +33,11 @@ def classify(summary, route, room=None):
     if summary is None:
         return "failed", "did not complete"
     if summary["collisions"]:
-        return "failed", "collision (min clearance %s m, out of bounds by %.3f m)" % (
+        detail = "collision (min clearance %s m, out of bounds by %.3f m)" % (
             _fmt(summary.get("min_clearance_m")), summary.get("bounds_excursion_m") or 0.0)
+        if summary.get("collisions_by_appearance", 0) >= summary["collisions"]:
+            return "invalid", "an obstacle appeared on the robot: " + detail
+        return "failed", detail
     if summary["reached_goal"]:
         return "goal", ""
     faults = summary.get("faults") or []
@@ -51,7 +56,7 @@ def classify(summary, route, room=None):
             "from where it stopped, as the robot saw the world (as it was: %s m)" % _fmt(room.get("truth"))
         detail = "refused: needs %.3f m, the best route leaves %s m %s%s, final speed %.3f m/s" % (
             needed, _fmt(seen), where, "" if after is None else ", %.1f s after the hand-over" % after, speed)
-        if seen is not None and seen < needed and speed < 0.01:
+        if seen is not None and seen < needed and speed < 0.01 and (after is None or after <= 30.0):
             return "refused", detail
         return "failed", "wrongly " + detail
     return "failed", reason[:200]
@@ -111,6 +116,10 @@ def family_report(campaign):
                          # the information effect is judged where the mission ended: at the goal when reached
                          "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma"),
                          "grasps_before_end": _grasps_before_end(summary, draws.get(str(r["seed"])))})
+        # A draw whose event put an obstacle on the robot tests nothing the stack does: counted apart.
+        invalid_rows = [r for r in rows if r["outcome"] == "invalid"]
+        invalid = len(invalid_rows)
+        rows = [r for r in rows if r["outcome"] != "invalid"]
         n = len(rows)
         goal = sum(r["outcome"] == "goal" for r in rows)
         refused = sum(r["outcome"] == "refused" for r in rows)
@@ -118,7 +127,8 @@ def family_report(campaign):
         inside = sum(r["ticks"] * r["inside"] for r in rows if r["inside"] is not None)
         ratios = [r["time_ratio"] for r in rows if r["time_ratio"] is not None]
         out[mode] = {
-            "draws": n, "goal": goal, "refused": refused, "ends_well_fraction": (goal + refused) / n if n else None,
+            "draws": n, "invalid": invalid, "goal": goal, "refused": refused,
+            "ends_well_fraction": (goal + refused) / n if n else None,
             "refused_fraction": refused / n if n else None,
             "collisions": sum(1 for r in rows if r["detail"].startswith("collision")),
             "true_error_inside_fraction": inside / ticks if ticks else None,
@@ -129,6 +139,7 @@ def family_report(campaign):
             "final_sigma_mean": {p: _mean([(r["sigma"] or {}).get(p) for r in rows]) for p in INERTIAS},
             "failures": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "failed"],
             "refusals": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "refused"],
+            "invalid_draws": ["draw %d: %s" % (r["draw"], r["detail"]) for r in invalid_rows],
         }
         out[mode]["rows"] = rows
     info, non = out["informative"]["final_sigma_mean"], out["non-informative"]["final_sigma_mean"]
@@ -205,8 +216,9 @@ def markdown(reports):
         for mode in ("informative", "non-informative"):
             m = rep[mode]
             ratio = rep["sigma_ratio"]
-            lines.append("| %s | %s | %d | %d | %d | %s | %d | %s | %d | %s | %s | %s |" % (
-                name, mode, m["draws"], m["goal"], m["refused"], _pct(m["ends_well_fraction"]), m["collisions"],
+            lines.append("| %s | %s | %s | %d | %d | %s | %d | %s | %d | %s | %s | %s |" % (
+                name, mode, "%d" % m["draws"] + (" (+%d invalid)" % m["invalid"] if m.get("invalid") else ""), m["goal"],
+                m["refused"], _pct(m["ends_well_fraction"]), m["collisions"],
                 _pct(m["true_error_inside_fraction"], 3), m["infeasible_moving_ticks"],
                 _fmt2(m["median_time_over_lower_bound"]), _fmt2(m["median_replans"]),
                 ", ".join(_fmt2(ratio[p]) for p in INERTIAS) if mode == "informative" else ""))
@@ -220,9 +232,9 @@ def markdown(reports):
             ", ".join(_fmt2(rep["sigma_ratio_all_draws"][p]) for p in INERTIAS)))
     for name, rep in reports.items():
         for mode in ("informative", "non-informative"):
-            for kind in ("failures", "refusals"):
-                for line in rep[mode][kind]:
-                    lines.append("- %s, %s, %s: %s" % (name, mode, kind[:-1], line))
+            for kind, label in (("failures", "failure"), ("refusals", "refusal"), ("invalid_draws", "invalid draw")):
+                for line in rep[mode].get(kind, []):
+                    lines.append("- %s, %s, %s: %s" % (name, mode, label, line))
     return "\n".join(lines) + "\n"
 
 

@@ -110,7 +110,14 @@ def bottleneck(grid, start, goal, upper=0.5, tolerance=0.002):
 
 
 def shortest(grid, start, goal, c):
-    """Length [m] of the shortest route from start to goal keeping clearance c (Dijkstra on the grid's
+    """Length [m] of the shortest route from start to goal keeping clearance c (shortest_path); None when
+    there is none."""
+    path = shortest_path(grid, start, goal, c)
+    return None if path is None else _length(path)
+
+
+def shortest_path(grid, start, goal, c):
+    """The shortest route from start to goal keeping clearance c, as a polyline (Dijkstra on the grid's
     26-neighbour graph, then shortened by line of sight); None when there is none."""
     s, g = grid.index(start), grid.index(goal)
     ok = grid.clearance >= c
@@ -141,7 +148,20 @@ def shortest(grid, start, goal, c):
         path.append(grid.lo + grid.resolution * free[u])
         u = int(pred[u])
     path = [np.asarray(start, float)] + path[::-1] + [np.asarray(goal, float)]
-    return _length(_shortcut(grid, path, c))
+    return _shortcut(grid, path, c)
+
+
+def point_along(path, fraction):
+    """The point `fraction` of the way along a polyline, and the unit direction of its segment there."""
+    segments = [(np.asarray(a, float), np.asarray(b, float)) for a, b in zip(path[:-1], path[1:])]
+    target = fraction * sum(float(np.linalg.norm(b - a)) for a, b in segments)
+    for i, (a, b) in enumerate(segments):
+        n = float(np.linalg.norm(b - a))
+        if target <= n or i == len(segments) - 1:
+            d = (b - a) / n if n > 0 else np.array([1.0, 0.0, 0.0])
+            return a + d * min(target, n), d
+        target -= n
+    return np.asarray(path[-1], float), np.array([1.0, 0.0, 0.0])
 
 
 def _visible(grid, a, b, c):

@@ -333,6 +333,17 @@ def bounds_excursion(data, scenario):
     return np.max(np.maximum(lo - data.position, data.position - hi).clip(min=0.0), axis=1)
 
 
+def collisions_by_appearance(data, clear, in_collision):
+    """How many contact onsets came with a change of the obstacle set: the robot clear at the sample before,
+    in contact at the first sample after an obstacle appeared (an event placed it on the robot)."""
+    stamps = np.array([t for t, _ in data.obstacle_sets[1:]], dtype=float)
+    if not len(stamps) or len(clear) < 2:
+        return 0
+    onsets = np.flatnonzero(in_collision[1:] & ~in_collision[:-1]) + 1
+    t = np.asarray(data.pose_t, dtype=float)
+    return int(sum(1 for i in onsets if np.any((stamps > t[i - 1] + 1e-9) & (stamps <= t[i] + 1e-9))))
+
+
 def summarize(data, scenario, mode, wall_time_s, seed):
     """Dict for summary.json. `data` is bag_data.RunData, `scenario` the validated scenario dict."""
     goal = scenario["goal"]
@@ -342,6 +353,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
     outside = bounds_excursion(data, scenario)
     in_collision = (clear < 0.0) | (outside > 0.0) if len(outside) == len(clear) else clear < 0.0
     collisions = int(np.sum(in_collision[1:] & ~in_collision[:-1]) + (1 if len(clear) and in_collision[0] else 0))
+    appeared = collisions_by_appearance(data, clear, in_collision)
 
     time_to_goal = None
     reached = False
@@ -385,6 +397,8 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "time_to_goal_s": time_to_goal,
         "min_clearance_m": _finite_or_none(min_clear),
         "collisions": collisions,
+        # ... of which began as an obstacle appeared (an event placed it on the robot: not the robot's motion)
+        "collisions_by_appearance": appeared,
         "bounds_excursion_m": float(np.max(outside)) if len(outside) else 0.0,
         "truth": truth,
         "prior": _named([scenario["robot"]["estimate"]["mass"]] + list(scenario["robot"]["estimate"]["inertia"])),

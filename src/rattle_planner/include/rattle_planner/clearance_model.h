@@ -39,7 +39,7 @@ inline double PerceivedTubeMargin(double z_box, double z_round_perceived) {
 
 struct ClearanceModel {
   double local_margin = 0.02;  // the local planner's obstacle_margin [m]
-  double slack = 0.01;         // the global plan's distance from the local planner's limit [m]
+  double slack = 0.005;        // the global plan's distance from the local planner's limit [m]
   // How far a perceived obstacle's reported centre may be from where the robot would see it now: the
   // simulator re-detects when the navigation bias has moved 5 mm (astrobee_sim_lite Simulator::
   // kRedetectShift), plus one navigation step's bias increment at 3.9 sigma (2.5 mm at the 2 cm default).

@@ -39,8 +39,13 @@ struct GlobalPlannerNodeSettings {
   // its margin once the mass is known fits), else it is refused at once, naming the passage.
   bool follow_tube = true;
   double local_obstacle_margin = 0.02;
-  double clearance_slack = 0.01;
-  double tube_wait = 30.0;
+  // The room the local planner has beside the global plan's passages. Safety is the local planner's (its
+  // rows keep its margin and the tube); the slack only spares it a reference at its limit. 1 cm made ~10 %
+  // of the passage family's openings (0.70-1.10 m) unflyable at the 2 cm bias default; 5 mm ~6 %.
+  double clearance_slack = 0.005;
+  // 25 s: the refusal after the wait, its last plan included, comes within 30 s of the first (30 s put it
+  // at 30.0 s after the hand-over).
+  double tube_wait = 25.0;
 };
 
 struct LocalPlannerNodeSettings {
