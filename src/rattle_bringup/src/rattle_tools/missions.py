@@ -217,8 +217,8 @@ def markdown(reports):
             m = rep[mode]
             ratio = rep["sigma_ratio"]
             lines.append("| %s | %s | %s | %d | %d | %s | %d | %s | %d | %s | %s | %s |" % (
-                name, mode, "%d" % m["draws"] + (" (+%d invalid)" % m["invalid"] if m.get("invalid") else ""), m["goal"],
-                m["refused"], _pct(m["ends_well_fraction"]), m["collisions"],
+                name, mode, "%d" % m["draws"] + (" (+%d invalid)" % m["invalid"] if m.get("invalid") else ""),
+                m["goal"], m["refused"], _pct(m["ends_well_fraction"]), m["collisions"],
                 _pct(m["true_error_inside_fraction"], 3), m["infeasible_moving_ticks"],
                 _fmt2(m["median_time_over_lower_bound"]), _fmt2(m["median_replans"]),
                 ", ".join(_fmt2(ratio[p]) for p in INERTIAS) if mode == "informative" else ""))
