@@ -175,8 +175,8 @@ class Summary(unittest.TestCase):
         self.assertAlmostEqual(out["nominal_clearance_minus_z_m"], (0.9 - 0.5 - 0.25) - 0.08)
 
     def test_a_contact_that_began_as_an_obstacle_appeared_is_counted_as_the_events(self):
-        crew = {"center": [0.3, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
-        wall = {"center": [2.0, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
+        crew = {"name": "crew", "center": [0.3, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
+        wall = {"name": "wall", "center": [2.0, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
         # The crew appears at t = 1.5 on the robot (clear at 1.0, in contact at 2.0); later the robot drives
         # into the wall by itself (clear at 3.0, in contact at 4.0).
         data = _data([0.0, 1.0, 2.0, 3.0, 4.0, 5.0], [[0, 0, 0]] * 3 + [[1.4, 0, 0], [1.75, 0, 0], [1.75, 0, 0]],
@@ -184,7 +184,12 @@ class Summary(unittest.TestCase):
         clear = summary.clearances(data, {"robot": {"radius": 0.25}})
         in_contact = clear < 0.0
         self.assertEqual(list(in_contact), [False, False, True, False, True, True])
-        self.assertEqual(summary.collisions_by_appearance(data, clear, in_contact), 1)
+        self.assertEqual(summary.collisions_by_appearance(data, clear, in_contact, 0.25), 1)
+        # The set changing just before the robot drives into the wall (the crew removed) is not the crew's.
+        data.obstacle_sets[2] = (3.5, [wall])
+        clear = summary.clearances(data, {"robot": {"radius": 0.25}})
+        in_contact = clear < 0.0
+        self.assertEqual(summary.collisions_by_appearance(data, clear, in_contact, 0.25), 1)
 
     def test_sigma_at_the_goal_is_the_last_estimate_by_then(self):
         data = types.SimpleNamespace(estimate_t=[1.0, 2.0, 3.0],

@@ -23,7 +23,6 @@ from rattle_tools import route as route_mod
 
 FAMILIES = ("passage", "slalom", "corridor", "cluttered_node")
 _NEEDS = re.compile(r"flying needs ([0-9.]+) m")
-_TUBE = re.compile(r"\+ tube ([0-9.]+)")
 INERTIAS = ("ixx", "iyy", "izz")
 
 
@@ -56,7 +55,9 @@ def classify(summary, route, room=None):
             "from where it stopped, as the robot saw the world (as it was: %s m)" % _fmt(room.get("truth"))
         detail = "refused: needs %.3f m, the best route leaves %s m %s%s, final speed %.3f m/s" % (
             needed, _fmt(seen), where, "" if after is None else ", %.1f s after the hand-over" % after, speed)
-        if seen is not None and seen < needed and speed < 0.01 and (after is None or after <= 30.0):
+        # Within 30 s of when the route could have closed: the hand-over, or an obstacle appearing after it.
+        late = (room or {}).get("after_s", after)
+        if seen is not None and seen < needed and speed < 0.01 and (late is None or late <= 30.0):
             return "refused", detail
         return "failed", "wrongly " + detail
     return "failed", reason[:200]
@@ -64,28 +65,36 @@ def classify(summary, route, room=None):
 
 def refusal_room(run_folder, draw_yaml, summary):
     """For a refusal: the best route's clearance (rattle_tools.route's bottleneck) from the robot's final
-    position to the goal with the bounds shrunk by the refusal's tube, in the obstacles rattle/obstacles held
-    when RATTLE handed back ("seen") and in the truth's then ("truth"), from the run's bag; else None."""
+    position to the goal with the bounds shrunk by Z's position bound then (rattle/tube, as the planners
+    shrink them), in the obstacles rattle/obstacles held when RATTLE handed back ("seen") and in the truth's
+    then ("truth"), and how long after the route could have closed it came ("after_s": from the hand-over or
+    the last obstacle that appeared before the refusal, whichever is later), from the run's bag; else None."""
     faults = (summary or {}).get("faults") or []
     refusal = next((f for f in faults if "no route flyable" in f), None)
     bag = os.path.join(run_folder, "run.bag")
-    if refusal is None or not os.path.isfile(bag) or not os.path.isfile(draw_yaml):
+    final = ((summary or {}).get("final") or {}).get("position")
+    if refusal is None or final is None or not os.path.isfile(bag) or not os.path.isfile(draw_yaml):
         return None
-    tube = _TUBE.search(refusal)
     data = bag_data.read(bag)
-    back = (summary.get("handover") or {}).get("handed_back_at_s")
+    hand = summary.get("handover") or {}
+    back = hand.get("handed_back_at_s")
     back = summary.get("sim_time_s", math.inf) if back is None else back
+    tube_t = np.asarray(data.tube_t, dtype=float)
+    before = np.flatnonzero(tube_t <= back + 1e-9)
+    shrink = float(data.tube_z_max[before[-1], 0]) if len(before) else 0.0
     with open(draw_yaml) as f:
         scene = family.load_scenario(yaml.safe_load(f))
-    start, goal = summary["final"]["position"], scene["goal"]["position"]
+    goal = scene["goal"]["position"]
     out = {}
     for key, sets in (("seen", data.reported_obstacle_sets), ("truth", data.obstacle_sets)):
         held = [obstacles for t, obstacles in sets if t <= back + 1e-9]
         grid = route_mod.Grid(dict(scene, obstacles=held[-1] if held else scene["obstacles"]),
-                              family.ROUTE_RESOLUTION, shrink=float(tube.group(1)) if tube else 0.0,
-                              keep=(start, goal))
-        room = route_mod.bottleneck(grid, start, goal)
+                              family.ROUTE_RESOLUTION, shrink=shrink, keep=(final, goal))
+        room = route_mod.bottleneck(grid, final, goal)
         out[key] = float(room) if math.isfinite(room) else -math.inf
+    appeared = [t for t, _ in data.obstacle_sets[1:] if t <= back + 1e-9]
+    since = max([hand.get("rattle_in_control_at_s") or 0.0] + appeared)
+    out["after_s"] = back - since if math.isfinite(back) else None
     return out
 
 
@@ -98,13 +107,21 @@ def family_report(campaign):
     read from their folders)."""
     draws = campaign.get("draws") or {}
     out = {}
+    outcomes = {(r["mode"], r["seed"]): classify(r.get("summary"), (draws.get(str(r["seed"])) or {}).get("route"),
+                                                 r.get("refusal_room")) for r in campaign["runs"]}
+    # A draw whose event put an obstacle on the robot tests nothing the stack does: left out of both modes
+    # (the two modes compare the same draws), listed where it happened.
+    invalid_draws = {seed for (_, seed), (outcome, _) in outcomes.items() if outcome == "invalid"}
     for mode in ("informative", "non-informative"):
         runs = [r for r in campaign["runs"] if r["mode"] == mode]
         rows = []
         for r in runs:
             summary = r.get("summary")
             route = (draws.get(str(r["seed"])) or {}).get("route")
-            outcome, detail = classify(summary, route, r.get("refusal_room"))
+            outcome, detail = outcomes[(mode, r["seed"])]
+            if r["seed"] in invalid_draws and outcome != "invalid":
+                outcome, detail = "invalid", "left out: the other mode's run of this draw is invalid (%s: %s)" % (
+                    outcome, detail or "-")
             lb = (route or {}).get("lower_bound_s")
             t = (summary or {}).get("time_to_goal_s")
             tube = (summary or {}).get("tube") or {}
@@ -116,7 +133,6 @@ def family_report(campaign):
                          # the information effect is judged where the mission ended: at the goal when reached
                          "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma"),
                          "grasps_before_end": _grasps_before_end(summary, draws.get(str(r["seed"])))})
-        # A draw whose event put an obstacle on the robot tests nothing the stack does: counted apart.
         invalid_rows = [r for r in rows if r["outcome"] == "invalid"]
         invalid = len(invalid_rows)
         rows = [r for r in rows if r["outcome"] != "invalid"]

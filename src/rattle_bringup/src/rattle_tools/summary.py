@@ -333,15 +333,25 @@ def bounds_excursion(data, scenario):
     return np.max(np.maximum(lo - data.position, data.position - hi).clip(min=0.0), axis=1)
 
 
-def collisions_by_appearance(data, clear, in_collision):
-    """How many contact onsets came with a change of the obstacle set: the robot clear at the sample before,
-    in contact at the first sample after an obstacle appeared (an event placed it on the robot)."""
-    stamps = np.array([t for t, _ in data.obstacle_sets[1:]], dtype=float)
-    if not len(stamps) or len(clear) < 2:
+def collisions_by_appearance(data, clear, in_collision, radius):
+    """How many contact onsets an obstacle's appearance made: at the first sample after the obstacle set
+    changed, the robot (clear at the sample before) touches an obstacle that the set before did not hold
+    (an event placed it on the robot). A bounds excursion or an obstacle already there is the robot's own."""
+    if len(data.obstacle_sets) < 2 or len(clear) < 2:
         return 0
-    onsets = np.flatnonzero(in_collision[1:] & ~in_collision[:-1]) + 1
+    stamps = np.array([t for t, _ in data.obstacle_sets], dtype=float)
     t = np.asarray(data.pose_t, dtype=float)
-    return int(sum(1 for i in onsets if np.any((stamps > t[i - 1] + 1e-9) & (stamps <= t[i] + 1e-9))))
+    count = 0
+    for i in np.flatnonzero(in_collision[1:] & ~in_collision[:-1]) + 1:
+        k = int(np.searchsorted(stamps, t[i] + 1e-9, side="right")) - 1
+        if k < 1 or stamps[k] <= t[i - 1] + 1e-9 or not clear[i] < 0.0:
+            continue  # no change of the set since the sample before, or not an obstacle's contact
+        before = {o.get("name") for o in data.obstacle_sets[k - 1][1]}
+        touched = [o for o in data.obstacle_sets[k][1]
+                   if geometry.sphere_clearance(data.position[i:i + 1], radius, [o])[0] < 0.0]
+        if touched and all(o.get("name") not in before for o in touched):
+            count += 1
+    return count
 
 
 def summarize(data, scenario, mode, wall_time_s, seed):
@@ -353,7 +363,7 @@ def summarize(data, scenario, mode, wall_time_s, seed):
     outside = bounds_excursion(data, scenario)
     in_collision = (clear < 0.0) | (outside > 0.0) if len(outside) == len(clear) else clear < 0.0
     collisions = int(np.sum(in_collision[1:] & ~in_collision[:-1]) + (1 if len(clear) and in_collision[0] else 0))
-    appeared = collisions_by_appearance(data, clear, in_collision)
+    appeared = collisions_by_appearance(data, clear, in_collision, scenario["robot"]["radius"])
 
     time_to_goal = None
     reached = False
