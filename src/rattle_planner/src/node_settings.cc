@@ -49,6 +49,7 @@ GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params
   table.Add("local_obstacle_margin", &s.local_obstacle_margin, Range::NonNegative());
   table.Add("clearance_slack", &s.clearance_slack, Range::NonNegative());
   table.Add("tube_wait", &s.tube_wait, Range::NonNegative());
+  table.Add("tube_retry_period", &s.tube_retry_period, Range::NonNegative());
   table.Load(params);
   table.ValidateWith([&s] { s.planner.Validate(); });
   // Primitives are world-frame forces: one of norm f fits the body-frame box in any attitude when f is at

@@ -46,6 +46,12 @@ struct GlobalPlannerNodeSettings {
   // 25 s: the refusal after the wait, its last plan included, comes within 30 s of the first (30 s put it
   // at 30.0 s after the hand-over).
   double tube_wait = 25.0;
+  // While it waits, the route is sought again at the tube's clearance every tube_retry_period s of sim time
+  // (0: only when the tube changes and at the wait's end): the RRT's failures there are no proof that no route
+  // exists. In iss_default at the schema's 2 cm bias the route past wall_a keeps 0.110-0.114 m with the
+  // bounds shrunk by Z, where one attempt of 10 000 iterations finds it 40 % of the time: with the robot
+  // held at rest (the inertias unlearnt, the tube not shrinking) a run refused it after 8 attempts.
+  double tube_retry_period = 4.0;
 };
 
 struct LocalPlannerNodeSettings {
