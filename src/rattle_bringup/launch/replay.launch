@@ -13,14 +13,19 @@
   <arg name="bag"/>
   <arg name="scenario" default=""/>           <!-- prior and noise of the run (rattle run copies it next to the bag) -->
   <arg name="ns" default=""/>
+  <arg name="robot_config" default=""/>       <!-- FSW's robot config (astrobee/config/robots/NAME.config): its nozzle trims -->
   <arg name="out" default="$(env PWD)/replay"/>
   <arg name="rate" default="10"/>             <!-- rosbag play rate -->
   <param name="/use_sim_time" value="true"/>
 
   <group ns="/$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="replay_manager" args="manager" output="screen"/>
+    <!-- the nozzle trims: FSW's robot config (a bag from the robot), else the run's scenario's fsw.robot_config -->
     <node pkg="nodelet" type="nodelet" name="inverse_fam" output="screen"
-          args="load rattle_fsw_bridge/InverseFam replay_manager --no-bond"/>
+          args="load rattle_fsw_bridge/InverseFam replay_manager --no-bond">
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="robot_config" value="$(arg robot_config)" if="$(eval arg('robot_config') != '')"/>
+    </node>
     <node pkg="nodelet" type="nodelet" name="estimator" output="screen"
           args="load rattle_estimator/Estimator replay_manager --no-bond">
       <param name="scenario" value="$(arg scenario)"/>

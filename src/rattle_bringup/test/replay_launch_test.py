@@ -6,7 +6,10 @@ the stamp of the last recorded one must equal it (relative 1e-4: unloaded the di
 whole suite's load it was 3.0e-6 once, the live estimator's inputs arriving in another order than the
 recorder stored them), with as many estimates as were recorded. The same bag filtered to the robot's topics (`rosbag filter`) replays offline (`rattle replay`)
 to the live final estimate within 1e-3 relative; filtered to gnc/ekf alone it is refused with exit 2
-naming the missing topics."""
+naming the missing topics. A robot unlike FSW's belief (test/scenarios/replay_unlike_fsw.yaml: mass, inertias and
+centre of mass off FSW's configuration, a grasp, FSW's simulator's blower, Queen's nozzle trims), flown
+deterministically, replays offline from its robot topics alone to the live final estimate within 1e-3 (the inverse
+FAM applying the scenario's nozzle trims; without them the mass was 1.3 % off)."""
 import json
 import os
 import shutil
@@ -19,7 +22,8 @@ import rostest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
+RATTLE = workspace.binary("rattle_bringup", "rattle")
+ROBOT_TOPICS = ["/gnc/ekf", "/hw/pmc/command", "/hw/pmc/telemetry", "/mob/flight_mode", "/mob/inertia", "/gnc/ctl/command"]  # the installed command (devel-space wrapper here)
 
 
 class ReplayLaunchTest(unittest.TestCase):
@@ -60,7 +64,7 @@ class ReplayLaunchTest(unittest.TestCase):
             self.assertAlmostEqual(replayed["replayed_at_recorded_final"][name] / value, 1.0, delta=1e-4)
         self.assertTrue(os.path.isfile(os.path.join(out, "replay_estimates.png")))
 
-        robot_topics = ["/gnc/ekf", "/hw/pmc/command", "/hw/pmc/telemetry", "/mob/flight_mode", "/mob/inertia", "/gnc/ctl/command"]
+        robot_topics = ROBOT_TOPICS
         robot_bag, ekf_bag = os.path.join(self.tmp, "robot.bag"), os.path.join(self.tmp, "ekf.bag")
         for path, expr in ((robot_bag, "topic in %r" % (robot_topics,)), (ekf_bag, "topic == '/gnc/ekf'")):
             f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), path, expr],
@@ -81,6 +85,31 @@ class ReplayLaunchTest(unittest.TestCase):
         self.assertEqual(refused.returncode, 2, refused.stdout + refused.stderr)
         for topic in ("hw/pmc/command", "mob/inertia"):
             self.assertIn(topic, refused.stderr)
+
+    def test_a_robot_unlike_fsws_belief_replays_from_its_robot_topics(self):
+        run = os.path.join(self.tmp, "unlike")
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "replay_unlike_fsw.yaml")
+        result = subprocess.run([RATTLE, "run", scenario, "--out", run, "--deterministic", "--rtf", "max",
+                                 "--no-figures"], capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        with open(os.path.join(run, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertGreaterEqual(summary["estimator"]["model_changes"], 1, "the grasp was not detected")
+        recorded = summary["estimator"]["calibration"]["fam_relative_estimate"]
+        robot_bag = os.path.join(self.tmp, "unlike_robot.bag")
+        f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), robot_bag, "topic in %r" % (ROBOT_TOPICS,)],
+                           capture_output=True, text=True, timeout=240)
+        self.assertEqual(f.returncode, 0, f.stderr[-2000:])
+        estimate = os.path.join(self.tmp, "unlike_replay.json")
+        offline = subprocess.run([RATTLE, "replay", robot_bag, "--scenario", os.path.join(run, "scenario.yaml"),
+                                  "--json", estimate], capture_output=True, text=True, timeout=120)
+        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
+        with open(estimate) as f:
+            replayed = json.load(f)
+        self.assertGreaterEqual(replayed["model_changes"], 1)
+        for value, name in zip(replayed["theta"], ("mass", "ixx", "iyy", "izz")):
+            print("unlike FSW's belief, robot-topic replay %s: %.9g (live %.9g)" % (name, value, recorded[name]))
+            self.assertAlmostEqual(value / recorded[name], 1.0, delta=1e-3)
 
 
 if __name__ == "__main__":

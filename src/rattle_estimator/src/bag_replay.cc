@@ -74,6 +74,7 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
   rosbag::View view(bag, rosbag::TopicQuery(topics));
   ParamEstimator est(settings);
   rattle_fsw_bridge::InverseFam inverse_fam;
+  inverse_fam.SetNozzleTrims(options.nozzle_trims);
   using StampedCounts = std::pair<std::array<std::uint8_t, rattle::fam::kModules>, double>;
   rattle::LaggedInput<StampedCounts> telemetry;
   double first = std::numeric_limits<double>::infinity();

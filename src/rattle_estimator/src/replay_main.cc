@@ -1,4 +1,4 @@
-// rattle_estimator_replay BAG [--scenario FILE] [--robot FILE] [--ns NS] [--until T] [--json OUT]
+// rattle_estimator_replay BAG [--scenario FILE] [--robot FILE] [--robot-config FILE] [--ns NS] [--until T] [--json OUT]
 // Runs the estimator over a recorded bag offline and prints (and optionally writes) the final
 // estimate. The prior and noise come from the scenario, or from a robot file (a mapping of the
 // estimator's settings keys: prior_theta, prior_sigma, com_offset, sigma_velocity ...; over the scenario's
@@ -20,7 +20,7 @@
 
 int main(int argc, char** argv) {
   using namespace rattle_estimator;
-  std::string bag, scenario, robot, json, ns;
+  std::string bag, scenario, robot, robot_config, json, ns;
   double until = std::numeric_limits<double>::infinity();
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
       scenario = value("--scenario");
     } else if (a == "--robot") {
       robot = value("--robot");
+    } else if (a == "--robot-config") {
+      robot_config = value("--robot-config");
     } else if (a == "--json") {
       json = value("--json");
     } else if (a == "--ns") {
@@ -49,12 +51,20 @@ int main(int argc, char** argv) {
     }
   }
   if (bag.empty()) {
-    std::cerr << "usage: rattle_estimator_replay BAG [--scenario FILE] [--robot FILE] [--ns NS] [--until T] [--json OUT]\n";
+    std::cerr << "usage: rattle_estimator_replay BAG [--scenario FILE] [--robot FILE] [--robot-config FILE] [--ns NS] "
+                 "[--until T] [--json OUT]\n";
     return 2;
   }
   try {
     EstimatorSettings settings;
-    if (!scenario.empty()) settings = SettingsFromScenario(rattle::LoadScenarioFile(scenario));
+    ReplayOptions options{ns, until, {}};
+    if (!scenario.empty()) {
+      const rattle::Scenario loaded = rattle::LoadScenarioFile(scenario);
+      settings = SettingsFromScenario(loaded);
+      options.nozzle_trims = loaded.fsw.nozzle_trims;  // the simulated robot's (fsw.robot_config)
+    }
+    // FSW's robot config file (astrobee/config/robots/NAME.config), as the bridge's ~robot_config on the robot.
+    if (!robot_config.empty()) options.nozzle_trims = rattle::fam::ReadFswNozzleTrims(robot_config);
     if (!robot.empty()) {
       YAML::Node file;
       try {
@@ -67,7 +77,7 @@ int main(int argc, char** argv) {
       table.Load(file);
       table.ValidateWith([&settings] { settings.Validate(); });
     }
-    const ReplayResult r = ReplayBag(bag, settings, ReplayOptions{ns, until});
+    const ReplayResult r = ReplayBag(bag, settings, options);
     const double speedup = r.wall_time > 0 ? r.span / r.wall_time : 0.0;
     std::printf("replay: %zu messages, %.2f s of data in %.4f s wall (%.0fx real time); wrench from %s\n",
                 r.messages, r.span, r.wall_time, speedup, WrenchSourceName(r.wrench_source));

@@ -9,7 +9,7 @@ The command line of the workspace: the installed `rattle` script, the top-level 
   rattle faults SCENARIO --out DIR [--only NAME,...] [--jobs J] [--rtf X] [--seed N] [--inject-at T]
   rattle plot DIR [--scenario SCENARIO]
   rattle sim SCENARIO --out DIR [--rtf X] [--seed N] [--duration T] [--profile FILE]
-  rattle replay BAG [--scenario SCENARIO | --robot FILE] [--ns NS] [--json FILE]
+  rattle replay BAG [--scenario SCENARIO | --robot FILE] [--robot-config FILE] [--ns NS] [--json FILE]
   rattle validate SCENARIO
   rattle bench [--out DIR] [--scenario SCENARIO]
   rattle missions --out DIR [--draws N] [--first-draw K] [--families A,B] [--jobs J] [--report-only]
@@ -110,6 +110,9 @@ def main(argv=None):
     p.add_argument("--robot", default=None,
                    help="prior and noise for a bag from the robot: the estimator's settings keys (prior_theta, "
                         "prior_sigma, com_offset, sigma_velocity ...), e.g. rattle_estimator/config/astrobee_robot.yaml")
+    p.add_argument("--robot-config", default=None,
+                   help="FSW's robot config (astrobee/config/robots/NAME.config) whose nozzle trims the inverse FAM "
+                        "applies to a bag's hw/pmc/command (default: the scenario's fsw.robot_config)")
     p.add_argument("--ns", default="", help="robot namespace the bag was recorded under, e.g. /queen")
     p.add_argument("--json", default=None, help="also write the final estimate as JSON")
 

@@ -18,6 +18,10 @@ def run(args):
         if not os.path.isfile(args.robot):
             raise InputError("robot file %s not found" % args.robot)
         cmd += ["--robot", os.path.abspath(args.robot)]
+    if getattr(args, "robot_config", None):
+        if not os.path.isfile(args.robot_config):
+            raise InputError("robot config %s not found" % args.robot_config)
+        cmd += ["--robot-config", os.path.abspath(args.robot_config)]
     if args.ns:
         cmd += ["--ns", args.ns]
     if args.json:

@@ -2,14 +2,27 @@
 its bag."""
 import json
 import os
-import shutil
-
 import numpy as np
+import yaml
 
 from rattle_tools import bag_data, summary
 
 
 ESTIMATES = "estimates.npz"
+
+
+def copy_scenario(source, target):
+    """The scenario file next to a run's results. A relative fsw.robot_config (a path from the scenario's own
+    folder) is made absolute in the copy, which then lives elsewhere; else the file is copied as it is."""
+    with open(source) as f:
+        text = f.read()
+    doc = yaml.safe_load(text) or {}
+    config = (doc.get("fsw") or {}).get("robot_config") if isinstance(doc, dict) else None
+    if isinstance(config, str) and config and not os.path.isabs(config):
+        doc["fsw"]["robot_config"] = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(source)), config))
+        text = "# %s, with fsw.robot_config made absolute\n" % os.path.abspath(source) + yaml.safe_dump(doc, sort_keys=False)
+    with open(target, "w") as f:
+        f.write(text)
 
 
 def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
@@ -18,7 +31,7 @@ def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
     draws them later from the bag); returns the summary dict. Also `folder`/estimates.npz: rattle/param_est's
     t, theta and sigma (ESTIMATES), what a campaign's comparison figures draw, so that they need not open
     every run's bag again (that was most of a 100-run campaign's report)."""
-    shutil.copyfile(scenario["_file"], os.path.join(folder, "scenario.yaml"))
+    copy_scenario(scenario["_file"], os.path.join(folder, "scenario.yaml"))
     data = bag_data.read(bag)
     result = summary.summarize(data, scenario, mode, wall_time_s, seed)
     if with_figures:

@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include "rattle_core/nozzle_trims.h"
+
 #include "rattle_estimator/param_estimator.h"
 
 namespace rattle_estimator {
@@ -15,6 +17,10 @@ namespace rattle_estimator {
 struct ReplayOptions {
   std::string ns;  // robot namespace the topics were recorded under ("" or e.g. "/queen")
   double until = std::numeric_limits<double>::infinity();  // use measurements stamped <= until only
+  // The robot's nozzle trims for the inverse FAM (FSW's robot config, as the live bridge's ~robot_config or its
+  // scenario's fsw.robot_config): without them a trimmed robot's replay from hw/pmc/command was 1.3 % off the
+  // live mass (learning_fsw draw 16, Queen's trims).
+  rattle::fam::NozzleTrims nozzle_trims;
 };
 
 enum class WrenchSource { kBridge, kInverseFam, kSimulatorTruth };
