@@ -22,7 +22,7 @@
   <!-- Hosts, as FSW's astrobee.launch declares its machines: this host ("localhost") or an address (the robot's
        LLP is 10.42.0.x, astrobee/config/robots/<robot>.config robot_llp_address), reached as FSW's user with
        FSW's env-loader (astrobee/launch/astrobee.launch: user="astrobee", env-loader="/opt/astrobee/env_wrapper.sh",
-       timeout 10 s). Where the estimator runs: see the README's porting section. -->
+       timeout 10 s). Where the estimator runs: docs/porting.md. -->
   <arg name="llp_address" default="localhost"/>
   <arg name="mlp_address" default="localhost"/>
   <arg name="user" default="astrobee"/>

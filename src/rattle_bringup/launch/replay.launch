@@ -1,5 +1,5 @@
 <launch>
-  <!-- A recorded run through the parameter estimator again, with plots (README, "Replay"):
+  <!-- A recorded run through the parameter estimator again, with plots (README, "Replay"; docs/running.md, "Replaying a bag"):
        roslaunch launch/replay.launch bag:=/abs/DIR/run.bag scenario:=/abs/DIR/scenario.yaml [out:=DIR/replay]
        replay_plotter plays (rosbag play, once the estimator publishes to it and every played topic has a
        subscriber) only what the robot records (gnc/ekf, hw/pmc/command, hw/pmc/telemetry, mob/flight_mode,

@@ -18,6 +18,6 @@ events: []
 noise:
   process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
   measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
-rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")
+rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (docs/running.md, "Tuning")
 actuator: fam
 fsw: {initial_flight_mode: nominal}   # the ISS starts in "off" (iss.config); this scenario skips the switch

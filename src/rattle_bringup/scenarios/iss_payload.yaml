@@ -1,7 +1,7 @@
 # iss_default, and 30 s into the flight the robot grasps a 4 kg payload (inertia +0.05 kg m^2 per
 # axis): the estimator detects the model change and re-inflates its covariance, the tube MPC's
 # invariant set grows with sigma_m and shrinks again as the new mass is learned, and the information
-# weights switch back on until the new parameters are known. Schema: design section 6 / README.
+# weights switch back on until the new parameters are known. Schema: docs/scenarios-and-settings.md.
 name: iss_payload
 seed: 1
 duration_limit: 400          # s of sim time before the run is declared failed
@@ -20,13 +20,13 @@ events:
 noise:
   process: [0.002, 0.002, 0.002, 0.0002, 0.0002, 0.0002]   # uniform disturbance bounds, body frame [N, N m]
   measurement: [0.002, 0.0005, 0.002, 0.0005]              # gnc/ekf sigma: position m, velocity m/s, attitude rad, rate rad/s
-rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (README, "Tuning")
+rattle: {info_aware: true}   # Gamma_0, alpha, beta, sigma_floor: the tuned defaults (docs/running.md, "Tuning")
 # Flown through FSW's interfaces: the FAM's nozzles and, by default (`actuator: fsw_sim`), the PMCs of FSW's
 # own simulator (gnc/pmc/src/pmc_sim.cc: x 1.28 of the FAM's thrust model, servo lag), whose thrust scale
 # the estimator calibrates against FSW's configured mass (rattle.thrust_calibration), the flight mode
 # ("off" at first, as on the ISS), FSW's controller holding the robot until the bridge hands over.
 # gnc/ekf's errors beyond white noise are the schema's `nav:` defaults: a slow 2 cm position bias ("several
 # centimetres", FSW's localization manager docs), the 0.5 deg attitude bias, 16 ms latency and 1 % drops.
-# The controller's tube bounds them (README, "The tube": ~8 cm at the 2 cm bias) and both planners keep
+# The controller's tube bounds them (docs/guarantees.md, "Tube": ~8 cm at the 2 cm bias) and both planners keep
 # its clearance; from an obstacle the robot perceives (`perceived`, an event's obstacle by default) the
 # bias cancels and less is needed.

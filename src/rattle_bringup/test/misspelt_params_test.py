@@ -84,7 +84,7 @@ class MisspeltParamsTest(unittest.TestCase):
         for name, key in EXPECTED.items():
             self.assertIn(name, errors, "no configuration error from %s (got %s)" % (name, sorted(errors)))
             self.assertIn(key, errors[name], errors[name])
-        # FSW's sys_monitor stand-in, with the README's recipe: every RATTLE node's fault against that node.
+        # FSW's sys_monitor stand-in, with docs/porting.md's recipe: every RATTLE node's fault against that node.
         for node in RECIPE_NODES:
             key = "fault %d" % INITIALIZATION_FAILED[node]
             self.assertIn(key, monitor, "sys_monitor did not act on %s's INITIALIZATION_FAILED: %s" % (node, monitor))

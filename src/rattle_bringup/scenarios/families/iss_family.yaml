@@ -1,6 +1,6 @@
 # A family of ISS scenarios (rattle campaign iss_family --draws N): the JEM-like volume of iss_default with
 # random obstacles, start and goal, robot truth, payload grasps, an astronaut appearing, and noise levels.
-# Format: rattle_tools/family.py (README, "Scenario families"). Draw k is the same file on any machine.
+# Format: rattle_tools/family.py (docs/running.md, "Scenario families"). Draw k is the same file on any machine.
 family: iss_family
 base: iss_default
 seed: 1

@@ -3,7 +3,7 @@
 # 5 mm per axis, half the draws grasping a payload whose own centre is up to 0.15 m out, the schema's
 # navigation defaults. The open JEM-like volume of iss_default with up to one random rack, so a draw's
 # run is about learning, not about a passage. Draws 1-5 tuned; draws 6 on are held out.
-# Format: rattle_tools/family.py (README, "Scenario families").
+# Format: rattle_tools/family.py (docs/running.md, "Scenario families").
 family: learning
 base: iss_default
 seed: 32

@@ -4,7 +4,7 @@
 # thrust model, servo lag: gnc/pmc/src/pmc_sim.cc) and a robot's nozzle trims (Queen's or Bumble's). The
 # robot's own mass is FSW's configuration (measured to 0.5 %), so the estimator calibrates the thrust
 # scale against it until the grasp (rattle.thrust_calibration). The schema's navigation defaults.
-# Draws 1-5 tuned; draws 6 on are held out. Format: rattle_tools/family.py (README, "Scenario families").
+# Draws 1-5 tuned; draws 6 on are held out. Format: rattle_tools/family.py (docs/running.md, "Scenario families").
 family: learning_fsw
 base: iss_default
 seed: 3201

@@ -27,7 +27,7 @@
 // (Z_det = Z_0 (+) v_max Z_1 is linear in v_max; sigma_Ke the standard deviation of K e_hat), which
 // fixes v_max; the nominal MPC and the local planner plan within it, the tube is feasible when it is
 // positive. Z's support functions tighten the position bounds, the speed limit and (in the local
-// planner) the obstacle margin. Details: README, "The tube".
+// planner) the obstacle margin. Details: docs/guarantees.md, "Tube".
 
 #include <array>
 

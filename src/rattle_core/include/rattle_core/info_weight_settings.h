@@ -1,7 +1,7 @@
 #pragma once
 // COVARWEIGHT's settings (paper Fig. 4): Gamma_0, alpha, beta and the noise floors. They belong to
 // both the scenario's `rattle:` block and the local planner's parameters, so they live here, once,
-// with the tuned values as defaults (see the README, "Tuning Gamma0, alpha, beta").
+// with the tuned values as defaults (docs/running.md, "Tuning Γ₀, α, β").
 
 #include "rattle_core/rigid_body_model.h"
 #include "rattle_core/settings_table.h"
@@ -11,7 +11,7 @@ namespace rattle {
 struct InfoWeightSettings {
   // Gamma_0 for (m, Ixx, Iyy, Izz). Izz gets four times the other inertias (and a lower floor): even a
   // plain plan learns Izz from its final 90 deg yaw, and weaker weights shut off before the informative
-  // runs pulled ahead (README, "Tuning").
+  // runs pulled ahead (docs/running.md, "Tuning").
   Theta gamma0 = Theta(50, 20, 20, 80);
   double alpha = 2.2;  // shut-off tolerance above the floor: Gamma_i = 0 once sigma_i <= alpha sigma_floor_i
   double beta = 2.0;   // decay rate of Gamma as sigma approaches the floor (5 in the paper; 2 keeps exciting longer)

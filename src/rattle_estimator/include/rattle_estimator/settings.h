@@ -46,7 +46,7 @@ struct EstimatorSettings {
   // relative error drag_uncertainty enters as process noise (ProcessNoise).
   double drag_coefficient = 0.0645;
   double drag_uncertainty = 0.3;
-  double theta_random_walk = 2e-12;    // random walk of theta [units^2 / s] (README, "Tuning notes")
+  double theta_random_walk = 2e-12;    // random walk of theta [units^2 / s] (rattle_estimator/README.md, "Tuning notes")
   // The error of FSW's centre of mass (com_offset, mob/inertia's), estimated as a state (ParamEkf's dc):
   // its prior sigma per axis [m] (the range a user may meet without a payload: a battery swap, FSW's
   // configuration of another robot; 0: the belief is taken as exact), the sigma it is raised to on a model
