@@ -120,6 +120,10 @@ def _mode_stats(runs):
         # runs whose own time-averaged NEES is outside a run's band (summary.NEES_RUN_BAND): flagged, not averaged away
         "inconsistent_runs": [s.get("seed") for s in done if (s.get("estimator") or {}).get("inconsistent")],
         "learned_from_handover_s": {p: _learned_stats(done, p) for p in PARAMS},
+        "learned_from_start_s": {p: _learned_stats(done, p, "from_start_s") for p in PARAMS},
+        # mean over runs of each parameter's time-averaged e^2 / sigma^2 (chi-square(1): 1 when consistent)
+        "nees_per_parameter": {p: _mean([((s.get("estimator") or {}).get("nees_per_parameter") or {}).get(p)
+                                         for s in done]) for p in PARAMS},
         "within_3_sigma_fraction": _mean([float(np.mean(list(((s.get("estimator") or {}).get("within_3_sigma") or {}).values())))
                                           for s in done if (s.get("estimator") or {}).get("within_3_sigma")]),
         "tube": _tube_stats(done),
@@ -127,10 +131,10 @@ def _mode_stats(runs):
     }
 
 
-def _learned_stats(done, p):
-    """Median time from RATTLE's hand-over until parameter p stayed learned (summary.LEARNED_WITHIN), over the
-    runs that learned it, and how many did."""
-    times = [(((s.get("estimator") or {}).get("learned") or {}).get(p) or {}).get("from_handover_s") for s in done]
+def _learned_stats(done, p, key="from_handover_s"):
+    """Median time from RATTLE's hand-over (key "from_handover_s"; "from_start_s": from the run's start) until
+    parameter p stayed learned (summary.LEARNED_WITHIN), over the runs that learned it, and how many did."""
+    times = [(((s.get("estimator") or {}).get("learned") or {}).get(p) or {}).get(key) for s in done]
     got = [t for t in times if t is not None]
     return {"median_s": float(np.median(got)) if got else None, "learned": len(got), "runs": len(done)}
 
@@ -142,8 +146,8 @@ def _flagged(mode):
     return "%d%s" % (len(runs), (" (%s)" % ", ".join(str(r) for r in runs)) if runs else "")
 
 
-def _learned(mode, p):
-    st = (mode.get("learned_from_handover_s") or {}).get(p)
+def _learned(mode, p, key="learned_from_handover_s"):
+    st = (mode.get(key) or {}).get(p)
     if not st:
         return "-"
     return "%s in %d/%d" % (_fmt(st["median_s"], "%.1f"), st["learned"], st["runs"])
@@ -243,8 +247,14 @@ def markdown(result):
     rows.append(("runs with NEES outside a run's 95 % band (flagged)", _flagged(info), _flagged(plain),
                  "[%.2f, %.2f]" % (0.484, 11.143)))
     for p in PARAMS:
-        rows.append(("%s learned (%s), median from hand-over [s]" % (p, "1 %" if p == "mass" else "3 %"),
-                     _learned(info, p), _learned(plain, p), ""))
+        rows.append(("%s NEES, time-averaged (mean over runs; 1 when consistent)" % p,
+                     _fmt((info.get("nees_per_parameter") or {}).get(p), "%.2f"),
+                     _fmt((plain.get("nees_per_parameter") or {}).get(p), "%.2f"), ""))
+    for p in PARAMS:
+        within = "1 %" if p == "mass" else "3 %"
+        rows.append(("%s learned (%s), median from hand-over [s]" % (p, within), _learned(info, p), _learned(plain, p), ""))
+        rows.append(("%s learned (%s), median from the start [s]" % (p, within), _learned(info, p, "learned_from_start_s"),
+                     _learned(plain, p, "learned_from_start_s"), ""))
     rows.append(("model changes detected (total)", str(info.get("model_changes", 0)), str(plain.get("model_changes", 0)), ""))
     rows.append(("parameters inside 3 sigma at the end", _fmt(_pct(info.get("within_3_sigma_fraction")), "%.0f%%"),
                  _fmt(_pct(plain.get("within_3_sigma_fraction")), "%.0f%%"), ""))
