@@ -1,4 +1,4 @@
-"""summary.json of a run (design section 6 keys, plus what the run itself adds)."""
+"""summary.json of a run (the keys docs/running.md, "Reading the figures", lists, plus what the run itself adds)."""
 import math
 
 import numpy as np
@@ -192,7 +192,7 @@ def _estimator_report(data, truth, scenario):
 
 
 # timing_ms component -> (diagnostics status name, key prefix); each node counts its own compute times
-# and the ones longer than its period (design section 6).
+# and the ones longer than its period (summary.json's timing_ms).
 TIMED_COMPONENTS = {"global_planner": ("rattle_planner/global", "solve_ms"),
                     "local_planner": ("rattle_planner/local", "solve_ms"),
                     "controller": ("rattle_control", "tick_ms"),

@@ -1,5 +1,5 @@
 #pragma once
-// An ISS test scenario (design section 6): one YAML file; every field has a documented default
+// An ISS test scenario (docs/scenarios-and-settings.md, "Scenario files"): one YAML file; every field has a documented default
 // except `name`, `start` and `goal`. Units SI, frame = ISS world.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Settings of the global planner (design section 4, "global RRT"), with the reference
+// Settings of the global planner (rattle_planner/README.md, "Global planner"), with the reference
 // implementation's values as defaults. Validate() throws SettingsError naming the bad field.
 
 #include <Eigen/Core>

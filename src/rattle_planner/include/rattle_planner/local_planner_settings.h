@@ -1,5 +1,5 @@
 #pragma once
-// Settings of the information-aware local planner (design section 4, "local planner"), with the
+// Settings of the information-aware local planner (rattle_planner/README.md, "Local planner"), with the
 // shipped, tuned values as defaults; the scenario supplies the robot and noise
 // (LocalSettingsFromScenario). ROS-free.
 
