@@ -1,6 +1,7 @@
 #pragma once
 // Minimal wall-clock benchmarking: time a callable many times and report n / p50 / p95 / max in
-// milliseconds, as `make bench` collects them into results/bench/bench.json (docs/tests-and-benchmarks.md, "Benchmarks").
+// milliseconds, as `make bench` collects them into results/bench/bench.json
+// (docs/tests-and-benchmarks.md, "Benchmarks").
 
 #include <algorithm>
 #include <chrono>

@@ -1,6 +1,6 @@
 #pragma once
-// An ISS test scenario (docs/scenarios-and-settings.md, "Scenario files"): one YAML file; every field has a documented default
-// except `name`, `start` and `goal`. Units SI, frame = ISS world.
+// An ISS test scenario (docs/scenarios-and-settings.md, "Scenario files"): one YAML file; every field has a
+// documented default except `name`, `start` and `goal`. Units SI, frame = ISS world.
 
 #include <Eigen/Core>
 #include <cstdint>

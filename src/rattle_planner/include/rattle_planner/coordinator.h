@@ -1,6 +1,6 @@
 #pragma once
-// The RATTLE coordinator's state machine (rattle_planner/README.md, "Coordinator"): global plan -> successive local plans
-// tracked by the controller -> goal within tolerance at low speed -> DONE; a global replan (an
+// The RATTLE coordinator's state machine (rattle_planner/README.md, "Coordinator"): global plan ->
+// successive local plans tracked by the controller -> goal within tolerance at low speed -> DONE; a global replan (an
 // obstacle on the plan, the mass estimate, a request) passes through REPLANNING; anything
 // unrecoverable is FAULT with its reason. ROS-free: the ROS layer feeds it events and publishes
 // its phase.
