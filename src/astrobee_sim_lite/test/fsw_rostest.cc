@@ -145,8 +145,9 @@ TEST(FswLayers, ControllerHandoverFlightModesAndPmcTimeout) {
   ASSERT_TRUE(ros::service::waitForService("gnc/ctl/enable", ros::Duration(30)));
   ASSERT_TRUE(ros::service::waitForService("mob/set_flight_mode", ros::Duration(30)));
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30);
-  // mob/inertia is latched but may arrive after the first pose: wait for it too.
-  while (ros::ok() && (!world.have_pose || world.motor_speed() < 0 || world.com_norm() < 0) &&
+  // mob/inertia and mob/flight_mode are latched but may arrive after the first pose: wait for them too (under the
+  // suite's load the flight mode was still unheard once, at fe322aa's clean clone).
+  while (ros::ok() && (!world.have_pose || world.motor_speed() < 0 || world.com_norm() < 0 || world.mode().empty()) &&
          ros::WallTime::now() < deadline) {
     ros::WallDuration(0.01).sleep();
   }

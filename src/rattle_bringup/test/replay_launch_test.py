@@ -22,8 +22,9 @@ import rostest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
-ROBOT_TOPICS = ["/gnc/ekf", "/hw/pmc/command", "/hw/pmc/telemetry", "/mob/flight_mode", "/mob/inertia", "/gnc/ctl/command"]  # the installed command (devel-space wrapper here)
+RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
+ROBOT_TOPICS = ["/gnc/ekf", "/hw/pmc/command", "/hw/pmc/telemetry", "/mob/flight_mode", "/mob/inertia",
+                "/gnc/ctl/command"]
 
 
 class ReplayLaunchTest(unittest.TestCase):
@@ -106,10 +107,21 @@ class ReplayLaunchTest(unittest.TestCase):
         self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
         with open(estimate) as f:
             replayed = json.load(f)
+        self.assertEqual(replayed["wrench_source"], "hw/pmc/command (inverse FAM)")
         self.assertGreaterEqual(replayed["model_changes"], 1)
         for value, name in zip(replayed["theta"], ("mass", "ixx", "iyy", "izz")):
             print("unlike FSW's belief, robot-topic replay %s: %.9g (live %.9g)" % (name, value, recorded[name]))
             self.assertAlmostEqual(value / recorded[name], 1.0, delta=1e-3)
+        # The trims matter: with another robot's (Bumble's for Queen's) the same bag replays measurably off.
+        other = os.path.join(self.tmp, "unlike_bumble.json")
+        bumble = os.path.join(os.path.dirname(scenario), "..", "..", "scenarios", "robots", "bumble_trims.config")
+        wrong = subprocess.run([RATTLE, "replay", robot_bag, "--scenario", os.path.join(run, "scenario.yaml"),
+                                "--robot-config", bumble, "--json", other], capture_output=True, text=True, timeout=120)
+        self.assertEqual(wrong.returncode, 0, wrong.stdout + wrong.stderr)
+        with open(other) as f:
+            mass = json.load(f)["theta"][0]
+        print("the same bag with Bumble's trims: mass %.9g (%.2g off)" % (mass, abs(mass / recorded["mass"] - 1.0)))
+        self.assertGreater(abs(mass / recorded["mass"] - 1.0), 5e-3)
 
 
 if __name__ == "__main__":

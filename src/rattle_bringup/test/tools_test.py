@@ -298,11 +298,45 @@ class CampaignTable(unittest.TestCase):
         self.assertIn("| local plan fallbacks (total; time limit) | 3; 1 | 3; 1 |  |", table)
         self.assertIn("| local planner p95, worst run [ms] | 180 | 180 |  |", table)
 
+    def test_learning_times_and_nees_per_parameter(self):
+        runs = [_run("informative", 1, 1e-4), _run("informative", 2, 3e-4),
+                _run("non-informative", 1, 1e-2), _run("non-informative", 2, 1e-2)]
+        for r, (handover, start, nees) in zip(runs, ((2.0, 14.0, 0.5), (4.0, 16.0, 1.5), (None, None, 3.0),
+                                                     (8.0, 20.0, 5.0))):
+            r["summary"]["estimator"] = {"learned": {"mass": {"from_handover_s": handover, "from_start_s": start}},
+                                         "nees_per_parameter": {"mass": nees, "ixx": 1.0}}
+        table = campaign_table.markdown(campaign_table.compare("iss_default", [1, 2], runs))
+        self.assertIn("| mass learned (1 %), median from hand-over [s] | 3.0 in 2/2 | 8.0 in 1/2 |  |", table)
+        self.assertIn("| mass learned (1 %), median from the start [s] | 15.0 in 2/2 | 20.0 in 1/2 |  |", table)
+        self.assertIn("| mass NEES, time-averaged (mean over runs; 1 when consistent) | 1.00 | 4.00 |  |", table)
+
     def test_a_failed_run_fails_the_campaign(self):
         runs = [_run("informative", 1, 1e-4, reached=False), _run("non-informative", 1, 1e-2)]
         result = campaign_table.compare("iss_default", [1], runs)
         self.assertFalse(result["all_reached_without_collision"])
         self.assertIn("0/1", campaign_table.markdown(result))
+
+
+class RunScenarioCopy(unittest.TestCase):
+    def test_a_relative_robot_config_is_made_absolute_and_the_rest_kept(self):
+        import tempfile
+        from rattle_tools import report
+        with tempfile.TemporaryDirectory() as tmp:
+            source = os.path.join(tmp, "scenes", "s.yaml")
+            os.makedirs(os.path.dirname(source))
+            with open(source, "w") as f:
+                f.write("# a comment kept\nname: s\nfsw:\n  robot_config: ../robots/q.config   # trims\nactuator: fam\n")
+            report.copy_scenario(source, os.path.join(tmp, "copy.yaml"))
+            with open(os.path.join(tmp, "copy.yaml")) as f:
+                text = f.read()
+            self.assertIn("# a comment kept", text)
+            self.assertIn("robot_config: %s   # trims" % os.path.join(tmp, "robots", "q.config"), text)
+            self.assertEqual(yaml.safe_load(text)["actuator"], "fam")
+            with open(source, "w") as f:
+                f.write("name: s\nactuator: fam\n")
+            report.copy_scenario(source, os.path.join(tmp, "copy.yaml"))
+            with open(os.path.join(tmp, "copy.yaml")) as f:
+                self.assertEqual(f.read(), "name: s\nactuator: fam\n")
 
 
 class CampaignStats(unittest.TestCase):

@@ -135,9 +135,9 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
       state_stamp_.toSec() - refused_since_ >= settings_.tube_wait) {
     waiting_for_tube_ = false;
     Request(ReplanTrigger::kTube, "waited for the tube to shrink");
-  } else if (waiting_for_tube_ && !planning_ && pending_ == ReplanTrigger::kNone && settings_.tube_retry_period > 0.0 &&
-             state_stamp_.toSec() - refused_at_ >= settings_.tube_retry_period) {
-    Request(ReplanTrigger::kTube, "the route sought again while waiting for the tube (an RRT can miss a narrow passage)");
+  } else if (waiting_for_tube_ && in_control_ && !planning_ && pending_ == ReplanTrigger::kNone &&
+             settings_.tube_retry_period > 0.0 && state_stamp_.toSec() - answered_at_ >= settings_.tube_retry_period) {
+    Request(ReplanTrigger::kTube, "the route sought again while waiting for the tube (an RRT can miss a passage)");
   }
   if (lockstep_.on()) {
     if (pending_ != ReplanTrigger::kNone || planning_ || ack_.owed()) {
@@ -487,6 +487,9 @@ void GlobalPlannerRos::Worker() {
 
     lock.lock();
     planning_ = false;
+    // The retry period while waiting for the tube runs from every answer, a refusal or not (from refusals only,
+    // an answer failing otherwise left it expired: a replan on every gnc/ekf until the wait was over).
+    answered_at_ = state_stamp_.toSec();
     ++attempts_;
     solve_ms_.Add(1e3 * result.solve_time_s);
     bool publish = false;
@@ -497,7 +500,6 @@ void GlobalPlannerRos::Worker() {
       const double t_now = stamp.toSec();
       if (refused_since_ < 0.0) refused_since_ = t_now;
       refused_margin_ = problem.margin;
-      refused_at_ = state_stamp_.toSec();  // the retry period runs from the answer, not the problem
       ++tube_refusals_;
       // It can still open: the clearance once the mass is known fits, and the wait is not over.
       wait_for_tube = clearance_.FloorMargin(tube) <= flyable && t_now - refused_since_ < settings_.tube_wait;

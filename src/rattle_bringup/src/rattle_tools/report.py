@@ -2,6 +2,8 @@
 its bag."""
 import json
 import os
+import re
+
 import numpy as np
 import yaml
 
@@ -13,14 +15,17 @@ ESTIMATES = "estimates.npz"
 
 def copy_scenario(source, target):
     """The scenario file next to a run's results. A relative fsw.robot_config (a path from the scenario's own
-    folder) is made absolute in the copy, which then lives elsewhere; else the file is copied as it is."""
+    folder) is made absolute in the copy, which then lives elsewhere; the rest of the file is copied as it is."""
     with open(source) as f:
         text = f.read()
-    doc = yaml.safe_load(text) or {}
-    config = (doc.get("fsw") or {}).get("robot_config") if isinstance(doc, dict) else None
+    config = ((yaml.safe_load(text) or {}).get("fsw") or {}).get("robot_config")
     if isinstance(config, str) and config and not os.path.isabs(config):
-        doc["fsw"]["robot_config"] = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(source)), config))
-        text = "# %s, with fsw.robot_config made absolute\n" % os.path.abspath(source) + yaml.safe_dump(doc, sort_keys=False)
+        absolute = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(source)), config))
+        # Only the line that holds it (the file's comments and spelling kept); a flow mapping is rewritten too.
+        pattern = re.compile(r"(robot_config\s*:\s*)(['\"]?)" + re.escape(config) + r"\2")
+        text, n = pattern.subn(lambda m: m.group(1) + absolute, text, count=1)
+        if n != 1:
+            raise ValueError("%s: fsw.robot_config %r not found in the text" % (source, config))
     with open(target, "w") as f:
         f.write(text)
 

@@ -135,7 +135,7 @@ class GlobalPlannerRos {
   // the tube margin it was refused at (a retry waits for it to shrink).
   double refused_since_ = -1.0;
   double refused_margin_ = 0.0;
-  double refused_at_ = -1.0;  // sim time of the last refusal for the tube
+  double answered_at_ = -1.0;  // sim time of the last plan's answer (the tube wait's retry period)
   bool waiting_for_tube_ = false;
   std::uint64_t tube_refusals_ = 0, triggers_tube_ = 0;
   double CurrentMargin() const;                                 // under mutex_
