@@ -34,6 +34,21 @@ class ReplayLaunchTest(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
+    def _filter(self, run, path, expr):
+        """rosbag filter of the run's bag into path."""
+        f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), path, expr],
+                           capture_output=True, text=True, timeout=240)
+        self.assertEqual(f.returncode, 0, f.stderr[-2000:])
+
+    def _replay(self, bag, run, name, *extra):
+        """`rattle replay` of bag with the run's scenario (and extra arguments), its stdout and its JSON."""
+        estimate = os.path.join(self.tmp, name + ".json")
+        offline = subprocess.run([RATTLE, "replay", bag, "--scenario", os.path.join(run, "scenario.yaml"),
+                                  "--json", estimate] + list(extra), capture_output=True, text=True, timeout=120)
+        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
+        with open(estimate) as f:
+            return offline.stdout, json.load(f)
+
     def test_recorded_run_replays_to_the_same_estimate(self):
         run = os.path.join(self.tmp, "run")
         result = subprocess.run([RATTLE, "run", "iss_default", "--out", run, "--rtf", "5"],
@@ -65,20 +80,12 @@ class ReplayLaunchTest(unittest.TestCase):
             self.assertAlmostEqual(replayed["replayed_at_recorded_final"][name] / value, 1.0, delta=1e-4)
         self.assertTrue(os.path.isfile(os.path.join(out, "replay_estimates.png")))
 
-        robot_topics = ROBOT_TOPICS
         robot_bag, ekf_bag = os.path.join(self.tmp, "robot.bag"), os.path.join(self.tmp, "ekf.bag")
-        for path, expr in ((robot_bag, "topic in %r" % (robot_topics,)), (ekf_bag, "topic == '/gnc/ekf'")):
-            f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), path, expr],
-                               capture_output=True, text=True, timeout=240)
-            self.assertEqual(f.returncode, 0, f.stderr[-2000:])
-        estimate = os.path.join(self.tmp, "robot_replay.json")
-        offline = subprocess.run([RATTLE, "replay", robot_bag, "--scenario", os.path.join(run, "scenario.yaml"),
-                                  "--json", estimate], capture_output=True, text=True, timeout=120)
-        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
-        self.assertIn("inverse FAM", offline.stdout)
-        with open(estimate) as f:
-            theta = json.load(f)["theta"]
-        for value, name in zip(theta, ("mass", "ixx", "iyy", "izz")):
+        self._filter(run, robot_bag, "topic in %r" % (ROBOT_TOPICS,))
+        self._filter(run, ekf_bag, "topic == '/gnc/ekf'")
+        stdout, replayed = self._replay(robot_bag, run, "robot_replay")
+        self.assertIn("inverse FAM", stdout)
+        for value, name in zip(replayed["theta"], ("mass", "ixx", "iyy", "izz")):
             print("robot-topic replay %s: %.9g (live %.9g)" % (name, value, recorded[name]))
             self.assertAlmostEqual(value / recorded[name], 1.0, delta=1e-3)
         refused = subprocess.run([RATTLE, "replay", ekf_bag, "--scenario", os.path.join(run, "scenario.yaml")],
@@ -98,28 +105,16 @@ class ReplayLaunchTest(unittest.TestCase):
         self.assertGreaterEqual(summary["estimator"]["model_changes"], 1, "the grasp was not detected")
         recorded = summary["estimator"]["calibration"]["fam_relative_estimate"]
         robot_bag = os.path.join(self.tmp, "unlike_robot.bag")
-        f = subprocess.run(["rosbag", "filter", os.path.join(run, "run.bag"), robot_bag, "topic in %r" % (ROBOT_TOPICS,)],
-                           capture_output=True, text=True, timeout=240)
-        self.assertEqual(f.returncode, 0, f.stderr[-2000:])
-        estimate = os.path.join(self.tmp, "unlike_replay.json")
-        offline = subprocess.run([RATTLE, "replay", robot_bag, "--scenario", os.path.join(run, "scenario.yaml"),
-                                  "--json", estimate], capture_output=True, text=True, timeout=120)
-        self.assertEqual(offline.returncode, 0, offline.stdout + offline.stderr)
-        with open(estimate) as f:
-            replayed = json.load(f)
+        self._filter(run, robot_bag, "topic in %r" % (ROBOT_TOPICS,))
+        _, replayed = self._replay(robot_bag, run, "unlike_replay")
         self.assertEqual(replayed["wrench_source"], "hw/pmc/command (inverse FAM)")
         self.assertGreaterEqual(replayed["model_changes"], 1)
         for value, name in zip(replayed["theta"], ("mass", "ixx", "iyy", "izz")):
             print("unlike FSW's belief, robot-topic replay %s: %.9g (live %.9g)" % (name, value, recorded[name]))
             self.assertAlmostEqual(value / recorded[name], 1.0, delta=1e-3)
         # The trims matter: with another robot's (Bumble's for Queen's) the same bag replays measurably off.
-        other = os.path.join(self.tmp, "unlike_bumble.json")
         bumble = os.path.join(os.path.dirname(scenario), "..", "..", "scenarios", "robots", "bumble_trims.config")
-        wrong = subprocess.run([RATTLE, "replay", robot_bag, "--scenario", os.path.join(run, "scenario.yaml"),
-                                "--robot-config", bumble, "--json", other], capture_output=True, text=True, timeout=120)
-        self.assertEqual(wrong.returncode, 0, wrong.stdout + wrong.stderr)
-        with open(other) as f:
-            mass = json.load(f)["theta"][0]
+        mass = self._replay(robot_bag, run, "unlike_bumble", "--robot-config", bumble)[1]["theta"][0]
         print("the same bag with Bumble's trims: mass %.9g (%.2g off)" % (mass, abs(mass / recorded["mass"] - 1.0)))
         self.assertGreater(abs(mass / recorded["mass"] - 1.0), 5e-3)
 
