@@ -82,6 +82,9 @@ EstimatorSettings SettingsFromScenario(const rattle::Scenario& scenario) {
   s.attitude_bias_sigma = scenario.nav.attitude_bias;
   s.attitude_bias_time = scenario.nav.bias_time_constant;
   s.thrust_calibration = scenario.rattle.thrust_calibration;
+  // The world's air drag (its uncertainty stays drag_uncertainty's): a drag the model assumed but the world lacked
+  // (0.0645 against an ideal world's 0) biased every relearnt mass by -0.15 % at 3 sigma.
+  s.drag_coefficient = scenario.sim.drag_coefficient;
   // The PMCs' response: FSW's simulator's (the defaults) unless the world blows exactly the FAM's model.
   if (scenario.actuator != rattle::Actuator::kFswSim) {
     s.actuator_delay = s.actuator_time_constant = 0.0;

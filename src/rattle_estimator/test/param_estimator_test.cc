@@ -70,6 +70,7 @@ TEST(ParamEstimator, ConvergesOnTheExcitationProfile) {
   EXPECT_LT(rel(0), kMassTol);
   for (int i = 1; i < 4; ++i) EXPECT_LT(rel(i), kInertiaTol) << "inertia " << i;
   EXPECT_EQ(r.counters.resets, 0u);
+  EXPECT_EQ(r.counters.model_changes, 0u);  // nothing changed: a detection here is a false one
   EXPECT_EQ(r.counters.rejected(), 0u) << "nonfinite " << r.counters.rejected_nonfinite << " duplicate "
                                         << r.counters.rejected_duplicate << " out_of_order "
                                         << r.counters.rejected_out_of_order << " stale " << r.counters.rejected_stale;

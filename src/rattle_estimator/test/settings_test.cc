@@ -24,6 +24,14 @@ TEST(EstimatorNodeSettings, ShippedConfigLoads) {
   EXPECT_DOUBLE_EQ(s.publish_rate, 20.0);
 }
 
+TEST(EstimatorNodeSettings, TheScenariosAirDragIsTheModels) {
+  rattle::Scenario scenario = rattle::LoadScenarioFile(kScenario);
+  scenario.sim.drag_coefficient = 0.0;  // an ideal world (the estimator tests')
+  EXPECT_EQ(SettingsFromScenario(scenario).drag_coefficient, 0.0);
+  scenario.sim.drag_coefficient = 0.2;
+  EXPECT_DOUBLE_EQ(SettingsFromScenario(scenario).drag_coefficient, 0.2);
+}
+
 TEST(EstimatorNodeSettings, ParametersOverrideTheScenario) {
   const EstimatorNodeSettings s = LoadEstimatorNodeSettings(
       YAML::Load("{scenario: " + kScenario + ", prior_theta: [12, 0.2, 0.2, 0.2], change_window: 50}"));
