@@ -44,8 +44,10 @@ rattle::Input ParamEkf::CorrectedInput(const VecS& s, const rattle::Input& u) {
 ParamEkf::ParamEkf(const Eigen::Vector3d& com_offset) : com_offset_(com_offset) {}
 
 void ParamEkf::Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
-                          const rattle::Theta& theta, const rattle::Theta& theta_variance) {
-  s_ << v, omega, theta.cwiseInverse(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero();
+                          const rattle::Theta& theta, const rattle::Theta& theta_variance, const Eigen::Vector4d& q) {
+  q_ = q;
+  s_ << v + rattle::QuatRotate(q, omega.cross(com_offset_)), omega, theta.cwiseInverse(), Eigen::Vector3d::Zero(),
+      Eigen::Vector3d::Zero();
   p_.setZero();
   p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
   p_.block<4, 4>(kPhi, kPhi) = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
@@ -64,7 +66,11 @@ VecS ParamEkf::Derivative(const VecS& s, const rattle::Input& u, const Eigen::Ve
   p = p.WithTheta(ThetaOf(s));
   // The world force through the corrected attitude; the body rates see the body force as it is.
   const rattle::State x = FullState(s, q);
-  const rattle::State xdot_corrected = rattle::StateDerivative(x, CorrectedInput(s, u), p);
+  // v is the centre of mass's velocity: its rate is the force over the mass, wherever the centre is (the body
+  // origin's c x alpha - w x (w x c) is kinematics, in the measurement: MeasuredVelocity).
+  rattle::InertialParams p_com = p;
+  p_com.com_offset.setZero();
+  const rattle::State xdot_corrected = rattle::StateDerivative(x, CorrectedInput(s, u), p_com);
   const rattle::State xdot = rattle::StateDerivative(x, u, p);
   VecS d;
   d << xdot_corrected.segment<3>(kVel), xdot.segment<3>(kOmega), Eigen::Vector4d::Zero(),
@@ -80,9 +86,11 @@ MatS ParamEkf::Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vect
   p.com_offset = com_offset_ + s.segment<3>(kCom);
   const rattle::Theta theta = ThetaOf(s);
   p = p.WithTheta(theta);
-  rattle::ModelJacobians jac, jac_v;  // jac_v: the velocity rows, at the corrected force
+  rattle::ModelJacobians jac, jac_v;  // jac_v: the velocity rows, at the corrected force, of the centre of mass
   rattle::LinearizeDynamics(FullState(s, q), u, p, &jac);
-  rattle::LinearizeDynamics(FullState(s, q), CorrectedInput(s, u), p, &jac_v);
+  rattle::InertialParams p_com = p;
+  p_com.com_offset.setZero();
+  rattle::LinearizeDynamics(FullState(s, q), CorrectedInput(s, u), p_com, &jac_v);
   // Chain rule to phi: d f / d phi_i = d f / d theta_i * (-theta_i^2).
   const Eigen::Matrix4d d_theta = (-theta.cwiseAbs2()).asDiagonal();
   MatS f = MatS::Zero();
@@ -96,12 +104,10 @@ MatS ParamEkf::Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vect
   f.block<3, 3>(0, kDelta) = jac_v.B.block<3, 3>(kVel, 0) * rattle::Skew(u.head<3>());
   f.block<3, 3>(kDelta, kDelta) = -Eigen::Matrix3d::Identity() / attitude_bias_time_;
   // dc: the torque it adds, - dc x F, and the origin's acceleration through c x alpha and omega x (omega x c).
-  Eigen::Matrix3d da_dc, dalpha_dc, da_dc_v, dalpha_dc_v;
+  Eigen::Matrix3d da_dc, dalpha_dc;
   const Eigen::Vector3d omega = s.segment<3>(3);
   rattle::LinearizeInComOffset(omega, u, p, &da_dc, &dalpha_dc);
-  rattle::LinearizeInComOffset(omega, CorrectedInput(s, u), p, &da_dc_v, &dalpha_dc_v);
-  f.block<3, 3>(0, kCom) = rattle::QuatToRotation(q) * da_dc_v;
-  f.block<3, 3>(3, kCom) = dalpha_dc;
+  f.block<3, 3>(3, kCom) = dalpha_dc;  // (the centre of mass's velocity does not depend on where it is)
   const Eigen::Vector3d v = s.head<3>();
   const double speed = v.norm();
   if (drag_ > 0.0 && speed > 0.0) {
@@ -116,6 +122,7 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   const MatS f = Jacobian(s_, u, q);
   const VecS s0 = s_;
   s_ = rattle::Rk4(s_, dt, [this, &u, &q](const VecS& s) { return Derivative(s, u, q); });
+  q_ = q;
   // Second-order transition and first-order discrete noise.
   // Phi = I + F dt + (F dt)^2 / 2 has the structure of F: only the kinematic rows (v, omega) are dense, delta's
   // rows are its diagonal and the parameters' (phi, dc) are the identity. P <- Phi P Phi' by those rows and
@@ -166,26 +173,39 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
       const double var_alpha = (g.cwiseAbs2().cwiseProduct(var_phi)).sum();
       const double f2 = u.head<3>().squaredNorm();
       const double product_psd = noise.com_product_correlation * var_dc;
-      p_.block<3, 3>(0, 0).diagonal().array() += dt * product_psd * var_alpha;
+      (void)var_alpha;  // (the centre of mass's velocity has no c x alpha: MeasuredVelocity's is kinematic)
       for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * product_psd * f2 * var_phi(i);
     }
   }
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
 }
 
+Eigen::Vector3d ParamEkf::MeasuredVelocity(const VecS& s) const {
+  // The body origin's velocity (what gnc/ekf reports) from the centre of mass's: v_o = v - R (omega x c).
+  return s.head<3>() - rattle::QuatRotate(q_, s.segment<3>(3).cross(com_offset_ + s.segment<3>(kCom)));
+}
+
 UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, bool estimate_com) {
   UpdateResult r;
-  r.innovation = z - s_.head<6>();
-  Mat6 s_mat = p_.topLeftCorner<6, 6>();
+  r.innovation.head<3>() = z.head<3>() - MeasuredVelocity(s_);
+  r.innovation.tail<3>() = z.tail<3>() - s_.segment<3>(3);
+  // H: [I, R [c]x, 0, 0, -R [omega]x] for the velocity, [0, I, 0 ...] for the rates.
+  Eigen::Matrix<double, kMeasDim, kDim> h = Eigen::Matrix<double, kMeasDim, kDim>::Zero();
+  const Eigen::Matrix3d rot = rattle::QuatToRotation(q_);
+  h.block<3, 3>(0, 0).setIdentity();
+  h.block<3, 3>(0, 3) = rot * rattle::Skew(com_offset_ + s_.segment<3>(kCom));
+  h.block<3, 3>(0, kCom) = -rot * rattle::Skew(s_.segment<3>(3));
+  h.block<3, 3>(3, 3).setIdentity();
+  const Eigen::Matrix<double, kDim, kMeasDim> pht = p_ * h.transpose();
+  Mat6 s_mat = h * pht;
   s_mat.diagonal() += meas_variance;
   const Eigen::LDLT<Mat6> ldlt(s_mat);
-  const Eigen::Matrix<double, kDim, kMeasDim> pht = p_.leftCols<6>();
   Eigen::Matrix<double, kDim, kMeasDim> gain = ldlt.solve(pht.transpose()).transpose();
   if (!estimate_com) gain.middleRows<3>(kCom).setZero();  // the Joseph form below holds for any gain
   s_ += gain * r.innovation;
-  // Joseph form with H = [I 0]: P = (I - K H) P (I - K H)' + K R K'.
+  // Joseph form: P = (I - K H) P (I - K H)' + K R K'.
   MatS ikh = MatS::Identity();
-  ikh.leftCols<6>() -= gain;
+  ikh.noalias() -= gain * h;
   p_ = ikh * p_ * ikh.transpose() + gain * meas_variance.asDiagonal() * gain.transpose();
   p_ = (0.5 * (p_ + p_.transpose())).eval();  // eval: the transpose aliases p_
   r.nis = r.innovation.dot(ldlt.solve(r.innovation));
@@ -201,10 +221,25 @@ void ParamEkf::ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta
 }
 
 void ParamEkf::RestartKinematics(const Vec6& z, const Vec6& meas_variance) {
-  s_.head<6>() = z;
+  // v = z_v + R (z_w x c): the centre of mass's velocity from the origin's measured one, with c's spread in it
+  // (a restart after a grasp, c uncertain by centimetres, that took only the measurement's noise made the mass
+  // relearnt after it overconfident: 5 sigma off in an ideal world, a second detection).
+  const Eigen::Vector3d c = com_offset_ + s_.segment<3>(kCom);
+  const Eigen::Matrix3d rot = rattle::QuatToRotation(q_);
+  const Eigen::Matrix3d dv_dc = rot * rattle::Skew(z.tail<3>());  // d (R (w x c)) / dc
+  const Eigen::Matrix3d dv_dw = -rot * rattle::Skew(c);           // d (R (w x c)) / dw
+  s_.head<3>() = z.head<3>() + rot * z.tail<3>().cross(c);
+  s_.segment<3>(3) = z.tail<3>();
+  const Eigen::Matrix<double, 3, kDim> rest = dv_dc * p_.middleRows<3>(kCom);  // v's covariance with the others, via c
   p_.topRows<6>().setZero();
   p_.leftCols<6>().setZero();
-  p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
+  const Eigen::Matrix3d r_v = meas_variance.head<3>().asDiagonal(), r_w = meas_variance.tail<3>().asDiagonal();
+  p_.block<3, kDim - 6>(0, 6) = rest.rightCols<kDim - 6>();
+  p_.block<kDim - 6, 3>(6, 0) = rest.rightCols<kDim - 6>().transpose();
+  p_.block<3, 3>(0, 0) = r_v + dv_dc * p_.block<3, 3>(kCom, kCom) * dv_dc.transpose() + dv_dw * r_w * dv_dw.transpose();
+  p_.block<3, 3>(0, 3) = dv_dw * r_w;
+  p_.block<3, 3>(3, 0) = p_.block<3, 3>(0, 3).transpose();
+  p_.block<3, 3>(3, 3) = r_w;
 }
 
 bool ParamEkf::ProjectTheta(const rattle::Theta& theta_max) {

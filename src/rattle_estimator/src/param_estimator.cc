@@ -214,7 +214,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
   const Vec6 variance = VarianceOf(m);
   const Eigen::Vector4d q = rattle::QuatNormalized(m.orientation);
   if (!initialized_) {
-    ekf_.Initialize(m.velocity, m.omega, variance, settings_.prior_theta, prior_variance_);
+    ekf_.Initialize(m.velocity, m.omega, variance, settings_.prior_theta, prior_variance_, q);
     initialized_ = true;
   } else {
     Propagate(last_t_, m.t, last_q_, q.dot(last_q_) < 0.0 ? Eigen::Vector4d(-q) : q);

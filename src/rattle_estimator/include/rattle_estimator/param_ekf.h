@@ -90,7 +90,8 @@ class ParamEkf {
   // Starts from v, omega (measured, with their variances), delta = 0 with its stationary spread, and the
   // prior on theta (converted to phi to first order: var_phi = var_theta / theta^4).
   void Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
-                  const rattle::Theta& theta, const rattle::Theta& theta_variance);
+                  const rattle::Theta& theta, const rattle::Theta& theta_variance,
+                  const Eigen::Vector4d& q = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0));
 
   // Propagates over dt with body wrench u and attitude q (world <- body, x y z w) held constant.
   void Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise);
@@ -138,6 +139,8 @@ class ParamEkf {
   MatS Jacobian(const VecS& s, const rattle::Input& u, const Eigen::Vector4d& q) const;
   // The body wrench as the measured attitude's frame sees it (force rotated by delta, first order).
   static rattle::Input CorrectedInput(const VecS& s, const rattle::Input& u);
+  // The body origin's velocity (world) that state s gives at the last attitude predicted to: v - R (omega x c).
+  Eigen::Vector3d MeasuredVelocity(const VecS& s) const;
 
  private:
   Eigen::Vector3d com_offset_;
@@ -145,6 +148,7 @@ class ParamEkf {
   double attitude_bias_sigma_ = 0.0;
   double attitude_bias_time_ = 30.0;
   double com_error_sigma_ = 0.0;
+  Eigen::Vector4d q_ = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0);  // the attitude of the last prediction (measurement's)
   VecS s_ = VecS::Zero();
   MatS p_ = MatS::Identity();
 };
