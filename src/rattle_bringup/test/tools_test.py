@@ -256,6 +256,13 @@ class Summary(unittest.TestCase):
         nees = summary.nees_per_parameter(data, scenario)  # t = 0, 1, 2 (t >= 3 is within 10 s of the grasp)
         self.assertAlmostEqual(nees["mass"], (4.0 + 0.25 + 0.0025) / 3)
         self.assertAlmostEqual(nees["ixx"], 1.0 / 3)
+        # As the robot arrived at t = 3.5: the estimate of t = 3 against the truth after the grasp.
+        arrived = summary.at_goal(data, scenario, 3.5)
+        self.assertEqual(arrived["t_s"], 3.0)
+        self.assertAlmostEqual(arrived["relative_error"]["mass"], 0.005)
+        self.assertAlmostEqual(arrived["relative_error"]["izz"], 0.5)
+        self.assertEqual(arrived["learned"], {"mass": True, "ixx": True, "iyy": True, "izz": False})
+        self.assertIsNone(summary.at_goal(data, scenario, None))  # never arrived
 
     def test_component_timing_reads_each_nodes_diagnostics(self):
         keys = {"solve_ms_n": 8, "solve_ms_p50": 180.0, "solve_ms_p95": 900.0, "solve_ms_max": 1100.0,
@@ -305,7 +312,11 @@ class CampaignTable(unittest.TestCase):
                                                      (8.0, 20.0, 5.0))):
             r["summary"]["estimator"] = {"learned": {"mass": {"from_handover_s": handover, "from_start_s": start}},
                                          "nees_per_parameter": {"mass": nees, "ixx": 1.0}}
+        runs[0]["summary"]["estimator"]["at_goal"] = {"learned": {"mass": True, "ixx": True, "iyy": True, "izz": True}}
+        runs[1]["summary"]["estimator"]["at_goal"] = {"learned": {"mass": False, "ixx": True, "iyy": True, "izz": True}}
         table = campaign_table.markdown(campaign_table.compare("iss_default", [1, 2], runs))
+        self.assertIn("| mass learned (1 %) at the goal, runs that arrived | 1/2 | - |  |", table)
+        self.assertIn("| all learned (mass 1 %, inertias 3 %) at the goal, runs that arrived | 1/2 | - |  |", table)
         self.assertIn("| mass learned (1 %), median from hand-over [s] | 3.0 in 2/2 | 8.0 in 1/2 |  |", table)
         self.assertIn("| mass learned (1 %), median from the start [s] | 15.0 in 2/2 | 20.0 in 1/2 |  |", table)
         self.assertIn("| mass NEES, time-averaged (mean over runs; 1 when consistent) | 1.00 | 4.00 |  |", table)

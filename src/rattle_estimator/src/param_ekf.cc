@@ -185,7 +185,7 @@ Eigen::Vector3d ParamEkf::MeasuredVelocity(const VecS& s) const {
   return s.head<3>() - rattle::QuatRotate(q_, s.segment<3>(3).cross(com_offset_ + s.segment<3>(kCom)));
 }
 
-UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, bool estimate_com) {
+UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, ComLearning com) {
   UpdateResult r;
   r.innovation.head<3>() = z.head<3>() - MeasuredVelocity(s_);
   r.innovation.tail<3>() = z.tail<3>() - s_.segment<3>(3);
@@ -201,7 +201,14 @@ UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, bool est
   s_mat.diagonal() += meas_variance;
   const Eigen::LDLT<Mat6> ldlt(s_mat);
   Eigen::Matrix<double, kDim, kMeasDim> gain = ldlt.solve(pht.transpose()).transpose();
-  if (!estimate_com) gain.middleRows<3>(kCom).setZero();  // the Joseph form below holds for any gain
+  // The Joseph form below holds for any gain.
+  if (com == ComLearning::kConsider) {
+    gain.middleRows<3>(kCom).setZero();
+  } else if (com == ComLearning::kKinematic) {
+    const Eigen::Matrix3d s_vel = s_mat.topLeftCorner<3, 3>();
+    gain.middleRows<3>(kCom).leftCols<3>() = s_vel.ldlt().solve(pht.middleRows<3>(kCom).leftCols<3>().transpose()).transpose();
+    gain.middleRows<3>(kCom).rightCols<3>().setZero();
+  }
   s_ += gain * r.innovation;
   // Joseph form: P = (I - K H) P (I - K H)' + K R K'.
   MatS ikh = MatS::Identity();

@@ -223,8 +223,11 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     // dc is learnt once theta is: before, the torque it adds (- dc x F, through 1/I) is a product of two
     // unknowns the linearisation gets wrong, and learning both at once made the inertias overconfident
     // (held-out NEES 4 -> 500); until then it is a consider state, its spread weighing every update.
-    const bool estimate_com = (RelativeSigma().array() < settings_.com_learn_after).all();
-    last_update_ = ekf_.Update(z, variance, estimate_com);
+    const Eigen::Vector4d relative = RelativeSigma();
+    const ParamEkf::ComLearning com = (relative.tail<3>().array() < settings_.com_learn_after).all()
+                                          ? ParamEkf::ComLearning::kFull
+                                          : ParamEkf::ComLearning::kKinematic;
+    last_update_ = ekf_.Update(z, variance, com);
     if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
     if (!(ekf_.com_estimate().norm() <= kMaxComOffset)) {  // not a robot's centre of mass: start dc again
       ekf_.ResetComError(ComErrorAfterChange());
@@ -242,6 +245,7 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
         // this measurement: between the change and its detection the velocity estimate lagged the truth by
         // far more than its covariance said (a learned model trusts its prediction), and left as it was, that
         // lag was read as information on the new mass (a pushes-only grasp ended 6 sigma off).
+        if (before_change_) ekf_.SetThetaMean(*before_change_);
         ekf_.InflateTheta(prior_variance_);
         ekf_.InflateComError(ComErrorAfterChange());
         ekf_.RestartKinematics(z, variance);
@@ -319,6 +323,15 @@ void ParamEstimator::OnChangeDetected(double t) {
   change_flag_ = true;
   holdoff_until_ = t + settings_.change_holdoff;
   learned_since_[0] = learned_since_[1] = 1e300;
+  // Between a change and its detection (seconds for the innovation test, up to a drift period for the drift
+  // test) the old model's estimate chased the new robot: a 4 kg grasp 4 cm off, in a non-informative run,
+  // drove Iyy from 0.17 to 0.8 (truth 0.24) in the 6.5 s before the detection, and the prior's spread inflated
+  // about 0.8 left it 7 sigma off. The parameters are relearnt from the oldest snapshot instead.
+  before_change_.reset();
+  if (drift_count_ > 0) {
+    const DriftSnapshot& oldest = drift_[(drift_next_ + kDriftSteps + 1 - drift_count_) % (kDriftSteps + 1)];
+    if (Feasible(oldest.theta)) before_change_ = oldest.theta;
+  }
   ClearChangeWindow();
 }
 

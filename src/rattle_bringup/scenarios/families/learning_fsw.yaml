@@ -13,14 +13,14 @@ obstacles:
   count: [0, 1]
   semi_axes: {min: [0.05, 0.05, 0.1], max: [0.12, 0.12, 0.3]}
   keep_base: false
-start_goal: {min_distance: 1.0, clearance: 0.1, yaw: true}
+start_goal: {min_distance: 1.5, clearance: 0.1, yaw: true}
 truth:
   mass: [7.0, 16.0]
   mass_known: 0.005
   inertia: {min: [0.06, 0.06, 0.06], max: [0.25, 0.25, 0.25]}
   com_offset: 0.005
   com_error: 0.005
-payload: {probability: 0.5, t: [40, 70], mass: [1.0, 4.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.05, 0.05, 0.05]},
+payload: {probability: 0.5, t: [35, 50], mass: [1.0, 4.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.05, 0.05, 0.05]},
           offset: 0.15}
 nav: {}
 actuator: fsw_sim

@@ -121,6 +121,7 @@ def _mode_stats(runs):
         "inconsistent_runs": [s.get("seed") for s in done if (s.get("estimator") or {}).get("inconsistent")],
         "learned_from_handover_s": {p: _learned_stats(done, p) for p in PARAMS},
         "learned_from_start_s": {p: _learned_stats(done, p, "from_start_s") for p in PARAMS},
+        "learned_at_goal": _at_goal_stats(done),
         # mean over runs of each parameter's time-averaged e^2 / sigma^2 (chi-square(1): 1 when consistent)
         "nees_per_parameter": {p: _mean([((s.get("estimator") or {}).get("nees_per_parameter") or {}).get(p)
                                          for s in done]) for p in PARAMS},
@@ -137,6 +138,22 @@ def _learned_stats(done, p, key="from_handover_s"):
     times = [(((s.get("estimator") or {}).get("learned") or {}).get(p) or {}).get(key) for s in done]
     got = [t for t in times if t is not None]
     return {"median_s": float(np.median(got)) if got else None, "learned": len(got), "runs": len(done)}
+
+
+def _at_goal_stats(done):
+    """Over the runs that arrived: how many had each parameter learned (summary.LEARNED_WITHIN) as the robot
+    arrived, and how many had all four."""
+    got = [((s.get("estimator") or {}).get("at_goal") or {}).get("learned") for s in done]
+    got = [g for g in got if g]
+    return {"runs": len(got), "all": sum(1 for g in got if all(g.values())),
+            **{p: sum(1 for g in got if g.get(p)) for p in PARAMS}}
+
+
+def _at_goal(mode, p):
+    st = mode.get("learned_at_goal")
+    if not st or not st["runs"]:
+        return "-"
+    return "%d/%d" % (st[p], st["runs"])
 
 
 def _flagged(mode):
@@ -255,6 +272,10 @@ def markdown(result):
         rows.append(("%s learned (%s), median from hand-over [s]" % (p, within), _learned(info, p), _learned(plain, p), ""))
         rows.append(("%s learned (%s), median from the start [s]" % (p, within), _learned(info, p, "learned_from_start_s"),
                      _learned(plain, p, "learned_from_start_s"), ""))
+    for p in PARAMS + ("all",):
+        within = "mass 1 %, inertias 3 %" if p == "all" else ("1 %" if p == "mass" else "3 %")
+        rows.append(("%s learned (%s) at the goal, runs that arrived" % (p, within), _at_goal(info, p),
+                     _at_goal(plain, p), ""))
     rows.append(("model changes detected (total)", str(info.get("model_changes", 0)), str(plain.get("model_changes", 0)), ""))
     rows.append(("parameters inside 3 sigma at the end", _fmt(_pct(info.get("within_3_sigma_fraction")), "%.0f%%"),
                  _fmt(_pct(plain.get("within_3_sigma_fraction")), "%.0f%%"), ""))

@@ -147,6 +147,21 @@ def learning_times(data, scenario, handover_at):
     return out
 
 
+def at_goal(data, scenario, t):
+    """The estimate as the robot arrived (the last at or before sim time t): its relative error against the
+    truth in force then, and whether each parameter was learned (LEARNED_WITHIN); None without an arrival."""
+    if t is None or not len(data.theta):
+        return None
+    k = int(np.searchsorted(np.asarray(data.estimate_t, dtype=float), t + 1e-9, side="right")) - 1
+    if k < 0:
+        return None
+    truth = truth_theta_at(scenario, float(data.estimate_t[k]))
+    rel = np.abs(np.asarray(data.theta[k], float) - truth) / truth
+    return {"t_s": float(data.estimate_t[k]),
+            "relative_error": {n: float(rel[i]) for i, n in enumerate(PARAM_NAMES)},
+            "learned": {n: bool(rel[i] <= LEARNED_WITHIN[i]) for i, n in enumerate(PARAM_NAMES)}}
+
+
 def nees_per_parameter(data, scenario):
     """Time-averaged e_i^2 / sigma_i^2 per parameter (chi-square(1): mean 1), sampled as time_averaged_nees."""
     values = [(err / np.maximum(np.asarray(data.sigma[i], float), 1e-300)) ** 2
@@ -168,7 +183,7 @@ def _calibration_report(data):
             "fam_relative_estimate": _named(data.fam_theta[-1]) if data.calibrated and len(data.fam_theta) else None}
 
 
-def _estimator_report(data, truth, scenario):
+def _estimator_report(data, truth, scenario, goal_at=None):
     """Final relative errors, whether the truth lies within 3 sigma per parameter, the time-averaged NEES (and
     whether it is outside a run's band), per parameter, and when each parameter was learned."""
     if not len(data.theta):
@@ -182,6 +197,7 @@ def _estimator_report(data, truth, scenario):
             "nees_per_parameter": nees_per_parameter(data, scenario),
             "inconsistent": (bool(not NEES_RUN_BAND[0] <= nees <= NEES_RUN_BAND[1]) if nees is not None else None),
             "learned": learning_times(data, scenario, handover_at),
+            "at_goal": at_goal(data, scenario, goal_at),
             # With FSW's simulator's blower (actuator: fsw_sim) the applied force is not what the FAM's model
             # says: uncalibrated, theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
             "relative_to": ("robot (thrust scale calibrated against mob/inertia's mass)" if data.calibrated else
@@ -450,7 +466,8 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "rates_hz": {"gnc/ekf": ekf_rate},
         "messages": data.counts,
         "non_finite_messages": data.non_finite,
-        "estimator": _estimator_report(data, truth, scenario),
+        "estimator": _estimator_report(data, truth, scenario, (rattle["done_at_s"] if rattle else None)
+                                       if reached else None),
         "tube": tube_report(data, scenario, clear),
         "coordinator": rattle,
     }

@@ -96,10 +96,15 @@ class ParamEkf {
   // Propagates over dt with body wrench u and attitude q (world <- body, x y z w) held constant.
   void Predict(const rattle::Input& u, const Eigen::Vector4d& q, double dt, const ProcessNoise& noise);
 
-  // Updates with z = [v (world), omega (body)] of variances `meas_variance`. With estimate_com false, dc is
-  // a consider state (Schmidt): its uncertainty weighs the update, but its gain rows are zero, so neither
-  // dc nor its covariance learns from this measurement.
-  UpdateResult Update(const Vec6& z, const Vec6& meas_variance, bool estimate_com = true);
+  // How dc learns from an update. kConsider: a consider state (Schmidt): its uncertainty weighs the update,
+  // but its gain rows are zero, so neither dc nor its covariance learns. kKinematic: from the velocity
+  // innovations alone (the origin's v - R (omega x c): kinematics, no unknown but c), its gain the optimal
+  // one for that block; the rates' innovations, where dc enters as - I^-1 (dc x F) with I still unknown,
+  // do not move it. kFull: from every innovation.
+  enum class ComLearning { kConsider, kKinematic, kFull };
+
+  // Updates with z = [v (world), omega (body)] of variances `meas_variance`.
+  UpdateResult Update(const Vec6& z, const Vec6& meas_variance, ComLearning com = ComLearning::kFull);
 
   // Replaces theta and its covariance block (cross-covariances cleared), e.g. on reset.
   void ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance);
@@ -116,6 +121,9 @@ class ParamEkf {
 
   // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
   void InflateTheta(const rattle::Theta& theta_variance);
+  // Moves theta's mean to `theta` (positive), the covariance as it is: after a detected change, the estimate
+  // from before the change began, which the time until the detection had not yet corrupted.
+  void SetThetaMean(const rattle::Theta& theta) { s_.segment<4>(kPhi) = theta.cwiseInverse(); }
   // Raises dc's variance per axis to at least sigma^2 (cross terms scaled to match).
   void InflateComError(double sigma);
   // dc back to 0 with variance sigma^2 per axis, cross-covariances cleared (a new belief c_b).

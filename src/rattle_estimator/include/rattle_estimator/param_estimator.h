@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "rattle_estimator/param_ekf.h"
@@ -172,6 +173,8 @@ class ParamEstimator {
   };
   std::array<DriftSnapshot, kDriftSteps + 1> drift_;
   int drift_next_ = 0, drift_count_ = 0;
+  // The oldest snapshot's theta when a change was detected (the estimate before it began), if there was one.
+  std::optional<rattle::Theta> before_change_;
 };
 
 }  // namespace rattle_estimator

@@ -57,7 +57,7 @@ struct EstimatorSettings {
   // dc's second-order products as noise correlated over this [s] (ParamEkf::Predict): the time the factors
   // stay unlearned (the inertias take 20-40 s of excitation). 5 s: held-out NEES 6.47; 20 s: 5.40.
   double com_product_correlation = 20.0;
-  double com_learn_after = 0.05;       // dc is learnt (else only considered) once every sigma_i / theta_i is below this
+  double com_learn_after = 0.05;      // dc is learnt (else only considered) once every sigma_i / theta_i is below this
   double max_substep = 0.02;           // longest propagation sub-step [s]
 
   // What the PMCs blow against what the inverse FAM says (FSW's FAM's model: instantaneous nozzles). The
