@@ -3,7 +3,8 @@
 bridge) in one network namespace, its MLP-like half (planners, coordinator) in another, joined by a veth
 pair, each side with its own ROS_IP and one ROS master on the LLP side. iss_default must reach the goal
 across them without collision, with the coordinator's and planners' messages coming from the other host.
-Needs root (ip netns); the namespaces are made for the test and removed after it."""
+Needs root and network namespaces (ip netns; sysfs mounted): without them it skips, saying what is missing.
+The namespaces and the veth pair are made for the test and removed after it, also when making them failed."""
 import json
 import os
 import shutil
@@ -25,20 +26,40 @@ def sh(*args):
 
 class TwoProcessorsTest(unittest.TestCase):
     def setUp(self):
+        self.procs = []
         self.tmp = tempfile.mkdtemp()
         tag = str(os.getpid() % 100000)
         self.llp, self.mlp = "rattle_llp" + tag, "rattle_mlp" + tag
-        veth_a, veth_b = "rl" + tag, "rm" + tag
-        sh("ip", "netns", "add", self.llp)
-        sh("ip", "netns", "add", self.mlp)
-        sh("ip", "link", "add", veth_a, "type", "veth", "peer", "name", veth_b)
-        sh("ip", "link", "set", veth_a, "netns", self.llp)
-        sh("ip", "link", "set", veth_b, "netns", self.mlp)
-        for ns, dev, ip in ((self.llp, veth_a, LLP_IP), (self.mlp, veth_b, MLP_IP)):
-            sh("ip", "netns", "exec", ns, "ip", "addr", "add", ip + "/24", "dev", dev)
-            sh("ip", "netns", "exec", ns, "ip", "link", "set", dev, "up")
-            sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up")
-        self.procs = []
+        self.veth = ("rl" + tag, "rm" + tag)
+        if os.geteuid() != 0:
+            self._skip("needs root (it makes two network namespaces with ip netns); running as uid %d" % os.geteuid())
+        if shutil.which("ip") is None:
+            self._skip("needs the ip command (iproute2)")
+        try:
+            sh("ip", "netns", "add", self.llp)
+            sh("ip", "netns", "add", self.mlp)
+            sh("ip", "link", "add", self.veth[0], "type", "veth", "peer", "name", self.veth[1])
+            sh("ip", "link", "set", self.veth[0], "netns", self.llp)
+            sh("ip", "link", "set", self.veth[1], "netns", self.mlp)
+            for ns, dev, ip in ((self.llp, self.veth[0], LLP_IP), (self.mlp, self.veth[1], MLP_IP)):
+                sh("ip", "netns", "exec", ns, "ip", "addr", "add", ip + "/24", "dev", dev)
+                sh("ip", "netns", "exec", ns, "ip", "link", "set", dev, "up")
+                sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up")
+        except subprocess.CalledProcessError as e:
+            # A container without the capability, or a chroot without sysfs: the machine, not the test's subject.
+            self._skip("needs network namespaces: `%s` failed (exit %d): %s" %
+                       (" ".join(e.cmd), e.returncode, (e.stderr or "").strip()))
+
+    def _skip(self, why):
+        self._remove_namespaces()
+        shutil.rmtree(self.tmp, ignore_errors=True)
+        self.skipTest(why)
+
+    def _remove_namespaces(self):
+        for ns in (self.llp, self.mlp):
+            subprocess.run(["ip", "netns", "del", ns], capture_output=True)
+        # A veth end not yet moved into a namespace stays in the host's (its peer goes with it).
+        subprocess.run(["ip", "link", "del", self.veth[0]], capture_output=True)
 
     def tearDown(self):
         for p in self.procs:
@@ -48,9 +69,7 @@ class TwoProcessorsTest(unittest.TestCase):
                     p.wait(30)
                 except subprocess.TimeoutExpired:
                     p.kill()
-        for ns in (self.llp, self.mlp):
-            subprocess.run(["ip", "netns", "pids", ns], capture_output=True)
-            subprocess.run(["ip", "netns", "del", ns], capture_output=True)
+        self._remove_namespaces()
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def _launch(self, ns, ip, log, *args):

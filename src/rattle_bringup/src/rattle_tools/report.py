@@ -45,6 +45,10 @@ def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
                                           result["timing_ms"]) if with_figures else []
     np.savez(os.path.join(folder, ESTIMATES), t=data.estimate_t, theta=np.reshape(data.theta, (-1, 4)),
              sigma=np.reshape(data.sigma, (-1, 4)))
-    with open(os.path.join(folder, "summary.json"), "w") as f:  # last: a folder with a summary is complete
+    # Last, and whole or not at all (written aside, then renamed): a folder with a summary is complete, and
+    # `rattle campaign --resume` trusts it whenever the campaign was interrupted.
+    path = os.path.join(folder, "summary.json")
+    with open(path + ".tmp", "w") as f:
         json.dump(result, f, indent=2)
+    os.replace(path + ".tmp", path)
     return result
