@@ -19,7 +19,7 @@ PACKAGES="
   libeigen3-dev libompl-dev libbullet-dev coinor-libipopt-dev liblapack-dev libblas-dev libyaml-cpp-dev
   libopenblas0-serial
   python3-yaml python3-numpy python3-scipy python3-matplotlib python3-nose python3-dask python3-distributed python3-psutil
-  catkin-tools catkin-lint
+  catkin-tools catkin-lint clang-format flake8 black
   iproute2 valgrind
 "
 if [ "${1:-}" = "--gui" ]; then
