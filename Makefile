@@ -39,10 +39,10 @@ build: setup
 	mkdir -p devel/lib/python3/dist-packages logs/ros
 	catkin_make -j$(JOBS) $(CMAKE_ARGS)
 
-# catkin_lint over every package at -W2: any error or warning fails (notices are printed as advice).
+# catkin_lint over every package at -W2 (any error or warning fails; notices are printed as advice), the C++
+# against .clang-format, the Python through black and flake8 (scripts/lint.sh; --fix rewrites in place).
 lint: build
-	@catkin_lint -W2 src 2>&1 | grep -v rosdep | tee build/catkin_lint.txt
-	@! grep -qE ': (error|warning):' build/catkin_lint.txt
+	sh scripts/lint.sh
 
 # Every test; `make test-fast` leaves out the slow rostests (whole stack, long closed loops).
 test: SLOW_TESTS = ON

@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
     fam_sim.Step();
   });
   results["fam_allocate"] = rattle::TimeIt(2000, 100, 1000, [&] { fam.Allocate(u, 261.8); });
-  results["sim_measure_nav"] = rattle::TimeIt(2000, 100, 100, [&] { astrobee_sim_lite::NavMeasurement m; sim.MeasureNav(&m); });
+  results["sim_measure_nav"] = rattle::TimeIt(2000, 100, 100, [&] {
+    astrobee_sim_lite::NavMeasurement m;
+    sim.MeasureNav(&m);
+  });
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;
 }

@@ -138,7 +138,7 @@ bool ChoreographerRos::SetInertia(ff_msgs::SetInertia::Request& req, ff_msgs::Se
   res.success = std::isfinite(i.m) && i.m > 0.0 && diag.allFinite() && rattle::InertiaFeasible(diag) && com.allFinite();
   if (!res.success) {
     ROS_WARN_STREAM("choreographer: mob/set_inertia rejected: mass " << i.m << ", inertia " << diag.transpose()
-                                                                       << ", com " << com.transpose());
+                                                                     << ", com " << com.transpose());
     return true;
   }
   inertia_msg_ = req.inertia;

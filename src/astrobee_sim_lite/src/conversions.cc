@@ -114,7 +114,8 @@ void PmcToTelemetryMsg(const PmcActuator& pmc, bool gazebo_rpm, ff_hw_msgs::PmcT
   for (int m = 0; m < rattle::fam::kModules; ++m) {
     ff_hw_msgs::PmcStatus& st = msg->statuses[m];
     const double speed = pmc.impeller_speed()(m);
-    st.motor_speed = gazebo_rpm ? rattle::fam::ImpellerSpeedToGazeboRpm(speed) : rattle::fam::ImpellerSpeedToTelemetry(speed);
+    st.motor_speed =
+        gazebo_rpm ? rattle::fam::ImpellerSpeedToGazeboRpm(speed) : rattle::fam::ImpellerSpeedToTelemetry(speed);
     // Plenum pressure in Pa, clamped to the field (the ICD's counts are not public).
     st.pressure = static_cast<std::uint16_t>(std::clamp(pmc.output().delta_pressure(m), 0.0, 65535.0));
     st.command_id = 0;

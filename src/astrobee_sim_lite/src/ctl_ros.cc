@@ -20,7 +20,8 @@ constexpr std::uint8_t kControlModeStopping = 1;  // ff_msgs/FamCommand control_
 }  // namespace
 
 bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
-  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);  // latched: a configuration error reaches late monitors
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(
+      topics::kDiagnostics, 10, true);  // latched: a configuration error reaches late monitors
   double diagnostics_period = 1.0;
   std::string scenario_path;
   const auto describe = [&](rattle::SettingsTable* t) {
@@ -120,8 +121,7 @@ void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   NavState now;
   now.position << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
   now.velocity = Vector3FromMsg(msg->velocity);
-  now.orientation << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
-      msg->pose.orientation.w;
+  now.orientation << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z, msg->pose.orientation.w;
   now.omega = Vector3FromMsg(msg->omega);
   const bool commanded = Answer(*msg, now);
   lockstep_.Ack(msg->header.stamp, commanded ? 1 : 0);
@@ -159,9 +159,14 @@ void CtlRos::PublishDiagnostics(const ros::TimerEvent&) {
   st.hardware_id = "sim";
   std::lock_guard<std::mutex> lock(mutex_);
   st.level = rejected_nonfinite_ > 0 ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  st.message = Active() ? "holding" : (enabled_ ? "enabled, flight mode '" + mode_name_ + "' does not fly" : "disabled");
-  st.values = {KeyValue("enabled", enabled_ ? 1.0 : 0.0), KeyValue("active", Active() ? 1.0 : 0.0),
-               KeyValue("commands", commands_), KeyValue("enables", enables_), KeyValue("disables", disables_), KeyValue("stops", stops_),
+  st.message =
+      Active() ? "holding" : (enabled_ ? "enabled, flight mode '" + mode_name_ + "' does not fly" : "disabled");
+  st.values = {KeyValue("enabled", enabled_ ? 1.0 : 0.0),
+               KeyValue("active", Active() ? 1.0 : 0.0),
+               KeyValue("commands", commands_),
+               KeyValue("enables", enables_),
+               KeyValue("disables", disables_),
+               KeyValue("stops", stops_),
                KeyValue("version", reenable_on_flight_mode_ ? "old" : "new"),
                KeyValue("rejected_inputs", rejected_nonfinite_)};
   array.header.stamp = ros::Time::now();

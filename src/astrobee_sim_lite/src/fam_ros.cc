@@ -14,7 +14,8 @@ namespace topics = rattle::topics;
 using rattle::KeyValue;
 
 bool FamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
-  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10, true);  // latched: a configuration error reaches late monitors
+  pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(
+      topics::kDiagnostics, 10, true);  // latched: a configuration error reaches late monitors
   double diagnostics_period = 1.0;
   const auto describe = [&](rattle::SettingsTable* t) {
     t->Add("diagnostics_period", &diagnostics_period, rattle::Range::Positive());
@@ -25,8 +26,8 @@ bool FamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   pub_pmc_ = nh.advertise<ff_hw_msgs::PmcCommand>(topics::kHwPmcCommand, 5);
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &FamRos::FlightModeCallback, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &FamRos::InertiaCallback, this);
-  sub_command_ = nh.subscribe(topics::kGncCtlCommand, 5, &FamRos::CommandCallback, this,
-                              ros::TransportHints().tcpNoDelay());
+  sub_command_ =
+      nh.subscribe(topics::kGncCtlCommand, 5, &FamRos::CommandCallback, this, ros::TransportHints().tcpNoDelay());
   diag_timer_ = nh.createTimer(ros::Duration(diagnostics_period), &FamRos::PublishDiagnostics, this);
   return true;
 }
@@ -67,8 +68,7 @@ void FamRos::CommandCallback(const ff_msgs::FamCommand::ConstPtr& msg) {
     if (a.clamped > 0) {
       ++saturated_;
       const fam::BlowerOutput got = fam::BlowerWrench(a.positions, Eigen::Vector2d(speed, speed));
-      last_shortfall_ =
-          (fam::ShiftWrench(got.wrench, Eigen::Vector3d::Zero(), fam_.center_of_mass()) - wrench).norm();
+      last_shortfall_ = (fam::ShiftWrench(got.wrench, Eigen::Vector3d::Zero(), fam_.center_of_mass()) - wrench).norm();
     }
     command.motor_speed = {fam::ImpellerSpeedToCommand(speed), fam::ImpellerSpeedToCommand(speed)};
     command.nozzle_positions = a.positions;
@@ -97,9 +97,12 @@ void FamRos::PublishDiagnostics(const ros::TimerEvent&) {
     st.level = diagnostic_msgs::DiagnosticStatus::OK;
     st.message = saturated_ > 0 ? "running (some commands beyond the nozzles)" : "running";
   }
-  st.values = {KeyValue("speed_gain", speed_gain_),          KeyValue("commands", commands_),
-               KeyValue("waiting_for_inertia", waiting_for_inertia_), KeyValue("rejected_nonfinite", rejected_nonfinite_),
-               KeyValue("invalid_speed", bad_speed_),         KeyValue("saturated", saturated_),
+  st.values = {KeyValue("speed_gain", speed_gain_),
+               KeyValue("commands", commands_),
+               KeyValue("waiting_for_inertia", waiting_for_inertia_),
+               KeyValue("rejected_nonfinite", rejected_nonfinite_),
+               KeyValue("invalid_speed", bad_speed_),
+               KeyValue("saturated", saturated_),
                KeyValue("last_shortfall", last_shortfall_)};
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

@@ -25,17 +25,17 @@ constexpr double kServoFriction = 3e-7;                  // [N m s]
 constexpr double kServoInertia = 2.5e-8;                 // [kg m^2]
 constexpr double kServoGear = 1.0 / 100.0;
 // Impeller.
-constexpr double kSpeedToPwm = 0.792095;                 // [counts per rad/s]
-constexpr double kMaxSpeedChange = 200.0 * kRpm * FswBlower::kDt;  // per step [rad/s]
-constexpr double kImpSpeedK = 374.0 * kRpm;              // [(rad/s)/V]
-constexpr double kImpR = 1.2;                            // [ohm]
-constexpr double kImpTorqueK = 0.0255;                   // [N m/A]
+constexpr double kSpeedToPwm = 0.792095;                                // [counts per rad/s]
+constexpr double kMaxSpeedChange = 200.0 * kRpm * FswBlower::kDt;       // per step [rad/s]
+constexpr double kImpSpeedK = 374.0 * kRpm;                             // [(rad/s)/V]
+constexpr double kImpR = 1.2;                                           // [ohm]
+constexpr double kImpTorqueK = 0.0255;                                  // [N m/A]
 constexpr double kImpFriction = 0.144 * kImpTorqueK / (4380.0 * kRpm);  // [N m s]
-constexpr double kImpInertia = 0.001;                    // [kg m^2]
+constexpr double kImpInertia = 0.001;                                   // [kg m^2]
 // Plenum.
 constexpr double kLeakArea[fam::kModules] = {0.0044667, 0.0042273};  // zero_thrust_area [m^2], PMC 1, 2
-constexpr double kImpellerDiameter = 5.5 * 0.0254;       // [m]
-constexpr double kAirDensity = 1.2;                      // [kg/m^3]
+constexpr double kImpellerDiameter = 5.5 * 0.0254;                   // [m]
+constexpr double kAirDensity = 1.2;                                  // [kg/m^3]
 const Eigen::Vector3d kImpellerAxis[fam::kModules] = {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)};
 
 // The impeller PID's integral that holds `speed` steadily: zero error, and the voltage that makes the
@@ -114,8 +114,7 @@ void FswBlower::Step(const std::array<std::uint8_t, fam::kModules>& impeller_com
     double reference = impeller_commands[m] / kSpeedToPwm;
     reference = std::clamp(reference, speed_ref_(m) - kMaxSpeedChange, speed_ref_(m) + kMaxSpeedChange);
     speed_ref_(m) = reference;
-    const double voltage =
-        std::clamp(impeller_pid_[m].Run(reference - speed_(m)), -kBatteryVoltage, kBatteryVoltage);
+    const double voltage = std::clamp(impeller_pid_[m].Run(reference - speed_(m)), -kBatteryVoltage, kBatteryVoltage);
     const double current = (voltage - speed_(m) / kImpSpeedK) / kImpR;
     const double motor_torque = current * kImpTorqueK - kImpFriction * speed_(m);
     speed_(m) += motor_torque / kImpInertia * kDt;
@@ -125,16 +124,16 @@ void FswBlower::Step(const std::array<std::uint8_t, fam::kModules>& impeller_com
       const int n = m * fam::kNozzlesPerModule + i;
       total += fam::DischargeCoefficient(n) * area(n);
     }
-    delta_p_(m) = speed_(m) * speed_(m) * FswPlenumCoefficient(total) * kImpellerDiameter * kImpellerDiameter *
-                  kAirDensity;
+    delta_p_(m) =
+        speed_(m) * speed_(m) * FswPlenumCoefficient(total) * kImpellerDiameter * kImpellerDiameter * kAirDensity;
     for (int i = 0; i < fam::kNozzlesPerModule; ++i) {
       const int n = m * fam::kNozzlesPerModule + i;
       const double cd = fam::DischargeCoefficient(n);
       thrust_(n) = 2.0 * delta_p_(m) * cd * cd * area(n) * kThrustErrorScale;
     }
     // The motor's reaction on the body and the gyroscopic torque of the impeller's momentum.
-    wrench_.tail<3>() += kImpellerAxis[m] * -motor_torque +
-                         body_rates.cross(kImpellerAxis[m] * kImpInertia * speed_(m));
+    wrench_.tail<3>() +=
+        kImpellerAxis[m] * -motor_torque + body_rates.cross(kImpellerAxis[m] * kImpInertia * speed_(m));
   }
   wrench_ += about_origin_ * thrust_;
 }

@@ -7,6 +7,9 @@
 namespace astrobee_sim_lite {
 namespace fsw_blower {
 
+// The tables stay rows of numbers.
+// clang-format off
+
 const double kAreaLookup[kLookupRows] = {
     0.0, 1.46138646e-05, 2.92062887e-05, 4.37784511e-05, 5.83315159e-05, 7.28665837e-05, 8.7384753e-05,
     0.000101887068, 0.000116374569, 0.000130848246, 0.000145309066, 0.000159758, 0.000174195899, 0.000188623759,
@@ -101,6 +104,8 @@ const double kCdpLookup[kLookupRows] = {
     0.0107725374, 0.0103098117, 0.0098488, 0.00938956812, 0.00893222168, 0.00847681239, 0.00802352652, 0.00757240178,
     0.007123549, 0.00667699846, 0.00623294385, 0.0057914448,
 };
+
+// clang-format on
 
 }  // namespace fsw_blower
 }  // namespace astrobee_sim_lite

@@ -19,7 +19,8 @@ rattle::Input HoldController::Wrench(const NavState& now, const rattle::Inertial
   if (!holding_) return w;
   const rattle::Quat q = rattle::QuatNormalized(now.orientation);
   *position_error = target_.position - now.position;
-  const Eigen::Vector3d accel_world = gains.pos_kp.cwiseProduct(*position_error) - gains.vel_kd.cwiseProduct(now.velocity);
+  const Eigen::Vector3d accel_world =
+      gains.pos_kp.cwiseProduct(*position_error) - gains.vel_kd.cwiseProduct(now.velocity);
   w.head<3>() = inertia.mass * rattle::QuatRotate(rattle::QuatConjugate(q), accel_world);
   // Rotation from the current body to the target attitude, in body axes (shortest way round).
   *attitude_error = rattle::QuatToRotationVector(rattle::QuatMultiply(rattle::QuatConjugate(q), target_.orientation));

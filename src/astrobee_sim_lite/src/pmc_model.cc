@@ -37,7 +37,8 @@ PmcActuator::PmcActuator(const rattle::FswSpec& spec, bool fsw_blower) : spec_(s
 void PmcActuator::Command(const PmcCommand& command, double t) {
   command_ = command;
   // As FSW's pmc_actuator: the robot's nozzle trims on every commanded position.
-  if (!spec_.nozzle_trims.Empty()) command_.nozzle_positions = fam::TrimPositions(command.nozzle_positions, spec_.nozzle_trims);
+  if (!spec_.nozzle_trims.Empty())
+    command_.nozzle_positions = fam::TrimPositions(command.nozzle_positions, spec_.nozzle_trims);
   last_command_time_ = t;
   timed_out_ = false;
 }
@@ -55,7 +56,8 @@ void PmcActuator::Step(double dt, double t, const Eigen::Vector3d& body_rates) {
   }
   const Eigen::Vector2d target = target_speed();
   stepped_target_ = target;
-  const fam::NozzleVector goal = timed_out_ ? fam::NozzleVector::Constant(fam::kNullServoPosition) : command_.nozzle_positions;
+  const fam::NozzleVector goal =
+      timed_out_ ? fam::NozzleVector::Constant(fam::kNullServoPosition) : command_.nozzle_positions;
   if (use_fsw_blower_) {
     // FSW's blower steps at its own 62.5 Hz on the commands the PMCs hold; the wrench is held in between.
     const std::array<std::uint8_t, fam::kModules> speeds =

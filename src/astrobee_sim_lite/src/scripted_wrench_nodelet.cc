@@ -1,4 +1,5 @@
-// Scripted wrench commands on gnc/ctl/command (stands in for the controller); a bad ~segments shuts the manager down unless ~shutdown_on_error is false.
+// Scripted wrench commands on gnc/ctl/command (stands in for the controller); a bad ~segments shuts the manager down
+// unless ~shutdown_on_error is false.
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/scripted_wrench_ros.h"

@@ -11,11 +11,12 @@ namespace astrobee_sim_lite {
 
 bool ScriptedWrenchRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   std::vector<WrenchSegment> segments;
-  double rate = 62.5;           // [Hz] of sim time, Astrobee's GNC rate
+  double rate = 62.5;             // [Hz] of sim time, Astrobee's GNC rate
   bool shutdown_on_error = true;  // read by the nodelet
   try {
     rattle::SettingsTable table(rattle::ParamPrefix(pnh));
-    table.AddCustom("segments", [&segments](const YAML::Node& n, const std::string& p) { segments = ReadWrenchSegments(n, p); });
+    table.AddCustom("segments",
+                    [&segments](const YAML::Node& n, const std::string& p) { segments = ReadWrenchSegments(n, p); });
     table.Add("rate", &rate, rattle::Range::Positive());
     table.Add("shutdown_on_error", &shutdown_on_error);
     const YAML::Node params = rattle::PrivateParams(pnh);

@@ -1,4 +1,5 @@
-// The simulator nodelet. A bad scenario is fatal: logged, reported on diagnostics and, unless ~shutdown_on_error is false, the manager shuts down.
+// The simulator nodelet. A bad scenario is fatal: logged, reported on diagnostics and, unless ~shutdown_on_error is
+// false, the manager shuts down.
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/sim_ros.h"

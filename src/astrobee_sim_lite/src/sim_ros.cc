@@ -7,11 +7,11 @@
 
 #include "astrobee_sim_lite/conversions.h"
 #include "rattle_core/flight_modes.h"
+#include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/sim_lockstep.h"
 #include "rattle_core/topics.h"
-#include "rattle_core/ros_diagnostics.h"
 
 namespace astrobee_sim_lite {
 
@@ -27,9 +27,22 @@ constexpr double kMaxPacingLag = 0.5;  // [s wall] behind schedule before the sc
 constexpr uint32_t kPublisherQueue = 2000;
 
 bool AllFinite(const ff_msgs::EkfState& m) {
-  const double v[] = {m.pose.position.x, m.pose.position.y, m.pose.position.z, m.pose.orientation.x,
-                      m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w, m.velocity.x,
-                      m.velocity.y, m.velocity.z, m.omega.x, m.omega.y, m.omega.z, m.accel.x, m.accel.y, m.accel.z};
+  const double v[] = {m.pose.position.x,
+                      m.pose.position.y,
+                      m.pose.position.z,
+                      m.pose.orientation.x,
+                      m.pose.orientation.y,
+                      m.pose.orientation.z,
+                      m.pose.orientation.w,
+                      m.velocity.x,
+                      m.velocity.y,
+                      m.velocity.z,
+                      m.omega.x,
+                      m.omega.y,
+                      m.omega.z,
+                      m.accel.x,
+                      m.accel.y,
+                      m.accel.z};
   for (double x : v) {
     if (!std::isfinite(x)) return false;
   }
@@ -103,8 +116,8 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   pub_clock_ = nh.advertise<rosgraph_msgs::Clock>(topics::kClock, kPublisherQueue);
   if (sim_->fam_actuator()) {
     // Astrobee's path: FSW's FAM (or the Fam stand-in) turns gnc/ctl/command into nozzle commands.
-    sub_command_ = nh.subscribe(topics::kHwPmcCommand, 10, &SimRos::PmcCommandCallback, this,
-                                ros::TransportHints().tcpNoDelay());
+    sub_command_ =
+        nh.subscribe(topics::kHwPmcCommand, 10, &SimRos::PmcCommandCallback, this, ros::TransportHints().tcpNoDelay());
     // Not latched, published on change, as FSW's current pmc_actuator nodelet (hardware/pmc_actuator/src/
     // pmc_actuator_nodelet/pmc_actuator_nodelet.cc: its comment says latched, its advertise does not) and
     // FSW's Gazebo PMC plugin: a node that starts on a robot already at speed hears no state.
@@ -118,8 +131,8 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
     }
     pmc_telemetry_msg_.header.frame_id = topics::kFrameBody;
   } else {
-    sub_command_ = nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this,
-                                ros::TransportHints().tcpNoDelay());
+    sub_command_ =
+        nh.subscribe(topics::kGncCtlCommand, 10, &SimRos::CommandCallback, this, ros::TransportHints().tcpNoDelay());
   }
   if (settings_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   if (settings_.deterministic) {
@@ -147,11 +160,10 @@ bool SimRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   tf_msgs_[1].header.frame_id = topics::kFrameWorld;
   tf_msgs_[1].child_frame_id = topics::kFrameBodyEst;
 
-  ROS_INFO_STREAM("astrobee_sim_lite: scenario '" << scenario.name << "' from " << settings_.scenario_path
-                                                  << ", actuator " << rattle::ActuatorName(scenario.actuator)
-                                                  << ", rate " << scenario.sim.rate << " Hz, publish "
-                                                  << scenario.sim.publish_rate << " Hz, real_time_factor "
-                                                  << real_time_factor_);
+  ROS_INFO_STREAM("astrobee_sim_lite: scenario '"
+                  << scenario.name << "' from " << settings_.scenario_path << ", actuator "
+                  << rattle::ActuatorName(scenario.actuator) << ", rate " << scenario.sim.rate << " Hz, publish "
+                  << scenario.sim.publish_rate << " Hz, real_time_factor " << real_time_factor_);
   return true;
 }
 
@@ -201,7 +213,8 @@ void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(sim_mutex_);
     late_inputs_[msg->component] = msg->late_inputs;
     const double stamp = msg->header.stamp.toSec();
-    auto link = std::find_if(chain_.begin(), chain_.end(), [&](const LinkAnswer& l) { return l.name == msg->component; });
+    auto link =
+        std::find_if(chain_.begin(), chain_.end(), [&](const LinkAnswer& l) { return l.name == msg->component; });
     if (link != chain_.end()) {
       link->answered.Add(stamp, static_cast<int>(msg->commands));
       command_arrived_.notify_all();
@@ -231,8 +244,8 @@ bool SimRos::AllReady() {
 
 bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) {
   const Clock::time_point start = Clock::now();
-  const Clock::time_point deadline =
-      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.deterministic_timeout));
+  const Clock::time_point deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(settings_.deterministic_timeout));
   // In slices, so that a shutdown (ROS's or the nodelet's) ends the wait at once.
   const auto wait = [&](const std::function<bool()>& done) {
     while (!done()) {
@@ -263,9 +276,9 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
       const StampCount& a = link->answered;
       chained = wait([&] { return a.stamp > acts + 1e-9 || (a.stamp > acts - 1e-9 && a.count >= expected); });
       if (!chained) {  // its deadline passed: the link is gone, the run goes on without it (said and counted)
-        ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: " << link->name << " has not answered the commands for "
-                                                                   << acts << " for " << settings_.deterministic_timeout
-                                                                   << " s; stepping on without it");
+        ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: "
+                         << link->name << " has not answered the commands for " << acts << " for "
+                         << settings_.deterministic_timeout << " s; stepping on without it");
         chain_.erase(link);
         break;
       }
@@ -278,10 +291,9 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
     // on without it (no longer deterministic: counted, and said).
     for (auto it = answers_.begin(); it != answers_.end();) {
       if (!it->second.ready_only && it->second.stamp < nav_stamp - 1e-9) {
-        ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: " << it->first << " has not answered gnc/ekf "
-                                                                   << nav_stamp << " for "
-                                                                   << settings_.deterministic_timeout
-                                                                   << " s; stepping on without it");
+        ROS_ERROR_STREAM("astrobee_sim_lite: deterministic mode: "
+                         << it->first << " has not answered gnc/ekf " << nav_stamp << " for "
+                         << settings_.deterministic_timeout << " s; stepping on without it");
         it = answers_.erase(it);
       } else {
         ++it;
@@ -306,8 +318,8 @@ void SimRos::Loop() {
     const Clock::time_point now = Clock::now();
     if (now < delay_end) return true;
     const int n = settings_.wait_for_subscribers, m = settings_.wait_for_truth_subscribers;
-    const bool connected = static_cast<int>(pub_ekf_.getNumSubscribers()) >= n &&
-                           static_cast<int>(pub_wrench_.getNumSubscribers()) >= m;
+    const bool connected =
+        static_cast<int>(pub_ekf_.getNumSubscribers()) >= n && static_cast<int>(pub_wrench_.getNumSubscribers()) >= m;
     if (!connected && now >= subscriber_deadline) {
       ROS_WARN_STREAM("astrobee_sim_lite: starting without " << n << " subscribers on gnc/ekf and " << m
                                                              << " on sim/applied_wrench");
@@ -375,9 +387,10 @@ void SimRos::Loop() {
         const bool commanding = commands_.stamp >= nav_stamp - settings_.lockstep_window;
         const double answer = nav_stamp + sim_->scenario().nav.latency;
         const Clock::time_point wait_start = Clock::now();
-        const bool answered = !commanding || command_arrived_.wait_for(
-            lock, std::chrono::duration<double>(settings_.lockstep_timeout),
-            [this, answer] { return commands_.stamp >= answer - 1e-9 || !running_; });
+        const bool answered =
+            !commanding ||
+            command_arrived_.wait_for(lock, std::chrono::duration<double>(settings_.lockstep_timeout),
+                                      [this, answer] { return commands_.stamp >= answer - 1e-9 || !running_; });
         if (!answered) ++lockstep_timeouts_;
         // Waiting pauses the schedule: the sim must not catch the wait up later in a burst faster than
         // real_time_factor (after a stalled controller that burst ran sim time 12x faster than the wall,
@@ -541,7 +554,8 @@ void SimRos::PublishDiagnostics(bool final_report) {
     status.message = "non-finite commands rejected";
   } else if (c.wrong_actuator > 0 || malformed_pmc_commands_ > 0) {
     status.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    status.message = c.wrong_actuator > 0 ? "commands for the other actuator ignored" : "malformed hw/pmc/command ignored";
+    status.message =
+        c.wrong_actuator > 0 ? "commands for the other actuator ignored" : "malformed hw/pmc/command ignored";
   } else {
     status.level = diagnostic_msgs::DiagnosticStatus::OK;
     status.message = final_report ? "finished" : "running";

@@ -130,9 +130,8 @@ bool Simulator::Step() {
     detected_bias_ = position_bias_;  // a new set: every perceived obstacle seen now
     return true;
   }
-  const bool perceived = std::any_of(obstacles_.begin(), obstacles_.end(), [](const rattle::Ellipsoid& o) {
-    return o.perceived;
-  });
+  const bool perceived =
+      std::any_of(obstacles_.begin(), obstacles_.end(), [](const rattle::Ellipsoid& o) { return o.perceived; });
   if (!perceived || (position_bias_ - detected_bias_).norm() <= kRedetectShift) return false;
   detected_bias_ = position_bias_;
   ++obstacle_revision_;

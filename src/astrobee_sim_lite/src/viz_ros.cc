@@ -12,7 +12,7 @@ namespace topics = rattle::topics;
 
 namespace {
 
-constexpr double kAstrobeeSide = 0.32;  // [m] cube side
+constexpr double kAstrobeeSide = 0.32;      // [m] cube side
 constexpr double kPathPublishPeriod = 0.5;  // [s] sim time
 
 }  // namespace

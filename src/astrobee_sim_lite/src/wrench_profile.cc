@@ -1,12 +1,12 @@
 #include "astrobee_sim_lite/wrench_profile.h"
 
-#include "rattle_core/yaml_read.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
+
+#include "rattle_core/yaml_read.h"
 
 namespace astrobee_sim_lite {
 

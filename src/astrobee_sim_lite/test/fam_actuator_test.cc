@@ -55,7 +55,7 @@ void Fly(Simulator* sim, const PmcCommand& c, double seconds, bool send = true) 
 TEST(FamActuator, DefaultScenarioUsesFswsSimulatorsBlowerAndTheFamsAchievableBox) {
   const rattle::Scenario s = FamScenario("", "");
   EXPECT_EQ(s.actuator, rattle::Actuator::kFswSim);  // the default world: FSW's own simulator's PMCs
-  EXPECT_TRUE(s.rattle.thrust_calibration);        // its truth is FSW's configured robot
+  EXPECT_TRUE(s.rattle.thrust_calibration);          // its truth is FSW's configured robot
   EXPECT_EQ(s.fsw.initial_flight_mode, "off");
   // RATTLE's box is the FAM's at the nominal speed, far inside the old 0.849 N per-axis clamp.
   EXPECT_LT(s.robot.force_limit.maxCoeff(), 0.3);
@@ -159,8 +159,10 @@ TEST(FamActuator, TheOtherActuatorsCommandsAreIgnoredAndCounted) {
 }
 
 TEST(NavModel, LatencyDelaysTheStateAndTheStamp) {
-  Simulator sim(FamScenario("nav: {position_bias: 0, attitude_bias: 0, latency: 0.1, drop_rate: 0}\n"
-                            "robot: {truth: {com_offset: [0, 0, 0]}}\n", "ideal"));
+  Simulator sim(
+      FamScenario("nav: {position_bias: 0, attitude_bias: 0, latency: 0.1, drop_rate: 0}\n"
+                  "robot: {truth: {com_offset: [0, 0, 0]}}\n",
+                  "ideal"));
   for (int k = 0; k < 500; ++k) {
     sim.SetCommand(ForceX(0.2));
     sim.Step();

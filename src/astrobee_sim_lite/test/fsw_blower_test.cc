@@ -1,12 +1,13 @@
 // FSW's simulator's blower (fsw_blower.h, after nasa/astrobee gnc/pmc/src/pmc_sim.cc) against the FAM's model
 // (rattle_core/fam_model.h) it differs from: the servo's step response, the impeller's 200 rpm/s spin-up, and
 // the steady force of a FAM allocation (FSW's leak areas and its x 1.25).
+#include "astrobee_sim_lite/fsw_blower.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "astrobee_sim_lite/fsw_blower.h"
 #include "astrobee_sim_lite/pmc_model.h"
 
 namespace astrobee_sim_lite {

@@ -18,7 +18,6 @@
 #include <std_srvs/SetBool.h>
 
 #include <Eigen/Core>
-
 #include <atomic>
 #include <cmath>
 #include <mutex>

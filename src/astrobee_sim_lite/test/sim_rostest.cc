@@ -14,7 +14,6 @@
 #include <sensor_msgs/Imu.h>
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -22,15 +21,15 @@
 
 namespace {
 
-constexpr double kAccelTol = 0.01;     // 1 %
-constexpr double kRateTol = 0.02;      // 2 %
-constexpr double kRtfTol = 0.10;       // 10 %
-constexpr double kEkfRate = 62.5;      // [Hz]
+constexpr double kAccelTol = 0.01;  // 1 %
+constexpr double kRateTol = 0.02;   // 2 %
+constexpr double kRtfTol = 0.10;    // 10 %
+constexpr double kEkfRate = 62.5;   // [Hz]
 constexpr double kSimStep = 1.0 / 250.0;
 
 struct Sample {
-  double t;       // stamp, sim time
-  double wall;    // receipt, wall time
+  double t;     // stamp, sim time
+  double wall;  // receipt, wall time
   Eigen::Vector3d v;
 };
 
@@ -226,8 +225,8 @@ void ExpectAcceleration(double t0, double t1, const Eigen::Vector3d& force, doub
   const Eigen::Vector3d a = (s1.v - s0.v) / (s1.t - s0.t), expected = force / mass;
   std::printf("acceleration over [%.3f, %.3f] s: relative error %.2e\n", s0.t, s1.t,
               (a - expected).norm() / expected.norm());
-  EXPECT_LT((a - expected).norm(), kAccelTol * expected.norm()) << "measured " << a.transpose() << " expected "
-                                                                 << expected.transpose();
+  EXPECT_LT((a - expected).norm(), kAccelTol * expected.norm())
+      << "measured " << a.transpose() << " expected " << expected.transpose();
 }
 
 TEST(SimFull, ConstantForceGivesFOverM) {

@@ -1,10 +1,11 @@
 // Simulator core without ROS: saturation, non-finite commands, watchdog, events, payload, noise-free
 // accuracy and determinism.
+#include "astrobee_sim_lite/simulator.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "astrobee_sim_lite/simulator.h"
 #include "astrobee_sim_lite/wrench_profile.h"
 
 namespace astrobee_sim_lite {

@@ -26,23 +26,35 @@ OLD_RECIPE = """{name="control", faults={
   {id=200, warning=false, blocking=true, response=command("noOp"), key="INITIALIZATION_FAILED",
    description="RATTLE estimator configuration error"},
 }},"""
-RATTLE_NODES = {"estimator": 210, "control": 211, "local_planner": 212, "global_planner": 213, "coordinator": 214,
-                "handover": 215, "inverse_fam": 216, "inertia_relay": 217}
+RATTLE_NODES = {
+    "estimator": 210,
+    "control": 211,
+    "local_planner": 212,
+    "global_planner": 213,
+    "coordinator": 214,
+    "handover": 215,
+    "inverse_fam": 216,
+    "inertia_relay": 217,
+}
 
 
 def table(rattle_nodes):
     with open(RECIPE) as f:
         recipe = f.read()
-    text = "startup_time_sec = 60\nsubsystems = {\n  {name=\"hardware\", nodes={\n%s\n  }},\n%s\n}\n" % (
-        FSW_ENTRY, "  {name=\"rattle\", nodes={\n%s\n  }}," % rattle_nodes if rattle_nodes else "")
+    text = 'startup_time_sec = 60\nsubsystems = {\n  {name="hardware", nodes={\n%s\n  }},\n%s\n}\n' % (
+        FSW_ENTRY,
+        '  {name="rattle", nodes={\n%s\n  }},' % rattle_nodes if rattle_nodes else "",
+    )
     return sys_monitor.SysMonitor(lua_config.parse(text.replace("%RECIPE%", recipe)))
 
 
 class LuaConfigTest(unittest.TestCase):
     def test_reads_fsw_constructs(self):
-        env = lua_config.parse('-- comment\nrobot_stbd_nozzle_calibration = {{0,0,0,0,0,0},{0,5,0,5,0,0}}\n'
-                               'x = {name="a", response=command("unloadNodelet", "b", ""), t={timeout_sec=1.1}, '
-                               'ok=true}\ny = x\n')
+        env = lua_config.parse(
+            "-- comment\nrobot_stbd_nozzle_calibration = {{0,0,0,0,0,0},{0,5,0,5,0,0}}\n"
+            'x = {name="a", response=command("unloadNodelet", "b", ""), t={timeout_sec=1.1}, '
+            "ok=true}\ny = x\n"
+        )
         self.assertEqual(env["robot_stbd_nozzle_calibration"][1], [0, 5, 0, 5, 0, 0])
         self.assertEqual(env["x"]["response"], {"call": "command", "args": ["unloadNodelet", "b", ""]})
         self.assertEqual(env["y"]["t"]["timeout_sec"], 1.1)

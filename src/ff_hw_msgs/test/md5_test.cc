@@ -1,12 +1,11 @@
 // The generated C++ types carry the ROS 1 MD5 sums of FSW's definitions (nasa/astrobee
 // communications/ff_hw_msgs, computed by genmsg from FSW's text), so hw/pmc/* bags interoperate.
-#include <gtest/gtest.h>
-
 #include <ff_hw_msgs/PmcCommand.h>
 #include <ff_hw_msgs/PmcGoal.h>
 #include <ff_hw_msgs/PmcState.h>
 #include <ff_hw_msgs/PmcStatus.h>
 #include <ff_hw_msgs/PmcTelemetry.h>
+#include <gtest/gtest.h>
 
 #include <string>
 

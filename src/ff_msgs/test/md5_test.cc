@@ -1,7 +1,5 @@
 // Asserts that the generated C++ types carry Astrobee's ROS 1 MD5 sums, so that bags and nodes
 // interoperate with the real flight software.
-#include <gtest/gtest.h>
-
 #include <ff_msgs/ControlState.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
@@ -11,6 +9,7 @@
 #include <ff_msgs/Heartbeat.h>
 #include <ff_msgs/MotionState.h>
 #include <ff_msgs/SetInertia.h>
+#include <gtest/gtest.h>
 
 #include <string>
 

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Checks `rosmsg md5` / `rossrv md5` of the ff_msgs and ff_hw_msgs types against the MD5 sums of Astrobee's flight software."""
+"""Checks `rosmsg md5` / `rossrv md5` of the ff_msgs and ff_hw_msgs types against the MD5 sums of Astrobee's
+flight software."""
 import subprocess
 import unittest
 

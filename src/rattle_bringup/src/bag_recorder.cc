@@ -11,14 +11,14 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/InfoWeights.h>
-#include <rattle_msgs/ComEstimate.h>
-#include <rattle_msgs/ThrustCalibration.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
+#include <rattle_msgs/ThrustCalibration.h>
 #include <rattle_msgs/Tube.h>
 #include <rattle_msgs/TubeState.h>
 #include <rosgraph_msgs/Clock.h>
@@ -26,8 +26,8 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
-#include <map>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -104,8 +104,8 @@ std::vector<std::string> BagRecorder::TypedRecordings() {
   return types;
 }
 
-BagRecorder::BagRecorder(ros::NodeHandle nh, const std::string& path, const std::vector<std::string>& topics,
-                         int queue, bool typed)
+BagRecorder::BagRecorder(ros::NodeHandle nh, const std::string& path, const std::vector<std::string>& topics, int queue,
+                         bool typed)
     : path_(path) {
   // Every entry checked before the bag is opened: a bad list leaves no file behind.
   std::vector<std::pair<std::string, Subscriber>> plan;

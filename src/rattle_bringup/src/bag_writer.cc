@@ -11,8 +11,8 @@ namespace {
 constexpr char kVersion[] = "#ROSBAG V2.0\n";
 constexpr std::size_t kFileHeaderLength = 4096;  // rosbag pads the file header record's header to this
 constexpr std::size_t kChunkThreshold = 768 * 1024;
-constexpr std::uint8_t kOpMessage = 0x02, kOpFileHeader = 0x03, kOpIndex = 0x04, kOpChunk = 0x05,
-                       kOpChunkInfo = 0x06, kOpConnection = 0x07;
+constexpr std::uint8_t kOpMessage = 0x02, kOpFileHeader = 0x03, kOpIndex = 0x04, kOpChunk = 0x05, kOpChunkInfo = 0x06,
+                       kOpConnection = 0x07;
 
 // A record header: fields "name=value", each after its 4-byte length.
 class Header {

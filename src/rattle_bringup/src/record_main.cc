@@ -9,10 +9,10 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <thread>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "rattle_bringup/bag_recorder.h"

@@ -8,7 +8,6 @@
 // served by the manager's threads, each of the ~15 messages of a navigation update woke two of them (the
 // manager's dispatcher, then a worker), which cost a deterministic run a fifth of its loop.
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
@@ -16,14 +15,15 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <pluginlib/class_list_macros.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "rattle_bringup/bag_recorder.h"
 #include "rattle_core/ros_params.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/settings_table.h"
+#include "rattle_core/sim_lockstep.h"
 
 namespace rattle_bringup {
 

@@ -1,18 +1,18 @@
 // rattle_bringup's bag writer against rosbag's reader: what BagWriter writes, rosbag::Bag reads back, message
 // for message, over several chunks and connections. No master.
+#include "rattle_bringup/bag_writer.h"
+
 #include <diagnostic_msgs/KeyValue.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
-
-#include "rattle_bringup/bag_writer.h"
 
 namespace {
 

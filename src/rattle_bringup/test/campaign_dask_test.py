@@ -44,17 +44,23 @@ def write_hop_scenario(folder):
 def _runs_complete(out, delivered=False):
     """The runs with a complete folder in `out` ("informative/seed_1"); with `delivered`, also those a worker
     finished and moved next to their folder (seed_1.delivered) that the campaign had not yet put in place."""
-    return sorted("%s/%s" % (m, d.split(".")[0]) for m in MODES if os.path.isdir(os.path.join(out, m))
-                  for d in os.listdir(os.path.join(out, m))
-                  if ("." not in d or (delivered and d.endswith(".delivered")))
-                  and os.path.isfile(os.path.join(out, m, d, "summary.json")))
+    return sorted(
+        "%s/%s" % (m, d.split(".")[0])
+        for m in MODES
+        if os.path.isdir(os.path.join(out, m))
+        for d in os.listdir(os.path.join(out, m))
+        if ("." not in d or (delivered and d.endswith(".delivered")))
+        and os.path.isfile(os.path.join(out, m, d, "summary.json"))
+    )
 
 
 def _flying(pid):
     """Whether the worker process `pid` has a roslaunch among its descendants (a run in flight)."""
     try:
-        return any(p.name() == "roslaunch" or "roslaunch" in " ".join(p.cmdline()[:2])
-                   for p in psutil.Process(pid).children(recursive=True))
+        return any(
+            p.name() == "roslaunch" or "roslaunch" in " ".join(p.cmdline()[:2])
+            for p in psutil.Process(pid).children(recursive=True)
+        )
     except psutil.Error:
         return False
 
@@ -82,8 +88,13 @@ class CampaignOnDask(unittest.TestCase):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def _start(self, cmd, log, env=None):
-        p = subprocess.Popen(cmd, stdout=open(os.path.join(self.tmp, log), "w"), stderr=subprocess.STDOUT,
-                             start_new_session=True, env=env)
+        p = subprocess.Popen(
+            cmd,
+            stdout=open(os.path.join(self.tmp, log), "w"),
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            env=env,
+        )
         self.procs.append(p)
         return p
 
@@ -93,14 +104,35 @@ class CampaignOnDask(unittest.TestCase):
         # The scheduler hands a crashed run back to the client at once (allowed-failures 0), which submits it
         # again: rattle's one retry, the same on any scheduler.
         env = dict(os.environ, DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="0")
-        self._start(["dask-scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], "scheduler.log",
-                    env)
-        workers = [self._start(["dask-worker", address, "--host", "127.0.0.1", "--nthreads", "1", "--nworkers", "1",
-                                "--no-dashboard", "--name", "w%d" % i], "worker%d.log" % i) for i in range(2)]
+        self._start(
+            ["dask-scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], "scheduler.log", env
+        )
+        workers = [
+            self._start(
+                [
+                    "dask-worker",
+                    address,
+                    "--host",
+                    "127.0.0.1",
+                    "--nthreads",
+                    "1",
+                    "--nworkers",
+                    "1",
+                    "--no-dashboard",
+                    "--name",
+                    "w%d" % i,
+                ],
+                "worker%d.log" % i,
+            )
+            for i in range(2)
+        ]
         out = os.path.join(self.tmp, "campaign")
-        campaign = subprocess.Popen([RATTLE, "campaign", self.scenario, "--seeds", "2", "--rtf", "5", "--out", out,
-                                     "--scheduler", address], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                    text=True)
+        campaign = subprocess.Popen(
+            [RATTLE, "campaign", self.scenario, "--seeds", "2", "--rtf", "5", "--out", out, "--scheduler", address],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
         # Kill worker 0 (nanny, worker and everything they started) once it has flown a run for 5 s.
         deadline, since = time.monotonic() + 180, None
         while time.monotonic() < deadline and campaign.poll() is None:
@@ -116,8 +148,10 @@ class CampaignOnDask(unittest.TestCase):
         stdout, _ = campaign.communicate(timeout=400)
         self.assertEqual(campaign.returncode, 0, stdout[-4000:])
         self.assertIn("lost", stdout)  # the killed worker's run was reported and submitted again
-        self.assertEqual(_runs_complete(out), ["informative/seed_1", "informative/seed_2",
-                                               "non-informative/seed_1", "non-informative/seed_2"])
+        self.assertEqual(
+            _runs_complete(out),
+            ["informative/seed_1", "informative/seed_2", "non-informative/seed_1", "non-informative/seed_2"],
+        )
         with open(os.path.join(out, "campaign.json")) as f:
             campaign_json = json.load(f)
         self.assertEqual(len(campaign_json["runs"]), 4)
@@ -136,8 +170,9 @@ class CampaignOnDask(unittest.TestCase):
     def test_resume_after_ctrl_c_runs_only_the_missing(self):
         out = os.path.join(self.tmp, "campaign")
         cmd = [RATTLE, "campaign", self.scenario, "--seeds", "1", "--rtf", "5", "--out", out, "--jobs", "1"]
-        first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                 start_new_session=True)
+        first = subprocess.Popen(
+            cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True
+        )
         deadline = time.monotonic() + 180
         while time.monotonic() < deadline and not _runs_complete(out + ".partial"):
             time.sleep(0.5)

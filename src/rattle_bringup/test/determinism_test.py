@@ -40,8 +40,25 @@ class Determinism(unittest.TestCase):
 
     def _run(self, name, rtf):
         out = os.path.join(self.tmp, name)
-        result = subprocess.run([RATTLE, "run", self.scenario, "--seed", "4", "--deterministic", "--one-process", "--rtf", rtf,
-                                 "--no-figures", "--out", out], capture_output=True, text=True, timeout=400)
+        result = subprocess.run(
+            [
+                RATTLE,
+                "run",
+                self.scenario,
+                "--seed",
+                "4",
+                "--deterministic",
+                "--one-process",
+                "--rtf",
+                rtf,
+                "--no-figures",
+                "--out",
+                out,
+            ],
+            capture_output=True,
+            text=True,
+            timeout=400,
+        )
         self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-2000:])
         with open(os.path.join(out, "summary.json")) as f:
             return out, json.load(f)
@@ -63,16 +80,28 @@ class Determinism(unittest.TestCase):
             self.assertEqual(s["deterministic"]["late_inputs"], 0)
             self.assertTrue(s["reached_goal"])
         self.assertEqual(a["real_time_factor"]["target"], 5.0)
-        for key in ("estimate", "sigma", "min_clearance_m", "time_to_goal_s", "collisions", "local_plans",
-                    "global_replans", "distance_travelled_m", "final"):
+        for key in (
+            "estimate",
+            "sigma",
+            "min_clearance_m",
+            "time_to_goal_s",
+            "collisions",
+            "local_plans",
+            "global_replans",
+            "distance_travelled_m",
+            "final",
+        ):
             self.assertEqual(a[key], b[key], key)
         worst = [0.0]
-        diffs = bag_compare.compare(os.path.join(quiet, "run.bag"), os.path.join(loaded, "run.bag"), rel_tol=1e-9,
-                                    worst=worst)
+        diffs = bag_compare.compare(
+            os.path.join(quiet, "run.bag"), os.path.join(loaded, "run.bag"), rel_tol=1e-9, worst=worst
+        )
         self.assertEqual(diffs, [])
         print("bags: the same messages; largest relative difference %.3g" % worst[0])
-        print("real-time factor: %.1f (target 5), %.1f (unpaced, two CPU hogs)" %
-              (a["real_time_factor"]["sim_loop"], b["real_time_factor"]["sim_loop"]))
+        print(
+            "real-time factor: %.1f (target 5), %.1f (unpaced, two CPU hogs)"
+            % (a["real_time_factor"]["sim_loop"], b["real_time_factor"]["sim_loop"])
+        )
 
 
 if __name__ == "__main__":

@@ -43,8 +43,12 @@ def _variant(folder, name, fsw, actuator=None):
 
 
 def _run(scenario, out, *extra):
-    result = subprocess.run([RATTLE, "run", scenario, "--out", out, "--no-figures"] + list(extra),
-                            capture_output=True, text=True, timeout=900)
+    result = subprocess.run(
+        [RATTLE, "run", scenario, "--out", out, "--no-figures"] + list(extra),
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
     summary = None
     if os.path.isfile(os.path.join(out, "summary.json")):
         with open(os.path.join(out, "summary.json")) as f:
@@ -67,8 +71,10 @@ class FswAsItIsTest(unittest.TestCase):
         result, summary = _run(path, out, "--deterministic", "--rtf", "max")
         self.assertIsNotNone(summary, result.stdout[-3000:] + result.stderr[-3000:])
         granted = summary["handover"]["rattle_in_control_at_s"]
-        print("hovering at speed: RATTLE in control at %.2f s, goal %s after %.1f s" %
-              (granted, summary["reached_goal"], summary["time_to_goal_s"] or -1))
+        print(
+            "hovering at speed: RATTLE in control at %.2f s, goal %s after %.1f s"
+            % (granted, summary["reached_goal"], summary["time_to_goal_s"] or -1)
+        )
         self.assertIsNotNone(granted)
         self.assertLessEqual(granted, 2.0)
         self.assertTrue(summary["reached_goal"], summary.get("coordinator"))
@@ -82,18 +88,27 @@ class FswAsItIsTest(unittest.TestCase):
         for world, median_bound in (("fam", 1e-4), ("fsw_sim", 5e-3)):
             wrenches = {}
             for convention in ("counts", "gazebo_rpm"):
-                path = _variant(self.tmp, "iss_%s_%s" % (world, convention), {"pmc_telemetry": convention},
-                                actuator=world)
+                path = _variant(
+                    self.tmp, "iss_%s_%s" % (world, convention), {"pmc_telemetry": convention}, actuator=world
+                )
                 out = os.path.join(self.tmp, world + "_" + convention)
                 result, summary = _run(path, out, "--deterministic", "--rtf", "max")
                 self.assertIsNotNone(summary, result.stdout[-3000:] + result.stderr[-3000:])
                 self.assertTrue(summary["reached_goal"], (world, convention, summary.get("coordinator")))
                 data = bag_data.read(os.path.join(out, "run.bag"))
-                wrenches[convention] = (np.asarray(data.bridge_wrench_t), np.asarray(data.bridge_wrench),
-                                        summary["bridge_wrench_error"], np.asarray(data.command_t),
-                                        np.asarray(data.command), np.asarray(data.wrench_t), np.asarray(data.wrench))
-            (t_c, w_c, err_c, ct_c, c_c, tt_c, tw_c), (t_g, w_g, err_g, ct_g, c_g, tt_g, tw_g) = \
-                wrenches["counts"], wrenches["gazebo_rpm"]
+                wrenches[convention] = (
+                    np.asarray(data.bridge_wrench_t),
+                    np.asarray(data.bridge_wrench),
+                    summary["bridge_wrench_error"],
+                    np.asarray(data.command_t),
+                    np.asarray(data.command),
+                    np.asarray(data.wrench_t),
+                    np.asarray(data.wrench),
+                )
+            (t_c, w_c, err_c, ct_c, c_c, tt_c, tw_c), (t_g, w_g, err_g, ct_g, c_g, tt_g, tw_g) = (
+                wrenches["counts"],
+                wrenches["gazebo_rpm"],
+            )
             common, i_c, i_g = np.intersect1d(np.round(t_c, 6), np.round(t_g, 6), return_indices=True)
             # Where both runs commanded the same (to 0.5 mN): the difference is then the telemetry's alone. The
             # runs part after a while (the estimators see slightly different wrenches; at the 2 cm navigation
@@ -106,9 +121,11 @@ class FswAsItIsTest(unittest.TestCase):
             i_c, i_g = i_c[same], i_g[same]
             self.assertGreater(len(i_c), 500)
             diff = np.linalg.norm(w_c[i_c, :3] - w_g[i_g, :3], axis=1)
-            print("%s: applied wrench, Gazebo rpm telemetry against counts: %d commands alike, force difference median "
-                  "%.2e N, p95 %.2e N, max %.2e N; against the truth: %s (counts) / %s (gazebo_rpm)" %
-                  (world, len(i_c), np.median(diff), np.percentile(diff, 95), np.max(diff), err_c, err_g))
+            print(
+                "%s: applied wrench, Gazebo rpm telemetry against counts: %d commands alike, force difference median "
+                "%.2e N, p95 %.2e N, max %.2e N; against the truth: %s (counts) / %s (gazebo_rpm)"
+                % (world, len(i_c), np.median(diff), np.percentile(diff, 95), np.max(diff), err_c, err_g)
+            )
             self.assertLess(np.median(diff), median_bound)
             if world == "fam":
                 self.assertLess(np.percentile(diff, 95), 2e-3)
@@ -118,15 +135,22 @@ class FswAsItIsTest(unittest.TestCase):
                 def truth_error(t, w, tt, tw, i):
                     j = np.clip(np.searchsorted(tt, t[i], side="right") - 1, 0, len(tt) - 1)
                     return float(np.mean(np.linalg.norm(w[i, :3] - tw[j, :3], axis=1)))
+
                 e_c, e_g = truth_error(t_c, w_c, tt_c, tw_c, i_c), truth_error(t_g, w_g, tt_g, tw_g, i_g)
-                print("fsw_sim: force error against the truth over those commands: %.3e N (counts), %.3e N "
-                      "(gazebo_rpm)" % (e_c, e_g))
+                print(
+                    "fsw_sim: force error against the truth over those commands: %.3e N (counts), %.3e N "
+                    "(gazebo_rpm)" % (e_c, e_g)
+                )
                 self.assertAlmostEqual(e_g / e_c, 1.0, delta=0.05)
 
     def _faults(self, names, scenario="iss_default"):
         out = os.path.join(self.tmp, "faults_" + names.replace(",", "_"))
-        result = subprocess.run([RATTLE, "faults", scenario, "--only", names, "--inject-at", "30", "--out", out],
-                                capture_output=True, text=True, timeout=900)
+        result = subprocess.run(
+            [RATTLE, "faults", scenario, "--only", names, "--inject-at", "30", "--out", out],
+            capture_output=True,
+            text=True,
+            timeout=900,
+        )
         path = os.path.join(out, "faults.json")
         self.assertTrue(os.path.isfile(path), result.stdout[-3000:] + result.stderr[-3000:])
         with open(path) as f:
@@ -136,9 +160,16 @@ class FswAsItIsTest(unittest.TestCase):
         rows = self._faults("fsw_stop,fsw_stop_old_ctl")
         for name in ("fsw_stop", "fsw_stop_old_ctl"):
             row = rows[name]
-            print("%s: %s, hand-back %.2f s after the STOP, final speed %.4f m/s, %s" %
-                  (name, row["outcome"], row["detection_s"] if row["detection_s"] is not None else -1,
-                   row.get("final_speed_mps", -1), row.get("handed_back")))
+            print(
+                "%s: %s, hand-back %.2f s after the STOP, final speed %.4f m/s, %s"
+                % (
+                    name,
+                    row["outcome"],
+                    row["detection_s"] if row["detection_s"] is not None else -1,
+                    row.get("final_speed_mps", -1),
+                    row.get("handed_back"),
+                )
+            )
             self.assertEqual(row["collisions"], 0, row)
             self.assertEqual(row["outcome"], "safe stop", row)
             self.assertTrue(row["passed"], row)

@@ -13,8 +13,16 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from ff_msgs.msg import Heartbeat
 from rattle_msgs.msg import Handover, Status
 
-NODES = ["estimator", "control", "global_planner", "local_planner", "coordinator", "inverse_fam", "handover",
-         "inertia_relay"]
+NODES = [
+    "estimator",
+    "control",
+    "global_planner",
+    "local_planner",
+    "coordinator",
+    "inverse_fam",
+    "handover",
+    "inertia_relay",
+]
 
 
 class FswStandaloneTest(unittest.TestCase):
@@ -40,10 +48,12 @@ class FswStandaloneTest(unittest.TestCase):
                 with lock:
                     coordinator.append(m)
 
-        subs = [rospy.Subscriber("/heartbeat", Heartbeat, on_beat, queue_size=100),
-                rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=100),
-                rospy.Subscriber("/rattle/fsw/handover", Handover, on_handover),
-                rospy.Subscriber("/rattle/status", Status, on_status)]
+        subs = [
+            rospy.Subscriber("/heartbeat", Heartbeat, on_beat, queue_size=100),
+            rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=100),
+            rospy.Subscriber("/rattle/fsw/handover", Handover, on_handover),
+            rospy.Subscriber("/rattle/status", Status, on_status),
+        ]
         time.sleep(12.0)
         for s in subs:
             s.unregister()
@@ -51,12 +61,16 @@ class FswStandaloneTest(unittest.TestCase):
             self.assertTrue(rosnode.rosnode_ping(manager, max_count=1), manager + " is not running")
         with lock:
             for node in NODES:
-                self.assertGreaterEqual(len(beats.get(node, [])), 5, "heartbeats from %s: %d" % (node, len(beats.get(node, []))))
+                self.assertGreaterEqual(
+                    len(beats.get(node, [])), 5, "heartbeats from %s: %d" % (node, len(beats.get(node, [])))
+                )
                 faults = [f.msg for m in beats[node] for f in m.faults]
                 self.assertEqual(faults, [], "%s raised %s" % (node, faults))
             self.assertEqual(errors, [])
-            self.assertTrue(handover and handover[-1].phase == 0 and not handover[-1].rattle_in_control,
-                            handover[-1].reason if handover else "no rattle/fsw/handover")
+            self.assertTrue(
+                handover and handover[-1].phase == 0 and not handover[-1].rattle_in_control,
+                handover[-1].reason if handover else "no rattle/fsw/handover",
+            )
             self.assertTrue(coordinator and coordinator[-1].phase == 0, "coordinator not IDLE")
 
 

@@ -13,8 +13,8 @@ from rattle_msgs.msg import Handover, Status
 
 from rattle_tools import geometry
 
-FSW_MANAGER = "/sim_manager"   # the simulator's manager: FSW's controller stand-in publishes from it
-RATTLE_LLP = "/rattle_llp"      # RATTLE's controller
+FSW_MANAGER = "/sim_manager"  # the simulator's manager: FSW's controller stand-in publishes from it
+RATTLE_LLP = "/rattle_llp"  # RATTLE's controller
 RATTLE_IN_CONTROL, FSW_IN_CONTROL = 5, 6
 
 
@@ -22,15 +22,15 @@ class Watch:
     def __init__(self, scenario):
         self.lock = threading.Lock()
         self.scenario = scenario
-        self.commands = []          # (sim t, publisher)
-        self.handovers = []         # Handover messages
-        self.inertia = []           # (publisher, msg) on mob/inertia
-        self.heartbeats = {}        # node -> [(wall t, msg)]
+        self.commands = []  # (sim t, publisher)
+        self.handovers = []  # Handover messages
+        self.inertia = []  # (publisher, msg) on mob/inertia
+        self.heartbeats = {}  # node -> [(wall t, msg)]
         self.ctl_diag = {}
         self.handover_diag = {}
-        self.pose = []              # (sim t, position)
-        self.speed = []             # (sim t, |v|)
-        self.coordinator = []       # Status from the coordinator
+        self.pose = []  # (sim t, position)
+        self.speed = []  # (sim t, |v|)
+        self.coordinator = []  # Status from the coordinator
         self.subs = [
             rospy.Subscriber("/gnc/ctl/command", FamCommand, self._on_command, queue_size=200, tcp_nodelay=True),
             rospy.Subscriber("/rattle/fsw/handover", Handover, self._on_handover, queue_size=20),
@@ -74,7 +74,7 @@ class Watch:
     def _on_twist(self, msg):
         v = msg.twist.linear
         with self.lock:
-            self.speed.append((msg.header.stamp.to_sec(), (v.x ** 2 + v.y ** 2 + v.z ** 2) ** 0.5))
+            self.speed.append((msg.header.stamp.to_sec(), (v.x**2 + v.y**2 + v.z**2) ** 0.5))
 
     def _on_status(self, msg):
         if msg.node == "coordinator":

@@ -25,8 +25,11 @@ class HandoverKillTest(unittest.TestCase):
         w.wait(lambda: w.phase_time(RATTLE_IN_CONTROL) is not None, 90, "RATTLE in control")
         granted = w.phase_time(RATTLE_IN_CONTROL)
         # Kill it once RATTLE has the robot moving (there is then something to stop).
-        w.wait(lambda: w.speed and w.speed[-1][0] > granted + 10.0 and w.speed[-1][1] > 0.02, 120,
-               "the robot moving at > 0.02 m/s under RATTLE")
+        w.wait(
+            lambda: w.speed and w.speed[-1][0] > granted + 10.0 and w.speed[-1][1] > 0.02,
+            120,
+            "the robot moving at > 0.02 m/s under RATTLE",
+        )
 
         uri = rosgraph.Master("/handover_kill_test").lookupNode(RATTLE_LLP)
         pid = xmlrpc.client.ServerProxy(uri).getPid("/handover_kill_test")[2]
@@ -44,17 +47,25 @@ class HandoverKillTest(unittest.TestCase):
         w.wait(lambda: FSW_MANAGER in w.publishers_between(back, back + 10.0), 60, "FSW's controller commanding")
         with w.lock:
             resumed = min(t for t, p in w.commands if p == FSW_MANAGER and t >= back)
-            print("FSW's controller commanding again %.3f s after the hand-back, %.3f s after RATTLE's last command"
-                  % (resumed - back, resumed - last_rattle))
+            print(
+                "FSW's controller commanding again %.3f s after the hand-back, %.3f s after RATTLE's last command"
+                % (resumed - back, resumed - last_rattle)
+            )
             self.assertLess(resumed - last_rattle, 1.0)
             self.assertEqual(w.publishers_between(resumed, resumed + 2.0), {FSW_MANAGER})
         # FSW's controller brings the robot to rest where it was handed the robot.
-        w.wait(lambda: w.speed and w.speed[-1][0] > back + 5.0 and w.speed[-1][1] <= 0.01, 120,
-               "the robot at rest (|v| <= 0.01 m/s)")
+        w.wait(
+            lambda: w.speed and w.speed[-1][0] > back + 5.0 and w.speed[-1][1] <= 0.01,
+            120,
+            "the robot at rest (|v| <= 0.01 m/s)",
+        )
         self.assertGreater(w.min_clearance(), 0.0, "collision while stopping")
         w.wait(lambda: any(s.phase == 5 for s in w.coordinator), 20, "the coordinator's FAULT")
-        w.wait(lambda: any(f.id == COORDINATOR_FAULT for _, m in w.heartbeats.get("coordinator", []) for f in m.faults),
-               10, "the coordinator's fault in its heartbeat")
+        w.wait(
+            lambda: any(f.id == COORDINATOR_FAULT for _, m in w.heartbeats.get("coordinator", []) for f in m.faults),
+            10,
+            "the coordinator's fault in its heartbeat",
+        )
 
 
 if __name__ == "__main__":

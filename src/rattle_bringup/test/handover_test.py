@@ -1,10 +1,9 @@
 #!/usr/bin/python3
-"""The port kit's hand-over on iss_default through FSW's interfaces (handover.test starts iss_rattle.launch):
-before RATTLE starts, FSW's controller holds the robot; while RATTLE flies, FSW's controller stays disabled
-across a new mob/flight_mode (which re-enables FSW's older controller); a normal finish hands back to FSW's controller. On the way: mob/inertia is
-published by the choreographer stand-in only, and the inertia relay forwards RATTLE's estimate to it on
-request with FSW's centre of mass; every RATTLE nodelet's heartbeat arrives at 1 Hz without faults."""
-import time
+"""The port kit's hand-over on iss_default through FSW's interfaces (handover.test starts iss_rattle.launch): before
+RATTLE starts, FSW's controller holds the robot; while RATTLE flies, FSW's controller stays disabled across a new
+mob/flight_mode (which re-enables FSW's older controller); a normal finish hands back to FSW's controller. On the
+way: mob/inertia is published by the choreographer stand-in only, and the inertia relay forwards RATTLE's estimate
+to it on request with FSW's centre of mass; every RATTLE nodelet's heartbeat arrives at 1 Hz without faults."""
 import unittest
 
 import rosgraph
@@ -17,8 +16,16 @@ from std_srvs.srv import Trigger
 from fsw_watch import FSW_IN_CONTROL, FSW_MANAGER, RATTLE_IN_CONTROL, RATTLE_LLP, Watch
 from rattle_tools import scenario as scenario_mod
 
-RATTLE_NODES = ["estimator", "control", "global_planner", "local_planner", "coordinator",
-                "inverse_fam", "handover", "inertia_relay"]
+RATTLE_NODES = [
+    "estimator",
+    "control",
+    "global_planner",
+    "local_planner",
+    "coordinator",
+    "inverse_fam",
+    "handover",
+    "inertia_relay",
+]
 
 
 class HandoverTest(unittest.TestCase):

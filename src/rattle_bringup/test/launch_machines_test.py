@@ -15,8 +15,9 @@ LAUNCH = workspace.bringup_path("launch", "rattle_fsw.launch")
 
 def load(*args):
     loader = roslaunch.xmlloader.XmlLoader()
-    return roslaunch.config.load_config_default([(LAUNCH, ["scenario:=/tmp/none.yaml"] + list(args))], None,
-                                                loader=loader, verbose=False)
+    return roslaunch.config.load_config_default(
+        [(LAUNCH, ["scenario:=/tmp/none.yaml"] + list(args))], None, loader=loader, verbose=False
+    )
 
 
 class LaunchMachinesTest(unittest.TestCase):

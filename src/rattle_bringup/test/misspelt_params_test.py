@@ -28,18 +28,37 @@ EXPECTED = {  # status name -> the bad key the message must name
     "rattle_handover": "/handover/command_timout",
 }
 HEARTBEAT_FAULTS = {  # heartbeat node -> the bad key its INITIALIZATION_FAILED fault must name
-    "sim": "/sim/real_time_factr", "estimator": "/estimator/theta_randomwalk", "control": "/control/qpos",
-    "local_planner": "/local_planner/measurment_rate", "global_planner": "/global_planner/time_limit",
-    "fam": "/fam/diagnostics_perod", "ctl": "/ctl/enabled", "choreographer": "/choreographer/initial_flight_mode",
-    "inverse_fam": "/inverse_fam/impeller_ramp_rat", "handover": "/handover/command_timout",
+    "sim": "/sim/real_time_factr",
+    "estimator": "/estimator/theta_randomwalk",
+    "control": "/control/qpos",
+    "local_planner": "/local_planner/measurment_rate",
+    "global_planner": "/global_planner/time_limit",
+    "fam": "/fam/diagnostics_perod",
+    "ctl": "/ctl/enabled",
+    "choreographer": "/choreographer/initial_flight_mode",
+    "inverse_fam": "/inverse_fam/impeller_ramp_rat",
+    "handover": "/handover/command_timout",
 }
 # RATTLE's nodes started here that rattle_fsw_bridge/config/fault_table_rattle.config lists.
 RECIPE_NODES = ["estimator", "control", "local_planner", "global_planner", "inverse_fam", "handover"]
 SIM_NODES = ["sim", "fam", "ctl", "choreographer"]  # the simulator's, not in FSW's fault table
 # INITIALIZATION_FAILED, one id per node (rattle_core/fault_table.h).
-INITIALIZATION_FAILED = {"estimator": 210, "control": 211, "local_planner": 212, "global_planner": 213, "coordinator": 214,
-                         "handover": 215, "inverse_fam": 216, "inertia_relay": 217, "sim": 290, "viz": 291, "fam": 292,
-                         "ctl": 293, "choreographer": 294, "scripted_wrench": 295}
+INITIALIZATION_FAILED = {
+    "estimator": 210,
+    "control": 211,
+    "local_planner": 212,
+    "global_planner": 213,
+    "coordinator": 214,
+    "handover": 215,
+    "inverse_fam": 216,
+    "inertia_relay": 217,
+    "sim": 290,
+    "viz": 291,
+    "fam": 292,
+    "ctl": 293,
+    "choreographer": 294,
+    "scripted_wrench": 295,
+}
 
 
 class MisspeltParamsTest(unittest.TestCase):
@@ -71,8 +90,9 @@ class MisspeltParamsTest(unittest.TestCase):
         deadline = time.time() + 30.0
         while time.time() < deadline:
             with lock:
-                acted = (all("fault %d" % INITIALIZATION_FAILED[n] in monitor for n in RECIPE_NODES) and
-                         set(SIM_NODES) <= set(monitor.get("unrecognized", "").split()))
+                acted = all("fault %d" % INITIALIZATION_FAILED[n] in monitor for n in RECIPE_NODES) and set(
+                    SIM_NODES
+                ) <= set(monitor.get("unrecognized", "").split())
                 if all(name in errors for name in EXPECTED) and all(n in faults for n in HEARTBEAT_FAULTS) and acted:
                     break
             time.sleep(0.2)

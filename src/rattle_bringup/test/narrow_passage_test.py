@@ -25,8 +25,12 @@ class NarrowPassageTest(unittest.TestCase):
 
     def test_refused_within_30_s_at_rest(self):
         out = os.path.join(self.tmp, "run")
-        r = subprocess.run([RATTLE, "run", SCENARIO, "--out", out, "--deterministic", "--one-process", "--no-figures"],
-                           capture_output=True, text=True, timeout=600)
+        r = subprocess.run(
+            [RATTLE, "run", SCENARIO, "--out", out, "--deterministic", "--one-process", "--no-figures"],
+            capture_output=True,
+            text=True,
+            timeout=600,
+        )
         self.assertNotEqual(r.returncode, 0, r.stdout[-3000:])  # the goal is not reached
         with open(os.path.join(out, "summary.json")) as f:
             s = json.load(f)

@@ -11,7 +11,6 @@ import subprocess
 import tempfile
 import unittest
 
-import rospkg
 import rostest
 
 from rattle_tools import workspace
@@ -28,8 +27,12 @@ class RattleCampaignTest(unittest.TestCase):
 
     def test_one_seed_both_modes_then_plot(self):
         out = os.path.join(self.tmp, "campaign")
-        result = subprocess.run([RATTLE, "campaign", "iss_default", "--seeds", "1", "--out", out],
-                                capture_output=True, text=True, timeout=300)
+        result = subprocess.run(
+            [RATTLE, "campaign", "iss_default", "--seeds", "1", "--out", out],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         self.assertIn("real_time_factor max, deterministic", result.stdout)
         self.assertEqual(result.returncode, 0, result.stdout[-3000:] + result.stderr[-3000:])
         with open(os.path.join(out, "campaign.json")) as f:
@@ -65,9 +68,11 @@ class RattleCampaignTest(unittest.TestCase):
 
     def test_bad_input_exits_2_and_writes_nothing(self):
         out = os.path.join(self.tmp, "c")
-        for args, words in ((["campaign", "no_such_scenario", "--seeds", "1", "--out", out], ["not found"]),
-                            (["campaign", "iss_default", "--seeds", "0", "--out", out], ["--seeds"]),
-                            (["plot", os.path.join(self.tmp, "nothing_here")], ["no run.bag"])):
+        for args, words in (
+            (["campaign", "no_such_scenario", "--seeds", "1", "--out", out], ["not found"]),
+            (["campaign", "iss_default", "--seeds", "0", "--out", out], ["--seeds"]),
+            (["plot", os.path.join(self.tmp, "nothing_here")], ["no run.bag"]),
+        ):
             result = subprocess.run([RATTLE] + args, capture_output=True, text=True, timeout=60)
             self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
             for w in words:

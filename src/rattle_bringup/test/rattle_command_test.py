@@ -25,8 +25,12 @@ class RattleRunBadInputTest(unittest.TestCase):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def _run(self, scenario, *extra):
-        return subprocess.run([RATTLE, "run", scenario, "--out", self.out, "--rtf", "5"] + list(extra),
-                              capture_output=True, text=True, timeout=60)
+        return subprocess.run(
+            [RATTLE, "run", scenario, "--out", self.out, "--rtf", "5"] + list(extra),
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
 
     def _expect_refused(self, scenario, words, *extra):
         result = self._run(scenario, *extra)

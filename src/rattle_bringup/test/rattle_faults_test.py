@@ -21,9 +21,22 @@ class RattleFaultsTest(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp()
         cls.out = os.path.join(cls.tmp, "faults")
-        cls.result = subprocess.run([RATTLE, "faults", "iss_default", "--only", "kill_planner_manager,ekf_outage_2s",
-                                     "--inject-at", "25", "--out", cls.out], capture_output=True, text=True,
-                                    timeout=900)
+        cls.result = subprocess.run(
+            [
+                RATTLE,
+                "faults",
+                "iss_default",
+                "--only",
+                "kill_planner_manager,ekf_outage_2s",
+                "--inject-at",
+                "25",
+                "--out",
+                cls.out,
+            ],
+            capture_output=True,
+            text=True,
+            timeout=900,
+        )
         path = os.path.join(cls.out, "faults.json")
         cls.rows = {}
         if os.path.isfile(path):

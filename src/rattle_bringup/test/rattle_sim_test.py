@@ -25,21 +25,28 @@ class RattleSimFswTest(unittest.TestCase):
 
     def test_fsw_topics_recorded(self):
         out = os.path.join(self.tmp, "sim")
-        result = subprocess.run([RATTLE, "sim", "iss_fsw", "--out", out, "--rtf", "5", "--duration", "25"],
-                                capture_output=True, text=True, timeout=170)
+        result = subprocess.run(
+            [RATTLE, "sim", "iss_fsw", "--out", out, "--rtf", "5", "--duration", "25"],
+            capture_output=True,
+            text=True,
+            timeout=170,
+        )
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         with rosbag.Bag(os.path.join(out, "run.bag")) as bag:
             topics = bag.get_type_and_topic_info().topics
-            for topic, msg_type in [("/hw/pmc/command", "ff_hw_msgs/PmcCommand"),
-                                    ("/hw/pmc/telemetry", "ff_hw_msgs/PmcTelemetry"),
-                                    ("/mob/flight_mode", "ff_msgs/FlightMode"),
-                                    ("/sim/applied_wrench", "geometry_msgs/WrenchStamped")]:
+            for topic, msg_type in [
+                ("/hw/pmc/command", "ff_hw_msgs/PmcCommand"),
+                ("/hw/pmc/telemetry", "ff_hw_msgs/PmcTelemetry"),
+                ("/mob/flight_mode", "ff_msgs/FlightMode"),
+                ("/sim/applied_wrench", "geometry_msgs/WrenchStamped"),
+            ]:
                 self.assertIn(topic, topics)
                 self.assertEqual(topics[topic].msg_type, msg_type)
             # The estimator's wrench is the FSW bridge's inverse FAM of the PMC commands, one per command.
             self.assertIn("/rattle/applied_wrench", topics)
-            self.assertGreater(topics["/rattle/applied_wrench"].message_count,
-                               0.9 * topics["/hw/pmc/command"].message_count)
+            self.assertGreater(
+                topics["/rattle/applied_wrench"].message_count, 0.9 * topics["/hw/pmc/command"].message_count
+            )
             self.assertGreater(topics["/hw/pmc/command"].message_count, 25 * 62.5 * 0.9)
             modes = [m.name for _, m, _ in bag.read_messages(topics=["/mob/flight_mode"])]
             self.assertEqual(modes, ["nominal"])
@@ -47,8 +54,11 @@ class RattleSimFswTest(unittest.TestCase):
             self.assertTrue(all(len(g) == 2 for g in goals))
             self.assertTrue(any(g[0].motor_speed > 0 for g in goals))
             # The profile's first segment pushes +x at 0.04 N: the nozzles delivered it.
-            fx = [m.wrench.force.x for _, m, t in bag.read_messages(topics=["/sim/applied_wrench"])
-                  if 3.0 < m.header.stamp.to_sec() < 7.5]
+            fx = [
+                m.wrench.force.x
+                for _, m, t in bag.read_messages(topics=["/sim/applied_wrench"])
+                if 3.0 < m.header.stamp.to_sec() < 7.5
+            ]
             self.assertTrue(fx)
             self.assertAlmostEqual(sum(fx) / len(fx), 0.04, delta=0.006)
 

@@ -34,12 +34,45 @@ TIMEOUT_S = 20
 # first ": " followed by a problem.
 KEY = r"\S[^\n]*?"
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|runtime error:|UndefinedBehaviorSanitizer")
-ENV = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=70",
-           UBSAN_OPTIONS="halt_on_error=1:exitcode=71:print_stacktrace=1")
+ENV = dict(
+    os.environ,
+    ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=70",
+    UBSAN_OPTIONS="halt_on_error=1:exitcode=71:print_stacktrace=1",
+)
 
-ODD_VALUES = ["abc", "", True, False, None, [], {}, [1, 2], {"x": 1}, float("nan"), float("inf"), -float("inf"),
-              1e308, -1e308, 1e-320, 0, -1, 2 ** 63, 2 ** 64 + 1, 10 ** 30, -(10 ** 30), "1e999", "0x1F", ".nan",
-              "x" * 100000, [float("nan")] * 3, [1e308] * 4, [[1, 2], [3]], 3.5, "2026-12-17", "~"]
+ODD_VALUES = [
+    "abc",
+    "",
+    True,
+    False,
+    None,
+    [],
+    {},
+    [1, 2],
+    {"x": 1},
+    float("nan"),
+    float("inf"),
+    -float("inf"),
+    1e308,
+    -1e308,
+    1e-320,
+    0,
+    -1,
+    2**63,
+    2**64 + 1,
+    10**30,
+    -(10**30),
+    "1e999",
+    "0x1F",
+    ".nan",
+    "x" * 100000,
+    [float("nan")] * 3,
+    [1e308] * 4,
+    [[1, 2], [3]],
+    3.5,
+    "2026-12-17",
+    "~",
+]
 
 
 def _scenarios():
@@ -97,7 +130,7 @@ def _deep_nesting(rng, text):
     tree = yaml.safe_load(text)
     path = rng.choice([p for p in _paths(tree) if p])
     depth = rng.choice([50, 500, 5000, 50000])
-    marker = "DEEP_%d" % rng.randrange(10 ** 6)
+    marker = "DEEP_%d" % rng.randrange(10**6)
     _parent(tree, path)[path[-1]] = marker
     opener, closer = rng.choice([("[", "]"), ("{a: ", "}")])
     body = _dump(tree).replace(marker.encode(), (opener * depth + "1" + closer * depth).encode())
@@ -105,14 +138,28 @@ def _deep_nesting(rng, text):
 
 
 def _byte_mutation(rng, raw):
-    kind = rng.choice(["truncate", "invalid_utf8", "utf16", "utf32", "bom", "nul", "flip", "duplicate_key",
-                       "duplicate_nested_key", "tab_indent"])
+    kind = rng.choice(
+        [
+            "truncate",
+            "invalid_utf8",
+            "utf16",
+            "utf32",
+            "bom",
+            "nul",
+            "flip",
+            "duplicate_key",
+            "duplicate_nested_key",
+            "tab_indent",
+        ]
+    )
     if kind == "truncate":
         cut = rng.randrange(len(raw))
         return "truncated at byte %d" % cut, raw[:cut]
     if kind == "invalid_utf8":
         at = rng.randrange(len(raw))
-        junk = rng.choice([b"\xff", b"\xfe\xff", b"\xc0\xaf", b"\x80", b"\xed\xa0\x80", b"\xf4\x90\x80\x80", b"\xe2\x82"])
+        junk = rng.choice(
+            [b"\xff", b"\xfe\xff", b"\xc0\xaf", b"\x80", b"\xed\xa0\x80", b"\xf4\x90\x80\x80", b"\xe2\x82"]
+        )
         return "bytes %r at %d" % (junk, at), raw[:at] + junk + raw[at:]
     if kind == "utf16":
         return "UTF-16", raw.decode("utf-8").encode("utf-16")
@@ -139,7 +186,7 @@ def _byte_mutation(rng, raw):
         return "unchanged", raw
     i = rng.choice(keyed)
     j = rng.choice(keyed)  # the duplicate goes after another key line of the same kind
-    return "%s %r" % (kind, lines[i].split(b":")[0].strip()), b"\n".join(lines[:j + 1] + [lines[i]] + lines[j + 1:])
+    return "%s %r" % (kind, lines[i].split(b":")[0].strip()), b"\n".join(lines[: j + 1] + [lines[i]] + lines[j + 1 :])
 
 
 def mutants(count, seed):
@@ -194,7 +241,10 @@ class ScenarioFuzz(unittest.TestCase):
         try:
             for (n, source, what, path), ((code, err), (sim_code, sim_err)) in zip(items, loads):
                 problems = []
-                for tool, c, e, prefix in (("loader", code, err, "error: "), ("Sim loading", sim_code, sim_err, "error: ")):
+                for tool, c, e, prefix in (
+                    ("loader", code, err, "error: "),
+                    ("Sim loading", sim_code, sim_err, "error: "),
+                ):
                     if c not in (0, 2) or SANITIZER.search(e or ""):
                         problems.append("%s: exit %s: %s" % (tool, c, (e or "")[-600:]))
                     elif c == 2:
@@ -221,13 +271,21 @@ class ScenarioFuzz(unittest.TestCase):
                 if problems:
                     kept = os.path.join(keep, os.path.basename(path))
                     shutil.copy(path, kept)
-                    failures.append("mutant %d of %s (%s), kept as %s:\n    %s" % (n, source, what, kept,
-                                                                                  "\n    ".join(problems)))
+                    failures.append(
+                        "mutant %d of %s (%s), kept as %s:\n    %s" % (n, source, what, kept, "\n    ".join(problems))
+                    )
         finally:
             shutil.rmtree(work, ignore_errors=True)
-        print("%d mutants (%s): accepted %d, refused naming a key %d, failures %d" %
-              (len(items), ", ".join("%s %d" % kv for kv in sorted(kinds.items())), outcomes.get(0, 0),
-               outcomes.get(2, 0), len(failures)))
+        print(
+            "%d mutants (%s): accepted %d, refused naming a key %d, failures %d"
+            % (
+                len(items),
+                ", ".join("%s %d" % kv for kv in sorted(kinds.items())),
+                outcomes.get(0, 0),
+                outcomes.get(2, 0),
+                len(failures),
+            )
+        )
         if not failures:
             shutil.rmtree(keep, ignore_errors=True)
         self.assertGreaterEqual(len(items), 2000)

@@ -1,15 +1,15 @@
 // Every shipped config file and scenario goes through the loaders the nodes run (no master): what is
 // tested and benchmarked is what flies.
-#include <gtest/gtest.h>
+#include "rattle_estimator/settings.h"
 
 #include <dirent.h>
+#include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
 #include "rattle_control/control_settings.h"
 #include "rattle_core/scenario.h"
-#include "rattle_estimator/settings.h"
 #include "rattle_planner/node_settings.h"
 
 namespace {
@@ -42,8 +42,10 @@ TEST(ShippedSettings, EveryScenarioAndConfigLoads) {
     SCOPED_TRACE(sc);
     EXPECT_NO_THROW(rattle::LoadScenarioFile(sc));
     EXPECT_NO_THROW(rattle_estimator::LoadEstimatorNodeSettings(Config(RATTLE_ESTIMATOR_CONFIG "/estimator.yaml", sc)));
-    EXPECT_NO_THROW(rattle_planner::LoadGlobalPlannerNodeSettings(Config(RATTLE_PLANNER_CONFIG "/global_planner.yaml", sc)));
-    EXPECT_NO_THROW(rattle_planner::LoadLocalPlannerNodeSettings(Config(RATTLE_PLANNER_CONFIG "/local_planner.yaml", sc)));
+    EXPECT_NO_THROW(
+        rattle_planner::LoadGlobalPlannerNodeSettings(Config(RATTLE_PLANNER_CONFIG "/global_planner.yaml", sc)));
+    EXPECT_NO_THROW(
+        rattle_planner::LoadLocalPlannerNodeSettings(Config(RATTLE_PLANNER_CONFIG "/local_planner.yaml", sc)));
     EXPECT_NO_THROW(rattle_planner::LoadCoordinatorNodeSettings(YAML::Load("{scenario: " + sc + "}")));
     EXPECT_NO_THROW(rattle_control::LoadControlNodeSettings(YAML::Load("{scenario: " + sc + "}")));
   }

@@ -14,8 +14,22 @@ import yaml
 
 from rattle_msgs.msg import Plan, Tube
 
-from rattle_tools import (bag_data, bag_scan, campaign_stats, campaign_table, family, fault_matrix, faults_command, geometry,
-                          launcher, missions, plan_markers, route, summary, workspace)
+from rattle_tools import (
+    bag_data,
+    bag_scan,
+    campaign_stats,
+    campaign_table,
+    family,
+    fault_matrix,
+    faults_command,
+    geometry,
+    launcher,
+    missions,
+    plan_markers,
+    route,
+    summary,
+    workspace,
+)
 
 CASES = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "ellipsoid_distance_cases.yaml")
 
@@ -40,17 +54,27 @@ class Route(unittest.TestCase):
     # A wall across a 1 x 3 x 1 box (limits on a 0.25 m robot's centre) with a 0.8 m opening: the best route
     # leaves (0.8 - 0.5) / 2 = 0.15 m beside the robot; the shortest route is the straight line through it;
     # closed, there is none.
-    SCENE = {"bounds": {"min": [0, 0, 0], "max": [1.0, 3.0, 1.0]}, "robot": {"radius": 0.25},
-             "obstacles": [{"center": [-0.6, 1.5, 0.5], "semi_axes": [0.7, 0.05, 3.0]},   # x up to 0.1
-                           {"center": [1.6, 1.5, 0.5], "semi_axes": [0.7, 0.05, 3.0]}]}  # x from 0.9
+    SCENE = {
+        "bounds": {"min": [0, 0, 0], "max": [1.0, 3.0, 1.0]},
+        "robot": {"radius": 0.25},
+        "obstacles": [
+            {"center": [-0.6, 1.5, 0.5], "semi_axes": [0.7, 0.05, 3.0]},  # x up to 0.1
+            {"center": [1.6, 1.5, 0.5], "semi_axes": [0.7, 0.05, 3.0]},
+        ],
+    }  # x from 0.9
 
     def test_bottleneck_shortest_route_and_time(self):
         grid = route.Grid(self.SCENE, 0.02)
         start, goal = [0.5, 0.3, 0.5], [0.5, 2.7, 0.5]
         self.assertAlmostEqual(route.bottleneck(grid, start, goal), 0.15, delta=0.025)
         self.assertAlmostEqual(route.shortest(grid, start, goal, 0.03), 2.4, delta=0.01)
-        closed = route.Grid(dict(self.SCENE, obstacles=self.SCENE["obstacles"] + [
-            {"center": [0.5, 1.5, 0.5], "semi_axes": [0.45, 0.05, 3.0]}]), 0.02)
+        closed = route.Grid(
+            dict(
+                self.SCENE,
+                obstacles=self.SCENE["obstacles"] + [{"center": [0.5, 1.5, 0.5], "semi_axes": [0.45, 0.05, 3.0]}],
+            ),
+            0.02,
+        )
         self.assertEqual(route.bottleneck(closed, start, goal), -np.inf)
         self.assertIsNone(route.shortest(closed, start, goal, 0.03))
         self.assertAlmostEqual(route.min_time(2.4, 0.005, 0.05), 2.4 / 0.05 + 0.05 / 0.005)
@@ -83,8 +107,12 @@ class GeneralisationFamilies(unittest.TestCase):
         with open(base) as f:
             events = yaml.safe_load(f)["events"]
         crew = next(e for e in events if e["type"] == "add_obstacle")
-        spec = {"family": "t", "base": base, "seed": 3,
-                "start_goal": {"min_distance": 0.5, "clearance": 0.05, "yaw": False}}
+        spec = {
+            "family": "t",
+            "base": base,
+            "seed": 3,
+            "start_goal": {"min_distance": 0.5, "clearance": 0.05, "yaw": False},
+        }
         path = os.path.join(self._tmp(), "f.yaml")
         with open(path, "w") as f:
             yaml.safe_dump(spec, f)
@@ -103,6 +131,7 @@ class GeneralisationFamilies(unittest.TestCase):
 
     def _tmp(self):
         import tempfile
+
         d = tempfile.mkdtemp()
         self.addCleanup(lambda: __import__("shutil").rmtree(d, ignore_errors=True))
         return d
@@ -117,9 +146,13 @@ class Missions(unittest.TestCase):
         goal = {"collisions": 0, "reached_goal": True}
         self.assertEqual(missions.classify(goal, {})[0], "goal")
         self.assertEqual(missions.classify(dict(goal, collisions=1), {})[0], "failed")
-        refusal = {"collisions": 0, "reached_goal": False, "final": {"velocity": [0.001, 0, 0]},
-                   "faults": ["global planning failed: no route flyable with the current tube: ... flying needs 0.106 m"],
-                   "handover": {"rattle_in_control_at_s": 12.0, "handed_back_at_s": 20.0}}
+        refusal = {
+            "collisions": 0,
+            "reached_goal": False,
+            "final": {"velocity": [0.001, 0, 0]},
+            "faults": ["global planning failed: no route flyable with the current tube: ... flying needs 0.106 m"],
+            "handover": {"rattle_in_control_at_s": 12.0, "handed_back_at_s": 20.0},
+        }
         self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09})[0], "refused")
         self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.12})[0], "failed")  # the route was there
         late = dict(refusal, handover={"rattle_in_control_at_s": 12.0, "handed_back_at_s": 42.5})
@@ -127,10 +160,10 @@ class Missions(unittest.TestCase):
         moving = dict(refusal, final={"velocity": [0.03, 0, 0]})
         self.assertEqual(missions.classify(moving, {"bottleneck_m": 0.09})[0], "failed")  # not at rest
         # From where the robot stopped, as it saw the world: that decides, not the zero-error route.
-        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.12}, {"seen": 0.08, "truth": 0.09})[0],
-                         "refused")
-        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09}, {"seen": 0.11, "truth": 0.11})[0],
-                         "failed")
+        self.assertEqual(
+            missions.classify(refusal, {"bottleneck_m": 0.12}, {"seen": 0.08, "truth": 0.09})[0], "refused"
+        )
+        self.assertEqual(missions.classify(refusal, {"bottleneck_m": 0.09}, {"seen": 0.11, "truth": 0.11})[0], "failed")
         self.assertEqual(missions.classify(None, {})[0], "failed")
         # Contact only from an obstacle that appeared on the robot: the draw's event, counted apart.
         appeared = dict(goal, reached_goal=False, collisions=1, collisions_by_appearance=1)
@@ -139,8 +172,12 @@ class Missions(unittest.TestCase):
 
 
 def _data(times, positions, obstacle_sets, diagnostics=None):
-    return types.SimpleNamespace(pose_t=np.asarray(times, float), position=np.asarray(positions, float),
-                                 obstacle_sets=obstacle_sets, diagnostics=diagnostics or {})
+    return types.SimpleNamespace(
+        pose_t=np.asarray(times, float),
+        position=np.asarray(positions, float),
+        obstacle_sets=obstacle_sets,
+        diagnostics=diagnostics or {},
+    )
 
 
 class Summary(unittest.TestCase):
@@ -167,8 +204,9 @@ class Summary(unittest.TestCase):
         out = summary.tube_report(data, scenario, summary.clearances(data, scenario))
         self.assertEqual(out["true_error_inside_fraction"], 1.0)
         self.assertEqual(out["infeasible_ticks"], 0)
-        self.assertEqual(out["z_position_parts_m"]["largest"], {"t": 0.0, "z_position_m": 0.08, "bias": 0.07,
-                                                                  "white": 0.001})
+        self.assertEqual(
+            out["z_position_parts_m"]["largest"], {"t": 0.0, "z_position_m": 0.08, "bias": 0.07, "white": 0.001}
+        )
         # The wall's face is at x = 0.9; the robot is 0.06 m nearer it than the nominal, inside Z.
         self.assertAlmostEqual(out["min_clearance_minus_z_m"], (0.9 - 0.56 - 0.25) - 0.08)
         self.assertAlmostEqual(out["z_position_at_min_clearance_m"], 0.08)
@@ -179,8 +217,11 @@ class Summary(unittest.TestCase):
         wall = {"name": "wall", "center": [2.0, 0, 0], "semi_axes": [0.1, 0.1, 0.1]}
         # The crew appears at t = 1.5 on the robot (clear at 1.0, in contact at 2.0); later the robot drives
         # into the wall by itself (clear at 3.0, in contact at 4.0).
-        data = _data([0.0, 1.0, 2.0, 3.0, 4.0, 5.0], [[0, 0, 0]] * 3 + [[1.4, 0, 0], [1.75, 0, 0], [1.75, 0, 0]],
-                     [(0.0, [wall]), (1.5, [wall, crew]), (2.5, [wall])])
+        data = _data(
+            [0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
+            [[0, 0, 0]] * 3 + [[1.4, 0, 0], [1.75, 0, 0], [1.75, 0, 0]],
+            [(0.0, [wall]), (1.5, [wall, crew]), (2.5, [wall])],
+        )
         clear = summary.clearances(data, {"robot": {"radius": 0.25}})
         in_contact = clear < 0.0
         self.assertEqual(list(in_contact), [False, False, True, False, True, True])
@@ -192,46 +233,86 @@ class Summary(unittest.TestCase):
         self.assertEqual(summary.collisions_by_appearance(data, clear, in_contact, 0.25), 1)
 
     def test_sigma_at_the_goal_is_the_last_estimate_by_then(self):
-        data = types.SimpleNamespace(estimate_t=[1.0, 2.0, 3.0],
-                                     sigma=np.array([[1.0, 0.1, 0.1, 0.1], [0.5, 0.05, 0.05, 0.05], [2.0, 0.2, 0.2, 0.2]]))
+        data = types.SimpleNamespace(
+            estimate_t=[1.0, 2.0, 3.0],
+            sigma=np.array([[1.0, 0.1, 0.1, 0.1], [0.5, 0.05, 0.05, 0.05], [2.0, 0.2, 0.2, 0.2]]),
+        )
         self.assertEqual(summary._sigma_at(data, 2.5)["ixx"], 0.05)  # a later re-inflation (a grasp) is not it
         self.assertEqual(summary._sigma_at(data, 2.0)["mass"], 0.5)
         self.assertIsNone(summary._sigma_at(data, 0.5))
         self.assertIsNone(summary._sigma_at(data, None))
         # the coordinator's time to the goal counts from its start; DONE's own stamp is the sim time to read at
-        run = types.SimpleNamespace(statuses=[(0.0, "coordinator", 0, "", 0, 0), (12.3, "coordinator", 2, "", 0, 0),
-                                              (112.7, "coordinator", 4, "", 0, 0)],
-                                    diagnostics={"rattle_planner/coordinator": {"time_to_goal_s": 100.4}},
-                                    local_plans=[])
+        run = types.SimpleNamespace(
+            statuses=[
+                (0.0, "coordinator", 0, "", 0, 0),
+                (12.3, "coordinator", 2, "", 0, 0),
+                (112.7, "coordinator", 4, "", 0, 0),
+            ],
+            diagnostics={"rattle_planner/coordinator": {"time_to_goal_s": 100.4}},
+            local_plans=[],
+        )
         report = summary._coordinator_report(run)
         self.assertAlmostEqual(report["time_to_goal_s"], 100.4)
         self.assertAlmostEqual(report["done_at_s"], 112.7)
         # the benchmark judges the information effect there
-        rows = {"runs": [{"mode": m, "seed": 1, "summary": {"collisions": 0, "reached_goal": True,
-                                                             "sigma": {"ixx": 9.0, "iyy": 9.0, "izz": 9.0},
-                                                             "sigma_at_goal": {"ixx": s, "iyy": s, "izz": s}}}
-                          for m, s in (("informative", 0.01), ("non-informative", 0.04))]}
+        rows = {
+            "runs": [
+                {
+                    "mode": m,
+                    "seed": 1,
+                    "summary": {
+                        "collisions": 0,
+                        "reached_goal": True,
+                        "sigma": {"ixx": 9.0, "iyy": 9.0, "izz": 9.0},
+                        "sigma_at_goal": {"ixx": s, "iyy": s, "izz": s},
+                    },
+                }
+                for m, s in (("informative", 0.01), ("non-informative", 0.04))
+            ]
+        }
         self.assertAlmostEqual(missions.family_report(rows)["sigma_ratio"]["izz"], 0.25)
 
     def test_the_information_effect_is_judged_draw_by_draw_and_like_with_like(self):
         def run(mode, seed, s, done_at):
-            return {"mode": mode, "seed": seed, "summary": {
-                "collisions": 0, "reached_goal": True, "coordinator": {"done_at_s": done_at},
-                "sigma_at_goal": {"ixx": s, "iyy": s, "izz": s}}}
-        campaign = {"draws": {"1": {"payload": False}, "2": {"payload": False},
-                              "3": {"payload": True, "grasps_s": [80.0]}, "4": {"payload": True, "grasps_s": [50.0]}},
-                    "runs": [run("informative", 1, 0.01, 60.0), run("non-informative", 1, 0.04, 50.0),
-                             run("informative", 2, 0.02, 60.0), run("non-informative", 2, 0.02, 50.0),
-                             # the grasp at 80 s came before the informative run's end only: left out
-                             run("informative", 3, 9.0, 81.0), run("non-informative", 3, 0.001, 70.0),
-                             # both ended after the grasp at 50 s: compared
-                             run("informative", 4, 0.5, 90.0), run("non-informative", 4, 1.0, 70.0)]}
+            return {
+                "mode": mode,
+                "seed": seed,
+                "summary": {
+                    "collisions": 0,
+                    "reached_goal": True,
+                    "coordinator": {"done_at_s": done_at},
+                    "sigma_at_goal": {"ixx": s, "iyy": s, "izz": s},
+                },
+            }
+
+        campaign = {
+            "draws": {
+                "1": {"payload": False},
+                "2": {"payload": False},
+                "3": {"payload": True, "grasps_s": [80.0]},
+                "4": {"payload": True, "grasps_s": [50.0]},
+            },
+            "runs": [
+                run("informative", 1, 0.01, 60.0),
+                run("non-informative", 1, 0.04, 50.0),
+                run("informative", 2, 0.02, 60.0),
+                run("non-informative", 2, 0.02, 50.0),
+                # the grasp at 80 s came before the informative run's end only: left out
+                run("informative", 3, 9.0, 81.0),
+                run("non-informative", 3, 0.001, 70.0),
+                # both ended after the grasp at 50 s: compared
+                run("informative", 4, 0.5, 90.0),
+                run("non-informative", 4, 1.0, 70.0),
+            ],
+        }
         report = missions.family_report(campaign)
         self.assertEqual(report["sigma_pairs"], 3)
         self.assertEqual(report["sigma_pairs_left_out"], [3])
         self.assertAlmostEqual(report["sigma_ratio"]["izz"], (0.25 * 1.0 * 0.5) ** (1.0 / 3.0))
         # the ratio of the mean sigmas over every draw is still there, and is the few largest sigmas' statistic
-        self.assertAlmostEqual(report["sigma_ratio_all_draws"]["izz"], (0.01 + 0.02 + 9.0 + 0.5) / (0.04 + 0.02 + 0.001 + 1.0))
+        self.assertAlmostEqual(
+            report["sigma_ratio_all_draws"]["izz"], (0.01 + 0.02 + 9.0 + 0.5) / (0.04 + 0.02 + 0.001 + 1.0)
+        )
 
     def test_leaving_the_bounds_is_measured(self):
         data = _data([0.0, 1.0, 2.0], [[0.5, 0.5, 0.5], [0.5, 0.5, -0.2], [0.5, 1.3, 0.5]], [])
@@ -241,13 +322,21 @@ class Summary(unittest.TestCase):
     def test_learning_times_and_per_parameter_nees_against_the_truth_in_force(self):
         # The mass reaches 1 % at t = 2 and keeps it; Ixx leaves 3 % again at the end (not learned); a grasp at
         # t = 3 moves the truth, which the learning time follows.
-        scenario = {"robot": {"truth": {"mass": 10.0, "inertia": [0.1, 0.1, 0.1]}},
-                    "events": [{"t": 3.0, "type": "attach_payload", "mass": 0.0, "inertia": [0.0, 0.0, 0.1]}]}
+        scenario = {
+            "robot": {"truth": {"mass": 10.0, "inertia": [0.1, 0.1, 0.1]}},
+            "events": [{"t": 3.0, "type": "attach_payload", "mass": 0.0, "inertia": [0.0, 0.0, 0.1]}],
+        }
         data = types.SimpleNamespace(
             estimate_t=[0.0, 1.0, 2.0, 3.0, 4.0],
-            theta=[[12.0, 0.2, 0.1, 0.1], [10.5, 0.1, 0.1, 0.1], [10.05, 0.1, 0.1, 0.1], [10.05, 0.1, 0.1, 0.1],
-                   [10.0, 0.2, 0.1, 0.2]],
-            sigma=[[1.0, 0.1, 0.01, 0.01]] * 5)
+            theta=[
+                [12.0, 0.2, 0.1, 0.1],
+                [10.5, 0.1, 0.1, 0.1],
+                [10.05, 0.1, 0.1, 0.1],
+                [10.05, 0.1, 0.1, 0.1],
+                [10.0, 0.2, 0.1, 0.2],
+            ],
+            sigma=[[1.0, 0.1, 0.01, 0.01]] * 5,
+        )
         got = summary.learning_times(data, scenario, handover_at=1.5)
         self.assertEqual(got["mass"], {"from_start_s": 2.0, "from_handover_s": 0.5})
         self.assertIsNone(got["ixx"]["from_start_s"])
@@ -265,8 +354,14 @@ class Summary(unittest.TestCase):
         self.assertIsNone(summary.at_goal(data, scenario, None))  # never arrived
 
     def test_component_timing_reads_each_nodes_diagnostics(self):
-        keys = {"solve_ms_n": 8, "solve_ms_p50": 180.0, "solve_ms_p95": 900.0, "solve_ms_max": 1100.0,
-                "solve_ms_period": 12000.0, "solve_ms_missed": 0}
+        keys = {
+            "solve_ms_n": 8,
+            "solve_ms_p50": 180.0,
+            "solve_ms_p95": 900.0,
+            "solve_ms_max": 1100.0,
+            "solve_ms_period": 12000.0,
+            "solve_ms_missed": 0,
+        }
         status, prefix = summary.TIMED_COMPONENTS["local_planner"]
         keys = {k.replace("solve_ms", prefix): v for k, v in keys.items()}
         out = summary.component_timing(_data([], np.zeros((0, 3)), [], {status: keys}))
@@ -278,20 +373,38 @@ class Summary(unittest.TestCase):
 def _run(mode, seed, sigma_ixx, reached=True):
     truth = {"mass": 9.58, "ixx": 0.153, "iyy": 0.143, "izz": 0.162}
     est = dict(truth, ixx=truth["ixx"] * (1.001 if mode == "informative" else 1.1))
-    return {"mode": mode, "seed": seed, "exit_code": 0 if reached else 1, "folder": "",
-            "summary": {"reached_goal": reached, "collisions": 0, "min_clearance_m": 0.01, "time_to_goal_s": 80.0,
-                        "global_replans": 1, "global_retries": seed, "local_retries": 2 * seed,
-                        "local_fallbacks": seed, "local_time_limit_fallbacks": seed - 1,
-                        "truth": truth, "estimate": est,
-                        "sigma": {"mass": 0.01, "ixx": sigma_ixx, "iyy": sigma_ixx, "izz": sigma_ixx},
-                        "timing_ms": {"local_planner": {"n": 6, "p50": 40.0, "p95": 90.0 * seed}},
-                        "missed_periods": {"controller": 1}}}
+    return {
+        "mode": mode,
+        "seed": seed,
+        "exit_code": 0 if reached else 1,
+        "folder": "",
+        "summary": {
+            "reached_goal": reached,
+            "collisions": 0,
+            "min_clearance_m": 0.01,
+            "time_to_goal_s": 80.0,
+            "global_replans": 1,
+            "global_retries": seed,
+            "local_retries": 2 * seed,
+            "local_fallbacks": seed,
+            "local_time_limit_fallbacks": seed - 1,
+            "truth": truth,
+            "estimate": est,
+            "sigma": {"mass": 0.01, "ixx": sigma_ixx, "iyy": sigma_ixx, "izz": sigma_ixx},
+            "timing_ms": {"local_planner": {"n": 6, "p50": 40.0, "p95": 90.0 * seed}},
+            "missed_periods": {"controller": 1},
+        },
+    }
 
 
 class CampaignTable(unittest.TestCase):
     def test_ratios_and_verdicts(self):
-        runs = [_run("informative", 1, 1e-4), _run("informative", 2, 3e-4),
-                _run("non-informative", 1, 1e-2), _run("non-informative", 2, 1e-2)]
+        runs = [
+            _run("informative", 1, 1e-4),
+            _run("informative", 2, 3e-4),
+            _run("non-informative", 1, 1e-2),
+            _run("non-informative", 2, 1e-2),
+        ]
         result = campaign_table.compare("iss_default", [1, 2], runs)
         self.assertAlmostEqual(result["sigma_ratio_informative_over_non_informative"]["ixx"], 0.02)
         self.assertTrue(result["inertia_sigma_ratio_within_target"])
@@ -306,12 +419,19 @@ class CampaignTable(unittest.TestCase):
         self.assertIn("| local planner p95, worst run [ms] | 180 | 180 |  |", table)
 
     def test_learning_times_and_nees_per_parameter(self):
-        runs = [_run("informative", 1, 1e-4), _run("informative", 2, 3e-4),
-                _run("non-informative", 1, 1e-2), _run("non-informative", 2, 1e-2)]
-        for r, (handover, start, nees) in zip(runs, ((2.0, 14.0, 0.5), (4.0, 16.0, 1.5), (None, None, 3.0),
-                                                     (8.0, 20.0, 5.0))):
-            r["summary"]["estimator"] = {"learned": {"mass": {"from_handover_s": handover, "from_start_s": start}},
-                                         "nees_per_parameter": {"mass": nees, "ixx": 1.0}}
+        runs = [
+            _run("informative", 1, 1e-4),
+            _run("informative", 2, 3e-4),
+            _run("non-informative", 1, 1e-2),
+            _run("non-informative", 2, 1e-2),
+        ]
+        for r, (handover, start, nees) in zip(
+            runs, ((2.0, 14.0, 0.5), (4.0, 16.0, 1.5), (None, None, 3.0), (8.0, 20.0, 5.0))
+        ):
+            r["summary"]["estimator"] = {
+                "learned": {"mass": {"from_handover_s": handover, "from_start_s": start}},
+                "nees_per_parameter": {"mass": nees, "ixx": 1.0},
+            }
         runs[0]["summary"]["estimator"]["at_goal"] = {"learned": {"mass": True, "ixx": True, "iyy": True, "izz": True}}
         runs[1]["summary"]["estimator"]["at_goal"] = {"learned": {"mass": False, "ixx": True, "iyy": True, "izz": True}}
         table = campaign_table.markdown(campaign_table.compare("iss_default", [1, 2], runs))
@@ -332,11 +452,14 @@ class RunScenarioCopy(unittest.TestCase):
     def test_a_relative_robot_config_is_made_absolute_and_the_rest_kept(self):
         import tempfile
         from rattle_tools import report
+
         with tempfile.TemporaryDirectory() as tmp:
             source = os.path.join(tmp, "scenes", "s.yaml")
             os.makedirs(os.path.dirname(source))
             with open(source, "w") as f:
-                f.write("# a comment kept\nname: s\nfsw:\n  robot_config: ../robots/q.config   # trims\nactuator: fam\n")
+                f.write(
+                    "# a comment kept\nname: s\nfsw:\n  robot_config: ../robots/q.config   # trims\nactuator: fam\n"
+                )
             report.copy_scenario(source, os.path.join(tmp, "copy.yaml"))
             with open(os.path.join(tmp, "copy.yaml")) as f:
                 text = f.read()
@@ -388,9 +511,11 @@ class CampaignStats(unittest.TestCase):
         self.assertAlmostEqual(r["ci95"][1], 0.5)
 
     def test_campaign_table_carries_the_intervals(self):
-        runs = [_run("informative", s, 1e-4 * s) for s in (1, 2, 3)] + \
-               [_run("non-informative", s, 1e-2) for s in (1, 2, 3)] + \
-               [{"mode": "informative", "seed": 4, "exit_code": 1, "summary": None}]
+        runs = (
+            [_run("informative", s, 1e-4 * s) for s in (1, 2, 3)]
+            + [_run("non-informative", s, 1e-2) for s in (1, 2, 3)]
+            + [{"mode": "informative", "seed": 4, "exit_code": 1, "summary": None}]
+        )
         result = campaign_table.compare("iss_default", [1, 2, 3, 4], runs)
         success = result["modes"]["informative"]["intervals"]["success_rate"]
         self.assertEqual((success["k"], success["n"]), (3, 4))  # the run that did not complete is a failure
@@ -404,14 +529,17 @@ class CampaignStats(unittest.TestCase):
 class Families(unittest.TestCase):
     def setUp(self):
         import tempfile
+
         self.tmp = tempfile.mkdtemp()
 
     def tearDown(self):
         import shutil
+
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def _family(self, **extra):
         from rattle_tools import scenario
+
         with open(scenario.resolve("iss_family")) as f:
             spec = yaml.safe_load(f)
         spec.update(extra)
@@ -422,6 +550,7 @@ class Families(unittest.TestCase):
 
     def test_draws_are_valid_reproducible_and_inside_the_ranges(self):
         from rattle_tools import scenario
+
         path, spec = self._family()
         fam = family.Family(path)
         a, _ = fam.draw(7)
@@ -436,8 +565,11 @@ class Families(unittest.TestCase):
             truth = s["robot"]["truth"]
             self.assertTrue(spec["truth"]["mass"][0] <= truth["mass"] <= spec["truth"]["mass"][1])
             for i in range(3):
-                self.assertTrue(spec["truth"]["inertia"]["min"][i] - 1e-9 <= truth["inertia"][i]
-                                <= spec["truth"]["inertia"]["max"][i] + 1e-9)
+                self.assertTrue(
+                    spec["truth"]["inertia"]["min"][i] - 1e-9
+                    <= truth["inertia"][i]
+                    <= spec["truth"]["inertia"]["max"][i] + 1e-9
+                )
             # FSW is configured with the drawn centre of mass (no com_error in the family)
             self.assertEqual(s["fsw"]["inertia"]["com_offset"], truth["com_offset"])
             self.assertTrue(all(abs(c) <= spec["truth"]["com_offset"] for c in truth["com_offset"]))
@@ -453,6 +585,7 @@ class Families(unittest.TestCase):
 
     def test_com_error_makes_fsw_belief_wrong_within_its_bound(self):
         from rattle_tools import scenario
+
         path, spec = self._family(truth={"mass": [8.0, 12.0], "com_offset": 0.005, "com_error": 0.003})
         errors = []
         for k in range(1, 11):
@@ -464,13 +597,15 @@ class Families(unittest.TestCase):
 
     def test_bad_family_files_name_the_problem(self):
         from rattle_tools.workspace import InputError
-        for extra, words in (({"obstacles": {"count": [3, 1], "semi_axes": {"min": [0.1] * 3, "max": [0.2] * 3}}},
-                              "obstacles"),
-                             ({"truth": {"mass": [5.0]}}, "mass"),
-                             ({"truth": {"com_offset": -0.01}}, "com_offset"),
-                             ({"truth": {"com_error": 0.002}}, "com_error"),
-                             ({"payload": {"probability": 1.5, "t": [1, 2], "mass": [1, 2]}}, "probability"),
-                             ({"colour": "red"}, "colour")):
+
+        for extra, words in (
+            ({"obstacles": {"count": [3, 1], "semi_axes": {"min": [0.1] * 3, "max": [0.2] * 3}}}, "obstacles"),
+            ({"truth": {"mass": [5.0]}}, "mass"),
+            ({"truth": {"com_offset": -0.01}}, "com_offset"),
+            ({"truth": {"com_error": 0.002}}, "com_error"),
+            ({"payload": {"probability": 1.5, "t": [1, 2], "mass": [1, 2]}}, "probability"),
+            ({"colour": "red"}, "colour"),
+        ):
             path, _ = self._family(**extra)
             with self.assertRaises(InputError) as ctx:
                 family.Family(path)
@@ -493,41 +628,59 @@ class FaultJudgement(unittest.TestCase):
 
     @staticmethod
     def _summary(reached=False, collisions=0, speed=0.0, final_phase=6):
-        return {"reached_goal": reached, "collisions": collisions, "final": {"velocity": [speed, 0.0, 0.0]},
-                "handover": {"final_phase": final_phase}}
+        return {
+            "reached_goal": reached,
+            "collisions": collisions,
+            "final": {"velocity": [speed, 0.0, 0.0]},
+            "handover": {"final_phase": final_phase},
+        }
 
     @staticmethod
     def _data(statuses=(), heartbeats=(), handovers=()):
-        return types.SimpleNamespace(statuses=list(statuses), heartbeat_faults=list(heartbeats),
-                                     handovers=list(handovers))
+        return types.SimpleNamespace(
+            statuses=list(statuses), heartbeat_faults=list(heartbeats), handovers=list(handovers)
+        )
 
     def test_safe_stop_needs_rest_fsw_and_a_report_in_time(self):
         handed_back = [(45.4, 6, False, "RATTLE's controller faulted: gnc/ekf stale")]
-        data = self._data(statuses=[(44.0, "coordinator", 2, "tracking", 0, 0),
-                                    (45.6, "coordinator", 5, "control handed back", 0, 1)],
-                          heartbeats=[(45.3, "control", [(202, "gnc/ekf stale")]), (46.3, "control", [(202, "again")])],
-                          handovers=handed_back)
+        data = self._data(
+            statuses=[
+                (44.0, "coordinator", 2, "tracking", 0, 0),
+                (45.6, "coordinator", 5, "control handed back", 0, 1),
+            ],
+            heartbeats=[(45.3, "control", [(202, "gnc/ekf stale")]), (46.3, "control", [(202, "again")])],
+            handovers=handed_back,
+        )
         r = faults_command.judge(self.FAULT, self._summary(), data, 45.0)
         self.assertEqual(r["outcome"], "safe stop")
         self.assertTrue(r["passed"])
         self.assertAlmostEqual(r["detection_s"], 0.3)
         self.assertEqual(len(r["reports"]), 3)  # each heartbeat fault once, the coordinator, the hand-back
         # Detected too late, still moving, FSW not holding, nothing reported, or a collision: not as documented.
-        late = self._data(heartbeats=[(48.0, "control", [(202, "late")])],
-                          handovers=[(48.5, 6, False, "RATTLE's controller faulted: late")])
+        late = self._data(
+            heartbeats=[(48.0, "control", [(202, "late")])],
+            handovers=[(48.5, 6, False, "RATTLE's controller faulted: late")],
+        )
         self.assertFalse(faults_command.judge(self.FAULT, self._summary(), late, 45.0)["passed"])
-        for summary_, data_ in ((self._summary(speed=0.02), data), (self._summary(final_phase=5), data),
-                                (self._summary(), self._data()), (self._summary(collisions=1), data)):
+        for summary_, data_ in (
+            (self._summary(speed=0.02), data),
+            (self._summary(final_phase=5), data),
+            (self._summary(), self._data()),
+            (self._summary(collisions=1), data),
+        ):
             r = faults_command.judge(self.FAULT, summary_, data_, 45.0)
             self.assertEqual(r["outcome"], "FAILED", (summary_, r))
             self.assertFalse(r["passed"])
         # Reports from before the injection do not count, nor does a fault raised before it and still
         # carried by later heartbeats; a hand-back before the injection fails the run.
-        early = self._data(heartbeats=[(10.0, "control", [(202, "old")]), (50.0, "control", [(202, "old")])],
-                           handovers=[])
+        early = self._data(
+            heartbeats=[(10.0, "control", [(202, "old")]), (50.0, "control", [(202, "old")])], handovers=[]
+        )
         self.assertEqual(faults_command.judge(self.FAULT, self._summary(), early, 45.0)["outcome"], "FAILED")
-        spurious = self._data(heartbeats=[(46.0, "control", [(202, "x")])],
-                              handovers=[(33.0, 6, False, "RATTLE's gnc/ctl/command stale (last 1.05 s ago)")])
+        spurious = self._data(
+            heartbeats=[(46.0, "control", [(202, "x")])],
+            handovers=[(33.0, 6, False, "RATTLE's gnc/ctl/command stale (last 1.05 s ago)")],
+        )
         r = faults_command.judge(self.FAULT, self._summary(), spurious, 45.0)
         self.assertEqual(r["outcome"], "FAILED")
         self.assertIsNone(r["detection_s"])
@@ -604,24 +757,36 @@ class BagScan(unittest.TestCase):
         import rosbag
         import rospy
         from std_msgs.msg import Float64, String
+
         path = "/tmp/rattle_bag_scan_test_%d_%s.bag" % (os.getpid(), compression)
         self.addCleanup(lambda: os.path.exists(path) and os.remove(path))
 
         def header(callerid, msg_type):
-            return {"topic": "/robot/rattle/status", "type": msg_type._type, "md5sum": msg_type._md5sum,
-                    "message_definition": msg_type._full_text, "callerid": callerid}
+            return {
+                "topic": "/robot/rattle/status",
+                "type": msg_type._type,
+                "md5sum": msg_type._md5sum,
+                "message_definition": msg_type._full_text,
+                "callerid": callerid,
+            }
+
         with rosbag.Bag(path, "w", compression=compression, chunk_threshold=4096) as bag:
             for i in range(600):
                 t = rospy.Time(1, 0) + rospy.Duration(0.016 * (i // 2))  # pairs of equal times
                 bag.write("/robot/gnc/ekf_like", Float64(data=0.5 * i), t)
                 if i % 50 == 0:
-                    bag.write("/robot/rattle/status", String(data="s%d" % i), t,
-                              connection_header=header("/planner" if i % 100 == 0 else "/control", String))
+                    bag.write(
+                        "/robot/rattle/status",
+                        String(data="s%d" % i),
+                        t,
+                        connection_header=header("/planner" if i % 100 == 0 else "/control", String),
+                    )
                     bag.write("/other", String(data="not read"), t)
         return path
 
     def test_same_messages_and_order_as_rosbag(self):
         import rosbag
+
         path = self._bag("none")
         counts, got = bag_scan.read(path, ("gnc/ekf_like", "rattle/status"))
         with rosbag.Bag(path) as bag:
@@ -644,6 +809,7 @@ class BagDataBulk(unittest.TestCase):
         import rosbag
         import rospy
         from geometry_msgs.msg import PoseStamped, WrenchStamped
+
         path = "/tmp/rattle_bag_bulk_test_%d_%d.bag" % (os.getpid(), len(set(frames)))
         self.addCleanup(lambda: os.path.exists(path) and os.remove(path))
         with rosbag.Bag(path, "w") as bag:

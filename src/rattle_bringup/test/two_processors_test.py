@@ -47,8 +47,10 @@ class TwoProcessorsTest(unittest.TestCase):
                 sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up")
         except subprocess.CalledProcessError as e:
             # A container without the capability, or a chroot without sysfs: the machine, not the test's subject.
-            self._skip("needs network namespaces: `%s` failed (exit %d): %s" %
-                       (" ".join(e.cmd), e.returncode, (e.stderr or "").strip()))
+            self._skip(
+                "needs network namespaces: `%s` failed (exit %d): %s"
+                % (" ".join(e.cmd), e.returncode, (e.stderr or "").strip())
+            )
 
     def _skip(self, why):
         self._remove_namespaces()
@@ -73,12 +75,21 @@ class TwoProcessorsTest(unittest.TestCase):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def _launch(self, ns, ip, log, *args):
-        env = dict(os.environ, ROS_MASTER_URI="http://%s:%d" % (LLP_IP, PORT), ROS_IP=ip,
-                   ROS_LOG_DIR=os.path.join(self.tmp, "logs_" + ns), ROS_HOME=os.path.join(self.tmp, "home_" + ns))
+        env = dict(
+            os.environ,
+            ROS_MASTER_URI="http://%s:%d" % (LLP_IP, PORT),
+            ROS_IP=ip,
+            ROS_LOG_DIR=os.path.join(self.tmp, "logs_" + ns),
+            ROS_HOME=os.path.join(self.tmp, "home_" + ns),
+        )
         env.pop("ROS_HOSTNAME", None)
         out = open(os.path.join(self.tmp, log), "w")
-        p = subprocess.Popen(["ip", "netns", "exec", ns, "roslaunch", "--screen"] + list(args),
-                             stdout=out, stderr=subprocess.STDOUT, env=env)
+        p = subprocess.Popen(
+            ["ip", "netns", "exec", ns, "roslaunch", "--screen"] + list(args),
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            env=env,
+        )
         self.procs.append(p)
         return p
 
@@ -86,20 +97,43 @@ class TwoProcessorsTest(unittest.TestCase):
         scenario_path = scenario_mod.resolve("iss_default")
         scenario = scenario_mod.load(scenario_path)
         bag = os.path.join(self.tmp, "run.bag")
-        llp = self._launch(self.llp, LLP_IP, "llp.log", "-p", str(PORT), workspace.bringup_path("launch", "iss_rattle.launch"),
-                           "scenario:=" + scenario_path, "real_time_factor:=5", "mlp:=false", "record:=true",
-                           "bag:=" + bag, "stop_time:=%g" % (scenario["duration_limit"] + 45))
+        llp = self._launch(
+            self.llp,
+            LLP_IP,
+            "llp.log",
+            "-p",
+            str(PORT),
+            workspace.bringup_path("launch", "iss_rattle.launch"),
+            "scenario:=" + scenario_path,
+            "real_time_factor:=5",
+            "mlp:=false",
+            "record:=true",
+            "bag:=" + bag,
+            "stop_time:=%g" % (scenario["duration_limit"] + 45),
+        )
         time.sleep(5.0)  # the master comes up with the LLP side
-        mlp = self._launch(self.mlp, MLP_IP, "mlp.log", workspace.bringup_path("launch", "rattle_fsw.launch"),
-                           "scenario:=" + scenario_path, "llp:=false", "bridge:=false", "shutdown_when_finished:=true",
-                           "mlp_required:=true")
+        mlp = self._launch(
+            self.mlp,
+            MLP_IP,
+            "mlp.log",
+            workspace.bringup_path("launch", "rattle_fsw.launch"),
+            "scenario:=" + scenario_path,
+            "llp:=false",
+            "bridge:=false",
+            "shutdown_when_finished:=true",
+            "mlp_required:=true",
+        )
         # The MLP-like manager runs on the other host and publishes the plans and the coordinator's phases.
         info = ""
         for _ in range(30):
             time.sleep(2.0)
             env = dict(os.environ, ROS_MASTER_URI="http://%s:%d" % (LLP_IP, PORT), ROS_IP=LLP_IP)
-            info = subprocess.run(["ip", "netns", "exec", self.llp, "rosnode", "info", "/rattle_mlp"],
-                                  capture_output=True, text=True, env=env).stdout
+            info = subprocess.run(
+                ["ip", "netns", "exec", self.llp, "rosnode", "info", "/rattle_mlp"],
+                capture_output=True,
+                text=True,
+                env=env,
+            ).stdout
             if "/rattle/local_plan" in info:
                 break
         self.assertIn("http://%s:" % MLP_IP, info)
@@ -116,11 +150,14 @@ class TwoProcessorsTest(unittest.TestCase):
         data = bag_data.read(bag).finish()
         s = summary.summarize(data, scenario, "informative", 1.0, scenario["seed"])
         print(json.dumps({k: s[k] for k in ("reached_goal", "time_to_goal_s", "min_clearance_m", "collisions")}))
-        story = "\n".join(l for l in mlp_log.splitlines() if "rattle coordinator" in l or "rattle_planner" in l)
+        story = "\n".join(
+            line for line in mlp_log.splitlines() if "rattle coordinator" in line or "rattle_planner" in line
+        )
         self.assertTrue(s["reached_goal"], story[-4000:])
         self.assertEqual(s["collisions"], 0)
         self.assertGreaterEqual(s["coordinator"]["local_plans"], 5)
         self.assertTrue(s["coordinator"]["done"])
+
 
 if __name__ == "__main__":
     unittest.main()

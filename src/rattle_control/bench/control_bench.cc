@@ -19,9 +19,8 @@ int main(int argc, char** argv) {
   const rattle_control::TubeSettings settings;
   int terms = 0;
   std::map<std::string, rattle::BenchStats> results;
-  results["mrpi"] = rattle::TimeIt(200, 1, 10, [&] {
-    terms = rattle_control::DesignTube(scenario.robot.truth.mass, 0.5, settings).mrpi.terms;
-  });
+  results["mrpi"] = rattle::TimeIt(
+      200, 1, 10, [&] { terms = rattle_control::DesignTube(scenario.robot.truth.mass, 0.5, settings).mrpi.terms; });
   results["mrpi"].extra["terms"] = terms;
 
   // tube_mpc: one nominal MPC solve per axis (3 axes, N = 5, warm-started from the previous tick),
@@ -41,7 +40,8 @@ int main(int argc, char** argv) {
   int unsolved = 0;
   results["tube_mpc"] = rattle::TimeIt(2000, 1, 50, [&] {
     t += 0.2;
-    for (int k = 0; k < 5; ++k) ref.row(k) << 10.75 + 0.3 * std::sin(0.05 * (t + k + 1)), 0.015 * std::cos(0.05 * (t + k + 1));
+    for (int k = 0; k < 5; ++k)
+      ref.row(k) << 10.75 + 0.3 * std::sin(0.05 * (t + k + 1)), 0.015 * std::cos(0.05 * (t + k + 1));
     for (auto& a : axes) {
       unsolved += a.Solve(z, ref, &forces) == rattle_control::MpcStatus::kSolved ? 0 : 1;
     }

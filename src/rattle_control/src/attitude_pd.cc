@@ -7,8 +7,8 @@
 namespace rattle_control {
 
 Eigen::Vector3d AttitudeError(const Eigen::Vector4d& q, const Eigen::Vector4d& q_ref) {
-  Eigen::Vector4d err = rattle::QuatMultiply(rattle::QuatConjugate(rattle::QuatNormalized(q_ref)),
-                                             rattle::QuatNormalized(q));
+  Eigen::Vector4d err =
+      rattle::QuatMultiply(rattle::QuatConjugate(rattle::QuatNormalized(q_ref)), rattle::QuatNormalized(q));
   if (err.w() < 0.0) err = -err;
   return 2.0 * err.head<3>();
 }
@@ -20,8 +20,8 @@ Eigen::Vector3d AttitudePdTorque(const Eigen::Vector4d& q, const Eigen::Vector3d
   const Eigen::Vector3d kp = inertia * (wn * wn);
   const Eigen::Vector3d kd = inertia * (2.0 * settings.damping * wn);
   const Eigen::Vector3d e = AttitudeError(q, q_ref);
-  Eigen::Vector3d tau = -kp.cwiseProduct(e) - kd.cwiseProduct(omega - omega_ref) +
-                        omega.cross(inertia.cwiseProduct(omega));
+  Eigen::Vector3d tau =
+      -kp.cwiseProduct(e) - kd.cwiseProduct(omega - omega_ref) + omega.cross(inertia.cwiseProduct(omega));
   if (!tau.allFinite()) return Eigen::Vector3d::Zero();
   return tau.cwiseMax(-settings.torque_limit).cwiseMin(settings.torque_limit);
 }

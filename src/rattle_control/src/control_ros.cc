@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "rattle_core/quaternion.h"
 #include "rattle_control/control_settings.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/fault_table.h"
-#include "rattle_core/topics.h"
+#include "rattle_core/quaternion.h"
 #include "rattle_core/ros_diagnostics.h"
+#include "rattle_core/ros_params.h"
+#include "rattle_core/topics.h"
 
 namespace rattle_control {
 
@@ -57,7 +57,8 @@ bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* 
     r.t.push_back(t);
     r.p.emplace_back(s[0], s[1], s[2]);
     r.v.emplace_back(s[3], s[4], s[5]);
-    r.q.push_back(dim == 13 ? rattle::QuatNormalized(Eigen::Vector4d(s[6], s[7], s[8], s[9])) : Eigen::Vector4d(0, 0, 0, 1));
+    r.q.push_back(dim == 13 ? rattle::QuatNormalized(Eigen::Vector4d(s[6], s[7], s[8], s[9]))
+                            : Eigen::Vector4d(0, 0, 0, 1));
   }
   r.brake = msg.brake;
   *ref = r;
@@ -66,7 +67,8 @@ bool PlanToReference(const rattle_msgs::Plan& msg, Reference* ref, std::string* 
 
 bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  diag_timer_ =
+      nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   ControlNodeSettings settings;
   try {
     settings = LoadControlNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));

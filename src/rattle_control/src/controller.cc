@@ -257,7 +257,8 @@ ControlOutput TubeController::Step(double t, double state_time, const rattle::St
       } else {
         // Brake the nominal (not coast: the ancillary law follows it) at the nominal force bound.
         const double v_bar = z_bar_[axis](1);
-        nominal_force_(axis) = std::max(-tube_.u_nominal, std::min(tube_.u_nominal, -mass_ * v_bar / settings_.mpc.step));
+        nominal_force_(axis) =
+            std::max(-tube_.u_nominal, std::min(tube_.u_nominal, -mass_ * v_bar / settings_.mpc.step));
         ++mpc_failures_;
         if (mode == ControlMode::kTracking) mode = ControlMode::kHoldInfeasible;
       }

@@ -132,7 +132,8 @@ MpcStatus AxisMpc::Solve(const Eigen::Vector2d& z0, const Eigen::MatrixX2d& ref,
       }
       // Adapt rho to balance the scaled residuals (as OSQP does); refactoring an N x N system is cheap.
       if (iterations_ % 50 == 0) {
-        const double ratio = std::sqrt((prim / std::max(scale_p, 1e-12)) / std::max(dual / std::max(scale_d, 1e-12), 1e-30));
+        const double ratio =
+            std::sqrt((prim / std::max(scale_p, 1e-12)) / std::max(dual / std::max(scale_d, 1e-12), 1e-30));
         if (ratio > 5.0 || ratio < 0.2) SetRho(std::min(1e6, std::max(1e-6, rho_ * ratio)));
       }
     }

@@ -13,7 +13,7 @@ namespace {
 // The factor by which covariance `inner` must grow for its ellipse to contain `outer`'s (>= 1).
 double GrowthToContain(const Mat2& outer, const Mat2& inner) {
   const Eigen::GeneralizedSelfAdjointEigenSolver<Mat2> solver(outer, inner + Mat2::Identity() * 1e-30,
-                                                               Eigen::EigenvaluesOnly);
+                                                              Eigen::EigenvaluesOnly);
   return std::max(1.0, solver.eigenvalues().maxCoeff());
 }
 
@@ -47,8 +47,9 @@ Tube DesignTube(double mass, double sigma, const TubeSettings& settings) {
   std::vector<Tube> tubes(count);
   double z_min = INFINITY;
   for (int i = 0; i < count; ++i) {
-    const double r = count == 1 ? settings.r
-                                : settings.r * std::pow(std::max(settings.r_max / settings.r, 1.0), double(i) / (count - 1));
+    const double r = count == 1
+                         ? settings.r
+                         : settings.r * std::pow(std::max(settings.r_max / settings.r, 1.0), double(i) / (count - 1));
     tubes[i] = DesignTubeWithGain(mass, sigma, settings, r);
     if (tubes[i].ok && tubes[i].robustly_stable) z_min = std::min(z_min, tubes[i].z_max(0));
   }

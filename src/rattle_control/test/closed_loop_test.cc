@@ -77,10 +77,11 @@ TEST(ClosedLoop, TrackingErrorStaysInsideTheTubeForFiveMinutes) {
     for (int k = 0; k < 4; ++k) sim.Step();
   }
   const double fraction = static_cast<double>(inside) / ticks;
-  std::printf("tube: Z %.2e m / %.2e m/s, W %.2e / %.2e; inside Z on %.3f%% of %d ticks, tracking %d ticks, "
-              "worst reference error after 20 s %.3f m, MPC failures %d\n",
-              ctl.tube().z_max(0), ctl.tube().z_max(1), ctl.tube().w_max(0), ctl.tube().w_max(1), 100 * fraction,
-              ticks, tracking, worst_ref_error, ctl.mpc_failures());
+  std::printf(
+      "tube: Z %.2e m / %.2e m/s, W %.2e / %.2e; inside Z on %.3f%% of %d ticks, tracking %d ticks, "
+      "worst reference error after 20 s %.3f m, MPC failures %d\n",
+      ctl.tube().z_max(0), ctl.tube().z_max(1), ctl.tube().w_max(0), ctl.tube().w_max(1), 100 * fraction, ticks,
+      tracking, worst_ref_error, ctl.mpc_failures());
   EXPECT_GE(fraction, kInsideFraction);
   EXPECT_EQ(tracking, ticks);
   EXPECT_LT(worst_ref_error, 0.05);
@@ -131,12 +132,12 @@ nav: {position_bias: 0.005, drop_rate: 0}
     for (int k = 0; k < 4; ++k) sim.Step();
   }
   const double fraction = static_cast<double>(inside) / ticks;
-  std::printf("tube through navigation: Z %.4f m / %.5f m/s, Z_meas %.4f m; true error inside Z on %.3f%% of %d "
-              "ticks; measured excursions %llu (%llu ticks), re-initialisations %llu\n",
-              ctl.tube().z_max(0), ctl.tube().z_max(1), ctl.tube().z_measured_max(0), 100 * fraction, ticks,
-              static_cast<unsigned long long>(ctl.excursions()),
-              static_cast<unsigned long long>(ctl.excursion_ticks()),
-              static_cast<unsigned long long>(ctl.reinitialisations()));
+  std::printf(
+      "tube through navigation: Z %.4f m / %.5f m/s, Z_meas %.4f m; true error inside Z on %.3f%% of %d "
+      "ticks; measured excursions %llu (%llu ticks), re-initialisations %llu\n",
+      ctl.tube().z_max(0), ctl.tube().z_max(1), ctl.tube().z_measured_max(0), 100 * fraction, ticks,
+      static_cast<unsigned long long>(ctl.excursions()), static_cast<unsigned long long>(ctl.excursion_ticks()),
+      static_cast<unsigned long long>(ctl.reinitialisations()));
   EXPECT_GE(fraction, kInsideFraction);
   EXPECT_LE(ctl.excursion_ticks(), static_cast<std::uint64_t>(ticks / 1000));
 }
@@ -246,8 +247,8 @@ TEST(ClosedLoop, StopBrakesToRestAndIgnoresLaterPlans) {
     EXPECT_LT(sim.state().segment<3>(rattle::kVel).norm(), 1e-3) << truth;
     const double brake = ctl.tube().u_tightened;
     const double nominal_distance = v0 * v0 * (9.6 + 3 * 0.05) / (2.0 * brake);
-    std::printf("stop: truth %.1f kg, %.3f m/s -> rest after %.3f m (nominal's braking distance %.3f m)\n", truth,
-                v0, travelled, nominal_distance);
+    std::printf("stop: truth %.1f kg, %.3f m/s -> rest after %.3f m (nominal's braking distance %.3f m)\n", truth, v0,
+                travelled, nominal_distance);
     if (truth == 9.6) {
       EXPECT_LT(travelled, nominal_distance + ctl.tube().z_max(0)) << truth;
     } else {

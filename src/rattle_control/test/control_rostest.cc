@@ -10,7 +10,6 @@
 #include <ros/ros.h>
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -26,7 +25,7 @@ std::vector<std::string> statuses;
 rattle_msgs::Tube tube;
 bool have_tube = false;
 double inside_fraction = -1.0, ticks = 0.0;
-constexpr double kSlewAt = 150.0;    // [s] into the plan
+constexpr double kSlewAt = 150.0;  // [s] into the plan
 double slew_start = 1e300, max_yaw = -1e300, last_yaw = 0.0;
 
 void WaitUntil(double t) {
@@ -122,13 +121,14 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::AsyncSpinner spinner(2);
   spinner.start();
-  const boost::function<void(const ff_msgs::FamCommand::ConstPtr&)> on_cmd = [](const ff_msgs::FamCommand::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    command_stamps.push_back(m->header.stamp.toSec());
-    const double v[] = {m->wrench.force.x, m->wrench.force.y, m->wrench.force.z,
-                        m->wrench.torque.x, m->wrench.torque.y, m->wrench.torque.z};
-    for (double x : v) non_finite_commands += std::isfinite(x) ? 0 : 1;
-  };
+  const boost::function<void(const ff_msgs::FamCommand::ConstPtr&)> on_cmd =
+      [](const ff_msgs::FamCommand::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        command_stamps.push_back(m->header.stamp.toSec());
+        const double v[] = {m->wrench.force.x,  m->wrench.force.y,  m->wrench.force.z,
+                            m->wrench.torque.x, m->wrench.torque.y, m->wrench.torque.z};
+        for (double x : v) non_finite_commands += std::isfinite(x) ? 0 : 1;
+      };
   const boost::function<void(const geometry_msgs::PoseStamped::ConstPtr&)> on_pose =
       [](const geometry_msgs::PoseStamped::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -140,10 +140,11 @@ int main(int argc, char** argv) {
           last_yaw = yaw;
         }
       };
-  const boost::function<void(const rattle_msgs::Status::ConstPtr&)> on_status = [](const rattle_msgs::Status::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    statuses.push_back(m->reason);
-  };
+  const boost::function<void(const rattle_msgs::Status::ConstPtr&)> on_status =
+      [](const rattle_msgs::Status::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        statuses.push_back(m->reason);
+      };
   const boost::function<void(const rattle_msgs::Tube::ConstPtr&)> on_tube = [](const rattle_msgs::Tube::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
     tube = *m;

@@ -1,9 +1,9 @@
 // The control node's settings: the scenario sets bounds, disturbance and limits; a bad key is named.
+#include "rattle_control/control_settings.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rattle_control/control_settings.h"
 
 namespace rattle_control {
 namespace {
@@ -29,8 +29,9 @@ TEST(ControlNodeSettings, TheTubeNeverPlansOnMoreForceThanTheFamDelivers) {
   EXPECT_LT(s.controller.tube.force_max, 0.1);
   EXPECT_EQ(s.controller.attitude.torque_limit, sc.robot.torque_limit);
   // With the ideal actuator's larger box the configured force_max stands.
-  EXPECT_DOUBLE_EQ(LoadControlNodeSettings(YAML::Load("{scenario: " + kScenario + ", force_max: 0.2}")).controller.tube.force_max,
-                   0.2);
+  EXPECT_DOUBLE_EQ(
+      LoadControlNodeSettings(YAML::Load("{scenario: " + kScenario + ", force_max: 0.2}")).controller.tube.force_max,
+      0.2);
 }
 
 TEST(ControlNodeSettings, BadParametersAreNamed) {

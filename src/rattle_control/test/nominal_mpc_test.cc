@@ -1,13 +1,13 @@
 // The nominal MPC's ADMM solution against an independent exact solver (enumeration of active sets
 // with KKT checks), feasibility of the result, warm starts, and infeasibility detection.
+#include "rattle_control/nominal_mpc.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-
-#include "rattle_control/nominal_mpc.h"
 
 namespace rattle_control {
 namespace {

@@ -1,5 +1,7 @@
 // LQR, disturbance bound, Rakovic mRPI (invariance, (1 + epsilon) accuracy against a long Minkowski
 // sum computed independently) and the paper's Fig. 7 behaviour (Z shrinks as sigma_m falls).
+#include "rattle_control/tube.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -7,8 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-#include "rattle_control/tube.h"
 
 namespace rattle_control {
 namespace {
@@ -152,10 +152,11 @@ TEST(Tube, FeasibleFromThePapersPriorWithNavigationError) {
   const Tube prior = DesignTube(15.0, 3.87, ScenarioLikeSettings());
   const Tube learned = DesignTube(kMass, 0.01, ScenarioLikeSettings());
   for (const Tube* t : {&prior, &learned}) {
-    std::printf("m %.2f sigma %.2f: feasible %d, u_nominal %.4f N, u_tightened %.4f N, feedback sigma %.4f N, Z %.4f m "
-                "%.5f m/s (box %.4f, round %.4f), Z_meas %.4f m, robustly stable %d\n",
-                t->mass, t->mass_sigma, t->ok, t->u_nominal, t->u_tightened, t->control_sigma, t->z_max(0), t->z_max(1),
-                t->z_box_position, t->z_round_position, t->z_measured_max(0), t->robustly_stable);
+    std::printf(
+        "m %.2f sigma %.2f: feasible %d, u_nominal %.4f N, u_tightened %.4f N, feedback sigma %.4f N, Z %.4f m "
+        "%.5f m/s (box %.4f, round %.4f), Z_meas %.4f m, robustly stable %d\n",
+        t->mass, t->mass_sigma, t->ok, t->u_nominal, t->u_tightened, t->control_sigma, t->z_max(0), t->z_max(1),
+        t->z_box_position, t->z_round_position, t->z_measured_max(0), t->robustly_stable);
     EXPECT_TRUE(t->ok);
     EXPECT_GT(t->u_nominal, 0.0);
     EXPECT_GE(t->u_tightened, t->u_nominal);
@@ -223,15 +224,16 @@ TEST(Tube, ErrorDrivenByTheAssumedNoiseStaysInside) {
       outside += t.z.Contains(e, 1e-12) ? 0 : 1;
       outside_nav += t.z_f.Contains(e + Vec2(b, 0.0), 1e-12) ? 0 : 1;
     }
-    std::printf("bias %.3f m: Z position %.4f m (force error %.4f, mass %.4f, white %.4f, bias %.4f, latency %.4f); "
-                "%d of %d steps outside Z, %d outside Z_f\n",
-                bias, t.z_max(0), t.parts.force_error, t.parts.mass, t.parts.white, t.parts.bias, t.parts.latency,
-                outside, steps, outside_nav);
+    std::printf(
+        "bias %.3f m: Z position %.4f m (force error %.4f, mass %.4f, white %.4f, bias %.4f, latency %.4f); "
+        "%d of %d steps outside Z, %d outside Z_f\n",
+        bias, t.z_max(0), t.parts.force_error, t.parts.mass, t.parts.white, t.parts.bias, t.parts.latency, outside,
+        steps, outside_nav);
     EXPECT_LE(outside, steps / 1000);
     EXPECT_LE(outside_nav, steps / 1000);
     const double cb = t.bias_confidence;
-    EXPECT_GE(t.z_max(0), 0.9 * cb * bias);                               // the bias is in it ...
-    EXPECT_LT(t.z_max(0), cb * bias + 3.9 * 0.01 + 0.01);                 // ... once
+    EXPECT_GE(t.z_max(0), 0.9 * cb * bias);                // the bias is in it ...
+    EXPECT_LT(t.z_max(0), cb * bias + 3.9 * 0.01 + 0.01);  // ... once
     EXPECT_NEAR(t.parts.bias, cb * bias, 0.1 * cb * bias);
   }
 }
@@ -264,9 +266,9 @@ TEST(Tube, TheBiasLeavesItsBoundAsOftenAsStated) {
   const double cb = BiasConfidence(tau, 5.0 * 3600.0, 3.9);
   std::printf("c_b at tau %.0f s, once per 5 h: %.3f\n", tau, cb);
   EXPECT_NEAR(BiasExceedanceRate(cb, tau), 1.0 / (5.0 * 3600.0), 1e-3 / (5.0 * 3600.0));
-  EXPECT_GT(cb, BiasConfidence(tau, 3600.0, 0.0));     // a rarer exceedance needs a higher level
-  EXPECT_EQ(BiasConfidence(tau, 60.0, 3.9), 3.9);      // never below the per-tick c
-  EXPECT_EQ(BiasConfidence(0.0, 3600.0, 3.9), 3.9);    // no time constant: the floor
+  EXPECT_GT(cb, BiasConfidence(tau, 3600.0, 0.0));   // a rarer exceedance needs a higher level
+  EXPECT_EQ(BiasConfidence(tau, 60.0, 3.9), 3.9);    // never below the per-tick c
+  EXPECT_EQ(BiasConfidence(0.0, 3600.0, 3.9), 3.9);  // no time constant: the floor
 }
 
 }  // namespace

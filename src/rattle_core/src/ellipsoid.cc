@@ -169,9 +169,7 @@ double Ellipsoid::SignedDistance(const Eigen::Vector3d& p, Eigen::Vector3d* clos
   return Contains(p) ? -dist : dist;
 }
 
-double Ellipsoid::SphereDistance(const Eigen::Vector3d& p, double radius) const {
-  return SignedDistance(p) - radius;
-}
+double Ellipsoid::SphereDistance(const Eigen::Vector3d& p, double radius) const { return SignedDistance(p) - radius; }
 
 double MinSphereDistance(const std::vector<Ellipsoid>& obstacles, const Eigen::Vector3d& p, double radius) {
   double best = std::numeric_limits<double>::infinity();

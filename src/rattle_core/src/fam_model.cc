@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-
 #include <algorithm>
 #include <cmath>
 
@@ -19,29 +18,29 @@ constexpr double kInch = 0.0254;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRpm = 2.0 * kPi / 60.0;
 
-constexpr double kAirDensity = 1.2;                            // [kg/m^3] ISS air [pmc]
-constexpr double kImpellerDiameter = 5.5 * kInch;              // [m] [pmc]
-constexpr double kMaxOpenAngle = 79.91 * kPi / 180.0;          // [rad] nozzle fully open [pmc]
-constexpr double kMinOpenAngle = 15.68 * kPi / 180.0;          // [rad] nozzle closed [pmc]
-constexpr double kFlapLength = 0.5353 * kInch;                 // [m] [pmc]
-constexpr double kIntakeHeight = 0.5154 * kInch;               // [m] [pmc]
-constexpr int kFlapsPerNozzle = 2;                             // [fam] nozzle_flap_count
-constexpr double kSpeedToCommand = 0.792095;                   // [counts / (rad/s)] impeller_speed2pwm [pmc]
-constexpr double kTelemetryScale = 1.34587;                    // [rad/s per count] state_telemetry_scale [cfg]
-constexpr double kImpellerRpm[3] = {2000.0, 2500.0, 2800.0};   // quiet, nominal, aggressive [fam]
+constexpr double kAirDensity = 1.2;                           // [kg/m^3] ISS air [pmc]
+constexpr double kImpellerDiameter = 5.5 * kInch;             // [m] [pmc]
+constexpr double kMaxOpenAngle = 79.91 * kPi / 180.0;         // [rad] nozzle fully open [pmc]
+constexpr double kMinOpenAngle = 15.68 * kPi / 180.0;         // [rad] nozzle closed [pmc]
+constexpr double kFlapLength = 0.5353 * kInch;                // [m] [pmc]
+constexpr double kIntakeHeight = 0.5154 * kInch;              // [m] [pmc]
+constexpr int kFlapsPerNozzle = 2;                            // [fam] nozzle_flap_count
+constexpr double kSpeedToCommand = 0.792095;                  // [counts / (rad/s)] impeller_speed2pwm [pmc]
+constexpr double kTelemetryScale = 1.34587;                   // [rad/s per count] state_telemetry_scale [cfg]
+constexpr double kImpellerRpm[3] = {2000.0, 2500.0, 2800.0};  // quiet, nominal, aggressive [fam]
 
 constexpr double kWidths[kNozzlesPerModule] = {5.0 * kInch, 5.0 * kInch, 2.8 * kInch,
-                                                2.8 * kInch, 2.8 * kInch, 2.8 * kInch};  // [m] [pmc]
+                                               2.8 * kInch, 2.8 * kInch, 2.8 * kInch};  // [m] [pmc]
 // Discharge coefficients, "determined by test" [pmc].
 constexpr double kDischarge[kNozzles] = {0.914971062, 0.755778254, 0.940762925, 0.792109779, 0.92401881,  0.930319765,
                                          0.947114008, 0.764468916, 1.000000000, 0.90480943,  0.936555627, 0.893794766};
 // Nozzle positions [in] and blowing directions [pmc] nozzle_offsets1/2, nozzle_orientations1/2.
-constexpr double kOffsetsInch[kNozzles][3] = {
-    {6.00, 4.01, -1.56},   {-6.00, 4.01, 1.56},   {2.83, 6.00, 2.83},   {-2.83, 6.00, -2.83},
-    {-2.66, 4.01, 6.00},   {2.66, 4.01, -6.00},   {-6.00, -4.01, -1.56}, {6.00, -4.01, 1.56},
-    {-2.83, -6.00, 2.83},  {2.83, -6.00, -2.83},  {2.66, -4.01, 6.00},   {-2.66, -4.01, -6.00}};
-constexpr double kDirections[kNozzles][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},  {0, 1, 0},  {0, 0, 1},  {0, 0, -1},
-                                             {-1, 0, 0}, {1, 0, 0},  {0, -1, 0}, {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+constexpr double kOffsetsInch[kNozzles][3] = {{6.00, 4.01, -1.56},   {-6.00, 4.01, 1.56}, {2.83, 6.00, 2.83},
+                                              {-2.83, 6.00, -2.83},  {-2.66, 4.01, 6.00}, {2.66, 4.01, -6.00},
+                                              {-6.00, -4.01, -1.56}, {6.00, -4.01, 1.56}, {-2.83, -6.00, 2.83},
+                                              {2.83, -6.00, -2.83},  {2.66, -4.01, 6.00}, {-2.66, -4.01, -6.00}};
+constexpr double kDirections[kNozzles][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},  {0, 1, 0},  {0, 0, 1}, {0, 0, -1},
+                                             {-1, 0, 0}, {1, 0, 0},  {0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 // Nozzles along each axis (0-based), for the FAM's null-space shift against negative thrust [fam].
 constexpr int kAxisGroups[3][4] = {{0, 1, 6, 7}, {2, 3, 8, 9}, {4, 5, 10, 11}};
 
@@ -51,14 +50,14 @@ constexpr int kAxisGroups[3][4] = {{0, 1, 6, 7}, {2, 3, 8, 9}, {4, 5, 10, 11}};
 constexpr int kCdpRows = 80;
 constexpr double kCdpX[kCdpRows] = {
     -4.597132e-08, 3.8366e-08, 1.2244e-07, 2.0623e-07, 2.8974e-07, 3.7294e-07, 4.5584e-07, 5.3841e-07, 6.2065e-07,
-    7.0253e-07,  7.8406e-07, 8.6521e-07, 9.4597e-07, 1.0263e-06, 1.1063e-06, 1.1858e-06, 1.2648e-06, 1.3434e-06,
-    1.4216e-06,  1.4992e-06, 1.5764e-06, 1.6530e-06, 1.7290e-06, 1.8046e-06, 1.8795e-06, 1.9539e-06, 2.0276e-06,
-    2.1007e-06,  2.1732e-06, 2.2450e-06, 2.3162e-06, 2.3866e-06, 2.4563e-06, 2.5253e-06, 2.5935e-06, 2.6609e-06,
-    2.7275e-06,  2.7933e-06, 2.8583e-06, 2.9223e-06, 2.9855e-06, 3.0477e-06, 3.1090e-06, 3.1694e-06, 3.2287e-06,
-    3.2870e-06,  3.3443e-06, 3.4004e-06, 3.4555e-06, 3.5094e-06, 3.5622e-06, 3.6137e-06, 3.6641e-06, 3.7131e-06,
-    3.7609e-06,  3.8073e-06, 3.8524e-06, 3.8960e-06, 3.9383e-06, 3.9790e-06, 4.0182e-06, 4.0558e-06, 4.0919e-06,
-    4.1263e-06,  4.1590e-06, 4.1899e-06, 4.2190e-06, 4.2463e-06, 4.2717e-06, 4.2952e-06, 4.3166e-06, 4.3359e-06,
-    4.3531e-06,  4.3680e-06, 4.3807e-06, 4.3911e-06, 4.3989e-06, 4.4043e-06, 4.4070e-06, 4.4071e-06};
+    7.0253e-07,    7.8406e-07, 8.6521e-07, 9.4597e-07, 1.0263e-06, 1.1063e-06, 1.1858e-06, 1.2648e-06, 1.3434e-06,
+    1.4216e-06,    1.4992e-06, 1.5764e-06, 1.6530e-06, 1.7290e-06, 1.8046e-06, 1.8795e-06, 1.9539e-06, 2.0276e-06,
+    2.1007e-06,    2.1732e-06, 2.2450e-06, 2.3162e-06, 2.3866e-06, 2.4563e-06, 2.5253e-06, 2.5935e-06, 2.6609e-06,
+    2.7275e-06,    2.7933e-06, 2.8583e-06, 2.9223e-06, 2.9855e-06, 3.0477e-06, 3.1090e-06, 3.1694e-06, 3.2287e-06,
+    3.2870e-06,    3.3443e-06, 3.4004e-06, 3.4555e-06, 3.5094e-06, 3.5622e-06, 3.6137e-06, 3.6641e-06, 3.7131e-06,
+    3.7609e-06,    3.8073e-06, 3.8524e-06, 3.8960e-06, 3.9383e-06, 3.9790e-06, 4.0182e-06, 4.0558e-06, 4.0919e-06,
+    4.1263e-06,    4.1590e-06, 4.1899e-06, 4.2190e-06, 4.2463e-06, 4.2717e-06, 4.2952e-06, 4.3166e-06, 4.3359e-06,
+    4.3531e-06,    4.3680e-06, 4.3807e-06, 4.3911e-06, 4.3989e-06, 4.4043e-06, 4.4070e-06, 4.4071e-06};
 constexpr double kCdp[kCdpRows] = {
     0.04969862, 0.049311, 0.048921, 0.048529, 0.048134, 0.047738, 0.047339, 0.046938, 0.046534, 0.046129,
     0.045721,   0.045311, 0.044899, 0.044484, 0.044068, 0.04365,  0.043229, 0.042806, 0.042382, 0.041955,

@@ -18,16 +18,26 @@ const char* FaultKey(std::uint32_t id) {
     case kFamStandInInitFailed:
     case kCtlStandInInitFailed:
     case kChoreographerStandInInitFailed:
-    case kScriptedWrenchInitFailed: return "INITIALIZATION_FAILED";
-    case kEstimatorStarved: return "ESTIMATOR_STARVED";
-    case kControlStarved: return "CONTROL_STARVED";
-    case kLocalPlannerFailing: return "LOCAL_PLANNER_FAILING";
-    case kGlobalPlannerFailed: return "GLOBAL_PLANNER_FAILED";
-    case kCoordinatorFault: return "MISSION_FAULT";
-    case kEstimateReset: return "ESTIMATE_RESET";
-    case kHandedBack: return "HANDED_BACK_TO_FSW";
-    case kInverseFamStarved: return "INVERSE_FAM_STARVED";
-    default: return "UNKNOWN_FAULT_KEY";
+    case kScriptedWrenchInitFailed:
+      return "INITIALIZATION_FAILED";
+    case kEstimatorStarved:
+      return "ESTIMATOR_STARVED";
+    case kControlStarved:
+      return "CONTROL_STARVED";
+    case kLocalPlannerFailing:
+      return "LOCAL_PLANNER_FAILING";
+    case kGlobalPlannerFailed:
+      return "GLOBAL_PLANNER_FAILED";
+    case kCoordinatorFault:
+      return "MISSION_FAULT";
+    case kEstimateReset:
+      return "ESTIMATE_RESET";
+    case kHandedBack:
+      return "HANDED_BACK_TO_FSW";
+    case kInverseFamStarved:
+      return "INVERSE_FAM_STARVED";
+    default:
+      return "UNKNOWN_FAULT_KEY";
   }
 }
 

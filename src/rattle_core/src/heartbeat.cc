@@ -8,7 +8,7 @@ namespace rattle {
 
 namespace {
 constexpr std::size_t kMaxFaultMessage = 128;  // ff_util::FreeFlyerNodelet::AssertFault
-constexpr double kFirstBeat = 0.05;             // [s wall] after Start
+constexpr double kFirstBeat = 0.05;            // [s wall] after Start
 }  // namespace
 
 void Heartbeat::Start(ros::NodeHandle nh, const std::string& node, double rate) {

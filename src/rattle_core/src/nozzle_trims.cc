@@ -37,7 +37,8 @@ std::vector<int> ReadCalibration(const std::string& text, const std::string& key
         throw SettingsError(source + ": " + key, "'" + item + "' is not an integer");
       }
       if (v < 0 || v > kMaxTrim) {
-        throw SettingsError(source + ": " + key, "trim " + std::to_string(v) + " outside 0.." + std::to_string(kMaxTrim));
+        throw SettingsError(source + ": " + key,
+                            "trim " + std::to_string(v) + " outside 0.." + std::to_string(kMaxTrim));
       }
       out.push_back(v);
       ++count;

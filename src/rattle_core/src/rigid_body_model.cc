@@ -88,8 +88,8 @@ void LinearizeDynamics(const State& x, const Input& u, const InertialParams& p, 
   jac->G.block<3, 4>(kOmega, 0) = dalpha_dtheta;
 }
 
-void LinearizeInComOffset(const Eigen::Vector3d& omega, const Input& u, const InertialParams& p,
-                          Eigen::Matrix3d* da_dc, Eigen::Matrix3d* dalpha_dc) {
+void LinearizeInComOffset(const Eigen::Vector3d& omega, const Input& u, const InertialParams& p, Eigen::Matrix3d* da_dc,
+                          Eigen::Matrix3d* dalpha_dc) {
   const BodyAcceleration acc = ComputeBodyAcceleration(omega, u, p);
   // g = tau - c x F - ... = tau + [F]x c - ...
   *dalpha_dc = p.inertia.cwiseInverse().asDiagonal() * Skew(u.head<3>());

@@ -26,8 +26,8 @@ using yaml::ReadBool;
 using yaml::ReadDouble;
 using yaml::ReadInt;
 using yaml::ReadString;
-using yaml::RequireMap;
 using yaml::Required;
+using yaml::RequireMap;
 
 template <int N>
 Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& path) {
@@ -49,24 +49,30 @@ Ellipsoid ReadEllipsoid(const YAML::Node& node, const std::string& path, bool pe
 
 void ReadPose(const YAML::Node& node, const std::string& path, PoseSpec* pose) {
   pose->position = ReadVector<3>(Required(node, path, "position"), Join(path, "position"));
-  Optional(node, path, "orientation", [pose](const YAML::Node& n, const std::string& p) { pose->orientation = ReadVector<4>(n, p); });
+  Optional(node, path, "orientation",
+           [pose](const YAML::Node& n, const std::string& p) { pose->orientation = ReadVector<4>(n, p); });
 }
 
 void ReadInertial(const YAML::Node& node, const std::string& path, InertialParams* params) {
   CheckKeys(node, path, {"mass", "inertia", "com_offset"});
-  Optional(node, path, "mass", [params](const YAML::Node& n, const std::string& p) { params->mass = ReadDouble(n, p); });
-  Optional(node, path, "inertia", [params](const YAML::Node& n, const std::string& p) { params->inertia = ReadVector<3>(n, p); });
+  Optional(node, path, "mass",
+           [params](const YAML::Node& n, const std::string& p) { params->mass = ReadDouble(n, p); });
+  Optional(node, path, "inertia",
+           [params](const YAML::Node& n, const std::string& p) { params->inertia = ReadVector<3>(n, p); });
   Optional(node, path, "com_offset",
            [params](const YAML::Node& n, const std::string& p) { params->com_offset = ReadVector<3>(n, p); });
 }
 
 void ReadRobot(const YAML::Node& node, const std::string& path, RobotSpec* robot) {
   CheckKeys(node, path, {"radius", "truth", "estimate", "force_limit", "torque_limit", "max_payload"});
-  Optional(node, path, "radius", [robot](const YAML::Node& n, const std::string& p) { robot->radius = ReadDouble(n, p); });
-  Optional(node, path, "truth", [robot](const YAML::Node& n, const std::string& p) { ReadInertial(n, p, &robot->truth); });
+  Optional(node, path, "radius",
+           [robot](const YAML::Node& n, const std::string& p) { robot->radius = ReadDouble(n, p); });
+  Optional(node, path, "truth",
+           [robot](const YAML::Node& n, const std::string& p) { ReadInertial(n, p, &robot->truth); });
   Optional(node, path, "estimate", [robot](const YAML::Node& n, const std::string& p) {
     CheckKeys(n, p, {"mass", "inertia", "sigma"});
-    Optional(n, p, "mass", [robot](const YAML::Node& m, const std::string& q) { robot->estimate(0) = ReadDouble(m, q); });
+    Optional(n, p, "mass",
+             [robot](const YAML::Node& m, const std::string& q) { robot->estimate(0) = ReadDouble(m, q); });
     Optional(n, p, "inertia",
              [robot](const YAML::Node& m, const std::string& q) { robot->estimate.tail<3>() = ReadVector<3>(m, q); });
     Optional(n, p, "sigma", [robot](const YAML::Node& m, const std::string& q) { robot->sigma = ReadVector<4>(m, q); });
@@ -134,12 +140,14 @@ void DeriveFamLimits(const YAML::Node& root, Scenario* s) {
 }
 
 Scenario FromYaml(const YAML::Node& root) {
-  CheckKeys(root, "", {"name", "seed", "duration_limit", "real_time_factor", "bounds", "start", "goal", "robot",
-                       "obstacles", "events", "noise", "sim", "rattle", "actuator", "fsw", "nav"});
+  CheckKeys(root, "",
+            {"name", "seed", "duration_limit", "real_time_factor", "bounds", "start", "goal", "robot", "obstacles",
+             "events", "noise", "sim", "rattle", "actuator", "fsw", "nav"});
   Scenario s;
   s.name = ReadString(Required(root, "", "name"), "name");
   Optional(root, "", "seed", [&s](const YAML::Node& n, const std::string& p) { s.seed = ReadInt(n, p); });
-  Optional(root, "", "duration_limit", [&s](const YAML::Node& n, const std::string& p) { s.duration_limit = ReadDouble(n, p); });
+  Optional(root, "", "duration_limit",
+           [&s](const YAML::Node& n, const std::string& p) { s.duration_limit = ReadDouble(n, p); });
   Optional(root, "", "real_time_factor",
            [&s](const YAML::Node& n, const std::string& p) { s.real_time_factor = ReadDouble(n, p); });
   Optional(root, "", "bounds", [&s](const YAML::Node& n, const std::string& p) {
@@ -156,7 +164,8 @@ Scenario FromYaml(const YAML::Node& root) {
     const YAML::Node goal = Required(root, "", "goal");
     CheckKeys(goal, "goal", {"position", "orientation", "tolerance", "attitude_tolerance"});
     ReadPose(goal, "goal", &s.goal);
-    Optional(goal, "goal", "tolerance", [&s](const YAML::Node& n, const std::string& p) { s.goal.tolerance = ReadDouble(n, p); });
+    Optional(goal, "goal", "tolerance",
+             [&s](const YAML::Node& n, const std::string& p) { s.goal.tolerance = ReadDouble(n, p); });
     Optional(goal, "goal", "attitude_tolerance",
              [&s](const YAML::Node& n, const std::string& p) { s.goal.attitude_tolerance = ReadDouble(n, p); });
   }
@@ -171,7 +180,8 @@ Scenario FromYaml(const YAML::Node& root) {
   });
   Optional(root, "", "noise", [&s](const YAML::Node& n, const std::string& p) {
     CheckKeys(n, p, {"process", "measurement", "imu"});
-    Optional(n, p, "process", [&s](const YAML::Node& m, const std::string& q) { s.noise.process = ReadVector<6>(m, q); });
+    Optional(n, p, "process",
+             [&s](const YAML::Node& m, const std::string& q) { s.noise.process = ReadVector<6>(m, q); });
     Optional(n, p, "measurement",
              [&s](const YAML::Node& m, const std::string& q) { s.noise.measurement = ReadVector<4>(m, q); });
     Optional(n, p, "imu", [&s](const YAML::Node& m, const std::string& q) { s.noise.imu = ReadVector<2>(m, q); });
@@ -179,7 +189,8 @@ Scenario FromYaml(const YAML::Node& root) {
   Optional(root, "", "sim", [&s](const YAML::Node& n, const std::string& p) {
     CheckKeys(n, p, {"rate", "publish_rate", "drag_coefficient", "watchdog_timeout"});
     Optional(n, p, "rate", [&s](const YAML::Node& m, const std::string& q) { s.sim.rate = ReadDouble(m, q); });
-    Optional(n, p, "publish_rate", [&s](const YAML::Node& m, const std::string& q) { s.sim.publish_rate = ReadDouble(m, q); });
+    Optional(n, p, "publish_rate",
+             [&s](const YAML::Node& m, const std::string& q) { s.sim.publish_rate = ReadDouble(m, q); });
     Optional(n, p, "drag_coefficient",
              [&s](const YAML::Node& m, const std::string& q) { s.sim.drag_coefficient = ReadDouble(m, q); });
     Optional(n, p, "watchdog_timeout",
@@ -241,9 +252,12 @@ Scenario FromYaml(const YAML::Node& root) {
 
 const char* ActuatorName(Actuator actuator) {
   switch (actuator) {
-    case Actuator::kFam: return "fam";
-    case Actuator::kFswSim: return "fsw_sim";
-    case Actuator::kIdeal: return "ideal";
+    case Actuator::kFam:
+      return "fam";
+    case Actuator::kFswSim:
+      return "fsw_sim";
+    case Actuator::kIdeal:
+      return "ideal";
   }
   return "fam";
 }
@@ -264,8 +278,8 @@ Scenario ParseScenario(const std::string& yaml_text) {
                                           " (scenario files are UTF-8 text)");
   }
   if (problem.kind == TextProblem::Kind::kNonPrintable) {
-    throw ScenarioError("<encoding>", "a control character YAML does not allow at " +
-                                          DescribeByteAt(yaml_text, problem.offset));
+    throw ScenarioError("<encoding>",
+                        "a control character YAML does not allow at " + DescribeByteAt(yaml_text, problem.offset));
   }
   YAML::Node root;
   try {
@@ -299,8 +313,8 @@ Scenario LoadScenarioFile(const std::string& path) {
   if (!s.fsw.robot_config.empty()) {
     if (s.fsw.robot_config.front() != '/') {
       const std::size_t slash = path.find_last_of('/');
-      s.fsw.robot_config = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" +
-                           s.fsw.robot_config;
+      s.fsw.robot_config =
+          (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" + s.fsw.robot_config;
     }
     try {
       s.fsw.nozzle_trims = fam::ReadFswNozzleTrims(s.fsw.robot_config);

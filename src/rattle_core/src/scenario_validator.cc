@@ -72,9 +72,10 @@ void RequireUnitQuaternion(const Eigen::Vector4d& q, const std::string& key) {
 }
 
 void RequireFreePosition(const Scenario& s, const Eigen::Vector3d& p, const std::string& key) {
-  if (!s.bounds.Contains(p)) Fail(key, "is outside bounds (min " + Fmt(s.bounds.min.x()) + " " + Fmt(s.bounds.min.y()) +
-                                        " " + Fmt(s.bounds.min.z()) + ", max " + Fmt(s.bounds.max.x()) + " " +
-                                        Fmt(s.bounds.max.y()) + " " + Fmt(s.bounds.max.z()) + ")");
+  if (!s.bounds.Contains(p))
+    Fail(key, "is outside bounds (min " + Fmt(s.bounds.min.x()) + " " + Fmt(s.bounds.min.y()) + " " +
+                  Fmt(s.bounds.min.z()) + ", max " + Fmt(s.bounds.max.x()) + " " + Fmt(s.bounds.max.y()) + " " +
+                  Fmt(s.bounds.max.z()) + ")");
   for (const Ellipsoid& e : s.obstacles) {
     const double d = e.SphereDistance(p, s.robot.radius);
     if (d < 0.0) Fail(key, "is in collision with obstacle '" + e.name + "' (clearance " + Fmt(d) + " m)");
@@ -97,7 +98,8 @@ void ValidateScenario(const Scenario& s) {
   RequirePositive(s.duration_limit, "duration_limit");
   RequirePositive(s.real_time_factor, "real_time_factor");
   for (int i = 0; i < 3; ++i) {
-    if (!(s.bounds.min(i) < s.bounds.max(i))) Fail(Index("bounds.max", i), "must be greater than bounds.min[" + std::to_string(i) + "]");
+    if (!(s.bounds.min(i) < s.bounds.max(i)))
+      Fail(Index("bounds.max", i), "must be greater than bounds.min[" + std::to_string(i) + "]");
   }
 
   RequireWithin(s.robot.radius, 0.01, 2.0, "robot.radius", "m");
@@ -105,7 +107,8 @@ void ValidateScenario(const Scenario& s) {
   RequireWithin(s.robot.truth.mass, 0.1, 1000.0, "robot.truth.mass", "kg");
   RequireWithin(s.robot.truth.inertia, 1e-5, 100.0, "robot.truth.inertia", "kg m^2");
   RequireTriangleInequality(s.robot.truth.inertia, "robot.truth.inertia");
-  if (!(s.robot.truth.com_offset.norm() < s.robot.radius)) Fail("robot.truth.com_offset", "must lie inside robot.radius");
+  if (!(s.robot.truth.com_offset.norm() < s.robot.radius))
+    Fail("robot.truth.com_offset", "must lie inside robot.radius");
   RequirePositive(s.robot.estimate(0), "robot.estimate.mass");
   RequireInertia(s.robot.estimate.tail<3>(), "robot.estimate.inertia");
   RequirePositive(s.robot.sigma, "robot.estimate.sigma");
@@ -132,30 +135,30 @@ void ValidateScenario(const Scenario& s) {
     const std::string key = Index("events", i);
     if (!(ev.t >= 0.0)) Fail(key + ".t", "must be >= 0, got " + Fmt(ev.t));
     if (!(ev.t < s.duration_limit)) Fail(key + ".t", "must be before duration_limit (" + Fmt(s.duration_limit) + " s)");
-    std::visit(Overloaded{
-                   [&](const AddObstacleEvent& e) {
-                     RequirePositive(e.obstacle.semi_axes, key + ".obstacle.semi_axes");
-                     if (!names.insert(e.obstacle.name).second) {
-                       Fail(key + ".obstacle.name",
-                            "an obstacle named '" + e.obstacle.name + "' already exists at that time");
-                     }
-                   },
-                   [&](const RemoveObstacleEvent& e) {
-                     if (names.erase(e.name) == 0) {
-                       Fail(key + ".name", "no obstacle named '" + e.name + "' exists at that time");
-                     }
-                   },
-                   [&](const AttachPayloadEvent& e) {
-                     RequirePositive(e.mass, key + ".mass");
-                     RequireNonNegative(e.inertia, key + ".inertia");
-                     body.mass += e.mass;
-                     body.inertia += e.inertia;
-                     if (e.com_offset) body.com_offset = *e.com_offset;
-                     if (!InertiaFeasible(body.inertia)) {
-                       Fail(key + ".inertia", "the inertia after the grasp violates the triangle inequality");
-                     }
-                     if (!(body.com_offset.norm() < s.robot.radius)) Fail(key + ".com_offset", "must lie inside robot.radius");
-                   }},
+    std::visit(Overloaded{[&](const AddObstacleEvent& e) {
+                            RequirePositive(e.obstacle.semi_axes, key + ".obstacle.semi_axes");
+                            if (!names.insert(e.obstacle.name).second) {
+                              Fail(key + ".obstacle.name",
+                                   "an obstacle named '" + e.obstacle.name + "' already exists at that time");
+                            }
+                          },
+                          [&](const RemoveObstacleEvent& e) {
+                            if (names.erase(e.name) == 0) {
+                              Fail(key + ".name", "no obstacle named '" + e.name + "' exists at that time");
+                            }
+                          },
+                          [&](const AttachPayloadEvent& e) {
+                            RequirePositive(e.mass, key + ".mass");
+                            RequireNonNegative(e.inertia, key + ".inertia");
+                            body.mass += e.mass;
+                            body.inertia += e.inertia;
+                            if (e.com_offset) body.com_offset = *e.com_offset;
+                            if (!InertiaFeasible(body.inertia)) {
+                              Fail(key + ".inertia", "the inertia after the grasp violates the triangle inequality");
+                            }
+                            if (!(body.com_offset.norm() < s.robot.radius))
+                              Fail(key + ".com_offset", "must lie inside robot.radius");
+                          }},
                ev.action);
   }
 
@@ -177,8 +180,8 @@ void ValidateScenario(const Scenario& s) {
 
   RequirePositive(s.fsw.inertia.mass, "fsw.inertia.mass");
   RequireInertia(s.fsw.inertia.inertia, "fsw.inertia.inertia");
-  if (!(s.fsw.inertia.com_offset.norm() < s.robot.radius)) Fail("fsw.inertia.com_offset", "must lie inside robot.radius");
-
+  if (!(s.fsw.inertia.com_offset.norm() < s.robot.radius))
+    Fail("fsw.inertia.com_offset", "must lie inside robot.radius");
 }
 
 }  // namespace rattle

@@ -92,7 +92,8 @@ void SettingsTable::Add(const std::string& key, std::vector<std::string>* field)
 }
 
 void SettingsTable::Add(const std::string& key, std::vector<Eigen::Vector3d>* field) {
-  AddEntry({key, [field](const YAML::Node& n, const std::string& p) {
+  AddEntry({key,
+            [field](const YAML::Node& n, const std::string& p) {
               if (!n.IsSequence()) yaml::Fail(p, "must be a list of [x, y, z] lists");
               std::vector<Eigen::Vector3d> out;
               for (std::size_t i = 0; i < n.size(); ++i) out.push_back(yaml::ReadFixed<3>(n[i], yaml::Index(p, i)));

@@ -2,10 +2,10 @@
 
 #include <rattle_msgs/SimAck.h>
 
-#include "rattle_core/topics.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "rattle_core/topics.h"
 
 namespace rattle {
 

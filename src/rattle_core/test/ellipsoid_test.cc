@@ -1,11 +1,12 @@
-#include <Eigen/Geometry>
+#include "rattle_core/ellipsoid.h"
+
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <random>
 
-#include "rattle_core/ellipsoid.h"
 #include "rattle_core/yaml_read.h"
 
 namespace rattle {
@@ -18,8 +19,8 @@ double BruteForceDistance(const Ellipsoid& e, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   double best_th = 0, best_ph = 0;
   auto eval = [&](double th, double ph) {
-    const Eigen::Vector3d s(e.semi_axes.x() * std::sin(th) * std::cos(ph), e.semi_axes.y() * std::sin(th) * std::sin(ph),
-                            e.semi_axes.z() * std::cos(th));
+    const Eigen::Vector3d s(e.semi_axes.x() * std::sin(th) * std::cos(ph),
+                            e.semi_axes.y() * std::sin(th) * std::sin(ph), e.semi_axes.z() * std::cos(th));
     return (e.center + s - p).norm();
   };
   const int n = 400;
@@ -135,7 +136,8 @@ TEST(Ellipsoid, MinSphereDistanceOverSet) {
 
 // The cases shared with the Python implementation (rattle_tools.geometry, tested in rattle_bringup).
 TEST(Ellipsoid, MatchesTheSharedCases) {
-  const YAML::Node cases = YAML::LoadFile(std::string(RATTLE_CORE_TEST_DATA) + "/ellipsoid_distance_cases.yaml")["cases"];
+  const YAML::Node cases =
+      YAML::LoadFile(std::string(RATTLE_CORE_TEST_DATA) + "/ellipsoid_distance_cases.yaml")["cases"];
   ASSERT_GE(cases.size(), 10u);
   for (const auto& c : cases) {
     rattle::Ellipsoid e;

@@ -1,12 +1,12 @@
 // The FAM + blower model: allocation then blower is the identity inside the achievable set, saturates
 // per nozzle (never NaN) outside it, gives nothing with the impellers off, and matches the figures
 // quoted from the reference implementation.
+#include "rattle_core/fam_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "rattle_core/fam_model.h"
 
 namespace rattle {
 namespace fam {
@@ -107,8 +107,8 @@ TEST(FamModel, OutsideTheAchievableSetItSaturatesPerNozzleAndReportsIt) {
   EXPECT_GE(a.positions.minCoeff(), 0.0);
   const Input got = BlowerWrench(a.positions, Eigen::Vector2d(speed, speed)).wrench;
   EXPECT_TRUE(got.allFinite());
-  EXPECT_GT(got(0), 0.2);   // pushes the right way, as hard as the nozzles allow
-  EXPECT_LT(got(0), 0.5);   // and no harder: the shortfall is real
+  EXPECT_GT(got(0), 0.2);  // pushes the right way, as hard as the nozzles allow
+  EXPECT_LT(got(0), 0.5);  // and no harder: the shortfall is real
   // Garbage in: NaN never reaches the nozzles.
   w(1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(fam.Allocate(w, speed).positions.allFinite());

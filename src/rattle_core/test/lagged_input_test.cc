@@ -1,10 +1,10 @@
 // Deterministic mode's rule for another component's input: it takes effect at the first update stamped at
 // least the lag after it, whenever it arrived; one that arrives after that update was handled is counted.
+#include "rattle_core/lagged_input.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
-
-#include "rattle_core/lagged_input.h"
 
 namespace {
 

@@ -1,8 +1,9 @@
 // FSW's nozzle trims (pmc_actuator_nodelet.cc Trim(), astrobee/config/robots/queen.config's values) and the
 // reader of FSW's robot config files.
+#include "rattle_core/nozzle_trims.h"
+
 #include <gtest/gtest.h>
 
-#include "rattle_core/nozzle_trims.h"
 #include "rattle_core/settings_error.h"
 
 namespace rattle {
@@ -47,10 +48,12 @@ TEST(NozzleTrims, BadFilesNameTheKey) {
     EXPECT_NE(std::string(e.what()).find("robot_port_nozzle_calibration"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ParseFswNozzleTrims("robot_stbd_nozzle_calibration = {{0,0,0,0,0},{0,5,0,5,0,0}}\n"
-                                   "robot_port_nozzle_calibration = {{0,0,0,0,0,0},{0,5,0,5,0,0}}", "x"),
+                                   "robot_port_nozzle_calibration = {{0,0,0,0,0,0},{0,5,0,5,0,0}}",
+                                   "x"),
                SettingsError);
   EXPECT_THROW(ParseFswNozzleTrims("robot_stbd_nozzle_calibration = {{0,0,0,0,0,0},{0,65,0,5,0,0}}\n"
-                                   "robot_port_nozzle_calibration = {{0,0,0,0,0,0},{0,5,0,5,0,0}}", "x"),
+                                   "robot_port_nozzle_calibration = {{0,0,0,0,0,0},{0,5,0,5,0,0}}",
+                                   "x"),
                SettingsError);
   EXPECT_THROW(ReadFswNozzleTrims("/no/such/robot.config"), SettingsError);
 }

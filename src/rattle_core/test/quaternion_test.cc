@@ -1,8 +1,8 @@
+#include "rattle_core/quaternion.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rattle_core/quaternion.h"
 
 namespace rattle {
 namespace {

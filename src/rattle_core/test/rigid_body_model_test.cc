@@ -1,5 +1,7 @@
 // Model tests: conservation laws, F = m a, an independent Newton-Euler check of the CoM coupling,
 // and the analytic Jacobians against central finite differences.
+#include "rattle_core/rigid_body_model.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -8,15 +10,14 @@
 
 #include "rattle_core/integrator.h"
 #include "rattle_core/quaternion.h"
-#include "rattle_core/rigid_body_model.h"
 #include "rattle_core/skew.h"
 
 namespace rattle {
 namespace {
 
-constexpr double kSimStep = 1.0 / 250.0;       // astrobee_sim_lite's internal step [s]
-constexpr double kConservationTol = 1e-6;      // relative, over 100 s
-constexpr double kJacobianTol = 1e-6;          // relative to the largest entry
+constexpr double kSimStep = 1.0 / 250.0;   // astrobee_sim_lite's internal step [s]
+constexpr double kConservationTol = 1e-6;  // relative, over 100 s
+constexpr double kJacobianTol = 1e-6;      // relative to the largest entry
 constexpr double kCouplingTol = 1e-12;
 
 InertialParams AstrobeeParams(const Eigen::Vector3d& com) {
@@ -53,7 +54,9 @@ void ExpectConservedOver100s(const InertialParams& p) {
   EXPECT_LT((LinearMomentumWorld(x, p) - l0).norm() / l0.norm(), kConservationTol);
 }
 
-TEST(RigidBodyModel, TorqueFreeTumblingConservesEnergyAndMomentum) { ExpectConservedOver100s(AstrobeeParams({0, 0, 0})); }
+TEST(RigidBodyModel, TorqueFreeTumblingConservesEnergyAndMomentum) {
+  ExpectConservedOver100s(AstrobeeParams({0, 0, 0}));
+}
 
 TEST(RigidBodyModel, TorqueFreeTumblingWithComOffsetConservesEnergyAndMomentum) {
   ExpectConservedOver100s(AstrobeeParams({0.0037, -0.0003, -0.0025}));
@@ -107,7 +110,7 @@ double RelativeError(const Mat& analytic, const Mat& numeric) {
 // Central-difference Jacobian of f at x0 (step h, or h * |x0_i| when relative_step).
 template <typename Vec, typename Func>
 Eigen::Matrix<double, kStateDim, Vec::RowsAtCompileTime> CentralDifference(const Vec& x0, double h, const Func& f,
-                                                                            bool relative_step = false) {
+                                                                           bool relative_step = false) {
   Eigen::Matrix<double, kStateDim, Vec::RowsAtCompileTime> jac;
   for (int i = 0; i < x0.size(); ++i) {
     const double hi = relative_step ? h * std::abs(x0(i)) : h;
@@ -129,8 +132,9 @@ TEST(RigidBodyModel, AnalyticJacobiansMatchCentralDifferences) {
 
   const auto a_fd = CentralDifference(x, 1e-6, [&](const State& xs) { return StateDerivative(xs, u, p); });
   const auto b_fd = CentralDifference(u, 1e-6, [&](const Input& us) { return StateDerivative(x, us, p); });
-  const auto g_fd = CentralDifference(p.ToTheta(), 1e-6, [&](const Theta& ts) { return StateDerivative(x, u, p.WithTheta(ts)); },
-                                      /*relative_step=*/true);
+  const auto g_fd = CentralDifference(
+      p.ToTheta(), 1e-6, [&](const Theta& ts) { return StateDerivative(x, u, p.WithTheta(ts)); },
+      /*relative_step=*/true);
   std::printf("Jacobian relative errors: A %.2e, B %.2e\n", RelativeError(jac.A, a_fd), RelativeError(jac.B, b_fd));
   EXPECT_LT(RelativeError(jac.A, a_fd), kJacobianTol) << "A\n" << jac.A - a_fd;
   EXPECT_LT(RelativeError(jac.B, b_fd), kJacobianTol) << "B\n" << jac.B - b_fd;

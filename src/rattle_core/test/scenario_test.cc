@@ -1,8 +1,9 @@
 // Scenario loader and validator: the shipped scenarios load; every file in data/bad_scenarios fails
 // with the key named on its "# expect:" line; the command-line validator exits 2 on each.
-#include <gtest/gtest.h>
+#include "rattle_core/scenario.h"
 
 #include <dirent.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "rattle_core/scenario.h"
 #include "rattle_core/scenario_json.h"
 
 namespace rattle {

@@ -1,8 +1,9 @@
 // The settings table: every bad key or value is an error naming its key path.
+#include "rattle_core/settings_table.h"
+
 #include <gtest/gtest.h>
 
 #include "rattle_core/info_weight_settings.h"
-#include "rattle_core/settings_table.h"
 
 namespace {
 
@@ -50,8 +51,9 @@ TEST(SettingsTable, DefaultsStayWhenKeysAreAbsent) {
 
 TEST(SettingsTable, ReadsEveryType) {
   Demo d;
-  DemoTable(&d).Load(YAML::Load(
-      "{dt: 0.5, nodes: 7, flag: true, mode: adaptive, limits: [0, 1, 2], forces: [[1, 0, 0], [0, -1, 0]], buffer: 9}"));
+  DemoTable(&d).Load(
+      YAML::Load("{dt: 0.5, nodes: 7, flag: true, mode: adaptive, limits: [0, 1, 2], forces: [[1, 0, 0], [0, -1, 0]], "
+                 "buffer: 9}"));
   EXPECT_DOUBLE_EQ(d.dt, 0.5);
   EXPECT_EQ(d.nodes, 7);
   EXPECT_TRUE(d.flag);
@@ -74,18 +76,18 @@ TEST(SettingsTable, ErrorsNameTheKey) {
   EXPECT_EQ(ErrorKey("{dt: '0.3'}"), "dt");                          // a quoted number is a string
   EXPECT_EQ(ErrorKey("{dt: -1}"), "dt");                             // out of range
   EXPECT_EQ(ErrorKey("{dt: .nan}"), "dt");
-  EXPECT_EQ(ErrorKey("{nodes: 2.5}"), "nodes");                      // not an integer
+  EXPECT_EQ(ErrorKey("{nodes: 2.5}"), "nodes");  // not an integer
   EXPECT_EQ(ErrorKey("{nodes: 1}"), "nodes");
   EXPECT_EQ(ErrorKey("{flag: 3}"), "flag");
-  EXPECT_EQ(ErrorKey("{mode: fastest}"), "mode");                    // not one of the choices
-  EXPECT_EQ(ErrorKey("{limits: [1, 2]}"), "limits");                 // wrong length
+  EXPECT_EQ(ErrorKey("{mode: fastest}"), "mode");     // not one of the choices
+  EXPECT_EQ(ErrorKey("{limits: [1, 2]}"), "limits");  // wrong length
   EXPECT_EQ(ErrorKey("{limits: [1, -2, 3]}"), "limits[1]");
   EXPECT_EQ(ErrorKey("{forces: [[1, 0]]}"), "forces[0]");
   EXPECT_EQ(ErrorKey("{buffer: -3}"), "buffer");
   EXPECT_EQ(ErrorKey("{buffer: 4}"), "buffer");
-  EXPECT_EQ(ErrorKey("{dt: }"), "dt");                               // no value
-  EXPECT_EQ(ErrorKey("[1, 2]"), "<root>");                           // not a mapping
-  EXPECT_EQ(ErrorKey("{dt: 0.5, nodes: 7, dt: 0.6}"), "dt");         // given twice: neither is silently kept
+  EXPECT_EQ(ErrorKey("{dt: }"), "dt");                        // no value
+  EXPECT_EQ(ErrorKey("[1, 2]"), "<root>");                    // not a mapping
+  EXPECT_EQ(ErrorKey("{dt: 0.5, nodes: 7, dt: 0.6}"), "dt");  // given twice: neither is silently kept
   EXPECT_EQ(ErrorKey("{dtt: 1}", "/queen/local_planner/"), "/queen/local_planner/dtt");
 }
 

@@ -1,8 +1,9 @@
 // One quantile rule for node diagnostics and benchmarks.
+#include "rattle_core/timing.h"
+
 #include <gtest/gtest.h>
 
 #include "rattle_core/bench.h"
-#include "rattle_core/timing.h"
 
 namespace {
 
@@ -38,7 +39,7 @@ TEST(Timing, RingKeepsTheLastN) {
   for (double ms : {100.0, 100.0, 1.0, 2.0, 3.0, 4.0}) ring.Add(ms);
   EXPECT_EQ(ring.size(), 4u);
   EXPECT_EQ(ring.count(), 6u);
-  EXPECT_DOUBLE_EQ(ring.P95(), 4.0);   // the old 100s are gone from the quantiles ...
+  EXPECT_DOUBLE_EQ(ring.P95(), 4.0);    // the old 100s are gone from the quantiles ...
   EXPECT_DOUBLE_EQ(ring.Max(), 100.0);  // ... not from the maximum
 }
 

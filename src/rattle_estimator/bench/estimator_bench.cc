@@ -2,6 +2,11 @@
 // applied wrenches, update, guards, model-change test), on a recorded-in-memory 120 s excitation run.
 // replay_speedup: the same run written to a real bag, replayed offline: data span / wall time.
 // Usage: rattle_estimator_bench OUT.json SCENARIO.yaml PROFILE.yaml
+#include <ff_msgs/EkfState.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rosbag/bag.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,11 +14,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include <ff_msgs/EkfState.h>
-#include <geometry_msgs/WrenchStamped.h>
-#include <rosbag/bag.h>
-#include <unistd.h>
 
 #include "rattle_core/bench.h"
 #include "rattle_estimator/bag_replay.h"

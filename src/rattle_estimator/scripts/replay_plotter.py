@@ -57,14 +57,31 @@ class ReplayPlotter:
             if rospy.is_shutdown():
                 return False
             if time.monotonic() > deadline:
-                rospy.logfatal("replay_plotter: no estimator publishes rattle/param_est after %.0f s; not playing %s",
-                               connect_timeout, self.bag)
+                rospy.logfatal(
+                    "replay_plotter: no estimator publishes rattle/param_est after %.0f s; not playing %s",
+                    connect_timeout,
+                    self.bag,
+                )
                 return False
             time.sleep(0.05)
         env = dict(os.environ)
         env.pop("ROS_NAMESPACE", None)  # the bag's topic names are absolute; /clock is global
-        self.play = subprocess.Popen(["rosbag", "play", "--clock", "-q", "--queue=100000", "--wait-for-subscribers",
-                                      "-r", str(rate), self.bag, "--topics"] + topics, env=env)
+        self.play = subprocess.Popen(
+            [
+                "rosbag",
+                "play",
+                "--clock",
+                "-q",
+                "--queue=100000",
+                "--wait-for-subscribers",
+                "-r",
+                str(rate),
+                self.bag,
+                "--topics",
+            ]
+            + topics,
+            env=env,
+        )
         return True
 
     def stop_playback(self):
@@ -95,14 +112,21 @@ class ReplayPlotter:
         first = recorded[0][0] - 1e-6 if recorded else float("-inf")
         last = self.final_stamp + 1e-6 if recorded else float("inf")
         in_span = [s for s in self.series if first <= s[0] <= last]
-        result = {"bag": self.bag, "estimates": len(in_span), "recorded_estimates": len(recorded),
-                  "estimates_before_recording": sum(1 for s in self.series if s[0] < first)}
+        result = {
+            "bag": self.bag,
+            "estimates": len(in_span),
+            "recorded_estimates": len(recorded),
+            "estimates_before_recording": sum(1 for s in self.series if s[0] < first),
+        }
         replayed_stamps = set(round(s[0], 6) for s in in_span)
         missing = [r[0] for r in recorded if round(r[0], 6) not in replayed_stamps]
         result["missing_recorded_stamps"] = {"count": len(missing), "first": missing[:20]}
         if self.series:
-            result["final"] = {"stamp": self.series[-1][0], "theta": dict(zip(NAMES, self.series[-1][1])),
-                               "sigma": dict(zip(NAMES, self.series[-1][2]))}
+            result["final"] = {
+                "stamp": self.series[-1][0],
+                "theta": dict(zip(NAMES, self.series[-1][1])),
+                "sigma": dict(zip(NAMES, self.series[-1][2])),
+            }
         if recorded and self.series:
             stamp, theta, _ = recorded[-1]
             same = [s for s in self.series if abs(s[0] - stamp) < 1e-6]
@@ -114,10 +138,14 @@ class ReplayPlotter:
         with open(os.path.join(self.out, "replay_estimate.json"), "w") as f:
             json.dump(result, f, indent=2)
         self.plot(recorded)
-        rospy.loginfo("replay_plotter: %d estimates; wrote %s/replay_estimate.json and replay_estimates.png%s",
-                      len(self.series), self.out,
-                      " (max relative difference to the recorded estimate %.2e)" % result["max_relative_difference"]
-                      if "max_relative_difference" in result else "")
+        rospy.loginfo(
+            "replay_plotter: %d estimates; wrote %s/replay_estimate.json and replay_estimates.png%s",
+            len(self.series),
+            self.out,
+            " (max relative difference to the recorded estimate %.2e)" % result["max_relative_difference"]
+            if "max_relative_difference" in result
+            else "",
+        )
 
     def plot(self, recorded):
         fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
@@ -127,8 +155,14 @@ class ReplayPlotter:
                 est = [s[1][i] for s in self.series]
                 sig = [s[2][i] for s in self.series]
                 ax.plot(t, est, color="tab:blue", label="replayed")
-                ax.fill_between(t, [e - 3 * s for e, s in zip(est, sig)], [e + 3 * s for e, s in zip(est, sig)],
-                                color="tab:blue", alpha=0.2, label="3 sigma")
+                ax.fill_between(
+                    t,
+                    [e - 3 * s for e, s in zip(est, sig)],
+                    [e + 3 * s for e, s in zip(est, sig)],
+                    color="tab:blue",
+                    alpha=0.2,
+                    label="3 sigma",
+                )
             if recorded:
                 ax.plot([r[0] for r in recorded], [r[1][i] for r in recorded], "k--", lw=0.8, label="recorded")
                 final = recorded[-1][1][i]
@@ -149,8 +183,9 @@ def main():
     rospy.on_shutdown(plotter.write)
     rospy.on_shutdown(plotter.stop_playback)
     topics = rospy.get_param("~topics", [])
-    if topics and not plotter.start_playback(rospy.get_param("~rate", 10.0), topics,
-                                             rospy.get_param("~connect_timeout", 60.0)):
+    if topics and not plotter.start_playback(
+        rospy.get_param("~rate", 10.0), topics, rospy.get_param("~connect_timeout", 60.0)
+    ):
         rospy.signal_shutdown("no estimator")
         sys.exit(1)
     while not rospy.is_shutdown() and not plotter.finished():

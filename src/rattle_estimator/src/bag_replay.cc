@@ -118,7 +118,8 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
       std::string reason;
       if (!msg || !rattle_fsw_bridge::NozzleCommandFromMsg(*msg, &command, &reason)) continue;
       // The telemetry due at this command, at the bridge's lag (InverseFamRos: the same corrections as live).
-      telemetry.ApplyDue(msg->header.stamp.toSec(), [&](const StampedCounts& c) { inverse_fam.ObserveSpeeds(c.first, c.second); });
+      telemetry.ApplyDue(msg->header.stamp.toSec(),
+                         [&](const StampedCounts& c) { inverse_fam.ObserveSpeeds(c.first, c.second); });
       const rattle_fsw_bridge::InverseFamOutput out = inverse_fam.Apply(command, msg->header.stamp.toSec());
       if (out.status == rattle_fsw_bridge::InverseFamStatus::kNoInertia) {
         ++r.wrenches_without_inertia;
@@ -153,9 +154,12 @@ ReplayResult ReplayBag(const std::string& path, const EstimatorSettings& setting
 
 const char* WrenchSourceName(WrenchSource source) {
   switch (source) {
-    case WrenchSource::kBridge: return "rattle/applied_wrench";
-    case WrenchSource::kInverseFam: return "hw/pmc/command (inverse FAM)";
-    case WrenchSource::kSimulatorTruth: return "sim/applied_wrench";
+    case WrenchSource::kBridge:
+      return "rattle/applied_wrench";
+    case WrenchSource::kInverseFam:
+      return "hw/pmc/command (inverse FAM)";
+    case WrenchSource::kSimulatorTruth:
+      return "sim/applied_wrench";
   }
   return "unknown";
 }

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
-#include "rattle_estimator/conversions.h"
 #include "rattle_core/ros_params.h"
+#include "rattle_core/topics.h"
+#include "rattle_estimator/conversions.h"
 #include "rattle_estimator/settings.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
 
@@ -23,7 +23,8 @@ const char* const kWrenchLink = "estimator_wrench";  // its name in the simulato
 
 bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  diag_timer_ =
+      nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   EstimatorNodeSettings settings;
   try {
     settings = LoadEstimatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
@@ -80,7 +81,8 @@ void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg)
   const Eigen::Vector3d com(msg->inertia.com.x, msg->inertia.com.y, msg->inertia.com.z);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!est_->SetKnownMass(msg->inertia.m)) {
-    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_estimator: mob/inertia mass rejected (not finite and positive): " << msg->inertia.m);
+    ROS_WARN_STREAM_THROTTLE(
+        5.0, "rattle_estimator: mob/inertia mass rejected (not finite and positive): " << msg->inertia.m);
   }
   const Eigen::Vector3d before = est_->com_offset();
   if (!est_->SetComOffset(com)) {
@@ -171,35 +173,38 @@ void EstimatorRos::PublishDiagnostics() {
     std::lock_guard<std::mutex> lock(mutex_);
     const EstimatorCounters& c = est_->counters();
     status.level = c.rejected() > 0 || c.resets > 0 ? diagnostic_msgs::DiagnosticStatus::WARN
-                                                     : diagnostic_msgs::DiagnosticStatus::OK;
+                                                    : diagnostic_msgs::DiagnosticStatus::OK;
     status.message = est_->initialized() ? "estimating" : "waiting for gnc/ekf";
     if (c.resets > 0) status.message += "; reset to the prior after an infeasible estimate";
-    status.values = {KeyValue("time", est_->time()),
-                     KeyValue("measurements_used", c.measurements_used),
-                     KeyValue("wrenches_used", c.wrenches_used),
-                     KeyValue("rejected_nonfinite", c.rejected_nonfinite),
-                     KeyValue("rejected_duplicate", c.rejected_duplicate),
-                     KeyValue("rejected_out_of_order", c.rejected_out_of_order),
-                     KeyValue("rejected_stale", c.rejected_stale),
-                     KeyValue("resets", c.resets),
-                     KeyValue("model_changes", c.model_changes),
-                     KeyValue("forced_without_wrench", c.forced),
-                     KeyValue("superseded_wrenches", c.superseded),
-                     KeyValue("com_updates", c.com_updates),
-                     KeyValue("triangle_violations", c.triangle_violations),
-                     KeyValue("projections", c.projections),
-                     KeyValue("com_source", com_source_),
-                     KeyValue("calibration", CalibrationPhaseName(est_->calibration().phase())),
-                     KeyValue("thrust_scale", est_->calibration().scale()),
-                     KeyValue("thrust_scale_sigma", est_->calibration().scale_sigma()),
-                     KeyValue("com_x", est_->com_offset().x()),
-                     KeyValue("com_y", est_->com_offset().y()),
-                     KeyValue("com_z", est_->com_offset().z()),
-                     KeyValue("published", published_),
-                     KeyValue("ekf_received", ekf_received_),
-                     KeyValue("wrench_received", wrench_received_),
-                     KeyValue("suppressed_nonfinite", suppressed_nonfinite_),
-                     KeyValue("processed_per_update", process_ms_.count() ? static_cast<double>(c.measurements_used + c.wrenches_used) / process_ms_.count() : 0.0)};
+    status.values = {
+        KeyValue("time", est_->time()),
+        KeyValue("measurements_used", c.measurements_used),
+        KeyValue("wrenches_used", c.wrenches_used),
+        KeyValue("rejected_nonfinite", c.rejected_nonfinite),
+        KeyValue("rejected_duplicate", c.rejected_duplicate),
+        KeyValue("rejected_out_of_order", c.rejected_out_of_order),
+        KeyValue("rejected_stale", c.rejected_stale),
+        KeyValue("resets", c.resets),
+        KeyValue("model_changes", c.model_changes),
+        KeyValue("forced_without_wrench", c.forced),
+        KeyValue("superseded_wrenches", c.superseded),
+        KeyValue("com_updates", c.com_updates),
+        KeyValue("triangle_violations", c.triangle_violations),
+        KeyValue("projections", c.projections),
+        KeyValue("com_source", com_source_),
+        KeyValue("calibration", CalibrationPhaseName(est_->calibration().phase())),
+        KeyValue("thrust_scale", est_->calibration().scale()),
+        KeyValue("thrust_scale_sigma", est_->calibration().scale_sigma()),
+        KeyValue("com_x", est_->com_offset().x()),
+        KeyValue("com_y", est_->com_offset().y()),
+        KeyValue("com_z", est_->com_offset().z()),
+        KeyValue("published", published_),
+        KeyValue("ekf_received", ekf_received_),
+        KeyValue("wrench_received", wrench_received_),
+        KeyValue("suppressed_nonfinite", suppressed_nonfinite_),
+        KeyValue("processed_per_update",
+                 process_ms_.count() ? static_cast<double>(c.measurements_used + c.wrenches_used) / process_ms_.count()
+                                     : 0.0)};
     rattle::AppendTiming("update_ms", process_ms_, &status.values);
   }
   array.status.push_back(status);

@@ -1,7 +1,6 @@
 #include "rattle_estimator/param_ekf.h"
 
 #include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <cmath>
 
@@ -149,10 +148,10 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   const Eigen::Vector3d force_world = rattle::QuatRotate(q, u.head<3>());
   const double drag_error = noise.drag_uncertainty * drag_ * s0.head<3>().squaredNorm();  // [N]
   const double drag_psd = drag_error * drag_error * noise.drag_correlation;
-  p_.block<3, 3>(0, 0) += dt * ((noise.accel_psd + (noise.force_psd + drag_psd) / (m * m)) * Eigen::Matrix3d::Identity() +
-                                noise.attitude_psd / (m * m) *
-                                    (force_world.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                     force_world * force_world.transpose()));
+  p_.block<3, 3>(0, 0) +=
+      dt * ((noise.accel_psd + (noise.force_psd + drag_psd) / (m * m)) * Eigen::Matrix3d::Identity() +
+            noise.attitude_psd / (m * m) *
+                (force_world.squaredNorm() * Eigen::Matrix3d::Identity() - force_world * force_world.transpose()));
   for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * (noise.alpha_psd + noise.torque_psd / (inertia(i) * inertia(i)));
   for (int i = 0; i < 4; ++i) p_(6 + i, 6 + i) += noise.theta_random_walk * dt / std::pow(theta(i), 4);
   // delta's Gauss-Markov drive, keeping its stationary spread.
@@ -206,7 +205,8 @@ UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, ComLearn
     gain.middleRows<3>(kCom).setZero();
   } else if (com == ComLearning::kKinematic) {
     const Eigen::Matrix3d s_vel = s_mat.topLeftCorner<3, 3>();
-    gain.middleRows<3>(kCom).leftCols<3>() = s_vel.ldlt().solve(pht.middleRows<3>(kCom).leftCols<3>().transpose()).transpose();
+    gain.middleRows<3>(kCom).leftCols<3>() =
+        s_vel.ldlt().solve(pht.middleRows<3>(kCom).leftCols<3>().transpose()).transpose();
     gain.middleRows<3>(kCom).rightCols<3>().setZero();
   }
   s_ += gain * r.innovation;

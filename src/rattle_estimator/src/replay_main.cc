@@ -4,16 +4,16 @@
 // estimator's settings keys: prior_theta, prior_sigma, com_offset, sigma_velocity ...; over the scenario's
 // when both are given): a bag from the robot has no scenario. Exit 0 on success, 2 on bad input (message
 // names the problem).
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 #include "rattle_estimator/bag_replay.h"
 #include "rattle_estimator/settings.h"
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
     }
     const ReplayResult r = ReplayBag(bag, settings, options);
     const double speedup = r.wall_time > 0 ? r.span / r.wall_time : 0.0;
-    std::printf("replay: %zu messages, %.2f s of data in %.4f s wall (%.0fx real time); wrench from %s\n",
-                r.messages, r.span, r.wall_time, speedup, WrenchSourceName(r.wrench_source));
+    std::printf("replay: %zu messages, %.2f s of data in %.4f s wall (%.0fx real time); wrench from %s\n", r.messages,
+                r.span, r.wall_time, speedup, WrenchSourceName(r.wrench_source));
     std::printf("theta  = [%.9g, %.9g, %.9g, %.9g] at t = %.3f\n", r.theta(0), r.theta(1), r.theta(2), r.theta(3),
                 r.time);
     std::printf("sigma  = [%.3g, %.3g, %.3g, %.3g]\n", std::sqrt(r.covariance(0, 0)), std::sqrt(r.covariance(1, 1)),
@@ -91,16 +91,16 @@ int main(int argc, char** argv) {
     if (!json.empty()) {
       std::ofstream out(json);
       char buf[2048];
-      std::snprintf(buf, sizeof(buf),
-                    "{\"theta\": [%.17g, %.17g, %.17g, %.17g], \"sigma\": [%.17g, %.17g, %.17g, %.17g], "
-                    "\"time\": %.17g, \"span_s\": %.17g, \"wall_s\": %.17g, \"speedup\": %.17g, "
-                    "\"measurements_used\": %u, \"wrenches_used\": %u, \"forced\": %u, \"rejected\": %u, \"resets\": %u, "
-                    "\"model_changes\": %u, \"wrench_source\": \"%s\"}\n",
-                    r.theta(0), r.theta(1), r.theta(2), r.theta(3), std::sqrt(r.covariance(0, 0)),
-                    std::sqrt(r.covariance(1, 1)), std::sqrt(r.covariance(2, 2)), std::sqrt(r.covariance(3, 3)), r.time,
-                    r.span, r.wall_time, speedup, r.counters.measurements_used, r.counters.wrenches_used, r.counters.forced,
-                    r.counters.rejected(),
-                    r.counters.resets, r.counters.model_changes, WrenchSourceName(r.wrench_source));
+      std::snprintf(
+          buf, sizeof(buf),
+          "{\"theta\": [%.17g, %.17g, %.17g, %.17g], \"sigma\": [%.17g, %.17g, %.17g, %.17g], "
+          "\"time\": %.17g, \"span_s\": %.17g, \"wall_s\": %.17g, \"speedup\": %.17g, "
+          "\"measurements_used\": %u, \"wrenches_used\": %u, \"forced\": %u, \"rejected\": %u, \"resets\": %u, "
+          "\"model_changes\": %u, \"wrench_source\": \"%s\"}\n",
+          r.theta(0), r.theta(1), r.theta(2), r.theta(3), std::sqrt(r.covariance(0, 0)), std::sqrt(r.covariance(1, 1)),
+          std::sqrt(r.covariance(2, 2)), std::sqrt(r.covariance(3, 3)), r.time, r.span, r.wall_time, speedup,
+          r.counters.measurements_used, r.counters.wrenches_used, r.counters.forced, r.counters.rejected(),
+          r.counters.resets, r.counters.model_changes, WrenchSourceName(r.wrench_source));
       out << buf;
       if (!out) {
         std::cerr << "error: cannot write " << json << "\n";

@@ -7,11 +7,16 @@ namespace rattle_estimator {
 
 const char* CalibrationPhaseName(CalibrationPhase phase) {
   switch (phase) {
-    case CalibrationPhase::kOff: return "off";
-    case CalibrationPhase::kWaiting: return "waiting";
-    case CalibrationPhase::kCalibrating: return "calibrating";
-    case CalibrationPhase::kCalibrated: return "calibrated";
-    case CalibrationPhase::kUncalibrated: return "uncalibrated";
+    case CalibrationPhase::kOff:
+      return "off";
+    case CalibrationPhase::kWaiting:
+      return "waiting";
+    case CalibrationPhase::kCalibrating:
+      return "calibrating";
+    case CalibrationPhase::kCalibrated:
+      return "calibrated";
+    case CalibrationPhase::kUncalibrated:
+      return "uncalibrated";
   }
   return "unknown";
 }

@@ -166,11 +166,11 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
     reset_flagged |= e.reset;
   }
   const auto& final_est = estimates.back();
-  std::printf("sent bad: nan/inf %d, duplicate %d, delayed %d, stale %d; counted: nonfinite %u, duplicate %u, "
-              "out_of_order %u, stale %u; resets %u; final mass %.4f (truth %.4f)\n",
-              nan, dup, ooo, stale, final_est.rejected_nonfinite, final_est.rejected_duplicate,
-              final_est.rejected_out_of_order, final_est.rejected_stale, final_est.reset_count, final_est.theta[0],
-              scenario.robot.truth.mass);
+  std::printf(
+      "sent bad: nan/inf %d, duplicate %d, delayed %d, stale %d; counted: nonfinite %u, duplicate %u, "
+      "out_of_order %u, stale %u; resets %u; final mass %.4f (truth %.4f)\n",
+      nan, dup, ooo, stale, final_est.rejected_nonfinite, final_est.rejected_duplicate, final_est.rejected_out_of_order,
+      final_est.rejected_stale, final_est.reset_count, final_est.theta[0], scenario.robot.truth.mass);
   EXPECT_EQ(non_finite, 0);
   EXPECT_EQ(final_est.rejected_nonfinite, static_cast<unsigned>(nan));
   // A late copy is out of order once its stamp is past, a duplicate while the original is still pending.
@@ -179,8 +179,8 @@ TEST(EstimatorBadInput, CountsRejectsResetsAndRecoversWithoutNaN) {
   EXPECT_EQ(final_est.rejected_stale, static_cast<unsigned>(stale));
   EXPECT_GT(stale, 0);
   // Lighter than min_mass resets to the prior; through phi = 0 (heavier than 20 x the prior) projects back.
-  EXPECT_TRUE(reset_flagged || projections > 0.0) << "resets " << final_est.reset_count << ", projections "
-                                                  << projections;
+  EXPECT_TRUE(reset_flagged || projections > 0.0)
+      << "resets " << final_est.reset_count << ", projections " << projections;
   EXPECT_EQ(reset_flagged, final_est.reset_count >= 1u);
   EXPECT_LT(std::abs(final_est.theta[0] - scenario.robot.truth.mass) / scenario.robot.truth.mass, kMassTol);
 }

@@ -12,8 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -90,9 +90,9 @@ TEST(EstimatorLive, ConvergesPublishesAtRateAndNeverNaN) {
   EXPECT_LT(err[0], kMassTol);
   for (int i = 1; i < 4; ++i) EXPECT_LT(err[i], kInertiaTol) << "inertia " << i;
   EXPECT_EQ(live.non_finite, 0);
-  EXPECT_EQ(final_live.rejected_count, 0u) << "nonfinite " << final_live.rejected_nonfinite << " duplicate "
-                                           << final_live.rejected_duplicate << " out_of_order "
-                                           << final_live.rejected_out_of_order << " stale " << final_live.rejected_stale;
+  EXPECT_EQ(final_live.rejected_count, 0u)
+      << "nonfinite " << final_live.rejected_nonfinite << " duplicate " << final_live.rejected_duplicate
+      << " out_of_order " << final_live.rejected_out_of_order << " stale " << final_live.rejected_stale;
   std::lock_guard<std::mutex> il(inertia_mutex);
   EXPECT_NEAR(last_inertia.inertia.m, final_live.theta[0], 0.05);
   EXPECT_NEAR(last_inertia.inertia.izz, final_live.theta[3], 1e-3);
@@ -112,7 +112,7 @@ TEST(EstimatorLive, OfflineReplayReproducesTheLiveEstimate) {
   char until[64];
   std::snprintf(until, sizeof(until), "%.9f", final_live.header.stamp.toSec());
   ASSERT_EQ(Shell(std::string(RATTLE_REPLAY_BIN) + " " + bag + " --scenario " + scenario + " --until " + until +
-                " --json " + json),
+                  " --json " + json),
             0);
   std::ifstream in(json);
   std::stringstream buffer;
@@ -140,8 +140,8 @@ TEST(EstimatorLive, BagPlayedIntoTheNodeletReproducesTheLiveEstimate) {
   std::string bag;
   ASSERT_TRUE(pnh.getParam("bag", bag));
   ASSERT_EQ(Shell("rosbag play -q -d 2 -r 10 " + bag +
-                " --topics /gnc/ekf /sim/applied_wrench /gnc/ekf:=/replay/gnc/ekf"
-                " /sim/applied_wrench:=/replay/sim/applied_wrench"),  // the /replay estimator remaps it as well
+                  " --topics /gnc/ekf /sim/applied_wrench /gnc/ekf:=/replay/gnc/ekf"
+                  " /sim/applied_wrench:=/replay/sim/applied_wrench"),  // the /replay estimator remaps it as well
             0);
   const double t = final_live.header.stamp.toSec();
   ASSERT_TRUE(WaitFor([&] { return replayed.At(t).header.stamp.toSec() > 0.0; }, 20.0))

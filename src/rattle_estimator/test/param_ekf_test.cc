@@ -1,10 +1,11 @@
 // The EKF's model and Jacobian (against central differences) and basic filter behaviour.
+#include "rattle_estimator/param_ekf.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "rattle_core/quaternion.h"
-#include "rattle_estimator/param_ekf.h"
 
 namespace rattle_estimator {
 namespace {
@@ -17,8 +18,8 @@ TEST(ParamEkf, JacobianMatchesCentralDifferences) {
   ekf.SetAttitudeBias(0.0087, 30.0);
   VecS s;
   s << 0.01, -0.02, 0.005, 0.2, -0.1, 0.3, 1 / 9.6, 1 / 0.153, 1 / 0.143, 1 / 0.162,  // phi = 1 / theta
-      0.004, -0.007, 0.002,                                                       // delta [rad]
-      0.003, -0.004, 0.002;                                                       // dc [m]
+      0.004, -0.007, 0.002,                                                           // delta [rad]
+      0.003, -0.004, 0.002;                                                           // dc [m]
   rattle::Input u;
   u << 0.1, -0.05, 0.02, 0.004, -0.006, 0.002;
   const Eigen::Vector4d q = rattle::QuatFromAxisAngle(Eigen::Vector3d(1, -2, 0.5), 0.8);

@@ -3,6 +3,7 @@
 // guards, the infeasibility reset, and independence from the arrival order.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,16 +11,14 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "rattle_estimator_fixtures/sim_feed.h"
 
 namespace rattle_estimator {
 namespace {
 
-constexpr double kMassTol = 0.02;      // final relative error
+constexpr double kMassTol = 0.02;  // final relative error
 constexpr double kInertiaTol = 0.05;
-constexpr double kRunLength = 120.0;   // [s]
+constexpr double kRunLength = 120.0;  // [s]
 constexpr int kSeeds = 20;
 
 rattle::Scenario DefaultScenario() {
@@ -38,7 +37,8 @@ struct RunResult {
 };
 
 // Simulates a run and feeds the estimator live (processing after every sample, as the nodelet does).
-RunResult Simulate(rattle::Scenario scenario, double t_end, const std::function<void(ParamEstimator*, double)>& hook = {},
+RunResult Simulate(rattle::Scenario scenario, double t_end,
+                   const std::function<void(ParamEstimator*, double)>& hook = {},
                    const astrobee_sim_lite::WrenchProfile& profile = Excitation(),
                    const std::function<void(EstimatorSettings*)>& tune = {}) {
   astrobee_sim_lite::Simulator sim(scenario);
@@ -72,8 +72,8 @@ TEST(ParamEstimator, ConvergesOnTheExcitationProfile) {
   EXPECT_EQ(r.counters.resets, 0u);
   EXPECT_EQ(r.counters.model_changes, 0u);  // nothing changed: a detection here is a false one
   EXPECT_EQ(r.counters.rejected(), 0u) << "nonfinite " << r.counters.rejected_nonfinite << " duplicate "
-                                        << r.counters.rejected_duplicate << " out_of_order "
-                                        << r.counters.rejected_out_of_order << " stale " << r.counters.rejected_stale;
+                                       << r.counters.rejected_duplicate << " out_of_order "
+                                       << r.counters.rejected_out_of_order << " stale " << r.counters.rejected_stale;
 }
 
 // The mismatch scenario with `seed` and its prior mean drawn from P_0 around the truth (redrawn until
@@ -97,8 +97,8 @@ rattle::Scenario HeldOutScenario(unsigned seed, double com_error = 0.0) {
 }
 
 struct Consistency {
-  double nees = 0.0;       // time-averaged over each run at 1 Hz, then over the seeds
-  double coverage = 0.0;   // of the final parameters inside 3 sigma
+  double nees = 0.0;          // time-averaged over each run at 1 Hz, then over the seeds
+  double coverage = 0.0;      // of the final parameters inside 3 sigma
   double com_coverage = 0.0;  // of the final centre-of-mass axes inside 3 sigma
   double max_statistic = 0.0;
   unsigned false_changes = 0;
@@ -127,10 +127,12 @@ Consistency MeasureConsistency(unsigned first_seed, double com_error) {
       seed_nees += nees_now;
       ++seed_samples;
       if (std::getenv("RATTLE_NEES_TRACE") && (seed_samples % 10 == 1)) {
-        std::printf("  seed %u t %5.1f nees %9.2f  err [%.3g %.3g %.3g %.3g] sigma [%.3g %.3g %.3g %.3g] com err [%.2g %.2g %.2g]\n",
-                    seed, t, nees_now, err(0), err(1), err(2), err(3), std::sqrt(e->theta_covariance()(0, 0)),
-                    std::sqrt(e->theta_covariance()(1, 1)), std::sqrt(e->theta_covariance()(2, 2)),
-                    std::sqrt(e->theta_covariance()(3, 3)), com_err(0), com_err(1), com_err(2));
+        std::printf(
+            "  seed %u t %5.1f nees %9.2f  err [%.3g %.3g %.3g %.3g] sigma [%.3g %.3g %.3g %.3g] com err [%.2g %.2g "
+            "%.2g]\n",
+            seed, t, nees_now, err(0), err(1), err(2), err(3), std::sqrt(e->theta_covariance()(0, 0)),
+            std::sqrt(e->theta_covariance()(1, 1)), std::sqrt(e->theta_covariance()(2, 2)),
+            std::sqrt(e->theta_covariance()(3, 3)), com_err(0), com_err(1), com_err(2));
       }
     });
     c.false_changes += r.counters.model_changes;
@@ -144,11 +146,12 @@ Consistency MeasureConsistency(unsigned first_seed, double com_error) {
   c.coverage = static_cast<double>(inside) / (4 * kSeeds);
   c.com_coverage = static_cast<double>(com_inside) / (3 * kSeeds);
   c.nees = nees_sum / kSeeds;
-  std::printf("held-out seeds %u-%u, centre of mass off FSW's by up to %.1f mm per axis: time-averaged NEES %.3f "
-              "(band [2.858, 5.331], %d samples), final 3-sigma coverage %.1f%% (centre of mass %.1f%%), "
-              "model-change statistic max %.1f, %u false detections\n",
-              first_seed, first_seed + kSeeds - 1, 1e3 * com_error, c.nees, samples, 100 * c.coverage,
-              100 * c.com_coverage, c.max_statistic, c.false_changes);
+  std::printf(
+      "held-out seeds %u-%u, centre of mass off FSW's by up to %.1f mm per axis: time-averaged NEES %.3f "
+      "(band [2.858, 5.331], %d samples), final 3-sigma coverage %.1f%% (centre of mass %.1f%%), "
+      "model-change statistic max %.1f, %u false detections\n",
+      first_seed, first_seed + kSeeds - 1, 1e3 * com_error, c.nees, samples, 100 * c.coverage, 100 * c.com_coverage,
+      c.max_statistic, c.false_changes);
   return c;
 }
 
@@ -216,9 +219,10 @@ TEST(ParamEstimator, ReconvergesAfterPayloadGrasp) {
     if (std::abs(t - (grasp.t + 30.0)) < 0.008) mass_at_check = e->theta()(0);
   });
   const double err = std::abs(mass_at_check - new_mass) / new_mass;
-  std::printf("payload: changes before %d after %d, max statistic before %.1f after %.1f, mass 30 s after %.3f "
-              "(truth %.3f, error %.2f%%)\n", changes_before, changes_after, max_stat_before, max_stat_after,
-              mass_at_check, new_mass, 100 * err);
+  std::printf(
+      "payload: changes before %d after %d, max statistic before %.1f after %.1f, mass 30 s after %.3f "
+      "(truth %.3f, error %.2f%%)\n",
+      changes_before, changes_after, max_stat_before, max_stat_after, mass_at_check, new_mass, 100 * err);
   EXPECT_GE(changes_after, 1);
   EXPECT_LT(err, 0.03);
 }
@@ -231,8 +235,9 @@ TEST(ParamEstimator, DriftRevealsAChangeTheInnovationTestMisses) {
   for (const double period : {10.0, 0.0}) {
     int changes_after = 0;
     const RunResult r = Simulate(
-        scenario, kRunLength, [&](ParamEstimator* e, double t) { changes_after += e->TakeModelChangeFlag() && t >= 50.0; },
-        Excitation(), [period](EstimatorSettings* s) {
+        scenario, kRunLength,
+        [&](ParamEstimator* e, double t) { changes_after += e->TakeModelChangeFlag() && t >= 50.0; }, Excitation(),
+        [period](EstimatorSettings* s) {
           s->change_threshold = 1e12;
           s->drift_period = period;
         });
@@ -264,22 +269,26 @@ TEST(ParamEstimator, GraspDetectedThroughTheMassWhileTheInertiasAreUnknown) {
   }
   int changes_after = 0;
   double inertia_relative_sigma = 0.0;
-  const RunResult r = Simulate(scenario, 90.0, [&](ParamEstimator* e, double t) {
-    if (e->TakeModelChangeFlag() && t >= grasp.t) ++changes_after;
-    if (std::getenv("RATTLE_NEES_TRACE") && std::fmod(t + 1e-6, 2.5) < 0.016) {
-      std::printf("  t %5.1f theta %.3f %.4f %.4f %.4f sigma %.3g %.3g %.3g %.3g proj %u tri %u changes %u\n", t,
-                  e->theta()(0), e->theta()(1), e->theta()(2), e->theta()(3), std::sqrt(e->theta_covariance()(0, 0)),
-                  std::sqrt(e->theta_covariance()(1, 1)), std::sqrt(e->theta_covariance()(2, 2)),
-                  std::sqrt(e->theta_covariance()(3, 3)), e->counters().projections, e->counters().triangle_violations,
-                  e->counters().model_changes);
-    }
-    if (std::abs(t - grasp.t) < 0.008) {
-      inertia_relative_sigma = std::sqrt(e->theta_covariance()(1, 1)) / e->theta()(1);
-    }
-  }, astrobee_sim_lite::WrenchProfile(pushes));
+  const RunResult r = Simulate(
+      scenario, 90.0,
+      [&](ParamEstimator* e, double t) {
+        if (e->TakeModelChangeFlag() && t >= grasp.t) ++changes_after;
+        if (std::getenv("RATTLE_NEES_TRACE") && std::fmod(t + 1e-6, 2.5) < 0.016) {
+          std::printf("  t %5.1f theta %.3f %.4f %.4f %.4f sigma %.3g %.3g %.3g %.3g proj %u tri %u changes %u\n", t,
+                      e->theta()(0), e->theta()(1), e->theta()(2), e->theta()(3),
+                      std::sqrt(e->theta_covariance()(0, 0)), std::sqrt(e->theta_covariance()(1, 1)),
+                      std::sqrt(e->theta_covariance()(2, 2)), std::sqrt(e->theta_covariance()(3, 3)),
+                      e->counters().projections, e->counters().triangle_violations, e->counters().model_changes);
+        }
+        if (std::abs(t - grasp.t) < 0.008) {
+          inertia_relative_sigma = std::sqrt(e->theta_covariance()(1, 1)) / e->theta()(1);
+        }
+      },
+      astrobee_sim_lite::WrenchProfile(pushes));
   const double new_mass = scenario.robot.truth.mass + kPayloadMass;
-  std::printf("pushes only: Ixx sigma/Ixx at the grasp %.3f, changes after %d, final mass %.4f (truth %.4f, sigma %.4f)\n",
-              inertia_relative_sigma, changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)));
+  std::printf(
+      "pushes only: Ixx sigma/Ixx at the grasp %.3f, changes after %d, final mass %.4f (truth %.4f, sigma %.4f)\n",
+      inertia_relative_sigma, changes_after, r.theta(0), new_mass, std::sqrt(r.cov(0, 0)));
   EXPECT_GT(inertia_relative_sigma, 0.01);  // the inertias were not learned: the old test never ran
   EXPECT_GE(changes_after, 1);
   EXPECT_LT(std::abs(r.theta(0) - new_mass), 3.0 * std::sqrt(r.cov(0, 0)));  // was 6 sigma off before the restart

@@ -1,8 +1,8 @@
 // The estimator node's settings go through the one loader: the shipped config, the scenario, and
 // every key a misspelt or mistyped parameter could hit.
-#include <gtest/gtest.h>
-
 #include "rattle_estimator/settings.h"
+
+#include <gtest/gtest.h>
 
 namespace rattle_estimator {
 namespace {

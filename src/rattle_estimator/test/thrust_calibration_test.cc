@@ -1,10 +1,11 @@
 // The thrust-scale calibration (thrust_calibration.h) and the estimator's model of the PMCs' response.
+#include "rattle_estimator/thrust_calibration.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "rattle_estimator/param_estimator.h"
-#include "rattle_estimator/thrust_calibration.h"
 
 namespace rattle_estimator {
 namespace {
@@ -66,7 +67,7 @@ TEST(ThrustCalibration, CalibratingCovarianceIsTheJacobiansOfTheKnownMassAndTheE
   source(0, 0) = 0.01 * 0.01 * 100.0;
   source.bottomRightCorner<2, 2>() = cov.topLeftCorner<2, 2>();
   EXPECT_NEAR(c.covariance()(1, 1), j.dot(source * j), 1e-15);
-  EXPECT_NEAR(c.covariance()(0, 0), 0.01, 1e-15);  // the known mass's own spread
+  EXPECT_NEAR(c.covariance()(0, 0), 0.01, 1e-15);           // the known mass's own spread
   EXPECT_NEAR(c.covariance()(0, 1), 0.01 * 0.0125, 1e-15);  // through m0 alone
   EXPECT_NEAR(c.scale(), 1.25, 1e-12);
   c.Update(2.0, rattle::Theta(-1.0, 0.1, 0.1, 0.1), cov);  // an infeasible estimate: ignored, nothing non-finite
@@ -97,7 +98,7 @@ TEST(ParamEstimator, ActuatorResponseDelaysAndLagsTheAppliedWrench) {
     w.wrench(0) = k >= 63 ? 1.0 : 0.0;  // a step at 1.008 s
     ASSERT_EQ(est.AddWrench(w), SampleStatus::kAccepted);
   }
-  EXPECT_EQ(est.ModelledWrenchAt(1.035)(0), 0.0);  // still the delay
+  EXPECT_EQ(est.ModelledWrenchAt(1.035)(0), 0.0);           // still the delay
   EXPECT_NEAR(est.ModelledWrenchAt(1.041)(0), 0.4, 1e-12);  // 0.016 / (0.024 + 0.016) of the step
   EXPECT_NEAR(est.ModelledWrenchAt(1.057)(0), 0.64, 1e-12);
   // A superseding command redoes the last step from the state before it.

@@ -12,13 +12,20 @@ namespace rattle_fsw_bridge {
 
 const char* HandoverPhaseName(HandoverPhase phase) {
   switch (phase) {
-    case HandoverPhase::kWaitingForFsw: return "WAITING_FOR_FSW";
-    case HandoverPhase::kSettingFlightMode: return "SETTING_FLIGHT_MODE";
-    case HandoverPhase::kSpinningUp: return "SPINNING_UP";
-    case HandoverPhase::kWaitingForRattle: return "WAITING_FOR_RATTLE";
-    case HandoverPhase::kDisablingFswCtl: return "DISABLING_FSW_CTL";
-    case HandoverPhase::kRattleInControl: return "RATTLE_IN_CONTROL";
-    case HandoverPhase::kFswInControl: return "FSW_IN_CONTROL";
+    case HandoverPhase::kWaitingForFsw:
+      return "WAITING_FOR_FSW";
+    case HandoverPhase::kSettingFlightMode:
+      return "SETTING_FLIGHT_MODE";
+    case HandoverPhase::kSpinningUp:
+      return "SPINNING_UP";
+    case HandoverPhase::kWaitingForRattle:
+      return "WAITING_FOR_RATTLE";
+    case HandoverPhase::kDisablingFswCtl:
+      return "DISABLING_FSW_CTL";
+    case HandoverPhase::kRattleInControl:
+      return "RATTLE_IN_CONTROL";
+    case HandoverPhase::kFswInControl:
+      return "FSW_IN_CONTROL";
   }
   return "UNKNOWN";
 }
@@ -36,7 +43,8 @@ void HandoverSettings::Validate() const {
   if (flight_mode.empty()) throw rattle::SettingsError("flight_mode", "must name a flight mode");
   if (rattle_controller.empty()) throw rattle::SettingsError("rattle_controller", "must name RATTLE's controller node");
   if (!(std::isfinite(planner_heartbeat_timeout) && planner_heartbeat_timeout >= 0.0)) {
-    throw rattle::SettingsError("planner_heartbeat_timeout", "must be >= 0, got " + std::to_string(planner_heartbeat_timeout));
+    throw rattle::SettingsError("planner_heartbeat_timeout",
+                                "must be >= 0, got " + std::to_string(planner_heartbeat_timeout));
   }
   positive("arrive_tolerance", arrive_tolerance);
   positive("depart_tolerance", depart_tolerance);

@@ -140,7 +140,8 @@ void HandoverRos::OnMobilityState(const topic_tools::ShapeShifter::ConstPtr& msg
 void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
   if (msg->node == settings_.rattle_planner) {
     std::lock_guard<std::mutex> lock(mutex_);
-    handover_->OnPlannerHeartbeat(std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+    handover_->OnPlannerHeartbeat(
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
     return;
   }
   if (msg->node != settings_.rattle_controller) return;
@@ -206,10 +207,14 @@ bool HandoverRos::Step(double t) {
   const HandoverAction action = handover_->Update(t, wall);
   PublishIfChanged();
   switch (action) {
-    case HandoverAction::kNone: return false;
-    case HandoverAction::kSetFlightMode: return Call(ServiceCaller::Call::kSetFlightMode, t);
-    case HandoverAction::kDisableFswCtl: return Call(ServiceCaller::Call::kDisableFswCtl, t);
-    case HandoverAction::kEnableFswCtl: return Call(ServiceCaller::Call::kEnableFswCtl, t);
+    case HandoverAction::kNone:
+      return false;
+    case HandoverAction::kSetFlightMode:
+      return Call(ServiceCaller::Call::kSetFlightMode, t);
+    case HandoverAction::kDisableFswCtl:
+      return Call(ServiceCaller::Call::kDisableFswCtl, t);
+    case HandoverAction::kEnableFswCtl:
+      return Call(ServiceCaller::Call::kEnableFswCtl, t);
   }
   return false;
 }
@@ -281,16 +286,17 @@ void HandoverRos::PublishDiagnostics(const ros::WallTimerEvent&) {
   diagnostic_msgs::DiagnosticStatus st = rattle::ConfigErrorStatus("rattle_handover", config_error_);
   if (config_error_.empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
-    st.level = handover_->handed_back_on_fault()
-                   ? diagnostic_msgs::DiagnosticStatus::WARN
-                   : diagnostic_msgs::DiagnosticStatus::OK;
+    st.level = handover_->handed_back_on_fault() ? diagnostic_msgs::DiagnosticStatus::WARN
+                                                 : diagnostic_msgs::DiagnosticStatus::OK;
     st.message = std::string(HandoverPhaseName(handover_->phase())) + ": " + handover_->reason();
     st.values = {KeyValue("phase", static_cast<double>(handover_->phase())),
                  KeyValue("rattle_in_control", handover_->rattle_in_control() ? 1.0 : 0.0),
-                 KeyValue("handbacks", handover_->handbacks()), KeyValue("redisables", handover_->redisables()),
+                 KeyValue("handbacks", handover_->handbacks()),
+                 KeyValue("redisables", handover_->redisables()),
                  KeyValue("handback_time", handover_->handback_time()),
                  KeyValue("last_command_time", handover_->last_command_time()),
-                 KeyValue("foreign_commands", foreign_commands_), KeyValue("bad_mob_states", bad_mob_states_)};
+                 KeyValue("foreign_commands", foreign_commands_),
+                 KeyValue("bad_mob_states", bad_mob_states_)};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

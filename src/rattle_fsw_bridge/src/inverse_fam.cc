@@ -47,7 +47,8 @@ InverseFamOutput InverseFam::Apply(const NozzleCommand& raw, double t) {
     if (dt > pmc_timeout_) {
       ++pmc_timeouts_;
       const double rest = slew_counts_per_s_ * (dt - pmc_timeout_);
-      for (int n = 0; n < fam::kNozzles; ++n) positions_(n) += std::clamp(fam::kNullServoPosition - positions_(n), -rest, rest);
+      for (int n = 0; n < fam::kNozzles; ++n)
+        positions_(n) += std::clamp(fam::kNullServoPosition - positions_(n), -rest, rest);
     }
   }
   last_t_ = std::max(last_t_, t);

@@ -1,8 +1,8 @@
 #include "rattle_fsw_bridge/inverse_fam_ros.h"
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/nozzle_trims.h"
+#include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
 #include "rattle_core/scenario.h"
 #include "rattle_core/settings_table.h"
@@ -54,8 +54,8 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   lockstep_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 10, &InverseFamRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &InverseFamRos::OnInertia, this);
-  sub_pmc_ = nh.subscribe(topics::kHwPmcCommand, 2000, &InverseFamRos::OnPmcCommand, this,
-                          ros::TransportHints().tcpNoDelay());
+  sub_pmc_ =
+      nh.subscribe(topics::kHwPmcCommand, 2000, &InverseFamRos::OnPmcCommand, this, ros::TransportHints().tcpNoDelay());
   sub_telemetry_ = nh.subscribe(topics::kHwPmcTelemetry, 2000, &InverseFamRos::OnPmcTelemetry, this,
                                 ros::TransportHints().tcpNoDelay());
   diag_timer_ = nh.createWallTimer(ros::WallDuration(diagnostics_period), &InverseFamRos::PublishDiagnostics, this);
@@ -153,16 +153,23 @@ void InverseFamRos::PublishDiagnostics(const ros::WallTimerEvent&) {
       st.level = diagnostic_msgs::DiagnosticStatus::WARN;
       st.message = "malformed PMC message ignored: " + last_malformed_;
     } else if (telemetry_ > 0 && fam_.telemetry_convention() == TelemetryConvention::kUnknown) {
-      st.message = "running; hw/pmc/telemetry's convention (counts or Gazebo rpm) not yet known: speeds from the ramp model";
+      st.message =
+          "running; hw/pmc/telemetry's convention (counts or Gazebo rpm) not yet known: speeds from the ramp model";
     }
-    st.values = {KeyValue("pmc_commands", commands_),          KeyValue("published", published_),
-                 KeyValue("without_inertia", without_inertia_), KeyValue("malformed", malformed_),
-                 KeyValue("speed_mismatch", speed_mismatch_),   KeyValue("ramping", ramping_),
-                 KeyValue("bad_flight_modes", bad_flight_modes_), KeyValue("bad_inertia", bad_inertia_),
-                 KeyValue("telemetry", telemetry_),            KeyValue("speed_corrections", speed_corrections_),
+    st.values = {KeyValue("pmc_commands", commands_),
+                 KeyValue("published", published_),
+                 KeyValue("without_inertia", without_inertia_),
+                 KeyValue("malformed", malformed_),
+                 KeyValue("speed_mismatch", speed_mismatch_),
+                 KeyValue("ramping", ramping_),
+                 KeyValue("bad_flight_modes", bad_flight_modes_),
+                 KeyValue("bad_inertia", bad_inertia_),
+                 KeyValue("telemetry", telemetry_),
+                 KeyValue("speed_corrections", speed_corrections_),
                  KeyValue("max_speed_correction_rad_s", max_speed_correction_),
                  KeyValue("telemetry_convention", TelemetryConventionName(fam_.telemetry_convention())),
-                 KeyValue("pmc_timeouts", fam_.pmc_timeouts()), KeyValue("nozzle_trims", trims_source_)};
+                 KeyValue("pmc_timeouts", fam_.pmc_timeouts()),
+                 KeyValue("nozzle_trims", trims_source_)};
   }
   array.header.stamp = ros::Time::now();
   array.status.push_back(st);

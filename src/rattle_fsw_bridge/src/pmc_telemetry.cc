@@ -10,9 +10,12 @@ namespace fam = rattle::fam;
 
 const char* TelemetryConventionName(TelemetryConvention c) {
   switch (c) {
-    case TelemetryConvention::kUnknown: return "unknown";
-    case TelemetryConvention::kCounts: return "counts";
-    case TelemetryConvention::kGazeboRpm: return "gazebo_rpm";
+    case TelemetryConvention::kUnknown:
+      return "unknown";
+    case TelemetryConvention::kCounts:
+      return "counts";
+    case TelemetryConvention::kGazeboRpm:
+      return "gazebo_rpm";
   }
   return "unknown";
 }
@@ -49,7 +52,8 @@ bool TelemetryDecoder::Speed(std::uint8_t reading, double* speed, double* half_w
       *speed = fam::GazeboRpmToSpeed(reading);
       *half_width = 0.5 * fam::GazeboRpmToSpeed(1);
       return true;
-    case TelemetryConvention::kUnknown: return false;
+    case TelemetryConvention::kUnknown:
+      return false;
   }
   return false;
 }

@@ -1,11 +1,10 @@
 // Message conversions of the bridge (no master).
-#include <gtest/gtest.h>
+#include "rattle_fsw_bridge/conversions.h"
 
 #include <ff_msgs/MotionState.h>
+#include <gtest/gtest.h>
 
 #include <vector>
-
-#include "rattle_fsw_bridge/conversions.h"
 
 namespace rattle_fsw_bridge {
 namespace {

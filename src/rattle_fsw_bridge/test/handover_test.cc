@@ -1,8 +1,9 @@
 // The hand-over state machine, event by event (ROS-free).
+#include "rattle_fsw_bridge/handover.h"
+
 #include <gtest/gtest.h>
 
 #include "rattle_core/settings_error.h"
-#include "rattle_fsw_bridge/handover.h"
 
 namespace rattle_fsw_bridge {
 namespace {

@@ -1,6 +1,8 @@
 // The inverse FAM against the FAM: a wrench the FAM allocates (inside the achievable set), rounded to the
 // PMC command's servo counts, comes back within the rounding's effect; saturated commands come back as
 // what the nozzles can blow, not as what was asked.
+#include "rattle_fsw_bridge/inverse_fam.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -8,15 +10,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "rattle_fsw_bridge/inverse_fam.h"
-
 namespace rattle_fsw_bridge {
 namespace {
 
 namespace fam = rattle::fam;
 const Eigen::Vector3d kIssCom(0.003713818, -0.000326347, -0.002532192);  // iss.config
-constexpr double kRoundingForce = 2e-3;    // [N]: servo counts are integers
-constexpr double kRoundingTorque = 2e-4;   // [N m]
+constexpr double kRoundingForce = 2e-3;                                  // [N]: servo counts are integers
+constexpr double kRoundingTorque = 2e-4;                                 // [N m]
 
 NozzleCommand CommandFor(const rattle::Input& wrench, const Eigen::Vector3d& com, int gain) {
   const fam::FamAllocator allocator(com);
@@ -41,12 +41,11 @@ TEST(InverseFam, RecoversAchievableWrenches) {
   ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));
   const fam::WrenchBox box =
       fam::AchievableBox(fam::FamAllocator(kIssCom), fam::ImpellerSpeed(fam::kSpeedNominal), 0.25);
-  const rattle::Input wrenches[] = {
-      (rattle::Input() << 0.5 * box.force, 0.5 * box.torque).finished(),
-      (rattle::Input() << -0.8 * box.force.x(), 0.3 * box.force.y(), 0.0, 0.0, -0.6 * box.torque.y(),
-       0.2 * box.torque.z())
-          .finished(),
-      rattle::Input::Zero()};
+  const rattle::Input wrenches[] = {(rattle::Input() << 0.5 * box.force, 0.5 * box.torque).finished(),
+                                    (rattle::Input() << -0.8 * box.force.x(), 0.3 * box.force.y(), 0.0, 0.0,
+                                     -0.6 * box.torque.y(), 0.2 * box.torque.z())
+                                        .finished(),
+                                    rattle::Input::Zero()};
   for (const rattle::Input& w : wrenches) {
     const InverseFamOutput out = inv.Apply(CommandFor(w, kIssCom, fam::kSpeedNominal), 0.0);
     EXPECT_EQ(out.status, InverseFamStatus::kOk);
@@ -93,7 +92,7 @@ TEST(InverseFam, SpeedMismatchReported) {
 TEST(InverseFam, ImpellerRampsFromRestAfterFlightModeOff) {
   InverseFam inv;
   ASSERT_TRUE(inv.SetCenterOfMass(kIssCom));
-  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedOff));   // the ISS starts with the impellers off
+  ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedOff));  // the ISS starts with the impellers off
   ASSERT_TRUE(inv.SetSpeedGain(fam::kSpeedNominal));
   rattle::Input push = rattle::Input::Zero();
   push(0) = 0.05;

@@ -1,5 +1,7 @@
 // hw/pmc/telemetry under the real PMC's counts and FSW's Gazebo rpm convention: detected, not configured,
 // and the inverse FAM's wrench the same under both (ROS-free).
+#include "rattle_fsw_bridge/pmc_telemetry.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <cstdio>
 
 #include "rattle_fsw_bridge/inverse_fam.h"
-#include "rattle_fsw_bridge/pmc_telemetry.h"
 
 namespace rattle_fsw_bridge {
 namespace {

@@ -3,16 +3,16 @@
 // KPIECE1 and control RRT (GlobalAlgorithm). A plan counts as a success only when it also passes the
 // independent dense verification. local_planner: see RunLocal.
 // Usage: see main().
-#include <cstdio>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "rattle_core/bench.h"
 #include "rattle_core/scenario.h"
@@ -20,8 +20,8 @@
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/node_settings.h"
-#include "rattle_planner_fixtures/start_problem.h"
 #include "rattle_planner/plan_verification.h"
+#include "rattle_planner_fixtures/start_problem.h"
 
 namespace {
 
@@ -209,21 +209,21 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
       rattle::State start = rattle::State::Zero();
       start.head<6>() = plan.plan.StateAt(std::min(t, plan.plan.Duration()));
       start.segment<4>(rattle::kQuat) = scenario.start.orientation;
-      const auto problem = rattle_planner::MakeLocalProblem(settings, scenario, plan.plan, t, start,
-                                                            scenario.robot.estimate, scenario.robot.sigma, gamma0,
-                                                            scenario.obstacles);
+      const auto problem =
+          rattle_planner::MakeLocalProblem(settings, scenario, plan.plan, t, start, scenario.robot.estimate,
+                                           scenario.robot.sigma, gamma0, scenario.obstacles);
       const auto r = planner.Plan(problem);
       fixed.Add(r);
       const auto w = whole.Plan(problem);
       fixed_whole.Add(w);
-      if (r.status == rattle_planner::LocalPlanStatus::kSolved && w.status == rattle_planner::LocalPlanStatus::kSolved &&
-          w.info_cost > 0.0) {
+      if (r.status == rattle_planner::LocalPlanStatus::kSolved &&
+          w.status == rattle_planner::LocalPlanStatus::kSolved && w.info_cost > 0.0) {
         info_ratio_whole.push_back(r.info_cost / w.info_cost);
       }
       const auto i = by_ipopt.Plan(problem);
       fixed_ipopt.Add(i);
-      if (r.status == rattle_planner::LocalPlanStatus::kSolved && i.status == rattle_planner::LocalPlanStatus::kSolved &&
-          i.info_cost > 0.0) {
+      if (r.status == rattle_planner::LocalPlanStatus::kSolved &&
+          i.status == rattle_planner::LocalPlanStatus::kSolved && i.info_cost > 0.0) {
         info_ratio_ipopt.push_back(r.info_cost / i.info_cost);
       }
       YAML::Node entry;
@@ -242,11 +242,11 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
   rattle::BenchStats& stats = out["local_planner"];
   out["local_planner_fixed"] = fixed.Stats();
   out["local_planner_fixed_whole_nlp"] = fixed_whole.Stats();
-  out["local_planner_vs_whole_nlp"] = PeerRatio(out["local_planner_fixed"], out["local_planner_fixed_whole_nlp"],
-                                                "whole_nlp", &info_ratio_whole);
+  out["local_planner_vs_whole_nlp"] =
+      PeerRatio(out["local_planner_fixed"], out["local_planner_fixed_whole_nlp"], "whole_nlp", &info_ratio_whole);
   out["local_planner_fixed_ipopt"] = fixed_ipopt.Stats();
-  out["local_planner_vs_ipopt"] = PeerRatio(out["local_planner_fixed"], out["local_planner_fixed_ipopt"], "ipopt",
-                                            &info_ratio_ipopt);
+  out["local_planner_vs_ipopt"] =
+      PeerRatio(out["local_planner_fixed"], out["local_planner_fixed_ipopt"], "ipopt", &info_ratio_ipopt);
   {
     std::ofstream f(problems_path);
     f << problems << "\n";
@@ -305,15 +305,18 @@ std::map<std::string, rattle::BenchStats> RunLocal(const rattle_planner::LocalPl
       // A ratio only where the plain plan has information to compare with (numerically zero:
       // below a millionth of the prior's; JSON has no infinity either).
       const double negligible = 1e-6 / (scenario.robot.sigma(i) * scenario.robot.sigma(i));
-      if (d.fim_diag(i) > negligible) stats.extra[std::string("info_gain_ratio_final_") + names[i]] = c.fim_diag(i) / d.fim_diag(i);
+      if (d.fim_diag(i) > negligible)
+        stats.extra[std::string("info_gain_ratio_final_") + names[i]] = c.fim_diag(i) / d.fim_diag(i);
     }
     stats.extra["info_gain_ratio_start_m"] = a.fim_diag(0) / b.fim_diag(0);
     // For rotation about z alone d omega_z / d Izz = -omega_z / Izz, so F_zz ~ sum omega_z^2: no plan
     // under |omega| <= max_rate can beat the plain final-horizon plan by more than this factor.
     double plain_wz2 = 0.0;
-    for (std::size_t k = 1; k < d.states.size(); ++k) plain_wz2 += d.states[k](rattle::kOmega + 2) * d.states[k](rattle::kOmega + 2);
+    for (std::size_t k = 1; k < d.states.size(); ++k)
+      plain_wz2 += d.states[k](rattle::kOmega + 2) * d.states[k](rattle::kOmega + 2);
     if (plain_wz2 > 0.0) {
-      stats.extra["info_gain_bound_final_izz"] = settings.horizon_nodes * settings.max_rate * settings.max_rate / plain_wz2;
+      stats.extra["info_gain_bound_final_izz"] =
+          settings.horizon_nodes * settings.max_rate * settings.max_rate / plain_wz2;
     }
     stats.extra["start_end_error_informative_m"] = a.end_error;
     stats.extra["start_end_error_plain_m"] = b.end_error;
@@ -351,21 +354,25 @@ void RunGlobalBench(const rattle_planner::GlobalPlannerNodeSettings& global, int
 
 int main(int argc, char** argv) {
   if (argc != 6 && argc != 7) {
-    std::fprintf(stderr, "usage: rattle_planner_bench OUT.json SCENARIO.yaml PLANS GLOBAL_CONFIG.yaml LOCAL_CONFIG.yaml "
-                         "[LOCAL_REFERENCE.json]\n"
-                         "  (PLANS: global planner problems, 0 for the local planner alone; the configs are\n"
-                         "  rattle_planner's shipped config/global_planner.yaml, local_planner.yaml;\n"
-                         "  the local planner's fixed problems are written to OUT_local_problems.json and compared\n"
-                         "  with LOCAL_REFERENCE.json, a file of that form)\n");
+    std::fprintf(stderr,
+                 "usage: rattle_planner_bench OUT.json SCENARIO.yaml PLANS GLOBAL_CONFIG.yaml LOCAL_CONFIG.yaml "
+                 "[LOCAL_REFERENCE.json]\n"
+                 "  (PLANS: global planner problems, 0 for the local planner alone; the configs are\n"
+                 "  rattle_planner's shipped config/global_planner.yaml, local_planner.yaml;\n"
+                 "  the local planner's fixed problems are written to OUT_local_problems.json and compared\n"
+                 "  with LOCAL_REFERENCE.json, a file of that form)\n");
     return 2;
   }
   const int plans = std::atoi(argv[3]);
-  const auto global = rattle_planner::LoadGlobalPlannerNodeSettings(ConfigParams(argv[4], argv[2]), std::string(argv[4]) + ": ");
-  const auto local = rattle_planner::LoadLocalPlannerNodeSettings(ConfigParams(argv[5], argv[2]), std::string(argv[5]) + ": ");
+  const auto global =
+      rattle_planner::LoadGlobalPlannerNodeSettings(ConfigParams(argv[4], argv[2]), std::string(argv[4]) + ": ");
+  const auto local =
+      rattle_planner::LoadLocalPlannerNodeSettings(ConfigParams(argv[5], argv[2]), std::string(argv[5]) + ": ");
   std::map<std::string, rattle::BenchStats> results;
   if (plans > 0) RunGlobalBench(global, plans, &results);  // PLANS 0: the local planner only
   std::string problems_path = argv[1];
-  if (problems_path.size() > 5 && problems_path.substr(problems_path.size() - 5) == ".json") problems_path.resize(problems_path.size() - 5);
+  if (problems_path.size() > 5 && problems_path.substr(problems_path.size() - 5) == ".json")
+    problems_path.resize(problems_path.size() - 5);
   problems_path += "_local_problems.json";
   for (const auto& kv : RunLocal(local, global, problems_path, argc == 7 ? argv[6] : "")) results[kv.first] = kv.second;
   return rattle::WriteBenchJson(results, argv[1]) ? 0 : 1;

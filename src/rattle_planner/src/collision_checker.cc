@@ -125,8 +125,7 @@ double CollisionChecker::Clearance(const Eigen::Vector3d& p, double cutoff, int*
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     // The ellipsoid lies inside its bounding box and the robot inside its bounding sphere, so the
     // box distance less the robot's largest semi-axis bounds the clearance from below.
-    const Eigen::Vector3d outside =
-        ((p - obstacles_[i].center).cwiseAbs() - obstacles_[i].semi_axes).cwiseMax(0.0);
+    const Eigen::Vector3d outside = ((p - obstacles_[i].center).cwiseAbs() - obstacles_[i].semi_axes).cwiseMax(0.0);
     const double credit = EscapeCredit(i, p);
     const double bound = outside.norm() - robot_radius_bound_ + credit;
     if (bound >= best) continue;

@@ -11,13 +11,20 @@ namespace rattle_planner {
 
 const char* PhaseName(Phase phase) {
   switch (phase) {
-    case Phase::kIdle: return "IDLE";
-    case Phase::kGlobalPlanning: return "GLOBAL_PLANNING";
-    case Phase::kTracking: return "TRACKING";
-    case Phase::kReplanning: return "REPLANNING";
-    case Phase::kDone: return "DONE";
-    case Phase::kFault: return "FAULT";
-    case Phase::kStopping: return "STOPPING";
+    case Phase::kIdle:
+      return "IDLE";
+    case Phase::kGlobalPlanning:
+      return "GLOBAL_PLANNING";
+    case Phase::kTracking:
+      return "TRACKING";
+    case Phase::kReplanning:
+      return "REPLANNING";
+    case Phase::kDone:
+      return "DONE";
+    case Phase::kFault:
+      return "FAULT";
+    case Phase::kStopping:
+      return "STOPPING";
   }
   return "UNKNOWN";
 }
@@ -156,10 +163,10 @@ bool Coordinator::OnState(double t, const rattle::State& x) {
   if (phase_ != Phase::kTracking) return false;
   const double position_error = (x.segment<3>(rattle::kPos) - settings_.goal_position).norm();
   const double attitude_error = rattle::QuatAngleBetween(x.segment<4>(rattle::kQuat), settings_.goal_attitude);
-  const double inside = std::max(0.2 * settings_.position_tolerance,
-                                 settings_.position_tolerance - settings_.navigation_margin);
-  const double inside_attitude = std::max(0.2 * settings_.attitude_tolerance,
-                                          settings_.attitude_tolerance - settings_.attitude_navigation_margin);
+  const double inside =
+      std::max(0.2 * settings_.position_tolerance, settings_.position_tolerance - settings_.navigation_margin);
+  const double inside_attitude =
+      std::max(0.2 * settings_.attitude_tolerance, settings_.attitude_tolerance - settings_.attitude_navigation_margin);
   if (position_error <= inside && attitude_error <= inside_attitude &&
       x.segment<3>(rattle::kVel).norm() <= settings_.speed_tolerance &&
       x.segment<3>(rattle::kOmega).norm() <= settings_.rate_tolerance) {

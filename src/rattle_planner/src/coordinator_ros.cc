@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/topics.h"
 #include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/ros_params.h"
+#include "rattle_core/topics.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/planner_conversions.h"
 
@@ -22,7 +22,8 @@ constexpr char kNodeName[] = "coordinator";
 bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   nh_ = nh;
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  diag_timer_ =
+      nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   lockstep_.Start(nh, kNodeName, false);  // before the subscriptions (their callbacks may run at once)
   try {
     const CoordinatorNodeSettings s = LoadCoordinatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
@@ -143,9 +144,8 @@ bool CoordinatorRos::Tick(double t) {
     }
     // Deterministic mode: the simulator stands at this update (not answered); the others' answers to it
     // reach the recorder before the shutdown does, so every run's bag ends with the same messages.
-    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(rattle::FinalDrain(nh_)), [](const ros::WallTimerEvent&) {
-      ros::requestShutdown();
-    }, true);
+    shutdown_timer_ = nh_.createWallTimer(
+        ros::WallDuration(rattle::FinalDrain(nh_)), [](const ros::WallTimerEvent&) { ros::requestShutdown(); }, true);
     return true;
   }
   return false;

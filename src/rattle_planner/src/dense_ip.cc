@@ -10,11 +10,11 @@
 namespace rattle_planner {
 namespace {
 
-constexpr double kNoBound = 1e19;        // a bound at or beyond this is none (Ipopt's convention)
+constexpr double kNoBound = 1e19;  // a bound at or beyond this is none (Ipopt's convention)
 constexpr double kFractionToBoundary = 0.995;
-constexpr double kBoundPush = 1e-2;      // a start on a variable bound is moved this far inside (relative)
-constexpr double kSlackFloor = 1e-4;     // least start slack of a row, in the row's units
-constexpr double kMuInit = 0.1;          // start complementarity s_i y_i
+constexpr double kBoundPush = 1e-2;   // a start on a variable bound is moved this far inside (relative)
+constexpr double kSlackFloor = 1e-4;  // least start slack of a row, in the row's units
+constexpr double kMuInit = 0.1;       // start complementarity s_i y_i
 constexpr double kMuMin = 1e-11;
 constexpr double kGradientScale = 100.0;
 constexpr double kMuDualShare = 0.05;
@@ -23,7 +23,7 @@ constexpr double kArmijo = 1e-4;
 constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-5;  // the filter's margins (Ipopt's defaults)
 constexpr double kSwitchDelta = 1.0, kSwitchPhi = 2.3, kSwitchTheta = 1.1;
 constexpr int kBacktracks = 30;
-constexpr int kLineSearchFailures = 3;   // in a row, before giving up
+constexpr int kLineSearchFailures = 3;  // in a row, before giving up
 
 double ThreadCpuSeconds() {
   timespec t{};
@@ -35,13 +35,20 @@ double ThreadCpuSeconds() {
 
 const char* DenseIpStatusName(DenseIpStatus status) {
   switch (status) {
-    case DenseIpStatus::kSolved: return "Solve_Succeeded";
-    case DenseIpStatus::kAcceptable: return "Solved_To_Acceptable_Level";
-    case DenseIpStatus::kMaxIterations: return "Maximum_Iterations_Exceeded";
-    case DenseIpStatus::kTimeLimit: return "Maximum_CpuTime_Exceeded";
-    case DenseIpStatus::kLineSearchFailed: return "Line_Search_Failed";
-    case DenseIpStatus::kNumericalFailure: return "Numerical_Failure";
-    case DenseIpStatus::kInvalidProblem: return "Invalid_Problem_Definition";
+    case DenseIpStatus::kSolved:
+      return "Solve_Succeeded";
+    case DenseIpStatus::kAcceptable:
+      return "Solved_To_Acceptable_Level";
+    case DenseIpStatus::kMaxIterations:
+      return "Maximum_Iterations_Exceeded";
+    case DenseIpStatus::kTimeLimit:
+      return "Maximum_CpuTime_Exceeded";
+    case DenseIpStatus::kLineSearchFailed:
+      return "Line_Search_Failed";
+    case DenseIpStatus::kNumericalFailure:
+      return "Numerical_Failure";
+    case DenseIpStatus::kInvalidProblem:
+      return "Invalid_Problem_Definition";
   }
   return "unknown";
 }
@@ -249,7 +256,8 @@ DenseIpResult DenseIpSolver::Solve(SmallNlp* nlp, const Eigen::VectorXd& x0) {
     if (iter > 0) {
       const bool small_change =
           std::abs(f - previous_f) / std::max(obj_scale_, std::abs(f)) <= o_.acceptable_objective_change;
-      acceptable_count = (feasible && small_change && compl_max <= o_.acceptable_complementarity) ? acceptable_count + 1 : 0;
+      acceptable_count =
+          (feasible && small_change && compl_max <= o_.acceptable_complementarity) ? acceptable_count + 1 : 0;
     }
     if (o_.print && iter == 0) std::printf("ip start: %d variables, %d rows, %d inequalities\n", n_, m_, p_);
     if (o_.print) {

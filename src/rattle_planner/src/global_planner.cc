@@ -61,13 +61,20 @@ void QuietOmpl() {
 
 const char* GlobalPlanStatusName(GlobalPlanStatus status) {
   switch (status) {
-    case GlobalPlanStatus::kSuccess: return "success";
-    case GlobalPlanStatus::kInvalidInput: return "invalid input";
-    case GlobalPlanStatus::kStartOutOfBounds: return "start outside bounds";
-    case GlobalPlanStatus::kStartInCollision: return "start in collision";
-    case GlobalPlanStatus::kGoalOutOfBounds: return "goal outside bounds";
-    case GlobalPlanStatus::kGoalInCollision: return "goal in collision";
-    case GlobalPlanStatus::kTimeout: return "no plan within the limit";
+    case GlobalPlanStatus::kSuccess:
+      return "success";
+    case GlobalPlanStatus::kInvalidInput:
+      return "invalid input";
+    case GlobalPlanStatus::kStartOutOfBounds:
+      return "start outside bounds";
+    case GlobalPlanStatus::kStartInCollision:
+      return "start in collision";
+    case GlobalPlanStatus::kGoalOutOfBounds:
+      return "goal outside bounds";
+    case GlobalPlanStatus::kGoalInCollision:
+      return "goal in collision";
+    case GlobalPlanStatus::kTimeout:
+      return "no plan within the limit";
   }
   return "unknown";
 }
@@ -173,7 +180,8 @@ std::vector<std::string> GlobalPlanner::SetEscape(const GlobalProblem& problem, 
     // corridor draw 327, a crew member appearing ahead of a robot at speed, was refused as a narrow
     // passage): the margin near the start is half the clearance kept while braking.
     double kept = c;
-    for (int k = 1; k <= kBrakingSamples; ++k) kept = std::min(kept, probe.Clearance(braking(t_stop * k / kBrakingSamples)));
+    for (int k = 1; k <= kBrakingSamples; ++k)
+      kept = std::min(kept, probe.Clearance(braking(t_stop * k / kBrakingSamples)));
     if (kept < need) {
       escape.start_margin[j] = 0.5 * std::max(kept, 0.0);
       names.push_back(problem.obstacles[j].name);
@@ -210,8 +218,8 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
 
   const std::vector<Eigen::Vector3d> primitives = settings_.PrimitiveForces();
   const unsigned int seed = problem.seed;
-  auto space = std::make_shared<detail::PlannerStateSpace>(problem.bounds, settings_.max_speed,
-                                                           settings_.velocity_weight);
+  auto space =
+      std::make_shared<detail::PlannerStateSpace>(problem.bounds, settings_.max_speed, settings_.velocity_weight);
   const rattle::Bounds bounds = problem.bounds;
   const double max_speed = settings_.max_speed;
   space->setStateSamplerAllocator([bounds, max_speed, seed](const ob::StateSpace* s) {
@@ -238,14 +246,15 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   const GlobalPlannerSettings* settings = &settings_;
   const double mass = problem.mass;
   if (settings_.algorithm == GlobalAlgorithm::kRrt) {
-    si->setDirectedControlSamplerAllocator([settings, &primitives, bounds, mass, &checker, seed](
-                                               const oc::SpaceInformation* s) {
-      return std::make_shared<detail::PrimitiveSteer>(s, settings, &primitives, bounds, mass, &checker,
-                                                      seed * 15485863u + 5u);
-    });
+    si->setDirectedControlSamplerAllocator(
+        [settings, &primitives, bounds, mass, &checker, seed](const oc::SpaceInformation* s) {
+          return std::make_shared<detail::PrimitiveSteer>(s, settings, &primitives, bounds, mass, &checker,
+                                                          seed * 15485863u + 5u);
+        });
   }
   if (settings_.algorithm == GlobalAlgorithm::kKpiece) {
-    space->registerDefaultProjection(std::make_shared<detail::PositionProjection>(space.get(), settings_.kpiece_cell_size));
+    space->registerDefaultProjection(
+        std::make_shared<detail::PositionProjection>(space.get(), settings_.kpiece_cell_size));
   }
   si->setup();
 
@@ -253,8 +262,8 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   ob::ScopedState<> start(space);
   FromVector(problem.start, start.get());
   pdef->addStartState(start);
-  auto goal = std::make_shared<detail::PositionGoal>(si, problem.goal, settings_.goal_tolerance,
-                                                     seed * 2654435761u + 7u);
+  auto goal =
+      std::make_shared<detail::PositionGoal>(si, problem.goal, settings_.goal_tolerance, seed * 2654435761u + 7u);
   pdef->setGoal(goal);
 
   ob::PlannerPtr planner;
@@ -285,9 +294,8 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
   // Evaluated once per planner iteration: stops when a tree state first reaches the goal region,
   // at the iteration cap or at the wall-clock limit (SST would otherwise keep improving its
   // solution until the limit).
-  ob::PlannerTerminationCondition ptc([&] {
-    return ++iterations > max_iterations || goal->reached() || elapsed() > time_limit;
-  });
+  ob::PlannerTerminationCondition ptc(
+      [&] { return ++iterations > max_iterations || goal->reached() || elapsed() > time_limit; });
   planner->solve(ptc);
   result.iterations = std::min(iterations, max_iterations);
 
@@ -305,9 +313,9 @@ GlobalPlanResult GlobalPlanner::Plan(const GlobalProblem& problem, bool keep_tre
 
   if (!pdef->hasExactSolution()) {
     result.status = GlobalPlanStatus::kTimeout;
-    result.reason = Format("no plan within %.2f s / %.0f iterations", time_limit, max_iterations) +
-                    Format(" (%.0f iterations, tree of %.0f states, %.3f s)", result.iterations, result.tree_size,
-                           elapsed());
+    result.reason =
+        Format("no plan within %.2f s / %.0f iterations", time_limit, max_iterations) +
+        Format(" (%.0f iterations, tree of %.0f states, %.3f s)", result.iterations, result.tree_size, elapsed());
     result.solve_time_s = elapsed();
     return result;
   }

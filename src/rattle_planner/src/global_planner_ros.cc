@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "rattle_core/ros_params.h"
 #include "rattle_core/fault_table.h"
+#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/planner_conversions.h"
 
@@ -60,7 +60,8 @@ GlobalPlannerRos::~GlobalPlannerRos() {
 
 bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  diag_timer_ =
+      nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   lockstep_.Start(nh, "global_planner", false);  // ready once subscribed (end of Initialize)
   try {
     settings_ = LoadGlobalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
@@ -356,12 +357,23 @@ bool GlobalPlannerRos::OnReplan(std_srvs::Trigger::Request&, std_srvs::Trigger::
 
 void GlobalPlannerRos::Request(ReplanTrigger trigger, const std::string& detail) {
   switch (trigger) {
-    case ReplanTrigger::kObstacles: ++triggers_obstacles_; break;
-    case ReplanTrigger::kMass: ++triggers_mass_; break;
-    case ReplanTrigger::kRequest: ++triggers_request_; break;
-    case ReplanTrigger::kStall: ++triggers_stall_; break;
-    case ReplanTrigger::kTube: ++triggers_tube_; break;
-    default: break;
+    case ReplanTrigger::kObstacles:
+      ++triggers_obstacles_;
+      break;
+    case ReplanTrigger::kMass:
+      ++triggers_mass_;
+      break;
+    case ReplanTrigger::kRequest:
+      ++triggers_request_;
+      break;
+    case ReplanTrigger::kStall:
+      ++triggers_stall_;
+      break;
+    case ReplanTrigger::kTube:
+      ++triggers_tube_;
+      break;
+    default:
+      break;
   }
   // Requests arriving while one is pending are served together, from the latest state.
   if (pending_ == ReplanTrigger::kNone || trigger == ReplanTrigger::kObstacles) {
@@ -437,7 +449,8 @@ void GlobalPlannerRos::Worker() {
       ROS_WARN_STREAM("rattle_planner: " << buf);
     };
     int made = 0;
-    const GlobalPlanResult result = PlanWithRetries(*planner_, problem, settings_.retry, settings_.publish_tree, on_retry, &made);
+    const GlobalPlanResult result =
+        PlanWithRetries(*planner_, problem, settings_.retry, settings_.publish_tree, on_retry, &made);
     // No route with the clearance the tube needs: is there one with less (the tube is what closes it)?
     // Margins from the tube's down to none, largest first; the first that plans bounds the route's room.
     // First the clearance once the mass is known (the tube's floor): a route there means waiting for the
@@ -453,9 +466,9 @@ void GlobalPlannerRos::Worker() {
     // (Checked before any search, so whether the start escapes does not matter: fresh passage draw 384, a
     // crew member appearing 0.102 m from the goal, the robot near it.)
     const bool escape_failed = result.status == GlobalPlanStatus::kTimeout && !result.escaping.empty();
-    const bool narrow = (result.status == GlobalPlanStatus::kTimeout && !escape_failed) ||
-                        (result.status == GlobalPlanStatus::kGoalInCollision &&
-                         GoalClear(problem, settings_.planner.robot_semi_axes));
+    const bool narrow =
+        (result.status == GlobalPlanStatus::kTimeout && !escape_failed) ||
+        (result.status == GlobalPlanStatus::kGoalInCollision && GoalClear(problem, settings_.planner.robot_semi_axes));
     if (!result.ok() && have_tube && narrow) {
       const double none = clearance_.local_margin + clearance_.slack;
       const double floor = std::min(clearance_.FloorMargin(tube), problem.margin);
@@ -637,8 +650,8 @@ void GlobalPlannerRos::PublishDiagnostics() {
   status.name = "rattle_planner/global";
   status.hardware_id = "rattle";
   std::lock_guard<std::mutex> lock(mutex_);
-  status.level = attempts_ == 0 || last_ok_ ? diagnostic_msgs::DiagnosticStatus::OK
-                                            : diagnostic_msgs::DiagnosticStatus::ERROR;
+  status.level =
+      attempts_ == 0 || last_ok_ ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::ERROR;
   status.message = attempts_ == 0 ? (have_state_ ? "planning" : "waiting for gnc/ekf") : last_result_;
   using rattle::KeyValue;
   status.values = {KeyValue("plans", plan_id_),

@@ -91,10 +91,14 @@ GlobalAlgorithm ParseGlobalAlgorithm(const std::string& name) {
 
 const char* GlobalAlgorithmName(GlobalAlgorithm algorithm) {
   switch (algorithm) {
-    case GlobalAlgorithm::kRrt: return "rrt";
-    case GlobalAlgorithm::kSst: return "sst";
-    case GlobalAlgorithm::kKpiece: return "kpiece";
-    case GlobalAlgorithm::kControlRrt: return "control_rrt";
+    case GlobalAlgorithm::kRrt:
+      return "rrt";
+    case GlobalAlgorithm::kSst:
+      return "sst";
+    case GlobalAlgorithm::kKpiece:
+      return "kpiece";
+    case GlobalAlgorithm::kControlRrt:
+      return "control_rrt";
   }
   return "unknown";
 }

@@ -1,9 +1,8 @@
 #pragma once
 // Ipopt's TNLP interface over a LocalNlpPart (private header).
 
-#include <IpTNLP.hpp>
-
 #include <Eigen/Core>
+#include <IpTNLP.hpp>
 
 #include "rattle_planner/local_nlp_part.h"
 
@@ -28,8 +27,8 @@ class IpoptAdapter final : public Ipopt::TNLP {
               const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* i_row,
               Ipopt::Index* j_col, Ipopt::Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
-                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g,
-                         const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   const Eigen::VectorXd& solution() const { return x_; }  // the part's variables

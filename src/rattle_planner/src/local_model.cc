@@ -28,7 +28,7 @@ void RotationalTangent(const RotVec<double>& z, const Eigen::Vector3d& inertia, 
       -qy, qx, qw,     //
       -qx, -qy, -qz;
   fqw *= 0.5;
-  Eigen::Matrix3d a;  // d omega' / d omega
+  Eigen::Matrix3d a;             // d omega' / d omega
   a << 0.0, -c0 * wz, -c0 * wy,  //
       -c1 * wz, 0.0, -c1 * wx,   //
       -c2 * wy, -c2 * wx, 0.0;
@@ -75,7 +75,8 @@ void RotationalTangent(const RotVec<double>& z, const Eigen::Vector3d& inertia, 
 
 }  // namespace
 
-void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a, Eigen::Matrix<double, kZ, kU>* b) {
+void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a,
+                                Eigen::Matrix<double, kZ, kU>* b) {
   a->setZero();
   b->setZero();
   for (int i = 0; i < 3; ++i) {

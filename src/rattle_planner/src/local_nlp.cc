@@ -1,7 +1,6 @@
 #include "rattle_planner/local_nlp.h"
 
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +8,7 @@
 namespace rattle_planner {
 namespace {
 
-constexpr double kInf = 1e20;  // Ipopt's infinity
+constexpr double kInf = 1e20;                  // Ipopt's infinity
 constexpr double kPaperRegularisation = 1e-6;  // info_form "paper": share of the estimate's information kept
 
 // The signed distance from r to the ellipsoid, and its gradient: the unit vector from the nearest surface
@@ -103,9 +102,8 @@ LocalNlp::LocalNlp(const LocalPlannerSettings& settings, const LocalProblem& pro
   // constraints on their forces, the rate constraint on their torques.
   std::size_t nonzeros = 0;
   for (int k = 1; k <= n_; ++k) {
-    nonzeros += static_cast<std::size_t>(k) *
-                (3 * (node_obstacles_[k].size() + 2 + node_rest_obstacles_[k].size()) + node_axes_[k].size() +
-                 node_rest_axes_[k].size());
+    nonzeros += static_cast<std::size_t>(k) * (3 * (node_obstacles_[k].size() + 2 + node_rest_obstacles_[k].size()) +
+                                               node_axes_[k].size() + node_rest_axes_[k].size());
   }
   jac_rows_.reserve(nonzeros);
   jac_cols_.reserve(nonzeros);
@@ -350,9 +348,8 @@ double LocalNlp::StageCost(int k, const ZVec<double>& z, ZVec<double>* grad) con
   const Eigen::Vector4d q = z.segment<4>(kZq);
   const double dot = q.dot(p_.ref_attitude);
   const Eigen::Vector3d w = z.segment<3>(kZw);
-  const double cost =
-      weight * (s_.q_pos * dr.squaredNorm() + s_.q_vel * dv.squaredNorm() + s_.q_att * 4.0 * (1.0 - dot * dot) +
-                s_.q_rate * w.squaredNorm());
+  const double cost = weight * (s_.q_pos * dr.squaredNorm() + s_.q_vel * dv.squaredNorm() +
+                                s_.q_att * 4.0 * (1.0 - dot * dot) + s_.q_rate * w.squaredNorm());
   if (grad) {
     grad->setZero();
     grad->segment<3>(kZr) = weight * 2.0 * s_.q_pos * dr;
@@ -409,14 +406,16 @@ double LocalNlp::ObjectiveAndGradient(const Eigen::VectorXd& x, Eigen::VectorXd*
 void LocalNlp::RaiseFloorsTo(const Eigen::VectorXd& x) { FloorsFrom(x, true); }
 
 bool LocalNlp::FloorsFrom(const Eigen::VectorXd& x, bool only_if_better) {
-  constexpr double kSlack = 2e-3;  // [m]
+  constexpr double kSlack = 2e-3;                               // [m]
   if (only_if_better && !(witness_worst_ < 0.0)) return false;  // nothing relaxed
   Eigen::VectorXd g;
   Constraints(x, &g);
   if (!g.allFinite()) return false;
   // At the last node a row at 0 also needs the stopping distance from the terminal speed (ConstraintBounds).
   const double stop = s_.terminal_speed * s_.terminal_speed / (2.0 * s_.force_max / mass_);
-  const auto kept = [&](int k, std::size_t c) { return g(node_row_[k] + static_cast<int>(c)) - (k == n_ ? stop : 0.0); };
+  const auto kept = [&](int k, std::size_t c) {
+    return g(node_row_[k] + static_cast<int>(c)) - (k == n_ ? stop : 0.0);
+  };
   double worst = kInf;
   for (int k = 1; k <= n_; ++k) {
     for (std::size_t c = 0; c < node_obstacles_[k].size(); ++c) worst = std::min(worst, kept(k, c));
@@ -510,14 +509,15 @@ Eigen::VectorXd LocalNlp::WithinStoppingRows(const Eigen::VectorXd& x) {
   // Only the forces move (the rows depend on nothing else), and no further from the other rows than x.
   const auto blend = [&](double t) {
     Eigen::VectorXd y = target;
-    for (int k = 0; k < n_; ++k) y.segment<3>(kU * k) = anchor.segment<3>(kU * k) + t * (target.segment<3>(kU * k) - anchor.segment<3>(kU * k));
+    for (int k = 0; k < n_; ++k)
+      y.segment<3>(kU * k) = anchor.segment<3>(kU * k) + t * (target.segment<3>(kU * k) - anchor.segment<3>(kU * k));
     return y;
   };
   const auto keeps = [&](double t) {
     violations(blend(t), &rest, &other);
     return !(rest > 0.0) && !(other > other_target + 1e-9);
   };
-  if (!keeps(0.0)) return x;  // braking itself breaks a row x keeps: leave the start to the solver
+  if (!keeps(0.0)) return x;     // braking itself breaks a row x keeps: leave the start to the solver
   double low = 0.0, high = 1.0;  // keeps(low), !keeps(high)
   for (int i = 0; i < 12; ++i) {
     const double mid = 0.5 * (low + high);
@@ -547,7 +547,8 @@ void LocalNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g) {
     }
     (*g)(row0 + n_obs) = z_[k].segment<3>(kZv).squaredNorm() - s_.max_speed * s_.max_speed;
     (*g)(row0 + n_obs + 1) = z_[k].segment<3>(kZw).squaredNorm() - s_.max_rate * s_.max_rate;
-    for (std::size_t a = 0; a < node_axes_[k].size(); ++a) (*g)(row0 + n_obs + 2 + static_cast<int>(a)) = r(node_axes_[k][a]);
+    for (std::size_t a = 0; a < node_axes_[k].size(); ++a)
+      (*g)(row0 + n_obs + 2 + static_cast<int>(a)) = r(node_axes_[k][a]);
     if (node_rest_obstacles_[k].empty() && node_rest_axes_[k].empty()) continue;
     const Eigen::Vector3d rest = RestPoint(r, z_[k].segment<3>(kZv));
     int row = RestRow(k);
@@ -654,11 +655,13 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
         coeff_(j / hold) += (k - j - 0.5) * dt * dt / mass_;
         ones_(j / hold) += 1.0;
       }
-      h_trans_.topLeftCorner(blocks, blocks).selfadjointView<Eigen::Lower>().rankUpdate(
-          coeff_.head(blocks), obj_factor * 2.0 * w * s_.q_pos);
+      h_trans_.topLeftCorner(blocks, blocks)
+          .selfadjointView<Eigen::Lower>()
+          .rankUpdate(coeff_.head(blocks), obj_factor * 2.0 * w * s_.q_pos);
       const double diag_coeff = obj_factor * 2.0 * w * s_.q_vel + lambda(row0 + n_obs) * 2.0;
-      h_trans_.topLeftCorner(blocks, blocks).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(blocks),
-                                                                                        diag_coeff * dv * dv);
+      h_trans_.topLeftCorner(blocks, blocks)
+          .selfadjointView<Eigen::Lower>()
+          .rankUpdate(ones_.head(blocks), diag_coeff * dv * dv);
       for (int b = 0; b < blocks; ++b) {
         for (int i = 0; i < 3; ++i) {
           d_fim_m_(3 * b + i) += cm * 2.0 * z_[k](kZpv + i) * (-dt / (mass_ * mass_)) * fs * ones_(b);
@@ -679,8 +682,10 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
         for (int i = 0; i < 3; ++i) {
           const double curvature = weight(i) * ((v(i) > 0.0) - (v(i) < 0.0)) / heavy_accel_;
           if (curvature <= 0.0) continue;
-          h_rest_[i].topLeftCorner(blocks, blocks).selfadjointView<Eigen::Lower>().rankUpdate(ones_.head(blocks),
-                                                                                            curvature * dv * dv);
+          h_rest_[i]
+              .topLeftCorner(blocks, blocks)
+              .selfadjointView<Eigen::Lower>()
+              .rankUpdate(ones_.head(blocks), curvature * dv * dv);
         }
       }
     }
@@ -707,8 +712,9 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
       jac_rot_.block<3, 3>(3 * b, 0) = (std::sqrt(wa) * ts) * att.lazyProduct(rot_sens_[b].topRows<4>()).transpose();
       jac_rot_.block<3, 3>(3 * b, 3) = (std::sqrt(ww) * ts) * rot_sens_[b].middleRows<3>(4).transpose();
     }
-    h_rot_.topLeftCorner(3 * blocks, 3 * blocks).selfadjointView<Eigen::Lower>().rankUpdate(jac_rot_.topRows(3 * blocks),
-                                                                                            1.0);
+    h_rot_.topLeftCorner(3 * blocks, 3 * blocks)
+        .selfadjointView<Eigen::Lower>()
+        .rankUpdate(jac_rot_.topRows(3 * blocks), 1.0);
   }
   for (int j = 0; j < nb; ++j) {
     for (int jj = 0; jj <= j; ++jj) {
@@ -741,7 +747,8 @@ void LocalNlp::HessianValues(const Eigen::VectorXd& x, double obj_factor, const 
     const Eigen::Matrix3d bw = inv * w.tail<3>().asDiagonal() * inv;
     u_.resize(3 * nb);
     for (int a = 0; a < 3 * nb && torques_active_; ++a) {
-      u_[a] = obj_factor * (inv.lazyProduct(d_fim_i_[a]).lazyProduct(bw) + bw.lazyProduct(d_fim_i_[a]).lazyProduct(inv));
+      u_[a] =
+          obj_factor * (inv.lazyProduct(d_fim_i_[a]).lazyProduct(bw) + bw.lazyProduct(d_fim_i_[a]).lazyProduct(inv));
     }
     for (int a = 0; a < 3 * nb && torques_active_; ++a) {
       for (int b = 0; b <= a; ++b) {

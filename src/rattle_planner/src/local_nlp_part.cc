@@ -1,13 +1,17 @@
 #include "rattle_planner/local_nlp_part.h"
 
 #include <algorithm>
-#include <vector>
 #include <utility>
+#include <vector>
 
 namespace rattle_planner {
 
 LocalNlpPart::LocalNlpPart(LocalNlp* nlp, const Eigen::VectorXd& x0, NlpPart part, int hold)
-    : nlp_(nlp), hold_(std::max(1, hold)), x0_(x0), x_full_(x0), lambda_full_(Eigen::VectorXd::Zero(nlp->num_constraints())) {
+    : nlp_(nlp),
+      hold_(std::max(1, hold)),
+      x0_(x0),
+      x_full_(x0),
+      lambda_full_(Eigen::VectorXd::Zero(nlp->num_constraints())) {
   nlp->SetActive(part != NlpPart::kTorques, part != NlpPart::kForces);
   hold = hold_;
   // Variable v = kU k + i (node k, axis i) is a force for i < 3. The part's variable of v: its block of

@@ -2,7 +2,6 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,8 +9,8 @@
 
 #include "ipopt_adapter.h"
 #include "rattle_core/quaternion.h"
-#include "rattle_planner/global_planner_settings.h"
 #include "rattle_planner/dense_ip.h"
+#include "rattle_planner/global_planner_settings.h"
 #include "rattle_planner/local_nlp.h"
 #include "rattle_planner/local_nlp_part.h"
 
@@ -21,26 +20,42 @@ namespace {
 // Asked of Ipopt, in the rows' units: metres for the obstacles and bounds, (m/s)^2 for the speed rows, where
 // 1e-8 is 1e-7 m/s at 0.05 m/s.
 constexpr double kFeasibilityTolerance = 1e-8;
-constexpr double kAcceptViolation = 1e-5;       // accepted from it (rounding at the tolerance)
+constexpr double kAcceptViolation = 1e-5;  // accepted from it (rounding at the tolerance)
 
 const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    default: return "Ipopt_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    default:
+      return "Ipopt_Error";
   }
 }
 
@@ -69,11 +84,16 @@ std::string CheckProblem(const LocalProblem& p, int n) {
 
 const char* LocalPlanStatusName(LocalPlanStatus status) {
   switch (status) {
-    case LocalPlanStatus::kSolved: return "solved";
-    case LocalPlanStatus::kFallbackNonInformative: return "fallback: non-informative plan";
-    case LocalPlanStatus::kFallbackPrevious: return "fallback: previous plan";
-    case LocalPlanStatus::kFallbackBrake: return "fallback: brake";
-    case LocalPlanStatus::kInvalidInput: return "invalid input";
+    case LocalPlanStatus::kSolved:
+      return "solved";
+    case LocalPlanStatus::kFallbackNonInformative:
+      return "fallback: non-informative plan";
+    case LocalPlanStatus::kFallbackPrevious:
+      return "fallback: previous plan";
+    case LocalPlanStatus::kFallbackBrake:
+      return "fallback: brake";
+    case LocalPlanStatus::kInvalidInput:
+      return "invalid input";
   }
   return "unknown";
 }
@@ -99,12 +119,12 @@ LocalPlanResult LocalPlanner::Rollout(const LocalProblem& problem, const std::ve
     s.segment<3>(rattle::kVel) = z.segment<3>(kZv);
     s.segment<4>(rattle::kQuat) = z.segment<4>(kZq);
     s.segment<3>(rattle::kOmega) = z.segment<3>(kZw);
-    r.min_clearance = std::min(r.min_clearance, rattle::MinSphereDistance(problem.obstacles, z.segment<3>(kZr),
-                                                                          settings_.robot_radius));
+    r.min_clearance = std::min(r.min_clearance,
+                               rattle::MinSphereDistance(problem.obstacles, z.segment<3>(kZr), settings_.robot_radius));
   }
   for (int k = 0; k < n; ++k) {
-    r.wrenches[k].head<3>() = rattle::QuatToRotation(r.states[k].segment<4>(rattle::kQuat)).transpose() *
-                              r.inputs[k].head<3>();
+    r.wrenches[k].head<3>() =
+        rattle::QuatToRotation(r.states[k].segment<4>(rattle::kQuat)).transpose() * r.inputs[k].head<3>();
     r.wrenches[k].tail<3>() = r.inputs[k].tail<3>();
   }
   r.end_error = (r.states[n].segment<3>(rattle::kPos) - problem.ref_position[n]).norm();
@@ -132,7 +152,8 @@ std::vector<rattle::Input> LocalPlanner::BrakeInputs(const LocalProblem& problem
   z.segment<3>(kZw) = problem.x0.segment<3>(rattle::kOmega);
   for (int k = 0; k < n; ++k) {
     // Cancel the velocity and the rate as fast as the limits allow, then hold.
-    const Eigen::Vector3d f = (-m * z.segment<3>(kZv) / settings_.dt).cwiseMax(-settings_.force_max).cwiseMin(settings_.force_max);
+    const Eigen::Vector3d f =
+        (-m * z.segment<3>(kZv) / settings_.dt).cwiseMax(-settings_.force_max).cwiseMin(settings_.force_max);
     const Eigen::Vector3d t = (-inertia.cwiseProduct(z.segment<3>(kZw)) / settings_.dt)
                                   .cwiseMax(-settings_.torque_max)
                                   .cwiseMin(settings_.torque_max);
@@ -187,8 +208,7 @@ std::vector<rattle::Input> LocalPlanner::WarmStart(const LocalProblem& problem) 
   return guess;
 }
 
-LocalPlanner::PartSolve LocalPlanner::SolveWithIpopt(LocalNlpPart* part, int max_iterations,
-                                                     double time_limit) const {
+LocalPlanner::PartSolve LocalPlanner::SolveWithIpopt(LocalNlpPart* part, int max_iterations, double time_limit) const {
   Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(part);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", settings_.solver_print_level);
@@ -357,8 +377,8 @@ LocalPlanResult LocalPlanner::Plan(const LocalProblem& problem) const {
   result = Rollout(problem, BrakeInputs(problem));
   result.status = LocalPlanStatus::kFallbackBrake;
   result.reason = failure + (RolloutSafe(problem, result) ? "; braking to rest"
-                                                           : "; braking to rest (NOT clear: leaves the bounds or "
-                                                             "touches an obstacle)");
+                                                          : "; braking to rest (NOT clear: leaves the bounds or "
+                                                            "touches an obstacle)");
   return fallback(result);
 }
 

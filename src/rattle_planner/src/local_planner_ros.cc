@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "rattle_core/ros_params.h"
 #include "rattle_core/fault_table.h"
+#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/clearance_model.h"
 #include "rattle_planner/local_reference.h"
@@ -35,7 +35,8 @@ LocalPlannerRos::~LocalPlannerRos() {
 
 bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* error) {
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
+  diag_timer_ =
+      nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   lockstep_.Start(nh, kNodeName, false);  // ready once subscribed (end of Initialize)
   try {
     settings_ = LoadLocalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
@@ -151,7 +152,7 @@ void LocalPlannerRos::RequestForEstimate(double mass, bool model_change, double 
   }
   request_reason_ = why;
   requested_ = true;
-  plan_now_ = true;  // from where the robot is: the plan in force was made for the other mass
+  plan_now_ = true;          // from where the robot is: the plan in force was made for the other mass
   mass_replan_.OnFailed(t);  // the interval counts from this request
 }
 
@@ -204,13 +205,13 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
   // (ClearanceModel's MovedPerceivedNear). Between periods the relief would not hold (iss_replan flew 4.4
   // cm inside an astronaut's margin as its report wandered toward a 12 s old plan).
   if (!have_state_ || previous_states_.empty()) return;
-  const double reach = settings_.planner.obstacle_margin + applied_tube_.margin +
-                       settings_.planner.max_speed * settings_.replan_period;
+  const double reach =
+      settings_.planner.obstacle_margin + applied_tube_.margin + settings_.planner.max_speed * settings_.replan_period;
   // An obstacle that appeared within reach (a crew member): plan again at once, from the current state, not
   // plan_lead ahead on a plan made without it (fresh passage draw 433: a crew member appearing 0.125 m ahead
   // of a robot closing at 3.6 cm/s; flying 3 s more of the old plan first, the braking came too late).
-  const int appeared = AppearedNear(plan_obstacles_, obstacles_, state_.head<3>(), settings_.scenario.robot.radius,
-                                    reach);
+  const int appeared =
+      AppearedNear(plan_obstacles_, obstacles_, state_.head<3>(), settings_.scenario.robot.radius, reach);
   if (appeared >= 0) {
     plan_now_ = true;
     if (!requested_) {
@@ -220,8 +221,8 @@ void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
     return;
   }
   if (!settings_.replan_on_redetection || requested_) return;
-  const int moved = MovedPerceivedNear(plan_obstacles_, obstacles_, state_.head<3>(),
-                                       settings_.scenario.robot.radius, reach, ClearanceModel().replan_shift);
+  const int moved = MovedPerceivedNear(plan_obstacles_, obstacles_, state_.head<3>(), settings_.scenario.robot.radius,
+                                       reach, ClearanceModel().replan_shift);
   if (moved < 0) return;
   requested_ = true;
   request_reason_ = obstacles_[static_cast<std::size_t>(moved)].name + " re-detected";
@@ -300,17 +301,17 @@ void LocalPlannerRos::Worker() {
         tube_ = applied_tube_;
       }
     }
-    const PlanStart start = ChoosePlanStart(previous_states_, previous_stamp_.toSec(), settings_.planner.dt,
-                                            state_stamp_.toSec(), state_, plan_now_ ? 0.0 : settings_.plan_lead,
-                                            settings_.max_deviation);
+    const PlanStart start =
+        ChoosePlanStart(previous_states_, previous_stamp_.toSec(), settings_.planner.dt, state_stamp_.toSec(), state_,
+                        plan_now_ ? 0.0 : settings_.plan_lead, settings_.max_deviation);
     plan_now_ = false;
     const ros::Time stamp(start.t0);
     // The reference starts at most reference_lead ahead of where the plan's start is on the global plan
     // (searched forward from the last plan's: the robot does not go back along it), at most at the clock's
     // time on it.
     const double clock = (stamp - global_stamp_).toSec();
-    global_progress_ = PlanProgress(global_, start.x0.segment<3>(rattle::kPos), global_progress_, clock,
-                                    0.5 * settings_.planner.dt);
+    global_progress_ =
+        PlanProgress(global_, start.x0.segment<3>(rattle::kPos), global_progress_, clock, 0.5 * settings_.planner.dt);
     const double t_from = std::max(global_progress_, std::min(clock, global_progress_ + settings_.reference_lead));
     const InfoWeights weights = settings_.info_aware ? CovarWeight(sigma_, settings_.weights) : InfoWeights();
     LocalProblem problem = MakeLocalProblem(planner_->settings(), settings_.scenario, global_, t_from, start.x0, theta_,
@@ -394,7 +395,8 @@ void LocalPlannerRos::Worker() {
     }
     if (!result.ok()) {
       ++invalid_;
-      std::snprintf(buf, sizeof(buf), "no local plan (%s): %s%s", why.c_str(), result.reason.c_str(), retry_note.c_str());
+      std::snprintf(buf, sizeof(buf), "no local plan (%s): %s%s", why.c_str(), result.reason.c_str(),
+                    retry_note.c_str());
       last_result_ = buf;
       const std::string fault = fault_now ? FailureStreakReason() : std::string();
       lock.unlock();
@@ -438,7 +440,7 @@ void LocalPlannerRos::Worker() {
     rattle_msgs::Plan msg;
     LocalPlanToMsg(result, settings_.planner.dt, stamp, id, &msg);
     pub_plan_.publish(msg);  // the fallback (braking, or the previous remainder) is flown in any case
-    PublishStatus(!fault.empty()      ? rattle_msgs::Status::FAULT
+    PublishStatus(!fault.empty()    ? rattle_msgs::Status::FAULT
                   : result.fallback ? rattle_msgs::Status::REPLANNING
                                     : rattle_msgs::Status::TRACKING,
                   fault.empty() ? last_result_ : fault);

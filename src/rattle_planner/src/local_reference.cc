@@ -25,8 +25,7 @@ void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3
   }
 }
 
-double PlanProgress(const GlobalPlan& plan, const Eigen::Vector3d& position, double t_lo, double t_hi,
-                    double step) {
+double PlanProgress(const GlobalPlan& plan, const Eigen::Vector3d& position, double t_lo, double t_hi, double step) {
   if (plan.waypoints.empty()) return t_lo;
   t_lo = std::max(0.0, std::min(t_lo, plan.Duration()));
   t_hi = std::max(t_lo, std::min(t_hi, plan.Duration()));
@@ -90,8 +89,8 @@ LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle
   // that horizon instead left the 90 deg yaw to the end: 30 s longer runs.)
   const bool reaches_plan_end = t_from + settings.horizon_nodes * settings.dt >= plan.Duration();
   p.ref_attitude = reaches_plan_end ? scenario.goal.orientation : scenario.start.orientation;
-  p.final_horizon = reaches_plan_end && (x0.segment<3>(rattle::kPos) - scenario.goal.position).norm() <=
-                                            HorizonReach(settings, theta(0));
+  p.final_horizon = reaches_plan_end &&
+                    (x0.segment<3>(rattle::kPos) - scenario.goal.position).norm() <= HorizonReach(settings, theta(0));
   p.theta = theta;
   p.sigma = sigma;
   p.gamma = gamma;
@@ -100,8 +99,8 @@ LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle
   return p;
 }
 
-PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt,
-                          double now, const rattle::State& current, double lead, double max_deviation) {
+PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt, double now,
+                          const rattle::State& current, double lead, double max_deviation) {
   PlanStart out;
   out.t0 = now;
   out.x0 = current;
@@ -111,9 +110,9 @@ PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, dou
   // Where the previous plan has the robot now (positions linear between nodes, held at the end).
   const double s = std::min(std::max((now - previous_t0) / dt, 0.0), static_cast<double>(n));
   const int k = std::min(static_cast<int>(std::floor(s)), n - 1);
-  const Eigen::Vector3d p_now = previous_states[k].segment<3>(rattle::kPos) +
-                                (s - k) * (previous_states[k + 1].segment<3>(rattle::kPos) -
-                                           previous_states[k].segment<3>(rattle::kPos));
+  const Eigen::Vector3d p_now =
+      previous_states[k].segment<3>(rattle::kPos) +
+      (s - k) * (previous_states[k + 1].segment<3>(rattle::kPos) - previous_states[k].segment<3>(rattle::kPos));
   if ((current.segment<3>(rattle::kPos) - p_now).norm() > max_deviation) return out;
   const int j = static_cast<int>(std::ceil((now + lead - previous_t0) / dt - 1e-9));
   if (j <= s) return out;

@@ -9,7 +9,8 @@ namespace {
 using rattle::Range;
 
 // Reads the required `scenario` key first: the scenario sets the baseline every other key overrides.
-rattle::Scenario RequiredScenario(const YAML::Node& params, const rattle::SettingsTable& table, const std::string& path) {
+rattle::Scenario RequiredScenario(const YAML::Node& params, const rattle::SettingsTable& table,
+                                  const std::string& path) {
   if (!table.ApplyKey(params, "scenario") || path.empty()) {
     throw SettingsError(table.Path("scenario"), "is required (the scenario YAML file)");
   }
@@ -20,7 +21,8 @@ rattle::Scenario RequiredScenario(const YAML::Node& params, const rattle::Settin
 // scenario, then the planner's own keys over them.
 template <typename NodeSettings, typename Planner>
 void BeginPlannerTable(const YAML::Node& params, Planner (*from_scenario)(const rattle::Scenario&),
-                       void (*describe)(Planner*, rattle::SettingsTable*), NodeSettings* s, rattle::SettingsTable* table) {
+                       void (*describe)(Planner*, rattle::SettingsTable*), NodeSettings* s,
+                       rattle::SettingsTable* table) {
   table->Add("scenario", &s->scenario_path);
   s->scenario = RequiredScenario(params, *table, s->scenario_path);
   s->planner = from_scenario(s->scenario);

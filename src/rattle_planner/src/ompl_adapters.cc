@@ -49,10 +49,10 @@ PlannerStateSpace::PlannerStateSpace(const rattle::Bounds& bounds, double max_sp
 double PlannerStateSpace::distance(const ob::State* a, const ob::State* b) const {
   const double* x = a->as<StateType>()->values;
   const double* y = b->as<StateType>()->values;
-  const double dp = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                              (x[2] - y[2]) * (x[2] - y[2]));
-  const double dv = std::sqrt((x[3] - y[3]) * (x[3] - y[3]) + (x[4] - y[4]) * (x[4] - y[4]) +
-                              (x[5] - y[5]) * (x[5] - y[5]));
+  const double dp =
+      std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+  const double dv =
+      std::sqrt((x[3] - y[3]) * (x[3] - y[3]) + (x[4] - y[4]) * (x[4] - y[4]) + (x[5] - y[5]) * (x[5] - y[5]));
   return dp + velocity_weight_ * dv;
 }
 
@@ -87,7 +87,8 @@ void SeededStateSampler::sampleUniformNear(ob::State* state, const ob::State* ne
 
 void SeededStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) {
   Vector6d x = ToVector(mean);
-  for (int i = 0; i < 3; ++i) x(i) = std::min(std::max(x(i) + rng_.gaussian(0, std_dev), bounds_.min(i)), bounds_.max(i));
+  for (int i = 0; i < 3; ++i)
+    x(i) = std::min(std::max(x(i) + rng_.gaussian(0, std_dev), bounds_.min(i)), bounds_.max(i));
   FromVector(x, state);
 }
 
@@ -194,8 +195,8 @@ unsigned int PrimitiveSteer::sampleTo(oc::Control* control, const ob::State* sou
   return 0;
 }
 
-unsigned int PrimitiveSteer::sampleTo(oc::Control* control, const oc::Control* /*previous*/,
-                                      const ob::State* source, ob::State* dest) {
+unsigned int PrimitiveSteer::sampleTo(oc::Control* control, const oc::Control* /*previous*/, const ob::State* source,
+                                      ob::State* dest) {
   return sampleTo(control, source, dest);
 }
 
@@ -206,9 +207,7 @@ PositionGoal::PositionGoal(const ob::SpaceInformationPtr& si, const Eigen::Vecto
   rng_.setLocalSeed(seed);
 }
 
-double PositionGoal::distanceGoal(const ob::State* state) const {
-  return (ToVector(state).head<3>() - goal_).norm();
-}
+double PositionGoal::distanceGoal(const ob::State* state) const { return (ToVector(state).head<3>() - goal_).norm(); }
 
 bool PositionGoal::isSatisfied(const ob::State* state, double* distance) const {
   const bool satisfied = ob::GoalRegion::isSatisfied(state, distance);

@@ -53,8 +53,7 @@ class PositionProjection final : public ob::ProjectionEvaluator {
 // Uniform samples: position in the bounds, velocity in the speed ball; seeded per plan.
 class SeededStateSampler final : public ob::StateSampler {
  public:
-  SeededStateSampler(const ob::StateSpace* space, const rattle::Bounds& bounds, double max_speed,
-                     unsigned int seed);
+  SeededStateSampler(const ob::StateSpace* space, const rattle::Bounds& bounds, double max_speed, unsigned int seed);
   void sampleUniform(ob::State* state) override;
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override;
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override;
@@ -83,8 +82,7 @@ class StepValidityChecker final : public ob::StateValidityChecker {
 class PrimitivePropagator final : public oc::StatePropagator {
  public:
   PrimitivePropagator(const oc::SpaceInformationPtr& si, double mass);
-  void propagate(const ob::State* start, const oc::Control* control, double duration,
-                 ob::State* result) const override;
+  void propagate(const ob::State* start, const oc::Control* control, double duration, ob::State* result) const override;
   bool canPropagateBackward() const override { return false; }
 
  private:
@@ -131,8 +129,7 @@ class PrimitiveSteer final : public oc::DirectedControlSampler {
 // Goal region: position within the tolerance; samples (for the goal bias) are at rest in the ball.
 class PositionGoal final : public ob::GoalSampleableRegion {
  public:
-  PositionGoal(const ob::SpaceInformationPtr& si, const Eigen::Vector3d& goal, double tolerance,
-               unsigned int seed);
+  PositionGoal(const ob::SpaceInformationPtr& si, const Eigen::Vector3d& goal, double tolerance, unsigned int seed);
   double distanceGoal(const ob::State* state) const override;
   // As GoalRegion's, and remembers that a tree state reached the region (SST reports its solution
   // only when it stops, so this is how a plan stops at its first solution).

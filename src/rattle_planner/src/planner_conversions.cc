@@ -15,8 +15,8 @@ geometry_msgs::Point ToPoint(const Eigen::Vector3d& p) {
   return out;
 }
 
-visualization_msgs::Marker MakeMarker(const std::string& ns, int type, const ros::Time& stamp, double width,
-                                      float r, float g, float b, float a) {
+visualization_msgs::Marker MakeMarker(const std::string& ns, int type, const ros::Time& stamp, double width, float r,
+                                      float g, float b, float a) {
   visualization_msgs::Marker m;
   m.header.frame_id = rattle::topics::kFrameWorld;
   m.header.stamp = stamp;

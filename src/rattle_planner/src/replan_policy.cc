@@ -7,13 +7,20 @@ namespace rattle_planner {
 
 const char* ReplanTriggerName(ReplanTrigger trigger) {
   switch (trigger) {
-    case ReplanTrigger::kNone: return "none";
-    case ReplanTrigger::kInitial: return "initial plan";
-    case ReplanTrigger::kRequest: return "request";
-    case ReplanTrigger::kObstacles: return "obstacle on the plan";
-    case ReplanTrigger::kMass: return "mass estimate changed";
-    case ReplanTrigger::kStall: return "no progress toward the goal";
-    case ReplanTrigger::kTube: return "the tube's clearance changed";
+    case ReplanTrigger::kNone:
+      return "none";
+    case ReplanTrigger::kInitial:
+      return "initial plan";
+    case ReplanTrigger::kRequest:
+      return "request";
+    case ReplanTrigger::kObstacles:
+      return "obstacle on the plan";
+    case ReplanTrigger::kMass:
+      return "mass estimate changed";
+    case ReplanTrigger::kStall:
+      return "no progress toward the goal";
+    case ReplanTrigger::kTube:
+      return "the tube's clearance changed";
   }
   return "unknown";
 }

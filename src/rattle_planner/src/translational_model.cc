@@ -15,8 +15,8 @@ double SegmentMaxSpeed(const Vector6d& x0, const Eigen::Vector3d& accel, double 
   return std::max(x0.tail<3>().norm(), (x0.tail<3>() + accel * duration).norm());
 }
 
-void SegmentPositionExtremes(const Vector6d& x0, const Eigen::Vector3d& accel, double duration,
-                             Eigen::Vector3d* lo, Eigen::Vector3d* hi) {
+void SegmentPositionExtremes(const Vector6d& x0, const Eigen::Vector3d& accel, double duration, Eigen::Vector3d* lo,
+                             Eigen::Vector3d* hi) {
   const Vector6d x1 = PropagateConstantAccel(x0, accel, duration);
   for (int i = 0; i < 3; ++i) {
     double a = std::min(x0(i), x1(i));

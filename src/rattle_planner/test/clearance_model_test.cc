@@ -1,7 +1,7 @@
 // The clearance model shared by the planners (clearance_model.h).
-#include <gtest/gtest.h>
-
 #include "rattle_planner/clearance_model.h"
+
+#include <gtest/gtest.h>
 
 namespace rattle_planner {
 namespace {
@@ -94,7 +94,7 @@ TEST(ClearanceModel, BoundsShrinkByZButNeverPastTheStartOrGoal) {
   EXPECT_DOUBLE_EQ(out.max(0), 0.92);
   EXPECT_DOUBLE_EQ(out.min(1), 0.08);
   EXPECT_DOUBLE_EQ(out.max(1), 0.99);  // the goal likewise
-  EXPECT_DOUBLE_EQ(out.min(2), 0.0);  // 0.1 m high, shrunk by 0.08 m each side: nothing left, kept as it is
+  EXPECT_DOUBLE_EQ(out.min(2), 0.0);   // 0.1 m high, shrunk by 0.08 m each side: nothing left, kept as it is
   EXPECT_DOUBLE_EQ(out.max(2), 0.1);
 }
 

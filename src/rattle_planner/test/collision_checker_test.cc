@@ -1,11 +1,12 @@
 // Bullet ellipsoid checks against rattle_core's exact analytic distances, and whole-segment checks.
+#include "rattle_planner/collision_checker.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 
-#include "rattle_planner/collision_checker.h"
 #include "rattle_planner/translational_model.h"
 
 namespace rattle_planner {

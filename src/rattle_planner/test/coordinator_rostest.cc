@@ -61,11 +61,12 @@ TEST(CoordinatorRos, FliesTheWholeStackToTheGoal) {
   while (ros::ok() && ros::WallTime::now() < deadline && !finished) {
     ros::WallDuration(0.05).sleep();
     std::lock_guard<std::mutex> lock(mutex);
-    finished = !phases.empty() && (phases.back().phase == rattle_msgs::Status::DONE ||
-                                   phases.back().phase == rattle_msgs::Status::FAULT);
+    finished = !phases.empty() &&
+               (phases.back().phase == rattle_msgs::Status::DONE || phases.back().phase == rattle_msgs::Status::FAULT);
   }
   std::lock_guard<std::mutex> lock(mutex);
-  for (const auto& p : phases) std::printf("t = %.1f: phase %u: %s\n", p.header.stamp.toSec(), p.phase, p.reason.c_str());
+  for (const auto& p : phases)
+    std::printf("t = %.1f: phase %u: %s\n", p.header.stamp.toSec(), p.phase, p.reason.c_str());
   ASSERT_FALSE(phases.empty());
   EXPECT_EQ(phases.back().phase, rattle_msgs::Status::DONE) << phases.back().reason;
   bool planned = false, tracked = false;

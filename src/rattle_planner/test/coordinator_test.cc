@@ -1,11 +1,12 @@
 // The coordinator's state machine: the nominal run, a replan, every fault, and the goal test.
+#include "rattle_planner/coordinator.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "rattle_core/quaternion.h"
 #include "rattle_core/scenario.h"
-#include "rattle_planner/coordinator.h"
 #include "rattle_planner/global_planner_settings.h"
 
 namespace rattle_planner {

@@ -1,9 +1,9 @@
 // COVARWEIGHT (paper Fig. 4): shut-off below alpha sigma_floor, monotone in sigma, per-parameter.
+#include "rattle_planner/covar_weight.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rattle_planner/covar_weight.h"
 
 namespace rattle_planner {
 namespace {

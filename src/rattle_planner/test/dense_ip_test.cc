@@ -1,11 +1,11 @@
 // The dense interior-point solver on small NLPs with known solutions: a bound-constrained QP, a
 // QP whose optimum lies on a linear row, a nonlinear (disc) constraint from an infeasible start, a
 // two-sided row, the iteration limit, and problems it must refuse.
+#include "rattle_planner/dense_ip.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rattle_planner/dense_ip.h"
 
 namespace rattle_planner {
 namespace {

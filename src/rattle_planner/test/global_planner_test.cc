@@ -1,5 +1,7 @@
 // The global planner on the default ISS scenario (50 seeds, independent dense verification), its
 // failure reasons, and a narrow passage an end-point-only check would cut through.
+#include "rattle_planner/global_planner.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "rattle_core/scenario.h"
 #include "rattle_planner/collision_checker.h"
 #include "rattle_planner/global_plan.h"
-#include "rattle_planner/global_planner.h"
 #include "rattle_planner/plan_verification.h"
 #include "rattle_planner_fixtures/start_problem.h"
 
@@ -20,7 +21,9 @@ namespace {
 constexpr int kSeeds = 50;
 constexpr int kRetryTestIterations = 300;
 
-rattle::Scenario DefaultScenario() { return rattle::LoadScenarioFile(RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml"); }
+rattle::Scenario DefaultScenario() {
+  return rattle::LoadScenarioFile(RATTLE_PLANNER_DIR "/test/data/planner_core_test.yaml");
+}
 
 GlobalProblem ProblemFrom(const rattle::Scenario& s) { return StartGlobalProblem(s); }
 
@@ -363,10 +366,10 @@ TEST(GlobalPlan, TheRestOfThePlanStartsWhereTheRobotIsWhenItLags) {
     w.x(3) = 0.02;
     plan.waypoints.push_back(w);
   }
-  EXPECT_NEAR(PlanTimeFrom(plan, 40.0, Eigen::Vector3d(0.2, 0.01, 0.0)), 10.0, 0.5);  // lagging: where it is
-  EXPECT_NEAR(PlanTimeFrom(plan, 5.0, Eigen::Vector3d(1.0, 0.0, 0.0)), 5.0, 1e-12);    // ahead: the schedule
+  EXPECT_NEAR(PlanTimeFrom(plan, 40.0, Eigen::Vector3d(0.2, 0.01, 0.0)), 10.0, 0.5);    // lagging: where it is
+  EXPECT_NEAR(PlanTimeFrom(plan, 5.0, Eigen::Vector3d(1.0, 0.0, 0.0)), 5.0, 1e-12);     // ahead: the schedule
   EXPECT_NEAR(PlanTimeFrom(plan, 100.0, Eigen::Vector3d(3.0, 0.0, 0.0)), 60.0, 1e-12);  // past the end
-  EXPECT_EQ(PlanTimeFrom(plan, 40.0, Eigen::Vector3d(NAN, 0.0, 0.0)), 0.0);           // unknown: all of it
+  EXPECT_EQ(PlanTimeFrom(plan, 40.0, Eigen::Vector3d(NAN, 0.0, 0.0)), 0.0);             // unknown: all of it
   EXPECT_EQ(PlanTimeFrom(GlobalPlan(), 40.0, Eigen::Vector3d::Zero()), 0.0);
   // An obstacle on the lagging robot: free after the elapsed time, blocked from where the robot is.
   CollisionChecker checker(Eigen::Vector3d::Constant(0.25), 0.06);

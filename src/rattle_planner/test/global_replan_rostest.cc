@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "rattle_core/scenario.h"
-#include "rostest_helpers.h"
 #include "rattle_planner/plan_verification.h"
 #include "rattle_planner/planner_conversions.h"
+#include "rostest_helpers.h"
 
 namespace rattle_planner {
 namespace {

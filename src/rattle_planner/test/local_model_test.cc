@@ -1,11 +1,12 @@
 // The local planner's augmented step: its sensitivities against finite differences of the
 // simulation in theta, its AD Jacobians against finite differences, and its rotational part
 // against rattle_core's RK4 of the full model.
+#include "rattle_planner/local_model.h"
+
 #include <gtest/gtest.h>
 
 #include "rattle_core/integrator.h"
 #include "rattle_core/quaternion.h"
-#include "rattle_planner/local_model.h"
 
 namespace rattle_planner {
 namespace {
@@ -42,7 +43,8 @@ TEST(LocalModel, SensitivitiesMatchFiniteDifferencesInTheta) {
   const Eigen::Vector3d inertia(0.153, 0.143, 0.162);
   const ZVec<double> z = Simulate(m, inertia);
   const double hm = 1e-4;
-  const Eigen::Vector3d dv_dm = (Simulate(m + hm, inertia).segment<3>(kZv) - Simulate(m - hm, inertia).segment<3>(kZv)) / (2 * hm);
+  const Eigen::Vector3d dv_dm =
+      (Simulate(m + hm, inertia).segment<3>(kZv) - Simulate(m - hm, inertia).segment<3>(kZv)) / (2 * hm);
   EXPECT_LT((z.segment<3>(kZpv) - dv_dm).norm(), 1e-6 * dv_dm.norm());
   for (int j = 0; j < 3; ++j) {
     const double h = 1e-6;
@@ -54,8 +56,8 @@ TEST(LocalModel, SensitivitiesMatchFiniteDifferencesInTheta) {
     for (int i = 0; i < 3; ++i) psi(i) = z(kZpw + 3 * i + j);
     // The continuous variational equation integrated by RK4 vs the derivative of the RK4 map:
     // equal to the integration error, far below the 1e-3 relative that matters for the FIM.
-    EXPECT_LT((psi - fd).norm(), 1e-3 * fd.norm()) << "inertia " << j << ": " << psi.transpose() << " vs "
-                                                   << fd.transpose();
+    EXPECT_LT((psi - fd).norm(), 1e-3 * fd.norm())
+        << "inertia " << j << ": " << psi.transpose() << " vs " << fd.transpose();
   }
 }
 
@@ -84,7 +86,8 @@ TEST(LocalModel, StepJacobiansMatchFiniteDifferences) {
         um(j - kZ) -= h;
       }
       return ZVec<double>((AugmentedStep<double>(zp, up, m, inertia, kDt, forget) -
-                           AugmentedStep<double>(zm, um, m, inertia, kDt, forget)) / (2 * h));
+                           AugmentedStep<double>(zm, um, m, inertia, kDt, forget)) /
+                          (2 * h));
     };
     for (int j = 0; j < kZ + kU; ++j) {
       const ZVec<double> d = fd(j);

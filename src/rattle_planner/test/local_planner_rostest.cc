@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "rattle_core/scenario.h"
-#include "rostest_helpers.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/node_settings.h"
+#include "rostest_helpers.h"
 
 namespace rattle_planner {
 namespace {
@@ -75,11 +75,11 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
   const LocalPlannerNodeSettings defaults;
   const double period = defaults.replan_period;
   const double t_first = local_plans.front().header.stamp.toSec();
-  const bool three = WaitFor(
-      [&] { return local_plans.size() >= 3 && ros::Time::now().toSec() > t_first + 2.0 * period + 2.0; }, 90.0);
+  const bool three =
+      WaitFor([&] { return local_plans.size() >= 3 && ros::Time::now().toSec() > t_first + 2.0 * period + 2.0; }, 90.0);
   std::lock_guard<std::mutex> lock(mutex);
-  ASSERT_TRUE(three) << "not replanned every period: " << local_plans.size() << " plans by t = "
-                     << ros::Time::now().toSec() << " (first at " << t_first << ")";
+  ASSERT_TRUE(three) << "not replanned every period: " << local_plans.size()
+                     << " plans by t = " << ros::Time::now().toSec() << " (first at " << t_first << ")";
   for (std::size_t i = 0; i < local_plans.size(); ++i) {
     const auto& p = local_plans[i];
     EXPECT_EQ(p.kind, rattle_msgs::Plan::LOCAL);
@@ -93,10 +93,11 @@ TEST(LocalPlannerRos, PlansEveryPeriodWithTheWeightsOfTheCurrentSigmaAndIsFlown)
     for (double v : p.states) ASSERT_TRUE(std::isfinite(v));
     for (double v : p.wrenches) ASSERT_TRUE(std::isfinite(v));
     for (double v : p.fim_diag) ASSERT_TRUE(std::isfinite(v));
-    std::printf("local plan %u at t = %.1f: %s, solve %.0f ms, FIM %.3g %.3g %.3g %.3g, gamma %.3g %.3g %.3g %.3g%s%s\n",
-                p.plan_id, p.header.stamp.toSec(), p.fallback ? "fallback" : "solved", 1e3 * p.solve_time, p.fim_diag[0],
-                p.fim_diag[1], p.fim_diag[2], p.fim_diag[3], p.gamma[0], p.gamma[1], p.gamma[2], p.gamma[3],
-                p.fallback ? ": " : "", p.reason.c_str());
+    std::printf(
+        "local plan %u at t = %.1f: %s, solve %.0f ms, FIM %.3g %.3g %.3g %.3g, gamma %.3g %.3g %.3g %.3g%s%s\n",
+        p.plan_id, p.header.stamp.toSec(), p.fallback ? "fallback" : "solved", 1e3 * p.solve_time, p.fim_diag[0],
+        p.fim_diag[1], p.fim_diag[2], p.fim_diag[3], p.gamma[0], p.gamma[1], p.gamma[2], p.gamma[3],
+        p.fallback ? ": " : "", p.reason.c_str());
     if (i + 1 < local_plans.size()) {
       // Plans are stamped with their start, plan_lead (3 s) ahead on the plan being flown, at one of
       // its nodes; the first (from the state, now) starts at once, the second plan_lead after the timer,

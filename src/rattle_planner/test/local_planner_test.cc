@@ -1,5 +1,7 @@
 // The information-aware local planner: exact derivatives against finite differences, the
 // information gain of the informative plan over the plain one, and every fallback.
+#include "rattle_planner/local_planner.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,17 +15,16 @@
 #include "rattle_core/scenario.h"
 #include "rattle_planner/local_nlp.h"
 #include "rattle_planner/local_nlp_part.h"
-#include "rattle_planner/local_planner.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/node_settings.h"
-#include "rattle_planner_fixtures/start_problem.h"
 #include "rattle_planner/translational_model.h"
+#include "rattle_planner_fixtures/start_problem.h"
 
 namespace rattle_planner {
 namespace {
 
 constexpr double kDerivativeTolerance = 1e-5;  // relative, issue acceptance
-constexpr double kInfoGainRequired = 3.0;       // issue acceptance, Ixx Iyy Izz
+constexpr double kInfoGainRequired = 3.0;      // issue acceptance, Ixx Iyy Izz
 // With the deployed settings (measurement_rate 1/s, Gamma at the prior's sigma, where it is largest)
 // the first informative plan trades tracking for excitation and ends 0.157 m from its waypoint
 // (0.037 m plain); the next replan starts from the flown state. Bounded here so a planner that
@@ -40,7 +41,8 @@ LocalPlannerNodeSettings DeployedSettings() {
   LocalPlannerNodeSettings s = LoadLocalPlannerNodeSettings(params);
   // Under valgrind (`make memcheck`) everything runs ~50x slower: the solver's CPU limit is scaled so the
   // solves take the paths they take at full speed.
-  if (const char* scale = std::getenv("RATTLE_TEST_TIME_SCALE")) s.planner.time_limit *= std::max(1.0, std::atof(scale));
+  if (const char* scale = std::getenv("RATTLE_TEST_TIME_SCALE"))
+    s.planner.time_limit *= std::max(1.0, std::atof(scale));
   return s;
 }
 
@@ -105,7 +107,8 @@ TEST(LocalNlp, ObjectiveAndConstraintDerivativesMatchFiniteDifferences) {
   nlp.Constraints(x, &g0);
   nlp.JacobianValues(x, &values);
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(nlp.num_constraints(), nlp.num_variables());
-  for (int e = 0; e < nlp.num_jacobian_nonzeros(); ++e) dense(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) = values(e);
+  for (int e = 0; e < nlp.num_jacobian_nonzeros(); ++e)
+    dense(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) = values(e);
   Eigen::MatrixXd fd(nlp.num_constraints(), nlp.num_variables());
   for (int i = 0; i < x.size(); ++i) {
     const double h = 1e-6;
@@ -161,9 +164,11 @@ TEST(LocalNlpPart, HeldInputsSumTheWholeNlpsDerivatives) {
     nlp.JacobianValues(full, &values_whole);
     view.JacobianValues(y.data(), jac_values.data());
     Eigen::MatrixXd jac_whole = Eigen::MatrixXd::Zero(nlp.num_constraints(), nlp.num_variables());
-    for (int e = 0; e < nlp.num_jacobian_nonzeros(); ++e) jac_whole(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) = values_whole(e);
+    for (int e = 0; e < nlp.num_jacobian_nonzeros(); ++e)
+      jac_whole(nlp.jacobian_rows()[e], nlp.jacobian_cols()[e]) = values_whole(e);
     Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(m, n);
-    for (int e = 0; e < view.num_jacobian_nonzeros(); ++e) jac(view.jacobian_rows()[e], view.jacobian_cols()[e]) += jac_values(e);
+    for (int e = 0; e < view.num_jacobian_nonzeros(); ++e)
+      jac(view.jacobian_rows()[e], view.jacobian_cols()[e]) += jac_values(e);
     std::vector<int> rows;
     for (int r = 0; r < nlp.num_constraints(); ++r) {
       if (part == NlpPart::kAll || nlp.torque_row(r) == (part == NlpPart::kTorques)) rows.push_back(r);
@@ -369,21 +374,21 @@ TEST(LocalReference, PlanProgressFindsTheRobotOnThePlan) {
   ASSERT_GT(f.plan.StateAt(t_true).tail<3>().norm(), 1e-3) << "test premise: the plan moves there";
   // 1 cm off the plan, across its direction there
   const Eigen::Vector3d along = f.plan.StateAt(t_true).tail<3>().normalized();
-  const Eigen::Vector3d across = along.cross(std::abs(along.z()) < 0.9 ? Eigen::Vector3d::UnitZ()
-                                                                         : Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Vector3d across =
+      along.cross(std::abs(along.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).normalized();
   const Eigen::Vector3d p = f.plan.StateAt(t_true).head<3>() + 0.01 * across;
   const double step = 0.5 * f.settings.dt;
   EXPECT_NEAR(PlanProgress(f.plan, p, 0.0, duration, step), t_true, 0.05);
-  EXPECT_NEAR(PlanProgress(f.plan, p, 0.0, 0.9 * duration, step), t_true, 0.05);  // the clock ahead
+  EXPECT_NEAR(PlanProgress(f.plan, p, 0.0, 0.9 * duration, step), t_true, 0.05);       // the clock ahead
   EXPECT_GE(PlanProgress(f.plan, p, 0.6 * duration, duration, step), 0.6 * duration);  // never back
-  EXPECT_LE(PlanProgress(f.plan, p, 0.0, 0.2 * duration, step), 0.2 * duration);     // never past the clock
+  EXPECT_LE(PlanProgress(f.plan, p, 0.0, 0.2 * duration, step), 0.2 * duration);       // never past the clock
   EXPECT_EQ(PlanProgress(GlobalPlan(), p, 3.0, 5.0, step), 3.0);
   // The reference sampled from there starts at the robot's point of the plan.
   rattle::State x0 = f.problem.x0;
   x0.segment<3>(rattle::kPos) = p;
-  const LocalProblem lp = MakeLocalProblem(f.settings, f.scenario, f.plan, PlanProgress(f.plan, p, 0.0, duration, step),
-                                           x0, f.scenario.robot.estimate, f.scenario.robot.sigma,
-                                           f.deployed.weights.gamma0, {});
+  const LocalProblem lp =
+      MakeLocalProblem(f.settings, f.scenario, f.plan, PlanProgress(f.plan, p, 0.0, duration, step), x0,
+                       f.scenario.robot.estimate, f.scenario.robot.sigma, f.deployed.weights.gamma0, {});
   EXPECT_LT((lp.ref_position[0] - p).norm(), 0.011);
 }
 
@@ -507,8 +512,9 @@ TEST(LocalPlanner, AHeavierRobotCouldStopClearOfTheWallAtEveryNode) {
     double worst = 1e300;
     for (const auto& s : r.states) {
       const Eigen::Vector3d v = s.segment<3>(rattle::kVel);
-      const Eigen::Vector3d rest = s.segment<3>(rattle::kPos) +
-                                   v.cwiseProduct(v.cwiseAbs() / (2.0 * a) + Eigen::Vector3d::Constant(f.settings.brake_reaction));
+      const Eigen::Vector3d rest =
+          s.segment<3>(rattle::kPos) +
+          v.cwiseProduct(v.cwiseAbs() / (2.0 * a) + Eigen::Vector3d::Constant(f.settings.brake_reaction));
       worst = std::min(worst, wall.SignedDistance(rest) - rho);
     }
     return worst;
@@ -529,8 +535,10 @@ TEST(LocalPlanner, AHeavierRobotCouldStopClearOfTheWallAtEveryNode) {
   EXPECT_LT(without, -0.01) << "test premise: without the stopping rows the plan closes faster";
   // Slower, not held: the plan still closes on the wall.
   EXPECT_GT(advance(r), 0.5 * advance(b));
-  std::printf("toward a wall: the heavy robot's rest point %.4f m beyond the margin with the stopping rows, %.4f m "
-              "without; advance %.3f / %.3f m\n", with, without, advance(r), advance(b));
+  std::printf(
+      "toward a wall: the heavy robot's rest point %.4f m beyond the margin with the stopping rows, %.4f m "
+      "without; advance %.3f / %.3f m\n",
+      with, without, advance(r), advance(b));
 }
 
 // The warm start drawn back toward braking: full force at a wall breaks the stopping rows; the start the
@@ -545,7 +553,8 @@ TEST(LocalNlp, AStartFlyingAtAWallIsDrawnBackUntilTheStoppingRowsHold) {
   rattle::Ellipsoid wall;
   wall.name = "wall";
   wall.semi_axes = Eigen::Vector3d(0.05, 3.0, 3.0);
-  wall.center = p.x0.segment<3>(rattle::kPos) + Eigen::Vector3d(0.05 + f.settings.robot_radius + f.settings.obstacle_margin + 0.2, 0, 0);
+  wall.center = p.x0.segment<3>(rattle::kPos) +
+                Eigen::Vector3d(0.05 + f.settings.robot_radius + f.settings.obstacle_margin + 0.2, 0, 0);
   p.obstacles = {wall};
   LocalNlp nlp(f.settings, p);
   Eigen::VectorXd push = Eigen::VectorXd::Zero(nlp.num_variables());
@@ -566,7 +575,8 @@ TEST(LocalNlp, AStartFlyingAtAWallIsDrawnBackUntilTheStoppingRowsHold) {
   const double rho = f.settings.robot_radius + f.settings.obstacle_margin;
   for (std::size_t k = 1; k < nlp.states().size(); ++k) {
     const Eigen::Vector3d r = nlp.states()[k].segment<3>(kZr), v = nlp.states()[k].segment<3>(kZv);
-    const Eigen::Vector3d rest = r + v.cwiseProduct(v.cwiseAbs() / (2.0 * a) + Eigen::Vector3d::Constant(f.settings.brake_reaction));
+    const Eigen::Vector3d rest =
+        r + v.cwiseProduct(v.cwiseAbs() / (2.0 * a) + Eigen::Vector3d::Constant(f.settings.brake_reaction));
     EXPECT_GE(wall.SignedDistance(rest) - rho, -1e-9) << "node " << k << ": the heavy robot could not stop";
   }
   EXPECT_LT(left, 1e-3) << "the other rows: no more than a trace of the push's violation";
@@ -745,7 +755,8 @@ TEST(LocalPlanner, HorizonThroughAnObstacleIsRoutedAroundOrFlagged) {
     LocalNlp premise(failing, q);
     premise.Objective(premise.Scale(q.previous_inputs));
     double closest = 1e300;
-    for (const auto& z : premise.states()) closest = std::min(closest, o.SphereDistance(z.segment<3>(kZr), failing.robot_radius));
+    for (const auto& z : premise.states())
+      closest = std::min(closest, o.SphereDistance(z.segment<3>(kZr), failing.robot_radius));
     ASSERT_LT(closest, 0.0) << "test premise: the previous plan must hit the obstacle";
   }
   const LocalPlanResult b = LocalPlanner(failing).Plan(q);

@@ -1,10 +1,10 @@
 // The planner nodes' settings: the shipped configs load, parameters override the scenario, and every
 // misspelt or mistyped key is an error naming it.
+#include "rattle_planner/node_settings.h"
+
 #include <gtest/gtest.h>
 
 #include <functional>
-
-#include "rattle_planner/node_settings.h"
 
 namespace rattle_planner {
 namespace {
@@ -46,13 +46,14 @@ TEST(NodeSettings, ShippedConfigsLoadAndMatchTheDefaults) {
 }
 
 TEST(NodeSettings, ParametersOverrideTheScenario) {
-  const LocalPlannerNodeSettings l =
-      LoadLocalPlannerNodeSettings(Params("{info_aware: false, beta: 5, gamma0: [1, 2, 3, 4], measurement_rate: 62.5}"));
+  const LocalPlannerNodeSettings l = LoadLocalPlannerNodeSettings(
+      Params("{info_aware: false, beta: 5, gamma0: [1, 2, 3, 4], measurement_rate: 62.5}"));
   EXPECT_FALSE(l.info_aware);
   EXPECT_DOUBLE_EQ(l.weights.beta, 5.0);
   EXPECT_DOUBLE_EQ(l.weights.gamma0(3), 4.0);
   EXPECT_DOUBLE_EQ(l.planner.measurement_rate, 62.5);
-  const GlobalPlannerNodeSettings g = LoadGlobalPlannerNodeSettings(Params("{algorithm: sst, robot_radius: 0.3, seed: 7}"));
+  const GlobalPlannerNodeSettings g =
+      LoadGlobalPlannerNodeSettings(Params("{algorithm: sst, robot_radius: 0.3, seed: 7}"));
   EXPECT_EQ(g.planner.algorithm, GlobalAlgorithm::kSst);
   EXPECT_DOUBLE_EQ(g.planner.robot_semi_axes(1), 0.3);
   EXPECT_EQ(g.seed, 7);
@@ -79,12 +80,12 @@ TEST(NodeSettings, LocalFailuresFaultExceptWhileTheModelIsLearnedAgain) {
   s.fault_after_failures = 5;
   s.relearn_wait = 30.0;
   EXPECT_FALSE(LocalFailuresFault(s, 4, -1.0));
-  EXPECT_TRUE(LocalFailuresFault(s, 5, -1.0));     // no model change yet
-  EXPECT_FALSE(LocalFailuresFault(s, 9, 0.0));     // just after one
+  EXPECT_TRUE(LocalFailuresFault(s, 5, -1.0));  // no model change yet
+  EXPECT_FALSE(LocalFailuresFault(s, 9, 0.0));  // just after one
   EXPECT_FALSE(LocalFailuresFault(s, 9, 29.9));
-  EXPECT_TRUE(LocalFailuresFault(s, 5, 30.0));     // the wait is over
+  EXPECT_TRUE(LocalFailuresFault(s, 5, 30.0));  // the wait is over
   s.relearn_wait = 0.0;
-  EXPECT_TRUE(LocalFailuresFault(s, 5, 1.0));      // off
+  EXPECT_TRUE(LocalFailuresFault(s, 5, 1.0));  // off
 }
 
 TEST(NodeSettings, BadKeysAreNamed) {
@@ -103,11 +104,11 @@ TEST(NodeSettings, BadKeysAreNamed) {
       {&local, "{mu_strategy: fastest}", "/ns/node/mu_strategy"},      // not a choice
       {&local, "{gamma0: [1, 2, 3]}", "/ns/node/gamma0"},              // wrong length
       {&local, "{plan_lead: 20}", "/ns/node/plan_lead"},               // beyond replan_period
-      {&local, "{terminal_speed: 1.0}", "/ns/node/terminal_speed"},             // above max_speed
+      {&local, "{terminal_speed: 1.0}", "/ns/node/terminal_speed"},    // above max_speed
       {&global, "{algorithm: prm}", "/ns/node/algorithm"},
       {&global, "{goal_bias: 1.5}", "/ns/node/goal_bias"},
-      {&global, "{time_limit: '1.0'}", "/ns/node/time_limit"},         // a quoted number is a string
-      {&global, "{hold_time: 2.01}", "/ns/node/hold_time"},                     // not a multiple of the step
+      {&global, "{time_limit: '1.0'}", "/ns/node/time_limit"},  // a quoted number is a string
+      {&global, "{hold_time: 2.01}", "/ns/node/hold_time"},     // not a multiple of the step
       {&coordinator, "{shutdown_delay: -1}", "/ns/node/shutdown_delay"},
       {&coordinator, "{position_tolerence: 0.1}", "/ns/node/position_tolerence"},
   };

@@ -41,8 +41,8 @@ TEST(PlanShortcut, ALoopingPlanGetsShorterKeepingItsEndsAndItsClearance) {
   plan.mass = kMass;
   // Out along +y and back, then along +x: 0.005 m/s^2 pulses.
   const double a = 0.005;
-  const std::vector<Eigen::Vector3d> accels = {{0, a, 0},  {0, -a, 0}, {0, -a, 0}, {0, a, 0}, {a, 0, 0},
-                                               {0, 0, 0},  {0, 0, 0},  {-a, 0, 0}, {0, 0, 0}};
+  const std::vector<Eigen::Vector3d> accels = {{0, a, 0}, {0, -a, 0}, {0, -a, 0}, {0, a, 0}, {a, 0, 0},
+                                               {0, 0, 0}, {0, 0, 0},  {-a, 0, 0}, {0, 0, 0}};
   Vector6d x = State(0.0, 0.0, 0.0, 0.0);
   double t = 0.0;
   for (const auto& acc : accels) {
@@ -97,9 +97,8 @@ TEST(PlanShortcut, ALoopingPlanGetsShorterKeepingItsEndsAndItsClearance) {
   for (std::size_t k = 0; k + 1 < around.waypoints.size(); ++k) {
     const GlobalWaypoint& w = around.waypoints[k];
     // A piece of a join: a (state, force) the plan did not have.
-    const bool original = std::any_of(plan.waypoints.begin(), plan.waypoints.end(), [&](const GlobalWaypoint& o) {
-      return o.x == w.x && o.force == w.force;
-    });
+    const bool original = std::any_of(plan.waypoints.begin(), plan.waypoints.end(),
+                                      [&](const GlobalWaypoint& o) { return o.x == w.x && o.force == w.force; });
     if (original) continue;
     ++joined;
     for (double tt = 0.0; tt <= kHold; tt += 0.05) {

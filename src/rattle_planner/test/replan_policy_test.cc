@@ -1,7 +1,8 @@
-#include <gtest/gtest.h>
-#include <cmath>
-
 #include "rattle_planner/replan_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace rattle_planner {
 namespace {

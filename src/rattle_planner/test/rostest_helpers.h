@@ -6,7 +6,6 @@
 #include <ros/ros.h>
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <deque>
 #include <functional>

@@ -13,16 +13,16 @@
 #include <ff_msgs/FlightMode.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <ros/ros.h>
-#include <std_srvs/SetBool.h>
 #include <std_msgs/Empty.h>
+#include <std_srvs/SetBool.h>
 
 #include <cstdint>
 #include <mutex>
 #include <string>
 
 #include "astrobee_sim_lite/hold_controller.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 
 namespace astrobee_sim_lite {
 
@@ -42,11 +42,11 @@ class CtlRos {
 
   std::mutex mutex_;
   HoldController hold_;
-  rattle::FlightModeSpec gains_;        // from mob/flight_mode
-  rattle::InertialParams inertia_;      // from mob/inertia (ISS defaults until heard)
-  bool enabled_ = true;                 // gnc/ctl/enable
-  double state_latency_ = 0.0;          // gnc/ekf's age when published [s] (the scenario's nav.latency)
-  bool flight_enabled_ = false;         // flight mode: speed > 0 and control_enabled
+  rattle::FlightModeSpec gains_;          // from mob/flight_mode
+  rattle::InertialParams inertia_;        // from mob/inertia (ISS defaults until heard)
+  bool enabled_ = true;                   // gnc/ctl/enable
+  double state_latency_ = 0.0;            // gnc/ekf's age when published [s] (the scenario's nav.latency)
+  bool flight_enabled_ = false;           // flight mode: speed > 0 and control_enabled
   bool reenable_on_flight_mode_ = false;  // fsw.ctl_version "old"
   std::string mode_name_ = "none";
   std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0, stops_ = 0;

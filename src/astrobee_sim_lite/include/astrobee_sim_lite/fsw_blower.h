@@ -17,7 +17,6 @@
 // ROS-free.
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 
@@ -27,7 +26,7 @@ namespace astrobee_sim_lite {
 
 class FswBlower {
  public:
-  static constexpr double kDt = 1.0 / 62.5;  // FSW's PMC step [s]
+  static constexpr double kDt = 1.0 / 62.5;        // FSW's PMC step [s]
   static constexpr double kBatteryVoltage = 14.0;  // [V] (FSW's Gazebo PMC plugin)
   static constexpr double kThrustErrorScale = 1.25;
 
@@ -41,10 +40,10 @@ class FswBlower {
   void Step(const std::array<std::uint8_t, rattle::fam::kModules>& impeller_commands,
             const rattle::fam::NozzleVector& servo_commands, const Eigen::Vector3d& body_rates);
 
-  const rattle::Input& wrench() const { return wrench_; }                     // [F; tau about the origin]
-  const Eigen::Vector2d& impeller_speeds() const { return speed_; }           // [rad/s]
-  const rattle::fam::NozzleVector& thrust() const { return thrust_; }         // per nozzle [N]
-  const Eigen::Vector2d& delta_pressure() const { return delta_p_; }          // [Pa]
+  const rattle::Input& wrench() const { return wrench_; }              // [F; tau about the origin]
+  const Eigen::Vector2d& impeller_speeds() const { return speed_; }    // [rad/s]
+  const rattle::fam::NozzleVector& thrust() const { return thrust_; }  // per nozzle [N]
+  const Eigen::Vector2d& delta_pressure() const { return delta_p_; }   // [Pa]
   // Nozzle flap angles as servo positions (0..255): what the servos reached.
   rattle::fam::NozzleVector servo_positions() const;
 

@@ -38,8 +38,8 @@ class PmcActuator {
   void Step(double dt, double t, const Eigen::Vector3d& body_rates = Eigen::Vector3d::Zero());
 
   const rattle::fam::BlowerOutput& output() const { return output_; }
-  const Eigen::Vector2d& impeller_speed() const { return speed_; }   // [rad/s]
-  Eigen::Vector2d target_speed() const;                               // [rad/s]
+  const Eigen::Vector2d& impeller_speed() const { return speed_; }  // [rad/s]
+  Eigen::Vector2d target_speed() const;                             // [rad/s]
   const rattle::fam::NozzleVector& nozzle_positions() const { return positions_; }
   // What the PMC reports for `module`: its impeller against the speed it last stepped toward. A command
   // received since the last Step shows from the next one (the simulator's loop receives commands between

@@ -2,7 +2,6 @@
 // ROS layer of astrobee_sim_lite: owns the parameters, publishers and subscriber, and runs the
 // simulator on its own thread, paced to `real_time_factor` against the wall clock.
 
-#include <rattle_msgs/EllipsoidArray.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_hw_msgs/PmcCommand.h>
 #include <ff_hw_msgs/PmcState.h>
@@ -13,6 +12,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/SimAck.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -22,37 +22,38 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <map>
 #include <thread>
 #include <vector>
-#include "rattle_core/shared_publisher.h"
 
 #include "astrobee_sim_lite/simulator.h"
+#include "rattle_core/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 
 // Settings read from the private namespace; the scenario supplies everything else.
 struct SimRosSettings {
-  std::string scenario_path;         // ~scenario: scenario YAML file (required)
-  double real_time_factor = 0.0;     // ~real_time_factor: > 0 overrides the scenario's
-  int seed = -1;                     // ~seed: >= 0 overrides the scenario's
-  double stop_time = 0.0;            // ~stop_time: > 0 stops the sim (and, with shutdown_at_stop, ROS) then [s]
-  bool shutdown_at_stop = true;      // ~shutdown_at_stop
-  bool shutdown_on_error = true;     // ~shutdown_on_error: a bad configuration shuts the manager down (read by the nodelet)
-  bool publish_tf = true;            // ~publish_tf: world -> body (truth) and world -> body_est
-  double diagnostics_period = 1.0;   // ~diagnostics_period: sim seconds between diagnostics
-  double start_delay = 0.0;          // ~start_delay: wall seconds to wait before stepping (lets recorders connect)
-  bool lockstep = false;             // ~lockstep: after each gnc/ekf stamped t, wait for a command stamped >= t
-  double lockstep_timeout = 0.1;     // ~lockstep_timeout: ... but at most this long [s wall]
+  std::string scenario_path;      // ~scenario: scenario YAML file (required)
+  double real_time_factor = 0.0;  // ~real_time_factor: > 0 overrides the scenario's
+  int seed = -1;                  // ~seed: >= 0 overrides the scenario's
+  double stop_time = 0.0;         // ~stop_time: > 0 stops the sim (and, with shutdown_at_stop, ROS) then [s]
+  bool shutdown_at_stop = true;   // ~shutdown_at_stop
+  bool shutdown_on_error =
+      true;                // ~shutdown_on_error: a bad configuration shuts the manager down (read by the nodelet)
+  bool publish_tf = true;  // ~publish_tf: world -> body (truth) and world -> body_est
+  double diagnostics_period = 1.0;  // ~diagnostics_period: sim seconds between diagnostics
+  double start_delay = 0.0;         // ~start_delay: wall seconds to wait before stepping (lets recorders connect)
+  bool lockstep = false;            // ~lockstep: after each gnc/ekf stamped t, wait for a command stamped >= t
+  double lockstep_timeout = 0.1;    // ~lockstep_timeout: ... but at most this long [s wall]
   // ~lockstep_window: ... and only while someone commands: a command answered a navigation update in
   // the last this many seconds of sim time (nobody commands while the impellers are off, or while the
   // FSW bridge hands control from one controller to the other) [s]
   double lockstep_window = 0.25;
-  int wait_for_subscribers = 0;      // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
-                                     //   gnc/ekf has this many subscribers (a process's nodelets count once)
+  int wait_for_subscribers = 0;        // ~wait_for_subscribers: before stepping, wait (up to 60 s wall) until
+                                       //   gnc/ekf has this many subscribers (a process's nodelets count once)
   int wait_for_truth_subscribers = 0;  // ~wait_for_truth_subscribers: ... and sim/applied_wrench this many
   // ~deterministic: do not step past a gnc/ekf until every component in ~deterministic_components has
   // answered it on sim/ack/<component> (rattle_msgs/SimAck), and then, when one of them commanded, until the FAM's
@@ -67,8 +68,9 @@ struct SimRosSettings {
   // ~deterministic_ready_only: components that say "ready" before the simulator starts but answer no update
   // (the recorder in the simulator's manager: the first messages are recorded).
   std::vector<std::string> deterministic_ready_only;
-  double deterministic_timeout = 60.0;  // ~deterministic_timeout: wall seconds an answer may take (then step on, counted)
-  bool unpaced = false;              // ~unpaced: as fast as the components answer (real_time_factor ignored)
+  double deterministic_timeout =
+      60.0;              // ~deterministic_timeout: wall seconds an answer may take (then step on, counted)
+  bool unpaced = false;  // ~unpaced: as fast as the components answer (real_time_factor ignored)
 };
 
 class SimRos {
@@ -136,11 +138,11 @@ class SimRos {
     std::string name;
     StampCount answered;  // its answers at the latest message stamp it answered
   };
-  std::vector<LinkAnswer> chain_;  // guarded by sim_mutex_; deterministic_chain, in order
+  std::vector<LinkAnswer> chain_;                     // guarded by sim_mutex_; deterministic_chain, in order
   std::map<std::string, std::uint32_t> late_inputs_;  // guarded by sim_mutex_: per component, from its answers
   std::uint64_t LateInputs();
   std::uint64_t deterministic_timeouts_ = 0, unknown_answers_ = 0;
-  double answer_wait_s_ = 0.0;         // wall time spent waiting for answers (deterministic mode)
+  double answer_wait_s_ = 0.0;  // wall time spent waiting for answers (deterministic mode)
   std::thread thread_;
   std::atomic<bool> running_{false};
   int steps_per_publish_ = 4;
@@ -164,7 +166,7 @@ class SimRos {
   ros::Publisher pub_diag_;
   ros::Subscriber sub_command_;
   std::vector<ros::Subscriber> sub_acks_;  // deterministic mode: sim/ack/<component>, one per component and link
-  ros::WallTimer error_timer_;    // repeats a configuration error on diagnostics
+  ros::WallTimer error_timer_;             // repeats a configuration error on diagnostics
   std::string config_error_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 

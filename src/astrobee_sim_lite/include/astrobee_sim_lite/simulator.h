@@ -21,9 +21,9 @@ using rattle::State;
 
 // What happened to a command handed to the simulator.
 enum class CommandResult {
-  kAccepted,    // applied as commanded
-  kSaturated,   // at least one axis clamped to the FAM limit
-  kNonFinite,   // NaN or Inf: ignored, the wrench is zeroed
+  kAccepted,       // applied as commanded
+  kSaturated,      // at least one axis clamped to the FAM limit
+  kNonFinite,      // NaN or Inf: ignored, the wrench is zeroed
   kWrongActuator,  // a wrench for the FAM actuator or a PMC command for the ideal one: ignored
 };
 
@@ -35,7 +35,7 @@ struct SimCounters {
   std::uint64_t saturated = 0;
   std::uint64_t watchdog_trips = 0;
   std::uint64_t events_applied = 0;
-  std::uint64_t state_faults = 0;  // non-finite state after a step (restored from the previous one)
+  std::uint64_t state_faults = 0;    // non-finite state after a step (restored from the previous one)
   std::uint64_t wrong_actuator = 0;  // commands for the other actuator
   std::uint64_t nav_dropped = 0;     // gnc/ekf measurements dropped by the nav error model
 };

@@ -24,7 +24,7 @@ class VizRos {
   void OnPose(const geometry_msgs::PoseStamped& msg);
 
   double robot_radius_ = rattle::RobotSpec().radius;  // [m]
-  double path_spacing_ = 0.01;   // [m] minimum distance between path points
+  double path_spacing_ = 0.01;                        // [m] minimum distance between path points
   std::size_t max_path_points_ = 20000;
   int previous_obstacles_ = 0;
   visualization_msgs::MarkerArray robot_markers_;  // re-sent with every obstacle update (the topic is latched)

@@ -12,8 +12,8 @@
 namespace astrobee_sim_lite {
 
 struct WrenchSegment {
-  double t_start = 0.0;  // [s] sim time
-  double t_end = 0.0;    // [s] sim time, > t_start
+  double t_start = 0.0;                          // [s] sim time
+  double t_end = 0.0;                            // [s] sim time, > t_start
   rattle::Input wrench = rattle::Input::Zero();  // [Fx Fy Fz (N), tx ty tz (N m)], body frame
 };
 

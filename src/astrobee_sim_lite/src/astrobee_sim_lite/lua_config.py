@@ -12,14 +12,17 @@ class LuaError(ValueError):
     """A construct outside the subset, with the line it is on."""
 
 
-_TOKEN = re.compile(r"""
+_TOKEN = re.compile(
+    r"""
     (?P<space>\s+)
   | (?P<comment>--\[\[.*?\]\]|--[^\n]*)
   | (?P<number>-?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?|0[xX][0-9a-fA-F]+)
   | (?P<string>"(?:[^"\\\n]|\\.)*"|'(?:[^'\\\n]|\\.)*')
   | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
   | (?P<punct>[{}()=,;\[\]])
-""", re.VERBOSE | re.DOTALL)
+""",
+    re.VERBOSE | re.DOTALL,
+)
 
 
 def _tokens(text):
@@ -27,7 +30,7 @@ def _tokens(text):
     while pos < len(text):
         m = _TOKEN.match(text, pos)
         if m is None:
-            raise LuaError("line %d: unexpected %r" % (line, text[pos:pos + 20]))
+            raise LuaError("line %d: unexpected %r" % (line, text[pos : pos + 20]))
         kind = m.lastgroup
         if kind not in ("space", "comment"):
             yield kind, m.group(), line
@@ -71,8 +74,11 @@ class _Parser:
             return self.table()
         self.take()
         if kind == "number":
-            return int(text, 16) if text.lower().startswith(("0x", "-0x")) else (
-                float(text) if any(c in text for c in ".eE") else int(text))
+            return (
+                int(text, 16)
+                if text.lower().startswith(("0x", "-0x"))
+                else (float(text) if any(c in text for c in ".eE") else int(text))
+            )
         if kind == "string":
             return bytes(text[1:-1], "utf-8").decode("unicode_escape")
         if kind == "name":

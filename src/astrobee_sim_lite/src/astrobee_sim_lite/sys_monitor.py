@@ -54,10 +54,10 @@ class SysMonitor:
         self.start_time = start_time
         self.startup_time = float(config.get("startup_time_sec", 90))
         not_running = set(config.get("nodes_not_running") or [])
-        self.faults = {}        # id -> the first FaultEntry with it
-        self.listed = set()     # nodes in the table
-        self.watchdogs = {}     # node -> Watchdog
-        self.duplicates = []    # (id, node kept, node ignored)
+        self.faults = {}  # id -> the first FaultEntry with it
+        self.listed = set()  # nodes in the table
+        self.watchdogs = {}  # node -> Watchdog
+        self.duplicates = []  # (id, node kept, node ignored)
         for subsystem in config.get("subsystems") or []:
             for node in subsystem.get("nodes") or []:
                 name = node["name"]
@@ -71,12 +71,13 @@ class SysMonitor:
                     else:
                         self.faults[entry.id] = entry
                     if entry.heartbeat:
-                        self.watchdogs[name] = Watchdog(name, entry.id, entry.heartbeat["timeout_sec"],
-                                                        entry.heartbeat["misses"])
+                        self.watchdogs[name] = Watchdog(
+                            name, entry.id, entry.heartbeat["timeout_sec"], entry.heartbeat["misses"]
+                        )
         self.unrecognized = []  # nodes whose heartbeat is not acted on, in the order first heard
-        self.active = {}        # id -> (the node the entry is under, message, the node that raised it)
-        self.responses = []     # (t, response, args, fault id)
-        self.log = []           # (t, text)
+        self.active = {}  # id -> (the node the entry is under, message, the node that raised it)
+        self.responses = []  # (t, response, args, fault id)
+        self.log = []  # (t, text)
         self._startup_checked = False
 
     def _add(self, t, fault_id, message, raised_by):

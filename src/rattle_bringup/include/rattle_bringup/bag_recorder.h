@@ -17,14 +17,14 @@
 #include <ros/ros.h>
 #include <topic_tools/shape_shifter.h>
 
-#include "rattle_bringup/bag_writer.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "rattle_bringup/bag_writer.h"
 
 namespace rattle_bringup {
 

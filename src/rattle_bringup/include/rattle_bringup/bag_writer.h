@@ -68,9 +68,9 @@ class BagWriter {
 
   std::FILE* file_ = nullptr;
   std::string path_;
-  std::uint64_t position_ = 0;                  // bytes written so far
-  std::vector<std::uint8_t> message_;           // Reserve()'s buffer
-  std::vector<std::uint8_t> chunk_;             // the open chunk's records
+  std::uint64_t position_ = 0;         // bytes written so far
+  std::vector<std::uint8_t> message_;  // Reserve()'s buffer
+  std::vector<std::uint8_t> chunk_;    // the open chunk's records
   ros::Time chunk_start_, chunk_end_;
   std::map<std::uint32_t, std::vector<IndexEntry>> chunk_index_;  // per connection, in the open chunk
   std::vector<Connection> connections_;

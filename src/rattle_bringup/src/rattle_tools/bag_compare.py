@@ -13,7 +13,14 @@ import sys
 
 import rosbag
 
-WALL_TIME_TOPICS = ("/diagnostics", "/rosout", "/rosout_agg", "rattle/status", "/heartbeat", "rattle/global_plan/markers")
+WALL_TIME_TOPICS = (
+    "/diagnostics",
+    "/rosout",
+    "/rosout_agg",
+    "rattle/status",
+    "/heartbeat",
+    "rattle/global_plan/markers",
+)
 WALL_TIME_FIELDS = {"rattle_msgs/Plan": "solve_time", "rattle_msgs/Tube": "compute_time"}
 
 
@@ -85,8 +92,13 @@ def compare(a_path, b_path, ignore=WALL_TIME_TOPICS, rel_tol=0.0, worst=None):
         x, y = a.get(topic, []), b.get(topic, [])
         first = next((i for i, (p, q) in enumerate(zip(x, y)) if not _same(p, q, rel_tol, worst)), None)
         if first is not None:
-            diffs.append((topic, "message %d of %d/%d differs (recorded at %.3f / %.3f s)" %
-                          (first, len(x), len(y), x[first][0], y[first][0])))
+            diffs.append(
+                (
+                    topic,
+                    "message %d of %d/%d differs (recorded at %.3f / %.3f s)"
+                    % (first, len(x), len(y), x[first][0], y[first][0]),
+                )
+            )
         elif len(x) != len(y):
             diffs.append((topic, "%d against %d messages (the same up to the shorter)" % (len(x), len(y))))
     return diffs
@@ -102,7 +114,7 @@ def main(argv=None):
         except (IndexError, ValueError):
             print("bag_compare: --rel-tol needs a number", file=sys.stderr)
             return 2
-        del argv[i:i + 2]
+        del argv[i : i + 2]
     if len(argv) != 2:
         print("usage: python3 -m rattle_tools.bag_compare A.bag B.bag [--rel-tol X]", file=sys.stderr)
         return 2

@@ -10,12 +10,12 @@ _TRUTH_POSE = "loc/truth/pose"
 _TRUTH_TWIST = "loc/truth/twist"
 _EKF = "gnc/ekf"
 _WRENCH = "sim/applied_wrench"
-_BRIDGE_WRENCH = "rattle/applied_wrench"   # the FSW bridge's inverse FAM (torque about the told CoM)
+_BRIDGE_WRENCH = "rattle/applied_wrench"  # the FSW bridge's inverse FAM (torque about the told CoM)
 _HANDOVER = "rattle/fsw/handover"
 _FSW_INERTIA = "mob/inertia"
 _COMMAND = "gnc/ctl/command"
-_OBSTACLES = "rattle/obstacles"             # what the robot knows (a perceived obstacle where it sees it)
-_TRUTH_OBSTACLES = "loc/truth/obstacles"   # where they are (bags before it: rattle/obstacles, the same then)
+_OBSTACLES = "rattle/obstacles"  # what the robot knows (a perceived obstacle where it sees it)
+_TRUTH_OBSTACLES = "loc/truth/obstacles"  # where they are (bags before it: rattle/obstacles, the same then)
 _DIAGNOSTICS = "diagnostics"
 _PARAM_EST = "rattle/param_est"
 _COM_EST = "rattle/com_est"
@@ -32,9 +32,29 @@ _TUBE_STATE = "rattle/tube_state"
 TUBE_PARTS = ("force_error", "mass", "white", "bias", "latency")  # rattle_msgs/Tube's z_part_*
 _HEARTBEAT = "heartbeat"
 # What read() deserializes (by the end of the topic name).
-_READ = (_TRUTH_POSE, _TRUTH_TWIST, _EKF, _WRENCH, _BRIDGE_WRENCH, _HANDOVER, _FSW_INERTIA, _COMMAND, _OBSTACLES,
-         _TRUTH_OBSTACLES,
-         _DIAGNOSTICS, _PARAM_EST, _COM_EST, _CALIBRATION, _STATUS, _GLOBAL_PLAN, _LOCAL_PLAN, _INFO_WEIGHTS, _TUBE, _TUBE_STATE, _HEARTBEAT)
+_READ = (
+    _TRUTH_POSE,
+    _TRUTH_TWIST,
+    _EKF,
+    _WRENCH,
+    _BRIDGE_WRENCH,
+    _HANDOVER,
+    _FSW_INERTIA,
+    _COMMAND,
+    _OBSTACLES,
+    _TRUTH_OBSTACLES,
+    _DIAGNOSTICS,
+    _PARAM_EST,
+    _COM_EST,
+    _CALIBRATION,
+    _STATUS,
+    _GLOBAL_PLAN,
+    _LOCAL_PLAN,
+    _INFO_WEIGHTS,
+    _TUBE,
+    _TUBE_STATE,
+    _HEARTBEAT,
+)
 
 
 class RunData:
@@ -46,9 +66,9 @@ class RunData:
         self.ekf_t = []
         self.wrench_t, self.wrench = [], []
         self.bridge_wrench_t, self.bridge_wrench = [], []
-        self.handovers = []      # (t, phase, rattle_in_control, reason)
+        self.handovers = []  # (t, phase, rattle_in_control, reason)
         self.heartbeat_faults = []  # (t, node, [(id, msg)]) for every heartbeat that carries faults
-        self.fsw_com = None      # the centre of mass FSW was told (last mob/inertia)
+        self.fsw_com = None  # the centre of mass FSW was told (last mob/inertia)
         self.com_estimate = None  # the last rattle/com_est: (stamp, com, sigma, com_believed)
         self.command_t, self.command = [], []
         self.obstacle_sets = []  # (t, [ {name, center, semi_axes} ]): the truth (clearances, collisions)
@@ -61,20 +81,20 @@ class RunData:
         self.calibrated = False
         self.fam_theta, self.fam_sigma = [], []
         self.estimate_resets = 0
-        self.model_changes = 0   # model changes the estimator detected (covariance re-inflated)
-        self.diagnostics = {}    # name -> {key: value} of the latest message
+        self.model_changes = 0  # model changes the estimator detected (covariance re-inflated)
+        self.diagnostics = {}  # name -> {key: value} of the latest message
         self.counts = {}
         self.non_finite = 0
-        self.statuses = []       # (t, node, phase, reason, global_replans, faults)
-        self.global_plans = []   # (t, plan_id, solve_time_s)
-        self.local_plans = []    # (t, plan_id, solve_time_s, fallback, reason, fim_diag, gamma)
-        self.global_paths = []   # (t, plan_id, n x 3 positions)
-        self.local_paths = []    # (t, plan_id, n x 3 positions)
+        self.statuses = []  # (t, node, phase, reason, global_replans, faults)
+        self.global_plans = []  # (t, plan_id, solve_time_s)
+        self.local_plans = []  # (t, plan_id, solve_time_s, fallback, reason, fim_diag, gamma)
+        self.global_paths = []  # (t, plan_id, n x 3 positions)
+        self.local_paths = []  # (t, plan_id, n x 3 positions)
         self.weights_t, self.gamma, self.weights_sigma, self.weights_active = [], [], [], []
         self.sigma_floor, self.alpha = None, None
         self.tube_t, self.tube_sigma_mass, self.tube_mass, self.tube_z_max = [], [], [], []
-        self.tube_sets = []      # (t, H (m x 6), h (m), feasible) of every rattle/tube
-        self.tube_parts = []     # (t, {part: position half-width [m]}) of every rattle/tube that has them
+        self.tube_sets = []  # (t, H (m x 6), h (m), feasible) of every rattle/tube
+        self.tube_parts = []  # (t, {part: position half-width [m]}) of every rattle/tube that has them
         self.tube_state_t, self.tube_nominal, self.tube_inside = [], [], []  # rattle/tube_state per tick
         self.tube_excursions, self.tube_reinitialisations = 0, 0
 
@@ -86,10 +106,38 @@ class RunData:
             self.theta = [c[5] for c in self.calibration]
             self.sigma = [c[6] for c in self.calibration]
             self.covariance = [c[7] for c in self.calibration]
-        for name in ("pose_t", "position", "orientation", "twist_t", "velocity", "omega", "ekf_t", "wrench_t",
-                     "wrench", "bridge_wrench_t", "bridge_wrench", "command_t", "command", "estimate_t", "theta", "sigma", "covariance", "fam_theta", "fam_sigma", "weights_t", "gamma",
-                     "weights_sigma", "weights_active", "tube_t", "tube_sigma_mass", "tube_mass", "tube_z_max",
-                     "tube_state_t", "tube_nominal", "tube_inside"):
+        for name in (
+            "pose_t",
+            "position",
+            "orientation",
+            "twist_t",
+            "velocity",
+            "omega",
+            "ekf_t",
+            "wrench_t",
+            "wrench",
+            "bridge_wrench_t",
+            "bridge_wrench",
+            "command_t",
+            "command",
+            "estimate_t",
+            "theta",
+            "sigma",
+            "covariance",
+            "fam_theta",
+            "fam_sigma",
+            "weights_t",
+            "gamma",
+            "weights_sigma",
+            "weights_active",
+            "tube_t",
+            "tube_sigma_mass",
+            "tube_mass",
+            "tube_z_max",
+            "tube_state_t",
+            "tube_nominal",
+            "tube_inside",
+        ):
             setattr(self, name, np.asarray(getattr(self, name), dtype=float))
         return self
 
@@ -144,7 +192,10 @@ _BULK = {
     _WRENCH: (0, [("wrench", "<f8", 6)]),
     _BRIDGE_WRENCH: (0, [("wrench", "<f8", 6)]),
     _COMMAND: (0, [("wrench", "<f8", 6)]),
-    _TUBE_STATE: (0, [("states", "<f8", 12), ("inside", "u1", 1), ("reinitialised", "u1", 1), ("excursions", "<u8", 1)]),
+    _TUBE_STATE: (
+        0,
+        [("states", "<f8", 12), ("inside", "u1", 1), ("reinitialised", "u1", 1), ("excursions", "<u8", 1)],
+    ),
 }
 
 
@@ -165,7 +216,8 @@ def _bulk(raws, strings, layout):
         size = np.dtype(dtype).itemsize * count
         if offset + size > n:
             raise _NotAlike()
-        return np.ascontiguousarray(rows[:, offset:offset + size]).view(dtype).reshape(len(raws), count)
+        return np.ascontiguousarray(rows[:, offset : offset + size]).view(dtype).reshape(len(raws), count)
+
     offset = 12  # the header's seq and stamp; then its frame_id and the strings that follow
     for _ in range(1 + strings):
         lengths = column(offset, "<u4", 1)[:, 0]
@@ -256,8 +308,18 @@ def _read(path, bulk):
             data.velocity.append(vals[:3])
             data.omega.append(vals[3:])
         elif topic.endswith(_EKF):
-            vals = [msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, msg.velocity.x, msg.velocity.y,
-                    msg.velocity.z, msg.omega.x, msg.omega.y, msg.omega.z, msg.pose.orientation.w]
+            vals = [
+                msg.pose.position.x,
+                msg.pose.position.y,
+                msg.pose.position.z,
+                msg.velocity.x,
+                msg.velocity.y,
+                msg.velocity.z,
+                msg.omega.x,
+                msg.omega.y,
+                msg.omega.z,
+                msg.pose.orientation.w,
+            ]
             data.non_finite += 0 if _finite(vals) else 1
             data.ekf_t.append(msg.header.stamp.to_sec())
         elif topic.endswith(_WRENCH) or topic.endswith(_BRIDGE_WRENCH):
@@ -269,8 +331,7 @@ def _read(path, bulk):
             (data.bridge_wrench if bridge else data.wrench).append(vals)
         elif topic.endswith(_HEARTBEAT):
             if msg.faults:
-                data.heartbeat_faults.append((msg.header.stamp.to_sec(), msg.node,
-                                              [(f.id, f.msg) for f in msg.faults]))
+                data.heartbeat_faults.append((msg.header.stamp.to_sec(), msg.node, [(f.id, f.msg) for f in msg.faults]))
         elif topic.endswith(_HANDOVER):
             data.handovers.append((msg.header.stamp.to_sec(), msg.phase, msg.rattle_in_control, msg.reason))
         elif topic.endswith(_FSW_INERTIA) and not topic.endswith("inertia_est"):
@@ -280,9 +341,15 @@ def _read(path, bulk):
             data.command_t.append(msg.header.stamp.to_sec())
             data.command.append([f.x, f.y, f.z, tq.x, tq.y, tq.z])
         elif topic.endswith(_OBSTACLES) or topic.endswith(_TRUTH_OBSTACLES):
-            obstacles = [{"name": e.name, "center": [e.center.x, e.center.y, e.center.z],
-                          "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z],
-                          "perceived": bool(getattr(e, "perceived", False))} for e in msg.ellipsoids]
+            obstacles = [
+                {
+                    "name": e.name,
+                    "center": [e.center.x, e.center.y, e.center.z],
+                    "semi_axes": [e.semi_axes.x, e.semi_axes.y, e.semi_axes.z],
+                    "perceived": bool(getattr(e, "perceived", False)),
+                }
+                for e in msg.ellipsoids
+            ]
             sets = data.obstacle_sets if topic.endswith(_TRUTH_OBSTACLES) else data.reported_obstacle_sets
             sets.append((msg.header.stamp.to_sec(), obstacles))
         elif topic.endswith(_PARAM_EST):
@@ -297,21 +364,41 @@ def _read(path, bulk):
         elif topic.endswith(_CALIBRATION):
             vals = list(msg.theta) + list(msg.sigma) + [msg.thrust_scale]
             data.non_finite += 0 if _finite(vals) else 1
-            data.calibration.append((msg.header.stamp.to_sec(), msg.phase, msg.thrust_scale, msg.thrust_scale_sigma,
-                                     msg.known_mass, list(msg.theta), list(msg.sigma), list(msg.covariance)))
+            data.calibration.append(
+                (
+                    msg.header.stamp.to_sec(),
+                    msg.phase,
+                    msg.thrust_scale,
+                    msg.thrust_scale_sigma,
+                    msg.known_mass,
+                    list(msg.theta),
+                    list(msg.sigma),
+                    list(msg.covariance),
+                )
+            )
         elif topic.endswith(_COM_EST):
             data.com_estimate = (msg.header.stamp.to_sec(), list(msg.com), list(msg.sigma), list(msg.com_believed))
         elif topic.endswith(_STATUS):
-            data.statuses.append((msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans,
-                                  msg.faults))
+            data.statuses.append(
+                (msg.header.stamp.to_sec(), msg.node, msg.phase, msg.reason, msg.global_replans, msg.faults)
+            )
         elif topic.endswith(_GLOBAL_PLAN) and not topic.endswith("markers"):
             data.non_finite += 0 if _finite(msg.states) else 1
             data.global_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time))
             data.global_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
         elif topic.endswith(_LOCAL_PLAN):
             data.non_finite += 0 if _finite(list(msg.states) + list(msg.wrenches)) else 1
-            data.local_plans.append((msg.header.stamp.to_sec(), msg.plan_id, msg.solve_time, msg.fallback, msg.reason,
-                                     list(msg.fim_diag), list(msg.gamma)))
+            data.local_plans.append(
+                (
+                    msg.header.stamp.to_sec(),
+                    msg.plan_id,
+                    msg.solve_time,
+                    msg.fallback,
+                    msg.reason,
+                    list(msg.fim_diag),
+                    list(msg.gamma),
+                )
+            )
             data.local_paths.append((msg.header.stamp.to_sec(), msg.plan_id, _positions(msg)))
         elif topic.endswith(_INFO_WEIGHTS):
             data.weights_t.append(msg.header.stamp.to_sec())
@@ -325,11 +412,18 @@ def _read(path, bulk):
             data.tube_sigma_mass.append(msg.sigma_mass)
             data.tube_z_max.append([msg.z_max[0], msg.z_max[3]])
             rows = len(msg.z_h)
-            data.tube_sets.append((msg.header.stamp.to_sec(), np.asarray(msg.z_H, dtype=float).reshape(rows, 6),
-                                   np.asarray(msg.z_h, dtype=float), bool(getattr(msg, "feasible", True))))
+            data.tube_sets.append(
+                (
+                    msg.header.stamp.to_sec(),
+                    np.asarray(msg.z_H, dtype=float).reshape(rows, 6),
+                    np.asarray(msg.z_h, dtype=float),
+                    bool(getattr(msg, "feasible", True)),
+                )
+            )
             if hasattr(msg, "z_part_bias"):  # bags from before the tube published its parts have none
-                data.tube_parts.append((msg.header.stamp.to_sec(), {
-                    part: getattr(msg, "z_part_" + part) for part in TUBE_PARTS}))
+                data.tube_parts.append(
+                    (msg.header.stamp.to_sec(), {part: getattr(msg, "z_part_" + part) for part in TUBE_PARTS})
+                )
         elif topic.endswith(_TUBE_STATE):
             data.tube_state_t.append(msg.header.stamp.to_sec())
             data.tube_nominal.append(list(msg.nominal_position) + list(msg.nominal_velocity))

@@ -31,7 +31,7 @@ def _fields(buf, start, end):
         (n,) = _U32.unpack_from(buf, start)
         start += 4
         eq = buf.index(b"=", start, start + n)
-        out[buf[start:eq]] = buf[eq + 1:start + n]
+        out[buf[start:eq]] = buf[eq + 1 : start + n]
         start += n
     return out
 
@@ -56,15 +56,19 @@ def read(path, suffixes, raw=()):
     raw = tuple(raw)
     if not buf.startswith(_VERSION):
         raise Unsupported("not a version 2.0 bag")
-    connections = {}   # id -> (topic, wanted, datatype, definition)
+    connections = {}  # id -> (topic, wanted, datatype, definition)
     counts = {}
-    found = {}         # connection id -> [(time, topic, datatype, data start, data end)] in file order
+    found = {}  # connection id -> [(time, topic, datatype, data start, data end)] in file order
 
     def connection(fields, start, end):
         header = _fields(buf, start, end)
         topic = fields[b"topic"].decode()
         connections[_U32.unpack(fields[b"conn"])[0]] = (
-            topic, topic.endswith(suffixes), header[b"type"].decode(), header.get(b"message_definition", b"").decode())
+            topic,
+            topic.endswith(suffixes),
+            header[b"type"].decode(),
+            header.get(b"message_definition", b"").decode(),
+        )
 
     for fields, start, end in _records(buf, len(_VERSION), len(buf)):
         op = fields.get(b"op")
@@ -88,6 +92,8 @@ def read(path, suffixes, raw=()):
         if wanted and not topic.endswith(raw) and datatype not in classes:
             classes[datatype] = genpy.dynamic.generate_dynamic(datatype, definition)[datatype]
     merged = heapq.merge(*(found[conn] for conn in sorted(found)), key=lambda m: m[0])
-    messages = [(topic, buf[s:e] if topic.endswith(raw) else classes[datatype]().deserialize(buf[s:e]))
-                for _, topic, datatype, s, e in merged]
+    messages = [
+        (topic, buf[s:e] if topic.endswith(raw) else classes[datatype]().deserialize(buf[s:e]))
+        for _, topic, datatype, s, e in merged
+    ]
     return counts, messages

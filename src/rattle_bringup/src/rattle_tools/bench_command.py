@@ -7,19 +7,32 @@ import tempfile
 from rattle_tools import scenario as scenario_mod
 from rattle_tools.workspace import binary, package_dir
 
+
 # (package, executable, extra arguments): each takes OUT.json, a scenario file, then the extras.
 # The planner benchmark loads the planners' shipped configs, as the nodes do.
 def _benchmarks():
     planner_config = os.path.join(package_dir("rattle_planner"), "config")
-    return [("rattle_core", "rattle_core_bench", []), ("astrobee_sim_lite", "astrobee_sim_lite_bench", []),
-            ("rattle_estimator", "rattle_estimator_bench",
-             [os.path.join(package_dir("astrobee_sim_lite"), "config", "excitation_120s.yaml")]),
-            ("rattle_control", "rattle_control_bench", []),
-            # The local planner's information on fixed problems is compared with the planner of 077f240.
-            ("rattle_planner", "rattle_planner_bench",
-             ["100", os.path.join(planner_config, "global_planner.yaml"),
-              os.path.join(planner_config, "local_planner.yaml"),
-              os.path.join(package_dir("rattle_planner"), "bench", "local_reference_077f240.json")])]
+    return [
+        ("rattle_core", "rattle_core_bench", []),
+        ("astrobee_sim_lite", "astrobee_sim_lite_bench", []),
+        (
+            "rattle_estimator",
+            "rattle_estimator_bench",
+            [os.path.join(package_dir("astrobee_sim_lite"), "config", "excitation_120s.yaml")],
+        ),
+        ("rattle_control", "rattle_control_bench", []),
+        # The local planner's information on fixed problems is compared with the planner of 077f240.
+        (
+            "rattle_planner",
+            "rattle_planner_bench",
+            [
+                "100",
+                os.path.join(planner_config, "global_planner.yaml"),
+                os.path.join(planner_config, "local_planner.yaml"),
+                os.path.join(package_dir("rattle_planner"), "bench", "local_reference_077f240.json"),
+            ],
+        ),
+    ]
 
 
 def run(args):

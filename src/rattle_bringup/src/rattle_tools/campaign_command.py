@@ -13,8 +13,14 @@ import time
 
 import yaml
 
-from rattle_tools import (campaign_engine, campaign_figures, campaign_table, family as family_mod, output,
-                          scenario as scenario_mod)
+from rattle_tools import (
+    campaign_engine,
+    campaign_figures,
+    campaign_table,
+    family as family_mod,
+    output,
+    scenario as scenario_mod,
+)
 from rattle_tools.workspace import InputError
 
 MODES = ("informative", "non-informative")
@@ -52,8 +58,15 @@ class Progress:
         eta = "-" if ran <= 0 else "%.0f s" % (elapsed / ran * (self.total - finished))
         width = 30
         bar = "#" * int(round(width * finished / max(1, self.total)))
-        return "[%-*s] %d/%d done, %d failed, %.0f s elapsed, ETA %s" % (width, bar, self.done, self.total,
-                                                                         self.failed, elapsed, eta)
+        return "[%-*s] %d/%d done, %d failed, %.0f s elapsed, ETA %s" % (
+            width,
+            bar,
+            self.done,
+            self.total,
+            self.failed,
+            elapsed,
+            eta,
+        )
 
     def finished(self, message, ok):
         if ok:
@@ -111,8 +124,14 @@ def run_runs(todo, jobs, scheduler, progress, one_line):
         label = "  %-28s" % spec.key
         if result is None:
             if final:
-                finished[spec.key] = {"mode": spec.mode, "seed": spec.seed, "exit_code": -1, "summary": None,
-                                      "folder": folder, "error": error}
+                finished[spec.key] = {
+                    "mode": spec.mode,
+                    "seed": spec.seed,
+                    "exit_code": -1,
+                    "summary": None,
+                    "folder": folder,
+                    "error": error,
+                }
                 progress.finished("%s: failed twice (%s)" % (label, error), False)
             else:
                 progress.note("%s: attempt %d lost (%s)" % (label, attempt, error))
@@ -120,8 +139,16 @@ def run_runs(todo, jobs, scheduler, progress, one_line):
         with open(log_path, "w") as f:
             f.write(result["log"])
         campaign_engine.unpack(result, folder)
-        r = {"mode": spec.mode, "seed": spec.seed, "exit_code": result["exit_code"], "summary": result["summary"],
-             "folder": folder, "host": result["host"], "attempts": attempt, "wall_s": result["wall_s"]}
+        r = {
+            "mode": spec.mode,
+            "seed": spec.seed,
+            "exit_code": result["exit_code"],
+            "summary": result["summary"],
+            "folder": folder,
+            "host": result["host"],
+            "attempts": attempt,
+            "wall_s": result["wall_s"],
+        }
         finished[spec.key] = r
         progress.finished("%s: %s" % (label, one_line(r)), r["summary"] is not None)
 
@@ -178,8 +205,11 @@ def _plan_scenario(args, staging):
         raise InputError("--seeds must be >= 1")
     with open(path) as f:
         text = f.read()
-    return [(seed, os.path.basename(path), text) for seed in range(args.first_seed, args.first_seed + args.seeds)], \
-        {"scenario": scenario["name"]}, "seed"
+    return (
+        [(seed, os.path.basename(path), text) for seed in range(args.first_seed, args.first_seed + args.seeds)],
+        {"scenario": scenario["name"]},
+        "seed",
+    )
 
 
 def run(args):
@@ -210,31 +240,60 @@ def run(args):
                 if _complete(folder):
                     runs.append(_load_run(folder, mode, k))
                     continue
-                spec = campaign_engine.RunSpec(key, scenario_name, text, mode, k, rtf, getattr(args, "draw_prior", False),
-                                               deterministic, getattr(args, "figures", False))
+                spec = campaign_engine.RunSpec(
+                    key,
+                    scenario_name,
+                    text,
+                    mode,
+                    k,
+                    rtf,
+                    getattr(args, "draw_prior", False),
+                    deterministic,
+                    getattr(args, "figures", False),
+                )
                 spec.folder = os.path.abspath(folder)  # used by a LocalCluster's workers only
                 os.makedirs(os.path.dirname(folder), exist_ok=True)
                 todo[key] = (spec, folder, os.path.join(staging, "logs", "%s_%s_%d.log" % (mode, unit, k)))
-        engine = ("scheduler %s" % args.scheduler) if getattr(args, "scheduler", None) else \
-            "%d local dask workers" % args.jobs
-        print("rattle campaign: %s%s, %ss %d..%d, both modes (%d runs%s), %s, real_time_factor %s, %s" %
-              ("family " if unit == "draw" else "", name, unit, seeds[0], seeds[-1], 2 * len(items),
-               "; resumed: %d complete, %d to run" % (len(runs), len(todo)) if getattr(args, "resume", False) else "",
-               engine, rtf, "deterministic" if deterministic else "paced against the wall clock"), flush=True)
+        engine = (
+            ("scheduler %s" % args.scheduler)
+            if getattr(args, "scheduler", None)
+            else "%d local dask workers" % args.jobs
+        )
+        print(
+            "rattle campaign: %s%s, %ss %d..%d, both modes (%d runs%s), %s, real_time_factor %s, %s"
+            % (
+                "family " if unit == "draw" else "",
+                name,
+                unit,
+                seeds[0],
+                seeds[-1],
+                2 * len(items),
+                "; resumed: %d complete, %d to run" % (len(runs), len(todo)) if getattr(args, "resume", False) else "",
+                engine,
+                rtf,
+                "deterministic" if deterministic else "paced against the wall clock",
+            ),
+            flush=True,
+        )
         progress = Progress(2 * len(items), len(runs))
         if todo:
             runs += run_runs(todo, args.jobs, getattr(args, "scheduler", None), progress, _one_line).values()
         progress.close()
         result = finish(name, seeds, runs, staging, about, unit)
     except KeyboardInterrupt:
-        print("\nrattle campaign: interrupted; the completed runs are kept in %s (rattle campaign ... --resume)" %
-              staging, file=sys.stderr)
+        print(
+            "\nrattle campaign: interrupted; the completed runs are kept in %s (rattle campaign ... --resume)"
+            % staging,
+            file=sys.stderr,
+        )
         raise
     output.commit(staging, out)
     table = campaign_table.markdown(result)
     print(table)
-    print("rattle campaign: wrote %s/campaign.json, comparison.md, %s and one folder per run" %
-          (out, ", ".join(result["figures"])))
+    print(
+        "rattle campaign: wrote %s/campaign.json, comparison.md, %s and one folder per run"
+        % (out, ", ".join(result["figures"]))
+    )
     return 0 if result["all_reached_without_collision"] else 1
 
 
@@ -245,10 +304,12 @@ def finish(name, seeds, runs, staging, about, unit="seed"):
     result["unit"] = unit
     result.update({k: v for k, v in about.items() if k != "scenario"})
     result["figures"] = campaign_figures.write_all(runs, result, staging)
-    result["runs"] = [dict({k: v for k, v in r.items() if k != "summary"}, folder=os.path.relpath(r["folder"], staging))
-                      for r in runs]
+    result["runs"] = [
+        dict({k: v for k, v in r.items() if k != "summary"}, folder=os.path.relpath(r["folder"], staging)) for r in runs
+    ]
     # per run: sim time / wall time of the whole `rattle run` (start-up and report included)
-    result["real_time_factor_achieved"] = {"%s/%s_%d" % (r["mode"], unit, r["seed"]): _achieved_rtf(r["summary"])
-                                           for r in runs if r["summary"]}
+    result["real_time_factor_achieved"] = {
+        "%s/%s_%d" % (r["mode"], unit, r["seed"]): _achieved_rtf(r["summary"]) for r in runs if r["summary"]
+    }
     output.write_results(staging, "campaign.json", result, "comparison.md", campaign_table.markdown(result))
     return result

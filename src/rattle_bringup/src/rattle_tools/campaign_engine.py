@@ -27,25 +27,27 @@ RETRIES = 1  # extra submissions of a run whose worker crashed
 class RunSpec:
     """What one campaign run needs, all of it plain data (pickled to the worker)."""
 
-    def __init__(self, key, scenario_name, scenario_text, mode, seed, rtf, draw_prior=False, deterministic=True,
-                 figures=False):
-        self.key = key                      # "informative/seed_3": the run's folder in the campaign
+    def __init__(
+        self, key, scenario_name, scenario_text, mode, seed, rtf, draw_prior=False, deterministic=True, figures=False
+    ):
+        self.key = key  # "informative/seed_3": the run's folder in the campaign
         self.scenario_name = scenario_name  # the scenario file's name (the run's copy keeps it)
         self.scenario_text = scenario_text
         self.mode = mode
         self.seed = seed
-        self.rtf = rtf                      # the real-time factor
+        self.rtf = rtf  # the real-time factor
         self.draw_prior = draw_prior
         self.deterministic = deterministic  # rattle run --deterministic --one-process
-        self.figures = figures              # the run's own figures too
-        self.pin = False                    # the run's processes on one core, the worker's (a LocalCluster's)
-        self.folder = None                  # a LocalCluster's: the run's folder in the campaign (moved there)
+        self.figures = figures  # the run's own figures too
+        self.pin = False  # the run's processes on one core, the worker's (a LocalCluster's)
+        self.folder = None  # a LocalCluster's: the run's folder in the campaign (moved there)
 
 
 def _worker_cpu():
     """The core of this LocalCluster worker (its name is its index), or None outside such a worker."""
     try:
         from distributed import get_worker
+
         name = get_worker().name
     except (ImportError, ValueError):
         return None
@@ -64,10 +66,25 @@ def execute(spec):
         with open(scenario, "w") as f:
             f.write(spec.scenario_text)
         folder = os.path.join(work, "run")
-        cmd = [sys.executable, "-m", "rattle_tools.cli", "run", scenario, "--out", folder, "--seed", str(spec.seed),
-               "--rtf", str(spec.rtf)] + (["--no-info"] if spec.mode == "non-informative" else []) + \
-              (["--draw-prior"] if spec.draw_prior else []) + (["--deterministic", "--one-process"] if spec.deterministic else []) + \
-              ([] if spec.figures else ["--no-figures"])
+        cmd = (
+            [
+                sys.executable,
+                "-m",
+                "rattle_tools.cli",
+                "run",
+                scenario,
+                "--out",
+                folder,
+                "--seed",
+                str(spec.seed),
+                "--rtf",
+                str(spec.rtf),
+            ]
+            + (["--no-info"] if spec.mode == "non-informative" else [])
+            + (["--draw-prior"] if spec.draw_prior else [])
+            + (["--deterministic", "--one-process"] if spec.deterministic else [])
+            + ([] if spec.figures else ["--no-figures"])
+        )
         log_path = os.path.join(work, "run.log")
         cpu = _worker_cpu() if spec.pin else None
         die = launcher.die_with_parent()
@@ -86,6 +103,7 @@ def execute(spec):
                 os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
             except (AttributeError, OSError):
                 pass
+
         with open(log_path, "w") as log:
             code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, preexec_fn=preexec)
         with open(log_path, errors="replace") as f:
@@ -103,8 +121,15 @@ def execute(spec):
                 with tarfile.open(fileobj=buf, mode="w:gz", compresslevel=1) as tar:
                     tar.add(folder, arcname=".")
                 archive = buf.getvalue()
-        return {"exit_code": code, "summary": summary, "archive": archive, "delivered": delivered, "log": log_text,
-                "host": socket.gethostname(), "wall_s": time.monotonic() - start}
+        return {
+            "exit_code": code,
+            "summary": summary,
+            "archive": archive,
+            "delivered": delivered,
+            "log": log_text,
+            "host": socket.gethostname(),
+            "wall_s": time.monotonic() - start,
+        }
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -144,19 +169,27 @@ class Cluster:
     def __enter__(self):
         import dask
         from distributed import Client, LocalCluster
+
         logging.getLogger("distributed").setLevel(logging.WARNING)  # not its INFO lines among the runs'
         if self.scheduler:
             try:
                 self.client = Client(self.scheduler, timeout=30)
             except (OSError, TimeoutError) as e:
                 from rattle_tools.workspace import InputError
+
                 raise InputError("no dask scheduler at %s: %s" % (self.scheduler, e))
         else:
             # A worker's nanny must not restart a worker for the memory of the ROS stack it started, and a run
             # is one task: one thread per worker.
             dask.config.set({"distributed.worker.daemon": False, "distributed.scheduler.allowed-failures": 0})
-            self._cluster = LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
-                                         dashboard_address=None, memory_limit=0, silence_logs=logging.ERROR)
+            self._cluster = LocalCluster(
+                n_workers=self.jobs,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                memory_limit=0,
+                silence_logs=logging.ERROR,
+            )
             self.client = Client(self._cluster)
         return self
 
@@ -178,6 +211,7 @@ class Cluster:
         """Submits every spec; calls on_done(spec, result, attempt, error, final) as each run ends: result is
         execute()'s dict, or None with `error` when the task failed (final=False: submitted again)."""
         from distributed import as_completed
+
         if self._cluster is not None:
             for spec in specs:
                 spec.pin = self.jobs <= len(os.sched_getaffinity(0))

@@ -54,8 +54,7 @@ def _every_run(series, path, value, ylabel, legend_loc, title):
             for r, t, theta, sigma in series:
                 if r["mode"] != mode:
                     continue
-                ax.semilogy(t, value(r, theta, sigma, i), color=color, lw=0.8, alpha=0.6,
-                            label=mode if first else None)
+                ax.semilogy(t, value(r, theta, sigma, i), color=color, lw=0.8, alpha=0.6, label=mode if first else None)
                 first = False
         ax.set_ylabel(ylabel % label)
         ax.grid(alpha=0.3, which="both")
@@ -68,9 +67,14 @@ def _every_run(series, path, value, ylabel, legend_loc, title):
 
 
 def _information(series, path):
-    _every_run(series, path, lambda r, theta, sigma, i: 1.0 / np.maximum(sigma[:, i], 1e-300) ** 2,
-               "1/sigma_%s^2", "lower right",
-               "information on each parameter, informative vs non-informative, every seed (paper Fig. 8)")
+    _every_run(
+        series,
+        path,
+        lambda r, theta, sigma, i: 1.0 / np.maximum(sigma[:, i], 1e-300) ** 2,
+        "1/sigma_%s^2",
+        "lower right",
+        "information on each parameter, informative vs non-informative, every seed (paper Fig. 8)",
+    )
 
 
 def _relative_error_pct(r, theta, sigma, i):
@@ -79,8 +83,14 @@ def _relative_error_pct(r, theta, sigma, i):
 
 
 def _estimates(series, path):
-    _every_run(series, path, _relative_error_pct, "|%s error| [%%]", "upper right",
-               "estimate error against the truth, informative vs non-informative, every seed (paper Fig. 9)")
+    _every_run(
+        series,
+        path,
+        _relative_error_pct,
+        "|%s error| [%%]",
+        "upper right",
+        "estimate error against the truth, informative vs non-informative, every seed (paper Fig. 9)",
+    )
 
 
 def _final_sigma(result, path):

@@ -36,8 +36,10 @@ def mean_interval(values):
 def ratio_interval(pairs):
     """Ratio of means mean(a) / mean(b) over (a, b) pairs (seeds), with the bootstrap interval from resampling
     the pairs together; None without a finite pair or when mean(b) is 0."""
-    p = np.array([(a, b) for a, b in pairs if a is not None and b is not None and math.isfinite(a) and math.isfinite(b)],
-                 dtype=float).reshape(-1, 2)
+    p = np.array(
+        [(a, b) for a, b in pairs if a is not None and b is not None and math.isfinite(a) and math.isfinite(b)],
+        dtype=float,
+    ).reshape(-1, 2)
     if p.shape[0] == 0 or np.mean(p[:, 1]) == 0.0:
         return None
     out = {"n": int(p.shape[0]), "ratio": float(np.mean(p[:, 0]) / np.mean(p[:, 1])), "ci95": None}
@@ -63,9 +65,14 @@ def wilson(successes, n, z=1.959963984540054):
 def paired(seeds, informative, plain):
     """Paired differences informative - non-informative: `informative` and `plain` map seed -> value.
     {"per_seed": {seed: diff}, "mean": ..., "ci95": ..., "n"} over the seeds both have, or None."""
-    diffs = {s: informative[s] - plain[s] for s in seeds
-             if informative.get(s) is not None and plain.get(s) is not None
-             and math.isfinite(informative[s]) and math.isfinite(plain[s])}
+    diffs = {
+        s: informative[s] - plain[s]
+        for s in seeds
+        if informative.get(s) is not None
+        and plain.get(s) is not None
+        and math.isfinite(informative[s])
+        and math.isfinite(plain[s])
+    }
     summary = mean_interval(list(diffs.values()))
     if summary is None:
         return None

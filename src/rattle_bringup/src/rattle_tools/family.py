@@ -16,7 +16,8 @@
       inertia: {min: [0.12, 0.12, 0.12], max: [0.2, 0.2, 0.2]}   # redrawn to satisfy the triangle inequality
       com_offset: 0.005           #   each axis uniform in +- this [m]; FSW is configured with it (fsw.inertia)
       com_error: 0.0              #   [m] ... off by each axis uniform in +- this (FSW's belief is wrong)
-    payload: {probability: 0.3, t: [30, 80], mass: [1.0, 5.0], inertia: {min: [0.02, 0.02, 0.02], max: [0.06, 0.06, 0.06]},
+    payload: {probability: 0.3, t: [30, 80], mass: [1.0, 5.0],
+              inertia: {min: [0.02, 0.02, 0.02], max: [0.06, 0.06, 0.06]},
               offset: 0.2}            #   the payload's own centre, each axis uniform in +- this [m] (body frame):
                                   #   the event's com_offset is the robot's with it (none: the robot's stays)
     astronaut: {probability: 0.3, t: [5, 15], semi_axes: [0.12, 0.12, 0.4], distance_from_start: 0.6}
@@ -41,7 +42,8 @@
                                   #   relative normal error of this sigma (the robot's own mass is measured)
 
 With `walls`, the start is drawn before the first wall and the goal after the last. Base events whose
-obstacle lands on a drawn start or goal are dropped. Every section is optional (absent: the base's value). A draw is a complete scenario file, validated by the
+obstacle lands on a drawn start or goal are dropped. Every section is optional (absent: the base's value).
+A draw is a complete scenario file, validated by the
 same C++ validator as every scenario (start and goal free and in bounds ...); an invalid draw is drawn again
 (a new attempt of the same stream), so draw k is the same file on any machine."""
 import copy
@@ -58,8 +60,25 @@ from rattle_tools import scenario as scenario_mod
 from rattle_tools.workspace import InputError
 
 MAX_ATTEMPTS = 200
-_SECTIONS = {"family", "base", "seed", "draws", "obstacles", "start_goal", "truth", "payload", "astronaut", "noise",
-             "module", "walls", "route", "nav", "actuator", "rattle", "fsw"}
+_SECTIONS = {
+    "family",
+    "base",
+    "seed",
+    "draws",
+    "obstacles",
+    "start_goal",
+    "truth",
+    "payload",
+    "astronaut",
+    "noise",
+    "module",
+    "walls",
+    "route",
+    "nav",
+    "actuator",
+    "rattle",
+    "fsw",
+}
 _PLACEMENTS = ("anywhere", "on_path", "beside_path", "beside_start")
 ROUTE_RESOLUTION = 0.03  # [m] grid of the route checks (rattle_tools.route)
 
@@ -80,7 +99,12 @@ def _box(box, name):
         lo, hi = np.array(box["min"], dtype=float), np.array(box["max"], dtype=float)
     except (KeyError, TypeError, ValueError):
         raise InputError("family: %s must be {name, min: [3 numbers], max: [3 numbers]}, not %r" % (name, box))
-    if lo.shape != (3,) or hi.shape != (3,) or not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))) or np.any(lo > hi):
+    if (
+        lo.shape != (3,)
+        or hi.shape != (3,)
+        or not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi)))
+        or np.any(lo > hi)
+    ):
         raise InputError("family: %s must be {name, min: [3 numbers], max: [3 numbers]} with min <= max" % name)
     return lo, hi
 
@@ -92,8 +116,12 @@ def _range(spec, key, n=None, section=""):
         raise InputError("family: %s is missing" % name)
     if n is None:
         v = spec[key]
-        if not (isinstance(v, (list, tuple)) and len(v) == 2 and all(isinstance(x, (int, float)) for x in v)
-                and v[0] <= v[1]):
+        if not (
+            isinstance(v, (list, tuple))
+            and len(v) == 2
+            and all(isinstance(x, (int, float)) for x in v)
+            and v[0] <= v[1]
+        ):
             raise InputError("family: %s must be [min, max] with min <= max, not %r" % (name, v))
         return float(v[0]), float(v[1])
     v = spec[key]
@@ -101,7 +129,13 @@ def _range(spec, key, n=None, section=""):
         lo, hi = np.array(v["min"], dtype=float), np.array(v["max"], dtype=float)
     except (KeyError, TypeError, ValueError):
         raise InputError("family: %s must be {min: [%d numbers], max: [%d numbers]}, not %r" % (name, n, n, v))
-    if lo.shape != (n,) or hi.shape != (n,) or np.any(lo > hi) or not np.all(np.isfinite(lo)) or not np.all(np.isfinite(hi)):
+    if (
+        lo.shape != (n,)
+        or hi.shape != (n,)
+        or np.any(lo > hi)
+        or not np.all(np.isfinite(lo))
+        or not np.all(np.isfinite(hi))
+    ):
         raise InputError("family: %s must be {min: [%d numbers], max: [%d numbers]} with min <= max" % (name, n, n))
     return lo, hi
 
@@ -117,8 +151,10 @@ class Family:
             raise InputError("%s is not a family file (no top-level `family:`)" % path)
         unknown = set(spec) - _SECTIONS
         if unknown:
-            raise InputError("family %s: unknown keys %s (known: %s)" % (path, ", ".join(sorted(unknown)),
-                                                                           ", ".join(sorted(_SECTIONS))))
+            raise InputError(
+                "family %s: unknown keys %s (known: %s)"
+                % (path, ", ".join(sorted(unknown)), ", ".join(sorted(_SECTIONS)))
+            )
         self.path = os.path.abspath(path)
         self.name = str(spec["family"])
         self.spec = spec
@@ -153,8 +189,9 @@ class Family:
                 if "mass" not in t:
                     raise InputError("family: truth.mass_known needs truth.mass (FSW's belief is about the drawn one)")
                 if not (isinstance(t["mass_known"], (int, float)) and 0.0 <= t["mass_known"] <= 0.1):
-                    raise InputError("family: truth.mass_known must be a relative error in [0, 0.1], not %r" %
-                                     (t["mass_known"],))
+                    raise InputError(
+                        "family: truth.mass_known must be a relative error in [0, 0.1], not %r" % (t["mass_known"],)
+                    )
         if "actuator" in s and s["actuator"] not in ("fam", "fsw_sim", "ideal"):
             raise InputError("family: actuator must be one of fam, fsw_sim, ideal, not %r" % (s["actuator"],))
         for block in ("rattle", "fsw"):
@@ -162,8 +199,10 @@ class Family:
                 raise InputError("family: %s must be a mapping (merged over the base's %s: block)" % (block, block))
         for c in self._robot_configs():
             if not isinstance(c, str) or not os.path.isfile(self._relative(c)):
-                raise InputError("family: fsw.robot_config %r is not a file (paths are relative to %s)" %
-                                 (c, os.path.dirname(self.path)))
+                raise InputError(
+                    "family: fsw.robot_config %r is not a file (paths are relative to %s)"
+                    % (c, os.path.dirname(self.path))
+                )
         for event in ("payload", "astronaut"):
             if event in s:
                 p = s[event].get("probability", 1.0)
@@ -194,8 +233,10 @@ class Family:
             if w.get("gap_axis", "wide") not in ("wide", "narrow"):
                 raise InputError("family: walls.gap_axis must be wide or narrow, not %r" % w.get("gap_axis"))
         if "astronaut" in s and s["astronaut"].get("placement", "anywhere") not in _PLACEMENTS:
-            raise InputError("family: astronaut.placement must be one of %s, not %r" %
-                             (", ".join(_PLACEMENTS), s["astronaut"].get("placement")))
+            raise InputError(
+                "family: astronaut.placement must be one of %s, not %r"
+                % (", ".join(_PLACEMENTS), s["astronaut"].get("placement"))
+            )
         if "nav" in s and not isinstance(s["nav"], dict):
             raise InputError("family: nav must be a mapping (the draws' nav: block; {} for the schema's defaults)")
         if "route" in s:
@@ -253,8 +294,13 @@ class Family:
             n_lo, n_hi = _range(o, "count")
             a_lo, a_hi = _range(o, "semi_axes", 3)
             for i in range(int(rng.integers(int(n_lo), int(n_hi) + 1))):
-                obstacles.append({"name": "drawn_%d" % i, "center": _round(rng.uniform(lo, hi)),
-                                  "semi_axes": _round(rng.uniform(a_lo, a_hi))})
+                obstacles.append(
+                    {
+                        "name": "drawn_%d" % i,
+                        "center": _round(rng.uniform(lo, hi)),
+                        "semi_axes": _round(rng.uniform(a_lo, a_hi)),
+                    }
+                )
         walls = _walls(s["walls"], rng, lo, hi, radius) if "walls" in s else None
         if walls is not None:
             obstacles += walls["obstacles"]
@@ -321,12 +367,18 @@ class Family:
         text["robot"] = robot
         # A base event whose obstacle lands on the drawn start or goal is dropped (an astronaut appearing on
         # the robot); the drawn astronaut below is placed where it may be.
-        events = [e for e in base_events if e.get("type") != "add_obstacle" or
-                  all(_free(p, [e["obstacle"]], radius + 0.05) for p in (start, goal))]
+        events = [
+            e
+            for e in base_events
+            if e.get("type") != "add_obstacle" or all(_free(p, [e["obstacle"]], radius + 0.05) for p in (start, goal))
+        ]
         if "payload" in s and rng.uniform() < float(s["payload"].get("probability", 1.0)):
             p = s["payload"]
-            event = {"t": float(np.round(rng.uniform(*_range(p, "t")), 2)), "type": "attach_payload",
-                     "mass": float(np.round(rng.uniform(*_range(p, "mass")), 3))}
+            event = {
+                "t": float(np.round(rng.uniform(*_range(p, "t")), 2)),
+                "type": "attach_payload",
+                "mass": float(np.round(rng.uniform(*_range(p, "mass")), 3)),
+            }
             if "inertia" in p:
                 event["inertia"] = _round(rng.uniform(*_range(p, "inertia", 3)), 5)
             if p.get("offset"):
@@ -339,8 +391,13 @@ class Family:
             a = s["astronaut"]
             route = None
             if a.get("placement") == "beside_path":  # beside the route the robot will fly, not the line
-                scene = dict(text, bounds={"min": list(lo), "max": list(hi)}, robot={"radius": radius},
-                             start={"position": list(start)}, events=[])
+                scene = dict(
+                    text,
+                    bounds={"min": list(lo), "max": list(hi)},
+                    robot={"radius": radius},
+                    start={"position": list(start)},
+                    events=[],
+                )
                 grid = route_mod.Grid(scene, ROUTE_RESOLUTION)
                 # At about the clearance the planners keep at the navigation defaults (local margin + Z +
                 # slack, ~0.11 m): a route at 0.03 m hugs an opening's edge the robot keeps well away from.
@@ -353,8 +410,9 @@ class Family:
                 return None
             axes = np.array(a.get("semi_axes", [0.12, 0.12, 0.4]), float)
             crew = {"name": "astronaut", "center": _round(centre), "semi_axes": _round(axes)}
-            events.append({"t": float(np.round(rng.uniform(*_range(a, "t")), 2)), "type": "add_obstacle",
-                           "obstacle": crew})
+            events.append(
+                {"t": float(np.round(rng.uniform(*_range(a, "t")), 2)), "type": "add_obstacle", "obstacle": crew}
+            )
         text["events"] = sorted(events, key=lambda e: e["t"])
         if "nav" in s:
             if s["nav"]:
@@ -395,8 +453,10 @@ class Family:
         os.makedirs(folder, exist_ok=True)
         path = os.path.join(folder, "draw_%d.yaml" % k)
         with open(path, "w") as f:
-            f.write("# draw %d of family %s (%s), seed %d, attempt %d\n" % (k, self.name, os.path.basename(self.path),
-                                                                        self.seed, attempts))
+            f.write(
+                "# draw %d of family %s (%s), seed %d, attempt %d\n"
+                % (k, self.name, os.path.basename(self.path), self.seed, attempts)
+            )
             yaml.safe_dump(text, f, sort_keys=False)
         info = dict(route_info(text), attempts=attempts, rejected_no_route=self.no_route - no_route)
         with open(os.path.join(folder, "draw_%d.route.json" % k), "w") as f:
@@ -415,10 +475,13 @@ def route_info(text, speed=0.05):
     length = route_mod.shortest(grid, start, goal, 0.03)
     force = float(np.min(scenario["robot"]["force_limit"]))
     mass = float(scenario["robot"]["truth"]["mass"])
-    return {"bottleneck_m": _finite_or_none(route_mod.bottleneck(grid, start, goal)),
-            "straight_m": float(np.linalg.norm(goal - start)),
-            "shortest_m": length, "force_n": force,
-            "lower_bound_s": None if length is None else route_mod.min_time(length, force / mass, speed)}
+    return {
+        "bottleneck_m": _finite_or_none(route_mod.bottleneck(grid, start, goal)),
+        "straight_m": float(np.linalg.norm(goal - start)),
+        "shortest_m": length,
+        "force_n": force,
+        "lower_bound_s": None if length is None else route_mod.min_time(length, force / mass, speed),
+    }
 
 
 def _route_grid(scene):
@@ -426,8 +489,11 @@ def _route_grid(scene):
     appears on the way, but one appearing within 5 cm of the start's sphere: the robot escapes that one."""
     start = np.array(scene["start"]["position"], float)
     radius = float(scene["robot"]["radius"])
-    appearing = [e["obstacle"] for e in scene.get("events") or [] if e.get("type") == "add_obstacle" and
-                 _free(start, [e["obstacle"]], radius + 0.05)]
+    appearing = [
+        e["obstacle"]
+        for e in scene.get("events") or []
+        if e.get("type") == "add_obstacle" and _free(start, [e["obstacle"]], radius + 0.05)
+    ]
     return route_mod.Grid(scene, ROUTE_RESOLUTION).with_obstacles(appearing)
 
 
@@ -454,13 +520,16 @@ def describe(text, route=None):
     """What was drawn, in a few numbers (campaign.json's per-draw record); `route`: its route_info."""
     events = text.get("events") or []
     truth = (text.get("robot") or {}).get("truth") or {}
-    return {"obstacles": len(text.get("obstacles") or []),
-            "distance_m": float(np.linalg.norm(np.array(text["goal"]["position"]) - np.array(text["start"]["position"]))),
-            "payload": any(e.get("type") == "attach_payload" for e in events),
-            "grasps_s": grasp_times(events),
-            "astronaut": any(e.get("type") == "add_obstacle" for e in events),
-            "mass": truth.get("mass"), "noise_process": (text.get("noise") or {}).get("process"),
-            "route": route}
+    return {
+        "obstacles": len(text.get("obstacles") or []),
+        "distance_m": float(np.linalg.norm(np.array(text["goal"]["position"]) - np.array(text["start"]["position"]))),
+        "payload": any(e.get("type") == "attach_payload" for e in events),
+        "grasps_s": grasp_times(events),
+        "astronaut": any(e.get("type") == "add_obstacle" for e in events),
+        "mass": truth.get("mass"),
+        "noise_process": (text.get("noise") or {}).get("process"),
+        "route": route,
+    }
 
 
 def _walls(spec, rng, lo, hi, radius):
@@ -542,8 +611,10 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius, route=None):
                 offset = float(np.max(axes[:2])) + radius + rng.uniform(0.1, 0.25)
                 centre = np.clip(centre + side * offset, lo, hi)
                 # Clipped into the module it may have come back onto the route: drawn again then.
-                if _polyline_distance_xy(centre, route if route is not None else [start, goal]) < \
-                        float(np.max(axes[:2])) + radius + 0.1:
+                if (
+                    _polyline_distance_xy(centre, route if route is not None else [start, goal])
+                    < float(np.max(axes[:2])) + radius + 0.1
+                ):
                     continue
             centre = np.clip(centre, lo, hi)
         else:
@@ -552,8 +623,9 @@ def _place_astronaut(a, rng, lo, hi, start, goal, radius, route=None):
         # Where it appears is drawn again until it is `away` from the start (robot centre to the astronaut's
         # farthest semi-axis) and leaves the goal free: not the whole draw, which would make draws with an
         # astronaut rarer than `probability`.
-        if np.linalg.norm(centre - start) >= away + float(np.max(axes)) and \
-                _free(goal, [{"center": centre, "semi_axes": axes}], radius + 0.1):
+        if np.linalg.norm(centre - start) >= away + float(np.max(axes)) and _free(
+            goal, [{"center": centre, "semi_axes": axes}], radius + 0.1
+        ):
             return centre
     return None
 

@@ -128,8 +128,12 @@ def write_all(data, scenario, clear, out_dir, truth=None, timing_ms=None):
     """Writes every figure into out_dir and returns their file names (the paper's figures when the run
     has the planners' and the tube's messages). A figure that cannot be drawn is left out with a warning
     on stderr: the run's summary does not depend on it."""
-    jobs = [("trajectory.png", lambda p: trajectory(data, scenario, p)), ("states.png", lambda p: states(data, p)),
-            ("wrench.png", lambda p: wrench(data, p)), ("clearance.png", lambda p: clearance(data.pose_t, clear, p))]
+    jobs = [
+        ("trajectory.png", lambda p: trajectory(data, scenario, p)),
+        ("states.png", lambda p: states(data, p)),
+        ("wrench.png", lambda p: wrench(data, p)),
+        ("clearance.png", lambda p: clearance(data.pose_t, clear, p)),
+    ]
     if truth is not None and len(data.estimate_t):
         jobs.append(("estimates.png", lambda p: estimates(data, truth, p)))
     if data.local_plans:
@@ -147,6 +151,8 @@ def write_all(data, scenario, clear, out_dir, truth=None, timing_ms=None):
             names.append(name)
         except Exception as e:  # noqa: BLE001 (a figure is not worth the run)
             plt.close("all")
-            print("rattle: warning: figure %s not written: %s: %s" % (name, type(e).__name__, str(e).strip()[:200]),
-                  file=sys.stderr)
+            print(
+                "rattle: warning: figure %s not written: %s: %s" % (name, type(e).__name__, str(e).strip()[:200]),
+                file=sys.stderr,
+            )
     return names

@@ -16,11 +16,13 @@ _MARK = "RATTLE_LAUNCH_ID"  # in the environment of every process of one launch 
 def die_with_parent(sig=signal.SIGTERM):
     """Popen preexec_fn: the child gets `sig` when the thread that started it dies (Linux), so a run killed
     from outside (a campaign worker's SIGKILL) does not leave its ROS stack running."""
+
     def preexec():
         try:
             ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, int(sig))
         except OSError:
             pass
+
     return preexec
 
 
@@ -56,12 +58,23 @@ def run(launch_file, args, timeout_s, log_dir, finished_file=None, rosout=True):
     master = None
     with open(log_path, "w") as log:
         if not rosout:
-            master = subprocess.Popen(["rosmaster", "--core", "-p", str(port), "-w", "3"], env=env, stdout=log,
-                                      stderr=subprocess.STDOUT, start_new_session=True,
-                                      preexec_fn=die_with_parent(signal.SIGINT))
+            master = subprocess.Popen(
+                ["rosmaster", "--core", "-p", str(port), "-w", "3"],
+                env=env,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
+                preexec_fn=die_with_parent(signal.SIGINT),
+            )
             _wait_for_master(port, master, start + min(timeout_s, _MASTER_START_S))
-        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
-                                preexec_fn=die_with_parent(signal.SIGINT))
+        proc = subprocess.Popen(
+            cmd,
+            env=env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            preexec_fn=die_with_parent(signal.SIGINT),
+        )
         try:
             if finished_file is None:
                 proc.wait(timeout=timeout_s)
@@ -140,9 +153,11 @@ def _marked(token):
 
 def _reap_marked(token, grace_s=2.0):
     """Ends every process of the launch `token` that is still running: SIGTERM, then SIGKILL after `grace_s`."""
+
     def send(sig):
         for pid in _marked(token):
             _quietly(os.kill, pid, sig)
+
     _end(lambda: bool(_marked(token)), send, grace_s, 0.0)
 
 
@@ -151,10 +166,12 @@ def _reap_group(pgid, grace_s=_SHUTDOWN_GRACE_S, proc=None):
     left its master and nodelets running (a campaign's failed runs kept ~40 processes busy for 15 minutes,
     slowing every later run). `proc`, the group's leader if ours, is reaped while waiting: as a zombie it
     kept the group alive for both graces (2 s a run)."""
+
     def alive():
         if proc is not None:
             proc.poll()
         return _group_alive(pgid)
+
     _end(alive, lambda sig: _quietly(os.killpg, pgid, sig), grace_s, 1.0)
 
 

@@ -33,7 +33,9 @@ def classify(summary, route, room=None):
         return "failed", "did not complete"
     if summary["collisions"]:
         detail = "collision (min clearance %s m, out of bounds by %.3f m)" % (
-            _fmt(summary.get("min_clearance_m")), summary.get("bounds_excursion_m") or 0.0)
+            _fmt(summary.get("min_clearance_m")),
+            summary.get("bounds_excursion_m") or 0.0,
+        )
         if summary.get("collisions_by_appearance", 0) >= summary["collisions"]:
             return "invalid", "an obstacle appeared on the robot: " + detail
         return "failed", detail
@@ -51,10 +53,18 @@ def classify(summary, route, room=None):
         if hand.get("handed_back_at_s") is not None and hand.get("rattle_in_control_at_s") is not None:
             after = hand["handed_back_at_s"] - hand["rattle_in_control_at_s"]
         seen = (route or {}).get("bottleneck_m") if room is None else room.get("seen")
-        where = "(zero error, from the start: %s m)" % _fmt((route or {}).get("bottleneck_m")) if room is None else \
-            "from where it stopped, as the robot saw the world (as it was: %s m)" % _fmt(room.get("truth"))
+        where = (
+            "(zero error, from the start: %s m)" % _fmt((route or {}).get("bottleneck_m"))
+            if room is None
+            else "from where it stopped, as the robot saw the world (as it was: %s m)" % _fmt(room.get("truth"))
+        )
         detail = "refused: needs %.3f m, the best route leaves %s m %s%s, final speed %.3f m/s" % (
-            needed, _fmt(seen), where, "" if after is None else ", %.1f s after the hand-over" % after, speed)
+            needed,
+            _fmt(seen),
+            where,
+            "" if after is None else ", %.1f s after the hand-over" % after,
+            speed,
+        )
         # Within 30 s of when the route could have closed: the hand-over, or an obstacle appearing after it.
         late = (room or {}).get("after_s", after)
         if seen is not None and seen < needed and speed < 0.01 and (late is None or late <= 30.0):
@@ -88,8 +98,12 @@ def refusal_room(run_folder, draw_yaml, summary):
     out = {}
     for key, sets in (("seen", data.reported_obstacle_sets), ("truth", data.obstacle_sets)):
         held = [obstacles for t, obstacles in sets if t <= back + 1e-9]
-        grid = route_mod.Grid(dict(scene, obstacles=held[-1] if held else scene["obstacles"]),
-                              family.ROUTE_RESOLUTION, shrink=shrink, keep=(final, goal))
+        grid = route_mod.Grid(
+            dict(scene, obstacles=held[-1] if held else scene["obstacles"]),
+            family.ROUTE_RESOLUTION,
+            shrink=shrink,
+            keep=(final, goal),
+        )
         room = route_mod.bottleneck(grid, final, goal)
         out[key] = float(room) if math.isfinite(room) else -math.inf
     appeared = [t for t, _ in data.obstacle_sets[1:] if t <= back + 1e-9]
@@ -107,8 +121,12 @@ def family_report(campaign):
     read from their folders)."""
     draws = campaign.get("draws") or {}
     out = {}
-    outcomes = {(r["mode"], r["seed"]): classify(r.get("summary"), (draws.get(str(r["seed"])) or {}).get("route"),
-                                                 r.get("refusal_room")) for r in campaign["runs"]}
+    outcomes = {
+        (r["mode"], r["seed"]): classify(
+            r.get("summary"), (draws.get(str(r["seed"])) or {}).get("route"), r.get("refusal_room")
+        )
+        for r in campaign["runs"]
+    }
     # A draw whose event put an obstacle on the robot tests nothing the stack does: left out of both modes
     # (the two modes compare the same draws), listed where it happened.
     invalid_draws = {seed for (_, seed), (outcome, _) in outcomes.items() if outcome == "invalid"}
@@ -121,18 +139,27 @@ def family_report(campaign):
             outcome, detail = outcomes[(mode, r["seed"])]
             if r["seed"] in invalid_draws and outcome != "invalid":
                 outcome, detail = "invalid", "left out: the other mode's run of this draw is invalid (%s: %s)" % (
-                    outcome, detail or "-")
+                    outcome,
+                    detail or "-",
+                )
             lb = (route or {}).get("lower_bound_s")
             t = (summary or {}).get("time_to_goal_s")
             tube = (summary or {}).get("tube") or {}
-            rows.append({"draw": r["seed"], "outcome": outcome, "detail": detail,
-                         "time_ratio": t / lb if (t is not None and lb) else None,
-                         "replans": (summary or {}).get("global_replans"),
-                         "ticks": tube.get("ticks") or 0, "inside": tube.get("true_error_inside_fraction"),
-                         "infeasible_moving_ticks": tube.get("infeasible_moving_ticks"),
-                         # the information effect is judged where the mission ended: at the goal when reached
-                         "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma"),
-                         "grasps_before_end": _grasps_before_end(summary, draws.get(str(r["seed"])))})
+            rows.append(
+                {
+                    "draw": r["seed"],
+                    "outcome": outcome,
+                    "detail": detail,
+                    "time_ratio": t / lb if (t is not None and lb) else None,
+                    "replans": (summary or {}).get("global_replans"),
+                    "ticks": tube.get("ticks") or 0,
+                    "inside": tube.get("true_error_inside_fraction"),
+                    "infeasible_moving_ticks": tube.get("infeasible_moving_ticks"),
+                    # the information effect is judged where the mission ended: at the goal when reached
+                    "sigma": (summary or {}).get("sigma_at_goal") or (summary or {}).get("sigma"),
+                    "grasps_before_end": _grasps_before_end(summary, draws.get(str(r["seed"]))),
+                }
+            )
         invalid_rows = [r for r in rows if r["outcome"] == "invalid"]
         invalid = len(invalid_rows)
         rows = [r for r in rows if r["outcome"] != "invalid"]
@@ -143,7 +170,10 @@ def family_report(campaign):
         inside = sum(r["ticks"] * r["inside"] for r in rows if r["inside"] is not None)
         ratios = [r["time_ratio"] for r in rows if r["time_ratio"] is not None]
         out[mode] = {
-            "draws": n, "invalid": invalid, "goal": goal, "refused": refused,
+            "draws": n,
+            "invalid": invalid,
+            "goal": goal,
+            "refused": refused,
             "ends_well_fraction": (goal + refused) / n if n else None,
             "refused_fraction": refused / n if n else None,
             "collisions": sum(1 for r in rows if r["detail"].startswith("collision")),
@@ -151,7 +181,8 @@ def family_report(campaign):
             "infeasible_moving_ticks": sum(r["infeasible_moving_ticks"] or 0 for r in rows),
             "median_time_over_lower_bound": float(np.median(ratios)) if ratios else None,
             "median_replans": float(np.median([r["replans"] for r in rows if r["replans"] is not None]))
-            if rows else None,
+            if rows
+            else None,
             "final_sigma_mean": {p: _mean([(r["sigma"] or {}).get(p) for r in rows]) for p in INERTIAS},
             "failures": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "failed"],
             "refusals": ["draw %d: %s" % (r["draw"], r["detail"]) for r in rows if r["outcome"] == "refused"],
@@ -170,8 +201,13 @@ def family_report(campaign):
     for mode in ("informative", "non-informative"):
         for r in out[mode].pop("rows"):
             pairs.setdefault(r["draw"], {})[mode] = r
-    same = [p for p in pairs.values() if len(p) == 2 and p["informative"]["grasps_before_end"] is not None and
-            p["informative"]["grasps_before_end"] == p["non-informative"]["grasps_before_end"]]
+    same = [
+        p
+        for p in pairs.values()
+        if len(p) == 2
+        and p["informative"]["grasps_before_end"] is not None
+        and p["informative"]["grasps_before_end"] == p["non-informative"]["grasps_before_end"]
+    ]
     out["sigma_pairs"] = len(same)
     out["sigma_pairs_left_out"] = sorted(d for d, p in pairs.items() if not any(p is q for q in same))
     ratio = {}
@@ -194,7 +230,7 @@ def _grasps_before_end(summary, draw):
     grasps = (draw or {}).get("grasps_s")
     if grasps is None:
         return 0 if not (draw or {}).get("payload") else None
-    end = ((summary.get("coordinator") or {}).get("done_at_s"))
+    end = (summary.get("coordinator") or {}).get("done_at_s")
     if end is None:
         end = summary.get("sim_time_s")
     if end is None:
@@ -219,33 +255,55 @@ def load_campaign(folder):
     for r in campaign["runs"]:
         path = os.path.join(folder, r["folder"], "summary.json")
         r["summary"] = json.load(open(path)) if os.path.isfile(path) else None
-        r["refusal_room"] = refusal_room(os.path.join(folder, r["folder"]),
-                                         os.path.join(folder, "draws", "draw_%s.yaml" % r["seed"]), r["summary"])
+        r["refusal_room"] = refusal_room(
+            os.path.join(folder, r["folder"]), os.path.join(folder, "draws", "draw_%s.yaml" % r["seed"]), r["summary"]
+        )
     return campaign
 
 
 def markdown(reports):
-    lines = ["| family | mode | draws | goal | refused | ends well | collisions | true error in Z | "
-             "moving w/o tube (ticks) | time / lower bound (median) | replans (median) | sigma info/non-info "
-             "(Ixx, Iyy, Izz) |", "|" + "---|" * 12]
+    lines = [
+        "| family | mode | draws | goal | refused | ends well | collisions | true error in Z | "
+        "moving w/o tube (ticks) | time / lower bound (median) | replans (median) | sigma info/non-info "
+        "(Ixx, Iyy, Izz) |",
+        "|" + "---|" * 12,
+    ]
     for name, rep in reports.items():
         for mode in ("informative", "non-informative"):
             m = rep[mode]
             ratio = rep["sigma_ratio"]
-            lines.append("| %s | %s | %s | %d | %d | %s | %d | %s | %d | %s | %s | %s |" % (
-                name, mode, "%d" % m["draws"] + (" (+%d invalid)" % m["invalid"] if m.get("invalid") else ""),
-                m["goal"], m["refused"], _pct(m["ends_well_fraction"]), m["collisions"],
-                _pct(m["true_error_inside_fraction"], 3), m["infeasible_moving_ticks"],
-                _fmt2(m["median_time_over_lower_bound"]), _fmt2(m["median_replans"]),
-                ", ".join(_fmt2(ratio[p]) for p in INERTIAS) if mode == "informative" else ""))
+            lines.append(
+                "| %s | %s | %s | %d | %d | %s | %d | %s | %d | %s | %s | %s |"
+                % (
+                    name,
+                    mode,
+                    "%d" % m["draws"] + (" (+%d invalid)" % m["invalid"] if m.get("invalid") else ""),
+                    m["goal"],
+                    m["refused"],
+                    _pct(m["ends_well_fraction"]),
+                    m["collisions"],
+                    _pct(m["true_error_inside_fraction"], 3),
+                    m["infeasible_moving_ticks"],
+                    _fmt2(m["median_time_over_lower_bound"]),
+                    _fmt2(m["median_replans"]),
+                    ", ".join(_fmt2(ratio[p]) for p in INERTIAS) if mode == "informative" else "",
+                )
+            )
     lines.append("")
     for name, rep in reports.items():
         left = rep.get("sigma_pairs_left_out") or []
-        lines.append("- %s: sigma ratio (geometric mean over draws) on %d draws%s; the ratio of the mean sigmas "
-                     "over every draw %s" % (
-            name, rep.get("sigma_pairs", 0),
-            " (left out, a grasp between the two modes' ends or no end: %s)" % ", ".join(map(str, left)) if left else "",
-            ", ".join(_fmt2(rep["sigma_ratio_all_draws"][p]) for p in INERTIAS)))
+        lines.append(
+            "- %s: sigma ratio (geometric mean over draws) on %d draws%s; the ratio of the mean sigmas "
+            "over every draw %s"
+            % (
+                name,
+                rep.get("sigma_pairs", 0),
+                " (left out, a grasp between the two modes' ends or no end: %s)" % ", ".join(map(str, left))
+                if left
+                else "",
+                ", ".join(_fmt2(rep["sigma_ratio_all_draws"][p]) for p in INERTIAS),
+            )
+        )
     for name, rep in reports.items():
         for mode in ("informative", "non-informative"):
             for kind, label in (("failures", "failure"), ("refusals", "refusal"), ("invalid_draws", "invalid draw")):
@@ -264,6 +322,7 @@ def _fmt2(x):
 
 def families_folder():
     from rattle_tools import workspace
+
     return workspace.bringup_path(os.path.join("scenarios", "families"))
 
 
@@ -271,6 +330,7 @@ def run(args):
     """`rattle missions`: a deterministic campaign per family (rattle campaign FAMILY --draws N), then the
     report, printed and written to OUT/missions.md and OUT/missions.json."""
     from rattle_tools import campaign_command, output
+
     families = args.families or list(FAMILIES)
     os.makedirs(args.out, exist_ok=True)
     reports = {}
@@ -282,8 +342,13 @@ def run(args):
         reports[name] = family_report(load_campaign(folder))
     text = markdown(reports)
     print(text)
-    output.write_results(args.out, "missions.json", {"families": reports, "draws": args.draws,
-                                                      "first_draw": args.first_draw}, "missions.md", text)
+    output.write_results(
+        args.out,
+        "missions.json",
+        {"families": reports, "draws": args.draws, "first_draw": args.first_draw},
+        "missions.md",
+        text,
+    )
     return 0
 
 
@@ -294,6 +359,13 @@ class _CampaignArgs:
 def _campaign_args(path, folder, args):
     a = _CampaignArgs()
     a.scenario, a.out, a.draws, a.first_seed, a.jobs = path, folder, args.draws, args.first_draw, args.jobs
-    a.seeds, a.scheduler, a.resume, a.rtf, a.nondeterministic, a.figures, a.draw_prior = \
-        None, None, os.path.isdir(folder + ".partial"), None, False, False, False
+    a.seeds, a.scheduler, a.resume, a.rtf, a.nondeterministic, a.figures, a.draw_prior = (
+        None,
+        None,
+        os.path.isdir(folder + ".partial"),
+        None,
+        False,
+        False,
+        False,
+    )
     return a

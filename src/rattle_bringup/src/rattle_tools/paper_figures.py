@@ -76,8 +76,9 @@ def plans(data, scenario, path):
     colors = plt.cm.plasma(np.linspace(0.0, 0.8, max(1, len(data.global_paths))))
     for k, (t, plan_id, xyz) in enumerate(data.global_paths):
         if len(xyz):
-            ax.plot(xyz[:, 0], xyz[:, 1], "--", color=colors[k], lw=1.5,
-                    label="global plan %d (t = %.1f s)" % (plan_id, t))
+            ax.plot(
+                xyz[:, 0], xyz[:, 1], "--", color=colors[k], lw=1.5, label="global plan %d (t = %.1f s)" % (plan_id, t)
+            )
             ax.plot(xyz[0, 0], xyz[0, 1], "o", color=colors[k], ms=5)
     for k, (_, _, xyz) in enumerate(data.local_paths):
         if len(xyz):
@@ -106,8 +107,14 @@ def timing(timing_ms, path):
         period = timing_ms[n].get("period")
         if period:
             ax.hlines(period, k - 0.35, k + 0.35, color="k", lw=2, label="period" if k == 0 else None)
-            ax.annotate("%d missed" % timing_ms[n].get("missed", 0), (k, period), textcoords="offset points",
-                        xytext=(0, 4), ha="center", fontsize=8)
+            ax.annotate(
+                "%d missed" % timing_ms[n].get("missed", 0),
+                (k, period),
+                textcoords="offset points",
+                xytext=(0, 4),
+                ha="center",
+                fontsize=8,
+            )
     ax.set_xticks(x)
     ax.set_xticklabels(["%s\n(n = %d)" % (n, timing_ms[n]["n"]) for n in names], fontsize=8)
     ax.set_yscale("log")

@@ -25,7 +25,7 @@ def _color(r, g, b, a):
 def plan_positions(plan):
     """The plan's positions [(x, y, z), ...] (6-D or 13-D states, row-major)."""
     dim = plan.state_dim
-    return [tuple(plan.states[i * dim:i * dim + 3]) for i in range(len(plan.times))]
+    return [tuple(plan.states[i * dim : i * dim + 3]) for i in range(len(plan.times))]
 
 
 def global_plan_markers(plans, stamp):

@@ -30,5 +30,5 @@ def run(args):
     print(out.stdout, end="")
     if out.returncode != 0:
         message = out.stderr.strip()
-        raise InputError(message[len("error: "):] if message.startswith("error: ") else message)
+        raise InputError(message[len("error: ") :] if message.startswith("error: ") else message)
     return 0

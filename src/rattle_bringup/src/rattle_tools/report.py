@@ -41,10 +41,19 @@ def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
     result = summary.summarize(data, scenario, mode, wall_time_s, seed)
     if with_figures:
         from rattle_tools import figures  # matplotlib: only when drawing
-    result["figures"] = figures.write_all(data, scenario, summary.clearances(data, scenario), folder, result["truth"],
-                                          result["timing_ms"]) if with_figures else []
-    np.savez(os.path.join(folder, ESTIMATES), t=data.estimate_t, theta=np.reshape(data.theta, (-1, 4)),
-             sigma=np.reshape(data.sigma, (-1, 4)))
+    result["figures"] = (
+        figures.write_all(
+            data, scenario, summary.clearances(data, scenario), folder, result["truth"], result["timing_ms"]
+        )
+        if with_figures
+        else []
+    )
+    np.savez(
+        os.path.join(folder, ESTIMATES),
+        t=data.estimate_t,
+        theta=np.reshape(data.theta, (-1, 4)),
+        sigma=np.reshape(data.sigma, (-1, 4)),
+    )
     # Last, and whole or not at all (written aside, then renamed): a folder with a summary is complete, and
     # `rattle campaign --resume` trusts it whenever the campaign was interrupted.
     path = os.path.join(folder, "summary.json")

@@ -76,8 +76,11 @@ class Grid:
         return self.lo + self.resolution * np.asarray(index, float)
 
     def free(self, p, c):
-        return float(geometry.sphere_clearance(np.atleast_2d(p), self.radius, self.obstacles)[0]) >= c \
-            if self.obstacles else True
+        return (
+            float(geometry.sphere_clearance(np.atleast_2d(p), self.radius, self.obstacles)[0]) >= c
+            if self.obstacles
+            else True
+        )
 
 
 _STRUCTURE = np.ones((3, 3, 3), bool)  # 26-neighbours
@@ -127,8 +130,9 @@ def shortest_path(grid, start, goal, c):
     free = np.argwhere(ok)
     ids[tuple(free.T)] = np.arange(len(free))
     rows, cols, weights = [], [], []
-    for step in [(i, j, k) for i in (0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)
-                 if (i, j, k) > (0, 0, 0)]:  # 13 directions; the graph is undirected
+    for step in [
+        (i, j, k) for i in (0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1) if (i, j, k) > (0, 0, 0)
+    ]:  # 13 directions; the graph is undirected
         n = free + np.array(step)
         inside = np.all((n >= 0) & (n < np.array(grid.shape)), axis=1)
         a = ids[tuple(free[inside].T)]
@@ -137,8 +141,9 @@ def shortest_path(grid, start, goal, c):
         rows.append(a[keep])
         cols.append(b[keep])
         weights.append(np.full(int(np.sum(keep)), grid.resolution * math.sqrt(sum(x * x for x in step))))
-    graph = sparse.coo_matrix((np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))),
-                              shape=(len(free), len(free))).tocsr()
+    graph = sparse.coo_matrix(
+        (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(len(free), len(free))
+    ).tocsr()
     dist, pred = csgraph.dijkstra(graph, directed=False, indices=int(ids[s]), return_predecessors=True)
     if not np.isfinite(dist[ids[g]]):
         return None

@@ -11,7 +11,9 @@ def resolve(path_or_name):
     scenarios/families/ (with or without .yaml)."""
     scenarios = bringup_path("scenarios")
     families = os.path.join(scenarios, "families")
-    candidates = [path_or_name] + [os.path.join(d, path_or_name + ext) for d in (scenarios, families) for ext in ("", ".yaml")]
+    candidates = [path_or_name] + [
+        os.path.join(d, path_or_name + ext) for d in (scenarios, families) for ext in ("", ".yaml")
+    ]
     for c in candidates:
         if os.path.isfile(c):
             return os.path.abspath(c)
@@ -20,11 +22,17 @@ def resolve(path_or_name):
 
 def load(path):
     """Validated scenario as a dict with every default filled in; InputError naming the bad key."""
-    out = subprocess.run([binary("rattle_core", "rattle_validate_scenario"), path, "--json"],
-                         capture_output=True, text=True, encoding="utf-8", errors="replace", check=False)
+    out = subprocess.run(
+        [binary("rattle_core", "rattle_validate_scenario"), path, "--json"],
+        capture_output=True,
+        text=True,
+        encoding="utf-8",
+        errors="replace",
+        check=False,
+    )
     if out.returncode != 0:
         message = out.stderr.strip() or "invalid scenario %s" % path
-        raise InputError(message[len("error: "):] if message.startswith("error: ") else message)
+        raise InputError(message[len("error: ") :] if message.startswith("error: ") else message)
     scenario = json.loads(out.stdout)
     scenario["_file"] = os.path.abspath(path)  # where it came from (copied next to a run's results)
     return scenario
@@ -45,6 +53,7 @@ def draw_prior(path, seed, out_path):
     any machine."""
     import numpy as np
     import yaml
+
     scenario = load(path)
     with open(path) as f:
         text = yaml.safe_load(f)
@@ -59,10 +68,14 @@ def draw_prior(path, seed, out_path):
             break
     robot = text.setdefault("robot", {})
     estimate = dict(robot.get("estimate") or {})
-    estimate.update({"mass": float(draw[0]), "inertia": [float(v) for v in draw[1:]], "sigma": [float(v) for v in sigma]})
+    estimate.update(
+        {"mass": float(draw[0]), "inertia": [float(v) for v in draw[1:]], "sigma": [float(v) for v in sigma]}
+    )
     robot["estimate"] = estimate
     with open(out_path, "w") as f:
-        f.write("# %s with the prior mean drawn from N(truth, sigma^2), seed %d (rattle run --draw-prior)\n" %
-                (os.path.basename(path), seed))
+        f.write(
+            "# %s with the prior mean drawn from N(truth, sigma^2), seed %d (rattle run --draw-prior)\n"
+            % (os.path.basename(path), seed)
+        )
         yaml.safe_dump(text, f, sort_keys=False)
     return draw.tolist()

@@ -81,10 +81,14 @@ def _com_report(data, scenario):
     t, com, sigma, believed = data.com_estimate
     truth = truth_com_at(scenario, t)
     err = np.asarray(com) - truth
-    return {"estimate_m": [float(x) for x in com], "truth_m": [float(x) for x in truth],
-            "error_m": [float(x) for x in err], "sigma_m": [float(x) for x in sigma],
-            "within_3_sigma": [bool(abs(e) <= 3 * s) for e, s in zip(err, sigma)],
-            "belief_error_m": float(np.linalg.norm(np.asarray(believed) - truth))}
+    return {
+        "estimate_m": [float(x) for x in com],
+        "truth_m": [float(x) for x in truth],
+        "error_m": [float(x) for x in err],
+        "sigma_m": [float(x) for x in sigma],
+        "within_3_sigma": [bool(abs(e) <= 3 * s) for e, s in zip(err, sigma)],
+        "belief_error_m": float(np.linalg.norm(np.asarray(believed) - truth)),
+    }
 
 
 # Time-averaged NEES: one sample per this much stamp time, and none this close after a payload event
@@ -142,8 +146,10 @@ def learning_times(data, scenario, handover_at):
             at = None
         else:
             at = float(t[bad[-1] + 1]) if len(bad) else float(t[0])
-        out[n] = {"from_start_s": at,
-                  "from_handover_s": (max(0.0, at - handover_at) if at is not None and handover_at is not None else None)}
+        out[n] = {
+            "from_start_s": at,
+            "from_handover_s": (max(0.0, at - handover_at) if at is not None and handover_at is not None else None),
+        }
     return out
 
 
@@ -157,15 +163,18 @@ def at_goal(data, scenario, t):
         return None
     truth = truth_theta_at(scenario, float(data.estimate_t[k]))
     rel = np.abs(np.asarray(data.theta[k], float) - truth) / truth
-    return {"t_s": float(data.estimate_t[k]),
-            "relative_error": {n: float(rel[i]) for i, n in enumerate(PARAM_NAMES)},
-            "learned": {n: bool(rel[i] <= LEARNED_WITHIN[i]) for i, n in enumerate(PARAM_NAMES)}}
+    return {
+        "t_s": float(data.estimate_t[k]),
+        "relative_error": {n: float(rel[i]) for i, n in enumerate(PARAM_NAMES)},
+        "learned": {n: bool(rel[i] <= LEARNED_WITHIN[i]) for i, n in enumerate(PARAM_NAMES)},
+    }
 
 
 def nees_per_parameter(data, scenario):
     """Time-averaged e_i^2 / sigma_i^2 per parameter (chi-square(1): mean 1), sampled as time_averaged_nees."""
-    values = [(err / np.maximum(np.asarray(data.sigma[i], float), 1e-300)) ** 2
-              for i, err in _nees_samples(data, scenario)]
+    values = [
+        (err / np.maximum(np.asarray(data.sigma[i], float), 1e-300)) ** 2 for i, err in _nees_samples(data, scenario)
+    ]
     if not values:
         return None
     mean = np.mean(values, axis=0)
@@ -178,9 +187,14 @@ def _calibration_report(data):
         return None
     t, phase, k, k_sigma, known_mass = data.calibration[-1][:5]
     frozen = next((c[0] for c in data.calibration if c[1] == 3), None)
-    return {"phase": bag_data.CALIBRATION_PHASES.get(phase, str(phase)), "thrust_scale": k,
-            "thrust_scale_sigma": k_sigma, "known_mass": known_mass, "frozen_at_s": frozen,
-            "fam_relative_estimate": _named(data.fam_theta[-1]) if data.calibrated and len(data.fam_theta) else None}
+    return {
+        "phase": bag_data.CALIBRATION_PHASES.get(phase, str(phase)),
+        "thrust_scale": k,
+        "thrust_scale_sigma": k_sigma,
+        "known_mass": known_mass,
+        "frozen_at_s": frozen,
+        "fam_relative_estimate": _named(data.fam_theta[-1]) if data.calibrated and len(data.fam_theta) else None,
+    }
 
 
 def _estimator_report(data, truth, scenario, goal_at=None):
@@ -191,29 +205,41 @@ def _estimator_report(data, truth, scenario, goal_at=None):
     final, sigma = data.theta[-1], data.sigma[-1]
     nees, samples = time_averaged_nees(data, scenario)
     handover_at = (handover_report(data) or {}).get("rattle_in_control_at_s")
-    return {"final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(PARAM_NAMES)},
-            "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(PARAM_NAMES)},
-            "nees_time_averaged": nees, "nees_samples": samples,
-            "nees_per_parameter": nees_per_parameter(data, scenario),
-            "inconsistent": (bool(not NEES_RUN_BAND[0] <= nees <= NEES_RUN_BAND[1]) if nees is not None else None),
-            "learned": learning_times(data, scenario, handover_at),
-            "at_goal": at_goal(data, scenario, goal_at),
-            # With FSW's simulator's blower (actuator: fsw_sim) the applied force is not what the FAM's model
-            # says: uncalibrated, theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
-            "relative_to": ("robot (thrust scale calibrated against mob/inertia's mass)" if data.calibrated else
-                            "fam_thrust_model" if scenario.get("actuator") == "fsw_sim" else "robot"),
-            "calibration": _calibration_report(data),
-            "resets": int(data.estimate_resets), "model_changes": int(data.model_changes),
-            "estimates": int(len(data.theta)), "centre_of_mass": _com_report(data, scenario)}
+    return {
+        "final_relative_error": {n: abs(final[i] - truth[n]) / truth[n] for i, n in enumerate(PARAM_NAMES)},
+        "within_3_sigma": {n: bool(abs(final[i] - truth[n]) <= 3 * sigma[i]) for i, n in enumerate(PARAM_NAMES)},
+        "nees_time_averaged": nees,
+        "nees_samples": samples,
+        "nees_per_parameter": nees_per_parameter(data, scenario),
+        "inconsistent": (bool(not NEES_RUN_BAND[0] <= nees <= NEES_RUN_BAND[1]) if nees is not None else None),
+        "learned": learning_times(data, scenario, handover_at),
+        "at_goal": at_goal(data, scenario, goal_at),
+        # With FSW's simulator's blower (actuator: fsw_sim) the applied force is not what the FAM's model
+        # says: uncalibrated, theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
+        "relative_to": (
+            "robot (thrust scale calibrated against mob/inertia's mass)"
+            if data.calibrated
+            else "fam_thrust_model"
+            if scenario.get("actuator") == "fsw_sim"
+            else "robot"
+        ),
+        "calibration": _calibration_report(data),
+        "resets": int(data.estimate_resets),
+        "model_changes": int(data.model_changes),
+        "estimates": int(len(data.theta)),
+        "centre_of_mass": _com_report(data, scenario),
+    }
 
 
 # timing_ms component -> (diagnostics status name, key prefix); each node counts its own compute times
 # and the ones longer than its period (summary.json's timing_ms).
-TIMED_COMPONENTS = {"global_planner": ("rattle_planner/global", "solve_ms"),
-                    "local_planner": ("rattle_planner/local", "solve_ms"),
-                    "controller": ("rattle_control", "tick_ms"),
-                    "mrpi": ("rattle_control", "mrpi_ms"),
-                    "estimator": ("rattle_estimator", "update_ms")}
+TIMED_COMPONENTS = {
+    "global_planner": ("rattle_planner/global", "solve_ms"),
+    "local_planner": ("rattle_planner/local", "solve_ms"),
+    "controller": ("rattle_control", "tick_ms"),
+    "mrpi": ("rattle_control", "mrpi_ms"),
+    "estimator": ("rattle_estimator", "update_ms"),
+}
 
 
 def component_timing(data):
@@ -224,9 +250,14 @@ def component_timing(data):
         if prefix + "_n" not in values:
             out[component] = None
             continue
-        out[component] = {"n": int(values[prefix + "_n"]), "p50": values[prefix + "_p50"],
-                          "p95": values[prefix + "_p95"], "max": values[prefix + "_max"],
-                          "period": values[prefix + "_period"], "missed": int(values[prefix + "_missed"])}
+        out[component] = {
+            "n": int(values[prefix + "_n"]),
+            "p50": values[prefix + "_p50"],
+            "p95": values[prefix + "_p95"],
+            "max": values[prefix + "_max"],
+            "period": values[prefix + "_period"],
+            "missed": int(values[prefix + "_missed"]),
+        }
     return out
 
 
@@ -237,24 +268,37 @@ def _coordinator_report(data):
     # The coordinator's own time to the goal (from its start to DONE); its status stream alone may not show
     # the start: rattle/status is sampled, and a fast first global plan leaves GLOBAL_PLANNING unpublished.
     start = next((s[0] for s in coordinator if s[2] in (1, 2, 3)), None)  # planning / tracking
-    done = next((s[0] for s in coordinator if s[2] == 4), None)   # DONE
+    done = next((s[0] for s in coordinator if s[2] == 4), None)  # DONE
     own_time = data.diagnostics.get("rattle_planner/coordinator", {}).get("time_to_goal_s")
     faults = [s[3] for s in coordinator if s[2] == 5]
     timing = component_timing(data)
-    return {"phase": final[2] if final else None, "reason": final[3] if final else None,
-            "done": bool(final and final[2] == 4),
-            "time_to_goal_s": (None if done is None else own_time if own_time is not None and own_time > 0.0
-                               else (done - start) if start is not None else None),
-            # when it was DONE, in sim time (time_to_goal_s counts from the coordinator's start, the hand-over)
-            "done_at_s": done,
-            "global_replans": int(final[4]) if final else 0, "faults": faults,
-            "timing_ms": {k: v for k, v in timing.items() if v is not None},
-            "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
-            "local_plans": len(data.local_plans), "local_fallbacks": sum(1 for p in data.local_plans if p[3]),
-            "global_retries": int(data.diagnostics.get("rattle_planner/global", {}).get("retries", 0)),
-            "local_retries": int(data.diagnostics.get("rattle_planner/local", {}).get("retries", 0)),
-            "local_time_limit_fallbacks": int(data.diagnostics.get("rattle_planner/local", {})
-                                              .get("time_limit_fallbacks", 0))}
+    return {
+        "phase": final[2] if final else None,
+        "reason": final[3] if final else None,
+        "done": bool(final and final[2] == 4),
+        "time_to_goal_s": (
+            None
+            if done is None
+            else own_time
+            if own_time is not None and own_time > 0.0
+            else (done - start)
+            if start is not None
+            else None
+        ),
+        # when it was DONE, in sim time (time_to_goal_s counts from the coordinator's start, the hand-over)
+        "done_at_s": done,
+        "global_replans": int(final[4]) if final else 0,
+        "faults": faults,
+        "timing_ms": {k: v for k, v in timing.items() if v is not None},
+        "missed_periods": {k: v["missed"] for k, v in timing.items() if v is not None},
+        "local_plans": len(data.local_plans),
+        "local_fallbacks": sum(1 for p in data.local_plans if p[3]),
+        "global_retries": int(data.diagnostics.get("rattle_planner/global", {}).get("retries", 0)),
+        "local_retries": int(data.diagnostics.get("rattle_planner/local", {}).get("retries", 0)),
+        "local_time_limit_fallbacks": int(
+            data.diagnostics.get("rattle_planner/local", {}).get("time_limit_fallbacks", 0)
+        ),
+    }
 
 
 def bridge_wrench_error(data):
@@ -274,8 +318,13 @@ def bridge_wrench_error(data):
     bridge = data.bridge_wrench[idx[ok]]
     df = np.linalg.norm(bridge[:, :3] - truth[ok, :3], axis=1)
     dt = np.linalg.norm(bridge[:, 3:] - truth_torque[ok], axis=1)
-    return {"samples": int(np.sum(ok)), "force_mean_n": float(np.mean(df)), "force_max_n": float(np.max(df)),
-            "torque_mean_nm": float(np.mean(dt)), "torque_max_nm": float(np.max(dt))}
+    return {
+        "samples": int(np.sum(ok)),
+        "force_mean_n": float(np.mean(df)),
+        "force_max_n": float(np.max(df)),
+        "torque_mean_nm": float(np.mean(dt)),
+        "torque_max_nm": float(np.max(dt)),
+    }
 
 
 def handover_report(data):
@@ -284,8 +333,12 @@ def handover_report(data):
         return None
     granted = next((t for t, _, in_control, _ in data.handovers if in_control), None)
     back = next(((t, reason) for t, phase, in_control, reason in data.handovers if phase == 6), None)
-    return {"rattle_in_control_at_s": granted, "handed_back_at_s": back[0] if back else None,
-            "handed_back_reason": back[1] if back else None, "final_phase": int(data.handovers[-1][1])}
+    return {
+        "rattle_in_control_at_s": granted,
+        "handed_back_at_s": back[0] if back else None,
+        "handed_back_reason": back[1] if back else None,
+        "final_phase": int(data.handovers[-1][1]),
+    }
 
 
 def tube_report(data, scenario, clear):
@@ -298,8 +351,10 @@ def tube_report(data, scenario, clear):
     if not len(data.tube_state_t) or not data.tube_sets or len(data.pose_t) < 2 or len(data.twist_t) < 2:
         return None
     t = data.tube_state_t
-    truth = np.column_stack([np.interp(t, data.pose_t, data.position[:, i]) for i in range(3)] +
-                            [np.interp(t, data.twist_t, data.velocity[:, i]) for i in range(3)])
+    truth = np.column_stack(
+        [np.interp(t, data.pose_t, data.position[:, i]) for i in range(3)]
+        + [np.interp(t, data.twist_t, data.velocity[:, i]) for i in range(3)]
+    )
     error = truth - data.tube_nominal
     set_t = np.array([s[0] for s in data.tube_sets])
     which = np.clip(np.searchsorted(set_t, t, side="right") - 1, 0, len(set_t) - 1)
@@ -317,16 +372,21 @@ def tube_report(data, scenario, clear):
     margin = clear - z_p
     z_tick = np.interp(t, data.tube_t, data.tube_z_max[:, 0]) if len(data.tube_t) else np.zeros(len(t))
     tube_clear = clearances_at(data, scenario, t, data.tube_nominal[:, :3]) - z_tick
-    return {"ticks": int(len(t)), "true_error_inside_fraction": float(np.mean(inside)),
-            "infeasible_ticks": int(np.sum(~feasible)), "infeasible_moving_ticks": int(np.sum(~feasible & moving)),
-            "measured_error_inside_fraction": float(np.mean(data.tube_inside)),
-            "excursions": int(data.tube_excursions), "reinitialisations": int(data.tube_reinitialisations),
-            "z_position_max_m": float(np.max(data.tube_z_max[:, 0])) if len(data.tube_z_max) else None,
-            "z_position_final_m": float(data.tube_z_max[-1, 0]) if len(data.tube_z_max) else None,
-            "min_clearance_minus_z_m": float(np.min(margin)) if len(margin) else None,
-            "z_position_at_min_clearance_m": float(z_p[np.argmin(clear)]) if len(clear) else None,
-            "nominal_clearance_minus_z_m": float(np.min(tube_clear)) if len(tube_clear) else None,
-            "z_position_parts_m": tube_parts(data)}
+    return {
+        "ticks": int(len(t)),
+        "true_error_inside_fraction": float(np.mean(inside)),
+        "infeasible_ticks": int(np.sum(~feasible)),
+        "infeasible_moving_ticks": int(np.sum(~feasible & moving)),
+        "measured_error_inside_fraction": float(np.mean(data.tube_inside)),
+        "excursions": int(data.tube_excursions),
+        "reinitialisations": int(data.tube_reinitialisations),
+        "z_position_max_m": float(np.max(data.tube_z_max[:, 0])) if len(data.tube_z_max) else None,
+        "z_position_final_m": float(data.tube_z_max[-1, 0]) if len(data.tube_z_max) else None,
+        "min_clearance_minus_z_m": float(np.min(margin)) if len(margin) else None,
+        "z_position_at_min_clearance_m": float(z_p[np.argmin(clear)]) if len(clear) else None,
+        "nominal_clearance_minus_z_m": float(np.min(tube_clear)) if len(tube_clear) else None,
+        "z_position_parts_m": tube_parts(data),
+    }
 
 
 def tube_parts(data):
@@ -336,9 +396,12 @@ def tube_parts(data):
         return None
     z_at = dict(zip(data.tube_t, data.tube_z_max[:, 0]))
     largest = max(data.tube_parts, key=lambda p: z_at.get(p[0], 0.0))
-    return {name: dict(t=float(p[0]), z_position_m=float(z_at.get(p[0], float("nan"))),
-                       **{k: float(v) for k, v in p[1].items()})
-            for name, p in (("first", data.tube_parts[0]), ("largest", largest), ("last", data.tube_parts[-1]))}
+    return {
+        name: dict(
+            t=float(p[0]), z_position_m=float(z_at.get(p[0], float("nan"))), **{k: float(v) for k, v in p[1].items()}
+        )
+        for name, p in (("first", data.tube_parts[0]), ("largest", largest), ("last", data.tube_parts[-1]))
+    }
 
 
 def bounds_excursion(data, scenario):
@@ -363,8 +426,11 @@ def collisions_by_appearance(data, clear, in_collision, radius):
         if k < 1 or stamps[k] <= t[i - 1] + 1e-9 or not clear[i] < 0.0:
             continue  # no change of the set since the sample before, or not an obstacle's contact
         before = {o.get("name") for o in data.obstacle_sets[k - 1][1]}
-        touched = [o for o in data.obstacle_sets[k][1]
-                   if geometry.sphere_clearance(data.position[i:i + 1], radius, [o])[0] < 0.0]
+        touched = [
+            o
+            for o in data.obstacle_sets[k][1]
+            if geometry.sphere_clearance(data.position[i : i + 1], radius, [o])[0] < 0.0
+        ]
         if touched and all(o.get("name") not in before for o in touched):
             count += 1
     return count
@@ -387,17 +453,24 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         dist = np.linalg.norm(data.position - np.asarray(goal["position"]), axis=1)
         speed = np.linalg.norm(data.velocity, axis=1) if len(data.velocity) == len(dist) else np.zeros(len(dist))
         for k in np.nonzero(dist <= goal["tolerance"])[0]:
-            if _angle_between(data.orientation[k], goal["orientation"]) <= goal["attitude_tolerance"] and speed[k] < 0.01:
+            if (
+                _angle_between(data.orientation[k], goal["orientation"]) <= goal["attitude_tolerance"]
+                and speed[k] < 0.01
+            ):
                 time_to_goal = float(data.pose_t[k])
                 break
-        reached = bool(dist[-1] <= goal["tolerance"] and
-                       _angle_between(data.orientation[-1], goal["orientation"]) <= goal["attitude_tolerance"])
+        reached = bool(
+            dist[-1] <= goal["tolerance"]
+            and _angle_between(data.orientation[-1], goal["orientation"]) <= goal["attitude_tolerance"]
+        )
 
     sim_diag = data.diagnostics.get("astrobee_sim_lite", {})
-    truth = {"mass": sim_diag.get("true_mass", scenario["robot"]["truth"]["mass"]),
-             "ixx": sim_diag.get("true_ixx", scenario["robot"]["truth"]["inertia"][0]),
-             "iyy": sim_diag.get("true_iyy", scenario["robot"]["truth"]["inertia"][1]),
-             "izz": sim_diag.get("true_izz", scenario["robot"]["truth"]["inertia"][2])}
+    truth = {
+        "mass": sim_diag.get("true_mass", scenario["robot"]["truth"]["mass"]),
+        "ixx": sim_diag.get("true_ixx", scenario["robot"]["truth"]["inertia"][0]),
+        "iyy": sim_diag.get("true_iyy", scenario["robot"]["truth"]["inertia"][1]),
+        "izz": sim_diag.get("true_izz", scenario["robot"]["truth"]["inertia"][2]),
+    }
     sim_time = float(data.pose_t[-1]) if len(data.pose_t) else 0.0
     steps = np.linalg.norm(np.diff(data.position, axis=0), axis=1) if len(data.position) > 1 else np.zeros(0)
     ekf_rate = (len(data.ekf_t) - 1) / (data.ekf_t[-1] - data.ekf_t[0]) if len(data.ekf_t) > 1 else 0.0
@@ -444,30 +517,48 @@ def summarize(data, scenario, mode, wall_time_s, seed):
         "faults": faults,
         "sim_time_s": sim_time,
         "wall_time_s": wall_time_s,
-        "real_time_factor": {"target": sim_diag.get("real_time_factor_target"),
-                             "achieved": sim_time / wall_time_s if wall_time_s > 0 else None,
-                             # the sim loop's own (from its first step, without start-up and report)
-                             "sim_loop": sim_diag.get("real_time_factor_achieved")},
+        "real_time_factor": {
+            "target": sim_diag.get("real_time_factor_target"),
+            "achieved": sim_time / wall_time_s if wall_time_s > 0 else None,
+            # the sim loop's own (from its first step, without start-up and report)
+            "sim_loop": sim_diag.get("real_time_factor_achieved"),
+        },
         # deterministic mode: sim time waited for every component's answer (timeouts: a component that did
         # not answer; late inputs: another component's input that arrived after the update it was due at --
         # either way the run was not deterministic after all); the wall time spent waiting
-        "deterministic": {"on": bool(sim_diag.get("deterministic")), "timeouts": sim_diag.get("deterministic_timeouts"),
-                          "late_inputs": sim_diag.get("deterministic_late_inputs"),
-                          "answer_wait_s": sim_diag.get("answer_wait_s")},
+        "deterministic": {
+            "on": bool(sim_diag.get("deterministic")),
+            "timeouts": sim_diag.get("deterministic_timeouts"),
+            "late_inputs": sim_diag.get("deterministic_late_inputs"),
+            "answer_wait_s": sim_diag.get("answer_wait_s"),
+        },
         "distance_travelled_m": float(np.sum(steps)),
         "bridge_wrench_error": bridge_wrench_error(data),
         "handover": handover_report(data),
         "max_speed_mps": float(np.max(np.linalg.norm(data.velocity, axis=1))) if len(data.velocity) else 0.0,
-        "final": {"position": data.position[-1].tolist() if len(data.position) else None,
-                  "orientation": data.orientation[-1].tolist() if len(data.orientation) else None,
-                  "velocity": data.velocity[-1].tolist() if len(data.velocity) else None},
-        "sim": {k: sim_diag.get(k) for k in ("commands", "saturated", "rejected_nonfinite", "watchdog_trips",
-                                             "events_applied", "state_faults", "pacing_overruns")},
+        "final": {
+            "position": data.position[-1].tolist() if len(data.position) else None,
+            "orientation": data.orientation[-1].tolist() if len(data.orientation) else None,
+            "velocity": data.velocity[-1].tolist() if len(data.velocity) else None,
+        },
+        "sim": {
+            k: sim_diag.get(k)
+            for k in (
+                "commands",
+                "saturated",
+                "rejected_nonfinite",
+                "watchdog_trips",
+                "events_applied",
+                "state_faults",
+                "pacing_overruns",
+            )
+        },
         "rates_hz": {"gnc/ekf": ekf_rate},
         "messages": data.counts,
         "non_finite_messages": data.non_finite,
-        "estimator": _estimator_report(data, truth, scenario, (rattle["done_at_s"] if rattle else None)
-                                       if reached else None),
+        "estimator": _estimator_report(
+            data, truth, scenario, (rattle["done_at_s"] if rattle else None) if reached else None
+        ),
         "tube": tube_report(data, scenario, clear),
         "coordinator": rattle,
     }

@@ -10,8 +10,8 @@
 namespace rattle_control {
 
 struct AttitudePdSettings {
-  double natural_frequency = 0.4;   // [rad/s]
-  double damping = 0.9;             // damping ratio (0.9: < 1 % overshoot on a linearised axis)
+  double natural_frequency = 0.4;  // [rad/s]
+  double damping = 0.9;            // damping ratio (0.9: < 1 % overshoot on a linearised axis)
   Eigen::Vector3d torque_limit = rattle::RobotSpec().torque_limit;  // [N m] (the scenario's robot.torque_limit)
 };
 

@@ -7,17 +7,17 @@
 // changes). A stale state while commanding is raised as CONTROL_STARVED in the heartbeat.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
-#include <ff_msgs/EkfState.h>
 #include <ff_msgs/ControlState.h>
+#include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
 #include <geometry_msgs/InertiaStamped.h>
+#include <rattle_core/ros_diagnostics.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <rattle_msgs/TubeState.h>
-#include <rattle_core/ros_diagnostics.h>
 #include <ros/ros.h>
 
 #include <condition_variable>
@@ -29,8 +29,8 @@
 #include "rattle_control/controller.h"
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 
 namespace rattle_control {
 
@@ -57,7 +57,7 @@ class ControlRos {
   // mRPI takes 5-300 ms: designed on the control thread it held the control loop (a 0.36 s gap in
   // gnc/ctl/command after a mass jump, and the bridge handed back).
   void Redesign();
-  void Designer();  // the designer thread: designs, then installs and publishes under mutex_
+  void Designer();                         // the designer thread: designs, then installs and publishes under mutex_
   void Design(double mass, double sigma);  // designs, installs and publishes: the designer's work (under mutex_)
   // The inputs' effects (under mutex_): on arrival, or in deterministic mode at the gnc/ekf due.
   void ApplyMass(double mass, double sigma);
@@ -78,18 +78,18 @@ class ControlRos {
   rattle::TimingRing<512> mrpi_ms_;   // tube redesign (mRPI); period ~mrpi_period (the estimate period)
   double last_mrpi_ms_ = 0.0;
   double next_excursion_report_ = -1e300;  // [s ROS time]
-  double state_latency_ = 0.0;  // gnc/ekf's age when published [s] (ControlNodeSettings::state_latency)
+  double state_latency_ = 0.0;             // gnc/ekf's age when published [s] (ControlNodeSettings::state_latency)
   rattle_msgs::TubeState tube_state_;
   std::string config_error_;
   rattle::Heartbeat* heartbeat_ = nullptr;
-  bool in_control_ = false;           // rattle/fsw/handover (always true without ~wait_for_handover)
-  std::uint64_t stale_ticks_ = 0;     // ticks commanded on a stale state (CONTROL_STARVED)
+  bool in_control_ = false;            // rattle/fsw/handover (always true without ~wait_for_handover)
+  std::uint64_t stale_ticks_ = 0;      // ticks commanded on a stale state (CONTROL_STARVED)
   std::uint64_t rejected_states_ = 0;  // gnc/ekf not newer than the last one (duplicates, reordering)
   // [s] of bad state in a row that raise CONTROL_STARVED: after the 0.3 s that make a state stale, so blind
   // coasting ends 0.4 s after the last state (0.5 s here let a 2 s outage coast 3 cm into wall_a at 0.04 m/s).
   static constexpr double kStarvedAfter = 0.1;
-  double bad_since_ = -1.0;           // first tick of the current run of bad-state ticks (< 0: none)
-  bool starved_ = false;              // CONTROL_STARVED raised
+  double bad_since_ = -1.0;  // first tick of the current run of bad-state ticks (< 0: none)
+  bool starved_ = false;     // CONTROL_STARVED raised
   bool have_state_ = false;
   // The designer thread's request (under mutex_).
   std::thread designer_;

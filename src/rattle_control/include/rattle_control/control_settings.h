@@ -16,10 +16,10 @@ namespace rattle_control {
 using rattle::SettingsError;
 
 struct ControlNodeSettings {
-  std::string scenario;        // scenario file (empty: defaults, and no model until mob/inertia)
+  std::string scenario;  // scenario file (empty: defaults, and no model until mob/inertia)
   ControllerSettings controller;
-  double rate = 62.5;          // ancillary control rate [Hz] (= 1 / tube.sample_time)
-  double mrpi_period = 0.05;   // a tube redesign must finish before the next estimate (20 Hz) [s]
+  double rate = 62.5;         // ancillary control rate [Hz] (= 1 / tube.sample_time)
+  double mrpi_period = 0.05;  // a tube redesign must finish before the next estimate (20 Hz) [s]
   // Command gnc/ctl/command only while the FSW bridge's rattle/fsw/handover says RATTLE is in control
   // (on the robot FSW's own controller commands the FAM otherwise). false: command from the start
   // (tests of the controller alone, with no FSW below it).
@@ -28,7 +28,7 @@ struct ControlNodeSettings {
   // scenario's nav.latency; on the robot one IMU step).
   double state_latency = 0.0;
   // The scenario's prior, used until the estimator speaks (mass 0: none).
-  double prior_mass = 0.0;     // [kg]
+  double prior_mass = 0.0;  // [kg]
   double prior_mass_sigma = 0.0;
   Eigen::Vector3d prior_inertia = rattle::InertialParams().inertia;  // [kg m^2]
 };

@@ -5,7 +5,6 @@
 // the tube redesigned when the mass estimate or its sigma change. Fallbacks never produce NaN.
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,24 +18,24 @@
 namespace rattle_control {
 
 struct ControllerSettings {
-  TubeSettings tube;                 // ancillary rate, LQR weights, noise, force limit
-  NominalMpcSettings mpc;            // nominal horizon and weights
+  TubeSettings tube;       // ancillary rate, LQR weights, noise, force limit
+  NominalMpcSettings mpc;  // nominal horizon and weights
   AttitudePdSettings attitude;
-  double mpc_period = 0.2;           // [s] between nominal MPC solves
+  double mpc_period = 0.2;  // [s] between nominal MPC solves
   // The nominal MPC weighs its force against the plan's (m_hat times the reference's mean acceleration
   // over each MPC step) rather than against zero: with the tube's weights (r 0.1 against q_pos 1) a
   // nominal weighed against zero lagged the plan by 7 mm beside an obstacle, and the planner's margin,
   // which covers x - z_bar only, did not cover that.
   bool force_reference = true;
-  double plan_timeout = 1.0;         // [s] a plan that ends more than this ago is stale
+  double plan_timeout = 1.0;  // [s] a plan that ends more than this ago is stale
   // [s] a state older than this is stale (zero wrench): gnc/ekf's 16 ms plus up to ~0.2 s of link
   // latency and jitter (rattle faults' 100 +- 30 ms relay met 0.2 s with Python's scheduling on top);
   // the bridge's command timeout is 0.3 s too.
   double state_timeout = 0.3;
-  rattle::Bounds bounds;              // robot centre bounds [m] (the scenario's)
-  double speed_limit = 0.05;         // [m/s] per axis
-  double redesign_mass_change = 0.01;   // relative change of m that triggers a tube redesign
-  double redesign_sigma_change = 0.1;   // relative change of sigma_m that triggers a redesign
+  rattle::Bounds bounds;               // robot centre bounds [m] (the scenario's)
+  double speed_limit = 0.05;           // [m/s] per axis
+  double redesign_mass_change = 0.01;  // relative change of m that triggers a tube redesign
+  double redesign_sigma_change = 0.1;  // relative change of sigma_m that triggers a redesign
   // A measured tube error outside Z_meas is an excursion (counted); the nominal is re-initialised at the
   // state when the error is outside reinit_factor x Z_meas, or outside Z_meas this many ticks in a row.
   double reinit_factor = 2.0;
@@ -58,7 +57,14 @@ struct Reference {
 };
 
 enum class ControlMode {
-  kTracking, kHoldNoPlan, kHoldStalePlan, kHoldInfeasible, kBadState, kNoTube, kStopping, kBraking
+  kTracking,
+  kHoldNoPlan,
+  kHoldStalePlan,
+  kHoldInfeasible,
+  kBadState,
+  kNoTube,
+  kStopping,
+  kBraking
 };
 
 const char* ModeName(ControlMode mode);
@@ -74,7 +80,7 @@ struct ControlOutput {
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // reference - estimate, world
   Eigen::Vector3d attitude_error = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tube_error = Eigen::Vector3d::Zero();      // x - z_bar (position part), world
+  Eigen::Vector3d tube_error = Eigen::Vector3d::Zero();  // x - z_bar (position part), world
   Eigen::Vector3d tube_error_velocity = Eigen::Vector3d::Zero();
   // The reference tracked at this tick (FSW's gnc/ctl/traj): position and velocity (world), attitude
   // (x y z w, world <- body), and the nominal acceleration (world) the tube MPC plans.
@@ -82,8 +88,8 @@ struct ControlOutput {
   Eigen::Vector3d reference_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector4d reference_attitude = Eigen::Vector4d(0, 0, 0, 1);
   Eigen::Vector3d nominal_accel = Eigen::Vector3d::Zero();
-  bool inside_tube = true;        // the measured error x_hat - z_bar inside Z_meas (after this tick's check)
-  bool reinitialised = false;     // the nominal was re-initialised at the state this tick (an excursion)
+  bool inside_tube = true;     // the measured error x_hat - z_bar inside Z_meas (after this tick's check)
+  bool reinitialised = false;  // the nominal was re-initialised at the state this tick (an excursion)
   ControlMode mode = ControlMode::kNoTube;
 };
 
@@ -121,8 +127,8 @@ class TubeController {
   const Tube& tube() const { return tube_; }
   int redesigns() const { return redesigns_; }
   int mpc_failures() const { return mpc_failures_; }
-  std::uint64_t excursion_ticks() const { return excursion_ticks_; }    // ticks with the error outside Z_meas
-  std::uint64_t excursions() const { return excursions_; }              // exits from Z_meas
+  std::uint64_t excursion_ticks() const { return excursion_ticks_; }      // ticks with the error outside Z_meas
+  std::uint64_t excursions() const { return excursions_; }                // exits from Z_meas
   std::uint64_t reinitialisations() const { return reinitialisations_; }  // nominal re-initialised at the state
   // The nominal state of an axis (position, velocity), as it stands for the next tick.
   const Eigen::Vector2d& nominal(int axis) const { return z_bar_[axis]; }
@@ -138,8 +144,8 @@ class TubeController {
   void Activate(Reference reference);  // shifts a late plan that continues an ended one, then Install
   void Install(Reference reference);   // the reference in force from now; re-solves the nominal MPC
   Reference reference_;
-  Reference pending_;        // a plan that starts later than the last step: flown from its start
-  double last_t_ = -1e300;   // time of the last Step
+  Reference pending_;       // a plan that starts later than the last step: flown from its start
+  double last_t_ = -1e300;  // time of the last Step
   bool have_nominal_ = false;
   Eigen::Vector2d z_bar_[3];
   Eigen::Vector3d nominal_force_ = Eigen::Vector3d::Zero();

@@ -53,10 +53,10 @@ class Zonotope2 {
 };
 
 struct MrpiResult {
-  bool ok = false;      // false: A_K not stable enough to reach the tolerance within max_terms
-  int terms = 0;        // s
+  bool ok = false;  // false: A_K not stable enough to reach the tolerance within max_terms
+  int terms = 0;    // s
   double alpha = 1.0;
-  Zonotope2 set;        // Z
+  Zonotope2 set;  // Z
 };
 
 // Z for closed loop `a_k` and box half-widths `w`.

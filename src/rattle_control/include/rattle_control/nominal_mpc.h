@@ -21,15 +21,15 @@ struct NominalMpcSettings {
   double sigma = 1e-6;           // ADMM proximal term
   double relaxation = 1.6;       // ADMM over-relaxation
   int max_iterations = 4000;
-  double eps_abs = 1e-7;         // residual tolerances
+  double eps_abs = 1e-7;  // residual tolerances
   double eps_rel = 1e-6;
 };
 
 struct AxisBounds {
-  double force = 0.15;      // |v_k| <= force [N] (tightened by K Z)
-  double p_min = -1e9;      // nominal position bounds [m] (tightened by Z)
+  double force = 0.15;  // |v_k| <= force [N] (tightened by K Z)
+  double p_min = -1e9;  // nominal position bounds [m] (tightened by Z)
   double p_max = 1e9;
-  double speed = 1e9;       // |nominal velocity| <= speed [m/s] (tightened by Z)
+  double speed = 1e9;  // |nominal velocity| <= speed [m/s] (tightened by Z)
 };
 
 enum class MpcStatus { kSolved, kMaxIterations, kInfeasible };
@@ -63,20 +63,20 @@ class AxisMpc {
   AxisBounds bounds_;
   double accel_ = 0.0;    // bounds_.force / mass
   bool relaxed_ = false;  // the last Solve widened the bounds for z0 (see Solve)
-  int n_ = 0;                       // horizon
-  Eigen::Matrix2d a_;               // one MPC step
+  int n_ = 0;             // horizon
+  Eigen::Matrix2d a_;     // one MPC step
   Eigen::Vector2d b_;
-  Eigen::MatrixXd phi_;             // 2N x 2: stacked A^k
-  Eigen::MatrixXd gamma_;           // 2N x N: stacked input response
-  Eigen::MatrixXd q_bar_;           // 2N x 2N block-diagonal weights
-  Eigen::MatrixXd h_;               // N x N Hessian
-  Eigen::MatrixXd c_;               // 3N x N constraint matrix
-  Eigen::VectorXd l_, u_, f_;       // bounds (z0-dependent) and linear term
+  Eigen::MatrixXd phi_;        // 2N x 2: stacked A^k
+  Eigen::MatrixXd gamma_;      // 2N x N: stacked input response
+  Eigen::MatrixXd q_bar_;      // 2N x 2N block-diagonal weights
+  Eigen::MatrixXd h_;          // N x N Hessian
+  Eigen::MatrixXd c_;          // 3N x N constraint matrix
+  Eigen::VectorXd l_, u_, f_;  // bounds (z0-dependent) and linear term
   void SetRho(double rho);
   bool Polish();
 
-  Eigen::MatrixXd ctc_;             // C'C
-  Eigen::MatrixXd kkt_matrix_;      // H + sigma I + rho C'C
+  Eigen::MatrixXd ctc_;         // C'C
+  Eigen::MatrixXd kkt_matrix_;  // H + sigma I + rho C'C
   Eigen::LLT<Eigen::MatrixXd> kkt_;
   double rho_ = 1.0;
   Eigen::VectorXd x_, x_tilde_, z_, y_, rhs_, cx_, z_prev_, err_;

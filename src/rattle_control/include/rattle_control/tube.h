@@ -38,26 +38,26 @@ namespace rattle_control {
 
 // gnc/ekf's error beyond the controller's model (the scenario's noise.measurement and nav: blocks).
 struct NavErrorSpec {
-  double sigma_position = 0.0;      // white position noise [m]
-  double sigma_velocity = 0.0;      // white velocity noise [m/s]
-  double position_bias = 0.0;       // stationary sigma of the slow position bias [m]
+  double sigma_position = 0.0;       // white position noise [m]
+  double sigma_velocity = 0.0;       // white velocity noise [m/s]
+  double position_bias = 0.0;        // stationary sigma of the slow position bias [m]
   double bias_time_constant = 30.0;  // its correlation time [s]
-  double latency = 0.0;             // state age [s]
+  double latency = 0.0;              // state age [s]
 };
 
 struct TubeSettings {
-  double q_pos = 1.0;           // LQR state weight on position error
-  double q_vel = 1.0;           // LQR state weight on velocity error
-  double r = 0.1;               // LQR input weight: the stiffest ancillary gain tried
-  double r_max = 1.0;           // ... the softest (r = 1 at 10 kg: natural frequency ~0.32 rad/s)
-  int gain_candidates = 3;      // log-spaced in [r, r_max] (at most 16; 1: r alone)
-  double z_tolerance = 0.005;   // [m]: gains whose Z's position bound is this near the smallest compete on force
-  double sample_time = 0.016;   // ancillary control period [s] (62.5 Hz)
-  double force_noise = 0.002;   // uniform force disturbance bound per world axis [N] (stochastic part)
-  double force_error = 2e-4;    // bounded force error per axis (drag at 0.05 m/s, actuator) [N]
-  double force_max = 0.15;      // force the controller may apply per axis [N]
-  double speed_limit = 0.05;    // [m/s], for the latency term
-  double confidence = 3.9;      // c: standard deviations per dimension of the stochastic part, per tick
+  double q_pos = 1.0;          // LQR state weight on position error
+  double q_vel = 1.0;          // LQR state weight on velocity error
+  double r = 0.1;              // LQR input weight: the stiffest ancillary gain tried
+  double r_max = 1.0;          // ... the softest (r = 1 at 10 kg: natural frequency ~0.32 rad/s)
+  int gain_candidates = 3;     // log-spaced in [r, r_max] (at most 16; 1: r alone)
+  double z_tolerance = 0.005;  // [m]: gains whose Z's position bound is this near the smallest compete on force
+  double sample_time = 0.016;  // ancillary control period [s] (62.5 Hz)
+  double force_noise = 0.002;  // uniform force disturbance bound per world axis [N] (stochastic part)
+  double force_error = 2e-4;   // bounded force error per axis (drag at 0.05 m/s, actuator) [N]
+  double force_max = 0.15;     // force the controller may apply per axis [N]
+  double speed_limit = 0.05;   // [m/s], for the latency term
+  double confidence = 3.9;     // c: standard deviations per dimension of the stochastic part, per tick
   // Mean flight time between the navigation bias leaving Z's bound on some axis [h] (sets c_b >= c).
   double bias_exceedance_hours = 5.0;
   double nominal_margin = 0.05;  // v_max is this fraction below the feasibility limit
@@ -66,21 +66,21 @@ struct TubeSettings {
 };
 
 struct Tube {
-  bool ok = false;           // designed and feasible (u_nominal > 0)
+  bool ok = false;  // designed and feasible (u_nominal > 0)
   double mass = 0.0;
   double mass_sigma = 0.0;
-  double r = 0.0;                 // the LQR input weight of the chosen gain
+  double r = 0.0;                                     // the LQR input weight of the chosen gain
   Eigen::RowVector2d k = Eigen::RowVector2d::Zero();  // same gain on every axis: u = v + k [p_err, v_err]
-  Vec2 w_max = Vec2::Zero();      // deterministic W half-widths per axis at v_max (paper eq. 8)
-  MrpiResult mrpi;                // Z_det's approximation (terms, alpha of the mass part; its set = Z_det)
-  Mat2 covariance = Mat2::Zero();  // S_f: stationary covariance of the stochastic part of e_f (bias scaled)
+  Vec2 w_max = Vec2::Zero();                          // deterministic W half-widths per axis at v_max (paper eq. 8)
+  MrpiResult mrpi;                      // Z_det's approximation (terms, alpha of the mass part; its set = Z_det)
+  Mat2 covariance = Mat2::Zero();       // S_f: stationary covariance of the stochastic part of e_f (bias scaled)
   Mat2 true_covariance = Mat2::Zero();  // S_e: ... of the true error's (the bias in it, scaled)
-  double bias_confidence = 0.0;   // c_b: the bias's standard deviations in Z
-  double control_sigma = 0.0;     // standard deviation of K e_hat [N]
-  Zonotope2 z_f;                  // Z_f: the error in the navigation frame, x + b - z_bar
-  Zonotope2 z;                    // Z: the true error x - z_bar
-  Zonotope2 z_measured;           // Z_meas: the measured error x_hat - z_bar (what the controller checks)
-  Vec2 z_max = Vec2::Zero();      // Z half-widths: position, velocity
+  double bias_confidence = 0.0;         // c_b: the bias's standard deviations in Z
+  double control_sigma = 0.0;           // standard deviation of K e_hat [N]
+  Zonotope2 z_f;                        // Z_f: the error in the navigation frame, x + b - z_bar
+  Zonotope2 z;                          // Z: the true error x - z_bar
+  Zonotope2 z_measured;                 // Z_meas: the measured error x_hat - z_bar (what the controller checks)
+  Vec2 z_max = Vec2::Zero();            // Z half-widths: position, velocity
   Vec2 z_measured_max = Vec2::Zero();
   // Position half-width of Z's per-axis (box-like) deterministic part, and of its isotropic part (the
   // Gaussian terms and the bias box, the same on every axis): an obstacle margin along a unit normal n
@@ -97,9 +97,9 @@ struct Tube {
   struct Parts {
     double force_error = 0.0, mass = 0.0, white = 0.0, bias = 0.0, latency = 0.0;
   } parts;
-  double u_nominal = 0.0;         // v_max: nominal force bound per axis [N]
-  double u_tightened = 0.0;       // force_max - max |K e_hat| (>= u_nominal when ok)
-  bool robustly_stable = false;   // A + B(m) K stable at both ends of the mass interval
+  double u_nominal = 0.0;        // v_max: nominal force bound per axis [N]
+  double u_tightened = 0.0;      // force_max - max |K e_hat| (>= u_nominal when ok)
+  bool robustly_stable = false;  // A + B(m) K stable at both ends of the mass interval
 };
 
 // The rate [1/s] at which a three-axis Gauss-Markov bias (correlation time `time_constant` [s], each axis

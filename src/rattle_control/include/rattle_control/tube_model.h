@@ -28,12 +28,12 @@ bool DiscreteLqr(const AxisModel& model, const Mat2& q, double r, Eigen::RowVect
 
 // Inputs of the deterministic disturbance bound (paper eq. 8).
 struct DisturbanceSpec {
-  double mass_estimate = 9.58;    // [kg]
-  double mass_sigma = 0.0;        // [kg]
-  double force_error = 0.0;       // bound of the bounded force error per axis [N]
-  double nominal_force = 0.15;    // bound of the nominal force |v| per axis [N]
-  double sample_time = 0.016;     // [s]
-  double percentile_z = 1.959964; // 95th percentile of the two-sided normal
+  double mass_estimate = 9.58;     // [kg]
+  double mass_sigma = 0.0;         // [kg]
+  double force_error = 0.0;        // bound of the bounded force error per axis [N]
+  double nominal_force = 0.15;     // bound of the nominal force |v| per axis [N]
+  double sample_time = 0.016;      // [s]
+  double percentile_z = 1.959964;  // 95th percentile of the two-sided normal
 };
 
 // The 95 % interval of the mass (floored at 5 % of the estimate to stay physical).

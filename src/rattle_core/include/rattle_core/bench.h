@@ -56,10 +56,11 @@ inline bool WriteBenchJson(const std::map<std::string, BenchStats>& results, con
   std::printf("%-28s %8s %12s %12s %12s\n", "component", "n", "p50_ms", "p95_ms", "max_ms");
   for (const auto& kv : results) {
     if (kv.second.timing) {
-      std::printf("%-28s %8d %12.6f %12.6f %12.6f\n", kv.first.c_str(), kv.second.n, kv.second.p50_ms,
-                  kv.second.p95_ms, kv.second.max_ms);
+      std::printf("%-28s %8d %12.6f %12.6f %12.6f\n", kv.first.c_str(), kv.second.n, kv.second.p50_ms, kv.second.p95_ms,
+                  kv.second.max_ms);
     }
-    for (const auto& e : kv.second.extra) std::printf("%-28s   %s = %.6g\n", kv.first.c_str(), e.first.c_str(), e.second);
+    for (const auto& e : kv.second.extra)
+      std::printf("%-28s   %s = %.6g\n", kv.first.c_str(), e.first.c_str(), e.second);
   }
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;

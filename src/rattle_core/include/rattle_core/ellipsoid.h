@@ -10,8 +10,8 @@ namespace rattle {
 
 struct Ellipsoid {
   std::string name;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();      // world frame [m]
-  Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();   // along world x, y, z [m], all > 0
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();     // world frame [m]
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();  // along world x, y, z [m], all > 0
   // Seen by the robot's own sensors rather than known in the map: its position is reported in the robot's
   // navigation frame (the true one plus gnc/ekf's slow position bias, which then cancels between robot and
   // obstacle), so the clearance to it needs the tube's navigation-frame error, not the true error's bias.

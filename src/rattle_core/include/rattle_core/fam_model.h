@@ -11,7 +11,6 @@
 // Constants and their sources are in fam_model.cc.
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 
@@ -20,7 +19,7 @@
 namespace rattle {
 namespace fam {
 
-constexpr int kNozzles = 12;      // 1-6 on PMC 1 (starboard, +y), 7-12 on PMC 2 (port, -y)
+constexpr int kNozzles = 12;  // 1-6 on PMC 1 (starboard, +y), 7-12 on PMC 2 (port, -y)
 constexpr int kModules = 2;
 constexpr int kNozzlesPerModule = 6;
 constexpr double kServoMax = 255.0;  // servo position range 0 (closed) .. 255 (open)
@@ -91,9 +90,9 @@ class FamAllocator {
 
 // What the nozzles blow.
 struct BlowerOutput {
-  NozzleVector thrust = NozzleVector::Zero();          // per nozzle [N]
+  NozzleVector thrust = NozzleVector::Zero();                // per nozzle [N]
   Eigen::Vector2d delta_pressure = Eigen::Vector2d::Zero();  // plenum pressure per PMC [Pa]
-  Input wrench = Input::Zero();                        // [F; tau about the body origin], body frame
+  Input wrench = Input::Zero();                              // [F; tau about the body origin], body frame
 };
 
 // Body wrench from servo positions (0..255) and each PMC's impeller speed [rad/s].

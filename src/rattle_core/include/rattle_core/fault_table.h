@@ -29,16 +29,16 @@ constexpr std::uint32_t kCtlStandInInitFailed = 293;
 constexpr std::uint32_t kChoreographerStandInInitFailed = 294;
 constexpr std::uint32_t kScriptedWrenchInitFailed = 295;
 // Inputs that stopped arriving while the node needs them.
-constexpr std::uint32_t kEstimatorStarved = 201;      // rattle_estimator: no gnc/ekf or no applied wrench for too long
-constexpr std::uint32_t kControlStarved = 202;        // rattle_control: gnc/ekf stale while commanding
+constexpr std::uint32_t kEstimatorStarved = 201;  // rattle_estimator: no gnc/ekf or no applied wrench for too long
+constexpr std::uint32_t kControlStarved = 202;    // rattle_control: gnc/ekf stale while commanding
 // Solvers that keep failing.
-constexpr std::uint32_t kLocalPlannerFailing = 203;   // local planner: consecutive solver failures (fallbacks)
-constexpr std::uint32_t kGlobalPlannerFailed = 204;   // rattle_global_planner: no plan within the limit
-constexpr std::uint32_t kCoordinatorFault = 205;      // rattle_coordinator: the mission ended in FAULT
-constexpr std::uint32_t kEstimateReset = 206;         // rattle_estimator: estimate infeasible, filter reset (warning)
+constexpr std::uint32_t kLocalPlannerFailing = 203;  // local planner: consecutive solver failures (fallbacks)
+constexpr std::uint32_t kGlobalPlannerFailed = 204;  // rattle_global_planner: no plan within the limit
+constexpr std::uint32_t kCoordinatorFault = 205;     // rattle_coordinator: the mission ended in FAULT
+constexpr std::uint32_t kEstimateReset = 206;        // rattle_estimator: estimate infeasible, filter reset (warning)
 // The bridge.
-constexpr std::uint32_t kHandedBack = 207;            // rattle_fsw_bridge: control handed back to FSW's controller
-constexpr std::uint32_t kInverseFamStarved = 208;     // rattle_fsw_bridge: PMC commands without flight mode / inertia
+constexpr std::uint32_t kHandedBack = 207;         // rattle_fsw_bridge: control handed back to FSW's controller
+constexpr std::uint32_t kInverseFamStarved = 208;  // rattle_fsw_bridge: PMC commands without flight mode / inertia
 
 // FSW's key for an id (its fault tables index faults by key within a node).
 const char* FaultKey(std::uint32_t id);

@@ -71,11 +71,11 @@ class NodeletHost : public nodelet::Nodelet {
 // Defines the nodelet class NS::NAME hosting ROS_CLASS (log name LOG_NAME, default of
 // ~shutdown_on_error SHUTDOWN, INITIALIZATION_FAILED id INIT_FAULT from rattle_core/fault_table.h) and
 // exports it to pluginlib (include pluginlib/class_list_macros.hpp).
-#define RATTLE_NODELET(NS, NAME, ROS_CLASS, LOG_NAME, SHUTDOWN, INIT_FAULT)       \
-  namespace NS {                                                                    \
-  class NAME final : public rattle::NodeletHost<ROS_CLASS> {                        \
-   public:                                                                          \
-    NAME() : NodeletHost(LOG_NAME, SHUTDOWN, rattle::faults::INIT_FAULT) {}         \
-  };                                                                                \
-  }                                                                                 \
+#define RATTLE_NODELET(NS, NAME, ROS_CLASS, LOG_NAME, SHUTDOWN, INIT_FAULT) \
+  namespace NS {                                                            \
+  class NAME final : public rattle::NodeletHost<ROS_CLASS> {                \
+   public:                                                                  \
+    NAME() : NodeletHost(LOG_NAME, SHUTDOWN, rattle::faults::INIT_FAULT) {} \
+  };                                                                        \
+  }                                                                         \
   PLUGINLIB_EXPORT_CLASS(NS::NAME, nodelet::Nodelet)

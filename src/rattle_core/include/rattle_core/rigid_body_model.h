@@ -30,9 +30,9 @@ using Theta = Eigen::Matrix<double, kParamDim, 1>;
 
 // Inertial parameters of the rigid body.
 struct InertialParams {
-  double mass = 9.583788668;                                                  // [kg]
+  double mass = 9.583788668;                                                        // [kg]
   Eigen::Vector3d inertia = Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759);  // principal, about CoM [kg m^2]
-  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();                       // CoM in the body frame [m]
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();                             // CoM in the body frame [m]
 
   // theta = [m, Ixx, Iyy, Izz].
   Theta ToTheta() const;
@@ -64,8 +64,8 @@ void LinearizeDynamics(const State& x, const Input& u, const InertialParams& p, 
 
 // Jacobian of StateDerivative's velocity and rate rows in the CoM offset c, both body-frame accelerations:
 // d alpha / d c = I^-1 [F]x, d a / d c = -[alpha]x + [c]x d alpha / d c - [omega]x^2 (the velocity row is R da/dc).
-void LinearizeInComOffset(const Eigen::Vector3d& omega, const Input& u, const InertialParams& p,
-                          Eigen::Matrix3d* da_dc, Eigen::Matrix3d* dalpha_dc);
+void LinearizeInComOffset(const Eigen::Vector3d& omega, const Input& u, const InertialParams& p, Eigen::Matrix3d* da_dc,
+                          Eigen::Matrix3d* dalpha_dc);
 
 // Kinetic energy 0.5 m |v_cm|^2 + 0.5 omega' I omega [J].
 double KineticEnergy(const State& x, const InertialParams& p);

@@ -42,7 +42,8 @@ inline diagnostic_msgs::DiagnosticStatus ConfigErrorStatus(const std::string& na
 
 // The keys <prefix>_n, _p50, _p95, _max, _period, _missed of `ring` appended to `values`.
 template <std::size_t N>
-void AppendTiming(const std::string& prefix, const TimingRing<N>& ring, std::vector<diagnostic_msgs::KeyValue>* values) {
+void AppendTiming(const std::string& prefix, const TimingRing<N>& ring,
+                  std::vector<diagnostic_msgs::KeyValue>* values) {
   values->push_back(KeyValue(prefix + "_n", static_cast<double>(ring.count())));
   values->push_back(KeyValue(prefix + "_p50", ring.P50()));
   values->push_back(KeyValue(prefix + "_p95", ring.P95()));

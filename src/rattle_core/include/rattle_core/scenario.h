@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -34,12 +34,12 @@ struct Bounds {
 };
 
 struct PoseSpec {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m], world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();         // [m], world
   Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // quaternion x y z w (world <- body), unit norm
 };
 
 struct GoalSpec : PoseSpec {
-  double tolerance = 0.1;             // position tolerance [m]
+  double tolerance = 0.1;              // position tolerance [m]
   double attitude_tolerance = 0.1745;  // attitude tolerance [rad]
 };
 
@@ -49,9 +49,9 @@ struct RobotSpec {
   // the same as fsw.inertia): a scenario's truth differs from FSW's belief only where it says so.
   InertialParams truth{9.583788668, Eigen::Vector3d(0.153427995, 0.14271405, 0.162302759),
                        Eigen::Vector3d(0.003713818, -0.000326347, -0.002532192)};
-  Theta estimate = Theta(15.0, 0.1, 0.1, 0.1);          // prior theta_0 for the estimator
-  Theta sigma = Theta(3.87, 0.0707, 0.0707, 0.0707);    // prior standard deviations
-  Eigen::Vector3d force_limit = Eigen::Vector3d(0.849, 0.406, 0.486);     // FAM per-axis |F| limit [N]
+  Theta estimate = Theta(15.0, 0.1, 0.1, 0.1);                             // prior theta_0 for the estimator
+  Theta sigma = Theta(3.87, 0.0707, 0.0707, 0.0707);                       // prior standard deviations
+  Eigen::Vector3d force_limit = Eigen::Vector3d(0.849, 0.406, 0.486);      // FAM per-axis |F| limit [N]
   Eigen::Vector3d torque_limit = Eigen::Vector3d(0.0849, 0.0406, 0.0486);  // FAM per-axis |tau| limit [N m]
   // The heaviest payload the mission may grasp [kg]: near obstacles the local planner flies only as fast as
   // the robot this much heavier could still stop (LocalPlannerSettings::payload_max). 10 kg: the fault
@@ -69,12 +69,12 @@ struct NoiseSpec {
 };
 
 struct SimSpec {
-  double rate = 250.0;             // internal RK4 rate [Hz], >= 250
-  double publish_rate = 62.5;      // gnc/ekf, hw/imu, truth rate [Hz]; rate must be a multiple of it
+  double rate = 250.0;         // internal RK4 rate [Hz], >= 250
+  double publish_rate = 62.5;  // gnc/ekf, hw/imu, truth rate [Hz]; rate must be a multiple of it
   // Quadratic air drag F = -k |v| v, world frame [N s^2/m^2]: k = rho Cd A / 2 with ISS air rho = 1.2 kg/m^3
   // (pmc/shared.h), Cd = 1.05 (a cube face-on) and A = 0.32 x 0.32 m^2 (Astrobee's 32 cm cube).
   double drag_coefficient = 0.0645;
-  double watchdog_timeout = 0.5;   // zero the wrench when commands stop for longer [s]
+  double watchdog_timeout = 0.5;  // zero the wrench when commands stop for longer [s]
 };
 
 // What turns a commanded wrench into force on the body.
@@ -95,10 +95,11 @@ struct FswSpec {
   // FSW's 20 / control_rate_hz = 0.32 s at 62.5 Hz (hardware/pmc_actuator/src/pmc_actuator_nodelet/
   // pmc_actuator_nodelet.cc; pmc_actuator.config's max_timeout, 2 s, only bounds hw/pmc/set_timeout).
   double pmc_timeout = 0.32;
-  double impeller_spinup = 12.5;       // rest -> nominal impeller speed [s] (pmc_sim.cc ramps 200 rpm/s to 2500 rpm)
-  double servo_rate = 62.0;            // nozzle flap slew limit [rad/s] (servo no-load speed, 6 V / k, 1:100 and 2:1 gears, pmc/shared.h)
+  double impeller_spinup = 12.5;  // rest -> nominal impeller speed [s] (pmc_sim.cc ramps 200 rpm/s to 2500 rpm)
+  double servo_rate =
+      62.0;  // nozzle flap slew limit [rad/s] (servo no-load speed, 6 V / k, 1:100 and 2:1 gears, pmc/shared.h)
   double pmc_arrive_tolerance = 10.0;  // PMC READY within this of the commanded speed [rad/s] (pmc_actuator.config)
-  double torque_share = 0.25;          // share of the FAM's corner budget RATTLE's box gives torque (fam::AchievableBox)
+  double torque_share = 0.25;  // share of the FAM's corner budget RATTLE's box gives torque (fam::AchievableBox)
   // How hw/pmc/telemetry's motor_speed reads: "counts" (the real PMC, x 1.34587 rad/s, pmc_actuator.config
   // state_telemetry_scale) or "gazebo_rpm" (FSW's Gazebo PMC plugin: rpm, and 0 above 255,
   // simulation/src/gazebo_model_plugin_pmc/gazebo_model_plugin_pmc.cc).
@@ -174,8 +175,8 @@ Overloaded(Fs...) -> Overloaded<Fs...>;
 struct Scenario {
   std::string name;
   std::int64_t seed = 1;
-  double duration_limit = 400.0;   // sim time before the run is declared failed [s]
-  double real_time_factor = 1.0;   // sim seconds per wall second
+  double duration_limit = 400.0;  // sim time before the run is declared failed [s]
+  double real_time_factor = 1.0;  // sim seconds per wall second
   Bounds bounds;
   PoseSpec start;
   GoalSpec goal;

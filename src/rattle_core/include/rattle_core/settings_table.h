@@ -99,8 +99,7 @@ void ValidateRanges(const Settings& settings, void (*describe)(Settings*, Settin
 template <int N>
 void SettingsTable::Add(const std::string& key, Eigen::Matrix<double, N, 1>* field, Range range) {
   AddVector(
-      key, N, [field](const Eigen::VectorXd& v) { *field = v; }, [field]() { return Eigen::VectorXd(*field); },
-      range);
+      key, N, [field](const Eigen::VectorXd& v) { *field = v; }, [field]() { return Eigen::VectorXd(*field); }, range);
 }
 
 }  // namespace rattle

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "rattle_core/nozzle_trims.h"
-
 #include "rattle_estimator/param_estimator.h"
 
 namespace rattle_estimator {
@@ -31,10 +30,10 @@ struct ReplayResult {
   std::size_t wrenches_without_inertia = 0;  // PMC commands before the bag's first mob/inertia (no wrench)
   rattle::Theta theta = rattle::Theta::Zero();
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
-  double time = 0.0;          // stamp of the last measurement used
-  double span = 0.0;          // stamp span of the measurements used [s]
-  double wall_time = 0.0;     // replay wall-clock time [s]
-  std::size_t messages = 0;   // messages read
+  double time = 0.0;         // stamp of the last measurement used
+  double span = 0.0;         // stamp span of the measurements used [s]
+  double wall_time = 0.0;    // replay wall-clock time [s]
+  std::size_t messages = 0;  // messages read
   EstimatorCounters counters;
 };
 

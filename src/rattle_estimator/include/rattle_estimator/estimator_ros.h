@@ -9,10 +9,10 @@
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
-#include <rattle_msgs/ComEstimate.h>
-#include <rattle_msgs/ThrustCalibration.h>
-#include <rattle_msgs/ParamEstimate.h>
 #include <rattle_core/ros_diagnostics.h>
+#include <rattle_msgs/ComEstimate.h>
+#include <rattle_msgs/ParamEstimate.h>
+#include <rattle_msgs/ThrustCalibration.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -20,8 +20,8 @@
 #include <string>
 
 #include "rattle_core/heartbeat.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_estimator/param_estimator.h"
 
 namespace rattle_estimator {
@@ -54,8 +54,8 @@ class EstimatorRos {
   std::uint64_t suppressed_nonfinite_ = 0;
   std::string config_error_;
   rattle::Heartbeat* heartbeat_ = nullptr;
-  bool wrench_about_com_ = true;   // ~wrench_reference
-  double starve_timeout_ = 2.0;    // [s ROS time]
+  bool wrench_about_com_ = true;                     // ~wrench_reference
+  double starve_timeout_ = 2.0;                      // [s ROS time]
   double last_ekf_t_ = -1.0, last_wrench_t_ = -1.0;  // ROS time of arrival (< 0: never)
 
   rattle::TimingRing<4096> process_ms_;  // compute time of Process() calls that did work; period ~period
@@ -66,7 +66,7 @@ class EstimatorRos {
   rattle::SharedPublisher<rattle_msgs::ThrustCalibration> pub_calibration_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
-  rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf once processed
+  rattle::SimLockstep lockstep_;              // deterministic mode: answers each gnc/ekf once processed
   std::string com_source_ = "configuration";  // where the centre of mass in use came from
   ros::WallTimer diag_timer_;
   rattle_msgs::ParamEstimate estimate_msg_;

@@ -34,9 +34,9 @@
 namespace rattle_estimator {
 
 constexpr int kDim = 16;
-constexpr int kPhi = 6;    // phi's first index in s
+constexpr int kPhi = 6;     // phi's first index in s
 constexpr int kDelta = 10;  // delta's first index in s
-constexpr int kCom = 13;   // dc's first index in s
+constexpr int kCom = 13;    // dc's first index in s
 constexpr int kMeasDim = 6;
 using VecS = Eigen::Matrix<double, kDim, 1>;  // the state s
 using MatS = Eigen::Matrix<double, kDim, kDim>;
@@ -47,13 +47,13 @@ using Mat6 = Eigen::Matrix<double, kMeasDim, kMeasDim>;
 // (m_hat^2, I_hat_i^2) at every step; the attitude term is the world force error F x delta of an
 // isotropic attitude error delta: (attitude_psd / m_hat^2) (|F|^2 I - F F^T), across the force only.
 struct ProcessNoise {
-  double force_psd = 0.0;         // disturbance force [N^2 s]
-  double torque_psd = 0.0;        // disturbance torque [(N m)^2 s]
-  double attitude_psd = 0.0;      // measured attitude error [rad^2 s]
-  double accel_psd = 2e-10;       // floor on v_dot [(m/s^2)^2 s]
-  double alpha_psd = 5e-9;        // floor on omega_dot [(rad/s^2)^2 s]
-  double theta_random_walk = 1e-8;  // theta [units^2 / s]
-  double com_random_walk = 0.0;     // dc [m^2 / s]
+  double force_psd = 0.0;                 // disturbance force [N^2 s]
+  double torque_psd = 0.0;                // disturbance torque [(N m)^2 s]
+  double attitude_psd = 0.0;              // measured attitude error [rad^2 s]
+  double accel_psd = 2e-10;               // floor on v_dot [(m/s^2)^2 s]
+  double alpha_psd = 5e-9;                // floor on omega_dot [(rad/s^2)^2 s]
+  double theta_random_walk = 1e-8;        // theta [units^2 / s]
+  double com_random_walk = 0.0;           // dc [m^2 / s]
   double com_product_correlation = 20.0;  // [s] of dc's second-order products (ParamEkf::Predict)
   // The drag model's error: a force of drag_uncertainty x the modelled drag, correlated over
   // drag_correlation (so white with density (drag_uncertainty k |v|^2)^2 drag_correlation).
@@ -63,9 +63,9 @@ struct ProcessNoise {
 
 // Result of one measurement update.
 struct UpdateResult {
-  Vec6 innovation = Vec6::Zero();     // z - H s
+  Vec6 innovation = Vec6::Zero();        // z - H s
   Vec6 innovation_sigma = Vec6::Ones();  // sqrt(diag S)
-  double nis = 0.0;                   // innovation' S^-1 innovation
+  double nis = 0.0;                      // innovation' S^-1 innovation
 };
 
 class ParamEkf {
@@ -132,7 +132,7 @@ class ParamEkf {
   const VecS& state() const { return s_; }       // [v, omega, phi, delta, dc]
   const MatS& covariance() const { return p_; }  // of [v, omega, phi, delta, dc]
   Eigen::Vector3d attitude_error() const { return s_.segment<3>(kDelta); }
-  Eigen::Vector3d com_error() const { return s_.segment<3>(kCom); }             // dc [m]
+  Eigen::Vector3d com_error() const { return s_.segment<3>(kCom); }                   // dc [m]
   Eigen::Vector3d com_estimate() const { return com_offset_ + s_.segment<3>(kCom); }  // c_b + dc [m]
   Eigen::Matrix3d com_covariance() const { return p_.block<3, 3>(kCom, kCom); }
   // 1 / phi; a component with phi <= 0 comes out as -1 (infeasible: the estimator resets).

@@ -20,11 +20,11 @@ namespace rattle_estimator {
 
 // A navigation measurement (from ff_msgs/EkfState).
 struct Measurement {
-  double t = 0.0;                                          // stamp [s]
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // world [m/s]
-  Eigen::Vector3d omega = Eigen::Vector3d::Zero();         // body [rad/s]
+  double t = 0.0;                                             // stamp [s]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();         // world [m/s]
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();            // body [rad/s]
   Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // world <- body, x y z w
-  Vec6 variance = Vec6::Zero();                            // of [v, omega]; entries <= 0 take the settings'
+  Vec6 variance = Vec6::Zero();                               // of [v, omega]; entries <= 0 take the settings'
 };
 
 // An applied (post-saturation) body wrench, held from its stamp until the next one.
@@ -44,9 +44,9 @@ struct EstimatorCounters {
   std::uint32_t rejected_stale = 0;
   std::uint32_t resets = 0;
   std::uint32_t model_changes = 0;
-  std::uint32_t forced = 0;  // measurements processed without a covering wrench (latency rule)
-  std::uint32_t superseded = 0;  // wrenches replaced by a later one with the same stamp (not rejected)
-  std::uint32_t com_updates = 0;  // centre-of-mass changes taken (mob/inertia re-read)
+  std::uint32_t forced = 0;               // measurements processed without a covering wrench (latency rule)
+  std::uint32_t superseded = 0;           // wrenches replaced by a later one with the same stamp (not rejected)
+  std::uint32_t com_updates = 0;          // centre-of-mass changes taken (mob/inertia re-read)
   std::uint32_t triangle_violations = 0;  // updates after which the inertias broke the triangle inequality
   std::uint32_t projections = 0;  // updates whose estimate was projected back to theta <= 20 x the prior, or whose
                                   // centre of mass left kMaxComOffset (dc started again)
@@ -76,15 +76,16 @@ class ParamEstimator {
   // A new centre of mass (body frame [m], from mob/inertia: FSW's configured one, e.g. after a grasp
   // the operator re-set). Used from the next propagation on; false (and counted as rejected) for a
   // non-finite one or one farther than kMaxComOffset from the body origin.
-  static constexpr double kMaxComOffset = 0.5;  // [m]
+  static constexpr double kMaxComOffset = 0.5;        // [m]
   static constexpr double kThetaMaxOverPrior = 20.0;  // estimates are kept below this multiple of the prior
   bool SetComOffset(const Eigen::Vector3d& com_offset);
   const Eigen::Vector3d& com_offset() const { return ekf_.com_offset(); }  // FSW's belief c_b
   // The estimated centre of mass c_b + dc [m, body frame] and its covariance.
   Eigen::Vector3d com_estimate() const { return initialized_ ? ekf_.com_estimate() : ekf_.com_offset(); }
   Eigen::Matrix3d com_covariance() const {
-    return initialized_ ? ekf_.com_covariance()
-                        : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * settings_.com_error_sigma * settings_.com_error_sigma);
+    return initialized_
+               ? ekf_.com_covariance()
+               : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * settings_.com_error_sigma * settings_.com_error_sigma);
   }
 
   // The robot's own mass (the first mob/inertia's) for the thrust-scale calibration; false for a bad one.
@@ -124,7 +125,7 @@ class ParamEstimator {
   void ClearChangeWindow();
   rattle::Input WrenchAt(double t) const;
   bool Feasible(const rattle::Theta& theta) const;
-  double ComErrorAfterChange() const;  // dc's sigma after a model change [m]
+  double ComErrorAfterChange() const;     // dc's sigma after a model change [m]
   Eigen::Vector4d RelativeSigma() const;  // sigma_i / |theta_i| at the current estimate
   Vec6 VarianceOf(const Measurement& m) const;
   rattle::Input ActuatorResponse(const WrenchSample& w, bool supersedes);  // the lagged wrench from w
@@ -139,7 +140,7 @@ class ParamEstimator {
   Eigen::Vector4d last_q_ = Eigen::Vector4d(0, 0, 0, 1);
   double newest_measurement_t_ = -1e300;
   double newest_wrench_t_ = -1e300;
-  std::vector<Measurement> pending_;   // sorted by t
+  std::vector<Measurement> pending_;    // sorted by t
   std::vector<WrenchSample> wrenches_;  // sorted by t; front is the one in force at last_t_
   EstimatorCounters counters_;
   UpdateResult last_update_;

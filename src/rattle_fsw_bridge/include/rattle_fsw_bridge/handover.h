@@ -55,7 +55,7 @@ struct HandoverSettings {
   // real_time_factor 5 a 64 ms stall looked like 0.32 s without commands (a campaign run handed back
   // to FSW). A controller that stopped stays stale; 0 judges on sim time alone.
   double stale_confirm_wall = 0.05;
-  double retry_period = 1.0;            // a failed service call is retried this often [s]
+  double retry_period = 1.0;                  // a failed service call is retried this often [s]
   std::string rattle_controller = "control";  // heartbeat node name of RATTLE's controller
   // RATTLE's MLP-side mission node: its heartbeat missing for longer than planner_heartbeat_timeout (wall
   // time, as heartbeats are; FSW's sys_monitor allows 1.1 s, a loaded 2-core machine more) while RATTLE
@@ -74,7 +74,7 @@ struct HandoverSettings {
   double impeller_ramp_rate = 200.0 * 2.0 * 3.14159265358979323846 / 60.0;  // [rad/s^2]
   double command_spinup_margin = 2.0;
   double redisable_grace = 0.25;  // a flight mode in control -> FSW's controller disabled again after [s]
-  void Validate() const;                // throws rattle::SettingsError naming the field
+  void Validate() const;          // throws rattle::SettingsError naming the field
 };
 
 // The keys of HandoverSettings (the names of its fields).
@@ -146,22 +146,22 @@ class Handover {
   bool heard_mode_ = false, heard_inertia_ = false, heard_pmc_ = false;
   int speed_gain_ = 0;
   bool pmc_ready_ = false;
-  std::string ready_how_;            // what showed the PMCs at speed
-  int ready_gain_ = -1;              // the speed gain they were at speed for
-  double steady_since_ = -1.0;       // telemetry at the mode's speed since (< 0: not)
-  bool counts_confirmed_ = false;    // the telemetry has read steadily at a flight speed in counts
-  double commanded_since_ = -1.0;    // PMC commands at the mode's speed since (< 0: not)
+  std::string ready_how_;               // what showed the PMCs at speed
+  int ready_gain_ = -1;                 // the speed gain they were at speed for
+  double steady_since_ = -1.0;          // telemetry at the mode's speed since (< 0: not)
+  bool counts_confirmed_ = false;       // the telemetry has read steadily at a flight speed in counts
+  double commanded_since_ = -1.0;       // PMC commands at the mode's speed since (< 0: not)
   bool ramping_since_command_ = false;  // a ramping state heard since commanded_since_
-  int mobility_state_ = -1;          // mob/state (< 0: none heard)
-  double redisable_due_ = -1.0;      // FSW's controller to be disabled again from this time
+  int mobility_state_ = -1;             // mob/state (< 0: none heard)
+  double redisable_due_ = -1.0;         // FSW's controller to be disabled again from this time
   bool controller_alive_ = false;
-  bool pending_disable_ = false;    // FSW's controller to be disabled again (flight-mode change)
-  bool enable_confirmed_ = false;   // after a hand-back: FSW's controller confirmed enabled
-  double last_request_t_ = -1.0;    // last service call asked for
+  bool pending_disable_ = false;   // FSW's controller to be disabled again (flight-mode change)
+  bool enable_confirmed_ = false;  // after a hand-back: FSW's controller confirmed enabled
+  double last_request_t_ = -1.0;   // last service call asked for
   double granted_t_ = -1.0, last_command_t_ = -1.0, handback_t_ = -1.0;
   bool commanded_since_grant_ = false;
-  bool stale_seen_ = false;    // the command stream was found stale by a check ...
-  double stale_wall_ = 0.0;    // ... first at this wall time, and no command since
+  bool stale_seen_ = false;  // the command stream was found stale by a check ...
+  double stale_wall_ = 0.0;  // ... first at this wall time, and no command since
   bool handback_fault_ = false;
   double planner_heartbeat_wall_ = -1.0;  // last heartbeat of rattle_planner (< 0: none yet)
   double granted_wall_ = -1.0;            // wall time of the first check after the grant (< 0: not yet)

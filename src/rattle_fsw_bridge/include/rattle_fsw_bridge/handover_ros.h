@@ -31,8 +31,8 @@
 
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_fsw_bridge/handover.h"
 #include "rattle_fsw_bridge/service_caller.h"
 
@@ -62,7 +62,7 @@ class HandoverRos {
   bool Step(double t);  // under mutex_; true when a service call was started
   double Now() const;   // under mutex_: the last gnc/ekf stamp (deterministic mode) or ros::Time::now()
   void OnCallResult(const ServiceCaller::Result& r);  // on the caller's thread
-  void PublishIfChanged();                        // under mutex_
+  void PublishIfChanged();                            // under mutex_
   void PublishDiagnostics(const ros::WallTimerEvent&);
 
   std::mutex mutex_;
@@ -85,9 +85,9 @@ class HandoverRos {
   ros::WallTimer diag_timer_;
   rattle::SimLockstep lockstep_;
   ros::Subscriber sub_ekf_;
-  ros::Time tick_;               // deterministic mode: the gnc/ekf being answered
+  ros::Time tick_;  // deterministic mode: the gnc/ekf being answered
   bool have_tick_ = false;
-  bool ack_owed_ = false;        // ... answered when the service call in flight returns
+  bool ack_owed_ = false;  // ... answered when the service call in flight returns
   // Deterministic mode: a call decided at update t goes out once FSW's controller has answered t, so that
   // its command for t never depends on whether the call reached it first (sim/ack/ctl).
   void OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg);
@@ -97,7 +97,7 @@ class HandoverRos {
   bool call_pending_ = false;
   ServiceCaller::Call pending_call_ = ServiceCaller::Call::kSetFlightMode;
   double pending_t_ = 0.0;
-  int heard_ = 0;                // flight mode 1, inertia 2, RATTLE's controller's heartbeat 4: ready at 7
+  int heard_ = 0;  // flight mode 1, inertia 2, RATTLE's controller's heartbeat 4: ready at 7
   struct Finished {
     bool fault;
     std::string reason;

@@ -16,7 +16,6 @@
 // replay both use it, on the commands' stamps, so both compute the same wrenches.
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 #include <string>
@@ -37,9 +36,9 @@ struct NozzleCommand {
 // Why a command gave no wrench, or what was odd about it.
 enum class InverseFamStatus {
   kOk,
-  kNoInertia,        // mob/inertia not heard: the torque's reference point is unknown
-  kSpeedMismatch,    // the PMC command's impeller speed is not the flight mode's (the command's is used)
-  kRamping,          // an impeller is still ramping towards its command (the wrench uses the modelled speed)
+  kNoInertia,      // mob/inertia not heard: the torque's reference point is unknown
+  kSpeedMismatch,  // the PMC command's impeller speed is not the flight mode's (the command's is used)
+  kRamping,        // an impeller is still ramping towards its command (the wrench uses the modelled speed)
 };
 
 struct InverseFamOutput {
@@ -100,15 +99,15 @@ class InverseFam {
   double pmc_timeout_;
   TelemetryDecoder decoder_;
   std::uint64_t pmc_timeouts_ = 0;
-  double slew_counts_per_s_;  // servo_rate in servo counts per second
+  double slew_counts_per_s_;                 // servo_rate in servo counts per second
   static constexpr double kMaxPeriod = 0.1;  // [s] longest command period assumed for the flaps' travel
-  double period_ = 0.016;     // the last command period [s] (FSW's 62.5 Hz until measured)
+  double period_ = 0.016;                    // the last command period [s] (FSW's 62.5 Hz until measured)
   bool started_ = false;
   bool impellers_off_heard_ = false;  // a flight mode with speed 0 was heard before the first command
   bool speeds_observed_ = false;      // telemetry was heard before the first command
   double last_t_ = 0.0;
-  Eigen::Vector2d speeds_ = Eigen::Vector2d::Zero();    // modelled
-  Eigen::Vector2d targets_ = Eigen::Vector2d::Zero();   // the last command's
+  Eigen::Vector2d speeds_ = Eigen::Vector2d::Zero();                         // modelled
+  Eigen::Vector2d targets_ = Eigen::Vector2d::Zero();                        // the last command's
   rattle::fam::NozzleVector positions_ = rattle::fam::NozzleVector::Zero();  // modelled flap positions [counts]
   rattle::fam::NozzleVector goals_ = rattle::fam::NozzleVector::Zero();      // the last command's
   int speed_gain_ = -1;

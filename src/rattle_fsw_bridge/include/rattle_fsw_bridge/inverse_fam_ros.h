@@ -20,8 +20,8 @@
 
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
 
 namespace rattle_fsw_bridge {

@@ -22,9 +22,9 @@ class ServiceCaller {
   enum class Call { kSetFlightMode, kEnableFswCtl, kDisableFswCtl };
   struct Result {
     Call call;
-    double t = 0.0;         // ROS time the call was asked for
-    bool ok = false;        // the service answered success
-    std::string message;    // its message, or why there was no answer
+    double t = 0.0;       // ROS time the call was asked for
+    bool ok = false;      // the service answered success
+    std::string message;  // its message, or why there was no answer
   };
 
   // `flight_mode` is what kSetFlightMode asks for; `on_result` runs on the caller thread.

@@ -24,10 +24,10 @@ namespace rattle_planner {
 
 // What the tube asks of a plan (rattle_msgs/Tube).
 struct TubeClearance {
-  double margin = 0.0;     // along any obstacle normal: sqrt(3) z_box + z_round [m]
-  double position = 0.0;   // Z's position bound: the bounds shrink by it [m]
-  double floor = 0.0;      // the margin once the mass is known (Z's parts but the mass term) [m]
-  double perceived = -1.0; // along a perceived obstacle's normal: sqrt(3) z_box + z_round_perceived [m]; < 0: margin
+  double margin = 0.0;      // along any obstacle normal: sqrt(3) z_box + z_round [m]
+  double position = 0.0;    // Z's position bound: the bounds shrink by it [m]
+  double floor = 0.0;       // the margin once the mass is known (Z's parts but the mass term) [m]
+  double perceived = -1.0;  // along a perceived obstacle's normal: sqrt(3) z_box + z_round_perceived [m]; < 0: margin
 };
 
 // The tube's margin along any obstacle normal from rattle/tube's parts: sqrt(3) z_box + z_round.

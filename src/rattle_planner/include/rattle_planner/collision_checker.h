@@ -62,9 +62,9 @@ class CollisionChecker {
   }
 
   // Certified lower bound on the distance between the robot at `p` and the nearest obstacle (< 0:
-  // overlap; for a spherical robot the exact signed value while its centre is outside). Obstacles whose bounding sphere is farther than `cutoff`
-  // are not evaluated exactly, so the result is exact only up to `cutoff`. +inf with no obstacles.
-  // `nearest` receives the index of the obstacle giving the result (-1 when none is closer than cutoff).
+  // overlap; for a spherical robot the exact signed value while its centre is outside). Obstacles whose bounding sphere
+  // is farther than `cutoff` are not evaluated exactly, so the result is exact only up to `cutoff`. +inf with no
+  // obstacles. `nearest` receives the index of the obstacle giving the result (-1 when none is closer than cutoff).
   double Clearance(const Eigen::Vector3d& p, double cutoff = 1e300, int* nearest = nullptr) const;
 
   // True when the robot keeps at least `margin` clearance at every instant of the segment that holds

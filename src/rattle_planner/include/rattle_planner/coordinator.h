@@ -31,7 +31,13 @@ namespace rattle_planner {
 using rattle::SettingsError;
 
 enum class Phase : std::uint8_t {
-  kIdle = 0, kGlobalPlanning = 1, kTracking = 2, kReplanning = 3, kDone = 4, kFault = 5, kStopping = 6
+  kIdle = 0,
+  kGlobalPlanning = 1,
+  kTracking = 2,
+  kReplanning = 3,
+  kDone = 4,
+  kFault = 5,
+  kStopping = 6
 };
 
 const char* PhaseName(Phase phase);
@@ -39,7 +45,7 @@ const char* PhaseName(Phase phase);
 struct CoordinatorSettings {
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
   Eigen::Vector4d goal_attitude = Eigen::Vector4d(0, 0, 0, 1);  // x y z w
-  double position_tolerance = 0.1;   // [m]
+  double position_tolerance = 0.1;                              // [m]
   // The estimate must be this much inside position_tolerance (gnc/ekf's error; at most 80 % of it) [m].
   double navigation_margin = 0.0;
   double attitude_tolerance = 0.1745;  // [rad]
@@ -97,7 +103,7 @@ class Coordinator {
   bool Enter(Phase phase, const std::string& reason);
   bool Fault(const std::string& reason);
   bool Stop(double t, const std::string& reason);  // STOPPING, then Fault(reason) at rest
-  bool flying() const;  // active() but STOPPING: the phases that follow plans
+  bool flying() const;                             // active() but STOPPING: the phases that follow plans
 
   double stop_t_ = -1.0;
   std::string stop_reason_;

@@ -17,8 +17,8 @@
 
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/coordinator.h"
 
 namespace rattle_planner {
@@ -57,9 +57,9 @@ class CoordinatorRos {
   std::uint32_t last_global_id_ = 0;
   bool shutdown_when_finished_ = false;
   double shutdown_delay_ = 3.0;
-  double finished_t_ = -1.0;  // sim time of DONE / FAULT
-  bool in_control_ = false;   // rattle/fsw/handover (true without ~wait_for_handover)
-  bool plan_before_start_ = false;  // a global plan arrived while IDLE (it counts once started)
+  double finished_t_ = -1.0;                // sim time of DONE / FAULT
+  bool in_control_ = false;                 // rattle/fsw/handover (true without ~wait_for_handover)
+  bool plan_before_start_ = false;          // a global plan arrived while IDLE (it counts once started)
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
   ros::Publisher pub_diag_;

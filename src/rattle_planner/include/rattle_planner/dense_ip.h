@@ -15,9 +15,8 @@
 // relative change below `acceptable_objective_change` for `acceptable_iterations` iterations in a
 // row). ROS-free, no allocation after the first iteration of a problem of a given size.
 
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
-
+#include <Eigen/Core>
 #include <vector>
 
 namespace rattle_planner {
@@ -46,13 +45,13 @@ class SmallNlp {
 
 struct DenseIpOptions {
   int max_iterations = 200;
-  double time_limit = 1.0;               // CPU time of the calling thread [s]
-  double tolerance = 1e-4;               // dual infeasibility (scaled as Ipopt's) and complementarity
-  double feasibility_tolerance = 1e-8;   // largest bound violation of a solution, in the rows' units
+  double time_limit = 1.0;                    // CPU time of the calling thread [s]
+  double tolerance = 1e-4;                    // dual infeasibility (scaled as Ipopt's) and complementarity
+  double feasibility_tolerance = 1e-8;        // largest bound violation of a solution, in the rows' units
   double acceptable_objective_change = 3e-3;  // relative, |f_k - f_k-1| / max(1, |f_k|)
   int acceptable_iterations = 3;
   double acceptable_complementarity = 1e-2;  // an acceptable point's largest s_i y_i
-  bool print = false;                    // a line per iteration on stdout
+  bool print = false;                        // a line per iteration on stdout
 };
 
 enum class DenseIpStatus {
@@ -60,9 +59,9 @@ enum class DenseIpStatus {
   kAcceptable,
   kMaxIterations,
   kTimeLimit,
-  kLineSearchFailed,   // no step decreased the merit function (reported after repeated failures)
-  kNumericalFailure,   // a non-finite value, or a system that could not be factorised
-  kInvalidProblem,     // inconsistent sizes or bounds (lower above upper)
+  kLineSearchFailed,  // no step decreased the merit function (reported after repeated failures)
+  kNumericalFailure,  // a non-finite value, or a system that could not be factorised
+  kInvalidProblem,    // inconsistent sizes or bounds (lower above upper)
 };
 
 const char* DenseIpStatusName(DenseIpStatus status);
@@ -102,7 +101,7 @@ class DenseIpSolver {
   DenseIpOptions o_;
   double obj_scale_ = 1.0;
   double theta_max_ = 0.0, theta_min_ = 0.0;  // the line search's bounds on the infeasibility
-  int n_ = 0, m_ = 0, p_ = 0, p_rows_ = 0;  // variables, rows of g, inequalities (the first p_rows_ of g)
+  int n_ = 0, m_ = 0, p_ = 0, p_rows_ = 0;    // variables, rows of g, inequalities (the first p_rows_ of g)
   std::vector<Inequality> ineq_;
   Eigen::VectorXd x_lo_, x_hi_, g_lo_, g_hi_;
   Eigen::VectorXd x_, s_, y_, c_, g_, grad_, jac_values_, hess_values_, lambda_;
@@ -113,9 +112,9 @@ class DenseIpSolver {
   // touches the inputs before its node only, a bound row one axis of them: J^T W J by rows costs the sum
   // of the rows' nonzeros squared, a third or less of the dense product's, and J v their count).
   void BuildRows(const std::vector<int>& rows, const std::vector<int>& cols);
-  std::vector<int> row_start_;  // row r's slots: [row_start_[r], row_start_[r + 1])
-  std::vector<int> slot_col_;   // column of each slot
-  std::vector<int> entry_slot_;  // slot of each structural entry (duplicates add up)
+  std::vector<int> row_start_;           // row r's slots: [row_start_[r], row_start_[r + 1])
+  std::vector<int> slot_col_;            // column of each slot
+  std::vector<int> entry_slot_;          // slot of each structural entry (duplicates add up)
   std::vector<int> entry_order_, fill_;  // scratch for BuildRows
   Eigen::VectorXd slot_value_;
 };

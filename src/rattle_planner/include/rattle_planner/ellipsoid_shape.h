@@ -15,8 +15,7 @@ class EllipsoidShape final : public btConvexInternalShape {
 
   // Support point: argmax over the surface of dot(s, dir) = a^2 .* d / |a .* d|.
   btVector3 localGetSupportingVertexWithoutMargin(const btVector3& dir) const override;
-  void batchedUnitVectorGetSupportingVertexWithoutMargin(const btVector3* dirs, btVector3* out,
-                                                         int n) const override;
+  void batchedUnitVectorGetSupportingVertexWithoutMargin(const btVector3* dirs, btVector3* out, int n) const override;
   void calculateLocalInertia(btScalar mass, btVector3& inertia) const override;
   void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override;
   const char* getName() const override { return "RattleEllipsoid"; }

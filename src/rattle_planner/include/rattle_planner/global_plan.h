@@ -19,7 +19,7 @@ struct GlobalWaypoint {
 };
 
 struct GlobalPlan {
-  double mass = 0.0;                     // mass estimate the plan was propagated with [kg]
+  double mass = 0.0;                      // mass estimate the plan was propagated with [kg]
   std::vector<GlobalWaypoint> waypoints;  // t strictly increasing, first t = 0
 
   double Duration() const { return waypoints.empty() ? 0.0 : waypoints.back().t; }

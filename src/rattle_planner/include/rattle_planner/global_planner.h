@@ -23,38 +23,38 @@ namespace rattle_planner {
 constexpr double kStartSpeedFraction = 0.8;
 
 struct GlobalProblem {
-  Vector6d start = Vector6d::Zero();                // current [r, v], world frame
-  Eigen::Vector3d goal = Eigen::Vector3d::Zero();   // goal position [m]
-  rattle::Bounds bounds;                            // limits on the robot's centre
+  Vector6d start = Vector6d::Zero();               // current [r, v], world frame
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  // goal position [m]
+  rattle::Bounds bounds;                           // limits on the robot's centre
   std::vector<rattle::Ellipsoid> obstacles;
-  double mass = 0.0;                                // current mass estimate [kg]
-  unsigned int seed = 1;                            // seeds every random choice of this plan
-  double budget_scale = 1.0;                        // multiplies the settings' time_limit and max_iterations
-  double margin = -1.0;                             // clearance beyond contact [m]; < 0: the settings'
-  double perceived_margin = -1.0;                   // ... from a perceived obstacle (<= margin); < 0: margin
+  double mass = 0.0;               // current mass estimate [kg]
+  unsigned int seed = 1;           // seeds every random choice of this plan
+  double budget_scale = 1.0;       // multiplies the settings' time_limit and max_iterations
+  double margin = -1.0;            // clearance beyond contact [m]; < 0: the settings'
+  double perceived_margin = -1.0;  // ... from a perceived obstacle (<= margin); < 0: margin
 };
 
 enum class GlobalPlanStatus {
   kSuccess,
-  kInvalidInput,       // non-finite numbers, non-positive mass, start faster than the limit
+  kInvalidInput,  // non-finite numbers, non-positive mass, start faster than the limit
   kStartOutOfBounds,
   kStartInCollision,
   kGoalOutOfBounds,
   kGoalInCollision,
-  kTimeout,            // no plan within the time or iteration limit
+  kTimeout,  // no plan within the time or iteration limit
 };
 
 const char* GlobalPlanStatusName(GlobalPlanStatus status);
 
 struct GlobalPlanResult {
   GlobalPlanStatus status = GlobalPlanStatus::kInvalidInput;
-  std::string reason;   // human-readable; empty on success
-  GlobalPlan plan;      // empty unless kSuccess
+  std::string reason;                                                   // human-readable; empty on success
+  GlobalPlan plan;                                                      // empty unless kSuccess
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> tree_edges;  // positions, when requested
   int iterations = 0;
   int tree_size = 0;
-  double solve_time_s = 0.0;  // wall clock, including set-up
-  double collision_margin = 0.0;  // margin used: the problem's, or the settings'
+  double solve_time_s = 0.0;          // wall clock, including set-up
+  double collision_margin = 0.0;      // margin used: the problem's, or the settings'
   std::vector<std::string> escaping;  // obstacles the start was inside the margin of (the plan gets away first)
   Escape escape;                      // the margins that let it (check the plan with them: SetEscape)
   int shortcuts = 0;                  // shortcuts made in the path found (plan_shortcut.h)

@@ -5,17 +5,17 @@
 // blocks the rest of the plan, when the mass estimate moves past the threshold, or on the
 // rattle/replan service. Publishes rattle/global_plan (latched), markers, rattle/status, diagnostics.
 
-#include <visualization_msgs/MarkerArray.h>
-#include <rattle_msgs/Status.h>
-#include <rattle_msgs/Plan.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <rattle_msgs/EllipsoidArray.h>
 #include <rattle_msgs/Handover.h>
+#include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -28,8 +28,8 @@
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/clearance_model.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
@@ -68,7 +68,7 @@ class GlobalPlannerRos {
   std::condition_variable done_;
   bool stop_ = false;
   bool have_state_ = false;
-  bool in_control_ = false;         // rattle/fsw/handover (true without ~wait_for_handover)
+  bool in_control_ = false;  // rattle/fsw/handover (true without ~wait_for_handover)
   bool initial_requested_ = false;
   Vector6d state_ = Vector6d::Zero();
   ros::Time state_stamp_;
@@ -85,9 +85,9 @@ class GlobalPlannerRos {
   std::uint32_t plan_id_ = 0;
   std::uint64_t attempts_ = 0;
   std::atomic<std::uint64_t> failures_{0}, replans_{0};  // also read by PublishStatus without the lock
-  std::uint64_t retries_ = 0;  // attempts beyond the first, over all plans (under the lock)
-  std::uint64_t request_seq_ = 0;    // requests made
-  std::uint64_t completed_seq_ = 0;  // requests answered by a finished attempt
+  std::uint64_t retries_ = 0;                            // attempts beyond the first, over all plans (under the lock)
+  std::uint64_t request_seq_ = 0;                        // requests made
+  std::uint64_t completed_seq_ = 0;                      // requests answered by a finished attempt
   std::uint64_t rejected_states_ = 0, rejected_masses_ = 0, rejected_obstacles_ = 0;
   std::uint64_t triggers_obstacles_ = 0, triggers_mass_ = 0, triggers_request_ = 0, triggers_stall_ = 0;
   std::string last_result_;
@@ -107,7 +107,7 @@ class GlobalPlannerRos {
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect
   // after their stamps (LaggedInput); the planner stops on its iteration budget only.
   rattle::SimLockstep lockstep_;
-  bool released_ = false;  // OnEkf lets the worker plan
+  bool released_ = false;    // OnEkf lets the worker plan
   rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
   rattle::LaggedInput<double> mass_inputs_;
   rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
@@ -120,7 +120,7 @@ class GlobalPlannerRos {
   bool have_tube_ = false;
   double plan_margin_ = 0.0;
   std::vector<rattle::Ellipsoid> plan_obstacles_;  // the obstacle set the plan in force was made with
-  int escape_failures_ = 0;  // failed plans in a row from a start inside some obstacle's margin
+  int escape_failures_ = 0;                        // failed plans in a row from a start inside some obstacle's margin
   static constexpr int kEscapeRetries = 5;
   // ... each from a state this much later [s sim time]: the robot brakes meanwhile, so each try is a new
   // problem (from the next navigation update, all five failed within 0.1 s of a crew member appearing, and the
@@ -130,7 +130,7 @@ class GlobalPlannerRos {
   // escape margins apply [m].
   static constexpr double kSameEscapeMargin = 0.005;
   ros::Time retry_after_;  // the state an escape failed from (the retry plans from a newer one)
-  Escape plan_escape_;  // the escape margins it was made with (none: empty start_margin)
+  Escape plan_escape_;     // the escape margins it was made with (none: empty start_margin)
   // A route refused for the tube (it exists with less clearance): since when (sim time, < 0: none), and
   // the tube margin it was refused at (a retry waits for it to shrink).
   double refused_since_ = -1.0;
@@ -138,11 +138,11 @@ class GlobalPlannerRos {
   double answered_at_ = -1.0;  // sim time of the last plan's answer (the tube wait's retry period)
   bool waiting_for_tube_ = false;
   std::uint64_t tube_refusals_ = 0, triggers_tube_ = 0;
-  double CurrentMargin() const;                                 // under mutex_
-  void ApplyTube(const TubeClearance& tube);                    // under mutex_
+  double CurrentMargin() const;               // under mutex_
+  void ApplyTube(const TubeClearance& tube);  // under mutex_
   void OnTube(const rattle_msgs::Tube::ConstPtr& msg);
-  void ApplyMass(double m);                                     // under mutex_
-  void KeepPlanEscape();  // the plan's escape margins on the checker (see CarryEscape)
+  void ApplyMass(double m);  // under mutex_
+  void KeepPlanEscape();     // the plan's escape margins on the checker (see CarryEscape)
   void ApplyObstacles(const rattle_msgs::EllipsoidArray& msg);  // under mutex_
   void ApplyHandover(bool rattle_in_control);                   // under mutex_
   ros::ServiceServer srv_replan_;

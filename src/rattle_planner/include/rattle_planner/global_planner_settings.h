@@ -21,19 +21,19 @@ enum class GlobalAlgorithm { kRrt, kSst, kKpiece, kControlRrt };
 
 struct GlobalPlannerSettings {
   GlobalAlgorithm algorithm = GlobalAlgorithm::kRrt;  // kinodynamic RRT (paper) or an OMPL peer
-  double primitive_force = 0.1;    // magnitude of the default primitives: +-F on each world axis, and zero [N]
+  double primitive_force = 0.1;             // magnitude of the default primitives: +-F on each world axis, and zero [N]
   std::vector<Eigen::Vector3d> primitives;  // world-frame forces [N]; empty = the 7 default primitives
-  double hold_time = 2.0;          // every primitive is held this long; also the waypoint spacing [s]
-  double integration_step = 0.05;  // propagation step (states OMPL sees inside a primitive) [s]
-  int max_iterations = 10000;      // planner iterations before giving up
-  double time_limit = 1.0;         // wall-clock limit per plan [s]
-  double goal_bias = 0.05;         // probability of steering toward the goal region
-  double goal_tolerance = 0.2;     // goal region: position within this distance of the goal [m]
-  double velocity_weight = 0.01;   // tree distance |dp| + w |dv|
-  double max_speed = 0.05;         // |v| limit [m/s]
+  double hold_time = 2.0;                   // every primitive is held this long; also the waypoint spacing [s]
+  double integration_step = 0.05;           // propagation step (states OMPL sees inside a primitive) [s]
+  int max_iterations = 10000;               // planner iterations before giving up
+  double time_limit = 1.0;                  // wall-clock limit per plan [s]
+  double goal_bias = 0.05;                  // probability of steering toward the goal region
+  double goal_tolerance = 0.2;              // goal region: position within this distance of the goal [m]
+  double velocity_weight = 0.01;            // tree distance |dp| + w |dv|
+  double max_speed = 0.05;                  // |v| limit [m/s]
   Eigen::Vector3d robot_semi_axes = Eigen::Vector3d::Constant(0.25);  // robot bounding ellipsoid [m]
-  double collision_margin = 0.06;  // clearance demanded beyond contact, for tracking error [m] (above the
-                                   //   local planner's obstacle_margin, so its plans are feasible there)
+  double collision_margin = 0.06;    // clearance demanded beyond contact, for tracking error [m] (above the
+                                     //   local planner's obstacle_margin, so its plans are feasible there)
   bool steer_best_primitive = true;  // RRT steer: the primitive ending nearest the sample (false: one
                                      //   random primitive, OMPL's default)
   int steer_checked_candidates = 1;  // RRT steer: how many of the nearest-ending primitives are checked for

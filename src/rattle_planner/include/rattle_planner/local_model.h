@@ -13,7 +13,6 @@
 // The velocity and the rate are what the estimator measures, so the Fisher information uses them.
 
 #include <Eigen/Core>
-
 #include <cmath>
 
 namespace rattle_planner {
@@ -109,7 +108,8 @@ ZVec<T> AugmentedStep(const ZVec<T>& z, const UVec<T>& u, double m, const Eigen:
 
 // The translational blocks of the step's Jacobians (constant: the force is held over the step); the
 // rotational blocks are left zero.
-void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a, Eigen::Matrix<double, kZ, kU>* b);
+void TranslationalStepJacobians(double m, double dt, Eigen::Matrix<double, kZ, kZ>* a,
+                                Eigen::Matrix<double, kZ, kU>* b);
 
 // The step and its exact Jacobians A = dz'/dz (25 x 25) and B = dz'/du (25 x 6): the
 // translational blocks in closed form, the rotational ones by carrying the tangent through the RK4 stages.

@@ -116,7 +116,7 @@ class LocalNlp {
   int n_;
   bool HasBounds(int k) const { return k % s_.bounds_stride == 0 || k == n_; }
   int n_obs_;
-  std::vector<int> node_row_;  // first constraint row of node k (k = 1 .. N; [N + 1] = total)
+  std::vector<int> node_row_;                     // first constraint row of node k (k = 1 .. N; [N + 1] = total)
   std::vector<std::vector<int>> node_obstacles_;  // obstacles with a row at node k (reachable by then)
   std::vector<std::vector<int>> node_axes_;       // bound axes with a row at node k
   // Stopping rows, after the bound rows of node k: obstacles whose margin the rest point can reach, then
@@ -127,15 +127,15 @@ class LocalNlp {
   Eigen::VectorXd braking_x_;              // braking at force_max on each axis (RelaxForStart), scaled
   double RestViolation(const Eigen::VectorXd& g) const;  // the stopping rows' worst violation at g
   Eigen::VectorXd Held(const Eigen::VectorXd& x) const;  // each input averaged over its input_hold block
-  int RestRow(int k) const {  // the first stopping row of node k
+  int RestRow(int k) const {                             // the first stopping row of node k
     return node_row_[k] + static_cast<int>(node_obstacles_[k].size()) + 2 + static_cast<int>(node_axes_[k].size());
   }
-  double bound_margin_ = 0.0;  // tightening of the position bounds [m]
-  std::vector<double> row_floor_;  // lower bound of each obstacle row (0, or < 0 from a start inside), by row
-  double witness_worst_ = 0.0;     // the floors' witness's lowest obstacle row (>= 0: nothing relaxed)
+  double bound_margin_ = 0.0;            // tightening of the position bounds [m]
+  std::vector<double> row_floor_;        // lower bound of each obstacle row (0, or < 0 from a start inside), by row
+  double witness_worst_ = 0.0;           // the floors' witness's lowest obstacle row (>= 0: nothing relaxed)
   Eigen::Vector3d bound_lo_, bound_hi_;  // position bounds of the rows (tightened; widened to a start outside)
   double start_violation_ = 0.0;
-  double bounds_violation_ = 0.0;  // the bounds' share of start_violation_
+  double bounds_violation_ = 0.0;           // the bounds' share of start_violation_
   std::vector<double> obstacle_violation_;  // each obstacle's share (how deep its stopping line goes) [m]
   double mass_;
   Eigen::Vector3d inertia_;
@@ -146,17 +146,17 @@ class LocalNlp {
   std::vector<ZVec<double>> z_;
   std::vector<Eigen::Matrix<double, kZ, kZ>> a_;
   std::vector<Eigen::Matrix<double, kZ, kU>> b_;
-  std::vector<Eigen::Matrix3d> rate_sens_;  // scratch for the rate constraint's chain
+  std::vector<Eigen::Matrix3d> rate_sens_;                 // scratch for the rate constraint's chain
   std::vector<Eigen::Matrix<double, kZrot, 3>> rot_sens_;  // scratch: d[q; omega; psi_w]_k / d tau_b
-  std::vector<Eigen::Matrix3d> d_fim_i_;                  // scratch: dF_II / d tau (per held torque variable)
-  Eigen::VectorXd d_fim_m_;                               // scratch: dF_mm / dF (per held force variable)
-  Eigen::MatrixXd hessian_;                             // scratch: dense Hessian
-  Eigen::MatrixXd h_trans_, h_rot_, jac_rot_;           // scratch: per-axis force block, torque block, J_k^T
-  Eigen::MatrixXd h_rest_[3];  // scratch: the stopping rows' curvature, one force block per axis
-  Eigen::VectorXd coeff_, ones_;                        // scratch
-  std::vector<Eigen::Matrix3d> u_;                      // scratch: the inertias' information curvature
+  std::vector<Eigen::Matrix3d> d_fim_i_;                   // scratch: dF_II / d tau (per held torque variable)
+  Eigen::VectorXd d_fim_m_;                                // scratch: dF_mm / dF (per held force variable)
+  Eigen::MatrixXd hessian_;                                // scratch: dense Hessian
+  Eigen::MatrixXd h_trans_, h_rot_, jac_rot_;              // scratch: per-axis force block, torque block, J_k^T
+  Eigen::MatrixXd h_rest_[3];       // scratch: the stopping rows' curvature, one force block per axis
+  Eigen::VectorXd coeff_, ones_;    // scratch
+  std::vector<Eigen::Matrix3d> u_;  // scratch: the inertias' information curvature
   bool forces_active_ = true, torques_active_ = true;
-  double f_mm_ = 0.0;                        // Fisher information of the mass
+  double f_mm_ = 0.0;                               // Fisher information of the mass
   Eigen::Matrix3d f_ii_ = Eigen::Matrix3d::Zero();  // ... and of the inertias
   double info_cost_ = 0.0;
   Eigen::VectorXd last_x_;  // point of the cached rollout

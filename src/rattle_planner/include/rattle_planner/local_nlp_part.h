@@ -31,7 +31,8 @@ class LocalNlpPart final : public SmallNlp {
   const std::vector<int>& jacobian_rows() const override { return jac_row_; }
   const std::vector<int>& jacobian_cols() const override { return jac_col_; }
 
-  void Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::VectorXd* g_lo, Eigen::VectorXd* g_hi) const override;
+  void Bounds(Eigen::VectorXd* x_lo, Eigen::VectorXd* x_hi, Eigen::VectorXd* g_lo,
+              Eigen::VectorXd* g_hi) const override;
   Eigen::VectorXd Start() const;  // the part's variables in x0 (each block's mean)
 
   // x: the part's variables (num_variables()).

@@ -27,15 +27,15 @@
 namespace rattle_planner {
 
 struct LocalProblem {
-  rattle::State x0 = rattle::State::Zero();  // current [r, v, q, omega]
-  std::vector<Eigen::Vector3d> ref_position;  // N + 1 reference positions, node 0 .. N [m]
-  std::vector<Eigen::Vector3d> ref_velocity;  // N + 1 reference velocities [m/s]
+  rattle::State x0 = rattle::State::Zero();                    // current [r, v, q, omega]
+  std::vector<Eigen::Vector3d> ref_position;                   // N + 1 reference positions, node 0 .. N [m]
+  std::vector<Eigen::Vector3d> ref_velocity;                   // N + 1 reference velocities [m/s]
   Eigen::Vector4d ref_attitude = Eigen::Vector4d(0, 0, 0, 1);  // attitude target (x y z w)
   bool final_horizon = false;  // the horizon reaches the end of the global plan with the goal within reach
                                //   (set by MakeLocalProblem)
   rattle::Theta theta = rattle::Theta(9.58, 0.153, 0.143, 0.162);  // current estimate
-  rattle::Theta sigma = rattle::Theta(1, 0.1, 0.1, 0.1);            // its standard deviations
-  rattle::Theta gamma = rattle::Theta::Zero();                       // information weights
+  rattle::Theta sigma = rattle::Theta(1, 0.1, 0.1, 0.1);           // its standard deviations
+  rattle::Theta gamma = rattle::Theta::Zero();                     // information weights
   std::vector<rattle::Ellipsoid> obstacles;
   rattle::Bounds bounds;
   // Warm start: up to N inputs [F world, tau body] (the previous plan's remainder), completed by a
@@ -58,20 +58,20 @@ const char* LocalPlanStatusName(LocalPlanStatus status);
 struct LocalPlanResult {
   LocalPlanStatus status = LocalPlanStatus::kInvalidInput;
   bool fallback = true;
-  bool time_limited = false;              // a fallback because a solve reached the time limit
-  std::string reason;                     // why a fallback (or nothing) was produced
-  std::vector<rattle::State> states;      // N + 1 states, node 0 = x0
-  std::vector<rattle::Input> inputs;      // N inputs [F world, tau body]
-  std::vector<rattle::Input> wrenches;    // N inputs [F body, tau body] (F rotated by the node's attitude)
+  bool time_limited = false;                       // a fallback because a solve reached the time limit
+  std::string reason;                              // why a fallback (or nothing) was produced
+  std::vector<rattle::State> states;               // N + 1 states, node 0 = x0
+  std::vector<rattle::Input> inputs;               // N inputs [F world, tau body]
+  std::vector<rattle::Input> wrenches;             // N inputs [F body, tau body] (F rotated by the node's attitude)
   rattle::Theta fim_diag = rattle::Theta::Zero();  // diagonal of the horizon's Fisher information
   rattle::Theta gamma = rattle::Theta::Zero();     // Gamma actually used
-  double cost = 0.0;                      // objective
-  double info_cost = 0.0;                 // its information term
-  double end_error = 0.0;                 // |r_N - r_ref,N| [m]
-  double min_clearance = 1e300;           // smallest node clearance (robot sphere vs obstacles) [m]
-  double start_violation = 0.0;           // how far the start lay inside the margin / bounds (LocalNlp) [m]
+  double cost = 0.0;                               // objective
+  double info_cost = 0.0;                          // its information term
+  double end_error = 0.0;                          // |r_N - r_ref,N| [m]
+  double min_clearance = 1e300;                    // smallest node clearance (robot sphere vs obstacles) [m]
+  double start_violation = 0.0;                    // how far the start lay inside the margin / bounds (LocalNlp) [m]
   int iterations = 0;
-  std::string solver_status;              // the solver's return status of the accepted solve
+  std::string solver_status;  // the solver's return status of the accepted solve
   double solve_time_s = 0.0;
   bool ok() const { return status != LocalPlanStatus::kInvalidInput; }
 };

@@ -6,13 +6,13 @@
 // from the latest state, warm-started from the previous plan, and publishes rattle/local_plan,
 // rattle/info_weights, rattle/status (node local_planner) and diagnostics.
 
-#include <rattle_msgs/Status.h>
-#include <rattle_msgs/InfoWeights.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
+#include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 
@@ -27,8 +27,8 @@
 #include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/shared_publisher.h"
+#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
@@ -73,7 +73,7 @@ class LocalPlannerRos {
   bool have_global_ = false;
   GlobalPlan global_;
   ros::Time global_stamp_;
-  bool plan_now_ = false;  // the next plan starts from the current state (an obstacle appeared)
+  bool plan_now_ = false;     // the next plan starts from the current state (an obstacle appeared)
   ReplanPolicy mass_replan_;  // the mass the plan in force was made with, and when to plan again for a new one
   // A replan now when the estimate at time t moved from the plan's mass, or with a model change.
   void RequestForEstimate(double mass, bool model_change, double t);
@@ -85,10 +85,10 @@ class LocalPlannerRos {
   bool have_obstacles_msg_ = false;
   // The controller's tube (rattle/tube) and what it tightens; the planner is rebuilt when it changes.
   struct TubeTightening {
-    double margin = 0.0;       // added to the obstacle margin [m]
-    double force = 0.0;        // per-axis force bound (0: none) [N]
-    double speed = 0.0;        // subtracted from the speed limit [m/s]
-    double position = 0.0;     // per-axis bound tightening [m]
+    double margin = 0.0;            // added to the obstacle margin [m]
+    double force = 0.0;             // per-axis force bound (0: none) [N]
+    double speed = 0.0;             // subtracted from the speed limit [m/s]
+    double position = 0.0;          // per-axis bound tightening [m]
     double perceived_relief = 0.0;  // a perceived obstacle's margin is this much less (ClearanceModel) [m]
     bool operator==(const TubeTightening& o) const {
       return margin == o.margin && force == o.force && speed == o.speed && position == o.position &&
@@ -111,11 +111,11 @@ class LocalPlannerRos {
   std::thread worker_;
   rattle::Heartbeat* heartbeat_ = nullptr;
   static constexpr int kFailingStreak = 3;  // consecutive fallback plans that raise LOCAL_PLANNER_FAILING
-  int fallback_streak_ = 0;  // the nodelet host's (FSW fault reporting)
-  int failure_streak_ = 0;   // unsolved plans in a row (brake / previous-remainder fallbacks, invalid input)
-  int period_retries_ = 0;   // retries made since the last solved plan or replan period
+  int fallback_streak_ = 0;                 // the nodelet host's (FSW fault reporting)
+  int failure_streak_ = 0;  // unsolved plans in a row (brake / previous-remainder fallbacks, invalid input)
+  int period_retries_ = 0;  // retries made since the last solved plan or replan period
   std::uint64_t retries_ = 0;
-  bool faulted_ = false;     // FAULT reported for the current streak
+  bool faulted_ = false;  // FAULT reported for the current streak
   rattle::SharedPublisher<rattle_msgs::Plan> pub_plan_;
   rattle::SharedPublisher<rattle_msgs::InfoWeights> pub_weights_;
   rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
@@ -128,9 +128,9 @@ class LocalPlannerRos {
   // after their stamps (LaggedInput); the solver stops on its iteration limit only.
   rattle::SimLockstep lockstep_;
   bool busy_ = false;
-  bool released_ = false;          // OnEkf lets the worker plan (deterministic mode)
-  rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
-  double next_period_ = 0.0;      // [s sim time] the next replan period's plan is due
+  bool released_ = false;     // OnEkf lets the worker plan (deterministic mode)
+  rattle::DeferredAck ack_;   // deterministic mode: the worker answers the update once the plan is out
+  double next_period_ = 0.0;  // [s sim time] the next replan period's plan is due
   struct Estimate {
     rattle::Theta theta, sigma;
     bool model_change = false;

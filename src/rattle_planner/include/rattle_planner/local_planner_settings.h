@@ -16,40 +16,40 @@ namespace rattle_planner {
 using rattle::SettingsError;
 
 struct LocalPlannerSettings {
-  int horizon_nodes = 40;       // N
-  double dt = 0.3;              // node spacing [s]; N dt = 12 s = the replan period T_l
-  double force_max = 0.15;      // per world axis [N]
-  double torque_max = 0.015;    // per body axis [N m]
-  double max_speed = 0.05;      // [m/s]
+  int horizon_nodes = 40;        // N
+  double dt = 0.3;               // node spacing [s]; N dt = 12 s = the replan period T_l
+  double force_max = 0.15;       // per world axis [N]
+  double torque_max = 0.015;     // per body axis [N m]
+  double max_speed = 0.05;       // [m/s]
   double terminal_speed = 0.01;  // |v_N| limit [m/s]: a plan ends nearly at rest, so the robot can always
                                  //   stop safely once it has flown it (0.005 m at 0.15 N on 15 kg)
-  double max_rate = 0.1745;     // |omega| limit (Astrobee nominal) [rad/s]
-  double q_pos = 10.0;          // state weights
+  double max_rate = 0.1745;      // |omega| limit (Astrobee nominal) [rad/s]
+  double q_pos = 10.0;           // state weights
   double q_vel = 5.0;
-  double q_att = 1.0;           // on 4 (1 - (q . q_ref)^2) ~ angle^2
+  double q_att = 1.0;  // on 4 (1 - (q . q_ref)^2) ~ angle^2
   double q_rate = 1.0;
   double terminal_weight = 10.0;  // multiplies the state weights at node N (terminal position weight 100)
-  double r_force = 1.0;         // input weights
+  double r_force = 1.0;           // input weights
   double r_torque = 1.0;
-  double robot_radius = 0.25;   // [m]
-  double obstacle_margin = 0.02;   // beyond the robot radius at every node [m]: the 7.5 mm the robot can cut
-                                   //   a corner between nodes, and 12.5 mm for the nominal's lag behind the
-                                   //   plan and the true error's share of Z used, so the robot's own clearance
-                                   //   stays above Z's bound (at 0.01: 3.8 mm below it in 2 of 20 runs). The
-                                   //   local planner node adds the controller's tube (sqrt(3) z_box + z_round,
-                                   //   rattle/tube) to it; the sum (<= 0.048 measured) stays below the global
-                                   //   planner's 0.06 so its plans are feasible here
+  double robot_radius = 0.25;     // [m]
+  double obstacle_margin = 0.02;  // beyond the robot radius at every node [m]: the 7.5 mm the robot can cut
+                                  //   a corner between nodes, and 12.5 mm for the nominal's lag behind the
+                                  //   plan and the true error's share of Z used, so the robot's own clearance
+                                  //   stays above Z's bound (at 0.01: 3.8 mm below it in 2 of 20 runs). The
+                                  //   local planner node adds the controller's tube (sqrt(3) z_box + z_round,
+                                  //   rattle/tube) to it; the sum (<= 0.048 measured) stays below the global
+                                  //   planner's 0.06 so its plans are feasible here
   // Speeds that survive a grasp: near an obstacle or a bound the robot flies only as fast as a robot
   // payload_max heavier (robot.max_payload) could still stop, braking each axis at brake_force after
   // brake_reaction: at every node the point where that robot would come to rest keeps the same clearance
   // as the node (the "stopping rows"; brake_force 0: none). The grasp is not known until the estimator
   // detects it (seconds), and after a grasp the controller brakes at the force its box leaves (the Stop law:
   // half the box without a tube), not the plan's.
-  double payload_max = 10.0;     // [kg]
-  double brake_force = 0.033;    // per axis [N] (LocalSettingsFromScenario: half robot.force_limit's least)
+  double payload_max = 10.0;   // [kg]
+  double brake_force = 0.033;  // per axis [N] (LocalSettingsFromScenario: half robot.force_limit's least)
   // The reaction covers the estimator's detection of the grasp: 1.4-3.4 s after a 10 kg grasp in
   // rattle faults' payload_10kg seeds 1-10 (at 0.5 s, seed 3 left the bounds by 0.8-3.5 cm).
-  double brake_reaction = 3.0;   // [s]
+  double brake_reaction = 3.0;  // [s]
   // A perceived obstacle (Ellipsoid::perceived: the robot sees it in its navigation frame, where the slow
   // navigation bias cancels) needs this much less margin than the others [m] (the node sets it from
   // rattle/tube: the bias's share of Z less the perception's staleness).
@@ -92,12 +92,12 @@ struct LocalPlannerSettings {
   // limits, the tolerance and the acceptable-objective-change stop below. make bench, fixed problems, one
   // core: 12.5 ms p50 against 93 ms for Ipopt on the same NLP, the information term within 1 %.
   std::string solver = "interior_point";
-  int max_iterations = 200;     // of both parts together
-  double time_limit = 1.0;      // CPU time of both parts together [s] (Ipopt: max_cpu_time)
-  double tolerance = 1e-4;      // tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
-  // Ipopt's barrier update (solver "ipopt" only), "monotone" or "adaptive": adaptive measured faster with the decoupled parts and the
-  // tracking warm start (make bench, node-like chain: p50 88 / p95 137 ms against 101 / 221 ms, 49 against 85
-  // iterations; the same information on the fixed problems).
+  int max_iterations = 200;  // of both parts together
+  double time_limit = 1.0;   // CPU time of both parts together [s] (Ipopt: max_cpu_time)
+  double tolerance = 1e-4;   // tol (objective within ~1e-5 relative of the 1e-6 answer, 30 % fewer iterations)
+  // Ipopt's barrier update (solver "ipopt" only), "monotone" or "adaptive": adaptive measured faster with the decoupled
+  // parts and the tracking warm start (make bench, node-like chain: p50 88 / p95 137 ms against 101 / 221 ms, 49
+  // against 85 iterations; the same information on the fixed problems).
   std::string mu_strategy = "adaptive";
   // Early stop: a feasible point whose objective changed by less than this (relative) over
   // `acceptable_iterations` iterations is accepted. The informative objective is flat near its
@@ -105,10 +105,10 @@ struct LocalPlannerSettings {
   // iterations), so this is where the time goes.
   double acceptable_objective_change = 3e-3;
   int acceptable_iterations = 3;
-  int solver_print_level = 0;   // Ipopt print_level (0 silent, 5 per-iteration log on stdout); the interior
-                                //   point prints a line per iteration at >= 1
-  int bounds_stride = 2;        // position bounds on every this-many-th node (and the last), tightened
-                                //   by max_speed * dt * floor(stride / 2) so the nodes between stay inside
+  int solver_print_level = 0;       // Ipopt print_level (0 silent, 5 per-iteration log on stdout); the interior
+                                    //   point prints a line per iteration at >= 1
+  int bounds_stride = 2;            // position bounds on every this-many-th node (and the last), tightened
+                                    //   by max_speed * dt * floor(stride / 2) so the nodes between stay inside
   double waypoint_tolerance = 0.1;  // reported: does the plan end within this of its reference [m]
 
   void Validate() const;  // throws SettingsError naming the field

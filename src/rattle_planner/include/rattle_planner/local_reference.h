@@ -22,8 +22,7 @@ void SampleReference(const GlobalPlan& plan, double t_from, const Eigen::Vector3
 // rest, so the robot falls behind the plan's clock, and a reference sampled by the clock ran ahead of it
 // along the path (20 s, 0.3 m, in a passage draw) and pulled every plan across the corner toward it,
 // against the obstacles' margins.
-double PlanProgress(const GlobalPlan& plan, const Eigen::Vector3d& position, double t_lo, double t_hi,
-                    double step);
+double PlanProgress(const GlobalPlan& plan, const Eigen::Vector3d& position, double t_lo, double t_hi, double step);
 
 // How far a plan can go from rest to rest in one horizon at the settings' force and speed limits for
 // `mass` [m].
@@ -43,13 +42,13 @@ LocalProblem MakeLocalProblem(const LocalPlannerSettings& settings, const rattle
 // runs while the robot flies the rest of the previous plan and the controller switches at t0 without
 // a jump. Otherwise (no previous plan, off it, no lead) the current state, now.
 struct PlanStart {
-  double t0 = 0.0;           // plan start time [s], the same clock as `now`
+  double t0 = 0.0;  // plan start time [s], the same clock as `now`
   rattle::State x0 = rattle::State::Zero();
-  int elapsed_nodes = 0;     // nodes of the previous plan before t0 (to shift its inputs for a warm start)
-  bool predicted = false;    // x0 comes from the previous plan
+  int elapsed_nodes = 0;   // nodes of the previous plan before t0 (to shift its inputs for a warm start)
+  bool predicted = false;  // x0 comes from the previous plan
 };
-PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt,
-                          double now, const rattle::State& current, double lead, double max_deviation);
+PlanStart ChoosePlanStart(const std::vector<rattle::State>& previous_states, double previous_t0, double dt, double now,
+                          const rattle::State& current, double lead, double max_deviation);
 
 // The inputs of a plan from node `elapsed` on (empty when the plan is that short).
 std::vector<rattle::Input> ShiftedInputs(const std::vector<rattle::Input>& inputs, int elapsed);

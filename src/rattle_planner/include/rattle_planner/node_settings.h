@@ -19,7 +19,7 @@
 namespace rattle_planner {
 
 struct GlobalPlannerNodeSettings {
-  std::string scenario_path;      // scenario: the scenario file (required)
+  std::string scenario_path;  // scenario: the scenario file (required)
   rattle::Scenario scenario;
   GlobalPlannerSettings planner;
   ReplanPolicySettings replan;    // mass_replan_threshold, mass_replan_min_interval, stall_replan_{timeout,
@@ -55,11 +55,11 @@ struct GlobalPlannerNodeSettings {
 };
 
 struct LocalPlannerNodeSettings {
-  std::string scenario_path;     // scenario: the scenario file (required)
+  std::string scenario_path;  // scenario: the scenario file (required)
   rattle::Scenario scenario;
   LocalPlannerSettings planner;
-  CovarWeightSettings weights;   // gamma0, alpha, beta, sigma_floor: the scenario's unless set here
-  bool info_aware = true;        // default: the scenario's rattle.info_aware
+  CovarWeightSettings weights;  // gamma0, alpha, beta, sigma_floor: the scenario's unless set here
+  bool info_aware = true;       // default: the scenario's rattle.info_aware
   // T_l [s sim time]: half the horizon (N dt = 12 s). A plan ends nearly at rest (terminal_speed), so at
   // T_l = N dt the robot flew every plan's braking to its end and crept at a third of the speed limit
   // (median time to goal 1.8-3.0x the lower bound on the fresh family draws 326-350); at N dt / 2 it flies the
@@ -69,14 +69,14 @@ struct LocalPlannerNodeSettings {
   // Plans start this far ahead on the plan being flown (a node: a multiple of dt), so the solve runs
   // while the robot flies on and the controller switches at t0 without a jump. It must cover the
   // solve time in sim time: informative p95 ~0.6 s wall = 3 s of sim time at real_time_factor 5.
-  double plan_lead = 3.0;        // [s sim time]
+  double plan_lead = 3.0;  // [s sim time]
   // The local reference runs at most this far ahead of where the plan's start is on the global plan [s sim
   // time] (the clock's time on it, when the robot is not that far behind). Local plans end near rest, so
   // the robot falls behind the global plan's clock; some lead makes up for it, an unbounded one (20 s in a
   // passage draw) pulled each plan across the corner toward a point far along the path, against the
   // obstacles' margins.
   double reference_lead = 6.0;
-  double max_deviation = 0.05;   // farther than this from the plan being flown: plan from the current state [m]
+  double max_deviation = 0.05;  // farther than this from the plan being flown: plan from the current state [m]
   // Gamma = 0 on the horizon that ends at the goal, so the robot settles at the goal attitude (with
   // it on, 5 of 10 informative runs ended outside the attitude tolerance).
   bool info_on_final_horizon = false;
@@ -124,7 +124,7 @@ struct CoordinatorNodeSettings {
   CoordinatorSettings coordinator;      // goal from the scenario; tolerances and limits
   bool shutdown_when_finished = false;  // request a ROS shutdown after DONE or FAULT
   double shutdown_delay = 3.0;          // ... this long after [s wall]
-  bool wait_for_handover = true;        // start when rattle/fsw/handover gives RATTLE control; FAULT when it is taken back
+  bool wait_for_handover = true;  // start when rattle/fsw/handover gives RATTLE control; FAULT when it is taken back
 };
 
 GlobalPlannerNodeSettings LoadGlobalPlannerNodeSettings(const YAML::Node& params, const std::string& prefix = "");

@@ -14,10 +14,10 @@
 namespace rattle_planner {
 
 struct ShortcutLimits {
-  double hold_time = 2.0;      // length of each new piece [s] (the plan's waypoint spacing)
-  double max_force = 0.1;      // |force| of each piece [N] (a primitive's)
-  double max_speed = 0.05;     // |v| [m/s]
-  int max_candidates = 4000;   // joins tried before it stops (each is O(pieces); collision checks last)
+  double hold_time = 2.0;     // length of each new piece [s] (the plan's waypoint spacing)
+  double max_force = 0.1;     // |force| of each piece [N] (a primitive's)
+  double max_speed = 0.05;    // |v| [m/s]
+  int max_candidates = 4000;  // joins tried before it stops (each is O(pieces); collision checks last)
   // Clearance a join keeps beyond the checker's, sampled every `sample_time`: a shortcut otherwise runs
   // along an obstacle at exactly the margin, and the first growth of the tube (a grasp) blocks the plan
   // where the robot has no other way past (iss_payload, by the wall).
@@ -26,8 +26,8 @@ struct ShortcutLimits {
 };
 
 struct ShortcutResult {
-  int shortcuts = 0;           // joins kept
-  int candidates = 0;          // joins tried
+  int shortcuts = 0;                                   // joins kept
+  int candidates = 0;                                  // joins tried
   double duration_before = 0.0, duration_after = 0.0;  // [s]
 };
 

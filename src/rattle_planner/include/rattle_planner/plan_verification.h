@@ -15,11 +15,11 @@ namespace rattle_planner {
 
 struct PlanVerification {
   bool ok = false;
-  std::string reason;                  // first violation found (empty when ok)
-  double min_clearance = 1e300;        // smallest sphere-obstacle distance over the plan [m]
-  double max_speed = 0.0;              // largest |v| [m/s]
-  double max_bound_violation = 0.0;    // largest excursion outside the bounds [m] (0 when inside)
-  double max_continuity_error = 0.0;   // largest |integrated segment end - next waypoint| [m, m/s]
+  std::string reason;                 // first violation found (empty when ok)
+  double min_clearance = 1e300;       // smallest sphere-obstacle distance over the plan [m]
+  double max_speed = 0.0;             // largest |v| [m/s]
+  double max_bound_violation = 0.0;   // largest excursion outside the bounds [m] (0 when inside)
+  double max_continuity_error = 0.0;  // largest |integrated segment end - next waypoint| [m, m/s]
   int samples = 0;
 };
 

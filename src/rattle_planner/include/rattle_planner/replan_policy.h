@@ -10,15 +10,15 @@
 namespace rattle_planner {
 
 struct ReplanPolicySettings {
-  double mass_threshold = 0.1;     // relative change of the mass estimate that triggers a replan
+  double mass_threshold = 0.1;      // relative change of the mass estimate that triggers a replan
   double mass_min_interval = 10.0;  // at most one mass-triggered replan per this many seconds [s]
   // No progress: the distance to the goal not `stall_progress` below its best for `stall_timeout` while a
   // plan is flown, farther than `stall_goal_distance` from the goal (0 timeout: off). 40 s is over three
   // local replan periods; an iss_replan run sat 0.93 m from the goal behind the astronaut for 300 s, every
   // local plan solved and ending 0.945 m from its reference.
-  double stall_timeout = 40.0;        // [s]
-  double stall_progress = 0.05;       // [m]
-  double stall_goal_distance = 0.2;   // [m] (the goal region)
+  double stall_timeout = 40.0;       // [s]
+  double stall_progress = 0.05;      // [m]
+  double stall_goal_distance = 0.2;  // [m] (the goal region)
 };
 
 enum class ReplanTrigger { kNone, kInitial, kRequest, kObstacles, kMass, kStall, kTube };

@@ -16,7 +16,7 @@ double SegmentMaxSpeed(const Vector6d& x0, const Eigen::Vector3d& accel, double 
 
 // Per-axis extremes of the position over the segment (quadratic in t; the vertex is included when
 // it falls inside the segment).
-void SegmentPositionExtremes(const Vector6d& x0, const Eigen::Vector3d& accel, double duration,
-                             Eigen::Vector3d* lo, Eigen::Vector3d* hi);
+void SegmentPositionExtremes(const Vector6d& x0, const Eigen::Vector3d& accel, double duration, Eigen::Vector3d* lo,
+                             Eigen::Vector3d* hi);
 
 }  // namespace rattle_planner
