@@ -441,6 +441,27 @@ class CampaignTable(unittest.TestCase):
         self.assertIn("| mass learned (1 %), median from the start [s] | 15.0 in 2/2 | 20.0 in 1/2 |  |", table)
         self.assertIn("| mass NEES, time-averaged (mean over runs; 1 when consistent) | 1.00 | 4.00 |  |", table)
 
+    def test_sigma_ratio_relative_to_the_fams_thrust_model(self):
+        # A calibrated run's sigma holds the thrust scale's spread, common to both modes; the FAM-relative ratio
+        # leaves it out (an uncalibrated run's sigma is already relative to the FAM's model).
+        runs = [
+            _run("informative", 1, 1e-3),
+            _run("informative", 2, 1e-3),
+            _run("non-informative", 1, 2e-3),
+            _run("non-informative", 2, 2e-3),
+        ]
+        for r, fam in zip(runs, (1e-4, None, 1e-3, None)):
+            if fam is not None:
+                calibration = {"fam_relative_sigma": {"mass": 0.01, "ixx": fam, "iyy": fam, "izz": fam}}
+                r["summary"]["estimator"] = {"calibration": calibration}
+        result = campaign_table.compare("iss_default", [1, 2], runs)
+        self.assertAlmostEqual(result["sigma_ratio_informative_over_non_informative"]["ixx"], 0.5)
+        interval = result["sigma_ratio_fam_relative_intervals"]["ixx"]
+        self.assertAlmostEqual(
+            interval["ratio"], (1e-4 + 1e-3) / (1e-3 + 2e-3)
+        )  # the ratio of the means over the seeds
+        self.assertIn("sigma ratio ixx relative to the FAM's thrust model", campaign_table.markdown(result))
+
     def test_a_failed_run_fails_the_campaign(self):
         runs = [_run("informative", 1, 1e-4, reached=False), _run("non-informative", 1, 1e-2)]
         result = campaign_table.compare("iss_default", [1], runs)

@@ -147,7 +147,7 @@ class TwoProcessorsTest(unittest.TestCase):
         with open(os.path.join(self.tmp, "mlp.log")) as f:
             mlp_log = f.read()
         self.assertTrue(os.path.isfile(bag), "no bag; MLP side said:\n" + mlp_log[-3000:])
-        data = bag_data.read(bag).finish()
+        data = bag_data.read(bag)
         s = summary.summarize(data, scenario, "informative", 1.0, scenario["seed"])
         print(json.dumps({k: s[k] for k in ("reached_goal", "time_to_goal_s", "min_clearance_m", "collisions")}))
         story = "\n".join(

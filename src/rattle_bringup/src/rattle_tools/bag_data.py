@@ -99,6 +99,11 @@ class RunData:
         self.tube_excursions, self.tube_reinitialisations = 0, 0
 
     def finish(self):
+        """Arrays from the lists, and a calibrated run's theta made the robot's own; once (read() calls it: a
+        second call would take the robot's theta for the FAM-relative one)."""
+        if getattr(self, "_finished", False):
+            return self
+        self._finished = True
         if self.calibration and self.calibration[-1][1] in _CALIBRATED_PHASES:
             self.calibrated = True
             self.fam_theta, self.fam_sigma = self.theta, self.sigma

@@ -230,13 +230,23 @@ def _paired(seeds, runs):
         k: stats.paired(seeds, _by_seed(runs, "informative", f), _by_seed(runs, "non-informative", f))
         for k, f in values.items()
     }
-    ratios = {}
+    ratios, fam_ratios = {}, {}
     for p in PARAMS:
         a, b = _by_seed(runs, "informative", values["sigma_" + p]), _by_seed(
             runs, "non-informative", values["sigma_" + p]
         )
         ratios[p] = stats.ratio_interval([(a.get(s), b.get(s)) for s in seeds])
-    return diffs, ratios
+        f = (lambda q: lambda s: _fam_relative_sigma(s, q))(p)
+        a, b = _by_seed(runs, "informative", f), _by_seed(runs, "non-informative", f)
+        fam_ratios[p] = stats.ratio_interval([(a.get(s), b.get(s)) for s in seeds])
+    return diffs, ratios, fam_ratios
+
+
+def _fam_relative_sigma(summary, p):
+    """Parameter p's final sigma relative to the FAM's thrust model: where the run calibrated the thrust scale k,
+    without k's spread (which both modes share: it comes from FSW's configured mass); else the sigma itself."""
+    fam = (((summary.get("estimator") or {}).get("calibration") or {}).get("fam_relative_sigma") or {}).get(p)
+    return fam if fam is not None else (summary.get("sigma") or {}).get(p)
 
 
 def compare(name, seeds, runs):
@@ -249,13 +259,14 @@ def compare(name, seeds, runs):
         ratio[p] = a / b if a is not None and b else None
     inertia_ratio_ok = all(ratio[p] is not None and ratio[p] <= SIGMA_RATIO_TARGET for p in INERTIAS)
     ei, ep = info["mean_inertia_relative_error"], plain["mean_inertia_relative_error"]
-    diffs, ratio_intervals = _paired(seeds, runs)
+    diffs, ratio_intervals, fam_ratio_intervals = _paired(seeds, runs)
     return {
         "scenario": name,
         "seeds": seeds,
         "modes": by_mode,
         "sigma_ratio_informative_over_non_informative": ratio,
         "sigma_ratio_intervals": ratio_intervals,
+        "sigma_ratio_fam_relative_intervals": fam_ratio_intervals,
         "paired_differences": diffs,
         "sigma_ratio_target": SIGMA_RATIO_TARGET,
         "inertia_sigma_ratio_within_target": inertia_ratio_ok,
@@ -494,6 +505,15 @@ def _interval_lines(result):
             (
                 "sigma ratio %s (informative / non-informative)" % p,
                 stats.fmt((result.get("sigma_ratio_intervals") or {}).get(p), "%.3f"),
+                "",
+                "",
+            )
+        )
+    for p in PARAMS:
+        rows.append(
+            (
+                "sigma ratio %s relative to the FAM's thrust model (without the thrust scale's spread)" % p,
+                stats.fmt((result.get("sigma_ratio_fam_relative_intervals") or {}).get(p), "%.3f"),
                 "",
                 "",
             )

@@ -194,6 +194,7 @@ def _calibration_report(data):
         "known_mass": known_mass,
         "frozen_at_s": frozen,
         "fam_relative_estimate": _named(data.fam_theta[-1]) if data.calibrated and len(data.fam_theta) else None,
+        "fam_relative_sigma": _named(data.fam_sigma[-1]) if data.calibrated and len(data.fam_sigma) else None,
     }
 
 
