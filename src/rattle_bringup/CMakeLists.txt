@@ -47,6 +47,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(rattle_bringup_bag_writer_test rattle_bringup_recorder ${catkin_LIBRARIES})
 
   catkin_add_nosetests(test/tools_test.py TIMEOUT 300)
+  catkin_add_nosetests(test/fault_agent_test.py)
   catkin_add_nosetests(test/two_processors_test.py)
   catkin_add_nosetests(test/launch_machines_test.py)
   # 2000 mutated scenarios through the sanitized loaders and `rattle validate` (~2-4 min on 2 cores).
