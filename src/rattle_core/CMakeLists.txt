@@ -56,6 +56,8 @@ install(TARGETS rattle_core rattle_core_ros
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS rattle_validate_scenario rattle_core_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# The topic names' one source, read by the Python tools (rattle_tools/topics.py) from the share folder too.
+install(FILES include/${PROJECT_NAME}/topics.h DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_core_test

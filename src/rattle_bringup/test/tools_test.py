@@ -469,6 +469,31 @@ class CampaignTable(unittest.TestCase):
         self.assertIn("0/1", campaign_table.markdown(result))
 
 
+class Topics(unittest.TestCase):
+    def test_every_name_of_topics_h_is_read_and_the_launch_files_use_only_those(self):
+        import glob
+        import re
+
+        from rattle_tools import topics, workspace
+
+        with open(topics.header_path()) as f:
+            text = f.read()
+        self.assertEqual(len(topics.NAMES), text.count("constexpr char"))  # none missed (split lines too)
+        self.assertEqual(topics.GNC_EKF, "gnc/ekf")
+        self.assertEqual(topics.MOB_SET_FLIGHT_MODE, "mob/set_flight_mode")  # clang-format split its line
+        self.assertEqual(topics.python_name("kHwPmcCommand"), "HW_PMC_COMMAND")
+        names = set(topics.NAMES.values())
+        launch = glob.glob(workspace.bringup_path("launch", "*.launch"))
+        launch += glob.glob(os.path.join(workspace.package_dir("astrobee_sim_lite"), "launch", "*.launch"))
+        used = set()
+        for path in launch:
+            with open(path) as f:
+                used.update(re.findall(r'"((?:gnc|hw|mob|loc|rattle|sim)/[a-z_/]+)"', f.read()))
+        used = {u for u in used if not u.startswith("rattle/fault/")}  # the fault agent's relay outputs
+        self.assertTrue(used)
+        self.assertEqual(used - names, set())
+
+
 class RunScenarioCopy(unittest.TestCase):
     def test_a_relative_robot_config_is_made_absolute_and_the_rest_kept(self):
         import tempfile

@@ -13,13 +13,15 @@ import sys
 
 import rosbag
 
+from rattle_tools import topics
+
 WALL_TIME_TOPICS = (
-    "/diagnostics",
+    topics.DIAGNOSTICS,
     "/rosout",
     "/rosout_agg",
-    "rattle/status",
+    topics.STATUS,
     "/heartbeat",
-    "rattle/global_plan/markers",
+    topics.GLOBAL_PLAN_MARKERS,
 )
 WALL_TIME_FIELDS = {"rattle_msgs/Plan": "solve_time", "rattle_msgs/Tube": "compute_time"}
 

@@ -4,33 +4,33 @@ import math
 import numpy as np
 import rosbag
 
-from rattle_tools import bag_scan
+from rattle_tools import bag_scan, topics
 
-_TRUTH_POSE = "loc/truth/pose"
-_TRUTH_TWIST = "loc/truth/twist"
-_EKF = "gnc/ekf"
-_WRENCH = "sim/applied_wrench"
-_BRIDGE_WRENCH = "rattle/applied_wrench"  # the FSW bridge's inverse FAM (torque about the told CoM)
-_HANDOVER = "rattle/fsw/handover"
-_FSW_INERTIA = "mob/inertia"
-_COMMAND = "gnc/ctl/command"
-_OBSTACLES = "rattle/obstacles"  # what the robot knows (a perceived obstacle where it sees it)
-_TRUTH_OBSTACLES = "loc/truth/obstacles"  # where they are (bags before it: rattle/obstacles, the same then)
-_DIAGNOSTICS = "diagnostics"
-_PARAM_EST = "rattle/param_est"
-_COM_EST = "rattle/com_est"
-_CALIBRATION = "rattle/calibration"
+_TRUTH_POSE = topics.LOC_TRUTH_POSE
+_TRUTH_TWIST = topics.LOC_TRUTH_TWIST
+_EKF = topics.GNC_EKF
+_WRENCH = topics.SIM_APPLIED_WRENCH
+_BRIDGE_WRENCH = topics.APPLIED_WRENCH  # the FSW bridge's inverse FAM (torque about the told CoM)
+_HANDOVER = topics.FSW_HANDOVER
+_FSW_INERTIA = topics.MOB_INERTIA
+_COMMAND = topics.GNC_CTL_COMMAND
+_OBSTACLES = topics.OBSTACLES  # what the robot knows (a perceived obstacle where it sees it)
+_TRUTH_OBSTACLES = topics.LOC_TRUTH_OBSTACLES  # where they are (bags before it: rattle/obstacles, the same then)
+_DIAGNOSTICS = topics.DIAGNOSTICS.lstrip("/")  # matched as a suffix
+_PARAM_EST = topics.PARAM_EST
+_COM_EST = topics.COM_EST
+_CALIBRATION = topics.CALIBRATION
 # rattle_msgs/ThrustCalibration's phases in which its theta is the robot's own (calibrated against a known mass).
 CALIBRATION_PHASES = {0: "off", 1: "waiting", 2: "calibrating", 3: "calibrated", 4: "uncalibrated"}
 _CALIBRATED_PHASES = (2, 3)
-_STATUS = "rattle/status"
-_GLOBAL_PLAN = "rattle/global_plan"
-_LOCAL_PLAN = "rattle/local_plan"
-_INFO_WEIGHTS = "rattle/info_weights"
-_TUBE = "rattle/tube"
-_TUBE_STATE = "rattle/tube_state"
+_STATUS = topics.STATUS
+_GLOBAL_PLAN = topics.GLOBAL_PLAN
+_LOCAL_PLAN = topics.LOCAL_PLAN
+_INFO_WEIGHTS = topics.INFO_WEIGHTS
+_TUBE = topics.TUBE
+_TUBE_STATE = topics.TUBE_STATE
 TUBE_PARTS = ("force_error", "mass", "white", "bias", "latency")  # rattle_msgs/Tube's z_part_*
-_HEARTBEAT = "heartbeat"
+_HEARTBEAT = topics.HEARTBEAT
 # What read() deserializes (by the end of the topic name).
 _READ = (
     _TRUTH_POSE,

@@ -42,6 +42,7 @@ from geometry_msgs.msg import Point, Vector3
 from rattle_msgs.msg import Ellipsoid, EllipsoidArray, Handover
 from std_srvs.srv import Trigger
 
+from rattle_tools import topics
 from rattle_tools.fault_policy import RelayPolicy, Report, Schedule, message_time
 
 FSW_IN_CONTROL, RATTLE_IN_CONTROL = 6, 5
@@ -109,7 +110,7 @@ class ObstacleInjector:
         self.position = None  # estimated position (gnc/ekf)
         self.pub = rospy.Publisher(cfg["out"], EllipsoidArray, queue_size=2, latch=True)
         rospy.Subscriber(cfg["in"], EllipsoidArray, self.on_obstacles, queue_size=5)
-        rospy.Subscriber("gnc/ekf", EkfState, self.on_ekf, queue_size=1)
+        rospy.Subscriber(topics.GNC_EKF, EkfState, self.on_ekf, queue_size=1)
 
     def on_ekf(self, msg):
         with self.lock:
@@ -193,7 +194,7 @@ class Agent:
             self.schedule.add(self.obstacle.cfg["at"], self.obstacle.inject)
         if self.stop:
             self.schedule.add(self.stop["at"], self.do_stop)
-        rospy.Subscriber("rattle/fsw/handover", Handover, self.on_handover, queue_size=10)
+        rospy.Subscriber(topics.FSW_HANDOVER, Handover, self.on_handover, queue_size=10)
         # Injections and the end on a 20 Hz sim-time timer (a /clock subscriber of its own would take every
         # simulator step through Python: at 500 Hz that starved the relay).
         self.timer = rospy.Timer(rospy.Duration(0.05), lambda event: self.on_clock(rospy.get_time()))
@@ -263,7 +264,7 @@ class Agent:
     def do_stop(self, now):
         # A STOP motion goal to FSW's choreographer (an operator's stop, or a fault response's stopAllMotion),
         # through the choreographer stand-in's mob/stop.
-        name = rospy.resolve_name(self.stop.get("service", "mob/stop"))
+        name = rospy.resolve_name(self.stop.get("service", topics.MOB_STOP))
         rospy.wait_for_service(name, 5.0)
         reply = rospy.ServiceProxy(name, Trigger)()
         self.report.event(now, "STOP to FSW's choreographer (%s): %s" % (name, reply.message), injected=reply.success)

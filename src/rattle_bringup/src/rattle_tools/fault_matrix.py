@@ -8,16 +8,17 @@ the cause) or "goal or safe stop". `detect_s`
 bounds the time from the injection to the first report (a coordinator FAULT, a heartbeat fault or the
 bridge's hand-back) when the run does not reach the goal.
 """
+from rattle_tools import topics
 
 # Sim time of the injections that happen mid-run (default): RATTLE has the robot from ~15 s (impeller
 # spin-up) and is well on its way by then.
 INJECT_AT_S = 45.0
 
-_EKF_RELAY_OUT = "rattle/fault/gnc/ekf"
+_EKF_RELAY_OUT = "rattle/fault/" + topics.GNC_EKF
 
 
 def _ekf_relay(**kw):
-    cfg = {"in": "gnc/ekf", "out": _EKF_RELAY_OUT}
+    cfg = {"in": topics.GNC_EKF, "out": _EKF_RELAY_OUT}
     cfg.update(kw)
     return cfg
 
@@ -68,8 +69,8 @@ def matrix(at=INJECT_AT_S):
             "0.32 s watchdog stops the impellers and closes the nozzles)" % at,
             "agent": {
                 "relay": {
-                    "in": "hw/pmc/command",
-                    "out": "rattle/fault/hw/pmc/command",
+                    "in": topics.HW_PMC_COMMAND,
+                    "out": "rattle/fault/" + topics.HW_PMC_COMMAND,
                     "outage_start": at,
                     "outage_duration": 3.0,
                 }
@@ -135,7 +136,7 @@ def matrix(at=INJECT_AT_S):
             "(on rattle/obstacles to the planners; the simulator's own set unchanged)" % at,
             "agent": {
                 "obstacle": {
-                    "in": "rattle/obstacles",
+                    "in": topics.OBSTACLES,
                     "out": "rattle/fault/obstacles",
                     "at": at,
                     "semi_axes": [0.3, 0.3, 0.3],

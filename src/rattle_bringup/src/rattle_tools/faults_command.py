@@ -11,7 +11,15 @@ import traceback
 
 import yaml
 
-from rattle_tools import bag_data, fault_matrix, launcher, output, report as report_mod, scenario as scenario_mod
+from rattle_tools import (
+    bag_data,
+    fault_matrix,
+    launcher,
+    output,
+    report as report_mod,
+    scenario as scenario_mod,
+    topics,
+)
 from rattle_tools.workspace import InputError, bringup_path
 
 _STARTUP_ALLOWANCE_S = 60.0
@@ -146,11 +154,11 @@ def _run_fault(fault, scenario_path, scenario, rtf, seed, folder):
         "bag": bag,
         "fsw": "true",
         "fault_config": config,
-        "ekf_topic": relay["out"] if relay and relay["in"] == "gnc/ekf" else "gnc/ekf",
+        "ekf_topic": relay["out"] if relay and relay["in"] == topics.GNC_EKF else topics.GNC_EKF,
     }
     if agent.get("obstacle"):
         launch_args["obstacles_topic"] = agent["obstacle"]["out"]
-    if relay and relay["in"] == "hw/pmc/command":
+    if relay and relay["in"] == topics.HW_PMC_COMMAND:
         launch_args["pmc_command_topic"] = relay["out"]
     if "lockstep" in fault:
         launch_args["lockstep"] = "true" if fault["lockstep"] else "false"

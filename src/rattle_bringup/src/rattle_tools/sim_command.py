@@ -3,7 +3,7 @@ import os
 import shutil
 import sys
 
-from rattle_tools import launcher, output, report as report_mod, scenario as scenario_mod
+from rattle_tools import launcher, output, report as report_mod, scenario as scenario_mod, topics
 from rattle_tools.workspace import InputError, bringup_path
 
 _STARTUP_ALLOWANCE_S = 60.0
@@ -34,7 +34,7 @@ def run(args):
         if profile:
             launch_args["profile"] = profile
         if not scenario_mod.flies_through_fsw(scenario):
-            launch_args["applied_wrench"] = "sim/applied_wrench"  # no PMC commands to invert
+            launch_args["applied_wrench"] = topics.SIM_APPLIED_WRENCH  # no PMC commands to invert
         print("rattle sim: %s, %.0f s of sim time at real_time_factor %g" % (scenario["name"], args.duration, rtf))
         result = launcher.run(
             bringup_path("launch", "sim_scripted.launch"),
