@@ -20,6 +20,11 @@ if [ "${1:-}" = "--fix" ]; then
   black -q $py
 fi
 
+for tool in catkin_lint clang-format black flake8; do
+  command -v $tool > /dev/null || { echo "lint: $tool is not installed (make setup)" >&2; exit 1; }
+done
+echo "lint: $(clang-format --version | head -n 1); black $(black --version | head -n 1 | awk '{print $2}'); flake8 $(flake8 --version | awk '{print $1}')"
+
 catkin_lint -W2 src 2>&1 | grep -v rosdep > build/catkin_lint.txt
 cat build/catkin_lint.txt
 if grep -qE ': (error|warning):' build/catkin_lint.txt; then
@@ -34,7 +39,8 @@ if [ -n "$bad" ]; then
   echo "lint: not as .clang-format lays them out (scripts/lint.sh --fix):$bad" >&2; status=1
 fi
 
-if ! black --check -q $py; then
+if ! black --check $py 2> build/black.txt; then
+  grep '^would reformat' build/black.txt >&2
   echo "lint: black would reformat the files above (scripts/lint.sh --fix)" >&2; status=1
 fi
 if ! flake8 $py; then

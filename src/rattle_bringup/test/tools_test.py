@@ -453,7 +453,7 @@ class CampaignTable(unittest.TestCase):
         for r, fam in zip(runs, (1e-4, None, 1e-3, None)):
             if fam is not None:
                 calibration = {"fam_relative_sigma": {"mass": 0.01, "ixx": fam, "iyy": fam, "izz": fam}}
-                r["summary"]["estimator"] = {"calibration": calibration}
+                r["summary"]["estimator"] = {"calibration": calibration, "relative_to": summary_relative_to()}
         result = campaign_table.compare("iss_default", [1, 2], runs)
         self.assertAlmostEqual(result["sigma_ratio_informative_over_non_informative"]["ixx"], 0.5)
         interval = result["sigma_ratio_fam_relative_intervals"]["ixx"]
@@ -467,6 +467,10 @@ class CampaignTable(unittest.TestCase):
         result = campaign_table.compare("iss_default", [1], runs)
         self.assertFalse(result["all_reached_without_collision"])
         self.assertIn("0/1", campaign_table.markdown(result))
+
+
+def summary_relative_to():
+    return "robot (thrust scale calibrated against mob/inertia's mass)"  # summary.py's, for a calibrated run
 
 
 class Topics(unittest.TestCase):

@@ -18,6 +18,8 @@ from rattle_tools import bag_data, summary, workspace
 from rattle_tools import scenario as scenario_mod
 
 LLP_IP, MLP_IP, PORT = "10.231.7.1", "10.231.7.2", 11507
+# What ip says where the machine cannot make namespaces (no capability; no sysfs in a chroot).
+_NO_NAMESPACES = ("Operation not permitted", "Permission denied", "sysfs", "mount", "No such file or directory")
 
 
 def sh(*args):
@@ -46,11 +48,14 @@ class TwoProcessorsTest(unittest.TestCase):
                 sh("ip", "netns", "exec", ns, "ip", "link", "set", dev, "up")
                 sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up")
         except subprocess.CalledProcessError as e:
-            # A container without the capability, or a chroot without sysfs: the machine, not the test's subject.
-            self._skip(
-                "needs network namespaces: `%s` failed (exit %d): %s"
-                % (" ".join(e.cmd), e.returncode, (e.stderr or "").strip())
-            )
+            # A container without the capability, or a chroot without sysfs: the machine, not the test's subject,
+            # skips; any other failure of the set-up is one.
+            said = (e.stderr or "").strip()
+            if not any(m in said for m in _NO_NAMESPACES):
+                self._remove_namespaces()
+                shutil.rmtree(self.tmp, ignore_errors=True)
+                raise
+            self._skip("needs network namespaces: `%s` failed (exit %d): %s" % (" ".join(e.cmd), e.returncode, said))
 
     def _skip(self, why):
         self._remove_namespaces()
@@ -58,6 +63,8 @@ class TwoProcessorsTest(unittest.TestCase):
         self.skipTest(why)
 
     def _remove_namespaces(self):
+        if shutil.which("ip") is None:
+            return
         for ns in (self.llp, self.mlp):
             subprocess.run(["ip", "netns", "del", ns], capture_output=True)
         # A veth end not yet moved into a namespace stays in the host's (its peer goes with it).

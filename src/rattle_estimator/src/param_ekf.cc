@@ -45,13 +45,15 @@ ParamEkf::ParamEkf(const Eigen::Vector3d& com_offset) : com_offset_(com_offset) 
 void ParamEkf::Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                           const rattle::Theta& theta, const rattle::Theta& theta_variance, const Eigen::Vector4d& q) {
   q_ = q;
-  s_ << v + rattle::QuatRotate(q, omega.cross(com_offset_)), omega, theta.cwiseInverse(), Eigen::Vector3d::Zero(),
-      Eigen::Vector3d::Zero();
+  s_.setZero();
+  s_.segment<4>(kPhi) = theta.cwiseInverse();
   p_.setZero();
-  p_.topLeftCorner<6, 6>() = meas_variance.asDiagonal();
   p_.block<4, 4>(kPhi, kPhi) = theta_variance.cwiseQuotient(theta.array().pow(4).matrix()).asDiagonal();
   p_.block<3, 3>(kDelta, kDelta).diagonal().setConstant(attitude_bias_sigma_ * attitude_bias_sigma_);
   p_.block<3, 3>(kCom, kCom).diagonal().setConstant(com_error_sigma_ * com_error_sigma_);
+  Vec6 z;
+  z << v, omega;
+  RestartKinematics(z, meas_variance);
 }
 
 Eigen::Matrix4d ParamEkf::theta_covariance() const {
@@ -121,7 +123,6 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   const MatS f = Jacobian(s_, u, q);
   const VecS s0 = s_;
   s_ = rattle::Rk4(s_, dt, [this, &u, &q](const VecS& s) { return Derivative(s, u, q); });
-  q_ = q;
   // Second-order transition and first-order discrete noise.
   // Phi = I + F dt + (F dt)^2 / 2 has the structure of F: only the kinematic rows (v, omega) are dense, delta's
   // rows are its diagonal and the parameters' (phi, dc) are the identity. P <- Phi P Phi' by those rows and
@@ -159,20 +160,15 @@ void ParamEkf::Predict(const rattle::Input& u, const Eigen::Vector4d& q, double 
   for (int i = 0; i < 3; ++i) p_(kDelta + i, kDelta + i) += delta_psd * dt;
   if (com_error_sigma_ > 0.0) {
     for (int i = 0; i < 3; ++i) p_(kCom + i, kCom + i) += noise.com_random_walk * dt;
-    // The linearisation drops dc's products with the other unknowns: dc x (alpha - alpha_hat) in the
-    // origin's acceleration and (phi - phi_hat) (F x dc) in the body's; while both are uncertain that
-    // product is a bias the filter would read as information (its second-order term, as noise correlated
-    // over com_product_correlation). It vanishes as either is learnt.
+    // The linearisation drops dc's product with the inertias, (phi - phi_hat) (F x dc) in the body's
+    // angular acceleration; while both are uncertain that product is a bias the filter would read as
+    // information (its second-order term, as noise correlated over com_product_correlation). It vanishes as
+    // either is learnt. (The centre of mass's velocity has no dc term: the origin's is in the measurement.)
     const double var_dc = p_.block<3, 3>(kCom, kCom).trace() / 3.0;
     if (var_dc > 0.0 && noise.com_product_correlation > 0.0) {
-      const Eigen::Vector3d omega = s0.segment<3>(3);
-      const Eigen::Vector3d g = u.tail<3>() - (com_offset_ + s0.segment<3>(kCom)).cross(u.head<3>()) -
-                                omega.cross(inertia.cwiseProduct(omega));
       const Eigen::Vector3d var_phi = p_.block<3, 3>(kPhi + 1, kPhi + 1).diagonal().cwiseMax(0.0);
-      const double var_alpha = (g.cwiseAbs2().cwiseProduct(var_phi)).sum();
       const double f2 = u.head<3>().squaredNorm();
       const double product_psd = noise.com_product_correlation * var_dc;
-      (void)var_alpha;  // (the centre of mass's velocity has no c x alpha: MeasuredVelocity's is kinematic)
       for (int i = 0; i < 3; ++i) p_(3 + i, 3 + i) += dt * product_psd * f2 * var_phi(i);
     }
   }
@@ -184,17 +180,22 @@ Eigen::Vector3d ParamEkf::MeasuredVelocity(const VecS& s) const {
   return s.head<3>() - rattle::QuatRotate(q_, s.segment<3>(3).cross(com_offset_ + s.segment<3>(kCom)));
 }
 
-UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, ComLearning com) {
-  UpdateResult r;
-  r.innovation.head<3>() = z.head<3>() - MeasuredVelocity(s_);
-  r.innovation.tail<3>() = z.tail<3>() - s_.segment<3>(3);
-  // H: [I, R [c]x, 0, 0, -R [omega]x] for the velocity, [0, I, 0 ...] for the rates.
+Eigen::Matrix<double, kMeasDim, kDim> ParamEkf::MeasurementJacobian(const VecS& s) const {
   Eigen::Matrix<double, kMeasDim, kDim> h = Eigen::Matrix<double, kMeasDim, kDim>::Zero();
   const Eigen::Matrix3d rot = rattle::QuatToRotation(q_);
   h.block<3, 3>(0, 0).setIdentity();
-  h.block<3, 3>(0, 3) = rot * rattle::Skew(com_offset_ + s_.segment<3>(kCom));
-  h.block<3, 3>(0, kCom) = -rot * rattle::Skew(s_.segment<3>(3));
+  h.block<3, 3>(0, 3) = rot * rattle::Skew(com_offset_ + s.segment<3>(kCom));
+  h.block<3, 3>(0, kCom) = -rot * rattle::Skew(s.segment<3>(3));
   h.block<3, 3>(3, 3).setIdentity();
+  return h;
+}
+
+UpdateResult ParamEkf::Update(const Vec6& z, const Vec6& meas_variance, const Eigen::Vector4d& q, ComLearning com) {
+  q_ = q;
+  UpdateResult r;
+  r.innovation.head<3>() = z.head<3>() - MeasuredVelocity(s_);
+  r.innovation.tail<3>() = z.tail<3>() - s_.segment<3>(3);
+  const Eigen::Matrix<double, kMeasDim, kDim> h = MeasurementJacobian(s_);
   const Eigen::Matrix<double, kDim, kMeasDim> pht = p_ * h.transpose();
   Mat6 s_mat = h * pht;
   s_mat.diagonal() += meas_variance;
@@ -270,6 +271,28 @@ void ParamEkf::InflateComError(double sigma) {
     if (!(current > 0.0)) p_(kCom + i, kCom + i) = target;  // no cross terms to scale
   }
   p_ = full.asDiagonal() * p_ * full.asDiagonal();
+}
+
+void ParamEkf::MoveCom(const Eigen::Vector3d& com_offset, double sigma) {
+  // v_o = v - R (omega x c) is what is measured: held while c moves. Linear in (v, omega, dc) about the
+  // estimate: d v_o = d v + R [c]x d omega - R [omega]x d dc.
+  const Eigen::Matrix3d rot = rattle::QuatToRotation(q_);
+  const Eigen::Vector3d omega = s_.segment<3>(3);
+  const Eigen::Vector3d c_old = com_offset_ + s_.segment<3>(kCom);
+  MatS to_origin = MatS::Identity();
+  to_origin.block<3, 3>(0, 3) = rot * rattle::Skew(c_old);
+  to_origin.block<3, 3>(0, kCom) = -rot * rattle::Skew(omega);
+  p_ = (to_origin * p_ * to_origin.transpose()).eval();
+  s_.head<3>() -= rot * omega.cross(c_old);
+  com_offset_ = com_offset;
+  ResetComError(sigma);
+  // v = v_o + R (omega x c), c = c_b + dc with dc's fresh spread.
+  MatS to_com = MatS::Identity();
+  to_com.block<3, 3>(0, 3) = -rot * rattle::Skew(com_offset_);
+  to_com.block<3, 3>(0, kCom) = rot * rattle::Skew(omega);
+  p_ = (to_com * p_ * to_com.transpose()).eval();
+  p_ = (0.5 * (p_ + p_.transpose())).eval();
+  s_.head<3>() += rot * omega.cross(com_offset_);
 }
 
 void ParamEkf::ResetComError(double sigma) {

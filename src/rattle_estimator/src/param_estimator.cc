@@ -220,21 +220,23 @@ void ParamEstimator::ProcessOne(const Measurement& m) {
     Propagate(last_t_, m.t, last_q_, q.dot(last_q_) < 0.0 ? Eigen::Vector4d(-q) : q);
     Vec6 z;
     z << m.velocity, m.omega;
-    // dc is learnt once theta is: before, the torque it adds (- dc x F, through 1/I) is a product of two
-    // unknowns the linearisation gets wrong, and learning both at once made the inertias overconfident
-    // (held-out NEES 4 -> 500); until then it is a consider state, its spread weighing every update.
+    // dc learns from the rates once the inertias are learnt: before, the torque it adds (- dc x F, through
+    // 1/I) is a product of two unknowns the linearisation gets wrong, and learning both at once made the
+    // inertias overconfident (closed-loop non-informative NEES 34); until then it learns from the velocity's
+    // kinematics alone (the origin's v - R (omega x c)).
     const Eigen::Vector4d relative = RelativeSigma();
     const ParamEkf::ComLearning com = (relative.tail<3>().array() < settings_.com_learn_after).all()
                                           ? ParamEkf::ComLearning::kFull
                                           : ParamEkf::ComLearning::kKinematic;
-    last_update_ = ekf_.Update(z, variance, com);
+    last_update_ = ekf_.Update(z, variance, q, com);
     if (ekf_.ProjectTheta(settings_.prior_theta * kThetaMaxOverPrior)) ++counters_.projections;
     if (!(ekf_.com_estimate().norm() <= kMaxComOffset)) {  // not a robot's centre of mass: start dc again
-      ekf_.ResetComError(ComErrorAfterChange());
+      ekf_.MoveCom(ekf_.com_offset(), ComErrorAfterChange());
       ++counters_.projections;
     }
     if (!Feasible(ekf_.theta()) || !ekf_.covariance().allFinite()) {
       ekf_.ResetTheta(settings_.prior_theta, prior_variance_);
+      restarted_at_ = m.t;
       ++counters_.resets;
       reset_flag_ = true;
       ClearChangeWindow();
@@ -281,8 +283,9 @@ bool ParamEstimator::TestModelChange(const UpdateResult& r, double t) {
   // the inertias are still unknown (a non-informative run) is still detected through the mass.
   const Eigen::Vector4d relative = RelativeSigma();
   const bool inertia_learned = (relative.tail<3>().array() < settings_.change_converged).all();
-  // A large centre-of-mass offset couples the blocks (the origin's acceleration carries omega_dot x c); the
-  // ISS robot's 4.6 mm does not (omega_dot x c ~ 1e-5 m/s^2 against F / m ~ 1e-2).
+  // A large centre-of-mass offset couples the blocks (the origin's velocity, measured, carries R (omega x c),
+  // whose rate holds omega_dot x c); the ISS robot's 4.6 mm does not (omega_dot x c ~ 1e-5 m/s^2 against
+  // F / m ~ 1e-2).
   const bool coupled = ekf_.com_estimate().norm() > settings_.change_coupling_offset;
   const bool learned[2] = {relative(0) < settings_.change_converged && (!coupled || inertia_learned),
                            inertia_learned && (!coupled || relative(0) < settings_.change_converged)};
@@ -327,11 +330,14 @@ void ParamEstimator::OnChangeDetected(double t) {
   // test) the old model's estimate chased the new robot: a 4 kg grasp 4 cm off, in a non-informative run,
   // drove Iyy from 0.17 to 0.8 (truth 0.24) in the 6.5 s before the detection, and the prior's spread inflated
   // about 0.8 left it 7 sigma off. The parameters are relearnt from the oldest snapshot instead.
+  // Not a snapshot from less than a drift period after a previous change or reset: that one is the estimate
+  // being relearnt from the prior's spread, and going back to it would throw the relearning away.
   before_change_.reset();
   if (drift_count_ > 0) {
     const DriftSnapshot& oldest = drift_[(drift_next_ + kDriftSteps + 1 - drift_count_) % (kDriftSteps + 1)];
-    if (Feasible(oldest.theta)) before_change_ = oldest.theta;
+    if (oldest.t >= restarted_at_ + settings_.drift_period && Feasible(oldest.theta)) before_change_ = oldest.theta;
   }
+  restarted_at_ = t;
   ClearChangeWindow();
 }
 
@@ -372,8 +378,12 @@ bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {
   }
   if (com_offset != ekf_.com_offset()) {
     // A new belief: the error learnt about the old one says nothing about it.
-    ekf_.SetComOffset(com_offset);
-    ekf_.ResetComError(settings_.com_error_sigma);
+    if (initialized_) {
+      ekf_.MoveCom(com_offset, settings_.com_error_sigma);
+    } else {
+      ekf_.SetComOffset(com_offset);
+      ekf_.ResetComError(settings_.com_error_sigma);
+    }
     ++counters_.com_updates;
   }
   return true;

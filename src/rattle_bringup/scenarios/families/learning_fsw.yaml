@@ -3,8 +3,10 @@
 # half the draws grasping a payload up to 0.15 m out) flown with `actuator: fsw_sim` (x 1.28 of the FAM's
 # thrust model, servo lag: gnc/pmc/src/pmc_sim.cc) and a robot's nozzle trims (Queen's or Bumble's). The
 # robot's own mass is FSW's configuration (measured to 0.5 %), so the estimator calibrates the thrust
-# scale against it until the grasp (rattle.thrust_calibration). The schema's navigation defaults.
-# Draws 1-5 tuned; draws 6 on are held out. Format: rattle_tools/family.py (docs/running.md, "Scenario families").
+# scale against it until the grasp (rattle.thrust_calibration). The schema's navigation defaults. The grasp
+# comes after a calibration flight and before the goal (t 35-50 s; start and goal >= 1.5 m apart).
+# Draws 1-30 have been looked at (1-10 while tuning); draws 36 on are held out (docs/learning.md).
+# Format: rattle_tools/family.py (docs/running.md, "Scenario families").
 family: learning_fsw
 base: iss_default
 seed: 3201

@@ -80,6 +80,7 @@ class RunData:
         self.calibration = []
         self.calibrated = False
         self.fam_theta, self.fam_sigma = [], []
+        self._finished = False  # finish() ran
         self.estimate_resets = 0
         self.model_changes = 0  # model changes the estimator detected (covariance re-inflated)
         self.diagnostics = {}  # name -> {key: value} of the latest message
@@ -101,7 +102,7 @@ class RunData:
     def finish(self):
         """Arrays from the lists, and a calibrated run's theta made the robot's own; once (read() calls it: a
         second call would take the robot's theta for the FAM-relative one)."""
-        if getattr(self, "_finished", False):
+        if self._finished:
             return self
         self._finished = True
         if self.calibration and self.calibration[-1][1] in _CALIBRATED_PHASES:

@@ -244,9 +244,12 @@ def _paired(seeds, runs):
 
 def _fam_relative_sigma(summary, p):
     """Parameter p's final sigma relative to the FAM's thrust model: where the run calibrated the thrust scale k,
-    without k's spread (which both modes share: it comes from FSW's configured mass); else the sigma itself."""
-    fam = (((summary.get("estimator") or {}).get("calibration") or {}).get("fam_relative_sigma") or {}).get(p)
-    return fam if fam is not None else (summary.get("sigma") or {}).get(p)
+    without k's spread (which both modes share: it comes from FSW's configured mass); an uncalibrated run's sigma
+    is that already. None for a calibrated run whose summary does not have it (one written before it was)."""
+    estimator = summary.get("estimator") or {}
+    if (estimator.get("relative_to") or "").startswith("robot (thrust scale calibrated"):
+        return ((estimator.get("calibration") or {}).get("fam_relative_sigma") or {}).get(p)
+    return (summary.get("sigma") or {}).get(p)
 
 
 def compare(name, seeds, runs):

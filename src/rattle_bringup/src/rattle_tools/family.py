@@ -59,7 +59,10 @@ from rattle_tools import route as route_mod
 from rattle_tools import scenario as scenario_mod
 from rattle_tools.workspace import InputError
 
-MAX_ATTEMPTS = 200
+# Attempts per draw (each its own stream, so a draw found in fewer is the same whatever this is). A family at
+# the edge of what its bounds allow makes a candidate in ~2 % of attempts (learning_fsw: start and goal 1.5 m
+# apart in a 2.3 m module), where 200 left draw 66 with none.
+MAX_ATTEMPTS = 2000
 _SECTIONS = {
     "family",
     "base",

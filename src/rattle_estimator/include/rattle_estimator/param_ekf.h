@@ -74,9 +74,13 @@ class ParamEkf {
   // node moves it to the origin); the state's dc is the error of that belief.
   explicit ParamEkf(const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
   void SetComOffset(const Eigen::Vector3d& com_offset) { com_offset_ = com_offset; }
+  // A new belief c_b with dc started again (0, spread `sigma` per axis) on an initialised filter: v, the centre
+  // of mass's velocity, moves with the centre so that the body origin's velocity (what is measured) stays
+  // as predicted, and takes the new dc's spread through R [omega]x.
+  void MoveCom(const Eigen::Vector3d& com_offset, double sigma);
   // The prior spread of dc per axis [m] (0: dc stays 0, the belief taken as exact). Call before Initialize.
   void SetComErrorSigma(double sigma) { com_error_sigma_ = sigma; }
-  // Air drag F = -k |v| v on the body (world frame) [N s^2 / m^2]; 0: none.
+  // Air drag F = -k |v| v (v: the centre of mass's velocity, world frame) [N s^2 / m^2]; 0: none.
   void SetDrag(double k) { drag_ = k; }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
 
@@ -87,8 +91,9 @@ class ParamEkf {
     attitude_bias_time_ = time_constant;
   }
 
-  // Starts from v, omega (measured, with their variances), delta = 0 with its stationary spread, and the
-  // prior on theta (converted to phi to first order: var_phi = var_theta / theta^4).
+  // Starts from the measured origin's velocity v and rate omega at attitude q (as RestartKinematics), delta
+  // and dc = 0 with their prior spreads, and the prior on theta (converted to phi to first order:
+  // var_phi = var_theta / theta^4).
   void Initialize(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, const Vec6& meas_variance,
                   const rattle::Theta& theta, const rattle::Theta& theta_variance,
                   const Eigen::Vector4d& q = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0));
@@ -103,8 +108,10 @@ class ParamEkf {
   // do not move it. kFull: from every innovation.
   enum class ComLearning { kConsider, kKinematic, kFull };
 
-  // Updates with z = [v (world), omega (body)] of variances `meas_variance`.
-  UpdateResult Update(const Vec6& z, const Vec6& meas_variance, ComLearning com = ComLearning::kFull);
+  // Updates with z = [the body origin's v (world), omega (body)] of variances `meas_variance`, measured at
+  // attitude q (world <- body).
+  UpdateResult Update(const Vec6& z, const Vec6& meas_variance, const Eigen::Vector4d& q,
+                      ComLearning com = ComLearning::kFull);
 
   // Replaces theta and its covariance block (cross-covariances cleared), e.g. on reset.
   void ResetTheta(const rattle::Theta& theta, const rattle::Theta& theta_variance);
@@ -115,8 +122,10 @@ class ParamEkf {
   // "non-physical".
   bool ProjectTheta(const rattle::Theta& theta_max);
 
-  // Restarts v and omega from a measurement z = [v, omega] of variances `meas_variance`: the state is set
-  // to it, its covariance to the measurement's, its cross-covariances cleared (phi and delta kept).
+  // Restarts v and omega from a measurement z = [the origin's v, omega] of variances `meas_variance` (at the
+  // attitude of the last Update or Initialize): omega = z's, v = z's + R (omega x c); their covariance the
+  // measurement's with c's spread through R [omega]x, their cross-covariances with the parameters only
+  // through dc (phi, delta and dc kept).
   void RestartKinematics(const Vec6& z, const Vec6& meas_variance);
 
   // Raises the theta covariance block to at least `theta_variance` (cross terms scaled to match).
@@ -149,6 +158,9 @@ class ParamEkf {
   static rattle::Input CorrectedInput(const VecS& s, const rattle::Input& u);
   // The body origin's velocity (world) that state s gives at the last attitude predicted to: v - R (omega x c).
   Eigen::Vector3d MeasuredVelocity(const VecS& s) const;
+  // The measurement's Jacobian H at s (same attitude): [I, R [c]x, 0, 0, -R [omega]x] for the velocity,
+  // [0, I, 0 ...] for the rates.
+  Eigen::Matrix<double, kMeasDim, kDim> MeasurementJacobian(const VecS& s) const;
 
  private:
   Eigen::Vector3d com_offset_;
@@ -156,7 +168,7 @@ class ParamEkf {
   double attitude_bias_sigma_ = 0.0;
   double attitude_bias_time_ = 30.0;
   double com_error_sigma_ = 0.0;
-  Eigen::Vector4d q_ = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0);  // the attitude of the last prediction (measurement's)
+  Eigen::Vector4d q_ = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0);  // the last measurement's attitude (Update, Initialize)
   VecS s_ = VecS::Zero();
   MatS p_ = MatS::Identity();
 };

@@ -176,6 +176,7 @@ class ParamEstimator {
   int drift_next_ = 0, drift_count_ = 0;
   // The oldest snapshot's theta when a change was detected (the estimate before it began), if there was one.
   std::optional<rattle::Theta> before_change_;
+  double restarted_at_ = -1e300;  // the last model change or reset [s]
 };
 
 }  // namespace rattle_estimator

@@ -42,8 +42,9 @@ struct EstimatorSettings {
   double attitude_bias_sigma = 0.0087;
   double attitude_bias_time = 30.0;
   // Air drag the model includes, F = -k |v| v (world frame) [N s^2/m^2]: Astrobee's nominal rho Cd A / 2
-  // (ISS air 1.2 kg/m^3, Cd 1.05, 0.32 m face), a property of the robot, not the scenario's truth; the
-  // relative error drag_uncertainty enters as process noise (ProcessNoise).
+  // (ISS air 1.2 kg/m^3, Cd 1.05, 0.32 m face); with a scenario, its world's sim.drag_coefficient
+  // (SettingsFromScenario: the simulator's air is the module's, as the noise levels are). The relative error
+  // drag_uncertainty enters as process noise (ProcessNoise).
   double drag_coefficient = 0.0645;
   double drag_uncertainty = 0.3;
   double theta_random_walk = 2e-12;  // random walk of theta [units^2 / s] (rattle_estimator/README.md, "Tuning notes")
@@ -54,11 +55,13 @@ struct EstimatorSettings {
   double com_error_sigma = 0.005;
   double com_error_after_change = 0.03;
   double com_random_walk = 0.0;  // [m^2 / s]
-  // dc's second-order products as noise correlated over this [s] (ParamEkf::Predict): the time the factors
-  // stay unlearned (the inertias take 20-40 s of excitation). 5 s: held-out NEES 6.47; 20 s: 5.40.
+  // dc's second-order product with the inertias as noise correlated over this [s] (ParamEkf::Predict): the
+  // time the factors stay unlearned (the inertias take 20-40 s of excitation). Seeds 3001-3020: 20 s, 4.39.
   double com_product_correlation = 20.0;
-  double com_learn_after = 0.05;  // dc is learnt (else only considered) once every sigma_i / theta_i is below this
-  double max_substep = 0.02;      // longest propagation sub-step [s]
+  // dc learns from every innovation once each inertia's sigma_i / theta_i is below this (before, from the
+  // velocity's kinematics alone: ParamEkf::ComLearning).
+  double com_learn_after = 0.05;
+  double max_substep = 0.02;  // longest propagation sub-step [s]
 
   // What the PMCs blow against what the inverse FAM says (FSW's FAM's model: instantaneous nozzles). The
   // defaults are the PMCs of FSW's own simulator (nasa/astrobee gnc/pmc/src/pmc_sim.cc: each servo a PID
