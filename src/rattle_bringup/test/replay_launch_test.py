@@ -149,11 +149,13 @@ class ReplayLaunchTest(unittest.TestCase):
         for value, name in zip(replayed["theta"], ("mass", "ixx", "iyy", "izz")):
             print("unlike FSW's belief, robot-topic replay %s: %.9g (live %.9g)" % (name, value, recorded[name]))
             self.assertAlmostEqual(value / recorded[name], 1.0, delta=1e-3)
-        # The trims matter: with another robot's (Bumble's for Queen's) the same bag replays measurably off.
+        # The trims matter: with another robot's (Bumble's for Queen's) the same bag replays off by more than the
+        # replay's own tolerance (1e-3; 2.8e-3 measured on 2026-12-25: the centre of mass, learnt, takes up part of
+        # a trim's torque; 1.2e-2 with the origin's velocity as the state).
         bumble = os.path.join(os.path.dirname(scenario), "..", "..", "scenarios", "robots", "bumble_trims.config")
         mass = self._replay(robot_bag, run, "unlike_bumble", "--robot-config", bumble)[1]["theta"][0]
         print("the same bag with Bumble's trims: mass %.9g (%.2g off)" % (mass, abs(mass / recorded["mass"] - 1.0)))
-        self.assertGreater(abs(mass / recorded["mass"] - 1.0), 5e-3)
+        self.assertGreater(abs(mass / recorded["mass"] - 1.0), 1e-3)
 
 
 if __name__ == "__main__":

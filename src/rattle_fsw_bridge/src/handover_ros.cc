@@ -76,19 +76,22 @@ HandoverRos::~HandoverRos() {
   caller_->RequestAlways(ServiceCaller::Call::kEnableFswCtl, ros::Time::now().toSec());
 }
 
+void HandoverRos::MarkHeard(Heard input) {
+  heard_ |= input;
+  if (heard_ == kAll) lockstep_.Ready();
+}
+
 void HandoverRos::OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   handover_->OnFlightMode(Now(), msg->speed, msg->name);
   PublishIfChanged();
-  heard_ |= 1;
-  if (heard_ == 7) lockstep_.Ready();
+  MarkHeard(kFlightMode);
 }
 
 void HandoverRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
   handover_->OnInertia(Now());
-  heard_ |= 2;
-  if (heard_ == 7) lockstep_.Ready();
+  MarkHeard(kInertia);
 }
 
 void HandoverRos::OnPmcState(const ff_hw_msgs::PmcState::ConstPtr& msg) {
@@ -150,8 +153,7 @@ void HandoverRos::OnHeartbeat(const ff_msgs::Heartbeat::ConstPtr& msg) {
   handover_->OnControllerHeartbeat(Now(), !msg->faults.empty(),
                                    msg->faults.empty() ? std::string() : msg->faults.front().msg);
   PublishIfChanged();
-  heard_ |= 4;
-  if (heard_ == 7) lockstep_.Ready();
+  MarkHeard(kControllerHeartbeat);
 }
 
 void HandoverRos::OnCommand(const ros::MessageEvent<ff_msgs::FamCommand const>& event) {

@@ -97,7 +97,10 @@ class HandoverRos {
   bool call_pending_ = false;
   ServiceCaller::Call pending_call_ = ServiceCaller::Call::kSetFlightMode;
   double pending_t_ = 0.0;
-  int heard_ = 0;  // flight mode 1, inertia 2, RATTLE's controller's heartbeat 4: ready at 7
+  // The inputs heard once each, as bits: in deterministic mode the node is ready when it has all three.
+  enum Heard : unsigned { kFlightMode = 1u, kInertia = 2u, kControllerHeartbeat = 4u, kAll = 7u };
+  void MarkHeard(Heard input);  // under mutex_
+  unsigned heard_ = 0;
   struct Finished {
     bool fault;
     std::string reason;
