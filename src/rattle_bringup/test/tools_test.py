@@ -370,6 +370,13 @@ class Summary(unittest.TestCase):
         self.assertIsNone(out["controller"])
 
 
+def _two_seeds(informative_sigma_ixx, plain_sigma_ixx):
+    """Seeds 1 and 2 in both modes, each run with its own sigma (_run's sigma_ixx)."""
+    return [_run("informative", s, x) for s, x in zip((1, 2), informative_sigma_ixx)] + [
+        _run("non-informative", s, x) for s, x in zip((1, 2), plain_sigma_ixx)
+    ]
+
+
 def _run(mode, seed, sigma_ixx, reached=True):
     truth = {"mass": 9.58, "ixx": 0.153, "iyy": 0.143, "izz": 0.162}
     est = dict(truth, ixx=truth["ixx"] * (1.001 if mode == "informative" else 1.1))
@@ -399,12 +406,7 @@ def _run(mode, seed, sigma_ixx, reached=True):
 
 class CampaignTable(unittest.TestCase):
     def test_ratios_and_verdicts(self):
-        runs = [
-            _run("informative", 1, 1e-4),
-            _run("informative", 2, 3e-4),
-            _run("non-informative", 1, 1e-2),
-            _run("non-informative", 2, 1e-2),
-        ]
+        runs = _two_seeds((1e-4, 3e-4), (1e-2, 1e-2))
         result = campaign_table.compare("iss_default", [1, 2], runs)
         self.assertAlmostEqual(result["sigma_ratio_informative_over_non_informative"]["ixx"], 0.02)
         self.assertTrue(result["inertia_sigma_ratio_within_target"])
@@ -419,12 +421,7 @@ class CampaignTable(unittest.TestCase):
         self.assertIn("| local planner p95, worst run [ms] | 180 | 180 |  |", table)
 
     def test_learning_times_and_nees_per_parameter(self):
-        runs = [
-            _run("informative", 1, 1e-4),
-            _run("informative", 2, 3e-4),
-            _run("non-informative", 1, 1e-2),
-            _run("non-informative", 2, 1e-2),
-        ]
+        runs = _two_seeds((1e-4, 3e-4), (1e-2, 1e-2))
         for r, (handover, start, nees) in zip(
             runs, ((2.0, 14.0, 0.5), (4.0, 16.0, 1.5), (None, None, 3.0), (8.0, 20.0, 5.0))
         ):
@@ -444,16 +441,11 @@ class CampaignTable(unittest.TestCase):
     def test_sigma_ratio_relative_to_the_fams_thrust_model(self):
         # A calibrated run's sigma holds the thrust scale's spread, common to both modes; the FAM-relative ratio
         # leaves it out (an uncalibrated run's sigma is already relative to the FAM's model).
-        runs = [
-            _run("informative", 1, 1e-3),
-            _run("informative", 2, 1e-3),
-            _run("non-informative", 1, 2e-3),
-            _run("non-informative", 2, 2e-3),
-        ]
+        runs = _two_seeds((1e-3, 1e-3), (2e-3, 2e-3))
         for r, fam in zip(runs, (1e-4, None, 1e-3, None)):
             if fam is not None:
                 calibration = {"fam_relative_sigma": {"mass": 0.01, "ixx": fam, "iyy": fam, "izz": fam}}
-                r["summary"]["estimator"] = {"calibration": calibration, "relative_to": summary_relative_to()}
+                r["summary"]["estimator"] = {"calibration": calibration, "relative_to": summary.RELATIVE_TO_CALIBRATED}
         result = campaign_table.compare("iss_default", [1, 2], runs)
         self.assertAlmostEqual(result["sigma_ratio_informative_over_non_informative"]["ixx"], 0.5)
         interval = result["sigma_ratio_fam_relative_intervals"]["ixx"]
@@ -467,10 +459,6 @@ class CampaignTable(unittest.TestCase):
         result = campaign_table.compare("iss_default", [1], runs)
         self.assertFalse(result["all_reached_without_collision"])
         self.assertIn("0/1", campaign_table.markdown(result))
-
-
-def summary_relative_to():
-    return "robot (thrust scale calibrated against mob/inertia's mass)"  # summary.py's, for a calibrated run
 
 
 class Topics(unittest.TestCase):

@@ -275,15 +275,13 @@ void ParamEkf::InflateComError(double sigma) {
 
 void ParamEkf::MoveCom(const Eigen::Vector3d& com_offset, double sigma) {
   // v_o = v - R (omega x c) is what is measured: held while c moves. Linear in (v, omega, dc) about the
-  // estimate: d v_o = d v + R [c]x d omega - R [omega]x d dc.
+  // estimate, its rows are the measurement's (H's velocity rows).
   const Eigen::Matrix3d rot = rattle::QuatToRotation(q_);
   const Eigen::Vector3d omega = s_.segment<3>(3);
-  const Eigen::Vector3d c_old = com_offset_ + s_.segment<3>(kCom);
   MatS to_origin = MatS::Identity();
-  to_origin.block<3, 3>(0, 3) = rot * rattle::Skew(c_old);
-  to_origin.block<3, 3>(0, kCom) = -rot * rattle::Skew(omega);
+  to_origin.topRows<3>() = MeasurementJacobian(s_).topRows<3>();
   p_ = (to_origin * p_ * to_origin.transpose()).eval();
-  s_.head<3>() -= rot * omega.cross(c_old);
+  s_.head<3>() = MeasuredVelocity(s_);
   com_offset_ = com_offset;
   ResetComError(sigma);
   // v = v_o + R (omega x c), c = c_b + dc with dc's fresh spread.

@@ -378,12 +378,7 @@ bool ParamEstimator::SetComOffset(const Eigen::Vector3d& com_offset) {
   }
   if (com_offset != ekf_.com_offset()) {
     // A new belief: the error learnt about the old one says nothing about it.
-    if (initialized_) {
-      ekf_.MoveCom(com_offset, settings_.com_error_sigma);
-    } else {
-      ekf_.SetComOffset(com_offset);
-      ekf_.ResetComError(settings_.com_error_sigma);
-    }
+    ekf_.MoveCom(com_offset, settings_.com_error_sigma);  // (before Initialize: what it sets, Initialize resets)
     ++counters_.com_updates;
   }
   return true;

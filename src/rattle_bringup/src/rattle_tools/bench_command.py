@@ -4,7 +4,7 @@ import os
 import subprocess
 import tempfile
 
-from rattle_tools import scenario as scenario_mod
+from rattle_tools import output, scenario as scenario_mod
 from rattle_tools.workspace import binary, package_dir
 
 
@@ -52,8 +52,6 @@ def run(args):
             if os.path.exists(problems):
                 os.replace(problems, os.path.join(args.out, "local_planner_problems.json"))
     path = os.path.join(args.out, "bench.json")
-    with open(path + ".tmp", "w") as f:
-        json.dump(merged, f, indent=2, sort_keys=True)
-    os.replace(path + ".tmp", path)
+    output.write_json(path, merged, indent=2, sort_keys=True)
     print("rattle bench: wrote %s (%d components)" % (path, len(merged)))
     return 0

@@ -5,6 +5,7 @@ import math
 import numpy as np
 
 from rattle_tools import campaign_stats as stats
+from rattle_tools import summary as summary_mod
 
 PARAMS = ("mass", "ixx", "iyy", "izz")
 INERTIAS = ("ixx", "iyy", "izz")
@@ -247,7 +248,7 @@ def _fam_relative_sigma(summary, p):
     without k's spread (which both modes share: it comes from FSW's configured mass); an uncalibrated run's sigma
     is that already. None for a calibrated run whose summary does not have it (one written before it was)."""
     estimator = summary.get("estimator") or {}
-    if (estimator.get("relative_to") or "").startswith("robot (thrust scale calibrated"):
+    if estimator.get("relative_to") == summary_mod.RELATIVE_TO_CALIBRATED:
         return ((estimator.get("calibration") or {}).get("fam_relative_sigma") or {}).get(p)
     return (summary.get("sigma") or {}).get(p)
 

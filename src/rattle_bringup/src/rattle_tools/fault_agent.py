@@ -58,7 +58,6 @@ class Relay:
     def __init__(self, cfg, rng, report):
         self.policy = RelayPolicy(cfg, rng)
         self.cfg, self.report = self.policy.cfg, report
-        self.counts = self.policy.counts
         self.pub = None
         self.lock = threading.Lock()
         self.sub = rospy.Subscriber(cfg["in"], rospy.AnyMsg, self.on_message, queue_size=200, tcp_nodelay=True)
@@ -290,7 +289,7 @@ class Agent:
     def end(self):
         self.stop_children()
         if self.relay is not None:
-            self.report.set("relay", self.relay.counts)
+            self.report.set("relay", self.relay.policy.counts)
         self.report.set("ended", {"t": rospy.get_time(), "why": self.schedule.why or "the launch shut down"})
 
 

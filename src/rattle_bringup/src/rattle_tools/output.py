@@ -39,6 +39,14 @@ def staged(out):
     commit(staging, out)
 
 
+def write_json(path, data, **dump_args):
+    """`data` as JSON at `path`, whole or not at all: written aside, then renamed over it (a reader, or a run
+    interrupted mid-write, never sees half a file)."""
+    with open(path + ".tmp", "w") as f:
+        json.dump(data, f, **dump_args)
+    os.replace(path + ".tmp", path)
+
+
 def write_results(folder, json_name, result, table_name, table):
     """A command's result as JSON and its markdown table, side by side."""
     with open(os.path.join(folder, json_name), "w") as f:

@@ -1,13 +1,12 @@
 """The results of a recorded run: summary.json, the estimate's time series and the figures, written next to
 its bag."""
-import json
 import os
 import re
 
 import numpy as np
 import yaml
 
-from rattle_tools import bag_data, summary
+from rattle_tools import bag_data, output, summary
 
 
 ESTIMATES = "estimates.npz"
@@ -56,8 +55,5 @@ def write(bag, scenario, mode, wall_time_s, seed, folder, with_figures=True):
     )
     # Last, and whole or not at all (written aside, then renamed): a folder with a summary is complete, and
     # `rattle campaign --resume` trusts it whenever the campaign was interrupted.
-    path = os.path.join(folder, "summary.json")
-    with open(path + ".tmp", "w") as f:
-        json.dump(result, f, indent=2)
-    os.replace(path + ".tmp", path)
+    output.write_json(os.path.join(folder, "summary.json"), result, indent=2)
     return result

@@ -28,12 +28,18 @@ def clearances_at(data, scenario, t, positions):
     return out
 
 
-def _sigma_at(data, t):
-    """The estimate's sigma (named) of the last estimate at or before sim time t; None without one."""
-    if t is None or not len(data.sigma):
+def _estimate_at(data, t):
+    """The index of the last estimate at or before sim time t; None without one (or without t)."""
+    if t is None or not len(data.estimate_t):
         return None
     k = int(np.searchsorted(np.asarray(data.estimate_t, dtype=float), t + 1e-9, side="right")) - 1
-    return _named(data.sigma[k]) if k >= 0 else None
+    return k if k >= 0 else None
+
+
+def _sigma_at(data, t):
+    """The estimate's sigma (named) of the last estimate at or before sim time t; None without one."""
+    k = _estimate_at(data, t) if len(data.sigma) else None
+    return _named(data.sigma[k]) if k is not None else None
 
 
 def _angle_between(q1, q2):
@@ -124,6 +130,8 @@ def time_averaged_nees(data, scenario):
     return (float(np.mean(values)) if values else None), len(values)
 
 
+# summary.json's estimator.relative_to for a run whose thrust scale was calibrated (its theta the robot's own).
+RELATIVE_TO_CALIBRATED = "robot (thrust scale calibrated against mob/inertia's mass)"
 # Learned: the mass within 1 %, each inertia within 3 % of the truth in force (issue 32's figures).
 LEARNED_WITHIN = (0.01, 0.03, 0.03, 0.03)
 # One run's time-averaged NEES outside the 95 % band of a single chi-square(4) is flagged (the time average
@@ -156,10 +164,8 @@ def learning_times(data, scenario, handover_at):
 def at_goal(data, scenario, t):
     """The estimate as the robot arrived (the last at or before sim time t): its relative error against the
     truth in force then, and whether each parameter was learned (LEARNED_WITHIN); None without an arrival."""
-    if t is None or not len(data.theta):
-        return None
-    k = int(np.searchsorted(np.asarray(data.estimate_t, dtype=float), t + 1e-9, side="right")) - 1
-    if k < 0:
+    k = _estimate_at(data, t) if len(data.theta) else None
+    if k is None:
         return None
     truth = truth_theta_at(scenario, float(data.estimate_t[k]))
     rel = np.abs(np.asarray(data.theta[k], float) - truth) / truth
@@ -218,7 +224,7 @@ def _estimator_report(data, truth, scenario, goal_at=None):
         # With FSW's simulator's blower (actuator: fsw_sim) the applied force is not what the FAM's model
         # says: uncalibrated, theta is then relative to the FAM's thrust model (issue 32), not the robot's own.
         "relative_to": (
-            "robot (thrust scale calibrated against mob/inertia's mass)"
+            RELATIVE_TO_CALIBRATED
             if data.calibrated
             else "fam_thrust_model"
             if scenario.get("actuator") == "fsw_sim"

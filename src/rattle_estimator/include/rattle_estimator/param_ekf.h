@@ -135,8 +135,6 @@ class ParamEkf {
   void SetThetaMean(const rattle::Theta& theta) { s_.segment<4>(kPhi) = theta.cwiseInverse(); }
   // Raises dc's variance per axis to at least sigma^2 (cross terms scaled to match).
   void InflateComError(double sigma);
-  // dc back to 0 with variance sigma^2 per axis, cross-covariances cleared (a new belief c_b).
-  void ResetComError(double sigma);
 
   const VecS& state() const { return s_; }       // [v, omega, phi, delta, dc]
   const MatS& covariance() const { return p_; }  // of [v, omega, phi, delta, dc]
@@ -163,6 +161,9 @@ class ParamEkf {
   Eigen::Matrix<double, kMeasDim, kDim> MeasurementJacobian(const VecS& s) const;
 
  private:
+  // dc back to 0 with variance sigma^2 per axis, cross-covariances cleared; v as it was (MoveCom keeps the
+  // measured velocity around it).
+  void ResetComError(double sigma);
   Eigen::Vector3d com_offset_;
   double drag_ = 0.0;
   double attitude_bias_sigma_ = 0.0;
