@@ -56,7 +56,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # The Sim nodelet's scenario loading (rattle::LoadScenarioFile, then a Simulator and a short flight), the
   # simulator core compiled in under AddressSanitizer and UBSan, for the scenario fuzz test
-  # (rattle_bringup/test/scenario_fuzz_test.py).
+  # (rattle_tools/test/scenario_fuzz_test.py).
   add_executable(sim_scenario_load_harness test/scenario_load_harness.cc src/simulator.cc src/pmc_model.cc
     src/fsw_blower.cc src/fsw_blower_tables.cc src/hold_controller.cc src/wrench_profile.cc)
   target_compile_options(sim_scenario_load_harness PRIVATE

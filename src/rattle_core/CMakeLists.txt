@@ -79,7 +79,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(rattle_core_test rattle_validate_scenario)
 
   # The scenario loader under AddressSanitizer and UBSan (every rattle_core source instrumented), for the
-  # scenario fuzz test (rattle_bringup/test/scenario_fuzz_test.py).
+  # scenario fuzz test (rattle_tools/test/scenario_fuzz_test.py).
   add_executable(rattle_validate_scenario_asan src/validate_scenario_main.cc ${RATTLE_CORE_SOURCES})
   target_include_directories(rattle_validate_scenario_asan PRIVATE include)
   target_compile_options(rattle_validate_scenario_asan PRIVATE

@@ -1,7 +1,7 @@
 // sim_scenario_load_harness FILE: what the Sim nodelet does with its scenario file on load (SimRos:
 // rattle::LoadScenarioFile, then a Simulator on it), and a short flight: up to 2000 steps (2 s at most)
 // with the navigation and IMU samples taken as the nodelet takes them. Built with AddressSanitizer and
-// UBSan for the scenario fuzz test (rattle_bringup/test/scenario_fuzz_test.py). Exit 0: loaded and flew
+// UBSan for the scenario fuzz test (rattle_tools/test/scenario_fuzz_test.py). Exit 0: loaded and flew
 // with finite state; 2: refused, the message names the key (as the nodelet reports it); 3: accepted but
 // the flight went non-finite (a validator gap). Any other exit or a signal is a defect.
 #include <iostream>

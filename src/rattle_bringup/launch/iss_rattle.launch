@@ -137,7 +137,7 @@
   </include>
 
   <group unless="$(eval arg('fault_config') == '')" ns="/$(arg ns)">
-    <node pkg="rattle_bringup" type="rattle_fault_agent" name="fault_agent" output="screen" required="true">
+    <node pkg="rattle_tools" type="rattle_fault_agent" name="fault_agent" output="screen" required="true">
       <rosparam command="load" file="$(arg fault_config)"/>
     </node>
   </group>
@@ -145,7 +145,7 @@
   <!-- The operator's view: obstacles, robot, truth path (sim Viz), RRT tree and path (global planner),
        every global plan, the local plan, the tube and the goal (rattle_viz). -->
   <group if="$(arg rviz)" ns="/$(arg ns)">
-    <node pkg="rattle_bringup" type="rattle_viz" name="rattle_viz" output="screen">
+    <node pkg="rattle_tools" type="rattle_viz" name="rattle_viz" output="screen">
       <param name="scenario" value="$(arg scenario)"/>
     </node>
   </group>

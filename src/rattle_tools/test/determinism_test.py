@@ -22,7 +22,7 @@ from rattle_tools import bag_compare, workspace
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from campaign_dask_test import write_hop_scenario  # noqa: E402
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 
 
 def _hog():
@@ -105,4 +105,4 @@ class Determinism(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("rattle_bringup", "determinism", Determinism, sys.argv)
+    rostest.rosrun("rattle_tools", "determinism", Determinism, sys.argv)

@@ -13,7 +13,7 @@ import rostest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 
 
 class RattleSimFswTest(unittest.TestCase):
@@ -64,4 +64,4 @@ class RattleSimFswTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("rattle_bringup", "rattle_sim", RattleSimFswTest)
+    rostest.rosrun("rattle_tools", "rattle_sim", RattleSimFswTest)

@@ -22,7 +22,7 @@ import yaml
 
 from rattle_tools import scenario as scenario_mod, workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 MODES = ("informative", "non-informative")
 
 
@@ -201,4 +201,4 @@ class CampaignOnDask(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("rattle_bringup", "campaign_dask", CampaignOnDask, sys.argv)
+    rostest.rosrun("rattle_tools", "campaign_dask", CampaignOnDask, sys.argv)

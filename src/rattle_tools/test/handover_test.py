@@ -127,4 +127,4 @@ class HandoverTest(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("handover_test")
-    rostest.rosrun("rattle_bringup", "handover", HandoverTest)
+    rostest.rosrun("rattle_tools", "handover", HandoverTest)

@@ -13,7 +13,7 @@ import unittest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 
 
 class RattleFaultsTest(unittest.TestCase):

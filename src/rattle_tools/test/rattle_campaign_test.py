@@ -15,7 +15,7 @@ import rostest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
+RATTLE = workspace.binary("rattle_tools", "rattle")  # the installed command (devel-space wrapper here)
 
 
 class RattleCampaignTest(unittest.TestCase):
@@ -82,4 +82,4 @@ class RattleCampaignTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("rattle_bringup", "rattle_campaign", RattleCampaignTest)
+    rostest.rosrun("rattle_tools", "rattle_campaign", RattleCampaignTest)

@@ -15,7 +15,7 @@ import unittest
 
 from rattle_tools import family, missions, workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 DRAWS = [
     ("passage", 201),
     ("passage", 202),

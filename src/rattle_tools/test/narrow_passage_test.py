@@ -12,7 +12,7 @@ import unittest
 
 from rattle_tools import missions, workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "narrow_passage_refused.yaml")
 
 

@@ -70,4 +70,4 @@ class HandoverKillTest(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("handover_kill_test")
-    rostest.rosrun("rattle_bringup", "handover_kill", HandoverKillTest)
+    rostest.rosrun("rattle_tools", "handover_kill", HandoverKillTest)

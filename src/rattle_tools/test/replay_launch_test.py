@@ -21,7 +21,7 @@ import rostest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
+RATTLE = workspace.binary("rattle_tools", "rattle")  # the installed command (devel-space wrapper here)
 ROBOT_TOPICS = [
     "/gnc/ekf",
     "/hw/pmc/command",
@@ -152,11 +152,11 @@ class ReplayLaunchTest(unittest.TestCase):
         # The trims matter: with another robot's (Bumble's for Queen's) the same bag replays off by more than the
         # replay's own tolerance (1e-3; 2.8e-3 measured on 2026-12-25: the centre of mass, learnt, takes up part of
         # a trim's torque; 1.2e-2 with the origin's velocity as the state).
-        bumble = os.path.join(os.path.dirname(scenario), "..", "..", "scenarios", "robots", "bumble_trims.config")
+        bumble = workspace.bringup_path("scenarios", "robots", "bumble_trims.config")
         mass = self._replay(robot_bag, run, "unlike_bumble", "--robot-config", bumble)[1]["theta"][0]
         print("the same bag with Bumble's trims: mass %.9g (%.2g off)" % (mass, abs(mass / recorded["mass"] - 1.0)))
         self.assertGreater(abs(mass / recorded["mass"] - 1.0), 1e-3)
 
 
 if __name__ == "__main__":
-    rostest.rosrun("rattle_bringup", "replay_launch", ReplayLaunchTest)
+    rostest.rosrun("rattle_tools", "replay_launch", ReplayLaunchTest)

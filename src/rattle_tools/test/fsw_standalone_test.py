@@ -76,4 +76,4 @@ class FswStandaloneTest(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("fsw_standalone_test")
-    rostest.rosrun("rattle_bringup", "fsw_standalone", FswStandaloneTest)
+    rostest.rosrun("rattle_tools", "fsw_standalone", FswStandaloneTest)

@@ -25,7 +25,7 @@ import yaml
 
 from rattle_tools import bag_data, workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")
+RATTLE = workspace.binary("rattle_tools", "rattle")
 DEFAULT = workspace.bringup_path("scenarios", "iss_default.yaml")
 
 

@@ -19,7 +19,7 @@ EXPECTED = {  # status name -> the bad key the message must name
     "rattle_control": "/control/qpos",
     "rattle_planner/local": "/local_planner/measurment_rate",
     "rattle_planner/global": "/global_planner/time_limit",
-    "rattle_bringup/viz": "/rattle_viz/scenarios",
+    "rattle_tools/viz": "/rattle_viz/scenarios",
     "rattle_bringup/record": "/record/topcs",
     "fam": "/fam/diagnostics_perod",
     "ctl": "/ctl/enabled",
@@ -117,4 +117,4 @@ class MisspeltParamsTest(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("misspelt_params_test")
-    rostest.rosrun("rattle_bringup", "misspelt_params", MisspeltParamsTest)
+    rostest.rosrun("rattle_tools", "misspelt_params", MisspeltParamsTest)

@@ -12,7 +12,7 @@ import rostest
 
 from rattle_tools import workspace
 
-RATTLE = workspace.binary("rattle_bringup", "rattle")  # the installed command (devel-space wrapper here)
+RATTLE = workspace.binary("rattle_tools", "rattle")  # the installed command (devel-space wrapper here)
 BAD = os.path.join(rospkg.RosPack().get_path("rattle_core"), "test", "data", "bad_scenarios")
 
 
@@ -54,4 +54,4 @@ class RattleRunBadInputTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("rattle_bringup", "rattle_command", RattleRunBadInputTest)
+    rostest.rosrun("rattle_tools", "rattle_command", RattleRunBadInputTest)
