@@ -3,7 +3,7 @@ project(astrobee_sim_lite)
 
 # rattle_core's CFG_EXTRAS set the build type, C++17 and warnings.
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib tf2_ros ff_msgs ff_hw_msgs rattle_msgs rattle_core std_srvs std_msgs
+  roscpp nodelet pluginlib tf2_ros ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros std_srvs std_msgs
   geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs nav_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -12,7 +12,7 @@ catkin_python_setup()  # astrobee_sim_lite (Python): the sys_monitor stand-in's 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES astrobee_sim_lite_core astrobee_sim_lite_ros
-  CATKIN_DEPENDS roscpp nodelet tf2_ros ff_msgs ff_hw_msgs rattle_msgs rattle_core std_srvs std_msgs geometry_msgs sensor_msgs rosgraph_msgs
+  CATKIN_DEPENDS roscpp nodelet tf2_ros ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros std_srvs std_msgs geometry_msgs sensor_msgs rosgraph_msgs
     diagnostic_msgs nav_msgs visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )

@@ -20,6 +20,7 @@
   <depend>std_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
+  <depend>rattle_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>rosgraph_msgs</depend>

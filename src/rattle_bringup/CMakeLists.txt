@@ -8,7 +8,7 @@ project(rattle_bringup)
 # What runs the stack: launch files (the ISS simulation, the robot under FSW, replay), scenarios, the rviz
 # view and the recorder. The `rattle` command and the whole-stack tests are rattle_tools'. rattle_core's
 # CFG_EXTRAS set the build type and flags.
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msgs nodelet pluginlib rattle_core
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag topic_tools diagnostic_msgs nodelet pluginlib rattle_core rattle_ros
   rattle_estimator rattle_control rattle_planner ff_msgs ff_hw_msgs rattle_msgs geometry_msgs sensor_msgs rosgraph_msgs visualization_msgs)
 
 catkin_package(CATKIN_DEPENDS roscpp diagnostic_msgs nodelet ff_msgs ff_hw_msgs rattle_msgs geometry_msgs sensor_msgs

@@ -15,6 +15,7 @@
   <build_depend>topic_tools</build_depend>
   <depend>diagnostic_msgs</depend>
   <build_depend>rattle_core</build_depend>
+  <depend>rattle_ros</depend>
   <build_depend>rattle_estimator</build_depend>
   <build_depend>rattle_control</build_depend>
   <build_depend>rattle_planner</build_depend>

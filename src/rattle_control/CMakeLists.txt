@@ -5,11 +5,11 @@ project(rattle_control)
 # the attitude PD: ROS-free core, ROS layer, nodelet. rattle_core's CFG_EXTRAS set the build type,
 # C++17 and warnings. astrobee_sim_lite is a test dependency only (the closed-loop tests fly it).
 find_package(catkin REQUIRED COMPONENTS
-  rattle_core roscpp nodelet pluginlib ff_msgs rattle_msgs geometry_msgs diagnostic_msgs)
+  rattle_core rattle_ros roscpp nodelet pluginlib ff_msgs rattle_msgs geometry_msgs diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES rattle_control_core rattle_control_ros
-  CATKIN_DEPENDS rattle_core roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs
+  CATKIN_DEPENDS rattle_core rattle_ros roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS})

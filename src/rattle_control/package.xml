@@ -10,6 +10,7 @@
   <license>Apache-2.0</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rattle_core</depend>
+  <depend>rattle_ros</depend>
   <depend>eigen</depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>

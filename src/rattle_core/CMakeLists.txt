@@ -2,17 +2,16 @@ cmake_minimum_required(VERSION 3.10)
 project(rattle_core)
 
 # Core (library rattle_core): dynamics (paper eq. 4), quaternions, ellipsoids, scenarios, the
-# settings tables, timing statistics. No roscpp. The ROS side of the settings pipeline and of
-# diagnostics is the separate library rattle_core_ros.
-find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp nodelet diagnostic_msgs ff_msgs rattle_msgs)
+# settings tables, timing statistics. No roscpp: the ROS side of the settings pipeline, of diagnostics
+# and of the nodelets is package rattle_ros.
+find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 include(cmake/rattle_core-extras.cmake)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rattle_core rattle_core_ros
-  CATKIN_DEPENDS roscpp xmlrpcpp nodelet diagnostic_msgs ff_msgs rattle_msgs
+  LIBRARIES rattle_core
   DEPENDS EIGEN3 YAML_CPP
   CFG_EXTRAS rattle_core-extras.cmake
 )
@@ -38,19 +37,13 @@ add_library(rattle_core ${RATTLE_CORE_SOURCES})
 target_include_directories(rattle_core PUBLIC include)
 target_link_libraries(rattle_core PUBLIC Eigen3::Eigen yaml-cpp)
 
-add_library(rattle_core_ros src/ros_params.cc src/heartbeat.cc src/sim_lockstep.cc)
-target_include_directories(rattle_core_ros PUBLIC include)
-target_include_directories(rattle_core_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(rattle_core_ros PUBLIC rattle_core ${catkin_LIBRARIES})
-add_dependencies(rattle_core_ros ${catkin_EXPORTED_TARGETS})
-
 add_executable(rattle_validate_scenario src/validate_scenario_main.cc)
 target_link_libraries(rattle_validate_scenario rattle_core)
 
 add_executable(rattle_core_bench bench/core_bench.cc)
 target_link_libraries(rattle_core_bench rattle_core)
 
-install(TARGETS rattle_core rattle_core_ros
+install(TARGETS rattle_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -5,19 +5,14 @@
   <description>
     C++ core of RATTLE: 6-DOF rigid-body model with CoM offset (paper eq. 4) and its analytic
     Jacobians, RK4, quaternion utilities, ellipsoid distances, the scenario loader/validator, the
-    settings tables every component loads through, and timing statistics (library rattle_core, no
-    roscpp); the ROS parameter tree, diagnostics and FSW heartbeat helpers (library rattle_core_ros).
+    settings tables every component loads through, Astrobee's FAM model, fault table and flight modes,
+    topic names, and timing statistics (library rattle_core: Eigen and yaml-cpp, no ROS). The ROS side
+    the nodes share is package rattle_ros.
   </description>
   <maintainer email="rattle@example.org">RATTLE developers</maintainer>
   <license>Apache-2.0</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
-  <depend>roscpp</depend>
-  <depend>xmlrpcpp</depend>
-  <depend>nodelet</depend>
-  <depend>diagnostic_msgs</depend>
-  <depend>ff_msgs</depend>
-  <depend>rattle_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -5,13 +5,13 @@ project(rattle_estimator)
 # by the tests and the benchmark (the simulator feeds the estimator core there), so with tests off
 # the package configures in an FSW workspace without it.
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib rosbag ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_fsw_bridge geometry_msgs diagnostic_msgs)
+  roscpp nodelet pluginlib rosbag ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros rattle_fsw_bridge geometry_msgs diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rattle_estimator_core rattle_estimator_ros
-  CATKIN_DEPENDS roscpp nodelet rosbag ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_fsw_bridge geometry_msgs diagnostic_msgs
+  CATKIN_DEPENDS roscpp nodelet rosbag ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros rattle_fsw_bridge geometry_msgs diagnostic_msgs
   DEPENDS EIGEN3
 )
 

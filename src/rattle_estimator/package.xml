@@ -18,6 +18,7 @@
   <depend>ff_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
+  <depend>rattle_ros</depend>
   <depend>rattle_fsw_bridge</depend>
   <depend>ff_hw_msgs</depend>
   <test_depend>astrobee_sim_lite</test_depend>

@@ -5,13 +5,13 @@ project(rattle_fsw_bridge)
 # Core (library rattle_fsw_bridge_core): the inverse FAM and the hand-over state machine, no roscpp.
 # ROS layer (rattle_fsw_bridge_ros) and the nodelets (rattle_fsw_bridge_nodelets).
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_srvs topic_tools ff_msgs ff_hw_msgs rattle_msgs rattle_core geometry_msgs diagnostic_msgs)
+  roscpp nodelet pluginlib std_srvs topic_tools ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros geometry_msgs diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rattle_fsw_bridge_core rattle_fsw_bridge_ros
-  CATKIN_DEPENDS roscpp nodelet std_srvs topic_tools ff_msgs ff_hw_msgs rattle_msgs rattle_core geometry_msgs diagnostic_msgs
+  CATKIN_DEPENDS roscpp nodelet std_srvs topic_tools ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros geometry_msgs diagnostic_msgs
   DEPENDS EIGEN3
 )
 

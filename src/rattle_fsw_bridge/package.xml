@@ -20,6 +20,7 @@
   <depend>ff_hw_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>rattle_core</depend>
+  <depend>rattle_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>

@@ -5,7 +5,7 @@ project(rattle_planner)
 # planner (Ipopt), the coordinator and the nodes' settings, all ROS-free; the ROS layer and the
 # nodelets on top. rattle_core's CFG_EXTRAS set the build type, C++17 and warnings.
 find_package(catkin REQUIRED COMPONENTS
-  rattle_core roscpp nodelet pluginlib ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
+  rattle_core rattle_ros roscpp nodelet pluginlib ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
   visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
@@ -20,7 +20,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rattle_planner_global rattle_planner_local rattle_planner_coordinator rattle_planner_settings
     rattle_planner_ros
-  CATKIN_DEPENDS rattle_core roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
+  CATKIN_DEPENDS rattle_core rattle_ros roscpp nodelet ff_msgs rattle_msgs geometry_msgs diagnostic_msgs std_srvs
     visualization_msgs
   DEPENDS EIGEN3 OMPL)
 

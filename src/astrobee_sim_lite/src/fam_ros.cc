@@ -4,8 +4,8 @@
 
 #include "astrobee_sim_lite/conversions.h"
 #include "astrobee_sim_lite/standin_settings.h"
-#include "rattle_core/ros_diagnostics.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/ros_diagnostics.h"
 
 namespace astrobee_sim_lite {
 

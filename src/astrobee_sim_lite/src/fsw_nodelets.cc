@@ -5,7 +5,7 @@
 #include "astrobee_sim_lite/choreographer_ros.h"
 #include "astrobee_sim_lite/ctl_ros.h"
 #include "astrobee_sim_lite/fam_ros.h"
-#include "rattle_core/nodelet_host.h"
+#include "rattle_ros/nodelet_host.h"
 
 RATTLE_NODELET(astrobee_sim_lite, FamNodelet, FamRos, "fam", true, kFamStandInInitFailed)
 RATTLE_NODELET(astrobee_sim_lite, CtlNodelet, CtlRos, "ctl", true, kCtlStandInInitFailed)

@@ -3,7 +3,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/scripted_wrench_ros.h"
-#include "rattle_core/nodelet_host.h"
+#include "rattle_ros/nodelet_host.h"
 
 RATTLE_NODELET(astrobee_sim_lite, ScriptedWrenchNodelet, ScriptedWrenchRos, "scripted_wrench", true,
                kScriptedWrenchInitFailed)

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "astrobee_sim_lite/conversions.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace astrobee_sim_lite {
 

@@ -3,6 +3,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/sim_ros.h"
-#include "rattle_core/nodelet_host.h"
+#include "rattle_ros/nodelet_host.h"
 
 RATTLE_NODELET(astrobee_sim_lite, SimNodelet, SimRos, "astrobee_sim_lite", true, kSimInitFailed)

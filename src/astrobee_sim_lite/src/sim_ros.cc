@@ -7,11 +7,11 @@
 
 #include "astrobee_sim_lite/conversions.h"
 #include "rattle_core/flight_modes.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/ros_params.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace astrobee_sim_lite {
 

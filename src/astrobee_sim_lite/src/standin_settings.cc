@@ -2,8 +2,8 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace astrobee_sim_lite {
 

@@ -2,6 +2,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "astrobee_sim_lite/viz_ros.h"
-#include "rattle_core/nodelet_host.h"
+#include "rattle_ros/nodelet_host.h"
 
 RATTLE_NODELET(astrobee_sim_lite, VizNodelet, VizRos, "viz", false, kVizInitFailed)

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace astrobee_sim_lite {
 

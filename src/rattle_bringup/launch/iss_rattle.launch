@@ -47,7 +47,7 @@
                                      $(arg ns)/mob/inertia geometry_msgs/InertiaStamped, $(arg ns)/mob/inertia_est geometry_msgs/InertiaStamped,
                                      $(arg ns)/rattle/global_plan rattle_msgs/Plan, $(arg ns)/rattle/local_plan rattle_msgs/Plan, $(arg ns)/rattle/info_weights rattle_msgs/InfoWeights,
                                      $(arg ns)/rattle/tube rattle_msgs/Tube, $(arg ns)/rattle/tube_state rattle_msgs/TubeState,
-                                     $(arg ns)/rattle/status rattle_msgs/Status, $(arg ns)/rattle/global_plan/markers visualization_msgs/MarkerArray,
+                                     $(arg ns)/rattle/status rattle_msgs/Status, $(arg ns)/rattle/events rattle_msgs/Event, $(arg ns)/rattle/global_plan/markers visualization_msgs/MarkerArray,
                                      $(arg ns)/rattle/applied_wrench geometry_msgs/WrenchStamped,
                                      $(arg ns)/rattle/fsw/handover rattle_msgs/Handover, $(arg ns)/gnc/ctl/traj ff_msgs/ControlState, $(arg ns)/heartbeat]"/>
   <arg name="mlp" default="true"/>               <!-- false: RATTLE's MLP-like half runs elsewhere (another host) -->

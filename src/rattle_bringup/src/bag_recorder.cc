@@ -13,6 +13,7 @@
 #include <geometry_msgs/WrenchStamped.h>
 #include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/ParamEstimate.h>
@@ -92,6 +93,7 @@ const std::vector<std::pair<std::string, BagRecorder::Subscriber>>& BagRecorder:
       {ros::message_traits::datatype<rattle_msgs::InfoWeights>(), &Subscribe<rattle_msgs::InfoWeights>},
       {ros::message_traits::datatype<rattle_msgs::Tube>(), &Subscribe<rattle_msgs::Tube>},
       {ros::message_traits::datatype<rattle_msgs::Status>(), &Subscribe<rattle_msgs::Status>},
+      {ros::message_traits::datatype<rattle_msgs::Event>(), &Subscribe<rattle_msgs::Event>},
       {ros::message_traits::datatype<rattle_msgs::Handover>(), &Subscribe<rattle_msgs::Handover>},
       {ros::message_traits::datatype<visualization_msgs::MarkerArray>(), &Subscribe<visualization_msgs::MarkerArray>},
   };

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "rattle_bringup/bag_recorder.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace {
 

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "rattle_bringup/bag_recorder.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
-#include "rattle_core/sim_lockstep.h"
+#include "rattle_ros/ros_params.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_bringup {
 

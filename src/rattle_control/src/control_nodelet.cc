@@ -2,6 +2,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "rattle_control/control_ros.h"
-#include "rattle_core/nodelet_host.h"
+#include "rattle_ros/nodelet_host.h"
 
 RATTLE_NODELET(rattle_control, ControlNodelet, ControlRos, "rattle_control", false, kControlInitFailed)

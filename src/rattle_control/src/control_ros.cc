@@ -9,9 +9,9 @@
 #include "rattle_control/control_settings.h"
 #include "rattle_core/fault_table.h"
 #include "rattle_core/quaternion.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace rattle_control {
 
@@ -19,6 +19,8 @@ namespace topics = rattle::topics;
 using rattle::KeyValue;
 
 namespace {
+
+constexpr char kEventSource[] = "control";  // rattle_msgs/Event.source
 
 void ToVector3(const Eigen::Vector3d& v, geometry_msgs::Vector3* msg) {
   msg->x = v.x();
@@ -100,7 +102,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
   pub_tube_state_ = nh.advertise<rattle_msgs::TubeState>(topics::kTubeState, 20);
-  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
+  pub_events_ = nh.advertise<rattle_msgs::Event>(topics::kEvents, 20);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 10, &ControlRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_plan_ = nh.subscribe(topics::kLocalPlan, 2, &ControlRos::OnPlan, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertiaEst, 2, &ControlRos::OnInertia, this);
@@ -354,13 +356,13 @@ void ControlRos::Step(const ros::Time& stamp) {
   tube_state_.excursion_ticks = controller_->excursion_ticks();
   pub_tube_state_.publish(tube_state_);
   if (out.reinitialised) {
-    // Not silent: each re-initialisation is reported (rate-limited on the status topic), and counted.
+    // Not silent: each re-initialisation is reported (at most 1 Hz on rattle/events), and counted.
     if (stamp.toSec() >= next_excursion_report_) {
       next_excursion_report_ = stamp.toSec() + 1.0;
-      rattle_msgs::Status st;
-      st.header.stamp = stamp;
-      st.node = "rattle_control";
-      st.phase = rattle_msgs::Status::TRACKING;
+      rattle_msgs::Event ev;
+      ev.header.stamp = stamp;
+      ev.source = kEventSource;
+      ev.event = rattle_msgs::Event::TUBE_EXCURSION;
       char buf[200];
       std::snprintf(buf, sizeof(buf),
                     "tube excursion: measured error left Z_meas (%llu exits, %llu ticks outside); nominal "
@@ -368,8 +370,8 @@ void ControlRos::Step(const ros::Time& stamp) {
                     static_cast<unsigned long long>(controller_->excursions()),
                     static_cast<unsigned long long>(controller_->excursion_ticks()),
                     static_cast<unsigned long long>(controller_->reinitialisations()));
-      st.reason = buf;
-      pub_status_.publish(st);
+      ev.reason = buf;
+      pub_events_.publish(ev);
     }
   }
   if (out.mode == ControlMode::kBadState) {
@@ -387,12 +389,12 @@ void ControlRos::Step(const ros::Time& stamp) {
     starved_ = false;
   }
   if (out.mode != last_mode_) {
-    rattle_msgs::Status st;
-    st.header.stamp = stamp;
-    st.node = "rattle_control";
-    st.phase = out.mode == ControlMode::kBadState ? rattle_msgs::Status::FAULT : rattle_msgs::Status::TRACKING;
-    st.reason = ModeName(out.mode);
-    pub_status_.publish(st);
+    rattle_msgs::Event ev;
+    ev.header.stamp = stamp;
+    ev.source = kEventSource;
+    ev.event = rattle_msgs::Event::CONTROL_MODE;
+    ev.reason = ModeName(out.mode);
+    pub_events_.publish(ev);
     last_mode_ = out.mode;
   }
   tick_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -4,8 +4,8 @@
 #include <ff_msgs/FamCommand.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/Plan.h>
-#include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 
@@ -21,7 +21,7 @@ std::mutex mutex;
 std::vector<double> command_stamps;
 int non_finite_commands = 0;
 geometry_msgs::PoseStamped truth;
-std::vector<std::string> statuses;
+std::vector<std::string> event_reasons;
 rattle_msgs::Tube tube;
 bool have_tube = false;
 double inside_fraction = -1.0, ticks = 0.0;
@@ -96,8 +96,8 @@ TEST(ControlRos, HoldsWithoutAPlanThenTracksOne) {
   EXPECT_NEAR(last_yaw, M_PI / 2, 0.02);
   EXPECT_GE(inside_fraction, 0.999);
   EXPECT_GE(ticks, 62.5 * duration);
-  std::printf("gnc/ctl/command: %.2f Hz (sim time), %d non-finite; statuses:", rate, non_finite_commands);
-  for (const auto& s : statuses) std::printf(" [%s]", s.c_str());
+  std::printf("gnc/ctl/command: %.2f Hz (sim time), %d non-finite; events:", rate, non_finite_commands);
+  for (const auto& s : event_reasons) std::printf(" [%s]", s.c_str());
   std::printf("\n");
   EXPECT_NEAR(rate, 62.5, 0.02 * 62.5);
   EXPECT_EQ(non_finite_commands, 0);
@@ -105,7 +105,7 @@ TEST(ControlRos, HoldsWithoutAPlanThenTracksOne) {
   EXPECT_GT(tube.z_max[0], 0.0);
   EXPECT_GT(tube.u_tightened[0], 0.0);
   bool held_seen = false, tracking_seen = false;
-  for (const auto& s : statuses) {
+  for (const auto& s : event_reasons) {
     held_seen |= s.find("no plan") != std::string::npos;
     tracking_seen |= s == "tracking";
   }
@@ -140,10 +140,10 @@ int main(int argc, char** argv) {
           last_yaw = yaw;
         }
       };
-  const boost::function<void(const rattle_msgs::Status::ConstPtr&)> on_status =
-      [](const rattle_msgs::Status::ConstPtr& m) {
+  const boost::function<void(const rattle_msgs::Event::ConstPtr&)> on_event =
+      [](const rattle_msgs::Event::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex);
-        statuses.push_back(m->reason);
+        event_reasons.push_back(m->reason);
       };
   const boost::function<void(const rattle_msgs::Tube::ConstPtr&)> on_tube = [](const rattle_msgs::Tube::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
   };
   ros::Subscriber a = nh.subscribe<ff_msgs::FamCommand>("gnc/ctl/command", 100, on_cmd);
   ros::Subscriber b = nh.subscribe<geometry_msgs::PoseStamped>("loc/truth/pose", 10, on_pose);
-  ros::Subscriber c = nh.subscribe<rattle_msgs::Status>("rattle/status", 10, on_status);
+  ros::Subscriber c = nh.subscribe<rattle_msgs::Event>("rattle/events", 10, on_event);
   ros::Subscriber d = nh.subscribe<rattle_msgs::Tube>("rattle/tube", 1, on_tube);
   const boost::function<void(const diagnostic_msgs::DiagnosticArray::ConstPtr&)> on_diag =
       [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {

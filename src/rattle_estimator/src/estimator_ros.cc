@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_estimator/conversions.h"
 #include "rattle_estimator/settings.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace rattle_estimator {
 

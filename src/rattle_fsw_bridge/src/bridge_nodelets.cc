@@ -2,10 +2,10 @@
 // <-> RATTLE's, with the command watchdog) and InertiaRelay (mob/inertia_est -> mob/set_inertia on request).
 #include <pluginlib/class_list_macros.hpp>
 
-#include "rattle_core/nodelet_host.h"
 #include "rattle_fsw_bridge/handover_ros.h"
 #include "rattle_fsw_bridge/inertia_relay_ros.h"
 #include "rattle_fsw_bridge/inverse_fam_ros.h"
+#include "rattle_ros/nodelet_host.h"
 
 RATTLE_NODELET(rattle_fsw_bridge, InverseFamNodelet, InverseFamRos, "rattle_fsw_bridge/InverseFam", false,
                kInverseFamInitFailed)

@@ -4,10 +4,10 @@
 
 #include <cstdio>
 
-#include "rattle_core/ros_params.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_fsw_bridge/conversions.h"
+#include "rattle_ros/ros_params.h"
 
 namespace rattle_fsw_bridge {
 

@@ -3,11 +3,11 @@
 #include <cmath>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/planner_conversions.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/ros_params.h"
 
 namespace rattle_planner {
 
@@ -41,7 +41,7 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &CoordinatorRos::OnEkf, this);
   sub_global_ = nh.subscribe(topics::kGlobalPlan, 5, &CoordinatorRos::OnGlobalPlan, this);
   sub_local_ = nh.subscribe(topics::kLocalPlan, 5, &CoordinatorRos::OnLocalPlan, this);
-  sub_status_ = nh.subscribe(topics::kStatus, 50, &CoordinatorRos::OnStatus, this);
+  sub_events_ = nh.subscribe(topics::kEvents, 50, &CoordinatorRos::OnEvent, this);
   if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0), &CoordinatorRos::OnTimer, this);
   std::lock_guard<std::mutex> lock(mutex_);
   Publish(true);
@@ -104,24 +104,29 @@ void CoordinatorRos::OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   Publish(coordinator_->OnLocalPlan(Now(), msg->fallback, msg->reason));
 }
 
-void CoordinatorRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
-  if (msg->node == "local_planner") {
-    if (msg->phase != rattle_msgs::Status::FAULT) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    Publish(coordinator_->OnLocalPlanningFailed(Now(), msg->reason));
-    return;
-  }
-  if (msg->node != "global_planner") return;
+void CoordinatorRos::OnEvent(const rattle_msgs::Event::ConstPtr& msg) {
+  using rattle_msgs::Event;
   std::lock_guard<std::mutex> lock(mutex_);
   const double t = Now();
-  if (msg->phase == rattle_msgs::Status::REPLANNING) {
-    Publish(coordinator_->OnGlobalPlanningStarted(t, msg->reason));
-  } else if (msg->phase == rattle_msgs::Status::FAULT) {
-    Publish(coordinator_->OnGlobalPlanningFailed(t, msg->reason));
-  } else if (msg->phase == rattle_msgs::Status::TRACKING) {
-    Publish(coordinator_->OnGlobalPlanKept(t, msg->reason));  // replan failed, current plan kept
-  } else if (msg->phase == rattle_msgs::Status::IDLE) {
-    Publish(coordinator_->OnGlobalPlanningDone(t));  // "plan N (...)": finished
+  switch (msg->event) {
+    case Event::GLOBAL_PLANNING_STARTED:
+      Publish(coordinator_->OnGlobalPlanningStarted(t, msg->reason));
+      break;
+    case Event::GLOBAL_PLAN_READY:
+      Publish(coordinator_->OnGlobalPlanningDone(t));
+      break;
+    case Event::GLOBAL_PLAN_KEPT:
+    case Event::GLOBAL_PLAN_WAITING:  // holding (no plan fits the tube yet): the current plan stays
+      Publish(coordinator_->OnGlobalPlanKept(t, msg->reason));
+      break;
+    case Event::GLOBAL_PLANNING_FAILED:
+      Publish(coordinator_->OnGlobalPlanningFailed(t, msg->reason));
+      break;
+    case Event::LOCAL_PLANNING_FAILED:
+      Publish(coordinator_->OnLocalPlanningFailed(t, msg->reason));
+      break;
+    default:  // the others are reports (recorded), not the coordinator's inputs
+      break;
   }
 }
 

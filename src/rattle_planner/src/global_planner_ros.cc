@@ -9,9 +9,9 @@
 #include <cstring>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/planner_conversions.h"
+#include "rattle_ros/ros_params.h"
 
 namespace rattle_planner {
 
@@ -85,7 +85,7 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
 
   pub_plan_ = nh.advertise<rattle_msgs::Plan>(topics::kGlobalPlan, 2, true);
   pub_markers_ = nh.advertise<visualization_msgs::MarkerArray>(topics::kGlobalPlanMarkers, 2, true);
-  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
+  pub_events_ = nh.advertise<rattle_msgs::Event>(topics::kEvents, 20);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &GlobalPlannerRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_inertia_ = nh.subscribe(topics::kMobInertiaEst, 5, &GlobalPlannerRos::OnInertia, this);
   in_control_ = !settings_.wait_for_handover;
@@ -96,7 +96,6 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   if (settings_.follow_tube) sub_tube_ = nh.subscribe(topics::kTube, 5, &GlobalPlannerRos::OnTube, this);
   srv_replan_ = nh.advertiseService(topics::kReplanService, &GlobalPlannerRos::OnReplan, this);
   worker_ = std::thread(&GlobalPlannerRos::Worker, this);
-  PublishStatus(rattle_msgs::Status::IDLE, "waiting for gnc/ekf");
   lockstep_.Ready();
   return true;
 }
@@ -430,7 +429,7 @@ void GlobalPlannerRos::Worker() {
     lock.unlock();
 
     const std::string why = std::string(ReplanTriggerName(trigger)) + (detail.empty() ? "" : ": " + detail);
-    PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING, why);
+    PublishEvent(rattle_msgs::Event::GLOBAL_PLANNING_STARTED, why);
     // A plan that timed out is retried here, for every trigger, before any fault: meanwhile the robot
     // flies the current plan (or FSW's controller holds it before the first). A mass replan that failed
     // once kept the plan made for 10.5 kg for 10 s more after a 10 kg grasp (rattle faults' payload_10kg).
@@ -445,7 +444,7 @@ void GlobalPlannerRos::Worker() {
       std::snprintf(buf, sizeof(buf), "attempt %d failed (%s: %s); retry %d of %d (%s)", attempt,
                     GlobalPlanStatusName(failed.status), failed.reason.c_str(), attempt, settings_.retry.retries,
                     why.c_str());
-      PublishStatus(initial ? rattle_msgs::Status::GLOBAL_PLANNING : rattle_msgs::Status::REPLANNING, buf);
+      PublishEvent(rattle_msgs::Event::GLOBAL_PLANNING_STARTED, buf);
       ROS_WARN_STREAM("rattle_planner: " << buf);
     };
     int made = 0;
@@ -580,7 +579,7 @@ void GlobalPlannerRos::Worker() {
                     escape_failures_, kEscapeRetries, kEscapeRetryWait);
       last_result_ += buf;
       lock.unlock();
-      PublishStatus(rattle_msgs::Status::REPLANNING, last_result_);
+      PublishEvent(rattle_msgs::Event::GLOBAL_PLANNING_STARTED, last_result_);
       ROS_WARN_STREAM("rattle_planner: " << last_result_);
       lock.lock();
       completed_seq_ = serving;
@@ -592,7 +591,7 @@ void GlobalPlannerRos::Worker() {
     if (wait_for_tube && !keep) {
       // Hold (the controller holds the robot without a plan) until the tube shrinks, or the wait ends.
       lock.unlock();
-      PublishStatus(rattle_msgs::Status::TRACKING, last_result_);
+      PublishEvent(rattle_msgs::Event::GLOBAL_PLAN_WAITING, last_result_);
       ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: " << last_result_);
       lock.lock();
       completed_seq_ = serving;
@@ -609,14 +608,14 @@ void GlobalPlannerRos::Worker() {
       GlobalPlanMarkers(result.plan, result.tree_edges, static_cast<std::size_t>(settings_.max_tree_markers), stamp,
                         &markers);
       pub_markers_.publish(markers);
-      PublishStatus(rattle_msgs::Status::IDLE, last_result_);
+      PublishEvent(rattle_msgs::Event::GLOBAL_PLAN_READY, last_result_);
       ROS_INFO_STREAM("rattle_planner: " << last_result_);
       if (heartbeat_) heartbeat_->Clear(rattle::faults::kGlobalPlannerFailed);
     } else if (keep) {
-      PublishStatus(rattle_msgs::Status::TRACKING, "keeping plan " + std::to_string(id) + ": " + last_result_);
+      PublishEvent(rattle_msgs::Event::GLOBAL_PLAN_KEPT, "keeping plan " + std::to_string(id) + ": " + last_result_);
       ROS_WARN_STREAM("rattle_planner: keeping plan " << id << ": " << last_result_);
     } else {
-      PublishStatus(rattle_msgs::Status::FAULT, last_result_);
+      PublishEvent(rattle_msgs::Event::GLOBAL_PLANNING_FAILED, last_result_);
       ROS_ERROR_STREAM("rattle_planner: " << last_result_);
       if (heartbeat_) heartbeat_->Raise(rattle::faults::kGlobalPlannerFailed, last_result_);
     }
@@ -627,15 +626,14 @@ void GlobalPlannerRos::Worker() {
   }
 }
 
-void GlobalPlannerRos::PublishStatus(std::uint8_t phase, const std::string& reason) {
-  rattle_msgs::Status st;
-  st.header.stamp = ros::Time::now();
-  st.phase = phase;
-  st.node = kNodeName;
-  st.reason = reason;
-  st.global_replans = static_cast<std::uint32_t>(replans_.load());
-  st.faults = static_cast<std::uint32_t>(failures_.load());
-  pub_status_.publish(st);
+void GlobalPlannerRos::PublishEvent(std::uint8_t event, const std::string& reason) {
+  rattle_msgs::Event ev;
+  ev.header.stamp = ros::Time::now();
+  ev.event = event;
+  ev.source = kNodeName;
+  ev.reason = reason;
+  ev.global_replans = static_cast<std::uint32_t>(replans_.load());
+  pub_events_.publish(ev);
 }
 
 void GlobalPlannerRos::PublishDiagnostics() {

@@ -1,17 +1,17 @@
 #include "rattle_planner/local_planner_ros.h"
 
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/InfoWeights.h>
-#include <rattle_msgs/Status.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/ros_params.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/clearance_model.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/planner_conversions.h"
+#include "rattle_ros/ros_params.h"
 
 namespace rattle_planner {
 
@@ -59,7 +59,7 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   sigma_ = settings_.scenario.robot.sigma;
   pub_plan_ = nh.advertise<rattle_msgs::Plan>(topics::kLocalPlan, 2, true);
   pub_weights_ = nh.advertise<rattle_msgs::InfoWeights>(topics::kInfoWeights, 2, true);
-  pub_status_ = nh.advertise<rattle_msgs::Status>(topics::kStatus, 10, true);
+  pub_events_ = nh.advertise<rattle_msgs::Event>(topics::kEvents, 20);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 5, &LocalPlannerRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
   sub_param_ = nh.subscribe(topics::kParamEst, 5, &LocalPlannerRos::OnParamEst, this);
   sub_global_ = nh.subscribe(topics::kGlobalPlan, 2, &LocalPlannerRos::OnGlobalPlan, this);
@@ -69,7 +69,6 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   next_period_ = settings_.replan_period;
   if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
   worker_ = std::thread(&LocalPlannerRos::Worker, this);
-  PublishStatus(rattle_msgs::Status::IDLE, "waiting for a global plan");
   lockstep_.Ready();
   return true;
 }
@@ -400,8 +399,11 @@ void LocalPlannerRos::Worker() {
       last_result_ = buf;
       const std::string fault = fault_now ? FailureStreakReason() : std::string();
       lock.unlock();
-      PublishStatus(fault.empty() ? rattle_msgs::Status::REPLANNING : rattle_msgs::Status::FAULT,
-                    fault.empty() ? last_result_ : fault);
+      if (fault.empty()) {
+        PublishEvent(rattle_msgs::Event::LOCAL_PLAN_MISSED, last_result_);
+      } else {
+        PublishEvent(rattle_msgs::Event::LOCAL_PLANNING_FAILED, fault);
+      }
       lock.lock();
       continue;
     }
@@ -440,10 +442,11 @@ void LocalPlannerRos::Worker() {
     rattle_msgs::Plan msg;
     LocalPlanToMsg(result, settings_.planner.dt, stamp, id, &msg);
     pub_plan_.publish(msg);  // the fallback (braking, or the previous remainder) is flown in any case
-    PublishStatus(!fault.empty()    ? rattle_msgs::Status::FAULT
-                  : result.fallback ? rattle_msgs::Status::REPLANNING
-                                    : rattle_msgs::Status::TRACKING,
-                  fault.empty() ? last_result_ : fault);
+    if (!fault.empty()) {
+      PublishEvent(rattle_msgs::Event::LOCAL_PLANNING_FAILED, fault);
+    } else if (result.fallback) {
+      PublishEvent(rattle_msgs::Event::LOCAL_PLAN_FALLBACK, last_result_);
+    }
     lock.lock();
   }
 }
@@ -453,13 +456,13 @@ std::string LocalPlannerRos::FailureStreakReason() const {
          std::to_string(settings_.plan_retries) + " retries per period): " + last_result_;
 }
 
-void LocalPlannerRos::PublishStatus(std::uint8_t phase, const std::string& reason) {
-  rattle_msgs::Status st;
-  st.header.stamp = ros::Time::now();
-  st.phase = phase;
-  st.node = kNodeName;
-  st.reason = reason;
-  pub_status_.publish(st);
+void LocalPlannerRos::PublishEvent(std::uint8_t event, const std::string& reason) {
+  rattle_msgs::Event ev;
+  ev.header.stamp = ros::Time::now();
+  ev.event = event;
+  ev.source = kNodeName;
+  ev.reason = reason;
+  pub_events_.publish(ev);
 }
 
 void LocalPlannerRos::PublishDiagnostics() {

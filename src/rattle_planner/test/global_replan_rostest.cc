@@ -5,8 +5,8 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/Plan.h>
-#include <rattle_msgs/Status.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 
@@ -32,7 +32,7 @@ constexpr double kStartTolerance = 0.02;  // [m] plan start vs the true position
 std::mutex mutex;
 std::vector<rattle_msgs::Plan> plans;
 std::vector<ros::WallTime> plan_wall_times;
-std::vector<rattle_msgs::Status> statuses;
+std::vector<rattle_msgs::Event> events;
 std::deque<geometry_msgs::PoseStamped> truth;
 
 void OnPlan(const rattle_msgs::Plan::ConstPtr& msg) {
@@ -41,10 +41,10 @@ void OnPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   plan_wall_times.push_back(ros::WallTime::now());
 }
 
-void OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
-  if (msg->node != "global_planner") return;
+void OnEvent(const rattle_msgs::Event::ConstPtr& msg) {
+  if (msg->source != "global_planner") return;
   std::lock_guard<std::mutex> lock(mutex);
-  statuses.push_back(*msg);
+  events.push_back(*msg);
 }
 
 void OnTruth(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -101,7 +101,7 @@ TEST(GlobalPlannerRos, ReplansAroundANewObstacleFromTheCurrentState) {
   const rattle::Scenario s = rattle::LoadScenarioFile(scenario_path);
   ros::Publisher obstacles_pub = nh.advertise<rattle_msgs::EllipsoidArray>("test/obstacles", 1, true);
   ros::Subscriber plan_sub = nh.subscribe("rattle/global_plan", 10, OnPlan, ros::TransportHints().tcpNoDelay());
-  ros::Subscriber status_sub = nh.subscribe("rattle/status", 50, OnStatus);
+  ros::Subscriber event_sub = nh.subscribe("rattle/events", 50, OnEvent);
   ros::Subscriber truth_sub = nh.subscribe("loc/truth/pose", 200, OnTruth);
   std::vector<rattle::Ellipsoid> obstacles = s.obstacles;
   obstacles_pub.publish(ObstacleMsg(obstacles, 1));
@@ -170,11 +170,12 @@ TEST(GlobalPlannerRos, ReplansAroundANewObstacleFromTheCurrentState) {
   bool saw_replanning = false;
   {
     std::lock_guard<std::mutex> lock(mutex);
-    for (const auto& st : statuses) {
-      saw_replanning |= st.phase == rattle_msgs::Status::REPLANNING && st.reason.find("astronaut") != std::string::npos;
+    for (const auto& ev : events) {
+      saw_replanning |=
+          ev.event == rattle_msgs::Event::GLOBAL_PLANNING_STARTED && ev.reason.find("astronaut") != std::string::npos;
     }
   }
-  EXPECT_TRUE(saw_replanning) << "no REPLANNING status naming the obstacle";
+  EXPECT_TRUE(saw_replanning) << "no GLOBAL_PLANNING_STARTED event naming the obstacle";
 
   // 4. The service replans on request.
   std_srvs::Trigger srv;
@@ -204,21 +205,21 @@ TEST(GlobalPlannerRos, ReplansAroundANewObstacleFromTheCurrentState) {
   engulf.center = TruthAt(ros::Time::now());
   engulf.semi_axes = Eigen::Vector3d::Constant(0.05);
   obstacles.push_back(engulf);
-  const std::size_t n_status = statuses.size();
+  const std::size_t n_events = events.size();
   obstacles_pub.publish(ObstacleMsg(obstacles, 4));
   ASSERT_TRUE(WaitFor(
       [&] {
-        for (std::size_t i = n_status; i < statuses.size(); ++i) {
-          if (statuses[i].phase == rattle_msgs::Status::FAULT) return true;
+        for (std::size_t i = n_events; i < events.size(); ++i) {
+          if (events[i].event == rattle_msgs::Event::GLOBAL_PLANNING_FAILED) return true;
         }
         return false;
       },
       5.0))
-      << "no FAULT status";
+      << "no GLOBAL_PLANNING_FAILED event";
   std::lock_guard<std::mutex> lock(mutex);
   std::string fault;
-  for (std::size_t i = n_status; i < statuses.size(); ++i) {
-    if (statuses[i].phase == rattle_msgs::Status::FAULT) fault = statuses[i].reason;
+  for (std::size_t i = n_events; i < events.size(); ++i) {
+    if (events[i].event == rattle_msgs::Event::GLOBAL_PLANNING_FAILED) fault = events[i].reason;
   }
   std::printf("fault: %s\n", fault.c_str());
   EXPECT_NE(fault.find("start in collision"), std::string::npos) << fault;

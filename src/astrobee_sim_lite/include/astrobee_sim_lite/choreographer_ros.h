@@ -23,7 +23,7 @@
 
 #include "rattle_core/flight_modes.h"
 #include "rattle_core/rigid_body_model.h"
-#include "rattle_core/shared_publisher.h"
+#include "rattle_ros/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 

@@ -21,8 +21,8 @@
 #include <string>
 
 #include "astrobee_sim_lite/hold_controller.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace astrobee_sim_lite {
 

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "rattle_core/fam_model.h"
-#include "rattle_core/shared_publisher.h"
+#include "rattle_ros/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 

@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "astrobee_sim_lite/simulator.h"
-#include "rattle_core/shared_publisher.h"
+#include "rattle_ros/shared_publisher.h"
 
 namespace astrobee_sim_lite {
 
@@ -153,7 +153,7 @@ class SimRos {
   std::uint64_t nan_outputs_suppressed_ = 0;
   std::atomic<std::uint64_t> malformed_pmc_commands_{0};  // counted by the subscriber, read by the loop
 
-  // Every navigation update's messages through shared pointers (rattle_core/shared_publisher.h).
+  // Every navigation update's messages through shared pointers (rattle_ros/shared_publisher.h).
   rattle::SharedPublisher<ff_msgs::EkfState> pub_ekf_;
   rattle::SharedPublisher<geometry_msgs::PoseStamped> pub_pose_;
   rattle::SharedPublisher<geometry_msgs::TwistStamped> pub_twist_;

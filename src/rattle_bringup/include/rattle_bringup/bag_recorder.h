@@ -12,7 +12,7 @@
 // A topic is given as "TOPIC" or "TOPIC TYPE". Without a type it is subscribed as bytes (ShapeShifter), which
 // suits a recorder in a process of its own. With a type (one of TypedRecordings()), and `typed` set, it is
 // subscribed as that type: a recorder inside the publishers' manager then gets the publisher's shared
-// pointer (rattle_core/shared_publisher.h) instead of making roscpp serialise every message for it and
+// pointer (rattle_ros/shared_publisher.h) instead of making roscpp serialise every message for it and
 // hand it over through its poll thread, a hop that cost a deterministic run about a third of its loop.
 #include <ros/ros.h>
 #include <topic_tools/shape_shifter.h>

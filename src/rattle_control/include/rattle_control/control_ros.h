@@ -3,21 +3,23 @@
 // bridge's rattle/fsw/handover in; while RATTLE is in control, gnc/ctl/command (ff_msgs/FamCommand,
 // fields as FSW's GNC ICD) and gnc/ctl/traj (ff_msgs/ControlState, the reference tracked, as FSW's
 // controller publishes it) on every gnc/ekf update (62.5 Hz, as Astrobee's GNC runs), with a timer as
-// watchdog when updates stop; rattle/tube on every redesign, diagnostics and rattle/status (on mode
-// changes). A stale state while commanding is raised as CONTROL_STARVED in the heartbeat.
+// watchdog when updates stop; rattle/tube on every redesign, diagnostics and rattle/events (mode changes,
+// tube excursions); the coordinator's STOPPING on rattle/status brakes to rest. A stale state while
+// commanding is raised as CONTROL_STARVED in the heartbeat.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/ControlState.h>
 #include <ff_msgs/EkfState.h>
 #include <ff_msgs/FamCommand.h>
 #include <geometry_msgs/InertiaStamped.h>
-#include <rattle_core/ros_diagnostics.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <rattle_msgs/TubeState.h>
+#include <rattle_ros/ros_diagnostics.h>
 #include <ros/ros.h>
 
 #include <condition_variable>
@@ -27,10 +29,10 @@
 #include <thread>
 
 #include "rattle_control/controller.h"
-#include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_control {
 
@@ -101,7 +103,7 @@ class ControlRos {
   rattle::SharedPublisher<ff_msgs::ControlState> pub_traj_;
   rattle::SharedPublisher<rattle_msgs::TubeState> pub_tube_state_;
   rattle::SharedPublisher<rattle_msgs::Tube> pub_tube_;
-  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  rattle::SharedPublisher<rattle_msgs::Event> pub_events_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_plan_, sub_inertia_, sub_param_, sub_handover_, sub_status_;
   ros::Timer timer_;

@@ -9,7 +9,7 @@
 namespace rattle {
 namespace faults {
 
-// INITIALIZATION_FAILED, raised by a nodelet (rattle_core/nodelet_host.h) when it cannot start: a
+// INITIALIZATION_FAILED, raised by a nodelet (rattle_ros/nodelet_host.h) when it cannot start: a
 // configuration error (the message names it). One id per node: FSW's sys_monitor keeps the first entry of
 // an id (management/sys_monitor/src/sys_monitor.cc, all_faults_.emplace), so a shared id would be reported
 // against the wrong node.

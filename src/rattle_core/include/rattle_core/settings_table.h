@@ -1,7 +1,7 @@
 #pragma once
 // One table of settings keys per component, bound to the fields of its settings struct. The same
 // table reads a YAML file, a scenario block or a node's ROS parameter tree (converted to YAML by
-// rattle_core/ros_params.h): unknown keys and wrong types are errors naming the key path, and
+// rattle_ros/ros_params.h): unknown keys and wrong types are errors naming the key path, and
 // Validate() checks every field's range on the values in force. The struct's in-class
 // initialisers are the defaults; the table only knows keys, types and ranges.
 

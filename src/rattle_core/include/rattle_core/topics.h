@@ -49,7 +49,8 @@ constexpr char kLocalPlan[] = "rattle/local_plan";      // rattle_msgs/Plan
 constexpr char kInfoWeights[] = "rattle/info_weights";  // rattle_msgs/InfoWeights
 constexpr char kTube[] = "rattle/tube";                 // rattle_msgs/Tube
 constexpr char kTubeState[] = "rattle/tube_state";      // rattle_msgs/TubeState (every control tick)
-constexpr char kStatus[] = "rattle/status";             // rattle_msgs/Status
+constexpr char kStatus[] = "rattle/status";             // rattle_msgs/Status: the coordinator's phase (latched)
+constexpr char kEvents[] = "rattle/events";             // rattle_msgs/Event: the planners' and controller's
 constexpr char kDiagnostics[] =
     "/diagnostics";                    // diagnostic_msgs/DiagnosticArray: global, as FSW (ff_names.h TOPIC_DIAGNOSTICS)
 constexpr char kSimAck[] = "sim/ack";  // + "/" + component: rattle_msgs/SimAck, latched (deterministic mode)

@@ -9,20 +9,20 @@
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
-#include <rattle_core/ros_diagnostics.h>
 #include <rattle_msgs/ComEstimate.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/ThrustCalibration.h>
+#include <rattle_ros/ros_diagnostics.h>
 #include <ros/ros.h>
 
 #include <memory>
 #include <mutex>
 #include <string>
 
-#include "rattle_core/heartbeat.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_estimator/param_estimator.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_estimator {
 

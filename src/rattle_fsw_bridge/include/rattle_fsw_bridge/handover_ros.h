@@ -29,12 +29,12 @@
 #include <string>
 #include <vector>
 
-#include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_fsw_bridge/handover.h"
 #include "rattle_fsw_bridge/service_caller.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_fsw_bridge {
 

@@ -18,11 +18,11 @@
 #include <mutex>
 #include <string>
 
-#include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_fsw_bridge {
 

@@ -1,11 +1,12 @@
 #pragma once
 // ROS layer of the coordinator: feeds the state machine from gnc/ekf, rattle/global_plan,
-// rattle/local_plan and the global planner's rattle/status, checks time limits on a 1 Hz sim-time
+// rattle/local_plan and the planners' rattle/events, checks time limits on a 1 Hz sim-time
 // timer, and publishes its phase on rattle/status (node "coordinator", latched, on every change)
 // and diagnostics.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/Plan.h>
 #include <rattle_msgs/Status.h>
@@ -15,11 +16,11 @@
 #include <mutex>
 #include <string>
 
-#include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/coordinator.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_planner {
 
@@ -37,7 +38,7 @@ class CoordinatorRos {
   void OnEkf(const ff_msgs::EkfState::ConstPtr& msg);
   void OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg);
   void OnLocalPlan(const rattle_msgs::Plan::ConstPtr& msg);
-  void OnStatus(const rattle_msgs::Status::ConstPtr& msg);
+  void OnEvent(const rattle_msgs::Event::ConstPtr& msg);
   void OnHandover(const rattle_msgs::Handover::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
   // The 1 Hz checks (timer, or deterministic mode's gnc/ekf); under mutex_. True once it asked ROS to shut down.
@@ -63,7 +64,7 @@ class CoordinatorRos {
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
   ros::Publisher pub_diag_;
-  ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_status_, sub_handover_;
+  ros::Subscriber sub_ekf_, sub_global_, sub_local_, sub_events_, sub_handover_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
   // Deterministic mode: the gnc/ekf stamps are the clock, the 1 Hz checks run on them, and the hand-over

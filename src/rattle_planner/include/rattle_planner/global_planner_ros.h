@@ -3,15 +3,16 @@
 // and obstacle set (rattle/obstacles), and plans on a worker thread so no callback ever blocks:
 // the first plan once a state arrives, then replans from the current state when an obstacle change
 // blocks the rest of the plan, when the mass estimate moves past the threshold, or on the
-// rattle/replan service. Publishes rattle/global_plan (latched), markers, rattle/status, diagnostics.
+// rattle/replan service. Publishes rattle/global_plan (latched), markers, rattle/events (planning started, plan ready,
+// kept, waiting, failed), diagnostics.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
 #include <geometry_msgs/InertiaStamped.h>
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/Handover.h>
 #include <rattle_msgs/Plan.h>
-#include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -25,15 +26,15 @@
 #include <thread>
 #include <vector>
 
-#include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/clearance_model.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_planner {
 
@@ -56,7 +57,7 @@ class GlobalPlannerRos {
   bool OnReplan(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void Request(ReplanTrigger trigger, const std::string& detail);  // caller holds mutex_
   void Worker();
-  void PublishStatus(std::uint8_t phase, const std::string& reason);
+  void PublishEvent(std::uint8_t event, const std::string& reason);
   void PublishDiagnostics();
 
   GlobalPlannerNodeSettings settings_;
@@ -84,7 +85,7 @@ class GlobalPlannerRos {
   ros::Time plan_stamp_;
   std::uint32_t plan_id_ = 0;
   std::uint64_t attempts_ = 0;
-  std::atomic<std::uint64_t> failures_{0}, replans_{0};  // also read by PublishStatus without the lock
+  std::atomic<std::uint64_t> failures_{0}, replans_{0};  // also read by PublishEvent without the lock
   std::uint64_t retries_ = 0;                            // attempts beyond the first, over all plans (under the lock)
   std::uint64_t request_seq_ = 0;                        // requests made
   std::uint64_t completed_seq_ = 0;                      // requests answered by a finished attempt
@@ -100,7 +101,7 @@ class GlobalPlannerRos {
   rattle::Heartbeat* heartbeat_ = nullptr;  // the nodelet host's (FSW fault reporting)
   rattle::SharedPublisher<rattle_msgs::Plan> pub_plan_;
   rattle::SharedPublisher<visualization_msgs::MarkerArray> pub_markers_;
-  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  rattle::SharedPublisher<rattle_msgs::Event> pub_events_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_, sub_tube_;
   // Deterministic mode: plans while answering the gnc/ekf that triggered it (answered once the plan and

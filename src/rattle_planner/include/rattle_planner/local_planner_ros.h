@@ -4,15 +4,15 @@
 // every replan period T_l (sim time), and at once when a new global plan arrives, it sets Gamma by
 // COVARWEIGHT from the current sigma (zero when not information-aware), solves on a worker thread
 // from the latest state, warm-started from the previous plan, and publishes rattle/local_plan,
-// rattle/info_weights, rattle/status (node local_planner) and diagnostics.
+// rattle/info_weights, rattle/events (a plan missed, a fallback flown, planning failed) and diagnostics.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ff_msgs/EkfState.h>
 #include <rattle_msgs/EllipsoidArray.h>
+#include <rattle_msgs/Event.h>
 #include <rattle_msgs/InfoWeights.h>
 #include <rattle_msgs/ParamEstimate.h>
 #include <rattle_msgs/Plan.h>
-#include <rattle_msgs/Status.h>
 #include <rattle_msgs/Tube.h>
 #include <ros/ros.h>
 
@@ -24,16 +24,16 @@
 #include <thread>
 #include <vector>
 
-#include "rattle_core/heartbeat.h"
 #include "rattle_core/lagged_input.h"
-#include "rattle_core/ros_diagnostics.h"
-#include "rattle_core/shared_publisher.h"
-#include "rattle_core/sim_lockstep.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
+#include "rattle_ros/heartbeat.h"
+#include "rattle_ros/ros_diagnostics.h"
+#include "rattle_ros/shared_publisher.h"
+#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_planner {
 
@@ -54,7 +54,7 @@ class LocalPlannerRos {
   void OnTube(const rattle_msgs::Tube::ConstPtr& msg);
   void OnTimer(const ros::TimerEvent&);
   void Worker();
-  void PublishStatus(std::uint8_t phase, const std::string& reason);
+  void PublishEvent(std::uint8_t event, const std::string& reason);
   void PublishDiagnostics();
 
   LocalPlannerNodeSettings settings_;
@@ -118,7 +118,7 @@ class LocalPlannerRos {
   bool faulted_ = false;  // FAULT reported for the current streak
   rattle::SharedPublisher<rattle_msgs::Plan> pub_plan_;
   rattle::SharedPublisher<rattle_msgs::InfoWeights> pub_weights_;
-  rattle::SharedPublisher<rattle_msgs::Status> pub_status_;
+  rattle::SharedPublisher<rattle_msgs::Event> pub_events_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_param_, sub_global_, sub_obstacles_, sub_tube_;
   ros::Timer timer_;

@@ -2,7 +2,7 @@
 `python3 -m rattle_tools.bag_compare A.bag B.bag`.
 
 What carries wall-clock figures is left out: the topics /diagnostics (solve times, rates), /rosout, the
-status and heartbeat topics (their texts quote solve times in ms) and the plan markers; and the fields
+status, events and heartbeat topics (their texts quote solve times in ms) and the plan markers; and the fields
 Plan.solve_time and Tube.compute_time (set to 0 before comparing), and Header.seq (what the transport
 counted). Everything else is compared byte for byte as serialized; with `rel_tol` (`--rel-tol X`), two
 messages that differ are equal when every number in them is within X of the other, relative to the larger
@@ -20,6 +20,7 @@ WALL_TIME_TOPICS = (
     "/rosout",
     "/rosout_agg",
     topics.STATUS,
+    topics.EVENTS,
     "/heartbeat",
     topics.GLOBAL_PLAN_MARKERS,
 )

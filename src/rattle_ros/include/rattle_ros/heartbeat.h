@@ -1,5 +1,5 @@
 #pragma once
-// A node's ff_msgs/Heartbeat, as FSW's ff_util::FreeFlyerNodelet sends it (library rattle_core_ros):
+// A node's ff_msgs/Heartbeat, as FSW's ff_util::FreeFlyerNodelet sends it (library rattle_ros):
 // on `heartbeat` at 1 Hz of wall time (FSW's sys_monitor times heartbeats out after 1.1 s), with the
 // node's name, the nodelet manager it runs in, and the faults it currently has. A raised fault is
 // published at once, as FSW does, and again with every heartbeat until cleared. The first heartbeat goes

@@ -1,5 +1,5 @@
 #pragma once
-// The ROS side of the settings pipeline (library rattle_core_ros): a node's private parameter tree
+// The ROS side of the settings pipeline (library rattle_ros): a node's private parameter tree
 // as a YAML mapping, so the same SettingsTable that reads config files reads the parameter server.
 // Strings stay strings (tagged as quoted: "5" is not a number), XmlRpc ints are integers, doubles
 // keep 17 digits.

@@ -1,5 +1,5 @@
 #pragma once
-// A component's side of deterministic mode (library rattle_core_ros). The launch files set the parameter
+// A component's side of deterministic mode (library rattle_ros). The launch files set the parameter
 // `sim_deterministic` in the robot's namespace; then the component answers every navigation update on
 // sim/ack (rattle_msgs/SimAck) once it has done everything it does for it, decides only on navigation
 // updates (their stamps are its clock, not ros::Time::now()), and takes other components' inputs through
@@ -13,7 +13,7 @@
 #include <mutex>
 #include <string>
 
-#include "rattle_core/shared_publisher.h"
+#include "rattle_ros/shared_publisher.h"
 
 namespace rattle {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Publishing through a shared pointer without an allocation per message (library rattle_core_ros).
+// Publishing through a shared pointer without an allocation per message (library rattle_ros).
 //
 // roscpp hands a message published by reference (ros::Publisher::publish(const M&)) to every subscriber as
 // bytes: it serialises the message, queues it for its poll thread (a pipe write to wake that thread), and

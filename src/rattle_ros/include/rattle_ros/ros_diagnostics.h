@@ -1,5 +1,5 @@
 #pragma once
-// Filling diagnostic_msgs the same way in every RATTLE node (library rattle_core_ros, header-only).
+// Filling diagnostic_msgs the same way in every RATTLE node (library rattle_ros, header-only).
 
 #include <diagnostic_msgs/DiagnosticStatus.h>
 #include <diagnostic_msgs/KeyValue.h>

@@ -1,6 +1,6 @@
 #pragma once
-// The nodelet of every RATTLE node (library rattle_core_ros, header-only): it starts the node's FSW
-// heartbeat (rattle_core/heartbeat.h, named after the nodelet), builds the node's ROS class, hands it
+// The nodelet of every RATTLE node (library rattle_ros, header-only): it starts the node's FSW
+// heartbeat (rattle_ros/heartbeat.h, named after the nodelet), builds the node's ROS class, hands it
 // the heartbeat when the class has AttachHeartbeat(Heartbeat*), calls Initialize(nh, pnh, &error) at
 // load and Start() when the class has one. A configuration error is logged as FATAL naming the
 // problem and raised as INITIALIZATION_FAILED in the heartbeat (the node itself keeps reporting it on
@@ -17,7 +17,7 @@
 #include <utility>
 
 #include "rattle_core/fault_table.h"
-#include "rattle_core/heartbeat.h"
+#include "rattle_ros/heartbeat.h"
 
 namespace rattle {
 

@@ -1,4 +1,4 @@
-#include "rattle_core/sim_lockstep.h"
+#include "rattle_ros/sim_lockstep.h"
 
 #include <rattle_msgs/SimAck.h>
 

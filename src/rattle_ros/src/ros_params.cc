@@ -1,4 +1,4 @@
-#include "rattle_core/ros_params.h"
+#include "rattle_ros/ros_params.h"
 
 #include <xmlrpcpp/XmlRpcValue.h>
 

@@ -1,4 +1,4 @@
-#include "rattle_core/heartbeat.h"
+#include "rattle_ros/heartbeat.h"
 
 #include <algorithm>
 
