@@ -13,7 +13,7 @@ catkin_package(
   DEPENDS YAML_CPP
 )
 
-add_library(rattle_ros src/ros_params.cc src/heartbeat.cc src/sim_lockstep.cc)
+add_library(rattle_ros src/ros_params.cc src/heartbeat.cc src/deterministic_mode.cc)
 target_include_directories(rattle_ros PUBLIC include)
 target_include_directories(rattle_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(rattle_ros PUBLIC ${catkin_LIBRARIES} yaml-cpp)

@@ -47,7 +47,7 @@ bool CtlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string* er
   // Deterministic mode: ready once the choreographer's latched flight mode and inertia are in (the sim
   // must not start before: the first hold would depend on when they arrived). Before the subscriptions:
   // their callbacks may run before Initialize returns.
-  lockstep_.Start(nh, "ctl", false);
+  deterministic_.Start(nh, "ctl", false);
   sub_ekf_ = nh.subscribe(topics::kGncEkf, 1, &CtlRos::EkfCallback, this, ros::TransportHints().tcpNoDelay());
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 1, &CtlRos::FlightModeCallback, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &CtlRos::InertiaCallback, this);
@@ -99,7 +99,7 @@ void CtlRos::FlightModeCallback(const ff_msgs::FlightMode::ConstPtr& msg) {
   }
   if (!Active()) hold_.Release();
   heard_mode_ = true;
-  if (heard_inertia_) lockstep_.Ready();
+  if (heard_inertia_) deterministic_.Ready();
 }
 
 void CtlRos::InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
@@ -114,7 +114,7 @@ void CtlRos::InertiaCallback(const geometry_msgs::InertiaStamped::ConstPtr& msg)
   inertia_.mass = i.m;
   inertia_.inertia = diag;
   heard_inertia_ = true;
-  if (heard_mode_) lockstep_.Ready();
+  if (heard_mode_) deterministic_.Ready();
 }
 
 void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
@@ -124,7 +124,7 @@ void CtlRos::EkfCallback(const ff_msgs::EkfState::ConstPtr& msg) {
   now.orientation << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z, msg->pose.orientation.w;
   now.omega = Vector3FromMsg(msg->omega);
   const bool commanded = Answer(*msg, now);
-  lockstep_.Ack(msg->header.stamp, commanded ? 1 : 0);
+  deterministic_.Ack(msg->header.stamp, commanded ? 1 : 0);
 }
 
 bool CtlRos::Answer(const ff_msgs::EkfState& ekf, const NavState& now) {

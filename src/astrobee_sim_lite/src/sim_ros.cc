@@ -9,9 +9,9 @@
 #include "rattle_core/flight_modes.h"
 #include "rattle_core/settings_table.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/ros_diagnostics.h"
 #include "rattle_ros/ros_params.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace astrobee_sim_lite {
 
@@ -216,7 +216,7 @@ void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
     auto link =
         std::find_if(chain_.begin(), chain_.end(), [&](const LinkAnswer& l) { return l.name == msg->component; });
     if (link != chain_.end()) {
-      link->answered.Add(stamp, static_cast<int>(msg->commands));
+      link->answered.Add(stamp, static_cast<int>(msg->published));
       command_arrived_.notify_all();
       return;
     }
@@ -225,10 +225,10 @@ void SimRos::AckCallback(const rattle_msgs::SimAck::ConstPtr& msg) {
       ++unknown_answers_;
       return;
     }
-    if (msg->commands == rattle_msgs::SimAck::READY) {  // ready: before any gnc/ekf (stamps are >= 0)
+    if (msg->kind == rattle_msgs::SimAck::READY) {  // before any gnc/ekf
       if (it->second.stamp < -1.0) it->second = Answer{-0.5, 0, it->second.ready_only};
     } else if (msg->header.stamp.toSec() > it->second.stamp) {
-      it->second = Answer{msg->header.stamp.toSec(), msg->commands, it->second.ready_only};
+      it->second = Answer{msg->header.stamp.toSec(), msg->published, it->second.ready_only};
     }
   }
   command_arrived_.notify_all();
@@ -261,7 +261,7 @@ bool SimRos::AwaitAnswers(double nav_stamp, std::unique_lock<std::mutex>* lock) 
     for (const auto& a : answers_) {
       if (a.second.ready_only) continue;
       if (a.second.stamp < nav_stamp - 1e-9) return false;
-      commanded = commanded || a.second.commands > 0;
+      commanded = commanded || a.second.published > 0;
     }
     return true;
   });

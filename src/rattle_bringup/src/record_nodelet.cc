@@ -22,8 +22,8 @@
 
 #include "rattle_bringup/bag_recorder.h"
 #include "rattle_core/settings_table.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/ros_params.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_bringup {
 
@@ -60,7 +60,7 @@ class RecorderNodelet : public nodelet::Nodelet {
       ros::requestShutdown();
       return;
     }
-    lockstep_.Start(ros::NodeHandle(robot_ns), "record");  // subscribed: ready
+    deterministic_.Start(ros::NodeHandle(robot_ns), "record");  // subscribed: ready
     // The bag is closed as soon as ROS shuts down, not when the manager gets round to unloading this
     // nodelet (after the others: a nodelet slow to go would leave no bag).
     watcher_ = std::thread([this] {
@@ -89,7 +89,7 @@ class RecorderNodelet : public nodelet::Nodelet {
   std::mutex close_mutex_;
   bool closed_ = false;
   std::thread watcher_;
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
 };
 
 }  // namespace rattle_bringup

@@ -97,7 +97,7 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   }
   designer_ = std::thread(&ControlRos::Designer, this);
 
-  lockstep_.Start(nh, "control", false);  // before the subscriptions (their callbacks may run at once)
+  deterministic_.Start(nh, "control", false);  // before the subscriptions (their callbacks may run at once)
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
   pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
@@ -113,9 +113,9 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   rate_ = rate;
   tick_ms_.set_period_ms(1e3 / rate);
   // The watchdog steps without navigation updates; in deterministic mode the simulator waits for them.
-  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
+  if (!deterministic_.on()) timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControlRos::Tick, this);
   PublishTube();
-  lockstep_.Ready();
+  deterministic_.Ready();
   return true;
 }
 
@@ -142,7 +142,7 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   // time, the wrench the bridge reconstructs started 16 ms early for the estimator (a false model
   // change, 7 % inertia error); stamped with ros::Time::now() alone, the node's clock (updated every
   // 4 ms sim step, with lag) gave 20 % of the commands the same stamp as the one before.
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     // Deterministic: what arrived from the estimator and the bridge takes effect at the update due, and the
     // command acts from the stamp + latency exactly (this node's clock may lag the simulator's).
     const double t = state_time_;
@@ -155,10 +155,10 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     Step(acts);
     lock.lock();
     const int commands = in_control_ ? 1 : 0;
-    lockstep_.set_late_inputs(mass_inputs_.late() + inertia_inputs_.late() + handover_inputs_.late() +
-                              stop_inputs_.late());
+    deterministic_.set_late_inputs(mass_inputs_.late() + inertia_inputs_.late() + handover_inputs_.late() +
+                                   stop_inputs_.late());
     lock.unlock();
-    lockstep_.Ack(msg->header.stamp, commands);
+    deterministic_.Ack(msg->header.stamp, commands);
     return;
   }
   const ros::Time acts = std::max(ros::Time::now(), msg->header.stamp + ros::Duration(state_latency_));
@@ -183,7 +183,7 @@ void ControlRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const Eigen::Vector3d inertia(msg->inertia.ixx, msg->inertia.iyy, msg->inertia.izz);
   if (!std::isfinite(msg->inertia.m) || !(msg->inertia.m > 0.0) || !rattle::InertiaFeasible(inertia)) return;
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     inertia_inputs_.Push(msg->header.stamp.toSec(), InertiaInput{msg->inertia.m, inertia});
     return;
   }
@@ -201,7 +201,7 @@ void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
   if (!std::isfinite(msg->sigma[0]) || msg->sigma[0] < 0.0 || !std::isfinite(msg->theta[0]) || !(msg->theta[0] > 0)) {
     return;
   }
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     mass_inputs_.Push(msg->header.stamp.toSec(), MassInput{msg->theta[0], msg->sigma[0]});
     return;
   }
@@ -216,7 +216,7 @@ void ControlRos::ApplyMass(double mass, double sigma) {
 
 void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     handover_inputs_.Push(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
     return;
   }
@@ -228,7 +228,7 @@ void ControlRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (controller_->stopping()) return;
   ROS_WARN_STREAM("rattle_control: braking to rest: " << msg->reason);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     stop_inputs_.Push(msg->header.stamp.toSec(), true);
     return;
   }
@@ -260,7 +260,7 @@ ControlRos::~ControlRos() {
 
 void ControlRos::Redesign() {
   if (!controller_->WantsRedesign(mass_, mass_sigma_)) return;
-  if (lockstep_.on()) {  // deterministic: the tube in force does not depend on the designer's speed
+  if (deterministic_.on()) {  // deterministic: the tube in force does not depend on the designer's speed
     Design(mass_, mass_sigma_);
     return;
   }
@@ -407,7 +407,7 @@ constexpr int kTubeDirections = 32;
 void ControlRos::PublishTube() {
   const Tube& t = controller_->tube();
   rattle_msgs::Tube msg;
-  msg.header.stamp = lockstep_.on() ? ros::Time(std::max(0.0, state_time_)) : ros::Time::now();
+  msg.header.stamp = deterministic_.on() ? ros::Time(std::max(0.0, state_time_)) : ros::Time::now();
   msg.header.frame_id = topics::kFrameWorld;
   msg.mass = t.mass;
   msg.sigma_mass = t.mass_sigma;

@@ -42,7 +42,8 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   publish_period_ = 1.0 / rate;
   const double period = settings.period;
   process_ms_.set_period_ms(1e3 * period);
-  lockstep_.Start(nh, "estimator", false, kWrenchLink);  // before the subscriptions (their callbacks may run at once)
+  deterministic_.Start(nh, "estimator", false,
+                       kWrenchLink);  // before the subscriptions (their callbacks may run at once)
   // Every estimate is a record (the summary, the bag, a replay compare them one by one): a queue deep enough that
   // a slow subscriber (a replay played at 20x, a busy machine) loses none. A queue of 10 lost 114 of 3365 in CI.
   pub_estimate_ = nh.advertise<rattle_msgs::ParamEstimate>(topics::kParamEst, 1000);
@@ -53,7 +54,7 @@ bool EstimatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::stri
   sub_wrench_ =
       nh.subscribe(topics::kAppliedWrench, 4000, &EstimatorRos::OnWrench, this, ros::TransportHints().tcpNoDelay());
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 5, &EstimatorRos::OnInertia, this);
-  lockstep_.Ready();
+  deterministic_.Ready();
   const auto& s = est_->settings();
   ROS_INFO_STREAM("rattle_estimator: prior theta [" << s.prior_theta.transpose() << "], sigma ["
                                                     << s.prior_sigma.transpose() << "], publishing at " << rate
@@ -71,7 +72,7 @@ void EstimatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
       ProcessAndPublish();
     }
   }
-  lockstep_.Ack(msg->header.stamp);
+  deterministic_.Ack(msg->header.stamp);
 }
 
 void EstimatorRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
@@ -111,7 +112,7 @@ void EstimatorRos::OnWrench(const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   }
   // Deterministic mode: the estimate the wrench completed is out before the simulator steps on (the last
   // link of its ~deterministic_chain: nozzles, inverse FAM, here).
-  lockstep_.AnswerLink(msg->header.stamp);
+  deterministic_.AnswerLink(msg->header.stamp);
 }
 
 void EstimatorRos::ProcessAndPublish() {

@@ -40,8 +40,8 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   // Deterministic mode: ready once FSW's latched flight mode and inertia and RATTLE's controller's first
   // heartbeat are in (sent on a wall-clock timer: the hand-over would otherwise start when it happened to
   // arrive). Before the subscriptions: their callbacks may run before Initialize returns.
-  lockstep_.Start(nh, "handover", false);
-  if (lockstep_.on()) {  // first: subscribed before it can be ready
+  deterministic_.Start(nh, "handover", false);
+  if (deterministic_.on()) {  // first: subscribed before it can be ready
     sub_ekf_ = nh.subscribe(topics::kGncEkf, 100, &HandoverRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
     sub_ack_ = nh.subscribe(std::string(topics::kSimAck) + "/" + fsw_controller_, 100, &HandoverRos::OnSimAck, this,
                             ros::TransportHints().tcpNoDelay());
@@ -56,7 +56,7 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   sub_command_ =
       nh.subscribe(topics::kGncCtlCommand, 20, &HandoverRos::OnCommand, this, ros::TransportHints().tcpNoDelay());
   sub_status_ = nh.subscribe(topics::kStatus, 20, &HandoverRos::OnStatus, this);
-  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0 / rate), &HandoverRos::OnTimer, this);
+  if (!deterministic_.on()) timer_ = nh.createTimer(ros::Duration(1.0 / rate), &HandoverRos::OnTimer, this);
   diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &HandoverRos::PublishDiagnostics, this);
   std::lock_guard<std::mutex> lock(mutex_);
   PublishIfChanged();
@@ -78,7 +78,7 @@ HandoverRos::~HandoverRos() {
 
 void HandoverRos::MarkHeard(Heard input) {
   heard_ |= input;
-  if (heard_ == kAll) lockstep_.Ready();
+  if (heard_ == kAll) deterministic_.Ready();
 }
 
 void HandoverRos::OnFlightMode(const ff_msgs::FlightMode::ConstPtr& msg) {
@@ -171,7 +171,7 @@ void HandoverRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   if (msg->node != coordinator_) return;
   if (msg->phase != rattle_msgs::Status::DONE && msg->phase != rattle_msgs::Status::FAULT) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {  // takes effect at the gnc/ekf after the one the coordinator answered with it
+  if (deterministic_.on()) {  // takes effect at the gnc/ekf after the one the coordinator answered with it
     finished_.Push(msg->header.stamp.toSec(), Finished{msg->phase == rattle_msgs::Status::FAULT, msg->reason});
     return;
   }
@@ -179,7 +179,7 @@ void HandoverRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   PublishIfChanged();
 }
 
-double HandoverRos::Now() const { return lockstep_.on() ? tick_.toSec() : ros::Time::now().toSec(); }
+double HandoverRos::Now() const { return deterministic_.on() ? tick_.toSec() : ros::Time::now().toSec(); }
 
 void HandoverRos::OnTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -196,12 +196,12 @@ void HandoverRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     handover_->OnRattleFinished(t, f.fault, f.reason);
     PublishIfChanged();
   });
-  lockstep_.set_late_inputs(finished_.late());
+  deterministic_.set_late_inputs(finished_.late());
   if (Step(t)) {
     ack_owed_ = true;  // answered with the call's result (OnCallResult)
     return;
   }
-  lockstep_.Ack(tick_);
+  deterministic_.Ack(tick_);
 }
 
 bool HandoverRos::Step(double t) {
@@ -222,7 +222,7 @@ bool HandoverRos::Step(double t) {
 }
 
 bool HandoverRos::Call(ServiceCaller::Call call, double t) {
-  if (!lockstep_.on() || ctl_answered_ >= t - 1e-9 || call_pending_) return caller_->Request(call, t);
+  if (!deterministic_.on() || ctl_answered_ >= t - 1e-9 || call_pending_) return caller_->Request(call, t);
   // FSW's controller may still be computing its command for t: a flight mode or enable arriving first
   // would change that command. The call goes out with its answer (OnSimAck).
   call_pending_ = true;
@@ -232,7 +232,7 @@ bool HandoverRos::Call(ServiceCaller::Call call, double t) {
 }
 
 void HandoverRos::OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg) {
-  if (msg->commands == rattle_msgs::SimAck::READY) return;
+  if (msg->kind == rattle_msgs::SimAck::READY) return;
   std::lock_guard<std::mutex> lock(mutex_);
   ctl_answered_ = std::max(ctl_answered_, msg->header.stamp.toSec());
   if (!call_pending_ || ctl_answered_ < pending_t_ - 1e-9) return;
@@ -240,7 +240,7 @@ void HandoverRos::OnSimAck(const rattle_msgs::SimAck::ConstPtr& msg) {
   if (caller_->Request(pending_call_, pending_t_)) return;
   if (ack_owed_) {  // not queued (one in flight: not in deterministic mode): answered now, as without a call
     ack_owed_ = false;
-    lockstep_.Ack(tick_);
+    deterministic_.Ack(tick_);
   }
 }
 
@@ -263,7 +263,7 @@ void HandoverRos::OnCallResult(const ServiceCaller::Result& r) {
   PublishIfChanged();
   if (ack_owed_) {
     ack_owed_ = false;
-    lockstep_.Ack(tick_);
+    deterministic_.Ack(tick_);
   }
 }
 

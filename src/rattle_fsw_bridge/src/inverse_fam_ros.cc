@@ -51,7 +51,7 @@ bool InverseFamRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::str
   // Every command changes the modelled PMC state and every wrench is a measurement: queues deep enough that a
   // busy machine or a bag replayed at 20x loses none (100 lost some in CI's replay).
   pub_wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kAppliedWrench, 2000);
-  lockstep_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
+  deterministic_.Start(nh, "inverse_fam", false);  // a chain link: answers nozzle commands, no ready needed
   sub_mode_ = nh.subscribe(topics::kMobFlightMode, 10, &InverseFamRos::OnFlightMode, this);
   sub_inertia_ = nh.subscribe(topics::kMobInertia, 1, &InverseFamRos::OnInertia, this);
   sub_pmc_ =
@@ -81,9 +81,9 @@ void InverseFamRos::OnPmcCommand(const ff_hw_msgs::PmcCommand::ConstPtr& msg) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     published = Reconstruct(*msg) ? 1 : 0;
-    lockstep_.set_late_inputs(telemetry_inputs_.late());
+    deterministic_.set_late_inputs(telemetry_inputs_.late());
   }
-  lockstep_.Ack(msg->header.stamp, published);  // deterministic mode: the wrench (if any) is out
+  deterministic_.Ack(msg->header.stamp, published);  // deterministic mode: the wrench (if any) is out
 }
 
 bool InverseFamRos::Reconstruct(const ff_hw_msgs::PmcCommand& msg) {

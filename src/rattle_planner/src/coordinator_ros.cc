@@ -24,7 +24,7 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ =
       nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
-  lockstep_.Start(nh, kNodeName, false);  // before the subscriptions (their callbacks may run at once)
+  deterministic_.Start(nh, kNodeName, false);  // before the subscriptions (their callbacks may run at once)
   try {
     const CoordinatorNodeSettings s = LoadCoordinatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     coordinator_ = std::make_unique<Coordinator>(s.coordinator);
@@ -42,10 +42,10 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
   sub_global_ = nh.subscribe(topics::kGlobalPlan, 5, &CoordinatorRos::OnGlobalPlan, this);
   sub_local_ = nh.subscribe(topics::kLocalPlan, 5, &CoordinatorRos::OnLocalPlan, this);
   sub_events_ = nh.subscribe(topics::kEvents, 50, &CoordinatorRos::OnEvent, this);
-  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(1.0), &CoordinatorRos::OnTimer, this);
+  if (!deterministic_.on()) timer_ = nh.createTimer(ros::Duration(1.0), &CoordinatorRos::OnTimer, this);
   std::lock_guard<std::mutex> lock(mutex_);
   Publish(true);
-  lockstep_.Ready();
+  deterministic_.Ready();
   return true;
 }
 
@@ -53,7 +53,7 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   const rattle::State x = StateFromEkf(*msg);
   const double t = msg->header.stamp.toSec();
   std::unique_lock<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     tick_ = std::max(tick_, t);
     handover_inputs_.ApplyDue(t, [&](const HandoverInput& in) { ApplyHandover(in.rattle_in_control, in.reason); });
   }
@@ -62,23 +62,23 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   if (changed && plan_before_start_) changed = coordinator_->OnGlobalPlan(Now()) || changed;
   changed = coordinator_->OnState(t, x) || changed;
   Publish(changed);
-  if (!lockstep_.on()) return;
+  if (!deterministic_.on()) return;
   if (t >= next_check_) {
     while (next_check_ <= t) next_check_ += 1.0;
     // The end of the run: this update is not answered, so the simulator stands at it until the shutdown
     // reaches it, and every run ends at the same update (answered, it would step on while ROS shuts down).
     if (Tick(t)) return;
   }
-  lockstep_.set_late_inputs(handover_inputs_.late());
+  deterministic_.set_late_inputs(handover_inputs_.late());
   lock.unlock();
-  lockstep_.Ack(msg->header.stamp);
+  deterministic_.Ack(msg->header.stamp);
 }
 
-double CoordinatorRos::Now() const { return lockstep_.on() ? tick_ : ros::Time::now().toSec(); }
+double CoordinatorRos::Now() const { return deterministic_.on() ? tick_ : ros::Time::now().toSec(); }
 
 void CoordinatorRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     handover_inputs_.Push(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
     return;
   }
@@ -143,7 +143,7 @@ bool CoordinatorRos::Tick(double t) {
     if (shutdown_requested_) return true;
     shutdown_requested_ = true;
     ROS_INFO_STREAM("rattle coordinator: " << PhaseName(coordinator_->phase()) << ", shutting down");
-    if (!lockstep_.on()) {
+    if (!deterministic_.on()) {
       ros::requestShutdown();
       return true;
     }

@@ -62,11 +62,11 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ =
       nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
-  lockstep_.Start(nh, "global_planner", false);  // ready once subscribed (end of Initialize)
+  deterministic_.Start(nh, "global_planner", false);  // ready once subscribed (end of Initialize)
   try {
     settings_ = LoadGlobalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     // Deterministic mode: a plan must not depend on the machine's load; max_iterations bounds it instead.
-    if (lockstep_.on()) settings_.planner.time_limit = 1e6;
+    if (deterministic_.on()) settings_.planner.time_limit = 1e6;
     planner_ = std::make_unique<GlobalPlanner>(settings_.planner);
   } catch (const std::exception& e) {
     config_error_ = e.what();
@@ -96,7 +96,7 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   if (settings_.follow_tube) sub_tube_ = nh.subscribe(topics::kTube, 5, &GlobalPlannerRos::OnTube, this);
   srv_replan_ = nh.advertiseService(topics::kReplanService, &GlobalPlannerRos::OnReplan, this);
   worker_ = std::thread(&GlobalPlannerRos::Worker, this);
-  lockstep_.Ready();
+  deterministic_.Ready();
   return true;
 }
 
@@ -106,20 +106,20 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   if (!x.allFinite() || (have_state_ && msg->header.stamp < state_stamp_)) {
     ++rejected_states_;
     lock.unlock();
-    lockstep_.Ack(msg->header.stamp);
+    deterministic_.Ack(msg->header.stamp);
     return;
   }
   state_ = x;
   state_stamp_ = msg->header.stamp;
   have_state_ = true;
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     const double t = state_stamp_.toSec();
     handover_inputs_.ApplyDue(t, [&](bool in_control) { ApplyHandover(in_control); });
     mass_inputs_.ApplyDue(t, [&](double m) { ApplyMass(m); });
     obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
     tube_inputs_.ApplyDue(t, [&](const TubeClearance& tube) { ApplyTube(tube); });
-    lockstep_.set_late_inputs(handover_inputs_.late() + mass_inputs_.late() + obstacle_inputs_.late() +
-                              tube_inputs_.late());
+    deterministic_.set_late_inputs(handover_inputs_.late() + mass_inputs_.late() + obstacle_inputs_.late() +
+                                   tube_inputs_.late());
   }
   MaybeRequestInitial();
   const double goal_distance = (x.head<3>() - settings_.scenario.goal.position).norm();
@@ -139,7 +139,7 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
              settings_.tube_retry_period > 0.0 && state_stamp_.toSec() - answered_at_ >= settings_.tube_retry_period) {
     Request(ReplanTrigger::kTube, "the route sought again while waiting for the tube (an RRT can miss a passage)");
   }
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     if (pending_ != ReplanTrigger::kNone || planning_ || ack_.owed()) {
       // The worker answers once the plan is out. Waiting here held one of the manager's threads for the
       // seconds a refused route's ladder takes, and every nodelet queue that thread serves: the
@@ -150,7 +150,7 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
       return;
     }
     lock.unlock();
-    lockstep_.Ack(msg->header.stamp);
+    deterministic_.Ack(msg->header.stamp);
     return;
   }
   if (pending_ != ReplanTrigger::kNone) wake_.notify_one();
@@ -164,7 +164,7 @@ void GlobalPlannerRos::MaybeRequestInitial() {
 
 void GlobalPlannerRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     handover_inputs_.Push(msg->header.stamp.toSec(), msg->rattle_in_control != 0);
     return;
   }
@@ -174,7 +174,7 @@ void GlobalPlannerRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
 void GlobalPlannerRos::ApplyHandover(bool rattle_in_control) {
   in_control_ = rattle_in_control;
   MaybeRequestInitial();
-  if (pending_ != ReplanTrigger::kNone && !lockstep_.on()) wake_.notify_one();
+  if (pending_ != ReplanTrigger::kNone && !deterministic_.on()) wake_.notify_one();
 }
 
 void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
@@ -184,7 +184,7 @@ void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& 
     ++rejected_masses_;
     return;
   }
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     mass_inputs_.Push(msg->header.stamp.toSec(), m);
     return;
   }
@@ -217,7 +217,7 @@ void GlobalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
       tube.margin < 0.0 || tube.position < 0.0 || tube.floor < 0.0) {
     return;
   }
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     tube_inputs_.Push(msg->header.stamp.toSec(), tube);
     return;
   }
@@ -288,7 +288,7 @@ bool OnlyPerceivedMoved(const std::vector<rattle::Ellipsoid>& before, const std:
 
 void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     obstacle_inputs_.Push(msg->header.stamp.toSec(), msg);
     return;
   }
@@ -391,11 +391,11 @@ void GlobalPlannerRos::Worker() {
     const auto settle = [&] { return ack_.owed() && (pending_ == ReplanTrigger::kNone || !ready()); };
     if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
       released_ = false;
-      ack_.Settle(&lockstep_, &lock);
+      ack_.Settle(&deterministic_, &lock);
       continue;
     }
     wake_.wait(lock, [&] {
-      return stop_ || settle() || (pending_ != ReplanTrigger::kNone && ready() && (released_ || !lockstep_.on()));
+      return stop_ || settle() || (pending_ != ReplanTrigger::kNone && ready() && (released_ || !deterministic_.on()));
     });
     if (stop_) return;
     if (settle()) continue;

@@ -37,12 +37,12 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   pub_diag_ = nh.advertise<diagnostic_msgs::DiagnosticArray>(topics::kDiagnostics, 10);
   diag_timer_ =
       nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
-  lockstep_.Start(nh, kNodeName, false);  // ready once subscribed (end of Initialize)
+  deterministic_.Start(nh, kNodeName, false);  // ready once subscribed (end of Initialize)
   try {
     settings_ = LoadLocalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     // Deterministic mode: the solver's wall-clock limit would make the plan depend on the machine's load;
     // it stops on max_iterations (the retries' doubled) instead.
-    if (lockstep_.on()) settings_.planner.time_limit = kDeterministicTimeLimit;
+    if (deterministic_.on()) settings_.planner.time_limit = kDeterministicTimeLimit;
     planner_ = std::make_unique<LocalPlanner>(settings_.planner);
     ReplanPolicySettings mass;
     mass.mass_threshold = settings_.mass_replan_threshold;
@@ -67,9 +67,10 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   if (settings_.follow_tube) sub_tube_ = nh.subscribe(topics::kTube, 2, &LocalPlannerRos::OnTube, this);
   solve_ms_.set_period_ms(1e3 * settings_.replan_period);  // a plan must be ready before the next is due
   next_period_ = settings_.replan_period;
-  if (!lockstep_.on()) timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
+  if (!deterministic_.on())
+    timer_ = nh.createTimer(ros::Duration(settings_.replan_period), &LocalPlannerRos::OnTimer, this);
   worker_ = std::thread(&LocalPlannerRos::Worker, this);
-  lockstep_.Ready();
+  deterministic_.Ready();
   return true;
 }
 
@@ -85,7 +86,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     state_stamp_ = msg->header.stamp;
     have_state_ = true;
   }
-  if (!lockstep_.on()) return;
+  if (!deterministic_.on()) return;
   // Deterministic mode: the inputs due, the plan due, and the answer once it is out.
   const double t = msg->header.stamp.toSec();
   estimate_inputs_.ApplyDue(t, [&](const Estimate& e) {
@@ -105,7 +106,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     requested_ = true;
     request_reason_ = "replan period";
   }
-  lockstep_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
+  deterministic_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
   if ((requested_ && have_state_ && have_global_) || busy_ || ack_.owed()) {
     // The worker answers once the plan is out. Waiting here held one of the manager's threads, and with it
     // every nodelet queue that thread serves (their wall-clock heartbeats stopped: a hand-back).
@@ -115,7 +116,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     return;
   }
   lock.unlock();
-  lockstep_.Ack(msg->header.stamp);
+  deterministic_.Ack(msg->header.stamp);
 }
 
 void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
@@ -129,7 +130,7 @@ void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg
     ++rejected_estimates_;
     return;
   }
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     estimate_inputs_.Push(msg->header.stamp.toSec(), Estimate{theta, sigma, msg->model_change != 0});
     return;
   }
@@ -174,12 +175,12 @@ void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
   // deterministic mode at the next gnc/ekf (the global planner sends it while answering one).
   requested_ = true;
   request_reason_ = "global plan " + std::to_string(msg->plan_id);
-  if (!lockstep_.on()) wake_.notify_one();
+  if (!deterministic_.on()) wake_.notify_one();
 }
 
 void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     obstacle_inputs_.Push(msg->header.stamp.toSec(), msg);
     return;
   }
@@ -246,7 +247,7 @@ void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
     ++rejected_tubes_;
     return;
   }
-  if (lockstep_.on()) {
+  if (deterministic_.on()) {
     tube_inputs_.Push(msg->header.stamp.toSec(), t);
     return;
   }
@@ -269,11 +270,11 @@ void LocalPlannerRos::Worker() {
     const auto settle = [&] { return ack_.owed() && !(requested_ && have_state_ && have_global_); };
     if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
       released_ = false;
-      ack_.Settle(&lockstep_, &lock);
+      ack_.Settle(&deterministic_, &lock);
       continue;
     }
     wake_.wait(lock, [&] {
-      return stop_ || settle() || (requested_ && have_state_ && have_global_ && (released_ || !lockstep_.on()));
+      return stop_ || settle() || (requested_ && have_state_ && have_global_ && (released_ || !deterministic_.on()));
     });
     if (settle()) continue;
     if (stop_) return;

@@ -21,8 +21,8 @@
 #include <string>
 
 #include "astrobee_sim_lite/hold_controller.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace astrobee_sim_lite {
 
@@ -52,7 +52,7 @@ class CtlRos {
   std::uint64_t commands_ = 0, rejected_nonfinite_ = 0, enables_ = 0, disables_ = 0, stops_ = 0;
   rattle::SharedPublisher<ff_msgs::FamCommand> pub_command_;
   ros::Publisher pub_diag_;
-  rattle::SimLockstep lockstep_;  // deterministic mode: answers each gnc/ekf
+  rattle::DeterministicMode deterministic_;  // deterministic mode: answers each gnc/ekf
   bool heard_mode_ = false, heard_inertia_ = false;
   ros::Subscriber sub_ekf_, sub_mode_, sub_inertia_;
   ros::ServiceServer srv_enable_;

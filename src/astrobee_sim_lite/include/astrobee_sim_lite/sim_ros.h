@@ -129,8 +129,8 @@ class SimRos {
   StampCount commands_;  // guarded by sim_mutex_: nozzle (or body wrench) commands
   std::uint64_t lockstep_timeouts_ = 0;
   struct Answer {
-    double stamp = -2.0;  // latest gnc/ekf stamp answered (-0.5: ready, nothing answered; -2: not ready)
-    int commands = 0;
+    double stamp = -2.0;      // latest gnc/ekf stamp answered (-0.5: ready, nothing answered; -2: not ready)
+    int published = 0;        // gnc/ctl/command messages it published for that update
     bool ready_only = false;  // ~deterministic_ready_only: its readiness is waited for, no answer
   };
   std::map<std::string, Answer> answers_;  // guarded by sim_mutex_; keys: deterministic_components

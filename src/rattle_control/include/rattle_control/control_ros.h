@@ -30,9 +30,9 @@
 
 #include "rattle_control/controller.h"
 #include "rattle_core/lagged_input.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_control {
 
@@ -110,7 +110,7 @@ class ControlRos {
   ros::WallTimer diag_timer_;
   // Deterministic mode: answers each gnc/ekf with its command; the estimator's and the bridge's inputs
   // take effect after their stamps (LaggedInput), and tubes are designed on the control thread.
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
   struct MassInput {
     double mass, sigma;
   };

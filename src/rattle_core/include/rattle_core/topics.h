@@ -54,9 +54,10 @@ constexpr char kEvents[] = "rattle/events";             // rattle_msgs/Event: th
 constexpr char kDiagnostics[] =
     "/diagnostics";                    // diagnostic_msgs/DiagnosticArray: global, as FSW (ff_names.h TOPIC_DIAGNOSTICS)
 constexpr char kSimAck[] = "sim/ack";  // + "/" + component: rattle_msgs/SimAck, latched (deterministic mode)
-constexpr char kDeterministicParam[] = "sim_deterministic";             // bool param in the robot's namespace
-constexpr char kDeterministicDrainParam[] = "sim_deterministic_drain";  // [s wall] (FinalDrain in sim_lockstep.h)
-constexpr char kClock[] = "/clock";                                     // rosgraph_msgs/Clock (global)
+constexpr char kDeterministicParam[] = "sim_deterministic";  // bool param in the robot's namespace
+constexpr char kDeterministicDrainParam[] =
+    "sim_deterministic_drain";       // [s wall] (FinalDrain in rattle_ros/deterministic_mode.h)
+constexpr char kClock[] = "/clock";  // rosgraph_msgs/Clock (global)
 
 constexpr char kFrameWorld[] = "world";
 constexpr char kFrameBody[] = "body";

@@ -20,9 +20,9 @@
 #include <string>
 
 #include "rattle_estimator/param_estimator.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_estimator {
 
@@ -66,7 +66,7 @@ class EstimatorRos {
   rattle::SharedPublisher<rattle_msgs::ThrustCalibration> pub_calibration_;
   ros::Publisher pub_diag_;
   ros::Subscriber sub_ekf_, sub_wrench_, sub_inertia_;
-  rattle::SimLockstep lockstep_;              // deterministic mode: answers each gnc/ekf once processed
+  rattle::DeterministicMode deterministic_;   // deterministic mode: answers each gnc/ekf once processed
   std::string com_source_ = "configuration";  // where the centre of mass in use came from
   ros::WallTimer diag_timer_;
   rattle_msgs::ParamEstimate estimate_msg_;

@@ -32,9 +32,9 @@
 #include "rattle_core/lagged_input.h"
 #include "rattle_fsw_bridge/handover.h"
 #include "rattle_fsw_bridge/service_caller.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_fsw_bridge {
 
@@ -83,7 +83,7 @@ class HandoverRos {
   std::vector<std::uint8_t> mob_state_bytes_;
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
   ros::Subscriber sub_ekf_;
   ros::Time tick_;  // deterministic mode: the gnc/ekf being answered
   bool have_tick_ = false;

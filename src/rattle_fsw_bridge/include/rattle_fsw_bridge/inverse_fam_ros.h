@@ -20,9 +20,9 @@
 
 #include "rattle_core/lagged_input.h"
 #include "rattle_fsw_bridge/inverse_fam.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_fsw_bridge {
 
@@ -57,7 +57,7 @@ class InverseFamRos {
   geometry_msgs::WrenchStamped wrench_msg_;
   // Deterministic mode: a link of the simulator's ~deterministic_chain (answers each nozzle command once its
   // wrench is out).
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
   // The impeller telemetry, taken at the first command a lag after its stamp in every mode (it comes from the
   // PMCs, the commands from the FAM: which arrives first depends on the machine's timing), as the replay does.
   struct Telemetry {

@@ -18,9 +18,9 @@
 
 #include "rattle_core/lagged_input.h"
 #include "rattle_planner/coordinator.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_planner {
 
@@ -69,7 +69,7 @@ class CoordinatorRos {
   ros::WallTimer diag_timer_;
   // Deterministic mode: the gnc/ekf stamps are the clock, the 1 Hz checks run on them, and the hand-over
   // takes effect at the update after the one it was sent on.
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
   double tick_ = 0.0;
   double next_check_ = 1.0;
   struct HandoverInput {

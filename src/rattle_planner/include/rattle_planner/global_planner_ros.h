@@ -31,10 +31,10 @@
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/ros_diagnostics.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_planner {
 
@@ -107,7 +107,7 @@ class GlobalPlannerRos {
   // Deterministic mode: plans while answering the gnc/ekf that triggered it (answered once the plan and
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect
   // after their stamps (LaggedInput); the planner stops on its iteration budget only.
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
   bool released_ = false;    // OnEkf lets the worker plan
   rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
   rattle::LaggedInput<double> mass_inputs_;

@@ -30,10 +30,10 @@
 #include "rattle_planner/local_planner.h"
 #include "rattle_planner/node_settings.h"
 #include "rattle_planner/replan_policy.h"
+#include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/ros_diagnostics.h"
 #include "rattle_ros/shared_publisher.h"
-#include "rattle_ros/sim_lockstep.h"
 
 namespace rattle_planner {
 
@@ -126,7 +126,7 @@ class LocalPlannerRos {
   // Deterministic mode: plans on the gnc/ekf due (a replan period's, or the first after a new global plan),
   // answers it once the plan (and its retries) is out, and takes the estimate, the obstacles and the tube
   // after their stamps (LaggedInput); the solver stops on its iteration limit only.
-  rattle::SimLockstep lockstep_;
+  rattle::DeterministicMode deterministic_;
   bool busy_ = false;
   bool released_ = false;     // OnEkf lets the worker plan (deterministic mode)
   rattle::DeferredAck ack_;   // deterministic mode: the worker answers the update once the plan is out

@@ -1,4 +1,4 @@
-#include "rattle_ros/sim_lockstep.h"
+#include "rattle_ros/deterministic_mode.h"
 
 #include <rattle_msgs/SimAck.h>
 
@@ -9,7 +9,8 @@
 
 namespace rattle {
 
-void SimLockstep::Start(ros::NodeHandle nh, const std::string& component, bool ready_now, const std::string& link) {
+void DeterministicMode::Start(ros::NodeHandle nh, const std::string& component, bool ready_now,
+                              const std::string& link) {
   on_ = nh.param<bool>(topics::kDeterministicParam, false);
   component_ = component;
   link_ = link;
@@ -26,26 +27,27 @@ double FinalDrain(const ros::NodeHandle& nh) {
   return std::isfinite(drain) ? std::max(0.0, drain) : kDeterministicFinalDrain;
 }
 
-void SimLockstep::Ready() {
+void DeterministicMode::Ready() {
   if (!on_ || ready_) return;
   ready_ = true;
-  Ack(ros::Time(0), rattle_msgs::SimAck::READY);
+  Publish(pub_, component_, rattle_msgs::SimAck::READY, ros::Time(0), 0);
 }
 
-void SimLockstep::Ack(const ros::Time& stamp, int commands) {
-  if (on_) Publish(pub_, component_, stamp, commands);
+void DeterministicMode::Ack(const ros::Time& stamp, int commands) {
+  if (on_) Publish(pub_, component_, rattle_msgs::SimAck::ANSWER, stamp, commands);
 }
 
-void SimLockstep::AnswerLink(const ros::Time& stamp, int forwarded) {
-  if (on_ && !link_.empty()) Publish(link_pub_, link_, stamp, forwarded);
+void DeterministicMode::AnswerLink(const ros::Time& stamp, int forwarded) {
+  if (on_ && !link_.empty()) Publish(link_pub_, link_, rattle_msgs::SimAck::ANSWER, stamp, forwarded);
 }
 
-void SimLockstep::Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component,
-                          const ros::Time& stamp, int commands) {
+void DeterministicMode::Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component,
+                                std::uint8_t kind, const ros::Time& stamp, int published) {
   rattle_msgs::SimAck msg;  // a local: components answer from several callback threads
   msg.header.stamp = stamp;
   msg.component = component;
-  msg.commands = static_cast<std::uint8_t>(commands);
+  msg.kind = kind;
+  msg.published = static_cast<std::uint16_t>(published);
   msg.late_inputs = static_cast<std::uint32_t>(late_inputs_);
   pub.publish(msg);
 }

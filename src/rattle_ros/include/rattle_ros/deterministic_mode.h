@@ -26,7 +26,7 @@ constexpr double kDeterministicFinalDrain = 1.0;
 // recorder empties its queue every 5 ms), else kDeterministicFinalDrain; never negative.
 double FinalDrain(const ros::NodeHandle& nh);
 
-class SimLockstep {
+class DeterministicMode {
  public:
   // Reads `sim_deterministic` from nh's namespace; when set, advertises sim/ack/<component> (latched; and
   // sim/ack/<link> when this component is also the chain link `link`) and, unless `ready_now` is false,
@@ -54,8 +54,8 @@ class SimLockstep {
   std::string component_, link_;
   std::uint64_t late_inputs_ = 0;
   SharedPublisher<rattle_msgs::SimAck> pub_, link_pub_;
-  void Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component, const ros::Time& stamp,
-               int commands);
+  void Publish(const SharedPublisher<rattle_msgs::SimAck>& pub, const std::string& component, std::uint8_t kind,
+               const ros::Time& stamp, int published);
 };
 
 // A navigation update a component answers later, from its worker thread, once the work the update started
@@ -68,12 +68,12 @@ class DeferredAck {
     owed_ = true;
   }
   bool owed() const { return owed_; }
-  // Answers the owed update on `lockstep`, `lock` released meanwhile.
-  void Settle(SimLockstep* lockstep, std::unique_lock<std::mutex>* lock) {
+  // Answers the owed update through `mode`, `lock` released meanwhile.
+  void Settle(DeterministicMode* mode, std::unique_lock<std::mutex>* lock) {
     owed_ = false;
     const ros::Time stamp = stamp_;
     lock->unlock();
-    lockstep->Ack(stamp);
+    mode->Ack(stamp);
     lock->lock();
   }
 
