@@ -39,7 +39,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   find_package(astrobee_sim_lite REQUIRED)
   catkin_add_gtest(rattle_control_core_test test/tube_test.cc test/attitude_pd_test.cc test/nominal_mpc_test.cc
-    test/closed_loop_test.cc test/control_settings_test.cc test/main.cc)
+    test/closed_loop_test.cc test/control_settings_test.cc test/starvation_test.cc test/main.cc)
   target_include_directories(rattle_control_core_test PRIVATE ${astrobee_sim_lite_INCLUDE_DIRS})
   target_link_libraries(rattle_control_core_test rattle_control_core ${astrobee_sim_lite_LIBRARIES})
   target_compile_definitions(rattle_control_core_test PRIVATE RATTLE_CONTROL_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

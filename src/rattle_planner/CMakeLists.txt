@@ -29,7 +29,7 @@ include_directories(SYSTEM ${OMPL_INCLUDE_DIRS} ${BULLET_DOUBLE_INCLUDE_DIR})
 
 add_library(rattle_planner_global src/translational_model.cc src/ellipsoid_shape.cc src/collision_checker.cc
   src/global_planner_settings.cc src/global_plan.cc src/plan_shortcut.cc src/ompl_adapters.cc src/global_planner.cc
-  src/plan_verification.cc src/replan_policy.cc src/clearance_model.cc)
+  src/plan_verification.cc src/replan_policy.cc src/global_outcome.cc src/clearance_model.cc)
 target_compile_definitions(rattle_planner_global PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES} ${OMPL_LIBRARIES}
   ${BULLET_COLLISION_DOUBLE} ${BULLET_LINEARMATH_DOUBLE})
@@ -46,8 +46,9 @@ target_compile_options(rattle_planner_local PRIVATE ${IPOPT_CFLAGS_OTHER})
 target_link_libraries(rattle_planner_local rattle_planner_global Eigen3::Eigen ${rattle_core_LIBRARIES}
   ${IPOPT_LDFLAGS})
 
-# The nodes' settings (ROS-free: YAML in, so tests and benchmarks load the shipped configs the same way).
-add_library(rattle_planner_settings src/node_settings.cc)
+# The nodes' settings (ROS-free: YAML in, so tests and benchmarks load the shipped configs the same way) and
+# their policies around the solves (local_policy.h).
+add_library(rattle_planner_settings src/node_settings.cc src/local_policy.cc)
 target_link_libraries(rattle_planner_settings rattle_planner_global rattle_planner_local rattle_planner_coordinator)
 
 # ROS layer and nodelets.
@@ -82,7 +83,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(rattle_planner_core_test test/collision_checker_test.cc test/global_planner_test.cc
     test/replan_policy_test.cc test/clearance_model_test.cc test/covar_weight_test.cc test/local_model_test.cc test/dense_ip_test.cc
     test/local_planner_test.cc test/plan_shortcut_test.cc
-    test/coordinator_test.cc test/node_settings_test.cc test/main.cc)
+    test/coordinator_test.cc test/node_settings_test.cc test/local_policy_test.cc test/global_outcome_test.cc test/main.cc)
   target_link_libraries(rattle_planner_core_test rattle_planner_fixtures rattle_planner_settings)
   target_compile_definitions(rattle_planner_core_test PRIVATE
     RATTLE_PLANNER_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include "rattle_core/fault_table.h"
 #include "rattle_core/quaternion.h"
 #include "rattle_core/topics.h"
+#include "rattle_ros/ekf_state.h"
 #include "rattle_ros/ros_diagnostics.h"
 #include "rattle_ros/ros_params.h"
 
@@ -130,11 +131,7 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     return;  // (answered already, deterministic mode)
   }
   have_state_ = true;
-  state_.segment<3>(rattle::kPos) << msg->pose.position.x, msg->pose.position.y, msg->pose.position.z;
-  state_.segment<3>(rattle::kVel) << msg->velocity.x, msg->velocity.y, msg->velocity.z;
-  state_.segment<4>(rattle::kQuat) << msg->pose.orientation.x, msg->pose.orientation.y, msg->pose.orientation.z,
-      msg->pose.orientation.w;
-  state_.segment<3>(rattle::kOmega) << msg->omega.x, msg->omega.y, msg->omega.z;
+  state_ = rattle::StateFromEkf(*msg);
   state_time_ = msg->header.stamp.toSec();
   // As Astrobee's GNC: the control step runs on each navigation update. gnc/ekf's stamp is when its
   // state was valid, `state_latency` before it was published; the command acts from then on, so it is
@@ -242,9 +239,9 @@ void ControlRos::ApplyHandover(bool rattle_in_control, const std::string& reason
   if (!rattle_in_control && in_control_) {
     ROS_WARN_STREAM("rattle_control: control handed back to FSW: " << reason);
     // No longer commanding: not starved any more (the hand-back's reason carries the cause).
-    if (starved_ && heartbeat_) heartbeat_->Clear(rattle::faults::kControlStarved);
-    starved_ = false;
-    bad_since_ = -1.0;
+    if (starvation_.OnHandedBack() == StarvationMonitor::Change::kClear && heartbeat_) {
+      heartbeat_->Clear(rattle::faults::kControlStarved);
+    }
   }
   in_control_ = rattle_in_control;
 }
@@ -374,19 +371,18 @@ void ControlRos::Step(const ros::Time& stamp) {
       pub_events_.publish(ev);
     }
   }
-  if (out.mode == ControlMode::kBadState) {
-    ++stale_ticks_;
-    if (bad_since_ < 0.0) bad_since_ = now;
-    // CONTROL_STARVED once the state has been bad for kStarvedAfter without a break (the bridge then
-    // hands back): a single late navigation update costs one zero-wrench tick, not the mission.
-    if (!starved_ && now - bad_since_ >= kStarvedAfter && heartbeat_) {
-      starved_ = true;
-      heartbeat_->Raise(rattle::faults::kControlStarved, "gnc/ekf stale or invalid while commanding: zero wrench");
-    }
-  } else {
-    bad_since_ = -1.0;
-    if (starved_ && heartbeat_) heartbeat_->Clear(rattle::faults::kControlStarved);
-    starved_ = false;
+  if (out.mode == ControlMode::kBadState) ++stale_ticks_;
+  switch (starvation_.OnTick(out.mode == ControlMode::kBadState, now)) {
+    case StarvationMonitor::Change::kRaise:
+      if (heartbeat_) {
+        heartbeat_->Raise(rattle::faults::kControlStarved, "gnc/ekf stale or invalid while commanding: zero wrench");
+      }
+      break;
+    case StarvationMonitor::Change::kClear:
+      if (heartbeat_) heartbeat_->Clear(rattle::faults::kControlStarved);
+      break;
+    case StarvationMonitor::Change::kNone:
+      break;
   }
   if (out.mode != last_mode_) {
     rattle_msgs::Event ev;

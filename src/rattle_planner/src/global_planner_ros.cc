@@ -295,19 +295,15 @@ void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& 
   ApplyObstacles(*msg);
 }
 
-void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
-  const rattle_msgs::EllipsoidArray* msg = &m;
-  std::vector<rattle::Ellipsoid> obstacles;
+void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& msg) {
   std::string reason;
-  if (!EllipsoidsFromMsg(*msg, &obstacles, &reason)) {
-    ++rejected_obstacles_;
-    ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: obstacle set rejected: " << reason);
+  const std::uint64_t rejected = obstacle_input_.rejected();
+  if (!obstacle_input_.Accept(msg, &obstacles_, &reason)) {
+    if (obstacle_input_.rejected() > rejected) {
+      ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: obstacle set rejected: " << reason);
+    }
     return;
   }
-  if (have_obstacles_msg_ && msg->revision == obstacles_revision_) return;
-  have_obstacles_msg_ = true;
-  obstacles_revision_ = msg->revision;
-  obstacles_ = std::move(obstacles);
   checker_->SetObstacles(obstacles_);
   if (!policy_.has_plan()) return;
   // Re-detections that only moved perceived obstacles, each by less than the local planner's clearance
@@ -423,7 +419,7 @@ void GlobalPlannerRos::Worker() {
     problem.mass = mass_;
     problem.seed = next_seed_++;
     const ros::Time stamp = state_stamp_;
-    const std::uint32_t revision = obstacles_revision_;
+    const std::uint32_t revision = obstacle_input_.revision();
     const bool initial = plan_id_ == 0;
     planning_ = true;
     lock.unlock();
@@ -455,7 +451,8 @@ void GlobalPlannerRos::Worker() {
     // First the clearance once the mass is known (the tube's floor): a route there means waiting for the
     // tube to shrink can open it (before, the ladder's coarse steps could fall between the floor and the
     // route's room, and a flyable passage was refused). Then down to none, for the message.
-    double flyable = -1.0, not_flyable = problem.margin;
+    PassageRoom room;
+    room.not_flyable = problem.margin;
     // A start inside some obstacle's margin (one appeared beside the robot) is no evidence of a narrow passage:
     // the escape from it is what failed (a crew member appearing 0.1 m from a robot flying at it, fresh
     // corridor draw 327: refused at the full margin, planned 0.2 s later from the next state).
@@ -482,19 +479,7 @@ void GlobalPlannerRos::Worker() {
         relaxed.seed = problem.seed + 7777u * salt;
         return planner_->Plan(relaxed).ok();
       };
-      if (floor < problem.margin - 1e-4 && plans(floor, 5u)) {
-        flyable = floor;
-      } else {
-        not_flyable = floor;
-        for (int k = 3; k >= 0 && flyable < 0.0; --k) {
-          const double margin = none + (floor - none) * k / 4.0;
-          if (plans(margin, static_cast<unsigned int>(k + 1))) {
-            flyable = margin;
-          } else {
-            not_flyable = margin;
-          }
-        }
-      }
+      room = FindPassageRoom(problem.margin, floor, none, plans);
     }
 
     lock.lock();
@@ -507,21 +492,22 @@ void GlobalPlannerRos::Worker() {
     bool publish = false;
     std::string refusal;
     bool wait_for_tube = false;
-    if (flyable >= 0.0) {
-      refusal = DescribeNarrowPassage(flyable, not_flyable, problem.margin, clearance_, tube);
+    if (room.flyable >= 0.0) {
+      refusal = DescribeNarrowPassage(room.flyable, room.not_flyable, problem.margin, clearance_, tube);
       const double t_now = stamp.toSec();
       if (refused_since_ < 0.0) refused_since_ = t_now;
       refused_margin_ = problem.margin;
       ++tube_refusals_;
       // It can still open: the clearance once the mass is known fits, and the wait is not over.
-      wait_for_tube = clearance_.FloorMargin(tube) <= flyable && t_now - refused_since_ < settings_.tube_wait;
+      wait_for_tube =
+          WaitForTube(clearance_.FloorMargin(tube), room.flyable, t_now - refused_since_, settings_.tube_wait);
     } else if (result.ok()) {
       refused_since_ = -1.0;
       waiting_for_tube_ = false;  // (left set, every retry period asked for another plan: 70 in 9 s)
     }
     if (result.ok()) {
       std::string hit;
-      if (obstacles_revision_ != revision) {
+      if (obstacle_input_.revision() != revision) {
         // The obstacles changed while planning: checked with its own escape margins (carried to the new set),
         // a new plan already blocked is planned again. (With the old plan's margins an escape, which starts
         // inside a margin, was always blocked.)
@@ -566,17 +552,18 @@ void GlobalPlannerRos::Worker() {
     // clear of every obstacle: keep it (the policy retries after its interval) rather than fault.
     // (On a loaded machine the 1 s wall-clock limit is sometimes not enough.)
     std::string blocked;
-    const bool keep = !publish && !initial && trigger != ReplanTrigger::kObstacles && !plan_.waypoints.empty() &&
-                      PlanFree(plan_, 0.0, *checker_, &blocked);
-    // An escape that failed is planned again from a later state, up to kEscapeRetries times in a row, before
-    // the FAULT: the robot brakes meanwhile (the local planner keeps its own clearance), and each state is a
-    // new problem, further from the obstacle or slower.
-    const bool retry_escape = !publish && !keep && !wait_for_tube && escape_failed && escape_failures_ < kEscapeRetries;
-    escape_failures_ = retry_escape ? escape_failures_ + 1 : 0;
-    if (retry_escape) {
+    GlobalResultFacts facts;
+    facts.planned = publish;
+    facts.current_plan_clear = !publish && !initial && trigger != ReplanTrigger::kObstacles &&
+                               !plan_.waypoints.empty() && PlanFree(plan_, 0.0, *checker_, &blocked);
+    facts.wait_for_tube = wait_for_tube;
+    facts.escape_failed = escape_failed;
+    const GlobalOutcome outcome = outcomes_.Decide(facts);
+    if (outcome == GlobalOutcome::kRetryEscape) {
       char buf[96];
       std::snprintf(buf, sizeof(buf), "; escape %d of %d failed, planning again from the state %.1f s later",
-                    escape_failures_, kEscapeRetries, kEscapeRetryWait);
+                    outcomes_.escape_failures(), GlobalOutcomePolicy::kEscapeRetries,
+                    GlobalOutcomePolicy::kEscapeRetryWait);
       last_result_ += buf;
       lock.unlock();
       PublishEvent(rattle_msgs::Event::GLOBAL_PLANNING_STARTED, last_result_);
@@ -584,11 +571,11 @@ void GlobalPlannerRos::Worker() {
       lock.lock();
       completed_seq_ = serving;
       done_.notify_all();
-      retry_after_ = stamp + ros::Duration(kEscapeRetryWait);
+      retry_after_ = stamp + ros::Duration(GlobalOutcomePolicy::kEscapeRetryWait);
       Request(trigger, detail);
       continue;
     }
-    if (wait_for_tube && !keep) {
+    if (outcome == GlobalOutcome::kWaitForTube) {
       // Hold (the controller holds the robot without a plan) until the tube shrinks, or the wait ends.
       lock.unlock();
       PublishEvent(rattle_msgs::Event::GLOBAL_PLAN_WAITING, last_result_);
@@ -600,7 +587,7 @@ void GlobalPlannerRos::Worker() {
     }
     lock.unlock();
 
-    if (publish) {
+    if (outcome == GlobalOutcome::kPublish) {
       rattle_msgs::Plan msg;
       GlobalPlanToMsg(result.plan, stamp, id, result.solve_time_s, &msg);
       pub_plan_.publish(msg);
@@ -611,7 +598,7 @@ void GlobalPlannerRos::Worker() {
       PublishEvent(rattle_msgs::Event::GLOBAL_PLAN_READY, last_result_);
       ROS_INFO_STREAM("rattle_planner: " << last_result_);
       if (heartbeat_) heartbeat_->Clear(rattle::faults::kGlobalPlannerFailed);
-    } else if (keep) {
+    } else if (outcome == GlobalOutcome::kKeep) {
       PublishEvent(rattle_msgs::Event::GLOBAL_PLAN_KEPT, "keeping plan " + std::to_string(id) + ": " + last_result_);
       ROS_WARN_STREAM("rattle_planner: keeping plan " << id << ": " << last_result_);
     } else {
@@ -668,7 +655,7 @@ void GlobalPlannerRos::PublishDiagnostics() {
                    KeyValue("obstacles", static_cast<double>(obstacles_.size())),
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),
                    KeyValue("rejected_masses", static_cast<double>(rejected_masses_)),
-                   KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
+                   KeyValue("rejected_obstacle_sets", static_cast<double>(obstacle_input_.rejected()))};
   rattle::AppendTiming("solve_ms", solve_ms_, &status.values);
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -44,6 +44,7 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
     // it stops on max_iterations (the retries' doubled) instead.
     if (deterministic_.on()) settings_.planner.time_limit = kDeterministicTimeLimit;
     planner_ = std::make_unique<LocalPlanner>(settings_.planner);
+    results_ = LocalResultPolicy(settings_);
     ReplanPolicySettings mass;
     mass.mass_threshold = settings_.mass_replan_threshold;
     mass.mass_min_interval = settings_.mass_replan_interval;
@@ -102,7 +103,7 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   });
   if (t >= next_period_) {
     while (next_period_ <= t) next_period_ += settings_.replan_period;
-    period_retries_ = 0;
+    results_.OnPeriod();
     requested_ = true;
     request_reason_ = "replan period";
   }
@@ -188,19 +189,9 @@ void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& m
   if (requested_) wake_.notify_one();
 }
 
-void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& m) {
-  const rattle_msgs::EllipsoidArray* msg = &m;
-  std::vector<rattle::Ellipsoid> obstacles;
+void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& msg) {
   std::string reason;
-  const bool ok = EllipsoidsFromMsg(*msg, &obstacles, &reason);
-  if (!ok) {
-    ++rejected_obstacles_;
-    return;
-  }
-  if (have_obstacles_msg_ && msg->revision == obstacles_revision_) return;
-  have_obstacles_msg_ = true;
-  obstacles_revision_ = msg->revision;
-  obstacles_ = std::move(obstacles);
+  if (!obstacle_input_.Accept(msg, &obstacles_, &reason)) return;
   // A perceived obstacle re-detected where the robot can reach before the next period: plan again now
   // (ClearanceModel's MovedPerceivedNear). Between periods the relief would not hold (iss_replan flew 4.4
   // cm inside an astronaut's margin as its report wandered toward a 12 s old plan).
@@ -257,7 +248,7 @@ void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
 
 void LocalPlannerRos::OnTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  period_retries_ = 0;  // a new period: its own retries (the failure streak goes on)
+  results_.OnPeriod();
   requested_ = true;
   request_reason_ = "replan period";
   wake_.notify_one();
@@ -286,14 +277,8 @@ void LocalPlannerRos::Worker() {
     // flight the controller would have to make up at once.
     if (!(tube_ == applied_tube_)) {
       // The planner as configured, tightened by the controller's current tube.
-      LocalPlannerSettings s = settings_.planner;
-      s.obstacle_margin += tube_.margin;
-      s.perceived_relief = tube_.perceived_relief;
-      if (tube_.force > 0.0) s.force_max = std::min(s.force_max, settings_.tube_force_share * tube_.force);
-      s.max_speed = std::max(0.2 * settings_.planner.max_speed, s.max_speed - tube_.speed);
-      s.terminal_speed = std::min(s.terminal_speed, s.max_speed);
       try {
-        planner_ = std::make_unique<LocalPlanner>(s);
+        planner_ = std::make_unique<LocalPlanner>(TightenByTube(settings_.planner, tube_, settings_.tube_force_share));
         applied_tube_ = tube_;
       } catch (const std::exception& e) {
         ++rejected_tubes_;
@@ -341,12 +326,8 @@ void LocalPlannerRos::Worker() {
     const rattle::Theta sigma = sigma_;
     // A retry (after an unsolved plan) gets the solver's limits doubled per retry.
     std::unique_ptr<LocalPlanner> retry_planner;
-    if (period_retries_ > 0) {
-      LocalPlannerSettings s = planner_->settings();
-      const double scale = std::pow(2.0, period_retries_);
-      s.time_limit *= scale;
-      s.max_iterations = static_cast<int>(std::lround(scale * s.max_iterations));
-      retry_planner = std::make_unique<LocalPlanner>(s);
+    if (results_.period_retries() > 0) {
+      retry_planner = std::make_unique<LocalPlanner>(RetrySettings(planner_->settings(), results_.period_retries()));
     }
     const LocalPlanner& solver = retry_planner ? *retry_planner : *planner_;
     const double made_at = state_stamp_.toSec();  // for the mass trigger's interval (t0 is plan_lead ahead)
@@ -364,34 +345,20 @@ void LocalPlannerRos::Worker() {
     const bool unsolved = !result.ok() || result.status == LocalPlanStatus::kFallbackPrevious ||
                           result.status == LocalPlanStatus::kFallbackBrake;
     std::string retry_note;
-    bool fault_now = false;
     const double since_change = model_change_t_ < 0.0 ? -1.0 : stamp.toSec() - model_change_t_;
-    if (unsolved) {
-      ++failure_streak_;
-      const bool relearning = failure_streak_ >= settings_.fault_after_failures &&
-                              !LocalFailuresFault(settings_, failure_streak_, since_change);
-      if (relearning) {
-        // Braking and holding while the estimator learns the new model: one more failure after the wait ends it.
-        failure_streak_ = settings_.fault_after_failures - 1;
-        char note[128];
-        std::snprintf(note, sizeof(note), "; holding while the model is learned again (model change %.0f s ago)",
-                      since_change);
-        retry_note = note;
-      }
-      if (LocalFailuresFault(settings_, failure_streak_, since_change)) {
-        fault_now = !faulted_;
-        faulted_ = true;
-      } else if (period_retries_ < settings_.plan_retries) {
-        ++period_retries_;
-        ++retries_;
-        requested_ = true;
-        request_reason_ = "retry " + std::to_string(period_retries_) + " of " + std::to_string(settings_.plan_retries);
-        retry_note += "; retrying with the solver's limits x" + std::to_string(1 << period_retries_);
-      }
-    } else {
-      failure_streak_ = 0;
-      period_retries_ = 0;
-      faulted_ = false;
+    const LocalResultPolicy::Decision decision = results_.OnResult(unsolved, since_change);
+    const bool fault_now = decision.fault_now;
+    if (decision.holding) {
+      char note[128];
+      std::snprintf(note, sizeof(note), "; holding while the model is learned again (model change %.0f s ago)",
+                    since_change);
+      retry_note = note;
+    }
+    if (decision.retry) {
+      requested_ = true;
+      request_reason_ =
+          "retry " + std::to_string(results_.period_retries()) + " of " + std::to_string(results_.plan_retries());
+      retry_note += "; retrying with the solver's limits x" + std::to_string(1 << results_.period_retries());
     }
     if (!result.ok()) {
       ++invalid_;
@@ -411,15 +378,17 @@ void LocalPlannerRos::Worker() {
     if (result.fallback) {
       ++fallbacks_;
       if (result.time_limited) ++time_limit_fallbacks_;
-      // A solver that keeps failing is FSW's business too: raised after kFailingStreak fallbacks in a row.
-      if (++fallback_streak_ >= kFailingStreak && heartbeat_) {
-        heartbeat_->Raise(rattle::faults::kLocalPlannerFailing,
-                          std::to_string(fallback_streak_) + " fallback plans in a row: " + result.reason);
-      }
     } else {
       ++solved_;
-      fallback_streak_ = 0;
-      if (heartbeat_) heartbeat_->Clear(rattle::faults::kLocalPlannerFailing);
+    }
+    // A solver that keeps failing is FSW's business too: raised after kFailingStreak fallbacks in a row.
+    if (results_.OnPublished(result.fallback)) {
+      if (heartbeat_) {
+        heartbeat_->Raise(rattle::faults::kLocalPlannerFailing,
+                          std::to_string(results_.fallback_streak()) + " fallback plans in a row: " + result.reason);
+      }
+    } else if (!result.fallback && heartbeat_) {
+      heartbeat_->Clear(rattle::faults::kLocalPlannerFailing);
     }
     previous_inputs_ = result.inputs;
     previous_states_ = result.states;
@@ -453,8 +422,8 @@ void LocalPlannerRos::Worker() {
 }
 
 std::string LocalPlannerRos::FailureStreakReason() const {
-  return "local planning failed " + std::to_string(failure_streak_) + " times in a row (" +
-         std::to_string(settings_.plan_retries) + " retries per period): " + last_result_;
+  return "local planning failed " + std::to_string(results_.failure_streak()) + " times in a row (" +
+         std::to_string(results_.plan_retries()) + " retries per period): " + last_result_;
 }
 
 void LocalPlannerRos::PublishEvent(std::uint8_t event, const std::string& reason) {
@@ -487,8 +456,8 @@ void LocalPlannerRos::PublishDiagnostics() {
                    KeyValue("solved", static_cast<double>(solved_)),
                    KeyValue("fallbacks", static_cast<double>(fallbacks_)),
                    KeyValue("time_limit_fallbacks", static_cast<double>(time_limit_fallbacks_)),
-                   KeyValue("retries", static_cast<double>(retries_)),
-                   KeyValue("failure_streak", static_cast<double>(failure_streak_)),
+                   KeyValue("retries", static_cast<double>(results_.retries())),
+                   KeyValue("failure_streak", static_cast<double>(results_.failure_streak())),
                    KeyValue("no_plan", static_cast<double>(invalid_)),
                    KeyValue("starts_inside_margin", static_cast<double>(starts_inside_margin_)),
                    KeyValue("tube_updates", static_cast<double>(tube_updates_)),
@@ -501,7 +470,7 @@ void LocalPlannerRos::PublishDiagnostics() {
                    KeyValue("rejected_states", static_cast<double>(rejected_states_)),
                    KeyValue("rejected_estimates", static_cast<double>(rejected_estimates_)),
                    KeyValue("rejected_global_plans", static_cast<double>(rejected_plans_)),
-                   KeyValue("rejected_obstacle_sets", static_cast<double>(rejected_obstacles_))};
+                   KeyValue("rejected_obstacle_sets", static_cast<double>(obstacle_input_.rejected()))};
   rattle::AppendTiming("solve_ms", solve_ms_, &status.values);
   array.status.push_back(status);
   pub_diag_.publish(array);

@@ -111,9 +111,4 @@ CoordinatorNodeSettings LoadCoordinatorNodeSettings(const YAML::Node& params, co
   return s;
 }
 
-bool LocalFailuresFault(const LocalPlannerNodeSettings& s, int streak, double since_change) {
-  const bool relearning = since_change >= 0.0 && since_change < s.relearn_wait;
-  return streak >= s.fault_after_failures && !relearning;
-}
-
 }  // namespace rattle_planner

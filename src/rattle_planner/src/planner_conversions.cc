@@ -37,12 +37,18 @@ visualization_msgs::Marker MakeMarker(const std::string& ns, int type, const ros
 
 }  // namespace
 
-rattle::State StateFromEkf(const ff_msgs::EkfState& msg) {
-  rattle::State x;
-  x << msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, msg.velocity.x, msg.velocity.y, msg.velocity.z,
-      msg.pose.orientation.x, msg.pose.orientation.y, msg.pose.orientation.z, msg.pose.orientation.w, msg.omega.x,
-      msg.omega.y, msg.omega.z;
-  return x;
+bool ObstacleInput::Accept(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out,
+                           std::string* reason) {
+  std::vector<rattle::Ellipsoid> obstacles;
+  if (!EllipsoidsFromMsg(msg, &obstacles, reason)) {
+    ++rejected_;
+    return false;
+  }
+  if (received_ && msg.revision == revision_) return false;
+  received_ = true;
+  revision_ = msg.revision;
+  *out = std::move(obstacles);
+  return true;
 }
 
 bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out,

@@ -73,21 +73,6 @@ TEST(NodeSettings, PlannersStayInsideTheFamsAchievableBox) {
   EXPECT_EQ(ErrorKey(&LoadGlobalPlannerNodeSettings, p), "/ns/node/primitives[0]");
 }
 
-// Unsolved local plans end the mission after fault_after_failures in a row, except within relearn_wait of
-// the estimator's last model change (a grasp: the robot holds while it learns the new mass).
-TEST(NodeSettings, LocalFailuresFaultExceptWhileTheModelIsLearnedAgain) {
-  LocalPlannerNodeSettings s;
-  s.fault_after_failures = 5;
-  s.relearn_wait = 30.0;
-  EXPECT_FALSE(LocalFailuresFault(s, 4, -1.0));
-  EXPECT_TRUE(LocalFailuresFault(s, 5, -1.0));  // no model change yet
-  EXPECT_FALSE(LocalFailuresFault(s, 9, 0.0));  // just after one
-  EXPECT_FALSE(LocalFailuresFault(s, 9, 29.9));
-  EXPECT_TRUE(LocalFailuresFault(s, 5, 30.0));  // the wait is over
-  s.relearn_wait = 0.0;
-  EXPECT_TRUE(LocalFailuresFault(s, 5, 1.0));  // off
-}
-
 TEST(NodeSettings, BadKeysAreNamed) {
   using Loader = std::function<void(const YAML::Node&, const std::string&)>;
   const Loader local = [](const YAML::Node& p, const std::string& x) { LoadLocalPlannerNodeSettings(p, x); };

@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "rattle_control/controller.h"
+#include "rattle_control/starvation.h"
 #include "rattle_core/lagged_input.h"
 #include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
@@ -87,11 +88,7 @@ class ControlRos {
   bool in_control_ = false;            // rattle/fsw/handover (always true without ~wait_for_handover)
   std::uint64_t stale_ticks_ = 0;      // ticks commanded on a stale state (CONTROL_STARVED)
   std::uint64_t rejected_states_ = 0;  // gnc/ekf not newer than the last one (duplicates, reordering)
-  // [s] of bad state in a row that raise CONTROL_STARVED: after the 0.3 s that make a state stale, so blind
-  // coasting ends 0.4 s after the last state (0.5 s here let a 2 s outage coast 3 cm into wall_a at 0.04 m/s).
-  static constexpr double kStarvedAfter = 0.1;
-  double bad_since_ = -1.0;  // first tick of the current run of bad-state ticks (< 0: none)
-  bool starved_ = false;     // CONTROL_STARVED raised
+  StarvationMonitor starvation_;       // CONTROL_STARVED
   bool have_state_ = false;
   // The designer thread's request (under mutex_).
   std::thread designer_;

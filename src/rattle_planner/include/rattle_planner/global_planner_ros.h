@@ -28,8 +28,10 @@
 
 #include "rattle_core/lagged_input.h"
 #include "rattle_planner/clearance_model.h"
+#include "rattle_planner/global_outcome.h"
 #include "rattle_planner/global_planner.h"
 #include "rattle_planner/node_settings.h"
+#include "rattle_planner/planner_conversions.h"
 #include "rattle_planner/replan_policy.h"
 #include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
@@ -75,8 +77,7 @@ class GlobalPlannerRos {
   ros::Time state_stamp_;
   double mass_ = 0.0;
   std::vector<rattle::Ellipsoid> obstacles_;
-  std::uint32_t obstacles_revision_ = 0;
-  bool have_obstacles_msg_ = false;
+  ObstacleInput obstacle_input_;  // rattle/obstacles: validated, once per revision
   ReplanPolicy policy_;
   ReplanTrigger pending_ = ReplanTrigger::kNone;
   bool planning_ = false;  // a plan is being computed (a mass change then waits for its result)
@@ -89,7 +90,7 @@ class GlobalPlannerRos {
   std::uint64_t retries_ = 0;                            // attempts beyond the first, over all plans (under the lock)
   std::uint64_t request_seq_ = 0;                        // requests made
   std::uint64_t completed_seq_ = 0;                      // requests answered by a finished attempt
-  std::uint64_t rejected_states_ = 0, rejected_masses_ = 0, rejected_obstacles_ = 0;
+  std::uint64_t rejected_states_ = 0, rejected_masses_ = 0;
   std::uint64_t triggers_obstacles_ = 0, triggers_mass_ = 0, triggers_request_ = 0, triggers_stall_ = 0;
   std::string last_result_;
   bool last_ok_ = false;
@@ -121,12 +122,7 @@ class GlobalPlannerRos {
   bool have_tube_ = false;
   double plan_margin_ = 0.0;
   std::vector<rattle::Ellipsoid> plan_obstacles_;  // the obstacle set the plan in force was made with
-  int escape_failures_ = 0;                        // failed plans in a row from a start inside some obstacle's margin
-  static constexpr int kEscapeRetries = 5;
-  // ... each from a state this much later [s sim time]: the robot brakes meanwhile, so each try is a new
-  // problem (from the next navigation update, all five failed within 0.1 s of a crew member appearing, and the
-  // escape that existed 2.2 s later came after the FAULT: fresh passage draw 433).
-  static constexpr double kEscapeRetryWait = 0.5;
+  GlobalOutcomePolicy outcomes_;                   // publish, keep, retry the escape, wait for the tube, or fault
   // Within the dead band the tube's growth is judged with (ApplyTube), a plan's margin is the checker's: its
   // escape margins apply [m].
   static constexpr double kSameEscapeMargin = 0.005;

@@ -28,7 +28,9 @@
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
+#include "rattle_planner/local_policy.h"
 #include "rattle_planner/node_settings.h"
+#include "rattle_planner/planner_conversions.h"
 #include "rattle_planner/replan_policy.h"
 #include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
@@ -81,20 +83,8 @@ class LocalPlannerRos {
   std::uint32_t global_id_ = 0;
   std::vector<rattle::Ellipsoid> obstacles_;
   std::vector<rattle::Ellipsoid> plan_obstacles_;  // what the last plan was solved with
-  std::uint32_t obstacles_revision_ = 0;
-  bool have_obstacles_msg_ = false;
-  // The controller's tube (rattle/tube) and what it tightens; the planner is rebuilt when it changes.
-  struct TubeTightening {
-    double margin = 0.0;            // added to the obstacle margin [m]
-    double force = 0.0;             // per-axis force bound (0: none) [N]
-    double speed = 0.0;             // subtracted from the speed limit [m/s]
-    double position = 0.0;          // per-axis bound tightening [m]
-    double perceived_relief = 0.0;  // a perceived obstacle's margin is this much less (ClearanceModel) [m]
-    bool operator==(const TubeTightening& o) const {
-      return margin == o.margin && force == o.force && speed == o.speed && position == o.position &&
-             perceived_relief == o.perceived_relief;
-    }
-  };
+  ObstacleInput obstacle_input_;                   // rattle/obstacles: validated, once per revision
+  // The controller's tube (rattle/tube); the planner is rebuilt when it changes (TightenByTube).
   TubeTightening tube_, applied_tube_;
   std::uint64_t tube_updates_ = 0, rejected_tubes_ = 0;
   std::vector<rattle::Input> previous_inputs_;  // last published plan's inputs, for warm start / fallback
@@ -102,7 +92,7 @@ class LocalPlannerRos {
   ros::Time previous_stamp_;                    // its start time t0
   std::uint32_t plan_id_ = 0;
   std::uint64_t solved_ = 0, fallbacks_ = 0, time_limit_fallbacks_ = 0, invalid_ = 0, starts_inside_margin_ = 0;
-  std::uint64_t rejected_states_ = 0, rejected_estimates_ = 0, rejected_plans_ = 0, rejected_obstacles_ = 0;
+  std::uint64_t rejected_states_ = 0, rejected_estimates_ = 0, rejected_plans_ = 0;
   std::string last_result_;
   rattle::TimingRing<256> solve_ms_;
   std::string config_error_;
@@ -110,12 +100,7 @@ class LocalPlannerRos {
   std::string FailureStreakReason() const;  // under mutex_
   std::thread worker_;
   rattle::Heartbeat* heartbeat_ = nullptr;
-  static constexpr int kFailingStreak = 3;  // consecutive fallback plans that raise LOCAL_PLANNER_FAILING
-  int fallback_streak_ = 0;                 // the nodelet host's (FSW fault reporting)
-  int failure_streak_ = 0;  // unsolved plans in a row (brake / previous-remainder fallbacks, invalid input)
-  int period_retries_ = 0;  // retries made since the last solved plan or replan period
-  std::uint64_t retries_ = 0;
-  bool faulted_ = false;  // FAULT reported for the current streak
+  LocalResultPolicy results_{LocalPlannerNodeSettings()};  // retries, streaks (set from settings_ in Initialize)
   rattle::SharedPublisher<rattle_msgs::Plan> pub_plan_;
   rattle::SharedPublisher<rattle_msgs::InfoWeights> pub_weights_;
   rattle::SharedPublisher<rattle_msgs::Event> pub_events_;

@@ -115,10 +115,6 @@ struct LocalPlannerNodeSettings {
   double mass_replan_interval = 2.0;  // [s sim time]
 };
 
-// Whether `streak` unsolved local plans in a row end the mission, `since_change` s after the estimator's
-// last model change (< 0: none yet).
-bool LocalFailuresFault(const LocalPlannerNodeSettings& s, int streak, double since_change);
-
 struct CoordinatorNodeSettings {
   std::string scenario_path;            // scenario: the scenario file (required)
   CoordinatorSettings coordinator;      // goal from the scenario; tolerances and limits

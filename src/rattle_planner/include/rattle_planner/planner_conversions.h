@@ -16,15 +16,30 @@
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
+#include "rattle_ros/ekf_state.h"
 
 namespace rattle_planner {
 
-// gnc/ekf as the 13-D state [r, v (world), q (x y z w), omega (body)], unchecked.
-rattle::State StateFromEkf(const ff_msgs::EkfState& msg);
+using rattle::StateFromEkf;  // gnc/ekf as the 13-D state, unchecked (rattle_ros/ekf_state.h)
 
 // Obstacles from `rattle/obstacles`; false with a reason for non-finite or non-positive values.
 bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out,
                        std::string* reason);
+
+// A planner's `rattle/obstacles` input: each set validated (EllipsoidsFromMsg) and applied once per revision.
+class ObstacleInput {
+ public:
+  // True with the set in `out` when it is valid and of a revision not applied yet; false for a malformed set
+  // (counted, `reason` says why; the obstacles in force stay) or one already applied.
+  bool Accept(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out, std::string* reason);
+  std::uint32_t revision() const { return revision_; }  // of the set in force
+  std::uint64_t rejected() const { return rejected_; }
+
+ private:
+  bool received_ = false;
+  std::uint32_t revision_ = 0;
+  std::uint64_t rejected_ = 0;
+};
 
 // A global plan as a 6-D rattle_msgs/Plan (world-frame forces, zero torques); `stamp` is t_0.
 void GlobalPlanToMsg(const GlobalPlan& plan, const ros::Time& stamp, std::uint32_t plan_id, double solve_time,
