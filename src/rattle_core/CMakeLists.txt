@@ -64,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
     test/utf8_test.cc
     test/fam_model_test.cc
     test/lagged_input_test.cc
+    test/component_inputs_test.cc
     test/main.cc)
   target_link_libraries(rattle_core_test rattle_core)
   target_compile_definitions(rattle_core_test PRIVATE

@@ -99,6 +99,13 @@ bool ControlRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::string
   designer_ = std::thread(&ControlRos::Designer, this);
 
   deterministic_.Start(nh, "control", false);  // before the subscriptions (their callbacks may run at once)
+  inputs_ = rattle::ComponentInputs(deterministic_.on());
+  mass_in_ = inputs_.Add<MassInput>([this](const MassInput& in, double) { ApplyMass(in.mass, in.sigma); });
+  inertia_in_ =
+      inputs_.Add<InertiaInput>([this](const InertiaInput& in, double) { ApplyInertia(in.mass, in.inertia); });
+  handover_in_ = inputs_.Add<HandoverInput>(
+      [this](const HandoverInput& in, double) { ApplyHandover(in.rattle_in_control, in.reason); }, rattle::kNextUpdate);
+  stop_in_ = inputs_.Add<bool>([this](const bool&, double) { controller_->Stop(); }, rattle::kNextUpdate);
   pub_command_ = nh.advertise<ff_msgs::FamCommand>(topics::kGncCtlCommand, 10);
   pub_traj_ = nh.advertise<ff_msgs::ControlState>(topics::kGncCtlTraj, 10);
   pub_tube_ = nh.advertise<rattle_msgs::Tube>(topics::kTube, 1, true);
@@ -143,17 +150,13 @@ void ControlRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     // Deterministic: what arrived from the estimator and the bridge takes effect at the update due, and the
     // command acts from the stamp + latency exactly (this node's clock may lag the simulator's).
     const double t = state_time_;
-    mass_inputs_.ApplyDue(t, [&](const MassInput& in) { ApplyMass(in.mass, in.sigma); });
-    inertia_inputs_.ApplyDue(t, [&](const InertiaInput& in) { ApplyInertia(in.mass, in.inertia); });
-    handover_inputs_.ApplyDue(t, [&](const HandoverInput& in) { ApplyHandover(in.rattle_in_control, in.reason); });
-    stop_inputs_.ApplyDue(t, [&](bool) { controller_->Stop(); });
+    inputs_.OnUpdate(t);
     const ros::Time acts = msg->header.stamp + ros::Duration(state_latency_);
     lock.unlock();
     Step(acts);
     lock.lock();
     const int commands = in_control_ ? 1 : 0;
-    deterministic_.set_late_inputs(mass_inputs_.late() + inertia_inputs_.late() + handover_inputs_.late() +
-                                   stop_inputs_.late());
+    deterministic_.set_late_inputs(inputs_.late());
     lock.unlock();
     deterministic_.Ack(msg->header.stamp, commands);
     return;
@@ -180,11 +183,7 @@ void ControlRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const Eigen::Vector3d inertia(msg->inertia.ixx, msg->inertia.iyy, msg->inertia.izz);
   if (!std::isfinite(msg->inertia.m) || !(msg->inertia.m > 0.0) || !rattle::InertiaFeasible(inertia)) return;
-  if (deterministic_.on()) {
-    inertia_inputs_.Push(msg->header.stamp.toSec(), InertiaInput{msg->inertia.m, inertia});
-    return;
-  }
-  ApplyInertia(msg->inertia.m, inertia);
+  inertia_in_->Receive(msg->header.stamp.toSec(), InertiaInput{msg->inertia.m, inertia});
 }
 
 void ControlRos::ApplyInertia(double mass, const Eigen::Vector3d& inertia) {
@@ -198,11 +197,7 @@ void ControlRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg) {
   if (!std::isfinite(msg->sigma[0]) || msg->sigma[0] < 0.0 || !std::isfinite(msg->theta[0]) || !(msg->theta[0] > 0)) {
     return;
   }
-  if (deterministic_.on()) {
-    mass_inputs_.Push(msg->header.stamp.toSec(), MassInput{msg->theta[0], msg->sigma[0]});
-    return;
-  }
-  ApplyMass(msg->theta[0], msg->sigma[0]);
+  mass_in_->Receive(msg->header.stamp.toSec(), MassInput{msg->theta[0], msg->sigma[0]});
 }
 
 void ControlRos::ApplyMass(double mass, double sigma) {
@@ -213,11 +208,7 @@ void ControlRos::ApplyMass(double mass, double sigma) {
 
 void ControlRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (deterministic_.on()) {
-    handover_inputs_.Push(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
-    return;
-  }
-  ApplyHandover(msg->rattle_in_control, msg->reason);
+  handover_in_->Receive(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
 }
 
 void ControlRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
@@ -225,11 +216,7 @@ void ControlRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (controller_->stopping()) return;
   ROS_WARN_STREAM("rattle_control: braking to rest: " << msg->reason);
-  if (deterministic_.on()) {
-    stop_inputs_.Push(msg->header.stamp.toSec(), true);
-    return;
-  }
-  controller_->Stop();
+  stop_in_->Receive(msg->header.stamp.toSec(), true);
 }
 
 void ControlRos::ApplyHandover(bool rattle_in_control, const std::string& reason) {

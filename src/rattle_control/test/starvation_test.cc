@@ -1,8 +1,8 @@
 // CONTROL_STARVED: raised after kStarvedAfter of bad state in a row, once; cleared by a good tick or the
 // hand-back; a single bad tick is no starvation.
-#include <gtest/gtest.h>
-
 #include "rattle_control/starvation.h"
+
+#include <gtest/gtest.h>
 
 namespace rattle_control {
 namespace {

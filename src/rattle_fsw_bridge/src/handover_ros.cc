@@ -41,6 +41,14 @@ bool HandoverRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::strin
   // heartbeat are in (sent on a wall-clock timer: the hand-over would otherwise start when it happened to
   // arrive). Before the subscriptions: their callbacks may run before Initialize returns.
   deterministic_.Start(nh, "handover", false);
+  inputs_ = rattle::ComponentInputs(deterministic_.on());
+  // The coordinator's DONE / FAULT; deterministic: at the gnc/ekf after the one the coordinator answered with it.
+  finished_ = inputs_.Add<Finished>(
+      [this](const Finished& f, double) {
+        handover_->OnRattleFinished(Now(), f.fault, f.reason);
+        PublishIfChanged();
+      },
+      rattle::kNextUpdate);
   if (deterministic_.on()) {  // first: subscribed before it can be ready
     sub_ekf_ = nh.subscribe(topics::kGncEkf, 100, &HandoverRos::OnEkf, this, ros::TransportHints().tcpNoDelay());
     sub_ack_ = nh.subscribe(std::string(topics::kSimAck) + "/" + fsw_controller_, 100, &HandoverRos::OnSimAck, this,
@@ -171,12 +179,7 @@ void HandoverRos::OnStatus(const rattle_msgs::Status::ConstPtr& msg) {
   if (msg->node != coordinator_) return;
   if (msg->phase != rattle_msgs::Status::DONE && msg->phase != rattle_msgs::Status::FAULT) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (deterministic_.on()) {  // takes effect at the gnc/ekf after the one the coordinator answered with it
-    finished_.Push(msg->header.stamp.toSec(), Finished{msg->phase == rattle_msgs::Status::FAULT, msg->reason});
-    return;
-  }
-  handover_->OnRattleFinished(Now(), msg->phase == rattle_msgs::Status::FAULT, msg->reason);
-  PublishIfChanged();
+  finished_->Receive(msg->header.stamp.toSec(), Finished{msg->phase == rattle_msgs::Status::FAULT, msg->reason});
 }
 
 double HandoverRos::Now() const { return deterministic_.on() ? tick_.toSec() : ros::Time::now().toSec(); }
@@ -192,11 +195,8 @@ void HandoverRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   have_tick_ = true;
   tick_ = msg->header.stamp;
   const double t = tick_.toSec();
-  finished_.ApplyDue(t, [&](const Finished& f) {
-    handover_->OnRattleFinished(t, f.fault, f.reason);
-    PublishIfChanged();
-  });
-  deterministic_.set_late_inputs(finished_.late());
+  inputs_.OnUpdate(t);
+  deterministic_.set_late_inputs(inputs_.late());
   if (Step(t)) {
     ack_owed_ = true;  // answered with the call's result (OnCallResult)
     return;

@@ -25,6 +25,9 @@ bool CoordinatorRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::st
   diag_timer_ =
       nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   deterministic_.Start(nh, kNodeName, false);  // before the subscriptions (their callbacks may run at once)
+  inputs_ = rattle::ComponentInputs(deterministic_.on());
+  handover_in_ = inputs_.Add<HandoverInput>(
+      [this](const HandoverInput& in, double) { ApplyHandover(in.rattle_in_control, in.reason); }, rattle::kNextUpdate);
   try {
     const CoordinatorNodeSettings s = LoadCoordinatorNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     coordinator_ = std::make_unique<Coordinator>(s.coordinator);
@@ -55,7 +58,7 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (deterministic_.on()) {
     tick_ = std::max(tick_, t);
-    handover_inputs_.ApplyDue(t, [&](const HandoverInput& in) { ApplyHandover(in.rattle_in_control, in.reason); });
+    inputs_.OnUpdate(t);
   }
   bool changed = in_control_ && coordinator_->phase() == Phase::kIdle && x.allFinite() && coordinator_->Start(t);
   // The global planner starts on the same hand-over and may have published its plan before this start.
@@ -69,7 +72,7 @@ void CoordinatorRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     // reaches it, and every run ends at the same update (answered, it would step on while ROS shuts down).
     if (Tick(t)) return;
   }
-  deterministic_.set_late_inputs(handover_inputs_.late());
+  deterministic_.set_late_inputs(inputs_.late());
   lock.unlock();
   deterministic_.Ack(msg->header.stamp);
 }
@@ -78,11 +81,7 @@ double CoordinatorRos::Now() const { return deterministic_.on() ? tick_ : ros::T
 
 void CoordinatorRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (deterministic_.on()) {
-    handover_inputs_.Push(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
-    return;
-  }
-  ApplyHandover(msg->rattle_in_control, msg->reason);
+  handover_in_->Receive(msg->header.stamp.toSec(), HandoverInput{msg->rattle_in_control != 0, msg->reason});
 }
 
 void CoordinatorRos::ApplyHandover(bool rattle_in_control, const std::string& reason) {

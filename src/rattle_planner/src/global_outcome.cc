@@ -19,8 +19,8 @@ const char* GlobalOutcomeName(GlobalOutcome outcome) {
 }
 
 GlobalOutcome GlobalOutcomePolicy::Decide(const GlobalResultFacts& f) {
-  const bool retry_escape = !f.planned && !f.current_plan_clear && !f.wait_for_tube && f.escape_failed &&
-                            escape_failures_ < kEscapeRetries;
+  const bool retry_escape =
+      !f.planned && !f.current_plan_clear && !f.wait_for_tube && f.escape_failed && escape_failures_ < kEscapeRetries;
   escape_failures_ = retry_escape ? escape_failures_ + 1 : 0;
   if (f.planned) return GlobalOutcome::kPublish;
   if (f.current_plan_clear) return GlobalOutcome::kKeep;

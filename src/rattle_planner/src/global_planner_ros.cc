@@ -63,6 +63,14 @@ bool GlobalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::
   diag_timer_ =
       nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   deterministic_.Start(nh, "global_planner", false);  // ready once subscribed (end of Initialize)
+  inputs_ = rattle::ComponentInputs(deterministic_.on());
+  handover_in_ =
+      inputs_.Add<bool>([this](const bool& in_control, double) { ApplyHandover(in_control); }, rattle::kNextUpdate);
+  mass_in_ = inputs_.Add<double>([this](const double& m, double) { ApplyMass(m); });
+  obstacle_in_ = inputs_.Add<rattle_msgs::EllipsoidArray::ConstPtr>(
+      [this](const rattle_msgs::EllipsoidArray::ConstPtr& m, double) { ApplyObstacles(*m); });
+  tube_in_ =
+      inputs_.Add<TubeClearance>([this](const TubeClearance& tube, double) { ApplyTube(tube); }, rattle::kNextUpdate);
   try {
     settings_ = LoadGlobalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     // Deterministic mode: a plan must not depend on the machine's load; max_iterations bounds it instead.
@@ -114,12 +122,8 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   have_state_ = true;
   if (deterministic_.on()) {
     const double t = state_stamp_.toSec();
-    handover_inputs_.ApplyDue(t, [&](bool in_control) { ApplyHandover(in_control); });
-    mass_inputs_.ApplyDue(t, [&](double m) { ApplyMass(m); });
-    obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
-    tube_inputs_.ApplyDue(t, [&](const TubeClearance& tube) { ApplyTube(tube); });
-    deterministic_.set_late_inputs(handover_inputs_.late() + mass_inputs_.late() + obstacle_inputs_.late() +
-                                   tube_inputs_.late());
+    inputs_.OnUpdate(t);
+    deterministic_.set_late_inputs(inputs_.late());
   }
   MaybeRequestInitial();
   const double goal_distance = (x.head<3>() - settings_.scenario.goal.position).norm();
@@ -164,11 +168,7 @@ void GlobalPlannerRos::MaybeRequestInitial() {
 
 void GlobalPlannerRos::OnHandover(const rattle_msgs::Handover::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (deterministic_.on()) {
-    handover_inputs_.Push(msg->header.stamp.toSec(), msg->rattle_in_control != 0);
-    return;
-  }
-  ApplyHandover(msg->rattle_in_control);
+  handover_in_->Receive(msg->header.stamp.toSec(), msg->rattle_in_control != 0);
 }
 
 void GlobalPlannerRos::ApplyHandover(bool rattle_in_control) {
@@ -184,11 +184,7 @@ void GlobalPlannerRos::OnInertia(const geometry_msgs::InertiaStamped::ConstPtr& 
     ++rejected_masses_;
     return;
   }
-  if (deterministic_.on()) {
-    mass_inputs_.Push(msg->header.stamp.toSec(), m);
-    return;
-  }
-  ApplyMass(m);
+  mass_in_->Receive(msg->header.stamp.toSec(), m);
 }
 
 void GlobalPlannerRos::ApplyMass(double m) {
@@ -217,11 +213,7 @@ void GlobalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
       tube.margin < 0.0 || tube.position < 0.0 || tube.floor < 0.0) {
     return;
   }
-  if (deterministic_.on()) {
-    tube_inputs_.Push(msg->header.stamp.toSec(), tube);
-    return;
-  }
-  ApplyTube(tube);
+  tube_in_->Receive(msg->header.stamp.toSec(), tube);
 }
 
 double GlobalPlannerRos::CurrentMargin() const {
@@ -288,11 +280,7 @@ bool OnlyPerceivedMoved(const std::vector<rattle::Ellipsoid>& before, const std:
 
 void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (deterministic_.on()) {
-    obstacle_inputs_.Push(msg->header.stamp.toSec(), msg);
-    return;
-  }
-  ApplyObstacles(*msg);
+  obstacle_in_->Receive(msg->header.stamp.toSec(), msg);
 }
 
 void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& msg) {

@@ -38,6 +38,16 @@ bool LocalPlannerRos::Initialize(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
   diag_timer_ =
       nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { PublishDiagnostics(); });
   deterministic_.Start(nh, kNodeName, false);  // ready once subscribed (end of Initialize)
+  inputs_ = rattle::ComponentInputs(deterministic_.on());
+  estimate_in_ = inputs_.Add<Estimate>([this](const Estimate& e, double t) { ApplyEstimate(e, t); });
+  obstacle_in_ = inputs_.Add<rattle_msgs::EllipsoidArray::ConstPtr>(
+      [this](const rattle_msgs::EllipsoidArray::ConstPtr& m, double) { ApplyObstacles(*m); });
+  tube_in_ = inputs_.Add<TubeTightening>(
+      [this](const TubeTightening& tube, double) {
+        tube_ = tube;
+        ++tube_updates_;
+      },
+      rattle::kNextUpdate);
   try {
     settings_ = LoadLocalPlannerNodeSettings(rattle::PrivateParams(pnh), rattle::ParamPrefix(pnh));
     // Deterministic mode: the solver's wall-clock limit would make the plan depend on the machine's load;
@@ -90,24 +100,14 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
   if (!deterministic_.on()) return;
   // Deterministic mode: the inputs due, the plan due, and the answer once it is out.
   const double t = msg->header.stamp.toSec();
-  estimate_inputs_.ApplyDue(t, [&](const Estimate& e) {
-    theta_ = e.theta;
-    sigma_ = e.sigma;
-    if (e.model_change) model_change_t_ = t;
-    RequestForEstimate(e.theta(0), e.model_change, t);
-  });
-  obstacle_inputs_.ApplyDue(t, [&](const rattle_msgs::EllipsoidArray::ConstPtr& m) { ApplyObstacles(*m); });
-  tube_inputs_.ApplyDue(t, [&](const TubeTightening& tube) {
-    tube_ = tube;
-    ++tube_updates_;
-  });
+  inputs_.OnUpdate(t);
   if (t >= next_period_) {
     while (next_period_ <= t) next_period_ += settings_.replan_period;
     results_.OnPeriod();
     requested_ = true;
     request_reason_ = "replan period";
   }
-  deterministic_.set_late_inputs(estimate_inputs_.late() + obstacle_inputs_.late() + tube_inputs_.late());
+  deterministic_.set_late_inputs(inputs_.late());
   if ((requested_ && have_state_ && have_global_) || busy_ || ack_.owed()) {
     // The worker answers once the plan is out. Waiting here held one of the manager's threads, and with it
     // every nodelet queue that thread serves (their wall-clock heartbeats stopped: a hand-back).
@@ -131,15 +131,15 @@ void LocalPlannerRos::OnParamEst(const rattle_msgs::ParamEstimate::ConstPtr& msg
     ++rejected_estimates_;
     return;
   }
-  if (deterministic_.on()) {
-    estimate_inputs_.Push(msg->header.stamp.toSec(), Estimate{theta, sigma, msg->model_change != 0});
-    return;
-  }
-  theta_ = theta;
-  sigma_ = sigma;
-  if (msg->model_change) model_change_t_ = msg->header.stamp.toSec();
-  RequestForEstimate(theta(0), msg->model_change != 0, msg->header.stamp.toSec());
-  if (requested_) wake_.notify_one();
+  estimate_in_->Receive(msg->header.stamp.toSec(), Estimate{theta, sigma, msg->model_change != 0});
+  if (requested_ && !inputs_.deterministic()) wake_.notify_one();  // (deterministic: the update wakes it)
+}
+
+void LocalPlannerRos::ApplyEstimate(const Estimate& e, double t) {
+  theta_ = e.theta;
+  sigma_ = e.sigma;
+  if (e.model_change) model_change_t_ = t;
+  RequestForEstimate(e.theta(0), e.model_change, t);
 }
 
 void LocalPlannerRos::RequestForEstimate(double mass, bool model_change, double t) {
@@ -181,12 +181,8 @@ void LocalPlannerRos::OnGlobalPlan(const rattle_msgs::Plan::ConstPtr& msg) {
 
 void LocalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (deterministic_.on()) {
-    obstacle_inputs_.Push(msg->header.stamp.toSec(), msg);
-    return;
-  }
-  ApplyObstacles(*msg);
-  if (requested_) wake_.notify_one();
+  obstacle_in_->Receive(msg->header.stamp.toSec(), msg);
+  if (requested_ && !inputs_.deterministic()) wake_.notify_one();  // (deterministic: the update wakes it)
 }
 
 void LocalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& msg) {
@@ -238,12 +234,7 @@ void LocalPlannerRos::OnTube(const rattle_msgs::Tube::ConstPtr& msg) {
     ++rejected_tubes_;
     return;
   }
-  if (deterministic_.on()) {
-    tube_inputs_.Push(msg->header.stamp.toSec(), t);
-    return;
-  }
-  tube_ = t;
-  ++tube_updates_;
+  tube_in_->Receive(msg->header.stamp.toSec(), t);
 }
 
 void LocalPlannerRos::OnTimer(const ros::TimerEvent&) {

@@ -1,9 +1,9 @@
 // The global planner node's decision on a search's result, and the passage's room, without a master.
+#include "rattle_planner/global_outcome.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
-
-#include "rattle_planner/global_outcome.h"
 
 namespace rattle_planner {
 namespace {

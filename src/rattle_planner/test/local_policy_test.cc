@@ -1,9 +1,9 @@
 // The local planner node's policy around its solves, without a master: the tube's tightening, a retry's
 // limits, and the results in a row (retries, the unsolved streak's fault, holding while the model is learned
 // again, the fallback streak FSW hears of).
-#include <gtest/gtest.h>
-
 #include "rattle_planner/local_policy.h"
+
+#include <gtest/gtest.h>
 
 namespace rattle_planner {
 namespace {

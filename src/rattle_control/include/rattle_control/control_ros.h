@@ -30,7 +30,7 @@
 
 #include "rattle_control/controller.h"
 #include "rattle_control/starvation.h"
-#include "rattle_core/lagged_input.h"
+#include "rattle_core/component_inputs.h"
 #include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
 #include "rattle_ros/shared_publisher.h"
@@ -106,7 +106,7 @@ class ControlRos {
   ros::Timer timer_;
   ros::WallTimer diag_timer_;
   // Deterministic mode: answers each gnc/ekf with its command; the estimator's and the bridge's inputs
-  // take effect after their stamps (LaggedInput), and tubes are designed on the control thread.
+  // take effect after their stamps (inputs_), and tubes are designed on the control thread.
   rattle::DeterministicMode deterministic_;
   struct MassInput {
     double mass, sigma;
@@ -119,10 +119,11 @@ class ControlRos {
     bool rattle_in_control;
     std::string reason;
   };
-  rattle::LaggedInput<MassInput> mass_inputs_;
-  rattle::LaggedInput<InertiaInput> inertia_inputs_;
-  rattle::LaggedInput<HandoverInput> handover_inputs_{rattle::kNextUpdate};
-  rattle::LaggedInput<bool> stop_inputs_{rattle::kNextUpdate};
+  rattle::ComponentInputs inputs_;  // on arrival, or at their stamps in deterministic mode (Initialize)
+  rattle::ComponentInputs::Channel<MassInput>* mass_in_ = nullptr;
+  rattle::ComponentInputs::Channel<InertiaInput>* inertia_in_ = nullptr;
+  rattle::ComponentInputs::Channel<HandoverInput>* handover_in_ = nullptr;
+  rattle::ComponentInputs::Channel<bool>* stop_in_ = nullptr;  // the coordinator's STOPPING
   ff_msgs::FamCommand command_;
   ff_msgs::ControlState traj_;
 };

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "rattle_core/lagged_input.h"
+#include "rattle_core/component_inputs.h"
 #include "rattle_fsw_bridge/handover.h"
 #include "rattle_fsw_bridge/service_caller.h"
 #include "rattle_ros/deterministic_mode.h"
@@ -105,7 +105,8 @@ class HandoverRos {
     bool fault;
     std::string reason;
   };
-  rattle::LaggedInput<Finished> finished_{rattle::kNextUpdate};  // the coordinator's DONE / FAULT, deterministic mode
+  rattle::ComponentInputs inputs_;                                  // on arrival, or at their stamps (deterministic)
+  rattle::ComponentInputs::Channel<Finished>* finished_ = nullptr;  // the coordinator's DONE / FAULT
   std::unique_ptr<ServiceCaller> caller_;  // last: destroyed first (its results use the members above)
 };
 

@@ -16,7 +16,7 @@
 #include <mutex>
 #include <string>
 
-#include "rattle_core/lagged_input.h"
+#include "rattle_core/component_inputs.h"
 #include "rattle_planner/coordinator.h"
 #include "rattle_ros/deterministic_mode.h"
 #include "rattle_ros/heartbeat.h"
@@ -76,7 +76,8 @@ class CoordinatorRos {
     bool rattle_in_control;
     std::string reason;
   };
-  rattle::LaggedInput<HandoverInput> handover_inputs_{rattle::kNextUpdate};
+  rattle::ComponentInputs inputs_;  // on arrival, or at their stamps in deterministic mode (Initialize)
+  rattle::ComponentInputs::Channel<HandoverInput>* handover_in_ = nullptr;
 };
 
 }  // namespace rattle_planner

@@ -26,7 +26,7 @@
 #include <thread>
 #include <vector>
 
-#include "rattle_core/lagged_input.h"
+#include "rattle_core/component_inputs.h"
 #include "rattle_planner/clearance_model.h"
 #include "rattle_planner/global_outcome.h"
 #include "rattle_planner/global_planner.h"
@@ -109,12 +109,13 @@ class GlobalPlannerRos {
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect
   // after their stamps (LaggedInput); the planner stops on its iteration budget only.
   rattle::DeterministicMode deterministic_;
-  bool released_ = false;    // OnEkf lets the worker plan
-  rattle::DeferredAck ack_;  // deterministic mode: the worker answers the update once the plan is out
-  rattle::LaggedInput<double> mass_inputs_;
-  rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
-  rattle::LaggedInput<bool> handover_inputs_{rattle::kNextUpdate};
-  rattle::LaggedInput<TubeClearance> tube_inputs_{rattle::kNextUpdate};
+  bool released_ = false;           // OnEkf lets the worker plan
+  rattle::DeferredAck ack_;         // deterministic mode: the worker answers the update once the plan is out
+  rattle::ComponentInputs inputs_;  // on arrival, or at their stamps in deterministic mode (Initialize)
+  rattle::ComponentInputs::Channel<bool>* handover_in_ = nullptr;
+  rattle::ComponentInputs::Channel<double>* mass_in_ = nullptr;
+  rattle::ComponentInputs::Channel<rattle_msgs::EllipsoidArray::ConstPtr>* obstacle_in_ = nullptr;
+  rattle::ComponentInputs::Channel<TubeClearance>* tube_in_ = nullptr;
   // The clearance model (clearance_model.h): the tube's last clearance, and the margin the current plan
   // was made with. With no tube heard (no controller), the settings' collision_margin.
   ClearanceModel clearance_;

@@ -24,7 +24,7 @@
 #include <thread>
 #include <vector>
 
-#include "rattle_core/lagged_input.h"
+#include "rattle_core/component_inputs.h"
 #include "rattle_planner/covar_weight.h"
 #include "rattle_planner/global_plan.h"
 #include "rattle_planner/local_planner.h"
@@ -120,11 +120,13 @@ class LocalPlannerRos {
     rattle::Theta theta, sigma;
     bool model_change = false;
   };
-  double model_change_t_ = -1.0;  // stamp of the estimator's last reported model change [s]; < 0: none
-  rattle::LaggedInput<Estimate> estimate_inputs_;
-  rattle::LaggedInput<rattle_msgs::EllipsoidArray::ConstPtr> obstacle_inputs_;
-  rattle::LaggedInput<TubeTightening> tube_inputs_{rattle::kNextUpdate};
+  double model_change_t_ = -1.0;    // stamp of the estimator's last reported model change [s]; < 0: none
+  rattle::ComponentInputs inputs_;  // on arrival, or at their stamps in deterministic mode (Initialize)
+  rattle::ComponentInputs::Channel<Estimate>* estimate_in_ = nullptr;
+  rattle::ComponentInputs::Channel<rattle_msgs::EllipsoidArray::ConstPtr>* obstacle_in_ = nullptr;
+  rattle::ComponentInputs::Channel<TubeTightening>* tube_in_ = nullptr;
   void ApplyObstacles(const rattle_msgs::EllipsoidArray& msg);  // under mutex_
+  void ApplyEstimate(const Estimate& e, double t);              // under mutex_; t: when it takes effect
 };
 
 }  // namespace rattle_planner

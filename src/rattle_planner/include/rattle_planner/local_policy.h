@@ -36,7 +36,8 @@ LocalPlannerSettings RetrySettings(const LocalPlannerSettings& settings, int ret
 class LocalResultPolicy {
  public:
   explicit LocalResultPolicy(const LocalPlannerNodeSettings& settings)
-      : fault_after_(settings.fault_after_failures), relearn_wait_(settings.relearn_wait),
+      : fault_after_(settings.fault_after_failures),
+        relearn_wait_(settings.relearn_wait),
         plan_retries_(settings.plan_retries) {}
 
   struct Decision {
