@@ -1,11 +1,11 @@
 // ComponentInputs: on arrival in paced runs, at the stamp plus the lag in deterministic mode, channels in
 // the order they were added, late inputs counted over every channel.
+#include "rattle_core/component_inputs.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
-
-#include "rattle_core/component_inputs.h"
 
 namespace rattle {
 namespace {
@@ -21,7 +21,7 @@ TEST(ComponentInputs, PacedAppliesOnArrival) {
   ch->Receive(5.0, 1);
   EXPECT_EQ(got, std::vector<int>{1});
   EXPECT_DOUBLE_EQ(at, 5.0);  // its own stamp
-  inputs.OnUpdate(10.0);  // nothing queued
+  inputs.OnUpdate(10.0);      // nothing queued
   EXPECT_EQ(got, std::vector<int>{1});
   EXPECT_EQ(ch->pending(), 0u);
 }
@@ -46,7 +46,7 @@ TEST(ComponentInputs, DeterministicAppliesAtTheStampPlusTheLagInChannelOrder) {
   inputs.OnUpdate(1.016);
   EXPECT_EQ(got, std::vector<std::string>{"b1"});
   EXPECT_DOUBLE_EQ(at, 1.016);  // the update's
-  inputs.OnUpdate(1.1);  // a1 due (1.0 + 0.1), a2 not yet
+  inputs.OnUpdate(1.1);         // a1 due (1.0 + 0.1), a2 not yet
   EXPECT_EQ(got, (std::vector<std::string>{"b1", "a1"}));
   inputs.OnUpdate(1.16);
   EXPECT_EQ(got, (std::vector<std::string>{"b1", "a1", "a2"}));

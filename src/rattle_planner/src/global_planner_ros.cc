@@ -144,12 +144,11 @@ void GlobalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     Request(ReplanTrigger::kTube, "the route sought again while waiting for the tube (an RRT can miss a passage)");
   }
   if (deterministic_.on()) {
-    if (pending_ != ReplanTrigger::kNone || planning_ || ack_.owed()) {
+    if (pending_ != ReplanTrigger::kNone || planning_ || gate_.owed()) {
       // The worker answers once the plan is out. Waiting here held one of the manager's threads for the
       // seconds a refused route's ladder takes, and every nodelet queue that thread serves: the
       // coordinator's wall-clock heartbeat stopped for 3 s and the hand-over handed back (iss_replan).
-      ack_.Owe(msg->header.stamp);
-      released_ = true;
+      gate_.Owe(msg->header.stamp);
       wake_.notify_one();
       return;
     }
@@ -371,18 +370,12 @@ void GlobalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     // A retried escape waits for a state newer than the one it failed from.
-    const auto ready = [&] { return have_state_ && state_stamp_ > retry_after_; };
-    const auto settle = [&] { return ack_.owed() && (pending_ == ReplanTrigger::kNone || !ready()); };
-    if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
-      released_ = false;
-      ack_.Settle(&deterministic_, &lock);
-      continue;
-    }
-    wake_.wait(lock, [&] {
-      return stop_ || settle() || (pending_ != ReplanTrigger::kNone && ready() && (released_ || !deterministic_.on()));
-    });
-    if (stop_) return;
-    if (settle()) continue;
+    const auto has_work = [&] {
+      return pending_ != ReplanTrigger::kNone && have_state_ && state_stamp_ > retry_after_;
+    };
+    if (!gate_.WaitForWork(
+            &lock, &wake_, [&] { return stop_; }, has_work))
+      return;
     const ReplanTrigger trigger = pending_;
     const std::string detail = pending_detail_;
     pending_ = ReplanTrigger::kNone;

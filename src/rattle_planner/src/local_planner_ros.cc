@@ -108,11 +108,10 @@ void LocalPlannerRos::OnEkf(const ff_msgs::EkfState::ConstPtr& msg) {
     request_reason_ = "replan period";
   }
   deterministic_.set_late_inputs(inputs_.late());
-  if ((requested_ && have_state_ && have_global_) || busy_ || ack_.owed()) {
+  if ((requested_ && have_state_ && have_global_) || busy_ || gate_.owed()) {
     // The worker answers once the plan is out. Waiting here held one of the manager's threads, and with it
     // every nodelet queue that thread serves (their wall-clock heartbeats stopped: a hand-back).
-    ack_.Owe(msg->header.stamp);
-    released_ = true;
+    gate_.Owe(msg->header.stamp);
     wake_.notify_one();
     return;
   }
@@ -249,17 +248,10 @@ void LocalPlannerRos::Worker() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     busy_ = false;
-    const auto settle = [&] { return ack_.owed() && !(requested_ && have_state_ && have_global_); };
-    if (settle()) {  // deterministic mode: the navigation update's answer, the plan out
-      released_ = false;
-      ack_.Settle(&deterministic_, &lock);
-      continue;
-    }
-    wake_.wait(lock, [&] {
-      return stop_ || settle() || (requested_ && have_state_ && have_global_ && (released_ || !deterministic_.on()));
-    });
-    if (settle()) continue;
-    if (stop_) return;
+    const auto has_work = [&] { return requested_ && have_state_ && have_global_; };
+    if (!gate_.WaitForWork(
+            &lock, &wake_, [&] { return stop_; }, has_work))
+      return;
     busy_ = true;
     requested_ = false;
     const std::string why = request_reason_;

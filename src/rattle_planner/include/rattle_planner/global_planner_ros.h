@@ -109,9 +109,8 @@ class GlobalPlannerRos {
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect
   // after their stamps (LaggedInput); the planner stops on its iteration budget only.
   rattle::DeterministicMode deterministic_;
-  bool released_ = false;           // OnEkf lets the worker plan
-  rattle::DeferredAck ack_;         // deterministic mode: the worker answers the update once the plan is out
-  rattle::ComponentInputs inputs_;  // on arrival, or at their stamps in deterministic mode (Initialize)
+  rattle::WorkerGate gate_{&deterministic_};  // deterministic mode: the worker answers the update, the plan out
+  rattle::ComponentInputs inputs_;            // on arrival, or at their stamps in deterministic mode (Initialize)
   rattle::ComponentInputs::Channel<bool>* handover_in_ = nullptr;
   rattle::ComponentInputs::Channel<double>* mass_in_ = nullptr;
   rattle::ComponentInputs::Channel<rattle_msgs::EllipsoidArray::ConstPtr>* obstacle_in_ = nullptr;

@@ -113,9 +113,8 @@ class LocalPlannerRos {
   // after their stamps (LaggedInput); the solver stops on its iteration limit only.
   rattle::DeterministicMode deterministic_;
   bool busy_ = false;
-  bool released_ = false;     // OnEkf lets the worker plan (deterministic mode)
-  rattle::DeferredAck ack_;   // deterministic mode: the worker answers the update once the plan is out
-  double next_period_ = 0.0;  // [s sim time] the next replan period's plan is due
+  rattle::WorkerGate gate_{&deterministic_};  // deterministic mode: the worker answers the update, the plan out
+  double next_period_ = 0.0;                  // [s sim time] the next replan period's plan is due
   struct Estimate {
     rattle::Theta theta, sigma;
     bool model_change = false;

@@ -9,6 +9,7 @@
 #include <rattle_msgs/SimAck.h>
 #include <ros/ros.h>
 
+#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -58,27 +59,50 @@ class DeterministicMode {
                const ros::Time& stamp, int published);
 };
 
-// A navigation update a component answers later, from its worker thread, once the work the update started
-// is done (the planners: waiting in the gnc/ekf callback held one of the nodelet manager's threads, and
-// every queue it serves, for the seconds a plan can take). Used under the component's own mutex.
-class DeferredAck {
+// The worker thread of a component that solves away from its callbacks (the planners: waiting in the
+// gnc/ekf callback held one of the nodelet manager's threads, and every queue it serves, for the seconds a
+// plan can take). Paced, the worker runs as soon as there is work. In deterministic mode a navigation update
+// with work due is answered by the worker once the work is out: the update Owes its answer, which releases
+// the worker, and the worker answers whenever no work is left. Used under the component's mutex.
+class WorkerGate {
  public:
+  explicit WorkerGate(DeterministicMode* mode) : mode_(mode) {}
+
+  // The navigation update stamped `stamp` is the worker's to answer; notify the worker's condition variable.
   void Owe(const ros::Time& stamp) {
     stamp_ = stamp;
     owed_ = true;
+    released_ = true;
   }
   bool owed() const { return owed_; }
-  // Answers the owed update through `mode`, `lock` released meanwhile.
-  void Settle(DeterministicMode* mode, std::unique_lock<std::mutex>* lock) {
-    owed_ = false;
-    const ros::Time stamp = stamp_;
-    lock->unlock();
-    mode->Ack(stamp);
-    lock->lock();
+
+  // The worker's wait on `wake`, `lock` held: true once there is work (`has_work()`; in deterministic mode
+  // only once an update released it), false once `stop()`. An owed answer goes out whenever no work is left,
+  // `lock` released meanwhile.
+  template <typename Stop, typename HasWork>
+  bool WaitForWork(std::unique_lock<std::mutex>* lock, std::condition_variable* wake, Stop stop, HasWork has_work) {
+    while (true) {
+      const auto settle = [&] { return owed_ && !has_work(); };
+      if (settle()) {
+        released_ = false;
+        owed_ = false;
+        const ros::Time stamp = stamp_;
+        lock->unlock();
+        mode_->Ack(stamp);
+        lock->lock();
+        continue;
+      }
+      wake->wait(*lock, [&] { return stop() || settle() || (has_work() && (released_ || !mode_->on())); });
+      if (stop()) return false;
+      if (settle()) continue;
+      return true;
+    }
   }
 
  private:
+  DeterministicMode* mode_;
   bool owed_ = false;
+  bool released_ = false;
   ros::Time stamp_;
 };
 
