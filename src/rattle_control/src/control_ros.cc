@@ -257,7 +257,11 @@ void ControlRos::Redesign() {
 void ControlRos::Design(double mass, double sigma) {
   const auto t0 = std::chrono::steady_clock::now();
   Tube tube = DesignTube(mass, sigma, controller_->tube_settings());
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  Install(mass, sigma, std::move(tube),
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+}
+
+void ControlRos::Install(double mass, double sigma, Tube tube, double ms) {
   controller_->InstallTube(mass, sigma, std::move(tube));
   last_mrpi_ms_ = ms;
   mrpi_ms_.Add(ms);
@@ -278,10 +282,7 @@ void ControlRos::Designer() {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     lock.lock();
     if (stop_) return;
-    controller_->InstallTube(mass, sigma, std::move(tube));
-    last_mrpi_ms_ = ms;
-    mrpi_ms_.Add(ms);
-    PublishTube();
+    Install(mass, sigma, std::move(tube), ms);
   }
 }
 

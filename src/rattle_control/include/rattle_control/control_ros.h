@@ -62,6 +62,7 @@ class ControlRos {
   void Redesign();
   void Designer();                         // the designer thread: designs, then installs and publishes under mutex_
   void Design(double mass, double sigma);  // designs, installs and publishes: the designer's work (under mutex_)
+  void Install(double mass, double sigma, Tube tube, double ms);  // a tube designed in `ms`: in force, published
   // The inputs' effects (under mutex_): on arrival, or in deterministic mode at the gnc/ekf due.
   void ApplyMass(double mass, double sigma);
   void ApplyInertia(double mass, const Eigen::Vector3d& inertia);
