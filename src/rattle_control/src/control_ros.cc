@@ -11,6 +11,7 @@
 #include "rattle_core/quaternion.h"
 #include "rattle_core/topics.h"
 #include "rattle_ros/ekf_state.h"
+#include "rattle_ros/events.h"
 #include "rattle_ros/ros_diagnostics.h"
 #include "rattle_ros/ros_params.h"
 
@@ -344,10 +345,6 @@ void ControlRos::Step(const ros::Time& stamp) {
     // Not silent: each re-initialisation is reported (at most 1 Hz on rattle/events), and counted.
     if (stamp.toSec() >= next_excursion_report_) {
       next_excursion_report_ = stamp.toSec() + 1.0;
-      rattle_msgs::Event ev;
-      ev.header.stamp = stamp;
-      ev.source = kEventSource;
-      ev.event = rattle_msgs::Event::TUBE_EXCURSION;
       char buf[200];
       std::snprintf(buf, sizeof(buf),
                     "tube excursion: measured error left Z_meas (%llu exits, %llu ticks outside); nominal "
@@ -355,8 +352,7 @@ void ControlRos::Step(const ros::Time& stamp) {
                     static_cast<unsigned long long>(controller_->excursions()),
                     static_cast<unsigned long long>(controller_->excursion_ticks()),
                     static_cast<unsigned long long>(controller_->reinitialisations()));
-      ev.reason = buf;
-      pub_events_.publish(ev);
+      pub_events_.publish(rattle::MakeEvent(stamp, kEventSource, rattle_msgs::Event::TUBE_EXCURSION, buf));
     }
   }
   if (out.mode == ControlMode::kBadState) ++stale_ticks_;
@@ -373,12 +369,7 @@ void ControlRos::Step(const ros::Time& stamp) {
       break;
   }
   if (out.mode != last_mode_) {
-    rattle_msgs::Event ev;
-    ev.header.stamp = stamp;
-    ev.source = kEventSource;
-    ev.event = rattle_msgs::Event::CONTROL_MODE;
-    ev.reason = ModeName(out.mode);
-    pub_events_.publish(ev);
+    pub_events_.publish(rattle::MakeEvent(stamp, kEventSource, rattle_msgs::Event::CONTROL_MODE, ModeName(out.mode)));
     last_mode_ = out.mode;
   }
   tick_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

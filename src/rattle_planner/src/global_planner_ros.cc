@@ -11,6 +11,7 @@
 #include "rattle_core/fault_table.h"
 #include "rattle_core/topics.h"
 #include "rattle_planner/planner_conversions.h"
+#include "rattle_ros/events.h"
 #include "rattle_ros/ros_params.h"
 
 namespace rattle_planner {
@@ -595,13 +596,8 @@ void GlobalPlannerRos::Worker() {
 }
 
 void GlobalPlannerRos::PublishEvent(std::uint8_t event, const std::string& reason) {
-  rattle_msgs::Event ev;
-  ev.header.stamp = ros::Time::now();
-  ev.event = event;
-  ev.source = kNodeName;
-  ev.reason = reason;
-  ev.global_replans = static_cast<std::uint32_t>(replans_.load());
-  pub_events_.publish(ev);
+  pub_events_.publish(
+      rattle::MakeEvent(ros::Time::now(), kNodeName, event, reason, static_cast<std::uint32_t>(replans_.load())));
 }
 
 void GlobalPlannerRos::PublishDiagnostics() {

@@ -11,6 +11,7 @@
 #include "rattle_planner/clearance_model.h"
 #include "rattle_planner/local_reference.h"
 #include "rattle_planner/planner_conversions.h"
+#include "rattle_ros/events.h"
 #include "rattle_ros/ros_params.h"
 
 namespace rattle_planner {
@@ -410,12 +411,7 @@ std::string LocalPlannerRos::FailureStreakReason() const {
 }
 
 void LocalPlannerRos::PublishEvent(std::uint8_t event, const std::string& reason) {
-  rattle_msgs::Event ev;
-  ev.header.stamp = ros::Time::now();
-  ev.event = event;
-  ev.source = kNodeName;
-  ev.reason = reason;
-  pub_events_.publish(ev);
+  pub_events_.publish(rattle::MakeEvent(ros::Time::now(), kNodeName, event, reason));
 }
 
 void LocalPlannerRos::PublishDiagnostics() {
