@@ -33,7 +33,7 @@ copy_packages "$ROOT/full" $(for d in src/*/package.xml; do basename "$(dirname 
      done )
 
 echo "catkin build check: rattle_estimator and rattle_control without astrobee_sim_lite, tests off"
-copy_packages "$ROOT/fsw" ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_fsw_bridge rattle_estimator rattle_control
+copy_packages "$ROOT/fsw" ff_msgs ff_hw_msgs rattle_msgs rattle_core rattle_ros rattle_fsw_bridge rattle_estimator rattle_control
 ( cd "$ROOT/fsw" && mkdir -p devel/lib/python3/dist-packages && catkin init > /dev/null \
   && catkin config > /dev/null --cmake-args $PY -DCATKIN_ENABLE_TESTING=OFF \
   && catkin build --no-status --summarize -j2 )

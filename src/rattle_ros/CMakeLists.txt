@@ -24,3 +24,11 @@ install(TARGETS rattle_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # WorkerGate without a master.
+  catkin_add_gtest(rattle_ros_test test/worker_gate_test.cc)
+  target_include_directories(rattle_ros_test SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(rattle_ros_test rattle_ros ${catkin_LIBRARIES})
+  add_dependencies(rattle_ros_test ${catkin_EXPORTED_TARGETS})
+endif()

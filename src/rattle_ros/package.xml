@@ -18,4 +18,5 @@
   <depend>ff_msgs</depend>
   <depend>rattle_msgs</depend>
   <depend>yaml-cpp</depend>
+  <test_depend>rosunit</test_depend>
 </package>

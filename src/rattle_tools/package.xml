@@ -12,6 +12,10 @@
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>python3-setuptools</build_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>roslib</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>catkin</exec_depend>  <!-- catkin.find_in_workspaces (workspace.py) -->
+  <exec_depend>std_msgs</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospkg</exec_depend>
@@ -39,6 +43,7 @@
   <exec_depend>python3-distributed</exec_depend>
   <test_depend>python3-psutil</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>std_srvs</test_depend>
 </package>

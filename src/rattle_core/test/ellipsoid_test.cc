@@ -134,7 +134,7 @@ TEST(Ellipsoid, MinSphereDistanceOverSet) {
 }  // namespace
 }  // namespace rattle
 
-// The cases shared with the Python implementation (rattle_tools.geometry, tested in rattle_bringup).
+// The cases shared with the Python implementation (rattle_tools.geometry, tested in rattle_tools).
 TEST(Ellipsoid, MatchesTheSharedCases) {
   const YAML::Node cases =
       YAML::LoadFile(std::string(RATTLE_CORE_TEST_DATA) + "/ellipsoid_distance_cases.yaml")["cases"];

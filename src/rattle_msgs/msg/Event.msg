@@ -1,5 +1,6 @@
 # Something a RATTLE component did, on rattle/events: the coordinator's inputs from the planners, and the
-# controller's reports. rattle/status carries the coordinator's own phase only.
+# controller's reports. rattle/status carries the coordinator's own phase only. Not latched: an event is
+# heard by whoever is connected when it happens (a late subscriber gets no stale one).
 Header header                       # when it happened (the publisher's clock: sim time in the simulator)
 uint8 GLOBAL_PLANNING_STARTED = 1   # a global plan (the first, a replan, or a retry of either) is searched; reason: why
 uint8 GLOBAL_PLAN_READY = 2         # a new global plan is on rattle/global_plan; reason: what it is

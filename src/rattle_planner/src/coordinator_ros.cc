@@ -108,7 +108,7 @@ void CoordinatorRos::OnEvent(const rattle_msgs::Event::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double t = Now();
   switch (msg->event) {
-    case Event::GLOBAL_PLANNING_STARTED:
+    case Event::GLOBAL_PLANNING_STARTED:  // the first search too: acted on only while tracking a plan
       Publish(coordinator_->OnGlobalPlanningStarted(t, msg->reason));
       break;
     case Event::GLOBAL_PLAN_READY:

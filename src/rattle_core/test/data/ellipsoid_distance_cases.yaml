@@ -1,5 +1,5 @@
 # Signed point-ellipsoid distances shared by the C++ (rattle_core ellipsoid_test) and Python
-# (rattle_bringup tools_test: rattle_tools.geometry) implementations. `distance` [m] is from a
+# (rattle_tools tools_test: rattle_tools.geometry) implementations. `distance` [m] is from a
 # dense parametric search of the surface, independent of both (accurate to ~1e-8 m).
 cases:
   - {center: [10.55, -8.9, 4.75], semi_axes: [0.25, 0.1, 0.55], point: [10.550517931684, -8.849687645537, 4.496075319278], distance: -0.038218095997}

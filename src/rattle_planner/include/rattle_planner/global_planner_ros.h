@@ -107,7 +107,7 @@ class GlobalPlannerRos {
   ros::Subscriber sub_ekf_, sub_inertia_, sub_obstacles_, sub_handover_, sub_tube_;
   // Deterministic mode: plans while answering the gnc/ekf that triggered it (answered once the plan and
   // its retries are out); the mass estimate, the obstacles and the hand-over take effect
-  // after their stamps (LaggedInput); the planner stops on its iteration budget only.
+  // after their stamps (ComponentInputs); the planner stops on its iteration budget only.
   rattle::DeterministicMode deterministic_;
   rattle::WorkerGate gate_{&deterministic_};  // deterministic mode: the worker answers the update, the plan out
   rattle::ComponentInputs inputs_;            // on arrival, or at their stamps in deterministic mode (Initialize)

@@ -110,7 +110,7 @@ class LocalPlannerRos {
   ros::WallTimer diag_timer_;
   // Deterministic mode: plans on the gnc/ekf due (a replan period's, or the first after a new global plan),
   // answers it once the plan (and its retries) is out, and takes the estimate, the obstacles and the tube
-  // after their stamps (LaggedInput); the solver stops on its iteration limit only.
+  // after their stamps (ComponentInputs); the solver stops on its iteration limit only.
   rattle::DeterministicMode deterministic_;
   bool busy_ = false;
   rattle::WorkerGate gate_{&deterministic_};  // deterministic mode: the worker answers the update, the plan out

@@ -3,7 +3,7 @@
 // `sim_deterministic` in the robot's namespace; then the component answers every navigation update on
 // sim/ack (rattle_msgs/SimAck) once it has done everything it does for it, decides only on navigation
 // updates (their stamps are its clock, not ros::Time::now()), and takes other components' inputs through
-// LaggedInput. The simulator waits for every answer before it steps on (astrobee_sim_lite's
+// ComponentInputs. The simulator waits for every answer before it steps on (astrobee_sim_lite's
 // ~deterministic_components), so a run is the same on any machine, at any load and any speed.
 
 #include <rattle_msgs/SimAck.h>
@@ -46,7 +46,7 @@ class DeterministicMode {
   // messages for the next link. No-op unless on.
   void AnswerLink(const ros::Time& stamp, int forwarded = 0);
   // The inputs from other components so far that arrived after the update they were due at (the sum of
-  // LaggedInput::late()): sent with every answer.
+  // ComponentInputs::late()): sent with every answer.
   void set_late_inputs(std::uint64_t late) { late_inputs_ = late; }
 
  private:
@@ -68,7 +68,7 @@ class WorkerGate {
  public:
   explicit WorkerGate(DeterministicMode* mode) : mode_(mode) {}
 
-  // The navigation update stamped `stamp` is the worker's to answer; notify the worker's condition variable.
+  // The navigation update stamped `stamp` is the worker's to answer (the caller then notifies the worker).
   void Owe(const ros::Time& stamp) {
     stamp_ = stamp;
     owed_ = true;
@@ -93,7 +93,7 @@ class WorkerGate {
         continue;
       }
       wake->wait(*lock, [&] { return stop() || settle() || (has_work() && (released_ || !mode_->on())); });
-      if (stop()) return false;
+      if (stop()) return false;  // (stopping: an update still owed goes unanswered; ROS is shutting down)
       if (settle()) continue;
       return true;
     }

@@ -269,7 +269,7 @@ def component_timing(data):
 
 
 def _coordinator_report(data):
-    """Outcome of a RATTLE run from the coordinator's and the planners' messages."""
+    """Outcome of a RATTLE run from the coordinator's rattle/status."""
     coordinator = [s for s in data.statuses if s[1] == "coordinator"]
     final = coordinator[-1] if coordinator else None
     # The coordinator's own time to the goal (from its start to DONE); its status stream alone may not show
