@@ -17,7 +17,8 @@ TEST(WorkerGate, PacedRunsAsSoonAsThereIsWork) {
   std::mutex mutex;
   std::condition_variable wake;
   std::unique_lock<std::mutex> lock(mutex);
-  EXPECT_TRUE(gate.WaitForWork(&lock, &wake, [] { return false; }, [] { return true; }));
+  EXPECT_TRUE(gate.WaitForWork(
+      &lock, &wake, [] { return false; }, [] { return true; }));
   EXPECT_TRUE(lock.owns_lock());
 }
 
@@ -40,7 +41,8 @@ TEST(WorkerGate, AnOwedAnswerIsSettledWhenNoWorkIsLeftThenStopEndsTheWait) {
     wake.notify_all();
   });
   std::unique_lock<std::mutex> lock(mutex);
-  EXPECT_FALSE(gate.WaitForWork(&lock, &wake, [&] { return stop; }, [&] { return work; }));
+  EXPECT_FALSE(gate.WaitForWork(
+      &lock, &wake, [&] { return stop; }, [&] { return work; }));
   EXPECT_FALSE(gate.owed());  // settled before waiting
   lock.unlock();
   stopper.join();
@@ -59,7 +61,8 @@ TEST(WorkerGate, WorkWaitsForItsNotification) {
     wake.notify_one();
   });
   std::unique_lock<std::mutex> lock(mutex);
-  EXPECT_TRUE(gate.WaitForWork(&lock, &wake, [] { return false; }, [&] { return work; }));
+  EXPECT_TRUE(gate.WaitForWork(
+      &lock, &wake, [] { return false; }, [&] { return work; }));
   EXPECT_TRUE(work);
   lock.unlock();
   producer.join();
