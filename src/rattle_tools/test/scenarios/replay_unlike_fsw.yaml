@@ -44,5 +44,5 @@ fsw:
   inertia:
     com_offset: [-0.00067, -0.00235, -0.00352]
     mass: 12.9887
-  robot_config: ../../scenarios/robots/queen_trims.config
+  robot_config: ../../../rattle_bringup/scenarios/robots/queen_trims.config
 actuator: fsw_sim
