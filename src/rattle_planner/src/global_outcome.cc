@@ -2,22 +2,6 @@
 
 namespace rattle_planner {
 
-const char* GlobalOutcomeName(GlobalOutcome outcome) {
-  switch (outcome) {
-    case GlobalOutcome::kPublish:
-      return "publish";
-    case GlobalOutcome::kKeep:
-      return "keep";
-    case GlobalOutcome::kRetryEscape:
-      return "retry escape";
-    case GlobalOutcome::kWaitForTube:
-      return "wait for the tube";
-    case GlobalOutcome::kFault:
-      return "fault";
-  }
-  return "?";
-}
-
 GlobalOutcome GlobalOutcomePolicy::Decide(const GlobalResultFacts& f) {
   const bool retry_escape =
       !f.planned && !f.current_plan_clear && !f.wait_for_tube && f.escape_failed && escape_failures_ < kEscapeRetries;

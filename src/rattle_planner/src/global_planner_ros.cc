@@ -284,12 +284,9 @@ void GlobalPlannerRos::OnObstacles(const rattle_msgs::EllipsoidArray::ConstPtr& 
 }
 
 void GlobalPlannerRos::ApplyObstacles(const rattle_msgs::EllipsoidArray& msg) {
-  std::string reason;
-  const std::uint64_t rejected = obstacle_input_.rejected();
+  std::string reason;  // set only when the set is rejected (not when its revision is in force already)
   if (!obstacle_input_.Accept(msg, &obstacles_, &reason)) {
-    if (obstacle_input_.rejected() > rejected) {
-      ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: obstacle set rejected: " << reason);
-    }
+    if (!reason.empty()) ROS_WARN_STREAM_THROTTLE(5.0, "rattle_planner: obstacle set rejected: " << reason);
     return;
   }
   checker_->SetObstacles(obstacles_);

@@ -9,8 +9,6 @@ namespace rattle_planner {
 
 enum class GlobalOutcome { kPublish, kKeep, kRetryEscape, kWaitForTube, kFault };
 
-const char* GlobalOutcomeName(GlobalOutcome outcome);
-
 struct GlobalResultFacts {
   bool planned = false;             // a new plan, clear of the obstacles as they are now
   bool current_plan_clear = false;  // a plan is being flown, not the first, the search was not for new

@@ -59,7 +59,6 @@ class LocalResultPolicy {
   int period_retries() const { return period_retries_; }
   std::uint64_t retries() const { return retries_; }
   int plan_retries() const { return plan_retries_; }
-  double relearn_wait() const { return relearn_wait_; }
 
   static constexpr int kFailingStreak = 3;
 

@@ -30,7 +30,7 @@ bool EllipsoidsFromMsg(const rattle_msgs::EllipsoidArray& msg, std::vector<rattl
 class ObstacleInput {
  public:
   // True with the set in `out` when it is valid and of a revision not applied yet; false for a malformed set
-  // (counted, `reason` says why; the obstacles in force stay) or one already applied.
+  // (counted, `reason` says why; the obstacles in force stay) or one already applied (`reason` untouched).
   bool Accept(const rattle_msgs::EllipsoidArray& msg, std::vector<rattle::Ellipsoid>* out, std::string* reason);
   std::uint32_t revision() const { return revision_; }  // of the set in force
   std::uint64_t rejected() const { return rejected_; }
